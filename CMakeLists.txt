@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.16)
+project(coopdrive LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES coopdrive_common coopdrive_model coopdrive_planning
+)
+
+# Our own targets build with warnings as errors (CONVENTIONS 10).
+set(COOPDRIVE_WARNINGS -Wall -Wextra -Werror)
+# Eigen's AutoDiff trips -Wmaybe-uninitialized false positives under GCC 12 at -O2.
+set(COOPDRIVE_WARNINGS_AD ${COOPDRIVE_WARNINGS} -Wno-maybe-uninitialized)
+
+# ---------------------------------------------------------------- core modules
+add_library(coopdrive_common
+  src/common/spline.cpp
+  src/common/reference_path.cpp
+  src/common/yaml.cpp)
+target_include_directories(coopdrive_common PUBLIC include)
+target_link_libraries(coopdrive_common PUBLIC Eigen3::Eigen yaml-cpp)
+target_compile_options(coopdrive_common PRIVATE ${COOPDRIVE_WARNINGS})
+
+add_library(coopdrive_model src/model/vehicle_params.cpp)
+target_include_directories(coopdrive_model PUBLIC include)
+target_link_libraries(coopdrive_model PUBLIC coopdrive_common)
+target_compile_options(coopdrive_model PRIVATE ${COOPDRIVE_WARNINGS})
+
+add_library(coopdrive_planning
+  src/planning/ocp_nlp.cpp
+  src/planning/params.cpp
+  src/planning/planner.cpp)
+target_include_directories(coopdrive_planning PUBLIC include)
+target_link_libraries(coopdrive_planning PUBLIC coopdrive_model coopdrive_common PkgConfig::IPOPT)
+target_compile_options(coopdrive_planning PRIVATE ${COOPDRIVE_WARNINGS_AD})
+
+# ---------------------------------------------------------------- executables
+add_executable(planner_demo src/apps/planner_demo.cpp)
+target_link_libraries(planner_demo coopdrive_planning)
+target_compile_options(planner_demo PRIVATE ${COOPDRIVE_WARNINGS})
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(planner_bench bench/planner_bench.cpp)
+  target_link_libraries(planner_bench coopdrive_planning benchmark::benchmark)
+  target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
+endif()
+
+install(TARGETS coopdrive_common coopdrive_model coopdrive_planning planner_demo
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(DIRECTORY config maps DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------- tests
+if(CATKIN_ENABLE_TESTING)
+  set(COOPDRIVE_TEST_DEFS
+    COOPDRIVE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
+    COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps")
+  foreach(t common/test_spline model/test_single_track planning/test_rk4
+            planning/test_derivatives planning/test_ocp planning/test_moving_horizon
+            planning/test_params)
+    get_filename_component(name ${t} NAME)
+    catkin_add_gtest(${name} test/unit/${t}.cpp)
+    target_link_libraries(${name} coopdrive_planning gtest_main)
+    target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
+    target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
+  endforeach()
+endif()

@@ -1,0 +1,45 @@
+# coopdrive: the two commands a new user needs are `make demo` and `make test`.
+# Both install their Debian packages first (as root), then build with colcon.
+SHELL := /bin/bash
+.DEFAULT_GOAL := help
+BUILD_ARGS := --base-paths . --cmake-args -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
+BIN := build/coopdrive/devel/lib/coopdrive
+export SUMO_HOME ?= /usr/share/sumo
+
+.PHONY: help deps build demo test bench clean
+
+help:
+	@echo "make demo   - install deps, build, run the planner demo, write out/demo/ (plots, summary)"
+	@echo "make test   - install deps, build, run every test (gtest via colcon/ctest), print the counts"
+	@echo "make bench  - planner benchmark against a CasADi + Ipopt peer, writes out/bench/results.json"
+	@echo "make build  - build only"
+
+deps:
+	@scripts/install_deps.sh
+
+build: deps
+	@source /usr/share/catkin/setup.sh 2>/dev/null || true; colcon build $(BUILD_ARGS) --event-handlers console_cohesion-
+
+demo: build
+	@mkdir -p out/demo
+	@rc=0; for road in curve_r50 s_curve; do \
+	  $(BIN)/planner_demo --config config/planner.yaml --road maps/demo_roads/$$road.yaml --out out/demo || rc=1; \
+	done; \
+	/usr/bin/python3 scripts/plot_demo.py --dir out/demo --roads curve_r50 s_curve || rc=1; \
+	exit $$rc
+
+test: build
+	@colcon test $(BUILD_ARGS) --event-handlers console_cohesion- >/dev/null; \
+	colcon test-result --verbose --test-result-base build/coopdrive/test_results; \
+	rc=$$?; \
+	/usr/bin/python3 scripts/test_summary.py build/coopdrive/test_results || rc=1; \
+	exit $$rc
+
+bench: build
+	@scripts/install_deps.sh --bench
+	@mkdir -p out/bench
+	@.venv/bench/bin/python bench/run_bench.py --bin $(BIN)/planner_bench --config config/planner.yaml \
+	  --roads maps/demo_roads --out out/bench
+
+clean:
+	rm -rf build install log out

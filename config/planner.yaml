@@ -1,0 +1,42 @@
+# coopdrive trajectory planner (D3.3 2.1, 3.1.1-3.1.2). Every value has its unit.
+vehicle:
+  lf: 1.2              # [m] centre of gravity to front axle
+  lr: 1.5              # [m] centre of gravity to rear axle (wheelbase 2.7 m)
+  mass: 1500.0         # [kg]
+  width: 1.8           # [m] body width (boundaries are reduced by half of it)
+  drag_area: 0.7       # [m^2] c_w * A
+  air_density: 1.2     # [kg/m^3]
+  rolling: 0.012       # [-] rolling resistance coefficient
+  gravity: 9.81        # [m/s^2]
+
+ocp:
+  horizon_steps: 50    # [-] N; horizon tau = N * step
+  step: 0.1            # [s] dt of one RK4 shooting interval
+  w_centre_line: 1.0   # [1/(m^2 s)] W_cl, eq. 12
+  w_offset: 100.0      # [1/(m^3 s)] W_offs, eq. 12 (penalty e^3 beyond the boundary)
+  w_velocity: 1.0      # [s/m^2] W_v, eq. 13
+  w_distance: 0.1      # [1/m] W_s, eq. 14 (the Mayer term against standstill)
+  w_steering_rate: 1.0 # [s/rad^2] comfort, not in D3.3: integral of (d delta/dt)^2
+  w_accel_rate: 0.05   # [s^5/m^2] comfort, not in D3.3: integral of (d(F_D/m)/dt)^2
+  max_steering: 0.5    # [rad] |delta| bound (eq. 6)
+  min_drive_force: -12000.0  # [N] F_D lower bound (braking, ~8 m/s^2)
+  max_drive_force: 6000.0    # [N] F_D upper bound (~4 m/s^2)
+  max_speed: 40.0      # [m/s] v upper bound (eq. 5); lower bound is 0
+  boundary_margin: 0.2 # [m] kept between car body and road boundary
+
+solver:
+  tolerance: 1.0e-6    # [-] Ipopt tol
+  max_iterations: 200  # [-] Ipopt max_iter
+  hessian: exact       # exact | lbfgs
+  linear_solver: mumps # Ipopt linear_solver
+  cpu_budget: 0.08     # [s] per solve (Ipopt max_cpu_time and a wall-clock check)
+  warm_bound_push: 1.0e-6       # [-] Ipopt warm_start_bound_push
+  warm_mult_bound_push: 1.0e-6  # [-] Ipopt warm_start_mult_bound_push
+  warm_mu_init: 1.0e-4          # [-] Ipopt mu_init on warm starts
+  print_level: 0       # [0..12] Ipopt print_level
+
+moving_horizon:
+  fallback_validity: 1.0     # [s] a previous trajectory is reused at most this long
+  max_deviation: 1.0         # [m] ... and only while the car is this close to it
+  braking_deceleration: 3.0  # [m/s^2] braking fallback (DESIGN section 4)
+  initial_acceleration: 1.5  # [m/s^2] speed change of the initial solution (3.1.1)

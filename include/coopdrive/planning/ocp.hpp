@@ -1,0 +1,99 @@
+#pragma once
+
+// STL
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "coopdrive/common/spline.hpp"
+#include "coopdrive/model/single_track.hpp"
+#include "coopdrive/planning/rk4.hpp"
+
+namespace coopdrive {
+namespace planning {
+
+using State = std::array<double, model::kStateDim>;  ///< [x, y, psi, v, s] (eq. 10)
+using Input = std::array<double, model::kInputDim>;  ///< [delta, F_D] (eq. 9)
+
+/// Weights and shape of the OCP of eq. 2-15 (config/planner.yaml, `ocp`).
+struct OcpParams {
+  int horizon_steps = 0;          ///< N: shooting intervals in the horizon [-] (>= 2)
+  double step = 0.0;              ///< dt: interval length [s] (> 0); tau = N * dt
+  double w_centre_line = 0.0;     ///< W_cl, eq. 12 [1/(m^2 s)] (>= 0)
+  double w_offset = 0.0;          ///< W_offs, eq. 12 [1/(m^3 s)] (>= 0)
+  double w_velocity = 0.0;        ///< W_v, eq. 13 [s/m^2] (>= 0)
+  double w_distance = 0.0;        ///< W_s, eq. 14 [1/m] (>= 0)
+  double w_steering_rate = 0.0;   ///< comfort: penalty on (d delta/dt)^2 [s/rad^2] (>= 0)
+  double w_accel_rate = 0.0;      ///< comfort: penalty on (d(F_D/m)/dt)^2 [s^5/m^2] (>= 0)
+  double max_steering = 0.0;      ///< |delta| bound [rad] (> 0, < pi/2)
+  double min_drive_force = 0.0;   ///< lower F_D bound [N] (< 0: braking)
+  double max_drive_force = 0.0;   ///< upper F_D bound [N] (> 0)
+  double max_speed = 0.0;         ///< upper v bound [m/s] (> 0); lower bound is v >= 0
+  double boundary_margin = 0.0;   ///< kept between car body and road boundary [m] (>= 0)
+
+  double horizon() const { return horizon_steps * step; }
+  /// @throws std::invalid_argument "[OcpParams::validate] <field> ...".
+  void validate() const;
+};
+
+/// Everything that changes from one solve to the next: the measured state,
+/// the last applied input, v_des from the tactical decision (eq. 13), and the
+/// road boundaries per interval, rb_u > 0 left, rb_l < 0 right of the centre
+/// line, already reduced by half the car width and the margin (eq. 12).
+struct OcpInstance {
+  State initial_state{};
+  Input previous_input{};
+  double desired_speed = 0.0;      ///< v_des [m/s]
+  std::vector<double> rb_upper;    ///< N values [m]
+  std::vector<double> rb_lower;    ///< N values [m]
+};
+
+/// Signed lateral distance alpha [m] of (x, y) from the centre line at the
+/// state s (positive = left), eq. 12: alpha = (p - c(s)) . n(s).
+template <class T>
+T lateralDeviation(const common::ArcLengthSpline& line, const T& x, const T& y, const T& s) {
+  using std::sqrt;
+  const common::CurvePoint<T> c = line.evaluate(s);
+  const T norm = sqrt(c.dx * c.dx + c.dy * c.dy);
+  return ((y - c.y) * c.dx - (x - c.x) * c.dy) / norm;
+}
+
+/// The twice-differentiable boundary penalty d^2 of eq. 12: with the
+/// violation e = max(0, alpha - rb_u) + max(0, rb_l - alpha) we take
+/// d = e^(3/2), so d^2 = e^3 has a continuous second derivative at e = 0.
+template <class T>
+T boundaryPenalty(const T& alpha, double rb_upper, double rb_lower) {
+  if (common::valueOf(alpha) > rb_upper) {
+    const T e = alpha - rb_upper;
+    return e * e * e;
+  }
+  if (common::valueOf(alpha) < rb_lower) {
+    const T e = rb_lower - alpha;
+    return e * e * e;
+  }
+  return T(0.0);
+}
+
+/// One shooting interval k: integrates eq. 11 together with the Lagrange
+/// integrand of eq. 12 and 13 as a sixth state (eq. 7) by one RK4 step of dt.
+/// Returns [x_{k+1} (5), L_k] where L_k is the interval's Lagrange cost.
+template <class T>
+std::array<T, 6> shootInterval(const model::VehicleParams& vp, const OcpParams& op,
+                               const common::ArcLengthSpline& line, double rb_upper,
+                               double rb_lower, double v_des, const T* x, const T* u) {
+  auto f = [&](const T* z, T* dz) {
+    model::singleTrackDerivative(vp, z, u, dz);
+    const T alpha = lateralDeviation(line, z[model::kX], z[model::kY], z[model::kS]);
+    const T dv = z[model::kV] - v_des;
+    dz[5] = op.w_centre_line * alpha * alpha +                        // eq. 12, centre line
+            op.w_offset * boundaryPenalty(alpha, rb_upper, rb_lower) +  // eq. 12, boundaries
+            op.w_velocity * dv * dv;                                   // eq. 13
+  };
+  std::array<T, 6> z0;
+  for (int i = 0; i < 5; ++i) z0[i] = x[i];
+  z0[5] = T(0.0);
+  return rk4Step<T, 6>(f, z0, op.step);
+}
+
+}  // namespace planning
+}  // namespace coopdrive

@@ -1,0 +1,181 @@
+#pragma once
+
+// STL
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coopdrive/common/reference_path.hpp"
+#include "coopdrive/model/vehicle_params.hpp"
+#include "coopdrive/planning/ocp.hpp"
+#include "coopdrive/planning/ocp_nlp.hpp"
+
+// Ipopt
+#include <coin/IpIpoptApplication.hpp>
+
+namespace coopdrive {
+namespace planning {
+
+/// Ipopt settings (config/planner.yaml, `solver`).
+struct SolverSettings {
+  double tolerance = 0.0;           ///< Ipopt `tol` [-] (> 0)
+  int max_iterations = 0;           ///< Ipopt `max_iter` [-] (>= 1)
+  bool exact_hessian = true;        ///< true: exact Hessian; false: L-BFGS
+  std::string linear_solver;        ///< Ipopt `linear_solver`, e.g. "mumps"
+  double cpu_budget = 0.0;          ///< per solve [s] (> 0): Ipopt `max_cpu_time` and wall check
+  double warm_bound_push = 0.0;     ///< Ipopt `warm_start_bound_push` [-] (> 0)
+  double warm_mult_bound_push = 0.0;///< Ipopt `warm_start_mult_bound_push` [-] (> 0)
+  double warm_mu_init = 0.0;        ///< Ipopt `mu_init` on warm starts [-] (> 0)
+  int print_level = 0;              ///< Ipopt `print_level` [0..12]
+
+  /// @throws std::invalid_argument "[SolverSettings::validate] <field> ...".
+  void validate() const;
+};
+
+/// Moving-horizon settings (config/planner.yaml, `moving_horizon`).
+struct MovingHorizonParams {
+  double fallback_validity = 0.0;      ///< a previous trajectory may be reused this long [s] (> 0)
+  double max_deviation = 0.0;          ///< ... while the car is this close to it [m] (> 0)
+  double braking_deceleration = 0.0;   ///< braking fallback deceleration [m/s^2] (> 0), D3.3: 3
+  double initial_acceleration = 0.0;   ///< speed change of the initial solution [m/s^2] (> 0)
+
+  /// @throws std::invalid_argument "[MovingHorizonParams::validate] <field> ...".
+  void validate() const;
+};
+
+/// The planner's whole configuration, as one file holds it.
+struct PlannerConfig {
+  model::VehicleParams vehicle;
+  OcpParams ocp;
+  SolverSettings solver;
+  MovingHorizonParams moving_horizon;
+  void validate() const;
+};
+
+/// Reads config/planner.yaml (sections vehicle, ocp, solver, moving_horizon),
+/// validates it. @throws std::invalid_argument naming the file and the key.
+PlannerConfig loadPlannerConfig(const std::string& path);
+
+/// One point of a planned trajectory.
+struct TrajectoryPoint {
+  double t = 0.0;  ///< time [s]
+  State x{};       ///< [x, y, psi, v, s]
+  Input u{};       ///< [delta, F_D] applied from t to the next point
+};
+using Trajectory = std::vector<TrajectoryPoint>;
+
+/// Where a plan came from (DESIGN section 4).
+enum class PlanSource { kOptimal, kShiftedPrevious, kBraking };
+const char* toString(PlanSource source);
+
+/// Outcome of one Ipopt solve.
+struct SolveOutcome {
+  bool success = false;          ///< converged (optimal or acceptable) within the budget
+  std::string status;            ///< Ipopt's status in words
+  int iterations = 0;
+  double solve_time_ms = 0.0;    ///< wall time of OptimizeTNLP [ms]
+  double objective = 0.0;
+  std::vector<double> z;         ///< primal solution (ShootingLayout)
+  OcpNlp::Duals duals;
+};
+
+/// Solves the OCP with one Ipopt application that lives as long as the solver.
+class OcpSolver {
+ public:
+  OcpSolver(const model::VehicleParams& vehicle, const OcpParams& ocp,
+            const SolverSettings& settings);
+  OcpSolver(const OcpSolver&) = delete;
+  OcpSolver& operator=(const OcpSolver&) = delete;
+
+  /// Solves from primal start `start` (ShootingLayout); `duals` non-null = warm start.
+  SolveOutcome solve(const common::ArcLengthSpline& line, const OcpInstance& instance,
+                     const std::vector<double>& start, const OcpNlp::Duals* duals);
+
+  /// Overrides the CPU budget [s] (used by tests to force an overrun).
+  void setCpuBudget(double seconds);
+
+ private:
+  model::VehicleParams vehicle_;
+  OcpParams ocp_;
+  SolverSettings settings_;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+};
+
+/// Road boundaries per interval for eq. 12 at the arc lengths `s` (N values),
+/// reduced by half the car width and the margin.
+void fillBoundaries(const common::ReferencePath& path, const model::VehicleParams& vehicle,
+                    const OcpParams& ocp, const std::vector<double>& s, OcpInstance& instance);
+
+/// The initial solution planner of D3.3 3.1.1: states on the lane centre line
+/// with a speed profile from v_0 toward v_des, and inputs
+/// u_init = [delta_init, F_D_init] (eq. 8) from the kinematic model of fig. 6.
+/// Returns a primal start in ShootingLayout with x_0 = `state`.
+std::vector<double> initialSolution(const model::VehicleParams& vehicle, const OcpParams& ocp,
+                                    const common::ReferencePath& path, const State& state,
+                                    double desired_speed, double acceleration);
+
+/// Braking profile along the lane centre line from `state` at `deceleration`
+/// [m/s^2] until standstill, N + 1 points from time t0.
+Trajectory brakingTrajectory(const model::VehicleParams& vehicle, const OcpParams& ocp,
+                             const common::ReferencePath& path, const State& state, double t0,
+                             double deceleration);
+
+/// Result of one moving-horizon cycle.
+struct PlanResult {
+  Trajectory trajectory;
+  PlanSource source = PlanSource::kBraking;
+  SolveOutcome solve;      ///< the attempt of this cycle (also when it fell back)
+  bool warm_started = false;
+};
+
+/// One cycle's OCP, ready for OcpSolver::solve: the instance, the primal
+/// start and (on a warm start) the dual start.
+struct PreparedOcp {
+  OcpInstance instance;
+  std::vector<double> start;
+  OcpNlp::Duals duals;
+  bool warm = false;  ///< start and duals are the shifted previous solution
+};
+
+/// The moving horizon of fig. 3: each call plans from the measured state,
+/// warm-started from the shifted previous solution (primal and dual), and
+/// never returns without a trajectory: the optimum, else the shifted previous
+/// trajectory while valid, else a braking profile along the centre line.
+class MovingHorizonPlanner {
+ public:
+  /// @throws std::invalid_argument if the configuration does not validate.
+  MovingHorizonPlanner(const PlannerConfig& config, std::shared_ptr<const common::ReferencePath> path);
+
+  /// Plans at time t [s] from the measured state (its s is replaced by the
+  /// projection onto the centre line) with desired speed v_des [m/s] (eq. 13).
+  /// @throws std::invalid_argument if the state or v_des is not finite.
+  PlanResult plan(double t, const State& measured, double desired_speed);
+
+  /// Steps 1-3 of plan(): the OCP of this cycle without solving it (used by
+  /// the benchmark to time the solve alone). Same preconditions as plan().
+  PreparedOcp prepare(double t, const State& measured, double desired_speed) const;
+
+  /// Forgets the previous solution (the next plan is a cold start).
+  void reset();
+  OcpSolver& solver() { return solver_; }
+  const PlannerConfig& config() const { return config_; }
+  const common::ReferencePath& path() const { return *path_; }
+
+  /// The states and inputs of a ShootingLayout vector as a trajectory from t0.
+  Trajectory toTrajectory(const std::vector<double>& z, double t0) const;
+
+ private:
+  bool shiftedStart(double t, const State& x0, std::vector<double>& z, OcpNlp::Duals& duals) const;
+
+  PlannerConfig config_;
+  std::shared_ptr<const common::ReferencePath> path_;
+  OcpSolver solver_;
+  Input last_input_{};
+  bool has_previous_ = false;
+  double previous_time_ = 0.0;
+  SolveOutcome previous_;
+  Trajectory previous_trajectory_;
+};
+
+}  // namespace planning
+}  // namespace coopdrive

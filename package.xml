@@ -1,0 +1,22 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>coopdrive</name>
+  <version>0.1.0</version>
+  <description>
+    Open cooperative-driving stack implementing the cooperative manoeuvre and
+    trajectory planning of MAVEN deliverable D3.3: an optimal-control
+    trajectory planner (single-track model, RK4 multiple shooting, Ipopt),
+    tactical decision, decision making module, vehicle control and platoon
+    logic, driven in SUMO.
+  </description>
+  <maintainer email="engineering@coopdrive.org">coopdrive developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>eigen</build_depend>
+  <build_depend>yaml-cpp</build_depend>
+  <build_depend>coinor-libipopt-dev</build_depend>
+
+  <test_depend>gtest</test_depend>
+</package>

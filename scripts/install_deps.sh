@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs what coopdrive needs on Debian 12 (as root). Idempotent: does
+# nothing when everything is there. Usage: scripts/install_deps.sh [--bench]
+set -euo pipefail
+DEBS=(build-essential cmake pkg-config git
+      catkin ros-base-dev python3-rostest librostest-dev python3-roslaunch rosbash
+      colcon python3-colcon-ros python3-colcon-cmake python3-colcon-test-result
+      libeigen3-dev libyaml-cpp-dev libpugixml-dev coinor-libipopt-dev libsundials-dev
+      libgtest-dev googletest libbenchmark-dev
+      python3-matplotlib python3-numpy python3-yaml python3-venv)
+missing=()
+for p in "${DEBS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install_deps: missing Debian packages (run as root): ${missing[*]}" >&2
+    exit 1
+  fi
+  echo "install_deps: installing ${missing[*]}"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+if [ "${1:-}" = "--bench" ]; then
+  # The CasADi peer of the benchmark lives in its own venv (PyPI).
+  venv=.venv/bench
+  if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import casadi, numpy" 2>/dev/null; then
+    /usr/bin/python3 -m venv "$venv"
+    "$venv/bin/pip" install -q --disable-pip-version-check casadi numpy
+  fi
+fi

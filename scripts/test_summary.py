@@ -1,0 +1,29 @@
+#!/usr/bin/env python3
+"""Counts the gtest/rostest JUnit results under a folder and prints the
+closing line 'N passed, N failed' (exit 1 if any failed or none ran)."""
+import glob
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+root = sys.argv[1] if len(sys.argv) > 1 else 'build/coopdrive/test_results'
+total = failed = skipped = 0
+for path in glob.glob(os.path.join(root, '**', '*.xml'), recursive=True):
+    try:
+        tree = ET.parse(path).getroot()
+    except ET.ParseError:
+        failed += 1
+        print('unreadable result file:', path)
+        continue
+    suites = [tree] if tree.tag == 'testsuite' else tree.findall('testsuite')
+    for s in suites:
+        for case in s.iter('testcase'):
+            total += 1
+            if case.find('failure') is not None or case.find('error') is not None:
+                failed += 1
+            elif case.find('skipped') is not None:
+                skipped += 1
+passed = total - failed - skipped
+print('tests run: %d' % total)
+print('%d passed, %d failed, %d skipped' % (passed, failed, skipped))
+sys.exit(1 if failed or total == 0 else 0)

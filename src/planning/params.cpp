@@ -1,0 +1,134 @@
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "coopdrive/common/yaml.hpp"
+#include "coopdrive/planning/planner.hpp"
+
+namespace coopdrive {
+namespace planning {
+
+namespace {
+
+void check(bool ok, const char* cls, const char* field, const std::string& what, double value) {
+  if (!ok)
+    throw std::invalid_argument(std::string("[") + cls + "::validate] " + field + " " + what +
+                                ", got " + std::to_string(value));
+}
+
+}  // namespace
+
+void OcpParams::validate() const {
+  const char* c = "OcpParams";
+  check(horizon_steps >= 2, c, "horizon_steps", "must be >= 2", horizon_steps);
+  check(step > 0.0 && std::isfinite(step), c, "step", "must be > 0", step);
+  check(w_centre_line >= 0.0 && std::isfinite(w_centre_line), c, "w_centre_line", "must be >= 0", w_centre_line);
+  check(w_offset >= 0.0 && std::isfinite(w_offset), c, "w_offset", "must be >= 0", w_offset);
+  check(w_velocity >= 0.0 && std::isfinite(w_velocity), c, "w_velocity", "must be >= 0", w_velocity);
+  check(w_distance >= 0.0 && std::isfinite(w_distance), c, "w_distance", "must be >= 0", w_distance);
+  check(w_steering_rate >= 0.0 && std::isfinite(w_steering_rate), c, "w_steering_rate", "must be >= 0", w_steering_rate);
+  check(w_accel_rate >= 0.0 && std::isfinite(w_accel_rate), c, "w_accel_rate", "must be >= 0", w_accel_rate);
+  check(max_steering > 0.0 && max_steering < M_PI / 2.0, c, "max_steering", "must be in (0, pi/2)", max_steering);
+  check(min_drive_force < 0.0 && std::isfinite(min_drive_force), c, "min_drive_force", "must be < 0", min_drive_force);
+  check(max_drive_force > 0.0 && std::isfinite(max_drive_force), c, "max_drive_force", "must be > 0", max_drive_force);
+  check(max_speed > 0.0 && std::isfinite(max_speed), c, "max_speed", "must be > 0", max_speed);
+  check(boundary_margin >= 0.0 && std::isfinite(boundary_margin), c, "boundary_margin", "must be >= 0", boundary_margin);
+}
+
+void SolverSettings::validate() const {
+  const char* c = "SolverSettings";
+  check(tolerance > 0.0 && std::isfinite(tolerance), c, "tolerance", "must be > 0", tolerance);
+  check(max_iterations >= 1, c, "max_iterations", "must be >= 1", max_iterations);
+  if (linear_solver.empty()) throw std::invalid_argument("[SolverSettings::validate] linear_solver must not be empty");
+  check(cpu_budget > 0.0 && std::isfinite(cpu_budget), c, "cpu_budget", "must be > 0", cpu_budget);
+  check(warm_bound_push > 0.0, c, "warm_bound_push", "must be > 0", warm_bound_push);
+  check(warm_mult_bound_push > 0.0, c, "warm_mult_bound_push", "must be > 0", warm_mult_bound_push);
+  check(warm_mu_init > 0.0, c, "warm_mu_init", "must be > 0", warm_mu_init);
+  check(print_level >= 0 && print_level <= 12, c, "print_level", "must be in [0, 12]", print_level);
+}
+
+void MovingHorizonParams::validate() const {
+  const char* c = "MovingHorizonParams";
+  check(fallback_validity > 0.0, c, "fallback_validity", "must be > 0", fallback_validity);
+  check(max_deviation > 0.0, c, "max_deviation", "must be > 0", max_deviation);
+  check(braking_deceleration > 0.0, c, "braking_deceleration", "must be > 0", braking_deceleration);
+  check(initial_acceleration > 0.0, c, "initial_acceleration", "must be > 0", initial_acceleration);
+}
+
+void PlannerConfig::validate() const {
+  vehicle.validate();
+  ocp.validate();
+  solver.validate();
+  moving_horizon.validate();
+}
+
+PlannerConfig loadPlannerConfig(const std::string& path) {
+  using common::requireNode;
+  using common::requireValue;
+  const YAML::Node root = common::loadYamlFile(path);
+  PlannerConfig c;
+  const std::string f = path + ":";
+  {
+    const std::string ctx = f + "vehicle";
+    const YAML::Node n = requireNode(root, "vehicle", path);
+    c.vehicle.lf = requireValue<double>(n, "lf", ctx);
+    c.vehicle.lr = requireValue<double>(n, "lr", ctx);
+    c.vehicle.mass = requireValue<double>(n, "mass", ctx);
+    c.vehicle.width = requireValue<double>(n, "width", ctx);
+    c.vehicle.drag_area = requireValue<double>(n, "drag_area", ctx);
+    c.vehicle.air_density = requireValue<double>(n, "air_density", ctx);
+    c.vehicle.rolling = requireValue<double>(n, "rolling", ctx);
+    c.vehicle.gravity = requireValue<double>(n, "gravity", ctx);
+  }
+  {
+    const std::string ctx = f + "ocp";
+    const YAML::Node n = requireNode(root, "ocp", path);
+    c.ocp.horizon_steps = requireValue<int>(n, "horizon_steps", ctx);
+    c.ocp.step = requireValue<double>(n, "step", ctx);
+    c.ocp.w_centre_line = requireValue<double>(n, "w_centre_line", ctx);
+    c.ocp.w_offset = requireValue<double>(n, "w_offset", ctx);
+    c.ocp.w_velocity = requireValue<double>(n, "w_velocity", ctx);
+    c.ocp.w_distance = requireValue<double>(n, "w_distance", ctx);
+    c.ocp.w_steering_rate = requireValue<double>(n, "w_steering_rate", ctx);
+    c.ocp.w_accel_rate = requireValue<double>(n, "w_accel_rate", ctx);
+    c.ocp.max_steering = requireValue<double>(n, "max_steering", ctx);
+    c.ocp.min_drive_force = requireValue<double>(n, "min_drive_force", ctx);
+    c.ocp.max_drive_force = requireValue<double>(n, "max_drive_force", ctx);
+    c.ocp.max_speed = requireValue<double>(n, "max_speed", ctx);
+    c.ocp.boundary_margin = requireValue<double>(n, "boundary_margin", ctx);
+  }
+  {
+    const std::string ctx = f + "solver";
+    const YAML::Node n = requireNode(root, "solver", path);
+    c.solver.tolerance = requireValue<double>(n, "tolerance", ctx);
+    c.solver.max_iterations = requireValue<int>(n, "max_iterations", ctx);
+    const std::string hess = requireValue<std::string>(n, "hessian", ctx);
+    if (hess != "exact" && hess != "lbfgs")
+      throw std::invalid_argument("[loadPlannerConfig] key '" + ctx +
+                                  ".hessian' must be 'exact' or 'lbfgs', got '" + hess + "'");
+    c.solver.exact_hessian = hess == "exact";
+    c.solver.linear_solver = requireValue<std::string>(n, "linear_solver", ctx);
+    c.solver.cpu_budget = requireValue<double>(n, "cpu_budget", ctx);
+    c.solver.warm_bound_push = requireValue<double>(n, "warm_bound_push", ctx);
+    c.solver.warm_mult_bound_push = requireValue<double>(n, "warm_mult_bound_push", ctx);
+    c.solver.warm_mu_init = requireValue<double>(n, "warm_mu_init", ctx);
+    c.solver.print_level = requireValue<int>(n, "print_level", ctx);
+  }
+  {
+    const std::string ctx = f + "moving_horizon";
+    const YAML::Node n = requireNode(root, "moving_horizon", path);
+    c.moving_horizon.fallback_validity = requireValue<double>(n, "fallback_validity", ctx);
+    c.moving_horizon.max_deviation = requireValue<double>(n, "max_deviation", ctx);
+    c.moving_horizon.braking_deceleration = requireValue<double>(n, "braking_deceleration", ctx);
+    c.moving_horizon.initial_acceleration = requireValue<double>(n, "initial_acceleration", ctx);
+  }
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  return c;
+}
+
+}  // namespace planning
+}  // namespace coopdrive

@@ -1,0 +1,361 @@
+#include "coopdrive/planning/planner.hpp"
+
+// STL
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+// Ipopt
+#include <coin/IpSolveStatistics.hpp>
+
+namespace coopdrive {
+namespace planning {
+
+namespace {
+
+constexpr int kNx = model::kStateDim;
+constexpr int kNu = model::kInputDim;
+constexpr int kB = ShootingLayout::kBlock;
+
+bool allFinite(const State& x) {
+  return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+}
+
+// One RK4 step of eq. 11 without the cost state.
+State propagate(const model::VehicleParams& vp, const OcpParams& op, const State& x, const Input& u) {
+  auto f = [&](const double* z, double* dz) { model::singleTrackDerivative(vp, z, u.data(), dz); };
+  return rk4Step<double, kNx>(f, x, op.step);
+}
+
+}  // namespace
+
+const char* toString(PlanSource source) {
+  switch (source) {
+    case PlanSource::kOptimal: return "optimal";
+    case PlanSource::kShiftedPrevious: return "shifted_previous";
+    case PlanSource::kBraking: return "braking";
+  }
+  return "unknown";
+}
+
+// ---------------------------------------------------------------- OcpSolver
+
+OcpSolver::OcpSolver(const model::VehicleParams& vehicle, const OcpParams& ocp,
+                     const SolverSettings& settings)
+    : vehicle_(vehicle), ocp_(ocp), settings_(settings), app_(IpoptApplicationFactory()) {
+  vehicle_.validate();
+  ocp_.validate();
+  settings_.validate();
+  Ipopt::OptionsList& o = *app_->Options();
+  o.SetNumericValue("tol", settings_.tolerance);
+  o.SetIntegerValue("max_iter", settings_.max_iterations);
+  o.SetIntegerValue("print_level", settings_.print_level);
+  o.SetStringValue("sb", "yes");
+  o.SetStringValue("linear_solver", settings_.linear_solver);
+  o.SetStringValue("hessian_approximation", settings_.exact_hessian ? "exact" : "limited-memory");
+  o.SetNumericValue("max_cpu_time", settings_.cpu_budget);
+  o.SetStringValue("nlp_scaling_method", "user-scaling");
+  if (app_->Initialize() != Ipopt::Solve_Succeeded)
+    throw std::runtime_error("[OcpSolver::OcpSolver] Ipopt failed to initialise");
+}
+
+void OcpSolver::setCpuBudget(double seconds) {
+  settings_.cpu_budget = seconds;
+  app_->Options()->SetNumericValue("max_cpu_time", seconds);
+}
+
+SolveOutcome OcpSolver::solve(const common::ArcLengthSpline& line, const OcpInstance& instance,
+                              const std::vector<double>& start, const OcpNlp::Duals* duals) {
+  Ipopt::OptionsList& o = *app_->Options();
+  if (duals != nullptr) {
+    o.SetStringValue("warm_start_init_point", "yes");
+    o.SetNumericValue("warm_start_bound_push", settings_.warm_bound_push);
+    o.SetNumericValue("warm_start_mult_bound_push", settings_.warm_mult_bound_push);
+    o.SetNumericValue("mu_init", settings_.warm_mu_init);
+  } else {
+    o.SetStringValue("warm_start_init_point", "no");
+    o.SetNumericValue("mu_init", 0.1);  // Ipopt's default
+  }
+  // Ipopt owns TNLPs through its reference-counting SmartPtr.
+  Ipopt::SmartPtr<OcpNlp> nlp = new OcpNlp(vehicle_, ocp_, line, instance, start, duals);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus rs = app_->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  const auto t1 = std::chrono::steady_clock::now();
+
+  SolveOutcome out;
+  out.solve_time_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  if (Ipopt::IsValid(app_->Statistics())) out.iterations = app_->Statistics()->IterationCount();
+  switch (rs) {
+    case Ipopt::Solve_Succeeded: out.status = "solve_succeeded"; break;
+    case Ipopt::Solved_To_Acceptable_Level: out.status = "solved_to_acceptable_level"; break;
+    case Ipopt::Maximum_Iterations_Exceeded: out.status = "maximum_iterations_exceeded"; break;
+    case Ipopt::Maximum_CpuTime_Exceeded: out.status = "maximum_cpu_time_exceeded"; break;
+    case Ipopt::Infeasible_Problem_Detected: out.status = "infeasible_problem_detected"; break;
+    case Ipopt::Restoration_Failed: out.status = "restoration_failed"; break;
+    case Ipopt::Invalid_Number_Detected: out.status = "invalid_number_detected"; break;
+    default: out.status = "ipopt_status_" + std::to_string(static_cast<int>(rs)); break;
+  }
+  const bool converged = rs == Ipopt::Solve_Succeeded || rs == Ipopt::Solved_To_Acceptable_Level;
+  const bool in_budget = out.solve_time_ms <= 1e3 * settings_.cpu_budget;
+  if (converged && !in_budget) out.status = "wall_time_budget_exceeded";
+  out.success = converged && in_budget && nlp->finalized();
+  if (nlp->finalized()) {
+    out.objective = nlp->objective();
+    out.z = nlp->solution();
+    out.duals = nlp->solutionDuals();
+    out.success = out.success && std::all_of(out.z.begin(), out.z.end(),
+                                             [](double v) { return std::isfinite(v); });
+  }
+  return out;
+}
+
+// ---------------------------------------------------------- free functions
+
+void fillBoundaries(const common::ReferencePath& path, const model::VehicleParams& vehicle,
+                    const OcpParams& ocp, const std::vector<double>& s, OcpInstance& instance) {
+  const double inset = 0.5 * vehicle.width + ocp.boundary_margin;
+  instance.rb_upper.resize(s.size());
+  instance.rb_lower.resize(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    // A lane narrower than the car leaves a zero-width corridor on the centre line.
+    instance.rb_upper[k] = std::max(0.0, path.leftBoundary(s[k]) - inset);
+    instance.rb_lower[k] = -std::max(0.0, path.rightBoundary(s[k]) - inset);
+  }
+}
+
+std::vector<double> initialSolution(const model::VehicleParams& vehicle, const OcpParams& ocp,
+                                    const common::ReferencePath& path, const State& state,
+                                    double desired_speed, double acceleration) {
+  const ShootingLayout L{ocp.horizon_steps};
+  std::vector<double> z(L.numVariables(), 0.0);
+  const common::ArcLengthSpline& line = path.centreLine();
+  double s = state[model::kS], v = state[model::kV];
+  const double target = std::clamp(desired_speed, 0.0, ocp.max_speed);
+  for (int k = 0; k <= L.steps; ++k) {
+    const double dv = std::clamp(target - v, -acceleration * ocp.step, acceleration * ocp.step);
+    const double accel = dv / ocp.step;
+    // Kinematic model (fig. 6): steady-state steering for the centre line's
+    // curvature, drive force for the speed change plus resistance (eq. 8).
+    const double delta = std::clamp(model::kinematicSteering(vehicle, line.curvature(s)),
+                                    -ocp.max_steering, ocp.max_steering);
+    const double force = std::clamp(model::kinematicDriveForce(vehicle, v, accel),
+                                    ocp.min_drive_force, ocp.max_drive_force);
+    const int xs = L.state(k);
+    if (k == 0) {
+      for (int i = 0; i < kNx; ++i) z[xs + i] = state[i];
+    } else {
+      const Eigen::Vector2d p = line.position(s);
+      z[xs + model::kX] = p.x();
+      z[xs + model::kY] = p.y();
+      // Course angle psi - beta follows the centre line's heading (eq. 11).
+      z[xs + model::kPsi] = line.heading(s) + model::sideSlip(vehicle, delta);
+      z[xs + model::kV] = v;
+      z[xs + model::kS] = s;
+    }
+    if (k < L.steps) {
+      z[L.input(k) + model::kDelta] = delta;
+      z[L.input(k) + model::kForce] = force;
+    }
+    s += ocp.step * (v + 0.5 * dv);
+    v += dv;
+  }
+  // Keep psi continuous with the measured heading (no 2 pi jumps).
+  for (int k = 1; k <= L.steps; ++k) {
+    double& psi = z[L.state(k) + model::kPsi];
+    const double prev = z[L.state(k - 1) + model::kPsi];
+    psi = prev + std::remainder(psi - prev, 2.0 * M_PI);
+  }
+  return z;
+}
+
+Trajectory brakingTrajectory(const model::VehicleParams& vehicle, const OcpParams& ocp,
+                             const common::ReferencePath& path, const State& state, double t0,
+                             double deceleration) {
+  const common::ArcLengthSpline& line = path.centreLine();
+  Trajectory traj(ocp.horizon_steps + 1);
+  double s = state[model::kS], v = std::max(0.0, state[model::kV]);
+  double psi_prev = state[model::kPsi];
+  for (int k = 0; k <= ocp.horizon_steps; ++k) {
+    TrajectoryPoint& p = traj[k];
+    p.t = t0 + k * ocp.step;
+    const double delta = std::clamp(model::kinematicSteering(vehicle, line.curvature(s)),
+                                    -ocp.max_steering, ocp.max_steering);
+    if (k == 0) {
+      p.x = state;
+    } else {
+      const Eigen::Vector2d pos = line.position(s);
+      const double psi = line.heading(s) + model::sideSlip(vehicle, delta);
+      p.x = {pos.x(), pos.y(), psi_prev + std::remainder(psi - psi_prev, 2.0 * M_PI), v, s};
+    }
+    psi_prev = p.x[model::kPsi];
+    const double dv = std::min(v, deceleration * ocp.step);
+    const double force = v > 0.0 ? model::kinematicDriveForce(vehicle, v, -dv / ocp.step) : 0.0;
+    p.u = {delta, std::max(force, ocp.min_drive_force)};
+    s += ocp.step * (v - 0.5 * dv);
+    v -= dv;
+  }
+  return traj;
+}
+
+// --------------------------------------------------- MovingHorizonPlanner
+
+MovingHorizonPlanner::MovingHorizonPlanner(const PlannerConfig& config,
+                                           std::shared_ptr<const common::ReferencePath> path)
+    : config_(config),
+      path_(std::move(path)),
+      solver_(config.vehicle, config.ocp, config.solver) {
+  config_.validate();
+  if (!path_) throw std::invalid_argument("[MovingHorizonPlanner] reference path is null");
+}
+
+void MovingHorizonPlanner::reset() {
+  has_previous_ = false;
+  previous_trajectory_.clear();
+  last_input_ = {0.0, 0.0};
+}
+
+Trajectory MovingHorizonPlanner::toTrajectory(const std::vector<double>& z, double t0) const {
+  const ShootingLayout L{config_.ocp.horizon_steps};
+  Trajectory traj(L.steps + 1);
+  for (int k = 0; k <= L.steps; ++k) {
+    traj[k].t = t0 + k * config_.ocp.step;
+    for (int i = 0; i < kNx; ++i) traj[k].x[i] = z[L.state(k) + i];
+    const int ku = std::min(k, L.steps - 1);  // the last point holds the last input
+    for (int i = 0; i < kNu; ++i) traj[k].u[i] = z[L.input(ku) + i];
+  }
+  return traj;
+}
+
+bool MovingHorizonPlanner::shiftedStart(double t, const State& x0, std::vector<double>& z,
+                                        OcpNlp::Duals& duals) const {
+  const ShootingLayout L{config_.ocp.horizon_steps};
+  const int shift = static_cast<int>(std::lround((t - previous_time_) / config_.ocp.step));
+  if (shift < 0 || shift >= L.steps) return false;
+  const std::vector<double>& zp = previous_.z;
+  const OcpNlp::Duals& dp = previous_.duals;
+  z.assign(zp.size(), 0.0);
+  duals.lambda.assign(dp.lambda.size(), 0.0);
+  duals.z_lower.assign(dp.z_lower.size(), 0.0);
+  duals.z_upper.assign(dp.z_upper.size(), 0.0);
+  const int keep = L.steps - shift;  // intervals carried over
+  // Primal and bound duals: blocks [x_k, u_k] move forward by `shift`.
+  for (int k = 0; k < keep; ++k)
+    for (int i = 0; i < kB; ++i) {
+      z[L.state(k) + i] = zp[L.state(k + shift) + i];
+      duals.z_lower[L.state(k) + i] = dp.z_lower[L.state(k + shift) + i];
+      duals.z_upper[L.state(k) + i] = dp.z_upper[L.state(k + shift) + i];
+    }
+  for (int i = 0; i < kNx; ++i) {
+    z[L.state(keep) + i] = zp[L.state(L.steps) + i];
+    duals.z_lower[L.state(keep) + i] = dp.z_lower[L.state(L.steps) + i];
+    duals.z_upper[L.state(keep) + i] = dp.z_upper[L.state(L.steps) + i];
+  }
+  for (int k = 0; k < keep; ++k)
+    for (int i = 0; i < kNx; ++i)
+      duals.lambda[kNx * k + i] = dp.lambda[kNx * (k + shift) + i];
+  // The new tail: hold the last input and propagate the model (eq. 11).
+  Input ulast{zp[L.input(L.steps - 1)], zp[L.input(L.steps - 1) + 1]};
+  for (int k = keep; k < L.steps; ++k) {
+    State xk;
+    for (int i = 0; i < kNx; ++i) xk[i] = z[L.state(k) + i];
+    for (int i = 0; i < kNu; ++i) {
+      z[L.input(k) + i] = ulast[i];
+      duals.z_lower[L.input(k) + i] = dp.z_lower[L.input(L.steps - 1) + i];
+      duals.z_upper[L.input(k) + i] = dp.z_upper[L.input(L.steps - 1) + i];
+    }
+    State xn = propagate(config_.vehicle, config_.ocp, xk, ulast);
+    xn[model::kV] = std::max(0.0, xn[model::kV]);
+    for (int i = 0; i < kNx; ++i) {
+      z[L.state(k + 1) + i] = xn[i];
+      duals.z_lower[L.state(k + 1) + i] = dp.z_lower[L.state(L.steps) + i];
+      duals.z_upper[L.state(k + 1) + i] = dp.z_upper[L.state(L.steps) + i];
+      duals.lambda[kNx * k + i] = dp.lambda[kNx * (L.steps - 1) + i];
+    }
+  }
+  for (int i = 0; i < kNx; ++i) z[L.state(0) + i] = x0[i];
+  return true;
+}
+
+PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, double desired_speed) const {
+  if (!allFinite(measured) || !std::isfinite(t))
+    throw std::invalid_argument("[MovingHorizonPlanner::plan] measured state or time is not finite");
+  if (!std::isfinite(desired_speed) || desired_speed < 0.0)
+    throw std::invalid_argument("[MovingHorizonPlanner::plan] desired speed must be finite and >= 0, got " +
+                                std::to_string(desired_speed));
+  const OcpParams& op = config_.ocp;
+  const ShootingLayout L{op.horizon_steps};
+
+  // 1. The measured state on the map: s is the arc length of its projection.
+  State x0 = measured;
+  x0[model::kV] = std::max(0.0, x0[model::kV]);
+  x0[model::kS] = path_->centreLine().project({x0[model::kX], x0[model::kY]});
+
+  // 2. Start: shifted previous solution (warm) or the initial solution (cold).
+  PreparedOcp p;
+  p.warm = has_previous_ && shiftedStart(t, x0, p.start, p.duals);
+  if (!p.warm) {
+    p.start = initialSolution(config_.vehicle, op, *path_, x0, desired_speed,
+                              config_.moving_horizon.initial_acceleration);
+    p.duals = OcpNlp::Duals{};
+  } else {
+    // psi of the start must not be 2 pi away from the warm start's.
+    const double psi1 = p.start[L.state(1) + model::kPsi];
+    p.start[model::kPsi] = psi1 + std::remainder(x0[model::kPsi] - psi1, 2.0 * M_PI);
+    x0[model::kPsi] = p.start[model::kPsi];
+  }
+
+  // 3. The instance: boundaries at the start's arc lengths, v_des, last input.
+  p.instance.initial_state = x0;
+  p.instance.previous_input = last_input_;
+  p.instance.desired_speed = desired_speed;
+  std::vector<double> s_nodes(L.steps);
+  for (int k = 0; k < L.steps; ++k) s_nodes[k] = p.start[L.state(k) + model::kS];
+  fillBoundaries(*path_, config_.vehicle, op, s_nodes, p.instance);
+  return p;
+}
+
+PlanResult MovingHorizonPlanner::plan(double t, const State& measured, double desired_speed) {
+  const PreparedOcp p = prepare(t, measured, desired_speed);
+  const OcpParams& op = config_.ocp;
+  const State& x0 = p.instance.initial_state;
+  PlanResult result;
+  result.warm_started = p.warm;
+
+  // 4. Solve, then choose: optimum, shifted previous, or braking.
+  result.solve = solver_.solve(path_->centreLine(), p.instance, p.start, p.warm ? &p.duals : nullptr);
+  if (result.solve.success) {
+    result.source = PlanSource::kOptimal;
+    result.trajectory = toTrajectory(result.solve.z, t);
+    previous_ = result.solve;
+    previous_time_ = t;
+    previous_trajectory_ = result.trajectory;
+    has_previous_ = true;
+    last_input_ = result.trajectory.front().u;
+    return result;
+  }
+  const bool fresh = has_previous_ && !previous_trajectory_.empty() &&
+                     t - previous_time_ <= config_.moving_horizon.fallback_validity;
+  if (fresh) {
+    const int shift = static_cast<int>(std::floor((t - previous_time_) / op.step + 1e-9));
+    if (shift >= 0 && shift + 1 < static_cast<int>(previous_trajectory_.size())) {
+      const State& ref = previous_trajectory_[shift].x;
+      const double dev = std::hypot(ref[model::kX] - x0[model::kX], ref[model::kY] - x0[model::kY]);
+      if (dev <= config_.moving_horizon.max_deviation) {
+        result.source = PlanSource::kShiftedPrevious;
+        result.trajectory.assign(previous_trajectory_.begin() + shift, previous_trajectory_.end());
+        last_input_ = result.trajectory.front().u;
+        return result;
+      }
+    }
+  }
+  result.source = PlanSource::kBraking;
+  result.trajectory = brakingTrajectory(config_.vehicle, op, *path_, x0, t,
+                                        config_.moving_horizon.braking_deceleration);
+  has_previous_ = false;  // the next solve starts cold from the initial solution
+  last_input_ = result.trajectory.front().u;
+  return result;
+}
+
+}  // namespace planning
+}  // namespace coopdrive

@@ -1,0 +1,75 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coopdrive/model/single_track.hpp"
+#include "coopdrive/planning/ocp.hpp"
+#include "coopdrive/planning/rk4.hpp"
+#include "../test_support.hpp"
+
+using namespace coopdrive;
+
+TEST(SingleTrack, SteadyStateCorneringRadius) {
+  const model::VehicleParams vp = test::plannerConfig().vehicle;
+  const double delta = 0.1, v = 2.0;  // low speed: kinematic regime
+  // Hold speed: F_D = F_L(v).
+  const planning::Input u{delta, model::resistance(vp, v)};
+  planning::State x{0, 0, 0, v, 0};
+  auto f = [&](const double* z, double* dz) { model::singleTrackDerivative(vp, z, u.data(), dz); };
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  for (int i = 0; i < 10000; ++i) {  // 100 s at 10 ms: 200 m, more than one circle (169 m)
+    x = planning::rk4Step<double, 5>(f, x, 0.01);
+    min_x = std::min(min_x, x[0]); max_x = std::max(max_x, x[0]);
+    min_y = std::min(min_y, x[1]); max_y = std::max(max_y, x[1]);
+  }
+  EXPECT_NEAR(x[3], v, 1e-9);  // speed held exactly
+  // The centre of gravity runs on a circle of radius sqrt(R^2 + l_r^2), where
+  // R = wheelbase / tan(delta) = 2.7 / tan(0.1) = 26.91 m is the rear axle's.
+  const double R = vp.wheelbase() / std::tan(delta);
+  const double r_cg = std::hypot(R, vp.lr);
+  EXPECT_NEAR(0.5 * (max_x - min_x), r_cg, 1e-3);
+  EXPECT_NEAR(0.5 * (max_y - min_y), r_cg, 1e-3);
+  // Yaw rate v / r_cg, i.e. the rear axle radius is wheelbase / tan(delta).
+  double dz[5];
+  model::singleTrackDerivative(vp, x.data(), u.data(), dz);
+  EXPECT_NEAR(v / dz[2], r_cg, 1e-9);
+  EXPECT_NEAR(std::sqrt(r_cg * r_cg - vp.lr * vp.lr), R, 1e-9);
+}
+
+TEST(SingleTrack, CourseAngleFollowsSideSlipSign) {
+  const model::VehicleParams vp = test::plannerConfig().vehicle;
+  // Steering left: the centre of gravity moves left of the heading, so with
+  // eq. 11's psi - beta, beta < 0 and dy/dt > 0 at psi = 0.
+  const double x[5] = {0, 0, 0, 10, 0}, u[2] = {0.2, 0};
+  double dz[5];
+  model::singleTrackDerivative(vp, x, u, dz);
+  EXPECT_LT(model::sideSlip(vp, 0.2), 0.0);
+  EXPECT_GT(dz[1], 0.0);
+  EXPECT_GT(dz[2], 0.0);
+  // tan(course) = l_r / L tan(delta).
+  EXPECT_NEAR(dz[1] / dz[0], vp.lr / vp.wheelbase() * std::tan(0.2), 1e-12);
+}
+
+TEST(SingleTrack, ResistanceDeceleratesCoasting) {
+  const model::VehicleParams vp = test::plannerConfig().vehicle;
+  const double x[5] = {0, 0, 0, 20, 0}, u[2] = {0, 0};
+  double dz[5];
+  model::singleTrackDerivative(vp, x, u, dz);
+  // F_L = c_r m g + 0.5 rho cwA v^2 = 0.012*1500*9.81 + 0.5*1.2*0.7*400 = 176.58 + 168 N.
+  EXPECT_NEAR(-dz[3] * vp.mass, 176.58 + 168.0, 1e-9);
+}
+
+TEST(VehicleParams, ValidateNamesTheField) {
+  model::VehicleParams vp = test::plannerConfig().vehicle;
+  EXPECT_NO_THROW(vp.validate());
+  vp.lr = -1.0;
+  try {
+    vp.validate();
+    FAIL() << "expected throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lr"), std::string::npos) << e.what();
+  }
+  vp = test::plannerConfig().vehicle;
+  vp.mass = NAN;
+  EXPECT_THROW(vp.validate(), std::invalid_argument);
+}

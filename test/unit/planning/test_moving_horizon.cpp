@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coopdrive/planning/planner.hpp"
+#include "../test_support.hpp"
+
+using namespace coopdrive;
+using namespace coopdrive::planning;
+
+namespace {
+State step(const PlannerConfig& cfg, const State& x, const Input& u) {
+  auto f = [&](const double* z, double* dz) { model::singleTrackDerivative(cfg.vehicle, z, u.data(), dz); };
+  return rk4Step<double, 5>(f, x, cfg.ocp.step);
+}
+}  // namespace
+
+TEST(MovingHorizon, WarmStartNeedsFewerIterationsThanColdStart) {
+  const PlannerConfig cfg = test::behaviourConfig();
+  MovingHorizonPlanner planner(cfg, test::road("s_curve"));
+  State x{50.0, 0.2, 0.0, 11.0, 50.0};
+  const PlanResult cold = planner.plan(0.0, x, 12.0);
+  ASSERT_EQ(cold.source, PlanSource::kOptimal);
+  EXPECT_FALSE(cold.warm_started);
+  x = step(cfg, x, cold.trajectory.front().u);
+  const PlanResult warm = planner.plan(cfg.ocp.step, x, 12.0);
+  ASSERT_EQ(warm.source, PlanSource::kOptimal);
+  EXPECT_TRUE(warm.warm_started);
+  EXPECT_LT(warm.solve.iterations, cold.solve.iterations)
+      << "warm " << warm.solve.iterations << " cold " << cold.solve.iterations;
+  // Warm and cold starts of the very same OCP reach the same optimum.
+  MovingHorizonPlanner again(cfg, test::road("s_curve"));
+  again.plan(0.0, State{50.0, 0.2, 0.0, 11.0, 50.0}, 12.0);
+  const PreparedOcp p = again.prepare(cfg.ocp.step, x, 12.0);
+  ASSERT_TRUE(p.warm);
+  const SolveOutcome w = again.solver().solve(again.path().centreLine(), p.instance, p.start, &p.duals);
+  const std::vector<double> cold_start = initialSolution(cfg.vehicle, cfg.ocp, again.path(), p.instance.initial_state, 12.0, 1.5);
+  const SolveOutcome c = again.solver().solve(again.path().centreLine(), p.instance, cold_start, nullptr);
+  ASSERT_TRUE(w.success && c.success);
+  EXPECT_NEAR(w.objective, c.objective, 1e-6 * std::abs(c.objective));
+  EXPECT_LT(w.iterations, c.iterations);
+}
+
+TEST(MovingHorizon, FailedSolveWithoutHistoryBrakesAlongTheCentreLine) {
+  const PlannerConfig cfg = test::behaviourConfig();
+  const auto road = test::road("curve_r50");
+  MovingHorizonPlanner planner(cfg, road);
+  planner.solver().setCpuBudget(1e-9);  // forced overrun
+  const PlanResult r = planner.plan(0.0, State{50.0, 0.0, 0.0, 12.0, 50.0}, 12.0);
+  EXPECT_FALSE(r.solve.success);
+  ASSERT_EQ(r.source, PlanSource::kBraking);
+  ASSERT_EQ(r.trajectory.size(), static_cast<std::size_t>(cfg.ocp.horizon_steps + 1));
+  // 3 m/s^2 from 12 m/s: 0.3 m/s per 0.1 s step, standstill after 4 s (k = 40).
+  EXPECT_NEAR(r.trajectory[10].x[3], 12.0 - 3.0, 1e-9);
+  EXPECT_NEAR(r.trajectory[40].x[3], 0.0, 1e-9);
+  EXPECT_NEAR(r.trajectory.back().x[3], 0.0, 1e-12);
+  // Stopping distance v^2 / (2 a) = 144 / 6 = 24 m.
+  EXPECT_NEAR(r.trajectory.back().x[4] - 50.0, 24.0, 1e-6);
+  for (const auto& p : r.trajectory) {
+    double d = 1.0;
+    road->centreLine().project({p.x[0], p.x[1]}, &d);
+    EXPECT_NEAR(d, 0.0, 1e-6);
+  }
+}
+
+TEST(MovingHorizon, FailedSolveReusesTheShiftedPreviousTrajectoryWhileValid) {
+  const PlannerConfig cfg = test::behaviourConfig();
+  MovingHorizonPlanner planner(cfg, test::road("curve_r50"));
+  State x{50.0, 0.0, 0.0, 12.0, 50.0};
+  const PlanResult ok = planner.plan(0.0, x, 12.0);
+  ASSERT_EQ(ok.source, PlanSource::kOptimal);
+  x = step(cfg, x, ok.trajectory.front().u);
+  planner.solver().setCpuBudget(1e-9);
+  const PlanResult r = planner.plan(cfg.ocp.step, x, 12.0);
+  ASSERT_EQ(r.source, PlanSource::kShiftedPrevious);
+  // The previous plan from its second point on: N points, starting at t = dt.
+  ASSERT_EQ(r.trajectory.size(), ok.trajectory.size() - 1);
+  EXPECT_DOUBLE_EQ(r.trajectory.front().t, ok.trajectory[1].t);
+  EXPECT_DOUBLE_EQ(r.trajectory.front().x[4], ok.trajectory[1].x[4]);
+  // Past the validity window (1 s) it brakes instead.
+  const PlanResult late = planner.plan(cfg.moving_horizon.fallback_validity + 0.5, x, 12.0);
+  EXPECT_EQ(late.source, PlanSource::kBraking);
+}
+
+TEST(MovingHorizon, RejectsNonFiniteInput) {
+  const PlannerConfig cfg = test::behaviourConfig();
+  MovingHorizonPlanner planner(cfg, test::road("straight"));
+  EXPECT_THROW(planner.plan(0.0, State{NAN, 0, 0, 10, 0}, 10.0), std::invalid_argument);
+  EXPECT_THROW(planner.plan(0.0, State{0, 0, 0, 10, 0}, NAN), std::invalid_argument);
+  EXPECT_THROW(planner.plan(0.0, State{0, 0, 0, 10, 0}, -1.0), std::invalid_argument);
+}
+
+TEST(MovingHorizon, LbfgsIsSelectableAndReachesTheSameOptimum) {
+  PlannerConfig cfg = test::behaviourConfig();
+  cfg.ocp.horizon_steps = 10;  // L-BFGS converges slowly: a short horizon keeps the test quick
+  const State x{50.0, 0.2, 0.0, 11.0, 50.0};
+  MovingHorizonPlanner exact(cfg, test::road("s_curve"));
+  const PlanResult a = exact.plan(0.0, x, 12.0);
+  cfg.solver.exact_hessian = false;
+  cfg.solver.max_iterations = 3000;
+  cfg.solver.tolerance = 1e-4;  // quasi-Newton converges linearly: a looser stop, compared below at 1e-3
+  cfg.solver.cpu_budget = 10.0;
+  MovingHorizonPlanner lbfgs(cfg, test::road("s_curve"));
+  const PlanResult b = lbfgs.plan(0.0, x, 12.0);
+  ASSERT_EQ(a.source, PlanSource::kOptimal);
+  ASSERT_EQ(b.source, PlanSource::kOptimal) << b.solve.status;
+  EXPECT_NEAR(a.solve.objective, b.solve.objective, 1e-3 * std::abs(a.solve.objective));
+  EXPECT_GT(b.solve.iterations, a.solve.iterations);
+}

@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "coopdrive/planning/planner.hpp"
+#include "../test_support.hpp"
+
+using namespace coopdrive::planning;
+
+namespace {
+std::string expectThrowMessage(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "<no throw>";
+}
+
+// Writes config/planner.yaml with one line removed or replaced.
+std::string variant(const std::string& key, const std::string& replacement) {
+  std::ifstream in(std::string(COOPDRIVE_CONFIG_DIR) + "/planner.yaml");
+  std::stringstream out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find("  " + key + ":") == 0) {
+      if (!replacement.empty()) out << "  " << key << ": " << replacement << "\n";
+    } else {
+      out << line << "\n";
+    }
+  }
+  const std::string path = ::testing::TempDir() + "planner_" + key + ".yaml";
+  std::ofstream(path) << out.str();
+  return path;
+}
+}  // namespace
+
+TEST(Params, ShippedConfigValidates) { EXPECT_NO_THROW(coopdrive::test::plannerConfig()); }
+
+TEST(Params, MissingKeyIsNamedWithItsFile) {
+  const std::string path = variant("w_velocity", "");
+  const std::string msg = expectThrowMessage([&] { loadPlannerConfig(path); });
+  EXPECT_NE(msg.find("ocp.w_velocity"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+}
+
+TEST(Params, BadValueIsNamed) {
+  const std::string path = variant("step", "-0.1");
+  const std::string msg = expectThrowMessage([&] { loadPlannerConfig(path); });
+  EXPECT_NE(msg.find("step"), std::string::npos) << msg;
+  const std::string hess = variant("hessian", "newton");
+  EXPECT_NE(expectThrowMessage([&] { loadPlannerConfig(hess); }).find("hessian"), std::string::npos);
+}
+
+TEST(Params, ValidateRejectsEachBadFieldByName) {
+  const PlannerConfig good = coopdrive::test::plannerConfig();
+  struct Case { const char* field; std::function<void(PlannerConfig&)> spoil; };
+  const std::vector<Case> cases = {
+      {"horizon_steps", [](PlannerConfig& c) { c.ocp.horizon_steps = 1; }},
+      {"step", [](PlannerConfig& c) { c.ocp.step = 0.0; }},
+      {"w_offset", [](PlannerConfig& c) { c.ocp.w_offset = -1.0; }},
+      {"max_steering", [](PlannerConfig& c) { c.ocp.max_steering = 2.0; }},
+      {"min_drive_force", [](PlannerConfig& c) { c.ocp.min_drive_force = 10.0; }},
+      {"max_speed", [](PlannerConfig& c) { c.ocp.max_speed = NAN; }},
+      {"tolerance", [](PlannerConfig& c) { c.solver.tolerance = 0.0; }},
+      {"cpu_budget", [](PlannerConfig& c) { c.solver.cpu_budget = -1.0; }},
+      {"linear_solver", [](PlannerConfig& c) { c.solver.linear_solver.clear(); }},
+      {"braking_deceleration", [](PlannerConfig& c) { c.moving_horizon.braking_deceleration = 0.0; }},
+      {"mass", [](PlannerConfig& c) { c.vehicle.mass = 0.0; }},
+  };
+  for (const Case& cs : cases) {
+    PlannerConfig c = good;
+    cs.spoil(c);
+    const std::string msg = expectThrowMessage([&] { c.validate(); });
+    EXPECT_NE(msg.find(cs.field), std::string::npos) << cs.field << ": " << msg;
+  }
+}
