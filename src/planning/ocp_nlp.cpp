@@ -290,8 +290,8 @@ void OcpNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const
                                Ipopt::Number obj_value, const Ipopt::IpoptData*,
                                Ipopt::IpoptCalculatedQuantities*) {
   status_ = status;
-  objective_ = obj_value;
   solution_.assign(x, x + n);
+  objective_ = obj_value;
   solution_duals_.lambda.assign(lambda, lambda + m);
   solution_duals_.z_lower.assign(z_L, z_L + n);
   solution_duals_.z_upper.assign(z_U, z_U + n);

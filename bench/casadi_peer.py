@@ -1,0 +1,169 @@
+#!/usr/bin/env python3
+"""The CasADi + Ipopt peer of coopdrive's planner: the identical OCP.
+
+Same dynamics (eq. 11 in the same atan-free form), same RK4 step with the
+Lagrange integrand as a sixth state (eq. 7, 12, 13), same comfort terms,
+Mayer term (eq. 14), bounds, N, dt, start point, duals and Ipopt options.
+The centre line is the very spline coopdrive fits. SX has no table lookup
+by a symbolic index, so for each shooting interval the cubic pieces around
+that interval's start guess are written exactly in the truncated-power basis
+    p(s) = p_0(s - k_0) + sum_j (d_j - d_{j-1}) max(0, s - k_j)^3,
+which equals the C2 piecewise cubic on [k_0, k_last) and is twice
+differentiable. After each solve the peer checks that every node stayed in
+its interval's window; otherwise the benchmark says it is not the same
+problem. (A window over the whole horizon is exact too, but costs CasADi
+O(knots) per evaluation: not the peer at its best.)
+
+The drive force enters as F_D / m, the variable change that coopdrive's
+user scaling (x_scaling = 1/m on F_D) makes inside Ipopt; objective and
+constraints are unscaled on both sides.
+
+CasADi at its best (BENCHMARKS.md): SX expressions throughout, nlpsol built
+once per problem outside the timed loop, only the solve call timed.
+"""
+import casadi as ca
+import numpy as np
+
+
+def _spline_expr(sp, s, comp, lo, hi):
+    """Segments lo..hi of the exported spline as one truncated-power expression."""
+    k = sp['knots']
+    c = sp[comp]
+    h = s - k[lo]
+    val = c['a'][lo] + h * (c['b'][lo] + h * (c['c'][lo] + h * c['d'][lo]))
+    dval = c['b'][lo] + h * (2 * c['c'][lo] + 3 * h * c['d'][lo])
+    for j in range(lo + 1, hi + 1):
+        jump = c['d'][j] - c['d'][j - 1]
+        t = ca.fmax(0, s - k[j])
+        val = val + jump * t * t * t
+        dval = dval + 3 * jump * t * t
+    return val, dval
+
+
+class Peer:
+    """One OCP instance as a CasADi nlpsol, built once."""
+
+    def __init__(self, p):
+        self.p = p
+        N, dt = p['N'], p['dt']
+        v = p['vehicle']
+        w = p['weights']
+        b = p['bounds']
+        m = v['mass']
+        L = v['lf'] + v['lr']
+        self.N = N
+        nz = 7 * N + 5
+        z = ca.SX.sym('z', nz)
+        sp = p['spline']
+        f_roll = v['rolling'] * m * v['gravity']
+        k_drag = 0.5 * v['air_density'] * v['drag_area']
+
+        def f(xs, delta_terms, force):
+            t, inv_norm, yaw_gain = delta_terms
+            c, s_ = ca.cos(xs[2]), ca.sin(xs[2])
+            vv = xs[3]
+            return [vv * (c - t * s_) * inv_norm, vv * (s_ + t * c) * inv_norm, vv * yaw_gain,
+                    (force - (f_roll + k_drag * vv * vv)) / m, vv]
+
+        knots = np.array(sp['knots'])
+        ends = np.append(knots[1:], sp['window_end'])
+        start = np.array(p['start'])
+        s0 = start[4]
+        self.windows = []
+        for k in range(N):
+            s_a, s_b = start[7 * k + 4], start[7 * (k + 1) + 4]
+            margin = 8.0 + 0.15 * (s_b - s0)
+            lo = max(0, int(np.searchsorted(knots, s_a - margin, side='right')) - 1)
+            hi = min(len(knots) - 1, int(np.searchsorted(knots, s_b + margin, side='right')) - 1)
+            self.windows.append((lo, hi, knots[lo] if lo > 0 else -np.inf,
+                                 ends[hi] if hi < len(knots) - 1 else sp['window_end']))
+
+        def integrand(xs, k):
+            lo, hi = self.windows[k][0], self.windows[k][1]
+            cx, dcx = _spline_expr(sp, xs[4], 'x', lo, hi)
+            cy, dcy = _spline_expr(sp, xs[4], 'y', lo, hi)
+            norm = ca.sqrt(dcx * dcx + dcy * dcy)
+            alpha = ((xs[1] - cy) * dcx - (xs[0] - cx) * dcy) / norm
+            e_u = ca.fmax(0, alpha - p['rb_upper'][k])
+            e_l = ca.fmax(0, p['rb_lower'][k] - alpha)
+            dv = xs[3] - p['v_des']
+            return (w['centre_line'] * alpha * alpha + w['offset'] * (e_u * e_u * e_u + e_l * e_l * e_l)
+                    + w['velocity'] * dv * dv)
+
+        J = 0
+        g = []
+        a_delta = w['steering_rate'] / dt
+        a_force = w['accel_rate'] / (m * m * dt)
+        prev = p['u_prev']
+        prev_d, prev_f = prev[0], prev[1] / m  # scaled force F_D / m
+        for k in range(N):
+            x = [z[7 * k + i] for i in range(5)]
+            delta, fs = z[7 * k + 5], z[7 * k + 6]
+            force = fs * m
+            tan_d = ca.tan(delta)
+            t = (v['lr'] / L) * tan_d
+            inv_norm = 1 / ca.sqrt(1 + t * t)
+            terms = (t, inv_norm, inv_norm * tan_d / L)
+
+            def faug(xs):
+                return f(xs, terms, force) + [integrand(xs, k)]
+
+            z0 = x + [0]
+            k1 = faug(z0)
+            k2 = faug([z0[i] + 0.5 * dt * k1[i] for i in range(5)])
+            k3 = faug([z0[i] + 0.5 * dt * k2[i] for i in range(5)])
+            k4 = faug([z0[i] + dt * k3[i] for i in range(5)])
+            out = [z0[i] + dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(6)]
+            for i in range(5):
+                g.append(z[7 * (k + 1) + i] - out[i])
+            J = J + out[5]
+            dd, df = delta - prev_d, (fs - prev_f) * m
+            J = J + a_delta * dd * dd + a_force * df * df
+            prev_d, prev_f = delta, fs
+        J = J - w['distance'] * (z[7 * N + 4] - z[4])
+        nlp = {'x': z, 'f': J, 'g': ca.vertcat(*g)}
+        ip = p['ipopt']
+        self.base_opts = {
+            'ipopt.tol': ip['tol'], 'ipopt.max_iter': ip['max_iter'], 'ipopt.print_level': 0,
+            'ipopt.sb': 'yes', 'ipopt.linear_solver': ip['linear_solver'],
+            'ipopt.hessian_approximation': 'exact' if ip['hessian'] == 'exact' else 'limited-memory',
+            'ipopt.nlp_scaling_method': 'none', 'print_time': False, 'record_time': True,
+        }
+        if p['warm']:
+            self.base_opts.update({
+                'ipopt.warm_start_init_point': 'yes',
+                'ipopt.warm_start_bound_push': ip['warm_start_bound_push'],
+                'ipopt.warm_start_mult_bound_push': ip['warm_start_mult_bound_push'],
+                'ipopt.mu_init': ip['warm_mu_init'],
+            })
+        self.solver = ca.nlpsol('peer', 'ipopt', nlp, self.base_opts)
+        # Bounds, identical to OcpNlp::get_bounds_info (force scaled by 1/m).
+        inf = np.inf
+        lbx, ubx = -inf * np.ones(nz), inf * np.ones(nz)
+        for kk in range(N + 1):
+            if kk == 0:
+                lbx[0:5] = ubx[0:5] = p['x0']
+            else:
+                lbx[7 * kk + 3], ubx[7 * kk + 3] = 0.0, b['max_speed']
+            if kk < N:
+                lbx[7 * kk + 5], ubx[7 * kk + 5] = -b['max_steering'], b['max_steering']
+                lbx[7 * kk + 6], ubx[7 * kk + 6] = b['min_drive_force'] / m, b['max_drive_force'] / m
+        self.lbx, self.ubx = lbx, ubx
+        self.scale = np.ones(nz)
+        self.scale[6:7 * N:7] = 1.0 / m  # z_casadi = scale * z_coopdrive
+        self.x0 = np.array(p['start']) * self.scale
+        self.args = {'x0': self.x0, 'lbx': lbx, 'ubx': ubx, 'lbg': 0, 'ubg': 0}
+        if p['warm']:
+            self.args['lam_g0'] = np.array(p['lambda'])
+            # CasADi's lam_x = z_U - z_L; a bound multiplier scales with 1/scale.
+            self.args['lam_x0'] = (np.array(p['z_upper']) - np.array(p['z_lower'])) / self.scale
+    def solve(self):
+        """Returns (wall ms of the solve as CasADi measures it, iterations,
+        objective, converged, in_windows: every node inside its spline window)."""
+        r = self.solver(**self.args)
+        st = self.solver.stats()
+        zsol = np.array(r['x']).ravel()
+        in_windows = all(lo_s <= zsol[7 * k + 4] and zsol[7 * (k + 1) + 4] < hi_s
+                         for k, (_, _, lo_s, hi_s) in enumerate(self.windows))
+        return (1e3 * st['t_wall_total'], int(st['iter_count']), float(r['f']),
+                bool(st['success']), in_windows)
