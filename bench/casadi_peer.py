@@ -129,6 +129,13 @@ class Peer:
             'ipopt.hessian_approximation': 'exact' if ip['hessian'] == 'exact' else 'limited-memory',
             'ipopt.nlp_scaling_method': 'none', 'print_time': False, 'record_time': True,
         }
+        for name, val in ip['options'].items():  # the same extra options as coopdrive's
+            for conv in (int, float, str):
+                try:
+                    self.base_opts['ipopt.' + name] = conv(val)
+                    break
+                except ValueError:
+                    continue
         if p['warm']:
             self.base_opts.update({
                 'ipopt.warm_start_init_point': 'yes',

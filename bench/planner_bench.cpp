@@ -138,7 +138,14 @@ void exportCases(const std::vector<std::unique_ptr<Case>>& cases, const std::str
     o << ",\"ipopt\":{\"tol\":" << so.tolerance << ",\"max_iter\":" << so.max_iterations
       << ",\"linear_solver\":\"" << so.linear_solver << "\",\"hessian\":\""
       << (so.exact_hessian ? "exact" : "lbfgs") << "\",\"warm_start_bound_push\":" << so.warm_bound_push
-      << ",\"warm_start_mult_bound_push\":" << so.warm_mult_bound_push << ",\"warm_mu_init\":" << so.warm_mu_init << '}';
+      << ",\"warm_start_mult_bound_push\":" << so.warm_mult_bound_push << ",\"warm_mu_init\":" << so.warm_mu_init
+      << ",\"options\":{";
+    bool first = true;
+    for (const auto& [k, val] : so.ipopt_options) {
+      o << (first ? "" : ",") << '"' << k << "\":\"" << val << '"';
+      first = false;
+    }
+    o << "}}";
     o << ",\"x0\":"; writeArray(o, {in.initial_state.begin(), in.initial_state.end()});
     o << ",\"u_prev\":"; writeArray(o, {in.previous_input.begin(), in.previous_input.end()});
     o << ",\"v_des\":" << in.desired_speed;

@@ -107,9 +107,11 @@ def main():
     for case in ('straight', 'curve_r50', 's_curve'):
         for warm in (False, True):
             t = {r['N']: r['median_ms'] for r in rows if r['case'] == case and r['warm'] == warm}
+            it = {r['N']: r['iterations'] for r in rows if r['case'] == case and r['warm'] == warm}
             if 50 in t and 100 in t:
-                lines.append('%s %s: time(N=100)/time(N=50) = %.2f' % (case, 'warm' if warm else 'cold',
-                                                                       t[100] / t[50]))
+                lines.append('%s %s: time(N=100)/time(N=50) = %.2f, per iteration %.2f' % (
+                    case, 'warm' if warm else 'cold', t[100] / t[50],
+                    (t[100] / it[100]) / (t[50] / it[50])))
     text = '\n'.join(lines) + '\n'
     with open(os.path.join(a.out, 'report.txt'), 'w') as f:
         f.write(text)

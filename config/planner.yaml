@@ -34,6 +34,10 @@ solver:
   warm_mult_bound_push: 1.0e-6  # [-] Ipopt warm_start_mult_bound_push
   warm_mu_init: 1.0e-4          # [-] Ipopt mu_init on warm starts
   print_level: 0       # [0..12] Ipopt print_level
+  reuse_structure: true # [bool] warm solves: Ipopt ReOptimizeTNLP + warm_start_same_structure
+                        #        (reuses Ipopt's objects between cycles)
+  ipopt_options:        # further Ipopt options, as Ipopt names them (also given to the bench peer)
+    mumps_scaling: 0    # [-] no MUMPS scaling: the user-scaled KKT system needs none; ~15 % per solve
 
 moving_horizon:
   fallback_validity: 1.0     # [s] a previous trajectory is reused at most this long

@@ -26,25 +26,35 @@ constexpr double kInf = 1e20;  // Ipopt's default nlp_upper_bound_inf
 OcpNlp::OcpNlp(const model::VehicleParams& vehicle, const OcpParams& ocp,
                const common::ArcLengthSpline& line, const OcpInstance& instance,
                std::vector<double> start, const Duals* duals)
-    : vehicle_(vehicle), ocp_(ocp), line_(line), instance_(instance), start_(std::move(start)) {
+    : vehicle_(vehicle), ocp_(ocp) {
   layout_.steps = ocp.horizon_steps;
-  if (static_cast<int>(start_.size()) != layout_.numVariables())
-    throw std::invalid_argument("[OcpNlp::OcpNlp] start has " + std::to_string(start_.size()) +
-                                " values, expected " + std::to_string(layout_.numVariables()));
-  if (static_cast<int>(instance.rb_upper.size()) != layout_.steps ||
-      static_cast<int>(instance.rb_lower.size()) != layout_.steps)
-    throw std::invalid_argument("[OcpNlp::OcpNlp] rb_upper / rb_lower need one value per interval");
-  if (duals != nullptr) {
-    if (static_cast<int>(duals->lambda.size()) == layout_.numConstraints() &&
-        static_cast<int>(duals->z_lower.size()) == layout_.numVariables() &&
-        static_cast<int>(duals->z_upper.size()) == layout_.numVariables()) {
-      start_duals_ = *duals;
-      has_start_duals_ = true;
-    }
-  }
   values_.resize(layout_.steps);
   jacobians_.resize(layout_.steps);
   cached_z_.assign(layout_.numVariables(), 0.0);
+  setProblem(line, instance, std::move(start), duals);
+}
+
+void OcpNlp::setProblem(const common::ArcLengthSpline& line, const OcpInstance& instance,
+                        std::vector<double> start, const Duals* duals) {
+  if (static_cast<int>(start.size()) != layout_.numVariables())
+    throw std::invalid_argument("[OcpNlp::setProblem] start has " + std::to_string(start.size()) +
+                                " values, expected " + std::to_string(layout_.numVariables()));
+  if (static_cast<int>(instance.rb_upper.size()) != layout_.steps ||
+      static_cast<int>(instance.rb_lower.size()) != layout_.steps)
+    throw std::invalid_argument("[OcpNlp::setProblem] rb_upper / rb_lower need one value per interval");
+  line_ = &line;
+  instance_ = &instance;
+  start_ = std::move(start);
+  has_start_duals_ = false;
+  if (duals != nullptr && static_cast<int>(duals->lambda.size()) == layout_.numConstraints() &&
+      static_cast<int>(duals->z_lower.size()) == layout_.numVariables() &&
+      static_cast<int>(duals->z_upper.size()) == layout_.numVariables()) {
+    start_duals_ = *duals;
+    has_start_duals_ = true;
+  }
+  cache_valid_ = false;
+  finalized_ = false;
+  status_ = Ipopt::INTERNAL_ERROR;
 }
 
 bool OcpNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
@@ -65,7 +75,7 @@ bool OcpNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* 
   for (int k = 0; k <= layout_.steps; ++k) {
     const int xs = layout_.state(k);
     if (k == 0) {  // x_0 = measured state (fixed variables)
-      for (int i = 0; i < model::kStateDim; ++i) x_l[xs + i] = x_u[xs + i] = instance_.initial_state[i];
+      for (int i = 0; i < model::kStateDim; ++i) x_l[xs + i] = x_u[xs + i] = instance_->initial_state[i];
     } else {
       x_l[xs + model::kV] = 0.0;
       x_u[xs + model::kV] = ocp_.max_speed;
@@ -124,8 +134,8 @@ bool OcpNlp::updateFirstOrder(const Ipopt::Number* z) {
     const int base = layout_.state(k);
     for (int i = 0; i < kB; ++i) v[i] = AD1(z[base + i], kB, i);
     const std::array<AD1, 6> out =
-        shootInterval<AD1>(vehicle_, ocp_, line_, instance_.rb_upper[k], instance_.rb_lower[k],
-                           instance_.desired_speed, v.data(), v.data() + model::kStateDim);
+        shootInterval<AD1>(vehicle_, ocp_, *line_, instance_->rb_upper[k], instance_->rb_lower[k],
+                           instance_->desired_speed, v.data(), v.data() + model::kStateDim);
     for (int r = 0; r < 6; ++r) {
       values_[k][r] = out[r].value();
       if (!std::isfinite(values_[k][r])) return false;
@@ -143,8 +153,8 @@ double OcpNlp::comfortCost(const Ipopt::Number* z) const {
   double cost = 0.0;
   for (int k = 0; k < layout_.steps; ++k) {
     const int us = layout_.input(k);
-    const double pd = k == 0 ? instance_.previous_input[0] : z[layout_.input(k - 1)];
-    const double pf = k == 0 ? instance_.previous_input[1] : z[layout_.input(k - 1) + 1];
+    const double pd = k == 0 ? instance_->previous_input[0] : z[layout_.input(k - 1)];
+    const double pf = k == 0 ? instance_->previous_input[1] : z[layout_.input(k - 1) + 1];
     const double dd = z[us] - pd, df = z[us + 1] - pf;
     cost += a_delta * dd * dd + a_force * df * df;
   }
@@ -172,8 +182,8 @@ bool OcpNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* z, bool, Ipopt::Nu
   const double a_force = ocp_.w_accel_rate / (vehicle_.mass * vehicle_.mass * ocp_.step);
   for (int k = 0; k < layout_.steps; ++k) {
     const int us = layout_.input(k);
-    const double pd = k == 0 ? instance_.previous_input[0] : z[layout_.input(k - 1)];
-    const double pf = k == 0 ? instance_.previous_input[1] : z[layout_.input(k - 1) + 1];
+    const double pd = k == 0 ? instance_->previous_input[0] : z[layout_.input(k - 1)];
+    const double pf = k == 0 ? instance_->previous_input[1] : z[layout_.input(k - 1) + 1];
     const double gd = 2.0 * a_delta * (z[us] - pd), gf = 2.0 * a_force * (z[us + 1] - pf);
     grad[us] += gd;
     grad[us + 1] += gf;
@@ -259,8 +269,8 @@ bool OcpNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number si
       v[i] = AD2::variable(z[base + i], i);
     }
     const std::array<AD2, 6> out =
-        shootInterval<AD2>(vehicle_, ocp_, line_, instance_.rb_upper[k], instance_.rb_lower[k],
-                           instance_.desired_speed, v.data(), v.data() + model::kStateDim);
+        shootInterval<AD2>(vehicle_, ocp_, *line_, instance_->rb_upper[k], instance_->rb_lower[k],
+                           instance_->desired_speed, v.data(), v.data() + model::kStateDim);
     AD2 lag = sigma * out[5];
     for (int i = 0; i < model::kStateDim; ++i) lag -= lambda[model::kStateDim * k + i] * out[i];
     // Jet2 packs the lower triangle row-major, the order of the structure above.

@@ -113,6 +113,11 @@ PlannerConfig loadPlannerConfig(const std::string& path) {
     c.solver.warm_mult_bound_push = requireValue<double>(n, "warm_mult_bound_push", ctx);
     c.solver.warm_mu_init = requireValue<double>(n, "warm_mu_init", ctx);
     c.solver.print_level = requireValue<int>(n, "print_level", ctx);
+    c.solver.reuse_structure = requireValue<bool>(n, "reuse_structure", ctx);
+    const YAML::Node extra = requireNode(n, "ipopt_options", ctx);
+    if (!extra.IsMap())
+      throw std::invalid_argument("[loadPlannerConfig] key '" + ctx + ".ipopt_options' must be a mapping");
+    for (const auto& kv : extra) c.solver.ipopt_options[kv.first.as<std::string>()] = kv.second.as<std::string>();
   }
   {
     const std::string ctx = f + "moving_horizon";

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 // Ipopt
@@ -43,11 +44,17 @@ const char* toString(PlanSource source) {
 
 OcpSolver::OcpSolver(const model::VehicleParams& vehicle, const OcpParams& ocp,
                      const SolverSettings& settings)
-    : vehicle_(vehicle), ocp_(ocp), settings_(settings), app_(IpoptApplicationFactory()) {
+    : vehicle_(vehicle), ocp_(ocp), settings_(settings) {
   vehicle_.validate();
   ocp_.validate();
   settings_.validate();
-  Ipopt::OptionsList& o = *app_->Options();
+  cold_app_ = makeApplication(false);
+  warm_app_ = makeApplication(true);
+}
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> OcpSolver::makeApplication(bool warm) const {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::OptionsList& o = *app->Options();
   o.SetNumericValue("tol", settings_.tolerance);
   o.SetIntegerValue("max_iter", settings_.max_iterations);
   o.SetIntegerValue("print_level", settings_.print_level);
@@ -56,36 +63,72 @@ OcpSolver::OcpSolver(const model::VehicleParams& vehicle, const OcpParams& ocp,
   o.SetStringValue("hessian_approximation", settings_.exact_hessian ? "exact" : "limited-memory");
   o.SetNumericValue("max_cpu_time", settings_.cpu_budget);
   o.SetStringValue("nlp_scaling_method", "user-scaling");
-  if (app_->Initialize() != Ipopt::Solve_Succeeded)
-    throw std::runtime_error("[OcpSolver::OcpSolver] Ipopt failed to initialise");
-}
-
-void OcpSolver::setCpuBudget(double seconds) {
-  settings_.cpu_budget = seconds;
-  app_->Options()->SetNumericValue("max_cpu_time", seconds);
-}
-
-SolveOutcome OcpSolver::solve(const common::ArcLengthSpline& line, const OcpInstance& instance,
-                              const std::vector<double>& start, const OcpNlp::Duals* duals) {
-  Ipopt::OptionsList& o = *app_->Options();
-  if (duals != nullptr) {
+  for (const auto& [name, value] : settings_.ipopt_options) {
+    char* end = nullptr;
+    const long as_int = std::strtol(value.c_str(), &end, 10);
+    bool ok;
+    if (*end == '\0' && !value.empty()) {
+      ok = o.SetIntegerValue(name, static_cast<Ipopt::Index>(as_int));
+    } else {
+      const double as_num = std::strtod(value.c_str(), &end);
+      ok = (*end == '\0' && !value.empty()) ? o.SetNumericValue(name, as_num) : o.SetStringValue(name, value);
+    }
+    if (!ok)
+      throw std::invalid_argument("[OcpSolver::OcpSolver] Ipopt rejected option " + name + " = " + value);
+  }
+  if (warm) {
     o.SetStringValue("warm_start_init_point", "yes");
     o.SetNumericValue("warm_start_bound_push", settings_.warm_bound_push);
     o.SetNumericValue("warm_start_mult_bound_push", settings_.warm_mult_bound_push);
     o.SetNumericValue("mu_init", settings_.warm_mu_init);
-  } else {
-    o.SetStringValue("warm_start_init_point", "no");
-    o.SetNumericValue("mu_init", 0.1);  // Ipopt's default
   }
-  // Ipopt owns TNLPs through its reference-counting SmartPtr.
-  Ipopt::SmartPtr<OcpNlp> nlp = new OcpNlp(vehicle_, ocp_, line, instance, start, duals);
-  const auto t0 = std::chrono::steady_clock::now();
-  const Ipopt::ApplicationReturnStatus rs = app_->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
-  const auto t1 = std::chrono::steady_clock::now();
+  if (app->Initialize() != Ipopt::Solve_Succeeded)
+    throw std::runtime_error("[OcpSolver::OcpSolver] Ipopt failed to initialise");
+  return app;
+}
 
+void OcpSolver::setCpuBudget(double seconds) {
+  settings_.cpu_budget = seconds;
+  cold_app_->Options()->SetNumericValue("max_cpu_time", seconds);
+  warm_app_->Options()->SetNumericValue("max_cpu_time", seconds);
+}
+
+SolveOutcome OcpSolver::solve(const common::ArcLengthSpline& line, const OcpInstance& instance,
+                              const std::vector<double>& start, const OcpNlp::Duals* duals) {
+  const bool warm = duals != nullptr;
+  Ipopt::ApplicationReturnStatus rs;
+  Ipopt::SmartPtr<OcpNlp> nlp;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (warm && settings_.reuse_structure && warm_ready_) {
+    nlp = warm_nlp_;
+    nlp->setProblem(line, instance, start, duals);
+    rs = warm_app_->ReOptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  } else {
+    // Ipopt owns TNLPs through its reference-counting SmartPtr.
+    nlp = new OcpNlp(vehicle_, ocp_, line, instance, start, duals);
+    rs = (warm ? warm_app_ : cold_app_)->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+    if (warm && settings_.reuse_structure) {
+      warm_nlp_ = nlp;
+      warm_ready_ = true;
+      warm_app_->Options()->SetStringValue("warm_start_same_structure", "yes");
+    }
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  // A broken run must not poison the next re-optimisation.
+  if (warm && rs <= Ipopt::Not_Enough_Degrees_Of_Freedom) {
+    warm_ready_ = false;
+    warm_app_->Options()->SetStringValue("warm_start_same_structure", "no");
+  }
+  return collect(rs, std::chrono::duration<double, std::milli>(t1 - t0).count(), *nlp,
+                 warm ? *warm_app_ : *cold_app_);
+}
+
+SolveOutcome OcpSolver::collect(Ipopt::ApplicationReturnStatus rs, double ms, const OcpNlp& nlp,
+                                const Ipopt::IpoptApplication& app) const {
   SolveOutcome out;
-  out.solve_time_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  if (Ipopt::IsValid(app_->Statistics())) out.iterations = app_->Statistics()->IterationCount();
+  out.solve_time_ms = ms;
+  Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = const_cast<Ipopt::IpoptApplication&>(app).Statistics();
+  if (Ipopt::IsValid(stats)) out.iterations = stats->IterationCount();
   switch (rs) {
     case Ipopt::Solve_Succeeded: out.status = "solve_succeeded"; break;
     case Ipopt::Solved_To_Acceptable_Level: out.status = "solved_to_acceptable_level"; break;
@@ -99,11 +142,11 @@ SolveOutcome OcpSolver::solve(const common::ArcLengthSpline& line, const OcpInst
   const bool converged = rs == Ipopt::Solve_Succeeded || rs == Ipopt::Solved_To_Acceptable_Level;
   const bool in_budget = out.solve_time_ms <= 1e3 * settings_.cpu_budget;
   if (converged && !in_budget) out.status = "wall_time_budget_exceeded";
-  out.success = converged && in_budget && nlp->finalized();
-  if (nlp->finalized()) {
-    out.objective = nlp->objective();
-    out.z = nlp->solution();
-    out.duals = nlp->solutionDuals();
+  out.success = converged && in_budget && nlp.finalized();
+  if (nlp.finalized()) {
+    out.objective = nlp.objective();
+    out.z = nlp.solution();
+    out.duals = nlp.solutionDuals();
     out.success = out.success && std::all_of(out.z.begin(), out.z.end(),
                                              [](double v) { return std::isfinite(v); });
   }

@@ -67,6 +67,22 @@ class ArcLengthSpline {
     return p;
   }
 
+  /// Position (x, y) [m] and tangent (dx, dy) = dp/ds [-] at s [m] only; the
+  /// OCP's inner loop (no second derivatives, powers of h shared).
+  template <class T>
+  void evaluateTangent(const T& s, T& x, T& y, T& dx, T& dy) const {
+    const std::size_t i = segmentIndex(valueOf(s));
+    const T h = s - knots_[i];
+    const T h2 = h * h;
+    const T h3 = h2 * h;
+    const Coeffs& cx = cx_[i];
+    const Coeffs& cy = cy_[i];
+    x = cx.a + cx.b * h + cx.c * h2 + cx.d * h3;
+    y = cy.a + cy.b * h + cy.c * h2 + cy.d * h3;
+    dx = cx.b + (2.0 * cx.c) * h + (3.0 * cx.d) * h2;
+    dy = cy.b + (2.0 * cy.c) * h + (3.0 * cy.d) * h2;
+  }
+
   /// Position [m] at arc length s [m].
   Eigen::Vector2d position(double s) const;
   /// Heading of the tangent [rad] at s [m].

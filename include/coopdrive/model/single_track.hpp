@@ -26,27 +26,52 @@ T resistance(const VehicleParams& p, const T& v) {
   return p.rolling * p.mass * p.gravity + 0.5 * p.air_density * p.drag_area * v * v;
 }
 
+/// The input-dependent factors of eq. 11, constant over a shooting interval
+/// (the inputs are held), so the RK4 stages compute them once.
+/// With t = tan(-beta) = l_r / L tan(delta): cos(beta) = 1 / sqrt(1 + t^2) and
+/// sin(beta) = -t / sqrt(1 + t^2), so cos(psi - beta) and sin(psi - beta)
+/// expand without atan (exact, and cheaper to differentiate).
+template <class T>
+struct InputTerms {
+  T t;         ///< l_r / L tan(delta) [-]
+  T cos_beta;  ///< 1 / sqrt(1 + t^2) [-]
+  T yaw_gain;  ///< cos(beta) tan(delta) / L [1/m]
+  T force;     ///< F_D [N]
+};
+
+template <class T>
+InputTerms<T> inputTerms(const VehicleParams& p, const T* u) {
+  using std::sqrt;
+  using std::tan;
+  InputTerms<T> in;
+  const T tan_delta = tan(u[kDelta]);
+  in.t = (p.lr / p.wheelbase()) * tan_delta;
+  in.cos_beta = 1.0 / sqrt(1.0 + in.t * in.t);
+  in.yaw_gain = in.cos_beta * tan_delta * (1.0 / p.wheelbase());
+  in.force = u[kForce];
+  return in;
+}
+
+/// Single-track model of eq. 11 with precomputed input terms.
+template <class T>
+void singleTrackDerivative(const VehicleParams& p, const T* x, const InputTerms<T>& in, T* dxdt) {
+  using std::cos;
+  using std::sin;
+  const T c = cos(x[kPsi]), s = sin(x[kPsi]);
+  const T v_cb = x[kV] * in.cos_beta;
+  dxdt[kX] = v_cb * (c - in.t * s);
+  dxdt[kY] = v_cb * (s + in.t * c);
+  dxdt[kPsi] = x[kV] * in.yaw_gain;
+  dxdt[kV] = (in.force - resistance(p, x[kV])) * (1.0 / p.mass);
+  dxdt[kS] = x[kV];
+}
+
 /// Single-track model of eq. 11: writes dx/dt for state x (eq. 10) and input
 /// u (eq. 9). Positions at the centre of gravity [m], psi [rad], v [m/s],
 /// s [m]; delta [rad], F_D [N].
 template <class T>
 void singleTrackDerivative(const VehicleParams& p, const T* x, const T* u, T* dxdt) {
-  using std::cos;
-  using std::sin;
-  using std::sqrt;
-  using std::tan;
-  // With t = tan(-beta) = l_r / L tan(delta): cos(beta) = 1 / sqrt(1 + t^2),
-  // sin(beta) = -t / sqrt(1 + t^2), so cos(psi - beta) and sin(psi - beta)
-  // expand without atan (exact, and cheaper to differentiate).
-  const T tan_delta = tan(u[kDelta]);
-  const T t = (p.lr / p.wheelbase()) * tan_delta;
-  const T inv_norm = 1.0 / sqrt(1.0 + t * t);  // cos(beta)
-  const T c = cos(x[kPsi]), s = sin(x[kPsi]);
-  dxdt[kX] = x[kV] * (c - t * s) * inv_norm;
-  dxdt[kY] = x[kV] * (s + t * c) * inv_norm;
-  dxdt[kPsi] = x[kV] * inv_norm * tan_delta / p.wheelbase();
-  dxdt[kV] = (u[kForce] - resistance(p, x[kV])) / p.mass;
-  dxdt[kS] = x[kV];
+  singleTrackDerivative(p, x, inputTerms(p, u), dxdt);
 }
 
 /// Kinematic model of fig. 6 (rear-axle reference, no slip): the steering

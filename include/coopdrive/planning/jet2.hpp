@@ -101,10 +101,11 @@ Jet2<D> operator*(const Jet2<D>& a, const Jet2<D>& b) {
   Jet2<D> r;
   r.v = a.v * b.v;
   for (int i = 0; i < D; ++i) r.g[i] = a.v * b.g[i] + b.v * a.g[i];
+  // Contiguous part first (vectorises), then the symmetric outer product.
+  for (int k = 0; k < Jet2<D>::kTri; ++k) r.h[k] = a.v * b.h[k] + b.v * a.h[k];
   int k = 0;
   for (int i = 0; i < D; ++i)
-    for (int j = 0; j <= i; ++j, ++k)
-      r.h[k] = a.v * b.h[k] + b.v * a.h[k] + a.g[i] * b.g[j] + a.g[j] * b.g[i];
+    for (int j = 0; j <= i; ++j, ++k) r.h[k] += a.g[i] * b.g[j] + a.g[j] * b.g[i];
   return r;
 }
 
@@ -114,9 +115,12 @@ Jet2<D> chain(const Jet2<D>& a, double f, double df, double ddf) {
   Jet2<D> r;
   r.v = f;
   for (int i = 0; i < D; ++i) r.g[i] = df * a.g[i];
+  for (int k = 0; k < Jet2<D>::kTri; ++k) r.h[k] = df * a.h[k];
   int k = 0;
-  for (int i = 0; i < D; ++i)
-    for (int j = 0; j <= i; ++j, ++k) r.h[k] = df * a.h[k] + ddf * a.g[i] * a.g[j];
+  for (int i = 0; i < D; ++i) {
+    const double gi = ddf * a.g[i];
+    for (int j = 0; j <= i; ++j, ++k) r.h[k] += gi * a.g[j];
+  }
   return r;
 }
 

@@ -53,9 +53,10 @@ struct OcpInstance {
 template <class T>
 T lateralDeviation(const common::ArcLengthSpline& line, const T& x, const T& y, const T& s) {
   using std::sqrt;
-  const common::CurvePoint<T> c = line.evaluate(s);
-  const T norm = sqrt(c.dx * c.dx + c.dy * c.dy);
-  return ((y - c.y) * c.dx - (x - c.x) * c.dy) / norm;
+  T cx, cy, dx, dy;
+  line.evaluateTangent(s, cx, cy, dx, dy);
+  const T norm = sqrt(dx * dx + dy * dy);
+  return ((y - cy) * dx - (x - cx) * dy) / norm;
 }
 
 /// The twice-differentiable boundary penalty d^2 of eq. 12: with the
@@ -81,8 +82,9 @@ template <class T>
 std::array<T, 6> shootInterval(const model::VehicleParams& vp, const OcpParams& op,
                                const common::ArcLengthSpline& line, double rb_upper,
                                double rb_lower, double v_des, const T* x, const T* u) {
+  const model::InputTerms<T> in = model::inputTerms(vp, u);  // held over the interval
   auto f = [&](const T* z, T* dz) {
-    model::singleTrackDerivative(vp, z, u, dz);
+    model::singleTrackDerivative(vp, z, in, dz);
     const T alpha = lateralDeviation(line, z[model::kX], z[model::kY], z[model::kS]);
     const T dv = z[model::kV] - v_des;
     dz[5] = op.w_centre_line * alpha * alpha +                        // eq. 12, centre line

@@ -47,6 +47,11 @@ class OcpNlp : public Ipopt::TNLP {
          const common::ArcLengthSpline& line, const OcpInstance& instance,
          std::vector<double> start, const Duals* duals);
 
+  /// Replaces the problem data (same N) so that one object serves repeated
+  /// solves through Ipopt's ReOptimizeTNLP. Same contract as the constructor.
+  void setProblem(const common::ArcLengthSpline& line, const OcpInstance& instance,
+                  std::vector<double> start, const Duals* duals);
+
   const ShootingLayout& layout() const { return layout_; }
   /// Primal solution (valid after finalize_solution).
   const std::vector<double>& solution() const { return solution_; }
@@ -94,8 +99,8 @@ class OcpNlp : public Ipopt::TNLP {
 
   const model::VehicleParams& vehicle_;
   const OcpParams& ocp_;
-  const common::ArcLengthSpline& line_;
-  const OcpInstance& instance_;
+  const common::ArcLengthSpline* line_ = nullptr;
+  const OcpInstance* instance_ = nullptr;
   ShootingLayout layout_;
   std::vector<double> start_;
   Duals start_duals_;

@@ -1,6 +1,7 @@
 #pragma once
 
 // STL
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,12 @@ struct SolverSettings {
   double warm_mult_bound_push = 0.0;///< Ipopt `warm_start_mult_bound_push` [-] (> 0)
   double warm_mu_init = 0.0;        ///< Ipopt `mu_init` on warm starts [-] (> 0)
   int print_level = 0;              ///< Ipopt `print_level` [0..12]
+  /// Further Ipopt options by name (e.g. mumps_scaling), applied as integer,
+  /// number or string by what the value parses as; the benchmark hands the
+  /// same to its peer.
+  std::map<std::string, std::string> ipopt_options;
+  bool reuse_structure = true;      ///< warm solves reuse Ipopt's objects and MUMPS's symbolic
+                                    ///< factorization (ReOptimizeTNLP, warm_start_same_structure)
 
   /// @throws std::invalid_argument "[SolverSettings::validate] <field> ...".
   void validate() const;
@@ -95,10 +102,18 @@ class OcpSolver {
   void setCpuBudget(double seconds);
 
  private:
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication(bool warm) const;
+  SolveOutcome collect(Ipopt::ApplicationReturnStatus rs, double ms, const OcpNlp& nlp,
+                       const Ipopt::IpoptApplication& app) const;
+
   model::VehicleParams vehicle_;
   OcpParams ocp_;
   SolverSettings settings_;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  // Cold starts: a fresh Ipopt run each time (default initialisation of the
+  // multipliers). Warm starts: one application and one TNLP re-optimised.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> cold_app_, warm_app_;
+  Ipopt::SmartPtr<OcpNlp> warm_nlp_;
+  bool warm_ready_ = false;
 };
 
 /// Road boundaries per interval for eq. 12 at the arc lengths `s` (N values),
