@@ -10,10 +10,10 @@ namespace planning {
 /// Second-order forward-mode AD number in D variables: value, gradient and
 /// the packed lower triangle of the Hessian (row-major, D (D + 1) / 2).
 ///
-/// Why not nested Eigen::AutoDiffScalar: on the OCP's RK4 interval (D = 7)
-/// nested AutoDiff took ~40 us per Hessian block, 50x its first-order pass,
+/// Why not nested Eigen::AutoDiffScalar: on the OCP's RK4 interval nested
+/// AutoDiff took ~40 us per 7x7 Hessian block, 50x its first-order pass,
 /// because every operation materialises vectors of inner AutoDiff
-/// expressions; this flat type does the same algebra in ~1/8 of the time.
+/// expressions; this flat type does the same algebra several times faster.
 /// It implements just the operations the planner's models use.
 template <int D>
 struct Jet2 {
