@@ -29,7 +29,7 @@ solver:
   max_iterations: 200  # [-] Ipopt max_iter
   hessian: exact       # exact | lbfgs
   linear_solver: mumps # Ipopt linear_solver
-  cpu_budget: 0.08     # [s] per solve (Ipopt max_cpu_time and a wall-clock check)
+  cpu_budget: 0.08     # [s] per solve, wall time (checked at every Ipopt iteration)
   warm_bound_push: 1.0e-6       # [-] Ipopt warm_start_bound_push
   warm_mult_bound_push: 1.0e-6  # [-] Ipopt warm_start_mult_bound_push
   warm_mu_init: 1.0e-4          # [-] Ipopt mu_init on warm starts
@@ -44,3 +44,4 @@ moving_horizon:
   max_deviation: 1.0         # [m] ... and only while the car is this close to it
   braking_deceleration: 3.0  # [m/s^2] braking fallback (DESIGN section 4)
   initial_acceleration: 1.5  # [m/s^2] speed change of the initial solution (3.1.1)
+  executed_portion: 0.1      # [s] xi of fig. 3: replanning period, a multiple of ocp.step

@@ -97,9 +97,13 @@ int main(int argc, char** argv) {
       if (cycle % 10 == 0)
         for (const auto& p : r.trajectory)
           plans << cycle << ',' << p.t << ',' << p.x[0] << ',' << p.x[1] << ',' << p.x[3] << ',' << p.x[4] << '\n';
-      auto f = [&](const double* z, double* dz) { model::singleTrackDerivative(cfg.vehicle, z, u.data(), dz); };
-      x = rk4Step<double, 5>(f, x, cfg.ocp.step);
-      t += cfg.ocp.step;
+      // Apply the executed portion xi: each of its inputs for one step dt.
+      for (std::size_t i = 0; i + 1 < r.executed.size(); ++i) {
+        const Input ui = r.executed[i].u;
+        auto f = [&](const double* z, double* dz) { model::singleTrackDerivative(cfg.vehicle, z, ui.data(), dz); };
+        x = rk4Step<double, 5>(f, x, cfg.ocp.step);
+        t += cfg.ocp.step;
+      }
     }
     std::cout << name << ": " << cycle << " cycles, " << optimal << " optimal, " << shifted
               << " shifted, " << braking << " braking\n";

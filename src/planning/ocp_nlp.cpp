@@ -371,6 +371,13 @@ bool OcpNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number si
   return true;
 }
 
+bool OcpNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number,
+                                   Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                   Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                   Ipopt::IpoptCalculatedQuantities*) {
+  return std::chrono::steady_clock::now() < deadline_;
+}
+
 void OcpNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                                const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                                const Ipopt::Number*, const Ipopt::Number* lambda,

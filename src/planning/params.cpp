@@ -53,6 +53,8 @@ void MovingHorizonParams::validate() const {
   check(max_deviation > 0.0, c, "max_deviation", "must be > 0", max_deviation);
   check(braking_deceleration > 0.0, c, "braking_deceleration", "must be > 0", braking_deceleration);
   check(initial_acceleration > 0.0, c, "initial_acceleration", "must be > 0", initial_acceleration);
+  check(executed_portion > 0.0 && std::isfinite(executed_portion), c, "executed_portion", "must be > 0",
+        executed_portion);
 }
 
 void PlannerConfig::validate() const {
@@ -60,6 +62,10 @@ void PlannerConfig::validate() const {
   ocp.validate();
   solver.validate();
   moving_horizon.validate();
+  const double steps = moving_horizon.executed_portion / ocp.step;
+  if (std::abs(steps - std::round(steps)) > 1e-6 || std::round(steps) >= ocp.horizon_steps)
+    throw std::invalid_argument("[PlannerConfig::validate] moving_horizon.executed_portion must be a multiple of "
+                                "ocp.step below the horizon, got " + std::to_string(moving_horizon.executed_portion));
 }
 
 PlannerConfig loadPlannerConfig(const std::string& path) {
@@ -126,6 +132,7 @@ PlannerConfig loadPlannerConfig(const std::string& path) {
     c.moving_horizon.max_deviation = requireValue<double>(n, "max_deviation", ctx);
     c.moving_horizon.braking_deceleration = requireValue<double>(n, "braking_deceleration", ctx);
     c.moving_horizon.initial_acceleration = requireValue<double>(n, "initial_acceleration", ctx);
+    c.moving_horizon.executed_portion = requireValue<double>(n, "executed_portion", ctx);
   }
   try {
     c.validate();

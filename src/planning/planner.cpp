@@ -61,7 +61,10 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> OcpSolver::makeApplication(bool warm) c
   o.SetStringValue("sb", "yes");
   o.SetStringValue("linear_solver", settings_.linear_solver);
   o.SetStringValue("hessian_approximation", settings_.exact_hessian ? "exact" : "limited-memory");
-  o.SetNumericValue("max_cpu_time", settings_.cpu_budget);
+  // The budget is enforced as wall time through OcpNlp's intermediate
+  // callback, not with Ipopt's max_cpu_time: Ipopt 3.11 keeps counting CPU
+  // time across ReOptimizeTNLP calls, so every re-optimisation after the
+  // first budget's worth of cycles stopped at once.
   o.SetStringValue("nlp_scaling_method", "user-scaling");
   for (const auto& [name, value] : settings_.ipopt_options) {
     char* end = nullptr;
@@ -87,11 +90,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> OcpSolver::makeApplication(bool warm) c
   return app;
 }
 
-void OcpSolver::setCpuBudget(double seconds) {
-  settings_.cpu_budget = seconds;
-  cold_app_->Options()->SetNumericValue("max_cpu_time", seconds);
-  warm_app_->Options()->SetNumericValue("max_cpu_time", seconds);
-}
+void OcpSolver::setCpuBudget(double seconds) { settings_.cpu_budget = seconds; }
 
 SolveOutcome OcpSolver::solve(const common::ArcLengthSpline& line, const OcpInstance& instance,
                               const std::vector<double>& start, const OcpNlp::Duals* duals) {
@@ -99,13 +98,17 @@ SolveOutcome OcpSolver::solve(const common::ArcLengthSpline& line, const OcpInst
   Ipopt::ApplicationReturnStatus rs;
   Ipopt::SmartPtr<OcpNlp> nlp;
   const auto t0 = std::chrono::steady_clock::now();
+  const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(settings_.cpu_budget));
   if (warm && settings_.reuse_structure && warm_ready_) {
     nlp = warm_nlp_;
     nlp->setProblem(line, instance, start, duals);
+    nlp->setDeadline(deadline);
     rs = warm_app_->ReOptimizeTNLP(Ipopt::GetRawPtr(nlp));
   } else {
     // Ipopt owns TNLPs through its reference-counting SmartPtr.
     nlp = new OcpNlp(vehicle_, ocp_, line, instance, start, duals);
+    nlp->setDeadline(deadline);
     rs = (warm ? warm_app_ : cold_app_)->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
     if (warm && settings_.reuse_structure) {
       warm_nlp_ = nlp;
@@ -134,6 +137,7 @@ SolveOutcome OcpSolver::collect(Ipopt::ApplicationReturnStatus rs, double ms, co
     case Ipopt::Solved_To_Acceptable_Level: out.status = "solved_to_acceptable_level"; break;
     case Ipopt::Maximum_Iterations_Exceeded: out.status = "maximum_iterations_exceeded"; break;
     case Ipopt::Maximum_CpuTime_Exceeded: out.status = "maximum_cpu_time_exceeded"; break;
+    case Ipopt::User_Requested_Stop: out.status = "time_budget_exceeded"; break;
     case Ipopt::Infeasible_Problem_Detected: out.status = "infeasible_problem_detected"; break;
     case Ipopt::Restoration_Failed: out.status = "restoration_failed"; break;
     case Ipopt::Invalid_Number_Detected: out.status = "invalid_number_detected"; break;
@@ -359,6 +363,14 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
 }
 
 PlanResult MovingHorizonPlanner::plan(double t, const State& measured, double desired_speed) {
+  PlanResult r = planCycle(t, measured, desired_speed);
+  const std::size_t n = static_cast<std::size_t>(
+      std::lround(config_.moving_horizon.executed_portion / config_.ocp.step)) + 1;
+  r.executed.assign(r.trajectory.begin(), r.trajectory.begin() + std::min(n, r.trajectory.size()));
+  return r;
+}
+
+PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, double desired_speed) {
   const PreparedOcp p = prepare(t, measured, desired_speed);
   const OcpParams& op = config_.ocp;
   const State& x0 = p.instance.initial_state;

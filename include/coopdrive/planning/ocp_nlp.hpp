@@ -2,6 +2,7 @@
 
 // STL
 #include <array>
+#include <chrono>
 #include <vector>
 
 // Eigen
@@ -52,6 +53,10 @@ class OcpNlp : public Ipopt::TNLP {
   void setProblem(const common::ArcLengthSpline& line, const OcpInstance& instance,
                   std::vector<double> start, const Duals* duals);
 
+  /// Ipopt is asked to stop (User_Requested_Stop) at the first iteration that
+  /// ends after this instant. Set before each solve.
+  void setDeadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
+
   const ShootingLayout& layout() const { return layout_; }
   /// Primal solution (valid after finalize_solution).
   const std::vector<double>& solution() const { return solution_; }
@@ -85,6 +90,12 @@ class OcpNlp : public Ipopt::TNLP {
               Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda,
               Ipopt::Index nele_hess, Ipopt::Index* iRow, Ipopt::Index* jCol,
               Ipopt::Number* values) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu,
+                             Ipopt::Number d_norm, Ipopt::Number regularization_size,
+                             Ipopt::Number alpha_du, Ipopt::Number alpha_pr, Ipopt::Index ls_trials,
+                             const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                          const Ipopt::Number* g, const Ipopt::Number* lambda,
@@ -106,6 +117,7 @@ class OcpNlp : public Ipopt::TNLP {
   Duals start_duals_;
   bool has_start_duals_ = false;
 
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
   std::vector<double> cached_z_;
   bool cache_valid_ = false;
   std::vector<std::array<double, 6>> values_;  // per interval

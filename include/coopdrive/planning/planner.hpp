@@ -23,7 +23,8 @@ struct SolverSettings {
   int max_iterations = 0;           ///< Ipopt `max_iter` [-] (>= 1)
   bool exact_hessian = true;        ///< true: exact Hessian; false: L-BFGS
   std::string linear_solver;        ///< Ipopt `linear_solver`, e.g. "mumps"
-  double cpu_budget = 0.0;          ///< per solve [s] (> 0): Ipopt `max_cpu_time` and wall check
+  double cpu_budget = 0.0;          ///< per solve [s] (> 0), wall time: Ipopt stops at the first
+                                    ///< iteration past it; a later convergence is refused too
   double warm_bound_push = 0.0;     ///< Ipopt `warm_start_bound_push` [-] (> 0)
   double warm_mult_bound_push = 0.0;///< Ipopt `warm_start_mult_bound_push` [-] (> 0)
   double warm_mu_init = 0.0;        ///< Ipopt `mu_init` on warm starts [-] (> 0)
@@ -45,6 +46,8 @@ struct MovingHorizonParams {
   double max_deviation = 0.0;          ///< ... while the car is this close to it [m] (> 0)
   double braking_deceleration = 0.0;   ///< braking fallback deceleration [m/s^2] (> 0), D3.3: 3
   double initial_acceleration = 0.0;   ///< speed change of the initial solution [m/s^2] (> 0)
+  double executed_portion = 0.0;       ///< xi of fig. 3: the part handed to the controller
+                                       ///< before the next plan [s] (a multiple of dt, < tau)
 
   /// @throws std::invalid_argument "[MovingHorizonParams::validate] <field> ...".
   void validate() const;
@@ -141,6 +144,9 @@ struct PlanResult {
   PlanSource source = PlanSource::kBraking;
   SolveOutcome solve;      ///< the attempt of this cycle (also when it fell back)
   bool warm_started = false;
+  /// xi of fig. 3: the first points of `trajectory`, covering executed_portion
+  /// (round(xi / dt) intervals, their inputs to apply in turn).
+  Trajectory executed;
 };
 
 /// One cycle's OCP, ready for OcpSolver::solve: the instance, the primal
@@ -181,6 +187,7 @@ class MovingHorizonPlanner {
 
  private:
   bool shiftedStart(double t, const State& x0, std::vector<double>& z, OcpNlp::Duals& duals) const;
+  PlanResult planCycle(double t, const State& measured, double desired_speed);
 
   PlannerConfig config_;
   std::shared_ptr<const common::ReferencePath> path_;

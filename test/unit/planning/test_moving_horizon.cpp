@@ -107,3 +107,37 @@ TEST(MovingHorizon, LbfgsIsSelectableAndReachesTheSameOptimum) {
   EXPECT_NEAR(a.solve.objective, b.solve.objective, 1e-3 * std::abs(a.solve.objective));
   EXPECT_GT(b.solve.iterations, a.solve.iterations);
 }
+
+TEST(MovingHorizon, HandsOutTheExecutedPortion) {
+  PlannerConfig cfg = test::behaviourConfig();
+  cfg.moving_horizon.executed_portion = 0.3;  // xi = 3 dt: 4 points, 3 inputs to apply
+  MovingHorizonPlanner planner(cfg, test::road("straight"));
+  const PlanResult r = planner.plan(2.0, State{20.0, 0.0, 0.0, 10.0, 20.0}, 12.0);
+  ASSERT_EQ(r.source, PlanSource::kOptimal);
+  ASSERT_EQ(r.executed.size(), 4u);
+  EXPECT_DOUBLE_EQ(r.executed.back().t, 2.3);
+  for (std::size_t i = 0; i < r.executed.size(); ++i) EXPECT_EQ(r.executed[i].u, r.trajectory[i].u);
+  cfg.moving_horizon.executed_portion = 0.25;  // not a multiple of dt
+  EXPECT_THROW(MovingHorizonPlanner(cfg, test::road("straight")), std::invalid_argument);
+}
+
+TEST(MovingHorizon, TheBudgetIsPerSolveNotCumulative) {
+  // Regression: Ipopt 3.11's max_cpu_time counts across ReOptimizeTNLP calls,
+  // which made every warm solve fail once the cycles together had used one
+  // budget. 300 cycles of a few ms each use far more than 0.5 s in total,
+  // while no single solve comes near it.
+  PlannerConfig cfg = test::plannerConfig();
+  cfg.solver.cpu_budget = 0.5;
+  MovingHorizonPlanner planner(cfg, test::road("straight"));
+  State x{20.0, 0.0, 0.0, 10.0, 20.0};
+  int optimal = 0;
+  for (int i = 0; i < 300; ++i) {
+    const PlanResult r = planner.plan(i * cfg.ocp.step, x, 12.0);
+    optimal += r.source == PlanSource::kOptimal;
+    auto f = [&](const double* z, double* dz) {
+      model::singleTrackDerivative(cfg.vehicle, z, r.trajectory.front().u.data(), dz);
+    };
+    x = rk4Step<double, 5>(f, x, cfg.ocp.step);
+  }
+  EXPECT_EQ(optimal, 300);
+}
