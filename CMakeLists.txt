@@ -15,7 +15,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES coopdrive_common coopdrive_model coopdrive_planning
+  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_planning
 )
 
 # Our own targets build with warnings as errors (CONVENTIONS 10).
@@ -37,6 +37,14 @@ target_include_directories(coopdrive_model PUBLIC include)
 target_link_libraries(coopdrive_model PUBLIC coopdrive_common)
 target_compile_options(coopdrive_model PRIVATE ${COOPDRIVE_WARNINGS})
 
+find_path(PUGIXML_INCLUDE_DIR pugixml.hpp REQUIRED)
+find_library(PUGIXML_LIBRARY pugixml REQUIRED)
+add_library(coopdrive_map src/map/hd_map.cpp)
+target_include_directories(coopdrive_map PUBLIC include)
+target_include_directories(coopdrive_map SYSTEM PRIVATE ${PUGIXML_INCLUDE_DIR})
+target_link_libraries(coopdrive_map PUBLIC coopdrive_common ${PUGIXML_LIBRARY})
+target_compile_options(coopdrive_map PRIVATE ${COOPDRIVE_WARNINGS})
+
 add_library(coopdrive_planning
   src/planning/ocp_nlp.cpp
   src/planning/params.cpp
@@ -57,7 +65,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_planning planner_demo
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_planning planner_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -68,13 +76,14 @@ install(DIRECTORY config maps DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   set(COOPDRIVE_TEST_DEFS
     COOPDRIVE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
-    COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps")
-  foreach(t common/test_spline model/test_single_track planning/test_rk4
+    COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
+    COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  foreach(t map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
-    target_link_libraries(${name} coopdrive_planning gtest_main)
+    target_link_libraries(${name} coopdrive_planning coopdrive_map gtest_main)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
   endforeach()

@@ -1,0 +1,130 @@
+#pragma once
+
+// STL
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+// Eigen
+#include <Eigen/Core>
+
+#include "coopdrive/common/reference_path.hpp"
+
+namespace coopdrive {
+namespace map {
+
+/// A lane of a SUMO network (normal or internal junction lane).
+struct Lane {
+  std::string id;                       ///< SUMO lane id, e.g. "E1_0" or ":J1_0_0"
+  std::string edge;                     ///< its edge id
+  int index = 0;                        ///< 0 = rightmost
+  double speed = 0.0;                   ///< speed limit [m/s]
+  double length = 0.0;                  ///< [m]
+  double width = 0.0;                   ///< [m]
+  bool internal = false;                ///< inside a junction
+  std::vector<Eigen::Vector2d> shape;   ///< centre line [m], map frame
+};
+
+/// A connection between lanes, with its signal link (tl empty = none).
+struct Connection {
+  std::string from_edge, to_edge;
+  int from_lane = 0, to_lane = 0;
+  std::string via;        ///< first internal lane, empty if none
+  std::string tl;         ///< traffic light id, empty if unsignalised
+  int link_index = -1;    ///< index into the tlLogic state string
+  char dir = 's';         ///< s, l, r, t, L, R
+};
+
+/// A SUMO edge (function "internal" for junction edges).
+struct Edge {
+  std::string id;
+  std::string from, to;   ///< junction ids (empty for internal edges)
+  bool internal = false;
+  std::vector<std::string> lanes;  ///< lane ids by index
+};
+
+/// One phase of a signal program.
+struct SignalPhase {
+  double duration = 0.0;  ///< [s]
+  std::string state;      ///< one char per link index (G, g, y, r, ...)
+};
+
+/// A tlLogic of the network.
+struct SignalProgram {
+  std::string id;
+  std::string program_id;
+  double offset = 0.0;    ///< [s]
+  std::vector<SignalPhase> phases;
+};
+
+/// A stop line on a route: the end of the lane that enters a signalised link.
+struct StopLine {
+  double s = 0.0;          ///< arc length on the route [m]
+  std::string lane;        ///< the ingress lane
+  std::string tl;          ///< traffic light id
+  int link_index = -1;
+};
+
+/// The lanes a route drives, with their arc-length ranges on its path.
+struct RouteLane {
+  std::string lane;
+  double s_begin = 0.0, s_end = 0.0;  ///< [m]
+};
+
+/// A route through the network as the planner needs it.
+struct Route {
+  std::vector<std::string> edges;
+  std::shared_ptr<const common::ReferencePath> path;  ///< centre line, boundaries, limit by s
+  std::vector<RouteLane> lanes;                       ///< in driving order
+  std::vector<StopLine> stop_lines;                   ///< in driving order
+};
+
+/// The HD map derived from a SUMO .net.xml: lanes with shapes, widths, speed
+/// limits, neighbours, connections including internal junction lanes,
+/// stop lines and signal links (D3.3 3.1.1: the centre line from the map).
+class HdMap {
+ public:
+  /// Parses a SUMO network file.
+  /// @throws std::runtime_error naming the file if it cannot be read or is
+  ///         not a SUMO network; std::invalid_argument naming the element for
+  ///         a malformed lane.
+  static HdMap fromNetFile(const std::string& path);
+
+  bool hasLane(const std::string& id) const { return lanes_.count(id) > 0; }
+  bool hasEdge(const std::string& id) const { return edges_.count(id) > 0; }
+  /// @throws std::invalid_argument "unknown lane '<id>'".
+  const Lane& lane(const std::string& id) const;
+  /// @throws std::invalid_argument "unknown edge '<id>'".
+  const Edge& edge(const std::string& id) const;
+  const std::map<std::string, Lane>& lanes() const { return lanes_; }
+  const std::map<std::string, Edge>& edges() const { return edges_; }
+  const std::vector<Connection>& connections() const { return connections_; }
+  const std::map<std::string, SignalProgram>& signalPrograms() const { return programs_; }
+
+  /// The lane left (index + 1) / right (index - 1) of `id` on its edge, or null.
+  const Lane* leftNeighbour(const std::string& id) const;
+  const Lane* rightNeighbour(const std::string& id) const;
+  /// Connections leaving lane `lane_id` (its edge and index).
+  std::vector<const Connection*> connectionsFrom(const std::string& lane_id) const;
+
+  /// The reference path of a route: one centre line through the lanes of
+  /// `edges`, starting on lane `depart_lane` of the first edge, continuous
+  /// across junctions through their internal lanes, resampled every
+  /// `resolution` metres and smoothed by `smoothing_passes` [1 2 1] / 4
+  /// passes; boundaries are the driven lane's half widths and the limit its
+  /// speed, by s.
+  /// @throws std::invalid_argument naming the missing edge, the lane index, or
+  ///         the pair of edges that no connection joins.
+  Route route(const std::vector<std::string>& edges, int depart_lane, double resolution,
+              int smoothing_passes) const;
+
+ private:
+  std::map<std::string, Lane> lanes_;
+  std::map<std::string, Edge> edges_;
+  std::vector<Connection> connections_;
+  std::map<std::string, SignalProgram> programs_;
+};
+
+}  // namespace map
+}  // namespace coopdrive

@@ -1,0 +1,125 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "coopdrive/map/hd_map.hpp"
+
+using coopdrive::map::HdMap;
+
+namespace {
+const std::string kGrid = std::string(COOPDRIVE_TEST_DATA_DIR) + "/grid3x3.net.xml";
+const std::string kCurvy = std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road/curvy_road.net.xml";
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "<no throw>";
+}
+}  // namespace
+
+// grid3x3.net.xml: netgenerate --grid --grid.number 3 --grid.length 100
+// --default.lanenumber 2 --tls.guess true (SUMO 1.15).
+TEST(HdMap, ParsesLanesConnectionsAndSignals) {
+  const HdMap m = HdMap::fromNetFile(kGrid);
+  const auto& l = m.lane("A0A1_0");
+  EXPECT_EQ(l.edge, "A0A1");
+  EXPECT_EQ(l.index, 0);
+  EXPECT_NEAR(l.speed, 13.89, 1e-9);
+  EXPECT_DOUBLE_EQ(l.width, 3.2);  // SUMO's default: no width attribute in the file
+  EXPECT_FALSE(l.internal);
+  ASSERT_NE(m.leftNeighbour("A0A1_0"), nullptr);
+  EXPECT_EQ(m.leftNeighbour("A0A1_0")->id, "A0A1_1");
+  EXPECT_EQ(m.rightNeighbour("A0A1_0"), nullptr);
+  EXPECT_TRUE(m.lane(":A1_9_0").internal);
+  bool found = false;
+  for (const auto* c : m.connectionsFrom("A0A1_0"))
+    if (c->to_edge == "A1A2") {
+      found = true;
+      EXPECT_EQ(c->via, ":A1_9_0");
+      EXPECT_EQ(c->tl, "A1");
+      EXPECT_EQ(c->link_index, 9);
+      EXPECT_EQ(c->dir, 's');
+    }
+  EXPECT_TRUE(found);
+  ASSERT_EQ(m.signalPrograms().count("A1"), 1u);
+  const auto& prog = m.signalPrograms().at("A1");
+  ASSERT_FALSE(prog.phases.empty());
+  // A state character per link index of the junction (16 links at A1).
+  EXPECT_GT(prog.phases.front().state.size(), 9u);
+}
+
+TEST(HdMap, RouteThroughASignalisedJunctionIsContinuousWithAStopLine) {
+  const HdMap m = HdMap::fromNetFile(kGrid);
+  const auto r = m.route({"A0A1", "A1A2"}, 0, 2.0, 3);
+  // The path runs A0A1_0, the internal lane :A1_9_0, A1A2_0.
+  ASSERT_EQ(r.lanes.size(), 3u);
+  EXPECT_EQ(r.lanes[1].lane, ":A1_9_0");
+  const double expected = m.lane("A0A1_0").length + m.lane(":A1_9_0").length + m.lane("A1A2_0").length;
+  EXPECT_NEAR(r.path->length(), expected, 0.01 * expected);
+  // Continuous: consecutive knots no farther apart than the resolution.
+  const auto& knots = r.path->centreLine().knots();
+  for (std::size_t i = 1; i < knots.size(); ++i) EXPECT_LE(knots[i] - knots[i - 1], 2.0 + 1e-3);
+  // Straight on: heading constant (north) all along, the lane ends on the line.
+  for (double s = 1.0; s < r.path->length() - 1.0; s += 5.0)
+    EXPECT_NEAR(r.path->centreLine().heading(s), M_PI / 2, 0.02) << "s=" << s;
+  ASSERT_EQ(r.stop_lines.size(), 1u);
+  EXPECT_EQ(r.stop_lines[0].tl, "A1");
+  EXPECT_EQ(r.stop_lines[0].link_index, 9);
+  EXPECT_NEAR(r.stop_lines[0].s, m.lane("A0A1_0").length, 0.2);
+  // Boundaries are the lane's half width, the limit its speed.
+  EXPECT_NEAR(r.path->leftBoundary(10.0), 1.6, 1e-9);
+  EXPECT_NEAR(r.path->speedLimit(10.0), 13.89, 1e-9);
+}
+
+TEST(HdMap, RouteTurningRightFollowsTheInternalLaneCurve) {
+  const HdMap m = HdMap::fromNetFile(kGrid);
+  const auto r = m.route({"A0A1", "A1B1"}, 0, 1.0, 3);
+  const double s_mid = 0.5 * (r.lanes[1].s_begin + r.lanes[1].s_end);
+  EXPECT_LT(r.path->centreLine().curvature(s_mid), -0.02);  // a right turn: negative curvature
+  EXPECT_NEAR(r.path->centreLine().heading(r.path->length() - 1.0), 0.0, 0.05);  // east
+}
+
+TEST(HdMap, RouteErrorsNameTheCulprit) {
+  const HdMap m = HdMap::fromNetFile(kGrid);
+  EXPECT_NE(errorOf([&] { m.route({"A0A1", "nowhere"}, 0, 2.0, 3); }).find("'nowhere'"), std::string::npos);
+  EXPECT_NE(errorOf([&] { m.route({"A0A1", "B0A0"}, 0, 2.0, 3); }).find("no connection from edge 'A0A1' to 'B0A0'"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { m.route({"A0A1"}, 5, 2.0, 3); }).find("depart_lane 5"), std::string::npos);
+  EXPECT_NE(errorOf([&] { m.lane("X_0"); }).find("unknown lane 'X_0'"), std::string::npos);
+}
+
+TEST(HdMap, BadFilesFailWithTheirName) {
+  EXPECT_NE(errorOf([] { HdMap::fromNetFile("/nonexistent.net.xml"); }).find("/nonexistent.net.xml"),
+            std::string::npos);
+  const std::string notnet = ::testing::TempDir() + "notnet.xml";
+  std::ofstream(notnet) << "<routes/>";
+  EXPECT_NE(errorOf([&] { HdMap::fromNetFile(notnet); }).find("not a SUMO network"), std::string::npos);
+  const std::string bad = ::testing::TempDir() + "badshape.net.xml";
+  std::ofstream(bad) << "<net><edge id=\"e\"><lane id=\"e_0\" index=\"0\" speed=\"10\" length=\"5\" "
+                        "shape=\"0,0 x,1\"/></edge></net>";
+  EXPECT_NE(errorOf([&] { HdMap::fromNetFile(bad); }).find("e_0"), std::string::npos);
+}
+
+TEST(HdMap, CurvyRoadRouteHasItsCurves) {
+  const HdMap m = HdMap::fromNetFile(kCurvy);
+  const auto r = m.route({"E0", "E1", "E2"}, 0, 2.0, 3);
+  // Built from 150 + 314.2 + 100 + 125.7 + 100 + 83.8 + 200 = 1073.6 m of centre
+  // line; the right lane (offset 1.6 m right) is shorter in the left curves.
+  EXPECT_GT(r.path->length(), 1000.0);
+  double kmax = 0.0, kmin = 0.0;
+  for (double s = 0.0; s < r.path->length(); s += 1.0) {
+    kmax = std::max(kmax, r.path->centreLine().curvature(s));
+    kmin = std::min(kmin, r.path->centreLine().curvature(s));
+  }
+  // The right lane lies 1.6 m right of the road's axis: in the R = 40 m left
+  // curve it runs on R = 41.6 m (kappa = 0.024), in the R = 80 m right curve
+  // on R = 78.4 m (kappa = -0.0128).
+  EXPECT_NEAR(kmax, 1.0 / 41.6, 0.004);
+  EXPECT_NEAR(kmin, -1.0 / 78.4, 0.002);
+  EXPECT_NEAR(r.path->speedLimit(500.0), 13.89, 1e-9);
+}
