@@ -15,7 +15,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_planning
+  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_planning
 )
 
 # Our own targets build with warnings as errors (CONVENTIONS 10).
@@ -45,6 +45,12 @@ target_include_directories(coopdrive_map SYSTEM PRIVATE ${PUGIXML_INCLUDE_DIR})
 target_link_libraries(coopdrive_map PUBLIC coopdrive_common ${PUGIXML_LIBRARY})
 target_compile_options(coopdrive_map PRIVATE ${COOPDRIVE_WARNINGS})
 
+find_package(SUNDIALS REQUIRED)
+add_library(coopdrive_sim src/sim/vehicle_plant.cpp)
+target_include_directories(coopdrive_sim PUBLIC include)
+target_link_libraries(coopdrive_sim PUBLIC coopdrive_common PRIVATE SUNDIALS::arkode SUNDIALS::nvecserial)
+target_compile_options(coopdrive_sim PRIVATE ${COOPDRIVE_WARNINGS})
+
 add_library(coopdrive_planning
   src/planning/ocp_nlp.cpp
   src/planning/params.cpp
@@ -65,7 +71,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_planning planner_demo
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_planning planner_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -78,12 +84,12 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
-  foreach(t map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
+  foreach(t sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
-    target_link_libraries(${name} coopdrive_planning coopdrive_map gtest_main)
+    target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim gtest_main)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
   endforeach()
