@@ -15,7 +15,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_planning
+  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_planning
 )
 
 # Our own targets build with warnings as errors (CONVENTIONS 10).
@@ -51,6 +51,11 @@ target_include_directories(coopdrive_sim PUBLIC include)
 target_link_libraries(coopdrive_sim PUBLIC coopdrive_common PRIVATE SUNDIALS::arkode SUNDIALS::nvecserial)
 target_compile_options(coopdrive_sim PRIVATE ${COOPDRIVE_WARNINGS})
 
+add_library(coopdrive_control src/control/trajectory_tracker.cpp)
+target_include_directories(coopdrive_control PUBLIC include)
+target_link_libraries(coopdrive_control PUBLIC coopdrive_common)
+target_compile_options(coopdrive_control PRIVATE ${COOPDRIVE_WARNINGS})
+
 add_library(coopdrive_planning
   src/planning/ocp_nlp.cpp
   src/planning/params.cpp
@@ -71,7 +76,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_planning planner_demo
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_planning planner_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -84,12 +89,12 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
-  foreach(t sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
+  foreach(t control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
-    target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim gtest_main)
+    target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim coopdrive_control gtest_main)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
   endforeach()

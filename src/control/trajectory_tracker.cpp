@@ -1,0 +1,99 @@
+#include "coopdrive/control/trajectory_tracker.hpp"
+
+// STL
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "coopdrive/common/yaml.hpp"
+
+namespace coopdrive {
+namespace control {
+
+namespace {
+void check(bool ok, const char* field, const char* what, double v) {
+  if (!ok)
+    throw std::invalid_argument(std::string("[TrackerParams::validate] ") + field + " " + what + ", got " +
+                                std::to_string(v));
+}
+}  // namespace
+
+void TrackerParams::validate() const {
+  check(lateral_gain >= 0.0 && std::isfinite(lateral_gain), "lateral_gain", "must be >= 0", lateral_gain);
+  check(heading_gain >= 0.0 && std::isfinite(heading_gain), "heading_gain", "must be >= 0", heading_gain);
+  check(speed_gain >= 0.0 && std::isfinite(speed_gain), "speed_gain", "must be >= 0", speed_gain);
+  check(feedforward_preview >= 0.0 && std::isfinite(feedforward_preview), "feedforward_preview", "must be >= 0",
+        feedforward_preview);
+  check(max_steering > 0.0 && std::isfinite(max_steering), "max_steering", "must be > 0", max_steering);
+  check(min_force < 0.0 && std::isfinite(min_force), "min_force", "must be < 0", min_force);
+  check(max_force > 0.0 && std::isfinite(max_force), "max_force", "must be > 0", max_force);
+  check(mass > 0.0 && std::isfinite(mass), "mass", "must be > 0", mass);
+}
+
+TrackerParams loadTrackerParams(const std::string& path) {
+  using common::requireValue;
+  const YAML::Node n = common::requireNode(common::loadYamlFile(path), "controller", path);
+  const std::string ctx = path + ":controller";
+  TrackerParams p;
+  p.lateral_gain = requireValue<double>(n, "lateral_gain", ctx);
+  p.heading_gain = requireValue<double>(n, "heading_gain", ctx);
+  p.speed_gain = requireValue<double>(n, "speed_gain", ctx);
+  p.feedforward_preview = requireValue<double>(n, "feedforward_preview", ctx);
+  p.max_steering = requireValue<double>(n, "max_steering", ctx);
+  p.min_force = requireValue<double>(n, "min_force", ctx);
+  p.max_force = requireValue<double>(n, "max_force", ctx);
+  p.mass = requireValue<double>(n, "mass", ctx);
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  return p;
+}
+
+TrajectoryTracker::TrajectoryTracker(const TrackerParams& params) : p_(params) { p_.validate(); }
+
+Command TrajectoryTracker::compute(const std::vector<ReferencePoint>& tr, double t, const TrackedState& st) const {
+  if (tr.size() < 2) throw std::invalid_argument("[TrajectoryTracker::compute] trajectory needs >= 2 points");
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    const ReferencePoint& p = tr[i];
+    if (!std::isfinite(p.t) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.psi) ||
+        !std::isfinite(p.v) || !std::isfinite(p.steering) || !std::isfinite(p.force))
+      throw std::invalid_argument("[TrajectoryTracker::compute] non-finite trajectory point " + std::to_string(i));
+    if (i > 0 && !(p.t > tr[i - 1].t))
+      throw std::invalid_argument("[TrajectoryTracker::compute] trajectory times must increase");
+  }
+  if (!std::isfinite(t) || !std::isfinite(st.x) || !std::isfinite(st.y) || !std::isfinite(st.psi) ||
+      !std::isfinite(st.v))
+    throw std::invalid_argument("[TrajectoryTracker::compute] non-finite time or state");
+
+  // The reference state interpolated at t (clamped to the trajectory).
+  const double tc = std::clamp(t, tr.front().t, tr.back().t);
+  std::size_t i = static_cast<std::size_t>(
+      std::upper_bound(tr.begin(), tr.end(), tc, [](double v, const ReferencePoint& p) { return v < p.t; }) -
+      tr.begin());
+  i = std::clamp<std::size_t>(i, 1, tr.size() - 1);
+  const ReferencePoint& a = tr[i - 1];
+  const ReferencePoint& b = tr[i];
+  const double w = (tc - a.t) / (b.t - a.t);
+  const double xr = a.x + w * (b.x - a.x), yr = a.y + w * (b.y - a.y), vr = a.v + w * (b.v - a.v);
+  const double psir = a.psi + w * std::remainder(b.psi - a.psi, 2.0 * M_PI);
+  // Feedforward: the planned inputs (zero-order hold), taken ahead by the preview.
+  const double tf = std::clamp(t + p_.feedforward_preview, tr.front().t, tr.back().t);
+  std::size_t j = static_cast<std::size_t>(
+      std::upper_bound(tr.begin(), tr.end(), tf, [](double v, const ReferencePoint& p) { return v < p.t; }) -
+      tr.begin());
+  j = std::clamp<std::size_t>(j, 1, tr.size()) - 1;
+
+  Command c;
+  c.lateral_error = -std::sin(psir) * (st.x - xr) + std::cos(psir) * (st.y - yr);
+  c.heading_error = std::remainder(st.psi - psir, 2.0 * M_PI);
+  c.speed_error = vr - st.v;
+  c.steering = std::clamp(tr[j].steering - p_.lateral_gain * c.lateral_error - p_.heading_gain * c.heading_error,
+                          -p_.max_steering, p_.max_steering);
+  c.force = std::clamp(tr[j].force + p_.mass * p_.speed_gain * c.speed_error, p_.min_force, p_.max_force);
+  return c;
+}
+
+}  // namespace control
+}  // namespace coopdrive
