@@ -7,14 +7,21 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs rosgraph_msgs tf2_ros message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
+add_message_files(DIRECTORY msg FILES
+  VehicleState.msg Object.msg ObjectList.msg TrajectoryPoint.msg Trajectory.msg
+  ActuatorCommand.msg OcpRequest.msg SignalState.msg)
+generate_messages(DEPENDENCIES std_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
+  CATKIN_DEPENDS message_runtime roscpp std_msgs
   LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_planning
 )
 
@@ -39,7 +46,7 @@ target_compile_options(coopdrive_model PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_path(PUGIXML_INCLUDE_DIR pugixml.hpp REQUIRED)
 find_library(PUGIXML_LIBRARY pugixml REQUIRED)
-add_library(coopdrive_map src/map/hd_map.cpp)
+add_library(coopdrive_map src/map/hd_map.cpp src/map/scenario.cpp)
 target_include_directories(coopdrive_map PUBLIC include)
 target_include_directories(coopdrive_map SYSTEM PRIVATE ${PUGIXML_INCLUDE_DIR})
 target_link_libraries(coopdrive_map PUBLIC coopdrive_common ${PUGIXML_LIBRARY})

@@ -14,9 +14,19 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>tf2_ros</depend>
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
   <build_depend>eigen</build_depend>
   <build_depend>yaml-cpp</build_depend>
   <build_depend>coinor-libipopt-dev</build_depend>
 
   <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
 </package>

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -122,4 +123,42 @@ TEST(HdMap, CurvyRoadRouteHasItsCurves) {
   EXPECT_NEAR(kmax, 1.0 / 41.6, 0.004);
   EXPECT_NEAR(kmin, -1.0 / 78.4, 0.002);
   EXPECT_NEAR(r.path->speedLimit(500.0), 13.89, 1e-9);
+}
+
+#include "coopdrive/map/scenario.hpp"
+
+TEST(Scenario, LoadsTheShippedCurvyRoad) {
+  const auto sc = coopdrive::map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
+  EXPECT_EQ(sc.name, "curvy_road");
+  EXPECT_DOUBLE_EQ(sc.step_length, 0.1);
+  ASSERT_EQ(sc.avs.size(), 1u);
+  EXPECT_EQ(sc.avs[0].route, (std::vector<std::string>{"E0", "E1", "E2"}));
+  const HdMap m = HdMap::fromNetFile(sc.net_file);
+  EXPECT_NO_THROW(m.route(sc.avs[0].route, sc.avs[0].depart_lane, 2.0, 3));
+}
+
+TEST(Scenario, BadScenariosNameFileAndKey) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "bad_scenario";
+  fs::create_directories(dir);
+  const std::string src = std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road/";
+  for (const char* f : {"curvy_road.sumocfg", "curvy_road.net.xml", "curvy_road.rou.xml"})
+    fs::copy_file(src + f, dir / f, fs::copy_options::overwrite_existing);
+  auto write = [&](const std::string& yaml) { std::ofstream(dir / "scenario.yaml") << yaml; };
+  const std::string good =
+      "name: x\nsumo_config: curvy_road.sumocfg\nstep_length: 0.1\nseed: 1\nduration: 10\n"
+      "avs:\n  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, depart_speed: 10, arrival_pos: -1}\n";
+  write(good);
+  EXPECT_NO_THROW(coopdrive::map::loadScenario(dir.string()));
+  write("name: x\nsumo_config: curvy_road.sumocfg\nseed: 1\nduration: 10\navs: []\n");
+  EXPECT_NE(errorOf([&] { coopdrive::map::loadScenario(dir.string()); }).find("step_length"), std::string::npos);
+  write("name: x\nsumo_config: missing.sumocfg\nstep_length: 0.1\nseed: 1\nduration: 10\navs: []\n");
+  EXPECT_NE(errorOf([&] { coopdrive::map::loadScenario(dir.string()); }).find("missing.sumocfg"), std::string::npos);
+  write(good.substr(0, good.find("depart_speed")) + "arrival_pos: -1}\n");
+  const std::string msg = errorOf([&] { coopdrive::map::loadScenario(dir.string()); });
+  EXPECT_NE(msg.find("avs[0].depart_speed"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("scenario.yaml"), std::string::npos) << msg;
+  // A route edge the network does not have is named when the route is built.
+  const HdMap m = HdMap::fromNetFile((dir / "curvy_road.net.xml").string());
+  EXPECT_NE(errorOf([&] { m.route({"E0", "E7"}, 0, 2.0, 3); }).find("'E7'"), std::string::npos);
 }

@@ -1,0 +1,12 @@
+# A surrounding road user, map frame and relative to the ego route.
+string id
+float64 x                # [m]
+float64 y                # [m]
+float64 yaw              # [rad]
+float64 speed            # [m/s]
+float64 accel            # [m/s^2]
+float64 length           # [m]
+float64 width            # [m]
+string lane_id           # SUMO lane
+float64 s                # [m] arc length of its projection on the ego route
+float64 d                # [m] lateral offset from the ego route's centre line (left > 0)

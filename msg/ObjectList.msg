@@ -1,0 +1,2 @@
+Header header
+coopdrive/Object[] objects

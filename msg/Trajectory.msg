@@ -1,0 +1,8 @@
+# A planned trajectory with how it was obtained.
+Header header                    # stamp: the planning time
+coopdrive/TrajectoryPoint[] points
+string source                    # optimal | shifted_previous | braking
+string solver_status             # Ipopt's status in words
+int32 iterations
+float64 solve_time_ms            # [ms] wall time
+float64 objective
