@@ -1,0 +1,156 @@
+#include "coopdrive/sumo/sumo_session.hpp"
+
+// STL
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+// SUMO
+#include <libsumo/libtraci.h>
+
+namespace coopdrive {
+namespace sumo {
+
+namespace {
+
+// SUMO angle: degrees, 0 = north, clockwise. ENU yaw: radians, 0 = east, counter-clockwise.
+double sumoAngle(double yaw) { return 90.0 - yaw * 180.0 / M_PI; }
+double enuYaw(double angle_deg) { return std::remainder((90.0 - angle_deg) * M_PI / 180.0, 2.0 * M_PI); }
+
+template <class F>
+auto traci(const char* what, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const libsumo::TraCIException& e) {
+    throw std::runtime_error(std::string("[SumoSession] ") + what + ": " + e.what());
+  } catch (const libsumo::FatalTraCIError& e) {
+    throw std::runtime_error(std::string("[SumoSession] ") + what + ": SUMO connection lost: " + e.what());
+  }
+}
+
+}  // namespace
+
+void SessionParams::validate() const {
+  if (binary.empty()) throw std::invalid_argument("[SessionParams::validate] binary must not be empty");
+  if (config_file.empty()) throw std::invalid_argument("[SessionParams::validate] config_file must not be empty");
+  if (!(step_length > 0.0)) throw std::invalid_argument("[SessionParams::validate] step_length must be > 0");
+}
+
+SumoSession::SumoSession(const SessionParams& params) : p_(params) {
+  p_.validate();
+  std::vector<std::string> cmd = {p_.binary, "-c", p_.config_file, "--step-length", std::to_string(p_.step_length),
+                                  "--seed", std::to_string(p_.seed), "--no-step-log", "true",
+                                  "--collision.action", "warn", "--collision.check-junctions", "true"};
+  cmd.insert(cmd.end(), p_.extra_args.begin(), p_.extra_args.end());
+  // A SUMO that quits on a bad file leaves libtraci retrying its connection:
+  // check what can be checked first, and keep the retries short.
+  if (!std::ifstream(p_.config_file))
+    throw std::runtime_error("[SumoSession] cannot read SUMO config '" + p_.config_file + "'");
+  constexpr int kRetries = 20;  // [s] one connection attempt per second while SUMO starts
+  traci("start", [&] { return libtraci::Simulation::start(cmd, -1, kRetries); });
+  open_ = true;
+}
+
+SumoSession::~SumoSession() {
+  if (!open_) return;
+  try {
+    libtraci::Simulation::close();
+  } catch (...) {  // closing a dead connection: nothing left to do
+  }
+}
+
+void SumoSession::addEgo(const EgoSpec& ego) {
+  traci("addEgo", [&] {
+    const std::string route = "coopdrive_route_" + ego.id, type = "coopdrive_type_" + ego.id;
+    libtraci::Route::add(route, ego.route);
+    libtraci::VehicleType::copy("DEFAULT_VEHTYPE", type);
+    libtraci::VehicleType::setLength(type, ego.length);
+    libtraci::VehicleType::setWidth(type, ego.width);
+    libtraci::VehicleType::setColor(type, libsumo::TraCIColor(255, 0, 0, 255));
+    libtraci::Vehicle::add(ego.id, route, type, "now", std::to_string(ego.depart_lane),
+                           std::to_string(ego.depart_pos), std::to_string(ego.depart_speed));
+    libtraci::Vehicle::setSpeedMode(ego.id, 0);
+    libtraci::Vehicle::setLaneChangeMode(ego.id, 0);
+    return 0;
+  });
+  egos_.push_back(ego);
+}
+
+void SumoSession::moveEgo(const std::string& id, double x, double y, double yaw, double speed) {
+  const auto it = std::find_if(egos_.begin(), egos_.end(), [&](const EgoSpec& e) { return e.id == id; });
+  if (it == egos_.end()) throw std::invalid_argument("[SumoSession::moveEgo] unknown ego '" + id + "'");
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw) || !std::isfinite(speed))
+    throw std::invalid_argument("[SumoSession::moveEgo] non-finite state for '" + id + "'");
+  // SUMO places a vehicle by its front bumper.
+  const double fx = x + 0.5 * it->length * std::cos(yaw), fy = y + 0.5 * it->length * std::sin(yaw);
+  traci("moveEgo", [&] {
+    libtraci::Vehicle::moveToXY(id, "", -1, fx, fy, sumoAngle(yaw), 2);
+    libtraci::Vehicle::setSpeed(id, std::max(0.0, speed));
+    return 0;
+  });
+}
+
+void SumoSession::step() {
+  traci("step", [&] {
+    libtraci::Simulation::step();
+    return 0;
+  });
+}
+
+double SumoSession::time() const {
+  return traci("time", [&] { return libtraci::Simulation::getTime(); });
+}
+
+bool SumoSession::hasVehicle(const std::string& id) const {
+  return traci("hasVehicle", [&] {
+    const auto ids = libtraci::Vehicle::getIDList();
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
+  });
+}
+
+std::vector<VehicleInfo> SumoSession::vehiclesNear(double x, double y, double range,
+                                                   const std::vector<std::string>& exclude) const {
+  return traci("vehiclesNear", [&] {
+    std::vector<VehicleInfo> out;
+    for (const std::string& id : libtraci::Vehicle::getIDList()) {
+      if (std::find(exclude.begin(), exclude.end(), id) != exclude.end()) continue;
+      const libsumo::TraCIPosition p = libtraci::Vehicle::getPosition(id);
+      VehicleInfo v;
+      v.id = id;
+      v.yaw = enuYaw(libtraci::Vehicle::getAngle(id));
+      v.length = libtraci::Vehicle::getLength(id);
+      v.width = libtraci::Vehicle::getWidth(id);
+      v.x = p.x - 0.5 * v.length * std::cos(v.yaw);
+      v.y = p.y - 0.5 * v.length * std::sin(v.yaw);
+      if (std::hypot(v.x - x, v.y - y) > range) continue;
+      v.speed = libtraci::Vehicle::getSpeed(id);
+      v.accel = libtraci::Vehicle::getAcceleration(id);
+      v.lane_id = libtraci::Vehicle::getLaneID(id);
+      out.push_back(std::move(v));
+    }
+    std::sort(out.begin(), out.end(), [](const VehicleInfo& a, const VehicleInfo& b) { return a.id < b.id; });
+    return out;
+  });
+}
+
+std::vector<SignalInfo> SumoSession::signals() const {
+  return traci("signals", [&] {
+    std::vector<SignalInfo> out;
+    for (const std::string& id : libtraci::TrafficLight::getIDList())
+      out.push_back({id, libtraci::TrafficLight::getRedYellowGreenState(id), libtraci::TrafficLight::getPhase(id),
+                     libtraci::TrafficLight::getNextSwitch(id)});
+    return out;
+  });
+}
+
+std::vector<std::string> SumoSession::collisions() const {
+  return traci("collisions", [&] { return libtraci::Simulation::getCollidingVehiclesIDList(); });
+}
+
+int SumoSession::expectedVehicles() const {
+  return traci("expectedVehicles", [&] { return libtraci::Simulation::getMinExpectedNumber(); });
+}
+
+}  // namespace sumo
+}  // namespace coopdrive
