@@ -1,0 +1,11 @@
+# Tactical decision (D3.3 3.1.3): speed candidates.
+speed:
+  max_lateral_accel: 2.0     # [m/s^2] lateral comfort (3.1.3.2)
+  curvature_lookahead: 80.0  # [m] curvature ahead that limits the speed
+  curvature_step: 2.0        # [m] sampling of the look-ahead
+  comfort_decel: 1.0         # [m/s^2] a curve at distance d allows sqrt(v_c^2 + 2 a d)
+  time_headway: 1.8          # [s] to the vehicle ahead (kept >= 1.0 s, the test's floor)
+  standstill_gap: 4.0        # [m]
+  headway_gain: 0.3          # [1/s] speed per metre of gap error
+  lane_half_width: 1.6       # [m] |d| within which a vehicle is in the ego lane
+  front_range: 150.0         # [m] vehicles farther ahead are ignored

@@ -1,0 +1,99 @@
+#include "coopdrive/tactical/speed_decision.hpp"
+
+// STL
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "coopdrive/common/yaml.hpp"
+
+namespace coopdrive {
+namespace tactical {
+
+namespace {
+void check(bool ok, const char* f, const char* what, double v) {
+  if (!ok) throw std::invalid_argument(std::string("[SpeedParams::validate] ") + f + " " + what + ", got " + std::to_string(v));
+}
+}  // namespace
+
+void SpeedParams::validate() const {
+  check(max_lateral_accel > 0.0, "max_lateral_accel", "must be > 0", max_lateral_accel);
+  check(curvature_lookahead >= 0.0, "curvature_lookahead", "must be >= 0", curvature_lookahead);
+  check(curvature_step > 0.0, "curvature_step", "must be > 0", curvature_step);
+  check(comfort_decel > 0.0, "comfort_decel", "must be > 0", comfort_decel);
+  check(time_headway > 0.0, "time_headway", "must be > 0", time_headway);
+  check(standstill_gap >= 0.0, "standstill_gap", "must be >= 0", standstill_gap);
+  check(headway_gain > 0.0, "headway_gain", "must be > 0", headway_gain);
+  check(lane_half_width > 0.0, "lane_half_width", "must be > 0", lane_half_width);
+  check(front_range > 0.0, "front_range", "must be > 0", front_range);
+}
+
+SpeedParams loadSpeedParams(const std::string& path) {
+  using common::requireValue;
+  const YAML::Node n = common::requireNode(common::loadYamlFile(path), "speed", path);
+  const std::string c = path + ":speed";
+  SpeedParams p;
+  p.max_lateral_accel = requireValue<double>(n, "max_lateral_accel", c);
+  p.curvature_lookahead = requireValue<double>(n, "curvature_lookahead", c);
+  p.curvature_step = requireValue<double>(n, "curvature_step", c);
+  p.comfort_decel = requireValue<double>(n, "comfort_decel", c);
+  p.time_headway = requireValue<double>(n, "time_headway", c);
+  p.standstill_gap = requireValue<double>(n, "standstill_gap", c);
+  p.headway_gain = requireValue<double>(n, "headway_gain", c);
+  p.lane_half_width = requireValue<double>(n, "lane_half_width", c);
+  p.front_range = requireValue<double>(n, "front_range", c);
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  return p;
+}
+
+SpeedDecider::SpeedDecider(const SpeedParams& params) : p_(params) { p_.validate(); }
+
+SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego_s, double ego_speed,
+                                   double ego_length, const std::vector<RouteObject>& objects) const {
+  SpeedDecision d;
+  d.speed_limit = path.speedLimit(ego_s);
+  // Lateral comfort (3.1.3.2): v^2 |kappa| <= a_lat at every point ahead,
+  // reachable from here with the comfortable deceleration.
+  d.comfort_speed = d.speed_limit;
+  for (double ds = 0.0; ds <= p_.curvature_lookahead; ds += p_.curvature_step) {
+    const double s = std::min(ego_s + ds, path.length());
+    const double k = std::abs(path.centreLine().curvature(s));
+    if (k < 1e-6) continue;
+    const double v_curve = std::sqrt(p_.max_lateral_accel / k);
+    d.comfort_speed = std::min(d.comfort_speed, std::sqrt(v_curve * v_curve + 2.0 * p_.comfort_decel * ds));
+  }
+  // Front vehicle in the ego lane: keep the time headway (gap = s0 + T v).
+  double best_gap = p_.front_range;
+  const RouteObject* front = nullptr;
+  for (const RouteObject& o : objects) {
+    if (std::abs(o.d) > p_.lane_half_width) continue;
+    const double gap = (o.s - 0.5 * o.length) - (ego_s + 0.5 * ego_length);
+    if (gap < -0.5 * (o.length + ego_length) || gap > best_gap) continue;  // behind us, or too far
+    best_gap = gap;
+    front = &o;
+  }
+  if (front != nullptr) {
+    d.front_id = front->id;
+    d.front_gap = best_gap;
+    const double desired_gap = p_.standstill_gap + p_.time_headway * ego_speed;
+    d.headway_speed = std::max(0.0, front->speed + p_.headway_gain * (best_gap - desired_gap));
+  }
+  d.desired_speed = d.speed_limit;
+  d.source = "speed_limit";
+  if (d.comfort_speed < d.desired_speed) {
+    d.desired_speed = d.comfort_speed;
+    d.source = "lateral_comfort";
+  }
+  if (front != nullptr && d.headway_speed < d.desired_speed) {
+    d.desired_speed = d.headway_speed;
+    d.source = "headway";
+  }
+  return d;
+}
+
+}  // namespace tactical
+}  // namespace coopdrive

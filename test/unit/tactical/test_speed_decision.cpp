@@ -1,0 +1,58 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coopdrive/tactical/speed_decision.hpp"
+#include "../test_support.hpp"
+
+using namespace coopdrive;
+using namespace coopdrive::tactical;
+
+namespace {
+SpeedParams params() { return loadSpeedParams(std::string(COOPDRIVE_CONFIG_DIR) + "/tactical.yaml"); }
+}  // namespace
+
+TEST(SpeedDecider, OnAStraightFreeRoadTheLimitWins) {
+  const SpeedDecider dec(params());
+  const SpeedDecision d = dec.decide(*test::road("straight"), 100.0, 12.0, 4.6, {});
+  EXPECT_EQ(d.source, "speed_limit");
+  EXPECT_DOUBLE_EQ(d.desired_speed, 13.89);
+  EXPECT_TRUE(d.front_id.empty());
+}
+
+TEST(SpeedDecider, InACurveTheLateralComfortSpeedWins) {
+  const SpeedDecider dec(params());
+  // In the R = 50 m arc: v = sqrt(a_lat R) = sqrt(2 * 50) = 10 m/s.
+  const SpeedDecision d = dec.decide(*test::road("curve_r50"), 100.0, 10.0, 4.6, {});
+  EXPECT_EQ(d.source, "lateral_comfort");
+  EXPECT_NEAR(d.desired_speed, 10.0, 0.15);
+  // 40 m before the arc: sqrt(10^2 + 2 * 1.0 * 40) = 13.4 m/s.
+  const SpeedDecision e = dec.decide(*test::road("curve_r50"), 20.0, 10.0, 4.6, {});
+  EXPECT_NEAR(e.comfort_speed, std::sqrt(100.0 + 80.0), 0.3);
+}
+
+TEST(SpeedDecider, BehindASlowerVehicleTheHeadwaySpeedWins) {
+  const SpeedParams p = params();
+  const SpeedDecider dec(p);
+  // Ego at s = 100 (4.6 m long) at 10 m/s; a car at s = 130 (4.4 m long) at 8 m/s in the
+  // lane: gap = (130 - 2.2) - (100 + 2.3) = 25.5 m, desired gap = 4 + 1.8 * 10 = 22 m,
+  // v = 8 + 0.3 * (25.5 - 22) = 9.05 m/s.
+  const std::vector<RouteObject> objs = {{"slow", 130.0, 0.2, 8.0, 4.4}, {"left", 110.0, 3.5, 5.0, 4.4},
+                                         {"behind", 80.0, 0.0, 20.0, 4.4}};
+  const SpeedDecision d = dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs);
+  EXPECT_EQ(d.source, "headway");
+  EXPECT_EQ(d.front_id, "slow");
+  EXPECT_NEAR(d.front_gap, 25.5, 1e-9);
+  EXPECT_NEAR(d.desired_speed, 8.0 + p.headway_gain * (25.5 - 22.0), 1e-9);
+}
+
+TEST(SpeedDecider, ValidateNamesTheField) {
+  SpeedParams p = params();
+  p.time_headway = 0.0;
+  try {
+    p.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("time_headway"), std::string::npos);
+  }
+}
