@@ -64,7 +64,7 @@ target_link_libraries(coopdrive_control PUBLIC coopdrive_common)
 target_compile_options(coopdrive_control PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_library(TRACICPP_LIBRARY tracicpp REQUIRED)
-add_library(coopdrive_sumo src/sumo/sumo_session.cpp)
+add_library(coopdrive_sumo src/sumo/sumo_session.cpp src/sumo/kpi.cpp)
 target_include_directories(coopdrive_sumo PUBLIC include)
 target_link_libraries(coopdrive_sumo PRIVATE ${TRACICPP_LIBRARY})
 target_compile_options(coopdrive_sumo PRIVATE ${COOPDRIVE_WARNINGS})

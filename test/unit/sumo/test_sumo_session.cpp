@@ -64,3 +64,33 @@ TEST(SumoSession, AMissingConfigFailsClearly) {
   p.step_length = 0.1;
   EXPECT_THROW(sumo::SumoSession s(p), std::runtime_error);
 }
+
+#include "coopdrive/sumo/kpi.hpp"
+
+TEST(KpiRecorder, CountsStopsHeadwayAndWorstCase) {
+  sumo::KpiRecorder k("unit");
+  k.addVehicle("a");
+  k.addVehicle("b");
+  // a: 10 m/s, 15 m behind a car at 8 m/s: headway 1.5 s, TTC 15 / 2 = 7.5 s; then stops once.
+  k.sample("a", {0.0, 10.0, 13.89, 0.0, 0.0, 0.1, 15.0, 8.0});
+  k.sample("a", {0.1, 5.0, 13.89, -2.0, 0.0, -0.1, -1.0, 0.0});
+  k.sample("a", {0.2, 0.0, 13.89, -3.0, 0.0, 0.1, -1.0, 0.0});
+  k.sample("a", {0.3, 0.0, 13.89, 0.0, 0.0, 0.1, -1.0, 0.0});
+  k.sample("b", {0.0, 15.0, 13.89, 1.0, 2.2, 0.3, -1.0, 0.0});
+  k.solve("a", 3.0, false);
+  k.solve("b", 9.0, true);
+  const std::string j = k.json();
+  EXPECT_NE(j.find("\"stops\": 1"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"min_time_headway_s\": 1.5"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"min_ttc_s\": 7.5"), std::string::npos) << j;
+  // Jerk of a: |(-3) - (-2)| / 0.1 = 30 m/s^3 at most... |-2 - 0| / 0.1 = 20, |-3 + 2| / 0.1 = 10, |0 + 3| / 0.1 = 30.
+  EXPECT_NE(j.find("\"max_abs_jerk\": 30"), std::string::npos) << j;
+  // Worst case: b's lateral acceleration, b's speed 1.11 m/s over the limit, b's deviation 0.3 m.
+  EXPECT_NE(j.find("\"max_abs_lat_accel\": 2.2"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"deadline_misses\": 1"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"rms_lateral_deviation_m\": 0.3"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"ok\": true"), std::string::npos);
+  k.fail("sumo died");
+  EXPECT_NE(k.json().find("\"ok\": false, \"error\": \"sumo died\""), std::string::npos);
+  EXPECT_THROW(k.sample("c", {}), std::invalid_argument);
+}

@@ -1,0 +1,61 @@
+#pragma once
+
+// STL
+#include <map>
+#include <string>
+#include <vector>
+
+namespace coopdrive {
+namespace sumo {
+
+/// One step of one automated vehicle, as the run sees it.
+struct KpiSample {
+  double t = 0.0;                 ///< [s]
+  double speed = 0.0;             ///< [m/s]
+  double speed_limit = 0.0;       ///< [m/s] at its position
+  double long_accel = 0.0;        ///< [m/s^2]
+  double lat_accel = 0.0;         ///< [m/s^2]
+  double lateral_deviation = 0.0; ///< from the route's centre line [m]
+  double front_gap = -1.0;        ///< bumper-to-bumper gap to the vehicle ahead in lane [m], < 0 = none
+  double front_speed = 0.0;       ///< [m/s]
+};
+
+/// Accumulates the KPIs of DESIGN section 3 and writes kpi.json.
+class KpiRecorder {
+ public:
+  explicit KpiRecorder(std::string scenario) : scenario_(std::move(scenario)) {}
+  void addVehicle(const std::string& av);
+  void sample(const std::string& av, const KpiSample& s);
+  void solve(const std::string& av, double solve_time_ms, bool deadline_missed);
+  void collision(const std::string& av, double t, const std::string& other);
+  void redLightViolation(const std::string& av);
+  void arrived(const std::string& av, double t);
+  void fail(const std::string& why) { ok_ = false; error_ = why; }
+  void setRealTimeFactor(double rtf) { real_time_factor_ = rtf; }
+  /// JSON text: worst case over the AVs at the top level, each AV's own under per_av.
+  std::string json() const;
+  /// Writes json() to `path`. @throws std::runtime_error if it cannot.
+  void write(const std::string& path) const;
+
+ private:
+  struct Av {
+    int collisions = 0, red_light = 0, stops = 0, deadline_misses = 0, samples = 0;
+    double min_ttc = 1e9, min_headway = 1e9, max_long = 0.0, max_lat = 0.0, max_jerk = 0.0;
+    double sum_dev2 = 0.0, max_over_limit = -1e9, travel_time = -1.0, last_t = 0.0;
+    double last_accel = 0.0, first_t = -1.0;
+    bool moving = false, has_last = false;
+    std::vector<double> solve_ms;
+    std::vector<std::string> collision_log;
+  };
+  std::string avJson(const Av& a) const;
+  Av& av(const std::string& id);
+
+  std::string scenario_;
+  std::map<std::string, Av> avs_;
+  bool ok_ = true;
+  std::string error_;
+  double real_time_factor_ = 0.0;
+};
+
+}  // namespace sumo
+}  // namespace coopdrive

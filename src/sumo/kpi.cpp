@@ -1,0 +1,151 @@
+#include "coopdrive/sumo/kpi.hpp"
+
+// STL
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace coopdrive {
+namespace sumo {
+
+namespace {
+constexpr double kStopSpeed = 0.1;    // [m/s] below it a moving car has stopped
+constexpr double kMoveSpeed = 0.5;    // [m/s] above it it moves again
+constexpr double kHeadwaySpeed = 1.0; // [m/s] time headway is measured above this ego speed
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = static_cast<std::size_t>(std::ceil(q * v.size())) - 1;
+  return v[std::min(i, v.size() - 1)];
+}
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream os;
+  os << std::setprecision(10) << v;
+  return os.str();
+}
+}  // namespace
+
+KpiRecorder::Av& KpiRecorder::av(const std::string& id) {
+  const auto it = avs_.find(id);
+  if (it == avs_.end()) throw std::invalid_argument("[KpiRecorder] unknown vehicle '" + id + "'");
+  return it->second;
+}
+
+void KpiRecorder::addVehicle(const std::string& id) { avs_[id]; }
+
+void KpiRecorder::sample(const std::string& id, const KpiSample& s) {
+  Av& a = av(id);
+  if (a.first_t < 0.0) a.first_t = s.t;
+  a.samples++;
+  a.sum_dev2 += s.lateral_deviation * s.lateral_deviation;
+  a.max_long = std::max(a.max_long, std::abs(s.long_accel));
+  a.max_lat = std::max(a.max_lat, std::abs(s.lat_accel));
+  a.max_over_limit = std::max(a.max_over_limit, s.speed - s.speed_limit);
+  if (a.has_last && s.t > a.last_t) a.max_jerk = std::max(a.max_jerk, std::abs(s.long_accel - a.last_accel) / (s.t - a.last_t));
+  if (s.speed > kMoveSpeed) a.moving = true;
+  if (a.moving && s.speed < kStopSpeed) {
+    a.stops++;
+    a.moving = false;
+  }
+  if (s.front_gap >= 0.0) {
+    if (s.speed > kHeadwaySpeed) a.min_headway = std::min(a.min_headway, s.front_gap / s.speed);
+    if (s.speed > s.front_speed) a.min_ttc = std::min(a.min_ttc, s.front_gap / (s.speed - s.front_speed));
+  }
+  a.last_t = s.t;
+  a.last_accel = s.long_accel;
+  a.has_last = true;
+}
+
+void KpiRecorder::solve(const std::string& id, double ms, bool missed) {
+  Av& a = av(id);
+  a.solve_ms.push_back(ms);
+  a.deadline_misses += missed ? 1 : 0;
+}
+
+void KpiRecorder::collision(const std::string& id, double t, const std::string& other) {
+  Av& a = av(id);
+  a.collisions++;
+  a.collision_log.push_back(num(t) + " s with " + other);
+}
+
+void KpiRecorder::redLightViolation(const std::string& id) { av(id).red_light++; }
+
+void KpiRecorder::arrived(const std::string& id, double t) {
+  Av& a = av(id);
+  if (a.travel_time < 0.0) a.travel_time = t - std::max(0.0, a.first_t);
+}
+
+std::string KpiRecorder::avJson(const Av& a) const {
+  std::ostringstream o;
+  const double travel = a.travel_time >= 0.0 ? a.travel_time : a.last_t - std::max(0.0, a.first_t);
+  o << "{\"collisions\": " << a.collisions << ", \"min_ttc_s\": " << num(a.min_ttc < 1e8 ? a.min_ttc : NAN)
+    << ", \"min_time_headway_s\": " << num(a.min_headway < 1e8 ? a.min_headway : NAN)
+    << ", \"red_light_violations\": " << a.red_light << ", \"stops\": " << a.stops
+    << ", \"travel_time_s\": " << num(travel) << ", \"arrived\": " << (a.travel_time >= 0.0 ? "true" : "false")
+    << ", \"max_abs_long_accel\": " << num(a.max_long) << ", \"max_abs_lat_accel\": " << num(a.max_lat)
+    << ", \"max_abs_jerk\": " << num(a.max_jerk)
+    << ", \"rms_lateral_deviation_m\": " << num(a.samples ? std::sqrt(a.sum_dev2 / a.samples) : NAN)
+    << ", \"max_speed_over_limit\": " << num(a.samples ? a.max_over_limit : NAN)
+    << ", \"solve_time_ms\": {\"median\": " << num(percentile(a.solve_ms, 0.5)) << ", \"p99\": "
+    << num(percentile(a.solve_ms, 0.99)) << ", \"max\": "
+    << num(a.solve_ms.empty() ? 0.0 : *std::max_element(a.solve_ms.begin(), a.solve_ms.end()))
+    << ", \"count\": " << a.solve_ms.size() << "}, \"deadline_misses\": " << a.deadline_misses
+    << ", \"samples\": " << a.samples << ", \"collision_log\": [";
+  for (std::size_t i = 0; i < a.collision_log.size(); ++i) o << (i ? ", " : "") << '"' << a.collision_log[i] << '"';
+  o << "]}";
+  return o.str();
+}
+
+std::string KpiRecorder::json() const {
+  // Worst case over the AVs.
+  Av w;
+  w.travel_time = 0.0;
+  w.max_over_limit = -1e9;
+  for (const auto& [id, a] : avs_) {
+    w.collisions += a.collisions;
+    w.red_light += a.red_light;
+    w.stops += a.stops;
+    w.deadline_misses += a.deadline_misses;
+    w.min_ttc = std::min(w.min_ttc, a.min_ttc);
+    w.min_headway = std::min(w.min_headway, a.min_headway);
+    w.max_long = std::max(w.max_long, a.max_long);
+    w.max_lat = std::max(w.max_lat, a.max_lat);
+    w.max_jerk = std::max(w.max_jerk, a.max_jerk);
+    w.max_over_limit = std::max(w.max_over_limit, a.max_over_limit);
+    w.travel_time = std::max(w.travel_time, a.travel_time >= 0.0 ? a.travel_time : a.last_t - std::max(0.0, a.first_t));
+    w.solve_ms.insert(w.solve_ms.end(), a.solve_ms.begin(), a.solve_ms.end());
+    w.collision_log.insert(w.collision_log.end(), a.collision_log.begin(), a.collision_log.end());
+    // rms: the worst AV's
+    if (a.samples && (w.samples == 0 || a.sum_dev2 / a.samples > w.sum_dev2 / w.samples)) {
+      w.sum_dev2 = a.sum_dev2;
+      w.samples = a.samples;
+    }
+  }
+  std::ostringstream o;
+  std::string top = avJson(w);
+  top = top.substr(1, top.size() - 2);  // without braces
+  o << "{\n  \"scenario\": \"" << scenario_ << "\", \"ok\": " << (ok_ ? "true" : "false");
+  if (!ok_) o << ", \"error\": \"" << error_ << "\"";
+  o << ",\n  " << top << ",\n  \"real_time_factor\": " << num(real_time_factor_) << ",\n  \"per_av\": {";
+  bool first = true;
+  for (const auto& [id, a] : avs_) {
+    o << (first ? "" : ",") << "\n    \"" << id << "\": " << avJson(a);
+    first = false;
+  }
+  o << "\n  }\n}\n";
+  return o.str();
+}
+
+void KpiRecorder::write(const std::string& path) const {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("[KpiRecorder::write] cannot write '" + path + "'");
+  f << json();
+}
+
+}  // namespace sumo
+}  // namespace coopdrive
