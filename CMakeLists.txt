@@ -82,6 +82,22 @@ target_include_directories(coopdrive_planning PUBLIC include)
 target_link_libraries(coopdrive_planning PUBLIC coopdrive_model coopdrive_common PkgConfig::IPOPT)
 target_compile_options(coopdrive_planning PRIVATE ${COOPDRIVE_WARNINGS_AD})
 
+# ---------------------------------------------------------------- ROS nodes (thin wrappers)
+find_package(diagnostic_msgs REQUIRED)
+set(COOPDRIVE_NODES sumo_bridge vehicle_sim trajectory_planner vehicle_controller tactical_decision)
+foreach(node ${COOPDRIVE_NODES})
+  add_executable(${node} src/nodes/${node}_node.cpp)
+  target_include_directories(${node} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${diagnostic_msgs_INCLUDE_DIRS})
+  target_link_libraries(${node} ${catkin_LIBRARIES})
+  add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
+  target_compile_options(${node} PRIVATE ${COOPDRIVE_WARNINGS_AD})
+endforeach()
+target_link_libraries(sumo_bridge coopdrive_sumo coopdrive_map)
+target_link_libraries(vehicle_sim coopdrive_sim coopdrive_map)
+target_link_libraries(trajectory_planner coopdrive_planning coopdrive_map)
+target_link_libraries(vehicle_controller coopdrive_control)
+target_link_libraries(tactical_decision coopdrive_tactical coopdrive_map)
+
 # ---------------------------------------------------------------- executables
 add_executable(planner_demo src/apps/planner_demo.cpp)
 target_link_libraries(planner_demo coopdrive_planning)
@@ -94,12 +110,12 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_planning planner_demo
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_planning planner_demo ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
-install(DIRECTORY config maps DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config maps launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------- tests
 if(CATKIN_ENABLE_TESTING)

@@ -102,11 +102,13 @@ std::string KpiRecorder::avJson(const Av& a) const {
 }
 
 std::string KpiRecorder::json() const {
-  // Worst case over the AVs.
+  // Worst case over the AVs (arrived: all of them).
   Av w;
   w.travel_time = 0.0;
+  bool all_arrived = !avs_.empty();
   w.max_over_limit = -1e9;
   for (const auto& [id, a] : avs_) {
+    all_arrived = all_arrived && a.travel_time >= 0.0;
     w.collisions += a.collisions;
     w.red_light += a.red_light;
     w.stops += a.stops;
@@ -126,6 +128,9 @@ std::string KpiRecorder::json() const {
       w.samples = a.samples;
     }
   }
+  if (!all_arrived) w.travel_time = -1.0;
+  w.last_t = 0.0;
+  for (const auto& [id, a] : avs_) w.last_t = std::max(w.last_t, a.last_t - std::max(0.0, a.first_t));
   std::ostringstream o;
   std::string top = avJson(w);
   top = top.substr(1, top.size() - 2);  // without braces

@@ -1,0 +1,5 @@
+# sumo_bridge: SUMO in lockstep with the automated vehicles.
+sensor_range: 150.0     # [m] surrounding vehicles within this distance become Objects
+lockstep_timeout: 20.0  # [s] wall time to wait for a vehicle_state before the run fails
+lane_half_width: 1.6    # [m] |d| within which a vehicle counts as in the ego lane (KPIs)
+arrival_margin: 15.0    # [m] the AV has arrived this close to its route's end

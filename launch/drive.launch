@@ -1,0 +1,48 @@
+<!-- coopdrive in closed loop against SUMO (DESIGN section 2).
+     roslaunch coopdrive drive.launch scenario:=/abs/path/to/maps/curvy_road [gui:=true] [av:=av1]
+                                      [output_dir:=/abs/path/out/curvy_road] -->
+<launch>
+  <arg name="scenario" doc="scenario folder, absolute path (nodes do not run in your working directory)"/>
+  <arg name="gui" default="false" doc="sumo-gui instead of headless sumo"/>
+  <arg name="av" default="av1" doc="the automated vehicle of the scenario this stack drives"/>
+  <arg name="output_dir" default="$(env HOME)/.ros/coopdrive_out" doc="kpi.json, fcd.xml, tls_states.xml go here"/>
+  <arg name="rviz" default="false" doc="start RViz with rviz/drive.rviz"/>
+  <arg name="config_dir" default="$(find coopdrive)/config"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="coopdrive" type="sumo_bridge" name="sumo_bridge" required="true" output="screen">
+    <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
+    <rosparam command="load" file="$(arg config_dir)/sumo_bridge.yaml"/>
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="gui" value="$(arg gui)"/>
+    <param name="output_dir" value="$(arg output_dir)"/>
+  </node>
+
+  <group ns="$(arg av)">
+    <node pkg="coopdrive" type="vehicle_sim" name="vehicle_sim" required="true" output="screen">
+      <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="av_id" value="$(arg av)"/>
+      <param name="plant_config" value="$(arg config_dir)/plant.yaml"/>
+      <param name="base_frame" value="$(arg av)/base_link"/>
+    </node>
+    <node pkg="coopdrive" type="tactical_decision" name="tactical_decision" required="true" output="screen">
+      <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="av_id" value="$(arg av)"/>
+      <param name="tactical_config" value="$(arg config_dir)/tactical.yaml"/>
+    </node>
+    <node pkg="coopdrive" type="trajectory_planner" name="trajectory_planner" required="true" output="screen">
+      <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="av_id" value="$(arg av)"/>
+      <param name="planner_config" value="$(arg config_dir)/planner.yaml"/>
+    </node>
+    <node pkg="coopdrive" type="vehicle_controller" name="vehicle_controller" required="true" output="screen">
+      <param name="controller_config" value="$(arg config_dir)/controller.yaml"/>
+    </node>
+  </group>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find coopdrive)/rviz/drive.rviz"/>
+</launch>

@@ -1,0 +1,294 @@
+// sumo_bridge: SUMO as the world clock, in lockstep with the automated
+// vehicles (DESIGN section 2). Per step t: publish /clock and each AV's
+// objects; wait until every AV's vehicle_sim has integrated to t + dt; move
+// the AVs in SUMO; step SUMO. Records the KPIs and writes kpi.json, SUMO's
+// fcd.xml and tls_states.xml into ~output_dir. A SUMO failure or a node that
+// stops answering ends the run with a clear error and a kpi.json marked failed.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "coopdrive/ObjectList.h"
+#include "coopdrive/SignalState.h"
+#include "coopdrive/Trajectory.h"
+#include "coopdrive/VehicleState.h"
+#include "coopdrive/map/hd_map.hpp"
+#include "coopdrive/map/scenario.hpp"
+#include "coopdrive/sumo/kpi.hpp"
+#include "coopdrive/sumo/sumo_session.hpp"
+#include "ros_params.hpp"
+
+namespace coopdrive {
+namespace nodes {
+
+namespace fs = std::filesystem;
+
+class SumoBridgeRos {
+ public:
+  SumoBridgeRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
+    scenario_ = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
+    out_dir_ = requireParam<std::string>(pnh, "output_dir");
+    gui_ = requireParam<bool>(pnh, "gui");
+    sensor_range_ = requireParam<double>(pnh, "sensor_range");
+    timeout_ = requireParam<double>(pnh, "lockstep_timeout");
+    republish_ = requireParam<double>(pnh, "republish_period");
+    length_ = requireParam<double>(pnh, "vehicle_length");
+    width_ = requireParam<double>(pnh, "vehicle_width");
+    lane_half_width_ = requireParam<double>(pnh, "lane_half_width");
+    arrival_margin_ = requireParam<double>(pnh, "arrival_margin");
+    const double resolution = requireParam<double>(pnh, "route_resolution");
+    const int smoothing = requireParam<int>(pnh, "route_smoothing");
+    map_ = std::make_unique<map::HdMap>(map::HdMap::fromNetFile(scenario_.net_file));
+    kpi_ = std::make_unique<sumo::KpiRecorder>(scenario_.name);
+    for (const map::AvSpec& av : scenario_.avs) {
+      Av a;
+      a.spec = av;
+      a.route = map_->route(av.route, av.depart_lane, resolution, smoothing);
+      a.objects_pub = nh.advertise<coopdrive::ObjectList>(av.id + "/objects", 10);
+      a.state_sub = nh.subscribe<coopdrive::VehicleState>(
+          av.id + "/vehicle_state", 20, [this, id = av.id](const coopdrive::VehicleState::ConstPtr& m) { avs_[id].state = m; });
+      a.traj_sub = nh.subscribe<coopdrive::Trajectory>(
+          av.id + "/trajectory", 20, [this, id = av.id](const coopdrive::Trajectory::ConstPtr& m) {
+            if (m->header.stamp.toSec() > avs_[id].last_traj) {
+              avs_[id].last_traj = m->header.stamp.toSec();
+              kpi_->solve(id, m->solve_time_ms, m->source != "optimal");
+            }
+          });
+      kpi_->addVehicle(av.id);
+      avs_[av.id] = std::move(a);
+    }
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    signal_pub_ = nh.advertise<coopdrive::SignalState>("/sumo/signals", 50);
+    marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("/sumo/objects_markers", 2);
+  }
+
+  /// Runs the scenario to its end. Returns the process exit code.
+  int run() {
+    const auto wall0 = std::chrono::steady_clock::now();
+    int rc = 0;
+    double t = 0.0;
+    try {
+      fs::create_directories(out_dir_);
+      startSumo();
+      const double dt = scenario_.step_length;
+      for (; t < scenario_.duration - 1e-9 && ros::ok(); t += dt) {
+        // 1. The world at t.
+        publishWorld(t);
+        // 2. Wait for every AV's plant to have integrated to t + dt.
+        waitForStates(t + dt, t);
+        // 3. Record, move the AVs, step SUMO, collisions.
+        bool all_arrived = true;
+        for (auto& [id, a] : avs_) {
+          const auto& s = *a.state;
+          record(id, a, s);
+          if (!a.arrived) {
+            session_->moveEgo(id, s.x, s.y, s.yaw, s.speed);
+            all_arrived = false;
+          }
+        }
+        session_->step();
+        for (const std::string& v : session_->collisions())
+          if (avs_.count(v)) kpi_->collision(v, t + dt, "a vehicle");
+        if (all_arrived) break;
+      }
+    } catch (const std::exception& e) {
+      ROS_ERROR("sumo_bridge: run failed at t=%.2f s: %s", t, e.what());
+      kpi_->fail(e.what());
+      rc = 1;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    kpi_->setRealTimeFactor(wall > 0.0 ? t / wall : 0.0);
+    session_.reset();  // closes SUMO: its outputs are complete after this
+    finishOutputs();
+    ROS_INFO("sumo_bridge: %s after %.1f s simulated (%.1fx real time), KPIs in %s/kpi.json",
+             rc == 0 ? "done" : "FAILED", t, wall > 0.0 ? t / wall : 0.0, out_dir_.c_str());
+    return rc;
+  }
+
+ private:
+  struct Av {
+    map::AvSpec spec;
+    map::Route route;
+    ros::Publisher objects_pub;
+    ros::Subscriber state_sub, traj_sub;
+    coopdrive::VehicleState::ConstPtr state;
+    coopdrive::ObjectList last_objects;
+    double last_traj = -1.0;
+    bool arrived = false;
+  };
+
+  void startSumo() {
+    sumo::SessionParams p;
+    p.binary = gui_ ? "sumo-gui" : "sumo";
+    p.config_file = scenario_.sumo_config;
+    p.step_length = scenario_.step_length;
+    p.seed = scenario_.seed;
+    p.extra_args = {"--fcd-output", (fs::path(out_dir_) / "fcd.xml").string(), "--quit-on-end", "true"};
+    if (gui_) p.extra_args.insert(p.extra_args.end(), {"--start", "true"});
+    const auto& progs = map_->signalPrograms();
+    has_tls_ = !progs.empty();
+    if (has_tls_) {
+      const std::string add = (fs::path(out_dir_) / "tls_output.add.xml").string();
+      std::ofstream f(add);
+      f << "<additional>\n";
+      for (const auto& [id, prog] : progs)
+        f << "  <timedEvent type=\"SaveTLSStates\" source=\"" << id << "\" dest=\"tls_states.xml\"/>\n";
+      f << "</additional>\n";
+      p.extra_args.insert(p.extra_args.end(), {"--additional-files", add});
+    }
+    session_ = std::make_unique<sumo::SumoSession>(p);
+    for (auto& [id, a] : avs_)
+      session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, length_, width_});
+    session_->step();  // inserts the AVs; ROS time 0 is this SUMO time
+    sumo_t0_ = session_->time();
+    for (auto& [id, a] : avs_)
+      if (!session_->hasVehicle(id)) throw std::runtime_error("SUMO did not insert '" + id + "' at its depart position");
+  }
+
+  void publishWorld(double t) {
+    rosgraph_msgs::Clock c;
+    c.clock = ros::Time(t);
+    clock_pub_.publish(c);
+    std::vector<std::string> ids;
+    for (const auto& [id, a] : avs_) ids.push_back(id);
+    for (auto& [id, a] : avs_) {
+      coopdrive::ObjectList ol;
+      ol.header.stamp = ros::Time(t);
+      ol.header.frame_id = "map";
+      double ex = 0.0, ey = 0.0;
+      if (a.state) {
+        ex = a.state->x;
+        ey = a.state->y;
+      } else {
+        const auto p = a.route.path->centreLine().position(a.spec.depart_pos);
+        ex = p.x();
+        ey = p.y();
+      }
+      std::vector<std::string> exclude = {id};
+      for (const sumo::VehicleInfo& v : session_->vehiclesNear(ex, ey, sensor_range_, exclude)) {
+        coopdrive::Object o;
+        o.id = v.id;
+        o.x = v.x;
+        o.y = v.y;
+        o.yaw = v.yaw;
+        o.speed = v.speed;
+        o.accel = v.accel;
+        o.length = v.length;
+        o.width = v.width;
+        o.lane_id = v.lane_id;
+        double d = 0.0;
+        o.s = a.route.path->centreLine().project({v.x, v.y}, &d);
+        o.d = d;
+        ol.objects.push_back(o);
+      }
+      a.last_objects = ol;
+      a.objects_pub.publish(ol);
+    }
+    for (const sumo::SignalInfo& s : session_->signals()) {
+      coopdrive::SignalState m;
+      m.header.stamp = ros::Time(t);
+      m.id = s.id;
+      m.state = s.state;
+      m.phase = s.phase;
+      m.next_switch = s.next_switch - sumo_t0_;
+      signal_pub_.publish(m);
+    }
+  }
+
+  void waitForStates(double target, double t) {
+    const auto start = std::chrono::steady_clock::now();
+    auto last_pub = start;
+    for (;;) {
+      ros::spinOnce();
+      bool ready = true;
+      for (const auto& [id, a] : avs_)
+        if (!a.state || a.state->header.stamp.toSec() < target - 1e-6) ready = false;
+      if (ready) return;
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - start).count() > timeout_) {
+        std::string missing;
+        for (const auto& [id, a] : avs_)
+          if (!a.state || a.state->header.stamp.toSec() < target - 1e-6) missing += " " + id;
+        throw std::runtime_error("lockstep timeout: no vehicle_state for t=" + std::to_string(target) + " from" +
+                                 missing + " within " + std::to_string(timeout_) + " s (a node died or hangs)");
+      }
+      if (std::chrono::duration<double>(now - last_pub).count() > republish_) {
+        publishWorld(t);  // a late subscriber gets the step again (nodes ignore duplicates)
+        last_pub = now;
+      }
+      if (!ros::ok()) throw std::runtime_error("ROS shut down during the run");
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  }
+
+  void record(const std::string& id, Av& a, const coopdrive::VehicleState& s) {
+    double d = 0.0;
+    const double s_ego = a.route.path->centreLine().project({s.x, s.y}, &d);
+    sumo::KpiSample k;
+    k.t = s.header.stamp.toSec();
+    k.speed = s.speed;
+    k.speed_limit = a.route.path->speedLimit(s_ego);
+    k.long_accel = s.long_accel;
+    k.lat_accel = s.lat_accel;
+    k.lateral_deviation = d;
+    for (const auto& o : a.last_objects.objects) {
+      if (std::abs(o.d) > lane_half_width_) continue;
+      const double gap = (o.s - 0.5 * o.length) - (s_ego + 0.5 * length_);
+      if (o.s > s_ego && (k.front_gap < 0.0 || gap < k.front_gap)) {
+        k.front_gap = std::max(0.0, gap);
+        k.front_speed = o.speed;
+      }
+    }
+    kpi_->sample(id, k);
+    if (!a.arrived && s_ego >= a.route.path->length() - arrival_margin_) {
+      a.arrived = true;
+      kpi_->arrived(id, k.t);
+    }
+  }
+
+  void finishOutputs() {
+    const fs::path dir(out_dir_);
+    if (!has_tls_ || !fs::exists(dir / "tls_states.xml")) std::ofstream(dir / "tls_states.xml") << "<tlsStates/>\n";
+    try {
+      kpi_->write((dir / "kpi.json").string());
+    } catch (const std::exception& e) {
+      ROS_ERROR("sumo_bridge: %s", e.what());
+    }
+  }
+
+  ros::NodeHandle nh_;
+  map::Scenario scenario_;
+  std::unique_ptr<map::HdMap> map_;
+  std::unique_ptr<sumo::SumoSession> session_;
+  std::unique_ptr<sumo::KpiRecorder> kpi_;
+  std::map<std::string, Av> avs_;
+  ros::Publisher clock_pub_, signal_pub_, marker_pub_;
+  std::string out_dir_;
+  bool gui_ = false, has_tls_ = false;
+  double sensor_range_ = 0, timeout_ = 0, republish_ = 0, length_ = 0, width_ = 0, lane_half_width_ = 0;
+  double arrival_margin_ = 0, sumo_t0_ = 0;
+};
+
+}  // namespace nodes
+}  // namespace coopdrive
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sumo_bridge");
+  ros::NodeHandle nh, pnh("~");
+  int rc = 1;
+  try {
+    coopdrive::nodes::SumoBridgeRos bridge(nh, pnh);
+    rc = bridge.run();
+  } catch (const std::exception& e) {
+    return coopdrive::nodes::failAtStart("sumo_bridge", e);
+  }
+  ros::shutdown();
+  return rc;
+}

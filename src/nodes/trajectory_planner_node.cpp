@@ -1,0 +1,140 @@
+// trajectory_planner: planning::MovingHorizonPlanner on the AV's route.
+// On VehicleState and OcpRequest of the same stamp: plan, publish Trajectory
+// (with source, solver status, iterations, solve time) and a nav_msgs/Path.
+#include <memory>
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+
+#include "coopdrive/OcpRequest.h"
+#include "coopdrive/Trajectory.h"
+#include "coopdrive/VehicleState.h"
+#include "coopdrive/map/hd_map.hpp"
+#include "coopdrive/map/scenario.hpp"
+#include "coopdrive/planning/planner.hpp"
+#include "ros_params.hpp"
+#include "stamp_sync.hpp"
+
+namespace coopdrive {
+namespace nodes {
+
+nav_msgs::Path toPath(const std::vector<std::pair<double, double>>& xy, const ros::Time& stamp) {
+  nav_msgs::Path p;
+  p.header.stamp = stamp;
+  p.header.frame_id = "map";
+  for (const auto& q : xy) {
+    geometry_msgs::PoseStamped ps;
+    ps.header = p.header;
+    ps.pose.position.x = q.first;
+    ps.pose.position.y = q.second;
+    ps.pose.orientation.w = 1.0;
+    p.poses.push_back(ps);
+  }
+  return p;
+}
+
+class TrajectoryPlannerRos {
+ public:
+  TrajectoryPlannerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : sync_([this](const coopdrive::VehicleState& s, const coopdrive::OcpRequest& r) { onCycle(s, r); }) {
+    const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
+    const std::string av = requireParam<std::string>(pnh, "av_id");
+    const auto spec = std::find_if(sc.avs.begin(), sc.avs.end(), [&](const map::AvSpec& a) { return a.id == av; });
+    if (spec == sc.avs.end()) throw std::invalid_argument("av_id '" + av + "' is not in the scenario");
+    const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
+    const map::Route route = m.route(spec->route, spec->depart_lane, requireParam<double>(pnh, "route_resolution"),
+                                     requireParam<int>(pnh, "route_smoothing"));
+    const planning::PlannerConfig cfg = planning::loadPlannerConfig(requireParam<std::string>(pnh, "planner_config"));
+    if (std::abs(cfg.moving_horizon.executed_portion - sc.step_length) > 1e-9)
+      throw std::invalid_argument("moving_horizon.executed_portion must equal the scenario's step_length (lockstep)");
+    planner_ = std::make_unique<planning::MovingHorizonPlanner>(cfg, route.path);
+    traj_pub_ = nh.advertise<coopdrive::Trajectory>("trajectory", 10);
+    path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 2);
+    ref_pub_ = nh.advertise<nav_msgs::Path>("reference_path", 1, true);
+    diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+    state_sub_ = nh.subscribe<coopdrive::VehicleState>("vehicle_state", 10,
+                                                       [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.onA(m); });
+    req_sub_ = nh.subscribe<coopdrive::OcpRequest>("ocp_request", 10,
+                                                   [this](const coopdrive::OcpRequest::ConstPtr& m) { sync_.onB(m); });
+    std::vector<std::pair<double, double>> ref;
+    for (double s = 0.0; s < route.path->length(); s += 2.0) {
+      const auto p = route.path->centreLine().position(s);
+      ref.emplace_back(p.x(), p.y());
+    }
+    ref_pub_.publish(toPath(ref, ros::Time(0)));
+  }
+
+ private:
+  void onCycle(const coopdrive::VehicleState& s, const coopdrive::OcpRequest& r) {
+    // 1. Validate; 2. plan (never without a trajectory); 3. publish.
+    const double t = s.header.stamp.toSec();
+    planning::PlanResult res;
+    try {
+      res = planner_->plan(t, {s.x, s.y, s.yaw, s.speed, 0.0}, r.desired_speed);
+    } catch (const std::invalid_argument& e) {
+      ROS_ERROR_THROTTLE(1.0, "trajectory_planner: bad input at t=%.2f: %s", t, e.what());
+      return;
+    }
+    coopdrive::Trajectory m;
+    m.header = s.header;
+    m.source = planning::toString(res.source);
+    m.solver_status = res.solve.status;
+    m.iterations = res.solve.iterations;
+    m.solve_time_ms = res.solve.solve_time_ms;
+    m.objective = res.solve.objective;
+    std::vector<std::pair<double, double>> xy;
+    for (const auto& p : res.trajectory) {
+      coopdrive::TrajectoryPoint q;
+      q.t = p.t;
+      q.x = p.x[0];
+      q.y = p.x[1];
+      q.yaw = p.x[2];
+      q.speed = p.x[3];
+      q.s = p.x[4];
+      q.steering = p.u[0];
+      q.drive_force = p.u[1];
+      m.points.push_back(q);
+      xy.emplace_back(q.x, q.y);
+    }
+    traj_pub_.publish(m);
+    path_pub_.publish(toPath(xy, s.header.stamp));
+    if (res.source != planning::PlanSource::kOptimal)
+      ROS_WARN_THROTTLE(1.0, "trajectory_planner: %s at t=%.2f (%s)", m.source.c_str(), t, m.solver_status.c_str());
+    diagnostic_msgs::DiagnosticArray d;
+    d.header.stamp = s.header.stamp;
+    diagnostic_msgs::DiagnosticStatus st;
+    st.name = ros::this_node::getName();
+    st.level = res.source == planning::PlanSource::kOptimal ? st.OK : st.WARN;
+    st.message = m.source + " / " + m.solver_status;
+    diagnostic_msgs::KeyValue kv;
+    kv.key = "solve_time_ms";
+    kv.value = std::to_string(m.solve_time_ms);
+    st.values.push_back(kv);
+    kv.key = "iterations";
+    kv.value = std::to_string(m.iterations);
+    st.values.push_back(kv);
+    d.status.push_back(st);
+    diag_pub_.publish(d);
+  }
+
+  StampSync<coopdrive::VehicleState, coopdrive::OcpRequest> sync_;
+  std::unique_ptr<planning::MovingHorizonPlanner> planner_;
+  ros::Publisher traj_pub_, path_pub_, ref_pub_, diag_pub_;
+  ros::Subscriber state_sub_, req_sub_;
+};
+
+}  // namespace nodes
+}  // namespace coopdrive
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "trajectory_planner");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    coopdrive::nodes::TrajectoryPlannerRos node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    return coopdrive::nodes::failAtStart("trajectory_planner", e);
+  }
+  return 0;
+}

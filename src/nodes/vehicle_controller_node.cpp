@@ -1,0 +1,71 @@
+// vehicle_controller: control::TrajectoryTracker. On Trajectory and
+// VehicleState of the same stamp: publish the ActuatorCommand for that stamp.
+#include <memory>
+
+#include <ros/ros.h>
+
+#include "coopdrive/ActuatorCommand.h"
+#include "coopdrive/Trajectory.h"
+#include "coopdrive/VehicleState.h"
+#include "coopdrive/control/trajectory_tracker.hpp"
+#include "ros_params.hpp"
+#include "stamp_sync.hpp"
+
+namespace coopdrive {
+namespace nodes {
+
+class VehicleControllerRos {
+ public:
+  VehicleControllerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : tracker_(control::loadTrackerParams(requireParam<std::string>(pnh, "controller_config"))),
+        sync_([this](const coopdrive::Trajectory& t, const coopdrive::VehicleState& s) { onCycle(t, s); }) {
+    pub_ = nh.advertise<coopdrive::ActuatorCommand>("actuator_cmd", 10);
+    traj_sub_ = nh.subscribe<coopdrive::Trajectory>("trajectory", 10,
+                                                    [this](const coopdrive::Trajectory::ConstPtr& m) { sync_.onA(m); });
+    state_sub_ = nh.subscribe<coopdrive::VehicleState>("vehicle_state", 10,
+                                                       [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.onB(m); });
+  }
+
+ private:
+  void onCycle(const coopdrive::Trajectory& tr, const coopdrive::VehicleState& s) {
+    std::vector<control::ReferencePoint> ref;
+    for (const auto& p : tr.points) ref.push_back({p.t, p.x, p.y, p.yaw, p.speed, p.steering, p.drive_force});
+    control::Command c;
+    try {
+      c = tracker_.compute(ref, s.header.stamp.toSec(), {s.x, s.y, s.yaw, s.speed});
+    } catch (const std::invalid_argument& e) {
+      // Safe fallback: straight wheels, full comfortable braking force.
+      ROS_ERROR_THROTTLE(1.0, "vehicle_controller: %s; braking", e.what());
+      c.steering = 0.0;
+      c.force = -4500.0;
+    }
+    coopdrive::ActuatorCommand m;
+    m.header = s.header;
+    m.steering = c.steering;
+    m.drive_force = c.force;
+    m.lateral_error = c.lateral_error;
+    m.heading_error = c.heading_error;
+    m.speed_error = c.speed_error;
+    pub_.publish(m);
+  }
+
+  control::TrajectoryTracker tracker_;
+  StampSync<coopdrive::Trajectory, coopdrive::VehicleState> sync_;
+  ros::Publisher pub_;
+  ros::Subscriber traj_sub_, state_sub_;
+};
+
+}  // namespace nodes
+}  // namespace coopdrive
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "vehicle_controller");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    coopdrive::nodes::VehicleControllerRos node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    return coopdrive::nodes::failAtStart("vehicle_controller", e);
+  }
+  return 0;
+}

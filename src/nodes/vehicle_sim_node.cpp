@@ -1,0 +1,117 @@
+// vehicle_sim: the ego "real vehicle" (sim::VehiclePlant) in lockstep.
+// Publishes VehicleState stamped t; integrates [t, t + dt] on the
+// ActuatorCommand stamped t; publishes the state stamped t + dt (which is
+// what the sumo_bridge waits for before it steps SUMO). tf map -> base_link.
+#include <cmath>
+#include <memory>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "coopdrive/ActuatorCommand.h"
+#include "coopdrive/VehicleState.h"
+#include "coopdrive/map/hd_map.hpp"
+#include "coopdrive/map/scenario.hpp"
+#include "coopdrive/sim/vehicle_plant.hpp"
+#include "ros_params.hpp"
+
+namespace coopdrive {
+namespace nodes {
+
+class VehicleSimRos {
+ public:
+  VehicleSimRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+    const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
+    const std::string av = requireParam<std::string>(pnh, "av_id");
+    const auto spec = std::find_if(sc.avs.begin(), sc.avs.end(), [&](const map::AvSpec& a) { return a.id == av; });
+    if (spec == sc.avs.end()) throw std::invalid_argument("av_id '" + av + "' is not in the scenario");
+    dt_ = sc.step_length;
+    const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
+    const map::Route route = m.route(spec->route, spec->depart_lane, requireParam<double>(pnh, "route_resolution"),
+                                     requireParam<int>(pnh, "route_smoothing"));
+    // Start on the lane centre at depart_pos with depart_speed (as SUMO inserts it).
+    const double s0 = spec->depart_pos;
+    sim::PlantState x0;
+    const auto p = route.path->centreLine().position(s0);
+    x0.x = p.x();
+    x0.y = p.y();
+    x0.psi = route.path->centreLine().heading(s0);
+    x0.vx = spec->depart_speed;
+    plant_ = std::make_unique<sim::VehiclePlant>(sim::loadPlantParams(requireParam<std::string>(pnh, "plant_config")), x0);
+    frame_ = requireParam<std::string>(pnh, "base_frame");
+    pub_ = nh.advertise<coopdrive::VehicleState>("vehicle_state", 10);
+    sub_ = nh.subscribe("actuator_cmd", 10, &VehicleSimRos::onCommand, this);
+    // Until the chain has answered, the current state is offered again: a
+    // subscriber that connected late must not stall the lockstep.
+    timer_ = nh.createWallTimer(ros::WallDuration(requireParam<double>(pnh, "republish_period")),
+                                [this](const ros::WallTimerEvent&) { publish(); });
+    publish();
+  }
+
+ private:
+  void onCommand(const coopdrive::ActuatorCommand& cmd) {
+    // 1. Only the command for the current state's time advances the plant.
+    if (std::abs(cmd.header.stamp.toSec() - plant_->time()) > 1e-6) return;
+    if (!std::isfinite(cmd.steering) || !std::isfinite(cmd.drive_force)) {
+      ROS_ERROR_THROTTLE(1.0, "vehicle_sim: non-finite command ignored, holding the previous one");
+    } else {
+      steering_ = cmd.steering;
+      force_ = cmd.drive_force;
+    }
+    // 2. Integrate one step and publish the new state.
+    plant_->step(dt_, steering_, force_);
+    publish();
+  }
+
+  void publish() {
+    const sim::PlantState& s = plant_->state();
+    const auto a = plant_->acceleration();
+    coopdrive::VehicleState m;
+    m.header.stamp = ros::Time(plant_->time());
+    m.header.frame_id = "map";
+    m.x = s.x;
+    m.y = s.y;
+    m.yaw = s.psi;
+    m.speed = plant_->speed();
+    m.vx = s.vx;
+    m.vy = s.vy;
+    m.yaw_rate = s.yaw_rate;
+    m.long_accel = a[0];
+    m.lat_accel = a[1];
+    m.steering = s.delta;
+    m.drive_force = s.force;
+    pub_.publish(m);
+    geometry_msgs::TransformStamped tf;
+    tf.header = m.header;
+    tf.child_frame_id = frame_;
+    tf.transform.translation.x = s.x;
+    tf.transform.translation.y = s.y;
+    tf.transform.rotation.z = std::sin(0.5 * s.psi);
+    tf.transform.rotation.w = std::cos(0.5 * s.psi);
+    tf_.sendTransform(tf);
+  }
+
+  std::unique_ptr<sim::VehiclePlant> plant_;
+  double dt_ = 0.1, steering_ = 0.0, force_ = 0.0;
+  std::string frame_;
+  ros::Publisher pub_;
+  ros::Subscriber sub_;
+  ros::WallTimer timer_;
+  tf2_ros::TransformBroadcaster tf_;
+};
+
+}  // namespace nodes
+}  // namespace coopdrive
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "vehicle_sim");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    coopdrive::nodes::VehicleSimRos node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    return coopdrive::nodes::failAtStart("vehicle_sim", e);
+  }
+  return 0;
+}
