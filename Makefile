@@ -6,10 +6,12 @@ BUILD_ARGS := --base-paths . --cmake-args -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 BIN := build/coopdrive/devel/lib/coopdrive
 export SUMO_HOME ?= /usr/share/sumo
 
-.PHONY: help deps build demo test bench clean
+.PHONY: help deps build demo test bench run planner-demo clean
 
 help:
-	@echo "make demo   - install deps, build, run the planner demo, write out/demo/ (plots, summary)"
+	@echo "make demo   - install deps, build, drive maps/curvy_road in SUMO (headless): out/curvy_road/ (kpi.json, plots)"
+	@echo "make run SCENARIO=<folder> - the same for any scenario folder"
+	@echo "make planner-demo - the ROS-free planner demo on the shipped roads: out/demo/"
 	@echo "make test   - install deps, build, run every test (gtest via colcon/ctest), print the counts"
 	@echo "make bench  - planner benchmark against a CasADi + Ipopt peer, writes out/bench/results.json"
 	@echo "make build  - build only"
@@ -20,7 +22,14 @@ deps:
 build: deps
 	@source /usr/share/catkin/setup.sh 2>/dev/null || true; colcon build $(BUILD_ARGS) --event-handlers console_cohesion-
 
+SCENARIO ?= maps/curvy_road
+run: build
+	@scripts/run_scenario.sh $(SCENARIO)
+
 demo: build
+	@scripts/run_scenario.sh maps/curvy_road
+
+planner-demo: build
 	@mkdir -p out/demo
 	@rc=0; for road in curve_r50 s_curve; do \
 	  $(BIN)/planner_demo --config config/planner.yaml --road maps/demo_roads/$$road.yaml --out out/demo || rc=1; \

@@ -38,6 +38,7 @@
       <param name="scenario" value="$(arg scenario)"/>
       <param name="av_id" value="$(arg av)"/>
       <param name="planner_config" value="$(arg config_dir)/planner.yaml"/>
+      <rosparam command="load" file="$(arg config_dir)/lockstep.yaml"/>
     </node>
     <node pkg="coopdrive" type="vehicle_controller" name="vehicle_controller" required="true" output="screen">
       <param name="controller_config" value="$(arg config_dir)/controller.yaml"/>

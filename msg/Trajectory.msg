@@ -5,4 +5,5 @@ string source                    # optimal | shifted_previous | braking
 string solver_status             # Ipopt's status in words
 int32 iterations
 float64 solve_time_ms            # [ms] wall time
+bool deadline_missed             # the solve took longer than solver.cpu_budget
 float64 objective

@@ -16,6 +16,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "coopdrive/ObjectList.h"
+#include "coopdrive/OcpRequest.h"
 #include "coopdrive/SignalState.h"
 #include "coopdrive/Trajectory.h"
 #include "coopdrive/VehicleState.h"
@@ -56,11 +57,16 @@ class SumoBridgeRos {
           av.id + "/vehicle_state", 20, [this, id = av.id](const coopdrive::VehicleState::ConstPtr& m) { avs_[id].state = m; });
       a.traj_sub = nh.subscribe<coopdrive::Trajectory>(
           av.id + "/trajectory", 20, [this, id = av.id](const coopdrive::Trajectory::ConstPtr& m) {
-            if (m->header.stamp.toSec() > avs_[id].last_traj) {
-              avs_[id].last_traj = m->header.stamp.toSec();
-              kpi_->solve(id, m->solve_time_ms, m->source != "optimal");
+            Av& me = avs_[id];
+            if (m->header.stamp.toSec() > me.last_traj) {
+              me.last_traj = m->header.stamp.toSec();
+              me.last_solve_ms = m->solve_time_ms;
+              me.last_source = m->source;
+              kpi_->solve(id, m->solve_time_ms, m->deadline_missed || m->source != "optimal");
             }
           });
+      a.request_sub = nh.subscribe<coopdrive::OcpRequest>(
+          av.id + "/ocp_request", 20, [this, id = av.id](const coopdrive::OcpRequest::ConstPtr& m) { avs_[id].request = m; });
       kpi_->addVehicle(av.id);
       avs_[av.id] = std::move(a);
     }
@@ -106,6 +112,7 @@ class SumoBridgeRos {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     kpi_->setRealTimeFactor(wall > 0.0 ? t / wall : 0.0);
     session_.reset();  // closes SUMO: its outputs are complete after this
+    for (auto& [id, a] : avs_) a.log.reset();
     finishOutputs();
     ROS_INFO("sumo_bridge: %s after %.1f s simulated (%.1fx real time), KPIs in %s/kpi.json",
              rc == 0 ? "done" : "FAILED", t, wall > 0.0 ? t / wall : 0.0, out_dir_.c_str());
@@ -117,8 +124,12 @@ class SumoBridgeRos {
     map::AvSpec spec;
     map::Route route;
     ros::Publisher objects_pub;
-    ros::Subscriber state_sub, traj_sub;
+    ros::Subscriber state_sub, traj_sub, request_sub;
     coopdrive::VehicleState::ConstPtr state;
+    coopdrive::OcpRequest::ConstPtr request;
+    double last_solve_ms = 0.0;
+    std::string last_source;
+    std::unique_ptr<std::ofstream> log;
     coopdrive::ObjectList last_objects;
     double last_traj = -1.0;
     bool arrived = false;
@@ -144,6 +155,11 @@ class SumoBridgeRos {
       p.extra_args.insert(p.extra_args.end(), {"--additional-files", add});
     }
     session_ = std::make_unique<sumo::SumoSession>(p);
+    for (auto& [id, a] : avs_) {
+      a.log = std::make_unique<std::ofstream>(fs::path(out_dir_) / (id + "_log.csv"));
+      *a.log << "t,x,y,s,speed,speed_limit,desired_speed,speed_source,lateral_deviation,long_accel,lat_accel,"
+                "solve_ms,plan_source,front_gap\n";
+    }
     for (auto& [id, a] : avs_)
       session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, length_, width_});
     session_->step();  // inserts the AVs; ROS time 0 is this SUMO time
@@ -247,6 +263,10 @@ class SumoBridgeRos {
       }
     }
     kpi_->sample(id, k);
+    *a.log << k.t << ',' << s.x << ',' << s.y << ',' << s_ego << ',' << s.speed << ',' << k.speed_limit << ','
+           << (a.request ? a.request->desired_speed : NAN) << ',' << (a.request ? a.request->speed_source : "")
+           << ',' << d << ',' << s.long_accel << ',' << s.lat_accel << ',' << a.last_solve_ms << ','
+           << a.last_source << ',' << k.front_gap << '\n';
     if (!a.arrived && s_ego >= a.route.path->length() - arrival_margin_) {
       a.arrived = true;
       kpi_->arrived(id, k.t);

@@ -45,7 +45,11 @@ class TrajectoryPlannerRos {
     const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
     const map::Route route = m.route(spec->route, spec->depart_lane, requireParam<double>(pnh, "route_resolution"),
                                      requireParam<int>(pnh, "route_smoothing"));
-    const planning::PlannerConfig cfg = planning::loadPlannerConfig(requireParam<std::string>(pnh, "planner_config"));
+    planning::PlannerConfig cfg = planning::loadPlannerConfig(requireParam<std::string>(pnh, "planner_config"));
+    // Lockstep (deterministic) runs wait for the solve: the budget then only
+    // counts deadline misses, it does not change the plan (DESIGN section 2).
+    budget_ms_ = 1e3 * cfg.solver.cpu_budget;
+    if (requireParam<bool>(pnh, "lockstep")) cfg.solver.cpu_budget = requireParam<double>(pnh, "lockstep_solve_limit");
     if (std::abs(cfg.moving_horizon.executed_portion - sc.step_length) > 1e-9)
       throw std::invalid_argument("moving_horizon.executed_portion must equal the scenario's step_length (lockstep)");
     planner_ = std::make_unique<planning::MovingHorizonPlanner>(cfg, route.path);
@@ -82,6 +86,7 @@ class TrajectoryPlannerRos {
     m.solver_status = res.solve.status;
     m.iterations = res.solve.iterations;
     m.solve_time_ms = res.solve.solve_time_ms;
+    m.deadline_missed = res.solve.solve_time_ms > budget_ms_;
     m.objective = res.solve.objective;
     std::vector<std::pair<double, double>> xy;
     for (const auto& p : res.trajectory) {
@@ -120,6 +125,7 @@ class TrajectoryPlannerRos {
 
   StampSync<coopdrive::VehicleState, coopdrive::OcpRequest> sync_;
   std::unique_ptr<planning::MovingHorizonPlanner> planner_;
+  double budget_ms_ = 0.0;
   ros::Publisher traj_pub_, path_pub_, ref_pub_, diag_pub_;
   ros::Subscriber state_sub_, req_sub_;
 };

@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Plots one run of a scenario (the folder make run writes): per AV, speed over
+s with v_des and the limit, lateral deviation, and a histogram of solve times;
+prints the KPIs. Usage: plot_run.py <out/scenario folder>"""
+import csv
+import glob
+import json
+import os
+import sys
+
+import matplotlib
+matplotlib.use('Agg')
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main():
+    if len(sys.argv) != 2 or sys.argv[1] in ('-h', '--help'):
+        print(__doc__)
+        return 2
+    d = sys.argv[1]
+    with open(os.path.join(d, 'kpi.json')) as f:
+        kpi = json.load(f)
+    logs = sorted(glob.glob(os.path.join(d, '*_log.csv')))
+    for path in logs:
+        av = os.path.basename(path)[:-len('_log.csv')]
+        with open(path) as f:
+            rows = list(csv.DictReader(f))
+        if not rows:
+            continue
+        col = lambda k: [float(r[k]) for r in rows]  # noqa: E731
+        s = col('s')
+        fig, ax = plt.subplots(3, 1, figsize=(11, 10))
+        ax[0].plot(s, col('speed'), 'b', label='driven speed')
+        ax[0].plot(s, col('desired_speed'), 'r--', lw=1, label='v_des (tactical decision)')
+        ax[0].plot(s, col('speed_limit'), 'k:', label='speed limit')
+        ax[0].set_xlabel('s [m]')
+        ax[0].set_ylabel('speed [m/s]')
+        ax[0].legend(loc='lower right')
+        ax[0].set_title('%s / %s: speed over distance' % (kpi['scenario'], av))
+        ax[1].plot(s, col('lateral_deviation'), 'b')
+        ax[1].set_xlabel('s [m]')
+        ax[1].set_ylabel('lateral deviation [m]')
+        ax[1].grid(True)
+        ax[1].set_title('deviation from the lane centre line (RMS %.3f m)' % kpi['per_av'][av]['rms_lateral_deviation_m'])
+        ax[2].hist(col('solve_ms'), bins=50, color='g')
+        ax[2].set_xlabel('solve time [ms]')
+        ax[2].set_ylabel('cycles')
+        st = kpi['per_av'][av]['solve_time_ms']
+        ax[2].set_title('planner solve time: median %.2f ms, p99 %.2f ms, max %.2f ms' % (st['median'], st['p99'], st['max']))
+        fig.tight_layout()
+        fig.savefig(os.path.join(d, '%s.png' % av), dpi=80)
+        plt.close(fig)
+    top = {k: v for k, v in kpi.items() if k != 'per_av'}
+    print(json.dumps(top, indent=1))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
