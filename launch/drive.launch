@@ -8,6 +8,7 @@
   <arg name="output_dir" default="$(env HOME)/.ros/coopdrive_out" doc="kpi.json, fcd.xml, tls_states.xml go here"/>
   <arg name="rviz" default="false" doc="start RViz with rviz/drive.rviz"/>
   <arg name="config_dir" default="$(find coopdrive)/config"/>
+  <arg name="lockstep_timeout" default="" doc="override config/sumo_bridge.yaml's lockstep_timeout [s]"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -17,6 +18,7 @@
     <param name="scenario" value="$(arg scenario)"/>
     <param name="gui" value="$(arg gui)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
+    <param if="$(eval arg('lockstep_timeout') != '')" name="lockstep_timeout" value="$(arg lockstep_timeout)" type="double"/>
   </node>
 
   <group ns="$(arg av)">

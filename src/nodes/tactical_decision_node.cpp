@@ -38,6 +38,10 @@ class TacticalDecisionRos {
 
  private:
   void onCycle(const coopdrive::VehicleState& s, const coopdrive::ObjectList& objs) {
+    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.speed)) {
+      ROS_ERROR_THROTTLE(1.0, "tactical_decision: non-finite vehicle state ignored");
+      return;
+    }
     const double ego_s = route_.path->centreLine().project({s.x, s.y});
     std::vector<tactical::RouteObject> ro;
     for (const auto& o : objs.objects)
