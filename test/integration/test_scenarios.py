@@ -117,7 +117,7 @@ class Scenarios(unittest.TestCase):
     def test_a_dying_node_ends_the_run_marked_failed(self):
         self.broken_copy()  # an intact copy: only the run is disturbed
         out = os.path.join(self.bad, 'out')
-        rc, log = launch(self.scenario, out, 11515, extra=['lockstep_timeout:=5.0'], kill_after=8.0,
+        rc, log = launch(self.scenario, out, 11515, extra=['lockstep_timeout:=5.0'], kill_after=4.0,
                          kill_node='/av1/trajectory_planner')
         k = json.load(open(os.path.join(out, 'kpi.json')))
         self.assertFalse(k['ok'])
