@@ -164,8 +164,12 @@ class SumoBridgeRos {
       session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, length_, width_});
     session_->step();  // inserts the AVs; ROS time 0 is this SUMO time
     sumo_t0_ = session_->time();
-    for (auto& [id, a] : avs_)
+    for (auto& [id, a] : avs_) {
       if (!session_->hasVehicle(id)) throw std::runtime_error("SUMO did not insert '" + id + "' at its depart position");
+      session_->subscribeSurroundings(id, sensor_range_);
+    }
+    session_->step();  // fills the subscriptions (the AVs stay where SUMO put them)
+    sumo_t0_ = session_->time();
   }
 
   void publishWorld(double t) {
@@ -178,17 +182,7 @@ class SumoBridgeRos {
       coopdrive::ObjectList ol;
       ol.header.stamp = ros::Time(t);
       ol.header.frame_id = "map";
-      double ex = 0.0, ey = 0.0;
-      if (a.state) {
-        ex = a.state->x;
-        ey = a.state->y;
-      } else {
-        const auto p = a.route.path->centreLine().position(a.spec.depart_pos);
-        ex = p.x();
-        ey = p.y();
-      }
-      std::vector<std::string> exclude = {id};
-      for (const sumo::VehicleInfo& v : session_->vehiclesNear(ex, ey, sensor_range_, exclude)) {
+      for (const sumo::VehicleInfo& v : session_->surroundings(id)) {
         coopdrive::Object o;
         o.id = v.id;
         o.x = v.x;
@@ -206,6 +200,7 @@ class SumoBridgeRos {
       }
       a.last_objects = ol;
       a.objects_pub.publish(ol);
+      if (marker_pub_.getNumSubscribers() > 0) publishMarkers(ol);
     }
     for (const sumo::SignalInfo& s : session_->signals()) {
       coopdrive::SignalState m;
@@ -216,6 +211,33 @@ class SumoBridgeRos {
       m.next_switch = s.next_switch - sumo_t0_;
       signal_pub_.publish(m);
     }
+  }
+
+  void publishMarkers(const coopdrive::ObjectList& ol) {
+    visualization_msgs::MarkerArray ma;
+    visualization_msgs::Marker clear;
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    ma.markers.push_back(clear);
+    int n = 0;
+    for (const auto& o : ol.objects) {
+      visualization_msgs::Marker m;
+      m.header = ol.header;
+      m.ns = "objects";
+      m.id = n++;
+      m.type = visualization_msgs::Marker::CUBE;
+      m.pose.position.x = o.x;
+      m.pose.position.y = o.y;
+      m.pose.position.z = 0.75;
+      m.pose.orientation.z = std::sin(0.5 * o.yaw);
+      m.pose.orientation.w = std::cos(0.5 * o.yaw);
+      m.scale.x = o.length;
+      m.scale.y = o.width;
+      m.scale.z = 1.5;
+      m.color.b = 1.0;
+      m.color.a = 0.8;
+      ma.markers.push_back(m);
+    }
+    marker_pub_.publish(ma);
   }
 
   void waitForStates(double target, double t) {

@@ -134,6 +134,50 @@ std::vector<VehicleInfo> SumoSession::vehiclesNear(double x, double y, double ra
   });
 }
 
+void SumoSession::subscribeSurroundings(const std::string& ego, double range) {
+  traci("subscribeSurroundings", [&] {
+    libtraci::Vehicle::subscribeContext(ego, libsumo::CMD_GET_VEHICLE_VARIABLE, range,
+                                        {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
+                                         libsumo::VAR_WIDTH, libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION,
+                                         libsumo::VAR_LANE_ID});
+    return 0;
+  });
+}
+
+std::vector<VehicleInfo> SumoSession::surroundings(const std::string& ego) const {
+  return traci("surroundings", [&] {
+    std::vector<VehicleInfo> out;
+    const libsumo::SubscriptionResults res = libtraci::Vehicle::getContextSubscriptionResults(ego);
+    auto num = [](const libsumo::TraCIResults& r, int var) {
+      const auto it = r.find(var);
+      const auto* d = it == r.end() ? nullptr : dynamic_cast<const libsumo::TraCIDouble*>(it->second.get());
+      if (d == nullptr) throw libsumo::TraCIException("context subscription lacks variable " + std::to_string(var));
+      return d->value;
+    };
+    for (const auto& [id, r] : res) {
+      if (id == ego) continue;
+      const auto pit = r.find(libsumo::VAR_POSITION);
+      const auto* pos = pit == r.end() ? nullptr : dynamic_cast<const libsumo::TraCIPosition*>(pit->second.get());
+      const auto lit = r.find(libsumo::VAR_LANE_ID);
+      const auto* lane = lit == r.end() ? nullptr : dynamic_cast<const libsumo::TraCIString*>(lit->second.get());
+      if (pos == nullptr || lane == nullptr) throw libsumo::TraCIException("context subscription lacks position/lane");
+      VehicleInfo v;
+      v.id = id;
+      v.yaw = enuYaw(num(r, libsumo::VAR_ANGLE));
+      v.length = num(r, libsumo::VAR_LENGTH);
+      v.width = num(r, libsumo::VAR_WIDTH);
+      v.x = pos->x - 0.5 * v.length * std::cos(v.yaw);
+      v.y = pos->y - 0.5 * v.length * std::sin(v.yaw);
+      v.speed = num(r, libsumo::VAR_SPEED);
+      v.accel = num(r, libsumo::VAR_ACCELERATION);
+      v.lane_id = lane->value;
+      out.push_back(std::move(v));
+    }
+    std::sort(out.begin(), out.end(), [](const VehicleInfo& a, const VehicleInfo& b) { return a.id < b.id; });
+    return out;
+  });
+}
+
 std::vector<SignalInfo> SumoSession::signals() const {
   return traci("signals", [&] {
     std::vector<SignalInfo> out;

@@ -70,6 +70,11 @@ class SumoSession {
   bool hasVehicle(const std::string& id) const;
   /// Vehicles other than `exclude` whose centre is within `range` [m] of (x, y).
   std::vector<VehicleInfo> vehiclesNear(double x, double y, double range, const std::vector<std::string>& exclude) const;
+  /// Subscribes to the vehicles within `range` [m] of an automated vehicle:
+  /// one TraCI round trip per step instead of seven per vehicle.
+  void subscribeSurroundings(const std::string& ego, double range);
+  /// The subscribed vehicles around `ego` after the last step (ego excluded).
+  std::vector<VehicleInfo> surroundings(const std::string& ego) const;
   /// All traffic lights.
   std::vector<SignalInfo> signals() const;
   /// Vehicles that collided in the last step.

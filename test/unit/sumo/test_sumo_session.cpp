@@ -94,3 +94,27 @@ TEST(KpiRecorder, CountsStopsHeadwayAndWorstCase) {
   EXPECT_NE(k.json().find("\"ok\": false, \"error\": \"sumo died\""), std::string::npos);
   EXPECT_THROW(k.sample("c", {}), std::invalid_argument);
 }
+
+TEST(SumoSession, SurroundingsComeFromOneContextSubscription) {
+  const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
+  sumo::SumoSession s(params(sc));
+  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8});
+  s.step();
+  s.subscribeSurroundings("av1", 150.0);
+  for (int i = 0; i < 20; ++i) s.step();
+  const auto sub = s.surroundings("av1");
+  // The same vehicles, at the same places, as the one-by-one query around av1.
+  const auto all = s.vehiclesNear(0, 0, 1e9, {});
+  const auto ego = std::find_if(all.begin(), all.end(), [](const auto& v) { return v.id == "av1"; });
+  ASSERT_NE(ego, all.end());
+  ASSERT_FALSE(sub.empty());
+  for (const auto& v : sub) {
+    EXPECT_NE(v.id, "av1");
+    const auto same = std::find_if(all.begin(), all.end(), [&](const auto& w) { return w.id == v.id; });
+    ASSERT_NE(same, all.end());
+    EXPECT_DOUBLE_EQ(v.x, same->x);
+    EXPECT_DOUBLE_EQ(v.speed, same->speed);
+    EXPECT_EQ(v.lane_id, same->lane_id);
+  }
+  EXPECT_TRUE(std::any_of(sub.begin(), sub.end(), [](const auto& v) { return v.id == "slow_ahead"; }));
+}
