@@ -26,6 +26,8 @@ auto traci(const char* what, F&& f) -> decltype(f()) {
     throw std::runtime_error(std::string("[SumoSession] ") + what + ": " + e.what());
   } catch (const libsumo::FatalTraCIError& e) {
     throw std::runtime_error(std::string("[SumoSession] ") + what + ": SUMO connection lost: " + e.what());
+  } catch (const std::exception& e) {  // tcpip::SocketException when SUMO died
+    throw std::runtime_error(std::string("[SumoSession] ") + what + ": SUMO connection lost: " + e.what());
   }
 }
 

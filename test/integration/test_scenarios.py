@@ -123,6 +123,20 @@ class Scenarios(unittest.TestCase):
         self.assertFalse(k['ok'])
         self.assertTrue(k['error'], log[-2000:])
 
+    def test_a_sumo_crash_ends_the_run_marked_failed(self):
+        self.broken_copy()
+        out = os.path.join(self.bad, 'out')
+        cfg = os.path.join(self.scenario, 'curvy_road.sumocfg')
+        env = dict(os.environ, ROS_MASTER_URI='http://localhost:11516')
+        cmd = ['roslaunch', '-p', '11516', DRIVE_LAUNCH, 'scenario:=' + self.scenario, 'output_dir:=' + out]
+        proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        time.sleep(4.0)
+        subprocess.run(['pkill', '-9', '-f', cfg])  # only this run's SUMO has this config path
+        log, _ = proc.communicate(timeout=120)
+        k = json.load(open(os.path.join(out, 'kpi.json')))
+        self.assertFalse(k['ok'], log[-2000:])
+        self.assertIn('SUMO', k['error'])
+
 
 if __name__ == '__main__':
     import rostest

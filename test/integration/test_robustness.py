@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""rostest: the AV's nodes (no SUMO) get NaN, empty and out-of-order messages
+and must neither crash nor pass garbage on; the controller answers an empty
+trajectory with a safe braking command."""
+import math
+import time
+import unittest
+
+import rosnode
+import rospy
+from coopdrive.msg import ActuatorCommand, ObjectList, OcpRequest, Trajectory, VehicleState
+
+NODES = ['/av1/vehicle_sim', '/av1/tactical_decision', '/av1/trajectory_planner', '/av1/vehicle_controller']
+
+
+class Robustness(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('robustness_test')
+        cls.cmds, cls.requests, cls.trajs = [], [], []
+        rospy.Subscriber('/av1/actuator_cmd', ActuatorCommand, cls.cmds.append)
+        rospy.Subscriber('/av1/ocp_request', OcpRequest, cls.requests.append)
+        rospy.Subscriber('/av1/trajectory', Trajectory, cls.trajs.append)
+        cls.state = rospy.Publisher('/av1/vehicle_state', VehicleState, queue_size=10)
+        cls.objects = rospy.Publisher('/av1/objects', ObjectList, queue_size=10)
+        cls.request = rospy.Publisher('/av1/ocp_request', OcpRequest, queue_size=10)
+        cls.traj = rospy.Publisher('/av1/trajectory', Trajectory, queue_size=10)
+        cls.cmd = rospy.Publisher('/av1/actuator_cmd', ActuatorCommand, queue_size=10)
+        deadline = time.time() + 60
+        while time.time() < deadline and not all(n in rosnode.get_node_names() for n in NODES):
+            time.sleep(0.2)
+        time.sleep(2.0)  # connections
+
+    def alive(self):
+        names = rosnode.get_node_names()
+        return [n for n in NODES if n not in names]
+
+    def test_garbage_changes_nothing_and_crashes_nothing(self):
+        stamp = rospy.Time(500.0)
+        nan = float('nan')
+        bad = VehicleState()
+        bad.header.stamp = stamp
+        bad.x = bad.y = bad.speed = nan
+        self.state.publish(bad)
+        self.objects.publish(ObjectList(header=bad.header))
+        req = OcpRequest(header=bad.header, desired_speed=nan)
+        self.request.publish(req)
+        cmd = ActuatorCommand(header=bad.header, steering=nan, drive_force=nan)
+        self.cmd.publish(cmd)
+        empty = Trajectory(header=bad.header)
+        self.traj.publish(empty)
+        time.sleep(2.0)
+        self.assertEqual(self.alive(), [])
+        # Nothing was planned or requested from a NaN state.
+        self.assertFalse([r for r in self.requests if r.header.stamp == stamp and r.desired_speed == r.desired_speed])
+        self.assertFalse([t for t in self.trajs if t.header.stamp == stamp and t.points])
+
+    def test_empty_trajectory_gets_a_braking_command(self):
+        stamp = rospy.Time(600.0)
+        s = VehicleState()
+        s.header.stamp = stamp
+        s.x, s.y, s.speed = 0.0, 0.0, 10.0
+        self.state.publish(s)
+        self.traj.publish(Trajectory(header=s.header))
+        deadline = time.time() + 10
+        while time.time() < deadline and not [c for c in self.cmds if c.header.stamp == stamp]:
+            time.sleep(0.1)
+        got = [c for c in self.cmds if c.header.stamp == stamp]
+        self.assertTrue(got)
+        self.assertLess(got[-1].drive_force, 0.0)
+        self.assertEqual(got[-1].steering, 0.0)
+        self.assertTrue(all(math.isfinite(c.drive_force) for c in self.cmds))
+        self.assertEqual(self.alive(), [])
+
+
+if __name__ == '__main__':
+    import rostest
+    rostest.rosrun('coopdrive', 'robustness', Robustness)
