@@ -39,9 +39,11 @@ target_include_directories(coopdrive_common PUBLIC include)
 target_link_libraries(coopdrive_common PUBLIC Eigen3::Eigen yaml-cpp)
 target_compile_options(coopdrive_common PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_model src/model/vehicle_params.cpp)
+find_package(urdfdom REQUIRED)
+add_library(coopdrive_model src/model/vehicle_params.cpp src/model/vehicle_geometry.cpp)
 target_include_directories(coopdrive_model PUBLIC include)
-target_link_libraries(coopdrive_model PUBLIC coopdrive_common)
+target_include_directories(coopdrive_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(coopdrive_model PUBLIC coopdrive_common PRIVATE ${urdfdom_LIBRARIES})
 target_compile_options(coopdrive_model PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_path(PUGIXML_INCLUDE_DIR pugixml.hpp REQUIRED)
@@ -96,7 +98,9 @@ target_link_libraries(sumo_bridge coopdrive_sumo coopdrive_map)
 target_link_libraries(vehicle_sim coopdrive_sim coopdrive_map)
 target_link_libraries(trajectory_planner coopdrive_planning coopdrive_map)
 target_link_libraries(vehicle_controller coopdrive_control)
-target_link_libraries(tactical_decision coopdrive_tactical coopdrive_map)
+target_link_libraries(tactical_decision coopdrive_tactical coopdrive_map coopdrive_model)
+target_link_libraries(sumo_bridge coopdrive_model)
+target_link_libraries(vehicle_sim coopdrive_model)
 
 # ---------------------------------------------------------------- executables
 add_executable(planner_demo src/apps/planner_demo.cpp)
@@ -115,14 +119,15 @@ install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coo
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
-install(DIRECTORY config maps launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config maps launch rviz urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------- tests
 if(CATKIN_ENABLE_TESTING)
   set(COOPDRIVE_TEST_DEFS
     COOPDRIVE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
-    COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+    COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
   foreach(t tactical/test_speed_decision sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params)

@@ -32,7 +32,7 @@ demo: build
 planner-demo: build
 	@mkdir -p out/demo
 	@rc=0; for road in curve_r50 s_curve; do \
-	  $(BIN)/planner_demo --config config/planner.yaml --road maps/demo_roads/$$road.yaml --out out/demo || rc=1; \
+	  $(BIN)/planner_demo --config config/planner.yaml --urdf urdf/vehicle.urdf --road maps/demo_roads/$$road.yaml --out out/demo || rc=1; \
 	done; \
 	/usr/bin/python3 scripts/plot_demo.py --dir out/demo --roads curve_r50 s_curve || rc=1; \
 	exit $$rc

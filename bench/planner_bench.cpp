@@ -47,13 +47,14 @@ const RoadStart kStarts[] = {{"straight", {20.0, 0.3, 0.0, 10.0, 20.0}, 13.0},
                              {"curve_r50", {55.0, 0.0, 0.0, 10.0, 55.0}, 10.0},
                              {"s_curve", {55.0, 0.0, 0.0, 10.0, 55.0}, 10.0}};
 
-std::vector<std::unique_ptr<Case>> makeCases(const std::string& config, const std::string& roads) {
+std::vector<std::unique_ptr<Case>> makeCases(const std::string& config, const std::string& urdf,
+                                             const std::string& roads) {
   std::vector<std::unique_ptr<Case>> cases;
   for (const RoadStart& rs : kStarts) {
     auto path = std::make_shared<const common::ReferencePath>(
         common::loadRoadFile(roads + "/" + rs.road + ".yaml"));
     for (int steps : {25, 50, 100}) {
-      PlannerConfig cfg = loadPlannerConfig(config);
+      PlannerConfig cfg = loadPlannerConfig(config, model::loadVehicleGeometry(urdf));
       cfg.ocp.horizon_steps = steps;
       cfg.solver.cpu_budget = 10.0;  // the benchmark times; it must not cut solves short
       MovingHorizonPlanner mh(cfg, path);
@@ -181,25 +182,25 @@ void runCase(benchmark::State& state, Case* c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string config = "config/planner.yaml", roads = "maps/demo_roads", exportFile;
+  std::string config = "config/planner.yaml", roads = "maps/demo_roads", urdf = "urdf/vehicle.urdf", exportFile;
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::cout << "usage: planner_bench [--config FILE] [--roads DIR] [--export FILE] [benchmark flags]\n"
+      std::cout << "usage: planner_bench [--config FILE] [--urdf FILE] [--roads DIR] [--export FILE] [benchmark flags]\n"
                    "  --export FILE  write the benchmark problems as JSON (for bench/casadi_peer.py) and exit\n"
                    "  other flags go to Google Benchmark (--benchmark_filter, --benchmark_repetitions, ...)\n";
       benchmark::PrintDefaultHelp();
       return 0;
     }
-    if ((a == "--config" || a == "--roads" || a == "--export") && i + 1 < argc) {
-      (a == "--config" ? config : a == "--roads" ? roads : exportFile) = argv[++i];
+    if ((a == "--config" || a == "--roads" || a == "--export" || a == "--urdf") && i + 1 < argc) {
+      (a == "--config" ? config : a == "--roads" ? roads : a == "--urdf" ? urdf : exportFile) = argv[++i];
     } else {
       rest.push_back(argv[i]);
     }
   }
   try {
-    auto cases = makeCases(config, roads);
+    auto cases = makeCases(config, urdf, roads);
     if (!exportFile.empty()) {
       exportCases(cases, exportFile);
       std::cout << "exported " << cases.size() << " problems to " << exportFile << "\n";

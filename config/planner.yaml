@@ -1,9 +1,6 @@
 # coopdrive trajectory planner (D3.3 2.1, 3.1.1-3.1.2). Every value has its unit.
-vehicle:
-  lf: 1.2              # [m] centre of gravity to front axle
-  lr: 1.5              # [m] centre of gravity to rear axle (wheelbase 2.7 m)
+vehicle:               # l_f, l_r and the body width come from urdf/vehicle.urdf
   mass: 1500.0         # [kg]
-  width: 1.8           # [m] body width (boundaries are reduced by half of it)
   drag_area: 0.7       # [m^2] c_w * A
   air_density: 1.2     # [kg/m^3]
   rolling: 0.012       # [-] rolling resistance coefficient

@@ -2,8 +2,7 @@
 plant:
   mass: 1550.0               # [kg] (planner assumes 1500)
   yaw_inertia: 2500.0        # [kg m^2]
-  lf: 1.2                    # [m] CoG to front axle
-  lr: 1.5                    # [m] CoG to rear axle
+  # l_f and l_r come from urdf/vehicle.urdf
   cornering_front: 80000.0   # [N/rad] front axle cornering stiffness
   cornering_rear: 90000.0    # [N/rad] rear axle cornering stiffness (understeering car)
   steering_lag: 0.1          # [s] steering actuator time constant

@@ -8,12 +8,14 @@
   <arg name="output_dir" default="$(env HOME)/.ros/coopdrive_out" doc="kpi.json, fcd.xml, tls_states.xml go here"/>
   <arg name="rviz" default="false" doc="start RViz with rviz/drive.rviz"/>
   <arg name="config_dir" default="$(find coopdrive)/config"/>
+  <arg name="urdf" default="$(find coopdrive)/urdf/vehicle.urdf" doc="the vehicle: one source of its geometry"/>
   <arg name="lockstep_timeout" default="" doc="override config/sumo_bridge.yaml's lockstep_timeout [s]"/>
 
   <param name="/use_sim_time" value="true"/>
 
   <node pkg="coopdrive" type="sumo_bridge" name="sumo_bridge" required="true" output="screen">
     <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
+      <param name="vehicle_urdf" value="$(arg urdf)"/>
     <rosparam command="load" file="$(arg config_dir)/sumo_bridge.yaml"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="gui" value="$(arg gui)"/>
@@ -24,6 +26,7 @@
   <group ns="$(arg av)">
     <node pkg="coopdrive" type="vehicle_sim" name="vehicle_sim" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
+      <param name="vehicle_urdf" value="$(arg urdf)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="av_id" value="$(arg av)"/>
       <param name="plant_config" value="$(arg config_dir)/plant.yaml"/>
@@ -31,12 +34,14 @@
     </node>
     <node pkg="coopdrive" type="tactical_decision" name="tactical_decision" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
+      <param name="vehicle_urdf" value="$(arg urdf)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="av_id" value="$(arg av)"/>
       <param name="tactical_config" value="$(arg config_dir)/tactical.yaml"/>
     </node>
     <node pkg="coopdrive" type="trajectory_planner" name="trajectory_planner" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
+      <param name="vehicle_urdf" value="$(arg urdf)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="av_id" value="$(arg av)"/>
       <param name="planner_config" value="$(arg config_dir)/planner.yaml"/>

@@ -16,7 +16,7 @@ using namespace coopdrive::planning;
 namespace {
 
 void usage() {
-  std::cout << "usage: planner_demo --config FILE --road FILE --out DIR [--duration S]\n"
+  std::cout << "usage: planner_demo --config FILE --urdf FILE --road FILE --out DIR [--duration S]\n"
                "  Runs the moving-horizon OCP planner (D3.3 3.1.1-3.1.2) in closed loop on a\n"
                "  road file and writes DIR/<road>_log.csv (one row per cycle) and\n"
                "  DIR/<road>_plans.csv (every 10th planned trajectory).\n"
@@ -38,7 +38,7 @@ double demoDesiredSpeed(const common::ReferencePath& path, double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string config, road, out;
+  std::string config, road, out, urdf;
   double duration = -1.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
     }
     if (a == "--config") config = argv[++i];
     else if (a == "--road") road = argv[++i];
+    else if (a == "--urdf") urdf = argv[++i];
     else if (a == "--out") out = argv[++i];
     else if (a == "--duration") duration = std::stod(argv[++i]);
     else {
@@ -61,12 +62,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (config.empty() || road.empty() || out.empty()) {
+  if (config.empty() || road.empty() || out.empty() || urdf.empty()) {
     usage();
     return 2;
   }
   try {
-    const PlannerConfig cfg = loadPlannerConfig(config);
+    const PlannerConfig cfg = loadPlannerConfig(config, model::loadVehicleGeometry(urdf));
     std::string name;
     auto path = std::make_shared<const common::ReferencePath>(common::loadRoadFile(road, &name));
     MovingHorizonPlanner planner(cfg, path);

@@ -22,6 +22,7 @@
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
+#include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/sumo/kpi.hpp"
 #include "coopdrive/sumo/sumo_session.hpp"
 #include "ros_params.hpp"
@@ -40,8 +41,9 @@ class SumoBridgeRos {
     sensor_range_ = requireParam<double>(pnh, "sensor_range");
     timeout_ = requireParam<double>(pnh, "lockstep_timeout");
     republish_ = requireParam<double>(pnh, "republish_period");
-    length_ = requireParam<double>(pnh, "vehicle_length");
-    width_ = requireParam<double>(pnh, "vehicle_width");
+    geometry_ = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
+    length_ = geometry_.length;
+    width_ = geometry_.width;
     lane_half_width_ = requireParam<double>(pnh, "lane_half_width");
     arrival_margin_ = requireParam<double>(pnh, "arrival_margin");
     const double resolution = requireParam<double>(pnh, "route_resolution");
@@ -161,7 +163,8 @@ class SumoBridgeRos {
                 "solve_ms,plan_source,front_gap\n";
     }
     for (auto& [id, a] : avs_)
-      session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, length_, width_});
+      session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, length_, width_,
+                         geometry_.front_offset});
     session_->step();  // inserts the AVs; ROS time 0 is this SUMO time
     sumo_t0_ = session_->time();
     for (auto& [id, a] : avs_) {
@@ -316,6 +319,7 @@ class SumoBridgeRos {
   bool gui_ = false, has_tls_ = false;
   double sensor_range_ = 0, timeout_ = 0, republish_ = 0, length_ = 0, width_ = 0, lane_half_width_ = 0;
   double arrival_margin_ = 0, sumo_t0_ = 0;
+  model::VehicleGeometry geometry_;
 };
 
 }  // namespace nodes

@@ -9,6 +9,7 @@
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
+#include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/tactical/speed_decision.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
@@ -28,7 +29,7 @@ class TacticalDecisionRos {
     const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
     route_ = m.route(spec->route, spec->depart_lane, requireParam<double>(pnh, "route_resolution"),
                      requireParam<int>(pnh, "route_smoothing"));
-    ego_length_ = requireParam<double>(pnh, "vehicle_length");
+    ego_length_ = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf")).length;
     pub_ = nh.advertise<coopdrive::OcpRequest>("ocp_request", 10);
     state_sub_ = nh.subscribe<coopdrive::VehicleState>("vehicle_state", 10,
                                                        [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.onA(m); });

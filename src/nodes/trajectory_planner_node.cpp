@@ -45,7 +45,9 @@ class TrajectoryPlannerRos {
     const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
     const map::Route route = m.route(spec->route, spec->depart_lane, requireParam<double>(pnh, "route_resolution"),
                                      requireParam<int>(pnh, "route_smoothing"));
-    planning::PlannerConfig cfg = planning::loadPlannerConfig(requireParam<std::string>(pnh, "planner_config"));
+    planning::PlannerConfig cfg = planning::loadPlannerConfig(
+        requireParam<std::string>(pnh, "planner_config"),
+        model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf")));
     // Lockstep (deterministic) runs wait for the solve: the budget then only
     // counts deadline misses, it does not change the plan (DESIGN section 2).
     budget_ms_ = 1e3 * cfg.solver.cpu_budget;

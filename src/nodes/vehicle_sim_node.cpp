@@ -13,6 +13,7 @@
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
+#include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/sim/vehicle_plant.hpp"
 #include "ros_params.hpp"
 
@@ -38,7 +39,9 @@ class VehicleSimRos {
     x0.y = p.y();
     x0.psi = route.path->centreLine().heading(s0);
     x0.vx = spec->depart_speed;
-    plant_ = std::make_unique<sim::VehiclePlant>(sim::loadPlantParams(requireParam<std::string>(pnh, "plant_config")), x0);
+    const model::VehicleGeometry g = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
+    plant_ = std::make_unique<sim::VehiclePlant>(
+        sim::loadPlantParams(requireParam<std::string>(pnh, "plant_config"), g.lf, g.lr), x0);
     frame_ = requireParam<std::string>(pnh, "base_frame");
     pub_ = nh.advertise<coopdrive::VehicleState>("vehicle_state", 10);
     sub_ = nh.subscribe("actuator_cmd", 10, &VehicleSimRos::onCommand, this);

@@ -68,7 +68,7 @@ void PlannerConfig::validate() const {
                                 "ocp.step below the horizon, got " + std::to_string(moving_horizon.executed_portion));
 }
 
-PlannerConfig loadPlannerConfig(const std::string& path) {
+PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeometry& geometry) {
   using common::requireNode;
   using common::requireValue;
   const YAML::Node root = common::loadYamlFile(path);
@@ -77,10 +77,10 @@ PlannerConfig loadPlannerConfig(const std::string& path) {
   {
     const std::string ctx = f + "vehicle";
     const YAML::Node n = requireNode(root, "vehicle", path);
-    c.vehicle.lf = requireValue<double>(n, "lf", ctx);
-    c.vehicle.lr = requireValue<double>(n, "lr", ctx);
+    c.vehicle.lf = geometry.lf;
+    c.vehicle.lr = geometry.lr;
+    c.vehicle.width = geometry.width;
     c.vehicle.mass = requireValue<double>(n, "mass", ctx);
-    c.vehicle.width = requireValue<double>(n, "width", ctx);
     c.vehicle.drag_area = requireValue<double>(n, "drag_area", ctx);
     c.vehicle.air_density = requireValue<double>(n, "air_density", ctx);
     c.vehicle.rolling = requireValue<double>(n, "rolling", ctx);

@@ -48,15 +48,15 @@ void PlantParams::validate() const {
   positive(absolute_tolerance, "absolute_tolerance");
 }
 
-PlantParams loadPlantParams(const std::string& path) {
+PlantParams loadPlantParams(const std::string& path, double lf, double lr) {
   using common::requireValue;
   const YAML::Node n = common::requireNode(common::loadYamlFile(path), "plant", path);
   const std::string ctx = path + ":plant";
   PlantParams p;
   p.mass = requireValue<double>(n, "mass", ctx);
   p.yaw_inertia = requireValue<double>(n, "yaw_inertia", ctx);
-  p.lf = requireValue<double>(n, "lf", ctx);
-  p.lr = requireValue<double>(n, "lr", ctx);
+  p.lf = lf;
+  p.lr = lr;
   p.cornering_front = requireValue<double>(n, "cornering_front", ctx);
   p.cornering_rear = requireValue<double>(n, "cornering_rear", ctx);
   p.steering_lag = requireValue<double>(n, "steering_lag", ctx);

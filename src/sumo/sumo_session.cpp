@@ -85,7 +85,7 @@ void SumoSession::moveEgo(const std::string& id, double x, double y, double yaw,
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw) || !std::isfinite(speed))
     throw std::invalid_argument("[SumoSession::moveEgo] non-finite state for '" + id + "'");
   // SUMO places a vehicle by its front bumper.
-  const double fx = x + 0.5 * it->length * std::cos(yaw), fy = y + 0.5 * it->length * std::sin(yaw);
+  const double fx = x + it->front_offset * std::cos(yaw), fy = y + it->front_offset * std::sin(yaw);
   traci("moveEgo", [&] {
     libtraci::Vehicle::moveToXY(id, "", -1, fx, fy, sumoAngle(yaw), 2);
     libtraci::Vehicle::setSpeed(id, std::max(0.0, speed));

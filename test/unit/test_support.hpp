@@ -5,13 +5,18 @@
 #include <string>
 
 #include "coopdrive/common/reference_path.hpp"
+#include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/planning/planner.hpp"
 
 namespace coopdrive {
 namespace test {
 
+inline model::VehicleGeometry vehicleGeometry() {
+  return model::loadVehicleGeometry(std::string(COOPDRIVE_URDF_DIR) + "/vehicle.urdf");
+}
+
 inline planning::PlannerConfig plannerConfig() {
-  return planning::loadPlannerConfig(std::string(COOPDRIVE_CONFIG_DIR) + "/planner.yaml");
+  return planning::loadPlannerConfig(std::string(COOPDRIVE_CONFIG_DIR) + "/planner.yaml", vehicleGeometry());
 }
 
 /// The shipped config with a generous CPU budget: behaviour tests must not

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "coopdrive/common/reference_path.hpp"
+#include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/model/vehicle_params.hpp"
 #include "coopdrive/planning/ocp.hpp"
 #include "coopdrive/planning/ocp_nlp.hpp"
@@ -62,9 +63,10 @@ struct PlannerConfig {
   void validate() const;
 };
 
-/// Reads config/planner.yaml (sections vehicle, ocp, solver, moving_horizon),
-/// validates it. @throws std::invalid_argument naming the file and the key.
-PlannerConfig loadPlannerConfig(const std::string& path);
+/// Reads config/planner.yaml (sections vehicle, ocp, solver, moving_horizon);
+/// l_f, l_r and the body width come from the vehicle's URDF geometry.
+/// Validates it. @throws std::invalid_argument naming the file and the key.
+PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeometry& geometry);
 
 /// One point of a planned trajectory.
 struct TrajectoryPoint {

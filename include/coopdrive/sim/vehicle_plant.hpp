@@ -34,9 +34,9 @@ struct PlantParams {
   void validate() const;
 };
 
-/// Reads config/plant.yaml (section `plant`), validates it.
-/// @throws std::invalid_argument naming the file and the key.
-PlantParams loadPlantParams(const std::string& path);
+/// Reads config/plant.yaml (section `plant`); l_f and l_r are the URDF's
+/// (passed in, [m]). Validates it. @throws std::invalid_argument naming the file and the key.
+PlantParams loadPlantParams(const std::string& path, double lf, double lr);
 
 /// Plant state at the centre of gravity, map frame.
 struct PlantState {

@@ -26,6 +26,7 @@ struct EgoSpec {
   double depart_speed = 0.0;       ///< [m/s]
   double length = 0.0;             ///< [m] body length
   double width = 0.0;              ///< [m] body width
+  double front_offset = 0.0;       ///< [m] from its state's reference point (CoG) to the front bumper
 };
 
 /// A vehicle as SUMO sees it, at its geometric centre (SUMO reports the front bumper).

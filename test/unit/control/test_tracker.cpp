@@ -62,7 +62,8 @@ double closedLoopRmsDeviation(const control::TrackerParams& tp) {
   sim::PlantState s0;
   s0.x = 20.0;
   s0.vx = 9.0;
-  sim::VehiclePlant plant(sim::loadPlantParams(std::string(COOPDRIVE_CONFIG_DIR) + "/plant.yaml"), s0);
+  const auto g = test::vehicleGeometry();
+  sim::VehiclePlant plant(sim::loadPlantParams(std::string(COOPDRIVE_CONFIG_DIR) + "/plant.yaml", g.lf, g.lr), s0);
   double sum = 0.0;
   int n = 0;
   std::vector<ReferencePoint> ref;

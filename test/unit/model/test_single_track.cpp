@@ -73,3 +73,19 @@ TEST(VehicleParams, ValidateNamesTheField) {
   vp.mass = NAN;
   EXPECT_THROW(vp.validate(), std::invalid_argument);
 }
+
+TEST(VehicleGeometry, FromTheUrdf) {
+  const model::VehicleGeometry g = test::vehicleGeometry();
+  // urdf/vehicle.urdf: axles at +1.2 / -1.5 m, wheels at +-0.8 m, body 4.6 x 1.8 m
+  // whose centre is 0.1 m behind the CoG: front bumper 2.3 - 0.1 = 2.2 m ahead.
+  EXPECT_DOUBLE_EQ(g.lf, 1.2);
+  EXPECT_DOUBLE_EQ(g.lr, 1.5);
+  EXPECT_DOUBLE_EQ(g.wheelbase(), 2.7);
+  EXPECT_DOUBLE_EQ(g.track, 1.6);
+  EXPECT_DOUBLE_EQ(g.length, 4.6);
+  EXPECT_DOUBLE_EQ(g.width, 1.8);
+  EXPECT_DOUBLE_EQ(g.front_offset, 2.2);
+  const planning::PlannerConfig c = test::plannerConfig();
+  EXPECT_DOUBLE_EQ(c.vehicle.lf, g.lf);  // the planner's only source
+  EXPECT_THROW(model::loadVehicleGeometry("/nonexistent.urdf"), std::runtime_error);
+}

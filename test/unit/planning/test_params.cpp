@@ -42,17 +42,17 @@ TEST(Params, ShippedConfigValidates) { EXPECT_NO_THROW(coopdrive::test::plannerC
 
 TEST(Params, MissingKeyIsNamedWithItsFile) {
   const std::string path = variant("w_velocity", "");
-  const std::string msg = expectThrowMessage([&] { loadPlannerConfig(path); });
+  const std::string msg = expectThrowMessage([&] { loadPlannerConfig(path, coopdrive::test::vehicleGeometry()); });
   EXPECT_NE(msg.find("ocp.w_velocity"), std::string::npos) << msg;
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
 }
 
 TEST(Params, BadValueIsNamed) {
   const std::string path = variant("step", "-0.1");
-  const std::string msg = expectThrowMessage([&] { loadPlannerConfig(path); });
+  const std::string msg = expectThrowMessage([&] { loadPlannerConfig(path, coopdrive::test::vehicleGeometry()); });
   EXPECT_NE(msg.find("step"), std::string::npos) << msg;
   const std::string hess = variant("hessian", "newton");
-  EXPECT_NE(expectThrowMessage([&] { loadPlannerConfig(hess); }).find("hessian"), std::string::npos);
+  EXPECT_NE(expectThrowMessage([&] { loadPlannerConfig(hess, coopdrive::test::vehicleGeometry()); }).find("hessian"), std::string::npos);
 }
 
 TEST(Params, ValidateRejectsEachBadFieldByName) {

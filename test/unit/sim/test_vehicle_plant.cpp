@@ -3,11 +3,15 @@
 #include <cmath>
 
 #include "coopdrive/sim/vehicle_plant.hpp"
+#include "../test_support.hpp"
 
 using namespace coopdrive::sim;
 
 namespace {
-PlantParams params() { return loadPlantParams(std::string(COOPDRIVE_CONFIG_DIR) + "/plant.yaml"); }
+PlantParams params() {
+  const auto g = coopdrive::test::vehicleGeometry();
+  return loadPlantParams(std::string(COOPDRIVE_CONFIG_DIR) + "/plant.yaml", g.lf, g.lr);
+}
 double resistance(const PlantParams& p, double v) {
   return p.rolling * p.mass * p.gravity + 0.5 * p.air_density * p.drag_area * v * v;
 }

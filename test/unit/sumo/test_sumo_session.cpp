@@ -25,7 +25,7 @@ TEST(SumoSession, EgoFollowsMovesAndSeesTraffic) {
   const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
   const map::Route route = m.route(sc.avs[0].route, 0, 2.0, 3);
   sumo::SumoSession s(params(sc));
-  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8});
+  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3});
   s.step();
   ASSERT_TRUE(s.hasVehicle("av1"));
   // Drive av1 along its lane centre at 10 m/s by moveToXY, 5 s.
@@ -98,7 +98,7 @@ TEST(KpiRecorder, CountsStopsHeadwayAndWorstCase) {
 TEST(SumoSession, SurroundingsComeFromOneContextSubscription) {
   const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
   sumo::SumoSession s(params(sc));
-  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8});
+  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3});
   s.step();
   s.subscribeSurroundings("av1", 150.0);
   for (int i = 0; i < 20; ++i) s.step();

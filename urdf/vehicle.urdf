@@ -1,0 +1,33 @@
+<?xml version="1.0"?>
+<!-- The automated vehicle: the one source of its geometry (wheelbase, l_f, l_r, track,
+     body dimensions) for planner, controller, plant and bridge. base_link is at the
+     centre of gravity; x forward, y left (REP-103). -->
+<robot name="coopdrive_vehicle">
+  <link name="base_link">
+    <collision>
+      <!-- body box: 4.6 x 1.8 x 1.5 m, its centre 0.1 m behind the centre of gravity -->
+      <origin xyz="-0.1 0 0.75" rpy="0 0 0"/>
+      <geometry><box size="4.6 1.8 1.5"/></geometry>
+    </collision>
+  </link>
+  <link name="front_axle"/>
+  <link name="rear_axle"/>
+  <link name="front_left_wheel"/>
+  <link name="front_right_wheel"/>
+  <joint name="base_to_front_axle" type="fixed">
+    <parent link="base_link"/><child link="front_axle"/>
+    <origin xyz="1.2 0 0" rpy="0 0 0"/>   <!-- l_f -->
+  </joint>
+  <joint name="base_to_rear_axle" type="fixed">
+    <parent link="base_link"/><child link="rear_axle"/>
+    <origin xyz="-1.5 0 0" rpy="0 0 0"/>  <!-- -l_r -->
+  </joint>
+  <joint name="front_axle_to_left_wheel" type="fixed">
+    <parent link="front_axle"/><child link="front_left_wheel"/>
+    <origin xyz="0 0.8 0" rpy="0 0 0"/>   <!-- track / 2 -->
+  </joint>
+  <joint name="front_axle_to_right_wheel" type="fixed">
+    <parent link="front_axle"/><child link="front_right_wheel"/>
+    <origin xyz="0 -0.8 0" rpy="0 0 0"/>
+  </joint>
+</robot>
