@@ -43,12 +43,7 @@ TrackerParams loadTrackerParams(const std::string& path) {
   p.min_force = requireValue<double>(n, "min_force", ctx);
   p.max_force = requireValue<double>(n, "max_force", ctx);
   p.mass = requireValue<double>(n, "mass", ctx);
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
-  return p;
+  return common::validatedFrom(path, p);
 }
 
 TrajectoryTracker::TrajectoryTracker(const TrackerParams& params) : p_(params) { p_.validate(); }

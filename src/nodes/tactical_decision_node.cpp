@@ -11,6 +11,7 @@
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/tactical/speed_decision.hpp"
+#include "av_context.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
 
@@ -22,13 +23,7 @@ class TacticalDecisionRos {
   TacticalDecisionRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : decider_(tactical::loadSpeedParams(requireParam<std::string>(pnh, "tactical_config"))),
         sync_([this](const coopdrive::VehicleState& s, const coopdrive::ObjectList& o) { onCycle(s, o); }) {
-    const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
-    const std::string av = requireParam<std::string>(pnh, "av_id");
-    const auto spec = std::find_if(sc.avs.begin(), sc.avs.end(), [&](const map::AvSpec& a) { return a.id == av; });
-    if (spec == sc.avs.end()) throw std::invalid_argument("av_id '" + av + "' is not in the scenario");
-    const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
-    route_ = m.route(spec->route, spec->depart_lane, requireParam<double>(pnh, "route_resolution"),
-                     requireParam<int>(pnh, "route_smoothing"));
+    route_ = loadAvContext(pnh).route;
     ego_length_ = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf")).length;
     pub_ = nh.advertise<coopdrive::OcpRequest>("ocp_request", 10);
     state_sub_ = nh.subscribe<coopdrive::VehicleState>("vehicle_state", 10,

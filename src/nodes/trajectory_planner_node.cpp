@@ -13,6 +13,7 @@
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/planning/planner.hpp"
+#include "av_context.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
 
@@ -38,13 +39,9 @@ class TrajectoryPlannerRos {
  public:
   TrajectoryPlannerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : sync_([this](const coopdrive::VehicleState& s, const coopdrive::OcpRequest& r) { onCycle(s, r); }) {
-    const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
-    const std::string av = requireParam<std::string>(pnh, "av_id");
-    const auto spec = std::find_if(sc.avs.begin(), sc.avs.end(), [&](const map::AvSpec& a) { return a.id == av; });
-    if (spec == sc.avs.end()) throw std::invalid_argument("av_id '" + av + "' is not in the scenario");
-    const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
-    const map::Route route = m.route(spec->route, spec->depart_lane, requireParam<double>(pnh, "route_resolution"),
-                                     requireParam<int>(pnh, "route_smoothing"));
+    const AvContext ctx = loadAvContext(pnh);
+    const map::Scenario& sc = ctx.scenario;
+    const map::Route& route = ctx.route;
     planning::PlannerConfig cfg = planning::loadPlannerConfig(
         requireParam<std::string>(pnh, "planner_config"),
         model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf")));

@@ -15,6 +15,7 @@
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/sim/vehicle_plant.hpp"
+#include "av_context.hpp"
 #include "ros_params.hpp"
 
 namespace coopdrive {
@@ -23,14 +24,10 @@ namespace nodes {
 class VehicleSimRos {
  public:
   VehicleSimRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
-    const std::string av = requireParam<std::string>(pnh, "av_id");
-    const auto spec = std::find_if(sc.avs.begin(), sc.avs.end(), [&](const map::AvSpec& a) { return a.id == av; });
-    if (spec == sc.avs.end()) throw std::invalid_argument("av_id '" + av + "' is not in the scenario");
-    dt_ = sc.step_length;
-    const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
-    const map::Route route = m.route(spec->route, spec->depart_lane, requireParam<double>(pnh, "route_resolution"),
-                                     requireParam<int>(pnh, "route_smoothing"));
+    const AvContext ctx = loadAvContext(pnh);
+    const map::Route& route = ctx.route;
+    const map::AvSpec* spec = &ctx.spec;
+    dt_ = ctx.scenario.step_length;
     // Start on the lane centre at depart_pos with depart_speed (as SUMO inserts it).
     const double s0 = spec->depart_pos;
     sim::PlantState x0;

@@ -134,12 +134,7 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.moving_horizon.initial_acceleration = requireValue<double>(n, "initial_acceleration", ctx);
     c.moving_horizon.executed_portion = requireValue<double>(n, "executed_portion", ctx);
   }
-  try {
-    c.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
-  return c;
+  return common::validatedFrom(path, c);
 }
 
 }  // namespace planning

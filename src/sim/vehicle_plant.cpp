@@ -69,12 +69,7 @@ PlantParams loadPlantParams(const std::string& path, double lf, double lr) {
   p.kinematic_speed = requireValue<double>(n, "kinematic_speed", ctx);
   p.relative_tolerance = requireValue<double>(n, "relative_tolerance", ctx);
   p.absolute_tolerance = requireValue<double>(n, "absolute_tolerance", ctx);
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
-  return p;
+  return common::validatedFrom(path, p);
 }
 
 struct VehiclePlant::Impl {

@@ -42,12 +42,7 @@ SpeedParams loadSpeedParams(const std::string& path) {
   p.headway_gain = requireValue<double>(n, "headway_gain", c);
   p.lane_half_width = requireValue<double>(n, "lane_half_width", c);
   p.front_range = requireValue<double>(n, "front_range", c);
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
-  return p;
+  return common::validatedFrom(path, p);
 }
 
 SpeedDecider::SpeedDecider(const SpeedParams& params) : p_(params) { p_.validate(); }

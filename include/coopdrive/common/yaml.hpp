@@ -32,5 +32,17 @@ T requireValue(const YAML::Node& node, const std::string& key, const std::string
   }
 }
 
+/// Returns `params` after its validate(); the error text is prefixed with the
+/// file it was read from.
+template <class P>
+P validatedFrom(const std::string& path, P params) {
+  try {
+    params.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  return params;
+}
+
 }  // namespace common
 }  // namespace coopdrive

@@ -1,0 +1,39 @@
+#pragma once
+// What every per-AV node needs from the scenario: its spec and its route.
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include <ros/ros.h>
+
+#include "coopdrive/map/hd_map.hpp"
+#include "coopdrive/map/scenario.hpp"
+#include "ros_params.hpp"
+
+namespace coopdrive {
+namespace nodes {
+
+struct AvContext {
+  map::Scenario scenario;
+  map::AvSpec spec;
+  map::Route route;
+};
+
+/// Reads ~scenario, ~av_id, ~route_resolution, ~route_smoothing and builds
+/// the AV's route on the scenario's network. @throws naming what is wrong.
+inline AvContext loadAvContext(const ros::NodeHandle& pnh) {
+  AvContext c;
+  c.scenario = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
+  const std::string av = requireParam<std::string>(pnh, "av_id");
+  const auto it = std::find_if(c.scenario.avs.begin(), c.scenario.avs.end(),
+                               [&](const map::AvSpec& a) { return a.id == av; });
+  if (it == c.scenario.avs.end()) throw std::invalid_argument("av_id '" + av + "' is not in the scenario");
+  c.spec = *it;
+  const map::HdMap m = map::HdMap::fromNetFile(c.scenario.net_file);
+  c.route = m.route(c.spec.route, c.spec.depart_lane, requireParam<double>(pnh, "route_resolution"),
+                    requireParam<int>(pnh, "route_smoothing"));
+  return c;
+}
+
+}  // namespace nodes
+}  // namespace coopdrive
