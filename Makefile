@@ -38,8 +38,7 @@ planner-demo: build
 	exit $$rc
 
 test: build
-	@source install/setup.bash; \
-	colcon test $(BUILD_ARGS) --event-handlers console_cohesion- >/dev/null; \
+	@colcon test $(BUILD_ARGS) --event-handlers console_cohesion- >/dev/null; \
 	colcon test-result --verbose --test-result-base build/coopdrive/test_results; \
 	rc=$$?; \
 	/usr/bin/python3 scripts/test_summary.py build/coopdrive/test_results || rc=1; \

@@ -3,12 +3,25 @@
 and must neither crash nor pass garbage on; the controller answers an empty
 trajectory with a safe braking command."""
 import math
+import os
+import sys
 import time
 import unittest
 
 import rosnode
 import rospy
-from coopdrive.msg import ActuatorCommand, ObjectList, OcpRequest, Trajectory, VehicleState
+
+try:
+    from coopdrive.msg import ActuatorCommand, ObjectList, OcpRequest, Trajectory, VehicleState
+except ImportError:
+    # catkin caches the test environment at the first configure, before the
+    # devel space's python folder exists: look for it along CMAKE_PREFIX_PATH.
+    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(':'):
+        d = os.path.join(prefix, 'lib', 'python3', 'dist-packages')
+        if os.path.isdir(os.path.join(d, 'coopdrive', 'msg')):
+            sys.path.insert(0, d)
+            break
+    from coopdrive.msg import ActuatorCommand, ObjectList, OcpRequest, Trajectory, VehicleState
 
 NODES = ['/av1/vehicle_sim', '/av1/tactical_decision', '/av1/trajectory_planner', '/av1/vehicle_controller']
 
