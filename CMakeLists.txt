@@ -22,7 +22,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS message_runtime roscpp std_msgs
-  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_planning
+  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_planning
 )
 
 # Our own targets build with warnings as errors (CONVENTIONS 10).
@@ -76,6 +76,12 @@ target_include_directories(coopdrive_tactical PUBLIC include)
 target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
+find_package(ZLIB REQUIRED)
+add_library(coopdrive_v2x src/v2x/codec.cpp)
+target_include_directories(coopdrive_v2x PUBLIC include)
+target_link_libraries(coopdrive_v2x PUBLIC ZLIB::ZLIB)
+target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
+
 add_library(coopdrive_planning
   src/planning/ocp_nlp.cpp
   src/planning/params.cpp
@@ -114,7 +120,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_planning planner_demo ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_planning planner_demo ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -128,16 +134,24 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
-  foreach(t tactical/test_speed_decision sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
+  foreach(t v2x/test_codec tactical/test_speed_decision sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
     target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo
-                          coopdrive_tactical gtest_main)
+                          coopdrive_tactical coopdrive_v2x gtest_main)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
   endforeach()
+  # The decoder fuzz test: codec sources rebuilt with AddressSanitizer + UBSan.
+  catkin_add_gtest(test_codec_fuzz test/unit/v2x/test_codec_fuzz.cpp src/v2x/codec.cpp)
+  target_include_directories(test_codec_fuzz PRIVATE include)
+  target_link_libraries(test_codec_fuzz ZLIB::ZLIB gtest_main)
+  set(COOPDRIVE_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(test_codec_fuzz PRIVATE ${COOPDRIVE_WARNINGS} ${COOPDRIVE_SANITIZE} -O1)
+  target_link_options(test_codec_fuzz PRIVATE ${COOPDRIVE_SANITIZE})
+
   find_package(rostest REQUIRED)
   catkin_install_python(PROGRAMS test/integration/test_scenarios.py test/integration/test_robustness.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,0 +1,65 @@
+#pragma once
+
+// STL
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace coopdrive {
+namespace v2x {
+
+/// Signal phase as advised (SPaT).
+enum class SignalPhase : std::uint8_t { kUnknown = 0, kRed = 1, kAmber = 2, kGreen = 3 };
+
+/// One AGLOSA zone: [from, to) metres upstream of the stop line, with the
+/// advised speed (0 = no advice), D3.3 3.1.3.2 / 3.2.2.1.
+struct GlosaZone {
+  double from = 0.0;   ///< [m] upstream of the stop line (>= 0)
+  double to = 0.0;     ///< [m] (> from)
+  double speed = 0.0;  ///< [m/s] (>= 0; 0 = no advice)
+  bool operator==(const GlosaZone& o) const { return from == o.from && to == o.to && speed == o.speed; }
+};
+
+/// GLOSA / AGLOSA advice for one ingress lane of a signalised intersection.
+struct GlosaAdvice {
+  double timestamp = 0.0;                ///< [s] simulation time of sending
+  std::string intersection_id;           ///< SUMO traffic-light id
+  std::string ingress_lane;              ///< SUMO lane id
+  std::vector<std::string> egress_lanes; ///< SUMO lane ids
+  SignalPhase phase = SignalPhase::kUnknown;
+  double min_end_time = 0.0;             ///< [s] earliest end of the current phase (simulation time)
+  double likely_end_time = 0.0;          ///< [s] likely end of the current phase
+  double stop_line_x = 0.0;              ///< [m] map frame
+  double stop_line_y = 0.0;              ///< [m]
+  std::vector<GlosaZone> zones;
+  bool operator==(const GlosaAdvice& o) const;
+};
+
+/// Lane Advice Message (LAM): change to `target_lane` when closer than
+/// trigger_distance to the stop line, complete before threshold_distance.
+struct LaneAdvice {
+  double timestamp = 0.0;          ///< [s]
+  std::string intersection_id;
+  std::string ingress_lane;
+  std::string target_lane;
+  double trigger_distance = 0.0;   ///< [m] upstream of the stop line (> threshold)
+  double threshold_distance = 0.0; ///< [m] (>= 0)
+  bool operator==(const LaneAdvice& o) const;
+};
+
+/// Platoon message between cooperating automated vehicles (3.1.3.3).
+struct PlatoonMessage {
+  double timestamp = 0.0;     ///< [s]
+  std::string sender_id;
+  std::string platoon_id;     ///< empty = not in a platoon
+  std::uint8_t role = 0;      ///< 0 none, 1 leader, 2 follower, 3 joiner, 4 leaver
+  std::uint8_t position = 0;  ///< index in the platoon (leader 0)
+  double x = 0.0, y = 0.0;    ///< [m] map frame
+  double speed = 0.0;         ///< [m/s]
+  double accel = 0.0;         ///< [m/s^2]
+  double time_gap = 0.0;      ///< [s] desired time gap to the predecessor
+  bool operator==(const PlatoonMessage& o) const;
+};
+
+}  // namespace v2x
+}  // namespace coopdrive
