@@ -22,7 +22,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS message_runtime roscpp std_msgs
-  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_planning
+  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning
 )
 
 # Our own targets build with warnings as errors (CONVENTIONS 10).
@@ -82,6 +82,10 @@ target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC ZLIB::ZLIB)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
 
+add_library(coopdrive_infra src/infra/aglosa.cpp)
+target_include_directories(coopdrive_infra PUBLIC include)
+target_compile_options(coopdrive_infra PRIVATE ${COOPDRIVE_WARNINGS})
+
 add_library(coopdrive_planning
   src/planning/ocp_nlp.cpp
   src/planning/params.cpp
@@ -120,7 +124,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_planning planner_demo ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning planner_demo ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -134,13 +138,13 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
-  foreach(t v2x/test_codec tactical/test_speed_decision sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
+  foreach(t infra/test_aglosa v2x/test_codec tactical/test_speed_decision sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
     target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo
-                          coopdrive_tactical coopdrive_v2x gtest_main)
+                          coopdrive_tactical coopdrive_v2x coopdrive_infra gtest_main)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
   endforeach()
