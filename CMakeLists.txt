@@ -16,7 +16,8 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_message_files(DIRECTORY msg FILES
   VehicleState.msg Object.msg ObjectList.msg TrajectoryPoint.msg Trajectory.msg
-  ActuatorCommand.msg OcpRequest.msg SignalState.msg)
+  ActuatorCommand.msg OcpRequest.msg SignalState.msg
+  GlosaZone.msg GlosaAdvice.msg LaneAdvice.msg V2xDatagram.msg PlatoonMessage.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(

@@ -6,3 +6,6 @@ float64 speed_limit      # [m/s] candidate values, 0 = no candidate
 float64 headway_speed    # [m/s]
 float64 comfort_speed    # [m/s]
 string reference_lane    # SUMO lane id the OCP follows
+float64 aglosa_speed     # [m/s] the AGLOSA zone's advised speed, 0 = none
+float64 stop_speed       # [m/s] the stop-point profile's speed, 0 = no stop point
+float64 stop_s           # [m] hard stop point on the reference path (the planner's s bound), <= 0 = none

@@ -163,6 +163,8 @@ bool OcpNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* 
     } else {
       x_l[xs + model::kV] = 0.0;
       x_u[xs + model::kV] = ocp_.max_speed;
+      // A red light's stop point (3.1.3): never beyond it.
+      if (std::isfinite(instance_->max_s)) x_u[xs + model::kS] = std::max(instance_->max_s, instance_->initial_state[model::kS]);
     }
     if (k < layout_.steps) {
       const int us = layout_.input(k);

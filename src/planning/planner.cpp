@@ -324,7 +324,8 @@ bool MovingHorizonPlanner::shiftedStart(double t, const State& x0, std::vector<d
   return true;
 }
 
-PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, double desired_speed) const {
+PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, double desired_speed,
+                                          double stop_s) const {
   if (!allFinite(measured) || !std::isfinite(t))
     throw std::invalid_argument("[MovingHorizonPlanner::plan] measured state or time is not finite");
   if (!std::isfinite(desired_speed) || desired_speed < 0.0)
@@ -352,7 +353,15 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
     x0[model::kPsi] = p.start[model::kPsi];
   }
 
-  // 3. The instance: boundaries at the start's arc lengths, v_des, last input.
+  // 3. The instance: boundaries at the start's arc lengths, v_des, last input,
+  //    the stop point (the start is kept inside it).
+  if (std::isnan(stop_s)) throw std::invalid_argument("[MovingHorizonPlanner::plan] stop_s is NaN");
+  p.instance.max_s = stop_s;
+  if (std::isfinite(stop_s))
+    for (int k = 1; k <= L.steps; ++k) {
+      double& s = p.start[L.state(k) + model::kS];
+      s = std::min(s, std::max(stop_s, x0[model::kS]));
+    }
   p.instance.initial_state = x0;
   p.instance.previous_input = last_input_;
   p.instance.desired_speed = desired_speed;
@@ -363,15 +372,20 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
 }
 
 PlanResult MovingHorizonPlanner::plan(double t, const State& measured, double desired_speed) {
-  PlanResult r = planCycle(t, measured, desired_speed);
+  return plan(t, measured, desired_speed, std::numeric_limits<double>::infinity());
+}
+
+PlanResult MovingHorizonPlanner::plan(double t, const State& measured, double desired_speed, double stop_s) {
+  PlanResult r = planCycle(t, measured, desired_speed, stop_s);
   const std::size_t n = static_cast<std::size_t>(
       std::lround(config_.moving_horizon.executed_portion / config_.ocp.step)) + 1;
   r.executed.assign(r.trajectory.begin(), r.trajectory.begin() + std::min(n, r.trajectory.size()));
   return r;
 }
 
-PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, double desired_speed) {
-  const PreparedOcp p = prepare(t, measured, desired_speed);
+PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, double desired_speed,
+                                           double stop_s) {
+  const PreparedOcp p = prepare(t, measured, desired_speed, stop_s);
   const OcpParams& op = config_.ocp;
   const State& x0 = p.instance.initial_state;
   PlanResult result;
@@ -405,8 +419,13 @@ PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, doub
     }
   }
   result.source = PlanSource::kBraking;
-  result.trajectory = brakingTrajectory(config_.vehicle, op, *path_, x0, t,
-                                        config_.moving_horizon.braking_deceleration);
+  // 3 m/s^2, stronger only when a stop point would otherwise be passed.
+  double decel = config_.moving_horizon.braking_deceleration;
+  const double room = stop_s - x0[model::kS];
+  if (std::isfinite(stop_s) && room > 0.0)
+    decel = std::max(decel, x0[model::kV] * x0[model::kV] / (2.0 * room));
+  decel = std::min(decel, -op.min_drive_force / config_.vehicle.mass);
+  result.trajectory = brakingTrajectory(config_.vehicle, op, *path_, x0, t, decel);
   has_previous_ = false;  // the next solve starts cold from the initial solution
   last_input_ = result.trajectory.front().u;
   return result;

@@ -3,6 +3,7 @@
 // STL
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "coopdrive/common/spline.hpp"
@@ -46,6 +47,7 @@ struct OcpInstance {
   double desired_speed = 0.0;      ///< v_des [m/s]
   std::vector<double> rb_upper;    ///< N values [m]
   std::vector<double> rb_lower;    ///< N values [m]
+  double max_s = std::numeric_limits<double>::infinity();  ///< hard stop point: s_k <= max_s [m]
 };
 
 /// Signed lateral distance alpha [m] of (x, y) from the centre line at the

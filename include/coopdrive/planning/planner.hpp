@@ -1,6 +1,7 @@
 #pragma once
 
 // STL
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -173,10 +174,15 @@ class MovingHorizonPlanner {
   /// projection onto the centre line) with desired speed v_des [m/s] (eq. 13).
   /// @throws std::invalid_argument if the state or v_des is not finite.
   PlanResult plan(double t, const State& measured, double desired_speed);
+  /// The same with a hard stop point: the plan's s never exceeds stop_s [m]
+  /// (+inf = none); the braking fallback stops before it when it can (> 3 m/s^2
+  /// only when it must).
+  PlanResult plan(double t, const State& measured, double desired_speed, double stop_s);
 
   /// Steps 1-3 of plan(): the OCP of this cycle without solving it (used by
   /// the benchmark to time the solve alone). Same preconditions as plan().
-  PreparedOcp prepare(double t, const State& measured, double desired_speed) const;
+  PreparedOcp prepare(double t, const State& measured, double desired_speed,
+                      double stop_s = std::numeric_limits<double>::infinity()) const;
 
   /// Forgets the previous solution (the next plan is a cold start).
   void reset();
@@ -189,7 +195,7 @@ class MovingHorizonPlanner {
 
  private:
   bool shiftedStart(double t, const State& x0, std::vector<double>& z, OcpNlp::Duals& duals) const;
-  PlanResult planCycle(double t, const State& measured, double desired_speed);
+  PlanResult planCycle(double t, const State& measured, double desired_speed, double stop_s);
 
   PlannerConfig config_;
   std::shared_ptr<const common::ReferencePath> path_;

@@ -113,3 +113,27 @@ TEST(Ocp, InitialSolutionFollowsTheCentreLineWithKinematicSteering) {
   road->centreLine().project({z[L.state(30)], z[L.state(30) + 1]}, &d);
   EXPECT_NEAR(d, 0.0, 1e-6);
 }
+
+TEST(Ocp, AHardStopPointIsNeverPassed) {
+  // A red light's stop line 40 m ahead of a car at 10 m/s wanting 12 m/s: the
+  // plan stops at it (s bound), in closed loop, without passing it.
+  const PlannerConfig cfg = test::behaviourConfig();
+  MovingHorizonPlanner planner(cfg, test::road("straight"));
+  State x{20.0, 0.0, 0.0, 10.0, 20.0};
+  const double stop_s = 60.0;
+  double max_s = 0.0;
+  for (int i = 0; i < 150; ++i) {
+    const PlanResult r = planner.plan(0.1 * i, x, 12.0, stop_s);
+    ASSERT_EQ(r.source, PlanSource::kOptimal) << r.solve.status;
+    for (const auto& p : r.trajectory) EXPECT_LE(p.x[4], stop_s + 1e-6);
+    const Input u = r.trajectory.front().u;
+    auto f = [&](const double* z, double* dz) { model::singleTrackDerivative(cfg.vehicle, z, u.data(), dz); };
+    x = rk4Step<double, 5>(f, x, cfg.ocp.step);
+    max_s = std::max(max_s, x[4]);
+  }
+  EXPECT_LE(max_s, stop_s + 0.05);  // the plant is the model: at most the integration's slack
+  EXPECT_GT(max_s, stop_s - 2.0);   // and it drives up to the line
+  // With v_des = 12 m/s the Mayer term keeps pulling it against the bound, so it
+  // creeps at the line (the tactical decision's stop profile sends v_des -> 0 there).
+  EXPECT_LT(x[3], 0.5);
+}
