@@ -97,7 +97,8 @@ target_compile_options(coopdrive_planning PRIVATE ${COOPDRIVE_WARNINGS_AD})
 
 # ---------------------------------------------------------------- ROS nodes (thin wrappers)
 find_package(diagnostic_msgs REQUIRED)
-set(COOPDRIVE_NODES sumo_bridge vehicle_sim trajectory_planner vehicle_controller tactical_decision)
+set(COOPDRIVE_NODES sumo_bridge vehicle_sim trajectory_planner vehicle_controller tactical_decision
+    v2x_interface rsu_emulator)
 foreach(node ${COOPDRIVE_NODES})
   add_executable(${node} src/nodes/${node}_node.cpp)
   target_include_directories(${node} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${diagnostic_msgs_INCLUDE_DIRS})
@@ -111,6 +112,8 @@ target_link_libraries(trajectory_planner coopdrive_planning coopdrive_map)
 target_link_libraries(vehicle_controller coopdrive_control)
 target_link_libraries(tactical_decision coopdrive_tactical coopdrive_map coopdrive_model)
 target_link_libraries(sumo_bridge coopdrive_model)
+target_link_libraries(v2x_interface coopdrive_v2x)
+target_link_libraries(rsu_emulator coopdrive_v2x coopdrive_infra coopdrive_map)
 target_link_libraries(vehicle_sim coopdrive_model)
 
 # ---------------------------------------------------------------- executables

@@ -71,6 +71,7 @@ void AglosaParams::validate() const {
       throw std::invalid_argument("[AglosaParams::validate] zone_bounds must increase");
   if (!(min_speed >= 0.0)) throw std::invalid_argument("[AglosaParams::validate] min_speed must be >= 0");
   if (!(horizon > 0.0)) throw std::invalid_argument("[AglosaParams::validate] horizon must be > 0");
+  if (!(arrival_delay >= 0.0)) throw std::invalid_argument("[AglosaParams::validate] arrival_delay must be >= 0");
 }
 
 std::vector<v2x::GlosaZone> aglosaZones(const AglosaParams& p, const SignalTiming& t, int link, double limit) {
@@ -84,7 +85,8 @@ std::vector<v2x::GlosaZone> aglosaZones(const AglosaParams& p, const SignalTimin
     for (const auto& g : greens) {
       const double t_green = g.first - t.now, t_end = g.second - t.now;
       if (t_fast >= t_end) continue;  // this green is out of reach
-      const double v = t_fast >= t_green ? limit : d / t_green;  // arrive as it starts
+      const double t_aim = std::min(t_green + p.arrival_delay, t_end);
+      const double v = t_fast >= t_aim ? limit : d / t_aim;  // arrive as it starts (+ the delay)
       z.speed = v >= p.min_speed ? std::min(v, limit) : 0.0;
       break;
     }

@@ -42,6 +42,7 @@ struct AglosaParams {
   std::vector<double> zone_bounds;  ///< [m] upstream of the stop line, increasing, first 0
   double min_speed = 0.0;           ///< [m/s] below it: no advice (0)
   double horizon = 0.0;             ///< [s] how far ahead greens are searched (> 0)
+  double arrival_delay = 0.0;       ///< [s] advised speeds aim this long after green starts (>= 0)
   void validate() const;
 };
 

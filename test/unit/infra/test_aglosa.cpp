@@ -28,7 +28,7 @@ TEST(Aglosa, NextGreenWalksTheCycle) {
 }
 
 TEST(Aglosa, ZoneSpeedsReachTheStopLineInTheNextGreen) {
-  const AglosaParams p{{0, 50, 100, 150, 200, 250, 300}, 5.0, 120.0};
+  const AglosaParams p{{0, 50, 100, 150, 200, 250, 300}, 5.0, 120.0, 0.0};
   const double limit = 13.89;
   // Red, green in 20 s (for 30 s).
   const auto z = aglosaZones(p, timing(2, 0.0, 20.0), 0, limit);

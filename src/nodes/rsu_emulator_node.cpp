@@ -1,0 +1,177 @@
+// rsu_emulator: the emulated road-side unit. For each signal scenario.yaml
+// names (infrastructure.signals), from SUMO's program and /sumo/signals, the
+// AGLOSA zones and speeds per ingress lane (infra::aglosaZones) and the LAM
+// rules, encoded (v2x::encode) and sent over UDP to each AV's V2X port at
+// infrastructure.broadcast_rate. Idle when the scenario has no infrastructure
+// or ~enabled is false (the "advice off" runs).
+#include <map>
+#include <set>
+
+#include <ros/ros.h>
+
+#include "coopdrive/SignalState.h"
+#include "coopdrive/common/yaml.hpp"
+#include "coopdrive/infra/aglosa.hpp"
+#include "coopdrive/map/hd_map.hpp"
+#include "coopdrive/map/scenario.hpp"
+#include "coopdrive/v2x/codec.hpp"
+#include "ros_params.hpp"
+#include "udp.hpp"
+
+namespace coopdrive {
+namespace nodes {
+
+class RsuEmulatorRos {
+ public:
+  RsuEmulatorRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) : socket_(0) {
+    const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
+    enabled_ = requireParam<bool>(pnh, "enabled");
+    std::map<std::string, int> ports;
+    if (!pnh.getParam("av_ports", ports)) throw std::invalid_argument("missing parameter '" + pnh.resolveName("av_ports") + "'");
+    for (const auto& av : sc.avs) {
+      if (!ports.count(av.id)) throw std::invalid_argument("av_ports has no port for '" + av.id + "'");
+      ports_.push_back(ports.at(av.id));
+    }
+    if (!sc.infrastructure || !enabled_) {
+      ROS_INFO("rsu_emulator: %s", !enabled_ ? "disabled (advice off)" : "the scenario has no infrastructure");
+      return;
+    }
+    const std::string ctx = sc.folder + "/scenario.yaml:infrastructure";
+    const YAML::Node inf = sc.infrastructure;
+    period_ = 1.0 / common::requireValue<double>(inf, "broadcast_rate", ctx);
+    const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
+    std::set<std::string> wanted;
+    const YAML::Node sig = common::requireNode(inf, "signals", ctx);
+    const bool all = sig.IsScalar() && sig.as<std::string>() == "all";
+    if (!all)
+      for (const auto& s : sig) wanted.insert(s.as<std::string>());
+    if (const YAML::Node ag = inf["aglosa"]) {
+      aglosa_.zone_bounds = common::requireValue<std::vector<double>>(ag, "zone_bounds", ctx + ".aglosa");
+      aglosa_.min_speed = common::requireValue<double>(ag, "min_speed", ctx + ".aglosa");
+      aglosa_.horizon = requireParam<double>(pnh, "green_horizon");
+      aglosa_.arrival_delay = requireParam<double>(pnh, "arrival_delay");
+      aglosa_.validate();
+      has_aglosa_ = true;
+    }
+    for (const auto& [id, prog] : m.signalPrograms()) {
+      if (!all && !wanted.count(id)) continue;
+      Signal s;
+      for (const auto& ph : prog.phases) s.timing.phases.push_back({ph.duration, ph.state});
+      // One advice per ingress lane: its straight link if it has one, else its first.
+      std::map<std::string, const map::Connection*> by_lane;
+      for (const map::Connection& c : m.connections()) {
+        if (c.tl != id || m.edge(c.from_edge).internal) continue;
+        const std::string lane = m.edge(c.from_edge).lanes.at(c.from_lane);
+        auto& best = by_lane[lane];
+        if (best == nullptr || (c.dir == 's' && best->dir != 's')) best = &c;
+      }
+      for (const auto& [lane_id, c] : by_lane) {
+        Ingress in;
+        in.lane = lane_id;
+        in.link_index = c->link_index;
+        in.limit = m.lane(lane_id).speed;
+        in.stop_line = m.lane(lane_id).shape.back();
+        for (const map::Connection& k : m.connections())
+          if (k.tl == id && m.edge(k.from_edge).lanes.at(k.from_lane) == lane_id)
+            in.egress.push_back(m.edge(k.to_edge).lanes.at(k.to_lane));
+        s.ingress.push_back(in);
+      }
+      signals_[id] = s;
+      wanted.erase(id);
+    }
+    if (!wanted.empty()) throw std::invalid_argument(ctx + ".signals names unknown traffic light '" + *wanted.begin() + "'");
+    if (const YAML::Node lam = inf["lam"]) {
+      for (std::size_t i = 0; i < lam.size(); ++i) {
+        const std::string c = ctx + ".lam[" + std::to_string(i) + "]";
+        v2x::LaneAdvice a;
+        a.intersection_id = common::requireValue<std::string>(lam[i], "signal", c);
+        a.ingress_lane = common::requireValue<std::string>(lam[i], "ingress_lane", c);
+        a.target_lane = common::requireValue<std::string>(lam[i], "target_lane", c);
+        a.trigger_distance = common::requireValue<double>(lam[i], "trigger_distance", c);
+        a.threshold_distance = common::requireValue<double>(lam[i], "threshold_distance", c);
+        if (!m.hasLane(a.ingress_lane) || !m.hasLane(a.target_lane))
+          throw std::invalid_argument(c + " names a lane the network does not have");
+        if (!v2x::validate(a).empty()) throw std::invalid_argument(c + ": " + v2x::validate(a));
+        lam_.push_back(a);
+      }
+    }
+    sub_ = nh.subscribe("/sumo/signals", 100, &RsuEmulatorRos::onSignal, this);
+  }
+
+ private:
+  struct Ingress {
+    std::string lane;
+    int link_index = -1;
+    double limit = 0.0;
+    Eigen::Vector2d stop_line;
+    std::vector<std::string> egress;
+  };
+  struct Signal {
+    infra::SignalTiming timing;
+    std::vector<Ingress> ingress;
+    double last_sent = -1e9;
+  };
+
+  void onSignal(const coopdrive::SignalState& msg) {
+    const auto it = signals_.find(msg.id);
+    if (it == signals_.end()) return;
+    Signal& s = it->second;
+    const double t = msg.header.stamp.toSec();
+    if (t - s.last_sent < period_ - 1e-6) return;
+    s.last_sent = t;
+    s.timing.current_phase = msg.phase;
+    s.timing.now = t;
+    s.timing.next_switch = msg.next_switch;
+    try {
+      for (const Ingress& in : s.ingress) {
+        v2x::GlosaAdvice g;
+        g.timestamp = t;
+        g.intersection_id = msg.id;
+        g.ingress_lane = in.lane;
+        g.egress_lanes.assign(in.egress.begin(), in.egress.begin() + std::min<std::size_t>(in.egress.size(), 8));
+        g.phase = infra::linkPhase(s.timing, in.link_index);
+        g.min_end_time = g.likely_end_time = std::max(t, msg.next_switch);
+        g.stop_line_x = in.stop_line.x();
+        g.stop_line_y = in.stop_line.y();
+        if (has_aglosa_) g.zones = infra::aglosaZones(aglosa_, s.timing, in.link_index, in.limit);
+        send(v2x::encode(g));
+      }
+      for (v2x::LaneAdvice a : lam_)
+        if (a.intersection_id == msg.id) {
+          a.timestamp = t;
+          send(v2x::encode(a));
+        }
+    } catch (const std::exception& e) {
+      ROS_ERROR_THROTTLE(1.0, "rsu_emulator: %s: %s", msg.id.c_str(), e.what());
+    }
+  }
+
+  void send(const std::vector<std::uint8_t>& d) {
+    for (int p : ports_)
+      if (!socket_.sendTo(p, d)) ROS_WARN_THROTTLE(1.0, "rsu_emulator: send to port %d failed", p);
+  }
+
+  UdpSocket socket_;
+  bool enabled_ = true, has_aglosa_ = false;
+  double period_ = 0.1;
+  std::vector<int> ports_;
+  infra::AglosaParams aglosa_;
+  std::map<std::string, Signal> signals_;
+  std::vector<v2x::LaneAdvice> lam_;
+  ros::Subscriber sub_;
+};
+
+}  // namespace nodes
+}  // namespace coopdrive
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "rsu_emulator");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    coopdrive::nodes::RsuEmulatorRos node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    return coopdrive::nodes::failAtStart("rsu_emulator", e);
+  }
+  return 0;
+}

@@ -1,0 +1,70 @@
+#pragma once
+// Minimal UDP on loopback for the V2X nodes (POSIX sockets).
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace coopdrive {
+namespace nodes {
+
+class UdpSocket {
+ public:
+  /// A socket; bound to 127.0.0.1:port when port > 0 (receiver), unbound otherwise (sender).
+  explicit UdpSocket(int port) {
+    fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+    if (fd_ < 0) throw std::runtime_error(std::string("socket: ") + std::strerror(errno));
+    if (port > 0) {
+      sockaddr_in a{};
+      a.sin_family = AF_INET;
+      a.sin_port = htons(static_cast<std::uint16_t>(port));
+      a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      if (::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a)) != 0) {
+        const std::string why = std::strerror(errno);
+        ::close(fd_);
+        throw std::runtime_error("cannot bind UDP 127.0.0.1:" + std::to_string(port) + ": " + why);
+      }
+    }
+    ::fcntl(fd_, F_SETFL, O_NONBLOCK);
+  }
+  ~UdpSocket() { ::close(fd_); }
+  UdpSocket(const UdpSocket&) = delete;
+  UdpSocket& operator=(const UdpSocket&) = delete;
+
+  /// Sends to 127.0.0.1:port; false if the kernel refused.
+  bool sendTo(int port, const std::vector<std::uint8_t>& data) const {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    return ::sendto(fd_, data.data(), data.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof(a)) ==
+           static_cast<ssize_t>(data.size());
+  }
+  /// One pending datagram (empty = none); `source` gets "address:port".
+  bool receive(std::vector<std::uint8_t>& out, std::string& source) const {
+    out.resize(65536);
+    sockaddr_in a{};
+    socklen_t len = sizeof(a);
+    const ssize_t n = ::recvfrom(fd_, out.data(), out.size(), 0, reinterpret_cast<sockaddr*>(&a), &len);
+    if (n < 0) return false;
+    out.resize(static_cast<std::size_t>(n));
+    char ip[INET_ADDRSTRLEN] = {0};
+    ::inet_ntop(AF_INET, &a.sin_addr, ip, sizeof(ip));
+    source = std::string(ip) + ":" + std::to_string(ntohs(a.sin_port));
+    return true;
+  }
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace nodes
+}  // namespace coopdrive
