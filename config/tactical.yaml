@@ -9,3 +9,8 @@ speed:
   headway_gain: 0.3          # [1/s] speed per metre of gap error
   lane_half_width: 1.6       # [m] |d| within which a vehicle is in the ego lane
   front_range: 150.0         # [m] vehicles farther ahead are ignored
+  stop_decel: 2.0            # [m/s^2] stop-point speed profile sqrt(2 a d)
+  max_stop_decel: 4.0        # [m/s^2] an amber light is run when stopping needs more
+  stop_margin: 1.5           # [m] the front bumper stops this far before the line
+  green_margin: 0.5          # [s] no stop point when green starts this long before arrival
+  advice_timeout: 1.0        # [s] GLOSA advice older than this is treated as absent

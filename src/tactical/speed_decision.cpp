@@ -26,6 +26,11 @@ void SpeedParams::validate() const {
   check(headway_gain > 0.0, "headway_gain", "must be > 0", headway_gain);
   check(lane_half_width > 0.0, "lane_half_width", "must be > 0", lane_half_width);
   check(front_range > 0.0, "front_range", "must be > 0", front_range);
+  check(stop_decel > 0.0, "stop_decel", "must be > 0", stop_decel);
+  check(max_stop_decel >= stop_decel, "max_stop_decel", "must be >= stop_decel", max_stop_decel);
+  check(stop_margin >= 0.0, "stop_margin", "must be >= 0", stop_margin);
+  check(green_margin >= 0.0, "green_margin", "must be >= 0", green_margin);
+  check(advice_timeout > 0.0, "advice_timeout", "must be > 0", advice_timeout);
 }
 
 SpeedParams loadSpeedParams(const std::string& path) {
@@ -42,13 +47,19 @@ SpeedParams loadSpeedParams(const std::string& path) {
   p.headway_gain = requireValue<double>(n, "headway_gain", c);
   p.lane_half_width = requireValue<double>(n, "lane_half_width", c);
   p.front_range = requireValue<double>(n, "front_range", c);
+  p.stop_decel = requireValue<double>(n, "stop_decel", c);
+  p.max_stop_decel = requireValue<double>(n, "max_stop_decel", c);
+  p.stop_margin = requireValue<double>(n, "stop_margin", c);
+  p.green_margin = requireValue<double>(n, "green_margin", c);
+  p.advice_timeout = requireValue<double>(n, "advice_timeout", c);
   return common::validatedFrom(path, p);
 }
 
 SpeedDecider::SpeedDecider(const SpeedParams& params) : p_(params) { p_.validate(); }
 
 SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego_s, double ego_speed,
-                                   double ego_length, const std::vector<RouteObject>& objects) const {
+                                   double ego_length, const std::vector<RouteObject>& objects,
+                                   double front_offset, const StopLineInput* stop) const {
   SpeedDecision d;
   d.speed_limit = path.speedLimit(ego_s);
   // Lateral comfort (3.1.3.2): v^2 |kappa| <= a_lat at every point ahead,
@@ -77,8 +88,34 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
     const double desired_gap = p_.standstill_gap + p_.time_headway * ego_speed;
     d.headway_speed = std::max(0.0, front->speed + p_.headway_gain * (best_gap - desired_gap));
   }
+  // The stop line ahead (3.1.3.2, 3.2.2.1): the AGLOSA zone's speed, and on
+  // red a hard stop point unless green comes before the car can arrive. No
+  // red is ever passed: without advice a red is assumed to last.
+  if (stop != nullptr && stop->s > ego_s) {
+    const double to_line = stop->s - ego_s;  // CoG to the line
+    if (stop->advice)
+      for (const auto& z : stop->zones)
+        if (to_line >= z.first.first && to_line < z.first.second) d.aglosa_speed = z.second;
+    if (stop->signal_known && stop->red) {
+      const double stop_s = stop->s - front_offset - p_.stop_margin;
+      const double room = stop_s - ego_s;
+      const double arrival = to_line / std::max(ego_speed, 0.5);
+      const bool green_in_time = stop->advice && stop->green_start + p_.green_margin <= arrival;
+      const bool amber_run = stop->amber && room > 0.0 &&
+                             ego_speed * ego_speed / (2.0 * room) > p_.max_stop_decel;
+      const bool too_late = room <= -front_offset;  // the front is over the line: clear the junction
+      if (!green_in_time && !amber_run && !too_late) {
+        d.stop_s = std::max(stop_s, ego_s);
+        d.stop_speed = std::sqrt(2.0 * p_.stop_decel * std::max(0.0, room));
+      }
+    }
+  }
   d.desired_speed = d.speed_limit;
   d.source = "speed_limit";
+  if (d.aglosa_speed > 0.0 && d.aglosa_speed < d.desired_speed) {
+    d.desired_speed = d.aglosa_speed;
+    d.source = "aglosa";
+  }
   if (d.comfort_speed < d.desired_speed) {
     d.desired_speed = d.comfort_speed;
     d.source = "lateral_comfort";
@@ -86,6 +123,10 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
   if (front != nullptr && d.headway_speed < d.desired_speed) {
     d.desired_speed = d.headway_speed;
     d.source = "headway";
+  }
+  if (d.stop_s >= 0.0 && d.stop_speed < d.desired_speed) {
+    d.desired_speed = d.stop_speed;
+    d.source = "stop_point";
   }
   return d;
 }

@@ -20,6 +20,11 @@ struct SpeedParams {
   double headway_gain = 0.0;       ///< speed per metre of gap error [1/s] (> 0)
   double lane_half_width = 0.0;    ///< a vehicle counts as in the ego lane within this |d| [m] (> 0)
   double front_range = 0.0;        ///< vehicles farther ahead are ignored [m] (> 0)
+  double stop_decel = 0.0;         ///< deceleration of the stop-point profile [m/s^2] (> 0)
+  double max_stop_decel = 0.0;     ///< an amber light is run when stopping needs more [m/s^2] (>= stop_decel)
+  double stop_margin = 0.0;        ///< the front bumper stops this far before the line [m] (>= 0)
+  double green_margin = 0.0;       ///< no stop point if green starts this long before arrival [s] (>= 0)
+  double advice_timeout = 0.0;     ///< advice older than this is absent [s] (> 0)
   void validate() const;
 };
 SpeedParams loadSpeedParams(const std::string& path);
@@ -32,6 +37,17 @@ struct RouteObject {
   double length = 0.0;      ///< [m]
 };
 
+/// The next signalised stop line on the route, as the vehicle knows it.
+struct StopLineInput {
+  double s = 0.0;               ///< arc length of the stop line on the route [m]
+  bool signal_known = false;    ///< the light's state is seen
+  bool red = false;             ///< red or amber now
+  bool amber = false;           ///< amber now
+  bool advice = false;          ///< a fresh GLOSA advice for this ingress lane exists
+  double green_start = 0.0;     ///< [s] from now, from the advice (red/amber: when green starts)
+  std::vector<std::pair<std::pair<double, double>, double>> zones;  ///< [from, to) -> speed, from the advice
+};
+
 /// The candidates and the winner (the OcpRequest's content).
 struct SpeedDecision {
   double desired_speed = 0.0;  ///< v_des [m/s], the minimum of the candidates
@@ -41,6 +57,9 @@ struct SpeedDecision {
   double comfort_speed = 0.0;  ///< candidate [m/s]
   std::string front_id;        ///< the vehicle ahead in the ego lane, empty if none
   double front_gap = 0.0;      ///< bumper-to-bumper gap to it [m]
+  double aglosa_speed = 0.0;   ///< candidate [m/s], 0 = no advice for where the ego is
+  double stop_speed = 0.0;     ///< candidate [m/s] of the stop-point profile
+  double stop_s = -1.0;        ///< hard stop point for the planner [m], < 0 = none
 };
 
 /// Speed candidates of D3.3 3.1.3 available without infrastructure: the limit,
@@ -51,8 +70,10 @@ class SpeedDecider {
  public:
   explicit SpeedDecider(const SpeedParams& params);
   /// @param ego_s, ego_speed, ego_length: the ego on its route [m], [m/s], [m]
+  /// @param front_offset CoG to front bumper [m]; `stop` the next stop line, if any.
   SpeedDecision decide(const common::ReferencePath& path, double ego_s, double ego_speed, double ego_length,
-                       const std::vector<RouteObject>& objects) const;
+                       const std::vector<RouteObject>& objects, double front_offset = 0.0,
+                       const StopLineInput* stop = nullptr) const;
 
  private:
   SpeedParams p_;

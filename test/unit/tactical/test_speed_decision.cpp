@@ -56,3 +56,41 @@ TEST(SpeedDecider, ValidateNamesTheField) {
     EXPECT_NE(std::string(e.what()).find("time_headway"), std::string::npos);
   }
 }
+
+TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
+  const SpeedParams p = params();
+  const SpeedDecider dec(p);
+  const auto road = test::road("straight");
+  // Stop line at s = 300; ego at s = 180 (120 m before it) at 13 m/s, front 2.2 m ahead of the CoG.
+  StopLineInput stop;
+  stop.s = 300.0;
+  stop.advice = true;
+  stop.zones = {{{0, 50}, 0.0}, {{50, 100}, 8.0}, {{100, 150}, 9.5}};
+  // Green now (no stop point): the zone [100, 150) speed wins.
+  SpeedDecision d = dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop);
+  EXPECT_EQ(d.source, "aglosa");
+  EXPECT_DOUBLE_EQ(d.desired_speed, 9.5);
+  EXPECT_LT(d.stop_s, 0.0);
+  // Red, green in 20 s: arrival at 13 m/s in 120 / 13 = 9.2 s is too early -> stop point at
+  // 300 - 2.2 - 1.5 = 296.3, profile sqrt(2 * 2 * 116.3) = 21.6 m/s (the zone speed still wins).
+  stop.signal_known = stop.red = true;
+  stop.green_start = 20.0;
+  d = dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop);
+  EXPECT_NEAR(d.stop_s, 296.3, 1e-9);
+  EXPECT_NEAR(d.stop_speed, std::sqrt(4.0 * 116.3), 1e-9);
+  EXPECT_EQ(d.source, "aglosa");
+  // Green starts in 5 s, arrival in 9.2 s: no stop point.
+  stop.green_start = 5.0;
+  EXPECT_LT(dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop).stop_s, 0.0);
+  // Without advice a red lasts: stop point, and 20 m before it the profile wins: sqrt(2 * 2 * 16.3).
+  stop.advice = false;
+  d = dec.decide(*road, 280.0, 8.0, 4.6, {}, 2.2, &stop);
+  EXPECT_EQ(d.source, "stop_point");
+  EXPECT_NEAR(d.desired_speed, std::sqrt(4.0 * 16.3), 1e-9);
+  // Amber 10 m before the line at 13 m/s needs 13^2 / (2 * 6.3) = 13.4 m/s^2 > 4: go.
+  stop.amber = true;
+  EXPECT_LT(dec.decide(*road, 290.0, 13.0, 4.6, {}, 2.2, &stop).stop_s, 0.0);
+  // Red 10 m before at 13 m/s: stop point anyway (no red is passed).
+  stop.amber = false;
+  EXPECT_GE(dec.decide(*road, 290.0, 13.0, 4.6, {}, 2.2, &stop).stop_s, 0.0);
+}
