@@ -9,6 +9,7 @@
   <arg name="rviz" default="false" doc="start RViz with rviz/drive.rviz"/>
   <arg name="config_dir" default="$(find coopdrive)/config"/>
   <arg name="urdf" default="$(find coopdrive)/urdf/vehicle.urdf" doc="the vehicle: one source of its geometry"/>
+  <arg name="advice" default="true" doc="false: the RSU sends nothing (runs without AGLOSA / LAM)"/>
   <arg name="lockstep_timeout" default="" doc="override config/sumo_bridge.yaml's lockstep_timeout [s]"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -23,7 +24,17 @@
     <param if="$(eval arg('lockstep_timeout') != '')" name="lockstep_timeout" value="$(arg lockstep_timeout)" type="double"/>
   </node>
 
+  <node pkg="coopdrive" type="rsu_emulator" name="rsu_emulator" required="true" output="screen">
+    <rosparam command="load" file="$(arg config_dir)/v2x.yaml"/>
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="enabled" value="$(arg advice)"/>
+  </node>
+
   <group ns="$(arg av)">
+    <node pkg="coopdrive" type="v2x_interface" name="v2x_interface" required="true" output="screen">
+      <rosparam command="load" file="$(arg config_dir)/v2x.yaml"/>
+      <param name="av_id" value="$(arg av)"/>
+    </node>
     <node pkg="coopdrive" type="vehicle_sim" name="vehicle_sim" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
       <param name="vehicle_urdf" value="$(arg urdf)"/>

@@ -32,7 +32,7 @@ class RsuEmulatorRos {
       if (!ports.count(av.id)) throw std::invalid_argument("av_ports has no port for '" + av.id + "'");
       ports_.push_back(ports.at(av.id));
     }
-    if (!sc.infrastructure || !enabled_) {
+    if (!sc.infrastructure || sc.infrastructure.IsNull() || !enabled_) {
       ROS_INFO("rsu_emulator: %s", !enabled_ ? "disabled (advice off)" : "the scenario has no infrastructure");
       return;
     }

@@ -133,8 +133,8 @@ class SumoBridgeRos {
     std::string last_source;
     std::unique_ptr<std::ofstream> log;
     coopdrive::ObjectList last_objects;
-    double last_traj = -1.0;
-    bool arrived = false;
+    double last_traj = -1.0, last_front = 0.0;
+    bool arrived = false, has_front = false;
   };
 
   void startSumo() {
@@ -179,8 +179,19 @@ class SumoBridgeRos {
     rosgraph_msgs::Clock c;
     c.clock = ros::Time(t);
     clock_pub_.publish(c);
-    std::vector<std::string> ids;
-    for (const auto& [id, a] : avs_) ids.push_back(id);
+    // Signals first: the tactical decision reads them when the objects arrive.
+    last_signals_.clear();
+    for (const sumo::SignalInfo& s : session_->signals()) {
+      last_signals_[s.id] = s.state;
+      coopdrive::SignalState m;
+      m.header.stamp = ros::Time(t);
+      m.id = s.id;
+      m.state = s.state;
+      m.phase = s.phase;
+      m.next_switch = s.next_switch - sumo_t0_;
+      signal_pub_.publish(m);
+    }
+
     for (auto& [id, a] : avs_) {
       coopdrive::ObjectList ol;
       ol.header.stamp = ros::Time(t);
@@ -204,15 +215,6 @@ class SumoBridgeRos {
       a.last_objects = ol;
       a.objects_pub.publish(ol);
       if (marker_pub_.getNumSubscribers() > 0) publishMarkers(ol);
-    }
-    for (const sumo::SignalInfo& s : session_->signals()) {
-      coopdrive::SignalState m;
-      m.header.stamp = ros::Time(t);
-      m.id = s.id;
-      m.state = s.state;
-      m.phase = s.phase;
-      m.next_switch = s.next_switch - sumo_t0_;
-      signal_pub_.publish(m);
     }
   }
 
@@ -288,6 +290,20 @@ class SumoBridgeRos {
       }
     }
     kpi_->sample(id, k);
+    // A red light is passed when the front crosses a stop line on red.
+    const double front = s_ego + geometry_.front_offset;
+    for (const map::StopLine& sl : a.route.stop_lines) {
+      if (a.has_front && a.last_front < sl.s && front >= sl.s) {
+        const auto st = last_signals_.find(sl.tl);
+        if (st != last_signals_.end() && sl.link_index >= 0 && sl.link_index < static_cast<int>(st->second.size()) &&
+            (st->second[sl.link_index] == 'r' || st->second[sl.link_index] == 'R')) {
+          kpi_->redLightViolation(id);
+          ROS_ERROR("sumo_bridge: %s passed the red light %s at t=%.1f", id.c_str(), sl.tl.c_str(), k.t);
+        }
+      }
+    }
+    a.last_front = front;
+    a.has_front = true;
     *a.log << k.t << ',' << s.x << ',' << s.y << ',' << s_ego << ',' << s.speed << ',' << k.speed_limit << ','
            << (a.request ? a.request->desired_speed : NAN) << ',' << (a.request ? a.request->speed_source : "")
            << ',' << d << ',' << s.long_accel << ',' << s.lat_accel << ',' << a.last_solve_ms << ','
@@ -320,6 +336,7 @@ class SumoBridgeRos {
   double sensor_range_ = 0, timeout_ = 0, republish_ = 0, length_ = 0, width_ = 0, lane_half_width_ = 0;
   double arrival_margin_ = 0, sumo_t0_ = 0;
   model::VehicleGeometry geometry_;
+  std::map<std::string, std::string> last_signals_;
 };
 
 }  // namespace nodes

@@ -1,6 +1,7 @@
 // trajectory_planner: planning::MovingHorizonPlanner on the AV's route.
 // On VehicleState and OcpRequest of the same stamp: plan, publish Trajectory
 // (with source, solver status, iterations, solve time) and a nav_msgs/Path.
+#include <limits>
 #include <memory>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -74,7 +75,8 @@ class TrajectoryPlannerRos {
     const double t = s.header.stamp.toSec();
     planning::PlanResult res;
     try {
-      res = planner_->plan(t, {s.x, s.y, s.yaw, s.speed, 0.0}, r.desired_speed);
+      const double stop_s = r.stop_s >= 0.0 ? r.stop_s : std::numeric_limits<double>::infinity();
+      res = planner_->plan(t, {s.x, s.y, s.yaw, s.speed, 0.0}, r.desired_speed, stop_s);
     } catch (const std::invalid_argument& e) {
       ROS_ERROR_THROTTLE(1.0, "trajectory_planner: bad input at t=%.2f: %s", t, e.what());
       return;
