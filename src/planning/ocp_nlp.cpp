@@ -123,6 +123,8 @@ void OcpNlp::setProblem(const common::ArcLengthSpline& line, const OcpInstance& 
   if (static_cast<int>(start.size()) != layout_.numVariables())
     throw std::invalid_argument("[OcpNlp::setProblem] start has " + std::to_string(start.size()) +
                                 " values, expected " + std::to_string(layout_.numVariables()));
+  if (!instance.desired_speeds.empty() && static_cast<int>(instance.desired_speeds.size()) != layout_.steps)
+    throw std::invalid_argument("[OcpNlp::setProblem] desired_speeds needs one value per interval");
   if (static_cast<int>(instance.rb_upper.size()) != layout_.steps ||
       static_cast<int>(instance.rb_lower.size()) != layout_.steps)
     throw std::invalid_argument("[OcpNlp::setProblem] rb_upper / rb_lower need one value per interval");
@@ -221,7 +223,7 @@ bool OcpNlp::updateFirstOrder(const Ipopt::Number* z) {
     for (int i = 0; i < kB; ++i) v[i] = AD1(z[base + i], kB, i);
     const std::array<AD1, 6> out =
         shootInterval<AD1>(vehicle_, ocp_, *line_, instance_->rb_upper[k], instance_->rb_lower[k],
-                           instance_->desired_speed, v.data(), v.data() + model::kStateDim);
+                           instance_->desiredSpeed(k), v.data(), v.data() + model::kStateDim);
     for (int r = 0; r < 6; ++r) {
       values_[k][r] = out[r].value();
       if (!std::isfinite(values_[k][r])) return false;
@@ -350,7 +352,7 @@ bool OcpNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number si
   int e = 0;
   for (int k = 0; k < N; ++k) {
     const Mat7 H = intervalHessian(vehicle_, ocp_, *line_, instance_->rb_upper[k], instance_->rb_lower[k],
-                                   instance_->desired_speed, z + layout_.state(k), sigma,
+                                   instance_->desiredSpeed(k), z + layout_.state(k), sigma,
                                    lambda + model::kStateDim * k);
     for (int r = 0; r < kB; ++r)
       for (int c = 0; c <= r; ++c) values[e++] = H(r, c);

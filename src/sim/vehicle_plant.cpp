@@ -111,7 +111,10 @@ void VehiclePlant::derivative(const double* z, double steering_command, double f
   const double w = std::clamp(2.0 * vx / p_.kinematic_speed - 1.0, 0.0, 1.0);
   constexpr double kRelax = 0.05;  // [s] time constant of the kinematic blend
   ax -= resist / p_.mass;
-  if (vx <= 0.0 && ax < 0.0) ax = 0.0;  // braking holds the car, it does not roll back
+  // Braking holds the car, it does not roll back: a net deceleration fades out
+  // over the last 5 cm/s (continuous, so the adaptive integrator does not chatter).
+  constexpr double kHoldSpeed = 0.05;  // [m/s]
+  if (ax < 0.0) ax *= std::clamp(vx / kHoldSpeed, 0.0, 1.0);
   dz[3] = ax;
   dz[4] = w * ay_dyn + (1.0 - w) * (vy_kin - vy) / kRelax;
   dz[5] = w * r_dot_dyn + (1.0 - w) * (r_kin - r) / kRelax;

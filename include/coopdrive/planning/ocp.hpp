@@ -44,7 +44,11 @@ struct OcpParams {
 struct OcpInstance {
   State initial_state{};
   Input previous_input{};
-  double desired_speed = 0.0;      ///< v_des [m/s]
+  double desired_speed = 0.0;      ///< v_des [m/s] of eq. 13
+  /// Optional v_des per interval [m/s] (N values; empty = desired_speed
+  /// everywhere): a stop point's braking profile along the horizon.
+  std::vector<double> desired_speeds;
+  double desiredSpeed(int k) const { return desired_speeds.empty() ? desired_speed : desired_speeds[k]; }
   std::vector<double> rb_upper;    ///< N values [m]
   std::vector<double> rb_lower;    ///< N values [m]
   double max_s = std::numeric_limits<double>::infinity();  ///< hard stop point: s_k <= max_s [m]
