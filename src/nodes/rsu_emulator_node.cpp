@@ -130,7 +130,12 @@ class RsuEmulatorRos {
         g.ingress_lane = in.lane;
         g.egress_lanes.assign(in.egress.begin(), in.egress.begin() + std::min<std::size_t>(in.egress.size(), 8));
         g.phase = infra::linkPhase(s.timing, in.link_index);
-        g.min_end_time = g.likely_end_time = std::max(t, msg.next_switch);
+        // The end of the link's own phase (not of the program's phase): the
+        // next green's start while red / amber, the green's end while green.
+        const auto windows = infra::greenWindows(s.timing, in.link_index, aglosa_.horizon > 0 ? aglosa_.horizon : 300.0);
+        double end = std::max(t, msg.next_switch);
+        if (!windows.empty()) end = g.phase == v2x::SignalPhase::kGreen ? windows.front().second : windows.front().first;
+        g.min_end_time = g.likely_end_time = end;
         g.stop_line_x = in.stop_line.x();
         g.stop_line_y = in.stop_line.y();
         if (has_aglosa_) g.zones = infra::aglosaZones(aglosa_, s.timing, in.link_index, in.limit);

@@ -31,6 +31,7 @@ void SpeedParams::validate() const {
   check(stop_margin >= 0.0, "stop_margin", "must be >= 0", stop_margin);
   check(green_margin >= 0.0, "green_margin", "must be >= 0", green_margin);
   check(advice_timeout > 0.0, "advice_timeout", "must be > 0", advice_timeout);
+  check(glosa_arrival_margin > green_margin, "glosa_arrival_margin", "must be > green_margin", glosa_arrival_margin);
 }
 
 SpeedParams loadSpeedParams(const std::string& path) {
@@ -52,6 +53,7 @@ SpeedParams loadSpeedParams(const std::string& path) {
   p.stop_margin = requireValue<double>(n, "stop_margin", c);
   p.green_margin = requireValue<double>(n, "green_margin", c);
   p.advice_timeout = requireValue<double>(n, "advice_timeout", c);
+  p.glosa_arrival_margin = requireValue<double>(n, "glosa_arrival_margin", c);
   return common::validatedFrom(path, p);
 }
 
@@ -88,27 +90,16 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
     const double desired_gap = p_.standstill_gap + p_.time_headway * ego_speed;
     d.headway_speed = std::max(0.0, front->speed + p_.headway_gain * (best_gap - desired_gap));
   }
-  // The stop line ahead (3.1.3.2, 3.2.2.1): the AGLOSA zone's speed, and on
-  // red a hard stop point unless green comes before the car can arrive. No
-  // red is ever passed: without advice a red is assumed to last.
-  if (stop != nullptr && stop->s > ego_s) {
-    const double to_line = stop->s - ego_s;  // CoG to the line
-    if (stop->advice)
-      for (const auto& z : stop->zones)
-        if (to_line >= z.first.first && to_line < z.first.second) d.aglosa_speed = z.second;
-    if (stop->signal_known && stop->red) {
-      const double stop_s = stop->s - front_offset - p_.stop_margin;
-      const double room = stop_s - ego_s;
-      const double arrival = to_line / std::max(ego_speed, 0.5);
-      const bool green_in_time = stop->advice && stop->green_start + p_.green_margin <= arrival;
-      const bool amber_run = stop->amber && room > 0.0 &&
-                             ego_speed * ego_speed / (2.0 * room) > p_.max_stop_decel;
-      const bool too_late = room <= -front_offset;  // the front is over the line: clear the junction
-      if (!green_in_time && !amber_run && !too_late) {
-        d.stop_s = std::max(stop_s, ego_s);
-        d.stop_speed = std::sqrt(2.0 * p_.stop_decel * std::max(0.0, room));
-      }
-    }
+  // The stop line ahead (3.1.3.2, 3.2.2.1): the AGLOSA zone's speed...
+  const bool has_stop = stop != nullptr && stop->s > ego_s;
+  const double to_line = has_stop ? stop->s - ego_s : 0.0;  // CoG to the line
+  if (has_stop && stop->advice) {
+    for (const auto& z : stop->zones)
+      if (to_line >= z.first.first && to_line < z.first.second) d.aglosa_speed = z.second;
+    // The zone's speed is for its upstream edge; deeper in the zone the car
+    // keeps to the same plan: arrive glosa_arrival_margin after green starts.
+    if (d.aglosa_speed > 0.0 && stop->red && stop->green_start > 0.0)
+      d.aglosa_speed = std::min(d.aglosa_speed, to_line / (stop->green_start + p_.glosa_arrival_margin));
   }
   d.desired_speed = d.speed_limit;
   d.source = "speed_limit";
@@ -123,6 +114,21 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
   if (front != nullptr && d.headway_speed < d.desired_speed) {
     d.desired_speed = d.headway_speed;
     d.source = "headway";
+  }
+  // ... and on red a hard stop point unless green comes before the car can
+  // arrive, at the faster of its speed and the speed it is about to be given.
+  // No red is ever passed: without advice a red is assumed to last.
+  if (has_stop && stop->signal_known && stop->red) {
+    const double stop_s = stop->s - front_offset - p_.stop_margin;
+    const double room = stop_s - ego_s;
+    const double arrival = to_line / std::max({ego_speed, d.desired_speed, 0.5});
+    const bool green_in_time = stop->advice && stop->green_start + p_.green_margin <= arrival;
+    const bool amber_run = stop->amber && room > 0.0 && ego_speed * ego_speed / (2.0 * room) > p_.max_stop_decel;
+    const bool too_late = room <= -front_offset;  // the front is over the line: clear the junction
+    if (!green_in_time && !amber_run && !too_late) {
+      d.stop_s = std::max(stop_s, ego_s);
+      d.stop_speed = std::sqrt(2.0 * p_.stop_decel * std::max(0.0, room));
+    }
   }
   if (d.stop_s >= 0.0 && d.stop_speed < d.desired_speed) {
     d.desired_speed = d.stop_speed;

@@ -25,6 +25,7 @@ struct SpeedParams {
   double stop_margin = 0.0;        ///< the front bumper stops this far before the line [m] (>= 0)
   double green_margin = 0.0;       ///< no stop point if green starts this long before arrival [s] (>= 0)
   double advice_timeout = 0.0;     ///< advice older than this is absent [s] (> 0)
+  double glosa_arrival_margin = 0.0; ///< inside a zone, aim at the line this long after green [s] (> green_margin)
   void validate() const;
 };
 SpeedParams loadSpeedParams(const std::string& path);

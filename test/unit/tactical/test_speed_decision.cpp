@@ -79,6 +79,8 @@ TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
   EXPECT_NEAR(d.stop_s, 296.3, 1e-9);
   EXPECT_NEAR(d.stop_speed, std::sqrt(4.0 * 116.3), 1e-9);
   EXPECT_EQ(d.source, "aglosa");
+  // Inside the zone the ego keeps to the plan: 120 m in 20 + 1 s = 5.71 m/s (< 9.5).
+  EXPECT_NEAR(d.aglosa_speed, 120.0 / (20.0 + p.glosa_arrival_margin), 1e-9);
   // Green starts in 5 s, arrival in 9.2 s: no stop point.
   stop.green_start = 5.0;
   EXPECT_LT(dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop).stop_s, 0.0);
