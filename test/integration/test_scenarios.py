@@ -22,6 +22,22 @@ DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
 TIMING_KEYS = {'solve_time_ms', 'real_time_factor', 'deadline_misses'}
 
 
+def wait_for(predicate, timeout=120.0):
+    """Polls until predicate() holds (the machine may be slow to start the stack)."""
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if predicate():
+            return True
+        time.sleep(0.2)
+    return False
+
+
+def run_is_under_way(out_dir):
+    """The bridge writes <av>_log.csv once SUMO runs and steps are being taken."""
+    p = os.path.join(out_dir, 'av1_log.csv')
+    return os.path.exists(p) and os.path.getsize(p) > 2000
+
+
 def launch(scenario, out_dir, port, extra=(), kill_after=None, kill_node=None):
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
@@ -29,6 +45,7 @@ def launch(scenario, out_dir, port, extra=(), kill_after=None, kill_node=None):
            'output_dir:=' + out_dir] + list(extra)
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if kill_after is not None:
+        wait_for(lambda: run_is_under_way(out_dir))
         time.sleep(kill_after)
         subprocess.run(['rosnode', 'kill', kill_node], env=env, capture_output=True, timeout=30)
     try:
@@ -117,7 +134,7 @@ class Scenarios(unittest.TestCase):
     def test_a_dying_node_ends_the_run_marked_failed(self):
         self.broken_copy()  # an intact copy: only the run is disturbed
         out = os.path.join(self.bad, 'out')
-        rc, log = launch(self.scenario, out, 11515, extra=['lockstep_timeout:=5.0'], kill_after=4.0,
+        rc, log = launch(self.scenario, out, 11515, extra=['lockstep_timeout:=5.0'], kill_after=0.5,
                          kill_node='/av1/trajectory_planner')
         k = json.load(open(os.path.join(out, 'kpi.json')))
         self.assertFalse(k['ok'])
@@ -130,7 +147,7 @@ class Scenarios(unittest.TestCase):
         env = dict(os.environ, ROS_MASTER_URI='http://localhost:11516')
         cmd = ['roslaunch', '-p', '11516', DRIVE_LAUNCH, 'scenario:=' + self.scenario, 'output_dir:=' + out]
         proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        time.sleep(4.0)
+        self.assertTrue(wait_for(lambda: run_is_under_way(out)), 'the run did not start')
         subprocess.run(['pkill', '-9', '-f', cfg])  # only this run's SUMO has this config path
         log, _ = proc.communicate(timeout=120)
         k = json.load(open(os.path.join(out, 'kpi.json')))
