@@ -23,5 +23,19 @@ inline int failAtStart(const std::string& node, const std::exception& e) {
   return 1;
 }
 
+/// main() of a node that spins: init, construct, spin (CONVENTIONS 2).
+template <class Node>
+int runNode(int argc, char** argv, const char* name) {
+  ros::init(argc, argv, name);
+  ros::NodeHandle nh, pnh("~");
+  try {
+    Node node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    return failAtStart(name, e);
+  }
+  return 0;
+}
+
 }  // namespace nodes
 }  // namespace coopdrive

@@ -170,13 +170,5 @@ class RsuEmulatorRos {
 }  // namespace coopdrive
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "rsu_emulator");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    coopdrive::nodes::RsuEmulatorRos node(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    return coopdrive::nodes::failAtStart("rsu_emulator", e);
-  }
-  return 0;
+  return coopdrive::nodes::runNode<coopdrive::nodes::RsuEmulatorRos>(argc, argv, "rsu_emulator");
 }

@@ -114,13 +114,5 @@ class TacticalDecisionRos {
 }  // namespace coopdrive
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "tactical_decision");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    coopdrive::nodes::TacticalDecisionRos node(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    return coopdrive::nodes::failAtStart("tactical_decision", e);
-  }
-  return 0;
+  return coopdrive::nodes::runNode<coopdrive::nodes::TacticalDecisionRos>(argc, argv, "tactical_decision");
 }

@@ -135,13 +135,5 @@ class TrajectoryPlannerRos {
 }  // namespace coopdrive
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "trajectory_planner");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    coopdrive::nodes::TrajectoryPlannerRos node(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    return coopdrive::nodes::failAtStart("trajectory_planner", e);
-  }
-  return 0;
+  return coopdrive::nodes::runNode<coopdrive::nodes::TrajectoryPlannerRos>(argc, argv, "trajectory_planner");
 }

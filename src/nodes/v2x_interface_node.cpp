@@ -122,13 +122,5 @@ class V2xInterfaceRos {
 }  // namespace coopdrive
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "v2x_interface");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    coopdrive::nodes::V2xInterfaceRos node(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    return coopdrive::nodes::failAtStart("v2x_interface", e);
-  }
-  return 0;
+  return coopdrive::nodes::runNode<coopdrive::nodes::V2xInterfaceRos>(argc, argv, "v2x_interface");
 }

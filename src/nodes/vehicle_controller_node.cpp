@@ -59,13 +59,5 @@ class VehicleControllerRos {
 }  // namespace coopdrive
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "vehicle_controller");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    coopdrive::nodes::VehicleControllerRos node(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    return coopdrive::nodes::failAtStart("vehicle_controller", e);
-  }
-  return 0;
+  return coopdrive::nodes::runNode<coopdrive::nodes::VehicleControllerRos>(argc, argv, "vehicle_controller");
 }

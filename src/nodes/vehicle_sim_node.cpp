@@ -105,13 +105,5 @@ class VehicleSimRos {
 }  // namespace coopdrive
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "vehicle_sim");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    coopdrive::nodes::VehicleSimRos node(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    return coopdrive::nodes::failAtStart("vehicle_sim", e);
-  }
-  return 0;
+  return coopdrive::nodes::runNode<coopdrive::nodes::VehicleSimRos>(argc, argv, "vehicle_sim");
 }
