@@ -43,3 +43,4 @@ moving_horizon:
   initial_acceleration: 1.5  # [m/s^2] speed change of the initial solution (3.1.1)
   executed_portion: 0.1      # [s] xi of fig. 3: replanning period, a multiple of ocp.step
   stop_deceleration: 2.0     # [m/s^2] v_des profile sqrt(2 a d) toward a stop point along the horizon
+  desired_speed_deceleration: 2.0  # [m/s^2] a lower v_des is ramped to along the horizon

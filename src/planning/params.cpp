@@ -54,6 +54,7 @@ void MovingHorizonParams::validate() const {
   check(braking_deceleration > 0.0, c, "braking_deceleration", "must be > 0", braking_deceleration);
   check(initial_acceleration > 0.0, c, "initial_acceleration", "must be > 0", initial_acceleration);
   check(stop_deceleration > 0.0, c, "stop_deceleration", "must be > 0", stop_deceleration);
+  check(desired_speed_deceleration > 0.0, c, "desired_speed_deceleration", "must be > 0", desired_speed_deceleration);
   check(executed_portion > 0.0 && std::isfinite(executed_portion), c, "executed_portion", "must be > 0",
         executed_portion);
 }
@@ -135,6 +136,7 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.moving_horizon.initial_acceleration = requireValue<double>(n, "initial_acceleration", ctx);
     c.moving_horizon.executed_portion = requireValue<double>(n, "executed_portion", ctx);
     c.moving_horizon.stop_deceleration = requireValue<double>(n, "stop_deceleration", ctx);
+    c.moving_horizon.desired_speed_deceleration = requireValue<double>(n, "desired_speed_deceleration", ctx);
   }
   return common::validatedFrom(path, c);
 }

@@ -357,18 +357,26 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   //    the stop point (the start is kept inside it).
   if (std::isnan(stop_s)) throw std::invalid_argument("[MovingHorizonPlanner::plan] stop_s is NaN");
   p.instance.max_s = stop_s;
+  // A lower v_des is approached along the horizon at desired_speed_deceleration
+  // (a new AGLOSA zone or a slower car must not mean a braking jump).
+  const double a_ramp = config_.moving_horizon.desired_speed_deceleration;
+  if (desired_speed < x0[model::kV]) {
+    p.instance.desired_speeds.resize(L.steps);
+    for (int k = 0; k < L.steps; ++k)
+      p.instance.desired_speeds[k] = std::max(desired_speed, x0[model::kV] - a_ramp * (k + 1) * op.step);
+  }
   if (std::isfinite(stop_s)) {
     // v_des along the horizon follows the stop profile sqrt(2 a (stop_s - s_k)):
     // a scalar v_des would only fall behind the car, cycle after cycle.
     const double a = config_.moving_horizon.stop_deceleration;
-    p.instance.desired_speeds.resize(L.steps);
+    if (p.instance.desired_speeds.empty()) p.instance.desired_speeds.assign(L.steps, desired_speed);
     for (int k = 1; k <= L.steps; ++k) {
       double& s = p.start[L.state(k) + model::kS];
       s = std::min(s, std::max(stop_s, x0[model::kS]));
     }
     for (int k = 0; k < L.steps; ++k) {
       const double room = std::max(0.0, stop_s - p.start[L.state(k + 1) + model::kS]);
-      p.instance.desired_speeds[k] = std::min(desired_speed, std::sqrt(2.0 * a * room));
+      p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], std::sqrt(2.0 * a * room));
     }
   }
   p.instance.initial_state = x0;

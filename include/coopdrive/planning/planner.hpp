@@ -49,6 +49,7 @@ struct MovingHorizonParams {
   double braking_deceleration = 0.0;   ///< braking fallback deceleration [m/s^2] (> 0), D3.3: 3
   double initial_acceleration = 0.0;   ///< speed change of the initial solution [m/s^2] (> 0)
   double stop_deceleration = 0.0;      ///< v_des profile toward a stop point, sqrt(2 a d) [m/s^2] (> 0)
+  double desired_speed_deceleration = 0.0; ///< a lower v_des is ramped to along the horizon [m/s^2] (> 0)
   double executed_portion = 0.0;       ///< xi of fig. 3: the part handed to the controller
                                        ///< before the next plan [s] (a multiple of dt, < tau)
 
