@@ -258,6 +258,7 @@ MovingHorizonPlanner::MovingHorizonPlanner(const PlannerConfig& config,
 
 void MovingHorizonPlanner::reset() {
   has_previous_ = false;
+  has_ramp_ = false;
   previous_trajectory_.clear();
   last_input_ = {0.0, 0.0};
 }
@@ -358,12 +359,16 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   if (std::isnan(stop_s)) throw std::invalid_argument("[MovingHorizonPlanner::plan] stop_s is NaN");
   p.instance.max_s = stop_s;
   // A lower v_des is approached along the horizon at desired_speed_deceleration
-  // (a new AGLOSA zone or a slower car must not mean a braking jump).
+  // (a new AGLOSA zone or a slower car must not mean a braking jump). The ramp
+  // starts from the previous cycle's ramp, never from above it, so an OCP that
+  // settles above its v_des (the Mayer term) cannot drag the ramp upward.
   const double a_ramp = config_.moving_horizon.desired_speed_deceleration;
-  if (desired_speed < x0[model::kV]) {
+  const double ramp = rampSpeed(t, x0[model::kV], desired_speed);
+  p.ramp_speed = ramp;
+  if (ramp > desired_speed) {
     p.instance.desired_speeds.resize(L.steps);
     for (int k = 0; k < L.steps; ++k)
-      p.instance.desired_speeds[k] = std::max(desired_speed, x0[model::kV] - a_ramp * (k + 1) * op.step);
+      p.instance.desired_speeds[k] = std::max(desired_speed, ramp - a_ramp * (k + 1) * op.step);
   }
   if (std::isfinite(stop_s)) {
     // v_des along the horizon follows the stop profile sqrt(2 a (stop_s - s_k)):
@@ -400,9 +405,19 @@ PlanResult MovingHorizonPlanner::plan(double t, const State& measured, double de
   return r;
 }
 
+double MovingHorizonPlanner::rampSpeed(double t, double v0, double desired_speed) const {
+  if (!has_ramp_) return std::max(desired_speed, v0);  // the first cycle ramps from the measured speed
+  if (desired_speed >= ramp_speed_) return desired_speed;  // no ramp for a higher v_des
+  const double dt = std::max(0.0, t - ramp_time_);
+  return std::max(desired_speed, std::min(v0, ramp_speed_) - config_.moving_horizon.desired_speed_deceleration * dt);
+}
+
 PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, double desired_speed,
                                            double stop_s) {
   const PreparedOcp p = prepare(t, measured, desired_speed, stop_s);
+  ramp_speed_ = p.ramp_speed;
+  ramp_time_ = t;
+  has_ramp_ = true;
   const OcpParams& op = config_.ocp;
   const State& x0 = p.instance.initial_state;
   PlanResult result;

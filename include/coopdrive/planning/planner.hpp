@@ -161,6 +161,7 @@ struct PreparedOcp {
   std::vector<double> start;
   OcpNlp::Duals duals;
   bool warm = false;  ///< start and duals are the shifted previous solution
+  double ramp_speed = 0.0;  ///< [m/s] v_des ramp value at this cycle (internal)
 };
 
 /// The moving horizon of fig. 3: each call plans from the measured state,
@@ -198,11 +199,14 @@ class MovingHorizonPlanner {
  private:
   bool shiftedStart(double t, const State& x0, std::vector<double>& z, OcpNlp::Duals& duals) const;
   PlanResult planCycle(double t, const State& measured, double desired_speed, double stop_s);
+  double rampSpeed(double t, double v0, double desired_speed) const;
 
   PlannerConfig config_;
   std::shared_ptr<const common::ReferencePath> path_;
   OcpSolver solver_;
   Input last_input_{};
+  double ramp_speed_ = 0.0, ramp_time_ = 0.0;
+  bool has_ramp_ = false;
   bool has_previous_ = false;
   double previous_time_ = 0.0;
   SolveOutcome previous_;
