@@ -29,7 +29,8 @@ def main():
             continue
         col = lambda k: [float(r[k]) for r in rows]  # noqa: E731
         s = col('s')
-        fig, ax = plt.subplots(3, 1, figsize=(11, 10))
+        glosa = any(float(r['aglosa_speed']) > 0 for r in rows)
+        fig, ax = plt.subplots(4 if glosa else 3, 1, figsize=(11, 13 if glosa else 10))
         ax[0].plot(s, col('speed'), 'b', label='driven speed')
         ax[0].plot(s, col('desired_speed'), 'r--', lw=1, label='v_des (tactical decision)')
         ax[0].plot(s, col('speed_limit'), 'k:', label='speed limit')
@@ -47,6 +48,22 @@ def main():
         ax[2].set_ylabel('cycles')
         st = kpi['per_av'][av]['solve_time_ms']
         ax[2].set_title('planner solve time: median %.2f ms, p99 %.2f ms, max %.2f ms' % (st['median'], st['p99'], st['max']))
+        if glosa:
+            # D3.3 fig. 13 / 24: driven speed, v_des sent to the planner, advised speed, signal phase.
+            a = ax[3]
+            a.plot(s, col('speed'), 'b', label='driven speed')
+            a.plot(s, col('desired_speed'), 'r', lw=1, label='v_des sent to the planner')
+            adv = [float(r['aglosa_speed']) if float(r['aglosa_speed']) > 0 else float('nan') for r in rows]
+            a.plot(s, adv, 'g.', ms=2, label='AGLOSA zone speed')
+            colours = {'G': 'green', 'g': 'green', 'y': 'gold', 'Y': 'gold', 'r': 'red', 'R': 'red'}
+            for i in range(1, len(rows)):
+                c = colours.get(rows[i]['signal'])
+                if c:
+                    a.axvspan(s[i - 1], s[i], ymin=0.0, ymax=0.04, color=c, lw=0)
+            a.set_xlabel('s [m]')
+            a.set_ylabel('speed [m/s]')
+            a.set_title('AGLOSA: speeds and the next signal (bar: its phase as the car drives)')
+            a.legend(loc='upper right')
         fig.tight_layout()
         fig.savefig(os.path.join(d, '%s.png' % av), dpi=80)
         plt.close(fig)

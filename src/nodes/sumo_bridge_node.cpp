@@ -160,7 +160,7 @@ class SumoBridgeRos {
     for (auto& [id, a] : avs_) {
       a.log = std::make_unique<std::ofstream>(fs::path(out_dir_) / (id + "_log.csv"));
       *a.log << "t,x,y,s,speed,speed_limit,desired_speed,speed_source,lateral_deviation,long_accel,lat_accel,"
-                "solve_ms,plan_source,front_gap\n";
+                "solve_ms,plan_source,front_gap,aglosa_speed,signal\n";
     }
     for (auto& [id, a] : avs_)
       session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, length_, width_,
@@ -307,11 +307,24 @@ class SumoBridgeRos {
     *a.log << k.t << ',' << s.x << ',' << s.y << ',' << s_ego << ',' << s.speed << ',' << k.speed_limit << ','
            << (a.request ? a.request->desired_speed : NAN) << ',' << (a.request ? a.request->speed_source : "")
            << ',' << d << ',' << s.long_accel << ',' << s.lat_accel << ',' << a.last_solve_ms << ','
-           << a.last_source << ',' << k.front_gap << '\n';
+           << a.last_source << ',' << k.front_gap << ',' << (a.request ? a.request->aglosa_speed : 0.0) << ','
+           << nextSignal(a, s_ego) << '\n';
     if (!a.arrived && s_ego >= a.route.path->length() - arrival_margin_) {
       a.arrived = true;
       kpi_->arrived(id, k.t);
     }
+  }
+
+  /// The state character of the next stop line's link on the AV's route ('-' = none).
+  char nextSignal(const Av& a, double s_ego) const {
+    for (const map::StopLine& sl : a.route.stop_lines) {
+      if (sl.s + geometry_.front_offset < s_ego) continue;
+      const auto st = last_signals_.find(sl.tl);
+      if (st == last_signals_.end() || sl.link_index < 0 || sl.link_index >= static_cast<int>(st->second.size()))
+        return '?';
+      return st->second[sl.link_index];
+    }
+    return '-';
   }
 
   void finishOutputs() {
