@@ -17,12 +17,22 @@ for path in glob.glob(os.path.join(root, '**', '*.xml'), recursive=True):
         continue
     suites = [tree] if tree.tag == 'testsuite' else tree.findall('testsuite')
     for s in suites:
+        case_failures = 0
         for case in s.iter('testcase'):
             total += 1
             if case.find('failure') is not None or case.find('error') is not None:
                 failed += 1
+                case_failures += 1
             elif case.find('skipped') is not None:
                 skipped += 1
+        # A suite that broke before its cases ran (e.g. in setUpClass) reports
+        # errors without test cases: count them, or a dead suite looks green.
+        declared = int(s.get('errors', 0) or 0) + int(s.get('failures', 0) or 0)
+        if declared > case_failures:
+            extra = declared - case_failures
+            total += extra
+            failed += extra
+            print('suite %s in %s: %d error(s) outside its test cases' % (s.get('name'), path, extra))
 passed = total - failed - skipped
 print('tests run: %d' % total)
 print('%d passed, %d failed, %d skipped' % (passed, failed, skipped))

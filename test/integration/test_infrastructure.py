@@ -39,7 +39,7 @@ def run(scenario, out_dir, port, extra=()):
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
     with open(os.path.join(out_dir, 'av1_log.csv')) as f:
-        log = [{k: (v if k in ('speed_source', 'plan_source') else float(v)) for k, v in r.items()}
+        log = [{k: (v if k in ('speed_source', 'plan_source', 'signal') else float(v)) for k, v in r.items()}
                for r in csv.DictReader(f)]
     return kpi, log, out
 
