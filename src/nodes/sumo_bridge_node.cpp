@@ -42,8 +42,6 @@ class SumoBridgeRos {
     timeout_ = requireParam<double>(pnh, "lockstep_timeout");
     republish_ = requireParam<double>(pnh, "republish_period");
     geometry_ = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
-    length_ = geometry_.length;
-    width_ = geometry_.width;
     lane_half_width_ = requireParam<double>(pnh, "lane_half_width");
     arrival_margin_ = requireParam<double>(pnh, "arrival_margin");
     const double resolution = requireParam<double>(pnh, "route_resolution");
@@ -163,7 +161,7 @@ class SumoBridgeRos {
                 "solve_ms,plan_source,front_gap,aglosa_speed,signal\n";
     }
     for (auto& [id, a] : avs_)
-      session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, length_, width_,
+      session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, geometry_.length, geometry_.width,
                          geometry_.front_offset});
     session_->step();  // inserts the AVs; ROS time 0 is this SUMO time
     sumo_t0_ = session_->time();
@@ -283,7 +281,7 @@ class SumoBridgeRos {
     k.lateral_deviation = d;
     for (const auto& o : a.last_objects.objects) {
       if (std::abs(o.d) > lane_half_width_) continue;
-      const double gap = (o.s - 0.5 * o.length) - (s_ego + 0.5 * length_);
+      const double gap = (o.s - 0.5 * o.length) - (s_ego + 0.5 * geometry_.length);
       if (o.s > s_ego && (k.front_gap < 0.0 || gap < k.front_gap)) {
         k.front_gap = std::max(0.0, gap);
         k.front_speed = o.speed;
@@ -346,7 +344,7 @@ class SumoBridgeRos {
   ros::Publisher clock_pub_, signal_pub_, marker_pub_;
   std::string out_dir_;
   bool gui_ = false, has_tls_ = false;
-  double sensor_range_ = 0, timeout_ = 0, republish_ = 0, length_ = 0, width_ = 0, lane_half_width_ = 0;
+  double sensor_range_ = 0, timeout_ = 0, republish_ = 0, lane_half_width_ = 0;
   double arrival_margin_ = 0, sumo_t0_ = 0;
   model::VehicleGeometry geometry_;
   std::map<std::string, std::string> last_signals_;

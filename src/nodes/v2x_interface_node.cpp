@@ -41,12 +41,13 @@ class V2xInterfaceRos {
       raw.source = source;
       raw.data = data;
       raw_pub_.publish(raw);
-      handle(raw.header.stamp, data);
+      handle(data);
     }
   }
-  void onReplay(const coopdrive::V2xDatagram& d) { handle(d.header.stamp, d.data); }
+  void onReplay(const coopdrive::V2xDatagram& d) { handle(d.data); }
 
-  void handle(const ros::Time& stamp, const std::vector<std::uint8_t>& data) {
+  // Decoded messages carry the sender's timestamp, not the reception time.
+  void handle(const std::vector<std::uint8_t>& data) {
     const auto m = decoder_.decode(data.data(), data.size());
     if (!m) return;
     if (const auto* g = std::get_if<v2x::GlosaAdvice>(&*m)) {
@@ -91,7 +92,6 @@ class V2xInterfaceRos {
       o.time_gap = p->time_gap;
       platoon_pub_.publish(o);
     }
-    (void)stamp;
   }
 
   void diagnostics() {
