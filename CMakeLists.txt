@@ -72,7 +72,7 @@ target_include_directories(coopdrive_sumo PUBLIC include)
 target_link_libraries(coopdrive_sumo PRIVATE ${TRACICPP_LIBRARY})
 target_compile_options(coopdrive_sumo PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_tactical src/tactical/speed_decision.cpp)
+add_library(coopdrive_tactical src/tactical/speed_decision.cpp src/tactical/lane_change.cpp)
 target_include_directories(coopdrive_tactical PUBLIC include)
 target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
@@ -142,7 +142,7 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
-  foreach(t infra/test_aglosa v2x/test_codec tactical/test_speed_decision sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
+  foreach(t infra/test_aglosa v2x/test_codec tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params)
     get_filename_component(name ${t} NAME)

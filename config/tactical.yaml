@@ -15,3 +15,22 @@ speed:
   green_margin: 0.5          # [s] no stop point when green starts this long before arrival
   advice_timeout: 1.0        # [s] GLOSA advice older than this is treated as absent
   glosa_arrival_margin: 1.0  # [s] inside an AGLOSA zone the ego aims at the line this long after green starts
+
+# Gap analysis and lane change (D3.3 3.1.3.1, fig. 10/11).
+lane_change:
+  lane_half_width: 1.6       # [m] a vehicle is on the target lane within this |d| of its centre
+  range_ahead: 150.0         # [m] target-lane vehicles this far ahead are considered
+  range_behind: 100.0        # [m] ... and this far behind
+  standstill_gap: 2.0        # [m] bumper gap on top of the headways
+  start_headway_front: 1.2   # [s] to the gap's preceding vehicle, to start the change
+  start_headway_rear: 1.2    # [s] of the gap's following vehicle, to start the change
+  abort_headway: 0.8         # [s] below it (either side) a change not yet across the marking aborts
+  w_distance: 0.05           # [1/m] gap cost per metre the ego must move to fit in
+  w_speed: 0.2               # [s/m] gap cost per m/s of speed difference to the gap
+  w_headway: 1.0             # [s] gap cost per 1/s of inverse slack time
+  switch_margin: 0.2         # [-] another gap must be 20 % cheaper ...
+  switch_time: 1.0           # [s] ... for this long before the choice changes
+  merge_gain: 0.2            # [1/s] merging speed per metre to the gap's fitting position
+  duration: 4.0              # [s] lateral transition (3.2 m: peak a_lat 5.77 d / T^2 = 1.15 m/s^2)
+  min_transition_speed: 5.0  # [m/s] transition length = max(v, this) * duration
+  done_offset: 0.3           # [m] done when this close to the target lane's centre

@@ -73,5 +73,32 @@ ReferencePath loadRoadFile(const std::string& path, std::string* name) {
                        {limit, limit});
 }
 
+ReferencePath lateralTransition(const ReferencePath& target, double s_start, double d0, double length,
+                                double resolution) {
+  if (!std::isfinite(s_start) || !std::isfinite(d0) || !(length > 0.0) || !std::isfinite(length) ||
+      !(resolution > 0.0))
+    throw std::invalid_argument("[lateralTransition] s_start and d0 must be finite, length and resolution > 0");
+  const ArcLengthSpline& c = target.centreLine();
+  auto offset = [&](double s) {
+    const double x = std::clamp((s - s_start) / length, 0.0, 1.0);
+    return d0 * (1.0 - x * x * x * (10.0 + x * (-15.0 + 6.0 * x)));
+  };
+  std::vector<double> xs, ys, st, left, right, limit;
+  const int n = std::max(3, static_cast<int>(std::ceil(target.length() / resolution)));
+  for (int k = 0; k <= n; ++k) {
+    const double s = target.length() * k / n;
+    const Eigen::Vector2d p = c.position(s);
+    const double h = c.heading(s);
+    const double d = offset(s);
+    xs.push_back(p.x() - d * std::sin(h));
+    ys.push_back(p.y() + d * std::cos(h));
+    st.push_back(s);
+    left.push_back(std::max(1e-3, target.leftBoundary(s) + std::max(0.0, d0) - d));
+    right.push_back(std::max(1e-3, target.rightBoundary(s) + std::max(0.0, -d0) + d));
+    limit.push_back(target.speedLimit(s));
+  }
+  return ReferencePath(ArcLengthSpline(xs, ys), st, left, right, limit);
+}
+
 }  // namespace common
 }  // namespace coopdrive

@@ -255,5 +255,15 @@ Route HdMap::route(const std::vector<std::string>& edges, int depart_lane, doubl
   return r;
 }
 
+Route HdMap::laneRoute(const std::vector<std::string>& edges, const std::string& lane_id, double resolution,
+                       int smoothing_passes) const {
+  if (!hasLane(lane_id)) throw std::invalid_argument("[HdMap::laneRoute] unknown lane '" + lane_id + "'");
+  const Lane& l = lane(lane_id);
+  const auto it = std::find(edges.begin(), edges.end(), l.edge);
+  if (it == edges.end())
+    throw std::invalid_argument("[HdMap::laneRoute] lane '" + lane_id + "' is not on an edge of the route");
+  return route(std::vector<std::string>(it, edges.end()), l.index, resolution, smoothing_passes);
+}
+
 }  // namespace map
 }  // namespace coopdrive

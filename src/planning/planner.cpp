@@ -263,6 +263,13 @@ void MovingHorizonPlanner::reset() {
   last_input_ = {0.0, 0.0};
 }
 
+void MovingHorizonPlanner::setReferencePath(std::shared_ptr<const common::ReferencePath> path) {
+  if (!path) throw std::invalid_argument("[MovingHorizonPlanner::setReferencePath] null path");
+  if (path == path_) return;
+  path_ = std::move(path);
+  reproject_start_ = true;
+}
+
 Trajectory MovingHorizonPlanner::toTrajectory(const std::vector<double>& z, double t0) const {
   const ShootingLayout L{config_.ocp.horizon_steps};
   Trajectory traj(L.steps + 1);
@@ -349,6 +356,12 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
     p.duals = OcpNlp::Duals{};
   } else {
     // psi of the start must not be 2 pi away from the warm start's.
+    // After a reference path switch the previous solution's arc lengths
+    // belong to the old path: re-project its positions onto the new one.
+    if (reproject_start_)
+      for (int k = 1; k <= L.steps; ++k)
+        p.start[L.state(k) + model::kS] =
+            path_->centreLine().project({p.start[L.state(k) + model::kX], p.start[L.state(k) + model::kY]});
     const double psi1 = p.start[L.state(1) + model::kPsi];
     p.start[model::kPsi] = psi1 + std::remainder(x0[model::kPsi] - psi1, 2.0 * M_PI);
     x0[model::kPsi] = p.start[model::kPsi];
@@ -425,6 +438,7 @@ PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, doub
 
   // 4. Solve, then choose: optimum, shifted previous, or braking.
   result.solve = solver_.solve(path_->centreLine(), p.instance, p.start, p.warm ? &p.duals : nullptr);
+  reproject_start_ = false;
   if (result.solve.success) {
     result.source = PlanSource::kOptimal;
     result.trajectory = toTrajectory(result.solve.z, t);

@@ -61,7 +61,8 @@ SpeedDecider::SpeedDecider(const SpeedParams& params) : p_(params) { p_.validate
 
 SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego_s, double ego_speed,
                                    double ego_length, const std::vector<RouteObject>& objects,
-                                   double front_offset, const StopLineInput* stop) const {
+                                   double front_offset, const StopLineInput* stop,
+                                   const CooperativeSpeeds& coop) const {
   SpeedDecision d;
   d.speed_limit = path.speedLimit(ego_s);
   // Lateral comfort (3.1.3.2): v^2 |kappa| <= a_lat at every point ahead,
@@ -114,6 +115,17 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
   if (front != nullptr && d.headway_speed < d.desired_speed) {
     d.desired_speed = d.headway_speed;
     d.source = "headway";
+  }
+  d.advice_rejected = d.aglosa_speed > 0.0 && front != nullptr && d.headway_speed < d.aglosa_speed;
+  d.merge_speed = std::isfinite(coop.merge) ? std::max(0.0, coop.merge) : 0.0;
+  d.platoon_speed = std::isfinite(coop.platoon) ? std::max(0.0, coop.platoon) : 0.0;
+  if (d.merge_speed > 0.0 && d.merge_speed < d.desired_speed) {
+    d.desired_speed = d.merge_speed;
+    d.source = "merging";
+  }
+  if (d.platoon_speed > 0.0 && d.platoon_speed < d.desired_speed) {
+    d.desired_speed = d.platoon_speed;
+    d.source = "platoon";
   }
   // ... and on red a hard stop point unless green comes before the car can
   // arrive, at the faster of its speed and the speed it is about to be given.

@@ -39,6 +39,20 @@ class ReferencePath {
   std::vector<double> stations_, left_, right_, limit_;
 };
 
+/// The reference path of a lane change (D3.3 3.1.3.1): the centre line of
+/// `target` shifted sideways by d(s) = d0 (1 - q((s - s_start) / length)),
+/// q the C2 quintic smoothstep 6x^5 - 15x^4 + 10x^3, so it starts where the
+/// car is (offset d0 [m] from the target centre line, left > 0) and joins the
+/// target lane `length` metres later. At speed v the lateral acceleration of
+/// following it peaks at 5.77 |d0| (v / length)^2. The boundaries are widened
+/// to the union of the target lane and the strip the car comes from: left
+/// target.left + max(0, d0) - d(s), right target.right + max(0, -d0) + d(s).
+/// Speed limit as the target's; arc length is the target's up to the offset
+/// curve's stretch (1 - kappa d).
+/// @throws std::invalid_argument on non-finite input, length <= 0 or resolution <= 0.
+ReferencePath lateralTransition(const ReferencePath& target, double s_start, double d0, double length,
+                                double resolution);
+
 /// Loads a road file (YAML): `name`, `points: [[x, y], ...]` [m], and constant
 /// `width_left`, `width_right` [m] and `speed_limit` [m/s].
 /// @throws std::invalid_argument / std::runtime_error naming file and key.

@@ -119,6 +119,15 @@ class HdMap {
   Route route(const std::vector<std::string>& edges, int depart_lane, double resolution,
               int smoothing_passes) const;
 
+  /// The route variant that starts on lane `lane_id`: the rest of `edges` from
+  /// that lane's edge on, starting on that lane (route() of that sub-route).
+  /// A lane change follows this variant's reference path; the route of the
+  /// depart lane is laneRoute(edges, <first edge>_<depart_lane>).
+  /// @throws std::invalid_argument if the lane is unknown, its edge is not on
+  ///         the route, or no connection carries it on.
+  Route laneRoute(const std::vector<std::string>& edges, const std::string& lane_id, double resolution,
+                  int smoothing_passes) const;
+
  private:
   std::map<std::string, Lane> lanes_;
   std::map<std::string, Edge> edges_;

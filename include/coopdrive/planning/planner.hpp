@@ -189,6 +189,13 @@ class MovingHorizonPlanner {
 
   /// Forgets the previous solution (the next plan is a cold start).
   void reset();
+  /// Follows another reference path from the next plan on (a lane change of
+  /// D3.3 3.1.3.1 switches to a common::lateralTransition onto the target
+  /// lane, with its widened boundaries). The previous solution
+  /// stays the warm start, its arc lengths re-projected onto the new path, and
+  /// the previous trajectory stays the fallback. @throws on a null path.
+  void setReferencePath(std::shared_ptr<const common::ReferencePath> path);
+
   OcpSolver& solver() { return solver_; }
   const PlannerConfig& config() const { return config_; }
   const common::ReferencePath& path() const { return *path_; }
@@ -203,6 +210,7 @@ class MovingHorizonPlanner {
 
   PlannerConfig config_;
   std::shared_ptr<const common::ReferencePath> path_;
+  bool reproject_start_ = false;  ///< the warm start's s are on the previous path
   OcpSolver solver_;
   Input last_input_{};
   double ramp_speed_ = 0.0, ramp_time_ = 0.0;

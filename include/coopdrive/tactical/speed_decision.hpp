@@ -49,10 +49,17 @@ struct StopLineInput {
   std::vector<std::pair<std::pair<double, double>, double>> zones;  ///< [from, to) -> speed, from the advice
 };
 
+/// Candidates that other tactical parts compute (0 = none): the merging speed
+/// of a lane change (LaneChanger) and the platoon speed (the platoon issue).
+struct CooperativeSpeeds {
+  double merge = 0.0;    ///< [m/s]
+  double platoon = 0.0;  ///< [m/s]
+};
+
 /// The candidates and the winner (the OcpRequest's content).
 struct SpeedDecision {
   double desired_speed = 0.0;  ///< v_des [m/s], the minimum of the candidates
-  std::string source;          ///< speed_limit | headway | lateral_comfort
+  std::string source;          ///< speed_limit | aglosa | lateral_comfort | headway | merging | platoon | stop_point
   double speed_limit = 0.0;    ///< candidate [m/s]
   double headway_speed = 0.0;  ///< candidate [m/s], 0 = no vehicle ahead
   double comfort_speed = 0.0;  ///< candidate [m/s]
@@ -61,12 +68,17 @@ struct SpeedDecision {
   double aglosa_speed = 0.0;   ///< candidate [m/s], 0 = no advice for where the ego is
   double stop_speed = 0.0;     ///< candidate [m/s] of the stop-point profile
   double stop_s = -1.0;        ///< hard stop point for the planner [m], < 0 = none
+  double merge_speed = 0.0;    ///< candidate [m/s], 0 = none
+  double platoon_speed = 0.0;  ///< candidate [m/s], 0 = none
+  /// The AGLOSA speed was above the headway speed: the advice conflicts with
+  /// the safe distance to the vehicle ahead and is not followed (3.2.2.1).
+  bool advice_rejected = false;
 };
 
-/// Speed candidates of D3.3 3.1.3 available without infrastructure: the limit,
-/// the front vehicle's time-headway speed and the lateral comfort speed from
-/// the curvature ahead; v_des is their minimum (AGLOSA, merging and platoon
-/// candidates join with their issues).
+/// The speed candidates of D3.3 3.1.3: the limit, the AGLOSA zone speed, the
+/// lateral comfort speed from the curvature ahead, the front vehicle's
+/// time-headway speed, the merging and platoon speeds, and on red a stop-point
+/// profile; v_des is their minimum and `source` names the winner.
 class SpeedDecider {
  public:
   explicit SpeedDecider(const SpeedParams& params);
@@ -74,7 +86,7 @@ class SpeedDecider {
   /// @param front_offset CoG to front bumper [m]; `stop` the next stop line, if any.
   SpeedDecision decide(const common::ReferencePath& path, double ego_s, double ego_speed, double ego_length,
                        const std::vector<RouteObject>& objects, double front_offset = 0.0,
-                       const StopLineInput* stop = nullptr) const;
+                       const StopLineInput* stop = nullptr, const CooperativeSpeeds& coop = {}) const;
 
  private:
   SpeedParams p_;

@@ -85,6 +85,26 @@ TEST(HdMap, RouteTurningRightFollowsTheInternalLaneCurve) {
   EXPECT_NEAR(r.path->centreLine().heading(r.path->length() - 1.0), 0.0, 0.05);  // east
 }
 
+TEST(HdMap, LaneRouteIsTheParallelVariantOfTheRoute) {
+  const HdMap m = HdMap::fromNetFile(kGrid);
+  const auto r0 = m.route({"A0A1", "A1A2"}, 0, 2.0, 3);
+  const auto r1 = m.laneRoute({"A0A1", "A1A2"}, "A0A1_1", 2.0, 3);
+  EXPECT_EQ(r1.lanes.front().lane, "A0A1_1");
+  EXPECT_EQ(r1.lanes.back().lane, "A1A2_1");
+  // Parallel, one lane width (3.2 m) to the left of the depart-lane route.
+  for (double s = 10.0; s < 90.0; s += 10.0) {
+    double d = 0.0;
+    r0.path->centreLine().project(r1.path->centreLine().position(s), &d);
+    EXPECT_NEAR(d, 3.2, 0.05) << "s=" << s;
+  }
+  // The variant from a later edge starts there; off-route lanes are refused.
+  EXPECT_EQ(m.laneRoute({"A0A1", "A1A2"}, "A1A2_0", 2.0, 3).lanes.front().lane, "A1A2_0");
+  EXPECT_NE(errorOf([&] { m.laneRoute({"A0A1", "A1A2"}, "B0B1_0", 2.0, 3); }).find("not on an edge of the route"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { m.laneRoute({"A0A1"}, "nope_0", 2.0, 3); }).find("unknown lane 'nope_0'"),
+            std::string::npos);
+}
+
 TEST(HdMap, RouteErrorsNameTheCulprit) {
   const HdMap m = HdMap::fromNetFile(kGrid);
   EXPECT_NE(errorOf([&] { m.route({"A0A1", "nowhere"}, 0, 2.0, 3); }).find("'nowhere'"), std::string::npos);

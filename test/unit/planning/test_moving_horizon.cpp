@@ -141,3 +141,66 @@ TEST(MovingHorizon, TheBudgetIsPerSolveNotCumulative) {
   }
   EXPECT_EQ(optimal, 300);
 }
+
+namespace {
+/// A straight lane parallel to demo_roads/straight, `offset` metres to its left.
+std::shared_ptr<const common::ReferencePath> parallelLane(double offset) {
+  std::vector<double> xs, ys;
+  for (double x = 0.0; x <= 600.0; x += 2.5) {
+    xs.push_back(x);
+    ys.push_back(offset);
+  }
+  return std::make_shared<const common::ReferencePath>(common::ArcLengthSpline(xs, ys), std::vector<double>{0.0, 600.0},
+                                                       std::vector<double>{1.75, 1.75}, std::vector<double>{1.75, 1.75},
+                                                       std::vector<double>{13.89, 13.89});
+}
+}  // namespace
+
+TEST(MovingHorizon, ALaneChangeFollowsTheTransitionPathOntoTheTargetLane) {
+  // D3.3 3.1.3.1: the lane change reformulates the OCP: the reference becomes
+  // a transition from where the car is onto the target lane's centre line
+  // (48 m at 12 m/s), with the boundaries widened by the lane being left.
+  // Closed loop on the planner's model; the switch at t = 1 s.
+  const PlannerConfig cfg = test::behaviourConfig();
+  MovingHorizonPlanner planner(cfg, test::road("straight"));
+  const auto target = parallelLane(3.5);
+  State x{50.0, 0.0, 0.0, 12.0, 50.0};
+  double max_lat_acc = 0.0, max_y = 0.0, t_in_lane = -1.0;
+  int optimal = 0, cycles = 0;
+  for (double t = 0.0; t < 10.0; t += cfg.ocp.step, ++cycles) {
+    if (cycles == 10) {
+      const auto transition = std::make_shared<const common::ReferencePath>(
+          common::lateralTransition(*target, x[model::kX], x[model::kY] - 3.5, 48.0, 2.0));
+      // Widened: at the car the corridor spans both lanes, at the end as well.
+      EXPECT_NEAR(transition->rightBoundary(x[model::kX]), 1.75, 0.05);
+      EXPECT_NEAR(transition->leftBoundary(x[model::kX]), 1.75 + 3.5, 0.05);
+      EXPECT_NEAR(transition->rightBoundary(x[model::kX] + 60.0), 1.75 + 3.5, 0.05);
+      planner.setReferencePath(transition);
+      const PreparedOcp p = planner.prepare(t, x, 12.0);
+      EXPECT_TRUE(p.warm);  // the previous solution, re-projected onto the new path
+      EXPECT_NEAR(p.instance.initial_state[model::kS], x[model::kX], 0.05);
+    }
+    if (cycles == 70) planner.setReferencePath(target);  // done: the lane's own path and boundaries
+    const PlanResult r = planner.plan(t, x, 12.0);
+    optimal += r.source == PlanSource::kOptimal;
+    const State prev = x;
+    x = step(cfg, x, r.trajectory.front().u);
+    const double yaw_rate = std::remainder(x[model::kPsi] - prev[model::kPsi], 2 * M_PI) / cfg.ocp.step;
+    max_lat_acc = std::max(max_lat_acc, std::abs(yaw_rate * x[model::kV]));
+    max_y = std::max(max_y, x[model::kY]);
+    if (t_in_lane < 0.0 && std::abs(x[model::kY] - 3.5) < 0.2) t_in_lane = t;
+  }
+  EXPECT_EQ(optimal, cycles);
+  ASSERT_GT(t_in_lane, 0.0) << "never reached the target lane";
+  EXPECT_LT(t_in_lane - 1.0, 5.0);   // 4 s of transition, within 1 s more
+  EXPECT_GT(t_in_lane - 1.0, 2.5);   // it is not a jump onto the new centre line
+  EXPECT_LT(max_y, 3.5 + 0.15);      // no overshoot into the next lane
+  EXPECT_NEAR(x[model::kY], 3.5, 0.1);
+  // 5.77 * 3.5 * (12 / 48)^2 = 1.26 m/s^2 on the path; the D3.3 comfort limit is 2.
+  EXPECT_LT(max_lat_acc, 2.0);
+  std::printf("lane change: in lane %.1f s after the switch, max |a_lat| %.2f m/s^2, max y %.2f m\n", t_in_lane - 1.0,
+              max_lat_acc, max_y);
+  EXPECT_THROW(planner.setReferencePath(nullptr), std::invalid_argument);
+  EXPECT_THROW(common::lateralTransition(*target, 0.0, std::nan(""), 48.0, 2.0), std::invalid_argument);
+  EXPECT_THROW(common::lateralTransition(*target, 0.0, 1.0, 0.0, 2.0), std::invalid_argument);
+}

@@ -1,0 +1,250 @@
+#include "coopdrive/tactical/lane_change.hpp"
+
+// STL
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "coopdrive/common/yaml.hpp"
+
+namespace coopdrive {
+namespace tactical {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+void check(bool ok, const char* f, const char* what, double v) {
+  if (!ok)
+    throw std::invalid_argument(std::string("[LaneChangeParams::validate] ") + f + " " + what + ", got " +
+                                std::to_string(v));
+}
+const LaneObject* find(const std::vector<LaneObject>& objs, const std::string& id) {
+  if (id.empty()) return nullptr;
+  for (const LaneObject& o : objs)
+    if (o.id == id) return &o;
+  return nullptr;
+}
+}  // namespace
+
+void LaneChangeParams::validate() const {
+  check(lane_half_width > 0.0, "lane_half_width", "must be > 0", lane_half_width);
+  check(range_ahead > 0.0, "range_ahead", "must be > 0", range_ahead);
+  check(range_behind > 0.0, "range_behind", "must be > 0", range_behind);
+  check(standstill_gap >= 0.0, "standstill_gap", "must be >= 0", standstill_gap);
+  check(start_headway_front > 0.0, "start_headway_front", "must be > 0", start_headway_front);
+  check(start_headway_rear > 0.0, "start_headway_rear", "must be > 0", start_headway_rear);
+  check(abort_headway > 0.0 && abort_headway < start_headway_front && abort_headway < start_headway_rear,
+        "abort_headway", "must be > 0 and below both start headways", abort_headway);
+  check(w_distance >= 0.0, "w_distance", "must be >= 0", w_distance);
+  check(w_speed >= 0.0, "w_speed", "must be >= 0", w_speed);
+  check(w_headway >= 0.0, "w_headway", "must be >= 0", w_headway);
+  check(switch_margin >= 0.0, "switch_margin", "must be >= 0", switch_margin);
+  check(switch_time >= 0.0, "switch_time", "must be >= 0", switch_time);
+  check(merge_gain > 0.0, "merge_gain", "must be > 0", merge_gain);
+  check(duration > 0.0, "duration", "must be > 0", duration);
+  check(min_transition_speed > 0.0, "min_transition_speed", "must be > 0", min_transition_speed);
+  check(done_offset > 0.0, "done_offset", "must be > 0", done_offset);
+}
+
+LaneChangeParams loadLaneChangeParams(const std::string& path) {
+  using common::requireValue;
+  const YAML::Node n = common::requireNode(common::loadYamlFile(path), "lane_change", path);
+  const std::string c = path + ":lane_change";
+  LaneChangeParams p;
+  p.lane_half_width = requireValue<double>(n, "lane_half_width", c);
+  p.range_ahead = requireValue<double>(n, "range_ahead", c);
+  p.range_behind = requireValue<double>(n, "range_behind", c);
+  p.standstill_gap = requireValue<double>(n, "standstill_gap", c);
+  p.start_headway_front = requireValue<double>(n, "start_headway_front", c);
+  p.start_headway_rear = requireValue<double>(n, "start_headway_rear", c);
+  p.abort_headway = requireValue<double>(n, "abort_headway", c);
+  p.w_distance = requireValue<double>(n, "w_distance", c);
+  p.w_speed = requireValue<double>(n, "w_speed", c);
+  p.w_headway = requireValue<double>(n, "w_headway", c);
+  p.switch_margin = requireValue<double>(n, "switch_margin", c);
+  p.switch_time = requireValue<double>(n, "switch_time", c);
+  p.merge_gain = requireValue<double>(n, "merge_gain", c);
+  p.duration = requireValue<double>(n, "duration", c);
+  p.min_transition_speed = requireValue<double>(n, "min_transition_speed", c);
+  p.done_offset = requireValue<double>(n, "done_offset", c);
+  return common::validatedFrom(path, p);
+}
+
+std::vector<Gap> analyseGaps(const LaneChangeParams& p, double ego_s, double ego_speed, double ego_length,
+                             std::vector<LaneObject> objects) {
+  objects.erase(std::remove_if(objects.begin(), objects.end(),
+                               [&](const LaneObject& o) {
+                                 return !std::isfinite(o.s) || !std::isfinite(o.speed) ||
+                                        o.s > ego_s + p.range_ahead || o.s < ego_s - p.range_behind;
+                               }),
+                objects.end());
+  std::sort(objects.begin(), objects.end(), [](const LaneObject& a, const LaneObject& b) { return a.s > b.s; });
+  std::vector<Gap> gaps;
+  for (std::size_t i = 0; i <= objects.size(); ++i) {
+    const LaneObject* pre = i > 0 ? &objects[i - 1] : nullptr;
+    const LaneObject* fol = i < objects.size() ? &objects[i] : nullptr;
+    Gap g;
+    g.s_max = kInf;
+    g.s_min = -kInf;
+    if (pre != nullptr) {
+      g.preceding = pre->id;
+      g.v_preceding = pre->speed;
+      g.s_max = pre->s - 0.5 * pre->length - p.standstill_gap - p.start_headway_front * ego_speed - 0.5 * ego_length;
+    }
+    if (fol != nullptr) {
+      g.following = fol->id;
+      g.v_following = fol->speed;
+      g.s_min = fol->s + 0.5 * fol->length + p.standstill_gap + p.start_headway_rear * fol->speed + 0.5 * ego_length;
+    }
+    g.feasible = g.s_min <= g.s_max;
+    g.fit_s = std::clamp(ego_s, std::min(g.s_min, g.s_max), g.s_max);
+    const double v_gap = fol != nullptr ? fol->speed : pre != nullptr ? pre->speed : ego_speed;
+    const double slack = (g.s_max - g.s_min) / std::max(ego_speed, 1.0);
+    g.cost = g.feasible ? p.w_distance * std::abs(g.fit_s - ego_s) + p.w_speed * std::abs(v_gap - ego_speed) +
+                              (std::isfinite(slack) ? p.w_headway / std::max(slack, 1e-3) : 0.0)
+                        : kInf;
+    gaps.push_back(g);
+  }
+  return gaps;
+}
+
+const char* toString(LaneChangeState s) {
+  switch (s) {
+    case LaneChangeState::kIdle: return "idle";
+    case LaneChangeState::kMerging: return "merging";
+    case LaneChangeState::kChanging: return "changing";
+    case LaneChangeState::kAborting: return "aborting";
+    case LaneChangeState::kDone: return "done";
+    case LaneChangeState::kFailed: return "failed";
+  }
+  return "?";
+}
+
+LaneChanger::LaneChanger(const LaneChangeParams& params) : p_(params) { p_.validate(); }
+
+void LaneChanger::request(double /*t*/) {
+  if (state_ != LaneChangeState::kIdle) return;
+  state_ = LaneChangeState::kMerging;
+  has_choice_ = false;
+  challenger_since_ = -1.0;
+}
+
+void LaneChanger::reset() {
+  state_ = LaneChangeState::kIdle;
+  has_choice_ = false;
+  challenger_since_ = -1.0;
+  chosen_ = Gap{};
+}
+
+Gap LaneChanger::choose(const Input& in, const std::vector<Gap>& gaps, int* index) {
+  // The gap choice is not convex and the traffic moves: the choice sticks
+  // unless another gap is cheaper by switch_margin for switch_time (3.1.3.1,
+  // "gap consistency").
+  int best = -1, cur = -1;
+  for (int i = 0; i < static_cast<int>(gaps.size()); ++i) {
+    if (gaps[i].feasible && (best < 0 || gaps[i].cost < gaps[best].cost)) best = i;
+    if (has_choice_ && gaps[i].sameAs(chosen_)) cur = i;
+  }
+  const bool committed = state_ == LaneChangeState::kChanging;
+  if (!committed && best >= 0 && (!has_choice_ || cur < 0)) {
+    cur = best;
+    challenger_since_ = -1.0;
+  } else if (!committed && best >= 0 && best != cur &&
+             (!gaps[cur].feasible || gaps[best].cost < gaps[cur].cost * (1.0 - p_.switch_margin))) {
+    if (challenger_since_ < 0.0 || !gaps[best].sameAs(challenger_)) {
+      challenger_ = gaps[best];
+      challenger_since_ = in.t;
+    }
+    if (in.t - challenger_since_ >= p_.switch_time) {
+      cur = best;
+      challenger_since_ = -1.0;
+    }
+  } else {
+    challenger_since_ = -1.0;
+  }
+  *index = cur;
+  if (cur < 0) return has_choice_ ? chosen_ : Gap{};
+  chosen_ = gaps[cur];
+  has_choice_ = true;
+  return chosen_;
+}
+
+double LaneChanger::mergeSpeed(const Input& in, const Gap& g) const {
+  // 3.1.3: "vehicle speed must be adapted based on the gap's following vehicle".
+  if (!has_choice_ || (g.following.empty() && g.preceding.empty())) return 0.0;
+  const double v_ref = !g.following.empty() ? g.v_following : g.v_preceding;
+  return std::max(0.0, v_ref + p_.merge_gain * (g.fit_s - in.s_target));
+}
+
+double LaneChanger::headwayFront(const Input& in, const LaneObject* pre) {
+  if (pre == nullptr) return kInf;
+  return (pre->s - 0.5 * pre->length - (in.s_target + 0.5 * in.ego_length)) / std::max(in.speed, 0.1);
+}
+
+double LaneChanger::headwayRear(const Input& in, const LaneObject* fol) {
+  if (fol == nullptr) return kInf;
+  return (in.s_target - 0.5 * in.ego_length - (fol->s + 0.5 * fol->length)) / std::max(fol->speed, 0.1);
+}
+
+LaneChangeOutput LaneChanger::update(const Input& in) {
+  LaneChangeOutput out;
+  if (state_ == LaneChangeState::kIdle || state_ == LaneChangeState::kDone || state_ == LaneChangeState::kFailed) {
+    out.state = state_;
+    out.follow_target = state_ == LaneChangeState::kDone;
+    return out;
+  }
+  out.gaps = analyseGaps(p_, in.s_target, in.speed, in.ego_length, in.target_objects);
+  out.gap = choose(in, out.gaps, &out.gap_index);
+  const double length = std::max(in.speed, p_.min_transition_speed) * p_.duration;
+  switch (state_) {
+    case LaneChangeState::kMerging:
+      if (in.to_threshold <= 0.0) {
+        state_ = LaneChangeState::kFailed;  // the threshold came first: stay in the lane
+        break;
+      }
+      if (out.gap_index >= 0 && out.gap.feasible && in.s_target >= out.gap.s_min && in.s_target <= out.gap.s_max) {
+        state_ = LaneChangeState::kChanging;
+        tr_s_ = in.s_target;
+        tr_d_ = in.d_target;
+        tr_len_ = length;
+      }
+      break;
+    case LaneChangeState::kChanging: {
+      // The chosen gap's vehicles as they are now; an abort is clean only
+      // while the ego is still nearer its own lane.
+      const double h_front = headwayFront(in, find(in.target_objects, chosen_.preceding));
+      const double h_rear = headwayRear(in, find(in.target_objects, chosen_.following));
+      const bool crossed = std::abs(in.d_target) < std::abs(in.d_origin);
+      if (!crossed && (h_front < p_.abort_headway || h_rear < p_.abort_headway)) {
+        state_ = LaneChangeState::kAborting;
+        tr_s_ = in.s_origin;
+        tr_d_ = in.d_origin;
+        tr_len_ = length;
+      } else if (in.s_target >= tr_s_ + tr_len_ && std::abs(in.d_target) < p_.done_offset) {
+        state_ = LaneChangeState::kDone;
+      }
+      break;
+    }
+    case LaneChangeState::kAborting:
+      if (in.s_origin >= tr_s_ + tr_len_ && std::abs(in.d_origin) < p_.done_offset) {
+        state_ = in.to_threshold > 0.0 ? LaneChangeState::kMerging : LaneChangeState::kFailed;
+        has_choice_ = false;  // the gap closed: choose again
+      }
+      break;
+    default:
+      break;
+  }
+  out.state = state_;
+  out.follow_target = state_ == LaneChangeState::kChanging || state_ == LaneChangeState::kDone;
+  out.transition = state_ == LaneChangeState::kChanging || state_ == LaneChangeState::kAborting;
+  if (out.transition) {
+    out.transition_s = tr_s_;
+    out.transition_offset = tr_d_;
+    out.transition_length = tr_len_;
+  }
+  if (state_ == LaneChangeState::kMerging || state_ == LaneChangeState::kChanging) out.merge_speed = mergeSpeed(in, out.gap);
+  return out;
+}
+
+}  // namespace tactical
+}  // namespace coopdrive
