@@ -31,6 +31,7 @@ lane_change:
   switch_margin: 0.2         # [-] another gap must be 20 % cheaper ...
   switch_time: 1.0           # [s] ... for this long before the choice changes
   merge_gain: 0.2            # [1/s] merging speed per metre to the gap's fitting position
+  fit_margin: 3.0            # [m] that position lies this far inside the gap's window
   duration: 4.0              # [s] lateral transition (3.2 m: peak a_lat 5.77 d / T^2 = 1.15 m/s^2)
   min_transition_speed: 5.0  # [m/s] transition length = max(v, this) * duration
   done_offset: 0.3           # [m] done when this close to the target lane's centre

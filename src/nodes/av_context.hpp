@@ -1,6 +1,9 @@
 #pragma once
 // What every per-AV node needs from the scenario: its spec and its route.
 #include <algorithm>
+#include <map>
+#include <memory>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -13,10 +16,36 @@
 namespace coopdrive {
 namespace nodes {
 
+/// The AV's route variants by the lane they start on (a lane change follows
+/// another one); built on first use, the same in every node.
+class RouteVariants {
+ public:
+  RouteVariants(std::shared_ptr<const map::HdMap> m, std::vector<std::string> edges, double resolution,
+                int smoothing)
+      : map_(std::move(m)), edges_(std::move(edges)), resolution_(resolution), smoothing_(smoothing) {}
+  /// @throws std::invalid_argument if the lane is not on the route or no connection carries it on.
+  const map::Route& lane(const std::string& lane_id) {
+    auto it = cache_.find(lane_id);
+    if (it == cache_.end()) it = cache_.emplace(lane_id, map_->laneRoute(edges_, lane_id, resolution_, smoothing_)).first;
+    return it->second;
+  }
+  const map::HdMap& hdMap() const { return *map_; }
+  double resolution() const { return resolution_; }
+
+ private:
+  std::shared_ptr<const map::HdMap> map_;
+  std::vector<std::string> edges_;
+  double resolution_;
+  int smoothing_;
+  std::map<std::string, map::Route> cache_;
+};
+
 struct AvContext {
   map::Scenario scenario;
   map::AvSpec spec;
-  map::Route route;
+  map::Route route;              ///< the depart lane's route
+  std::string depart_lane_id;    ///< its first lane
+  std::shared_ptr<RouteVariants> variants;
 };
 
 /// Reads ~scenario, ~av_id, ~route_resolution, ~route_smoothing and builds
@@ -29,9 +58,12 @@ inline AvContext loadAvContext(const ros::NodeHandle& pnh) {
                                [&](const map::AvSpec& a) { return a.id == av; });
   if (it == c.scenario.avs.end()) throw std::invalid_argument("av_id '" + av + "' is not in the scenario");
   c.spec = *it;
-  const map::HdMap m = map::HdMap::fromNetFile(c.scenario.net_file);
-  c.route = m.route(c.spec.route, c.spec.depart_lane, requireParam<double>(pnh, "route_resolution"),
-                    requireParam<int>(pnh, "route_smoothing"));
+  auto m = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(c.scenario.net_file));
+  const double resolution = requireParam<double>(pnh, "route_resolution");
+  const int smoothing = requireParam<int>(pnh, "route_smoothing");
+  c.route = m->route(c.spec.route, c.spec.depart_lane, resolution, smoothing);
+  c.depart_lane_id = c.route.lanes.front().lane;
+  c.variants = std::make_shared<RouteVariants>(m, c.spec.route, resolution, smoothing);
   return c;
 }
 

@@ -25,6 +25,7 @@
 #include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/sumo/kpi.hpp"
 #include "coopdrive/sumo/sumo_session.hpp"
+#include "av_context.hpp"
 #include "ros_params.hpp"
 
 namespace coopdrive {
@@ -46,12 +47,13 @@ class SumoBridgeRos {
     arrival_margin_ = requireParam<double>(pnh, "arrival_margin");
     const double resolution = requireParam<double>(pnh, "route_resolution");
     const int smoothing = requireParam<int>(pnh, "route_smoothing");
-    map_ = std::make_unique<map::HdMap>(map::HdMap::fromNetFile(scenario_.net_file));
+    map_ = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(scenario_.net_file));
     kpi_ = std::make_unique<sumo::KpiRecorder>(scenario_.name);
     for (const map::AvSpec& av : scenario_.avs) {
       Av a;
       a.spec = av;
       a.route = map_->route(av.route, av.depart_lane, resolution, smoothing);
+      a.variants = std::make_shared<RouteVariants>(map_, av.route, resolution, smoothing);
       a.objects_pub = nh.advertise<coopdrive::ObjectList>(av.id + "/objects", 10);
       a.state_sub = nh.subscribe<coopdrive::VehicleState>(
           av.id + "/vehicle_state", 20, [this, id = av.id](const coopdrive::VehicleState::ConstPtr& m) { avs_[id].state = m; });
@@ -122,7 +124,10 @@ class SumoBridgeRos {
  private:
   struct Av {
     map::AvSpec spec;
-    map::Route route;
+    map::Route route;                        ///< the depart lane's route: s of objects, stop lines
+    std::shared_ptr<RouteVariants> variants; ///< the lane the planner follows: lateral deviation
+    sumo::LaneChangeKpi lane_change;
+    bool has_lane_change = false;
     ros::Publisher objects_pub;
     ros::Subscriber state_sub, traj_sub, request_sub;
     coopdrive::VehicleState::ConstPtr state;
@@ -158,7 +163,8 @@ class SumoBridgeRos {
     for (auto& [id, a] : avs_) {
       a.log = std::make_unique<std::ofstream>(fs::path(out_dir_) / (id + "_log.csv"));
       *a.log << "t,x,y,s,speed,speed_limit,desired_speed,speed_source,lateral_deviation,long_accel,lat_accel,"
-                "solve_ms,plan_source,front_gap,aglosa_speed,signal\n";
+                "solve_ms,plan_source,front_gap,aglosa_speed,signal,lane_change,route_lane,gap_index,gap_following,"
+                "merge_speed\n";
     }
     for (auto& [id, a] : avs_)
       session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, geometry_.length, geometry_.width,
@@ -273,16 +279,32 @@ class SumoBridgeRos {
     double d = 0.0;
     const double s_ego = a.route.path->centreLine().project({s.x, s.y}, &d);
     sumo::KpiSample k;
+    // The deviation from the lane the planner follows; between lanes it is a manoeuvre, not an error.
+    const std::string lc_state = a.request ? a.request->lane_change_state : "";
+    k.changing_lane = lc_state == "changing" || lc_state == "aborting";
+    const map::Route* followed = &a.route;
+    if (a.request && !a.request->route_lane.empty()) {
+      try {
+        followed = &a.variants->lane(a.request->route_lane);
+      } catch (const std::exception& e) {
+        ROS_ERROR_THROTTLE(1.0, "sumo_bridge: %s follows an unknown lane: %s", id.c_str(), e.what());
+      }
+    }
+    const double s_followed = followed->path->centreLine().project({s.x, s.y}, &d);
+    recordLaneChange(id, a, s_ego, s.header.stamp.toSec());
     k.t = s.header.stamp.toSec();
     k.speed = s.speed;
     k.speed_limit = a.route.path->speedLimit(s_ego);
     k.long_accel = s.long_accel;
     k.lat_accel = s.lat_accel;
     k.lateral_deviation = d;
-    for (const auto& o : a.last_objects.objects) {
+    for (const auto& obj : a.last_objects.objects) {
+      // The vehicle ahead in the lane the planner follows.
+      Object o = {obj.s, obj.d, obj.speed, obj.length};
+      if (followed != &a.route) o.s = followed->path->centreLine().project({obj.x, obj.y}, &o.d);
       if (std::abs(o.d) > lane_half_width_) continue;
-      const double gap = (o.s - 0.5 * o.length) - (s_ego + 0.5 * geometry_.length);
-      if (o.s > s_ego && (k.front_gap < 0.0 || gap < k.front_gap)) {
+      const double gap = (o.s - 0.5 * o.length) - (s_followed + 0.5 * geometry_.length);
+      if (o.s > s_followed && (k.front_gap < 0.0 || gap < k.front_gap)) {
         k.front_gap = std::max(0.0, gap);
         k.front_speed = o.speed;
       }
@@ -306,11 +328,55 @@ class SumoBridgeRos {
            << (a.request ? a.request->desired_speed : NAN) << ',' << (a.request ? a.request->speed_source : "")
            << ',' << d << ',' << s.long_accel << ',' << s.lat_accel << ',' << a.last_solve_ms << ','
            << a.last_source << ',' << k.front_gap << ',' << (a.request ? a.request->aglosa_speed : 0.0) << ','
-           << nextSignal(a, s_ego) << '\n';
+           << nextSignal(a, s_ego) << ',' << lc_state << ',' << (a.request ? a.request->route_lane : "") << ','
+           << (a.request ? a.request->gap_index : -1) << ',' << (a.request ? a.request->gap_following : "") << ','
+           << (a.request ? a.request->merge_speed : 0.0) << '\n';
     if (!a.arrived && s_ego >= a.route.path->length() - arrival_margin_) {
       a.arrived = true;
       kpi_->arrived(id, k.t);
     }
+  }
+
+  struct Object {
+    double s, d, speed, length;
+  };
+
+  /// The lane change as the tactical decision reports it, and the time headway
+  /// of the chosen gap's follower to the ego from the start of the change on.
+  void recordLaneChange(const std::string& id, Av& a, double s_ego, double t) {
+    if (!a.request || a.request->lane_change_state.empty()) return;
+    const coopdrive::OcpRequest& r = *a.request;
+    sumo::LaneChangeKpi& l = a.lane_change;
+    if (r.lane_change_state == "idle" && !a.has_lane_change) return;
+    a.has_lane_change = true;
+    if (r.lane_change_state != "idle") l.state = r.lane_change_state;
+    if (!r.target_lane.empty()) l.target_lane = r.target_lane;
+    if (r.lane_change_state == "changing" && l.state_before != "changing") {  // a (new) start
+      l.start_t = t;
+      l.start_s = s_ego;
+      l.gap_index = r.gap_index;
+      l.gap_preceding = r.gap_preceding;
+      l.gap_following = r.gap_following;
+      l.min_new_follower_headway = -1.0;
+    }
+    if (r.lane_change_state == "aborting" && l.state_before != "aborting") l.aborts++;
+    if (r.lane_change_state == "done" && l.done_t < 0.0) {
+      l.done_t = t;
+      for (const map::StopLine& sl : a.route.stop_lines)
+        if (sl.s > s_ego) {
+          l.done_distance_to_stop_line = sl.s - s_ego;
+          break;
+        }
+    }
+    if (l.start_t >= 0.0 && !l.gap_following.empty()) {
+      for (const auto& o : a.last_objects.objects) {
+        if (o.id != l.gap_following || o.s > s_ego) continue;
+        const double h = (s_ego - 0.5 * geometry_.length - (o.s + 0.5 * o.length)) / std::max(o.speed, 0.1);
+        if (l.min_new_follower_headway < 0.0 || h < l.min_new_follower_headway) l.min_new_follower_headway = h;
+      }
+    }
+    l.state_before = r.lane_change_state;
+    kpi_->laneChange(id, l);
   }
 
   /// The state character of the next stop line's link on the AV's route ('-' = none).
@@ -337,7 +403,7 @@ class SumoBridgeRos {
 
   ros::NodeHandle nh_;
   map::Scenario scenario_;
-  std::unique_ptr<map::HdMap> map_;
+  std::shared_ptr<const map::HdMap> map_;
   std::unique_ptr<sumo::SumoSession> session_;
   std::unique_ptr<sumo::KpiRecorder> kpi_;
   std::map<std::string, Av> avs_;

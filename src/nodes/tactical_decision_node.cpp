@@ -1,11 +1,14 @@
-// tactical_decision: the speed candidates of 3.1.3 -> OcpRequest. On
-// VehicleState and ObjectList of the same stamp.
+// tactical_decision: the speed candidates of 3.1.3 and the LAM lane change
+// (gap analysis, 3.1.3.1) -> OcpRequest. On VehicleState and ObjectList of
+// the same stamp.
 #include <map>
 #include <memory>
+#include <set>
 
 #include <ros/ros.h>
 
 #include "coopdrive/GlosaAdvice.h"
+#include "coopdrive/LaneAdvice.h"
 #include "coopdrive/ObjectList.h"
 #include "coopdrive/SignalState.h"
 #include "coopdrive/OcpRequest.h"
@@ -13,6 +16,7 @@
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/model/vehicle_geometry.hpp"
+#include "coopdrive/tactical/lane_change.hpp"
 #include "coopdrive/tactical/speed_decision.hpp"
 #include "av_context.hpp"
 #include "ros_params.hpp"
@@ -25,14 +29,21 @@ class TacticalDecisionRos {
  public:
   TacticalDecisionRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : decider_(tactical::loadSpeedParams(requireParam<std::string>(pnh, "tactical_config"))),
+        lc_params_(tactical::loadLaneChangeParams(requireParam<std::string>(pnh, "tactical_config"))),
+        changer_(lc_params_),
         sync_([this](const coopdrive::VehicleState& s, const coopdrive::ObjectList& o) { onCycle(s, o); }) {
-    route_ = loadAvContext(pnh).route;
+    const AvContext ctx = loadAvContext(pnh);
+    variants_ = ctx.variants;
+    origin_lane_ = ctx.depart_lane_id;
     const model::VehicleGeometry g = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
     ego_length_ = g.length;
     front_offset_ = g.front_offset;
     advice_timeout_ = tactical::loadSpeedParams(requireParam<std::string>(pnh, "tactical_config")).advice_timeout;
     glosa_sub_ = nh.subscribe<coopdrive::GlosaAdvice>("v2x/glosa", 100, [this](const coopdrive::GlosaAdvice::ConstPtr& m) {
       advice_[m->ingress_lane] = m;
+    });
+    lam_sub_ = nh.subscribe<coopdrive::LaneAdvice>("v2x/lam", 100, [this](const coopdrive::LaneAdvice::ConstPtr& m) {
+      lam_[m->ingress_lane] = m;
     });
     signal_sub_ = nh.subscribe<coopdrive::SignalState>("/sumo/signals", 100, [this](const coopdrive::SignalState::ConstPtr& m) {
       signals_[m->id] = m;
@@ -45,21 +56,113 @@ class TacticalDecisionRos {
   }
 
  private:
+  struct Projected {
+    double s = 0.0, d = 0.0;
+  };
+  static Projected project(const map::Route& r, double x, double y) {
+    Projected p;
+    p.s = r.path->centreLine().project({x, y}, &p.d);
+    return p;
+  }
+  static std::string laneAt(const map::Route& r, double s) {
+    for (const auto& l : r.lanes)
+      if (s >= l.s_begin && s < l.s_end) return l.lane;
+    return r.lanes.back().lane;
+  }
+
+  /// 3.2.2.1: a LAM for the ego's ingress lane on its route, for the signal
+  /// whose stop line is next, starts the lane change at its trigger distance.
+  void checkLaneAdvice(double t, const map::Route& origin, double s_o) {
+    if (changer_.state() != tactical::LaneChangeState::kIdle) return;
+    const std::string lane = laneAt(origin, s_o);
+    const auto it = lam_.find(lane);
+    if (it == lam_.end() || t - it->second->header.stamp.toSec() > advice_timeout_) return;
+    const coopdrive::LaneAdvice& a = *it->second;
+    if (handled_.count(a.ingress_lane + ">" + a.target_lane) > 0 || a.target_lane == lane) return;
+    for (const auto& sl : origin.stop_lines) {
+      if (sl.lane != lane || sl.tl != a.intersection_id || sl.s < s_o) continue;
+      const double to_line = sl.s - s_o;
+      if (to_line > a.trigger_distance) return;  // not yet
+      try {
+        const map::Lane& tl = variants_->hdMap().lane(a.target_lane);
+        if (tl.edge != variants_->hdMap().lane(lane).edge) throw std::invalid_argument("not on the ingress lane's edge");
+        variants_->lane(a.target_lane);  // the target lane must carry the route on
+      } catch (const std::exception& e) {
+        ROS_WARN("tactical_decision: LAM to '%s' rejected: %s", a.target_lane.c_str(), e.what());
+        handled_.insert(a.ingress_lane + ">" + a.target_lane);
+        return;
+      }
+      lam_active_ = it->second;
+      target_lane_ = a.target_lane;
+      lam_stop_s_ = sl.s;
+      changer_.request(t);
+      ROS_INFO("tactical_decision: LAM %s -> %s at %.0f m before %s: gap analysis", lane.c_str(), a.target_lane.c_str(),
+               to_line, a.intersection_id.c_str());
+      return;
+    }
+  }
+
   void onCycle(const coopdrive::VehicleState& s, const coopdrive::ObjectList& objs) {
     if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.speed)) {
       ROS_ERROR_THROTTLE(1.0, "tactical_decision: non-finite vehicle state ignored");
       return;
     }
-    const double ego_s = route_.path->centreLine().project({s.x, s.y});
+    const double t = s.header.stamp.toSec();
+    const map::Route& origin = variants_->lane(origin_lane_);
+    const Projected eo = project(origin, s.x, s.y);
+    checkLaneAdvice(t, origin, eo.s);
+
+    // The lane change (3.1.3.1): gaps on the target lane, its state machine.
+    tactical::LaneChangeOutput lc;
+    const map::Route* target = nullptr;
+    if (changer_.state() != tactical::LaneChangeState::kIdle) {
+      target = &variants_->lane(target_lane_);
+      const Projected et = project(*target, s.x, s.y);
+      tactical::LaneChanger::Input in;
+      in.t = t;
+      in.speed = s.speed;
+      in.ego_length = ego_length_;
+      in.s_origin = eo.s;
+      in.d_origin = eo.d;
+      in.s_target = et.s;
+      in.d_target = et.d;
+      in.to_threshold = lam_stop_s_ - eo.s - lam_active_->threshold_distance;
+      for (const auto& o : objs.objects) {
+        if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.speed)) continue;
+        const Projected p = project(*target, o.x, o.y);
+        if (std::abs(p.d) <= lc_params_.lane_half_width) in.target_objects.push_back({o.id, p.s, o.speed, o.length});
+      }
+      lc = changer_.update(in);
+      lc_target_ = target_lane_;
+      if (lc.state == tactical::LaneChangeState::kDone || lc.state == tactical::LaneChangeState::kFailed) {
+        ROS_INFO("tactical_decision: lane change to %s %s at t=%.1f", target_lane_.c_str(), tactical::toString(lc.state), t);
+        handled_.insert(lam_active_->ingress_lane + ">" + lam_active_->target_lane);
+        if (lc.state == tactical::LaneChangeState::kDone) origin_lane_ = target_lane_;
+        changer_.reset();
+      }
+    }
+    const bool on_target = lc.follow_target && target != nullptr;
+    const map::Route& route = on_target ? *target : variants_->lane(origin_lane_);
+    const Projected ego = project(route, s.x, s.y);
+    const bool between = lc.state == tactical::LaneChangeState::kChanging || lc.state == tactical::LaneChangeState::kAborting;
+
+    // Objects along the followed route; between two lanes both lanes count as ours.
     std::vector<tactical::RouteObject> ro;
-    for (const auto& o : objs.objects)
-      if (std::isfinite(o.s) && std::isfinite(o.d) && std::isfinite(o.speed)) ro.push_back({o.id, o.s, o.d, o.speed, o.length});
+    for (const auto& o : objs.objects) {
+      if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.speed)) continue;
+      const Projected p = project(route, o.x, o.y);
+      double d = p.d;
+      if (between) {
+        const Projected q = project(on_target ? variants_->lane(origin_lane_) : *target, o.x, o.y);
+        if (std::abs(q.d) <= lc_params_.lane_half_width) d = 0.0;
+      }
+      ro.push_back({o.id, p.s, d, o.speed, o.length});
+    }
     // The next signalised stop line on the route: the light as seen, the advice as received.
     tactical::StopLineInput stop;
     const tactical::StopLineInput* stop_ptr = nullptr;
-    const double t = s.header.stamp.toSec();
-    for (const auto& sl : route_.stop_lines) {
-      if (sl.s + front_offset_ < ego_s) continue;  // passed (the front is beyond it)
+    for (const auto& sl : route.stop_lines) {
+      if (sl.s + front_offset_ < ego.s) continue;  // passed (the front is beyond it)
       stop.s = sl.s;
       const auto sig = signals_.find(sl.tl);
       if (sig != signals_.end() && sl.link_index >= 0 &&
@@ -84,7 +187,10 @@ class TacticalDecisionRos {
       stop_ptr = &stop;
       break;
     }
-    const tactical::SpeedDecision d = decider_.decide(*route_.path, ego_s, s.speed, ego_length_, ro, front_offset_, stop_ptr);
+    tactical::CooperativeSpeeds coop;
+    coop.merge = lc.merge_speed;
+    const tactical::SpeedDecision d =
+        decider_.decide(*route.path, ego.s, s.speed, ego_length_, ro, front_offset_, stop_ptr, coop);
     coopdrive::OcpRequest r;
     r.header = s.header;
     r.desired_speed = d.desired_speed;
@@ -95,19 +201,40 @@ class TacticalDecisionRos {
     r.aglosa_speed = d.aglosa_speed;
     r.stop_speed = d.stop_speed;
     r.stop_s = d.stop_s;
-    for (const auto& l : route_.lanes)
-      if (ego_s >= l.s_begin && ego_s < l.s_end) r.reference_lane = l.lane;
+    r.merge_speed = d.merge_speed;
+    r.platoon_speed = d.platoon_speed;
+    r.advice_rejected = d.advice_rejected;
+    r.reference_lane = laneAt(route, ego.s);
+    r.route_lane = on_target ? lc_target_ : origin_lane_;
+    if (lc.transition) {
+      r.transition_s = lc.transition_s;
+      r.transition_offset = lc.transition_offset;
+      r.transition_length = lc.transition_length;
+    }
+    r.lane_change_state = tactical::toString(lc.state);
+    r.target_lane = lc.state == tactical::LaneChangeState::kIdle ? "" : lc_target_;
+    r.gap_index = lc.gap_index;
+    r.gap_preceding = lc.gap.preceding;
+    r.gap_following = lc.gap.following;
+    r.gap_cost = std::isfinite(lc.gap.cost) ? lc.gap.cost : -1.0;
     pub_.publish(r);
   }
 
   tactical::SpeedDecider decider_;
+  tactical::LaneChangeParams lc_params_;
+  tactical::LaneChanger changer_;
   StampSync<coopdrive::VehicleState, coopdrive::ObjectList> sync_;
-  map::Route route_;
+  std::shared_ptr<RouteVariants> variants_;
+  std::string origin_lane_, target_lane_, lc_target_;
+  std::map<std::string, coopdrive::LaneAdvice::ConstPtr> lam_;
+  coopdrive::LaneAdvice::ConstPtr lam_active_;
+  double lam_stop_s_ = 0.0;
+  std::set<std::string> handled_;
   double ego_length_ = 0.0, front_offset_ = 0.0, advice_timeout_ = 0.0;
   std::map<std::string, coopdrive::GlosaAdvice::ConstPtr> advice_;
   std::map<std::string, coopdrive::SignalState::ConstPtr> signals_;
   ros::Publisher pub_;
-  ros::Subscriber state_sub_, obj_sub_, glosa_sub_, signal_sub_;
+  ros::Subscriber state_sub_, obj_sub_, glosa_sub_, signal_sub_, lam_sub_;
 };
 
 }  // namespace nodes

@@ -13,6 +13,7 @@
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
+#include "coopdrive/common/reference_path.hpp"
 #include "coopdrive/planning/planner.hpp"
 #include "av_context.hpp"
 #include "ros_params.hpp"
@@ -53,6 +54,8 @@ class TrajectoryPlannerRos {
     if (std::abs(cfg.moving_horizon.executed_portion - sc.step_length) > 1e-9)
       throw std::invalid_argument("moving_horizon.executed_portion must equal the scenario's step_length (lockstep)");
     planner_ = std::make_unique<planning::MovingHorizonPlanner>(cfg, route.path);
+    variants_ = ctx.variants;
+    path_key_ = ctx.depart_lane_id;
     traj_pub_ = nh.advertise<coopdrive::Trajectory>("trajectory", 10);
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 2);
     ref_pub_ = nh.advertise<nav_msgs::Path>("reference_path", 1, true);
@@ -61,18 +64,51 @@ class TrajectoryPlannerRos {
                                                        [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.onA(m); });
     req_sub_ = nh.subscribe<coopdrive::OcpRequest>("ocp_request", 10,
                                                    [this](const coopdrive::OcpRequest::ConstPtr& m) { sync_.onB(m); });
-    std::vector<std::pair<double, double>> ref;
-    for (double s = 0.0; s < route.path->length(); s += 2.0) {
-      const auto p = route.path->centreLine().position(s);
-      ref.emplace_back(p.x(), p.y());
-    }
-    ref_pub_.publish(toPath(ref, ros::Time(0)));
+    publishReference(*route.path, ros::Time(0));
   }
 
  private:
+  void publishReference(const common::ReferencePath& path, const ros::Time& stamp) {
+    std::vector<std::pair<double, double>> ref;
+    for (double s = 0.0; s < path.length(); s += 2.0) {
+      const auto p = path.centreLine().position(s);
+      ref.emplace_back(p.x(), p.y());
+    }
+    ref_pub_.publish(toPath(ref, stamp));
+  }
+
+  /// The reference the request names (3.1.3.1): a route variant, or a lateral
+  /// transition onto it during a lane change. Kept while the request repeats it.
+  void followRequestedReference(const coopdrive::OcpRequest& r) {
+    const std::string lane = r.route_lane.empty() ? path_key_.substr(0, path_key_.find('|')) : r.route_lane;
+    const bool transition = r.transition_length > 0.0;
+    std::string key = lane;
+    if (transition)
+      key += "|" + std::to_string(r.transition_s) + "|" + std::to_string(r.transition_offset) + "|" +
+             std::to_string(r.transition_length);
+    if (key == path_key_) return;
+    try {
+      if (!std::isfinite(r.transition_s) || !std::isfinite(r.transition_offset) || !std::isfinite(r.transition_length))
+        throw std::invalid_argument("non-finite transition");
+      const map::Route& route = variants_->lane(lane);
+      auto path = transition ? std::make_shared<const common::ReferencePath>(common::lateralTransition(
+                                   *route.path, r.transition_s, r.transition_offset, r.transition_length,
+                                   variants_->resolution()))
+                             : route.path;
+      planner_->setReferencePath(path);
+      path_key_ = key;
+      publishReference(*path, r.header.stamp);
+      ROS_INFO("trajectory_planner: reference %s", key.c_str());
+    } catch (const std::exception& e) {
+      ROS_ERROR_THROTTLE(1.0, "trajectory_planner: reference '%s' refused, keeping the current one: %s", key.c_str(),
+                         e.what());
+    }
+  }
+
   void onCycle(const coopdrive::VehicleState& s, const coopdrive::OcpRequest& r) {
     // 1. Validate; 2. plan (never without a trajectory); 3. publish.
     const double t = s.header.stamp.toSec();
+    followRequestedReference(r);
     planning::PlanResult res;
     try {
       const double stop_s = r.stop_s >= 0.0 ? r.stop_s : std::numeric_limits<double>::infinity();
@@ -126,6 +162,8 @@ class TrajectoryPlannerRos {
 
   StampSync<coopdrive::VehicleState, coopdrive::OcpRequest> sync_;
   std::unique_ptr<planning::MovingHorizonPlanner> planner_;
+  std::shared_ptr<RouteVariants> variants_;
+  std::string path_key_;  ///< lane[|transition s|offset|length] of the followed reference
   double budget_ms_ = 0.0;
   ros::Publisher traj_pub_, path_pub_, ref_pub_, diag_pub_;
   ros::Subscriber state_sub_, req_sub_;

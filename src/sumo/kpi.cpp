@@ -42,7 +42,10 @@ void KpiRecorder::sample(const std::string& id, const KpiSample& s) {
   Av& a = av(id);
   if (a.first_t < 0.0) a.first_t = s.t;
   a.samples++;
-  a.sum_dev2 += s.lateral_deviation * s.lateral_deviation;
+  if (!s.changing_lane) {
+    a.sum_dev2 += s.lateral_deviation * s.lateral_deviation;
+    a.dev_samples++;
+  }
   a.max_long = std::max(a.max_long, std::abs(s.long_accel));
   a.max_lat = std::max(a.max_lat, std::abs(s.lat_accel));
   a.max_over_limit = std::max(a.max_over_limit, s.speed - s.speed_limit);
@@ -75,6 +78,12 @@ void KpiRecorder::collision(const std::string& id, double t, const std::string& 
 
 void KpiRecorder::redLightViolation(const std::string& id) { av(id).red_light++; }
 
+void KpiRecorder::laneChange(const std::string& id, const LaneChangeKpi& k) {
+  Av& a = av(id);
+  a.lane_change = k;
+  a.has_lane_change = true;
+}
+
 void KpiRecorder::arrived(const std::string& id, double t) {
   Av& a = av(id);
   if (a.travel_time < 0.0) a.travel_time = t - std::max(0.0, a.first_t);
@@ -89,13 +98,25 @@ std::string KpiRecorder::avJson(const Av& a) const {
     << ", \"travel_time_s\": " << num(travel) << ", \"arrived\": " << (a.travel_time >= 0.0 ? "true" : "false")
     << ", \"max_abs_long_accel\": " << num(a.max_long) << ", \"max_abs_lat_accel\": " << num(a.max_lat)
     << ", \"max_abs_jerk\": " << num(a.max_jerk)
-    << ", \"rms_lateral_deviation_m\": " << num(a.samples ? std::sqrt(a.sum_dev2 / a.samples) : NAN)
+    << ", \"rms_lateral_deviation_m\": " << num(a.dev_samples ? std::sqrt(a.sum_dev2 / a.dev_samples) : NAN)
     << ", \"max_speed_over_limit\": " << num(a.samples ? a.max_over_limit : NAN)
     << ", \"solve_time_ms\": {\"median\": " << num(percentile(a.solve_ms, 0.5)) << ", \"p99\": "
     << num(percentile(a.solve_ms, 0.99)) << ", \"max\": "
     << num(a.solve_ms.empty() ? 0.0 : *std::max_element(a.solve_ms.begin(), a.solve_ms.end()))
     << ", \"count\": " << a.solve_ms.size() << "}, \"deadline_misses\": " << a.deadline_misses
-    << ", \"samples\": " << a.samples << ", \"collision_log\": [";
+    << ", \"samples\": " << a.samples;
+  if (a.has_lane_change) {
+    const LaneChangeKpi& l = a.lane_change;
+    auto opt = [](double v) { return v < 0.0 ? std::string("null") : num(v); };
+    o << ", \"lane_change\": {\"state\": \"" << l.state << "\", \"target_lane\": \"" << l.target_lane
+      << "\", \"gap_index\": " << l.gap_index << ", \"gap_preceding\": \"" << l.gap_preceding
+      << "\", \"gap_following\": \"" << l.gap_following << "\", \"start_t\": " << opt(l.start_t)
+      << ", \"start_s\": " << num(l.start_s) << ", \"done_t\": " << opt(l.done_t)
+      << ", \"done_distance_to_stop_line_m\": " << opt(l.done_distance_to_stop_line)
+      << ", \"min_new_follower_headway_s\": " << opt(l.min_new_follower_headway) << ", \"aborts\": " << l.aborts
+      << "}";
+  }
+  o << ", \"collision_log\": [";
   for (std::size_t i = 0; i < a.collision_log.size(); ++i) o << (i ? ", " : "") << '"' << a.collision_log[i] << '"';
   o << "]}";
   return o.str();
@@ -123,8 +144,9 @@ std::string KpiRecorder::json() const {
     w.solve_ms.insert(w.solve_ms.end(), a.solve_ms.begin(), a.solve_ms.end());
     w.collision_log.insert(w.collision_log.end(), a.collision_log.begin(), a.collision_log.end());
     // rms: the worst AV's
-    if (a.samples && (w.samples == 0 || a.sum_dev2 / a.samples > w.sum_dev2 / w.samples)) {
+    if (a.dev_samples && (w.dev_samples == 0 || a.sum_dev2 / a.dev_samples > w.sum_dev2 / w.dev_samples)) {
       w.sum_dev2 = a.sum_dev2;
+      w.dev_samples = a.dev_samples;
       w.samples = a.samples;
     }
   }

@@ -41,6 +41,7 @@ void LaneChangeParams::validate() const {
   check(switch_margin >= 0.0, "switch_margin", "must be >= 0", switch_margin);
   check(switch_time >= 0.0, "switch_time", "must be >= 0", switch_time);
   check(merge_gain > 0.0, "merge_gain", "must be > 0", merge_gain);
+  check(fit_margin >= 0.0, "fit_margin", "must be >= 0", fit_margin);
   check(duration > 0.0, "duration", "must be > 0", duration);
   check(min_transition_speed > 0.0, "min_transition_speed", "must be > 0", min_transition_speed);
   check(done_offset > 0.0, "done_offset", "must be > 0", done_offset);
@@ -64,6 +65,7 @@ LaneChangeParams loadLaneChangeParams(const std::string& path) {
   p.switch_margin = requireValue<double>(n, "switch_margin", c);
   p.switch_time = requireValue<double>(n, "switch_time", c);
   p.merge_gain = requireValue<double>(n, "merge_gain", c);
+  p.fit_margin = requireValue<double>(n, "fit_margin", c);
   p.duration = requireValue<double>(n, "duration", c);
   p.min_transition_speed = requireValue<double>(n, "min_transition_speed", c);
   p.done_offset = requireValue<double>(n, "done_offset", c);
@@ -97,7 +99,8 @@ std::vector<Gap> analyseGaps(const LaneChangeParams& p, double ego_s, double ego
       g.s_min = fol->s + 0.5 * fol->length + p.standstill_gap + p.start_headway_rear * fol->speed + 0.5 * ego_length;
     }
     g.feasible = g.s_min <= g.s_max;
-    g.fit_s = std::clamp(ego_s, std::min(g.s_min, g.s_max), g.s_max);
+    const double m = g.feasible ? std::min(p.fit_margin, 0.5 * (g.s_max - g.s_min)) : 0.0;
+    g.fit_s = std::clamp(ego_s, std::min(g.s_min, g.s_max) + m, g.s_max - m);
     const double v_gap = fol != nullptr ? fol->speed : pre != nullptr ? pre->speed : ego_speed;
     const double slack = (g.s_max - g.s_min) / std::max(ego_speed, 1.0);
     g.cost = g.feasible ? p.w_distance * std::abs(g.fit_s - ego_s) + p.w_speed * std::abs(v_gap - ego_speed) +

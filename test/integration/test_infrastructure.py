@@ -30,6 +30,13 @@ def av1_port():
         return yaml.safe_load(f)['av_ports']['av1']
 
 
+def num(v):
+    try:
+        return float(v)
+    except ValueError:
+        return v  # the text columns (sources, signal, lane change)
+
+
 def run(scenario, out_dir, port, extra=()):
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
@@ -39,7 +46,7 @@ def run(scenario, out_dir, port, extra=()):
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
     with open(os.path.join(out_dir, 'av1_log.csv')) as f:
-        log = [{k: (v if k in ('speed_source', 'plan_source', 'signal') else float(v)) for k, v in r.items()}
+        log = [{k: num(v) for k, v in r.items()}
                for r in csv.DictReader(f)]
     return kpi, log, out
 
@@ -51,6 +58,7 @@ class Infrastructure(unittest.TestCase):
         cls.on = run('aglosa_intersection', os.path.join(cls.tmp, 'on'), 11611)
         cls.off = run('aglosa_intersection', os.path.join(cls.tmp, 'off'), 11612, ['advice:=false'])
         cls.red = run('red_light', os.path.join(cls.tmp, 'red'), 11613)
+        cls.lam = run('lam_lane_change', os.path.join(cls.tmp, 'lam'), 11615)
 
     @classmethod
     def tearDownClass(cls):
@@ -91,6 +99,34 @@ class Infrastructure(unittest.TestCase):
         crossing = next(r['t'] for r in log if r['s'] + FRONT >= STOP_LINE_S)
         self.assertGreaterEqual(crossing, GREEN_AT)
         self.assertTrue(kpi['arrived'])
+
+    def test_lam_lane_change_into_the_minimum_cost_gap(self):
+        kpi, log, out = self.lam
+        self.assertTrue(kpi and kpi['ok'], out[-3000:])
+        self.assertEqual(kpi['collisions'], 0)
+        with open(os.path.join(SHARE, 'maps', 'lam_lane_change', 'scenario.yaml')) as f:
+            lam = yaml.safe_load(f)['infrastructure']['lam'][0]
+        lc = kpi['per_av']['av1']['lane_change']
+        self.assertEqual(lc['state'], 'done', lc)
+        self.assertEqual(lc['target_lane'], lam['target_lane'])
+        # Gaps front to back: 0 ahead of L1, 1 L1-L2 (too short), 2 L2-L3: the
+        # second gap between the three cars is the one of minimum cost.
+        self.assertEqual((lc['gap_preceding'], lc['gap_following'], lc['gap_index']), ('L2', 'L3', 2), lc)
+        self.assertEqual(lc['aborts'], 0)
+        self.assertGreater(lc['done_distance_to_stop_line_m'], lam['threshold_distance'])
+        self.assertGreaterEqual(lc['min_new_follower_headway_s'], 1.0)
+        # Triggered at the LAM's distance, merging (speed adapted to L3) before changing.
+        states = [r['lane_change'] for r in log]
+        first_merge = states.index('merging')
+        self.assertLess(first_merge, states.index('changing'))
+        self.assertGreaterEqual(STOP_LINE_S - log[first_merge]['s'], lam['threshold_distance'])
+        self.assertLessEqual(STOP_LINE_S - log[first_merge]['s'], lam['trigger_distance'] + 2.0)
+        self.assertTrue(any(r['speed_source'] == 'merging' for r in log))
+        # On the target lane afterwards, on its centre line, comfortably.
+        self.assertEqual(log[-1]['route_lane'], lam['target_lane'])
+        self.assertLess(abs(log[-1]['lateral_deviation']), 0.2)
+        self.assertLessEqual(kpi['max_abs_lat_accel'], 2.0)
+        self.assertLess(kpi['rms_lateral_deviation_m'], 0.1)
 
     def test_garbage_datagrams_change_nothing(self):
         stop = threading.Event()

@@ -18,6 +18,21 @@ struct KpiSample {
   double lateral_deviation = 0.0; ///< from the route's centre line [m]
   double front_gap = -1.0;        ///< bumper-to-bumper gap to the vehicle ahead in lane [m], < 0 = none
   double front_speed = 0.0;       ///< [m/s]
+  bool changing_lane = false;     ///< between two lanes: not part of the RMS lateral deviation
+};
+
+/// A run's lane change, as the bridge saw it (kpi.json per_av.lane_change).
+struct LaneChangeKpi {
+  std::string state;                       ///< the last lane_change_state seen
+  std::string target_lane;
+  int gap_index = -1;                      ///< 0 = the frontmost gap on the target lane
+  std::string gap_preceding, gap_following;
+  double start_t = -1.0, start_s = 0.0;    ///< [s], [m] when the (last) change began
+  double done_t = -1.0;                    ///< [s], < 0 = not completed
+  double done_distance_to_stop_line = -1.0;///< [m] left to the next stop line when completed
+  double min_new_follower_headway = -1.0;  ///< [s] of the gap's follower to the ego from the start, < 0 = none
+  int aborts = 0;
+  std::string state_before;                ///< the previous cycle's state (bookkeeping)
 };
 
 /// Accumulates the KPIs of DESIGN section 3 and writes kpi.json.
@@ -30,6 +45,7 @@ class KpiRecorder {
   void collision(const std::string& av, double t, const std::string& other);
   void redLightViolation(const std::string& av);
   void arrived(const std::string& av, double t);
+  void laneChange(const std::string& av, const LaneChangeKpi& k);
   void fail(const std::string& why) { ok_ = false; error_ = why; }
   void setRealTimeFactor(double rtf) { real_time_factor_ = rtf; }
   /// JSON text: worst case over the AVs at the top level, each AV's own under per_av.
@@ -39,7 +55,9 @@ class KpiRecorder {
 
  private:
   struct Av {
-    int collisions = 0, red_light = 0, stops = 0, deadline_misses = 0, samples = 0;
+    int collisions = 0, red_light = 0, stops = 0, deadline_misses = 0, samples = 0, dev_samples = 0;
+    bool has_lane_change = false;
+    LaneChangeKpi lane_change;
     double min_ttc = 1e9, min_headway = 1e9, max_long = 0.0, max_lat = 0.0, max_jerk = 0.0;
     double sum_dev2 = 0.0, max_over_limit = -1e9, travel_time = -1.0, last_t = 0.0;
     double last_accel = 0.0, first_t = -1.0;

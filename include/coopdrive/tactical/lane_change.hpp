@@ -23,6 +23,8 @@ struct LaneChangeParams {
   double switch_margin = 0.0;      ///< another gap must be this much cheaper (fraction) ... [-] (>= 0)
   double switch_time = 0.0;        ///< ... for this long before the choice changes [s] (>= 0)
   double merge_gain = 0.0;         ///< merging speed per metre to the gap's fitting position [1/s] (> 0)
+  double fit_margin = 0.0;         ///< the fitting position lies this far inside the window [m] (>= 0)
+                                   ///< (at most half its length): merging ends inside it, not at its edge
   double duration = 0.0;           ///< lateral transition time [s] (> 0)
   double min_transition_speed = 0.0; ///< transition length = max(v, this) * duration [m/s] (> 0)
   double done_offset = 0.0;        ///< done when the ego is this close to the lane centre [m] (> 0)
@@ -46,7 +48,7 @@ struct Gap {
   /// Ego centre positions on the target lane that keep the start headways to
   /// both vehicles, at their speeds: [s_min, s_max] (empty if s_min > s_max).
   double s_min = 0.0, s_max = 0.0;
-  double fit_s = 0.0;       ///< the nearest such position to the ego [m]
+  double fit_s = 0.0;       ///< the nearest such position to the ego, fit_margin inside the window [m]
   bool feasible = false;    ///< the gap is long enough for the ego with the start headways
   double cost = 0.0;        ///< distance, speed and headway terms; +inf if not feasible
   bool sameAs(const Gap& o) const { return preceding == o.preceding && following == o.following; }

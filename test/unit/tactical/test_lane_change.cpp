@@ -49,9 +49,9 @@ TEST(GapAnalysis, GapsFrontToBackWithCostTheSecondBetweenL2AndL3Wins) {
   // The fitting window: behind L2 by s0 + T v_ego, ahead of L3 by s0 + T v_L3.
   EXPECT_NEAR(g[2].s_max, 122.0 - 2.2 - p.standstill_gap - p.start_headway_front * 13.0 - 2.3, 1e-9);
   EXPECT_NEAR(g[2].s_min, 60.0 + 2.2 + p.standstill_gap + p.start_headway_rear * 12.0 + 2.3, 1e-9);
-  EXPECT_NEAR(g[2].fit_s, g[2].s_max, 1e-9);  // the ego (100) is just ahead of it
+  EXPECT_NEAR(g[2].fit_s, g[2].s_max - p.fit_margin, 1e-9);  // the ego (100) is just ahead of it
   const double slack = (g[2].s_max - g[2].s_min) / 13.0;
-  EXPECT_NEAR(g[2].cost, p.w_distance * (100.0 - g[2].s_max) + p.w_speed * 1.0 + p.w_headway / slack, 1e-9);
+  EXPECT_NEAR(g[2].cost, p.w_distance * (100.0 - g[2].fit_s) + p.w_speed * 1.0 + p.w_headway / slack, 1e-9);
   EXPECT_EQ(g[3].preceding, "L3");
   EXPECT_EQ(g[3].following, "");
   // Overtaking L1 or falling behind L3 means moving ~60 m: dearer.
