@@ -7,8 +7,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# rosbag -> rosbag_storage -> pluginlib -> ament_cmake_core runs a Python script
+# with Python3::Interpreter: it must be the Python that has ROS (PYTHON_EXECUTABLE).
+if(PYTHON_EXECUTABLE)
+  set(Python3_EXECUTABLE "${PYTHON_EXECUTABLE}" CACHE FILEPATH "the Python with ROS" FORCE)
+endif()
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs rosgraph_msgs tf2_ros message_generation)
+  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs rosgraph_msgs tf2_ros rosbag message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -98,7 +103,7 @@ target_compile_options(coopdrive_planning PRIVATE ${COOPDRIVE_WARNINGS_AD})
 # ---------------------------------------------------------------- ROS nodes (thin wrappers)
 find_package(diagnostic_msgs REQUIRED)
 set(COOPDRIVE_NODES sumo_bridge vehicle_sim trajectory_planner vehicle_controller tactical_decision
-    v2x_interface rsu_emulator)
+    v2x_interface rsu_emulator v2x_replay)
 foreach(node ${COOPDRIVE_NODES})
   add_executable(${node} src/nodes/${node}_node.cpp)
   target_include_directories(${node} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${diagnostic_msgs_INCLUDE_DIRS})
@@ -134,6 +139,8 @@ install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coo
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config maps launch rviz urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The shipped GLOSA recording (replay_glosa.launch bag:=$(find coopdrive)/test/data/glosa_griesheim.bag).
+install(FILES test/data/glosa_griesheim.bag DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/data)
 
 # ---------------------------------------------------------------- tests
 if(CATKIN_ENABLE_TESTING)
@@ -162,9 +169,10 @@ if(CATKIN_ENABLE_TESTING)
 
   find_package(rostest REQUIRED)
   catkin_install_python(PROGRAMS test/integration/test_scenarios.py test/integration/test_robustness.py
-                        test/integration/test_infrastructure.py
+                        test/integration/test_infrastructure.py test/integration/test_replay.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/robustness.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/infrastructure.test DEPENDENCIES ${COOPDRIVE_NODES})
+  add_rostest(test/integration/replay.test DEPENDENCIES ${COOPDRIVE_NODES})
 endif()

@@ -10,6 +10,7 @@
   <arg name="config_dir" default="$(find coopdrive)/config"/>
   <arg name="urdf" default="$(find coopdrive)/urdf/vehicle.urdf" doc="the vehicle: one source of its geometry"/>
   <arg name="advice" default="true" doc="false: the RSU sends nothing (runs without AGLOSA / LAM)"/>
+  <arg name="rsu" default="true" doc="false: no RSU emulator at all (replay_glosa.launch feeds recorded V2X instead)"/>
   <arg name="lockstep_timeout" default="" doc="override config/sumo_bridge.yaml's lockstep_timeout [s]"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -24,7 +25,7 @@
     <param if="$(eval arg('lockstep_timeout') != '')" name="lockstep_timeout" value="$(arg lockstep_timeout)" type="double"/>
   </node>
 
-  <node pkg="coopdrive" type="rsu_emulator" name="rsu_emulator" required="true" output="screen">
+  <node if="$(arg rsu)" pkg="coopdrive" type="rsu_emulator" name="rsu_emulator" required="true" output="screen">
     <rosparam command="load" file="$(arg config_dir)/v2x.yaml"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="enabled" value="$(arg advice)"/>

@@ -82,6 +82,7 @@ class SumoBridgeRos {
     const auto wall0 = std::chrono::steady_clock::now();
     int rc = 0;
     double t = 0.0;
+    bool finished = false;
     try {
       fs::create_directories(out_dir_);
       startSumo();
@@ -104,8 +105,13 @@ class SumoBridgeRos {
         session_->step();
         for (const std::string& v : session_->collisions())
           if (avs_.count(v)) kpi_->collision(v, t + dt, "a vehicle");
-        if (all_arrived) break;
+        if (all_arrived) {
+          finished = true;
+          break;
+        }
       }
+      if (t >= scenario_.duration - 1e-9) finished = true;
+      if (!finished) throw std::runtime_error("the run was shut down before its end (a required node died?)");
     } catch (const std::exception& e) {
       ROS_ERROR("sumo_bridge: run failed at t=%.2f s: %s", t, e.what());
       kpi_->fail(e.what());

@@ -181,7 +181,10 @@ class TacticalDecisionRos {
           t - adv->second->header.stamp.toSec() <= advice_timeout_) {
         const auto& a = *adv->second;
         stop.advice = true;
-        stop.green_start = a.phase == coopdrive::GlosaAdvice::PHASE_RED ? a.likely_end_time - t : 1e9;
+        // Red or amber: the advice says when green starts (RSU: likely_end_time = the next green).
+        stop.green_start = a.phase == coopdrive::GlosaAdvice::PHASE_RED || a.phase == coopdrive::GlosaAdvice::PHASE_AMBER
+                               ? a.likely_end_time - t
+                               : 1e9;
         for (const auto& z : a.zones) stop.zones.push_back({{z.from, z.to}, z.speed});
       }
       stop_ptr = &stop;

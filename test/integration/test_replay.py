@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""rostest: replay of the shipped GLOSA recording (test/data/glosa_griesheim.bag,
+made with record_glosa.launch on maps/griesheim_track) through replay_glosa.launch:
+no RSU runs, the recorded datagrams go through v2x_interface's decoder. The ego
+follows the AGLOSA speed and crosses without stopping; without the replay the
+same track makes it stop at the red light; a bad bag fails at start by name."""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+import rospkg
+
+PKG = 'coopdrive'
+SHARE = rospkg.RosPack().get_path(PKG)
+BAG = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'data', 'glosa_griesheim.bag')
+if not os.path.exists(BAG):  # installed test: the source tree's data
+    BAG = os.path.join(SHARE, 'test', 'data', 'glosa_griesheim.bag')
+TRACK = os.path.join(SHARE, 'maps', 'griesheim_track')
+STOP_LINE_S = 850.0   # in_0's length [m]
+GREEN_AT = 75.0       # J turns green again [s] (track.tll.xml)
+FRONT = 2.2           # urdf: CoG to front bumper [m]
+
+
+def num(v):
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+def launch(launch_file, out_dir, port, args):
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
+               SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
+    cmd = ['roslaunch', '-p', str(port), os.path.join(SHARE, 'launch', launch_file),
+           'output_dir:=' + out_dir] + list(args)
+    p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
+    out = p.stdout + p.stderr
+    kpi_path = os.path.join(out_dir, 'kpi.json')
+    kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
+    log = []
+    if os.path.exists(os.path.join(out_dir, 'av1_log.csv')):
+        with open(os.path.join(out_dir, 'av1_log.csv')) as f:
+            log = [{k: num(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    return kpi, log, out
+
+
+class Replay(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix='coopdrive_replay_')
+        cls.replay = launch('replay_glosa.launch', os.path.join(cls.tmp, 'replay'), 11621,
+                            ['bag:=' + os.path.abspath(BAG)])
+        cls.bare = launch('drive.launch', os.path.join(cls.tmp, 'bare'), 11622,
+                          ['scenario:=' + TRACK, 'rsu:=false'])
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_replay_follows_the_zone_speed_and_crosses_without_stopping(self):
+        kpi, log, out = self.replay
+        self.assertTrue(kpi and kpi['ok'], out[-3000:])
+        self.assertIn('v2x_replay: 855 datagrams', out)
+        self.assertEqual(kpi['collisions'], 0)
+        self.assertEqual(kpi['red_light_violations'], 0)
+        self.assertEqual(kpi['stops'], 0)
+        self.assertTrue(kpi['arrived'])
+        crossing = next(r['t'] for r in log if r['s'] + FRONT >= STOP_LINE_S)
+        self.assertGreaterEqual(crossing, GREEN_AT)
+        last150 = [r['speed'] for r in log if STOP_LINE_S - 150.0 <= r['s'] + FRONT <= STOP_LINE_S]
+        self.assertGreater(min(last150), 0.1)
+        # After settling (3 s into the advice) the driven speed follows the AGLOSA speed.
+        advised = [r for r in log if r['speed_source'] == 'aglosa' and r['aglosa_speed'] > 0]
+        self.assertTrue(advised, 'the replayed advice never set v_des')
+        t0 = advised[0]['t'] + 3.0
+        settled = [r for r in advised if r['t'] >= t0]
+        self.assertGreater(len(settled), 200)  # > 20 s of it
+        worst = max(abs(r['speed'] - r['aglosa_speed']) for r in settled)
+        self.assertLessEqual(worst, 1.5, 'max |v - v_aglosa| = %.2f m/s' % worst)
+
+    def test_without_the_replay_the_ego_stops_at_the_red_light(self):
+        kpi, log, out = self.bare
+        self.assertTrue(kpi and kpi['ok'], out[-3000:])
+        self.assertEqual(kpi['red_light_violations'], 0)
+        self.assertGreaterEqual(kpi['stops'], 1)
+        self.assertGreater(kpi['travel_time_s'], self.replay[0]['travel_time_s'])
+
+    def test_a_missing_bag_fails_at_start_naming_it(self):
+        kpi, log, out = launch('replay_glosa.launch', os.path.join(self.tmp, 'nobag'), 11623,
+                               ['bag:=/nonexistent/session.bag'])
+        self.assertIn("cannot read bag '/nonexistent/session.bag'", out)
+        self.assertFalse(kpi and kpi['ok'])
+
+
+if __name__ == '__main__':
+    import rostest
+    rostest.rosrun(PKG, 'replay', Replay)
