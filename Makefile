@@ -6,11 +6,13 @@ BUILD_ARGS := --base-paths . --cmake-args -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 BIN := build/coopdrive/devel/lib/coopdrive
 export SUMO_HOME ?= /usr/share/sumo
 
-.PHONY: help deps build demo test bench run planner-demo clean
+.PHONY: help deps build demo test bench run replay record planner-demo clean
 
 help:
 	@echo "make demo   - install deps, build, drive maps/curvy_road in SUMO (headless): out/curvy_road/ (kpi.json, plots)"
 	@echo "make run SCENARIO=<folder> - the same for any scenario folder"
+	@echo "make replay [BAG=<file>] - drive the Griesheim track from a recorded GLOSA bag (default: the shipped one), no RSU"
+	@echo "make record BAG=<file> - record a GLOSA session on the Griesheim track into a bag"
 	@echo "make planner-demo - the ROS-free planner demo on the shipped roads: out/demo/"
 	@echo "make test   - install deps, build, run every test (gtest via colcon/ctest), print the counts"
 	@echo "make bench  - planner benchmark against a CasADi + Ipopt peer, writes out/bench/results.json"
@@ -26,10 +28,24 @@ SCENARIO ?= maps/curvy_road
 run: build
 	@scripts/run_scenario.sh $(SCENARIO)
 
+BAG ?= test/data/glosa_griesheim.bag
+replay: build
+	@scripts/replay_glosa.sh $(BAG)
+
+record: build
+	@scripts/record_glosa.sh $(BAG)
+
 demo: build
 	@scripts/run_scenario.sh maps/curvy_road
 
-planner-demo: build
+planner-BAG ?= test/data/glosa_griesheim.bag
+replay: build
+	@scripts/replay_glosa.sh $(BAG)
+
+record: build
+	@scripts/record_glosa.sh $(BAG)
+
+demo: build
 	@mkdir -p out/demo
 	@rc=0; for road in curve_r50 s_curve; do \
 	  $(BIN)/planner_demo --config config/planner.yaml --urdf urdf/vehicle.urdf --road maps/demo_roads/$$road.yaml --out out/demo || rc=1; \

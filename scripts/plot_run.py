@@ -42,7 +42,22 @@ def main():
         ax[1].set_xlabel('s [m]')
         ax[1].set_ylabel('lateral deviation [m]')
         ax[1].grid(True)
-        ax[1].set_title('deviation from the lane centre line (RMS %.3f m)' % kpi['per_av'][av]['rms_lateral_deviation_m'])
+        ax[1].set_title('deviation from the followed lane centre line (RMS %.3f m, lane changes excluded)'
+                        % kpi['per_av'][av]['rms_lateral_deviation_m'])
+        # A lane change (3.1.3.1): its phases shaded; the deviation jumps when the
+        # reference becomes the target lane and returns to 0 along the transition.
+        shade = {'merging': 'khaki', 'changing': 'lightgreen', 'aborting': 'salmon'}
+        states = [r.get('lane_change', '') for r in rows]
+        for st, c in shade.items():
+            first = True
+            for i in range(1, len(rows)):
+                if states[i] == st:
+                    ax[1].axvspan(s[i - 1], s[i], color=c, lw=0, alpha=0.6, label=st if first else None)
+                    first = False
+        lc = kpi['per_av'][av].get('lane_change')
+        if lc:
+            ax[1].legend(loc='upper right', title='lane change to %s: %s, gap %s-%s' % (
+                lc['target_lane'], lc['state'], lc['gap_preceding'] or 'open', lc['gap_following'] or 'open'))
         ax[2].hist(col('solve_ms'), bins=50, color='g')
         ax[2].set_xlabel('solve time [ms]')
         ax[2].set_ylabel('cycles')

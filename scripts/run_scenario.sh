@@ -23,5 +23,13 @@ rc=$?
 grep -E "sumo_bridge: |FATAL|ERROR" "$out/roslaunch.log" | sed 's/\x1b\[[0-9;]*m//g' | tail -5
 if [ ! -f "$out/kpi.json" ]; then echo "run_scenario: no kpi.json (see $out/roslaunch.log)" >&2; exit 1; fi
 /usr/bin/python3 "$here/scripts/plot_run.py" "$out" || rc=1
+# Runs with AGLOSA advice also get the fig. 13 / 24 plot: <av>_glosa.png.
+for log in "$out"/*_log.csv; do
+  [ -f "$log" ] || continue
+  av=$(basename "$log" _log.csv)
+  if /usr/bin/python3 -c "import csv,sys; sys.exit(0 if any(float(r['aglosa_speed'])>0 for r in csv.DictReader(open(sys.argv[1]))) else 1)" "$log"; then
+    /usr/bin/python3 "$here/scripts/plot_glosa.py" "$out" --av "$av" || rc=1
+  fi
+done
 /usr/bin/python3 -c "import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))['ok'] else 1)" "$out/kpi.json" || rc=1
 exit $rc
