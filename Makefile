@@ -33,19 +33,13 @@ replay: build
 	@scripts/replay_glosa.sh $(BAG)
 
 record: build
+	@[ "$(origin BAG)" = "command line" ] || { echo "make record BAG=<file.bag>: name the bag to write"; exit 2; }
 	@scripts/record_glosa.sh $(BAG)
 
 demo: build
 	@scripts/run_scenario.sh maps/curvy_road
 
-planner-BAG ?= test/data/glosa_griesheim.bag
-replay: build
-	@scripts/replay_glosa.sh $(BAG)
-
-record: build
-	@scripts/record_glosa.sh $(BAG)
-
-demo: build
+planner-demo: build
 	@mkdir -p out/demo
 	@rc=0; for road in curve_r50 s_curve; do \
 	  $(BIN)/planner_demo --config config/planner.yaml --urdf urdf/vehicle.urdf --road maps/demo_roads/$$road.yaml --out out/demo || rc=1; \
