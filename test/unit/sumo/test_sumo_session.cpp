@@ -95,6 +95,38 @@ TEST(KpiRecorder, CountsStopsHeadwayAndWorstCase) {
   EXPECT_THROW(k.sample("c", {}), std::invalid_argument);
 }
 
+TEST(KpiRecorder, ALaneChangeIsReportedAndLeftOutOfTheDeviation) {
+  sumo::KpiRecorder k("unit");
+  k.addVehicle("a");
+  sumo::KpiSample keep{0.0, 10.0, 13.89, 0.0, 0.0, 0.2, -1.0, 0.0};
+  k.sample("a", keep);
+  sumo::KpiSample between = keep;
+  between.t = 0.1;
+  between.lateral_deviation = -3.0;  // the reference is the target lane already
+  between.changing_lane = true;
+  k.sample("a", between);
+  EXPECT_EQ(k.json().find("lane_change"), std::string::npos);  // none reported: no key
+  sumo::LaneChangeKpi lc;
+  lc.state = "done";
+  lc.target_lane = "in_W_1";
+  lc.gap_index = 2;
+  lc.gap_preceding = "L2";
+  lc.gap_following = "L3";
+  lc.start_t = 11.4;
+  lc.done_t = 15.7;
+  lc.done_distance_to_stop_line = 305.8;
+  lc.min_new_follower_headway = 1.93;
+  k.laneChange("a", lc);
+  const std::string j = k.json();
+  EXPECT_NE(j.find("\"rms_lateral_deviation_m\": 0.2"), std::string::npos) << j;  // the -3 m sample is out
+  EXPECT_NE(j.find("\"lane_change\": {\"state\": \"done\", \"target_lane\": \"in_W_1\", \"gap_index\": 2, "
+                   "\"gap_preceding\": \"L2\", \"gap_following\": \"L3\", \"start_t\": 11.4"),
+            std::string::npos)
+      << j;
+  EXPECT_NE(j.find("\"min_new_follower_headway_s\": 1.93"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"samples\": 2"), std::string::npos) << j;
+}
+
 TEST(SumoSession, SurroundingsComeFromOneContextSubscription) {
   const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
   sumo::SumoSession s(params(sc));
