@@ -68,6 +68,24 @@ class Robustness(unittest.TestCase):
         self.assertFalse([r for r in self.requests if r.header.stamp == stamp and r.desired_speed == r.desired_speed])
         self.assertFalse([t for t in self.trajs if t.header.stamp == stamp and t.points])
 
+    def test_a_bad_reference_in_the_request_keeps_the_current_one(self):
+        # A lane change request naming a lane the route does not have, and a
+        # NaN transition: the planner refuses it, keeps its reference and plans.
+        # (Stamp 400: the tests run in name order and nodes drop older stamps.)
+        stamp = rospy.Time(400.0)
+        s = VehicleState()
+        s.header.stamp = stamp
+        s.x, s.y, s.speed = 0.0, 0.0, 10.0
+        self.state.publish(s)
+        self.request.publish(OcpRequest(header=s.header, desired_speed=10.0, route_lane='no_such_lane_0',
+                                        transition_s=float('nan'), transition_offset=1.0, transition_length=40.0))
+        deadline = time.time() + 20
+        while time.time() < deadline and not [t for t in self.trajs if t.header.stamp == stamp]:
+            time.sleep(0.1)
+        self.assertEqual(self.alive(), [])
+        got = [t for t in self.trajs if t.header.stamp == stamp]
+        self.assertTrue(got and got[0].points, 'no trajectory for a request with a bad reference')
+
     def test_empty_trajectory_gets_a_braking_command(self):
         stamp = rospy.Time(600.0)
         s = VehicleState()
