@@ -82,21 +82,26 @@ def from_bag(path, av):
     }
 
 
+def draw(a, x, d, xlabel):
+    """One fig. 13 / 24 panel on axes `a` over `x` (d['s'] or d['t'])."""
+    advice = [v if v > 0 else float('nan') for v in d['advice']]
+    a.plot(x, d['speed'], 'b', label='driven speed')
+    a.plot(x, d['v_des'], 'r', lw=1, label='v_des sent to the planner')
+    a.plot(x, advice, 'g.', ms=2, label='AGLOSA speed')
+    for i in range(1, len(x)):
+        c = PHASE_COLOURS.get(d['phase'][i])
+        if c:
+            a.axvspan(x[i - 1], x[i], ymin=0.0, ymax=0.04, color=c, lw=0)
+    a.set_xlabel(xlabel)
+    a.set_ylabel('speed [m/s]')
+    a.grid(True, alpha=0.3)
+    a.legend(loc='upper right')
+
+
 def plot(d, out):
     fig, ax = plt.subplots(2, 1, figsize=(11, 8))
-    advice = [a if a > 0 else float('nan') for a in d['advice']]
-    for a, x, label in ((ax[0], d['s'], 'distance [m]'), (ax[1], d['t'], 'time [s]')):
-        a.plot(x, d['speed'], 'b', label='driven speed')
-        a.plot(x, d['v_des'], 'r', lw=1, label='v_des sent to the planner')
-        a.plot(x, advice, 'g.', ms=2, label='AGLOSA speed')
-        for i in range(1, len(x)):
-            c = PHASE_COLOURS.get(d['phase'][i])
-            if c:
-                a.axvspan(x[i - 1], x[i], ymin=0.0, ymax=0.04, color=c, lw=0)
-        a.set_xlabel(label)
-        a.set_ylabel('speed [m/s]')
-        a.grid(True, alpha=0.3)
-        a.legend(loc='upper right')
+    draw(ax[0], d['s'], d, 'distance [m]')
+    draw(ax[1], d['t'], d, 'time [s]')
     ax[0].set_title('%s: GLOSA drive (bar: the signal phase as the car drives)' % d['title'])
     fig.tight_layout()
     fig.savefig(out, dpi=80)

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Plots one run of a scenario (the folder make run writes): per AV, speed over
 s with v_des and the limit, lateral deviation, and a histogram of solve times;
-prints the KPIs. Usage: plot_run.py <out/scenario folder>"""
+runs with AGLOSA advice also get the fig. 13 / 24 panel and <av>_glosa.png
+(plot_glosa.py); prints the KPIs. Usage: plot_run.py <out/scenario folder>"""
 import csv
 import glob
 import json
@@ -11,6 +12,9 @@ import sys
 import matplotlib
 matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_glosa  # noqa: E402
 
 
 def main():
@@ -65,20 +69,10 @@ def main():
         ax[2].set_title('planner solve time: median %.2f ms, p99 %.2f ms, max %.2f ms' % (st['median'], st['p99'], st['max']))
         if glosa:
             # D3.3 fig. 13 / 24: driven speed, v_des sent to the planner, advised speed, signal phase.
-            a = ax[3]
-            a.plot(s, col('speed'), 'b', label='driven speed')
-            a.plot(s, col('desired_speed'), 'r', lw=1, label='v_des sent to the planner')
-            adv = [float(r['aglosa_speed']) if float(r['aglosa_speed']) > 0 else float('nan') for r in rows]
-            a.plot(s, adv, 'g.', ms=2, label='AGLOSA zone speed')
-            colours = {'G': 'green', 'g': 'green', 'y': 'gold', 'Y': 'gold', 'r': 'red', 'R': 'red'}
-            for i in range(1, len(rows)):
-                c = colours.get(rows[i]['signal'])
-                if c:
-                    a.axvspan(s[i - 1], s[i], ymin=0.0, ymax=0.04, color=c, lw=0)
-            a.set_xlabel('s [m]')
-            a.set_ylabel('speed [m/s]')
-            a.set_title('AGLOSA: speeds and the next signal (bar: its phase as the car drives)')
-            a.legend(loc='upper right')
+            g = plot_glosa.from_run(d, av)
+            plot_glosa.draw(ax[3], g['s'], g, 's [m]')
+            ax[3].set_title('AGLOSA: speeds and the next signal (bar: its phase as the car drives)')
+            plot_glosa.plot(g, os.path.join(d, '%s_glosa.png' % av))
         fig.tight_layout()
         fig.savefig(os.path.join(d, '%s.png' % av), dpi=80)
         plt.close(fig)

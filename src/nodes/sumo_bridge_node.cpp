@@ -288,15 +288,15 @@ class SumoBridgeRos {
     // The deviation from the lane the planner follows; between lanes it is a manoeuvre, not an error.
     const std::string lc_state = a.request ? a.request->lane_change_state : "";
     k.changing_lane = lc_state == "changing" || lc_state == "aborting";
-    const map::Route* followed = &a.route;
-    if (a.request && !a.request->route_lane.empty()) {
+    const map::Route* followed = &a.route;  // the depart lane's route unless the planner follows another
+    if (a.request && !a.request->route_lane.empty() && a.request->route_lane != a.route.lanes.front().lane) {
       try {
         followed = &a.variants->lane(a.request->route_lane);
       } catch (const std::exception& e) {
         ROS_ERROR_THROTTLE(1.0, "sumo_bridge: %s follows an unknown lane: %s", id.c_str(), e.what());
       }
     }
-    const double s_followed = followed->path->centreLine().project({s.x, s.y}, &d);
+    const double s_followed = followed == &a.route ? s_ego : followed->path->centreLine().project({s.x, s.y}, &d);
     recordLaneChange(id, a, s_ego, s.header.stamp.toSec());
     k.t = s.header.stamp.toSec();
     k.speed = s.speed;

@@ -111,13 +111,24 @@ class TacticalDecisionRos {
     const map::Route& origin = variants_->lane(origin_lane_);
     const Projected eo = project(origin, s.x, s.y);
     checkLaneAdvice(t, origin, eo.s);
+    // Each vehicle on the origin lane's route and, during a lane change, on the
+    // target lane's: projected once per cycle.
+    struct Seen {
+      const coopdrive::Object* o;
+      Projected on_origin, on_target;
+    };
+    std::vector<Seen> seen;
+    for (const auto& o : objs.objects)
+      if (std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.speed))
+        seen.push_back({&o, project(origin, o.x, o.y), {}});
 
     // The lane change (3.1.3.1): gaps on the target lane, its state machine.
     tactical::LaneChangeOutput lc;
     const map::Route* target = nullptr;
+    Projected et;
     if (changer_.state() != tactical::LaneChangeState::kIdle) {
       target = &variants_->lane(target_lane_);
-      const Projected et = project(*target, s.x, s.y);
+      et = project(*target, s.x, s.y);
       tactical::LaneChanger::Input in;
       in.t = t;
       in.speed = s.speed;
@@ -127,10 +138,10 @@ class TacticalDecisionRos {
       in.s_target = et.s;
       in.d_target = et.d;
       in.to_threshold = lam_stop_s_ - eo.s - lam_active_->threshold_distance;
-      for (const auto& o : objs.objects) {
-        if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.speed)) continue;
-        const Projected p = project(*target, o.x, o.y);
-        if (std::abs(p.d) <= lc_params_.lane_half_width) in.target_objects.push_back({o.id, p.s, o.speed, o.length});
+      for (Seen& v : seen) {
+        v.on_target = project(*target, v.o->x, v.o->y);
+        if (std::abs(v.on_target.d) <= lc_params_.lane_half_width)
+          in.target_objects.push_back({v.o->id, v.on_target.s, v.o->speed, v.o->length});
       }
       lc = changer_.update(in);
       lc_target_ = target_lane_;
@@ -142,21 +153,17 @@ class TacticalDecisionRos {
       }
     }
     const bool on_target = lc.follow_target && target != nullptr;
-    const map::Route& route = on_target ? *target : variants_->lane(origin_lane_);
-    const Projected ego = project(route, s.x, s.y);
+    const map::Route& route = on_target ? *target : origin;
+    const Projected ego = on_target ? et : eo;
     const bool between = lc.state == tactical::LaneChangeState::kChanging || lc.state == tactical::LaneChangeState::kAborting;
 
     // Objects along the followed route; between two lanes both lanes count as ours.
     std::vector<tactical::RouteObject> ro;
-    for (const auto& o : objs.objects) {
-      if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.speed)) continue;
-      const Projected p = project(route, o.x, o.y);
-      double d = p.d;
-      if (between) {
-        const Projected q = project(on_target ? variants_->lane(origin_lane_) : *target, o.x, o.y);
-        if (std::abs(q.d) <= lc_params_.lane_half_width) d = 0.0;
-      }
-      ro.push_back({o.id, p.s, d, o.speed, o.length});
+    for (const Seen& v : seen) {
+      const Projected& p = on_target ? v.on_target : v.on_origin;
+      const Projected& other = on_target ? v.on_origin : v.on_target;
+      const double d = between && std::abs(other.d) <= lc_params_.lane_half_width ? 0.0 : p.d;
+      ro.push_back({v.o->id, p.s, d, v.o->speed, v.o->length});
     }
     // The next signalised stop line on the route: the light as seen, the advice as received.
     tactical::StopLineInput stop;

@@ -55,7 +55,7 @@ class TrajectoryPlannerRos {
       throw std::invalid_argument("moving_horizon.executed_portion must equal the scenario's step_length (lockstep)");
     planner_ = std::make_unique<planning::MovingHorizonPlanner>(cfg, route.path);
     variants_ = ctx.variants;
-    path_key_ = ctx.depart_lane_id;
+    reference_.lane = ctx.depart_lane_id;
     traj_pub_ = nh.advertise<coopdrive::Trajectory>("trajectory", 10);
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 2);
     ref_pub_ = nh.advertise<nav_msgs::Path>("reference_path", 1, true);
@@ -79,29 +79,44 @@ class TrajectoryPlannerRos {
 
   /// The reference the request names (3.1.3.1): a route variant, or a lateral
   /// transition onto it during a lane change. Kept while the request repeats it.
+  /// Which reference the planner follows: a route variant, and during a lane
+  /// change a lateral transition onto it (length 0 = none).
+  struct Reference {
+    std::string lane;
+    double s = 0.0, offset = 0.0, length = 0.0;
+    bool operator==(const Reference& o) const {
+      return lane == o.lane && s == o.s && offset == o.offset && length == o.length;
+    }
+    std::string str() const {
+      return length > 0.0 ? lane + " via a transition from s=" + std::to_string(s) + " m, offset " +
+                                std::to_string(offset) + " m, over " + std::to_string(length) + " m"
+                          : lane;
+    }
+  };
+
+  /// The reference the request names (3.1.3.1). Kept while the request repeats it.
   void followRequestedReference(const coopdrive::OcpRequest& r) {
-    const std::string lane = r.route_lane.empty() ? path_key_.substr(0, path_key_.find('|')) : r.route_lane;
-    const bool transition = r.transition_length > 0.0;
-    std::string key = lane;
-    if (transition)
-      key += "|" + std::to_string(r.transition_s) + "|" + std::to_string(r.transition_offset) + "|" +
-             std::to_string(r.transition_length);
-    if (key == path_key_) return;
+    Reference want{r.route_lane.empty() ? reference_.lane : r.route_lane, 0.0, 0.0, 0.0};
+    if (r.transition_length > 0.0) {
+      want.s = r.transition_s;
+      want.offset = r.transition_offset;
+      want.length = r.transition_length;
+    }
+    if (want == reference_) return;
     try {
-      if (!std::isfinite(r.transition_s) || !std::isfinite(r.transition_offset) || !std::isfinite(r.transition_length))
+      if (!std::isfinite(want.s) || !std::isfinite(want.offset) || !std::isfinite(want.length))
         throw std::invalid_argument("non-finite transition");
-      const map::Route& route = variants_->lane(lane);
-      auto path = transition ? std::make_shared<const common::ReferencePath>(common::lateralTransition(
-                                   *route.path, r.transition_s, r.transition_offset, r.transition_length,
-                                   variants_->resolution()))
-                             : route.path;
+      const map::Route& route = variants_->lane(want.lane);
+      auto path = want.length > 0.0 ? std::make_shared<const common::ReferencePath>(common::lateralTransition(
+                                          *route.path, want.s, want.offset, want.length, variants_->resolution()))
+                                    : route.path;
       planner_->setReferencePath(path);
-      path_key_ = key;
+      reference_ = want;
       publishReference(*path, r.header.stamp);
-      ROS_INFO("trajectory_planner: reference %s", key.c_str());
+      ROS_INFO("trajectory_planner: reference %s", want.str().c_str());
     } catch (const std::exception& e) {
-      ROS_ERROR_THROTTLE(1.0, "trajectory_planner: reference '%s' refused, keeping the current one: %s", key.c_str(),
-                         e.what());
+      ROS_ERROR_THROTTLE(1.0, "trajectory_planner: reference '%s' refused, keeping the current one: %s",
+                         want.str().c_str(), e.what());
     }
   }
 
@@ -163,7 +178,7 @@ class TrajectoryPlannerRos {
   StampSync<coopdrive::VehicleState, coopdrive::OcpRequest> sync_;
   std::unique_ptr<planning::MovingHorizonPlanner> planner_;
   std::shared_ptr<RouteVariants> variants_;
-  std::string path_key_;  ///< lane[|transition s|offset|length] of the followed reference
+  Reference reference_;  ///< the one followed now
   double budget_ms_ = 0.0;
   ros::Publisher traj_pub_, path_pub_, ref_pub_, diag_pub_;
   ros::Subscriber state_sub_, req_sub_;
