@@ -1,6 +1,7 @@
 // tactical_decision: the speed candidates of 3.1.3 and the LAM lane change
 // (gap analysis, 3.1.3.1) -> OcpRequest. On VehicleState and ObjectList of
 // the same stamp.
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -191,7 +192,7 @@ class TacticalDecisionRos {
         // Red or amber: the advice says when green starts (RSU: likely_end_time = the next green).
         stop.green_start = a.phase == coopdrive::GlosaAdvice::PHASE_RED || a.phase == coopdrive::GlosaAdvice::PHASE_AMBER
                                ? a.likely_end_time - t
-                               : 1e9;
+                               : std::numeric_limits<double>::infinity();
         for (const auto& z : a.zones) stop.zones.push_back({{z.from, z.to}, z.speed});
       }
       stop_ptr = &stop;

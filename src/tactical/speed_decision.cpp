@@ -99,7 +99,10 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
       if (to_line >= z.first.first && to_line < z.first.second) d.aglosa_speed = z.second;
     // The zone's speed is for its upstream edge; deeper in the zone the car
     // keeps to the same plan: arrive glosa_arrival_margin after green starts.
-    if (d.aglosa_speed > 0.0 && stop->red && stop->green_start > 0.0)
+    // Only with a green start to aim at: the light seen red one step longer
+    // than an advice that already says green (the two arrive on separate
+    // topics) must not make this ~0.
+    if (d.aglosa_speed > 0.0 && stop->red && stop->green_start > 0.0 && std::isfinite(stop->green_start))
       d.aglosa_speed = std::min(d.aglosa_speed, to_line / (stop->green_start + p_.glosa_arrival_margin));
   }
   d.desired_speed = d.speed_limit;

@@ -79,8 +79,10 @@ class Replay(unittest.TestCase):
         t0 = advised[0]['t'] + 3.0
         settled = [r for r in advised if r['t'] >= t0]
         self.assertGreater(len(settled), 200)  # > 20 s of it
-        worst = max(abs(r['speed'] - r['aglosa_speed']) for r in settled)
-        self.assertLessEqual(worst, 1.5, 'max |v - v_aglosa| = %.2f m/s' % worst)
+        row = max(settled, key=lambda r: abs(r['speed'] - r['aglosa_speed']))
+        worst = abs(row['speed'] - row['aglosa_speed'])
+        self.assertLessEqual(worst, 1.5, 'max |v - v_aglosa| = %.2f m/s at t = %.1f s (v %.2f, v_aglosa %.4f, s %.1f)'
+                             % (worst, row['t'], row['speed'], row['aglosa_speed'], row['s']))
 
     def test_without_the_replay_the_ego_stops_at_the_red_light(self):
         kpi, log, out = self.bare

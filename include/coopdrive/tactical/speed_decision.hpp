@@ -1,6 +1,7 @@
 #pragma once
 
 // STL
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,9 @@ struct StopLineInput {
   bool red = false;             ///< red or amber now
   bool amber = false;           ///< amber now
   bool advice = false;          ///< a fresh GLOSA advice for this ingress lane exists
-  double green_start = 0.0;     ///< [s] from now, from the advice (red/amber: when green starts)
+  /// [s] from now, from the advice: when green starts if it says red / amber;
+  /// +inf if it says green (nothing to wait for) or does not know.
+  double green_start = std::numeric_limits<double>::infinity();
   std::vector<std::pair<std::pair<double, double>, double>> zones;  ///< [from, to) -> speed, from the advice
 };
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "coopdrive/tactical/speed_decision.hpp"
 #include "../test_support.hpp"
@@ -81,6 +82,13 @@ TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
   EXPECT_EQ(d.source, "aglosa");
   // Inside the zone the ego keeps to the plan: 120 m in 20 + 1 s = 5.71 m/s (< 9.5).
   EXPECT_NEAR(d.aglosa_speed, 120.0 / (20.0 + p.glosa_arrival_margin), 1e-9);
+  // The light still seen red while the advice already says green (green_start
+  // +inf): the zone speed as advised, not an arrival plan toward "never"; the
+  // red is still respected with a stop point.
+  stop.green_start = std::numeric_limits<double>::infinity();
+  d = dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop);
+  EXPECT_DOUBLE_EQ(d.aglosa_speed, 9.5);
+  EXPECT_NEAR(d.stop_s, 296.3, 1e-9);
   // Green starts in 5 s, arrival in 9.2 s: no stop point.
   stop.green_start = 5.0;
   EXPECT_LT(dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop).stop_s, 0.0);
