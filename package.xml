@@ -22,11 +22,27 @@
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>rosbag</depend>
+  <depend>diagnostic_msgs</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <build_depend>eigen</build_depend>
-  <build_depend>yaml-cpp</build_depend>
-  <build_depend>coinor-libipopt-dev</build_depend>
+  <!-- system libraries the cores link: build and run time -->
+  <depend>yaml-cpp</depend>
+  <depend>coinor-libipopt-dev</depend>
+  <depend>urdfdom</depend>
+  <depend>pugixml-dev</depend>
+  <depend>libsundials-dev</depend>
+  <depend>zlib</depend>
+  <!-- SUMO and its C++ client (libtracicpp) -->
+  <depend>sumo</depend>
+  <exec_depend>sumo-tools</exec_depend>
+  <!-- launch, tools and plots -->
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

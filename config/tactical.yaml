@@ -12,7 +12,6 @@ speed:
   stop_decel: 2.0            # [m/s^2] stop-point speed profile sqrt(2 a d)
   max_stop_decel: 4.0        # [m/s^2] an amber light is run when stopping needs more
   stop_margin: 1.5           # [m] the front bumper stops this far before the line
-  green_margin: 0.5          # [s] no stop point when green starts this long before arrival
   advice_timeout: 1.0        # [s] GLOSA advice older than this is treated as absent
   glosa_arrival_margin: 1.0  # [s] inside an AGLOSA zone the ego aims at the line this long after green starts
 

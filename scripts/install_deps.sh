@@ -5,10 +5,12 @@ set -euo pipefail
 DEBS=(build-essential cmake pkg-config git
       catkin ros-base-dev python3-rostest librostest-dev python3-roslaunch rosbash
       colcon python3-colcon-ros python3-colcon-cmake python3-colcon-test-result
+      python3-colcon-output python3-colcon-bash
       libeigen3-dev libyaml-cpp-dev libpugixml-dev coinor-libipopt-dev libsundials-dev
       libgtest-dev googletest libbenchmark-dev sumo sumo-tools
       ros-message-generation libstd-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
-      libtf2-ros-dev liburdfdom-dev librosbag-dev python3-rosbag libdiagnostic-updater-dev
+      libtf2-ros-dev liburdfdom-dev librosbag-dev python3-rosbag libdiagnostic-updater-dev libdiagnostic-msgs-dev
+      zlib1g-dev python3-rospkg rviz
       python3-matplotlib python3-numpy python3-yaml python3-venv)
 missing=()
 for p in "${DEBS[@]}"; do

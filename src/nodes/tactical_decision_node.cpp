@@ -184,6 +184,8 @@ class TacticalDecisionRos {
         stop.signal_known = true;  // unseen light: treated as red (safe without it)
         stop.red = true;
       }
+      stop.front_crossed_on_green =
+          crossing_.update(sl.tl + "|" + sl.lane, sl.s, ego.s + front_offset_, stop.red && !stop.amber);
       const auto adv = advice_.find(sl.lane);
       if (adv != advice_.end() && adv->second->intersection_id == sl.tl &&
           t - adv->second->header.stamp.toSec() <= advice_timeout_) {
@@ -234,6 +236,7 @@ class TacticalDecisionRos {
   tactical::SpeedDecider decider_;
   tactical::LaneChangeParams lc_params_;
   tactical::LaneChanger changer_;
+  tactical::CrossingMemory crossing_;
   StampSync<coopdrive::VehicleState, coopdrive::ObjectList> sync_;
   std::shared_ptr<RouteVariants> variants_;
   std::string origin_lane_, target_lane_, lc_target_;

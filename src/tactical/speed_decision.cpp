@@ -29,9 +29,8 @@ void SpeedParams::validate() const {
   check(stop_decel > 0.0, "stop_decel", "must be > 0", stop_decel);
   check(max_stop_decel >= stop_decel, "max_stop_decel", "must be >= stop_decel", max_stop_decel);
   check(stop_margin >= 0.0, "stop_margin", "must be >= 0", stop_margin);
-  check(green_margin >= 0.0, "green_margin", "must be >= 0", green_margin);
   check(advice_timeout > 0.0, "advice_timeout", "must be > 0", advice_timeout);
-  check(glosa_arrival_margin > green_margin, "glosa_arrival_margin", "must be > green_margin", glosa_arrival_margin);
+  check(glosa_arrival_margin > 0.0, "glosa_arrival_margin", "must be > 0", glosa_arrival_margin);
 }
 
 SpeedParams loadSpeedParams(const std::string& path) {
@@ -51,10 +50,22 @@ SpeedParams loadSpeedParams(const std::string& path) {
   p.stop_decel = requireValue<double>(n, "stop_decel", c);
   p.max_stop_decel = requireValue<double>(n, "max_stop_decel", c);
   p.stop_margin = requireValue<double>(n, "stop_margin", c);
-  p.green_margin = requireValue<double>(n, "green_margin", c);
   p.advice_timeout = requireValue<double>(n, "advice_timeout", c);
   p.glosa_arrival_margin = requireValue<double>(n, "glosa_arrival_margin", c);
   return common::validatedFrom(path, p);
+}
+
+bool CrossingMemory::update(const std::string& line_key, double line_s, double front_s, bool observed_red) {
+  if (line_key != key_) {
+    key_ = line_key;
+    crossed_ = on_green_ = false;
+  }
+  if (!crossed_ && front_s >= line_s) {
+    crossed_ = true;
+    on_green_ = !observed_red;
+  }
+  if (front_s < line_s) crossed_ = on_green_ = false;  // back behind it (a new approach)
+  return crossed_ && on_green_;
 }
 
 SpeedDecider::SpeedDecider(const SpeedParams& params) : p_(params) { p_.validate(); }
@@ -130,17 +141,16 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
     d.desired_speed = d.platoon_speed;
     d.source = "platoon";
   }
-  // ... and on red a hard stop point unless green comes before the car can
-  // arrive, at the faster of its speed and the speed it is about to be given.
-  // No red is ever passed: without advice a red is assumed to last.
+  // ... and on an observed red a hard stop point (the safety invariant, see
+  // the header): only an observed green, an amber too late to stop at, or a
+  // front that crossed at green / amber lifts it; the advice never does.
   if (has_stop && stop->signal_known && stop->red) {
     const double stop_s = stop->s - front_offset - p_.stop_margin;
     const double room = stop_s - ego_s;
-    const double arrival = to_line / std::max({ego_speed, d.desired_speed, 0.5});
-    const bool green_in_time = stop->advice && stop->green_start + p_.green_margin <= arrival;
-    const bool amber_run = stop->amber && room > 0.0 && ego_speed * ego_speed / (2.0 * room) > p_.max_stop_decel;
-    const bool too_late = room <= -front_offset;  // the front is over the line: clear the junction
-    if (!green_in_time && !amber_run && !too_late) {
+    const double front_to_line = stop->s - (ego_s + front_offset);
+    const bool clear_junction = front_to_line <= 0.0 && stop->front_crossed_on_green;
+    const bool amber_run = stop->amber && (front_to_line <= 0.0 || ego_speed * ego_speed / (2.0 * front_to_line) > p_.max_stop_decel);
+    if (!clear_junction && !amber_run) {
       d.stop_s = std::max(stop_s, ego_s);
       d.stop_speed = std::sqrt(2.0 * p_.stop_decel * std::max(0.0, room));
     }

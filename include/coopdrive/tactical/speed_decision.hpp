@@ -24,9 +24,8 @@ struct SpeedParams {
   double stop_decel = 0.0;         ///< deceleration of the stop-point profile [m/s^2] (> 0)
   double max_stop_decel = 0.0;     ///< an amber light is run when stopping needs more [m/s^2] (>= stop_decel)
   double stop_margin = 0.0;        ///< the front bumper stops this far before the line [m] (>= 0)
-  double green_margin = 0.0;       ///< no stop point if green starts this long before arrival [s] (>= 0)
   double advice_timeout = 0.0;     ///< advice older than this is absent [s] (> 0)
-  double glosa_arrival_margin = 0.0; ///< inside a zone, aim at the line this long after green [s] (> green_margin)
+  double glosa_arrival_margin = 0.0; ///< inside a zone, aim at the line this long after green [s] (> 0)
   void validate() const;
 };
 SpeedParams loadSpeedParams(const std::string& path);
@@ -40,16 +39,38 @@ struct RouteObject {
 };
 
 /// The next signalised stop line on the route, as the vehicle knows it.
+/// `red` / `amber` are the light as the car observes it (SUMO's signal state
+/// stands for the camera); the advice fields only shape the approach speed.
 struct StopLineInput {
   double s = 0.0;               ///< arc length of the stop line on the route [m]
   bool signal_known = false;    ///< the light's state is seen
   bool red = false;             ///< red or amber now
   bool amber = false;           ///< amber now
+  /// The front bumper passed the line while the light showed green or amber
+  /// (CrossingMemory): only then may a car over the line clear the junction.
+  bool front_crossed_on_green = false;
   bool advice = false;          ///< a fresh GLOSA advice for this ingress lane exists
   /// [s] from now, from the advice: when green starts if it says red / amber;
   /// +inf if it says green (nothing to wait for) or does not know.
   double green_start = std::numeric_limits<double>::infinity();
   std::vector<std::pair<std::pair<double, double>, double>> zones;  ///< [from, to) -> speed, from the advice
+};
+
+/// How the front bumper crossed the stop line it is at. The light is what
+/// the car observed in the cycle its front first reached the line: at green
+/// or amber the car may clear the junction; at red (it crept over, or the
+/// plant overshot) it must not go on until an observed green.
+class CrossingMemory {
+ public:
+  /// @param line_key identifies the stop line (signal + ingress lane); a new key forgets the old line
+  /// @param line_s, front_s the line and the front bumper on the route [m]
+  /// @param observed_red the light observed red (amber is not red here) this cycle
+  /// @return true iff the front is over the line and crossed it at green or amber
+  bool update(const std::string& line_key, double line_s, double front_s, bool observed_red);
+
+ private:
+  std::string key_;
+  bool crossed_ = false, on_green_ = false;
 };
 
 /// Candidates that other tactical parts compute (0 = none): the merging speed
@@ -82,6 +103,12 @@ struct SpeedDecision {
 /// lateral comfort speed from the curvature ahead, the front vehicle's
 /// time-headway speed, the merging and platoon speeds, and on red a stop-point
 /// profile; v_des is their minimum and `source` names the winner.
+///
+/// Safety invariant above the arbitration: while the light the car observes
+/// for its lane is red, a stop point holds before the line. It is lifted only
+/// by an observed green, by an amber at which stopping would need more than
+/// max_stop_decel, or for a front that crossed the line at green or amber
+/// (clear the junction). Advice never lifts it: it only shapes the approach.
 class SpeedDecider {
  public:
   explicit SpeedDecider(const SpeedParams& params);

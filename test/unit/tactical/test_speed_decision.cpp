@@ -89,9 +89,10 @@ TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
   d = dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop);
   EXPECT_DOUBLE_EQ(d.aglosa_speed, 9.5);
   EXPECT_NEAR(d.stop_s, 296.3, 1e-9);
-  // Green starts in 5 s, arrival in 9.2 s: no stop point.
+  // Green starts in 5 s, arrival in 9.2 s: the advice never lifts the stop
+  // point of an observed red (it held until D3.3 #8: the car crossed at red).
   stop.green_start = 5.0;
-  EXPECT_LT(dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop).stop_s, 0.0);
+  EXPECT_NEAR(dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop).stop_s, 296.3, 1e-9);
   // Without advice a red lasts: stop point, and 20 m before it the profile wins: sqrt(2 * 2 * 16.3).
   stop.advice = false;
   d = dec.decide(*road, 280.0, 8.0, 4.6, {}, 2.2, &stop);
@@ -103,4 +104,84 @@ TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
   // Red 10 m before at 13 m/s: stop point anyway (no red is passed).
   stop.amber = false;
   EXPECT_GE(dec.decide(*road, 290.0, 13.0, 4.6, {}, 2.2, &stop).stop_s, 0.0);
+}
+
+namespace {
+// The stop line of the tests below: s = 300 on the straight road, the front
+// 2.2 m ahead of the CoG, stop point 300 - 2.2 - 1.5 = 296.3.
+StopLineInput redLine() {
+  StopLineInput stop;
+  stop.s = 300.0;
+  stop.signal_known = stop.red = true;
+  return stop;
+}
+}  // namespace
+
+TEST(SpeedDecider, CreepingAtARedLineWithAdviceOfAnImminentGreenStaysBehindIt) {
+  // Issue #8 on a real network: standing ~1 m before the line (front at 299),
+  // an advice expecting green within seconds gave an AGLOSA candidate of
+  // 0.4-0.7 m/s; the stop point alternated with it and the car crept over.
+  const SpeedDecider dec(params());
+  const auto road = test::road("straight");
+  StopLineInput stop = redLine();
+  stop.advice = true;
+  stop.green_start = 1.5;
+  stop.zones = {{{0, 50}, 0.6}};
+  for (const double v : {0.0, 0.3, 0.7}) {
+    const SpeedDecision d = dec.decide(*road, 296.8, v, 4.6, {}, 2.2, &stop);
+    EXPECT_NEAR(d.stop_s, 296.8, 1e-9) << "v = " << v;  // max(296.3, ego_s): hold where it is
+    EXPECT_EQ(d.source, "stop_point") << "v = " << v;
+    EXPECT_DOUBLE_EQ(d.desired_speed, 0.0) << "v = " << v;
+  }
+  // Amber after the red at standstill: stopping needs nothing, the stop holds.
+  stop.amber = true;
+  EXPECT_GE(dec.decide(*road, 296.8, 0.0, 4.6, {}, 2.2, &stop).stop_s, 0.0);
+  // Only an observed green lifts it.
+  stop.red = stop.amber = false;
+  const SpeedDecision g = dec.decide(*road, 296.8, 0.0, 4.6, {}, 2.2, &stop);
+  EXPECT_LT(g.stop_s, 0.0);
+  EXPECT_GT(g.desired_speed, 0.0);
+}
+
+TEST(SpeedDecider, AdviceClaimingTheRedIsOverDoesNotLiftTheStopPoint) {
+  // A tester sent "red, likely_end_time <= now" and the car crossed at 13.9 m/s.
+  const SpeedDecider dec(params());
+  const auto road = test::road("straight");
+  StopLineInput stop = redLine();
+  stop.advice = true;
+  for (const double g : {-3.0, 0.0, 0.2}) {
+    stop.green_start = g;
+    const SpeedDecision d = dec.decide(*road, 250.0, 13.9, 4.6, {}, 2.2, &stop);
+    EXPECT_NEAR(d.stop_s, 296.3, 1e-9) << "green_start = " << g;
+    EXPECT_NEAR(d.stop_speed, std::sqrt(4.0 * 46.3), 1e-9);
+    EXPECT_EQ(d.source, "stop_point");
+  }
+}
+
+TEST(SpeedDecider, OnlyAFrontThatCrossedAtGreenOrAmberClearsTheJunction) {
+  const SpeedDecider dec(params());
+  const auto road = test::road("straight");
+  StopLineInput stop = redLine();
+  // Front 0.5 m over the line (CoG at 298.3), the light red.
+  stop.front_crossed_on_green = false;  // it crept over at red: stop where it is
+  SpeedDecision d = dec.decide(*road, 298.3, 0.4, 4.6, {}, 2.2, &stop);
+  EXPECT_NEAR(d.stop_s, 298.3, 1e-9);
+  EXPECT_DOUBLE_EQ(d.desired_speed, 0.0);
+  stop.front_crossed_on_green = true;   // it entered at green and the light turned: clear the junction
+  d = dec.decide(*road, 298.3, 8.0, 4.6, {}, 2.2, &stop);
+  EXPECT_LT(d.stop_s, 0.0);
+  EXPECT_GT(d.desired_speed, 8.0);
+}
+
+TEST(CrossingMemory, RemembersTheLightAtTheMomentTheFrontReachedTheLine) {
+  CrossingMemory m;
+  EXPECT_FALSE(m.update("J1|a_0", 300.0, 290.0, false));  // before the line
+  EXPECT_TRUE(m.update("J1|a_0", 300.0, 300.5, false));   // crosses at green
+  EXPECT_TRUE(m.update("J1|a_0", 300.0, 302.0, true));    // the light turns red behind it: still clears
+  // A new line: crossed at red stays "at red" even when green comes later.
+  EXPECT_FALSE(m.update("J2|b_0", 500.0, 499.0, true));
+  EXPECT_FALSE(m.update("J2|b_0", 500.0, 500.2, true));
+  EXPECT_FALSE(m.update("J2|b_0", 500.0, 500.3, false));
+  // At amber the crossing is legal.
+  EXPECT_TRUE(m.update("J3|c_0", 700.0, 700.1, false));
 }
