@@ -88,7 +88,7 @@ target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC ZLIB::ZLIB)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_infra src/infra/aglosa.cpp)
+add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp)
 target_include_directories(coopdrive_infra PUBLIC include)
 target_compile_options(coopdrive_infra PRIVATE ${COOPDRIVE_WARNINGS})
 
@@ -115,7 +115,7 @@ target_link_libraries(sumo_bridge coopdrive_sumo coopdrive_map)
 target_link_libraries(vehicle_sim coopdrive_sim coopdrive_map)
 target_link_libraries(trajectory_planner coopdrive_planning coopdrive_map)
 target_link_libraries(vehicle_controller coopdrive_control)
-target_link_libraries(tactical_decision coopdrive_tactical coopdrive_map coopdrive_model)
+target_link_libraries(tactical_decision coopdrive_tactical coopdrive_map coopdrive_model coopdrive_infra)
 target_link_libraries(sumo_bridge coopdrive_model)
 target_link_libraries(v2x_interface coopdrive_v2x)
 target_link_libraries(rsu_emulator coopdrive_v2x coopdrive_infra coopdrive_map)
@@ -149,7 +149,7 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
-  foreach(t infra/test_aglosa v2x/test_codec tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
+  foreach(t infra/test_aglosa infra/test_spat v2x/test_codec tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params)
     get_filename_component(name ${t} NAME)

@@ -6,3 +6,4 @@ av_ports:                # [-] each AV's v2x_interface listens on 127.0.0.1:<por
 poll_period: 0.002       # [s] wall time between socket polls of v2x_interface
 green_horizon: 180.0     # [s] the RSU looks this far ahead for green windows
 arrival_delay: 1.5       # [s] AGLOSA speeds aim this long after green starts
+prediction_tolerance: 2.0  # [s] an actuated phase's past duration counts toward the confidence within this of the likely one

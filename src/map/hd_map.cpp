@@ -13,6 +13,24 @@ namespace coopdrive {
 namespace map {
 
 namespace {
+SignalProgram readProgram(const pugi::xml_node t) {
+  SignalProgram p;
+  p.id = t.attribute("id").as_string();
+  p.program_id = t.attribute("programID").as_string();
+  p.type = t.attribute("type").as_string("static");
+  p.offset = t.attribute("offset").as_double(0.0);
+  for (const pugi::xml_node ph : t.children("phase")) {
+    SignalPhase f;
+    f.duration = ph.attribute("duration").as_double(0.0);
+    f.state = ph.attribute("state").as_string();
+    f.min_dur = ph.attribute("minDur").as_double(f.duration);
+    f.max_dur = ph.attribute("maxDur").as_double(f.duration);
+    if (f.max_dur < f.min_dur) f.max_dur = f.min_dur;
+    p.phases.push_back(std::move(f));
+  }
+  return p;
+}
+
 
 constexpr double kDefaultLaneWidth = 3.2;  // [m] SUMO's default when a lane has no width
 
@@ -92,16 +110,31 @@ HdMap HdMap::fromNetFile(const std::string& path) {
     m.connections_.push_back(std::move(con));
   }
   for (const pugi::xml_node t : net.children("tlLogic")) {
-    SignalProgram p;
-    p.id = t.attribute("id").as_string();
-    p.program_id = t.attribute("programID").as_string();
-    p.offset = t.attribute("offset").as_double(0.0);
-    for (const pugi::xml_node ph : t.children("phase"))
-      p.phases.push_back({ph.attribute("duration").as_double(0.0), ph.attribute("state").as_string()});
+    SignalProgram p = readProgram(t);
     m.programs_[p.id] = std::move(p);
   }
   if (m.lanes_.empty()) throw std::runtime_error("[HdMap::fromNetFile] '" + path + "' has no lanes");
   return m;
+}
+
+bool SignalProgram::fixedTime() const {
+  if (type == "static") return true;
+  for (const SignalPhase& ph : phases)
+    if (ph.max_dur > ph.min_dur) return false;
+  return true;
+}
+
+void HdMap::loadSignalPrograms(const std::string& path) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result r = doc.load_file(path.c_str());
+  if (!r) throw std::invalid_argument("[HdMap::loadSignalPrograms] cannot parse '" + path + "': " + r.description());
+  for (const pugi::xml_node t : doc.document_element().children("tlLogic")) {
+    SignalProgram p = readProgram(t);
+    if (!programs_.count(p.id))
+      throw std::invalid_argument("[HdMap::loadSignalPrograms] '" + path + "' has a program for traffic light '" + p.id +
+                                  "', which the network does not have");
+    programs_[p.id] = std::move(p);
+  }
 }
 
 const Lane& HdMap::lane(const std::string& id) const {

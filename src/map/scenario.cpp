@@ -1,6 +1,8 @@
 #include "coopdrive/map/scenario.hpp"
 
 // STL
+#include <sstream>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -45,11 +47,23 @@ Scenario loadScenario(const std::string& folder) {
   pugi::xml_document doc;
   if (!doc.load_file(sc.sumo_config.c_str()))
     throw std::invalid_argument("[loadScenario] cannot parse '" + sc.sumo_config + "'");
-  const std::string net = doc.child("configuration").child("input").child("net-file").attribute("value").as_string();
+  // <configuration> or <sumoConfiguration>: SUMO takes either root.
+  const pugi::xml_node input = doc.document_element().child("input");
+  const std::string net = input.child("net-file").attribute("value").as_string();
   if (net.empty()) throw std::invalid_argument("[loadScenario] '" + sc.sumo_config + "' names no net-file");
   sc.net_file = (fs::path(sc.sumo_config).parent_path() / net).lexically_normal().string();
   if (!fs::is_regular_file(sc.net_file))
     throw std::invalid_argument("[loadScenario] net-file '" + sc.net_file + "' does not exist");
+  // additional-files: comma (or space) separated, relative to the .sumocfg.
+  std::string adds = input.child("additional-files").attribute("value").as_string();
+  std::replace(adds.begin(), adds.end(), ',', ' ');
+  std::istringstream add_list(adds);
+  for (std::string a; add_list >> a;) {
+    const std::string path = (fs::path(sc.sumo_config).parent_path() / a).lexically_normal().string();
+    if (!fs::is_regular_file(path))
+      throw std::invalid_argument("[loadScenario] additional file '" + path + "' of '" + sc.sumo_config + "' does not exist");
+    sc.additional_files.push_back(path);
+  }
   const YAML::Node avs = requireNode(root, "avs", file);
   if (!avs.IsSequence() || avs.size() == 0) throw std::invalid_argument("[loadScenario] " + file + ": avs must be a non-empty list");
   std::set<std::string> ids;

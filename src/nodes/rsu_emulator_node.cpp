@@ -1,6 +1,9 @@
 // rsu_emulator: the emulated road-side unit. For each signal scenario.yaml
-// names (infrastructure.signals), from SUMO's program and /sumo/signals, the
-// AGLOSA zones and speeds per ingress lane (infra::aglosaZones) and the LAM
+// names (infrastructure.signals), from SUMO's program (the net's, or the one an
+// additional file of the .sumocfg loads) and /sumo/signals, the SPaT timing
+// (min / likely / max end and confidence: infra::SignalPredictor, exact for
+// fixed-time programs, predicted for actuated ones), the AGLOSA zones and
+// speeds per ingress lane (infra::aglosaZones on the robust timing) and the LAM
 // rules, encoded (v2x::encode) and sent over UDP to each AV's V2X port at
 // infrastructure.broadcast_rate. Idle when the scenario has no infrastructure
 // or ~enabled is false (the "advice off" runs).
@@ -12,6 +15,7 @@
 #include "coopdrive/SignalState.h"
 #include "coopdrive/common/yaml.hpp"
 #include "coopdrive/infra/aglosa.hpp"
+#include "coopdrive/infra/spat.hpp"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/codec.hpp"
@@ -39,7 +43,9 @@ class RsuEmulatorRos {
     const std::string ctx = sc.folder + "/scenario.yaml:infrastructure";
     const YAML::Node inf = sc.infrastructure;
     period_ = 1.0 / common::requireValue<double>(inf, "broadcast_rate", ctx);
-    const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
+    map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
+    for (const std::string& add : sc.additional_files) m.loadSignalPrograms(add);
+    const double tolerance = requireParam<double>(pnh, "prediction_tolerance");
     std::set<std::string> wanted;
     const YAML::Node sig = common::requireNode(inf, "signals", ctx);
     const bool all = sig.IsScalar() && sig.as<std::string>() == "all";
@@ -55,8 +61,11 @@ class RsuEmulatorRos {
     }
     for (const auto& [id, prog] : m.signalPrograms()) {
       if (!all && !wanted.count(id)) continue;
-      Signal s;
-      for (const auto& ph : prog.phases) s.timing.phases.push_back({ph.duration, ph.state});
+      std::vector<infra::PhaseBounds> bounds;
+      for (const auto& ph : prog.phases) bounds.push_back({ph.duration, ph.min_dur, ph.max_dur, ph.state});
+      Signal s{infra::SignalPredictor(bounds, prog.fixedTime(), tolerance), {}, -1e9};
+      ROS_INFO("rsu_emulator: %s program '%s' (%s): %s timing", id.c_str(), prog.program_id.c_str(), prog.type.c_str(),
+               prog.fixedTime() ? "fixed" : "predicted");
       // One advice per ingress lane: its straight link if it has one, else its first.
       std::map<std::string, const map::Connection*> by_lane;
       for (const map::Connection& c : m.connections()) {
@@ -76,7 +85,7 @@ class RsuEmulatorRos {
             in.egress.push_back(m.edge(k.to_edge).lanes.at(k.to_lane));
         s.ingress.push_back(in);
       }
-      signals_[id] = s;
+      signals_.emplace(id, std::move(s));
       wanted.erase(id);
     }
     if (!wanted.empty()) throw std::invalid_argument(ctx + ".signals names unknown traffic light '" + *wanted.begin() + "'");
@@ -107,7 +116,7 @@ class RsuEmulatorRos {
     std::vector<std::string> egress;
   };
   struct Signal {
-    infra::SignalTiming timing;
+    infra::SignalPredictor predictor;
     std::vector<Ingress> ingress;
     double last_sent = -1e9;
   };
@@ -117,28 +126,27 @@ class RsuEmulatorRos {
     if (it == signals_.end()) return;
     Signal& s = it->second;
     const double t = msg.header.stamp.toSec();
-    if (t - s.last_sent < period_ - 1e-6) return;
-    s.last_sent = t;
-    s.timing.current_phase = msg.phase;
-    s.timing.now = t;
-    s.timing.next_switch = msg.next_switch;
     try {
+      s.predictor.observe(t, msg.phase, msg.next_switch);  // every step: the phases' durations are learnt
+      if (t - s.last_sent < period_ - 1e-6) return;
+      s.last_sent = t;
       for (const Ingress& in : s.ingress) {
         v2x::GlosaAdvice g;
         g.timestamp = t;
         g.intersection_id = msg.id;
         g.ingress_lane = in.lane;
         g.egress_lanes.assign(in.egress.begin(), in.egress.begin() + std::min<std::size_t>(in.egress.size(), 8));
-        g.phase = infra::linkPhase(s.timing, in.link_index);
-        // The end of the link's own phase (not of the program's phase): the
+        // The end of the link's own state (not of the program's phase): the
         // next green's start while red / amber, the green's end while green.
-        const auto windows = infra::greenWindows(s.timing, in.link_index, aglosa_.horizon > 0 ? aglosa_.horizon : 300.0);
-        double end = std::max(t, msg.next_switch);
-        if (!windows.empty()) end = g.phase == v2x::SignalPhase::kGreen ? windows.front().second : windows.front().first;
-        g.min_end_time = g.likely_end_time = end;
+        const infra::LinkTiming lt = s.predictor.linkTiming(in.link_index);
+        g.phase = lt.phase;
+        g.min_end_time = lt.min_end;
+        g.likely_end_time = lt.likely_end;
+        g.max_end_time = lt.max_end;
+        g.confidence = lt.confidence;
         g.stop_line_x = in.stop_line.x();
         g.stop_line_y = in.stop_line.y();
-        if (has_aglosa_) g.zones = infra::aglosaZones(aglosa_, s.timing, in.link_index, in.limit);
+        if (has_aglosa_) g.zones = infra::aglosaZones(aglosa_, s.predictor.robustTiming(in.link_index), in.link_index, in.limit);
         send(v2x::encode(g));
       }
       for (v2x::LaneAdvice a : lam_)

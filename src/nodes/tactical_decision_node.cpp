@@ -14,6 +14,7 @@
 #include "coopdrive/SignalState.h"
 #include "coopdrive/OcpRequest.h"
 #include "coopdrive/VehicleState.h"
+#include "coopdrive/infra/spat.hpp"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/model/vehicle_geometry.hpp"
@@ -191,9 +192,11 @@ class TacticalDecisionRos {
           t - adv->second->header.stamp.toSec() <= advice_timeout_) {
         const auto& a = *adv->second;
         stop.advice = true;
-        // Red or amber: the advice says when green starts (RSU: likely_end_time = the next green).
-        stop.green_start = a.phase == coopdrive::GlosaAdvice::PHASE_RED || a.phase == coopdrive::GlosaAdvice::PHASE_AMBER
-                               ? a.likely_end_time - t
+        // Red: the red's end is the green's start, planned robustly against the
+        // window the advice leaves (infra::plannedGreenStart, docs/aglosa.md).
+        // Amber ends in red, green: nothing to wait for (+inf).
+        stop.green_start = a.phase == coopdrive::GlosaAdvice::PHASE_RED
+                               ? infra::plannedGreenStart(a.min_end_time, a.likely_end_time, a.max_end_time, a.confidence) - t
                                : std::numeric_limits<double>::infinity();
         for (const auto& z : a.zones) stop.zones.push_back({{z.from, z.to}, z.speed});
       }

@@ -59,6 +59,8 @@ class V2xInterfaceRos {
       o.phase = static_cast<std::uint8_t>(g->phase);
       o.min_end_time = g->min_end_time;
       o.likely_end_time = g->likely_end_time;
+      o.max_end_time = g->max_end_time;
+      o.confidence = g->confidence;
       o.stop_line_x = g->stop_line_x;
       o.stop_line_y = g->stop_line_y;
       for (const auto& z : g->zones) {

@@ -106,7 +106,7 @@ bool goodString(const std::string& s) {
 std::string checkFinite(const Message& m) {
   struct V {
     std::string operator()(const GlosaAdvice& g) const {
-      bool ok = finite({g.timestamp, g.min_end_time, g.likely_end_time, g.stop_line_x, g.stop_line_y});
+      bool ok = finite({g.timestamp, g.min_end_time, g.likely_end_time, g.max_end_time, g.confidence, g.stop_line_x, g.stop_line_y});
       for (const auto& z : g.zones) ok = ok && finite({z.from, z.to, z.speed});
       return ok ? "" : "non-finite field";
     }
@@ -125,7 +125,8 @@ std::string checkFinite(const Message& m) {
 bool GlosaAdvice::operator==(const GlosaAdvice& o) const {
   return timestamp == o.timestamp && intersection_id == o.intersection_id && ingress_lane == o.ingress_lane &&
          egress_lanes == o.egress_lanes && phase == o.phase && min_end_time == o.min_end_time &&
-         likely_end_time == o.likely_end_time && stop_line_x == o.stop_line_x && stop_line_y == o.stop_line_y &&
+         likely_end_time == o.likely_end_time && max_end_time == o.max_end_time && confidence == o.confidence &&
+         stop_line_x == o.stop_line_x && stop_line_y == o.stop_line_y &&
          zones == o.zones;
 }
 bool LaneAdvice::operator==(const LaneAdvice& o) const {
@@ -166,8 +167,9 @@ std::string validate(const Message& m) {
         if (!goodString(e)) return "bad egress lane string";
       if (static_cast<std::uint8_t>(g.phase) > 3) return "phase out of range";
       if (!inRange(g.timestamp, 0, kMaxTime) || !inRange(g.min_end_time, 0, kMaxTime) ||
-          !inRange(g.likely_end_time, g.min_end_time, kMaxTime))
+          !inRange(g.likely_end_time, g.min_end_time, kMaxTime) || !inRange(g.max_end_time, g.likely_end_time, kMaxTime))
         return "time out of range";
+      if (!inRange(g.confidence, 0.0, 1.0)) return "confidence out of range";
       if (!inRange(g.stop_line_x, -kMaxCoord, kMaxCoord) || !inRange(g.stop_line_y, -kMaxCoord, kMaxCoord))
         return "stop line out of range";
       if (g.zones.size() > kMaxZones) return "too many zones";
@@ -214,6 +216,8 @@ std::vector<std::uint8_t> encode(const Message& m) {
     w.u8(static_cast<std::uint8_t>(g->phase));
     w.f64(g->min_end_time);
     w.f64(g->likely_end_time);
+    w.f64(g->max_end_time);
+    w.f64(g->confidence);
     w.f64(g->stop_line_x);
     w.f64(g->stop_line_y);
     w.u8(static_cast<std::uint8_t>(g->zones.size()));
@@ -296,6 +300,8 @@ std::optional<Message> Decoder::decode(const std::uint8_t* data, std::size_t siz
     g.phase = static_cast<SignalPhase>(phase);
     g.min_end_time = r.f64();
     g.likely_end_time = r.f64();
+    g.max_end_time = r.f64();
+    g.confidence = r.f64();
     g.stop_line_x = r.f64();
     g.stop_line_y = r.f64();
     const std::uint8_t nz = r.u8();

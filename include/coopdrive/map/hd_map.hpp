@@ -46,16 +46,21 @@ struct Edge {
 
 /// One phase of a signal program.
 struct SignalPhase {
-  double duration = 0.0;  ///< [s]
+  double duration = 0.0;  ///< [s] (an actuated program's initial duration)
   std::string state;      ///< one char per link index (G, g, y, r, ...)
+  double min_dur = 0.0;   ///< [s] shortest an actuated controller makes it (= duration if fixed)
+  double max_dur = 0.0;   ///< [s] longest (= duration if fixed)
 };
 
-/// A tlLogic of the network.
+/// A tlLogic of the network (or of an additional file, which overrides it).
 struct SignalProgram {
   std::string id;
   std::string program_id;
+  std::string type = "static";  ///< SUMO's type: static, actuated, delay_based, NEMA, ...
   double offset = 0.0;    ///< [s]
   std::vector<SignalPhase> phases;
+  /// Fixed-time: SUMO's next switch is the phase's end (static, or every phase min = max).
+  bool fixedTime() const;
 };
 
 /// A stop line on a route: the end of the lane that enters a signalised link.
@@ -101,6 +106,11 @@ class HdMap {
   const std::map<std::string, Edge>& edges() const { return edges_; }
   const std::vector<Connection>& connections() const { return connections_; }
   const std::map<std::string, SignalProgram>& signalPrograms() const { return programs_; }
+  /// Reads the tlLogic programs of a SUMO additional file: each replaces the
+  /// program of its traffic light (SUMO runs the program loaded last).
+  /// @throws std::invalid_argument if the file does not parse, or names a
+  ///         traffic light the network does not have.
+  void loadSignalPrograms(const std::string& additional_file);
 
   /// The lane left (index + 1) / right (index - 1) of `id` on its edge, or null.
   const Lane* leftNeighbour(const std::string& id) const;

@@ -26,6 +26,7 @@ struct Scenario {
   std::string folder;        ///< absolute
   std::string sumo_config;   ///< absolute path of the .sumocfg
   std::string net_file;      ///< absolute path of the .net.xml the .sumocfg names
+  std::vector<std::string> additional_files;  ///< absolute paths of its additional-files (e.g. tlLogic programs)
   double step_length = 0.0;  ///< [s]
   int seed = 0;
   double duration = 0.0;     ///< [s] simulated

@@ -16,14 +16,16 @@ namespace v2x {
 
 /// The UDP wire format (docs/v2x_wire_format.md). A datagram is a 16-byte
 /// header then the payload, all little-endian:
-///   uint32 magic = 0x58564443 ("CDVX")   uint8 version = 1   uint8 type
+///   uint32 magic = 0x58564443 ("CDVX")   uint8 version = 2   uint8 type
 ///   uint16 reserved = 0                  uint32 payload length [bytes]
 ///   uint32 CRC-32 (IEEE 802.3, zlib's) of the payload
 /// Payload fields: float64 (IEEE 754) in SI units; uint8 / uint16 integers;
 /// strings as uint16 length + bytes (printable ASCII, <= 64); lists as uint8
 /// count + items. Anything else is dropped and counted.
 constexpr std::uint32_t kMagic = 0x58564443u;
-constexpr std::uint8_t kVersion = 1;
+/// 2: GlosaAdvice carries max_end_time and confidence (SPaT timing of
+/// actuated signals); version 1 datagrams are dropped as bad_version.
+constexpr std::uint8_t kVersion = 2;
 constexpr std::size_t kHeaderSize = 16;
 constexpr std::size_t kMaxDatagram = 4096;
 enum class MessageType : std::uint8_t { kGlosaAdvice = 1, kLaneAdvice = 2, kPlatoonMessage = 3 };

@@ -27,8 +27,12 @@ struct GlosaAdvice {
   std::string ingress_lane;              ///< SUMO lane id
   std::vector<std::string> egress_lanes; ///< SUMO lane ids
   SignalPhase phase = SignalPhase::kUnknown;
-  double min_end_time = 0.0;             ///< [s] earliest end of the current phase (simulation time)
-  double likely_end_time = 0.0;          ///< [s] likely end of the current phase
+  // SPaT timing of the ingress lane's current signal state (ETSI TS 103 301 /
+  // SAE J2735 MovementEvent semantics), simulation time [s]:
+  double min_end_time = 0.0;             ///< [s] the state lasts at least until then
+  double likely_end_time = 0.0;          ///< [s] its most likely end (min <= likely <= max)
+  double max_end_time = 0.0;             ///< [s] it ends at the latest then
+  double confidence = 1.0;               ///< [0, 1] that it ends at likely_end_time (1: fixed-time)
   double stop_line_x = 0.0;              ///< [m] map frame
   double stop_line_y = 0.0;              ///< [m]
   std::vector<GlosaZone> zones;

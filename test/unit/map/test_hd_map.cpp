@@ -182,3 +182,36 @@ TEST(Scenario, BadScenariosNameFileAndKey) {
   const HdMap m = HdMap::fromNetFile((dir / "curvy_road.net.xml").string());
   EXPECT_NE(errorOf([&] { m.route({"E0", "E7"}, 0, 2.0, 3); }).find("'E7'"), std::string::npos);
 }
+
+TEST(HdMap, AnAdditionalFilesActuatedProgramReplacesTheNetsOne) {
+  HdMap m = HdMap::fromNetFile(kGrid);
+  ASSERT_TRUE(m.signalPrograms().at("A1").fixedTime());
+  const std::string state = m.signalPrograms().at("A1").phases.front().state;
+  const std::string other(state.size(), 'r');
+  const auto dir = std::filesystem::temp_directory_path() / "coopdrive_test_tls";
+  std::filesystem::create_directories(dir);
+  const std::string add = (dir / "tls.add.xml").string();
+  std::ofstream(add) << "<additional>\n  <tlLogic id=\"A1\" type=\"actuated\" programID=\"act\" offset=\"0\">\n"
+                     << "    <phase duration=\"31\" minDur=\"5\" maxDur=\"45\" state=\"" << state << "\"/>\n"
+                     << "    <phase duration=\"4\" state=\"" << other << "\"/>\n  </tlLogic>\n</additional>\n";
+  m.loadSignalPrograms(add);
+  const coopdrive::map::SignalProgram& p = m.signalPrograms().at("A1");
+  EXPECT_EQ(p.program_id, "act");
+  EXPECT_EQ(p.type, "actuated");
+  EXPECT_FALSE(p.fixedTime());
+  ASSERT_EQ(p.phases.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.phases[0].min_dur, 5.0);
+  EXPECT_DOUBLE_EQ(p.phases[0].max_dur, 45.0);
+  EXPECT_DOUBLE_EQ(p.phases[1].min_dur, 4.0);  // no bounds: fixed at its duration
+  EXPECT_DOUBLE_EQ(p.phases[1].max_dur, 4.0);
+  // A program for a light the net does not have, and a broken file, are errors naming the file.
+  std::ofstream(add) << "<additional><tlLogic id=\"nope\" type=\"static\" programID=\"x\"/></additional>\n";
+  EXPECT_THROW(m.loadSignalPrograms(add), std::invalid_argument);
+  std::ofstream(add) << "<additional><tlLogic";
+  try {
+    m.loadSignalPrograms(add);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tls.add.xml"), std::string::npos);
+  }
+}

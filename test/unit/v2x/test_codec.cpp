@@ -19,6 +19,8 @@ GlosaAdvice glosa() {
   g.phase = SignalPhase::kRed;
   g.min_end_time = 20.0;
   g.likely_end_time = 22.0;
+  g.max_end_time = 31.0;
+  g.confidence = 0.6;
   g.stop_line_x = 850.0;
   g.stop_line_y = -1.6;
   g.zones = {{0, 50, 0.0}, {50, 100, 8.3}, {100, 150, 9.7}};
@@ -58,9 +60,9 @@ TEST(V2xCodec, RoundTripsEveryMessage) {
 
 TEST(V2xCodec, HeaderIsTheDocumentedLayout) {
   const auto b = encode(lam());
-  // "CDVX" little-endian magic, version 1, type 2 (LaneAdvice), reserved 0.
+  // "CDVX" little-endian magic, version 2, type 2 (LaneAdvice), reserved 0.
   EXPECT_EQ(std::string(b.begin(), b.begin() + 4), "CDVX");
-  EXPECT_EQ(b[4], 1);
+  EXPECT_EQ(b[4], 2);
   EXPECT_EQ(b[5], 2);
   EXPECT_EQ(b[6] | (b[7] << 8), 0);
   // payload: f64 + 3 strings (2+2, 2+4, 2+4) + 2 f64 = 8 + 16 + 16 = 40 bytes
@@ -84,7 +86,7 @@ TEST(V2xCodec, DropsAndCountsEveryKindOfGarbage) {
   d[0] ^= 1;
   EXPECT_EQ(errorOf(dec, d), DecodeError::kBadMagic);
   d = good;
-  d[4] = 2;
+  d[4] = 3;
   EXPECT_EQ(errorOf(dec, d), DecodeError::kBadVersion);
   d = good;
   d[5] = 9;
@@ -115,9 +117,46 @@ TEST(V2xCodec, DropsAndCountsEveryKindOfGarbage) {
   EXPECT_FALSE(dec.decode(nullptr, 0).has_value());
 }
 
+TEST(V2xCodec, AVersionOneGlosaAdviceIsDroppedAndCounted) {
+  // Version 1 (before max_end_time / confidence): the same header with version
+  // 1 and the payload without the two fields, CRC correct.
+  const GlosaAdvice g = glosa();
+  auto v2 = encode(g);
+  std::vector<std::uint8_t> payload(v2.begin() + kHeaderSize, v2.end());
+  // timestamp 8, two strings, egress list, phase 1, min 8, likely 8 -> then max, confidence (16 bytes)
+  std::size_t off = 8 + 2 + g.intersection_id.size() + 2 + g.ingress_lane.size() + 1;
+  for (const auto& e : g.egress_lanes) off += 2 + e.size();
+  off += 1 + 8 + 8;
+  payload.erase(payload.begin() + static_cast<long>(off), payload.begin() + static_cast<long>(off + 16));
+  std::vector<std::uint8_t> v1(v2.begin(), v2.begin() + kHeaderSize);
+  v1[4] = 1;
+  const std::uint32_t len = static_cast<std::uint32_t>(payload.size());
+  const std::uint32_t crc = static_cast<std::uint32_t>(crc32(0L, payload.data(), static_cast<uInt>(len)));
+  for (int k = 0; k < 4; ++k) {
+    v1[8 + k] = static_cast<std::uint8_t>(len >> (8 * k));
+    v1[12 + k] = static_cast<std::uint8_t>(crc >> (8 * k));
+  }
+  v1.insert(v1.end(), payload.begin(), payload.end());
+  Decoder dec;
+  DecodeError e = DecodeError::kCount;
+  EXPECT_FALSE(dec.decode(v1.data(), v1.size(), &e));
+  EXPECT_EQ(e, DecodeError::kBadVersion);
+  EXPECT_EQ(dec.dropped(DecodeError::kBadVersion), 1u);
+  // Read as version 2 its fields shift: dropped (here as out of range), never a wrong advice.
+  v1[4] = 2;
+  EXPECT_FALSE(dec.decode(v1.data(), v1.size(), &e));
+  EXPECT_NE(e, DecodeError::kBadVersion);
+}
+
 TEST(V2xCodec, TheEncoderRefusesWhatWouldNotDecode) {
   GlosaAdvice g = glosa();
   g.zones[1].speed = -1.0;
+  EXPECT_THROW(encode(g), std::invalid_argument);
+  g = glosa();
+  g.max_end_time = g.likely_end_time - 1.0;  // the window must hold the likely end
+  EXPECT_THROW(encode(g), std::invalid_argument);
+  g = glosa();
+  g.confidence = 1.5;
   EXPECT_THROW(encode(g), std::invalid_argument);
   LaneAdvice l = lam();
   l.trigger_distance = 10.0;  // below the threshold

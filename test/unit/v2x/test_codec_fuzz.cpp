@@ -20,6 +20,8 @@ TEST(V2xFuzz, HundredThousandMutatedDatagrams) {
   g.phase = SignalPhase::kGreen;
   g.min_end_time = 5.0;
   g.likely_end_time = 6.0;
+  g.max_end_time = 9.0;
+  g.confidence = 0.5;
   g.zones = {{0, 50, 7.0}, {50, 120, 9.0}};
   const std::vector<std::vector<std::uint8_t>> seeds = {
       encode(g), encode(LaneAdvice{2.0, "J1", "in_0", "in_1", 200.0, 40.0}),

@@ -1,0 +1,81 @@
+#pragma once
+
+// STL
+#include <map>
+#include <vector>
+
+#include "coopdrive/infra/aglosa.hpp"
+#include "coopdrive/v2x/messages.hpp"
+
+namespace coopdrive {
+namespace infra {
+
+/// One phase of a program with the bounds its controller may give it.
+struct PhaseBounds {
+  double duration = 0.0;  ///< [s] nominal (SUMO's `duration`: an actuated phase's initial one)
+  double min_dur = 0.0;   ///< [s] (= duration when fixed)
+  double max_dur = 0.0;   ///< [s] (>= min_dur)
+  std::string state;      ///< one char per link index
+};
+
+/// SPaT timing of one link's current state (ETSI TS 103 301 / SAE J2735
+/// MovementEvent: minEndTime, likelyTime, maxEndTime, timeConfidence), in
+/// simulation time.
+struct LinkTiming {
+  v2x::SignalPhase phase = v2x::SignalPhase::kUnknown;
+  double min_end = 0.0, likely_end = 0.0, max_end = 0.0;  ///< [s]
+  double confidence = 1.0;                                ///< [0, 1] of likely_end
+};
+
+/// Predicts when a signal's states end, for fixed-time and traffic-actuated
+/// programs alike (docs/aglosa.md). Fed every simulation step with the phase
+/// SUMO runs; it learns each phase's durations in this run.
+///  - fixed-time (`fixed_time`): the phase ends at SUMO's next switch; min =
+///    likely = max, confidence 1.
+///  - actuated / delay_based / NEMA: the current phase ends in
+///    [start + minDur, start + maxDur]; likely = the median of the durations
+///    this phase had so far in the run (its nominal duration before any),
+///    never before now; confidence = the share of those durations within
+///    `tolerance` of it, shrunk by n / (n + 2) for n observations (0 before
+///    any). Later phases add their own bounds. Phases follow in program order
+///    (SUMO's `next` is not modelled).
+class SignalPredictor {
+ public:
+  /// @throws std::invalid_argument on an empty program, a duration <= 0 or min > max.
+  SignalPredictor(std::vector<PhaseBounds> phases, bool fixed_time, double tolerance);
+  /// One simulation step: SUMO runs `phase` at time `t`, next switch `next_switch`.
+  /// @throws std::invalid_argument if `phase` is outside the program.
+  void observe(double t, int phase, double next_switch);
+  /// The timing of `link`'s current state (green, amber or red): when the run
+  /// of phases that keep it ends. @throws std::invalid_argument before observe() or for a bad link.
+  LinkTiming linkTiming(int link) const;
+  /// The program as AGLOSA should plan with it for `link` (SignalTiming for
+  /// greenWindows / aglosaZones): every phase that is green for the link is
+  /// taken short, every other phase long, by the spread its confidence leaves:
+  ///   not green: d = likely + (1 - c) (max - likely);  green: d = likely - (1 - c) (likely - min)
+  /// so a green is expected late and expected to end early.
+  SignalTiming robustTiming(int link) const;
+  /// Observed durations of phase `i` so far [s].
+  const std::vector<double>& history(int i) const;
+  bool fixedTime() const { return fixed_; }
+
+ private:
+  struct Estimate {
+    double min_rem, likely_rem, max_rem, confidence;  ///< remaining [s] from now
+  };
+  Estimate estimate(int phase, bool current) const;
+  std::vector<PhaseBounds> phases_;
+  bool fixed_;
+  double tolerance_;
+  std::vector<std::vector<double>> history_;
+  int phase_ = -1;
+  double now_ = 0.0, start_ = 0.0, next_switch_ = 0.0;
+  bool start_known_ = false;  ///< the current phase's start was seen (not the first one of the run)
+};
+
+/// The green start a vehicle plans with from an advice's timing while red:
+/// likely + (1 - c) (max - likely) [s] (simulation time); the same rule as robustTiming.
+double plannedGreenStart(double min_end, double likely_end, double max_end, double confidence);
+
+}  // namespace infra
+}  // namespace coopdrive
