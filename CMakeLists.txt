@@ -170,9 +170,11 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_install_python(PROGRAMS test/integration/test_scenarios.py test/integration/test_robustness.py
                         test/integration/test_infrastructure.py test/integration/test_replay.py
+                        test/integration/test_sumo_tools.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/robustness.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/infrastructure.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/replay.test DEPENDENCIES ${COOPDRIVE_NODES})
+  add_rostest(test/integration/sumo_tools.test)
 endif()

@@ -11,6 +11,7 @@
   <arg name="urdf" default="$(find coopdrive)/urdf/vehicle.urdf" doc="the vehicle: one source of its geometry"/>
   <arg name="advice" default="true" doc="false: the RSU sends nothing (runs without AGLOSA / LAM)"/>
   <arg name="rsu" default="true" doc="false: no RSU emulator at all (replay_glosa.launch feeds recorded V2X instead)"/>
+  <arg name="v2x_port_offset" default="0" doc="added to every UDP port of config/v2x.yaml's av_ports: two runs at once on one machine need different offsets"/>
   <arg name="lockstep_timeout" default="" doc="override config/sumo_bridge.yaml's lockstep_timeout [s]"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -29,12 +30,14 @@
     <rosparam command="load" file="$(arg config_dir)/v2x.yaml"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="enabled" value="$(arg advice)"/>
+    <param name="v2x_port_offset" value="$(arg v2x_port_offset)" type="int"/>
   </node>
 
   <group ns="$(arg av)">
     <node pkg="coopdrive" type="v2x_interface" name="v2x_interface" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/v2x.yaml"/>
       <param name="av_id" value="$(arg av)"/>
+      <param name="v2x_port_offset" value="$(arg v2x_port_offset)" type="int"/>
     </node>
     <node pkg="coopdrive" type="vehicle_sim" name="vehicle_sim" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>

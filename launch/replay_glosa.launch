@@ -11,6 +11,7 @@
   <arg name="time_offset" default="0.0" doc="[s] added to the recorded reception times"/>
   <arg name="output_dir" default="$(env HOME)/.ros/coopdrive_out/replay_glosa" doc="the run's kpi.json, logs"/>
   <arg name="config_dir" default="$(find coopdrive)/config"/>
+  <arg name="v2x_port_offset" default="0" doc="added to config/v2x.yaml's UDP ports (see drive.launch)"/>
   <arg name="gui" default="false"/>
 
   <include file="$(find coopdrive)/launch/drive.launch">
@@ -18,6 +19,7 @@
     <arg name="av" value="$(arg av)"/>
     <arg name="output_dir" value="$(arg output_dir)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
+    <arg name="v2x_port_offset" value="$(arg v2x_port_offset)"/>
     <arg name="gui" value="$(arg gui)"/>
     <arg name="rsu" value="false"/>
   </include>

@@ -32,9 +32,10 @@ class RsuEmulatorRos {
     enabled_ = requireParam<bool>(pnh, "enabled");
     std::map<std::string, int> ports;
     if (!pnh.getParam("av_ports", ports)) throw std::invalid_argument("missing parameter '" + pnh.resolveName("av_ports") + "'");
+    const int offset = requireParam<int>(pnh, "v2x_port_offset");
     for (const auto& av : sc.avs) {
       if (!ports.count(av.id)) throw std::invalid_argument("av_ports has no port for '" + av.id + "'");
-      ports_.push_back(ports.at(av.id));
+      ports_.push_back(ports.at(av.id) + offset);
     }
     if (!sc.infrastructure || sc.infrastructure.IsNull() || !enabled_) {
       ROS_INFO("rsu_emulator: %s", !enabled_ ? "disabled (advice off)" : "the scenario has no infrastructure");

@@ -19,7 +19,8 @@ namespace nodes {
 class V2xInterfaceRos {
  public:
   V2xInterfaceRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : socket_(requireParam<int>(pnh, "av_ports/" + requireParam<std::string>(pnh, "av_id"))) {
+      : socket_(requireParam<int>(pnh, "av_ports/" + requireParam<std::string>(pnh, "av_id")) +
+                requireParam<int>(pnh, "v2x_port_offset")) {
     raw_pub_ = nh.advertise<coopdrive::V2xDatagram>("v2x/raw", 100);
     glosa_pub_ = nh.advertise<coopdrive::GlosaAdvice>("v2x/glosa", 100);
     lam_pub_ = nh.advertise<coopdrive::LaneAdvice>("v2x/lam", 100);
