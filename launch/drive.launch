@@ -12,6 +12,7 @@
   <arg name="advice" default="true" doc="false: the RSU sends nothing (runs without AGLOSA / LAM)"/>
   <arg name="rsu" default="true" doc="false: no RSU emulator at all (replay_glosa.launch feeds recorded V2X instead)"/>
   <arg name="v2x_port_offset" default="0" doc="added to every UDP port of config/v2x.yaml's av_ports: two runs at once on one machine need different offsets"/>
+  <arg name="seed" default="-1" doc="SUMO's random seed; -1 = scenario.yaml's"/>
   <arg name="lockstep_timeout" default="" doc="override config/sumo_bridge.yaml's lockstep_timeout [s]"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -22,6 +23,7 @@
     <rosparam command="load" file="$(arg config_dir)/sumo_bridge.yaml"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="gui" value="$(arg gui)"/>
+    <param name="seed" value="$(arg seed)" type="int"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param if="$(eval arg('lockstep_timeout') != '')" name="lockstep_timeout" value="$(arg lockstep_timeout)" type="double"/>
   </node>

@@ -39,6 +39,9 @@ class SumoBridgeRos {
     scenario_ = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
     out_dir_ = requireParam<std::string>(pnh, "output_dir");
     gui_ = requireParam<bool>(pnh, "gui");
+    // The traffic seed: the scenario's unless the launch overrides it (seed:=N, for seed sweeps).
+    const int seed = requireParam<int>(pnh, "seed");
+    if (seed >= 0) scenario_.seed = seed;
     sensor_range_ = requireParam<double>(pnh, "sensor_range");
     timeout_ = requireParam<double>(pnh, "lockstep_timeout");
     republish_ = requireParam<double>(pnh, "republish_period");
@@ -318,15 +321,16 @@ class SumoBridgeRos {
     kpi_->sample(id, k);
     // A red light is passed when the front crosses a stop line on red.
     const double front = s_ego + geometry_.front_offset;
-    for (const map::StopLine& sl : a.route.stop_lines) {
-      if (a.has_front && a.last_front < sl.s && front >= sl.s) {
+    if (a.has_front) {
+      std::vector<sumo::StopLineState> lines;
+      for (const map::StopLine& sl : a.route.stop_lines) {
         const auto st = last_signals_.find(sl.tl);
-        if (st != last_signals_.end() && sl.link_index >= 0 && sl.link_index < static_cast<int>(st->second.size()) &&
-            (st->second[sl.link_index] == 'r' || st->second[sl.link_index] == 'R')) {
-          kpi_->redLightViolation(id);
-          ROS_ERROR("sumo_bridge: %s passed the red light %s at t=%.1f", id.c_str(), sl.tl.c_str(), k.t);
-        }
+        const bool known = st != last_signals_.end() && sl.link_index >= 0 &&
+                           sl.link_index < static_cast<int>(st->second.size());
+        lines.push_back({sl.s, sl.tl, known ? st->second[sl.link_index] : '?'});
       }
+      if (kpi_->frontMoved(id, k.t, a.last_front, front, lines) > 0)
+        ROS_ERROR("sumo_bridge: %s passed a red light at t=%.1f", id.c_str(), k.t);
     }
     a.last_front = front;
     a.has_front = true;

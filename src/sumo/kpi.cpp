@@ -76,7 +76,18 @@ void KpiRecorder::collision(const std::string& id, double t, const std::string& 
   a.collision_log.push_back(num(t) + " s with " + other);
 }
 
-void KpiRecorder::redLightViolation(const std::string& id) { av(id).red_light++; }
+int KpiRecorder::frontMoved(const std::string& id, double t, double front_before, double front_now,
+                            const std::vector<StopLineState>& lines) {
+  Av& a = av(id);
+  int n = 0;
+  for (const StopLineState& l : lines)
+    if (front_before < l.s && front_now >= l.s && (l.state == 'r' || l.state == 'R' || l.state == 'u')) {
+      a.red_light++;
+      a.red_light_log.push_back(num(t) + " s at " + l.tl);
+      ++n;
+    }
+  return n;
+}
 
 void KpiRecorder::laneChange(const std::string& id, const LaneChangeKpi& k) {
   Av& a = av(id);
@@ -118,6 +129,8 @@ std::string KpiRecorder::avJson(const Av& a) const {
   }
   o << ", \"collision_log\": [";
   for (std::size_t i = 0; i < a.collision_log.size(); ++i) o << (i ? ", " : "") << '"' << a.collision_log[i] << '"';
+  o << "], \"red_light_log\": [";
+  for (std::size_t i = 0; i < a.red_light_log.size(); ++i) o << (i ? ", " : "") << '"' << a.red_light_log[i] << '"';
   o << "]}";
   return o.str();
 }
@@ -143,6 +156,7 @@ std::string KpiRecorder::json() const {
     w.travel_time = std::max(w.travel_time, a.travel_time >= 0.0 ? a.travel_time : a.last_t - std::max(0.0, a.first_t));
     w.solve_ms.insert(w.solve_ms.end(), a.solve_ms.begin(), a.solve_ms.end());
     w.collision_log.insert(w.collision_log.end(), a.collision_log.begin(), a.collision_log.end());
+    for (const std::string& r : a.red_light_log) w.red_light_log.push_back(id + ": " + r);
     // rms: the worst AV's
     if (a.dev_samples && (w.dev_samples == 0 || a.sum_dev2 / a.dev_samples > w.sum_dev2 / w.dev_samples)) {
       w.sum_dev2 = a.sum_dev2;

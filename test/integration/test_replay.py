@@ -64,7 +64,11 @@ class Replay(unittest.TestCase):
     def test_replay_follows_the_zone_speed_and_crosses_without_stopping(self):
         kpi, log, out = self.replay
         self.assertTrue(kpi and kpi['ok'], out[-3000:])
-        self.assertIn('v2x_replay: 855 datagrams', out)
+        import rosbag  # the Debian ROS Python (/usr/bin/python3)
+        with rosbag.Bag(BAG) as b:
+            recorded = b.get_message_count(topic_filters=['/av1/v2x/raw'])
+        self.assertGreater(recorded, 500)
+        self.assertIn('v2x_replay: %d datagrams' % recorded, out)  # every recorded datagram fed
         self.assertEqual(kpi['collisions'], 0)
         self.assertEqual(kpi['red_light_violations'], 0)
         self.assertEqual(kpi['stops'], 0)

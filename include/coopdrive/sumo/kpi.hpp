@@ -35,6 +35,13 @@ struct LaneChangeKpi {
   std::string state_before;                ///< the previous cycle's state (bookkeeping)
 };
 
+/// A signalised stop line on an AV's route with its link's state this step.
+struct StopLineState {
+  double s = 0.0;     ///< [m] on the route
+  std::string tl;     ///< traffic light id
+  char state = '?';   ///< the link's SUMO state character ('?' = unknown)
+};
+
 /// Accumulates the KPIs of DESIGN section 3 and writes kpi.json.
 class KpiRecorder {
  public:
@@ -43,7 +50,12 @@ class KpiRecorder {
   void sample(const std::string& av, const KpiSample& s);
   void solve(const std::string& av, double solve_time_ms, bool deadline_missed);
   void collision(const std::string& av, double t, const std::string& other);
-  void redLightViolation(const std::string& av);
+  /// The AV's front bumper moved from `front_before` to `front_now` [m on
+  /// its route] in the step ending at `t`: each stop line it crossed whose
+  /// link showed red ('r', 'R', or red-amber 'u') is a red-light violation.
+  /// @return the violations found in this step.
+  int frontMoved(const std::string& av, double t, double front_before, double front_now,
+                 const std::vector<StopLineState>& lines);
   void arrived(const std::string& av, double t);
   void laneChange(const std::string& av, const LaneChangeKpi& k);
   void fail(const std::string& why) { ok_ = false; error_ = why; }
@@ -63,7 +75,7 @@ class KpiRecorder {
     double last_accel = 0.0, first_t = -1.0;
     bool moving = false, has_last = false;
     std::vector<double> solve_ms;
-    std::vector<std::string> collision_log;
+    std::vector<std::string> collision_log, red_light_log;
   };
   std::string avJson(const Av& a) const;
   Av& av(const std::string& id);

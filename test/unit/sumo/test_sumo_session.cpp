@@ -150,3 +150,22 @@ TEST(SumoSession, SurroundingsComeFromOneContextSubscription) {
   }
   EXPECT_TRUE(std::any_of(sub.begin(), sub.end(), [](const auto& v) { return v.id == "slow_ahead"; }));
 }
+
+TEST(KpiRecorder, TheRedLightDetectorFiresOnACrossingAtRedOnly) {
+  sumo::KpiRecorder k("unit");
+  k.addVehicle("a");
+  const auto lines = [](char state) { return std::vector<sumo::StopLineState>{{100.0, "J1", state}, {400.0, "J2", 'G'}}; };
+  // Standing / creeping before the line at red: nothing.
+  EXPECT_EQ(k.frontMoved("a", 1.0, 98.0, 99.9, lines('r')), 0);
+  // Over it at green and at amber: nothing.
+  EXPECT_EQ(k.frontMoved("a", 2.0, 99.9, 100.4, lines('G')), 0);
+  EXPECT_EQ(k.frontMoved("a", 2.0, 99.9, 100.4, lines('y')), 0);
+  EXPECT_NE(k.json().find("\"red_light_violations\": 0"), std::string::npos);
+  // The synthetic crossing at red (the front from 99.9 to 100.2 m, the line at 100 m): one, logged with its time.
+  EXPECT_EQ(k.frontMoved("a", 3.5, 99.9, 100.2, lines('r')), 1);
+  EXPECT_EQ(k.frontMoved("a", 3.6, 100.2, 101.0, lines('r')), 0);  // already over: not counted twice
+  EXPECT_EQ(k.frontMoved("a", 9.0, 399.0, 401.0, {{400.0, "J2", 'u'}}), 1);  // red-amber is red
+  const std::string j = k.json();
+  EXPECT_NE(j.find("\"red_light_violations\": 2"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"red_light_log\": [\"3.5 s at J1\", \"9 s at J2\"]"), std::string::npos) << j;
+}
