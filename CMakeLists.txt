@@ -54,7 +54,7 @@ target_compile_options(coopdrive_model PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_path(PUGIXML_INCLUDE_DIR pugixml.hpp REQUIRED)
 find_library(PUGIXML_LIBRARY pugixml REQUIRED)
-add_library(coopdrive_map src/map/hd_map.cpp src/map/scenario.cpp)
+add_library(coopdrive_map src/map/hd_map.cpp src/map/scenario.cpp src/map/path_lanes.cpp)
 target_include_directories(coopdrive_map PUBLIC include)
 target_include_directories(coopdrive_map SYSTEM PRIVATE ${PUGIXML_INCLUDE_DIR})
 target_link_libraries(coopdrive_map PUBLIC coopdrive_common ${PUGIXML_LIBRARY})
@@ -149,7 +149,7 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
-  foreach(t infra/test_aglosa infra/test_spat v2x/test_codec tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map common/test_spline model/test_single_track planning/test_rk4
+  foreach(t infra/test_aglosa infra/test_spat v2x/test_codec tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params)
     get_filename_component(name ${t} NAME)
@@ -170,11 +170,12 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_install_python(PROGRAMS test/integration/test_scenarios.py test/integration/test_robustness.py
                         test/integration/test_infrastructure.py test/integration/test_replay.py
-                        test/integration/test_sumo_tools.py
+                        test/integration/test_sumo_tools.py test/integration/test_actuated.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/robustness.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/infrastructure.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/replay.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/sumo_tools.test)
+  add_rostest(test/integration/actuated.test DEPENDENCIES ${COOPDRIVE_NODES})
 endif()

@@ -34,3 +34,7 @@ lane_change:
   duration: 4.0              # [s] lateral transition (3.2 m: peak a_lat 5.77 d / T^2 = 1.15 m/s^2)
   min_transition_speed: 5.0  # [m/s] transition length = max(v, this) * duration
   done_offset: 0.3           # [m] done when this close to the target lane's centre
+
+# The AV's path as a sequence of SUMO lanes (map::PathLanes).
+path:
+  max_join_length: 150.0     # [m] a lane whose successors reach the path within this is a joining lane

@@ -233,13 +233,14 @@ def count_violations(net, fcd, tls, vehicles=None):
     """Red-light violations of `vehicles` (ids; None = all) in an fcd-output.
     `net` is a .net.xml path or a NetLinks from load_links. Returns
     {"violations": [{"vehicle", "time", "tl", "link_index", "state", "from_lane"}],
-     "count_per_vehicle": {id: n}, "total": n, "warnings": [text]}.
+     "count_per_vehicle": {id: n}, "total": n, "warnings": [text],
+     "crossings": [every judged stop-line crossing: {"vehicle", "time", "tl", "link_index", "state"}]}.
     @raises InputError for missing/unreadable files, an fcd without lane/pos, or
             lanes the network does not have (the wrong net file)."""
     nl = net if isinstance(net, NetLinks) else load_links(net)
     states = load_tls(tls)
     wanted = set(vehicles) if vehicles is not None else None
-    violations, warnings = [], []
+    violations, warnings, crossings = [], [], []
     seen = set()
     last = {}     # vehicle -> (timestep index, time, lane, pos, speed, angle) of its last on-lane sample
     crossed = {}  # vehicle -> edge of the stop line last crossed, until it is on another normal edge
@@ -304,6 +305,7 @@ def count_violations(net, fcd, tls, vehicles=None):
                                 % (where, state, link.tl, link.link_index))
                 continue
             c = state[link.link_index]
+            crossings.append({'vehicle': vid, 'time': t, 'tl': link.tl, 'link_index': link.link_index, 'state': c})
             if c in RED:
                 violations.append({'vehicle': vid, 'time': t, 'tl': link.tl, 'link_index': link.link_index,
                                    'state': c, 'from_lane': plane})
@@ -312,7 +314,8 @@ def count_violations(net, fcd, tls, vehicles=None):
         counts[x['vehicle']] += 1
     for vid in sorted((wanted or set()) - seen):
         warnings.append('%s: not in %s' % (vid, fcd))
-    return {'violations': violations, 'count_per_vehicle': counts, 'total': len(violations), 'warnings': warnings}
+    return {'violations': violations, 'count_per_vehicle': counts, 'total': len(violations), 'warnings': warnings,
+            'crossings': crossings}
 
 
 def main(argv=None):

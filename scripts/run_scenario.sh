@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # make run SCENARIO=<folder>: runs a scenario headless to its end with the ROS
 # stack and writes out/<scenario name>/: kpi.json, fcd.xml, tls_states.xml,
-# <av>_log.csv and plots. Exit code 0 only if the run is ok.
+# <av>_log.csv and plots (and, for a scenario.yaml with baseline: true, kpi.json's
+# "baseline": SUMO's own driver on the same route, scripts/sumo_baseline.py).
+# Exit code 0 only if the run is ok.
 #   scripts/run_scenario.sh <scenario folder> [extra roslaunch args, e.g. gui:=true]
 set -uo pipefail
 if [ $# -lt 1 ] || [ "$1" = "--help" ] || [ "$1" = "-h" ]; then
-  sed -n '2,6p' "$0"; exit 2
+  sed -n '2,8p' "$0"; exit 2
 fi
 source "$(dirname "$0")/ros_run.sh"
 folder=$(realpath -m "$1"); shift
@@ -16,6 +18,11 @@ out="${OUT_DIR:-$here/out}/$name"
 launch_into "$out" coopdrive drive.launch scenario:="$folder" "$@"
 rc=$?
 if [ ! -f "$out/kpi.json" ]; then echo "run_scenario: no kpi.json (see $out/roslaunch.log)" >&2; exit 1; fi
+# SUMO's own driver on the same route, depart and seed (scenario.yaml baseline: true): kpi.json's "baseline".
+if /usr/bin/python3 -c "import sys,yaml; sys.exit(0 if yaml.safe_load(open(sys.argv[1])).get('baseline') else 1)" "$folder/scenario.yaml"; then
+  seed=$(printf '%s\n' "$@" | sed -n 's/^seed:=//p' | tail -1)
+  /usr/bin/python3 "$here/scripts/sumo_baseline.py" "$folder" --out "$out" ${seed:+--seed "$seed"} --merge-into "$out/kpi.json" || rc=1
+fi
 /usr/bin/python3 "$here/scripts/plot_run.py" "$out" || rc=1
 kpi_ok "$out" || rc=1
 exit $rc

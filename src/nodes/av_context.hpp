@@ -10,6 +10,7 @@
 #include <ros/ros.h>
 
 #include "coopdrive/map/hd_map.hpp"
+#include "coopdrive/map/path_lanes.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "ros_params.hpp"
 
@@ -29,6 +30,12 @@ class RouteVariants {
     if (it == cache_.end()) it = cache_.emplace(lane_id, map_->laneRoute(edges_, lane_id, resolution_, smoothing_)).first;
     return it->second;
   }
+  /// The lanes of that variant's path and those that join it (map::PathLanes).
+  const map::PathLanes& pathLanes(const std::string& lane_id, double max_join_length) {
+    auto it = paths_.find(lane_id);
+    if (it == paths_.end()) it = paths_.emplace(lane_id, map::PathLanes(*map_, lane(lane_id), max_join_length)).first;
+    return it->second;
+  }
   const map::HdMap& hdMap() const { return *map_; }
   double resolution() const { return resolution_; }
 
@@ -38,6 +45,7 @@ class RouteVariants {
   double resolution_;
   int smoothing_;
   std::map<std::string, map::Route> cache_;
+  std::map<std::string, map::PathLanes> paths_;
 };
 
 struct AvContext {

@@ -14,6 +14,7 @@
 #include "coopdrive/SignalState.h"
 #include "coopdrive/OcpRequest.h"
 #include "coopdrive/VehicleState.h"
+#include "coopdrive/common/yaml.hpp"
 #include "coopdrive/infra/spat.hpp"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
@@ -40,7 +41,13 @@ class TacticalDecisionRos {
     const model::VehicleGeometry g = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
     ego_length_ = g.length;
     front_offset_ = g.front_offset;
-    advice_timeout_ = tactical::loadSpeedParams(requireParam<std::string>(pnh, "tactical_config")).advice_timeout;
+    const tactical::SpeedParams sp = tactical::loadSpeedParams(requireParam<std::string>(pnh, "tactical_config"));
+    advice_timeout_ = sp.advice_timeout;
+    lane_half_width_ = sp.lane_half_width;
+    {
+      const std::string f = requireParam<std::string>(pnh, "tactical_config");
+      max_join_length_ = common::requireValue<double>(common::requireNode(common::loadYamlFile(f), "path", f), "max_join_length", f + ":path");
+    }
     glosa_sub_ = nh.subscribe<coopdrive::GlosaAdvice>("v2x/glosa", 100, [this](const coopdrive::GlosaAdvice::ConstPtr& m) {
       advice_[m->ingress_lane] = m;
     });
@@ -159,12 +166,24 @@ class TacticalDecisionRos {
     const Projected ego = on_target ? et : eo;
     const bool between = lc.state == tactical::LaneChangeState::kChanging || lc.state == tactical::LaneChangeState::kAborting;
 
-    // Objects along the followed route; between two lanes both lanes count as ours.
+    // Objects along the followed route; between two lanes both lanes count as
+    // ours. A vehicle on a lane that joins the path ahead (a merging lane, an
+    // internal junction lane ending on it: map::PathLanes) is in the path at
+    // the join, less its straight distance to it (never farther than it is).
+    const map::PathLanes& path = variants_->pathLanes(on_target ? lc_target_ : origin_lane_, max_join_length_);
     std::vector<tactical::RouteObject> ro;
     for (const Seen& v : seen) {
       const Projected& p = on_target ? v.on_target : v.on_origin;
       const Projected& other = on_target ? v.on_origin : v.on_target;
       const double d = between && std::abs(other.d) <= lc_params_.lane_half_width ? 0.0 : p.d;
+      if (!between && std::abs(d) > lane_half_width_ && !path.onPath(v.o->lane_id)) {
+        if (const auto s_join = path.sInPath(v.o->lane_id, v.o->x, v.o->y)) {
+          if (*s_join > ego.s) {
+            ro.push_back({v.o->id, *s_join, 0.0, v.o->speed, v.o->length});
+            continue;
+          }
+        }
+      }
       ro.push_back({v.o->id, p.s, d, v.o->speed, v.o->length});
     }
     // The next signalised stop line on the route: the light as seen, the advice as received.
@@ -247,7 +266,7 @@ class TacticalDecisionRos {
   coopdrive::LaneAdvice::ConstPtr lam_active_;
   double lam_stop_s_ = 0.0;
   std::set<std::string> handled_;
-  double ego_length_ = 0.0, front_offset_ = 0.0, advice_timeout_ = 0.0;
+  double ego_length_ = 0.0, front_offset_ = 0.0, advice_timeout_ = 0.0, max_join_length_ = 0.0, lane_half_width_ = 0.0;
   std::map<std::string, coopdrive::GlosaAdvice::ConstPtr> advice_;
   std::map<std::string, coopdrive::SignalState::ConstPtr> signals_;
   ros::Publisher pub_;

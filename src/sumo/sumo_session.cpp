@@ -87,7 +87,10 @@ void SumoSession::moveEgo(const std::string& id, double x, double y, double yaw,
   // SUMO places a vehicle by its front bumper.
   const double fx = x + it->front_offset * std::cos(yaw), fy = y + it->front_offset * std::sin(yaw);
   traci("moveEgo", [&] {
-    libtraci::Vehicle::moveToXY(id, "", -1, fx, fy, sumoAngle(yaw), 2);
+    // keepRoute 1: SUMO maps the pose onto the nearest lane of the AV's own route (internal
+    // junction lanes included), so its collision and SSM checks always see it on a lane;
+    // free placement (2) lost the lane inside junctions for seconds.
+    libtraci::Vehicle::moveToXY(id, "", -1, fx, fy, sumoAngle(yaw), 1);
     libtraci::Vehicle::setSpeed(id, std::max(0.0, speed));
     return 0;
   });

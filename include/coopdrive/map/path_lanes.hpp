@@ -1,0 +1,55 @@
+#pragma once
+
+// STL
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+
+// Eigen
+#include <Eigen/Core>
+
+#include "coopdrive/map/hd_map.hpp"
+
+namespace coopdrive {
+namespace map {
+
+/// Where a lane's traffic enters a route's path.
+struct PathJoin {
+  double s = 0.0;          ///< [m] arc length on the route where it joins (the joined lane's start)
+  Eigen::Vector2d point;   ///< that point, map frame [m]
+  std::string lane;        ///< the route lane it joins
+};
+
+/// The path a route drives as a sequence of SUMO lanes (internal junction
+/// lanes included), and the lanes whose traffic flows into it: an object on
+/// such a lane is in the AV's path once it is ahead of the AV, wherever its
+/// lane comes from (a merging lane, a lane it changed to that merges later,
+/// an internal lane of a junction that ends on the path).
+///
+/// Joining lanes are looked for among (a) internal lanes, whose vehicles are
+/// inside a junction already, and (b) the other lanes of the route's own
+/// edges (same-direction neighbours); a cross street's vehicles waiting at
+/// their own stop line are not in the path until they enter the junction.
+class PathLanes {
+ public:
+  /// @param max_join_length how far along a lane's successors (beyond the
+  ///        lane itself) a join is looked for [m] (> 0)
+  PathLanes(const HdMap& map, const Route& route, double max_join_length);
+  /// The lane is one of the route's lanes (the sequence the AV drives).
+  bool onPath(const std::string& lane) const { return path_.count(lane) > 0; }
+  /// Where the lane's traffic joins the path, if it does (never for a lane on it).
+  std::optional<PathJoin> join(const std::string& lane) const;
+  /// Where a vehicle at (x, y) on `lane` stands in the path: the join's s
+  /// less its straight distance to the join (a lower bound of the distance it
+  /// drives there: it is never taken as farther away than it is); nothing if
+  /// its lane does not join the path.
+  std::optional<double> sInPath(const std::string& lane, double x, double y) const;
+
+ private:
+  std::map<std::string, double> path_;  ///< route lane -> s_begin
+  std::map<std::string, PathJoin> joins_;
+};
+
+}  // namespace map
+}  // namespace coopdrive

@@ -1,0 +1,67 @@
+#include "coopdrive/map/path_lanes.hpp"
+
+// STL
+#include <deque>
+#include <stdexcept>
+#include <vector>
+
+namespace coopdrive {
+namespace map {
+
+PathLanes::PathLanes(const HdMap& m, const Route& r, double max_join_length) {
+  if (!(max_join_length > 0.0)) throw std::invalid_argument("[PathLanes] max_join_length must be > 0");
+  for (const RouteLane& l : r.lanes) path_.emplace(l.lane, l.s_begin);
+  // Successors of every lane: through a connection's internal lane, or directly.
+  std::map<std::string, std::vector<std::string>> next;
+  for (const Connection& c : m.connections()) {
+    if (!m.hasEdge(c.from_edge) || !m.hasEdge(c.to_edge)) continue;
+    const Edge& fe = m.edge(c.from_edge);
+    const Edge& te = m.edge(c.to_edge);
+    if (c.from_lane < 0 || c.from_lane >= static_cast<int>(fe.lanes.size()) || c.to_lane < 0 ||
+        c.to_lane >= static_cast<int>(te.lanes.size()))
+      continue;
+    const std::string& from = fe.lanes[static_cast<std::size_t>(c.from_lane)];
+    next[from].push_back(!c.via.empty() && m.hasLane(c.via) ? c.via : te.lanes[static_cast<std::size_t>(c.to_lane)]);
+  }
+  std::set<std::string> route_edges(r.edges.begin(), r.edges.end());
+  auto candidate = [&](const Lane& l) { return l.internal || route_edges.count(l.edge) > 0; };
+  for (const auto& [id, lane] : m.lanes()) {
+    if (onPath(id) || !candidate(lane)) continue;
+    // Breadth first along the successors, at most max_join_length of lane.
+    std::deque<std::pair<std::string, double>> open{{id, 0.0}};
+    std::set<std::string> seen{id};
+    std::optional<PathJoin> best;
+    while (!open.empty()) {
+      const auto [cur, dist] = open.front();
+      open.pop_front();
+      const auto it = next.find(cur);
+      if (it == next.end()) continue;
+      const double along = cur == id ? 0.0 : dist + m.lane(cur).length;  // the vehicle may be anywhere on its own lane
+      for (const std::string& n : it->second) {
+        if (!seen.insert(n).second) continue;
+        const auto p = path_.find(n);
+        if (p != path_.end()) {
+          if (!best || p->second < best->s) best = PathJoin{p->second, r.path->centreLine().position(p->second), n};
+          continue;
+        }
+        if (along < max_join_length) open.emplace_back(n, along);
+      }
+    }
+    if (best) joins_.emplace(id, *best);
+  }
+}
+
+std::optional<PathJoin> PathLanes::join(const std::string& lane) const {
+  const auto it = joins_.find(lane);
+  if (it == joins_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<double> PathLanes::sInPath(const std::string& lane, double x, double y) const {
+  const auto j = join(lane);
+  if (!j) return std::nullopt;
+  return j->s - (j->point - Eigen::Vector2d(x, y)).norm();
+}
+
+}  // namespace map
+}  // namespace coopdrive
