@@ -121,8 +121,8 @@ SignalTiming SignalPredictor::robustTiming(int link) const {
       throw std::invalid_argument("[SignalPredictor::robustTiming] link index " + std::to_string(link) + " beyond the state");
     const bool green = kindOf(p.state[static_cast<std::size_t>(link)]) == Kind::kGreen;
     auto robust = [&](const Estimate& e) {
-      return green ? e.likely_rem - (1.0 - e.confidence) * (e.likely_rem - e.min_rem)
-                   : e.likely_rem + (1.0 - e.confidence) * (e.max_rem - e.likely_rem);
+      return green ? e.likely_rem + (1.0 - e.confidence) * (e.max_rem - e.likely_rem)
+                   : e.likely_rem - (1.0 - e.confidence) * (e.likely_rem - e.min_rem);
     };
     // The current phase: its rest sets the next switch; a whole one is used
     // when the cycle comes round to it again.
@@ -135,7 +135,7 @@ SignalTiming SignalPredictor::robustTiming(int link) const {
 double plannedGreenStart(double min_end, double likely_end, double max_end, double confidence) {
   const double c = std::clamp(confidence, 0.0, 1.0);
   const double lk = std::clamp(likely_end, min_end, std::max(min_end, max_end));
-  return lk + (1.0 - c) * (std::max(max_end, lk) - lk);
+  return lk - (1.0 - c) * (lk - min_end);
 }
 
 }  // namespace infra

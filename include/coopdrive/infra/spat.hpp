@@ -50,10 +50,15 @@ class SignalPredictor {
   /// of phases that keep it ends. @throws std::invalid_argument before observe() or for a bad link.
   LinkTiming linkTiming(int link) const;
   /// The program as AGLOSA should plan with it for `link` (SignalTiming for
-  /// greenWindows / aglosaZones): every phase that is green for the link is
-  /// taken short, every other phase long, by the spread its confidence leaves:
-  ///   not green: d = likely + (1 - c) (max - likely);  green: d = likely - (1 - c) (likely - min)
-  /// so a green is expected late and expected to end early.
+  /// greenWindows / aglosaZones): each phase at its likely duration, moved by
+  /// the spread its confidence c leaves toward the end that lets the car on
+  /// sooner:
+  ///   green for the link: d = likely + (1 - c) (max - likely)  (an actuated green is extended for approaching cars)
+  ///   otherwise:          d = likely - (1 - c) (likely - min)  (a red may end at its minimum)
+  /// Every error of this plan makes the car arrive too early, never too
+  /// late; arriving early at a red it stops like a car without advice (the
+  /// safety invariant of tactical::SpeedDecider), so advice on an uncertain
+  /// signal is never slower than none (docs/aglosa.md).
   SignalTiming robustTiming(int link) const;
   /// Observed durations of phase `i` so far [s].
   const std::vector<double>& history(int i) const;
@@ -74,7 +79,7 @@ class SignalPredictor {
 };
 
 /// The green start a vehicle plans with from an advice's timing while red:
-/// likely + (1 - c) (max - likely) [s] (simulation time); the same rule as robustTiming.
+/// likely - (1 - c) (likely - min) [s] (simulation time); the same rule as robustTiming.
 double plannedGreenStart(double min_end, double likely_end, double max_end, double confidence);
 
 }  // namespace infra

@@ -90,26 +90,37 @@ TEST(SignalPredictor, LearnsThePhasesDurationsAndGainsConfidence) {
   EXPECT_LT(q.linkTiming(0).confidence, 0.3);
 }
 
-TEST(SignalPredictor, RobustTimingExpectsGreenLateAndShort) {
+TEST(SignalPredictor, RobustTimingLetsTheCarOnSoonerWithinTheSpread) {
   SignalPredictor p(actuated(), false, 2.0);
   p.observe(0.0, 2, 20.0);
-  p.observe(0.1, 2, 20.0);  // no history: confidence 0 -> the red for link 0 is taken at its longest
+  p.observe(0.1, 2, 20.0);  // no history: confidence 0 -> reds at their minimum, greens at their maximum
   const SignalTiming r = p.robustTiming(0);
-  // Phase 2 seen first: its start unknown, so from now on it lasts up to maxDur 40 s.
-  EXPECT_NEAR(r.next_switch, 0.1 + 40.0, 1e-9);
-  EXPECT_NEAR(r.phases[0].duration, 10.0, 1e-9);  // link 0's green at its shortest (minDur)
-  EXPECT_NEAR(r.phases[2].duration, 40.0, 1e-9);
+  // Phase 2 (red for link 0) seen first, its start unknown: at least minDur 8 s from now.
+  EXPECT_NEAR(r.next_switch, 0.1 + 8.0, 1e-9);
+  EXPECT_NEAR(r.phases[0].duration, 50.0, 1e-9);  // link 0's green up to maxDur
+  EXPECT_NEAR(r.phases[1].duration, 3.0, 1e-9);   // fixed amber
+  EXPECT_NEAR(r.phases[2].duration, 8.0, 1e-9);
   const auto g = nextGreen(r, 0, 200.0);
   ASSERT_TRUE(g);
-  EXPECT_NEAR(g->first, 0.1 + 40.0 + 3.0, 1e-9);  // after phase 3 (the other approach's amber)
-  EXPECT_NEAR(g->second, g->first + 10.0, 1e-9);
+  EXPECT_NEAR(g->first, 0.1 + 8.0 + 3.0, 1e-9);  // after phase 3 (the other approach's amber)
+  EXPECT_NEAR(g->second, g->first + 50.0, 1e-9);
+  // With a learnt, consistent history the plan is the likely duration.
+  SignalPredictor q(actuated(), false, 2.0);
+  std::vector<double> d;
+  for (int c = 0; c < 20; ++c) d.insert(d.end(), {35.0, 3.0, 14.0, 3.0});
+  const double t = runThrough(q, d);
+  q.observe(t, 0, t + 30.0);
+  const SignalTiming s = q.robustTiming(0);
+  // c = 20/22: 35 + (2/22) (50 - 35) and 14 - (2/22) (14 - 8)
+  EXPECT_NEAR(s.phases[0].duration, 35.0 + 2.0 / 22.0 * 15.0, 0.11);
+  EXPECT_NEAR(s.phases[2].duration, 14.0 - 2.0 / 22.0 * 6.0, 0.11);
 }
 
 TEST(SignalPredictor, PlannedGreenStartSpansTheWindowByConfidence) {
   EXPECT_DOUBLE_EQ(plannedGreenStart(10.0, 10.0, 10.0, 1.0), 10.0);
   EXPECT_DOUBLE_EQ(plannedGreenStart(10.0, 15.0, 35.0, 1.0), 15.0);
-  EXPECT_DOUBLE_EQ(plannedGreenStart(10.0, 15.0, 35.0, 0.0), 35.0);
-  EXPECT_DOUBLE_EQ(plannedGreenStart(10.0, 15.0, 35.0, 0.75), 20.0);
+  EXPECT_DOUBLE_EQ(plannedGreenStart(10.0, 15.0, 35.0, 0.0), 10.0);
+  EXPECT_DOUBLE_EQ(plannedGreenStart(10.0, 14.0, 35.0, 0.75), 13.0);
 }
 
 TEST(SignalPredictor, RejectsBadInput) {
