@@ -67,7 +67,10 @@ class SumoBridgeRos {
               me.last_traj = m->header.stamp.toSec();
               me.last_solve_ms = m->solve_time_ms;
               me.last_source = m->source;
-              kpi_->solve(id, m->solve_time_ms, m->deadline_missed || m->source != "optimal");
+              if (m->source == "hold")
+                kpi_->hold(id);  // standing at a stop point: no OCP solved, nothing missed
+              else
+                kpi_->solve(id, m->solve_time_ms, m->deadline_missed, m->source != "optimal");
             }
           });
       a.request_sub = nh.subscribe<coopdrive::OcpRequest>(
@@ -166,7 +169,11 @@ class SumoBridgeRos {
       for (const auto& [id, prog] : progs)
         f << "  <timedEvent type=\"SaveTLSStates\" source=\"" << id << "\" dest=\"tls_states.xml\"/>\n";
       f << "</additional>\n";
-      p.extra_args.insert(p.extra_args.end(), {"--additional-files", add});
+      // On SUMO's command line --additional-files replaces the .sumocfg's list:
+      // the scenario's own additional files (vTypes, detectors, programs) go first.
+      std::string adds;
+      for (const std::string& f : scenario_.additional_files) adds += f + ",";
+      p.extra_args.insert(p.extra_args.end(), {"--additional-files", adds + add});
     }
     session_ = std::make_unique<sumo::SumoSession>(p);
     for (auto& [id, a] : avs_) {

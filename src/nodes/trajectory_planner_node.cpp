@@ -156,13 +156,14 @@ class TrajectoryPlannerRos {
     }
     traj_pub_.publish(m);
     path_pub_.publish(toPath(xy, s.header.stamp));
-    if (res.source != planning::PlanSource::kOptimal)
+    const bool nominal = res.source == planning::PlanSource::kOptimal || res.source == planning::PlanSource::kHold;
+    if (!nominal)
       ROS_WARN_THROTTLE(1.0, "trajectory_planner: %s at t=%.2f (%s)", m.source.c_str(), t, m.solver_status.c_str());
     diagnostic_msgs::DiagnosticArray d;
     d.header.stamp = s.header.stamp;
     diagnostic_msgs::DiagnosticStatus st;
     st.name = ros::this_node::getName();
-    st.level = res.source == planning::PlanSource::kOptimal ? st.OK : st.WARN;
+    st.level = nominal ? st.OK : st.WARN;
     st.message = m.source + " / " + m.solver_status;
     diagnostic_msgs::KeyValue kv;
     kv.key = "solve_time_ms";

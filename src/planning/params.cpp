@@ -55,6 +55,8 @@ void MovingHorizonParams::validate() const {
   check(initial_acceleration > 0.0, c, "initial_acceleration", "must be > 0", initial_acceleration);
   check(stop_deceleration > 0.0, c, "stop_deceleration", "must be > 0", stop_deceleration);
   check(desired_speed_deceleration > 0.0, c, "desired_speed_deceleration", "must be > 0", desired_speed_deceleration);
+  check(hold_speed > 0.0, c, "hold_speed", "must be > 0", hold_speed);
+  check(hold_distance >= 0.0, c, "hold_distance", "must be >= 0", hold_distance);
   check(executed_portion > 0.0 && std::isfinite(executed_portion), c, "executed_portion", "must be > 0",
         executed_portion);
 }
@@ -137,6 +139,8 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.moving_horizon.executed_portion = requireValue<double>(n, "executed_portion", ctx);
     c.moving_horizon.stop_deceleration = requireValue<double>(n, "stop_deceleration", ctx);
     c.moving_horizon.desired_speed_deceleration = requireValue<double>(n, "desired_speed_deceleration", ctx);
+    c.moving_horizon.hold_speed = requireValue<double>(n, "hold_speed", ctx);
+    c.moving_horizon.hold_distance = requireValue<double>(n, "hold_distance", ctx);
   }
   return common::validatedFrom(path, c);
 }

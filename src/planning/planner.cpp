@@ -36,6 +36,7 @@ const char* toString(PlanSource source) {
     case PlanSource::kOptimal: return "optimal";
     case PlanSource::kShiftedPrevious: return "shifted_previous";
     case PlanSource::kBraking: return "braking";
+    case PlanSource::kHold: return "hold";
   }
   return "unknown";
 }
@@ -435,6 +436,20 @@ PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, doub
   const State& x0 = p.instance.initial_state;
   PlanResult result;
   result.warm_started = p.warm;
+
+  // Standing at the stop point, or told to stop: hold where it is. The next
+  // solve (v_des up again, or the stop point lifted) starts cold from the
+  // initial solution (3.1.1), which accelerates from standstill.
+  const MovingHorizonParams& mh = config_.moving_horizon;
+  const bool at_stop = std::isfinite(stop_s) && stop_s - x0[model::kS] <= mh.hold_distance;
+  if (x0[model::kV] <= mh.hold_speed && (desired_speed <= mh.hold_speed || at_stop)) {
+    result.source = PlanSource::kHold;
+    result.solve.status = "hold";
+    result.trajectory = brakingTrajectory(config_.vehicle, op, *path_, x0, t, mh.braking_deceleration);
+    has_previous_ = false;
+    last_input_ = result.trajectory.front().u;
+    return result;
+  }
 
   // 4. Solve, then choose: optimum, shifted previous, or braking.
   result.solve = solver_.solve(path_->centreLine(), p.instance, p.start, p.warm ? &p.duals : nullptr);

@@ -64,11 +64,14 @@ void KpiRecorder::sample(const std::string& id, const KpiSample& s) {
   a.has_last = true;
 }
 
-void KpiRecorder::solve(const std::string& id, double ms, bool missed) {
+void KpiRecorder::solve(const std::string& id, double ms, bool missed, bool fallback) {
   Av& a = av(id);
   a.solve_ms.push_back(ms);
-  a.deadline_misses += missed ? 1 : 0;
+  a.deadline_misses += missed || fallback ? 1 : 0;
+  a.fallbacks += fallback ? 1 : 0;
 }
+
+void KpiRecorder::hold(const std::string& id) { av(id).holds++; }
 
 void KpiRecorder::collision(const std::string& id, double t, const std::string& other) {
   Av& a = av(id);
@@ -115,6 +118,7 @@ std::string KpiRecorder::avJson(const Av& a) const {
     << num(percentile(a.solve_ms, 0.99)) << ", \"max\": "
     << num(a.solve_ms.empty() ? 0.0 : *std::max_element(a.solve_ms.begin(), a.solve_ms.end()))
     << ", \"count\": " << a.solve_ms.size() << "}, \"deadline_misses\": " << a.deadline_misses
+    << ", \"fallback_cycles\": " << a.fallbacks << ", \"hold_cycles\": " << a.holds
     << ", \"samples\": " << a.samples;
   if (a.has_lane_change) {
     const LaneChangeKpi& l = a.lane_change;
@@ -147,6 +151,8 @@ std::string KpiRecorder::json() const {
     w.red_light += a.red_light;
     w.stops += a.stops;
     w.deadline_misses += a.deadline_misses;
+    w.fallbacks += a.fallbacks;
+    w.holds += a.holds;
     w.min_ttc = std::min(w.min_ttc, a.min_ttc);
     w.min_headway = std::min(w.min_headway, a.min_headway);
     w.max_long = std::max(w.max_long, a.max_long);

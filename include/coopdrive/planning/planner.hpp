@@ -50,6 +50,8 @@ struct MovingHorizonParams {
   double initial_acceleration = 0.0;   ///< speed change of the initial solution [m/s^2] (> 0)
   double stop_deceleration = 0.0;      ///< v_des profile toward a stop point, sqrt(2 a d) [m/s^2] (> 0)
   double desired_speed_deceleration = 0.0; ///< a lower v_des is ramped to along the horizon [m/s^2] (> 0)
+  double hold_speed = 0.0;     ///< below it the car is held when v_des is below it too, or ... [m/s] (> 0)
+  double hold_distance = 0.0;  ///< ... when the stop point is at most this far ahead [m] (>= 0)
   double executed_portion = 0.0;       ///< xi of fig. 3: the part handed to the controller
                                        ///< before the next plan [s] (a multiple of dt, < tau)
 
@@ -80,7 +82,10 @@ struct TrajectoryPoint {
 using Trajectory = std::vector<TrajectoryPoint>;
 
 /// Where a plan came from (DESIGN section 4).
-enum class PlanSource { kOptimal, kShiftedPrevious, kBraking };
+/// kHold: standing at a stop point or told to stop, the car is held where it
+/// is without an OCP (not a fallback: at v = 0 against s <= stop_s the OCP has
+/// no interior, and Ipopt took 20-100 ms there and failed).
+enum class PlanSource { kOptimal, kShiftedPrevious, kBraking, kHold };
 const char* toString(PlanSource source);
 
 /// Outcome of one Ipopt solve.

@@ -48,7 +48,11 @@ class KpiRecorder {
   explicit KpiRecorder(std::string scenario) : scenario_(std::move(scenario)) {}
   void addVehicle(const std::string& av);
   void sample(const std::string& av, const KpiSample& s);
-  void solve(const std::string& av, double solve_time_ms, bool deadline_missed);
+  /// One planner cycle that solved the OCP: its wall time; a solve over the
+  /// budget or a fallback plan (shifted previous, braking) is a deadline miss.
+  void solve(const std::string& av, double solve_time_ms, bool deadline_missed, bool fallback = false);
+  /// One planner cycle that held the car at standstill (no OCP solved).
+  void hold(const std::string& av);
   void collision(const std::string& av, double t, const std::string& other);
   /// The AV's front bumper moved from `front_before` to `front_now` [m on
   /// its route] in the step ending at `t`: each stop line it crossed whose
@@ -68,6 +72,7 @@ class KpiRecorder {
  private:
   struct Av {
     int collisions = 0, red_light = 0, stops = 0, deadline_misses = 0, samples = 0, dev_samples = 0;
+    int fallbacks = 0, holds = 0;
     bool has_lane_change = false;
     LaneChangeKpi lane_change;
     double min_ttc = 1e9, min_headway = 1e9, max_long = 0.0, max_lat = 0.0, max_jerk = 0.0;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "coopdrive/planning/planner.hpp"
 #include "../test_support.hpp"
@@ -203,4 +204,42 @@ TEST(MovingHorizon, ALaneChangeFollowsTheTransitionPathOntoTheTargetLane) {
   EXPECT_THROW(planner.setReferencePath(nullptr), std::invalid_argument);
   EXPECT_THROW(common::lateralTransition(*target, 0.0, std::nan(""), 48.0, 2.0), std::invalid_argument);
   EXPECT_THROW(common::lateralTransition(*target, 0.0, 1.0, 0.0, 2.0), std::invalid_argument);
+}
+
+TEST(MovingHorizon, StandingAtAStopPointIsHeldWithoutFallbackAndStartsCleanly) {
+  // Issue #8: at a red light the OCP at v ~ 0 against s <= stop_s failed into
+  // shifted_previous / braking cycles and took 25-70 ms. Closed loop on the
+  // planner's own model: approach a stop point at 8 m/s, stand, then go.
+  const PlannerConfig cfg = test::behaviourConfig();
+  MovingHorizonPlanner planner(cfg, test::road("straight"));
+  State x{100.0, 0.0, 0.0, 8.0, 100.0};
+  const double stop_s = 130.0;
+  int holds = 0, fallbacks = 0;
+  double t = 0.0;
+  for (int k = 0; k < 150; ++k, t += cfg.ocp.step) {  // 15 s toward the stop point
+    const double vdes = std::min(8.0, std::sqrt(2.0 * 2.0 * std::max(0.0, stop_s - x[4])));
+    const PlanResult r = planner.plan(t, x, vdes, stop_s);
+    holds += r.source == PlanSource::kHold;
+    fallbacks += r.source == PlanSource::kShiftedPrevious || r.source == PlanSource::kBraking;
+    x = step(cfg, x, r.trajectory.front().u);
+    x[3] = std::max(0.0, x[3]);
+  }
+  EXPECT_EQ(fallbacks, 0);
+  EXPECT_GT(holds, 30);                 // it stood, held
+  EXPECT_LE(x[4], stop_s + 0.05);       // before the stop point
+  EXPECT_GT(x[4], stop_s - 1.0);        // and close to it
+  EXPECT_LT(x[3], cfg.moving_horizon.hold_speed);
+  // The hold keeps the car where it is.
+  const PlanResult h = planner.plan(t, x, 0.0, stop_s);
+  ASSERT_EQ(h.source, PlanSource::kHold);
+  EXPECT_NEAR(h.trajectory.back().x[4], x[4], 0.01);
+  EXPECT_NEAR(h.trajectory.back().x[3], 0.0, 1e-12);
+  // Green: v_des up, no stop point -> an optimal plan from standstill at once, cold from 3.1.1.
+  x[3] = 0.0;
+  for (int k = 0; k < 30; ++k, t += cfg.ocp.step) {
+    const PlanResult r = planner.plan(t, x, 13.89, std::numeric_limits<double>::infinity());
+    ASSERT_EQ(r.source, PlanSource::kOptimal) << "k = " << k << ": " << r.solve.status;
+    x = step(cfg, x, r.trajectory.front().u);
+  }
+  EXPECT_GT(x[3], 2.0);  // it drove off
 }

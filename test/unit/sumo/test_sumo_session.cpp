@@ -88,6 +88,13 @@ TEST(KpiRecorder, CountsStopsHeadwayAndWorstCase) {
   // Worst case: b's lateral acceleration, b's speed 1.11 m/s over the limit, b's deviation 0.3 m.
   EXPECT_NE(j.find("\"max_abs_lat_accel\": 2.2"), std::string::npos) << j;
   EXPECT_NE(j.find("\"deadline_misses\": 1"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"fallback_cycles\": 0"), std::string::npos) << j;
+  // A fallback is a missed deadline and counted as such; a hold is neither.
+  k.solve("a", 4.0, false, true);
+  k.hold("a");
+  const std::string j2 = k.json();
+  EXPECT_NE(j2.find("\"deadline_misses\": 2"), std::string::npos) << j2;
+  EXPECT_NE(j2.find("\"fallback_cycles\": 1, \"hold_cycles\": 1"), std::string::npos) << j2;
   EXPECT_NE(j.find("\"rms_lateral_deviation_m\": 0.3"), std::string::npos) << j;
   EXPECT_NE(j.find("\"ok\": true"), std::string::npos);
   k.fail("sumo died");
