@@ -88,7 +88,7 @@ tripinfo, a SUMO car in av1's place: same lane/position/speed, speedFactor 1):
   E-W greens 5..40 s (median 10; 4 of 45 ended at minDur, 2 ran to maxDur). No
   teleports, no collisions, no vehicle left waiting for insertion; 32..53 vehicles
   arrived in the last 60 s of each run. The SUMO car stops once at the red
-  (10.5..17.5 s) and arrives at 80..87 s.
+  (10.5..17.5 s) and arrives at 79.6..86.7 s.
 * 3600 s, seeds 1..3 (the flows run to 3600 s): N-S greens median 9 s (64 of 267 at
   minDur, 1 at maxDur), E-W greens median 17 s (11 of 265 at minDur, 34 at maxDur);
   no queue builds up (5..6 vehicles halting at the end).
@@ -180,6 +180,7 @@ def write_scenario(in_w_len, link):
 # {AV_BEFORE_STOP:.0f} m before the stop line on the right lane of in_W and goes straight
 # (link {link}). Made by scripts/make_actuated_intersection.py.
 name: actuated_intersection
+baseline: true                    # kpi.json gets SUMO's own driver on the same route, depart and seed (scripts/sumo_baseline.py)
 sumo_config: {NAME}.sumocfg
 step_length: 0.1                  # [s]
 seed: 1
