@@ -44,5 +44,7 @@ moving_horizon:
   executed_portion: 0.1      # [s] xi of fig. 3: replanning period, a multiple of ocp.step
   stop_deceleration: 2.0     # [m/s^2] v_des profile sqrt(2 a d) toward a stop point along the horizon
   desired_speed_deceleration: 2.0  # [m/s^2] a lower v_des is ramped to along the horizon
-  hold_speed: 0.1            # [m/s] slower than this and v_des below it too (or ...
-  hold_distance: 0.3         # [m] ... the stop point at most this far ahead): held without an OCP
+  lateral_comfort_accel: 2.0 # [m/s^2] v_des at each horizon node <= sqrt(a / |kappa|) there (D3.3 3.1.3.2: 2)
+  lateral_comfort_margin: 0.05 # [-] and v_k <= sqrt(a (1 + this) / |kappa|) as a hard bound
+  hold_speed: 0.1            # [m/s] slower than this and ...
+  hold_distance: 0.3         # [m] ... the stop point at most this far ahead: held without an OCP

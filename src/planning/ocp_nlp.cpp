@@ -125,6 +125,8 @@ void OcpNlp::setProblem(const common::ArcLengthSpline& line, const OcpInstance& 
                                 " values, expected " + std::to_string(layout_.numVariables()));
   if (!instance.desired_speeds.empty() && static_cast<int>(instance.desired_speeds.size()) != layout_.steps)
     throw std::invalid_argument("[OcpNlp::setProblem] desired_speeds needs one value per interval");
+  if (!instance.max_speeds.empty() && static_cast<int>(instance.max_speeds.size()) != layout_.steps)
+    throw std::invalid_argument("[OcpNlp::setProblem] max_speeds needs one value per node 1..N");
   if (static_cast<int>(instance.rb_upper.size()) != layout_.steps ||
       static_cast<int>(instance.rb_lower.size()) != layout_.steps)
     throw std::invalid_argument("[OcpNlp::setProblem] rb_upper / rb_lower need one value per interval");
@@ -165,6 +167,8 @@ bool OcpNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* 
     } else {
       x_l[xs + model::kV] = 0.0;
       x_u[xs + model::kV] = ocp_.max_speed;
+      if (!instance_->max_speeds.empty())
+        x_u[xs + model::kV] = std::min(ocp_.max_speed, instance_->max_speeds[static_cast<std::size_t>(k - 1)]);
       // A red light's stop point (3.1.3): never beyond it.
       if (std::isfinite(instance_->max_s)) x_u[xs + model::kS] = std::max(instance_->max_s, instance_->initial_state[model::kS]);
     }

@@ -56,6 +56,8 @@ void MovingHorizonParams::validate() const {
   check(stop_deceleration > 0.0, c, "stop_deceleration", "must be > 0", stop_deceleration);
   check(desired_speed_deceleration > 0.0, c, "desired_speed_deceleration", "must be > 0", desired_speed_deceleration);
   check(hold_speed > 0.0, c, "hold_speed", "must be > 0", hold_speed);
+  check(lateral_comfort_accel > 0.0, c, "lateral_comfort_accel", "must be > 0", lateral_comfort_accel);
+  check(lateral_comfort_margin >= 0.0, c, "lateral_comfort_margin", "must be >= 0", lateral_comfort_margin);
   check(hold_distance >= 0.0, c, "hold_distance", "must be >= 0", hold_distance);
   check(executed_portion > 0.0 && std::isfinite(executed_portion), c, "executed_portion", "must be > 0",
         executed_portion);
@@ -140,6 +142,8 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.moving_horizon.stop_deceleration = requireValue<double>(n, "stop_deceleration", ctx);
     c.moving_horizon.desired_speed_deceleration = requireValue<double>(n, "desired_speed_deceleration", ctx);
     c.moving_horizon.hold_speed = requireValue<double>(n, "hold_speed", ctx);
+    c.moving_horizon.lateral_comfort_accel = requireValue<double>(n, "lateral_comfort_accel", ctx);
+    c.moving_horizon.lateral_comfort_margin = requireValue<double>(n, "lateral_comfort_margin", ctx);
     c.moving_horizon.hold_distance = requireValue<double>(n, "hold_distance", ctx);
   }
   return common::validatedFrom(path, c);

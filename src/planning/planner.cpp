@@ -398,6 +398,38 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
       p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], std::sqrt(2.0 * a * room));
     }
   }
+  // Lateral comfort along the horizon: at each node at most sqrt(a / |kappa|)
+  // of the path within 4 m of it, in v_des and as a hard bound on v_k (a soft
+  // v_des alone let the car lag 0.5 m/s behind it into an S-bend: 2.29 m/s^2
+  // in Bologna). The bound never asks for more than braking_deceleration
+  // from the measured speed, so it stays feasible.
+  {
+    const double a = config_.moving_horizon.lateral_comfort_accel;
+    const auto& line = path_->centreLine();
+    std::vector<double> cap(L.steps, std::numeric_limits<double>::infinity());
+    bool any = false;
+    for (int k = 0; k < L.steps; ++k) {
+      const double sk = p.start[L.state(k + 1) + model::kS];
+      double kappa = 0.0;
+      for (double ds = -4.0; ds <= 4.0; ds += 1.0)
+        kappa = std::max(kappa, std::abs(line.curvature(std::clamp(sk + ds, 0.0, line.length()))));
+      if (kappa > 1e-6) cap[k] = std::sqrt(a / kappa);
+      any = any || cap[k] < desired_speed;
+    }
+    if (any) {
+      if (p.instance.desired_speeds.empty()) p.instance.desired_speeds.assign(L.steps, desired_speed);
+      p.instance.max_speeds.resize(L.steps);
+      const double b = config_.moving_horizon.braking_deceleration;
+      const double bound_factor = std::sqrt(1.0 + config_.moving_horizon.lateral_comfort_margin);
+      for (int k = 0; k < L.steps; ++k) {
+        p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], cap[k]);
+        // The hard bound sits bound_margin above the soft cap: the v_des cap
+        // keeps the plan below it and the bound stays inactive unless the car
+        // lags (active bounds cost the warm start its advantage).
+        p.instance.max_speeds[k] = std::max(cap[k] * bound_factor, x0[model::kV] - b * (k + 1) * op.step);
+      }
+    }
+  }
   p.instance.initial_state = x0;
   p.instance.previous_input = last_input_;
   p.instance.desired_speed = desired_speed;
@@ -437,12 +469,13 @@ PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, doub
   PlanResult result;
   result.warm_started = p.warm;
 
-  // Standing at the stop point, or told to stop: hold where it is. The next
-  // solve (v_des up again, or the stop point lifted) starts cold from the
-  // initial solution (3.1.1), which accelerates from standstill.
+  // Standing at the stop point: hold where it is. The next solve (the stop
+  // point lifted) starts cold from the initial solution (3.1.1), which
+  // accelerates from standstill. (Without a hard stop point the OCP keeps an
+  // interior at standstill and is solved as usual.)
   const MovingHorizonParams& mh = config_.moving_horizon;
   const bool at_stop = std::isfinite(stop_s) && stop_s - x0[model::kS] <= mh.hold_distance;
-  if (x0[model::kV] <= mh.hold_speed && (desired_speed <= mh.hold_speed || at_stop)) {
+  if (x0[model::kV] <= mh.hold_speed && at_stop) {
     result.source = PlanSource::kHold;
     result.solve.status = "hold";
     result.trajectory = brakingTrajectory(config_.vehicle, op, *path_, x0, t, mh.braking_deceleration);

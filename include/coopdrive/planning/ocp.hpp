@@ -52,6 +52,9 @@ struct OcpInstance {
   std::vector<double> rb_upper;    ///< N values [m]
   std::vector<double> rb_lower;    ///< N values [m]
   double max_s = std::numeric_limits<double>::infinity();  ///< hard stop point: s_k <= max_s [m]
+  /// Per node k = 1..N (index k - 1): v_k <= max_speeds[k - 1] [m/s], on top
+  /// of OcpParams::max_speed; empty = none (the lateral comfort bound).
+  std::vector<double> max_speeds;
 };
 
 /// Signed lateral distance alpha [m] of (x, y) from the centre line at the

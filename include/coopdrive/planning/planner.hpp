@@ -50,7 +50,13 @@ struct MovingHorizonParams {
   double initial_acceleration = 0.0;   ///< speed change of the initial solution [m/s^2] (> 0)
   double stop_deceleration = 0.0;      ///< v_des profile toward a stop point, sqrt(2 a d) [m/s^2] (> 0)
   double desired_speed_deceleration = 0.0; ///< a lower v_des is ramped to along the horizon [m/s^2] (> 0)
-  double hold_speed = 0.0;     ///< below it the car is held when v_des is below it too, or ... [m/s] (> 0)
+  /// v_des at each horizon node is capped by sqrt(a / |kappa|) of the path at
+  /// that node (the curvature the plan will drive, not the tactical's scalar
+  /// v_des at the car: behind it the car reached a tight turn too fast) [m/s^2] (> 0)
+  double lateral_comfort_accel = 0.0;
+  /// The hard bound on v_k allows lateral_comfort_accel (1 + this) [-] (>= 0)
+  double lateral_comfort_margin = 0.0;
+  double hold_speed = 0.0;     ///< slower than this the car is held ... [m/s] (> 0)
   double hold_distance = 0.0;  ///< ... when the stop point is at most this far ahead [m] (>= 0)
   double executed_portion = 0.0;       ///< xi of fig. 3: the part handed to the controller
                                        ///< before the next plan [s] (a multiple of dt, < tau)
@@ -82,8 +88,7 @@ struct TrajectoryPoint {
 using Trajectory = std::vector<TrajectoryPoint>;
 
 /// Where a plan came from (DESIGN section 4).
-/// kHold: standing at a stop point or told to stop, the car is held where it
-/// is without an OCP (not a fallback: at v = 0 against s <= stop_s the OCP has
+/// kHold: standing at a stop point, the car is held where it is without an OCP (not a fallback: at v = 0 against s <= stop_s the OCP has
 /// no interior, and Ipopt took 20-100 ms there and failed).
 enum class PlanSource { kOptimal, kShiftedPrevious, kBraking, kHold };
 const char* toString(PlanSource source);

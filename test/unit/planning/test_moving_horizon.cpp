@@ -243,3 +243,38 @@ TEST(MovingHorizon, StandingAtAStopPointIsHeldWithoutFallbackAndStartsCleanly) {
   }
   EXPECT_GT(x[3], 2.0);  // it drove off
 }
+
+TEST(MovingHorizon, TheLateralComfortBoundHoldsAlongTheHorizon) {
+  // Into the R = 50 m arc at 14 m/s wanting 14 m/s: every node of the plan
+  // keeps v^2 |kappa| <= lateral_comfort_accel (2 m/s^2: 10 m/s in the arc),
+  // except where braking_deceleration from the measured speed cannot get there.
+  const PlannerConfig cfg = test::behaviourConfig();
+  const auto road = test::road("curve_r50");
+  MovingHorizonPlanner planner(cfg, road);
+  State x{0.0, 0.0, 0.0, 14.0, 0.0};
+  const auto& line = road->centreLine();
+  x[0] = line.position(20.0).x();
+  x[1] = line.position(20.0).y();
+  x[2] = line.heading(20.0);
+  x[4] = 20.0;
+  const PlanResult r = planner.plan(0.0, x, 14.0);
+  ASSERT_EQ(r.source, PlanSource::kOptimal) << r.solve.status;
+  const double a = cfg.moving_horizon.lateral_comfort_accel, b = cfg.moving_horizon.braking_deceleration;
+  bool in_arc = false;
+  for (std::size_t k = 1; k < r.trajectory.size(); ++k) {
+    const double s = r.trajectory[k].x[4], v = r.trajectory[k].x[3];
+    double kappa = 0.0;
+    for (double ds = -4.0; ds <= 4.0; ds += 1.0) kappa = std::max(kappa, std::abs(line.curvature(s + ds)));
+    if (kappa < 1e-3) continue;
+    in_arc = true;
+    const double bound = std::max(std::sqrt(a * (1.0 + cfg.moving_horizon.lateral_comfort_margin) / kappa),
+                                  14.0 - b * k * cfg.ocp.step);
+    EXPECT_LE(v, bound + 0.05) << "k = " << k << ", s = " << s;
+  }
+  EXPECT_TRUE(in_arc);
+  // The bound has a size per node or none.
+  PreparedOcp p = planner.prepare(0.1, x, 14.0);
+  EXPECT_EQ(p.instance.max_speeds.size(), static_cast<std::size_t>(cfg.ocp.horizon_steps));
+  p.instance.max_speeds.pop_back();
+  EXPECT_THROW(planner.solver().solve(line, p.instance, p.start, nullptr), std::invalid_argument);
+}

@@ -124,7 +124,12 @@ TEST(Ocp, AHardStopPointIsNeverPassed) {
   double max_s = 0.0;
   for (int i = 0; i < 150; ++i) {
     const PlanResult r = planner.plan(0.1 * i, x, 12.0, stop_s);
-    ASSERT_EQ(r.source, PlanSource::kOptimal) << r.solve.status;
+    // Optimal all the way, then held once standing at the stop point.
+    ASSERT_TRUE(r.source == PlanSource::kOptimal || r.source == PlanSource::kHold) << r.solve.status;
+    if (r.source == PlanSource::kHold) {
+      EXPECT_LE(x[3], cfg.moving_horizon.hold_speed);
+      EXPECT_GE(x[4], stop_s - cfg.moving_horizon.hold_distance - 1e-9);
+    }
     for (const auto& p : r.trajectory) EXPECT_LE(p.x[4], stop_s + 1e-6);
     const Input u = r.trajectory.front().u;
     auto f = [&](const double* z, double* dz) { model::singleTrackDerivative(cfg.vehicle, z, u.data(), dz); };
