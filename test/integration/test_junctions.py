@@ -1,0 +1,115 @@
+#!/usr/bin/python3
+"""rostest junctions.test: real junctions.
+ - maps/merge_follow: av1 behind a slow van that takes the neighbouring lane of
+   the next edge, whose lane merges back into av1's path inside the next
+   junction: no collision, time headway >= 1.0 s, and the van stays av1's
+   front vehicle (speed source headway) all the way along that edge.
+ - maps/bologna_acosta (a real city network, real demand, real signal
+   programs; AGLOSA on all signals): no collision, no red-light violation
+   (kpi.json and, independently, SUMO's own records), stops <= those of SUMO's
+   own driver on the same route, depart and seed (the baseline), max |a_lat|
+   <= 2.1 m/s^2, no deadline miss, no fallback plan."""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import rospkg
+
+PKG = 'coopdrive'
+SHARE = rospkg.RosPack().get_path(PKG)
+DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
+SCRIPTS = os.path.join(SHARE, 'scripts')
+sys.path.insert(0, SCRIPTS)
+import red_violations  # noqa: E402
+
+
+def run(scenario, out_dir, port):
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
+               SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
+    cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + os.path.join(SHARE, 'maps', scenario),
+           'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % (port - 11000)]
+    out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=1200).stdout
+    kpi_path = os.path.join(out_dir, 'kpi.json')
+    kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
+    log = []
+    if os.path.exists(os.path.join(out_dir, 'av1_log.csv')):
+        with open(os.path.join(out_dir, 'av1_log.csv')) as f:
+            log = list(csv.DictReader(f))
+    return kpi, log, out
+
+
+class Junctions(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix='coopdrive_junctions_')
+        cls.merge = run('merge_follow', os.path.join(cls.tmp, 'merge'), 11811)
+        out = os.path.join(cls.tmp, 'bologna')
+        cls.bologna = run('bologna_acosta', out, 11812)
+        cls.baseline = None
+        if cls.bologna[0] is not None:
+            p = subprocess.run([sys.executable, os.path.join(SCRIPTS, 'sumo_baseline.py'),
+                                os.path.join(SHARE, 'maps', 'bologna_acosta'), '--out', out,
+                                '--merge-into', os.path.join(out, 'kpi.json')],
+                               capture_output=True, text=True, timeout=600)
+            if p.returncode == 0:
+                cls.baseline = json.load(open(os.path.join(out, 'kpi.json')))['baseline']['vehicles']['av1']
+            else:
+                print(p.stderr, file=sys.stderr)
+            net = os.path.join(SHARE, 'maps', 'bologna_acosta', 'acosta_buslanes.net.xml')
+            cls.independent = red_violations.count_violations(
+                net, os.path.join(out, 'fcd.xml'), os.path.join(out, 'tls_states.xml'), vehicles=['av1'])
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    # ---------------------------------------------------------------- merge_follow
+    def test_merge_no_collision_and_headway(self):
+        kpi, log, out = self.merge
+        self.assertTrue(kpi and kpi['ok'], out[-3000:])
+        self.assertEqual(kpi['collisions'], 0, kpi['collision_log'])
+        self.assertIsNotNone(kpi['min_time_headway_s'])
+        self.assertGreaterEqual(kpi['min_time_headway_s'], 1.0)
+
+    def test_merge_the_van_in_the_neighbouring_lane_stays_the_front_vehicle(self):
+        _, log, _ = self.merge
+        # on edge b (s from ~254 to ~496 m on av1's route) the van is in lane b_1, beside av1's lane
+        on_b = [r for r in log if 270.0 <= float(r['s']) <= 480.0]
+        self.assertGreater(len(on_b), 100)
+        self.assertEqual({r['speed_source'] for r in on_b}, {'headway'})
+        self.assertLess(max(float(r['speed']) for r in on_b), 5.5)  # never drives up to it
+
+    # ---------------------------------------------------------------- bologna_acosta
+    def test_bologna_runs_and_arrives(self):
+        kpi, _, out = self.bologna
+        self.assertTrue(kpi and kpi['ok'], out[-3000:])
+        self.assertTrue(kpi['arrived'])
+
+    def test_bologna_no_collision_no_red(self):
+        kpi, _, _ = self.bologna
+        self.assertEqual(kpi['collisions'], 0, kpi['collision_log'])
+        self.assertEqual(kpi['red_light_violations'], 0, kpi['red_light_log'])
+        self.assertEqual(self.independent['total'], 0, self.independent['violations'])
+        self.assertGreaterEqual(len(self.independent['crossings']), 4)  # judged at >= 4 signalised crossings
+
+    def test_bologna_no_more_stops_than_sumos_driver(self):
+        kpi, _, _ = self.bologna
+        self.assertIsNotNone(self.baseline)
+        self.assertTrue(self.baseline['arrived'])
+        self.assertLessEqual(kpi['stops'], self.baseline['stops'])
+
+    def test_bologna_comfort_and_timing(self):
+        kpi, _, _ = self.bologna
+        self.assertLessEqual(kpi['max_abs_lat_accel'], 2.1)
+        self.assertEqual(kpi['deadline_misses'], 0)
+        self.assertEqual(kpi['fallback_cycles'], 0)
+
+
+if __name__ == '__main__':
+    import rostest
+    rostest.rosrun(PKG, 'junctions', Junctions)
