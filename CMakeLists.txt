@@ -138,7 +138,8 @@ install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coo
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
-install(DIRECTORY config maps launch rviz urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config maps launch rviz urdf scripts DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} USE_SOURCE_PERMISSIONS
+        PATTERN "__pycache__" EXCLUDE)
 # The shipped GLOSA recording (replay_glosa.launch bag:=$(find coopdrive)/test/data/glosa_griesheim.bag).
 install(FILES test/data/glosa_griesheim.bag DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/data)
 

@@ -46,5 +46,6 @@ moving_horizon:
   desired_speed_deceleration: 2.0  # [m/s^2] a lower v_des is ramped to along the horizon
   lateral_comfort_accel: 2.0 # [m/s^2] v_des at each horizon node <= sqrt(a / |kappa|) there (D3.3 3.1.3.2: 2)
   lateral_comfort_margin: 0.05 # [-] and v_k <= sqrt(a (1 + this) / |kappa|) as a hard bound
+  curvature_window: 4.0      # [m] kappa at a node: the largest within +- this of its s
   hold_speed: 0.1            # [m/s] slower than this and ...
   hold_distance: 0.3         # [m] ... the stop point at most this far ahead: held without an OCP

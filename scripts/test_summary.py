@@ -18,6 +18,11 @@ for path in glob.glob(os.path.join(root, '**', '*.xml'), recursive=True):
     suites = [tree] if tree.tag == 'testsuite' else tree.findall('testsuite')
     for s in suites:
         case_failures = 0
+        if os.path.basename(path).startswith('rosunit-') and not list(s.iter('testcase')):
+            # a Python test node that ran no test at all (e.g. loaded nothing): a failure, not a green
+            total += 1
+            failed += 1
+            print('suite %s in %s: ran no test' % (s.get('name'), path))
         for case in s.iter('testcase'):
             total += 1
             if case.find('failure') is not None or case.find('error') is not None:

@@ -58,6 +58,7 @@ void MovingHorizonParams::validate() const {
   check(hold_speed > 0.0, c, "hold_speed", "must be > 0", hold_speed);
   check(lateral_comfort_accel > 0.0, c, "lateral_comfort_accel", "must be > 0", lateral_comfort_accel);
   check(lateral_comfort_margin >= 0.0, c, "lateral_comfort_margin", "must be >= 0", lateral_comfort_margin);
+  check(curvature_window >= 0.0, c, "curvature_window", "must be >= 0", curvature_window);
   check(hold_distance >= 0.0, c, "hold_distance", "must be >= 0", hold_distance);
   check(executed_portion > 0.0 && std::isfinite(executed_portion), c, "executed_portion", "must be > 0",
         executed_portion);
@@ -144,6 +145,7 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.moving_horizon.hold_speed = requireValue<double>(n, "hold_speed", ctx);
     c.moving_horizon.lateral_comfort_accel = requireValue<double>(n, "lateral_comfort_accel", ctx);
     c.moving_horizon.lateral_comfort_margin = requireValue<double>(n, "lateral_comfort_margin", ctx);
+    c.moving_horizon.curvature_window = requireValue<double>(n, "curvature_window", ctx);
     c.moving_horizon.hold_distance = requireValue<double>(n, "hold_distance", ctx);
   }
   return common::validatedFrom(path, c);

@@ -399,7 +399,7 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
     }
   }
   // Lateral comfort along the horizon: at each node at most sqrt(a / |kappa|)
-  // of the path within 4 m of it, in v_des and as a hard bound on v_k (a soft
+  // of the path within curvature_window of it, in v_des and as a hard bound on v_k (a soft
   // v_des alone let the car lag 0.5 m/s behind it into an S-bend: 2.29 m/s^2
   // in Bologna). The bound never asks for more than braking_deceleration
   // from the measured speed, so it stays feasible.
@@ -411,7 +411,8 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
     for (int k = 0; k < L.steps; ++k) {
       const double sk = p.start[L.state(k + 1) + model::kS];
       double kappa = 0.0;
-      for (double ds = -4.0; ds <= 4.0; ds += 1.0)
+      const double w = config_.moving_horizon.curvature_window;
+      for (double ds = -w; ds <= w + 1e-9; ds += std::max(0.5, w / 4.0))
         kappa = std::max(kappa, std::abs(line.curvature(std::clamp(sk + ds, 0.0, line.length()))));
       if (kappa > 1e-6) cap[k] = std::sqrt(a / kappa);
       any = any || cap[k] < desired_speed;

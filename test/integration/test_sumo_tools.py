@@ -17,6 +17,9 @@ import unittest
 import yaml
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
+if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the package's share folder
+    import rospkg
+    ROOT = rospkg.RosPack().get_path('coopdrive')
 SCRIPTS = os.path.join(ROOT, 'scripts')
 RED_LIGHT = os.path.join(ROOT, 'maps', 'red_light')
 sys.path.insert(0, SCRIPTS)
@@ -361,7 +364,15 @@ class SumoBaselineBadInput(unittest.TestCase):
 
 if __name__ == '__main__':
     if any(a.startswith('--gtest_output') for a in sys.argv):  # under rostest (sumo_tools.test)
-        import rostest
-        rostest.rosrun('coopdrive', 'sumo_tools', '__main__')
+        # rostest.rosrun loads one TestCase (or a name, which catkin's devel
+        # relay hides): hand rosunit's XML runner the whole suite instead.
+        import rosunit
+        flag = '--gtest_output=xml:'
+        result_file = next(a[len(flag):] for a in sys.argv if a.startswith(flag))
+        suite = unittest.TestSuite(unittest.defaultTestLoader.loadTestsFromTestCase(c) for c in
+                                   (RedViolationsSynthetic, RedViolationsSumo, SumoBaseline, SumoBaselineBadInput))
+        result = rosunit.create_xml_runner('coopdrive', 'sumo_tools', result_file).run(suite)
+        rosunit.print_unittest_summary(result)
+        sys.exit(0 if result.wasSuccessful() and result.testsRun > 0 else 1)
     else:
         unittest.main()

@@ -56,6 +56,9 @@ struct MovingHorizonParams {
   double lateral_comfort_accel = 0.0;
   /// The hard bound on v_k allows lateral_comfort_accel (1 + this) [-] (>= 0)
   double lateral_comfort_margin = 0.0;
+  /// kappa at a node is the largest within +- this of its s (the car's own
+  /// path deviates from the centre line) [m] (>= 0)
+  double curvature_window = 0.0;
   double hold_speed = 0.0;     ///< slower than this the car is held ... [m/s] (> 0)
   double hold_distance = 0.0;  ///< ... when the stop point is at most this far ahead [m] (>= 0)
   double executed_portion = 0.0;       ///< xi of fig. 3: the part handed to the controller

@@ -264,7 +264,8 @@ TEST(MovingHorizon, TheLateralComfortBoundHoldsAlongTheHorizon) {
   for (std::size_t k = 1; k < r.trajectory.size(); ++k) {
     const double s = r.trajectory[k].x[4], v = r.trajectory[k].x[3];
     double kappa = 0.0;
-    for (double ds = -4.0; ds <= 4.0; ds += 1.0) kappa = std::max(kappa, std::abs(line.curvature(s + ds)));
+    const double w = cfg.moving_horizon.curvature_window;
+    for (double ds = -w; ds <= w + 1e-9; ds += std::max(0.5, w / 4.0)) kappa = std::max(kappa, std::abs(line.curvature(s + ds)));
     if (kappa < 1e-3) continue;
     in_arc = true;
     const double bound = std::max(std::sqrt(a * (1.0 + cfg.moving_horizon.lateral_comfort_margin) / kappa),
