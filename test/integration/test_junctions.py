@@ -8,7 +8,8 @@
    programs; AGLOSA on all signals): no collision, no red-light violation
    (kpi.json and, independently, SUMO's own records), stops <= those of SUMO's
    own driver on the same route, depart and seed (the baseline), max |a_lat|
-   <= 2.1 m/s^2, no deadline miss, no fallback plan."""
+   <= 2.1 m/s^2, no deadline miss, no fallback plan, and SUMO has the AV on a
+   lane at every step (junctions included)."""
 import csv
 import json
 import os
@@ -102,6 +103,21 @@ class Junctions(unittest.TestCase):
         self.assertIsNotNone(self.baseline)
         self.assertTrue(self.baseline['arrived'])
         self.assertLessEqual(kpi['stops'], self.baseline['stops'])
+
+    def test_bologna_sumo_always_has_the_av_on_a_lane(self):
+        # moveToXY keepRoute 1: SUMO maps the AV onto a lane of its route everywhere,
+        # internal junction lanes included (its collision check sees it there)
+        import xml.etree.ElementTree as ET
+        n = internal = 0
+        for _, el in ET.iterparse(os.path.join(self.tmp, 'bologna', 'fcd.xml')):
+            if el.tag == 'vehicle' and el.get('id') == 'av1':
+                n += 1
+                self.assertTrue(el.get('lane'), 'av1 off every lane at some step')
+                internal += el.get('lane', '').startswith(':')
+            elif el.tag == 'timestep':
+                el.clear()
+        self.assertGreater(n, 1000)
+        self.assertGreater(internal, 50)
 
     def test_bologna_comfort_and_timing(self):
         kpi, _, _ = self.bologna
