@@ -164,9 +164,12 @@ def write_additional(path, sc, depart, tls_ids, tls_out):
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n'
                 '<!-- sumo_baseline.py: SUMO\'s driver on the AVs\' routes -->\n')
         f.write('<additional>\n')
-        # Krauss (SUMO's default model) and a colour only: every other attribute is
-        # SUMO's default, i.e. DEFAULT_VEHTYPE's (passenger car, 5 m, accel 2.6, decel 4.5, sigma 0.5).
-        f.write('    <vType id=%s carFollowModel="Krauss" color="0,0,255"/>\n' % quoteattr(VTYPE))
+        # Krauss (SUMO's default model), speedFactor 1 (speedDev 0) and a colour only: every other
+        # attribute is SUMO's default, i.e. DEFAULT_VEHTYPE's (passenger car, 5 m,
+        # accel 2.6, decel 4.5, sigma 0.5). speedFactor 1: it wants the limit, as the
+        # AV does (SUMO draws a factor per vehicle otherwise: 1.43 was seen, 71 km/h
+        # in a 50 zone, which is no baseline for a car that keeps the limit).
+        f.write('    <vType id=%s carFollowModel="Krauss" speedFactor="1" speedDev="0" color="0,0,255"/>\n' % quoteattr(VTYPE))
         for av in sc['avs']:
             vid = PREFIX + av['id']
             f.write('    <route id=%s edges=%s/>\n' % (quoteattr('route_' + vid), quoteattr(' '.join(av['route']))))

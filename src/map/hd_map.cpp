@@ -109,6 +109,27 @@ HdMap HdMap::fromNetFile(const std::string& path) {
     con.dir = dir.empty() ? 's' : dir[0];
     m.connections_.push_back(std::move(con));
   }
+  for (const pugi::xml_node j : net.children("junction")) {
+    JunctionLinks jl;
+    jl.id = j.attribute("id").as_string();
+    std::istringstream lanes(j.attribute("intLanes").as_string());
+    for (std::string l; lanes >> l;) jl.int_lanes.push_back(l);
+    if (jl.int_lanes.empty()) continue;
+    const std::size_t n = jl.int_lanes.size();
+    jl.foes.assign(n, std::vector<bool>(n, false));
+    jl.response.assign(n, std::vector<bool>(n, false));
+    for (const pugi::xml_node r : j.children("request")) {
+      const int i = r.attribute("index").as_int(-1);
+      if (i < 0 || i >= static_cast<int>(n)) continue;
+      // The bit strings are read from the right: character j from the end is link j.
+      const std::string foes = r.attribute("foes").as_string(), resp = r.attribute("response").as_string();
+      for (std::size_t k = 0; k < n; ++k) {
+        if (k < foes.size()) jl.foes[i][k] = foes[foes.size() - 1 - k] == '1';
+        if (k < resp.size()) jl.response[i][k] = resp[resp.size() - 1 - k] == '1';
+      }
+    }
+    m.junctions_[jl.id] = std::move(jl);
+  }
   for (const pugi::xml_node t : net.children("tlLogic")) {
     SignalProgram p = readProgram(t);
     m.programs_[p.id] = std::move(p);

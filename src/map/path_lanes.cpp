@@ -49,6 +49,51 @@ PathLanes::PathLanes(const HdMap& m, const Route& r, double max_join_length) {
     }
     if (best) joins_.emplace(id, *best);
   }
+  // Foes inside the junctions the path crosses: for the path's link i of a
+  // junction, every link k with foes[i][k]; the junction is entered where the
+  // path's first internal lane of it begins.
+  for (const auto& [jid, j] : m.junctions()) {
+    double entry = -1.0;
+    std::vector<std::size_t> mine;
+    for (std::size_t i = 0; i < j.int_lanes.size(); ++i) {
+      const auto p = path_.find(j.int_lanes[i]);
+      if (p == path_.end()) continue;
+      mine.push_back(i);
+      if (entry < 0.0 || p->second < entry) entry = p->second;
+    }
+    for (const std::size_t i : mine)
+      for (std::size_t k = 0; k < j.int_lanes.size(); ++k) {
+        if (!j.foes[i][k] || onPath(j.int_lanes[k])) continue;
+        PathFoe& f = foes_[j.int_lanes[k]];
+        f.s_entry = entry;
+        f.must_yield = f.must_yield || j.response[i][k];
+      }
+  }
+  // Unsignalised approaches into a link the path yields to.
+  for (const Connection& c : m.connections()) {
+    if (c.via.empty() || !c.tl.empty() || !m.hasEdge(c.from_edge)) continue;
+    const auto f = foes_.find(c.via);
+    if (f == foes_.end() || !f->second.must_yield) continue;
+    const Edge& fe = m.edge(c.from_edge);
+    if (fe.internal || c.from_lane < 0 || c.from_lane >= static_cast<int>(fe.lanes.size())) continue;
+    const std::string& from = fe.lanes[static_cast<std::size_t>(c.from_lane)];
+    if (onPath(from)) continue;
+    PathFoe a = f->second;
+    a.lane_end = m.lane(from).shape.back();
+    approaches_.emplace(from, a);
+  }
+}
+
+std::optional<PathFoe> PathLanes::foe(const std::string& lane) const {
+  const auto it = foes_.find(lane);
+  if (it == foes_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<PathFoe> PathLanes::priorityApproach(const std::string& lane) const {
+  const auto it = approaches_.find(lane);
+  if (it == approaches_.end()) return std::nullopt;
+  return it->second;
 }
 
 std::optional<PathJoin> PathLanes::join(const std::string& lane) const {

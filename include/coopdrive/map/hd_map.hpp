@@ -63,6 +63,15 @@ struct SignalProgram {
   bool fixedTime() const;
 };
 
+/// Right of way inside a junction (SUMO's <junction intLanes> and <request>):
+/// link i runs on internal lane int_lanes[i]; foes[i][j] / response[i][j]
+/// say whether link j crosses or merges with link i, and whether i must yield to j.
+struct JunctionLinks {
+  std::string id;
+  std::vector<std::string> int_lanes;
+  std::vector<std::vector<bool>> foes, response;  ///< [i][j]
+};
+
 /// A stop line on a route: the end of the lane that enters a signalised link.
 struct StopLine {
   double s = 0.0;          ///< arc length on the route [m]
@@ -106,6 +115,8 @@ class HdMap {
   const std::map<std::string, Edge>& edges() const { return edges_; }
   const std::vector<Connection>& connections() const { return connections_; }
   const std::map<std::string, SignalProgram>& signalPrograms() const { return programs_; }
+  /// Junctions with internal lanes and their right of way, by junction id.
+  const std::map<std::string, JunctionLinks>& junctions() const { return junctions_; }
   /// Reads the tlLogic programs of a SUMO additional file: each replaces the
   /// program of its traffic light (SUMO runs the program loaded last).
   /// @throws std::invalid_argument if the file does not parse, or names a
@@ -143,6 +154,7 @@ class HdMap {
   std::map<std::string, Edge> edges_;
   std::vector<Connection> connections_;
   std::map<std::string, SignalProgram> programs_;
+  std::map<std::string, JunctionLinks> junctions_;
 };
 
 }  // namespace map

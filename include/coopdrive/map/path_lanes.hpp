@@ -21,6 +21,14 @@ struct PathJoin {
   std::string lane;        ///< the route lane it joins
 };
 
+/// An internal lane whose link crosses or merges with the path's link inside
+/// a junction (the net's <request foes>).
+struct PathFoe {
+  double s_entry = 0.0;     ///< [m] on the route: where the path enters that junction
+  bool must_yield = false;  ///< the path's link yields to it (<request response>)
+  Eigen::Vector2d lane_end; ///< for an approach lane: its end (where its vehicles enter the junction)
+};
+
 /// The path a route drives as a sequence of SUMO lanes (internal junction
 /// lanes included), and the lanes whose traffic flows into it: an object on
 /// such a lane is in the AV's path once it is ahead of the AV, wherever its
@@ -45,10 +53,17 @@ class PathLanes {
   /// drives there: it is never taken as farther away than it is); nothing if
   /// its lane does not join the path.
   std::optional<double> sInPath(const std::string& lane, double x, double y) const;
+  /// The lane is an internal lane of a junction on the path whose link is a
+  /// foe of the path's link there: where the path enters the junction.
+  std::optional<PathFoe> foe(const std::string& lane) const;
+  /// The lane leads, without a signal, into a junction of the path through a
+  /// link the path's link must yield to: its vehicles have the right of way.
+  std::optional<PathFoe> priorityApproach(const std::string& lane) const;
 
  private:
   std::map<std::string, double> path_;  ///< route lane -> s_begin
   std::map<std::string, PathJoin> joins_;
+  std::map<std::string, PathFoe> foes_, approaches_;
 };
 
 }  // namespace map

@@ -66,3 +66,33 @@ TEST(PathLanes, JoinsFartherThanTheLengthAreNotLookedFor) {
   EXPECT_TRUE(PathLanes(m, r, 400.0).join(":J1_0_1"));
   EXPECT_THROW(PathLanes(m, r, 0.0), std::invalid_argument);
 }
+
+TEST(PathLanes, JunctionFoesAndRightOfWayComeFromTheNetsRequests) {
+  const HdMap m = HdMap::fromNetFile(kMerge);
+  // J2: link 0 = s_0's right turn (:J2_0_0), link 1 = b_0 (:J2_1_0), link 2 = b_1 (:J2_1_1);
+  // the route's link (b_0 -> c_0) merges with both others.
+  const JunctionLinks& j = m.junctions().at("J2");
+  ASSERT_EQ(j.int_lanes.size(), 3u);
+  const Route r = m.route({"a", "b", "c"}, 0, 2.0, 3);
+  const PathLanes p(m, r, 150.0);
+  double entry = -1.0;
+  for (const RouteLane& l : r.lanes)
+    if (l.lane == ":J2_1_0") entry = l.s_begin;
+  ASSERT_GT(entry, 0.0);
+  for (std::size_t k = 0; k < j.int_lanes.size(); ++k) {
+    const std::string& lane = j.int_lanes[k];
+    if (p.onPath(lane)) continue;
+    const auto f = p.foe(lane);
+    ASSERT_TRUE(f) << lane;
+    EXPECT_DOUBLE_EQ(f->s_entry, entry);
+    // must_yield as the net says: our link's response bit for that link
+    std::size_t mine = 0;
+    while (j.int_lanes[mine] != ":J2_1_0") ++mine;
+    EXPECT_EQ(f->must_yield, static_cast<bool>(j.response[mine][k])) << lane;
+  }
+  EXPECT_FALSE(p.foe("b_0"));
+  EXPECT_FALSE(p.foe(":J1_0_1"));  // J1: a_0 splits, no foe of a_0 -> b_0
+  // The side road s_0 enters J2 unsignalised: an approach if our link yields to its link.
+  const bool yields_to_s = j.response[1][0];
+  EXPECT_EQ(static_cast<bool>(p.priorityApproach("s_0")), yields_to_s);
+}
