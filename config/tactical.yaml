@@ -40,4 +40,4 @@ path:
   max_join_length: 150.0     # [m] a lane whose successors reach the path within this is a joining lane
   foe_min_speed: 1.0         # [m/s] a junction foe slower than this (waiting) is not yielded to
   foe_range: 60.0            # [m] junction foes count when the junction is at most this far ahead
-  foe_yield_time: 2.0        # [s] a priority vehicle reaching the junction before the ego + this is yielded to
+  foe_yield_time: 6.0        # [s] critical gap: a priority vehicle reaching the junction before the ego + this is yielded to (HCM: ~6.2 s minor right turn)

@@ -1,5 +1,8 @@
 #!/usr/bin/python3
 """rostest junctions.test: real junctions.
+ - maps/priority_yield: av1 from a side road into an unsignalised priority
+   junction with two main-road cars arriving: it enters after both (the net's
+   <request response> says its link yields), no collision.
  - maps/merge_follow: av1 behind a slow van that takes the neighbouring lane of
    the next edge, whose lane merges back into av1's path inside the next
    junction: no collision, time headway >= 1.0 s, and the van stays av1's
@@ -49,6 +52,7 @@ class Junctions(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix='coopdrive_junctions_')
         cls.merge = run('merge_follow', os.path.join(cls.tmp, 'merge'), 11811)
+        cls.prio = run('priority_yield', os.path.join(cls.tmp, 'prio'), 11813)
         out = os.path.join(cls.tmp, 'bologna')
         cls.bologna = run('bologna_acosta', out, 11812)
         cls.baseline = None
@@ -84,6 +88,25 @@ class Junctions(unittest.TestCase):
         self.assertGreater(len(on_b), 100)
         self.assertEqual({r['speed_source'] for r in on_b}, {'headway'})
         self.assertLess(max(float(r['speed']) for r in on_b), 5.5)  # never drives up to it
+
+    # ---------------------------------------------------------------- priority_yield
+    def test_priority_the_av_yields_to_the_main_road_by_the_nets_right_of_way(self):
+        kpi, _, out = self.prio
+        self.assertTrue(kpi and kpi['ok'], out[-3000:])
+        self.assertEqual(kpi['collisions'], 0, kpi['collision_log'])
+        self.assertTrue(kpi['arrived'])
+        # who entered main_out when, from SUMO's own record
+        import xml.etree.ElementTree as ET
+        first = {}
+        for _, el in ET.iterparse(os.path.join(self.tmp, 'prio', 'fcd.xml')):
+            if el.tag == 'timestep':
+                for v in el.findall('vehicle'):
+                    if v.get('lane', '').startswith('main_out') and v.get('id') not in first:
+                        first[v.get('id')] = float(el.get('time'))
+                el.clear()
+        self.assertIn('av1', first)
+        self.assertGreater(first['av1'], first['prio1'])
+        self.assertGreater(first['av1'], first['prio2'])
 
     # ---------------------------------------------------------------- bologna_acosta
     def test_bologna_runs_and_arrives(self):
