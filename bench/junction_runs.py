@@ -47,6 +47,7 @@ def main():
     ap.add_argument('--scenarios', default='actuated_intersection,bologna_acosta')
     ap.add_argument('--out', default=os.path.join(ROOT, 'out', 'junctions'))
     a = ap.parse_args()
+    a.out = os.path.abspath(a.out)  # the nodes run in their own working directory
     rows = []
     for name in a.scenarios.split(','):
         folder = os.path.join(ROOT, 'maps', name)

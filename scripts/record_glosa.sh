@@ -7,7 +7,7 @@ if [ $# -lt 1 ] || [ "$1" = "--help" ] || [ "$1" = "-h" ]; then sed -n '2,4p' "$
 source "$(dirname "$0")/ros_run.sh"
 bag=$(realpath -m "$1"); shift
 mkdir -p "$(dirname "$bag")"
-out="${OUT_DIR:-$here/out}/record_glosa"
+out="$(realpath -m "${OUT_DIR:-$here/out}")/record_glosa"
 launch_into "$out" "$here/launch/record_glosa.launch" bag:="$bag" scenario:="$here/maps/griesheim_track" "$@"
 rc=$?
 if [ ! -f "$bag" ]; then echo "record_glosa: no bag written (see $out/roslaunch.log)" >&2; exit 1; fi

@@ -8,7 +8,7 @@ if [ "${1:-}" = "--help" ] || [ "${1:-}" = "-h" ]; then sed -n '2,5p' "$0"; exit
 source "$(dirname "$0")/ros_run.sh"
 bag=$(realpath -m "${1:-$here/test/data/glosa_griesheim.bag}"); shift || true
 if [ ! -f "$bag" ]; then echo "replay_glosa: no bag '$bag'" >&2; exit 2; fi
-out="${OUT_DIR:-$here/out}/replay_glosa"
+out="$(realpath -m "${OUT_DIR:-$here/out}")/replay_glosa"
 launch_into "$out" "$here/launch/replay_glosa.launch" bag:="$bag" scenario:="$here/maps/griesheim_track" "$@"
 rc=$?
 if [ ! -f "$out/kpi.json" ]; then echo "replay_glosa: no kpi.json (see $out/roslaunch.log)" >&2; exit 1; fi

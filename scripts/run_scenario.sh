@@ -14,7 +14,7 @@ folder=$(realpath -m "$1"); shift
 if [ ! -f "$folder/scenario.yaml" ]; then echo "run_scenario: no scenario.yaml in $folder" >&2; exit 2; fi
 name=$(/usr/bin/python3 -c "import sys,yaml; print(yaml.safe_load(open(sys.argv[1]))['name'])" "$folder/scenario.yaml") \
   || { echo "run_scenario: $folder/scenario.yaml has no readable 'name'" >&2; exit 2; }
-out="${OUT_DIR:-$here/out}/$name"
+out="$(realpath -m "${OUT_DIR:-$here/out}")/$name"  # absolute: the nodes run in their own working directory
 launch_into "$out" coopdrive drive.launch scenario:="$folder" "$@"
 rc=$?
 if [ ! -f "$out/kpi.json" ]; then echo "run_scenario: no kpi.json (see $out/roslaunch.log)" >&2; exit 1; fi
