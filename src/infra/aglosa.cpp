@@ -8,8 +8,15 @@
 namespace coopdrive {
 namespace infra {
 
+v2x::SignalPhase signalPhase(char c) {
+  if (c == 'G' || c == 'g') return v2x::SignalPhase::kGreen;
+  if (c == 'y' || c == 'Y') return v2x::SignalPhase::kAmber;
+  if (c == 'r' || c == 'R' || c == 's' || c == 'u') return v2x::SignalPhase::kRed;
+  return v2x::SignalPhase::kUnknown;
+}
+
 namespace {
-bool isGreen(char c) { return c == 'G' || c == 'g'; }
+bool isGreen(char c) { return signalPhase(c) == v2x::SignalPhase::kGreen; }
 
 void check(const SignalTiming& t, int link) {
   if (t.phases.empty()) throw std::invalid_argument("[infra::nextGreen] empty signal program");
@@ -56,11 +63,7 @@ std::optional<std::pair<double, double>> nextGreen(const SignalTiming& t, int li
 
 v2x::SignalPhase linkPhase(const SignalTiming& t, int link) {
   check(t, link);
-  const char c = t.phases[t.current_phase].state[link];
-  if (isGreen(c)) return v2x::SignalPhase::kGreen;
-  if (c == 'y' || c == 'Y') return v2x::SignalPhase::kAmber;
-  if (c == 'r' || c == 'R' || c == 's') return v2x::SignalPhase::kRed;
-  return v2x::SignalPhase::kUnknown;
+  return signalPhase(t.phases[t.current_phase].state[link]);
 }
 
 void AglosaParams::validate() const {

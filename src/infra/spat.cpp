@@ -9,21 +9,6 @@ namespace coopdrive {
 namespace infra {
 
 namespace {
-enum class Kind { kGreen, kAmber, kRed, kOther };
-Kind kindOf(char c) {
-  if (c == 'G' || c == 'g') return Kind::kGreen;
-  if (c == 'y' || c == 'Y') return Kind::kAmber;
-  if (c == 'r' || c == 'R' || c == 'u' || c == 's') return Kind::kRed;
-  return Kind::kOther;
-}
-v2x::SignalPhase phaseOf(Kind k) {
-  switch (k) {
-    case Kind::kGreen: return v2x::SignalPhase::kGreen;
-    case Kind::kAmber: return v2x::SignalPhase::kAmber;
-    case Kind::kRed: return v2x::SignalPhase::kRed;
-    default: return v2x::SignalPhase::kUnknown;
-  }
-}
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -88,9 +73,9 @@ LinkTiming SignalPredictor::linkTiming(int link) const {
   for (const PhaseBounds& p : phases_)
     if (link < 0 || link >= static_cast<int>(p.state.size()))
       throw std::invalid_argument("[SignalPredictor::linkTiming] link index " + std::to_string(link) + " beyond the state");
-  const Kind kind = kindOf(phases_[static_cast<std::size_t>(phase_)].state[static_cast<std::size_t>(link)]);
+  const v2x::SignalPhase kind = signalPhase(phases_[static_cast<std::size_t>(phase_)].state[static_cast<std::size_t>(link)]);
   LinkTiming out;
-  out.phase = phaseOf(kind);
+  out.phase = kind;
   double mn = 0.0, lk = 0.0, mx = 0.0, conf = 1.0;
   int i = phase_;
   for (int k = 0; k < n; ++k) {  // at most one cycle: a link that never changes ends after a cycle
@@ -100,7 +85,7 @@ LinkTiming SignalPredictor::linkTiming(int link) const {
     mx += est.max_rem;
     conf *= est.confidence;
     i = (i + 1) % n;
-    if (kindOf(phases_[static_cast<std::size_t>(i)].state[static_cast<std::size_t>(link)]) != kind) break;
+    if (signalPhase(phases_[static_cast<std::size_t>(i)].state[static_cast<std::size_t>(link)]) != kind) break;
   }
   out.min_end = now_ + mn;
   out.likely_end = now_ + lk;
@@ -119,7 +104,7 @@ SignalTiming SignalPredictor::robustTiming(int link) const {
     const PhaseBounds& p = phases_[static_cast<std::size_t>(i)];
     if (link < 0 || link >= static_cast<int>(p.state.size()))
       throw std::invalid_argument("[SignalPredictor::robustTiming] link index " + std::to_string(link) + " beyond the state");
-    const bool green = kindOf(p.state[static_cast<std::size_t>(link)]) == Kind::kGreen;
+    const bool green = signalPhase(p.state[static_cast<std::size_t>(link)]) == v2x::SignalPhase::kGreen;
     auto robust = [&](const Estimate& e) {
       return green ? e.likely_rem + (1.0 - e.confidence) * (e.max_rem - e.likely_rem)
                    : e.likely_rem - (1.0 - e.confidence) * (e.likely_rem - e.min_rem);

@@ -1,6 +1,7 @@
 #include "coopdrive/map/path_lanes.hpp"
 
 // STL
+#include <algorithm>
 #include <deque>
 #include <stdexcept>
 #include <vector>
@@ -94,6 +95,21 @@ std::optional<PathFoe> PathLanes::priorityApproach(const std::string& lane) cons
   const auto it = approaches_.find(lane);
   if (it == approaches_.end()) return std::nullopt;
   return it->second;
+}
+
+std::optional<double> PathLanes::yieldPoint(const std::string& lane, double x, double y, double speed,
+                                            double ego_front_s, double ego_v, const FoeParams& p) const {
+  std::optional<PathFoe> f = foe(lane);
+  const bool inside = f.has_value();
+  if (!inside) f = priorityApproach(lane);
+  if (!f || speed < p.min_speed) return std::nullopt;
+  const double to_entry = f->s_entry - ego_front_s;
+  if (to_entry <= 0.0 || to_entry > p.range || to_entry < ego_v * ego_v / (2.0 * p.max_stop_decel)) return std::nullopt;
+  if (!inside) {
+    const double t_foe = (f->lane_end - Eigen::Vector2d(x, y)).norm() / std::max(speed, 0.1);
+    if (t_foe > to_entry / std::max(ego_v, 0.5) + p.yield_time) return std::nullopt;
+  }
+  return f->s_entry;
 }
 
 std::optional<PathJoin> PathLanes::join(const std::string& lane) const {

@@ -4,7 +4,6 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <optional>
 #include <set>
 
 #include <ros/ros.h>
@@ -45,14 +44,14 @@ class TacticalDecisionRos {
     const tactical::SpeedParams sp = tactical::loadSpeedParams(requireParam<std::string>(pnh, "tactical_config"));
     advice_timeout_ = sp.advice_timeout;
     lane_half_width_ = sp.lane_half_width;
-    max_stop_decel_ = sp.max_stop_decel;
     {
       const std::string f = requireParam<std::string>(pnh, "tactical_config");
       const YAML::Node pn = common::requireNode(common::loadYamlFile(f), "path", f);
       max_join_length_ = common::requireValue<double>(pn, "max_join_length", f + ":path");
-      foe_min_speed_ = common::requireValue<double>(pn, "foe_min_speed", f + ":path");
-      foe_range_ = common::requireValue<double>(pn, "foe_range", f + ":path");
-      foe_yield_time_ = common::requireValue<double>(pn, "foe_yield_time", f + ":path");
+      foe_.min_speed = common::requireValue<double>(pn, "foe_min_speed", f + ":path");
+      foe_.range = common::requireValue<double>(pn, "foe_range", f + ":path");
+      foe_.yield_time = common::requireValue<double>(pn, "foe_yield_time", f + ":path");
+      foe_.max_stop_decel = sp.max_stop_decel;
     }
     glosa_sub_ = nh.subscribe<coopdrive::GlosaAdvice>("v2x/glosa", 100, [this](const coopdrive::GlosaAdvice::ConstPtr& m) {
       advice_[m->ingress_lane] = m;
@@ -83,28 +82,6 @@ class TacticalDecisionRos {
     for (const auto& l : r.lanes)
       if (s >= l.s_begin && s < l.s_end) return l.lane;
     return r.lanes.back().lane;
-  }
-
-  /// Where the ego must stand for a junction foe (map::PathFoe), or nothing:
-  /// a vehicle moving on an internal lane that crosses or merges with the
-  /// path's link (whoever has the right of way: it is in the junction), or a
-  /// vehicle on an unsignalised approach whose link the path's link yields to
-  /// (the net's response) that reaches the junction before the ego does plus
-  /// foe_yield_time. Only while the ego can still stop before the junction.
-  std::optional<double> junctionYield(const map::PathLanes& path, const coopdrive::Object& o, double ego_s,
-                                      double ego_v) const {
-    std::optional<map::PathFoe> f = path.foe(o.lane_id);
-    const bool inside = f.has_value();
-    if (!inside) f = path.priorityApproach(o.lane_id);
-    if (!f || o.speed < foe_min_speed_) return std::nullopt;
-    const double to_entry = f->s_entry - (ego_s + front_offset_);
-    if (to_entry <= 0.0 || to_entry > foe_range_ || to_entry < ego_v * ego_v / (2.0 * max_stop_decel_))
-      return std::nullopt;
-    if (!inside) {
-      const double t_foe = (f->lane_end - Eigen::Vector2d(o.x, o.y)).norm() / std::max(o.speed, 0.1);
-      if (t_foe > to_entry / std::max(ego_v, 0.5) + foe_yield_time_) return std::nullopt;
-    }
-    return f->s_entry;
   }
 
   /// 3.2.2.1: a LAM for the ego's ingress lane on its route, for the signal
@@ -210,7 +187,8 @@ class TacticalDecisionRos {
             ro.push_back({v.o->id, *s_join, 0.0, v.o->speed, v.o->length});
             continue;
           }
-        } else if (const auto stop_at = junctionYield(path, *v.o, ego.s, s.speed)) {
+        } else if (const auto stop_at = path.yieldPoint(v.o->lane_id, v.o->x, v.o->y, v.o->speed,
+                                                        ego.s + front_offset_, s.speed, foe_)) {
           // A crossing vehicle inside the junction, or one with the right of
           // way about to enter it: stand before the junction (a standing
           // obstacle at its entry) until it is through.
@@ -301,7 +279,7 @@ class TacticalDecisionRos {
   double lam_stop_s_ = 0.0;
   std::set<std::string> handled_;
   double ego_length_ = 0.0, front_offset_ = 0.0, advice_timeout_ = 0.0, max_join_length_ = 0.0, lane_half_width_ = 0.0;
-  double foe_min_speed_ = 0.0, foe_range_ = 0.0, foe_yield_time_ = 0.0, max_stop_decel_ = 0.0;
+  map::FoeParams foe_;
   std::map<std::string, coopdrive::GlosaAdvice::ConstPtr> advice_;
   std::map<std::string, coopdrive::SignalState::ConstPtr> signals_;
   ros::Publisher pub_;

@@ -406,13 +406,13 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   {
     const double a = config_.moving_horizon.lateral_comfort_accel;
     const auto& line = path_->centreLine();
+    const double w = config_.moving_horizon.curvature_window, w_step = std::max(0.5, w / 4.0);
     std::vector<double> cap(L.steps, std::numeric_limits<double>::infinity());
     bool any = false;
     for (int k = 0; k < L.steps; ++k) {
       const double sk = p.start[L.state(k + 1) + model::kS];
       double kappa = 0.0;
-      const double w = config_.moving_horizon.curvature_window;
-      for (double ds = -w; ds <= w + 1e-9; ds += std::max(0.5, w / 4.0))
+      for (double ds = -w; ds <= w + 1e-9; ds += w_step)
         kappa = std::max(kappa, std::abs(line.curvature(std::clamp(sk + ds, 0.0, line.length()))));
       if (kappa > 1e-6) cap[k] = std::sqrt(a / kappa);
       any = any || cap[k] < desired_speed;

@@ -34,7 +34,12 @@ std::optional<std::pair<double, double>> nextGreen(const SignalTiming& timing, i
 /// All green windows of one link starting within `horizon` [s] from now, in order.
 std::vector<std::pair<double, double>> greenWindows(const SignalTiming& timing, int link_index, double horizon);
 
-/// Phase of one link now, and when it ends (min = likely: SUMO's fixed programs).
+/// SUMO's state character of a link as a phase: G g green, y Y amber,
+/// r R s and u (red-amber) red, anything else (o O off) unknown. The one
+/// decoder of signal characters in infra.
+v2x::SignalPhase signalPhase(char c);
+
+/// Phase of one link now (signalPhase of its character).
 v2x::SignalPhase linkPhase(const SignalTiming& timing, int link_index);
 
 /// AGLOSA parameters (scenario.yaml, infrastructure.aglosa).

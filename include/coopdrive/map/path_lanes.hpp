@@ -29,6 +29,14 @@ struct PathFoe {
   Eigen::Vector2d lane_end; ///< for an approach lane: its end (where its vehicles enter the junction)
 };
 
+/// When a junction foe is yielded to (config/tactical.yaml, path).
+struct FoeParams {
+  double min_speed = 0.0;       ///< [m/s] a slower foe (waiting) is not yielded to
+  double range = 0.0;           ///< [m] foes count when the junction is at most this far ahead
+  double yield_time = 0.0;      ///< [s] critical gap for a priority vehicle on an approach
+  double max_stop_decel = 0.0;  ///< [m/s^2] only while the ego can stop before the junction with this
+};
+
 /// The path a route drives as a sequence of SUMO lanes (internal junction
 /// lanes included), and the lanes whose traffic flows into it: an object on
 /// such a lane is in the AV's path once it is ahead of the AV, wherever its
@@ -59,6 +67,14 @@ class PathLanes {
   /// The lane leads, without a signal, into a junction of the path through a
   /// link the path's link must yield to: its vehicles have the right of way.
   std::optional<PathFoe> priorityApproach(const std::string& lane) const;
+  /// Where the ego (front bumper at ego_front_s on the route, speed ego_v)
+  /// must stand for a vehicle at (x, y) on `lane` moving at `speed`, or
+  /// nothing: a vehicle moving on a foe internal lane (whoever has the right
+  /// of way: it is in the junction), or one on a priority approach that
+  /// reaches the junction before the ego plus p.yield_time; only while the
+  /// junction is within p.range and the ego can still stop before it.
+  std::optional<double> yieldPoint(const std::string& lane, double x, double y, double speed, double ego_front_s,
+                                   double ego_v, const FoeParams& p) const;
 
  private:
   std::map<std::string, double> path_;  ///< route lane -> s_begin
