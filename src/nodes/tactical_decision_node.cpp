@@ -15,6 +15,7 @@
 #include "coopdrive/OcpRequest.h"
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/common/yaml.hpp"
+#include "coopdrive/infra/aglosa.hpp"
 #include "coopdrive/infra/spat.hpp"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
@@ -208,10 +209,10 @@ class TacticalDecisionRos {
       if (sig != signals_.end() && sl.link_index >= 0 &&
           sl.link_index < static_cast<int>(sig->second->state.size()) &&
           t - sig->second->header.stamp.toSec() <= advice_timeout_) {
-        const char c = sig->second->state[sl.link_index];
+        const v2x::SignalPhase ph = infra::signalPhase(sig->second->state[sl.link_index]);
         stop.signal_known = true;
-        stop.amber = c == 'y' || c == 'Y';
-        stop.red = stop.amber || c == 'r' || c == 'R' || c == 's';
+        stop.amber = ph == v2x::SignalPhase::kAmber;
+        stop.red = stop.amber || ph == v2x::SignalPhase::kRed;
       } else {
         stop.signal_known = true;  // unseen light: treated as red (safe without it)
         stop.red = true;
