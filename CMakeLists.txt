@@ -22,13 +22,14 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_message_files(DIRECTORY msg FILES
   VehicleState.msg Object.msg ObjectList.msg TrajectoryPoint.msg Trajectory.msg
   ActuatorCommand.msg OcpRequest.msg SignalState.msg
-  GlosaZone.msg GlosaAdvice.msg LaneAdvice.msg V2xDatagram.msg PlatoonMessage.msg)
+  GlosaZone.msg GlosaAdvice.msg LaneAdvice.msg V2xDatagram.msg PlatoonMessage.msg
+  Threat.msg Manoeuvre.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS message_runtime roscpp std_msgs
-  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning
+  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm
 )
 
 # Our own targets build with warnings as errors (CONVENTIONS 10).
@@ -92,6 +93,19 @@ add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp)
 target_include_directories(coopdrive_infra PUBLIC include)
 target_compile_options(coopdrive_infra PRIVATE ${COOPDRIVE_WARNINGS})
 
+# The world model (what is where, per cycle) both decision layers read.
+add_library(coopdrive_world src/world/world_model.cpp)
+target_include_directories(coopdrive_world PUBLIC include)
+target_link_libraries(coopdrive_world PUBLIC coopdrive_map coopdrive_infra)
+target_compile_options(coopdrive_world PRIVATE ${COOPDRIVE_WARNINGS})
+
+# The HMETC Decision Making Module (D3.3 3.2.1).
+file(GLOB COOPDRIVE_DMM_SOURCES CONFIGURE_DEPENDS src/dmm/*.cpp)
+add_library(coopdrive_dmm ${COOPDRIVE_DMM_SOURCES})
+target_include_directories(coopdrive_dmm PUBLIC include)
+target_link_libraries(coopdrive_dmm PUBLIC coopdrive_common coopdrive_world)
+target_compile_options(coopdrive_dmm PRIVATE ${COOPDRIVE_WARNINGS})
+
 add_library(coopdrive_planning
   src/planning/ocp_nlp.cpp
   src/planning/params.cpp
@@ -133,7 +147,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning planner_demo ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm planner_demo ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -152,11 +166,11 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
   foreach(t infra/test_aglosa infra/test_spat v2x/test_codec tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
-            planning/test_params)
+            planning/test_params world/test_world_model dmm/test_dmm)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
     target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo
-                          coopdrive_tactical coopdrive_v2x coopdrive_infra gtest_main)
+                          coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_world coopdrive_dmm gtest_main)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
   endforeach()
