@@ -23,7 +23,6 @@ lane_change:
   standstill_gap: 2.0        # [m] bumper gap on top of the headways
   start_headway_front: 1.2   # [s] to the gap's preceding vehicle, to start the change
   start_headway_rear: 1.2    # [s] of the gap's following vehicle, to start the change
-  abort_headway: 0.8         # [s] below it (either side) a change not yet across the marking aborts
   w_distance: 0.05           # [1/m] gap cost per metre the ego must move to fit in
   w_speed: 0.2               # [s/m] gap cost per m/s of speed difference to the gap
   w_headway: 1.0             # [s] gap cost per 1/s of inverse slack time

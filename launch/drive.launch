@@ -49,6 +49,14 @@
       <param name="plant_config" value="$(arg config_dir)/plant.yaml"/>
       <param name="base_frame" value="$(arg av)/base_link"/>
     </node>
+    <node pkg="coopdrive" type="dmm" name="dmm" required="true" output="screen">
+      <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
+      <param name="vehicle_urdf" value="$(arg urdf)"/>
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="av_id" value="$(arg av)"/>
+      <param name="dmm_config" value="$(arg config_dir)/dmm.yaml"/>
+      <param name="tactical_config" value="$(arg config_dir)/tactical.yaml"/>
+    </node>
     <node pkg="coopdrive" type="tactical_decision" name="tactical_decision" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
       <param name="vehicle_urdf" value="$(arg urdf)"/>

@@ -1,5 +1,7 @@
 #include "coopdrive/control/trajectory_tracker.hpp"
 
+#include "coopdrive/common/angles.hpp"
+
 // STL
 #include <algorithm>
 #include <cmath>
@@ -72,7 +74,7 @@ Command TrajectoryTracker::compute(const std::vector<ReferencePoint>& tr, double
   const ReferencePoint& b = tr[i];
   const double w = (tc - a.t) / (b.t - a.t);
   const double xr = a.x + w * (b.x - a.x), yr = a.y + w * (b.y - a.y), vr = a.v + w * (b.v - a.v);
-  const double psir = a.psi + w * std::remainder(b.psi - a.psi, 2.0 * M_PI);
+  const double psir = a.psi + w * common::wrapAngle(b.psi - a.psi);
   // Feedforward: the planned inputs (zero-order hold), taken ahead by the preview.
   const double tf = std::clamp(t + p_.feedforward_preview, tr.front().t, tr.back().t);
   std::size_t j = static_cast<std::size_t>(
@@ -82,7 +84,7 @@ Command TrajectoryTracker::compute(const std::vector<ReferencePoint>& tr, double
 
   Command c;
   c.lateral_error = -std::sin(psir) * (st.x - xr) + std::cos(psir) * (st.y - yr);
-  c.heading_error = std::remainder(st.psi - psir, 2.0 * M_PI);
+  c.heading_error = common::wrapAngle(st.psi - psir);
   c.speed_error = vr - st.v;
   c.steering = std::clamp(tr[j].steering - p_.lateral_gain * c.lateral_error - p_.heading_gain * c.heading_error,
                           -p_.max_steering, p_.max_steering);

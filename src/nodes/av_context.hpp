@@ -12,41 +12,13 @@
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/path_lanes.hpp"
 #include "coopdrive/map/scenario.hpp"
+#include "coopdrive/world/world_model.hpp"
 #include "ros_params.hpp"
 
 namespace coopdrive {
 namespace nodes {
 
-/// The AV's route variants by the lane they start on (a lane change follows
-/// another one); built on first use, the same in every node.
-class RouteVariants {
- public:
-  RouteVariants(std::shared_ptr<const map::HdMap> m, std::vector<std::string> edges, double resolution,
-                int smoothing)
-      : map_(std::move(m)), edges_(std::move(edges)), resolution_(resolution), smoothing_(smoothing) {}
-  /// @throws std::invalid_argument if the lane is not on the route or no connection carries it on.
-  const map::Route& lane(const std::string& lane_id) {
-    auto it = cache_.find(lane_id);
-    if (it == cache_.end()) it = cache_.emplace(lane_id, map_->laneRoute(edges_, lane_id, resolution_, smoothing_)).first;
-    return it->second;
-  }
-  /// The lanes of that variant's path and those that join it (map::PathLanes).
-  const map::PathLanes& pathLanes(const std::string& lane_id, double max_join_length) {
-    auto it = paths_.find(lane_id);
-    if (it == paths_.end()) it = paths_.emplace(lane_id, map::PathLanes(*map_, lane(lane_id), max_join_length)).first;
-    return it->second;
-  }
-  const map::HdMap& hdMap() const { return *map_; }
-  double resolution() const { return resolution_; }
-
- private:
-  std::shared_ptr<const map::HdMap> map_;
-  std::vector<std::string> edges_;
-  double resolution_;
-  int smoothing_;
-  std::map<std::string, map::Route> cache_;
-  std::map<std::string, map::PathLanes> paths_;
-};
+using RouteVariants = world::RouteVariants;
 
 struct AvContext {
   map::Scenario scenario;

@@ -1,39 +1,48 @@
 #pragma once
-// Lockstep helper: keeps the latest message of two streams and fires once per
-// stamp when both carry the same stamp (duplicates from republishing ignored).
+// Lockstep helper: keeps the latest message of N streams and fires once per
+// stamp when all carry the same stamp (duplicates from republishing ignored).
+// The lockstep chain is sumo_bridge -> (vehicle_state, objects) -> dmm ->
+// manoeuvre -> tactical_decision -> ocp_request -> trajectory_planner: each
+// node fires on the stamp all its inputs share, so one more node in the
+// chain changes nothing in what runs when.
 #include <cmath>
 #include <functional>
+#include <tuple>
+#include <utility>
 
 #include <boost/shared_ptr.hpp>
 
 namespace coopdrive {
 namespace nodes {
 
-template <class A, class B>
+template <class... Ms>
 class StampSync {
  public:
-  using Callback = std::function<void(const A&, const B&)>;
+  using Callback = std::function<void(const Ms&...)>;
   explicit StampSync(Callback cb) : cb_(std::move(cb)) {}
-  void onA(const boost::shared_ptr<const A>& a) {
-    a_ = a;
-    fire();
+  /// The latest message of stream I.
+  template <std::size_t I>
+  void on(const boost::shared_ptr<const std::tuple_element_t<I, std::tuple<Ms...>>>& m) {
+    std::get<I>(latest_) = m;
+    fire(std::index_sequence_for<Ms...>{});
   }
-  void onB(const boost::shared_ptr<const B>& b) {
-    b_ = b;
-    fire();
-  }
+  // The two-stream names (the planner's and older code's).
+  template <class M>
+  void onA(const boost::shared_ptr<const M>& m) { on<0>(m); }
+  template <class M>
+  void onB(const boost::shared_ptr<const M>& m) { on<1>(m); }
 
  private:
-  void fire() {
-    if (!a_ || !b_) return;
-    const double t = a_->header.stamp.toSec();
-    if (std::abs(t - b_->header.stamp.toSec()) > 1e-6 || t <= last_) return;
+  template <std::size_t... I>
+  void fire(std::index_sequence<I...>) {
+    if (!(std::get<I>(latest_) && ...)) return;
+    const double t = std::get<0>(latest_)->header.stamp.toSec();
+    if (!((std::abs(t - std::get<I>(latest_)->header.stamp.toSec()) <= 1e-6) && ...) || t <= last_) return;
     last_ = t;
-    cb_(*a_, *b_);
+    cb_(*std::get<I>(latest_)...);
   }
   Callback cb_;
-  boost::shared_ptr<const A> a_;
-  boost::shared_ptr<const B> b_;
+  std::tuple<boost::shared_ptr<const Ms>...> latest_;
   double last_ = -1.0;
 };
 

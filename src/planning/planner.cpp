@@ -1,5 +1,7 @@
 #include "coopdrive/planning/planner.hpp"
 
+#include "coopdrive/common/angles.hpp"
+
 // STL
 #include <algorithm>
 #include <chrono>
@@ -212,7 +214,7 @@ std::vector<double> initialSolution(const model::VehicleParams& vehicle, const O
   for (int k = 1; k <= L.steps; ++k) {
     double& psi = z[L.state(k) + model::kPsi];
     const double prev = z[L.state(k - 1) + model::kPsi];
-    psi = prev + std::remainder(psi - prev, 2.0 * M_PI);
+    psi = common::unwrapNear(psi, prev);
   }
   return z;
 }
@@ -234,7 +236,7 @@ Trajectory brakingTrajectory(const model::VehicleParams& vehicle, const OcpParam
     } else {
       const Eigen::Vector2d pos = line.position(s);
       const double psi = line.heading(s) + model::sideSlip(vehicle, delta);
-      p.x = {pos.x(), pos.y(), psi_prev + std::remainder(psi - psi_prev, 2.0 * M_PI), v, s};
+      p.x = {pos.x(), pos.y(), common::unwrapNear(psi, psi_prev), v, s};
     }
     psi_prev = p.x[model::kPsi];
     const double dv = std::min(v, deceleration * ocp.step);
@@ -364,7 +366,7 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
         p.start[L.state(k) + model::kS] =
             path_->centreLine().project({p.start[L.state(k) + model::kX], p.start[L.state(k) + model::kY]});
     const double psi1 = p.start[L.state(1) + model::kPsi];
-    p.start[model::kPsi] = psi1 + std::remainder(x0[model::kPsi] - psi1, 2.0 * M_PI);
+    p.start[model::kPsi] = common::unwrapNear(x0[model::kPsi], psi1);
     x0[model::kPsi] = p.start[model::kPsi];
   }
 

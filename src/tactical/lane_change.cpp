@@ -18,12 +18,6 @@ void check(bool ok, const char* f, const char* what, double v) {
     throw std::invalid_argument(std::string("[LaneChangeParams::validate] ") + f + " " + what + ", got " +
                                 std::to_string(v));
 }
-const LaneObject* find(const std::vector<LaneObject>& objs, const std::string& id) {
-  if (id.empty()) return nullptr;
-  for (const LaneObject& o : objs)
-    if (o.id == id) return &o;
-  return nullptr;
-}
 }  // namespace
 
 void LaneChangeParams::validate() const {
@@ -33,8 +27,6 @@ void LaneChangeParams::validate() const {
   check(standstill_gap >= 0.0, "standstill_gap", "must be >= 0", standstill_gap);
   check(start_headway_front > 0.0, "start_headway_front", "must be > 0", start_headway_front);
   check(start_headway_rear > 0.0, "start_headway_rear", "must be > 0", start_headway_rear);
-  check(abort_headway > 0.0 && abort_headway < start_headway_front && abort_headway < start_headway_rear,
-        "abort_headway", "must be > 0 and below both start headways", abort_headway);
   check(w_distance >= 0.0, "w_distance", "must be >= 0", w_distance);
   check(w_speed >= 0.0, "w_speed", "must be >= 0", w_speed);
   check(w_headway >= 0.0, "w_headway", "must be >= 0", w_headway);
@@ -58,7 +50,6 @@ LaneChangeParams loadLaneChangeParams(const std::string& path) {
   p.standstill_gap = requireValue<double>(n, "standstill_gap", c);
   p.start_headway_front = requireValue<double>(n, "start_headway_front", c);
   p.start_headway_rear = requireValue<double>(n, "start_headway_rear", c);
-  p.abort_headway = requireValue<double>(n, "abort_headway", c);
   p.w_distance = requireValue<double>(n, "w_distance", c);
   p.w_speed = requireValue<double>(n, "w_speed", c);
   p.w_headway = requireValue<double>(n, "w_headway", c);
@@ -118,7 +109,6 @@ const char* toString(LaneChangeState s) {
     case LaneChangeState::kChanging: return "changing";
     case LaneChangeState::kAborting: return "aborting";
     case LaneChangeState::kDone: return "done";
-    case LaneChangeState::kFailed: return "failed";
   }
   return "?";
 }
@@ -179,19 +169,9 @@ double LaneChanger::mergeSpeed(const Input& in, const Gap& g) const {
   return std::max(0.0, v_ref + p_.merge_gain * (g.fit_s - in.s_target));
 }
 
-double LaneChanger::headwayFront(const Input& in, const LaneObject* pre) {
-  if (pre == nullptr) return kInf;
-  return (pre->s - 0.5 * pre->length - (in.s_target + 0.5 * in.ego_length)) / std::max(in.speed, 0.1);
-}
-
-double LaneChanger::headwayRear(const Input& in, const LaneObject* fol) {
-  if (fol == nullptr) return kInf;
-  return (in.s_target - 0.5 * in.ego_length - (fol->s + 0.5 * fol->length)) / std::max(fol->speed, 0.1);
-}
-
 LaneChangeOutput LaneChanger::update(const Input& in) {
   LaneChangeOutput out;
-  if (state_ == LaneChangeState::kIdle || state_ == LaneChangeState::kDone || state_ == LaneChangeState::kFailed) {
+  if (state_ == LaneChangeState::kIdle || state_ == LaneChangeState::kDone) {
     out.state = state_;
     out.follow_target = state_ == LaneChangeState::kDone;
     return out;
@@ -201,11 +181,9 @@ LaneChangeOutput LaneChanger::update(const Input& in) {
   const double length = std::max(in.speed, p_.min_transition_speed) * p_.duration;
   switch (state_) {
     case LaneChangeState::kMerging:
-      if (in.to_threshold <= 0.0) {
-        state_ = LaneChangeState::kFailed;  // the threshold came first: stay in the lane
-        break;
-      }
-      if (out.gap_index >= 0 && out.gap.feasible && in.s_target >= out.gap.s_min && in.s_target <= out.gap.s_max) {
+      // The DMM decides whether the change is feasible and safe now (D3.3
+      // 3.2.1, docs/dmm.md); it starts from where the ego is.
+      if (in.go) {
         state_ = LaneChangeState::kChanging;
         tr_s_ = in.s_target;
         tr_d_ = in.d_target;
@@ -213,12 +191,10 @@ LaneChangeOutput LaneChanger::update(const Input& in) {
       }
       break;
     case LaneChangeState::kChanging: {
-      // The chosen gap's vehicles as they are now; an abort is clean only
-      // while the ego is still nearer its own lane.
-      const double h_front = headwayFront(in, find(in.target_objects, chosen_.preceding));
-      const double h_rear = headwayRear(in, find(in.target_objects, chosen_.following));
+      // The DMM aborts (T15/T19 condition 2); an abort is clean only while
+      // the ego is still nearer its own lane.
       const bool crossed = std::abs(in.d_target) < std::abs(in.d_origin);
-      if (!crossed && (h_front < p_.abort_headway || h_rear < p_.abort_headway)) {
+      if (in.abort && !crossed) {
         state_ = LaneChangeState::kAborting;
         tr_s_ = in.s_origin;
         tr_d_ = in.d_origin;
@@ -230,7 +206,7 @@ LaneChangeOutput LaneChanger::update(const Input& in) {
     }
     case LaneChangeState::kAborting:
       if (in.s_origin >= tr_s_ + tr_len_ && std::abs(in.d_origin) < p_.done_offset) {
-        state_ = in.to_threshold > 0.0 ? LaneChangeState::kMerging : LaneChangeState::kFailed;
+        state_ = LaneChangeState::kMerging;
         has_choice_ = false;  // the gap closed: choose again
       }
       break;

@@ -68,12 +68,27 @@ bool CrossingMemory::update(const std::string& line_key, double line_s, double f
   return crossed_ && on_green_;
 }
 
+const char* toString(SpeedSource s) {
+  switch (s) {
+    case SpeedSource::kSpeedLimit: return "speed_limit";
+    case SpeedSource::kAglosa: return "aglosa";
+    case SpeedSource::kLateralComfort: return "lateral_comfort";
+    case SpeedSource::kHeadway: return "headway";
+    case SpeedSource::kMerging: return "merging";
+    case SpeedSource::kPlatoon: return "platoon";
+    case SpeedSource::kStopPoint: return "stop_point";
+    case SpeedSource::kObstacleStop: return "obstacle_stop";
+    case SpeedSource::kDestination: return "destination";
+  }
+  return "?";
+}
+
 SpeedDecider::SpeedDecider(const SpeedParams& params) : p_(params) { p_.validate(); }
 
 SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego_s, double ego_speed,
                                    double ego_length, const std::vector<RouteObject>& objects,
                                    double front_offset, const StopLineInput* stop,
-                                   const CooperativeSpeeds& coop) const {
+                                   const CooperativeSpeeds& coop, const ManoeuvreStop& manoeuvre) const {
   SpeedDecision d;
   d.speed_limit = path.speedLimit(ego_s);
   // Lateral comfort (3.1.3.2): v^2 |kappa| <= a_lat at every point ahead,
@@ -117,29 +132,29 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
       d.aglosa_speed = std::min(d.aglosa_speed, to_line / (stop->green_start + p_.glosa_arrival_margin));
   }
   d.desired_speed = d.speed_limit;
-  d.source = "speed_limit";
+  d.source = SpeedSource::kSpeedLimit;
   if (d.aglosa_speed > 0.0 && d.aglosa_speed < d.desired_speed) {
     d.desired_speed = d.aglosa_speed;
-    d.source = "aglosa";
+    d.source = SpeedSource::kAglosa;
   }
   if (d.comfort_speed < d.desired_speed) {
     d.desired_speed = d.comfort_speed;
-    d.source = "lateral_comfort";
+    d.source = SpeedSource::kLateralComfort;
   }
   if (front != nullptr && d.headway_speed < d.desired_speed) {
     d.desired_speed = d.headway_speed;
-    d.source = "headway";
+    d.source = SpeedSource::kHeadway;
   }
   d.advice_rejected = d.aglosa_speed > 0.0 && front != nullptr && d.headway_speed < d.aglosa_speed;
   d.merge_speed = std::isfinite(coop.merge) ? std::max(0.0, coop.merge) : 0.0;
   d.platoon_speed = std::isfinite(coop.platoon) ? std::max(0.0, coop.platoon) : 0.0;
   if (d.merge_speed > 0.0 && d.merge_speed < d.desired_speed) {
     d.desired_speed = d.merge_speed;
-    d.source = "merging";
+    d.source = SpeedSource::kMerging;
   }
   if (d.platoon_speed > 0.0 && d.platoon_speed < d.desired_speed) {
     d.desired_speed = d.platoon_speed;
-    d.source = "platoon";
+    d.source = SpeedSource::kPlatoon;
   }
   // ... and on an observed red a hard stop point (the safety invariant, see
   // the header): only an observed green, an amber too late to stop at, or a
@@ -157,7 +172,19 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
   }
   if (d.stop_s >= 0.0 && d.stop_speed < d.desired_speed) {
     d.desired_speed = d.stop_speed;
-    d.source = "stop_point";
+    d.source = SpeedSource::kStopPoint;
+  }
+  // The DMM's stop point (STOP_AND_GO behind a static obstacle, DESTINATION):
+  // the same profile and a hard stop point, the nearer of the two binding.
+  if (manoeuvre.kind != ManoeuvreStop::Kind::kNone && std::isfinite(manoeuvre.front_s)) {
+    const double stop_s = manoeuvre.front_s - front_offset;
+    const double room = stop_s - ego_s;
+    d.manoeuvre_speed = std::sqrt(2.0 * p_.stop_decel * std::max(0.0, room));
+    if (d.stop_s < 0.0 || stop_s < d.stop_s) d.stop_s = std::max(stop_s, ego_s);
+    if (d.manoeuvre_speed < d.desired_speed) {
+      d.desired_speed = d.manoeuvre_speed;
+      d.source = manoeuvre.kind == ManoeuvreStop::Kind::kObstacle ? SpeedSource::kObstacleStop : SpeedSource::kDestination;
+    }
   }
   return d;
 }

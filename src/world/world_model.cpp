@@ -1,2 +1,231 @@
-// placeholder: the world model core is written next (issue 9)
 #include "coopdrive/world/world_model.hpp"
+
+// STL
+#include <cmath>
+#include <stdexcept>
+
+#include "coopdrive/infra/spat.hpp"
+
+namespace coopdrive {
+namespace world {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+RouteVariants::RouteVariants(std::shared_ptr<const map::HdMap> m, std::vector<std::string> edges, double resolution,
+                             int smoothing)
+    : map_(std::move(m)), edges_(std::move(edges)), resolution_(resolution), smoothing_(smoothing) {}
+
+const map::Route& RouteVariants::lane(const std::string& lane_id) {
+  auto it = cache_.find(lane_id);
+  if (it == cache_.end()) it = cache_.emplace(lane_id, map_->laneRoute(edges_, lane_id, resolution_, smoothing_)).first;
+  return it->second;
+}
+
+bool RouteVariants::carries(const std::string& lane_id) {
+  try {
+    lane(lane_id);
+    return true;
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+}
+
+const map::PathLanes& RouteVariants::pathLanes(const std::string& lane_id, double max_join_length) {
+  auto it = paths_.find(lane_id);
+  if (it == paths_.end()) it = paths_.emplace(lane_id, map::PathLanes(*map_, lane(lane_id), max_join_length)).first;
+  return it->second;
+}
+
+Frenet project(const map::Route& r, double x, double y) {
+  Frenet f;
+  f.s = r.path->centreLine().project({x, y}, &f.d);
+  return f;
+}
+
+std::string laneAt(const map::Route& r, double s) {
+  for (const auto& l : r.lanes)
+    if (s >= l.s_begin && s < l.s_end) return l.lane;
+  return r.lanes.back().lane;
+}
+
+const map::StopLine* nextStopLine(const map::Route& r, double s) {
+  for (const auto& sl : r.stop_lines)
+    if (sl.s >= s) return &sl;
+  return nullptr;
+}
+
+WorldModel::WorldModel(std::shared_ptr<RouteVariants> variants, const WorldParams& params)
+    : variants_(std::move(variants)), p_(params) {
+  if (!variants_) throw std::invalid_argument("[WorldModel] no route variants");
+  if (!(p_.advice_timeout > 0.0) || !(p_.lane_half_width > 0.0) || !(p_.max_join_length > 0.0))
+    throw std::invalid_argument("[WorldModel] advice_timeout, lane_half_width and max_join_length must be > 0");
+}
+
+void WorldModel::update(const Ego& ego, std::vector<Object> objects) {
+  ego_ = ego;
+  objects_.clear();
+  for (Object& o : objects)
+    if (std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.speed))
+      objects_.push_back(std::move(o));
+  for (Object& o : objects_)
+    if (!std::isfinite(o.accel)) o.accel = 0.0;
+  proj_.clear();
+}
+
+WorldModel::Projection& WorldModel::projection(const std::string& lane) {
+  auto it = proj_.find(lane);
+  if (it != proj_.end()) return it->second;
+  Projection p;
+  p.ego = project(route(lane), ego_.x, ego_.y);
+  p.objects.resize(objects_.size());
+  return proj_.emplace(lane, std::move(p)).first->second;
+}
+
+Frenet WorldModel::egoOn(const std::string& lane) { return projection(lane).ego; }
+
+Frenet WorldModel::objectOn(std::size_t i, const std::string& lane) {
+  Projection& p = projection(lane);
+  if (!p.objects.at(i)) p.objects[i] = project(route(lane), objects_[i].x, objects_[i].y);
+  return *p.objects[i];
+}
+
+std::vector<tactical::RouteObject> WorldModel::pathObjects(const std::string& lane, const std::string& other_lane,
+                                                           bool between) {
+  const Frenet ego = egoOn(lane);
+  const map::PathLanes& path = variants_->pathLanes(lane, p_.max_join_length);
+  std::vector<tactical::RouteObject> ro;
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    const Object& o = objects_[i];
+    const Frenet f = objectOn(i, lane);
+    double d = f.d;
+    if (between && !other_lane.empty() && std::abs(objectOn(i, other_lane).d) <= p_.lane_half_width) d = 0.0;
+    if (!between && std::abs(d) > p_.lane_half_width && !path.onPath(o.lane)) {
+      if (const auto s_join = path.sInPath(o.lane, o.x, o.y)) {
+        if (*s_join > ego.s) {
+          ro.push_back({o.id, *s_join, 0.0, o.speed, o.length});
+          continue;
+        }
+      } else if (const auto stop_at = path.yieldPoint(o.lane, o.x, o.y, o.speed, ego.s + p_.front_offset,
+                                                      ego_.speed, p_.foe)) {
+        // A crossing vehicle inside the junction, or one with the right of
+        // way about to enter it: stand before the junction (a standing
+        // obstacle at its entry) until it is through.
+        ro.push_back({o.id, *stop_at + 0.5 * o.length, 0.0, 0.0, o.length});
+        continue;
+      }
+    }
+    ro.push_back({o.id, f.s, d, o.speed, o.length});
+  }
+  return ro;
+}
+
+LaneTraffic WorldModel::laneTraffic(const std::string& lane, double range) {
+  const Frenet ego = egoOn(lane);
+  LaneTraffic t;
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    const Frenet f = objectOn(i, lane);
+    if (std::abs(f.d) > p_.lane_half_width) continue;
+    const Object& o = objects_[i];
+    const double ahead = (f.s - 0.5 * o.length) - (ego.s + 0.5 * p_.ego_length);
+    const double behind = (ego.s - 0.5 * p_.ego_length) - (f.s + 0.5 * o.length);
+    if (f.s >= ego.s && ahead <= range && (!t.leader.object || ahead < t.leader.gap)) {
+      t.leader = {&o, f.s, std::max(ahead, 0.0), kInf};
+      if (ego_.speed > o.speed) t.leader.ttc = std::max(ahead, 0.0) / (ego_.speed - o.speed);
+    } else if (f.s < ego.s && behind <= range && (!t.follower.object || behind < t.follower.gap)) {
+      t.follower = {&o, f.s, std::max(behind, 0.0), kInf};
+      if (o.speed > ego_.speed) t.follower.ttc = std::max(behind, 0.0) / (o.speed - ego_.speed);
+    }
+  }
+  return t;
+}
+
+StopLineView WorldModel::nextSignal(const std::string& lane) {
+  StopLineView v;
+  const map::Route& r = route(lane);
+  const double front = egoOn(lane).s + p_.front_offset;
+  // Kept while the front is less than 2 front_offset over it (the centre of
+  // gravity front_offset beyond): a front over the line still sees its light
+  // (tactical::CrossingMemory decides whether it may go on).
+  v.line = nextStopLine(r, front - 2.0 * p_.front_offset);
+  if (v.line == nullptr) return v;
+  v.to_front = v.line->s - front;
+  const auto sig = signals_.find(v.line->tl);
+  if (sig != signals_.end() && v.line->link_index >= 0 &&
+      v.line->link_index < static_cast<int>(sig->second.state.size()) &&
+      ego_.t - sig->second.stamp <= p_.advice_timeout && sig->second.stamp <= ego_.t + 1e-6) {
+    v.seen = true;
+    v.phase = infra::signalPhase(sig->second.state[v.line->link_index]);
+  }
+  const auto adv = glosa_.find(v.line->lane);
+  if (adv != glosa_.end() && adv->second.intersection_id == v.line->tl &&
+      ego_.t - adv->second.stamp <= p_.advice_timeout)
+    v.advice = &adv->second;
+  return v;
+}
+
+std::optional<tactical::StopLineInput> WorldModel::stopLineInput(const std::string& lane) {
+  const StopLineView v = nextSignal(lane);
+  if (v.line == nullptr) return std::nullopt;
+  tactical::StopLineInput in;
+  in.s = v.line->s;
+  in.signal_known = true;  // a light not seen counts as red (safe without it)
+  in.amber = v.seen && v.phase == v2x::SignalPhase::kAmber;
+  in.red = !v.seen || in.amber || v.phase == v2x::SignalPhase::kRed;
+  if (v.advice != nullptr) {
+    const GlosaAdvice& a = *v.advice;
+    in.advice = true;
+    // Red: the red's end is the green's start, planned robustly against the
+    // window the advice leaves (docs/aglosa.md). Amber ends in red, green:
+    // nothing to wait for (+inf).
+    in.green_start = a.phase == v2x::SignalPhase::kRed
+                         ? infra::plannedGreenStart(a.min_end_time, a.likely_end_time, a.max_end_time, a.confidence) -
+                               ego_.t
+                         : kInf;
+    in.zones = a.zones;
+  }
+  return in;
+}
+
+LamView WorldModel::laneAdvice(const std::string& lane) {
+  LamView v;
+  const map::Route& r = route(lane);
+  const double s = egoOn(lane).s;
+  const std::string here = laneAt(r, s);
+  const auto it = lam_.find(here);
+  if (it == lam_.end() || ego_.t - it->second.stamp > p_.advice_timeout) return v;
+  const LaneAdvice& a = it->second;
+  if (a.target_lane == here) return v;
+  for (const auto& sl : r.stop_lines) {
+    if (sl.lane != here || sl.tl != a.intersection_id || sl.s < s) continue;
+    const double to_line = sl.s - s;
+    if (to_line > a.trigger_distance) return v;  // not yet
+    v.advice = &a;
+    v.line = &sl;
+    v.to_line = to_line;
+    v.to_threshold = to_line - a.threshold_distance;
+    const map::HdMap& m = variants_->hdMap();
+    if (!m.hasLane(a.target_lane) || m.lane(a.target_lane).edge != m.lane(here).edge)
+      v.invalid = "not on the ingress lane's edge";
+    else if (!variants_->carries(a.target_lane))
+      v.invalid = "it does not carry the route on";
+    return v;
+  }
+  return v;
+}
+
+std::optional<double> WorldModel::destinationDistance(const std::string& lane, double arrival_pos) {
+  if (arrival_pos < 0.0) return std::nullopt;
+  const map::Route& r = route(lane);
+  const std::string& last = r.edges.back();
+  for (const auto& rl : r.lanes) {
+    if (variants_->hdMap().lane(rl.lane).edge != last) continue;
+    const double s_arrival = rl.s_begin + std::min(arrival_pos, rl.s_end - rl.s_begin);
+    return s_arrival - (egoOn(lane).s + p_.front_offset);
+  }
+  return std::nullopt;
+}
+
+}  // namespace world
+}  // namespace coopdrive

@@ -23,7 +23,7 @@ except ImportError:
             break
     from coopdrive.msg import ActuatorCommand, ObjectList, OcpRequest, Trajectory, VehicleState
 
-NODES = ['/av1/vehicle_sim', '/av1/tactical_decision', '/av1/trajectory_planner', '/av1/vehicle_controller']
+NODES = ['/av1/vehicle_sim', '/av1/dmm', '/av1/tactical_decision', '/av1/trajectory_planner', '/av1/vehicle_controller']
 
 
 class Robustness(unittest.TestCase):

@@ -15,8 +15,6 @@ struct LaneChangeParams {
   double standstill_gap = 0.0;     ///< bumper gap kept on top of the headways [m] (>= 0)
   double start_headway_front = 0.0;///< time headway to the gap's preceding vehicle to start [s] (> 0)
   double start_headway_rear = 0.0; ///< time headway of the gap's following vehicle to start [s] (> 0)
-  double abort_headway = 0.0;      ///< below it (either side) a change not yet across the marking aborts [s]
-                                   ///< (> 0, < both start headways)
   double w_distance = 0.0;         ///< gap cost per metre the ego must move to fit in [1/m] (>= 0)
   double w_speed = 0.0;            ///< gap cost per m/s of speed difference to the gap [s/m] (>= 0)
   double w_headway = 0.0;          ///< gap cost per 1/s of the inverse slack time of the gap [s] (>= 0)
@@ -62,10 +60,11 @@ std::vector<Gap> analyseGaps(const LaneChangeParams& p, double ego_s, double ego
                              std::vector<LaneObject> objects);
 
 /// The lane change's phases: idle (none requested), merging (a gap is chosen,
-/// the speed adapts, waiting until the ego fits), changing (following the
-/// transition onto the target lane), aborting (back to the origin lane),
-/// done (on the target lane), failed (the threshold came first).
-enum class LaneChangeState { kIdle, kMerging, kChanging, kAborting, kDone, kFailed };
+/// the speed adapts, until the DMM says go), changing (following the
+/// transition onto the target lane), aborting (back to the origin lane, on
+/// the DMM's abort), done (on the target lane). Whether a change is feasible
+/// and safe, and when it is refused, is the DMM's decision (docs/dmm.md).
+enum class LaneChangeState { kIdle, kMerging, kChanging, kAborting, kDone };
 const char* toString(LaneChangeState s);
 
 /// What the OCP should follow (D3.3 3.1.3.1: the lane change reformulates it).
@@ -93,7 +92,8 @@ class LaneChanger {
     double speed = 0.0, ego_length = 0.0;///< [m/s], [m]
     double s_origin = 0.0, d_origin = 0.0;  ///< [m] on the origin lane's route
     double s_target = 0.0, d_target = 0.0;  ///< [m] on the target lane's route
-    double to_threshold = 0.0;           ///< metres left before the threshold distance (<= 0: reached)
+    bool go = false;                     ///< the DMM decided the change (LEFT/RIGHT_LANE_CHANGE): start it now
+    bool abort = false;                  ///< the DMM aborted it (T15/T19 condition 2)
     std::vector<LaneObject> target_objects;  ///< vehicles on the target lane (target route s)
   };
 
@@ -107,8 +107,6 @@ class LaneChanger {
  private:
   Gap choose(const Input& in, const std::vector<Gap>& gaps, int* index);
   double mergeSpeed(const Input& in, const Gap& g) const;
-  static double headwayFront(const Input& in, const LaneObject* p);
-  static double headwayRear(const Input& in, const LaneObject* f);
 
   LaneChangeParams p_;
   LaneChangeState state_ = LaneChangeState::kIdle;

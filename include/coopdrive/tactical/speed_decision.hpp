@@ -80,10 +80,24 @@ struct CooperativeSpeeds {
   double platoon = 0.0;  ///< [m/s]
 };
 
+/// A stop point the DMM's manoeuvre sets (docs/dmm.md): STOP_AND_GO behind
+/// a static obstacle, DESTINATION at arrival_pos.
+struct ManoeuvreStop {
+  enum class Kind { kNone, kObstacle, kDestination };
+  Kind kind = Kind::kNone;
+  double front_s = 0.0;  ///< [m] on the route: where the front bumper stops
+};
+
+/// Which candidate is v_des.
+enum class SpeedSource { kSpeedLimit, kAglosa, kLateralComfort, kHeadway, kMerging, kPlatoon, kStopPoint, kObstacleStop,
+                         kDestination };
+/// speed_limit | aglosa | lateral_comfort | headway | merging | platoon | stop_point | obstacle_stop | destination
+const char* toString(SpeedSource s);
+
 /// The candidates and the winner (the OcpRequest's content).
 struct SpeedDecision {
   double desired_speed = 0.0;  ///< v_des [m/s], the minimum of the candidates
-  std::string source;          ///< speed_limit | aglosa | lateral_comfort | headway | merging | platoon | stop_point
+  SpeedSource source = SpeedSource::kSpeedLimit;  ///< the winner
   double speed_limit = 0.0;    ///< candidate [m/s]
   double headway_speed = 0.0;  ///< candidate [m/s], 0 = no vehicle ahead
   double comfort_speed = 0.0;  ///< candidate [m/s]
@@ -91,7 +105,8 @@ struct SpeedDecision {
   double front_gap = 0.0;      ///< bumper-to-bumper gap to it [m]
   double aglosa_speed = 0.0;   ///< candidate [m/s], 0 = no advice for where the ego is
   double stop_speed = 0.0;     ///< candidate [m/s] of the stop-point profile
-  double stop_s = -1.0;        ///< hard stop point for the planner [m], < 0 = none
+  double stop_s = -1.0;        ///< hard stop point for the planner [m] (CoG), < 0 = none
+  double manoeuvre_speed = 0.0;///< candidate [m/s] of the DMM's stop point (ManoeuvreStop), 0 = none
   double merge_speed = 0.0;    ///< candidate [m/s], 0 = none
   double platoon_speed = 0.0;  ///< candidate [m/s], 0 = none
   /// The AGLOSA speed was above the headway speed: the advice conflicts with
@@ -116,7 +131,8 @@ class SpeedDecider {
   /// @param front_offset CoG to front bumper [m]; `stop` the next stop line, if any.
   SpeedDecision decide(const common::ReferencePath& path, double ego_s, double ego_speed, double ego_length,
                        const std::vector<RouteObject>& objects, double front_offset = 0.0,
-                       const StopLineInput* stop = nullptr, const CooperativeSpeeds& coop = {}) const;
+                       const StopLineInput* stop = nullptr, const CooperativeSpeeds& coop = {},
+                       const ManoeuvreStop& manoeuvre = {}) const;
 
  private:
   SpeedParams p_;

@@ -1,2 +1,207 @@
 #pragma once
-// placeholder (issue 9)
+// The world model both decision layers read (the tactical decision and the
+// DMM, D3.3 2.2 / 3.2.1 "Data extraction"): given the AV's route variants, its
+// state, the objects, the signals and the V2X advice of one cycle, it answers
+// "what is where". One function per question; ROS-free (nodes copy their
+// messages into the plain structs below).
+
+// STL
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coopdrive/map/hd_map.hpp"
+#include "coopdrive/map/path_lanes.hpp"
+#include "coopdrive/tactical/speed_decision.hpp"
+#include "coopdrive/v2x/messages.hpp"
+
+namespace coopdrive {
+namespace world {
+
+/// The AV's route variants by the lane they start on (a lane change follows
+/// another one); built on first use.
+class RouteVariants {
+ public:
+  RouteVariants(std::shared_ptr<const map::HdMap> m, std::vector<std::string> edges, double resolution,
+                int smoothing);
+  /// @throws std::invalid_argument if the lane is not on the route or no connection carries it on.
+  const map::Route& lane(const std::string& lane_id);
+  /// The variant exists (the lane is on the route and carries it on to its end).
+  bool carries(const std::string& lane_id);
+  /// The lanes of that variant's path and those that join it (map::PathLanes).
+  const map::PathLanes& pathLanes(const std::string& lane_id, double max_join_length);
+  const map::HdMap& hdMap() const { return *map_; }
+  const std::vector<std::string>& edges() const { return edges_; }
+  double resolution() const { return resolution_; }
+
+ private:
+  std::shared_ptr<const map::HdMap> map_;
+  std::vector<std::string> edges_;
+  double resolution_;
+  int smoothing_;
+  std::map<std::string, map::Route> cache_;
+  std::map<std::string, map::PathLanes> paths_;
+};
+
+/// A point on a route: arc length and offset from its centre line (left > 0).
+struct Frenet {
+  double s = 0.0, d = 0.0;  ///< [m]
+};
+Frenet project(const map::Route& r, double x, double y);
+/// The route's lane at arc length s (the last one beyond its end).
+std::string laneAt(const map::Route& r, double s);
+/// The first stop line at or beyond arc length s.
+const map::StopLine* nextStopLine(const map::Route& r, double s);
+
+/// The ego of one cycle.
+struct Ego {
+  double t = 0.0;           ///< [s]
+  double x = 0.0, y = 0.0;  ///< [m] centre of gravity, map frame
+  double speed = 0.0;       ///< [m/s]
+};
+
+/// A road user around the ego (SUMO's subscription stands for the sensors).
+struct Object {
+  std::string id;
+  double x = 0.0, y = 0.0;  ///< [m] centre, map frame
+  double speed = 0.0;       ///< [m/s]
+  double accel = 0.0;       ///< [m/s^2]
+  double length = 0.0;      ///< [m]
+  std::string lane;         ///< SUMO lane
+};
+
+/// A light's state string (SUMO characters) with the time it was observed.
+struct SignalObservation {
+  std::string state;
+  double stamp = 0.0;  ///< [s]
+};
+
+/// A GLOSA advice (3.2.2.1) as received.
+struct GlosaAdvice {
+  std::string intersection_id, ingress_lane;
+  v2x::SignalPhase phase = v2x::SignalPhase::kUnknown;
+  double min_end_time = 0.0, likely_end_time = 0.0, max_end_time = 0.0;  ///< [s] simulation time
+  double confidence = 0.0;
+  std::vector<std::pair<std::pair<double, double>, double>> zones;  ///< [from, to) upstream of the line [m] -> speed
+  double stamp = 0.0;  ///< [s]
+};
+
+/// A LAM (3.2.2.1) as received.
+struct LaneAdvice {
+  std::string intersection_id, ingress_lane, target_lane;
+  double trigger_distance = 0.0, threshold_distance = 0.0;  ///< [m] upstream of the stop line
+  double stamp = 0.0;  ///< [s]
+};
+
+struct WorldParams {
+  double advice_timeout = 0.0;   ///< [s] advice and light observations older than this are absent
+  double lane_half_width = 0.0;  ///< [m] |d| within which a vehicle is on a lane
+  double max_join_length = 0.0;  ///< [m] map::PathLanes
+  map::FoeParams foe;            ///< junction foes (map::PathLanes::yieldPoint)
+  double ego_length = 0.0;       ///< [m]
+  double front_offset = 0.0;     ///< [m] centre of gravity to front bumper
+};
+
+/// The next signalised stop line on a route with what the car knows of it.
+struct StopLineView {
+  const map::StopLine* line = nullptr;  ///< null = none ahead
+  double to_front = 0.0;                ///< [m] from the front bumper to the line (< 0: over it)
+  bool seen = false;                    ///< the light was observed within advice_timeout
+  v2x::SignalPhase phase = v2x::SignalPhase::kUnknown;  ///< as observed (kUnknown if not seen)
+  const GlosaAdvice* advice = nullptr;  ///< fresh advice for this line's ingress lane and signal, or null
+};
+
+/// A vehicle on one lane's route relative to the ego: who leads, who follows.
+struct LaneNeighbour {
+  const Object* object = nullptr;  ///< null = none within range
+  double s = 0.0;                  ///< [m] its centre on that route
+  double gap = std::numeric_limits<double>::infinity();  ///< [m] bumper to bumper (>= 0 when apart)
+  double ttc = std::numeric_limits<double>::infinity();  ///< [s] gap / closing speed, inf if not closing
+};
+struct LaneTraffic {
+  LaneNeighbour leader, follower;
+};
+
+/// What a LAM asks of the ego this cycle.
+struct LamView {
+  const LaneAdvice* advice = nullptr;   ///< null: none for the ego's ingress lane within its trigger distance
+  const map::StopLine* line = nullptr;  ///< the stop line it is for
+  double to_line = 0.0;                 ///< [m] ego centre to that line
+  double to_threshold = 0.0;            ///< [m] to_line - threshold_distance
+  std::string invalid;                  ///< non-empty: why the target lane cannot be taken (not on the edge, does not carry the route)
+};
+
+/// One cycle's world. Projections are computed once per route variant and
+/// cycle; the asynchronous streams (signals, advice) keep their latest.
+class WorldModel {
+ public:
+  WorldModel(std::shared_ptr<RouteVariants> variants, const WorldParams& params);
+
+  void observeSignal(const std::string& tl, const SignalObservation& s) { signals_[tl] = s; }
+  void receiveGlosa(const GlosaAdvice& a) { glosa_[a.ingress_lane] = a; }
+  void receiveLam(const LaneAdvice& a) { lam_[a.ingress_lane] = a; }
+  /// Starts a cycle: the ego and the objects of one stamp (non-finite objects dropped).
+  void update(const Ego& ego, std::vector<Object> objects);
+
+  const Ego& ego() const { return ego_; }
+  const std::vector<Object>& objects() const { return objects_; }
+  RouteVariants& variants() { return *variants_; }
+  const WorldParams& params() const { return p_; }
+
+  /// The route that starts on `lane` (a variant of the AV's route).
+  const map::Route& route(const std::string& lane) { return variants_->lane(lane); }
+  /// The ego on that route.
+  Frenet egoOn(const std::string& lane);
+  /// Object i on that route.
+  Frenet objectOn(std::size_t i, const std::string& lane);
+
+  /// The objects in the path of the route that starts on `lane`, as the
+  /// speed decision takes them: on the lane (|d| <= lane_half_width), on a
+  /// lane joining the path ahead (at the join, less its distance to it), or
+  /// a junction foe to yield to (a standing obstacle at the junction's
+  /// entry). `between`: the ego is between `lane` and `other_lane` (a change
+  /// or its abort), so vehicles on either lane count as in its lane.
+  std::vector<tactical::RouteObject> pathObjects(const std::string& lane, const std::string& other_lane = "",
+                                                 bool between = false);
+  /// Leader and follower of the ego on the route of `lane` (|d| <= lane_half_width), within `range`.
+  LaneTraffic laneTraffic(const std::string& lane, double range);
+
+  /// The next signalised stop line on the route of `lane`, its light and advice.
+  StopLineView nextSignal(const std::string& lane);
+  /// The tactical's view of that line (tactical::StopLineInput): a light not
+  /// seen counts as red; the advice's green start is planned robustly
+  /// (infra::plannedGreenStart). front_crossed_on_green is left false (the
+  /// tactical's CrossingMemory sets it). Null if no line is ahead.
+  std::optional<tactical::StopLineInput> stopLineInput(const std::string& lane);
+
+  /// A fresh LAM for the ego's current ingress lane on the route of `lane`
+  /// whose stop line is next and within its trigger distance.
+  LamView laneAdvice(const std::string& lane);
+
+  /// Distance from the ego's front bumper to arrival_pos on the route's last
+  /// edge (SUMO's arrivalPos: the front position along that edge), along the
+  /// route of `lane`; nullopt if arrival_pos < 0.
+  std::optional<double> destinationDistance(const std::string& lane, double arrival_pos);
+
+ private:
+  struct Projection {
+    Frenet ego;
+    std::vector<std::optional<Frenet>> objects;
+  };
+  Projection& projection(const std::string& lane);
+
+  std::shared_ptr<RouteVariants> variants_;
+  WorldParams p_;
+  Ego ego_;
+  std::vector<Object> objects_;
+  std::map<std::string, Projection> proj_;
+  std::map<std::string, SignalObservation> signals_;
+  std::map<std::string, GlosaAdvice> glosa_;
+  std::map<std::string, LaneAdvice> lam_;
+};
+
+}  // namespace world
+}  // namespace coopdrive

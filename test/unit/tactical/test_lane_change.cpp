@@ -28,7 +28,6 @@ LaneChanger::Input input(double t, double s, const std::vector<LaneObject>& objs
   in.s_origin = in.s_target = s;
   in.d_target = d_target;
   in.d_origin = d_target + 3.2;
-  in.to_threshold = 200.0;
   in.target_objects = objs;
   return in;
 }
@@ -121,8 +120,14 @@ TEST(LaneChanger, MergesIntoTheSecondGapAndCompletes) {
   EXPECT_FALSE(o.follow_target);
   EXPECT_LT(o.merge_speed, 12.0);  // L3's speed, less for the metres to fall back
   EXPECT_NEAR(o.merge_speed, 12.0 + p.merge_gain * (o.gap.fit_s - 100.0), 1e-9);
-  // Inside the window: the change starts from where the ego is.
+  // Inside the window, but the DMM has not said go: still merging (the
+  // changer never starts a change itself) ...
   o = lc.update(input(0.1, 90.0, fig11()));
+  EXPECT_EQ(o.state, LaneChangeState::kMerging);
+  // ... on its go the change starts from where the ego is.
+  auto go = input(0.1, 90.0, fig11());
+  go.go = true;
+  o = lc.update(go);
   EXPECT_EQ(o.state, LaneChangeState::kChanging);
   EXPECT_TRUE(o.follow_target);
   EXPECT_TRUE(o.transition);
@@ -144,15 +149,27 @@ TEST(LaneChanger, MergesIntoTheSecondGapAndCompletes) {
   EXPECT_EQ(lc.state(), LaneChangeState::kIdle);
 }
 
-TEST(LaneChanger, AbortsCleanlyWhenTheGapClosesBeforeCrossing) {
+LaneChanger::Input withGo(LaneChanger::Input in) {
+  in.go = true;
+  return in;
+}
+LaneChanger::Input withAbort(LaneChanger::Input in) {
+  in.abort = true;
+  return in;
+}
+
+TEST(LaneChanger, AbortsCleanlyOnTheDmmsAbortBeforeCrossing) {
   const LaneChangeParams p = params();
   LaneChanger lc(p);
   lc.request(0.0);
-  ASSERT_EQ(lc.update(input(0.0, 90.0, fig11())).state, LaneChangeState::kChanging);
-  // L3 accelerates into the gap while the ego is still in its own lane.
+  ASSERT_EQ(lc.update(withGo(input(0.0, 90.0, fig11()))).state, LaneChangeState::kChanging);
+  // L3 accelerates into the gap while the ego is still in its own lane: a
+  // closing gap alone does not abort (that is the DMM's decision) ...
   std::vector<LaneObject> closing = fig11();
   closing[2] = {"L3", 90.0 - 2.3 - 2.2 - 0.5 * 12.0, 12.0, 4.4};  // 0.5 s headway
-  LaneChangeOutput o = lc.update(input(0.1, 91.0, closing, -2.8));
+  EXPECT_EQ(lc.update(input(0.1, 91.0, closing, -2.8)).state, LaneChangeState::kChanging);
+  // ... the DMM's abort does.
+  LaneChangeOutput o = lc.update(withAbort(input(0.1, 91.0, closing, -2.8)));
   EXPECT_EQ(o.state, LaneChangeState::kAborting);
   EXPECT_FALSE(o.follow_target);  // back to the origin lane ...
   EXPECT_TRUE(o.transition);      // ... along a transition from where the ego is
@@ -165,33 +182,18 @@ TEST(LaneChanger, AbortsCleanlyWhenTheGapClosesBeforeCrossing) {
   // Past the crossing a closing gap does not abort (a half-done change back is worse).
   LaneChanger lc2(p);
   lc2.request(0.0);
-  ASSERT_EQ(lc2.update(input(0.0, 90.0, fig11())).state, LaneChangeState::kChanging);
-  EXPECT_EQ(lc2.update(input(0.1, 91.0, closing, -1.0)).state, LaneChangeState::kChanging);
-}
-
-TEST(LaneChanger, FailsWhenTheThresholdComesFirst) {
-  LaneChanger lc(params());
-  lc.request(0.0);
-  // Only the too-short gap L1-L2 around the ego and it is near the line.
-  auto in = input(0.0, 130.0, {{"L1", 140.0, 12.0, 4.4}, {"L2", 122.0, 12.0, 4.4}});
-  in.to_threshold = 50.0;
-  EXPECT_EQ(lc.update(in).state, LaneChangeState::kMerging);
-  in.t = 0.1;
-  in.to_threshold = -0.1;
-  const LaneChangeOutput o = lc.update(in);
-  EXPECT_EQ(o.state, LaneChangeState::kFailed);
-  EXPECT_FALSE(o.follow_target);
-  EXPECT_EQ(o.merge_speed, 0.0);
+  ASSERT_EQ(lc2.update(withGo(input(0.0, 90.0, fig11()))).state, LaneChangeState::kChanging);
+  EXPECT_EQ(lc2.update(withAbort(input(0.1, 91.0, closing, -1.0))).state, LaneChangeState::kChanging);
 }
 
 TEST(LaneChanger, ValidateNamesTheField) {
   LaneChangeParams p = params();
-  p.abort_headway = 2.0;  // above the start headways
+  p.start_headway_rear = 0.0;
   try {
     p.validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("abort_headway"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("start_headway_rear"), std::string::npos);
   }
 }
 
@@ -199,13 +201,13 @@ TEST(SpeedDecider, MergingAndPlatoonCandidatesJoinTheMinimum) {
   const SpeedDecider dec(loadSpeedParams(kConfig));
   const auto road = test::road("straight");
   SpeedDecision d = dec.decide(*road, 100.0, 12.0, 4.6, {}, 2.2, nullptr, {11.0, 0.0});
-  EXPECT_EQ(d.source, "merging");
+  EXPECT_STREQ(toString(d.source), "merging");
   EXPECT_DOUBLE_EQ(d.desired_speed, 11.0);
   d = dec.decide(*road, 100.0, 12.0, 4.6, {}, 2.2, nullptr, {11.0, 10.5});
-  EXPECT_EQ(d.source, "platoon");
+  EXPECT_STREQ(toString(d.source), "platoon");
   EXPECT_DOUBLE_EQ(d.platoon_speed, 10.5);
   d = dec.decide(*road, 100.0, 12.0, 4.6, {}, 2.2, nullptr, {std::nan(""), 0.0});
-  EXPECT_EQ(d.source, "speed_limit");  // a NaN candidate is none
+  EXPECT_STREQ(toString(d.source), "speed_limit");  // a NaN candidate is none
 }
 
 TEST(SpeedDecider, AdviceConflictingWithTheSafeDistanceIsRejected) {
@@ -220,6 +222,6 @@ TEST(SpeedDecider, AdviceConflictingWithTheSafeDistanceIsRejected) {
       dec.decide(*test::road("straight"), 100.0, 12.0, 4.6, {{"slow", 119.6, 0.0, 6.0, 4.4}}, 2.2, &stop);
   EXPECT_DOUBLE_EQ(d.aglosa_speed, 12.0);
   EXPECT_TRUE(d.advice_rejected);
-  EXPECT_EQ(d.source, "headway");
+  EXPECT_STREQ(toString(d.source), "headway");
   EXPECT_LT(d.desired_speed, 6.0);
 }

@@ -16,7 +16,7 @@ SpeedParams params() { return loadSpeedParams(std::string(COOPDRIVE_CONFIG_DIR) 
 TEST(SpeedDecider, OnAStraightFreeRoadTheLimitWins) {
   const SpeedDecider dec(params());
   const SpeedDecision d = dec.decide(*test::road("straight"), 100.0, 12.0, 4.6, {});
-  EXPECT_EQ(d.source, "speed_limit");
+  EXPECT_STREQ(toString(d.source), "speed_limit");
   EXPECT_DOUBLE_EQ(d.desired_speed, 13.89);
   EXPECT_TRUE(d.front_id.empty());
 }
@@ -25,7 +25,7 @@ TEST(SpeedDecider, InACurveTheLateralComfortSpeedWins) {
   const SpeedDecider dec(params());
   // In the R = 50 m arc: v = sqrt(a_lat R) = sqrt(2 * 50) = 10 m/s.
   const SpeedDecision d = dec.decide(*test::road("curve_r50"), 100.0, 10.0, 4.6, {});
-  EXPECT_EQ(d.source, "lateral_comfort");
+  EXPECT_STREQ(toString(d.source), "lateral_comfort");
   EXPECT_NEAR(d.desired_speed, 10.0, 0.15);
   // 40 m before the arc: sqrt(10^2 + 2 * 1.0 * 40) = 13.4 m/s.
   const SpeedDecision e = dec.decide(*test::road("curve_r50"), 20.0, 10.0, 4.6, {});
@@ -41,7 +41,7 @@ TEST(SpeedDecider, BehindASlowerVehicleTheHeadwaySpeedWins) {
   const std::vector<RouteObject> objs = {{"slow", 130.0, 0.2, 8.0, 4.4}, {"left", 110.0, 3.5, 5.0, 4.4},
                                          {"behind", 80.0, 0.0, 20.0, 4.4}};
   const SpeedDecision d = dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs);
-  EXPECT_EQ(d.source, "headway");
+  EXPECT_STREQ(toString(d.source), "headway");
   EXPECT_EQ(d.front_id, "slow");
   EXPECT_NEAR(d.front_gap, 25.5, 1e-9);
   EXPECT_NEAR(d.desired_speed, 8.0 + p.headway_gain * (25.5 - 22.0), 1e-9);
@@ -69,7 +69,7 @@ TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
   stop.zones = {{{0, 50}, 0.0}, {{50, 100}, 8.0}, {{100, 150}, 9.5}};
   // Green now (no stop point): the zone [100, 150) speed wins.
   SpeedDecision d = dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop);
-  EXPECT_EQ(d.source, "aglosa");
+  EXPECT_STREQ(toString(d.source), "aglosa");
   EXPECT_DOUBLE_EQ(d.desired_speed, 9.5);
   EXPECT_LT(d.stop_s, 0.0);
   // Red, green in 20 s: arrival at 13 m/s in 120 / 13 = 9.2 s is too early -> stop point at
@@ -79,7 +79,7 @@ TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
   d = dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop);
   EXPECT_NEAR(d.stop_s, 296.3, 1e-9);
   EXPECT_NEAR(d.stop_speed, std::sqrt(4.0 * 116.3), 1e-9);
-  EXPECT_EQ(d.source, "aglosa");
+  EXPECT_STREQ(toString(d.source), "aglosa");
   // Inside the zone the ego keeps to the plan: 120 m in 20 + 1 s = 5.71 m/s (< 9.5).
   EXPECT_NEAR(d.aglosa_speed, 120.0 / (20.0 + p.glosa_arrival_margin), 1e-9);
   // The light still seen red while the advice already says green (green_start
@@ -96,7 +96,7 @@ TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
   // Without advice a red lasts: stop point, and 20 m before it the profile wins: sqrt(2 * 2 * 16.3).
   stop.advice = false;
   d = dec.decide(*road, 280.0, 8.0, 4.6, {}, 2.2, &stop);
-  EXPECT_EQ(d.source, "stop_point");
+  EXPECT_STREQ(toString(d.source), "stop_point");
   EXPECT_NEAR(d.desired_speed, std::sqrt(4.0 * 16.3), 1e-9);
   // Amber 10 m before the line at 13 m/s needs 13^2 / (2 * 6.3) = 13.4 m/s^2 > 4: go.
   stop.amber = true;
@@ -130,7 +130,7 @@ TEST(SpeedDecider, CreepingAtARedLineWithAdviceOfAnImminentGreenStaysBehindIt) {
   for (const double v : {0.0, 0.3, 0.7}) {
     const SpeedDecision d = dec.decide(*road, 296.8, v, 4.6, {}, 2.2, &stop);
     EXPECT_NEAR(d.stop_s, 296.8, 1e-9) << "v = " << v;  // max(296.3, ego_s): hold where it is
-    EXPECT_EQ(d.source, "stop_point") << "v = " << v;
+    EXPECT_STREQ(toString(d.source), "stop_point") << "v = " << v;
     EXPECT_DOUBLE_EQ(d.desired_speed, 0.0) << "v = " << v;
   }
   // Amber after the red at standstill: stopping needs nothing, the stop holds.
@@ -154,7 +154,7 @@ TEST(SpeedDecider, AdviceClaimingTheRedIsOverDoesNotLiftTheStopPoint) {
     const SpeedDecision d = dec.decide(*road, 250.0, 13.9, 4.6, {}, 2.2, &stop);
     EXPECT_NEAR(d.stop_s, 296.3, 1e-9) << "green_start = " << g;
     EXPECT_NEAR(d.stop_speed, std::sqrt(4.0 * 46.3), 1e-9);
-    EXPECT_EQ(d.source, "stop_point");
+    EXPECT_STREQ(toString(d.source), "stop_point");
   }
 }
 
@@ -184,4 +184,43 @@ TEST(CrossingMemory, RemembersTheLightAtTheMomentTheFrontReachedTheLine) {
   EXPECT_FALSE(m.update("J2|b_0", 500.0, 500.3, false));
   // At amber the crossing is legal.
   EXPECT_TRUE(m.update("J3|c_0", 700.0, 700.1, false));
+}
+
+TEST(SpeedDecider, TheDmmsStopPointBindsBehindAStaticObstacleAndAtTheDestination) {
+  const SpeedParams p = params();
+  const SpeedDecider dec(p);
+  // A car standing 30 m ahead (gap 30 - 2.2 - 2.3 = 25.5 m); the DMM stops the
+  // front 6 m behind it: front at 100 + 2.3 + 19.5 = 121.8, CoG stop point 119.5.
+  const std::vector<RouteObject> car{{"broken", 130.0, 0.0, 0.0, 4.4}};
+  ManoeuvreStop ms;
+  ms.kind = ManoeuvreStop::Kind::kObstacle;
+  ms.front_s = 100.0 + 2.3 + 19.5;
+  SpeedDecision d = dec.decide(*test::road("straight"), 100.0, 5.0, 4.6, car, 2.3, nullptr, {}, ms);
+  EXPECT_NEAR(d.stop_s, 119.5, 1e-9);  // the planner's hard bound
+  EXPECT_NEAR(d.manoeuvre_speed, std::sqrt(2.0 * p.stop_decel * 19.5), 1e-9);
+  EXPECT_LE(d.desired_speed, d.manoeuvre_speed);  // the headway candidate may be lower still
+  // Where it is the lowest candidate it is the source.
+  d = dec.decide(*test::road("straight"), 110.0, 5.0, 4.6, {}, 2.3, nullptr, {}, ms);
+  EXPECT_STREQ(toString(d.source), "obstacle_stop");
+  EXPECT_NEAR(d.desired_speed, std::sqrt(2.0 * p.stop_decel * 9.5), 1e-9);
+  // Without it the headway candidate alone would keep a (small) positive speed
+  // at the standstill gap: the creeping the stop point removes.
+  const SpeedDecision free = dec.decide(*test::road("straight"), 100.0, 5.0, 4.6, car, 2.3);
+  EXPECT_LT(free.stop_s, 0.0);
+  // At the stop point: 0, and never a point behind the ego.
+  d = dec.decide(*test::road("straight"), 121.0, 0.0, 4.6, car, 2.3, nullptr, {}, ms);
+  EXPECT_DOUBLE_EQ(d.desired_speed, 0.0);
+  EXPECT_DOUBLE_EQ(d.stop_s, 121.0);
+  // The destination, and a red light nearer: the nearer stop point binds.
+  ms.kind = ManoeuvreStop::Kind::kDestination;
+  ms.front_s = 300.0;
+  StopLineInput red;
+  red.s = 200.0;
+  red.signal_known = red.red = true;
+  d = dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, {}, 2.3, &red, {}, ms);
+  EXPECT_NEAR(d.stop_s, 200.0 - 2.3 - p.stop_margin, 1e-9);
+  d = dec.decide(*test::road("straight"), 280.0, 10.0, 4.6, {}, 2.3, nullptr, {}, ms);
+  EXPECT_STREQ(toString(d.source), "destination");
+  EXPECT_NEAR(d.stop_s, 300.0 - 2.3, 1e-9);
+  EXPECT_NEAR(d.desired_speed, std::sqrt(2.0 * p.stop_decel * (300.0 - 2.3 - 280.0)), 1e-9);
 }

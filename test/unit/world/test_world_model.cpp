@@ -1,2 +1,202 @@
+// The world model core (world::WorldModel): what is where, per cycle, on
+// maps/lam_lane_change's net: in_W (2 lanes, lane 0 at y = 395.2, lane 1 at
+// y = 398.4, x 0 .. 689.6) -> J1 (signal, in_W_0 is link 13, in_W_1 link 14)
+// -> out_E (489.6 m).
 #include <gtest/gtest.h>
-TEST(WorldModelPlaceholder, Builds) { EXPECT_EQ(1 + 1, 2); }
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "coopdrive/world/world_model.hpp"
+
+using namespace coopdrive;
+using namespace coopdrive::world;
+
+namespace {
+const std::string kNet = std::string(COOPDRIVE_MAPS_DIR) + "/lam_lane_change/aglosa.net.xml";
+constexpr double kY0 = 395.2, kY1 = 398.4, kLine = 689.6;
+
+class LamNet : public ::testing::Test {
+ protected:
+  LamNet() {
+    auto m = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(kNet));
+    variants = std::make_shared<RouteVariants>(m, std::vector<std::string>{"in_W", "out_E"}, 1.0, 3);
+    WorldParams p;
+    p.advice_timeout = 1.0;
+    p.lane_half_width = 1.6;
+    p.max_join_length = 150.0;
+    p.foe = {1.0, 60.0, 6.0, 4.0};
+    p.ego_length = 4.6;
+    p.front_offset = 2.3;
+    w = std::make_unique<WorldModel>(variants, p);
+  }
+  /// The ego at x on lane 0 at time t, with objects.
+  void at(double t, double x, double speed, std::vector<Object> objs = {}, double y = kY0) {
+    w->update({t, x, y, speed}, std::move(objs));
+  }
+  /// A 13-link state string with link 13 and 14 set.
+  static std::string state(char c13, char c14 = 'r') { return std::string(13, 'r') + c13 + c14 + "rrrrr"; }
+  std::shared_ptr<RouteVariants> variants;
+  std::unique_ptr<WorldModel> w;
+};
+}  // namespace
+
+TEST_F(LamNet, ProjectsTheEgoAndNamesItsLaneAndTheNextStopLine) {
+  at(10.0, 300.0, 10.0);
+  const Frenet e = w->egoOn("in_W_0");
+  EXPECT_NEAR(e.s, 300.0, 0.5);
+  EXPECT_NEAR(e.d, 0.0, 0.05);
+  EXPECT_EQ(laneAt(w->route("in_W_0"), e.s), "in_W_0");
+  // On lane 1's route the ego is 3.2 m to its right.
+  EXPECT_NEAR(w->egoOn("in_W_1").d, -3.2, 0.05);
+  const StopLineView v = w->nextSignal("in_W_0");
+  ASSERT_NE(v.line, nullptr);
+  EXPECT_EQ(v.line->tl, "J1");
+  EXPECT_EQ(v.line->link_index, 13);
+  EXPECT_NEAR(v.to_front, kLine - 300.0 - 2.3, 0.5);
+  // Far beyond the junction on out_E: no signal ahead.
+  at(11.0, 1000.0, 10.0);
+  EXPECT_EQ(w->nextSignal("in_W_0").line, nullptr);
+}
+
+TEST_F(LamNet, ANonFiniteObjectIsDropped) {
+  at(0.0, 100.0, 10.0, {{"nan", NAN, kY0, 5.0, 0.0, 4.4, "in_W_0"}, {"ok", 150.0, kY0, 5.0, NAN, 4.4, "in_W_0"}});
+  ASSERT_EQ(w->objects().size(), 1u);
+  EXPECT_EQ(w->objects()[0].id, "ok");
+  EXPECT_EQ(w->objects()[0].accel, 0.0);  // a non-finite acceleration reads as none
+}
+
+TEST_F(LamNet, LaneTrafficGivesLeaderAndFollowerWithGapsAndTtc) {
+  at(0.0, 200.0, 12.0,
+     {{"ahead", 230.0, kY0, 8.0, 0.0, 4.4, "in_W_0"},
+      {"far", 260.0, kY0, 8.0, 0.0, 4.4, "in_W_0"},
+      {"behind", 180.0, kY0, 15.0, 0.0, 4.4, "in_W_0"},
+      {"left", 210.0, kY1, 5.0, 0.0, 4.4, "in_W_1"}});
+  const LaneTraffic own = w->laneTraffic("in_W_0", 100.0);
+  ASSERT_NE(own.leader.object, nullptr);
+  EXPECT_EQ(own.leader.object->id, "ahead");  // the nearest, not "far"
+  EXPECT_NEAR(own.leader.gap, 30.0 - 2.2 - 2.3, 0.5);
+  EXPECT_NEAR(own.leader.ttc, own.leader.gap / 4.0, 0.1);
+  ASSERT_NE(own.follower.object, nullptr);
+  EXPECT_EQ(own.follower.object->id, "behind");
+  EXPECT_NEAR(own.follower.ttc, own.follower.gap / 3.0, 0.1);
+  // On the left lane: only "left", ahead of the ego's centre, not closing.
+  const LaneTraffic left = w->laneTraffic("in_W_1", 100.0);
+  ASSERT_NE(left.leader.object, nullptr);
+  EXPECT_EQ(left.leader.object->id, "left");
+  EXPECT_TRUE(std::isinf(left.leader.ttc) == false);  // the ego (12) is faster than it (5): closing
+  EXPECT_EQ(left.follower.object, nullptr);
+  // Out of range: absent.
+  EXPECT_EQ(w->laneTraffic("in_W_0", 20.0).leader.object, nullptr);
+}
+
+TEST_F(LamNet, ALightNotSeenOrStaleOrFromTheFutureCountsAsRed) {
+  at(20.0, 600.0, 10.0);
+  auto in = w->stopLineInput("in_W_0");
+  ASSERT_TRUE(in.has_value());
+  EXPECT_TRUE(in->red);  // not seen
+  EXPECT_FALSE(w->nextSignal("in_W_0").seen);
+  w->observeSignal("J1", {state('G'), 20.0});
+  in = w->stopLineInput("in_W_0");
+  EXPECT_FALSE(in->red);
+  EXPECT_FALSE(in->amber);
+  w->observeSignal("J1", {state('y'), 20.0});
+  in = w->stopLineInput("in_W_0");
+  EXPECT_TRUE(in->red);
+  EXPECT_TRUE(in->amber);
+  w->observeSignal("J1", {state('G'), 18.5});  // 1.5 s old, timeout 1 s
+  EXPECT_TRUE(w->stopLineInput("in_W_0")->red);
+  w->observeSignal("J1", {state('G'), 25.0});  // stamped in the future
+  EXPECT_TRUE(w->stopLineInput("in_W_0")->red);
+  // The lane's own link: link 14 green is not in_W_0's light.
+  w->observeSignal("J1", {state('r', 'G'), 20.0});
+  EXPECT_TRUE(w->stopLineInput("in_W_0")->red);
+  EXPECT_FALSE(w->stopLineInput("in_W_1")->red);
+}
+
+TEST_F(LamNet, FreshAdviceForTheLinesLaneAndSignalShapesTheStopLineInput) {
+  at(30.0, 400.0, 10.0);
+  GlosaAdvice a;
+  a.intersection_id = "J1";
+  a.ingress_lane = "in_W_0";
+  a.phase = v2x::SignalPhase::kRed;
+  a.min_end_time = a.likely_end_time = a.max_end_time = 50.0;
+  a.confidence = 1.0;
+  a.zones = {{{0.0, 300.0}, 9.0}};
+  a.stamp = 29.9;
+  w->receiveGlosa(a);
+  auto in = w->stopLineInput("in_W_0");
+  ASSERT_TRUE(in->advice);
+  EXPECT_NEAR(in->green_start, 20.0, 1e-9);  // fixed time: planned at its likely end
+  ASSERT_EQ(in->zones.size(), 1u);
+  EXPECT_EQ(in->zones[0].second, 9.0);
+  // For another signal, or stale: no advice.
+  a.intersection_id = "J9";
+  w->receiveGlosa(a);
+  EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);
+  a.intersection_id = "J1";
+  a.stamp = 28.0;
+  w->receiveGlosa(a);
+  EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);
+  // Green advice: nothing to wait for.
+  a.stamp = 30.0;
+  a.phase = v2x::SignalPhase::kGreen;
+  w->receiveGlosa(a);
+  EXPECT_TRUE(std::isinf(w->stopLineInput("in_W_0")->green_start));
+}
+
+TEST_F(LamNet, ALamCountsWithinItsTriggerDistanceForTheEgosIngressLane) {
+  LaneAdvice a{"J1", "in_W_0", "in_W_1", 400.0, 150.0, 0.0};
+  w->receiveLam(a);
+  at(0.0, 200.0, 12.0);  // 489.6 m before the line: not yet
+  EXPECT_EQ(w->laneAdvice("in_W_0").advice, nullptr);
+  at(0.05, 300.0, 12.0);  // 389.6 m
+  LamView v = w->laneAdvice("in_W_0");
+  ASSERT_NE(v.advice, nullptr);
+  EXPECT_TRUE(v.invalid.empty());
+  EXPECT_NEAR(v.to_line, kLine - 300.0, 0.5);
+  EXPECT_NEAR(v.to_threshold, kLine - 300.0 - 150.0, 0.5);
+  // Stale: gone.
+  at(1.5, 300.0, 12.0);
+  EXPECT_EQ(w->laneAdvice("in_W_0").advice, nullptr);
+  // A target lane on another edge is named invalid, with the reason.
+  w->receiveLam({"J1", "in_W_0", "out_E_0", 400.0, 150.0, 1.5});
+  v = w->laneAdvice("in_W_0");
+  ASSERT_NE(v.advice, nullptr);
+  EXPECT_NE(v.invalid.find("edge"), std::string::npos);
+  // Only the LAM of the route's own ingress lane counts: one for in_W_1 is
+  // not for an ego on in_W_0's route.
+  at(3.0, 300.0, 12.0);  // the in_W_0 LAM above is stale by now
+  w->receiveLam({"J1", "in_W_1", "in_W_0", 400.0, 150.0, 3.0});
+  EXPECT_EQ(w->laneAdvice("in_W_0").advice, nullptr);
+  EXPECT_NE(w->laneAdvice("in_W_1").advice, nullptr);
+}
+
+TEST_F(LamNet, DestinationDistanceIsToArrivalPosOnTheLastEdgeFromTheFront) {
+  at(0.0, 600.0, 10.0);
+  EXPECT_FALSE(w->destinationDistance("in_W_0", -1.0).has_value());
+  const auto d = w->destinationDistance("in_W_0", 100.0);
+  ASSERT_TRUE(d.has_value());
+  // out_E starts behind the junction (x = 710.4): 710.4 + 100 - (600 + 2.3), the
+  // junction's internal lane a little longer than the straight 20.8 m.
+  EXPECT_NEAR(*d, 810.4 - 602.3, 1.5);
+  // arrival_pos beyond the edge's end: at its end.
+  EXPECT_NEAR(*w->destinationDistance("in_W_0", 5000.0), 1200.0 - 602.3, 2.0);
+}
+
+TEST_F(LamNet, PathObjectsAreTheOwnLanesAndBetweenLanesBoth) {
+  at(0.0, 200.0, 12.0, {{"own", 240.0, kY0, 8.0, 0.0, 4.4, "in_W_0"}, {"left", 230.0, kY1, 8.0, 0.0, 4.4, "in_W_1"}});
+  auto ro = w->pathObjects("in_W_0");
+  ASSERT_EQ(ro.size(), 2u);
+  for (const auto& o : ro) {
+    if (o.id == "own") {
+      EXPECT_NEAR(o.d, 0.0, 0.05);
+    } else {
+      EXPECT_NEAR(o.d, 3.2, 0.05);  // "left", beside: not in the lane
+    }
+  }
+  // Between in_W_0 and in_W_1 (a change): the left lane's car is in the ego's lane.
+  ro = w->pathObjects("in_W_0", "in_W_1", true);
+  for (const auto& o : ro) EXPECT_NEAR(o.d, 0.0, 0.05) << o.id;
+}
