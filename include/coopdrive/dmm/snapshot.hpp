@@ -15,7 +15,9 @@ namespace dmm {
 constexpr double kNone = std::numeric_limits<double>::infinity();
 
 /// A vehicle around the ego (fig. 20: OLV, LV, FV). Gaps are bumper to bumper
-/// along the lane's route, >= 0 (ahead for OLV / LV, behind for FV).
+/// along the lane's route, >= 0 (ahead for OLV / LV, behind for FV). A
+/// vehicle alongside the ego (overlapping it) is the LV (its centre ahead of
+/// the ego's) or the FV with gap 0: never "a free lane".
 struct Neighbour {
   bool present = false;
   std::string id;
