@@ -25,6 +25,7 @@ dmm:
   # --- stop and go, signals, destination
   stop_standoff: 6.0         # [m] S&G stop point this far behind a static OLV (>= 5)
   stop_line_range: 100.0     # [m] a signalised stop line within this is being approached
+  queue_range: 250.0         # [m] a static OLV before a signalised line this near is queued at it (no overtake), not broken down
   destination_min: 20.0      # [m] destination near iff d < max(destination_min, v^2 / (2 destination_decel)) + margin
   destination_decel: 1.5     # [m/s^2] comfortable deceleration to the arrival point
   destination_margin: 5.0    # [m]

@@ -20,7 +20,7 @@ lane_change:
   lane_half_width: 1.6       # [m] a vehicle is on the target lane within this |d| of its centre
   range_ahead: 150.0         # [m] target-lane vehicles this far ahead are considered
   range_behind: 100.0        # [m] ... and this far behind
-  standstill_gap: 2.0        # [m] bumper gap on top of the headways
+  standstill_gap: 5.0        # [m] bumper gap on top of the headways (>= dmm.yaml gap_min: the fitting position is a gap the DMM calls safe)
   start_headway_front: 1.2   # [s] to the gap's preceding vehicle, to start the change
   start_headway_rear: 1.2    # [s] of the gap's following vehicle, to start the change
   w_distance: 0.05           # [1/m] gap cost per metre the ego must move to fit in

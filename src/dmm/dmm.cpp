@@ -57,11 +57,21 @@ int lamSide(const EventSet& e) {
 }
 bool mayChange(const EventSet& e) { return !e.has(E::kLaneChangeInhibited); }
 
+/// No change for an obstacle (condition 2) in the approach of a signalised
+/// line, nor to pass a vehicle queued at one: there the ego waits in line.
+bool obstacleChangeAllowed(const EventSet& e) {
+  return !e.has(E::kApproachingStopLine) && !e.has(E::kObstacleStoppedBeforeStopLine);
+}
 /// A change to the left for an obstacle is possible (distance aside): the gap
-/// is safe, no abort wait runs and no LAM asks for the other side.
-bool leftFeasible(const EventSet& e) { return mayChange(e) && e.has(E::kLeftGapSafe) && lamSide(e) != -1; }
+/// is safe, no abort wait runs, no LAM asks for the other side, and no
+/// signalised line is near (obstacleChangeAllowed).
+bool leftFeasible(const EventSet& e) {
+  return mayChange(e) && e.has(E::kLeftGapSafe) && lamSide(e) != -1 && obstacleChangeAllowed(e);
+}
 /// The same on the right; for an obstacle only a static one is passed on the right.
-bool rightFeasible(const EventSet& e) { return mayChange(e) && e.has(E::kRightGapSafe) && lamSide(e) != 1; }
+bool rightFeasible(const EventSet& e) {
+  return mayChange(e) && e.has(E::kRightGapSafe) && lamSide(e) != 1 && obstacleChangeAllowed(e);
+}
 
 /// An obstacle the ego would have to follow or stop behind now.
 bool slowerWithinKeep(const EventSet& e) { return e.has(E::kSlowerObstacle) && e.has(E::kObstacleWithinKeepDistance); }

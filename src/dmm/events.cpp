@@ -227,7 +227,10 @@ EventSet generateEvents(const Snapshot& s, const DmmParams& p, State current, co
     if (slower) ev.set(Event::kSlowerObstacle, o.speed);
     if (!slower && o.speed >= v_set - p.faster_margin) ev.set(Event::kFasterObstacle, o.speed);
     if (o.gap < keep) ev.set(Event::kObstacleWithinKeepDistance, keep);
-    if (approaching && is_static && !s.stop.olv_crossed && o.gap <= s.stop.distance)
+    // Standing before a signalised line within queue_range: a queue at the
+    // light (wait in it), not a broken-down car (pass it).
+    if (s.stop.present && s.stop.distance >= 0.0 && s.stop.distance <= p.queue_range && is_static &&
+        !s.stop.olv_crossed && o.gap <= s.stop.distance)
       ev.set(Event::kObstacleStoppedBeforeStopLine, o.gap);
     if (approaching && s.stop.olv_crossed && s.stop.signal == Signal::kRed)
       ev.set(Event::kObstacleCrossedStopLineOnRed, s.stop.distance);

@@ -67,7 +67,11 @@ class TacticalDecisionRos {
     const std::string want = changing ? m.target_lane : (m.lam_status == M::LAM_PENDING ? m.lam_target_lane : "");
     if (changer_.state() != tactical::LaneChangeState::kIdle && m.route_lane == target_lane_) {
       ROS_INFO("tactical_decision: lane change to %s completed at t=%.1f", target_lane_.c_str(), t);
-      changer_.reset();  // the DMM completed it (T15 / T19 condition 1)
+      changer_.reset();  // the DMM completed it (T15 / T19 condition 1): its lane is ours now
+      origin_lane_ = target_lane_;
+      tactical::LaneChangeOutput done;
+      done.state = tactical::LaneChangeState::kDone;  // reported once (kpi.json lane_change)
+      return done;
     }
     if (changer_.state() == tactical::LaneChangeState::kIdle) {
       if (world_->variants().carries(m.route_lane)) origin_lane_ = m.route_lane;

@@ -36,6 +36,7 @@ struct DmmParams {
   // --- stop and go, signals, destination
   double stop_standoff = 0.0;    ///< S&G stops the front this far behind a static OLV [m] (>= 5)
   double stop_line_range = 0.0;  ///< a signalised line within this is being approached [m] (> 0)
+  double queue_range = 0.0;      ///< a static OLV before a signalised line within this is queued there, not broken down [m] (>= stop_line_range)
   double destination_min = 0.0;  ///< near iff d_dest < max(this, v^2 / (2 destination_decel)) + margin [m] (> 0)
   double destination_decel = 0.0;///< [m/s^2] (> 0)
   double destination_margin = 0.0; ///< [m] (>= 0)

@@ -50,6 +50,7 @@ DmmParams tableParams() {
   p.retry_after_abort = 3.0;
   p.stop_standoff = 6.0;
   p.stop_line_range = 100.0;
+  p.queue_range = 250.0;
   p.destination_min = 20.0;
   p.destination_decel = 1.5;
   p.destination_margin = 5.0;
@@ -214,7 +215,12 @@ const std::vector<Case>& cases() {
       {"LK_Prio_LamOverOvertake", S::kLaneKeep, B().olv(30, 5).left().lam(-1).right(), S::kRightLaneChange, 16, 1},
       {"LK_T1_1_NoOvertakeAgainstLam", S::kLaneKeep, B().olv(30, 5).left().lam(-1), S::kDistanceKeep, 1, 1},
       {"LK_Prio_StaticBeforeRed", S::kLaneKeep, B().olv(30, 0).stop(50, Signal::kRed), S::kStopAndGo, 5, 1},
-      {"LK_Prio_OvertakeOverRed", S::kLaneKeep, B().olv(30, 5).left().stop(50, Signal::kRed), S::kLeftLaneChange, 12, 2},
+      // No overtake in the approach of a signalised line: the red stops the ego (T5(2)).
+      {"LK_NoOvertakeApproachingRed", S::kLaneKeep, B().olv(30, 5).left().stop(50, Signal::kRed), S::kStopAndGo, 5, 2},
+      // A car standing 230 m before a signalised line is queued at it (queue_range 250 m):
+      // wait behind it, do not pass it; 300 m before, it is a broken-down car: pass it.
+      {"LK_QueuedStaticIsNotPassed", S::kLaneKeep, B().olv(30, 0).left().stop(230, Signal::kRed), S::kStopAndGo, 5, 1},
+      {"LK_StaticBeyondQueueRangeIsPassed", S::kLaneKeep, B().olv(30, 0).left().stop(300, Signal::kRed), S::kLeftLaneChange, 12, 2},
       {"LK_Stale_SlowerWithinKeep", S::kLaneKeep, B().olv(30, 5).stale(), S::kLaneKeep, 0, 0},
       // ---------------------------------------------------------------- DISTANCE_KEEP
       {"DK_T2_1_Faster", S::kDistanceKeep, B().olv(30, 13.5), S::kLaneKeep, 2, 1},
@@ -238,7 +244,8 @@ const std::vector<Case>& cases() {
       {"DK_T17_1_LamRight", S::kDistanceKeep, B().olv(30, 5).lam(-1).right(), S::kRightLaneChange, 17, 1},
       {"DK_T17_2_StaticPassedOnRight", S::kDistanceKeep, B().olv(20, 0).right(), S::kRightLaneChange, 17, 2},
       {"DK_Near_SlowMovingRightOnly", S::kDistanceKeep, B().olv(30, 5).right(), S::kDistanceKeep, 0, 0},
-      {"DK_Prio_LaneChangeOverStopAndGo", S::kDistanceKeep, B().olv(20, 0).stop(40, Signal::kRed).left(), S::kLeftLaneChange, 13, 2},
+      // The leader stopped in the queue at a red: S&G behind it, no lane change.
+      {"DK_QueuedAtRedStopAndGo", S::kDistanceKeep, B().olv(20, 0).stop(40, Signal::kRed).left(), S::kStopAndGo, 3, 1},
       {"DK_Stale_Faster", S::kDistanceKeep, B().olv(30, 13.5).stale(), S::kDistanceKeep, 0, 0},
       // ---------------------------------------------------------------- STOP_AND_GO
       {"SG_T4_1_SlowerAndGreen", S::kStopAndGo, B().speed(0).olv(8, 3).stop(30, Signal::kGreen), S::kDistanceKeep, 4, 1},
