@@ -23,7 +23,7 @@ dmm:
   return_margin: 10.0        # [m] the overtaken vehicle this far behind (as the right FV) to return right
   retry_after_abort: 3.0     # [s] no new change this long after an abort
   # --- stop and go, signals, destination
-  stop_standoff: 6.0         # [m] S&G stop point this far behind a static OLV (>= 5)
+  stop_standoff: 8.0         # [m] S&G stop point this far behind a static OLV (>= 5; room to pull out around it: a 12 m transition from standstill passes it with 0.7 m to spare)
   stop_line_range: 100.0     # [m] a signalised stop line within this is being approached
   queue_range: 250.0         # [m] a static OLV before a signalised line this near is queued at it (no overtake), not broken down
   destination_min: 20.0      # [m] destination near iff d < max(destination_min, v^2 / (2 destination_decel)) + margin

@@ -30,8 +30,9 @@ lane_change:
   switch_time: 1.0           # [s] ... for this long before the choice changes
   merge_gain: 0.2            # [1/s] merging speed per metre to the gap's fitting position
   fit_margin: 3.0            # [m] that position lies this far inside the gap's window
-  duration: 4.0              # [s] lateral transition (3.2 m: peak a_lat 5.77 d / T^2 = 1.15 m/s^2)
-  min_transition_speed: 5.0  # [m/s] transition length = max(v, this) * duration
+  duration: 5.0              # [s] lateral transition (3.2 m: peak a_lat 5.77 d / T^2 = 0.74 m/s^2 at constant speed; 4 s gave 2.4-2.6 m/s^2 closed loop when the ego accelerated through it)
+  transition_lat_accel: 1.0  # [m/s^2] the speed along a transition keeps its peak lateral acceleration below this
+  min_transition_speed: 2.4  # [m/s] transition length = max(v, this) * duration (12 m from standstill: pulls out around a car standing 8 m ahead)
   done_offset: 0.3           # [m] done when this close to the target lane's centre
 
 # The AV's path as a sequence of SUMO lanes (map::PathLanes).
@@ -39,4 +40,5 @@ path:
   max_join_length: 150.0     # [m] a lane whose successors reach the path within this is a joining lane
   foe_min_speed: 1.0         # [m/s] a junction foe slower than this (waiting) is not yielded to
   foe_range: 60.0            # [m] junction foes count when the junction is at most this far ahead
+  pass_clearance: 0.4        # [m] a lane change passes a vehicle on the lane it leaves (a standing car) with this lateral clearance, else it is ahead
   foe_yield_time: 6.0        # [s] critical gap: a priority vehicle reaching the junction before the ego + this is yielded to (HCM: ~6.2 s minor right turn)

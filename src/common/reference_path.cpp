@@ -73,16 +73,18 @@ ReferencePath loadRoadFile(const std::string& path, std::string* name) {
                        {limit, limit});
 }
 
+double transitionOffset(double s, double s_start, double d0, double length) {
+  const double x = std::clamp((s - s_start) / length, 0.0, 1.0);
+  return d0 * (1.0 - x * x * x * (10.0 + x * (-15.0 + 6.0 * x)));
+}
+
 ReferencePath lateralTransition(const ReferencePath& target, double s_start, double d0, double length,
                                 double resolution) {
   if (!std::isfinite(s_start) || !std::isfinite(d0) || !(length > 0.0) || !std::isfinite(length) ||
       !(resolution > 0.0))
     throw std::invalid_argument("[lateralTransition] s_start and d0 must be finite, length and resolution > 0");
   const ArcLengthSpline& c = target.centreLine();
-  auto offset = [&](double s) {
-    const double x = std::clamp((s - s_start) / length, 0.0, 1.0);
-    return d0 * (1.0 - x * x * x * (10.0 + x * (-15.0 + 6.0 * x)));
-  };
+  auto offset = [&](double s) { return transitionOffset(s, s_start, d0, length); };
   std::vector<double> xs, ys, st, left, right, limit;
   const int n = std::max(3, static_cast<int>(std::ceil(target.length() / resolution)));
   for (int k = 0; k <= n; ++k) {

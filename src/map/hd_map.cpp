@@ -54,6 +54,18 @@ std::vector<Eigen::Vector2d> parseShape(const std::string& text, const std::stri
   return pts;
 }
 
+std::vector<std::string> classList(const pugi::xml_node l, const char* attr) {
+  std::vector<std::string> out;
+  std::istringstream is(l.attribute(attr).as_string());
+  for (std::string c; is >> c;) out.push_back(c);
+  return out;
+}
+
+bool listed(const std::vector<std::string>& list, const std::string& vclass) {
+  return std::find(list.begin(), list.end(), vclass) != list.end() ||
+         std::find(list.begin(), list.end(), "all") != list.end();
+}
+
 double polylineLength(const std::vector<Eigen::Vector2d>& p) {
   double l = 0.0;
   for (std::size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
@@ -90,6 +102,12 @@ HdMap HdMap::fromNetFile(const std::string& path) {
       if (lane.id.empty() || lane.index < 0 || !(lane.speed > 0.0) || !(lane.length >= 0.0) || !(lane.width > 0.0))
         throw std::invalid_argument("[HdMap::fromNetFile] lane with missing or bad id/index/speed/length/width in " + where);
       lane.shape = parseShape(l.attribute("shape").as_string(), where);
+      lane.allow = classList(l, "allow");
+      lane.disallow = classList(l, "disallow");
+      lane.change_left_set = !l.attribute("changeLeft").empty();
+      lane.change_right_set = !l.attribute("changeRight").empty();
+      lane.change_left = classList(l, "changeLeft");
+      lane.change_right = classList(l, "changeRight");
       if (static_cast<int>(edge.lanes.size()) <= lane.index) edge.lanes.resize(lane.index + 1);
       edge.lanes[lane.index] = lane.id;
       m.lanes_[lane.id] = std::move(lane);
@@ -181,6 +199,30 @@ const Lane* HdMap::rightNeighbour(const std::string& id) const {
   const Lane& l = lane(id);
   if (l.index == 0) return nullptr;
   return &lane(edge(l.edge).lanes[l.index - 1]);
+}
+
+bool Lane::allows(const std::string& vclass) const {
+  if (listed(disallow, vclass)) return false;
+  return allow.empty() || listed(allow, vclass);
+}
+
+bool Lane::changePermitted(int side, const std::string& vclass) const {
+  if (side != 1 && side != -1) throw std::invalid_argument("[Lane::changePermitted] side must be +1 (left) or -1 (right)");
+  if (side == 1) return !change_left_set || listed(change_left, vclass);
+  return !change_right_set || listed(change_right, vclass);
+}
+
+std::string HdMap::neighbourLane(const std::string& lane_id, int side) const {
+  if (side != 1 && side != -1)
+    throw std::invalid_argument("[HdMap::neighbourLane] side must be +1 (left) or -1 (right), not " + std::to_string(side));
+  const Lane* n = side == 1 ? leftNeighbour(lane_id) : rightNeighbour(lane_id);
+  return n == nullptr ? std::string() : n->id;
+}
+
+bool HdMap::canChange(const std::string& lane_id, int side, const std::string& vclass) const {
+  const std::string n = neighbourLane(lane_id, side);
+  if (n.empty()) return false;
+  return lane(n).allows(vclass) && lane(lane_id).changePermitted(side, vclass);
 }
 
 std::vector<const Connection*> HdMap::connectionsFrom(const std::string& lane_id) const {

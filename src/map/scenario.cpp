@@ -18,6 +18,115 @@ namespace map {
 
 namespace fs = std::filesystem;
 
+std::string ScenarioEvent::actionName() const {
+  switch (action) {
+    case Action::kStop: return "stop";
+    case Action::kSpeed: return "speed";
+    case Action::kLane: return "lane";
+    case Action::kResume: return "resume";
+  }
+  return "?";
+}
+
+namespace {
+
+[[noreturn]] void eventError(const std::string& ctx, const std::string& what) {
+  throw std::invalid_argument("[loadScenario] " + ctx + what);
+}
+
+/// A finite number under `node[key]` (ctx names the event: "<file>: events[i]").
+double eventNumber(const YAML::Node& node, const std::string& key, const std::string& ctx, const std::string& path) {
+  const YAML::Node v = node[key];
+  if (!v) eventError(ctx, "." + path + key + " missing");
+  double x = 0.0;
+  try {
+    x = v.as<double>();
+  } catch (const YAML::Exception&) {
+    eventError(ctx, "." + path + key + " must be a number");
+  }
+  if (!std::isfinite(x)) eventError(ctx, "." + path + key + " must be finite");
+  return x;
+}
+
+ScenarioEvent parseEvent(const YAML::Node& e, const std::string& ctx, const std::set<std::string>& av_ids) {
+  if (!e.IsMap()) eventError(ctx, " must be a map (at/when, vehicle, one action)");
+  static const std::set<std::string> kKeys = {"at", "when", "vehicle", "stop", "speed", "lane", "resume", "comment"};
+  for (const auto& kv : e) {
+    const std::string k = kv.first.as<std::string>();
+    if (!kKeys.count(k))
+      eventError(ctx, ": unknown key '" + k + "' (trigger at/when, vehicle, action stop/speed/lane/resume)");
+  }
+  ScenarioEvent ev;
+  // Trigger: exactly one of at / when.
+  if (e["at"] && e["when"]) eventError(ctx, ": both 'at' and 'when' (one trigger)");
+  if (e["at"]) {
+    ev.trigger = ScenarioEvent::Trigger::kTime;
+    ev.at = eventNumber(e, "at", ctx, "");
+    if (ev.at < 0.0) eventError(ctx, ".at must be >= 0");
+  } else if (e["when"]) {
+    const YAML::Node w = e["when"];
+    if (!w.IsMap()) eventError(ctx, ".when must be a map {av: <id>, distance: <m>}");
+    if (!w["av"]) eventError(ctx, ".when.av missing");
+    try {
+      ev.av = w["av"].as<std::string>();
+    } catch (const YAML::Exception&) {
+      eventError(ctx, ".when.av must be a string");
+    }
+    if (!av_ids.count(ev.av)) eventError(ctx, ".when.av '" + ev.av + "' is not in avs");
+    ev.trigger = ScenarioEvent::Trigger::kDistance;
+    ev.distance = eventNumber(w, "distance", ctx, "when.");
+  } else {
+    eventError(ctx, ": no trigger (at: <s> or when: {av, distance})");
+  }
+  if (!e["vehicle"]) eventError(ctx, ".vehicle missing");
+  try {
+    ev.vehicle = e["vehicle"].as<std::string>();
+  } catch (const YAML::Exception&) {
+    eventError(ctx, ".vehicle must be a string");
+  }
+  if (ev.vehicle.empty()) eventError(ctx, ".vehicle is empty");
+  if (av_ids.count(ev.vehicle)) eventError(ctx, ".vehicle '" + ev.vehicle + "' is an AV (events act on SUMO vehicles)");
+  // Action: exactly one.
+  int n = 0;
+  for (const char* a : {"stop", "speed", "lane", "resume"}) n += e[a] ? 1 : 0;
+  if (n == 0) eventError(ctx, ": no action (stop, speed, lane or resume)");
+  if (n > 1) eventError(ctx, ": more than one action (one of stop, speed, lane, resume per event)");
+  auto actionMap = [&](const char* key) {
+    const YAML::Node a = e[key];
+    if (!a.IsMap() && !a.IsNull()) eventError(ctx, "." + std::string(key) + " must be a map");
+    return a;
+  };
+  if (e["stop"]) {
+    const YAML::Node a = actionMap("stop");
+    ev.action = ScenarioEvent::Action::kStop;
+    ev.speed = 0.0;
+    ev.decel = eventNumber(a, "decel", ctx, "stop.");
+    if (!(ev.decel > 0.0)) eventError(ctx, ".stop.decel must be > 0");
+  } else if (e["speed"]) {
+    const YAML::Node a = actionMap("speed");
+    ev.action = ScenarioEvent::Action::kSpeed;
+    ev.speed = eventNumber(a, "speed", ctx, "speed.");
+    ev.decel = eventNumber(a, "decel", ctx, "speed.");
+    if (ev.speed < 0.0) eventError(ctx, ".speed.speed must be >= 0");
+    if (!(ev.decel > 0.0)) eventError(ctx, ".speed.decel must be > 0");
+  } else if (e["lane"]) {
+    const YAML::Node a = actionMap("lane");
+    ev.action = ScenarioEvent::Action::kLane;
+    const double idx = eventNumber(a, "index", ctx, "lane.");
+    if (idx < 0.0 || idx != std::floor(idx)) eventError(ctx, ".lane.index must be an integer >= 0");
+    ev.lane_index = static_cast<int>(idx);
+    ev.duration = eventNumber(a, "duration", ctx, "lane.");
+    if (!(ev.duration > 0.0)) eventError(ctx, ".lane.duration must be > 0");
+  } else {
+    const YAML::Node a = actionMap("resume");
+    if (a.IsMap() && a.size() > 0) eventError(ctx, ".resume takes no arguments: resume: {}");
+    ev.action = ScenarioEvent::Action::kResume;
+  }
+  return ev;
+}
+
+}  // namespace
+
 Scenario loadScenario(const std::string& folder) {
   using common::requireNode;
   using common::requireValue;
@@ -82,6 +191,12 @@ Scenario loadScenario(const std::string& folder) {
     sc.avs.push_back(std::move(av));
   }
   if (root["infrastructure"]) sc.infrastructure = root["infrastructure"];
+  if (const YAML::Node events = root["events"]) {
+    if (!events.IsSequence() && !events.IsNull())
+      throw std::invalid_argument("[loadScenario] " + file + ": events must be a list");
+    for (std::size_t i = 0; events.IsSequence() && i < events.size(); ++i)
+      sc.events.push_back(parseEvent(events[i], file + ": events[" + std::to_string(i) + "]", ids));
+  }
   return sc;
 }
 

@@ -4,17 +4,22 @@
 // the AVs in SUMO; step SUMO. Records the KPIs and writes kpi.json, SUMO's
 // fcd.xml and tls_states.xml into ~output_dir. A SUMO failure or a node that
 // stops answering ends the run with a clear error and a kpi.json marked failed.
+// It also runs the scenario's scripted events (scenario.yaml events:, each once,
+// on SUMO vehicles), judges arrival at an arrival_pos (docs/scenarios.md) and
+// records the DMM's Manoeuvre per AV (<av>_log.csv columns, kpi.json dmm).
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <thread>
+#include <vector>
 
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "coopdrive/Manoeuvre.h"
 #include "coopdrive/ObjectList.h"
 #include "coopdrive/OcpRequest.h"
 #include "coopdrive/SignalState.h"
@@ -32,6 +37,20 @@ namespace coopdrive {
 namespace nodes {
 
 namespace fs = std::filesystem;
+
+// Arrival at a scenario arrival_pos (docs/scenarios.md "Destination").
+constexpr double kStandSpeed = 0.1;        // [m/s] below it the AV stands
+constexpr double kStandTime = 1.0;         // [s] standing this long with the front in the band: arrived
+constexpr double kDestinationBand = 10.0;  // [m] |front - arrival point| within which standing is arriving
+constexpr double kOvershoot = 10.0;        // [m] front beyond the arrival point by more: arrived (overshot)
+constexpr double kDestinationReach = 2.0;  // [m] |error| for destination_reached
+
+/// A field of the CSV log: commas and line breaks would break the columns.
+std::string csvField(std::string v) {
+  for (char& c : v)
+    if (c == ',' || c == '\n' || c == '\r') c = ';';
+  return v;
+}
 
 class SumoBridgeRos {
  public:
@@ -52,10 +71,26 @@ class SumoBridgeRos {
     const int smoothing = requireParam<int>(pnh, "route_smoothing");
     map_ = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(scenario_.net_file));
     kpi_ = std::make_unique<sumo::KpiRecorder>(scenario_.name);
+    kpi_->setEventCount(static_cast<int>(scenario_.events.size()));
+    event_fired_.assign(scenario_.events.size(), false);
     for (const map::AvSpec& av : scenario_.avs) {
       Av a;
       a.spec = av;
       a.route = map_->route(av.route, av.depart_lane, resolution, smoothing);
+      if (av.arrival_pos >= 0.0) {
+        // s of the arrival point: the start of the last edge on the route path + arrival_pos.
+        const map::Edge& last = map_->edge(av.route.back());
+        const auto it = std::find_if(a.route.lanes.begin(), a.route.lanes.end(),
+                                     [&](const map::RouteLane& l) { return map_->lane(l.lane).edge == last.id; });
+        if (it == a.route.lanes.end())
+          throw std::invalid_argument("sumo_bridge: " + av.id + "'s route path does not reach its last edge '" + last.id + "'");
+        const double len = map_->lane(it->lane).length;
+        if (av.arrival_pos > len)
+          throw std::invalid_argument(scenario_.folder + "/scenario.yaml: " + av.id + " arrival_pos " +
+                                      std::to_string(av.arrival_pos) + " is beyond its last edge '" + last.id +
+                                      "' (" + std::to_string(len) + " m)");
+        a.s_arrival = it->s_begin + av.arrival_pos * (it->s_end - it->s_begin) / std::max(len, 1e-9);
+      }
       a.variants = std::make_shared<RouteVariants>(map_, av.route, resolution, smoothing);
       a.objects_pub = nh.advertise<coopdrive::ObjectList>(av.id + "/objects", 10);
       a.state_sub = nh.subscribe<coopdrive::VehicleState>(
@@ -75,6 +110,24 @@ class SumoBridgeRos {
           });
       a.request_sub = nh.subscribe<coopdrive::OcpRequest>(
           av.id + "/ocp_request", 20, [this, id = av.id](const coopdrive::OcpRequest::ConstPtr& m) { avs_[id].request = m; });
+      a.manoeuvre_sub = nh.subscribe<coopdrive::Manoeuvre>(
+          av.id + "/manoeuvre", 20, [this, id = av.id](const coopdrive::Manoeuvre::ConstPtr& m) {
+            Av& me = avs_[id];
+            me.manoeuvre = m;
+            const double t = m->header.stamp.toSec();
+            if (t <= me.last_dmm_stamp) return;  // a republished cycle
+            me.last_dmm_stamp = t;
+            sumo::DmmCycle c;
+            c.t = t;
+            c.s = me.last_s;
+            c.state = m->state;
+            c.previous_state = m->previous_state;
+            c.transition = m->transition;
+            c.condition = m->condition;
+            c.abort = m->abort;
+            c.lam_status = m->lam_status;
+            kpi_->dmmCycle(id, c);
+          });
       kpi_->addVehicle(av.id);
       avs_[av.id] = std::move(a);
     }
@@ -108,6 +161,7 @@ class SumoBridgeRos {
             all_arrived = false;
           }
         }
+        fireEvents(t);
         session_->step();
         for (const std::string& v : session_->collisions())
           if (avs_.count(v)) kpi_->collision(v, t + dt, "a vehicle");
@@ -141,9 +195,15 @@ class SumoBridgeRos {
     sumo::LaneChangeKpi lane_change;
     bool has_lane_change = false;
     ros::Publisher objects_pub;
-    ros::Subscriber state_sub, traj_sub, request_sub;
+    ros::Subscriber state_sub, traj_sub, request_sub, manoeuvre_sub;
     coopdrive::VehicleState::ConstPtr state;
     coopdrive::OcpRequest::ConstPtr request;
+    coopdrive::Manoeuvre::ConstPtr manoeuvre;  ///< the DMM's last cycle (none without a DMM)
+    double last_dmm_stamp = -1.0;
+    double last_s = 0.0;                       ///< [m] its s on the route at the last record
+    double s_arrival = -1.0;                   ///< [m] s of its arrival point, < 0 = the route's end
+    double stand_since = -1.0;                 ///< [s] standing since, < 0 = moving
+    double destination_error = 0.0;            ///< [m] front bumper - arrival point, last record
     double last_solve_ms = 0.0;
     std::string last_source;
     std::unique_ptr<std::ofstream> log;
@@ -180,7 +240,7 @@ class SumoBridgeRos {
       a.log = std::make_unique<std::ofstream>(fs::path(out_dir_) / (id + "_log.csv"));
       *a.log << "t,x,y,s,speed,speed_limit,desired_speed,speed_source,lateral_deviation,long_accel,lat_accel,"
                 "solve_ms,plan_source,front_gap,aglosa_speed,signal,lane_change,route_lane,gap_index,gap_following,"
-                "merge_speed\n";
+                "merge_speed,dmm_state,dmm_transition,dmm_condition,lam_status,dmm_events,threats\n";
     }
     for (auto& [id, a] : avs_)
       session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, geometry_.length, geometry_.width,
@@ -347,10 +407,82 @@ class SumoBridgeRos {
            << a.last_source << ',' << k.front_gap << ',' << (a.request ? a.request->aglosa_speed : 0.0) << ','
            << nextSignal(a, s_ego) << ',' << lc_state << ',' << (a.request ? a.request->route_lane : "") << ','
            << (a.request ? a.request->gap_index : -1) << ',' << (a.request ? a.request->gap_following : "") << ','
-           << (a.request ? a.request->merge_speed : 0.0) << '\n';
-    if (!a.arrived && s_ego >= a.route.path->length() - arrival_margin_) {
+           << (a.request ? a.request->merge_speed : 0.0) << ',';
+    if (a.manoeuvre) {
+      const coopdrive::Manoeuvre& m = *a.manoeuvre;
+      *a.log << static_cast<int>(m.state) << ',' << static_cast<int>(m.transition) << ','
+             << static_cast<int>(m.condition) << ',' << static_cast<int>(m.lam_status) << ',' << csvField(m.events)
+             << ',' << m.threats.size() << '\n';
+    } else {
+      *a.log << "-1,0,0,0,,0\n";  // no DMM
+    }
+    a.last_s = s_ego;
+    if (a.arrived) return;
+    if (a.s_arrival < 0.0) {
+      if (s_ego >= a.route.path->length() - arrival_margin_) {
+        a.arrived = true;
+        kpi_->arrived(id, k.t);
+      }
+      return;
+    }
+    // An arrival point: standing with the front near it, or past it (overshot).
+    const double err = front - a.s_arrival;
+    a.destination_error = err;
+    if (s.speed < kStandSpeed) {
+      if (a.stand_since < 0.0) a.stand_since = k.t;
+    } else {
+      a.stand_since = -1.0;
+    }
+    const bool stood = a.stand_since >= 0.0 && k.t - a.stand_since >= kStandTime - 1e-9 && std::abs(err) <= kDestinationBand;
+    const bool overshot = err > kOvershoot || s_ego >= a.route.path->length() - 0.5;
+    if (stood || overshot) {
       a.arrived = true;
+      const bool reached = stood && std::abs(err) <= kDestinationReach;
       kpi_->arrived(id, k.t);
+      kpi_->destination(id, err, reached);
+      ROS_INFO("sumo_bridge: %s arrived at t=%.1f s, front %.2f m %s its arrival point%s", id.c_str(), k.t,
+               std::abs(err), err >= 0.0 ? "past" : "before", stood ? "" : " (overshot, not standing)");
+    }
+  }
+
+  /// The scripted events whose trigger has come, each once (before SUMO steps
+  /// from t): a vehicle that is not in the network then fails the run.
+  void fireEvents(double t) {
+    for (std::size_t i = 0; i < scenario_.events.size(); ++i) {
+      if (event_fired_[i]) continue;
+      const map::ScenarioEvent& ev = scenario_.events[i];
+      bool due = false;
+      std::string why;
+      if (ev.trigger == map::ScenarioEvent::Trigger::kTime) {
+        due = t + 1e-9 >= ev.at;
+        why = "t >= " + std::to_string(ev.at) + " s";
+      } else {
+        const Av& a = avs_.at(ev.av);
+        due = a.state && a.last_s >= ev.distance;
+        why = ev.av + " at s = " + std::to_string(a.last_s) + " m >= " + std::to_string(ev.distance) + " m";
+      }
+      if (!due) continue;
+      event_fired_[i] = true;
+      const std::string what = "scenario.yaml events[" + std::to_string(i) + "] (" + ev.actionName() + " on '" +
+                               ev.vehicle + "', " + why + ")";
+      if (!session_->hasVehicle(ev.vehicle))
+        throw std::runtime_error(what + ": vehicle '" + ev.vehicle +
+                                 "' is not in the SUMO network at its trigger (not departed yet, or arrived): the "
+                                 "scenario cannot do what it scripts");
+      switch (ev.action) {
+        case map::ScenarioEvent::Action::kStop:
+        case map::ScenarioEvent::Action::kSpeed:
+          session_->changeSpeed(ev.vehicle, ev.speed, ev.decel);
+          break;
+        case map::ScenarioEvent::Action::kLane:
+          session_->changeLane(ev.vehicle, ev.lane_index, ev.duration);
+          break;
+        case map::ScenarioEvent::Action::kResume:
+          session_->resumeVehicle(ev.vehicle);
+          break;
+      }
+      kpi_->event(static_cast<int>(i), t, ev.vehicle, ev.actionName());
+      ROS_INFO("sumo_bridge: event %zu fired at t=%.2f s: %s", i, t, what.c_str());
     }
   }
 
@@ -410,6 +542,8 @@ class SumoBridgeRos {
 
   void finishOutputs() {
     const fs::path dir(out_dir_);
+    for (auto& [id, a] : avs_)  // an arrival point never reached: where it ended
+      if (a.s_arrival >= 0.0 && !a.arrived && a.state) kpi_->destination(id, a.destination_error, false);
     if (!has_tls_ || !fs::exists(dir / "tls_states.xml")) std::ofstream(dir / "tls_states.xml") << "<tlsStates/>\n";
     try {
       kpi_->write((dir / "kpi.json").string());
@@ -431,6 +565,7 @@ class SumoBridgeRos {
   double arrival_margin_ = 0, sumo_t0_ = 0;
   model::VehicleGeometry geometry_;
   std::map<std::string, std::string> last_signals_;
+  std::vector<bool> event_fired_;
 };
 
 }  // namespace nodes

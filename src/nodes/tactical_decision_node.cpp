@@ -64,15 +64,14 @@ class TacticalDecisionRos {
   /// route_lane becoming the target lane is its completion.
   tactical::LaneChangeOutput laneChange(double t, const coopdrive::VehicleState& s, const M& m) {
     const bool changing = m.state == M::LEFT_LANE_CHANGE || m.state == M::RIGHT_LANE_CHANGE;
-    const std::string want = changing ? m.target_lane : (m.lam_status == M::LAM_PENDING ? m.lam_target_lane : "");
-    if (changer_.state() != tactical::LaneChangeState::kIdle && m.route_lane == target_lane_) {
-      ROS_INFO("tactical_decision: lane change to %s completed at t=%.1f", target_lane_.c_str(), t);
-      changer_.reset();  // the DMM completed it (T15 / T19 condition 1): its lane is ours now
-      origin_lane_ = target_lane_;
-      tactical::LaneChangeOutput done;
-      done.state = tactical::LaneChangeState::kDone;  // reported once (kpi.json lane_change)
-      return done;
-    }
+    // The DMM completed the change (T15 / T19 condition 1: the ego is near
+    // the target lane's centre): the transition is still followed to its end
+    // (a switch of the reference mid-transition is a lateral jerk), then the
+    // target lane is ours; a new request waits until then.
+    const bool completed = changer_.state() != tactical::LaneChangeState::kIdle && m.route_lane == target_lane_;
+    const std::string want =
+        completed ? target_lane_
+                  : changing ? m.target_lane : (m.lam_status == M::LAM_PENDING ? m.lam_target_lane : "");
     if (changer_.state() == tactical::LaneChangeState::kIdle) {
       if (world_->variants().carries(m.route_lane)) origin_lane_ = m.route_lane;
       if (!want.empty() && want != origin_lane_ && world_->variants().carries(want)) {
@@ -93,17 +92,22 @@ class TacticalDecisionRos {
     in.d_origin = eo.d;
     in.s_target = et.s;
     in.d_target = et.d;
-    in.go = changing && m.target_lane == target_lane_;
-    in.abort = !changing && changer_.state() == tactical::LaneChangeState::kChanging;
+    in.go = (changing && m.target_lane == target_lane_) || completed;
+    in.abort = !changing && !completed && changer_.state() == tactical::LaneChangeState::kChanging;
     for (std::size_t i = 0; i < world_->objects().size(); ++i) {
       const world::Frenet f = world_->objectOn(i, target_lane_);
       const world::Object& o = world_->objects()[i];
       if (std::abs(f.d) <= lc_params_.lane_half_width) in.target_objects.push_back({o.id, f.s, o.speed, o.length});
     }
     lc = changer_.update(in);
-    if (lc.state == tactical::LaneChangeState::kMerging && changer_.state() == tactical::LaneChangeState::kMerging &&
-        want.empty())
+    if (lc.state == tactical::LaneChangeState::kDone) {
+      ROS_INFO("tactical_decision: lane change to %s done at t=%.1f", target_lane_.c_str(), t);
+      changer_.reset();
+      origin_lane_ = target_lane_;  // the DMM's route lane already
+      lc.follow_target = false;     // reported once as done (kpi.json lane_change), on the new lane
+    } else if (lc.state == tactical::LaneChangeState::kMerging && want.empty()) {
       changer_.reset();  // back from an abort with nothing pending
+    }
     return lc;
   }
 
@@ -121,8 +125,9 @@ class TacticalDecisionRos {
     const world::Frenet ego = world_->egoOn(lane);
     const bool between = lc.state == tactical::LaneChangeState::kChanging || lc.state == tactical::LaneChangeState::kAborting;
 
-    const std::vector<tactical::RouteObject> ro =
-        world_->pathObjects(lane, between ? (on_target ? origin_lane_ : target_lane_) : "", between);
+    const world::LateralPlan plan{lc.transition_s, lc.transition_offset, lc.transition_length};
+    const std::vector<tactical::RouteObject> ro = world_->pathObjects(
+        lane, between ? (on_target ? origin_lane_ : target_lane_) : "", between, lc.transition ? &plan : nullptr);
     std::optional<tactical::StopLineInput> stop = world_->stopLineInput(lane);
     if (stop) {
       const world::StopLineView v = world_->nextSignal(lane);
@@ -131,6 +136,7 @@ class TacticalDecisionRos {
     }
     tactical::CooperativeSpeeds coop;
     coop.merge = lc.merge_speed;
+    if (lc.transition_speed > 0.0 && (coop.merge <= 0.0 || lc.transition_speed < coop.merge)) coop.merge = lc.transition_speed;
     // The DMM's stop point: behind a static obstacle (STOP_AND_GO) or at the destination.
     tactical::ManoeuvreStop ms;
     if (m.stop_distance >= 0.0 && (m.state == M::STOP_AND_GO || m.state == M::DESTINATION) && !between) {

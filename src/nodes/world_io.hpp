@@ -18,7 +18,7 @@ namespace nodes {
 inline std::vector<world::Object> toWorld(const coopdrive::ObjectList& l) {
   std::vector<world::Object> v;
   v.reserve(l.objects.size());
-  for (const auto& o : l.objects) v.push_back({o.id, o.x, o.y, o.speed, o.accel, o.length, o.lane_id});
+  for (const auto& o : l.objects) v.push_back({o.id, o.x, o.y, o.speed, o.accel, o.length, o.lane_id, o.width});
   return v;
 }
 
@@ -55,6 +55,8 @@ inline world::WorldParams loadWorldParams(const std::string& tactical_yaml, cons
   p.foe.yield_time = common::requireValue<double>(pn, "foe_yield_time", c);
   p.foe.max_stop_decel = sp.max_stop_decel;
   p.ego_length = g.length;
+  p.ego_width = g.width;
+  p.pass_clearance = common::requireValue<double>(pn, "pass_clearance", c);
   p.front_offset = g.front_offset;
   return p;
 }

@@ -28,7 +28,53 @@ std::string num(double v) {
   os << std::setprecision(10) << v;
   return os.str();
 }
+std::string quoted(const std::string& v) {
+  std::string o = "\"";
+  for (char c : v) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) o += c;
+  }
+  return o + "\"";
+}
+bool changing(int state) { return state == 3 || state == 4; }  // LEFT/RIGHT_LANE_CHANGE
 }  // namespace
+
+std::string dmmStateName(int state) {
+  static const char* kNames[] = {"LANE_KEEP", "DISTANCE_KEEP", "STOP_AND_GO", "LEFT_LANE_CHANGE", "RIGHT_LANE_CHANGE",
+                                 "DESTINATION"};
+  return state >= 0 && state < 6 ? kNames[state] : "?";
+}
+
+void KpiRecorder::destination(const std::string& id, double error, bool reached) {
+  Av& a = av(id);
+  a.has_destination = true;
+  a.destination_error = error;
+  a.destination_reached = reached;
+}
+
+void KpiRecorder::dmmCycle(const std::string& id, const DmmCycle& c) {
+  Av& a = av(id);
+  a.has_dmm = true;
+  if (c.transition != 0) a.transitions.push_back(c);
+  if (changing(c.state) && !changing(a.dmm_last_state)) a.dmm_change_aborted = false;  // a change begins
+  if (c.abort && !a.dmm_last_abort) {
+    a.lc_aborts++;
+    a.dmm_change_aborted = true;
+  }
+  if (changing(a.dmm_last_state) && c.state != a.dmm_last_state) {  // a change ends
+    if (!a.dmm_change_aborted && !c.abort) a.lc_completed++;
+    a.dmm_change_aborted = false;
+  }
+  if (c.lam_status == 3 && a.dmm_last_lam != 3) a.lam_refused++;   // LAM_REFUSED
+  if (c.lam_status == 2 && a.dmm_last_lam != 2) a.lam_accepted++;  // LAM_ACCEPTED
+  a.dmm_last_state = c.state;
+  a.dmm_last_abort = c.abort;
+  a.dmm_last_lam = c.lam_status;
+}
+
+void KpiRecorder::event(int index, double t, const std::string& vehicle, const std::string& action) {
+  events_.push_back({index, t, vehicle, action});
+}
 
 KpiRecorder::Av& KpiRecorder::av(const std::string& id) {
   const auto it = avs_.find(id);
@@ -103,7 +149,7 @@ void KpiRecorder::arrived(const std::string& id, double t) {
   if (a.travel_time < 0.0) a.travel_time = t - std::max(0.0, a.first_t);
 }
 
-std::string KpiRecorder::avJson(const Av& a) const {
+std::string KpiRecorder::avJson(const Av& a, bool per_av) const {
   std::ostringstream o;
   const double travel = a.travel_time >= 0.0 ? a.travel_time : a.last_t - std::max(0.0, a.first_t);
   o << "{\"collisions\": " << a.collisions << ", \"min_ttc_s\": " << num(a.min_ttc < 1e8 ? a.min_ttc : NAN)
@@ -130,6 +176,25 @@ std::string KpiRecorder::avJson(const Av& a) const {
       << ", \"done_distance_to_stop_line_m\": " << opt(l.done_distance_to_stop_line)
       << ", \"min_new_follower_headway_s\": " << opt(l.min_new_follower_headway) << ", \"aborts\": " << l.aborts
       << "}";
+  }
+  if (per_av) {
+    o << ", \"destination_error\": " << (a.has_destination ? num(a.destination_error) : "null")
+      << ", \"destination_reached\": " << (a.has_destination ? (a.destination_reached ? "true" : "false") : "null");
+    o << ", \"dmm\": {";
+    if (a.has_dmm) {
+      o << "\"transitions\": [";
+      for (std::size_t i = 0; i < a.transitions.size(); ++i) {
+        const DmmCycle& c = a.transitions[i];
+        o << (i ? ", " : "") << "{\"t\": " << num(c.t) << ", \"s\": " << num(c.s) << ", \"from\": \""
+          << dmmStateName(c.previous_state) << "\", \"to\": \"" << dmmStateName(c.state)
+          << "\", \"transition\": " << c.transition << ", \"condition\": " << c.condition;
+        if (c.abort) o << ", \"abort\": true";
+        o << "}";
+      }
+      o << "], \"lane_changes_completed\": " << a.lc_completed << ", \"lane_change_aborts\": " << a.lc_aborts
+        << ", \"lam_refused\": " << a.lam_refused << ", \"lam_accepted\": " << a.lam_accepted;
+    }
+    o << "}";
   }
   o << ", \"collision_log\": [";
   for (std::size_t i = 0; i < a.collision_log.size(); ++i) o << (i ? ", " : "") << '"' << a.collision_log[i] << '"';
@@ -174,14 +239,31 @@ std::string KpiRecorder::json() const {
   w.last_t = 0.0;
   for (const auto& [id, a] : avs_) w.last_t = std::max(w.last_t, a.last_t - std::max(0.0, a.first_t));
   std::ostringstream o;
-  std::string top = avJson(w);
+  std::string top = avJson(w, false);
   top = top.substr(1, top.size() - 2);  // without braces
   o << "{\n  \"scenario\": \"" << scenario_ << "\", \"ok\": " << (ok_ ? "true" : "false");
-  if (!ok_) o << ", \"error\": \"" << error_ << "\"";
-  o << ",\n  " << top << ",\n  \"real_time_factor\": " << num(real_time_factor_) << ",\n  \"per_av\": {";
+  if (!ok_) o << ", \"error\": " << quoted(error_);
+  o << ",\n  " << top << ",\n  \"real_time_factor\": " << num(real_time_factor_);
+  o << ",\n  \"events\": [";
+  std::vector<bool> fired(static_cast<std::size_t>(std::max(0, event_count_)), false);
+  for (std::size_t i = 0; i < events_.size(); ++i) {
+    const Event& e = events_[i];
+    o << (i ? ", " : "") << "{\"index\": " << e.index << ", \"t\": " << num(e.t) << ", \"vehicle\": " << quoted(e.vehicle)
+      << ", \"action\": " << quoted(e.action) << "}";
+    if (e.index >= 0 && e.index < static_cast<int>(fired.size())) fired[e.index] = true;
+  }
+  o << "], \"events_not_fired\": [";
+  bool first_nf = true;
+  for (std::size_t i = 0; i < fired.size(); ++i)
+    if (!fired[i]) {
+      o << (first_nf ? "" : ", ") << i;
+      first_nf = false;
+    }
+  o << "]";
+  o << ",\n  \"per_av\": {";
   bool first = true;
   for (const auto& [id, a] : avs_) {
-    o << (first ? "" : ",") << "\n    \"" << id << "\": " << avJson(a);
+    o << (first ? "" : ",") << "\n    \"" << id << "\": " << avJson(a, true);
     first = false;
   }
   o << "\n  }\n}\n";

@@ -98,6 +98,29 @@ void SumoSession::moveEgo(const std::string& id, double x, double y, double yaw,
 
 void SumoSession::step() {
   traci("step", [&] {
+    if (!holds_.empty()) {
+      const double now = libtraci::Simulation::getTime();
+      const auto ids = libtraci::Vehicle::getIDList();
+      for (auto it = holds_.begin(); it != holds_.end();) {
+        if (now + 1e-9 < it->due) {
+          ++it;
+          continue;
+        }
+        const bool present = std::find(ids.begin(), ids.end(), it->id) != ids.end();
+        if (present && !it->restore) {
+          // The last slowDown step is done: hold the target from this step on, the
+          // speed mode still without the decel limit (this step's last bit of the ramp).
+          libtraci::Vehicle::setSpeed(it->id, it->speed);
+          it->restore = true;
+          it->due = now + p_.step_length;
+          ++it;
+          continue;
+        }
+        if (present) libtraci::Vehicle::setSpeedMode(it->id, it->speed_mode);
+        saved_speed_mode_.erase(it->id);
+        it = holds_.erase(it);
+      }
+    }
     libtraci::Simulation::step();
     return 0;
   });
@@ -195,6 +218,74 @@ std::vector<SignalInfo> SumoSession::signals() const {
 
 std::vector<std::string> SumoSession::collisions() const {
   return traci("collisions", [&] { return libtraci::Simulation::getCollidingVehiclesIDList(); });
+}
+
+void SumoSession::requireVehicle(const char* what, const std::string& id) const {
+  if (!hasVehicle(id))
+    throw std::runtime_error(std::string("[SumoSession::") + what + "] vehicle '" + id +
+                             "' is not in the network (not departed yet, or already arrived)");
+}
+
+double SumoSession::vehicleSpeed(const std::string& id) const {
+  requireVehicle("vehicleSpeed", id);
+  return traci("vehicleSpeed", [&] { return libtraci::Vehicle::getSpeed(id); });
+}
+
+void SumoSession::changeSpeed(const std::string& id, double speed, double rate) {
+  if (!(speed >= 0.0) || !std::isfinite(speed))
+    throw std::invalid_argument("[SumoSession::changeSpeed] speed must be >= 0");
+  if (!(rate > 0.0) || !std::isfinite(rate)) throw std::invalid_argument("[SumoSession::changeSpeed] rate must be > 0");
+  requireVehicle("changeSpeed", id);
+  traci("changeSpeed", [&] {
+    const double dt = p_.step_length;
+    const double now = libtraci::Simulation::getTime();
+    const double v0 = libtraci::Vehicle::getSpeed(id);
+    // The mode to restore: the one before the first change still pending.
+    auto saved = saved_speed_mode_.find(id);
+    if (saved == saved_speed_mode_.end()) saved = saved_speed_mode_.emplace(id, libtraci::Vehicle::getSpeedMode(id)).first;
+    // Speed mode bits: 0 safe speed, 1 max accel, 2 max decel, 3 right of way, 4 red light.
+    libtraci::Vehicle::setSpeedMode(id, 0b11001);
+    // slowDown reaches its speed one step after `duration` (measured in SUMO 1.15:
+    // rate = |dv| / (duration + dt)) and then hands the car back to Krauss, which
+    // accelerated it again for a step: setSpeed takes over at now + duration.
+    const double duration = std::max(dt, std::abs(v0 - speed) / rate - dt);
+    libtraci::Vehicle::slowDown(id, speed, duration);
+    holds_.erase(std::remove_if(holds_.begin(), holds_.end(), [&](const SpeedHold& h) { return h.id == id; }),
+                 holds_.end());
+    holds_.push_back({id, now + duration, speed, saved->second, false});
+    return 0;
+  });
+}
+
+void SumoSession::changeLane(const std::string& id, int index, double duration) {
+  if (!(duration > 0.0)) throw std::invalid_argument("[SumoSession::changeLane] duration must be > 0");
+  requireVehicle("changeLane", id);
+  traci("changeLane", [&] {
+    const std::string edge = libtraci::Vehicle::getRoadID(id);
+    if (!edge.empty() && edge[0] != ':') {  // inside a junction: SUMO applies it on the next edge
+      const int lanes = libtraci::Edge::getLaneNumber(edge);
+      if (index < 0 || index >= lanes)
+        throw libsumo::TraCIException("vehicle '" + id + "' is on edge '" + edge + "' with " + std::to_string(lanes) +
+                                      " lanes: no lane index " + std::to_string(index));
+    }
+    libtraci::Vehicle::changeLane(id, index, duration);
+    return 0;
+  });
+}
+
+void SumoSession::resumeVehicle(const std::string& id) {
+  requireVehicle("resumeVehicle", id);
+  traci("resumeVehicle", [&] {
+    libtraci::Vehicle::setSpeed(id, -1.0);
+    const auto saved = saved_speed_mode_.find(id);
+    if (saved != saved_speed_mode_.end()) {
+      libtraci::Vehicle::setSpeedMode(id, saved->second);
+      saved_speed_mode_.erase(saved);
+    }
+    holds_.erase(std::remove_if(holds_.begin(), holds_.end(), [&](const SpeedHold& h) { return h.id == id; }),
+                 holds_.end());
+    return 0;
+  });
 }
 
 int SumoSession::expectedVehicles() const {

@@ -36,6 +36,7 @@ void LaneChangeParams::validate() const {
   check(fit_margin >= 0.0, "fit_margin", "must be >= 0", fit_margin);
   check(duration > 0.0, "duration", "must be > 0", duration);
   check(min_transition_speed > 0.0, "min_transition_speed", "must be > 0", min_transition_speed);
+  check(transition_lat_accel > 0.0, "transition_lat_accel", "must be > 0", transition_lat_accel);
   check(done_offset > 0.0, "done_offset", "must be > 0", done_offset);
 }
 
@@ -59,6 +60,7 @@ LaneChangeParams loadLaneChangeParams(const std::string& path) {
   p.fit_margin = requireValue<double>(n, "fit_margin", c);
   p.duration = requireValue<double>(n, "duration", c);
   p.min_transition_speed = requireValue<double>(n, "min_transition_speed", c);
+  p.transition_lat_accel = requireValue<double>(n, "transition_lat_accel", c);
   p.done_offset = requireValue<double>(n, "done_offset", c);
   return common::validatedFrom(path, p);
 }
@@ -222,6 +224,12 @@ LaneChangeOutput LaneChanger::update(const Input& in) {
     out.transition_length = tr_len_;
   }
   if (state_ == LaneChangeState::kMerging || state_ == LaneChangeState::kChanging) out.merge_speed = mergeSpeed(in, out.gap);
+  // Along the transition the peak curvature is 5.7735 |d0| / L^2 (the quintic's
+  // peak second derivative): a speed above sqrt(a / kappa) would exceed the
+  // lateral acceleration the transition was meant to have, whatever speed the
+  // ego starts it at (an overtake accelerates through it).
+  if (out.transition && std::abs(tr_d_) > 1e-3)
+    out.transition_speed = std::sqrt(p_.transition_lat_accel * tr_len_ * tr_len_ / (5.7735 * std::abs(tr_d_)));
   return out;
 }
 

@@ -92,7 +92,7 @@ Frenet WorldModel::objectOn(std::size_t i, const std::string& lane) {
 }
 
 std::vector<tactical::RouteObject> WorldModel::pathObjects(const std::string& lane, const std::string& other_lane,
-                                                           bool between) {
+                                                           bool between, const LateralPlan* plan) {
   const Frenet ego = egoOn(lane);
   const map::PathLanes& path = variants_->pathLanes(lane, p_.max_join_length);
   std::vector<tactical::RouteObject> ro;
@@ -100,7 +100,15 @@ std::vector<tactical::RouteObject> WorldModel::pathObjects(const std::string& la
     const Object& o = objects_[i];
     const Frenet f = objectOn(i, lane);
     double d = f.d;
-    if (between && !other_lane.empty() && std::abs(objectOn(i, other_lane).d) <= p_.lane_half_width) d = 0.0;
+    if (between && !other_lane.empty() && std::abs(objectOn(i, other_lane).d) <= p_.lane_half_width) {
+      d = 0.0;
+      if (plan != nullptr && plan->length > 0.0) {
+        // Where the ego's front reaches its rear, the planned path is there:
+        const double s_at = std::max(ego.s, f.s - 0.5 * o.length - p_.front_offset);
+        const double d_plan = common::transitionOffset(s_at, plan->s_start, plan->d0, plan->length);
+        if (std::abs(f.d - d_plan) - 0.5 * (p_.ego_width + o.width) >= p_.pass_clearance) d = f.d;  // beside it
+      }
+    }
     if (!between && std::abs(d) > p_.lane_half_width && !path.onPath(o.lane)) {
       if (const auto s_join = path.sInPath(o.lane, o.x, o.y)) {
         if (*s_join > ego.s) {

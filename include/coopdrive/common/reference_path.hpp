@@ -52,6 +52,8 @@ class ReferencePath {
 /// @throws std::invalid_argument on non-finite input, length <= 0 or resolution <= 0.
 ReferencePath lateralTransition(const ReferencePath& target, double s_start, double d0, double length,
                                 double resolution);
+/// The offset of that transition at s: d0 (1 - x^3 (10 - 15 x + 6 x^2)), x = (s - s_start) / length clamped to [0, 1].
+double transitionOffset(double s, double s_start, double d0, double length);
 
 /// Loads a road file (YAML): `name`, `points: [[x, y], ...]` [m], and constant
 /// `width_left`, `width_right` [m] and `speed_limit` [m/s].

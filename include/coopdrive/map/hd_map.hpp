@@ -24,6 +24,21 @@ struct Lane {
   double width = 0.0;                   ///< [m]
   bool internal = false;                ///< inside a junction
   std::vector<Eigen::Vector2d> shape;   ///< centre line [m], map frame
+  /// Vehicle classes (SUMO's allow / disallow): empty allow = every class not disallowed.
+  std::vector<std::string> allow, disallow;
+  /// Lane change permissions (D3.3 3.2.1 "Lane Boundary Crossable"; SUMO's
+  /// changeLeft / changeRight): the classes that may change from this lane to
+  /// its left / right neighbour. Only meaningful when *_set: absent = all may.
+  /// SUMO writes a prohibition as a list without the class (e.g.
+  /// changeLeft="authority": only authority vehicles may cross); it rejects an
+  /// empty list, and netconvert drops "all" (and "ignoring").
+  std::vector<std::string> change_left, change_right;
+  bool change_left_set = false, change_right_set = false;
+  /// Whether vehicles of class `vclass` may drive on it (allow / disallow; "all" = every class).
+  bool allows(const std::string& vclass) const;
+  /// Whether `vclass` may cross its left (side +1) / right (side -1) boundary
+  /// by its own permission list (not whether a neighbour exists).
+  bool changePermitted(int side, const std::string& vclass) const;
 };
 
 /// A connection between lanes, with its signal link (tl empty = none).
@@ -126,6 +141,15 @@ class HdMap {
   /// The lane left (index + 1) / right (index - 1) of `id` on its edge, or null.
   const Lane* leftNeighbour(const std::string& id) const;
   const Lane* rightNeighbour(const std::string& id) const;
+  /// The id of the lane on side +1 (left, index + 1) / -1 (right, index - 1)
+  /// of `lane_id` on the same edge, "" if none.
+  /// @throws std::invalid_argument for an unknown lane or a side other than +-1.
+  std::string neighbourLane(const std::string& lane_id, int side) const;
+  /// Whether a `vclass` vehicle on `lane_id` may change to side +1 (left) / -1
+  /// (right): the neighbour lane on that side exists, allows the class, and
+  /// the lane's changeLeft / changeRight list (if any) allows the class.
+  /// @throws std::invalid_argument for an unknown lane or a side other than +-1.
+  bool canChange(const std::string& lane_id, int side, const std::string& vclass = "passenger") const;
   /// Connections leaving lane `lane_id` (its edge and index).
   std::vector<const Connection*> connectionsFrom(const std::string& lane_id) const;
 

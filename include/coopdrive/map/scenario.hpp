@@ -20,6 +20,25 @@ struct AvSpec {
   double arrival_pos = -1.0;       ///< [m] on the last edge, -1 = its end
 };
 
+/// A scripted event of scenario.yaml `events:` (docs/scenarios.md): when its
+/// trigger comes, the bridge makes SUMO vehicle `vehicle` do `action`, once.
+struct ScenarioEvent {
+  enum class Trigger { kTime, kDistance };
+  enum class Action { kStop, kSpeed, kLane, kResume };
+  Trigger trigger = Trigger::kTime;
+  double at = 0.0;        ///< kTime: [s] scenario time (0 = the run's start)
+  std::string av;         ///< kDistance: the AV whose position triggers it
+  double distance = 0.0;  ///< kDistance: [m] the AV's s on its route (centre, from the start of its first edge)
+  std::string vehicle;    ///< the SUMO vehicle it acts on
+  Action action = Action::kStop;
+  double speed = 0.0;     ///< kSpeed: [m/s] target (kStop: 0)
+  double decel = 0.0;     ///< kStop / kSpeed: [m/s^2] the rate of the speed change (> 0)
+  int lane_index = 0;     ///< kLane: target lane index on its edge
+  double duration = 0.0;  ///< kLane: [s] SUMO keeps trying to change (and stays) this long
+  /// "stop", "speed", "lane" or "resume".
+  std::string actionName() const;
+};
+
 /// A scenario folder: SUMO files plus scenario.yaml.
 struct Scenario {
   std::string name;
@@ -32,11 +51,13 @@ struct Scenario {
   double duration = 0.0;     ///< [s] simulated
   std::vector<AvSpec> avs;
   YAML::Node infrastructure; ///< optional section, null when absent
+  std::vector<ScenarioEvent> events;  ///< optional `events:` list, in file order
 };
 
 /// Loads `<folder>/scenario.yaml` and the .sumocfg it names.
 /// @throws std::invalid_argument naming the file and the key (missing or bad
-///         key, missing file, .sumocfg without a net-file).
+///         key, missing file, .sumocfg without a net-file, a malformed
+///         event: "<file>: events[2].vehicle missing").
 Scenario loadScenario(const std::string& folder);
 
 }  // namespace map

@@ -42,6 +42,20 @@ struct StopLineState {
   char state = '?';   ///< the link's SUMO state character ('?' = unknown)
 };
 
+/// One cycle of the DMM's coopdrive/Manoeuvre as the bridge saw it (kpi.json per_av.dmm).
+struct DmmCycle {
+  double t = 0.0;          ///< [s] its stamp
+  double s = 0.0;          ///< [m] the AV's s on its route then
+  int state = 0, previous_state = 0;  ///< Manoeuvre::LANE_KEEP ... DESTINATION
+  int transition = 0;      ///< T1..T19 fired this cycle, 0 = none
+  int condition = 0;
+  bool abort = false;      ///< a lane change aborted this cycle
+  int lam_status = 0;      ///< Manoeuvre::LAM_NONE ... LAM_ABORTED
+};
+
+/// The name of a Manoeuvre state (LANE_KEEP, ..., DESTINATION; "?" otherwise).
+std::string dmmStateName(int state);
+
 /// Accumulates the KPIs of DESIGN section 3 and writes kpi.json.
 class KpiRecorder {
  public:
@@ -62,6 +76,18 @@ class KpiRecorder {
                  const std::vector<StopLineState>& lines);
   void arrived(const std::string& av, double t);
   void laneChange(const std::string& av, const LaneChangeKpi& k);
+  /// Where the AV ended against its arrival point (scenario arrival_pos):
+  /// `error` [m] = front bumper minus arrival point (signed), `reached` = it
+  /// stood within the reach tolerance. Not called: both null in kpi.json.
+  void destination(const std::string& av, double error, bool reached);
+  /// One DMM cycle: a transition joins per_av.dmm.transitions; leaving a lane
+  /// change state without an abort in it counts a completed change; an abort
+  /// (rising edge), a LAM refused / accepted (entering that status) count once.
+  void dmmCycle(const std::string& av, const DmmCycle& c);
+  /// The number of scripted events of the scenario (kpi.json events_not_fired).
+  void setEventCount(int n) { event_count_ = n; }
+  /// A scripted event fired (kpi.json events).
+  void event(int index, double t, const std::string& vehicle, const std::string& action);
   void fail(const std::string& why) { ok_ = false; error_ = why; }
   void setRealTimeFactor(double rtf) { real_time_factor_ = rtf; }
   /// JSON text: worst case over the AVs at the top level, each AV's own under per_av.
@@ -81,8 +107,20 @@ class KpiRecorder {
     bool moving = false, has_last = false;
     std::vector<double> solve_ms;
     std::vector<std::string> collision_log, red_light_log;
+    bool has_destination = false, destination_reached = false;
+    double destination_error = 0.0;
+    bool has_dmm = false, dmm_last_abort = false, dmm_change_aborted = false;
+    int dmm_last_state = -1, dmm_last_lam = 0;
+    int lc_completed = 0, lc_aborts = 0, lam_refused = 0, lam_accepted = 0;
+    std::vector<DmmCycle> transitions;
   };
-  std::string avJson(const Av& a) const;
+  struct Event {
+    int index = 0;
+    double t = 0.0;
+    std::string vehicle, action;
+  };
+  /// per_av: also the per-AV-only keys (destination, dmm).
+  std::string avJson(const Av& a, bool per_av) const;
   Av& av(const std::string& id);
 
   std::string scenario_;
@@ -90,6 +128,8 @@ class KpiRecorder {
   bool ok_ = true;
   std::string error_;
   double real_time_factor_ = 0.0;
+  int event_count_ = 0;
+  std::vector<Event> events_;
 };
 
 }  // namespace sumo

@@ -1,6 +1,7 @@
 #pragma once
 
 // STL
+#include <map>
 #include <string>
 #include <vector>
 
@@ -83,9 +84,43 @@ class SumoSession {
   /// Vehicles still to come or in the network (0 = scenario over).
   int expectedVehicles() const;
 
+  // Scripted events (scenario.yaml events:, docs/scenarios.md) on SUMO-driven vehicles.
+
+  /// The vehicle's speed [m/s]. @throws std::runtime_error if it is not in the network.
+  double vehicleSpeed(const std::string& id) const;
+  /// Changes a SUMO vehicle's speed to `speed` [m/s] at `rate` [m/s^2] and
+  /// holds it there (speed 0: it brakes to a standstill and stays). SUMO's
+  /// slowDown changes the speed linearly from the current one, reaching it one
+  /// step after its duration, and then hands the car back to its car-following
+  /// model: the duration is |dv| / rate - step, and from the step after its
+  /// last one setSpeed holds the target (the speed mode back one step later). While it runs the vehicle's speed mode drops
+  /// "regard max accel / decel" (a brake harder than its vType's decel);
+  /// safe speed to its leader, right of way and red lights stay. Speeding up
+  /// is still limited to the vType's accel by SUMO's car-following.
+  /// @throws std::invalid_argument for speed < 0 or rate <= 0,
+  ///         std::runtime_error if the vehicle is not in the network.
+  void changeSpeed(const std::string& id, double speed, double rate);
+  /// Asks SUMO vehicle `id` to change to lane `index` of its edge and stay
+  /// there for `duration` [s] (TraCI changeLane; SUMO's lane-change model
+  /// still waits for a safe gap). @throws std::runtime_error if the vehicle
+  /// is not in the network or its edge has no lane `index`.
+  void changeLane(const std::string& id, int index, double duration);
+  /// Gives the vehicle back to SUMO's driver (setSpeed -1, its speed mode restored).
+  void resumeVehicle(const std::string& id);
+
  private:
+  struct SpeedHold {
+    std::string id;
+    double due = 0.0;   ///< [s] SUMO time from which setSpeed holds the target (restore: the mode back)
+    double speed = 0.0; ///< [m/s]
+    int speed_mode = 31;///< the vehicle's speed mode before the change
+    bool restore = false;  ///< the held step is done: only the speed mode is left to restore
+  };
+  void requireVehicle(const char* what, const std::string& id) const;
   SessionParams p_;
   std::vector<EgoSpec> egos_;
+  std::vector<SpeedHold> holds_;
+  std::map<std::string, int> saved_speed_mode_;  ///< per vehicle changed by changeSpeed
   bool open_ = false;
 };
 

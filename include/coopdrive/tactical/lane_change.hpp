@@ -25,6 +25,7 @@ struct LaneChangeParams {
                                    ///< (at most half its length): merging ends inside it, not at its edge
   double duration = 0.0;           ///< lateral transition time [s] (> 0)
   double min_transition_speed = 0.0; ///< transition length = max(v, this) * duration [m/s] (> 0)
+  double transition_lat_accel = 0.0; ///< the speed along a transition keeps its peak a_lat below this [m/s^2] (> 0)
   double done_offset = 0.0;        ///< done when the ego is this close to the lane centre [m] (> 0)
   void validate() const;
 };
@@ -76,6 +77,7 @@ struct LaneChangeOutput {
   double transition_offset = 0.0; ///< the ego's offset there [m] (left > 0)
   double transition_length = 0.0; ///< [m]
   double merge_speed = 0.0;       ///< merging speed candidate [m/s], 0 = none
+  double transition_speed = 0.0;  ///< [m/s] along the transition: sqrt(transition_lat_accel / peak curvature), 0 = none
   Gap gap;                        ///< the chosen gap (empty ids and cost 0 if none)
   int gap_index = -1;             ///< its place among `gaps` (0 = the frontmost)
   std::vector<Gap> gaps;          ///< this cycle's analysis

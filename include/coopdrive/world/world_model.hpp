@@ -71,6 +71,7 @@ struct Object {
   double accel = 0.0;       ///< [m/s^2]
   double length = 0.0;      ///< [m]
   std::string lane;         ///< SUMO lane
+  double width = 0.0;       ///< [m]
 };
 
 /// A light's state string (SUMO characters) with the time it was observed.
@@ -102,7 +103,16 @@ struct WorldParams {
   double max_join_length = 0.0;  ///< [m] map::PathLanes
   map::FoeParams foe;            ///< junction foes (map::PathLanes::yieldPoint)
   double ego_length = 0.0;       ///< [m]
+  double ego_width = 0.0;        ///< [m]
   double front_offset = 0.0;     ///< [m] centre of gravity to front bumper
+  double pass_clearance = 0.0;   ///< [m] during a lane change, a vehicle on the other lane that the planned
+                                 ///< path passes with this lateral clearance (bodies) is beside it, not ahead
+};
+
+/// A lane change's lateral transition on the route it follows
+/// (common::lateralTransition): from offset d0 at s_start to 0 over length.
+struct LateralPlan {
+  double s_start = 0.0, d0 = 0.0, length = 0.0;  ///< [m]
 };
 
 /// The next signalised stop line on a route with what the car knows of it.
@@ -163,9 +173,11 @@ class WorldModel {
   /// lane joining the path ahead (at the join, less its distance to it), or
   /// a junction foe to yield to (a standing obstacle at the junction's
   /// entry). `between`: the ego is between `lane` and `other_lane` (a change
-  /// or its abort), so vehicles on either lane count as in its lane.
+  /// or its abort), so vehicles on either lane count as in its lane, except a
+  /// vehicle on the other lane that the planned transition `plan` passes
+  /// beside with pass_clearance (a change pulling out around a standing car).
   std::vector<tactical::RouteObject> pathObjects(const std::string& lane, const std::string& other_lane = "",
-                                                 bool between = false);
+                                                 bool between = false, const LateralPlan* plan = nullptr);
   /// Leader and follower of the ego on the route of `lane` (|d| <= lane_half_width), within `range`.
   LaneTraffic laneTraffic(const std::string& lane, double range);
 

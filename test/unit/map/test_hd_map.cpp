@@ -215,3 +215,122 @@ TEST(HdMap, AnAdditionalFilesActuatedProgramReplacesTheNetsOne) {
     EXPECT_NE(std::string(e.what()).find("tls.add.xml"), std::string::npos);
   }
 }
+
+// lane_permissions.net.xml (SUMO 1.15): nodes A (0,0), B (200,0), C (400,0);
+// edges E0 A->B and E1 B->C, 3 lanes at 13.89 m/s, lane 2 allow="bus" on both;
+// on E0 lane 0 changeLeft="authority" (a solid line for everyone else: SUMO
+// rejects changeLeft="") and lane 1 changeRight="bus emergency"; then
+// netconvert --no-turnarounds true. (netconvert drops a prohibition that would
+// make a dead end, with a warning: E0 3 lanes into a 2-lane E1 lost it.)
+TEST(HdMap, LaneChangePermissionsFromChangeLeftAndChangeRight) {
+  const HdMap m = HdMap::fromNetFile(std::string(COOPDRIVE_TEST_DATA_DIR) + "/lane_permissions.net.xml");
+  const auto& l0 = m.lane("E0_0");
+  EXPECT_TRUE(l0.change_left_set);
+  EXPECT_EQ(l0.change_left, (std::vector<std::string>{"authority"}));
+  EXPECT_FALSE(l0.change_right_set);
+  EXPECT_EQ(m.lane("E0_1").change_right, (std::vector<std::string>{"emergency", "bus"}));
+  EXPECT_EQ(m.lane("E0_2").allow, (std::vector<std::string>{"bus"}));
+  // Neighbours on the same edge.
+  EXPECT_EQ(m.neighbourLane("E0_0", +1), "E0_1");
+  EXPECT_EQ(m.neighbourLane("E0_0", -1), "");
+  EXPECT_EQ(m.neighbourLane("E0_2", +1), "");
+  EXPECT_EQ(m.neighbourLane("E0_2", -1), "E0_1");
+  // The solid line: a passenger car on E0_0 may not go left, an authority vehicle may.
+  EXPECT_FALSE(m.canChange("E0_0", +1));
+  EXPECT_FALSE(m.canChange("E0_0", +1, "passenger"));
+  EXPECT_TRUE(m.canChange("E0_0", +1, "authority"));
+  EXPECT_FALSE(m.canChange("E0_0", -1, "authority"));  // no lane to the right
+  // E0_1 -> right only for buses and emergency vehicles; left is the bus lane.
+  EXPECT_FALSE(m.canChange("E0_1", -1));
+  EXPECT_TRUE(m.canChange("E0_1", -1, "bus"));
+  EXPECT_FALSE(m.canChange("E0_1", +1));  // E0_2 does not allow passenger cars
+  EXPECT_TRUE(m.canChange("E0_1", +1, "bus"));
+  EXPECT_TRUE(m.canChange("E0_2", -1, "bus"));
+  EXPECT_FALSE(m.canChange("E0_2", +1, "bus"));
+  // No attributes: everything allowed (E1).
+  EXPECT_TRUE(m.canChange("E1_0", +1));
+  EXPECT_TRUE(m.canChange("E1_1", -1));
+  EXPECT_FALSE(m.canChange("E1_1", +1));  // bus lane
+  // A lane without changeLeft/changeRight (grid3x3): all may change.
+  const HdMap g = HdMap::fromNetFile(kGrid);
+  EXPECT_FALSE(g.lane("A0A1_0").change_left_set);
+  EXPECT_TRUE(g.canChange("A0A1_0", +1));
+  EXPECT_TRUE(g.canChange("A0A1_1", -1, "truck"));
+  EXPECT_THROW(m.canChange("E0_0", 0), std::invalid_argument);
+  EXPECT_THROW(m.canChange("nope_0", 1), std::invalid_argument);
+  EXPECT_THROW(m.neighbourLane("E0_0", 2), std::invalid_argument);
+}
+
+TEST(Scenario, EventsParseWithTriggersAndActions) {
+  namespace fs = std::filesystem;
+  using coopdrive::map::ScenarioEvent;
+  const fs::path dir = fs::path(::testing::TempDir()) / "event_scenario";
+  fs::create_directories(dir);
+  const std::string src = std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road/";
+  for (const char* f : {"curvy_road.sumocfg", "curvy_road.net.xml", "curvy_road.rou.xml"})
+    fs::copy_file(src + f, dir / f, fs::copy_options::overwrite_existing);
+  const std::string head =
+      "name: x\nsumo_config: curvy_road.sumocfg\nstep_length: 0.1\nseed: 1\nduration: 10\n"
+      "avs:\n  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, depart_speed: 10, arrival_pos: -1}\n";
+  auto load = [&](const std::string& events) {
+    std::ofstream(dir / "scenario.yaml") << head << events;
+    return coopdrive::map::loadScenario(dir.string());
+  };
+  auto error = [&](const std::string& events) { return errorOf([&] { load(events); }); };
+  EXPECT_TRUE(load("").events.empty());
+  const auto sc = load(
+      "events:\n"
+      "  - {at: 3.5, vehicle: car1, stop: {decel: 4.0}}\n"
+      "  - {when: {av: av1, distance: 120}, vehicle: L2, speed: {speed: 2.0, decel: 7.0}}\n"
+      "  - at: 20\n    vehicle: car1\n    lane: {index: 1, duration: 5}\n"
+      "  - {at: 30, vehicle: car1, resume: {}}\n");
+  ASSERT_EQ(sc.events.size(), 4u);
+  const ScenarioEvent& e0 = sc.events[0];
+  EXPECT_EQ(e0.trigger, ScenarioEvent::Trigger::kTime);
+  EXPECT_DOUBLE_EQ(e0.at, 3.5);
+  EXPECT_EQ(e0.vehicle, "car1");
+  EXPECT_EQ(e0.action, ScenarioEvent::Action::kStop);
+  EXPECT_DOUBLE_EQ(e0.speed, 0.0);
+  EXPECT_DOUBLE_EQ(e0.decel, 4.0);
+  EXPECT_EQ(e0.actionName(), "stop");
+  const ScenarioEvent& e1 = sc.events[1];
+  EXPECT_EQ(e1.trigger, ScenarioEvent::Trigger::kDistance);
+  EXPECT_EQ(e1.av, "av1");
+  EXPECT_DOUBLE_EQ(e1.distance, 120.0);
+  EXPECT_EQ(e1.action, ScenarioEvent::Action::kSpeed);
+  EXPECT_DOUBLE_EQ(e1.speed, 2.0);
+  EXPECT_DOUBLE_EQ(e1.decel, 7.0);
+  EXPECT_EQ(sc.events[2].action, ScenarioEvent::Action::kLane);
+  EXPECT_EQ(sc.events[2].lane_index, 1);
+  EXPECT_DOUBLE_EQ(sc.events[2].duration, 5.0);
+  EXPECT_EQ(sc.events[3].action, ScenarioEvent::Action::kResume);
+  EXPECT_EQ(sc.events[3].actionName(), "resume");
+
+  // Errors name scenario.yaml, the event and the key.
+  auto expectError = [&](const std::string& events, const std::string& what) {
+    const std::string msg = error(events);
+    EXPECT_NE(msg.find(what), std::string::npos) << msg;
+    EXPECT_NE(msg.find("scenario.yaml"), std::string::npos) << msg;
+  };
+  const std::string ok0 = "events:\n  - {at: 1, vehicle: c, stop: {decel: 3}}\n";
+  expectError(ok0 + "  - {at: 1, vehicle: c, stop: {decel: 3}}\n  - {at: 2, stop: {decel: 3}}\n",
+              "events[2].vehicle missing");
+  expectError(ok0 + "  - {at: 2, vehicle: c, fly: {height: 3}}\n", "events[1]: unknown key 'fly'");
+  expectError(ok0 + "  - {at: 2, vehicle: c}\n", "events[1]: no action");
+  expectError(ok0 + "  - {at: 2, vehicle: c, stop: {decel: 3}, resume: {}}\n", "more than one action");
+  expectError(ok0 + "  - {at: 2, vehicle: c, stop: {decel: -3}}\n", "events[1].stop.decel must be > 0");
+  expectError(ok0 + "  - {at: 2, vehicle: c, stop: {}}\n", "events[1].stop.decel missing");
+  expectError(ok0 + "  - {at: 2, vehicle: c, speed: {speed: 5}}\n", "events[1].speed.decel missing");
+  expectError(ok0 + "  - {at: 2, vehicle: c, speed: {speed: -1, decel: 2}}\n", "events[1].speed.speed must be >= 0");
+  expectError(ok0 + "  - {at: 2, vehicle: c, lane: {index: 1.5, duration: 3}}\n", "events[1].lane.index");
+  expectError(ok0 + "  - {at: 2, vehicle: c, lane: {index: 1}}\n", "events[1].lane.duration missing");
+  expectError(ok0 + "  - {vehicle: c, stop: {decel: 3}}\n", "events[1]: no trigger");
+  expectError(ok0 + "  - {at: 1, when: {av: av1, distance: 3}, vehicle: c, stop: {decel: 3}}\n", "both 'at' and 'when'");
+  expectError(ok0 + "  - {at: -1, vehicle: c, stop: {decel: 3}}\n", "events[1].at must be >= 0");
+  expectError(ok0 + "  - {at: x, vehicle: c, stop: {decel: 3}}\n", "events[1].at must be a number");
+  expectError(ok0 + "  - {when: {av: av9, distance: 3}, vehicle: c, stop: {decel: 3}}\n",
+              "events[1].when.av 'av9' is not in avs");
+  expectError(ok0 + "  - {when: {av: av1}, vehicle: c, stop: {decel: 3}}\n", "events[1].when.distance missing");
+  expectError(ok0 + "  - {at: 2, vehicle: av1, stop: {decel: 3}}\n", "is an AV");
+  expectError("events: {at: 1}\n", "events must be a list");
+}

@@ -176,3 +176,99 @@ TEST(KpiRecorder, TheRedLightDetectorFiresOnACrossingAtRedOnly) {
   EXPECT_NE(j.find("\"red_light_violations\": 2"), std::string::npos) << j;
   EXPECT_NE(j.find("\"red_light_log\": [\"3.5 s at J1\", \"9 s at J2\"]"), std::string::npos) << j;
 }
+
+// Scripted events on a SUMO vehicle (maps/curvy_road's slow_ahead, 8 m/s).
+TEST(SumoSession, ScriptedSpeedChangesBrakeAtTheirRateAndHold) {
+  const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
+  sumo::SumoSession s(params(sc));
+  for (int i = 0; i < 20; ++i) s.step();
+  const double v0 = s.vehicleSpeed("slow_ahead");
+  ASSERT_GT(v0, 5.0);
+  // A stop at 6 m/s^2: harder than its vType's decel (4.0), which SUMO would otherwise cap at.
+  s.changeSpeed("slow_ahead", 0.0, 6.0);
+  std::vector<double> v;
+  for (int i = 0; i < 100; ++i) {
+    s.step();
+    v.push_back(s.vehicleSpeed("slow_ahead"));
+  }
+  // Linear: the first steps lose 0.6 m/s each, and it stands from (v0 / 6) s on.
+  EXPECT_NEAR(v0 - v[0], 0.6, 0.05);
+  EXPECT_NEAR(v[0] - v[1], 0.6, 0.05);
+  const int stop_step = static_cast<int>(std::ceil(v0 / 6.0 / 0.1));
+  EXPECT_LT(v[stop_step + 1], 0.05);
+  for (std::size_t i = stop_step + 2; i < v.size(); ++i) EXPECT_LT(v[i], 1e-6) << "step " << i;  // and stays
+  for (std::size_t i = 1; i < v.size(); ++i) EXPECT_LE(v[i], v[i - 1] + 1e-9) << "step " << i;  // never speeds up
+  // Speed up to 5 m/s at 1 m/s^2 (below its accel, 1.5), then hold.
+  s.changeSpeed("slow_ahead", 5.0, 1.0);
+  v.clear();
+  for (int i = 0; i < 100; ++i) {
+    s.step();
+    v.push_back(s.vehicleSpeed("slow_ahead"));
+  }
+  EXPECT_NEAR(v[20], 2.1, 0.15);
+  EXPECT_NEAR(v[70], 5.0, 0.05);
+  EXPECT_NEAR(v[99], 5.0, 0.05);
+  // Resume: its own driver again (up to its 9 m/s).
+  s.resumeVehicle("slow_ahead");
+  for (int i = 0; i < 30; ++i) s.step();
+  const double v1 = s.vehicleSpeed("slow_ahead");
+  EXPECT_GT(v1, 6.0);
+  // A hard brake to a speed (lam_abort's L2): 7 m/s^2 down to 3 m/s, monotone, no step of
+  // car-following acceleration between the ramp and the hold (SUMO hands the car back after slowDown).
+  s.changeSpeed("slow_ahead", 3.0, 7.0);
+  v.assign(1, v1);
+  for (int i = 0; i < 40; ++i) {
+    s.step();
+    v.push_back(s.vehicleSpeed("slow_ahead"));
+  }
+  EXPECT_NEAR(v[0] - v[1], 0.7, 0.05);
+  for (std::size_t i = 1; i < v.size(); ++i) EXPECT_LE(v[i], v[i - 1] + 1e-9) << "step " << i;
+  EXPECT_NEAR(v.back(), 3.0, 1e-6);
+  // Lane changes: a lane the edge does not have and unknown vehicles are errors.
+  EXPECT_THROW(s.changeLane("slow_ahead", 5, 3.0), std::runtime_error);
+  EXPECT_NO_THROW(s.changeLane("slow_ahead", 1, 3.0));
+  EXPECT_THROW(s.changeSpeed("ghost", 0.0, 3.0), std::runtime_error);
+  EXPECT_THROW(s.changeSpeed("slow_ahead", 0.0, -1.0), std::invalid_argument);
+  EXPECT_THROW(s.resumeVehicle("ghost"), std::runtime_error);
+}
+
+TEST(KpiRecorder, DmmTransitionsDestinationAndEvents) {
+  sumo::KpiRecorder k("unit");
+  k.addVehicle("a");
+  k.addVehicle("b");
+  k.setEventCount(3);
+  // No DMM and no arrival point: an empty dmm object, null destination.
+  std::string j = k.json();
+  EXPECT_NE(j.find("\"b\": {"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"destination_error\": null, \"destination_reached\": null, \"dmm\": {}"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"events\": [], \"events_not_fired\": [0, 1, 2]"), std::string::npos) << j;
+  using C = sumo::DmmCycle;
+  // LANE_KEEP -> LEFT (T12) ... aborted (back to LANE_KEEP with abort), again, completed; a LAM accepted twice, then refused.
+  k.dmmCycle("a", C{0.0, 10.0, 0, 0, 0, 0, false, 1});
+  k.dmmCycle("a", C{1.0, 20.0, 3, 0, 12, 1, false, 2});
+  k.dmmCycle("a", C{1.1, 21.0, 3, 3, 0, 0, false, 2});
+  k.dmmCycle("a", C{2.0, 30.0, 0, 3, 15, 2, true, 5});
+  k.dmmCycle("a", C{3.0, 40.0, 3, 0, 12, 1, false, 2});
+  k.dmmCycle("a", C{4.0, 50.0, 0, 3, 15, 1, false, 4});
+  k.dmmCycle("a", C{5.0, 60.0, 0, 0, 0, 0, false, 3});
+  k.dmmCycle("a", C{5.1, 61.0, 0, 0, 0, 0, false, 3});
+  k.destination("a", -1.5, true);
+  k.event(1, 2.5, "L2", "stop");
+  j = k.json();
+  EXPECT_NE(j.find("\"destination_error\": -1.5, \"destination_reached\": true"), std::string::npos) << j;
+  EXPECT_NE(j.find("{\"t\": 1, \"s\": 20, \"from\": \"LANE_KEEP\", \"to\": \"LEFT_LANE_CHANGE\", \"transition\": 12, "
+                   "\"condition\": 1}"),
+            std::string::npos)
+      << j;
+  EXPECT_NE(j.find("\"transition\": 15, \"condition\": 2, \"abort\": true}"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"lane_changes_completed\": 1, \"lane_change_aborts\": 1, \"lam_refused\": 1, \"lam_accepted\": 2"),
+            std::string::npos)
+      << j;
+  EXPECT_NE(j.find("\"events\": [{\"index\": 1, \"t\": 2.5, \"vehicle\": \"L2\", \"action\": \"stop\"}], "
+                   "\"events_not_fired\": [0, 2]"),
+            std::string::npos)
+      << j;
+  // An error text with quotes stays valid JSON.
+  k.fail("event 1: vehicle \"L2\" missing");
+  EXPECT_NE(k.json().find("\"error\": \"event 1: vehicle \\\"L2\\\" missing\""), std::string::npos) << k.json();
+}

@@ -134,6 +134,10 @@ TEST(LaneChanger, MergesIntoTheSecondGapAndCompletes) {
   EXPECT_DOUBLE_EQ(o.transition_s, 90.0);
   EXPECT_DOUBLE_EQ(o.transition_offset, -3.2);
   EXPECT_DOUBLE_EQ(o.transition_length, 13.0 * p.duration);
+  // The speed along it keeps the peak lateral acceleration to transition_lat_accel.
+  const double kappa = 5.7735 * 3.2 / (o.transition_length * o.transition_length);
+  EXPECT_NEAR(o.transition_speed, std::sqrt(p.transition_lat_accel / kappa), 1e-6);
+  EXPECT_NEAR(o.transition_speed * o.transition_speed * kappa, p.transition_lat_accel, 1e-6);
   EXPECT_NEAR(o.merge_speed, 12.0, 1e-9);  // keeps L3's speed: its headway stays
   // Half-way and then on the lane centre after the transition: done.
   o = lc.update(input(0.2, 110.0, fig11(10.0), -1.0));

@@ -200,3 +200,26 @@ TEST_F(LamNet, PathObjectsAreTheOwnLanesAndBetweenLanesBoth) {
   ro = w->pathObjects("in_W_0", "in_W_1", true);
   for (const auto& o : ro) EXPECT_NEAR(o.d, 0.0, 0.05) << o.id;
 }
+
+TEST_F(LamNet, DuringAChangeACarOnTheLaneLeftIsBesideThePlannedPathOnlyWithClearance) {
+  WorldParams p = w->params();
+  p.ego_width = 1.8;
+  p.pass_clearance = 0.4;
+  w = std::make_unique<WorldModel>(variants, p);
+  // The ego stands on in_W_0 at x = 200, a broken-down car's centre 12.5 m
+  // ahead (rear 8 m before the ego's front); the change to in_W_1 starts here.
+  at(0.0, 200.0, 0.0, {{"broken", 212.5, kY0, 0.0, 0.0, 4.4, "in_W_0", 1.8}});
+  const double s0 = w->egoOn("in_W_1").s;
+  // A 12 m transition: where the front reaches the car's rear the path is
+  // 0.67 m right of in_W_1's centre, 2.5 m left of the car: beside it.
+  LateralPlan quick{s0, -3.2, 12.0};
+  auto ro = w->pathObjects("in_W_1", "in_W_0", true, &quick);
+  ASSERT_EQ(ro.size(), 1u);
+  EXPECT_NEAR(ro[0].d, -3.2, 0.05);
+  // A 40 m transition is still in the car's lane there: it is ahead.
+  LateralPlan slow{s0, -3.2, 40.0};
+  ro = w->pathObjects("in_W_1", "in_W_0", true, &slow);
+  EXPECT_DOUBLE_EQ(ro[0].d, 0.0);
+  // Without a plan (the old rule) both lanes count as the ego's.
+  EXPECT_DOUBLE_EQ(w->pathObjects("in_W_1", "in_W_0", true)[0].d, 0.0);
+}
