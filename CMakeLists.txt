@@ -187,7 +187,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_install_python(PROGRAMS test/integration/test_scenarios.py test/integration/test_robustness.py
                         test/integration/test_infrastructure.py test/integration/test_replay.py
                         test/integration/test_sumo_tools.py test/integration/test_actuated.py
-                        test/integration/test_junctions.py
+                        test/integration/test_junctions.py test/integration/test_dmm_scenarios.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/robustness.test DEPENDENCIES ${COOPDRIVE_NODES})
@@ -196,4 +196,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/sumo_tools.test)
   add_rostest(test/integration/actuated.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/junctions.test DEPENDENCIES ${COOPDRIVE_NODES})
+  add_rostest(test/integration/dmm_obstacles.test DEPENDENCIES ${COOPDRIVE_NODES})
+  add_rostest(test/integration/dmm_lam.test DEPENDENCIES ${COOPDRIVE_NODES})
 endif()

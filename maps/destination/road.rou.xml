@@ -1,0 +1,12 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- maps/destination (scripts/make_lane_change_scenarios.py). slower: 9 m/s in the right lane
+     ahead of av1; scenario.yaml event 0 moves it to the left lane at t = 5 s, clearing av1's
+     way to its arrival point. -->
+<routes>
+    <!-- Deterministic background cars: no driver imperfection, exactly their maxSpeed, no own lane changes. -->
+    <vType id="stream" vClass="passenger" length="4.5" width="1.8" maxSpeed="12.0" accel="2.6" decel="4.5"
+           sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
+    <vType id="slower" vClass="passenger" length="4.5" width="1.8" maxSpeed="9.0" accel="2.6" decel="4.5" sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0" color="0,0,1"/>
+    <route id="road" edges="E0 E1"/>
+    <vehicle id="slower" type="slower" route="road" depart="0" departLane="0" departPos="120.0" departSpeed="9.0"/>
+</routes>

@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- maps/static_obstacle (scripts/make_lane_change_scenarios.py). broken_down: a car standing
+     in the right lane with its front at 250 m (the scenario.yaml event keeps it there);
+     s_*: the left lane already full at t = 0 (every 24 m, 12 m/s), l_stream: more of them
+     entering every 2.0 s until t = 68 s; the last passes the obstacle at t = 88.8 s, then
+     the left lane is free. av1 comes from scenario.yaml. -->
+<routes>
+    <!-- Deterministic background cars: no driver imperfection, exactly their maxSpeed, no own lane changes. -->
+    <vType id="stream" vClass="passenger" length="4.5" width="1.8" maxSpeed="12.0" accel="2.6" decel="4.5"
+           sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
+    <vType id="broken" vClass="passenger" length="4.5" width="1.8" maxSpeed="13.9" accel="2.6" decel="4.5" sigma="0" speedFactor="1" lcStrategic="-1" lcSpeedGain="0" lcKeepRight="0" lcCooperative="0" color="1,1,0"/>
+    <route id="road" edges="E0"/>
+    <vehicle id="broken_down" type="broken" route="road" depart="0" departLane="0" departPos="250.0" departSpeed="0"/>
+    <vehicle id="s_00" type="stream" route="road" depart="0" departLane="1" departPos="690.0" departSpeed="12.0"/>
+    <vehicle id="s_01" type="stream" route="road" depart="0" departLane="1" departPos="666.0" departSpeed="12.0"/>
+    <vehicle id="s_02" type="stream" route="road" depart="0" departLane="1" departPos="642.0" departSpeed="12.0"/>
+    <vehicle id="s_03" type="stream" route="road" depart="0" departLane="1" departPos="618.0" departSpeed="12.0"/>
+    <vehicle id="s_04" type="stream" route="road" depart="0" departLane="1" departPos="594.0" departSpeed="12.0"/>
+    <vehicle id="s_05" type="stream" route="road" depart="0" departLane="1" departPos="570.0" departSpeed="12.0"/>
+    <vehicle id="s_06" type="stream" route="road" depart="0" departLane="1" departPos="546.0" departSpeed="12.0"/>
+    <vehicle id="s_07" type="stream" route="road" depart="0" departLane="1" departPos="522.0" departSpeed="12.0"/>
+    <vehicle id="s_08" type="stream" route="road" depart="0" departLane="1" departPos="498.0" departSpeed="12.0"/>
+    <vehicle id="s_09" type="stream" route="road" depart="0" departLane="1" departPos="474.0" departSpeed="12.0"/>
+    <vehicle id="s_10" type="stream" route="road" depart="0" departLane="1" departPos="450.0" departSpeed="12.0"/>
+    <vehicle id="s_11" type="stream" route="road" depart="0" departLane="1" departPos="426.0" departSpeed="12.0"/>
+    <vehicle id="s_12" type="stream" route="road" depart="0" departLane="1" departPos="402.0" departSpeed="12.0"/>
+    <vehicle id="s_13" type="stream" route="road" depart="0" departLane="1" departPos="378.0" departSpeed="12.0"/>
+    <vehicle id="s_14" type="stream" route="road" depart="0" departLane="1" departPos="354.0" departSpeed="12.0"/>
+    <vehicle id="s_15" type="stream" route="road" depart="0" departLane="1" departPos="330.0" departSpeed="12.0"/>
+    <vehicle id="s_16" type="stream" route="road" depart="0" departLane="1" departPos="306.0" departSpeed="12.0"/>
+    <vehicle id="s_17" type="stream" route="road" depart="0" departLane="1" departPos="282.0" departSpeed="12.0"/>
+    <vehicle id="s_18" type="stream" route="road" depart="0" departLane="1" departPos="258.0" departSpeed="12.0"/>
+    <vehicle id="s_19" type="stream" route="road" depart="0" departLane="1" departPos="234.0" departSpeed="12.0"/>
+    <vehicle id="s_20" type="stream" route="road" depart="0" departLane="1" departPos="210.0" departSpeed="12.0"/>
+    <vehicle id="s_21" type="stream" route="road" depart="0" departLane="1" departPos="186.0" departSpeed="12.0"/>
+    <vehicle id="s_22" type="stream" route="road" depart="0" departLane="1" departPos="162.0" departSpeed="12.0"/>
+    <vehicle id="s_23" type="stream" route="road" depart="0" departLane="1" departPos="138.0" departSpeed="12.0"/>
+    <vehicle id="s_24" type="stream" route="road" depart="0" departLane="1" departPos="114.0" departSpeed="12.0"/>
+    <vehicle id="s_25" type="stream" route="road" depart="0" departLane="1" departPos="90.0" departSpeed="12.0"/>
+    <vehicle id="s_26" type="stream" route="road" depart="0" departLane="1" departPos="66.0" departSpeed="12.0"/>
+    <vehicle id="s_27" type="stream" route="road" depart="0" departLane="1" departPos="42.0" departSpeed="12.0"/>
+    <vehicle id="s_28" type="stream" route="road" depart="0" departLane="1" departPos="18.0" departSpeed="12.0"/>
+    <flow id="l_stream" type="stream" route="road" begin="2.000" end="70.000" period="2.0000" departLane="1" departPos="0" departSpeed="12.0"/>
+</routes>
