@@ -29,7 +29,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS message_runtime roscpp std_msgs
-  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm
+  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core
 )
 
 # Our own targets build with warnings as errors (CONVENTIONS 10).
@@ -99,6 +99,12 @@ target_include_directories(coopdrive_world PUBLIC include)
 target_link_libraries(coopdrive_world PUBLIC coopdrive_map coopdrive_infra coopdrive_tactical)
 target_compile_options(coopdrive_world PRIVATE ${COOPDRIVE_WARNINGS})
 
+# The tactical decision's cycle over the world model, following the DMM.
+add_library(coopdrive_tactical_core src/tactical_core/tactical_core.cpp)
+target_include_directories(coopdrive_tactical_core PUBLIC include)
+target_link_libraries(coopdrive_tactical_core PUBLIC coopdrive_world coopdrive_tactical)
+target_compile_options(coopdrive_tactical_core PRIVATE ${COOPDRIVE_WARNINGS})
+
 # The HMETC Decision Making Module (D3.3 3.2.1).
 file(GLOB COOPDRIVE_DMM_SOURCES CONFIGURE_DEPENDS src/dmm/*.cpp)
 add_library(coopdrive_dmm ${COOPDRIVE_DMM_SOURCES})
@@ -129,7 +135,7 @@ target_link_libraries(sumo_bridge coopdrive_sumo coopdrive_map)
 target_link_libraries(vehicle_sim coopdrive_sim coopdrive_map)
 target_link_libraries(trajectory_planner coopdrive_planning coopdrive_map)
 target_link_libraries(vehicle_controller coopdrive_control)
-target_link_libraries(tactical_decision coopdrive_tactical coopdrive_map coopdrive_model coopdrive_infra)
+target_link_libraries(tactical_decision coopdrive_tactical_core coopdrive_map coopdrive_model coopdrive_infra)
 target_link_libraries(dmm coopdrive_dmm coopdrive_model)
 target_link_libraries(sumo_bridge coopdrive_model)
 target_link_libraries(v2x_interface coopdrive_v2x)
@@ -148,7 +154,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm planner_demo ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core planner_demo ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -167,11 +173,11 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
   foreach(t infra/test_aglosa infra/test_spat v2x/test_codec tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
-            planning/test_params world/test_world_model dmm/test_dmm)
+            planning/test_params world/test_world_model dmm/test_dmm tactical/test_tactical_core)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
     target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo
-                          coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_world coopdrive_dmm gtest_main)
+                          coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_world coopdrive_dmm coopdrive_tactical_core gtest_main)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
   endforeach()
