@@ -21,6 +21,7 @@ dmm:
   abort_gap_time: 0.6        # [s] (half the start time gaps: no abort right after a start)
   done_offset: 0.3           # [m] completed when |offset from the target lane centre| < done_offset
   return_margin: 10.0        # [m] the overtaken vehicle this far behind (as the right FV) to return right
+  change_timeout: 20.0       # [s] a change still running after this ends: completed if across the boundary, else aborted
   retry_after_abort: 3.0     # [s] no new change this long after an abort
   # --- stop and go, signals, destination
   stop_standoff: 8.0         # [m] S&G stop point this far behind a static OLV (>= 5; room to pull out around it: a 12 m transition from standstill passes it with 0.7 m to spare)

@@ -107,6 +107,9 @@ bool t2_3(const EventSet& e) { return !e.has(E::kObstacleAhead); }
 bool t3_1(const EventSet& e) { return e.has(E::kObstacleStoppedBeforeStopLine); }
 bool t3_2(const EventSet& e) { return e.has(E::kObstacleCrossedStopLineOnRed); }
 bool t3_3(const EventSet& e) { return e.has(E::kApproachingStopLine) && e.has(E::kSignalRed); }
+// (ext) the followed obstacle stopped, away from a signal, and no change is
+// feasible: stop at a safe distance (the headway alone would creep into it).
+bool t3_4(const EventSet& e) { return staticWithinKeep(e) && !leftFeasible(e) && !rightFeasible(e); }
 // T4 S&G -> DK: a moving obstacle that is not faster, and GREEN (or no signalised line approached).
 bool t4_1(const EventSet& e) {
   return e.has(E::kObstacleAhead) && !e.has(E::kStaticObstacle) && !e.has(E::kFasterObstacle) &&
@@ -173,6 +176,7 @@ const std::vector<Transition>& transitionTable() {
       {3, 1, S::kDistanceKeep, S::kStopAndGo, t3_1, "obstacle stopped before a signalised line"},
       {3, 2, S::kDistanceKeep, S::kStopAndGo, t3_2, "obstacle crossed a signalised line, RED"},
       {3, 3, S::kDistanceKeep, S::kStopAndGo, t3_3, "approaching a signalised line at RED"},
+      {3, 4, S::kDistanceKeep, S::kStopAndGo, t3_4, "(ext) the followed obstacle stopped, LC not feasible"},
       {2, 1, S::kDistanceKeep, S::kLaneKeep, t2_1, "obstacle faster"},
       {2, 2, S::kDistanceKeep, S::kLaneKeep, t2_2, "obstacle beyond the keep distance"},
       {2, 3, S::kDistanceKeep, S::kLaneKeep, t2_3, "no obstacle"},
@@ -255,7 +259,14 @@ Decision DecisionMaker::step(const Snapshot& s) {
   ctx.lam_open = lam == LamStatus::kPending;
   ctx.overtaken_id = changeSide(state_) == 0 ? overtaken_id_ : std::string();
   ctx.inhibited_for = std::max(0.0, inhibited_for);
-  const EventSet ev = generateEvents(s, p_, state_, ctx);
+  EventSet ev = generateEvents(s, p_, state_, ctx);
+  // A change that takes longer than change_timeout ends: completed if the
+  // ego is over the boundary, else aborted (the tactical may never get it
+  // centred, e.g. a tracking offset on a curve; the DMM must not stay in it).
+  if (changeSide(state_) != 0 && s.t - change_t0_ > p_.change_timeout) {
+    if (s.crossed_boundary) ev.set(Event::kLaneChangeCompleted, s.target_offset);
+    else ev.set(Event::kLaneChangeAbortCondition);
+  }
 
   const Transition* fired = nullptr;
   for (const Transition& t : transitionTable())
@@ -280,6 +291,7 @@ Decision DecisionMaker::step(const Snapshot& s) {
       change_obstacle_id_ = change_overtake_ ? s.olv.id : std::string();
       overtaken_id_.clear();
       if (for_lam) lam = lam_[s.lam.key] = LamStatus::kAccepted;
+      change_t0_ = s.t;
     } else if (changeSide(state_) != 0) {  // a change ends
       ended_lam_key = change_lam_key_;
       ended_lam_target = target_lane_;

@@ -168,6 +168,7 @@ bool gapSafe(const SideLane& side, const Neighbour& olv, double ego_speed, const
   const double v = std::max(0.0, ego_speed);
   if (olv.present && olv.gap < p.olv_gap_min) return false;  // no room to pull out
   if (side.lv.present) {
+    if (side.lv.accel <= -p.abort_decel) return false;  // braking as hard as an abort's: not a gap to enter
     if (side.lv.gap < p.gap_min + p.gap_time_front * v) return false;
     const double closing = v - side.lv.speed;
     if (closing > 0.0 && side.lv.gap / closing < p.gap_ttc_min) return false;

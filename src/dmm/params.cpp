@@ -42,6 +42,7 @@ void DmmParams::validate() const {
   check(olv_gap_min <= stop_standoff, "olv_gap_min", "must be <= stop_standoff (a stopped ego can pull out)",
         olv_gap_min);
   check(stop_line_range > 0.0, "stop_line_range", "must be > 0", stop_line_range);
+  check(change_timeout > 0.0, "change_timeout", "must be > 0", change_timeout);
   check(queue_range >= stop_line_range, "queue_range", "must be >= stop_line_range", queue_range);
   check(destination_min > 0.0, "destination_min", "must be > 0", destination_min);
   check(destination_decel > 0.0, "destination_decel", "must be > 0", destination_decel);
@@ -77,6 +78,7 @@ DmmParams loadDmmParams(const std::string& yaml_path) {
   p.stop_standoff = requireValue<double>(n, "stop_standoff", c);
   p.stop_line_range = requireValue<double>(n, "stop_line_range", c);
   p.queue_range = requireValue<double>(n, "queue_range", c);
+  p.change_timeout = requireValue<double>(n, "change_timeout", c);
   p.destination_min = requireValue<double>(n, "destination_min", c);
   p.destination_decel = requireValue<double>(n, "destination_decel", c);
   p.destination_margin = requireValue<double>(n, "destination_margin", c);

@@ -44,6 +44,9 @@ class DmmRos {
       world_->observeSignal(m->id, {m->state, m->header.stamp.toSec()});
     });
     pub_ = nh.advertise<coopdrive::Manoeuvre>("manoeuvre", 10);
+    sync_.onRepeat([this] {
+      if (last_msg_) pub_.publish(*last_msg_);
+    });
     state_sub_ = nh.subscribe<coopdrive::VehicleState>(
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
     obj_sub_ = nh.subscribe<coopdrive::ObjectList>("objects", 10,
@@ -59,6 +62,10 @@ class DmmRos {
       const dmm::State st = dm_.state();
       const bool changing = st == dmm::State::kLeftLaneChange || st == dmm::State::kRightLaneChange;
       snap = dmm::extract(*world_, dm_.routeLane(), changing ? last_target_ : "", xp_);
+      const world::LamView lam = world_->laneAdvice(dm_.routeLane());
+      if (lam.advice != nullptr && !lam.invalid.empty())
+        ROS_WARN_THROTTLE(5.0, "dmm: LAM %s -> %s ignored: %s", lam.advice->ingress_lane.c_str(),
+                          lam.advice->target_lane.c_str(), lam.invalid.c_str());
     } else {
       ROS_ERROR_THROTTLE(1.0, "dmm: non-finite vehicle state: nothing fires this cycle");
       snap.t = t;
@@ -72,7 +79,8 @@ class DmmRos {
     if (d.lam_status != last_lam_ && d.lam_status != dmm::LamStatus::kNone)
       ROS_INFO("dmm: t=%.1f LAM to %s %s", t, d.lam_target_lane.c_str(), dmm::toString(d.lam_status));
     last_lam_ = d.lam_status;
-    pub_.publish(toMsg(s.header, d));
+    last_msg_ = boost::make_shared<coopdrive::Manoeuvre>(toMsg(s.header, d));
+    pub_.publish(*last_msg_);
   }
 
   static coopdrive::Manoeuvre toMsg(const std_msgs::Header& h, const dmm::Decision& d) {
@@ -111,6 +119,7 @@ class DmmRos {
   dmm::ExtractParams xp_;
   std::string last_target_;
   dmm::LamStatus last_lam_ = dmm::LamStatus::kNone;
+  boost::shared_ptr<coopdrive::Manoeuvre> last_msg_;
   ros::Publisher pub_;
   ros::Subscriber state_sub_, obj_sub_, glosa_sub_, lam_sub_, signal_sub_;
 };

@@ -20,6 +20,10 @@ class StampSync {
  public:
   using Callback = std::function<void(const Ms&...)>;
   explicit StampSync(Callback cb) : cb_(std::move(cb)) {}
+  /// Called when all streams carry again the stamp that fired last (the
+  /// bridge republishing a step for a late subscriber): a node offers its
+  /// last output again, so the chain behind it gets the step too.
+  void onRepeat(std::function<void()> f) { repeat_ = std::move(f); }
   /// The latest message of stream I.
   template <std::size_t I>
   void on(const boost::shared_ptr<const std::tuple_element_t<I, std::tuple<Ms...>>>& m) {
@@ -37,11 +41,16 @@ class StampSync {
   void fire(std::index_sequence<I...>) {
     if (!(std::get<I>(latest_) && ...)) return;
     const double t = std::get<0>(latest_)->header.stamp.toSec();
-    if (!((std::abs(t - std::get<I>(latest_)->header.stamp.toSec()) <= 1e-6) && ...) || t <= last_) return;
+    if (!((std::abs(t - std::get<I>(latest_)->header.stamp.toSec()) <= 1e-6) && ...)) return;
+    if (t <= last_) {
+      if (std::abs(t - last_) <= 1e-6 && repeat_) repeat_();
+      return;
+    }
     last_ = t;
     cb_(*std::get<I>(latest_)...);
   }
   Callback cb_;
+  std::function<void()> repeat_;
   std::tuple<boost::shared_ptr<const Ms>...> latest_;
   double last_ = -1.0;
 };

@@ -41,6 +41,9 @@ class TacticalDecisionRos {
       world_->observeSignal(m->id, {m->state, m->header.stamp.toSec()});
     });
     pub_ = nh.advertise<coopdrive::OcpRequest>("ocp_request", 10);
+    sync_.onRepeat([this] {
+      if (last_) pub_.publish(*last_);
+    });
     state_sub_ = nh.subscribe<coopdrive::VehicleState>(
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
     obj_sub_ = nh.subscribe<coopdrive::ObjectList>("objects", 10,
@@ -101,12 +104,14 @@ class TacticalDecisionRos {
     r.gap_preceding = lc.gap.preceding;
     r.gap_following = lc.gap.following;
     r.gap_cost = std::isfinite(lc.gap.cost) ? lc.gap.cost : -1.0;
+    last_ = boost::make_shared<coopdrive::OcpRequest>(r);
     pub_.publish(r);
   }
 
   StampSync<coopdrive::VehicleState, coopdrive::ObjectList, coopdrive::Manoeuvre> sync_;
   std::unique_ptr<tactical::TacticalCore> core_;
   std::unique_ptr<world::WorldModel> world_;
+  boost::shared_ptr<coopdrive::OcpRequest> last_;
   ros::Publisher pub_;
   ros::Subscriber state_sub_, obj_sub_, man_sub_, glosa_sub_, signal_sub_;
 };

@@ -1,5 +1,7 @@
 #include "coopdrive/sumo/sumo_session.hpp"
 
+#include "coopdrive/common/angles.hpp"
+
 // STL
 #include <algorithm>
 #include <cmath>
@@ -16,7 +18,7 @@ namespace {
 
 // SUMO angle: degrees, 0 = north, clockwise. ENU yaw: radians, 0 = east, counter-clockwise.
 double sumoAngle(double yaw) { return 90.0 - yaw * 180.0 / M_PI; }
-double enuYaw(double angle_deg) { return std::remainder((90.0 - angle_deg) * M_PI / 180.0, 2.0 * M_PI); }
+double enuYaw(double angle_deg) { return common::wrapAngle((90.0 - angle_deg) * M_PI / 180.0); }
 
 template <class F>
 auto traci(const char* what, F&& f) -> decltype(f()) {

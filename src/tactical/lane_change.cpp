@@ -207,7 +207,12 @@ LaneChangeOutput LaneChanger::update(const Input& in) {
       break;
     }
     case LaneChangeState::kAborting:
-      if (in.s_origin >= tr_s_ + tr_len_ && std::abs(in.d_origin) < p_.done_offset) {
+      if (in.go) {  // the DMM decided the change again (its gap is safe again): from where the ego is
+        state_ = LaneChangeState::kChanging;
+        tr_s_ = in.s_target;
+        tr_d_ = in.d_target;
+        tr_len_ = length;
+      } else if (in.s_origin >= tr_s_ + tr_len_ && std::abs(in.d_origin) < p_.done_offset) {
         state_ = LaneChangeState::kMerging;
         has_choice_ = false;  // the gap closed: choose again
       }

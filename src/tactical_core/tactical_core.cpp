@@ -9,7 +9,8 @@ namespace tactical {
 
 TacticalCore::TacticalCore(const SpeedParams& sp, const LaneChangeParams& lp, std::string depart_lane,
                            double ego_length, double front_offset)
-    : decider_(sp),
+    : sp_(sp),
+      decider_(sp),
       lc_params_(lp),
       changer_(lp),
       origin_lane_(std::move(depart_lane)),
@@ -89,7 +90,10 @@ Request TacticalCore::cycle(world::WorldModel& w, const ManoeuvreInput& m) {
   if (m.stop_distance >= 0.0 && (m.state == dmm::State::kStopAndGo || m.state == dmm::State::kDestination) &&
       !between) {
     ms.kind = m.state == dmm::State::kDestination ? ManoeuvreStop::Kind::kDestination : ManoeuvreStop::Kind::kObstacle;
-    ms.front_s = ego.s + front_offset_ + m.stop_distance;
+    // Never nearer than the ego can stop at max_stop_decel (a stop point at
+    // the ego's own position while it moves would be a step in the bound).
+    const double v = w.ego().speed;
+    ms.front_s = ego.s + front_offset_ + std::max(m.stop_distance, v * v / (2.0 * sp_.max_stop_decel));
   }
   r.speed = decider_.decide(*route.path, ego.s, w.ego().speed, ego_length_, ro, front_offset_, stop ? &*stop : nullptr,
                             coop, ms);

@@ -216,6 +216,8 @@ LamView WorldModel::laneAdvice(const std::string& lane) {
     const map::HdMap& m = variants_->hdMap();
     if (!m.hasLane(a.target_lane) || m.lane(a.target_lane).edge != m.lane(here).edge)
       v.invalid = "not on the ingress lane's edge";
+    else if (std::abs(m.lane(a.target_lane).index - m.lane(here).index) != 1)
+      v.invalid = "not a neighbour of the ingress lane (one lane change at a time)";
     else if (!variants_->carries(a.target_lane))
       v.invalid = "it does not carry the route on";
     return v;

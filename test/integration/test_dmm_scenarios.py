@@ -55,25 +55,19 @@ def run(scenario, out_dir):
     return kpi, log, out
 
 
-def fired(log):
-    """[(t, s, from, to, Tn, c)]: the transitions of the recorded Manoeuvre."""
-    out, prev = [], None
-    for r in log:
-        st = int(float(r['dmm_state']))
-        if int(float(r['dmm_transition'])):
-            out.append((float(r['t']), float(r['s']), prev, st, int(float(r['dmm_transition'])),
-                        int(float(r['dmm_condition']))))
-        prev = st
-    return out
+NAMES = ['LANE_KEEP', 'DISTANCE_KEEP', 'STOP_AND_GO', 'LEFT_LANE_CHANGE', 'RIGHT_LANE_CHANGE', 'DESTINATION']
+
+
+def fired(kpi):
+    """[(t, s, from, to, Tn, c)]: the transitions of the recorded Manoeuvre, one
+    per stamp (kpi.json per_av.dmm.transitions, which the bridge records from
+    each Manoeuvre it receives, republished ones ignored)."""
+    return [(x['t'], x['s'], NAMES.index(x['from']), NAMES.index(x['to']), x['transition'], x['condition'])
+            for x in kpi['per_av']['av1']['dmm']['transitions']]
 
 
 def seq(trs):
     return [(f, to, n, c) for (_t, _s, f, to, n, c) in trs]
-
-
-def is_subsequence(sub, full):
-    it = iter(full)
-    return all(any(x == y for y in it) for x in sub)
 
 
 def last_positions(fcd, ids):
@@ -104,7 +98,10 @@ class _Runs(unittest.TestCase):
         self.assertTrue(kpi and kpi['ok'], out[-3000:])
         self.assertEqual(kpi['collisions'], 0, kpi['collision_log'])
         self.assertGreater(len(log), 100, 'no DMM recorded')
-        return kpi, log, fired(log)
+        trs = fired(kpi)
+        # the log's per-step record of the Manoeuvre agrees with it
+        self.assertEqual(sum(1 for r in log if int(float(r['dmm_transition']))), len(trs))
+        return kpi, log, trs
 
 
 class Obstacles(_Runs):
@@ -113,9 +110,10 @@ class Obstacles(_Runs):
     # ---------------------------------------------------------------- static_obstacle
     def test_static_obstacle(self):
         kpi, log, trs = self.get('static_obstacle')
-        # LK -T5(1)-> S&G (static obstacle, the left lane busy) -T14(2)-> LLC -T15(1)-> LK
-        self.assertEqual(seq(trs)[0], (LK, SG, 5, 1), trs)
-        self.assertTrue(is_subsequence([(SG, LLC, 14, 2), (LLC, LK, 15, 1)], seq(trs)), trs)
+        # LK -T5(1)-> S&G (static obstacle, the left lane busy) -T14(2)-> LLC -T15(1)-> LK,
+        # then back right in front of it: -T16(3)-> RLC -T19(1)-> LK
+        self.assertEqual(seq(trs), [(LK, SG, 5, 1), (SG, LLC, 14, 2), (LLC, LK, 15, 1), (LK, RLC, 16, 3),
+                                    (RLC, LK, 19, 1)], trs)
         t_llc = [t for (t, _s, f, to, n, c) in trs if n == 14][0]
         # Standing behind it: >= 5 m, for >= 60 s, the gap not shrinking (today's
         # creep drove into it after ~80 s).
@@ -136,12 +134,11 @@ class Obstacles(_Runs):
     def test_slow_leader(self):
         kpi, log, trs = self.get('slow_leader')
         # LK -T1(1)-> DK -T13(2)-> LLC -T15(1)-> LK -T16(3)-> RLC -T19(1)-> LK
-        self.assertEqual(seq(trs)[0], (LK, DK, 1, 1), trs)
-        self.assertTrue(is_subsequence([(DK, LLC, 13, 2), (LLC, LK, 15, 1), (LK, RLC, 16, 3), (RLC, LK, 19, 1)],
-                                       seq(trs)), trs)
+        self.assertEqual(seq(trs), [(LK, DK, 1, 1), (DK, LLC, 13, 2), (LLC, LK, 15, 1), (LK, RLC, 16, 3),
+                                    (RLC, LK, 19, 1)], trs)
         # DK starts at the keep distance of the ego's speed (keep_standstill + keep_time_gap v).
         t_dk = trs[0][0]
-        r = [x for x in log if abs(float(x['t']) - t_dk) < 1e-6][0]
+        r = min(log, key=lambda x: abs(float(x['t']) - t_dk))
         keep = DMM['keep_standstill'] + DMM['keep_time_gap'] * float(r['speed'])
         self.assertLessEqual(float(r['front_gap']), keep)
         self.assertGreater(float(r['front_gap']), keep - 3.0)
@@ -159,8 +156,9 @@ class Obstacles(_Runs):
     # ---------------------------------------------------------------- destination
     def test_destination(self):
         kpi, log, trs = self.get('destination')
-        to_dest = [x for x in seq(trs) if x[1] == DEST]
-        self.assertTrue(to_dest and to_dest[0][2] in (7, 8, 10), trs)
+        # overtakes the slower car ahead (T12(2)), which then moves into the
+        # left lane in front of it: DK (T1(1)); then DEST near arrival_pos (T8(1))
+        self.assertEqual(seq(trs), [(LK, LLC, 12, 2), (LLC, LK, 15, 1), (LK, DK, 1, 1), (DK, DEST, 8, 1)], trs)
         self.assertEqual(int(float(log[-1]['dmm_state'])), DEST)
         a = kpi['per_av']['av1']
         self.assertTrue(a['destination_reached'])
@@ -183,6 +181,9 @@ class Lam(_Runs):
         self.assertGreaterEqual(a['lane_change']['aborts'], 1)
         self.assertTrue(a['dmm']['transitions'][1].get('abort'))
         # Back on the origin lane after the abort (the route lane never left it until a new change).
+        # the abort follows L2's hard braking (the event when av1 reaches s = 370 m) within 1 s
+        self.assertEqual([e['vehicle'] for e in kpi['events']], ['L2'])
+        self.assertTrue(0.0 <= trs[1][0] - kpi['events'][0]['t'] <= 1.0, (trs, kpi['events']))
         t_abort, t_next = trs[1][0], (trs[2][0] if len(trs) > 2 else 1e9)
         back = [x for x in log if t_abort + 3.0 < float(x['t']) < t_next]
         self.assertTrue(back)
@@ -207,7 +208,9 @@ class Lam(_Runs):
     # ---------------------------------------------------------------- lam_aglosa
     def test_lam_aglosa(self):
         kpi, log, trs = self.get('lam_aglosa')
-        self.assertTrue(is_subsequence([(LK, LLC, 12, 1), (LLC, LK, 15, 1)], seq(trs)), trs)
+        s = seq(trs)
+        self.assertEqual(s[:2], [(LK, LLC, 12, 1), (LLC, LK, 15, 1)], trs)
+        self.assertFalse([x for x in s[2:] if x[1] in (LLC, RLC)], trs)  # one change, no flapping
         t_done = [t for (t, _s, f, to, n, c) in trs if n == 15][0]
         after = [x for x in log if float(x['t']) > t_done]
         self.assertTrue(any(float(x['aglosa_speed']) > 0 for x in after), 'no AGLOSA advice on the target lane')

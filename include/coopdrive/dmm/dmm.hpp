@@ -66,6 +66,7 @@ bool t2_3(const EventSet& e);
 bool t3_1(const EventSet& e);
 bool t3_2(const EventSet& e);
 bool t3_3(const EventSet& e);
+bool t3_4(const EventSet& e);  ///< our extension: the followed obstacle stopped, no change feasible
 bool t4_1(const EventSet& e);
 bool t5_1(const EventSet& e);
 bool t5_2(const EventSet& e);
@@ -157,6 +158,7 @@ class DecisionMaker {
   std::string change_obstacle_id_;    ///< ... that OLV
   std::string overtaken_id_;          ///< after such an LLC completed: the vehicle to return in front of
   double abort_t_ = 0.0;
+  double change_t0_ = 0.0;            ///< when the running change started [s]
   bool aborted_ = false;
   std::map<std::string, LamStatus> lam_;  ///< per LAM key: ACCEPTED / REFUSED / DONE / ABORTED
   EventSet prev_events_;

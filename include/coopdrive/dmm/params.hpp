@@ -32,6 +32,7 @@ struct DmmParams {
   double abort_gap_time = 0.0;   ///< [s] (>= 0, <= gap_time_front and gap_time_rear)
   double done_offset = 0.0;      ///< completed within this |offset| of the target centre [m] (> 0)
   double return_margin = 0.0;    ///< the overtaken obstacle must be this far behind to return [m] (> 0)
+  double change_timeout = 0.0;   ///< a change running longer ends: completed if across the boundary, else aborted [s] (> 0)
   double retry_after_abort = 0.0;///< no new change for this long after an abort [s] (>= 0)
   // --- stop and go, signals, destination
   double stop_standoff = 0.0;    ///< S&G stops the front this far behind a static OLV [m] (>= 5)

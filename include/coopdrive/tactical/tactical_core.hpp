@@ -56,6 +56,7 @@ class TacticalCore {
  private:
   LaneChangeOutput laneChange(world::WorldModel& w, const ManoeuvreInput& m);
 
+  SpeedParams sp_;
   SpeedDecider decider_;
   LaneChangeParams lc_params_;
   LaneChanger changer_;

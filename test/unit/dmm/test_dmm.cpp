@@ -51,6 +51,7 @@ DmmParams tableParams() {
   p.stop_standoff = 6.0;
   p.stop_line_range = 100.0;
   p.queue_range = 250.0;
+  p.change_timeout = 20.0;
   p.destination_min = 20.0;
   p.destination_decel = 1.5;
   p.destination_margin = 5.0;
@@ -231,10 +232,16 @@ const std::vector<Case>& cases() {
       {"DK_T2_3_ObstacleBeyondRange", S::kDistanceKeep, B().olv(151, 5), S::kLaneKeep, 2, 3},
       {"DK_T3_1_StoppedBeforeLine", S::kDistanceKeep, B().olv(20, 0).stop(40, Signal::kUnknown), S::kStopAndGo, 3, 1},
       {"DK_Near_CreepingBeforeLine", S::kDistanceKeep, B().olv(20, 0.6).stop(40, Signal::kUnknown), S::kDistanceKeep, 0, 0},
-      {"DK_Near_StoppedNoLine", S::kDistanceKeep, B().olv(20, 0), S::kDistanceKeep, 0, 0},
+      // Stopped with no line near and the left lane free: not T3(4) but the overtake.
+      {"DK_StoppedNoLineLeftFree", S::kDistanceKeep, B().olv(20, 0).left(), S::kLeftLaneChange, 13, 2},
       {"DK_T3_2_CrossedOnRed", S::kDistanceKeep, B().olv(20, 5).stop(15, Signal::kRed, true), S::kStopAndGo, 3, 2},
       {"DK_Near_CrossedOnAmber", S::kDistanceKeep, B().olv(20, 5).stop(15, Signal::kAmber, true), S::kDistanceKeep, 0, 0},
       {"DK_T3_3_ApproachingRed", S::kDistanceKeep, B().olv(30, 5).stop(50, Signal::kRed), S::kStopAndGo, 3, 3},
+      // (ext) the followed car stops, no signal near, no change feasible: S&G at a safe distance.
+      {"DK_T3_4_FollowedStops", S::kDistanceKeep, B().speed(1.0).olv(6, 0.2), S::kStopAndGo, 3, 4},
+      {"DK_Near_FollowedSlowButMoving", S::kDistanceKeep, B().speed(1.0).olv(6, 0.6), S::kDistanceKeep, 0, 0},
+      // A left lane whose leader brakes as hard as an abort's is no gap to enter.
+      {"LK_Near_LeftLvBraking", S::kLaneKeep, B().olv(30, 5).left().leftLv(40, 10, -5.0), S::kDistanceKeep, 1, 1},
       {"DK_Near_RedEgoOverLine", S::kDistanceKeep, B().olv(30, 5).stop(-1.0, Signal::kRed, true), S::kDistanceKeep, 0, 0},
       {"DK_Prio_RedOverNoObstacle", S::kDistanceKeep, B().stop(50, Signal::kRed), S::kStopAndGo, 3, 3},
       {"DK_T8_1_DestinationNear", S::kDistanceKeep, B().dest(35), S::kDestination, 8, 1},
@@ -322,6 +329,7 @@ TEST(DmmTableCoverage, EveryRowOfTheTransitionTableHasACase) {
   for (const Case& c : cases())
     if (c.transition != 0) covered.insert({c.transition, c.condition});
   // 16(3) / 17(3) need the memory of an overtake: the sequence tests below.
+  // 3(4), 16(3), 17(3) are our extensions (docs/dmm.md).
   covered.insert({16, 3});
   covered.insert({17, 3});
   std::set<std::pair<int, int>> rows;
@@ -331,7 +339,7 @@ TEST(DmmTableCoverage, EveryRowOfTheTransitionTableHasACase) {
   const std::vector<int> conditions = {0, 1, 3, 3, 1, 2, 3, 1, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 2, 2};
   for (int n = 1; n <= 19; ++n)
     for (int k = 1; k <= conditions[n]; ++k) EXPECT_TRUE(rows.count({n, k})) << "T" << n << "(" << k << ")";
-  EXPECT_EQ(rows.size(), 36u);
+  EXPECT_EQ(rows.size(), 37u);
   EXPECT_GE(cases().size(), 40u);
 }
 
@@ -897,3 +905,24 @@ TEST(DmmParamsTest, ABadValueInTheFileNamesTheFileAndTheField) {
 }
 
 }  // namespace
+
+TEST(DmmSequence, AChangeLongerThanTheTimeoutEndsCompletedIfAcrossElseAborted) {
+  const DmmParams p = tableParams();
+  for (bool crossed : {false, true}) {
+    DecisionMaker dm(p, kEgoLane);
+    // An overtake of a slower car with a free left lane: T12(2) at t = 0.
+    Decision d = dm.step(B().at(0.0).olv(30, 5).left());
+    ASSERT_EQ(d.transition, 12);
+    // Still in it (no completion, no abort condition) just before the timeout ...
+    d = dm.step(B().at(p.change_timeout - 0.1).olv(30, 5).left().offset(1.0, crossed));
+    EXPECT_EQ(d.state, S::kLeftLaneChange);
+    EXPECT_EQ(d.transition, 0);
+    // ... and after it: completed if across the boundary, else aborted.
+    d = dm.step(B().at(p.change_timeout + 0.1).olv(30, 5).left().offset(1.0, crossed));
+    EXPECT_EQ(d.state, S::kLaneKeep);
+    EXPECT_EQ(d.transition, 15);
+    EXPECT_EQ(d.condition, crossed ? 1 : 2);
+    EXPECT_EQ(d.abort, !crossed);
+    EXPECT_EQ(d.route_lane, crossed ? std::string(kLeftLane) : std::string(kEgoLane));
+  }
+}

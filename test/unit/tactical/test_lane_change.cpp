@@ -180,6 +180,18 @@ TEST(LaneChanger, AbortsCleanlyOnTheDmmsAbortBeforeCrossing) {
   EXPECT_DOUBLE_EQ(o.transition_s, 91.0);
   EXPECT_NEAR(o.transition_offset, 0.4, 1e-9);
   EXPECT_EQ(o.merge_speed, 0.0);
+  // The DMM's go again while still aborting (half-way back): changing again
+  // from where the ego is (no deadlock of a DMM in LLC and a changer aborting).
+  {
+    LaneChanger again(p);
+    again.request(0.0);
+    ASSERT_EQ(again.update(withGo(input(0.0, 90.0, fig11()))).state, LaneChangeState::kChanging);
+    ASSERT_EQ(again.update(withAbort(input(0.1, 91.0, closing, -2.8))).state, LaneChangeState::kAborting);
+    const LaneChangeOutput g = again.update(withGo(input(0.5, 95.0, fig11(), -3.0)));
+    EXPECT_EQ(g.state, LaneChangeState::kChanging);
+    EXPECT_DOUBLE_EQ(g.transition_s, 95.0);
+    EXPECT_DOUBLE_EQ(g.transition_offset, -3.0);
+  }
   // Back on the origin lane centre: merging again (choose anew).
   o = lc.update(input(5.0, 91.0 + 13.0 * p.duration + 1.0, fig11(60.0), -3.2));
   EXPECT_EQ(o.state, LaneChangeState::kMerging);

@@ -141,6 +141,11 @@ TEST_F(Core, StopAndGoBehindAStaticObstacleAndDestinationSetStopPoints) {
   r = step(0.1, 200.5, kY0, 5.0, dest);
   EXPECT_EQ(r.speed.source, SpeedSource::kDestination);
   EXPECT_NEAR(r.speed.stop_s, w->egoOn("in_W_0").s + 15.0, 1e-6);
+  // Never nearer than the ego can stop at max_stop_decel: a stop distance of 0
+  // at 8 m/s is 8^2 / (2 * 4) = 8 m ahead of the front.
+  sg.stop_distance = 0.0;
+  r = step(0.15, 201.0, kY0, 8.0, sg);
+  EXPECT_NEAR(r.speed.stop_s, w->egoOn("in_W_0").s + 64.0 / (2.0 * loadSpeedParams(kCfg).max_stop_decel), 1e-6);
   // S&G without a stop distance (a red light: the tactical's own stop line) sets none from the DMM.
   sg.stop_distance = -1.0;
   r = step(0.2, 201.0, kY0, 5.0, sg);
