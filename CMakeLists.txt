@@ -173,7 +173,7 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
   foreach(t infra/test_aglosa infra/test_spat v2x/test_codec tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
-            planning/test_params world/test_world_model dmm/test_dmm tactical/test_tactical_core)
+            planning/test_params world/test_world_model dmm/test_dmm dmm/test_extract tactical/test_tactical_core)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
     target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo

@@ -81,19 +81,29 @@ Snapshot extract(world::WorldModel& w, const std::string& route_lane, const std:
     s.lam.side = di > 0 ? +1 : -1;
     s.lam.to_threshold = lam.to_threshold;
   }
-  const map::PathLanes& path = w.variants().pathLanes(route_lane, wp.max_join_length);
-  const auto ro = w.pathObjects(route_lane);
-  for (std::size_t i = 0; i < ro.size(); ++i) {
-    const auto& o = ro[i];
-    if (std::abs(o.d) > wp.lane_half_width || o.s < e.s) continue;
-    PathObject po;
-    po.id = o.id;
-    po.gap = (o.s - 0.5 * o.length) - (e.s + 0.5 * wp.ego_length);
-    if (po.gap > p.range) continue;
-    po.closing_speed = ego.speed - o.speed;
-    for (const auto& obj : w.objects())
-      if (obj.id == o.id) po.joining = !path.onPath(obj.lane);
-    s.path_objects.push_back(po);
+  // The path's objects: on the route lane's path and, during a change, on
+  // the target lane's too (each vehicle once, the nearer gap).
+  for (const std::string& lane : {route_lane, target_lane}) {
+    if (lane.empty() || !w.variants().carries(lane)) continue;
+    const map::PathLanes& path = w.variants().pathLanes(lane, wp.max_join_length);
+    const double es = w.egoOn(lane).s;
+    for (const auto& o : w.pathObjects(lane)) {
+      if (std::abs(o.d) > wp.lane_half_width || o.s < es) continue;
+      PathObject po;
+      po.id = o.id;
+      po.gap = (o.s - 0.5 * o.length) - (es + 0.5 * wp.ego_length);
+      if (po.gap > p.range) continue;
+      po.closing_speed = ego.speed - o.speed;
+      for (const auto& obj : w.objects())
+        if (obj.id == o.id) po.joining = !path.onPath(obj.lane);
+      bool seen = false;
+      for (PathObject& q : s.path_objects)
+        if (q.id == po.id) {
+          seen = true;
+          if (po.gap < q.gap) q = po;
+        }
+      if (!seen) s.path_objects.push_back(po);
+    }
   }
   if (!target_lane.empty() && w.variants().carries(target_lane)) {
     const world::Frenet t = w.egoOn(target_lane);

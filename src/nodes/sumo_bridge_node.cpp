@@ -511,11 +511,7 @@ class SumoBridgeRos {
     if (r.lane_change_state == "aborting" && l.state_before != "aborting") l.aborts++;
     if (r.lane_change_state == "done" && l.done_t < 0.0) {
       l.done_t = t;
-      for (const map::StopLine& sl : a.route.stop_lines)
-        if (sl.s > s_ego) {
-          l.done_distance_to_stop_line = sl.s - s_ego;
-          break;
-        }
+      if (const map::StopLine* sl = world::nextStopLine(a.route, s_ego)) l.done_distance_to_stop_line = sl->s - s_ego;
     }
     if (l.start_t >= 0.0 && !l.gap_following.empty()) {
       for (const auto& o : a.last_objects.objects) {
@@ -530,14 +526,12 @@ class SumoBridgeRos {
 
   /// The state character of the next stop line's link on the AV's route ('-' = none).
   char nextSignal(const Av& a, double s_ego) const {
-    for (const map::StopLine& sl : a.route.stop_lines) {
-      if (sl.s + geometry_.front_offset < s_ego) continue;
-      const auto st = last_signals_.find(sl.tl);
-      if (st == last_signals_.end() || sl.link_index < 0 || sl.link_index >= static_cast<int>(st->second.size()))
-        return '?';
-      return st->second[sl.link_index];
-    }
-    return '-';
+    const map::StopLine* sl = world::nextStopLine(a.route, s_ego - geometry_.front_offset);
+    if (sl == nullptr) return '-';
+    const auto st = last_signals_.find(sl->tl);
+    if (st == last_signals_.end() || sl->link_index < 0 || sl->link_index >= static_cast<int>(st->second.size()))
+      return '?';
+    return st->second[sl->link_index];
   }
 
   void finishOutputs() {
