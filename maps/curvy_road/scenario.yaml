@@ -4,7 +4,7 @@ name: curvy_road
 sumo_config: curvy_road.sumocfg   # relative to this folder
 step_length: 0.1                  # [s]
 seed: 1                           # SUMO --seed
-duration: 160.0                   # [s] simulated (av1 arrives after ~125 s behind the slow car)
+duration: 160.0                   # [s] simulated (av1 overtakes the slow car: DMM T13(2), back right T16(3); arrives after ~87 s)
 avs:
   - id: av1
     route: [E0, E1, E2]           # SUMO edge ids
