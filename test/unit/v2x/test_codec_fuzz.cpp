@@ -1,9 +1,14 @@
-// Seeded randomized fuzzing of the V2X decoder: 100k mutated datagrams.
+// Seeded randomized fuzzing of the V2X decoder: 100k mutated datagrams in
+// `make test`, COOPDRIVE_FUZZ_RUNS of them when set (`make fuzz`: 1e6).
 // Built with AddressSanitizer and UndefinedBehaviorSanitizer (CMakeLists), so
 // an out-of-bounds read or an undefined shift fails the run.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
+#include <string>
 
 #include <zlib.h>
 
@@ -11,7 +16,7 @@
 
 using namespace coopdrive::v2x;
 
-TEST(V2xFuzz, HundredThousandMutatedDatagrams) {
+TEST(V2xFuzz, MutatedDatagramsOfEveryType) {
   GlosaAdvice g;
   g.timestamp = 1.0;
   g.intersection_id = "J1";
@@ -28,7 +33,12 @@ TEST(V2xFuzz, HundredThousandMutatedDatagrams) {
       encode(PlatoonMessage{3.0, "av2", "p1", 2, 1, 5.0, 6.0, 12.0, -0.5, 1.5})};
   std::mt19937 rng(20261213);
   Decoder dec;
-  constexpr int kRuns = 100000;
+  int kRuns = 100000;
+  if (const char* env = std::getenv("COOPDRIVE_FUZZ_RUNS")) {
+    kRuns = std::stoi(env);
+    ASSERT_GT(kRuns, 0) << "COOPDRIVE_FUZZ_RUNS must be > 0";
+  }
+  const auto t0 = std::chrono::steady_clock::now();
   int accepted = 0;
   for (int run = 0; run < kRuns; ++run) {
     std::vector<std::uint8_t> d = seeds[run % seeds.size()];
@@ -60,6 +70,8 @@ TEST(V2xFuzz, HundredThousandMutatedDatagrams) {
       EXPECT_EQ(encode(*m), d);
     }
   }
+  std::printf("fuzz: %d mutated datagrams (GLOSA, LAM, platoon seeds), %d accepted, %.1f s under ASan + UBSan\n",
+              kRuns, accepted, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   EXPECT_EQ(dec.accepted() + dec.droppedTotal(), static_cast<std::uint64_t>(kRuns));
   EXPECT_EQ(dec.accepted(), static_cast<std::uint64_t>(accepted));
   // Every kind of drop was reached by the mutations.
