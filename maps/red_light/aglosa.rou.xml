@@ -14,6 +14,6 @@
     <flow id="w_left_lane" type="car_left" route="W_E" begin="0" end="150" period="15" departLane="1" departSpeed="max"/>
     <flow id="east" type="car" route="E_W" begin="0" end="150" period="10" departLane="random" departSpeed="max"/>
     <flow id="south" type="car" route="S_N" begin="0" end="150" period="9" departLane="random" departSpeed="max"/>
-    <flow id="north" type="truck" route="N_S" begin="5" end="150" period="20" departLane="0" departSpeed="max"/>
     <flow id="south_left" type="car" route="S_W" begin="3" end="150" period="25" departLane="1" departSpeed="max"/>
+    <flow id="north" type="truck" route="N_S" begin="5" end="150" period="20" departLane="0" departSpeed="max"/>
 </routes>
