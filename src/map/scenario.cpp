@@ -12,6 +12,7 @@
 #include <pugixml.hpp>
 
 #include "coopdrive/common/yaml.hpp"
+#include "coopdrive/map/hd_map.hpp"
 
 namespace coopdrive {
 namespace map {
@@ -198,6 +199,42 @@ Scenario loadScenario(const std::string& folder) {
       sc.events.push_back(parseEvent(events[i], file + ": events[" + std::to_string(i) + "]", ids));
   }
   return sc;
+}
+
+void validateAgainstNet(const Scenario& s, const HdMap& net) {
+  const std::string file = (fs::path(s.folder) / "scenario.yaml").string();
+  auto num = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  for (std::size_t i = 0; i < s.avs.size(); ++i) {
+    const AvSpec& a = s.avs[i];
+    const std::string ctx = file + ": avs[" + std::to_string(i) + "]";
+    auto fail = [&](const std::string& what) { throw std::invalid_argument(ctx + what); };
+    if (a.route.empty()) fail(".route is empty");
+    for (std::size_t k = 0; k < a.route.size(); ++k)
+      if (!net.hasEdge(a.route[k]))
+        fail(".route[" + std::to_string(k) + "]: unknown edge '" + a.route[k] + "' in " + s.net_file);
+    const Edge& first = net.edge(a.route.front());
+    const Edge& last = net.edge(a.route.back());
+    if (a.depart_lane < 0 || a.depart_lane >= static_cast<int>(first.lanes.size()))
+      fail(".depart_lane: " + std::to_string(a.depart_lane) + " but edge '" + first.id + "' has " +
+           std::to_string(first.lanes.size()) + " lane(s)");
+    const double first_len = net.lane(first.lanes[static_cast<std::size_t>(a.depart_lane)]).length;
+    if (!(a.depart_pos >= 0.0) || a.depart_pos > first_len)
+      fail(".depart_pos: " + num(a.depart_pos) + " m is not on edge '" + first.id + "' (0 .. " +
+           num(first_len) + " m)");
+    const double last_len = net.lane(last.lanes.front()).length;
+    if (a.arrival_pos > last_len)
+      fail(".arrival_pos: " + num(a.arrival_pos) + " m is beyond edge '" + last.id + "' (" +
+           num(last_len) + " m; -1 = its end)");
+    try {
+      net.route(a.route, a.depart_lane, 5.0, 0);  // connections between the edges
+    } catch (const std::exception& e) {
+      fail(".route: " + std::string(e.what()));
+    }
+  }
 }
 
 }  // namespace map

@@ -39,6 +39,7 @@ inline AvContext loadAvContext(const ros::NodeHandle& pnh) {
   if (it == c.scenario.avs.end()) throw std::invalid_argument("av_id '" + av + "' is not in the scenario");
   c.spec = *it;
   auto m = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(c.scenario.net_file));
+  map::validateAgainstNet(c.scenario, *m);
   const double resolution = requireParam<double>(pnh, "route_resolution");
   const int smoothing = requireParam<int>(pnh, "route_smoothing");
   c.route = m->route(c.spec.route, c.spec.depart_lane, resolution, smoothing);

@@ -70,6 +70,7 @@ class SumoBridgeRos {
     const double resolution = requireParam<double>(pnh, "route_resolution");
     const int smoothing = requireParam<int>(pnh, "route_smoothing");
     map_ = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(scenario_.net_file));
+    map::validateAgainstNet(scenario_, *map_);
     kpi_ = std::make_unique<sumo::KpiRecorder>(scenario_.name);
     kpi_->setEventCount(static_cast<int>(scenario_.events.size()));
     event_fired_.assign(scenario_.events.size(), false);

@@ -60,5 +60,13 @@ struct Scenario {
 ///         event: "<file>: events[2].vehicle missing").
 Scenario loadScenario(const std::string& folder);
 
+class HdMap;
+/// Checks the scenario's AVs against its network: every route edge exists
+/// and the edges connect, the depart lane exists, depart_pos lies on the
+/// first edge and arrival_pos on the last. SUMO would otherwise move or drop
+/// the vehicle with only a warning (a run of 0 s that "arrived").
+/// @throws std::invalid_argument "<folder>/scenario.yaml: avs[i].<key>: ..."
+void validateAgainstNet(const Scenario& s, const HdMap& net);
+
 }  // namespace map
 }  // namespace coopdrive

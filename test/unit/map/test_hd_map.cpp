@@ -334,3 +334,48 @@ TEST(Scenario, EventsParseWithTriggersAndActions) {
   expectError(ok0 + "  - {at: 2, vehicle: av1, stop: {decel: 3}}\n", "is an AV");
   expectError("events: {at: 1}\n", "events must be a list");
 }
+
+// Every shipped scenario's AVs are valid on its network; each kind of
+// mismatch SUMO would only warn about fails at start, naming file and key.
+TEST(Scenario, ShippedScenariosAreValidOnTheirNetsAndMismatchesNameTheKey) {
+  namespace fs = std::filesystem;
+  using coopdrive::map::Scenario;
+  using coopdrive::map::loadScenario;
+  using coopdrive::map::validateAgainstNet;
+  int n = 0;
+  for (const auto& d : fs::directory_iterator(COOPDRIVE_MAPS_DIR)) {
+    if (!fs::exists(d.path() / "scenario.yaml")) continue;
+    const Scenario s = loadScenario(d.path().string());
+    const HdMap m = HdMap::fromNetFile(s.net_file);
+    EXPECT_NO_THROW(validateAgainstNet(s, m)) << d.path();
+    ++n;
+  }
+  EXPECT_GE(n, 15);
+  const Scenario good = loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
+  const HdMap m = HdMap::fromNetFile(good.net_file);
+  auto expectError = [&](Scenario s, const std::string& key, const std::string& what) {
+    try {
+      validateAgainstNet(s, m);
+      ADD_FAILURE() << "no error for " << key;
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("scenario.yaml: avs[0]." + key), std::string::npos) << msg;
+      EXPECT_NE(msg.find(what), std::string::npos) << msg;
+    }
+  };
+  Scenario s = good;
+  s.avs[0].route[1] = "nowhere";
+  expectError(s, "route[1]", "unknown edge 'nowhere'");
+  s = good;
+  s.avs[0].depart_lane = 7;
+  expectError(s, "depart_lane", "lane(s)");
+  s = good;
+  s.avs[0].depart_pos = 5000.0;
+  expectError(s, "depart_pos", "is not on edge");
+  s = good;
+  s.avs[0].arrival_pos = 5000.0;
+  expectError(s, "arrival_pos", "beyond edge");
+  s = good;
+  std::swap(s.avs[0].route[0], s.avs[0].route[2]);  // E2, E1, E0: not connected that way
+  expectError(s, "route", "");
+}
