@@ -215,7 +215,7 @@ void validateAgainstNet(const Scenario& s, const HdMap& net) {
     if (a.route.empty()) fail(".route is empty");
     for (std::size_t k = 0; k < a.route.size(); ++k)
       if (!net.hasEdge(a.route[k]))
-        fail(".route[" + std::to_string(k) + "]: unknown edge '" + a.route[k] + "' in " + s.net_file);
+        fail(".route[" + std::to_string(k) + "]: unknown route edge '" + a.route[k] + "' (not in " + s.net_file + ")");
     const Edge& first = net.edge(a.route.front());
     const Edge& last = net.edge(a.route.back());
     if (a.depart_lane < 0 || a.depart_lane >= static_cast<int>(first.lanes.size()))

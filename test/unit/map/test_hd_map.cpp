@@ -365,7 +365,7 @@ TEST(Scenario, ShippedScenariosAreValidOnTheirNetsAndMismatchesNameTheKey) {
   };
   Scenario s = good;
   s.avs[0].route[1] = "nowhere";
-  expectError(s, "route[1]", "unknown edge 'nowhere'");
+  expectError(s, "route[1]", "unknown route edge 'nowhere'");
   s = good;
   s.avs[0].depart_lane = 7;
   expectError(s, "depart_lane", "lane(s)");
