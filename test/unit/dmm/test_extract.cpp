@@ -8,28 +8,16 @@
 #include <string>
 
 #include "coopdrive/dmm/extract.hpp"
+#include "../lam_net.hpp"
 
 using namespace coopdrive;
 
 namespace {
-const std::string kNet = std::string(COOPDRIVE_MAPS_DIR) + "/lam_lane_change/aglosa.net.xml";
-constexpr double kY0 = 395.2, kY1 = 398.4, kLine = 689.6;
+constexpr double kY0 = test::kLamY0, kY1 = test::kLamY1, kLine = test::kLamLine;
 
 class Extract : public ::testing::Test {
  protected:
-  Extract() {
-    auto m = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(kNet));
-    auto v = std::make_shared<world::RouteVariants>(m, std::vector<std::string>{"in_W", "out_E"}, 1.0, 3);
-    world::WorldParams p;
-    p.advice_timeout = 1.0;
-    p.lane_half_width = 1.6;
-    p.max_join_length = 150.0;
-    p.foe = {1.0, 60.0, 6.0, 4.0};
-    p.ego_length = 4.6;
-    p.ego_width = 1.8;
-    p.front_offset = 2.3;
-    p.pass_clearance = 0.4;
-    w = std::make_unique<world::WorldModel>(v, p);
+  Extract() : w(std::make_unique<world::WorldModel>(test::lamNetVariants(), test::lamNetParams())) {
     xp.range = 150.0;
     xp.arrival_pos = 100.0;
   }

@@ -8,32 +8,20 @@
 #include <string>
 
 #include "coopdrive/tactical/tactical_core.hpp"
+#include "../lam_net.hpp"
 
 using namespace coopdrive;
 using namespace coopdrive::tactical;
 
 namespace {
-const std::string kNet = std::string(COOPDRIVE_MAPS_DIR) + "/lam_lane_change/aglosa.net.xml";
 const std::string kCfg = std::string(COOPDRIVE_CONFIG_DIR) + "/tactical.yaml";
-constexpr double kY0 = 395.2, kY1 = 398.4;
+constexpr double kY0 = test::kLamY0, kY1 = test::kLamY1;
 
 class Core : public ::testing::Test {
  protected:
-  Core() {
-    auto m = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(kNet));
-    auto v = std::make_shared<world::RouteVariants>(m, std::vector<std::string>{"in_W", "out_E"}, 1.0, 3);
-    world::WorldParams p;
-    p.advice_timeout = 1.0;
-    p.lane_half_width = 1.6;
-    p.max_join_length = 150.0;
-    p.foe = {1.0, 60.0, 6.0, 4.0};
-    p.ego_length = 4.6;
-    p.ego_width = 1.8;
-    p.front_offset = 2.3;
-    p.pass_clearance = 0.4;
-    w = std::make_unique<world::WorldModel>(v, p);
-    core = std::make_unique<TacticalCore>(loadSpeedParams(kCfg), loadLaneChangeParams(kCfg), "in_W_0", 4.6, 2.3);
-  }
+  Core()
+      : w(std::make_unique<world::WorldModel>(test::lamNetVariants(), test::lamNetParams())),
+        core(std::make_unique<TacticalCore>(loadSpeedParams(kCfg), loadLaneChangeParams(kCfg), "in_W_0", 4.6, 2.3)) {}
   Request step(double t, double x, double y, double v, const ManoeuvreInput& m, std::vector<world::Object> o = {}) {
     w->update({t, x, y, v}, std::move(o));
     w->observeSignal("J1", {std::string(20, 'G'), t});

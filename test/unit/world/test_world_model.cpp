@@ -9,28 +9,17 @@
 #include <string>
 
 #include "coopdrive/world/world_model.hpp"
+#include "../lam_net.hpp"
 
 using namespace coopdrive;
 using namespace coopdrive::world;
 
 namespace {
-const std::string kNet = std::string(COOPDRIVE_MAPS_DIR) + "/lam_lane_change/aglosa.net.xml";
-constexpr double kY0 = 395.2, kY1 = 398.4, kLine = 689.6;
+constexpr double kY0 = test::kLamY0, kY1 = test::kLamY1, kLine = test::kLamLine;
 
 class LamNet : public ::testing::Test {
  protected:
-  LamNet() {
-    auto m = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(kNet));
-    variants = std::make_shared<RouteVariants>(m, std::vector<std::string>{"in_W", "out_E"}, 1.0, 3);
-    WorldParams p;
-    p.advice_timeout = 1.0;
-    p.lane_half_width = 1.6;
-    p.max_join_length = 150.0;
-    p.foe = {1.0, 60.0, 6.0, 4.0};
-    p.ego_length = 4.6;
-    p.front_offset = 2.3;
-    w = std::make_unique<WorldModel>(variants, p);
-  }
+  LamNet() : variants(test::lamNetVariants()), w(std::make_unique<WorldModel>(variants, test::lamNetParams())) {}
   /// The ego at x on lane 0 at time t, with objects.
   void at(double t, double x, double speed, std::vector<Object> objs = {}, double y = kY0) {
     w->update({t, x, y, speed}, std::move(objs));
@@ -202,10 +191,8 @@ TEST_F(LamNet, PathObjectsAreTheOwnLanesAndBetweenLanesBoth) {
 }
 
 TEST_F(LamNet, DuringAChangeACarOnTheLaneLeftIsBesideThePlannedPathOnlyWithClearance) {
-  WorldParams p = w->params();
-  p.ego_width = 1.8;
-  p.pass_clearance = 0.4;
-  w = std::make_unique<WorldModel>(variants, p);
+  ASSERT_DOUBLE_EQ(w->params().ego_width, 1.8);
+  ASSERT_DOUBLE_EQ(w->params().pass_clearance, 0.4);
   // The ego stands on in_W_0 at x = 200, a broken-down car's centre 12.5 m
   // ahead (rear 8 m before the ego's front); the change to in_W_1 starts here.
   at(0.0, 200.0, 0.0, {{"broken", 212.5, kY0, 0.0, 0.0, 4.4, "in_W_0", 1.8}});
