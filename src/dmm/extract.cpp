@@ -72,6 +72,8 @@ Snapshot extract(world::WorldModel& w, const std::string& route_lane, const std:
   }
   if (const auto dd = w.destinationDistance(route_lane, p.arrival_pos)) s.destination_distance = *dd;
   const world::LamView lam = w.laneAdvice(route_lane);
+  if (lam.advice != nullptr && !lam.invalid.empty())
+    s.lam.ignored = lam.advice->ingress_lane + " -> " + lam.advice->target_lane + ": " + lam.invalid;
   if (lam.advice != nullptr && lam.invalid.empty()) {
     const map::HdMap& m = w.variants().hdMap();
     const int di = m.lane(lam.advice->target_lane).index - m.lane(s.ego_lane).index;
@@ -87,15 +89,16 @@ Snapshot extract(world::WorldModel& w, const std::string& route_lane, const std:
     if (lane.empty() || !w.variants().carries(lane)) continue;
     const map::PathLanes& path = w.variants().pathLanes(lane, wp.max_join_length);
     const double es = w.egoOn(lane).s;
-    for (const auto& o : w.pathObjects(lane)) {
+    const auto ro = w.pathObjects(lane);  // ro[i] is w.objects()[i]
+    for (std::size_t i = 0; i < ro.size(); ++i) {
+      const auto& o = ro[i];
       if (std::abs(o.d) > wp.lane_half_width || o.s < es) continue;
       PathObject po;
       po.id = o.id;
       po.gap = (o.s - 0.5 * o.length) - (es + 0.5 * wp.ego_length);
       if (po.gap > p.range) continue;
       po.closing_speed = ego.speed - o.speed;
-      for (const auto& obj : w.objects())
-        if (obj.id == o.id) po.joining = !path.onPath(obj.lane);
+      po.joining = !path.onPath(w.objects()[i].lane);
       bool seen = false;
       for (PathObject& q : s.path_objects)
         if (q.id == po.id) {

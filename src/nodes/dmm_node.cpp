@@ -62,10 +62,7 @@ class DmmRos {
       const dmm::State st = dm_.state();
       const bool changing = st == dmm::State::kLeftLaneChange || st == dmm::State::kRightLaneChange;
       snap = dmm::extract(*world_, dm_.routeLane(), changing ? last_target_ : "", xp_);
-      const world::LamView lam = world_->laneAdvice(dm_.routeLane());
-      if (lam.advice != nullptr && !lam.invalid.empty())
-        ROS_WARN_THROTTLE(5.0, "dmm: LAM %s -> %s ignored: %s", lam.advice->ingress_lane.c_str(),
-                          lam.advice->target_lane.c_str(), lam.invalid.c_str());
+      if (!snap.lam.ignored.empty()) ROS_WARN_THROTTLE(5.0, "dmm: LAM %s ignored", snap.lam.ignored.c_str());
     } else {
       ROS_ERROR_THROTTLE(1.0, "dmm: non-finite vehicle state: nothing fires this cycle");
       snap.t = t;

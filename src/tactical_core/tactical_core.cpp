@@ -76,9 +76,9 @@ Request TacticalCore::cycle(world::WorldModel& w, const ManoeuvreInput& m) {
   const world::LateralPlan plan{lc.transition_s, lc.transition_offset, lc.transition_length};
   const std::vector<RouteObject> ro = w.pathObjects(r.route_lane, between ? (on_target ? origin_lane_ : target_lane_) : "",
                                                     between, lc.transition ? &plan : nullptr);
-  std::optional<StopLineInput> stop = w.stopLineInput(r.route_lane);
+  const world::StopLineView v = w.nextSignal(r.route_lane);
+  std::optional<StopLineInput> stop = w.stopLineInput(v);
   if (stop) {
-    const world::StopLineView v = w.nextSignal(r.route_lane);
     stop->front_crossed_on_green =
         crossing_.update(v.line->tl + "|" + v.line->lane, stop->s, ego.s + front_offset_, stop->red && !stop->amber);
   }

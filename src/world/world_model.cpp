@@ -67,10 +67,10 @@ void WorldModel::update(const Ego& ego, std::vector<Object> objects) {
   ego_ = ego;
   objects_.clear();
   for (Object& o : objects)
-    if (std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.speed))
+    if (std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.speed)) {
+      if (!std::isfinite(o.accel)) o.accel = 0.0;
       objects_.push_back(std::move(o));
-  for (Object& o : objects_)
-    if (!std::isfinite(o.accel)) o.accel = 0.0;
+    }
   proj_.clear();
 }
 
@@ -173,8 +173,7 @@ StopLineView WorldModel::nextSignal(const std::string& lane) {
   return v;
 }
 
-std::optional<tactical::StopLineInput> WorldModel::stopLineInput(const std::string& lane) {
-  const StopLineView v = nextSignal(lane);
+std::optional<tactical::StopLineInput> WorldModel::stopLineInput(const StopLineView& v) const {
   if (v.line == nullptr) return std::nullopt;
   tactical::StopLineInput in;
   in.s = v.line->s;

@@ -54,6 +54,7 @@ struct LaneRequest {
   std::string target_lane;
   int side = 0;               ///< +1 left, -1 right (from the SUMO lane indices)
   double to_threshold = kNone;///< [m] left before the threshold distance to the stop line (<= 0: reached)
+  std::string ignored;        ///< non-empty (present false): a LAM for the lane was ignored, why (for the log)
 };
 
 /// An object on the ego's path (own lane, or joining it), for the threat list.

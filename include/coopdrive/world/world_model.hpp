@@ -176,6 +176,7 @@ class WorldModel {
   /// or its abort), so vehicles on either lane count as in its lane, except a
   /// vehicle on the other lane that the planned transition `plan` passes
   /// beside with pass_clearance (a change pulling out around a standing car).
+  /// One entry per objects() entry, in its order.
   std::vector<tactical::RouteObject> pathObjects(const std::string& lane, const std::string& other_lane = "",
                                                  bool between = false, const LateralPlan* plan = nullptr);
   /// Leader and follower of the ego on the route of `lane` (|d| <= lane_half_width), within `range`.
@@ -187,7 +188,9 @@ class WorldModel {
   /// seen counts as red; the advice's green start is planned robustly
   /// (infra::plannedGreenStart). front_crossed_on_green is left false (the
   /// tactical's CrossingMemory sets it). Null if no line is ahead.
-  std::optional<tactical::StopLineInput> stopLineInput(const std::string& lane);
+  std::optional<tactical::StopLineInput> stopLineInput(const std::string& lane) { return stopLineInput(nextSignal(lane)); }
+  /// The same from a nextSignal() answer already at hand.
+  std::optional<tactical::StopLineInput> stopLineInput(const StopLineView& v) const;
 
   /// A fresh LAM for the ego's current ingress lane on the route of `lane`
   /// whose stop line is next and within its trigger distance.
