@@ -23,13 +23,13 @@ add_message_files(DIRECTORY msg FILES
   VehicleState.msg Object.msg ObjectList.msg TrajectoryPoint.msg Trajectory.msg
   ActuatorCommand.msg OcpRequest.msg SignalState.msg
   GlosaZone.msg GlosaAdvice.msg LaneAdvice.msg V2xDatagram.msg PlatoonMessage.msg
-  Threat.msg Manoeuvre.msg)
+  Threat.msg Manoeuvre.msg Cam.msg PlatoonStatus.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS message_runtime roscpp std_msgs
-  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core
+  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon
 )
 
 # Our own targets build with warnings as errors (CONVENTIONS 10).
@@ -105,6 +105,12 @@ target_include_directories(coopdrive_tactical_core PUBLIC include)
 target_link_libraries(coopdrive_tactical_core PUBLIC coopdrive_world coopdrive_tactical)
 target_compile_options(coopdrive_tactical_core PRIVATE ${COOPDRIVE_WARNINGS})
 
+# The platoon logic (D3.3 3.1.3.3): one library every AV uses, whatever its decision layer.
+add_library(coopdrive_platoon src/platoon/platoon.cpp)
+target_include_directories(coopdrive_platoon PUBLIC include)
+target_link_libraries(coopdrive_platoon PUBLIC coopdrive_common)
+target_compile_options(coopdrive_platoon PRIVATE ${COOPDRIVE_WARNINGS})
+
 # The HMETC Decision Making Module (D3.3 3.2.1).
 file(GLOB COOPDRIVE_DMM_SOURCES CONFIGURE_DEPENDS src/dmm/*.cpp)
 add_library(coopdrive_dmm ${COOPDRIVE_DMM_SOURCES})
@@ -123,7 +129,7 @@ target_compile_options(coopdrive_planning PRIVATE ${COOPDRIVE_WARNINGS_AD})
 # ---------------------------------------------------------------- ROS nodes (thin wrappers)
 find_package(diagnostic_msgs REQUIRED)
 set(COOPDRIVE_NODES sumo_bridge vehicle_sim trajectory_planner vehicle_controller tactical_decision
-    v2x_interface rsu_emulator v2x_replay dmm)
+    v2x_interface rsu_emulator v2x_replay dmm v2x_channel)
 foreach(node ${COOPDRIVE_NODES})
   add_executable(${node} src/nodes/${node}_node.cpp)
   target_include_directories(${node} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${diagnostic_msgs_INCLUDE_DIRS})
@@ -135,10 +141,11 @@ target_link_libraries(sumo_bridge coopdrive_sumo coopdrive_map)
 target_link_libraries(vehicle_sim coopdrive_sim coopdrive_map)
 target_link_libraries(trajectory_planner coopdrive_planning coopdrive_map)
 target_link_libraries(vehicle_controller coopdrive_control)
-target_link_libraries(tactical_decision coopdrive_tactical_core coopdrive_map coopdrive_model coopdrive_infra)
+target_link_libraries(tactical_decision coopdrive_platoon coopdrive_tactical_core coopdrive_map coopdrive_model coopdrive_infra)
 target_link_libraries(dmm coopdrive_dmm coopdrive_model)
 target_link_libraries(sumo_bridge coopdrive_model)
-target_link_libraries(v2x_interface coopdrive_v2x)
+target_link_libraries(v2x_interface coopdrive_v2x coopdrive_map)
+target_link_libraries(v2x_channel coopdrive_v2x coopdrive_map)
 target_link_libraries(rsu_emulator coopdrive_v2x coopdrive_infra coopdrive_map)
 target_link_libraries(vehicle_sim coopdrive_model)
 
@@ -154,7 +161,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core planner_demo ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon planner_demo ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -181,6 +188,11 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
   endforeach()
+  # The platoon logic's tests link only it (they build while other modules change).
+  catkin_add_gtest(test_platoon test/unit/platoon/test_platoon.cpp)
+  target_link_libraries(test_platoon coopdrive_platoon gtest_main)
+  target_compile_definitions(test_platoon PRIVATE ${COOPDRIVE_TEST_DEFS})
+  target_compile_options(test_platoon PRIVATE ${COOPDRIVE_WARNINGS})
   # The decoder fuzz test: codec sources rebuilt with AddressSanitizer + UBSan.
   catkin_add_gtest(test_codec_fuzz test/unit/v2x/test_codec_fuzz.cpp src/v2x/codec.cpp)
   target_include_directories(test_codec_fuzz PRIVATE include)

@@ -1,0 +1,2 @@
+// Placeholder until the radio channel node lands (this commit only sets up the build).
+int main() { return 1; }
