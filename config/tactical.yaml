@@ -42,3 +42,9 @@ path:
   foe_range: 60.0            # [m] junction foes count when the junction is at most this far ahead
   pass_clearance: 0.4        # [m] a lane change passes a vehicle on the lane it leaves (a standing car) with this lateral clearance, else it is ahead
   foe_yield_time: 6.0        # [s] critical gap: a priority vehicle reaching the junction before the ego + this is yielded to (HCM: ~6.2 s minor right turn)
+
+# The platoon logic's inputs and outputs in the tactical (the logic's own parameters: config/platoon.yaml).
+platoon:
+  merge_margin: 10.0         # [m] a vehicle blinking towards the ego's lane up to this far beyond the predecessor's rear is a merger (GAP opens for it)
+  trajectory_samples: 20     # [-] planned speed samples a platoon message carries (<= 50)
+  route_ahead_edges: 16      # [-] route edges a CAM carries (<= 16)

@@ -10,3 +10,7 @@ float64 width            # [m]
 string lane_id           # SUMO lane
 float64 s                # [m] arc length of its projection on the ego route
 float64 d                # [m] lateral offset from the ego route's centre line (left > 0)
+uint8 SIGNAL_NONE=0
+uint8 SIGNAL_LEFT=1
+uint8 SIGNAL_RIGHT=2
+uint8 turn_signal        # its blinker as SUMO shows it (a lane-change intention)

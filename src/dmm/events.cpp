@@ -223,7 +223,8 @@ EventSet generateEvents(const Snapshot& s, const DmmParams& p, State current, co
     const double v_set = setSpeed(s, p);
     ev.set(Event::kObstacleAhead, o.gap);
     is_static = o.speed < p.static_speed;
-    slower = is_static || o.speed < v_set - p.slower_margin;
+    const bool platoon_pace = !s.platoon_predecessor.empty() && o.id == s.platoon_predecessor;
+    slower = is_static || (!platoon_pace && o.speed < v_set - p.slower_margin);
     if (is_static) ev.set(Event::kStaticObstacle, o.speed);
     if (slower) ev.set(Event::kSlowerObstacle, o.speed);
     if (!slower && o.speed >= v_set - p.faster_margin) ev.set(Event::kFasterObstacle, o.speed);

@@ -25,6 +25,7 @@ std::string ScenarioEvent::actionName() const {
     case Action::kSpeed: return "speed";
     case Action::kLane: return "lane";
     case Action::kResume: return "resume";
+    case Action::kSignal: return "signal";
   }
   return "?";
 }
@@ -51,11 +52,11 @@ double eventNumber(const YAML::Node& node, const std::string& key, const std::st
 
 ScenarioEvent parseEvent(const YAML::Node& e, const std::string& ctx, const std::set<std::string>& av_ids) {
   if (!e.IsMap()) eventError(ctx, " must be a map (at/when, vehicle, one action)");
-  static const std::set<std::string> kKeys = {"at", "when", "vehicle", "stop", "speed", "lane", "resume", "comment"};
+  static const std::set<std::string> kKeys = {"at", "when", "vehicle", "stop", "speed", "lane", "resume", "signal", "comment"};
   for (const auto& kv : e) {
     const std::string k = kv.first.as<std::string>();
     if (!kKeys.count(k))
-      eventError(ctx, ": unknown key '" + k + "' (trigger at/when, vehicle, action stop/speed/lane/resume)");
+      eventError(ctx, ": unknown key '" + k + "' (trigger at/when, vehicle, action stop/speed/lane/resume/signal)");
   }
   ScenarioEvent ev;
   // Trigger: exactly one of at / when.
@@ -89,9 +90,9 @@ ScenarioEvent parseEvent(const YAML::Node& e, const std::string& ctx, const std:
   if (av_ids.count(ev.vehicle)) eventError(ctx, ".vehicle '" + ev.vehicle + "' is an AV (events act on SUMO vehicles)");
   // Action: exactly one.
   int n = 0;
-  for (const char* a : {"stop", "speed", "lane", "resume"}) n += e[a] ? 1 : 0;
-  if (n == 0) eventError(ctx, ": no action (stop, speed, lane or resume)");
-  if (n > 1) eventError(ctx, ": more than one action (one of stop, speed, lane, resume per event)");
+  for (const char* a : {"stop", "speed", "lane", "resume", "signal"}) n += e[a] ? 1 : 0;
+  if (n == 0) eventError(ctx, ": no action (stop, speed, lane, resume or signal)");
+  if (n > 1) eventError(ctx, ": more than one action (one of stop, speed, lane, resume, signal per event)");
   auto actionMap = [&](const char* key) {
     const YAML::Node a = e[key];
     if (!a.IsMap() && !a.IsNull()) eventError(ctx, "." + std::string(key) + " must be a map");
@@ -118,6 +119,20 @@ ScenarioEvent parseEvent(const YAML::Node& e, const std::string& ctx, const std:
     ev.lane_index = static_cast<int>(idx);
     ev.duration = eventNumber(a, "duration", ctx, "lane.");
     if (!(ev.duration > 0.0)) eventError(ctx, ".lane.duration must be > 0");
+  } else if (e["signal"]) {
+    const YAML::Node a = actionMap("signal");
+    ev.action = ScenarioEvent::Action::kSignal;
+    if (!a["side"]) eventError(ctx, ".signal.side missing (left or right)");
+    std::string side;
+    try {
+      side = a["side"].as<std::string>();
+    } catch (const YAML::Exception&) {
+      eventError(ctx, ".signal.side must be left or right");
+    }
+    if (side != "left" && side != "right") eventError(ctx, ".signal.side must be left or right, not '" + side + "'");
+    ev.left = side == "left";
+    ev.duration = eventNumber(a, "duration", ctx, "signal.");
+    if (!(ev.duration > 0.0)) eventError(ctx, ".signal.duration must be > 0");
   } else {
     const YAML::Node a = actionMap("resume");
     if (a.IsMap() && a.size() > 0) eventError(ctx, ".resume takes no arguments: resume: {}");
@@ -189,6 +204,13 @@ Scenario loadScenario(const std::string& folder) {
     if (av.route.empty()) throw std::invalid_argument("[loadScenario] " + ctx + ".route is empty");
     if (!ids.insert(av.id).second) throw std::invalid_argument("[loadScenario] " + ctx + ".id '" + av.id + "' twice");
     if (!(av.depart_speed >= 0.0)) throw std::invalid_argument("[loadScenario] " + ctx + ".depart_speed must be >= 0");
+    if (const YAML::Node pl = avs[i]["platoon"]) {
+      if (!pl.IsMap()) throw std::invalid_argument("[loadScenario] " + ctx + ".platoon must be a map {capable: bool, desire: bool}");
+      av.platoon_capable = requireValue<bool>(pl, "capable", ctx + ".platoon");
+      av.platoon_desire = requireValue<bool>(pl, "desire", ctx + ".platoon");
+      if (av.platoon_desire && !av.platoon_capable)
+        throw std::invalid_argument("[loadScenario] " + ctx + ".platoon: desire without capable");
+    }
     sc.avs.push_back(std::move(av));
   }
   if (root["infrastructure"]) sc.infrastructure = root["infrastructure"];

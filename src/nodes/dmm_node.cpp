@@ -9,6 +9,7 @@
 #include "coopdrive/GlosaAdvice.h"
 #include "coopdrive/LaneAdvice.h"
 #include "coopdrive/Manoeuvre.h"
+#include "coopdrive/PlatoonStatus.h"
 #include "coopdrive/ObjectList.h"
 #include "coopdrive/SignalState.h"
 #include "coopdrive/VehicleState.h"
@@ -43,6 +44,12 @@ class DmmRos {
     signal_sub_ = nh.subscribe<coopdrive::SignalState>("/sumo/signals", 100, [this](const coopdrive::SignalState::ConstPtr& m) {
       world_->observeSignal(m->id, {m->state, m->header.stamp.toSec()});
     });
+    // The platoon logic runs in tactical_decision; its predecessor sets the pace (not a slower OLV).
+    platoon_sub_ = nh.subscribe<coopdrive::PlatoonStatus>("platoon_status", 10, [this](const coopdrive::PlatoonStatus::ConstPtr& m) {
+      const bool following = (m->platooning == coopdrive::PlatoonStatus::FORMING ||
+                              m->platooning == coopdrive::PlatoonStatus::IN_PLATOON) && !m->predecessor.empty();
+      platoon_predecessor_ = following ? m->predecessor : "";
+    });
     pub_ = nh.advertise<coopdrive::Manoeuvre>("manoeuvre", 10);
     sync_.onRepeat([this] {
       if (last_msg_) pub_.publish(*last_msg_);
@@ -62,6 +69,7 @@ class DmmRos {
       const dmm::State st = dm_.state();
       const bool changing = st == dmm::State::kLeftLaneChange || st == dmm::State::kRightLaneChange;
       snap = dmm::extract(*world_, dm_.routeLane(), changing ? last_target_ : "", xp_);
+      snap.platoon_predecessor = platoon_predecessor_;
       if (!snap.lam.ignored.empty()) ROS_WARN_THROTTLE(5.0, "dmm: LAM %s ignored", snap.lam.ignored.c_str());
     } else {
       ROS_ERROR_THROTTLE(1.0, "dmm: non-finite vehicle state: nothing fires this cycle");
@@ -115,10 +123,11 @@ class DmmRos {
   std::unique_ptr<world::WorldModel> world_;
   dmm::ExtractParams xp_;
   std::string last_target_;
+  std::string platoon_predecessor_;  ///< from platoon_status: forming / in a platoon behind it
   dmm::LamStatus last_lam_ = dmm::LamStatus::kNone;
   boost::shared_ptr<coopdrive::Manoeuvre> last_msg_;
   ros::Publisher pub_;
-  ros::Subscriber state_sub_, obj_sub_, glosa_sub_, lam_sub_, signal_sub_;
+  ros::Subscriber state_sub_, obj_sub_, glosa_sub_, lam_sub_, signal_sub_, platoon_sub_;
 };
 
 }  // namespace nodes

@@ -1,18 +1,35 @@
 // tactical_decision: the speed candidates of 3.1.3 and the lane change's
 // gap analysis and execution (3.1.3.1) -> OcpRequest, following the DMM's
 // manoeuvre (docs/dmm.md). On VehicleState, ObjectList and Manoeuvre of the
-// same stamp. Read -> world::WorldModel + tactical::TacticalCore -> publish.
+// same stamp. Read -> world::WorldModel + platoon::PlatoonLogic +
+// tactical::TacticalCore -> publish. It also runs the AV's platoon logic
+// (docs/platoon.md) on the CAMs and platoon messages received (v2x/cam,
+// v2x/platoon), publishes its state (platoon_status), and composes what
+// v2x_interface sends: the AV's CAM (v2x/cam_out) every cycle, its platoon
+// message (v2x/platoon_out, with its planned speed profile) while forming,
+// in or leaving a platoon.
+#include <algorithm>
+#include <map>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <ros/ros.h>
 
+#include "coopdrive/Cam.h"
 #include "coopdrive/GlosaAdvice.h"
+#include "coopdrive/PlatoonMessage.h"
+#include "coopdrive/PlatoonStatus.h"
+#include "coopdrive/Trajectory.h"
 #include "coopdrive/Manoeuvre.h"
 #include "coopdrive/ObjectList.h"
 #include "coopdrive/OcpRequest.h"
 #include "coopdrive/SignalState.h"
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/model/vehicle_geometry.hpp"
+#include "coopdrive/common/yaml.hpp"
+#include "coopdrive/platoon/platoon.hpp"
+#include "coopdrive/tactical/platoon_input.hpp"
 #include "coopdrive/tactical/tactical_core.hpp"
 #include "coopdrive/world/world_model.hpp"
 #include "av_context.hpp"
@@ -35,6 +52,32 @@ class TacticalDecisionRos {
     core_ = std::make_unique<tactical::TacticalCore>(tactical::loadSpeedParams(cfg), tactical::loadLaneChangeParams(cfg),
                                                      ctx.depart_lane_id, g.length, g.front_offset);
     world_ = std::make_unique<world::WorldModel>(ctx.variants, loadWorldParams(cfg, g));
+    platoon_ = std::make_unique<platoon::PlatoonLogic>(platoon::loadParams(requireParam<std::string>(pnh, "platoon_config")));
+    {
+      const YAML::Node pn = common::requireNode(common::loadYamlFile(cfg), "platoon", cfg);
+      merge_margin_ = common::requireValue<double>(pn, "merge_margin", cfg + ":platoon");
+      trajectory_samples_ = common::requireValue<int>(pn, "trajectory_samples", cfg + ":platoon");
+      route_ahead_edges_ = common::requireValue<int>(pn, "route_ahead_edges", cfg + ":platoon");
+      if (!(merge_margin_ >= 0.0)) throw std::invalid_argument(cfg + ":platoon.merge_margin must be >= 0");
+      if (trajectory_samples_ < 2 || trajectory_samples_ > 50)
+        throw std::invalid_argument(cfg + ":platoon.trajectory_samples must be in [2, 50] (the wire format's limit)");
+      if (route_ahead_edges_ < 1 || route_ahead_edges_ > 16)
+        throw std::invalid_argument(cfg + ":platoon.route_ahead_edges must be in [1, 16] (the wire format's limit)");
+    }
+    ego_.id = ctx.spec.id;
+    ego_.capable = ctx.spec.platoon_capable;
+    ego_.desire = ctx.spec.platoon_desire;
+    ego_.merge_margin = merge_margin_;
+    length_ = g.length;
+    route_edges_ = ctx.spec.route;
+    cam_sub_ = nh.subscribe<coopdrive::Cam>("v2x/cam", 100, [this](const coopdrive::Cam::ConstPtr& m) { onCam(*m); });
+    pm_sub_ = nh.subscribe<coopdrive::PlatoonMessage>("v2x/platoon", 100,
+                                                      [this](const coopdrive::PlatoonMessage::ConstPtr& m) { onPlatoon(*m); });
+    traj_sub_ = nh.subscribe<coopdrive::Trajectory>("trajectory", 10,
+                                                    [this](const coopdrive::Trajectory::ConstPtr& m) { trajectory_ = m; });
+    status_pub_ = nh.advertise<coopdrive::PlatoonStatus>("platoon_status", 10);
+    cam_pub_ = nh.advertise<coopdrive::Cam>("v2x/cam_out", 10);
+    pm_pub_ = nh.advertise<coopdrive::PlatoonMessage>("v2x/platoon_out", 10);
     glosa_sub_ = nh.subscribe<coopdrive::GlosaAdvice>(
         "v2x/glosa", 100, [this](const coopdrive::GlosaAdvice::ConstPtr& m) { world_->receiveGlosa(toWorld(*m)); });
     signal_sub_ = nh.subscribe<coopdrive::SignalState>("/sumo/signals", 100, [this](const coopdrive::SignalState::ConstPtr& m) {
@@ -63,7 +106,22 @@ class TacticalDecisionRos {
                          m.lam_status);
       return;
     }
-    world_->update({s.header.stamp.toSec(), s.x, s.y, s.speed}, toWorld(objs));
+    const double now = s.header.stamp.toSec();
+    world_->update({now, s.x, s.y, s.speed}, toWorld(objs));
+    // The platoon logic first: its speed and headway enter this cycle's arbitration.
+    ego_.has_trajectory = trajectory_ && !trajectory_->points.empty() && trajectory_->points.back().t > now;
+    const platoon::Output& po = platoon_->step(tactical::buildPlatoonInput(
+        *world_, core_->routeLane(), ego_, cams_, messages_, platoon_->last().predecessor));
+    if (!po.last_transition.empty() && po.last_transition != last_transition_)
+      ROS_INFO("tactical_decision: t=%.1f platoon %s", now, po.last_transition.c_str());
+    last_transition_ = po.last_transition;
+    tactical::PlatoonCommand pc;
+    pc.speed = po.speed;
+    const bool following = !po.predecessor.empty() && po.predecessor_fresh && po.distance != platoon::DistanceState::kNormal;
+    if (following) {
+      pc.predecessor = po.predecessor;
+      pc.headway = po.headway_target;
+    }
     tactical::ManoeuvreInput in;
     in.state = static_cast<dmm::State>(m.state);
     in.route_lane = m.route_lane;
@@ -72,7 +130,7 @@ class TacticalDecisionRos {
     in.lam_target_lane = m.lam_target_lane;
     in.stop_distance = m.stop_distance;
     const std::string before = core_->originLane();
-    const tactical::Request q = core_->cycle(*world_, in);
+    const tactical::Request q = core_->cycle(*world_, in, pc);
     if (q.lane_change.state == tactical::LaneChangeState::kDone)
       ROS_INFO("tactical_decision: lane change %s -> %s done at t=%.1f", before.c_str(), q.route_lane.c_str(),
                s.header.stamp.toSec());
@@ -106,14 +164,150 @@ class TacticalDecisionRos {
     r.gap_cost = std::isfinite(lc.gap.cost) ? lc.gap.cost : -1.0;
     last_ = boost::make_shared<coopdrive::OcpRequest>(r);
     pub_.publish(r);
+    publishPlatoon(s, q, m, po);
+  }
+
+  void onCam(const coopdrive::Cam& m) {
+    if (m.sender_id.empty() || m.sender_id == ego_.id) return;
+    tactical::CamInfo& c = cams_[m.sender_id];
+    if (m.header.stamp.toSec() < c.stamp) return;  // reordered: keep the newest
+    c.id = m.sender_id;
+    c.stamp = m.header.stamp.toSec();
+    c.capable = m.platoon_capable;
+    c.desire = m.platoon_desire;
+    c.speed = m.speed;
+    c.accel = m.accel;
+    c.lane = m.lane;
+    c.route_ahead = m.route_ahead;
+  }
+
+  void onPlatoon(const coopdrive::PlatoonMessage& m) {
+    if (m.sender_id.empty() || m.sender_id == ego_.id) return;
+    if (m.role > coopdrive::PlatoonMessage::ROLE_LEAVER || m.distance_state > coopdrive::PlatoonMessage::DISTANCE_GAP ||
+        m.trajectory_t.size() != m.trajectory_speed.size()) {
+      ROS_WARN_THROTTLE(5.0, "tactical_decision: a platoon message of '%s' with an unknown role / distance state or a "
+                        "malformed trajectory ignored", m.sender_id.c_str());
+      return;
+    }
+    tactical::PlatoonInfo& p = messages_[m.sender_id];
+    if (m.header.stamp.toSec() < p.stamp) return;
+    p.id = m.sender_id;
+    p.stamp = m.header.stamp.toSec();
+    p.platoon_id = m.platoon_id;
+    p.predecessor = m.predecessor;
+    p.follower = m.follower;
+    p.role = static_cast<platoon::Role>(m.role);
+    p.position = m.position;
+    p.distance = static_cast<platoon::DistanceState>(m.distance_state);
+    p.trajectory.clear();
+    for (std::size_t i = 0; i < m.trajectory_t.size(); ++i) p.trajectory.push_back({m.trajectory_t[i], m.trajectory_speed[i]});
+  }
+
+  /// platoon_status, and what v2x_interface sends: the CAM, the platoon message.
+  void publishPlatoon(const coopdrive::VehicleState& s, const tactical::Request& q, const coopdrive::Manoeuvre& m,
+                      const platoon::Output& po) {
+    coopdrive::PlatoonStatus st;
+    st.header = s.header;
+    st.platooning = static_cast<std::uint8_t>(po.platooning);
+    st.message = static_cast<std::uint8_t>(po.message);
+    st.distance = static_cast<std::uint8_t>(po.distance);
+    st.role = static_cast<std::uint8_t>(po.role);
+    st.platoon_id = po.platoon_id;
+    st.position = po.position;
+    st.predecessor = po.predecessor;
+    st.follower = po.follower;
+    st.members = po.members;
+    st.headway_target = po.headway_target;
+    st.time_headway = po.time_headway;
+    st.speed = po.speed;
+    st.predecessor_fresh = po.predecessor_fresh;
+    st.used_trajectory = po.used_trajectory;
+    st.capable = ego_.capable;
+    st.desire = ego_.desire;
+    st.last_transition = po.last_transition;
+    status_pub_.publish(st);
+
+    coopdrive::Cam cam;
+    cam.header = s.header;
+    cam.sender_id = ego_.id;
+    cam.x = s.x;
+    cam.y = s.y;
+    cam.heading = s.yaw;
+    cam.speed = std::max(0.0, s.speed);
+    cam.accel = s.long_accel;
+    cam.length = length_;
+    cam.lane = q.reference_lane;
+    cam.route_ahead = routeAhead(q.reference_lane);
+    cam.platoon_capable = ego_.capable;
+    cam.platoon_desire = ego_.desire;
+    cam.lane_change = m.state == coopdrive::Manoeuvre::LEFT_LANE_CHANGE    ? coopdrive::Cam::LANE_CHANGE_LEFT
+                      : m.state == coopdrive::Manoeuvre::RIGHT_LANE_CHANGE ? coopdrive::Cam::LANE_CHANGE_RIGHT
+                                                                           : coopdrive::Cam::LANE_CHANGE_NONE;
+    cam_pub_.publish(cam);
+
+    if (po.platooning == platoon::PlatooningState::kNotInPlatoon) return;
+    coopdrive::PlatoonMessage pm;
+    pm.header = s.header;
+    pm.sender_id = ego_.id;
+    pm.platoon_id = po.platoon_id;
+    pm.role = static_cast<std::uint8_t>(po.role);
+    pm.position = po.position;
+    pm.predecessor = po.predecessor;
+    pm.follower = po.follower;
+    pm.distance_state = static_cast<std::uint8_t>(po.distance);
+    pm.x = s.x;
+    pm.y = s.y;
+    pm.speed = std::max(0.0, s.speed);
+    pm.accel = s.long_accel;
+    pm.time_gap = po.headway_target;
+    if (po.message == platoon::MessageState::kPlatoonWithTrajectory && trajectory_) {
+      // Its planned speed profile from now on, at most trajectory_samples points.
+      const auto& pts = trajectory_->points;
+      std::vector<std::size_t> ahead;
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        if (pts[i].t >= s.header.stamp.toSec() && std::isfinite(pts[i].t) && std::isfinite(pts[i].speed)) ahead.push_back(i);
+      const std::size_t n = std::min<std::size_t>(ahead.size(), static_cast<std::size_t>(trajectory_samples_));
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = ahead[n == 1 ? 0 : k * (ahead.size() - 1) / (n - 1)];
+        pm.trajectory_t.push_back(pts[i].t);
+        pm.trajectory_speed.push_back(std::max(0.0, pts[i].speed));
+      }
+    }
+    pm_pub_.publish(pm);
+  }
+
+  /// The route's edges from the one of `lane` on (the next one on a junction's internal lane).
+  std::vector<std::string> routeAhead(const std::string& lane) const {
+    std::vector<std::string> out;
+    const std::string edge = tactical::edgeOfLane(lane);
+    auto it = std::find(route_edges_.begin(), route_edges_.end(), edge);
+    if (it == route_edges_.end()) {
+      // An internal lane: the route edge after the last one passed.
+      it = std::find(route_edges_.begin(), route_edges_.end(), last_edge_);
+      if (it != route_edges_.end()) ++it;
+    } else {
+      last_edge_ = edge;
+    }
+    for (; it != route_edges_.end() && static_cast<int>(out.size()) < route_ahead_edges_; ++it) out.push_back(*it);
+    return out;
   }
 
   StampSync<coopdrive::VehicleState, coopdrive::ObjectList, coopdrive::Manoeuvre> sync_;
   std::unique_ptr<tactical::TacticalCore> core_;
   std::unique_ptr<world::WorldModel> world_;
+  std::unique_ptr<platoon::PlatoonLogic> platoon_;
+  tactical::PlatoonEgo ego_;
+  std::map<std::string, tactical::CamInfo> cams_;
+  std::map<std::string, tactical::PlatoonInfo> messages_;
+  coopdrive::Trajectory::ConstPtr trajectory_;
+  std::vector<std::string> route_edges_;
+  mutable std::string last_edge_;
+  std::string last_transition_;
+  double merge_margin_ = 0.0, length_ = 0.0;
+  int trajectory_samples_ = 0, route_ahead_edges_ = 0;
   boost::shared_ptr<coopdrive::OcpRequest> last_;
-  ros::Publisher pub_;
-  ros::Subscriber state_sub_, obj_sub_, man_sub_, glosa_sub_, signal_sub_;
+  ros::Publisher pub_, status_pub_, cam_pub_, pm_pub_;
+  ros::Subscriber state_sub_, obj_sub_, man_sub_, glosa_sub_, signal_sub_, cam_sub_, pm_sub_, traj_sub_;
 };
 
 }  // namespace nodes

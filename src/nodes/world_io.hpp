@@ -18,7 +18,9 @@ namespace nodes {
 inline std::vector<world::Object> toWorld(const coopdrive::ObjectList& l) {
   std::vector<world::Object> v;
   v.reserve(l.objects.size());
-  for (const auto& o : l.objects) v.push_back({o.id, o.x, o.y, o.speed, o.accel, o.length, o.lane_id, o.width});
+  for (const auto& o : l.objects)
+    v.push_back({o.id, o.x, o.y, o.speed, o.accel, o.length, o.lane_id, o.width,
+                 o.turn_signal <= 2 ? static_cast<world::Object::Signal>(o.turn_signal) : world::Object::Signal::kNone});
   return v;
 }
 

@@ -13,7 +13,8 @@ TacticalCore::TacticalCore(const SpeedParams& sp, const LaneChangeParams& lp, st
       decider_(sp),
       lc_params_(lp),
       changer_(lp),
-      origin_lane_(std::move(depart_lane)),
+      origin_lane_(depart_lane),
+      route_lane_(std::move(depart_lane)),
       ego_length_(ego_length),
       front_offset_(front_offset) {}
 
@@ -62,7 +63,7 @@ LaneChangeOutput TacticalCore::laneChange(world::WorldModel& w, const ManoeuvreI
   return lc;
 }
 
-Request TacticalCore::cycle(world::WorldModel& w, const ManoeuvreInput& m) {
+Request TacticalCore::cycle(world::WorldModel& w, const ManoeuvreInput& m, const PlatoonCommand& platoon) {
   Request r;
   r.lane_change = laneChange(w, m);
   const LaneChangeOutput& lc = r.lane_change;
@@ -85,6 +86,9 @@ Request TacticalCore::cycle(world::WorldModel& w, const ManoeuvreInput& m) {
   CooperativeSpeeds coop;
   coop.merge = lc.merge_speed;
   if (lc.transition_speed > 0.0 && (coop.merge <= 0.0 || lc.transition_speed < coop.merge)) coop.merge = lc.transition_speed;
+  coop.platoon = platoon.speed;
+  coop.platoon_predecessor = platoon.predecessor;
+  coop.platoon_headway = platoon.headway;
   // The DMM's stop point: behind a static obstacle (STOP_AND_GO) or at the destination.
   ManoeuvreStop ms;
   if (m.stop_distance >= 0.0 && (m.state == dmm::State::kStopAndGo || m.state == dmm::State::kDestination) &&
@@ -97,6 +101,7 @@ Request TacticalCore::cycle(world::WorldModel& w, const ManoeuvreInput& m) {
   }
   r.speed = decider_.decide(*route.path, ego.s, w.ego().speed, ego_length_, ro, front_offset_, stop ? &*stop : nullptr,
                             coop, ms);
+  route_lane_ = r.route_lane;
   return r;
 }
 

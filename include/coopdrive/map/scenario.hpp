@@ -18,13 +18,17 @@ struct AvSpec {
   double depart_pos = 0.0;         ///< [m] along the first edge
   double depart_speed = 0.0;       ///< [m/s]
   double arrival_pos = -1.0;       ///< [m] on the last edge, -1 = its end
+  /// `platoon: {capable, desire}` (optional, both false when absent): the
+  /// platoon logic's inputs the tactical sets (docs/platoon.md).
+  bool platoon_capable = false;
+  bool platoon_desire = false;
 };
 
 /// A scripted event of scenario.yaml `events:` (docs/scenarios.md): when its
 /// trigger comes, the bridge makes SUMO vehicle `vehicle` do `action`, once.
 struct ScenarioEvent {
   enum class Trigger { kTime, kDistance };
-  enum class Action { kStop, kSpeed, kLane, kResume };
+  enum class Action { kStop, kSpeed, kLane, kResume, kSignal };
   Trigger trigger = Trigger::kTime;
   double at = 0.0;        ///< kTime: [s] scenario time (0 = the run's start)
   std::string av;         ///< kDistance: the AV whose position triggers it
@@ -34,8 +38,9 @@ struct ScenarioEvent {
   double speed = 0.0;     ///< kSpeed: [m/s] target (kStop: 0)
   double decel = 0.0;     ///< kStop / kSpeed: [m/s^2] the rate of the speed change (> 0)
   int lane_index = 0;     ///< kLane: target lane index on its edge
-  double duration = 0.0;  ///< kLane: [s] SUMO keeps trying to change (and stays) this long
-  /// "stop", "speed", "lane" or "resume".
+  double duration = 0.0;  ///< kLane: [s] SUMO keeps trying to change (and stays) this long; kSignal: [s] the blinker is on
+  bool left = false;      ///< kSignal: the left blinker (else the right): a lane-change intention others see
+  /// "stop", "speed", "lane", "resume" or "signal".
   std::string actionName() const;
 };
 

@@ -78,6 +78,11 @@ class CrossingMemory {
 struct CooperativeSpeeds {
   double merge = 0.0;    ///< [m/s]
   double platoon = 0.0;  ///< [m/s]
+  /// In a platoon (CLOSE / GAP distance, fresh messages): the predecessor's
+  /// id and the time headway to keep to it (platoon::Output::headway_target),
+  /// which replaces time_headway in the headway candidate for that vehicle.
+  std::string platoon_predecessor;
+  double platoon_headway = 0.0;  ///< [s] (> 0 to apply)
 };
 
 /// A stop point the DMM's manoeuvre sets (docs/dmm.md): STOP_AND_GO behind

@@ -26,6 +26,14 @@ struct ManoeuvreInput {
   double stop_distance = -1.0;  ///< [m] STOP_AND_GO behind a static obstacle / DESTINATION: front bumper stop, from it now
 };
 
+/// The platoon logic's word for this cycle (platoon::Output): its speed
+/// candidate and, in CLOSE / GAP, the time headway to keep to the predecessor.
+struct PlatoonCommand {
+  double speed = 0.0;        ///< [m/s] 0 = none
+  std::string predecessor;   ///< empty = not following in a platoon
+  double headway = 0.0;      ///< [s] 0 = the usual time headway
+};
+
 /// One cycle's reformulation of the OCP (msg/OcpRequest.msg).
 struct Request {
   SpeedDecision speed;
@@ -50,8 +58,10 @@ class TacticalCore {
   TacticalCore(const SpeedParams& sp, const LaneChangeParams& lp, std::string depart_lane, double ego_length,
                double front_offset);
   /// One cycle on the world's current update (world::WorldModel::update done).
-  Request cycle(world::WorldModel& w, const ManoeuvreInput& m);
+  Request cycle(world::WorldModel& w, const ManoeuvreInput& m, const PlatoonCommand& platoon = {});
   const std::string& originLane() const { return origin_lane_; }
+  /// The route variant the last cycle's request followed (the depart lane's before the first).
+  const std::string& routeLane() const { return route_lane_; }
 
  private:
   LaneChangeOutput laneChange(world::WorldModel& w, const ManoeuvreInput& m);
@@ -61,7 +71,7 @@ class TacticalCore {
   LaneChangeParams lc_params_;
   LaneChanger changer_;
   CrossingMemory crossing_;
-  std::string origin_lane_, target_lane_;
+  std::string origin_lane_, target_lane_, route_lane_;
   double ego_length_ = 0.0, front_offset_ = 0.0;
 };
 

@@ -6,6 +6,7 @@
 // messages into the plain structs below).
 
 // STL
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <memory>
@@ -72,6 +73,8 @@ struct Object {
   double length = 0.0;      ///< [m]
   std::string lane;         ///< SUMO lane
   double width = 0.0;       ///< [m]
+  enum class Signal : std::uint8_t { kNone = 0, kLeft = 1, kRight = 2 };
+  Signal turn_signal = Signal::kNone;  ///< its blinker: a lane-change intention
 };
 
 /// A light's state string (SUMO characters) with the time it was observed.

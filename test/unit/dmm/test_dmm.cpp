@@ -926,3 +926,26 @@ TEST(DmmSequence, AChangeLongerThanTheTimeoutEndsCompletedIfAcrossElseAborted) {
     EXPECT_EQ(d.route_lane, crossed ? std::string(kLeftLane) : std::string(kEgoLane));
   }
 }
+
+// A platoon predecessor (msg/PlatoonStatus: forming or in a platoon behind it)
+// sets the pace: as the OLV it is not a slower obstacle, so the follower does
+// not overtake its own platoon; any other slow OLV still is, and a standing
+// predecessor is still a static obstacle (stop and go behind it).
+TEST(DmmPlatoon, ThePredecessorIsNotASlowerObstacle) {
+  const DmmParams p = tableParams();
+  Snapshot s = B().at(0).olv(30, 5, "av1").left();
+  EXPECT_TRUE(generateEvents(s, p, S::kLaneKeep).has(Event::kSlowerObstacle));
+  s.platoon_predecessor = "av1";
+  const EventSet e = generateEvents(s, p, S::kLaneKeep);
+  EXPECT_FALSE(e.has(Event::kSlowerObstacle));
+  EXPECT_TRUE(e.has(Event::kObstacleAhead));
+  DecisionMaker dm(p, kEgoLane);
+  EXPECT_EQ(dm.step(s).state, S::kLaneKeep);  // without it: T12 to the left (DmmSequence above)
+  Snapshot other = B().at(0).olv(30, 5, "truck").left();
+  other.platoon_predecessor = "av1";
+  EXPECT_TRUE(generateEvents(other, p, S::kLaneKeep).has(Event::kSlowerObstacle));
+  Snapshot standing = B().at(0).olv(20, 0.0, "av1");
+  standing.platoon_predecessor = "av1";
+  EXPECT_TRUE(generateEvents(standing, p, S::kDistanceKeep).has(Event::kStaticObstacle));
+  EXPECT_TRUE(generateEvents(standing, p, S::kDistanceKeep).has(Event::kSlowerObstacle));
+}

@@ -47,6 +47,37 @@ TEST(SpeedDecider, BehindASlowerVehicleTheHeadwaySpeedWins) {
   EXPECT_NEAR(d.desired_speed, 8.0 + p.headway_gain * (25.5 - 22.0), 1e-9);
 }
 
+// In a platoon the headway candidate keeps the platoon's target (1.5 s CLOSE,
+// 3.0 s GAP) to the predecessor only; a car that merged in front keeps the
+// usual 1.8 s; the platoon speed is one more candidate under the minimum.
+TEST(SpeedDecider, ThePlatoonHeadwayAppliesToThePredecessorOnly) {
+  const SpeedParams p = params();
+  const SpeedDecider dec(p);
+  // gap 25.5 m as above; 1.5 s: desired 4 + 15 = 19 m -> 8 + 0.3 * 6.5 = 9.95 m/s.
+  const std::vector<RouteObject> objs = {{"av1", 130.0, 0.2, 8.0, 4.4}};
+  CooperativeSpeeds c;
+  c.platoon_predecessor = "av1";
+  c.platoon_headway = 1.5;
+  const SpeedDecision close = dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs, 0.0, nullptr, c);
+  EXPECT_NEAR(close.headway_speed, 8.0 + p.headway_gain * (25.5 - 19.0), 1e-9);
+  EXPECT_STREQ(toString(close.source), "headway");
+  c.platoon_headway = 3.0;  // GAP: desired 34 m -> 8 - 0.3 * 8.5 = 5.45 m/s
+  EXPECT_NEAR(dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs, 0.0, nullptr, c).headway_speed,
+              8.0 + p.headway_gain * (25.5 - 34.0), 1e-9);
+  c.platoon_predecessor = "someone_else";  // the front car is not the predecessor: 1.8 s
+  EXPECT_NEAR(dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs, 0.0, nullptr, c).headway_speed,
+              8.0 + p.headway_gain * (25.5 - 22.0), 1e-9);
+  c.platoon_predecessor = "av1";
+  c.platoon_headway = std::numeric_limits<double>::quiet_NaN();  // garbage: the usual headway
+  EXPECT_NEAR(dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs, 0.0, nullptr, c).headway_speed,
+              8.0 + p.headway_gain * (25.5 - 22.0), 1e-9);
+  c.platoon_headway = 1.5;
+  c.platoon = 9.0;  // the platoon speed below the headway speed wins
+  const SpeedDecision pl = dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs, 0.0, nullptr, c);
+  EXPECT_STREQ(toString(pl.source), "platoon");
+  EXPECT_DOUBLE_EQ(pl.desired_speed, 9.0);
+}
+
 TEST(SpeedDecider, ValidateNamesTheField) {
   SpeedParams p = params();
   p.time_headway = 0.0;

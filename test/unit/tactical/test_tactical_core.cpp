@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "coopdrive/tactical/platoon_input.hpp"
 #include "coopdrive/tactical/tactical_core.hpp"
 #include "../lam_net.hpp"
 
@@ -138,4 +139,78 @@ TEST_F(Core, StopAndGoBehindAStaticObstacleAndDestinationSetStopPoints) {
   sg.stop_distance = -1.0;
   r = step(0.2, 201.0, kY0, 5.0, sg);
   EXPECT_LT(r.speed.stop_s, 0.0);
+}
+
+// ---------------------------------------------------------------- the platoon logic's input
+namespace {
+CamInfo cam(const std::string& id, double stamp, std::vector<std::string> route) {
+  CamInfo c;
+  c.id = id;
+  c.stamp = stamp;
+  c.capable = c.desire = true;
+  c.speed = 12.0;
+  c.route_ahead = std::move(route);
+  return c;
+}
+world::Object car(const std::string& id, double x, double y, world::Object::Signal sig = world::Object::Signal::kNone) {
+  world::Object o{id, x, y, 12.0, 0.0, 4.5, y == kY0 ? "in_W_0" : "in_W_1", 1.8};
+  o.turn_signal = sig;
+  return o;
+}
+}  // namespace
+
+TEST_F(Core, ThePlatoonInputTakesGeometryFromTheSensorsAndTheRouteFromTheMap) {
+  const map::Route& r = w->route("in_W_0");
+  const double len = r.path->length();
+  // The same route: shared from the farther of the two to the route's end.
+  EXPECT_NEAR(commonRoute(r, w->variants().hdMap(), 100.0, 140.0, {"in_W", "out_E"}), len - 140.0, 1e-6);
+  // Internal junction edges in the list are skipped; a route that turns off after in_W
+  // shares up to in_W's end (the stop line at 689.6 m).
+  EXPECT_NEAR(commonRoute(r, w->variants().hdMap(), 100.0, 140.0, {":J1_0", "in_W", "elsewhere"}), 689.6 - 140.0, 0.5);
+  EXPECT_DOUBLE_EQ(commonRoute(r, w->variants().hdMap(), 100.0, 140.0, {"elsewhere"}), 0.0);
+  EXPECT_DOUBLE_EQ(commonRoute(r, w->variants().hdMap(), 100.0, 140.0, {}), 0.0);
+
+  w->update({10.0, 100.0, kY0, 12.0},
+            {car("av1", 140.0, kY0), car("blinker", 125.0, kY1, world::Object::Signal::kRight),
+             car("straight", 120.0, kY1), car("left_blinker", 118.0, kY1, world::Object::Signal::kLeft),
+             car("far", 200.0, kY1, world::Object::Signal::kRight)});
+  PlatoonEgo ego;
+  ego.id = "av2";
+  ego.capable = ego.desire = true;
+  ego.merge_margin = 10.0;
+  std::map<std::string, CamInfo> cams = {{"av1", cam("av1", 9.8, {"in_W", "out_E"})},
+                                         {"av3", cam("av3", 9.0, {"in_W", "out_E"})},
+                                         {"av2", cam("av2", 10.0, {"in_W"})}};  // its own echo: ignored
+  std::map<std::string, PlatoonInfo> msgs;
+  msgs["av1"].id = "av1";
+  msgs["av1"].stamp = 9.9;
+  msgs["av1"].role = platoon::Role::kLeader;
+  msgs["av1"].follower = "av2";
+  const platoon::Input in = buildPlatoonInput(*w, "in_W_0", ego, cams, msgs, "av1");
+  EXPECT_DOUBLE_EQ(in.now, 10.0);
+  EXPECT_EQ(in.ego_id, "av2");
+  EXPECT_NEAR(in.speed_limit, 13.89, 0.01);
+  ASSERT_EQ(in.peers.size(), 2u);
+  const platoon::Peer& a1 = in.peers[0].id == "av1" ? in.peers[0] : in.peers[1];
+  const platoon::Peer& a3 = in.peers[0].id == "av3" ? in.peers[0] : in.peers[1];
+  EXPECT_NEAR(a1.cam_age, 0.2, 1e-9);
+  EXPECT_NEAR(a1.platoon_age, 0.1, 1e-9);
+  EXPECT_EQ(a1.follower, "av2");
+  EXPECT_TRUE(a1.same_lane);
+  EXPECT_NEAR(a1.gap, (140.0 - 2.25) - (100.0 + 2.3), 0.05);  // its rear to the ego's front
+  EXPECT_NEAR(a1.common_route, len - 140.0, 0.05);
+  EXPECT_TRUE(std::isnan(a3.gap));  // heard, not seen
+  EXPECT_FALSE(a3.same_lane);
+  EXPECT_TRUE(std::isinf(a3.platoon_age));
+  // Mergers: only the car beside, blinking towards the ego's lane, between the ego and its predecessor.
+  ASSERT_EQ(in.mergers.size(), 1u);
+  EXPECT_EQ(in.mergers[0].id, "blinker");
+  EXPECT_FALSE(in.mergers[0].in_lane);
+  EXPECT_NEAR(in.mergers[0].gap, (125.0 - 2.25) - 102.3, 0.05);
+  // Once in the lane (no blinker needed), it is a merger in the lane; without a predecessor there is none.
+  w->update({10.1, 100.0, kY0, 12.0}, {car("av1", 140.0, kY0), car("blinker", 126.0, kY0)});
+  const platoon::Input in2 = buildPlatoonInput(*w, "in_W_0", ego, cams, msgs, "av1");
+  ASSERT_EQ(in2.mergers.size(), 1u);
+  EXPECT_TRUE(in2.mergers[0].in_lane);
+  EXPECT_TRUE(buildPlatoonInput(*w, "in_W_0", ego, cams, msgs, "").mergers.empty());
 }

@@ -1,0 +1,12 @@
+<nodes>
+    <node id="W" x="0.0" y="0.0" type="priority"/>
+    <node id="J1" x="400.0" y="0.0" type="traffic_light"/>
+    <node id="J2" x="800.0" y="0.0" type="traffic_light"/>
+    <node id="J3" x="1200.0" y="0.0" type="priority"/>
+    <node id="E" x="1600.0" y="0.0" type="priority"/>
+    <node id="N1" x="400.0" y="200.0" type="priority"/>
+    <node id="S1" x="400.0" y="-200.0" type="priority"/>
+    <node id="N2" x="800.0" y="200.0" type="priority"/>
+    <node id="S2" x="800.0" y="-200.0" type="priority"/>
+    <node id="S3" x="1200.0" y="-200.0" type="priority"/>
+</nodes>
