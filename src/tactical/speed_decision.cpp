@@ -119,8 +119,10 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
     // (one that merged into the gap) keeps the usual safe headway.
     const bool platoon_front = !coop.platoon_predecessor.empty() && front->id == coop.platoon_predecessor &&
                                std::isfinite(coop.platoon_headway) && coop.platoon_headway > 0.0;
-    const double headway = platoon_front ? coop.platoon_headway : p_.time_headway;
-    const double desired_gap = p_.standstill_gap + headway * ego_speed;
+    // The platoon's spacing is a pure time headway above walking speed
+    // (gap = max(s0, h v), docs/platoon.md): 1.5 s is what SUMO measures.
+    const double desired_gap = platoon_front ? std::max(p_.standstill_gap, coop.platoon_headway * ego_speed)
+                                             : p_.standstill_gap + p_.time_headway * ego_speed;
     d.headway_speed = std::max(0.0, front->speed + p_.headway_gain * (best_gap - desired_gap));
   }
   // The stop line ahead (3.1.3.2, 3.2.2.1): the AGLOSA zone's speed...

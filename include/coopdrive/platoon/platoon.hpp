@@ -43,15 +43,22 @@ struct Params {
   double standstill_gap = 0.0;       ///< [m] bumper gap at standstill on top of the headway (>= 0)
   double headway_gain = 0.0;         ///< [1/s] platoon speed per metre of spacing error (> 0)
   double max_brake = 0.0;            ///< [m/s^2] the CLOSE / GAP speed profile never asks more deceleration (> 0), D3.3: 3
+  double brake_horizon = 0.0;        ///< [s] T_c: the candidate is >= ego_speed - max_brake * T_c (> 0)
   double max_catch_up = 0.0;         ///< [m/s] a follower closes at most this much faster than its predecessor (> 0)
   double leader_wait_speed = 0.0;    ///< [m/s] the leader drives this much below its limit while a follower still closes (>= 0)
   double close_tolerance = 0.0;      ///< [s] |headway - target| within which the spacing is "reached" (> 0)
+  /// [s] the leader waits (leader_wait_speed) while its follower's spacing
+  /// headway exceeds the follower's target by more than this (> 0; 4 close_tolerance)
+  double leader_wait_margin = 0.0;
   double cam_timeout = 0.0;          ///< [s] a peer whose CAM is older is gone (> 0)
   double message_timeout = 0.0;      ///< [s] a predecessor's platoon message older -> NORMAL distance (> 0)
   double lost_timeout = 0.0;         ///< [s] ... older still -> LEAVING (>= message_timeout)
   double forming_timeout = 0.0;      ///< [s] FORMING without the predecessor's acceptance this long -> NOT_IN_PLATOON (> 0)
   double leaving_time = 0.0;         ///< [s] LEAVING lasts this long, then NOT_IN_PLATOON (> 0)
   double gap_hold_time = 0.0;        ///< [s] GAP is kept this long after the vehicle it was opened for merged or gave up (>= 0)
+  /// [s] after leaving a predecessor (or a FORMING timeout with it) the ego does not form with it again
+  /// for this long, unless it left because the routes diverged and they share min_common_route again (>= 0)
+  double rejoin_hold = 0.0;
   double trajectory_lookahead = 0.0; ///< [s] the predecessor's planned speed this far ahead is the feed-forward (>= 0)
   void validate() const;
 };
@@ -105,6 +112,7 @@ struct Input {
   double speed_limit = 0.0;    ///< [m/s] where the ego is
   bool capable = false;        ///< the ego can platoon (scenario / vehicle)
   bool desire = false;         ///< the ego wants to platoon (tactical: scenario and route)
+  bool has_trajectory = false; ///< the ego has a planned trajectory to send (PLATOON_WITH_TRAJECTORY)
   std::vector<Peer> peers;
   std::vector<Merger> mergers; ///< vehicles changing / changed into the ego's lane ahead, nearest first
 };
@@ -132,21 +140,50 @@ struct Output {
   bool used_trajectory = false;     ///< the feed-forward came from its planned trajectory
   double time_headway = std::numeric_limits<double>::quiet_NaN();  ///< [s] measured to the predecessor
   std::string last_transition;      ///< e.g. "FORMING->IN_PLATOON: accepted by av1", for logs and the CSV
+  /// [s] `now` of the cycle last_transition was written (NaN: none yet); several changes in one cycle are
+  /// joined with "; ".
+  double last_transition_time = std::numeric_limits<double>::quiet_NaN();
+  /// A follower's spacing headway (gap - standstill_gap) / ego_speed is within close_tolerance of headway_target.
+  bool spacing_reached = false;
 };
 
 class PlatoonLogic {
  public:
+  /// @throws std::invalid_argument from p.validate()
   explicit PlatoonLogic(const Params& p);
+  /// One cycle (docs/platoon.md). Never throws: bad peers / mergers are
+  /// ignored, a non-finite `now` keeps the states and withdraws the speed.
   Output step(const Input& in);
   const Output& last() const { return out_; }
 
  private:
+  struct Cycle;  // this cycle's view of the peers (platoon.cpp)
+  void runCycle(const Input& in);
+  void stepNotInPlatoon(Cycle& c);
+  void stepForming(Cycle& c);
+  void stepInPlatoon(Cycle& c);
+  void stepLeaving(Cycle& c);
+  void manageFollower(Cycle& c);
+  void updateDistance(Cycle& c);
+  void computeSpeeds(Cycle& c);
+  void enter(Cycle& c, PlatooningState to, const std::string& why);
+  void leave(Cycle& c, const std::string& why, bool routes_diverged);
+
   Params p_;
   Output out_;
   double state_since_ = 0.0;   ///< [s] when `platooning` last changed
-  double gap_clear_since_ = -1.0;
+  double gap_clear_since_ = -1.0;  ///< [s] when the merger the GAP is open for was last gone (gap_clearing_)
+  bool gap_clearing_ = false;  ///< the GAP's merger is gone, gap_hold_time runs
   std::string gap_for_;        ///< the merger the GAP is open for
-  std::string left_;           ///< the predecessor last left (no re-forming with it while routes diverge)
+  std::string left_;           ///< the predecessor last left / that did not accept (held off, docs/platoon.md)
+  bool left_for_route_ = false;///< left_ was left because the routes diverged
+  double left_until_ = 0.0;    ///< [s] no re-forming with left_ before this
+  /// [s] stamps of the predecessor's / follower's last platoon message (now - platoon_age), kept while
+  /// the peer is missing from the input, so "lost" is measured from the message, not the CAM.
+  double pred_msg_time_ = 0.0, follower_msg_time_ = 0.0;
+  /// The leader waits for its follower: set above target + leader_wait_margin, cleared once the
+  /// follower's spacing is within close_tolerance of its target (hysteresis, docs/platoon.md).
+  bool leader_waiting_ = false;
 };
 
 }  // namespace platoon

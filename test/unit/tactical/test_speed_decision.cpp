@@ -53,17 +53,20 @@ TEST(SpeedDecider, BehindASlowerVehicleTheHeadwaySpeedWins) {
 TEST(SpeedDecider, ThePlatoonHeadwayAppliesToThePredecessorOnly) {
   const SpeedParams p = params();
   const SpeedDecider dec(p);
-  // gap 25.5 m as above; 1.5 s: desired 4 + 15 = 19 m -> 8 + 0.3 * 6.5 = 9.95 m/s.
+  // gap 25.5 m as above; 1.5 s: desired max(4, 15) = 15 m -> 8 + 0.3 * 10.5 = 11.15 m/s.
   const std::vector<RouteObject> objs = {{"av1", 130.0, 0.2, 8.0, 4.4}};
   CooperativeSpeeds c;
   c.platoon_predecessor = "av1";
   c.platoon_headway = 1.5;
   const SpeedDecision close = dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs, 0.0, nullptr, c);
-  EXPECT_NEAR(close.headway_speed, 8.0 + p.headway_gain * (25.5 - 19.0), 1e-9);
+  EXPECT_NEAR(close.headway_speed, 8.0 + p.headway_gain * (25.5 - 15.0), 1e-9);
   EXPECT_STREQ(toString(close.source), "headway");
-  c.platoon_headway = 3.0;  // GAP: desired 34 m -> 8 - 0.3 * 8.5 = 5.45 m/s
+  c.platoon_headway = 3.0;  // GAP: desired 30 m -> 8 - 0.3 * 4.5 = 6.65 m/s
   EXPECT_NEAR(dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs, 0.0, nullptr, c).headway_speed,
-              8.0 + p.headway_gain * (25.5 - 34.0), 1e-9);
+              8.0 + p.headway_gain * (25.5 - 30.0), 1e-9);
+  // Near standstill the standstill gap binds: at 1 m/s desired max(4, 1.5) = 4 m.
+  EXPECT_NEAR(dec.decide(*test::road("straight"), 100.0, 1.0, 4.6, objs, 0.0, nullptr, c).headway_speed,
+              8.0 + p.headway_gain * (25.5 - 4.0), 1e-9);
   c.platoon_predecessor = "someone_else";  // the front car is not the predecessor: 1.8 s
   EXPECT_NEAR(dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs, 0.0, nullptr, c).headway_speed,
               8.0 + p.headway_gain * (25.5 - 22.0), 1e-9);
