@@ -100,9 +100,9 @@ target_link_libraries(coopdrive_world PUBLIC coopdrive_map coopdrive_infra coopd
 target_compile_options(coopdrive_world PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The tactical decision's cycle over the world model, following the DMM.
-add_library(coopdrive_tactical_core src/tactical_core/tactical_core.cpp)
+add_library(coopdrive_tactical_core src/tactical_core/tactical_core.cpp src/tactical_core/platoon_input.cpp)
 target_include_directories(coopdrive_tactical_core PUBLIC include)
-target_link_libraries(coopdrive_tactical_core PUBLIC coopdrive_world coopdrive_tactical)
+target_link_libraries(coopdrive_tactical_core PUBLIC coopdrive_world coopdrive_tactical coopdrive_platoon)
 target_compile_options(coopdrive_tactical_core PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The platoon logic (D3.3 3.1.3.3): one library every AV uses, whatever its decision layer.
@@ -206,8 +206,10 @@ if(CATKIN_ENABLE_TESTING)
                         test/integration/test_infrastructure.py test/integration/test_replay.py
                         test/integration/test_sumo_tools.py test/integration/test_actuated.py
                         test/integration/test_junctions.py test/integration/test_dmm_scenarios.py
+                        test/integration/test_v2x_channel.py test/integration/test_platoon.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
+  add_rostest(test/integration/v2x_channel.test DEPENDENCIES v2x_channel)
   add_rostest(test/integration/robustness.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/infrastructure.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/replay.test DEPENDENCIES ${COOPDRIVE_NODES})

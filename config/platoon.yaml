@@ -21,9 +21,8 @@ max_brake: 3.0               # [m/s^2] the CLOSE / GAP profile never asks more d
 brake_horizon: 1.0           # [s] T_c: candidate >= ego_speed - max_brake * T_c (> 0)
 max_catch_up: 4.0            # [m/s] a follower closes at most this much faster than its predecessor's feed-forward (> 0)
 trajectory_lookahead: 0.5    # [s] the predecessor's planned speed this far ahead is the feed-forward (>= 0)
-leader_wait_speed: 4.0       # [m/s] the leader drives this much below its limit while a follower forms or closes (>= 0)
+leader_wait_speed: 4.0       # [m/s] the leader drives up to this much below its limit (headway_gain per metre its follower is behind its spacing) (>= 0)
 close_tolerance: 0.1         # [s] |spacing headway - target| within which the spacing is reached (> 0)
-leader_wait_margin: 0.4      # [s] the leader waits while the follower's spacing headway exceeds its target by more (> 0; 4 close_tolerance)
 
 # --- timing
 cam_timeout: 1.0             # [s] a peer whose CAM is older is ignored (> 0)

@@ -1,9 +1,18 @@
 # V2X over UDP on loopback (docs/v2x_wire_format.md).
-av_ports:                # [-] each AV's v2x_interface listens on 127.0.0.1:<port>
-  av1: 47101
-  av2: 47102
-  av3: 47103
-poll_period: 0.002       # [s] wall time between socket polls of v2x_interface
+# The run's port block (src/nodes/v2x_ports.hpp) starts at port_base + the
+# launch arg v2x_port_offset: +0 the v2x_channel, +1 the RSU, +2+i the AV with
+# index i in scenario.yaml's avs list. Runs side by side need offsets at least
+# 2 + (number of AVs) apart.
+port_base: 47100         # [-] UDP port on 127.0.0.1
+poll_period: 0.002       # [s] wall time between socket polls of v2x_interface and v2x_channel
+cam_rate: 10.0           # [Hz] simulation time: an AV's v2x_interface sends its latest CAM at most this often (> 0)
+platoon_rate: 10.0       # [Hz] ... and its latest platoon message (> 0; D3.3 3.1.3.3: 10 Hz)
 green_horizon: 180.0     # [s] the RSU looks this far ahead for green windows
 arrival_delay: 1.5       # [s] AGLOSA speeds aim this long after green starts
 prediction_tolerance: 2.0  # [s] an actuated phase's past duration counts toward the confidence within this of the likely one
+channel:                 # the radio between AVs and from the RSU (v2x_channel node, v2x::ChannelParams); lossless by default
+  range: 300.0           # [m] V2V: an AV hears another within this distance (> 0)
+  rsu_range: 0.0         # [m] the RSU reaches AVs within this of its signals; <= 0: every AV of the run
+  latency: 0.0           # [s] simulation time from sending to delivery (>= 0)
+  jitter: 0.0            # [s] the delay varies uniformly by +- this, never delivered before sent (>= 0)
+  loss: 0.0              # [0, 1] probability a receiver in range misses a datagram (seeded: the run's seed)

@@ -4,9 +4,11 @@
 // (min / likely / max end and confidence: infra::SignalPredictor, exact for
 // fixed-time programs, predicted for actuated ones), the AGLOSA zones and
 // speeds per ingress lane (infra::aglosaZones on the robust timing) and the LAM
-// rules, encoded (v2x::encode) and sent over UDP to each AV's V2X port at
-// infrastructure.broadcast_rate. Idle when the scenario has no infrastructure
-// or ~enabled is false (the "advice off" runs).
+// rules, encoded (v2x::encode) and sent over UDP at
+// infrastructure.broadcast_rate: each datagram once, from the RSU's port of the
+// run's block to the v2x_channel's port (src/nodes/v2x_ports.hpp), which
+// forwards it to the AVs. Idle when the scenario has no infrastructure or
+// ~enabled is false (the "advice off" runs).
 #include <map>
 #include <set>
 
@@ -21,22 +23,19 @@
 #include "coopdrive/v2x/codec.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
+#include "v2x_ports.hpp"
 
 namespace coopdrive {
 namespace nodes {
 
 class RsuEmulatorRos {
  public:
-  RsuEmulatorRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) : socket_(0) {
+  RsuEmulatorRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : ports_(requireParam<int>(pnh, "port_base"), requireParam<int>(pnh, "v2x_port_offset")),
+        socket_(ports_.rsu()),
+        channel_port_(ports_.channel()) {
     const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
     enabled_ = requireParam<bool>(pnh, "enabled");
-    std::map<std::string, int> ports;
-    if (!pnh.getParam("av_ports", ports)) throw std::invalid_argument("missing parameter '" + pnh.resolveName("av_ports") + "'");
-    const int offset = requireParam<int>(pnh, "v2x_port_offset");
-    for (const auto& av : sc.avs) {
-      if (!ports.count(av.id)) throw std::invalid_argument("av_ports has no port for '" + av.id + "'");
-      ports_.push_back(ports.at(av.id) + offset);
-    }
     if (!sc.infrastructure || sc.infrastructure.IsNull() || !enabled_) {
       ROS_INFO("rsu_emulator: %s", !enabled_ ? "disabled (advice off)" : "the scenario has no infrastructure");
       return;
@@ -160,15 +159,16 @@ class RsuEmulatorRos {
     }
   }
 
+  // Once, to the channel: it fans the datagram out to the AVs.
   void send(const std::vector<std::uint8_t>& d) {
-    for (int p : ports_)
-      if (!socket_.sendTo(p, d)) ROS_WARN_THROTTLE(1.0, "rsu_emulator: send to port %d failed", p);
+    if (!socket_.sendTo(channel_port_, d)) ROS_WARN_THROTTLE(1.0, "rsu_emulator: send to the channel's port %d failed", channel_port_);
   }
 
-  UdpSocket socket_;
+  V2xPorts ports_;
+  UdpSocket socket_;  // bound to the RSU's port: the channel knows the sender by it
+  int channel_port_;
   bool enabled_ = true, has_aglosa_ = false;
   double period_ = 0.1;
-  std::vector<int> ports_;
   infra::AglosaParams aglosa_;
   std::map<std::string, Signal> signals_;
   std::vector<v2x::LaneAdvice> lam_;

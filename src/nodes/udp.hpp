@@ -48,8 +48,14 @@ class UdpSocket {
     return ::sendto(fd_, data.data(), data.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof(a)) ==
            static_cast<ssize_t>(data.size());
   }
-  /// One pending datagram (empty = none); `source` gets "address:port".
-  bool receive(std::vector<std::uint8_t>& out, std::string& source) const {
+  /// Asks the kernel for a receive buffer of `bytes` (it may grant less, up to
+  /// net.core.rmem_max): a socket that takes bursts (the channel) loses none.
+  void setReceiveBuffer(int bytes) const {
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof(bytes));
+  }
+  /// One pending datagram (false = none); `source` gets "address:port", and
+  /// `source_port` (if given) the sender's port.
+  bool receive(std::vector<std::uint8_t>& out, std::string& source, int* source_port = nullptr) const {
     out.resize(65536);
     sockaddr_in a{};
     socklen_t len = sizeof(a);
@@ -59,6 +65,7 @@ class UdpSocket {
     char ip[INET_ADDRSTRLEN] = {0};
     ::inet_ntop(AF_INET, &a.sin_addr, ip, sizeof(ip));
     source = std::string(ip) + ":" + std::to_string(ntohs(a.sin_port));
+    if (source_port != nullptr) *source_port = ntohs(a.sin_port);
     return true;
   }
 

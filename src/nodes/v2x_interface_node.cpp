@@ -1,38 +1,235 @@
-// v2x_interface: the AV's V2X receiver. Datagrams on 127.0.0.1:~port are
-// published raw (v2x/raw) and decoded (v2x/glosa, v2x/lam, v2x/platoon);
-// datagrams on v2x/replay (a recorded bag's v2x/raw, remapped) go through the
-// same decoder. Dropped datagrams are counted by reason in /diagnostics.
+// v2x_interface: the AV's V2X radio interface. It binds the AV's port of the
+// run's block (src/nodes/v2x_ports.hpp: port_base + v2x_port_offset + 2 + the
+// AV's index in scenario.yaml's avs).
+//  - Receiving: datagrams on that port (the v2x_channel forwards the RSU's and
+//    the other AVs') are published raw (v2x/raw) and decoded (v2x/glosa,
+//    v2x/lam, v2x/platoon, v2x/cam, stamped with the sender's timestamp);
+//    datagrams on v2x/replay (a recorded bag's v2x/raw, remapped) go through
+//    the same decoder.
+//  - Sending: v2x/cam_out and v2x/platoon_out (the tactical decision's, each
+//    cycle) are encoded and sent from the same socket to the channel's port as
+//    they come, each kind at most at cam_rate / platoon_rate in simulation
+//    time: by the messages' own stamps (so the order in which /clock and the
+//    message arrive does not matter), one within 1 / rate of the last one
+//    sent is skipped (the next replaces it), one older than 2 / rate (by the
+//    clock) is stale and skipped.
+// Dropped datagrams are counted by reason, sent ones by type, in /diagnostics.
+#include <cmath>
+
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
 
+#include "coopdrive/Cam.h"
 #include "coopdrive/GlosaAdvice.h"
 #include "coopdrive/LaneAdvice.h"
 #include "coopdrive/PlatoonMessage.h"
 #include "coopdrive/V2xDatagram.h"
+#include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/codec.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
+#include "v2x_ports.hpp"
 
 namespace coopdrive {
 namespace nodes {
 
+namespace {
+
+/// A positive finite rate [Hz] parameter. @throws std::invalid_argument naming it
+double requireRate(const ros::NodeHandle& pnh, const std::string& name) {
+  const double r = requireParam<double>(pnh, name);
+  if (!std::isfinite(r) || !(r > 0.0))
+    throw std::invalid_argument("parameter '" + pnh.resolveName(name) + "' must be > 0 [Hz]: " + std::to_string(r));
+  return r;
+}
+
+// ------------------------------------------------ msg <-> v2x (one place)
+v2x::Cam fromMsg(const coopdrive::Cam& m, const std::string& sender) {
+  v2x::Cam c;
+  c.timestamp = m.header.stamp.toSec();
+  c.sender_id = sender;
+  c.x = m.x;
+  c.y = m.y;
+  c.heading = std::atan2(std::sin(m.heading), std::cos(m.heading));  // the wire takes [-pi, pi]
+  c.speed = m.speed;
+  c.accel = m.accel;
+  c.length = m.length;
+  c.lane = m.lane;
+  // The nearest edges first: a longer route is cut, not refused.
+  c.route_ahead.assign(m.route_ahead.begin(),
+                       m.route_ahead.begin() + static_cast<long>(std::min(m.route_ahead.size(), v2x::kMaxRouteAhead)));
+  c.platoon_capable = m.platoon_capable;
+  c.platoon_desire = m.platoon_desire;
+  c.lane_change = static_cast<v2x::LaneChange>(m.lane_change);  // > 2: encode() refuses it
+  return c;
+}
+coopdrive::Cam toMsg(const v2x::Cam& c) {
+  coopdrive::Cam o;
+  o.header.stamp = ros::Time(c.timestamp);
+  o.sender_id = c.sender_id;
+  o.x = c.x;
+  o.y = c.y;
+  o.heading = c.heading;
+  o.speed = c.speed;
+  o.accel = c.accel;
+  o.length = c.length;
+  o.lane = c.lane;
+  o.route_ahead = c.route_ahead;
+  o.platoon_capable = c.platoon_capable;
+  o.platoon_desire = c.platoon_desire;
+  o.lane_change = static_cast<std::uint8_t>(c.lane_change);
+  return o;
+}
+/// @throws std::invalid_argument if the trajectory's two arrays differ in length
+v2x::PlatoonMessage fromMsg(const coopdrive::PlatoonMessage& m, const std::string& sender) {
+  if (m.trajectory_t.size() != m.trajectory_speed.size())
+    throw std::invalid_argument("trajectory_t has " + std::to_string(m.trajectory_t.size()) +
+                                " samples, trajectory_speed " + std::to_string(m.trajectory_speed.size()));
+  v2x::PlatoonMessage p;
+  p.timestamp = m.header.stamp.toSec();
+  p.sender_id = sender;
+  p.platoon_id = m.platoon_id;
+  p.role = m.role;
+  p.position = m.position;
+  p.predecessor = m.predecessor;
+  p.follower = m.follower;
+  p.distance_state = m.distance_state;
+  p.x = m.x;
+  p.y = m.y;
+  p.speed = m.speed;
+  p.accel = m.accel;
+  p.time_gap = m.time_gap;
+  // The nearest samples first: a longer plan is cut, not refused.
+  const std::size_t n = std::min(m.trajectory_t.size(), v2x::kMaxTrajectory);
+  for (std::size_t k = 0; k < n; ++k) p.trajectory.push_back({m.trajectory_t[k], m.trajectory_speed[k]});
+  return p;
+}
+coopdrive::PlatoonMessage toMsg(const v2x::PlatoonMessage& p) {
+  coopdrive::PlatoonMessage o;
+  o.header.stamp = ros::Time(p.timestamp);
+  o.sender_id = p.sender_id;
+  o.platoon_id = p.platoon_id;
+  o.role = p.role;
+  o.position = p.position;
+  o.predecessor = p.predecessor;
+  o.follower = p.follower;
+  o.distance_state = p.distance_state;
+  o.x = p.x;
+  o.y = p.y;
+  o.speed = p.speed;
+  o.accel = p.accel;
+  o.time_gap = p.time_gap;
+  for (const v2x::TrajectorySample& q : p.trajectory) {
+    o.trajectory_t.push_back(q.t);
+    o.trajectory_speed.push_back(q.speed);
+  }
+  return o;
+}
+coopdrive::GlosaAdvice toMsg(const v2x::GlosaAdvice& g) {
+  coopdrive::GlosaAdvice o;
+  o.header.stamp = ros::Time(g.timestamp);
+  o.intersection_id = g.intersection_id;
+  o.ingress_lane = g.ingress_lane;
+  o.egress_lanes = g.egress_lanes;
+  o.phase = static_cast<std::uint8_t>(g.phase);
+  o.min_end_time = g.min_end_time;
+  o.likely_end_time = g.likely_end_time;
+  o.max_end_time = g.max_end_time;
+  o.confidence = g.confidence;
+  o.stop_line_x = g.stop_line_x;
+  o.stop_line_y = g.stop_line_y;
+  for (const auto& z : g.zones) {
+    coopdrive::GlosaZone q;
+    q.from = z.from;
+    q.to = z.to;
+    q.speed = z.speed;
+    o.zones.push_back(q);
+  }
+  return o;
+}
+coopdrive::LaneAdvice toMsg(const v2x::LaneAdvice& l) {
+  coopdrive::LaneAdvice o;
+  o.header.stamp = ros::Time(l.timestamp);
+  o.intersection_id = l.intersection_id;
+  o.ingress_lane = l.ingress_lane;
+  o.target_lane = l.target_lane;
+  o.trigger_distance = l.trigger_distance;
+  o.threshold_distance = l.threshold_distance;
+  return o;
+}
+
+}  // namespace
+
 class V2xInterfaceRos {
  public:
   V2xInterfaceRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : socket_(requireParam<int>(pnh, "av_ports/" + requireParam<std::string>(pnh, "av_id")) +
-                requireParam<int>(pnh, "v2x_port_offset")) {
+      : av_id_(requireParam<std::string>(pnh, "av_id")),
+        ports_(requireParam<int>(pnh, "port_base"), requireParam<int>(pnh, "v2x_port_offset")),
+        av_port_(ports_.av(avIndex(map::loadScenario(requireParam<std::string>(pnh, "scenario")), av_id_))),
+        socket_(av_port_),
+        channel_port_(ports_.channel()) {
+    cam_.rate = requireRate(pnh, "cam_rate");
+    platoon_.rate = requireRate(pnh, "platoon_rate");
+    const double poll_period = requireParam<double>(pnh, "poll_period");
     raw_pub_ = nh.advertise<coopdrive::V2xDatagram>("v2x/raw", 100);
     glosa_pub_ = nh.advertise<coopdrive::GlosaAdvice>("v2x/glosa", 100);
     lam_pub_ = nh.advertise<coopdrive::LaneAdvice>("v2x/lam", 100);
     platoon_pub_ = nh.advertise<coopdrive::PlatoonMessage>("v2x/platoon", 100);
+    cam_pub_ = nh.advertise<coopdrive::Cam>("v2x/cam", 100);
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
     replay_sub_ = nh.subscribe("v2x/replay", 100, &V2xInterfaceRos::onReplay, this);
-    poll_ = nh.createWallTimer(ros::WallDuration(requireParam<double>(pnh, "poll_period")),
-                               [this](const ros::WallTimerEvent&) { poll(); });
+    cam_sub_ = nh.subscribe<coopdrive::Cam>("v2x/cam_out", 10,
+                                            [this](const coopdrive::Cam::ConstPtr& m) { trySend(cam_, *m, "CAM"); });
+    platoon_sub_ = nh.subscribe<coopdrive::PlatoonMessage>(
+        "v2x/platoon_out", 10,
+        [this](const coopdrive::PlatoonMessage::ConstPtr& m) { trySend(platoon_, *m, "platoon message"); });
+    poll_ = nh.createWallTimer(ros::WallDuration(poll_period), [this](const ros::WallTimerEvent&) { poll(); });
     diag_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics(); });
+    ROS_INFO("v2x_interface: %s on UDP port %d, sends to the channel's port %d", av_id_.c_str(), av_port_,
+             channel_port_);
   }
 
  private:
+  // One kind of outgoing message: its rate and the stamp of the last one sent.
+  struct Outbox {
+    double rate = 0.0;        // [Hz]
+    double last_sent = -1e9;  // [s] simulation time: the stamp of the last one sent
+    std::uint64_t sent = 0, stale = 0, skipped_rate = 0, refused = 0;
+  };
+
+  // 1. check age and rate in simulation time, 2. encode (refusal: counted,
+  // logged), 3. send to the channel.
+  template <class Msg>
+  void trySend(Outbox& box, const Msg& msg, const char* kind) {
+    const double stamp = msg.header.stamp.toSec();
+    const double now = ros::Time::now().toSec();
+    if (now < box.last_sent - 2.0 / box.rate) box.last_sent = -1e9;  // the clock went back (a new simulation)
+    if (now - stamp > 2.0 / box.rate) {
+      box.stale++;
+      return;
+    }
+    if (stamp - box.last_sent < 1.0 / box.rate - 1e-6) {
+      box.skipped_rate++;
+      return;
+    }
+    std::vector<std::uint8_t> bytes;
+    try {
+      if (!msg.sender_id.empty() && msg.sender_id != av_id_)
+        throw std::invalid_argument("sender_id '" + msg.sender_id + "' is not this AV ('" + av_id_ + "')");
+      bytes = v2x::encode(v2x::Message(fromMsg(msg, av_id_)));
+    } catch (const std::invalid_argument& e) {
+      box.refused++;
+      ROS_WARN_THROTTLE(1.0, "v2x_interface: %s: not sending a %s: %s", av_id_.c_str(), kind, e.what());
+      return;
+    }
+    box.last_sent = stamp;
+    if (socket_.sendTo(channel_port_, bytes)) {
+      box.sent++;
+    } else {
+      send_failed_++;
+      ROS_WARN_THROTTLE(1.0, "v2x_interface: %s: send to the channel's port %d failed", av_id_.c_str(), channel_port_);
+    }
+  }
   void poll() {
     std::vector<std::uint8_t> data;
     std::string source;
@@ -52,48 +249,13 @@ class V2xInterfaceRos {
     const auto m = decoder_.decode(data.data(), data.size());
     if (!m) return;
     if (const auto* g = std::get_if<v2x::GlosaAdvice>(&*m)) {
-      coopdrive::GlosaAdvice o;
-      o.header.stamp = ros::Time(g->timestamp);
-      o.intersection_id = g->intersection_id;
-      o.ingress_lane = g->ingress_lane;
-      o.egress_lanes = g->egress_lanes;
-      o.phase = static_cast<std::uint8_t>(g->phase);
-      o.min_end_time = g->min_end_time;
-      o.likely_end_time = g->likely_end_time;
-      o.max_end_time = g->max_end_time;
-      o.confidence = g->confidence;
-      o.stop_line_x = g->stop_line_x;
-      o.stop_line_y = g->stop_line_y;
-      for (const auto& z : g->zones) {
-        coopdrive::GlosaZone q;
-        q.from = z.from;
-        q.to = z.to;
-        q.speed = z.speed;
-        o.zones.push_back(q);
-      }
-      glosa_pub_.publish(o);
+      glosa_pub_.publish(toMsg(*g));
     } else if (const auto* l = std::get_if<v2x::LaneAdvice>(&*m)) {
-      coopdrive::LaneAdvice o;
-      o.header.stamp = ros::Time(l->timestamp);
-      o.intersection_id = l->intersection_id;
-      o.ingress_lane = l->ingress_lane;
-      o.target_lane = l->target_lane;
-      o.trigger_distance = l->trigger_distance;
-      o.threshold_distance = l->threshold_distance;
-      lam_pub_.publish(o);
+      lam_pub_.publish(toMsg(*l));
     } else if (const auto* p = std::get_if<v2x::PlatoonMessage>(&*m)) {
-      coopdrive::PlatoonMessage o;
-      o.header.stamp = ros::Time(p->timestamp);
-      o.sender_id = p->sender_id;
-      o.platoon_id = p->platoon_id;
-      o.role = p->role;
-      o.position = p->position;
-      o.x = p->x;
-      o.y = p->y;
-      o.speed = p->speed;
-      o.accel = p->accel;
-      o.time_gap = p->time_gap;
-      platoon_pub_.publish(o);
+      platoon_pub_.publish(toMsg(*p));
+    } else if (const auto* c = std::get_if<v2x::Cam>(&*m)) {
+      cam_pub_.publish(toMsg(*c));
     }
   }
 
@@ -102,22 +264,43 @@ class V2xInterfaceRos {
     d.header.stamp = ros::Time::now();
     diagnostic_msgs::DiagnosticStatus st;
     st.name = ros::this_node::getName();
-    st.level = decoder_.droppedTotal() > 0 ? st.WARN : st.OK;
-    st.message = std::to_string(decoder_.accepted()) + " accepted, " + std::to_string(decoder_.droppedTotal()) + " dropped";
-    for (int e = 0; e < static_cast<int>(v2x::DecodeError::kCount); ++e) {
+    const std::uint64_t sent = cam_.sent + platoon_.sent;
+    const bool trouble = decoder_.droppedTotal() > 0 || send_failed_ > 0 || cam_.refused + platoon_.refused > 0;
+    st.level = trouble ? st.WARN : st.OK;
+    st.message = std::to_string(decoder_.accepted()) + " accepted, " + std::to_string(decoder_.droppedTotal()) +
+                 " dropped, " + std::to_string(sent) + " sent";
+    auto add = [&](const std::string& key, std::uint64_t value) {
       diagnostic_msgs::KeyValue kv;
-      kv.key = std::string("dropped_") + v2x::toString(static_cast<v2x::DecodeError>(e));
-      kv.value = std::to_string(decoder_.dropped(static_cast<v2x::DecodeError>(e)));
+      kv.key = key;
+      kv.value = std::to_string(value);
       st.values.push_back(kv);
-    }
+    };
+    for (int e = 0; e < static_cast<int>(v2x::DecodeError::kCount); ++e)
+      add(std::string("dropped_") + v2x::toString(static_cast<v2x::DecodeError>(e)),
+          decoder_.dropped(static_cast<v2x::DecodeError>(e)));
+    add("sent_cam", cam_.sent);
+    add("sent_platoon", platoon_.sent);
+    add("stale_cam", cam_.stale);
+    add("stale_platoon", platoon_.stale);
+    add("skipped_rate_cam", cam_.skipped_rate);
+    add("skipped_rate_platoon", platoon_.skipped_rate);
+    add("refused_cam", cam_.refused);
+    add("refused_platoon", platoon_.refused);
+    add("send_failed", send_failed_);
     d.status.push_back(st);
     diag_pub_.publish(d);
   }
 
-  UdpSocket socket_;
+  std::string av_id_;
+  V2xPorts ports_;
+  int av_port_;
+  UdpSocket socket_;  // bound to the AV's port: receives from, and sends to, the channel
+  int channel_port_;
   v2x::Decoder decoder_;
-  ros::Publisher raw_pub_, glosa_pub_, lam_pub_, platoon_pub_, diag_pub_;
-  ros::Subscriber replay_sub_;
+  Outbox cam_, platoon_;
+  std::uint64_t send_failed_ = 0;
+  ros::Publisher raw_pub_, glosa_pub_, lam_pub_, platoon_pub_, cam_pub_, diag_pub_;
+  ros::Subscriber replay_sub_, cam_sub_, platoon_sub_;
   ros::WallTimer poll_, diag_;
 };
 

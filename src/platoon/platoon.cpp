@@ -137,7 +137,6 @@ void Params::validate() const {
   check(max_catch_up > 0.0, "max_catch_up", "must be > 0", max_catch_up);
   check(leader_wait_speed >= 0.0, "leader_wait_speed", "must be >= 0", leader_wait_speed);
   check(close_tolerance > 0.0, "close_tolerance", "must be > 0", close_tolerance);
-  check(leader_wait_margin > 0.0, "leader_wait_margin", "must be > 0", leader_wait_margin);
   check(cam_timeout > 0.0, "cam_timeout", "must be > 0", cam_timeout);
   check(message_timeout > 0.0, "message_timeout", "must be > 0", message_timeout);
   check(lost_timeout >= message_timeout, "lost_timeout", "must be >= message_timeout", lost_timeout);
@@ -167,7 +166,6 @@ Params loadParams(const std::string& yaml_path) {
   p.max_catch_up = requireValue<double>(n, "max_catch_up", c);
   p.leader_wait_speed = requireValue<double>(n, "leader_wait_speed", c);
   p.close_tolerance = requireValue<double>(n, "close_tolerance", c);
-  p.leader_wait_margin = requireValue<double>(n, "leader_wait_margin", c);
   p.cam_timeout = requireValue<double>(n, "cam_timeout", c);
   p.message_timeout = requireValue<double>(n, "message_timeout", c);
   p.lost_timeout = requireValue<double>(n, "lost_timeout", c);
@@ -558,34 +556,26 @@ void PlatoonLogic::computeSpeeds(Cycle& c) {
       o.used_trajectory = traj;
     }
   }
-  // The leader waits below its limit while its follower still forms or closes: from a spacing headway
-  // above the follower's target + leader_wait_margin until it is within close_tolerance of it (with the
-  // leader at its limit a follower that is still behind could never catch up: it is held to the limit too).
+  // The leader waits below its limit while its follower still closes (with the leader at its limit a
+  // follower held to the limit too could never catch up): by headway_gain per metre the follower is
+  // behind its target spacing, at most leader_wait_speed. Proportional, so the platoon settles without a
+  // step when the follower arrives; a JOINER (not yet accepted) is waited for at the full amount.
   const bool leading = o.platooning == PlatooningState::kInPlatoon && o.role == Role::kLeader && !o.follower.empty();
-  if (!leading) {
-    leader_waiting_ = false;
-    return;
-  }
+  if (!leading || !(p_.leader_wait_speed > 0.0)) return;
   const Peer* F = c.find(o.follower);
-  if (F != nullptr && c.known(*F)) {
-    if (F->role == Role::kJoiner) {
-      leader_waiting_ = true;
-    } else if (std::isfinite(F->gap) && F->gap < 0.0) {
-      const double target = F->distance == DistanceState::kClose ? p_.close_headway
-                            : F->distance == DistanceState::kGap ? p_.gap_headway
-                                                                 : p_.normal_headway;
-      const double gap = -F->gap;  // [m] the follower's bumper gap to the ego
-      const double v_f = std::max(0.0, F->speed);
-      if (gap > std::max(p_.standstill_gap, (target + p_.leader_wait_margin) * v_f)) leader_waiting_ = true;
-      else if (gap <= std::max(p_.standstill_gap, (target + p_.close_tolerance) * v_f)) leader_waiting_ = false;
-    } else {
-      leader_waiting_ = false;  // not seen: nothing to wait for
-    }
-  } else {
-    leader_waiting_ = false;
+  if (F == nullptr || !c.known(*F)) return;
+  double slow = 0.0;
+  if (F->role == Role::kJoiner) {
+    slow = p_.leader_wait_speed;
+  } else if (std::isfinite(F->gap) && F->gap < 0.0) {
+    const double target = F->distance == DistanceState::kClose ? p_.close_headway
+                          : F->distance == DistanceState::kGap ? p_.gap_headway
+                                                               : p_.normal_headway;
+    const double behind = -F->gap - std::max(p_.standstill_gap, target * std::max(0.0, F->speed));  // [m]
+    slow = std::clamp(p_.headway_gain * behind, 0.0, p_.leader_wait_speed);
   }
-  const double v = in.speed_limit - p_.leader_wait_speed;
-  if (leader_waiting_ && p_.leader_wait_speed > 0.0 && std::isfinite(v) && v > 0.0) o.speed = v;
+  const double v = in.speed_limit - slow;
+  if (slow > 0.0 && std::isfinite(v) && v > 0.0) o.speed = v;
 }
 
 }  // namespace platoon

@@ -13,14 +13,14 @@ namespace v2x {
 
 namespace {
 
-constexpr std::size_t kMaxString = 64;
-constexpr std::size_t kMaxZones = 16;
-constexpr std::size_t kMaxEgress = 8;
 constexpr double kMaxSpeed = 70.0;       // [m/s]
 constexpr double kMaxDistance = 5000.0;  // [m]
 constexpr double kMaxTime = 1e7;         // [s]
 constexpr double kMaxCoord = 1e7;        // [m]
 constexpr double kMaxAccel = 20.0;       // [m/s^2]
+constexpr double kMaxTimeGap = 10.0;     // [s]
+constexpr double kMaxLength = 30.0;      // [m] a vehicle (a long truck is ~25 m)
+constexpr double kPi = 3.14159265358979323846;
 
 // -------------------------------------------------------------- writer
 struct Writer {
@@ -114,7 +114,12 @@ std::string checkFinite(const Message& m) {
       return finite({l.timestamp, l.trigger_distance, l.threshold_distance}) ? "" : "non-finite field";
     }
     std::string operator()(const PlatoonMessage& p) const {
-      return finite({p.timestamp, p.x, p.y, p.speed, p.accel, p.time_gap}) ? "" : "non-finite field";
+      bool ok = finite({p.timestamp, p.x, p.y, p.speed, p.accel, p.time_gap});
+      for (const auto& q : p.trajectory) ok = ok && finite({q.t, q.speed});
+      return ok ? "" : "non-finite field";
+    }
+    std::string operator()(const Cam& c) const {
+      return finite({c.timestamp, c.x, c.y, c.heading, c.speed, c.accel, c.length}) ? "" : "non-finite field";
     }
   };
   return std::visit(V{}, m);
@@ -136,8 +141,15 @@ bool LaneAdvice::operator==(const LaneAdvice& o) const {
 }
 bool PlatoonMessage::operator==(const PlatoonMessage& o) const {
   return timestamp == o.timestamp && sender_id == o.sender_id && platoon_id == o.platoon_id && role == o.role &&
-         position == o.position && x == o.x && y == o.y && speed == o.speed && accel == o.accel &&
-         time_gap == o.time_gap;
+         position == o.position && predecessor == o.predecessor && follower == o.follower &&
+         distance_state == o.distance_state && x == o.x && y == o.y && speed == o.speed && accel == o.accel &&
+         time_gap == o.time_gap && trajectory == o.trajectory;
+}
+bool Cam::operator==(const Cam& o) const {
+  return timestamp == o.timestamp && sender_id == o.sender_id && x == o.x && y == o.y && heading == o.heading &&
+         speed == o.speed && accel == o.accel && length == o.length && lane == o.lane &&
+         route_ahead == o.route_ahead && platoon_capable == o.platoon_capable &&
+         platoon_desire == o.platoon_desire && lane_change == o.lane_change;
 }
 
 const char* toString(DecodeError e) {
@@ -162,7 +174,7 @@ std::string validate(const Message& m) {
   struct V {
     std::string operator()(const GlosaAdvice& g) const {
       if (!goodString(g.intersection_id) || !goodString(g.ingress_lane)) return "bad id string";
-      if (g.egress_lanes.size() > kMaxEgress) return "too many egress lanes";
+      if (g.egress_lanes.size() > kMaxEgressLanes) return "too many egress lanes";
       for (const auto& e : g.egress_lanes)
         if (!goodString(e)) return "bad egress lane string";
       if (static_cast<std::uint8_t>(g.phase) > 3) return "phase out of range";
@@ -189,11 +201,32 @@ std::string validate(const Message& m) {
       return "";
     }
     std::string operator()(const PlatoonMessage& p) const {
-      if (!goodString(p.sender_id) || p.sender_id.empty() || !goodString(p.platoon_id)) return "bad id string";
+      if (!goodString(p.sender_id) || p.sender_id.empty() || !goodString(p.platoon_id) ||
+          !goodString(p.predecessor) || !goodString(p.follower))
+        return "bad id string";
       if (p.role > 4) return "role out of range";
+      if (p.distance_state > 2) return "distance state out of range";
       if (!inRange(p.timestamp, 0, kMaxTime) || !inRange(p.x, -kMaxCoord, kMaxCoord) ||
           !inRange(p.y, -kMaxCoord, kMaxCoord) || !inRange(p.speed, 0, kMaxSpeed) ||
-          !inRange(p.accel, -kMaxAccel, kMaxAccel) || !inRange(p.time_gap, 0, 10.0))
+          !inRange(p.accel, -kMaxAccel, kMaxAccel) || !inRange(p.time_gap, 0, kMaxTimeGap))
+        return "value out of range";
+      if (p.trajectory.size() > kMaxTrajectory) return "too many trajectory samples";
+      for (std::size_t k = 0; k < p.trajectory.size(); ++k) {
+        const TrajectorySample& q = p.trajectory[k];
+        if (!inRange(q.t, 0, kMaxTime) || !inRange(q.speed, 0, kMaxSpeed)) return "trajectory sample out of range";
+        if (k > 0 && !(q.t > p.trajectory[k - 1].t)) return "trajectory times not strictly increasing";
+      }
+      return "";
+    }
+    std::string operator()(const Cam& c) const {
+      if (!goodString(c.sender_id) || c.sender_id.empty() || !goodString(c.lane)) return "bad id string";
+      if (c.route_ahead.size() > kMaxRouteAhead) return "too many route edges";
+      for (const auto& e : c.route_ahead)
+        if (!goodString(e)) return "bad route edge string";
+      if (static_cast<std::uint8_t>(c.lane_change) > 2) return "lane change out of range";
+      if (!inRange(c.timestamp, 0, kMaxTime) || !inRange(c.x, -kMaxCoord, kMaxCoord) ||
+          !inRange(c.y, -kMaxCoord, kMaxCoord) || !inRange(c.heading, -kPi, kPi) || !inRange(c.speed, 0, kMaxSpeed) ||
+          !inRange(c.accel, -kMaxAccel, kMaxAccel) || !(c.length > 0.0) || c.length > kMaxLength)
         return "value out of range";
       return "";
     }
@@ -234,19 +267,43 @@ std::vector<std::uint8_t> encode(const Message& m) {
     w.str(l->target_lane);
     w.f64(l->trigger_distance);
     w.f64(l->threshold_distance);
-  } else {
-    const auto& p = std::get<PlatoonMessage>(m);
+  } else if (const auto* p = std::get_if<PlatoonMessage>(&m)) {
     type = MessageType::kPlatoonMessage;
-    w.f64(p.timestamp);
-    w.str(p.sender_id);
-    w.str(p.platoon_id);
-    w.u8(p.role);
-    w.u8(p.position);
-    w.f64(p.x);
-    w.f64(p.y);
-    w.f64(p.speed);
-    w.f64(p.accel);
-    w.f64(p.time_gap);
+    w.f64(p->timestamp);
+    w.str(p->sender_id);
+    w.str(p->platoon_id);
+    w.u8(p->role);
+    w.u8(p->position);
+    w.str(p->predecessor);
+    w.str(p->follower);
+    w.u8(p->distance_state);
+    w.f64(p->x);
+    w.f64(p->y);
+    w.f64(p->speed);
+    w.f64(p->accel);
+    w.f64(p->time_gap);
+    w.u8(static_cast<std::uint8_t>(p->trajectory.size()));
+    for (const auto& q : p->trajectory) {
+      w.f64(q.t);
+      w.f64(q.speed);
+    }
+  } else {
+    const auto& c = std::get<Cam>(m);
+    type = MessageType::kCam;
+    w.f64(c.timestamp);
+    w.str(c.sender_id);
+    w.f64(c.x);
+    w.f64(c.y);
+    w.f64(c.heading);
+    w.f64(c.speed);
+    w.f64(c.accel);
+    w.f64(c.length);
+    w.str(c.lane);
+    w.u8(static_cast<std::uint8_t>(c.route_ahead.size()));
+    for (const auto& e : c.route_ahead) w.str(e);
+    w.u8(c.platoon_capable ? 1 : 0);
+    w.u8(c.platoon_desire ? 1 : 0);
+    w.u8(static_cast<std::uint8_t>(c.lane_change));
   }
   Writer h;
   h.u32(kMagic);
@@ -282,7 +339,7 @@ std::optional<Message> Decoder::decode(const std::uint8_t* data, std::size_t siz
   const std::uint32_t crc = h.u32();
   if (size - kHeaderSize < len) return drop(DecodeError::kShort);
   if (size - kHeaderSize > len) return drop(DecodeError::kLong);
-  if (type < 1 || type > 3) return drop(DecodeError::kUnknownType);
+  if (type < 1 || type > 4) return drop(DecodeError::kUnknownType);
   const std::uint8_t* payload = data + kHeaderSize;
   if (static_cast<std::uint32_t>(crc32(0L, payload, static_cast<uInt>(len))) != crc) return drop(DecodeError::kBadCrc);
   Reader r{payload, len};
@@ -293,7 +350,7 @@ std::optional<Message> Decoder::decode(const std::uint8_t* data, std::size_t siz
     g.intersection_id = r.str();
     g.ingress_lane = r.str();
     const std::uint8_t ne = r.u8();
-    if (ne > kMaxEgress) return drop(DecodeError::kOutOfRange);
+    if (ne > kMaxEgressLanes) return drop(DecodeError::kOutOfRange);
     for (std::uint8_t k = 0; k < ne && r.ok; ++k) g.egress_lanes.push_back(r.str());
     const std::uint8_t phase = r.u8();
     if (phase > 3) return drop(DecodeError::kOutOfRange);
@@ -323,19 +380,53 @@ std::optional<Message> Decoder::decode(const std::uint8_t* data, std::size_t siz
     l.trigger_distance = r.f64();
     l.threshold_distance = r.f64();
     m = std::move(l);
-  } else {
+  } else if (type == 3) {
     PlatoonMessage p;
     p.timestamp = r.f64();
     p.sender_id = r.str();
     p.platoon_id = r.str();
     p.role = r.u8();
     p.position = r.u8();
+    p.predecessor = r.str();
+    p.follower = r.str();
+    p.distance_state = r.u8();
     p.x = r.f64();
     p.y = r.f64();
     p.speed = r.f64();
     p.accel = r.f64();
     p.time_gap = r.f64();
+    const std::uint8_t nt = r.u8();
+    if (nt > kMaxTrajectory) return drop(DecodeError::kOutOfRange);
+    for (std::uint8_t k = 0; k < nt && r.ok; ++k) {
+      TrajectorySample q;
+      q.t = r.f64();
+      q.speed = r.f64();
+      p.trajectory.push_back(q);
+    }
     m = std::move(p);
+  } else {
+    Cam c;
+    c.timestamp = r.f64();
+    c.sender_id = r.str();
+    c.x = r.f64();
+    c.y = r.f64();
+    c.heading = r.f64();
+    c.speed = r.f64();
+    c.accel = r.f64();
+    c.length = r.f64();
+    c.lane = r.str();
+    const std::uint8_t nr = r.u8();
+    if (nr > kMaxRouteAhead) return drop(DecodeError::kOutOfRange);
+    for (std::uint8_t k = 0; k < nr && r.ok; ++k) c.route_ahead.push_back(r.str());
+    const std::uint8_t capable = r.u8();
+    const std::uint8_t desire = r.u8();
+    const std::uint8_t lane_change = r.u8();
+    // A truncated payload reads zeros: malformed wins over out of range.
+    if (r.ok && (capable > 1 || desire > 1 || lane_change > 2)) return drop(DecodeError::kOutOfRange);
+    c.platoon_capable = capable == 1;
+    c.platoon_desire = desire == 1;
+    c.lane_change = static_cast<LaneChange>(lane_change);
+    m = std::move(c);
   }
   if (!r.ok || r.i != r.n) return drop(DecodeError::kMalformed);
   if (!checkFinite(m).empty()) return drop(DecodeError::kNonFinite);

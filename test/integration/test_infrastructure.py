@@ -25,9 +25,11 @@ GREEN_AT = 57.0       # av1's link turns green [s]
 FRONT = 2.2           # urdf: CoG to front bumper [m]
 
 
-def av1_port():
+def av1_port(v2x_port_offset=0):
+    """av1's UDP port (src/nodes/v2x_ports.hpp): port_base + offset + 2 + its
+    index in scenario.yaml's avs (av1 is the first: 0)."""
     with open(os.path.join(SHARE, 'config', 'v2x.yaml')) as f:
-        return yaml.safe_load(f)['av_ports']['av1']
+        return yaml.safe_load(f)['port_base'] + v2x_port_offset + 2 + 0
 
 
 def num(v):

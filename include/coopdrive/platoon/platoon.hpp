@@ -45,11 +45,8 @@ struct Params {
   double max_brake = 0.0;            ///< [m/s^2] the CLOSE / GAP speed profile never asks more deceleration (> 0), D3.3: 3
   double brake_horizon = 0.0;        ///< [s] T_c: the candidate is >= ego_speed - max_brake * T_c (> 0)
   double max_catch_up = 0.0;         ///< [m/s] a follower closes at most this much faster than its predecessor (> 0)
-  double leader_wait_speed = 0.0;    ///< [m/s] the leader drives this much below its limit while a follower still closes (>= 0)
+  double leader_wait_speed = 0.0;    ///< [m/s] at most this much below its limit the leader drives while its follower closes (headway_gain per metre behind; >= 0)
   double close_tolerance = 0.0;      ///< [s] |headway - target| within which the spacing is "reached" (> 0)
-  /// [s] the leader waits (leader_wait_speed) while its follower's spacing
-  /// headway exceeds the follower's target by more than this (> 0; 4 close_tolerance)
-  double leader_wait_margin = 0.0;
   double cam_timeout = 0.0;          ///< [s] a peer whose CAM is older is gone (> 0)
   double message_timeout = 0.0;      ///< [s] a predecessor's platoon message older -> NORMAL distance (> 0)
   double lost_timeout = 0.0;         ///< [s] ... older still -> LEAVING (>= message_timeout)
@@ -181,9 +178,6 @@ class PlatoonLogic {
   /// [s] stamps of the predecessor's / follower's last platoon message (now - platoon_age), kept while
   /// the peer is missing from the input, so "lost" is measured from the message, not the CAM.
   double pred_msg_time_ = 0.0, follower_msg_time_ = 0.0;
-  /// The leader waits for its follower: set above target + leader_wait_margin, cleared once the
-  /// follower's spacing is within close_tolerance of its target (hysteresis, docs/platoon.md).
-  bool leader_waiting_ = false;
 };
 
 }  // namespace platoon

@@ -21,14 +21,22 @@ namespace v2x {
 ///   uint32 CRC-32 (IEEE 802.3, zlib's) of the payload
 /// Payload fields: float64 (IEEE 754) in SI units; uint8 / uint16 integers;
 /// strings as uint16 length + bytes (printable ASCII, <= 64); lists as uint8
-/// count + items. Anything else is dropped and counted.
+/// count + items; booleans as uint8 0 / 1. Anything else is dropped and counted.
+/// Types: 1 GlosaAdvice, 2 LaneAdvice, 3 PlatoonMessage, 4 Cam.
 constexpr std::uint32_t kMagic = 0x58564443u;
 /// 2: GlosaAdvice carries max_end_time and confidence (SPaT timing of
-/// actuated signals); version 1 datagrams are dropped as bad_version.
+/// actuated signals); version 1 datagrams are dropped as bad_version. Types 3
+/// (extended with predecessor, follower, distance state and trajectory) and 4
+/// (Cam) came later within version 2: no type 3 datagram had been sent before.
 constexpr std::uint8_t kVersion = 2;
 constexpr std::size_t kHeaderSize = 16;
 constexpr std::size_t kMaxDatagram = 4096;
-enum class MessageType : std::uint8_t { kGlosaAdvice = 1, kLaneAdvice = 2, kPlatoonMessage = 3 };
+enum class MessageType : std::uint8_t { kGlosaAdvice = 1, kLaneAdvice = 2, kPlatoonMessage = 3, kCam = 4 };
+constexpr std::size_t kMaxString = 64;        ///< [bytes] per string
+constexpr std::size_t kMaxEgressLanes = 8;    ///< GlosaAdvice::egress_lanes
+constexpr std::size_t kMaxZones = 16;         ///< GlosaAdvice::zones
+constexpr std::size_t kMaxTrajectory = 50;    ///< PlatoonMessage::trajectory samples
+constexpr std::size_t kMaxRouteAhead = 16;    ///< Cam::route_ahead edges
 
 /// Why a datagram was dropped.
 enum class DecodeError : std::uint8_t {
@@ -45,7 +53,7 @@ enum class DecodeError : std::uint8_t {
 };
 const char* toString(DecodeError e);
 
-using Message = std::variant<GlosaAdvice, LaneAdvice, PlatoonMessage>;
+using Message = std::variant<GlosaAdvice, LaneAdvice, PlatoonMessage, Cam>;
 
 /// Encodes a message. @throws std::invalid_argument if it would not decode
 /// (a value out of range, a string too long): the encoder never sends garbage.

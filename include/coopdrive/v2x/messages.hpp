@@ -51,18 +51,50 @@ struct LaneAdvice {
   bool operator==(const LaneAdvice& o) const;
 };
 
-/// Platoon message between cooperating automated vehicles (3.1.3.3).
+/// One sample of a planned speed profile, as a platoon message carries it.
+struct TrajectorySample {
+  double t = 0.0;      ///< [s] absolute simulation time (>= 0; strictly increasing along the list)
+  double speed = 0.0;  ///< [m/s] planned speed at t (0..70)
+  bool operator==(const TrajectorySample& o) const { return t == o.t && speed == o.speed; }
+};
+
+/// Platoon message between cooperating automated vehicles (3.1.3.3),
+/// msg/PlatoonMessage.msg on the wire (type 3).
 struct PlatoonMessage {
-  double timestamp = 0.0;     ///< [s]
-  std::string sender_id;
-  std::string platoon_id;     ///< empty = not in a platoon
+  double timestamp = 0.0;     ///< [s] simulation time of sending
+  std::string sender_id;      ///< non-empty
+  std::string platoon_id;     ///< the leader's id; empty = not in a platoon
   std::uint8_t role = 0;      ///< 0 none, 1 leader, 2 follower, 3 joiner, 4 leaver
   std::uint8_t position = 0;  ///< index in the platoon (leader 0)
+  std::string predecessor;    ///< whom the sender follows (empty: none)
+  std::string follower;       ///< who follows the sender (empty: none)
+  std::uint8_t distance_state = 0;  ///< 0 normal, 1 close, 2 gap
   double x = 0.0, y = 0.0;    ///< [m] map frame
-  double speed = 0.0;         ///< [m/s]
-  double accel = 0.0;         ///< [m/s^2]
-  double time_gap = 0.0;      ///< [s] desired time gap to the predecessor
+  double speed = 0.0;         ///< [m/s] (0..70)
+  double accel = 0.0;         ///< [m/s^2] (-20..20)
+  double time_gap = 0.0;      ///< [s] desired time gap to the predecessor (0..10)
+  std::vector<TrajectorySample> trajectory;  ///< planned speed profile (<= 50 samples; empty: none)
   bool operator==(const PlatoonMessage& o) const;
+};
+
+/// Lane-change intention broadcast in a CAM (its turn signal).
+enum class LaneChange : std::uint8_t { kNone = 0, kLeft = 1, kRight = 2 };
+
+/// A cooperative vehicle's status (CAM-like), msg/Cam.msg on the wire (type 4).
+struct Cam {
+  double timestamp = 0.0;      ///< [s] simulation time of sending
+  std::string sender_id;       ///< non-empty
+  double x = 0.0, y = 0.0;     ///< [m] map frame, centre of gravity
+  double heading = 0.0;        ///< [rad] in [-pi, pi] (the sender wraps its yaw)
+  double speed = 0.0;          ///< [m/s] (0..70)
+  double accel = 0.0;          ///< [m/s^2] (-20..20)
+  double length = 0.0;         ///< [m] vehicle length (0 < length <= 30)
+  std::string lane;            ///< SUMO lane id it is on (empty: unknown)
+  std::vector<std::string> route_ahead;  ///< SUMO edge ids from its current edge on (<= 16)
+  bool platoon_capable = false;
+  bool platoon_desire = false;
+  LaneChange lane_change = LaneChange::kNone;
+  bool operator==(const Cam& o) const;
 };
 
 }  // namespace v2x

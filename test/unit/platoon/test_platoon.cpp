@@ -247,7 +247,6 @@ TEST(PlatoonParams, ValidateNamesTheBadField) {
       {"brake_horizon", [](Params& p) { p.brake_horizon = 0.0; }},
       {"max_brake", [](Params& p) { p.max_brake = std::numeric_limits<double>::quiet_NaN(); }},
       {"max_form_gap", [](Params& p) { p.max_form_gap = std::numeric_limits<double>::infinity(); }},
-      {"leader_wait_margin", [](Params& p) { p.leader_wait_margin = -1.0; }},
       {"rejoin_hold", [](Params& p) { p.rejoin_hold = -1.0; }},
   };
   for (const Case& c : cases) {
@@ -298,7 +297,7 @@ TEST(PlatoonForming, TwoVehiclesFormAPlatoon) {
   EXPECT_EQ(l.out.members, (std::vector<std::string>{"l", "f"}));
   EXPECT_EQ(l.out.message, MessageState::kPlatoonWithTrajectory);
   EXPECT_EQ(l.out.last_transition, "NOT_IN_PLATOON->IN_PLATOON: leads, f joins");
-  EXPECT_DOUBLE_EQ(l.out.speed, kLimit - 3.0);  // it waits for the joiner
+  EXPECT_DOUBLE_EQ(l.out.speed, kLimit - params().leader_wait_speed);  // it waits for the joiner
   EXPECT_TRUE(l.out.speed_for.empty());
   EXPECT_EQ(f.out.platooning, PlatooningState::kForming);
   // Cycle 3: the joiner reads the acceptance (its inputs: the state before this cycle's motion).
@@ -332,7 +331,7 @@ struct Closing {
 };
 /// 60 s of a follower closing from 100 m behind a leader at limit - 3.
 Closing closeFrom100m(bool follower_obeys_limit) {
-  World w = twoCars(100.0, kLimit - 3.0);
+  World w = twoCars(100.0, kLimit - params().leader_wait_speed);
   w.car("l").has_trajectory = true;
   w.car("f").obey_limit = follower_obeys_limit;
   const Params p = w.p;
@@ -363,7 +362,7 @@ TEST(PlatoonForming, FollowerClosesFrom100mTo1p5sWithin30s) {
   const Closing r = closeFrom100m(false);
   std::printf("[ measured ] candidate only: 1.5 s +- 0.1 at t = %.1f s, worst after %.3f s, last 10 s %.3f s, "
               "min gap %.1f m\n", r.reached_at, r.worst_after, r.worst_last_10, r.min_gap);
-  EXPECT_DOUBLE_EQ(r.leader_speed_at_10, kLimit - 3.0);
+  EXPECT_DOUBLE_EQ(r.leader_speed_at_10, kLimit - params().leader_wait_speed);  // far behind: the full wait
   EXPECT_TRUE(r.clamp_held);
   ASSERT_GT(r.reached_at, 0.0);
   EXPECT_LE(r.reached_at, 30.0);
@@ -765,26 +764,31 @@ TEST(PlatoonSpeed, LeaderWaitsForAFarFollowerOnly) {
   in.ego_id = "l";
   EXPECT_EQ(l.step(in).role, Role::kLeader);
   EXPECT_DOUBLE_EQ(l.last().speed, kLimit - p.leader_wait_speed);
-  // A follower at 1.5 * 10 = 15 m is where it should be: no wait.
+  // A follower at 1.5 * 10 = 15 m (or closer) is where it should be: no wait.
   f.role = Role::kFollower;
   f.distance = DistanceState::kClose;
   f.gap = -15.0;
   in.peers = {f};
   in.now = 0.2;
   EXPECT_DOUBLE_EQ(l.step(in).speed, 0.0);
-  // 1.8 * 10 = 18 m is within the 0.4 s margin: still no wait; 2.0 * 10 = 20 m is beyond it.
-  in.peers[0].gap = -18.0;
+  in.peers[0].gap = -12.0;
   in.now = 0.3;
   EXPECT_DOUBLE_EQ(l.step(in).speed, 0.0);
+  // 5 m behind its spacing: headway_gain * 5 below the limit; 30 m behind: at most leader_wait_speed.
   in.peers[0].gap = -20.0;
   in.now = 0.4;
-  EXPECT_DOUBLE_EQ(l.step(in).speed, kLimit - p.leader_wait_speed);
-  // Hysteresis: it waits until the follower is within close_tolerance (1.6 * 10 = 16 m).
-  in.peers[0].gap = -18.0;
+  EXPECT_NEAR(l.step(in).speed, kLimit - p.headway_gain * 5.0, 1e-9);
+  in.peers[0].gap = -45.0;
   in.now = 0.5;
   EXPECT_DOUBLE_EQ(l.step(in).speed, kLimit - p.leader_wait_speed);
-  in.peers[0].gap = -16.0;
+  // In GAP its target is 3.0 s: 30 m is where it should be.
+  in.peers[0].distance = DistanceState::kGap;
+  in.peers[0].gap = -30.0;
   in.now = 0.6;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, 0.0);
+  // Not seen (gap unknown): nothing to wait for.
+  in.peers[0].gap = std::numeric_limits<double>::quiet_NaN();
+  in.now = 0.7;
   EXPECT_DOUBLE_EQ(l.step(in).speed, 0.0);
 }
 

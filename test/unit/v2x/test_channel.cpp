@@ -1,2 +1,270 @@
+// The radio channel core (include/coopdrive/v2x/channel.hpp): range, RSU
+// reach, latency and jitter in simulation time, seeded loss, ordering; and
+// the run's UDP port block (src/nodes/v2x_ports.hpp).
 #include <gtest/gtest.h>
-TEST(Channel, Placeholder) { SUCCEED(); }
+
+// STL
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+#include "coopdrive/v2x/channel.hpp"
+// The port block's arithmetic (ROS-free, header-only; the nodes' one place for it).
+#include "../../../src/nodes/v2x_ports.hpp"
+
+using namespace coopdrive::v2x;
+
+namespace {
+
+using Positions = std::vector<std::optional<ChannelPoint>>;
+
+// Three AVs on a line: av0 at 0 m, av1 at 250 m, av2 at 400 m. With a 300 m
+// range av0 hears av1 (250 m) but not av2 (400 m); av1 hears both (250, 150 m).
+const Positions kLine = {ChannelPoint{0.0, 0.0}, ChannelPoint{250.0, 0.0}, ChannelPoint{400.0, 0.0}};
+
+ChannelParams params(double latency = 0.0, double jitter = 0.0, double loss = 0.0, std::uint64_t seed = 1) {
+  ChannelParams p;
+  p.range = 300.0;
+  p.rsu_range = 0.0;
+  p.latency = latency;
+  p.jitter = jitter;
+  p.loss = loss;
+  p.seed = seed;
+  return p;
+}
+
+std::vector<std::uint8_t> bytes(std::uint8_t tag) { return {0x43, 0x44, tag}; }
+
+std::set<std::size_t> receivers(const std::vector<Delivery>& d) {
+  std::set<std::size_t> r;
+  for (const Delivery& x : d) r.insert(x.receiver);
+  return r;
+}
+
+// Which of n datagrams from av0 reach av1 (true = delivered).
+std::vector<bool> pattern(const ChannelParams& p, int n) {
+  Channel ch(p, {true, true});
+  std::vector<bool> got;
+  for (int i = 0; i < n; ++i) {
+    ch.submit(0, bytes(0), 1.0 * i, kLine);
+    got.push_back(!ch.due(1.0 * i + 10.0).empty());
+  }
+  return got;
+}
+
+}  // namespace
+
+TEST(ChannelParams, ValidateNamesTheField) {
+  EXPECT_NO_THROW(params().validate());
+  auto expectThrow = [](ChannelParams p, const std::string& field) {
+    try {
+      p.validate();
+      ADD_FAILURE() << field << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  ChannelParams p = params();
+  p.range = 0.0;
+  expectThrow(p, "range");
+  p = params();
+  p.rsu_range = std::numeric_limits<double>::quiet_NaN();
+  expectThrow(p, "rsu_range");
+  p = params();
+  p.latency = -0.1;
+  expectThrow(p, "latency");
+  p = params();
+  p.jitter = -1e-3;
+  expectThrow(p, "jitter");
+  p = params();
+  p.loss = 1.5;
+  expectThrow(p, "loss");
+  p.loss = std::numeric_limits<double>::quiet_NaN();
+  expectThrow(p, "loss");
+  // The RSU's range needs somewhere to measure it from.
+  p = params();
+  p.rsu_range = 200.0;
+  EXPECT_THROW(Channel(p, {true}), std::invalid_argument);
+  EXPECT_NO_THROW(Channel(p, {true}, {ChannelPoint{0.0, 0.0}}));
+}
+
+TEST(Channel, RangeFiltersAndNeverEchoesTheSender) {
+  Channel ch(params(), {true, true, true});
+  ch.submit(0, bytes(1), 5.0, kLine);
+  EXPECT_EQ(receivers(ch.due(5.0)), (std::set<std::size_t>{1}));  // 400 m > 300 m: av2 does not hear av0
+  ch.submit(1, bytes(2), 5.0, kLine);
+  EXPECT_EQ(receivers(ch.due(5.0)), (std::set<std::size_t>{0, 2}));  // 250 m and 150 m; not itself
+  const ChannelCounters& c = ch.counters();
+  EXPECT_EQ(c.received, 2u);
+  EXPECT_EQ(c.delivered, 3u);
+  EXPECT_EQ(c.dropped_range, 1u);
+  EXPECT_EQ(c.dropped_loss, 0u);
+  // Exactly at the range still hears (<=): av0 to an AV at 300 m.
+  ch.submit(0, bytes(3), 6.0, {ChannelPoint{0.0, 0.0}, ChannelPoint{180.0, 240.0}, std::nullopt});  // 3-4-5: 300 m
+  EXPECT_EQ(receivers(ch.due(6.0)), (std::set<std::size_t>{1}));
+  // An AV without a position yet (nullopt) is out of range; so is everyone for
+  // a sender without one; a short positions vector leaves the rest unknown.
+  EXPECT_EQ(ch.counters().dropped_range, 2u);
+  ch.submit(2, bytes(4), 7.0, {ChannelPoint{0.0, 0.0}, ChannelPoint{10.0, 0.0}});
+  EXPECT_TRUE(ch.due(7.0).empty());
+  EXPECT_EQ(ch.counters().dropped_range, 4u);
+}
+
+TEST(Channel, TheRsuReachesEveryoneOrItsRange) {
+  Channel all(params(), {true, true, true});
+  all.submit(Channel::kRsu, bytes(1), 0.0, {std::nullopt, std::nullopt, std::nullopt});  // positions not needed
+  const auto d = all.due(0.0);
+  EXPECT_EQ(receivers(d), (std::set<std::size_t>{0, 1, 2}));
+  for (const Delivery& x : d) EXPECT_EQ(x.sender, Channel::kRsu);
+  // rsu_range 200 m around a site at 380 m: av2 (20 m) and av1 (130 m), not av0 (380 m).
+  ChannelParams p = params();
+  p.rsu_range = 200.0;
+  Channel ranged(p, {true, true, true}, {ChannelPoint{380.0, 0.0}});
+  ranged.submit(Channel::kRsu, bytes(2), 0.0, kLine);
+  EXPECT_EQ(receivers(ranged.due(0.0)), (std::set<std::size_t>{1, 2}));
+  EXPECT_EQ(ranged.counters().dropped_range, 1u);
+}
+
+TEST(Channel, UnknownAndInactiveSendersAreCountedAndDropped) {
+  Channel ch(params(), {true, false, true});  // av1 is not driven in this run
+  ch.submit(Channel::kUnknown, bytes(1), 0.0, kLine);
+  ch.submit(1, bytes(2), 0.0, kLine);
+  ch.submit(7, bytes(3), 0.0, kLine);
+  EXPECT_TRUE(ch.due(100.0).empty());
+  EXPECT_EQ(ch.counters().received, 3u);
+  EXPECT_EQ(ch.counters().unknown_sender, 3u);
+  // ... and an inactive AV never receives: the RSU reaches av0 and av2 only.
+  ch.submit(Channel::kRsu, bytes(4), 0.0, kLine);
+  EXPECT_EQ(receivers(ch.due(0.0)), (std::set<std::size_t>{0, 2}));
+  EXPECT_THROW(ch.submit(0, bytes(5), std::nan(""), kLine), std::invalid_argument);
+}
+
+TEST(Channel, LatencyIsExactWithoutJitter) {
+  Channel ch(params(0.25), {true, true});
+  ch.submit(0, bytes(1), 10.0, kLine);
+  EXPECT_TRUE(ch.due(10.0).empty());
+  EXPECT_TRUE(ch.due(10.2).empty());  // 10.2 < 10.25
+  EXPECT_EQ(ch.pending(), 1u);
+  const auto d = ch.due(10.25);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_DOUBLE_EQ(d[0].time, 10.25);  // 10 + 0.25
+  EXPECT_EQ(d[0].data, bytes(1));
+  EXPECT_EQ(ch.pending(), 0u);
+  EXPECT_EQ(ch.counters().delivered, 1u);
+}
+
+TEST(Channel, JitterStaysWithinItsBoundsAndNeverBeforeSending) {
+  // latency 0.1 +- 0.05: every delay in [0.05, 0.15], and it does vary.
+  Channel ch(params(0.1, 0.05, 0.0, 42), {true, true});
+  for (int i = 0; i < 2000; ++i) ch.submit(0, bytes(0), 0.0, kLine);
+  const auto d = ch.due(1.0);
+  ASSERT_EQ(d.size(), 2000u);
+  double lo = 1e9, hi = -1e9;
+  for (const Delivery& x : d) {
+    lo = std::min(lo, x.time);
+    hi = std::max(hi, x.time);
+  }
+  EXPECT_GE(lo, 0.05 - 1e-12);
+  EXPECT_LE(hi, 0.15 + 1e-12);
+  EXPECT_LT(lo, 0.06);  // 2000 uniform draws come within 1% of both ends
+  EXPECT_GT(hi, 0.14);
+  // Jitter above the latency: clamped at the sending time, never earlier.
+  Channel early(params(0.01, 0.1, 0.0, 3), {true, true});
+  for (int i = 0; i < 500; ++i) early.submit(0, bytes(0), 5.0, kLine);
+  const auto e = early.due(6.0);
+  ASSERT_EQ(e.size(), 500u);
+  int at_send = 0;
+  for (const Delivery& x : e) {
+    EXPECT_GE(x.time, 5.0);
+    at_send += x.time == 5.0 ? 1 : 0;
+  }
+  EXPECT_GT(at_send, 100);  // P(delay < 0) = (0.1 - 0.01) / 0.2 = 0.45 -> ~225 of 500
+}
+
+TEST(Channel, LossRateIsPWithinABinomialBound) {
+  // 10000 datagrams, p = 0.3: mean 3000 drops, sd = sqrt(10000 * 0.3 * 0.7) = 45.8;
+  // 5 sd = 229 (seeded, so this is a check of the draw, not a flaky bound).
+  Channel ch(params(0.0, 0.0, 0.3, 2026), {true, true});
+  for (int i = 0; i < 10000; ++i) ch.submit(0, bytes(0), 0.001 * i, kLine);
+  const auto d = ch.due(100.0);
+  EXPECT_NEAR(static_cast<double>(ch.counters().dropped_loss), 3000.0, 229.0);
+  EXPECT_EQ(d.size() + ch.counters().dropped_loss, 10000u);
+  // loss 0 never drops, loss 1 always does.
+  Channel none(params(0.0, 0.0, 0.0, 5), {true, true});
+  Channel all(params(0.0, 0.0, 1.0, 5), {true, true});
+  for (int i = 0; i < 1000; ++i) {
+    none.submit(0, bytes(0), 0.0, kLine);
+    all.submit(0, bytes(0), 0.0, kLine);
+  }
+  EXPECT_EQ(none.due(0.0).size(), 1000u);
+  EXPECT_TRUE(all.due(0.0).empty());
+  EXPECT_EQ(all.counters().dropped_loss, 1000u);
+}
+
+TEST(Channel, TheSeedDecidesTheDrops) {
+  const auto a = pattern(params(0.0, 0.0, 0.5, 11), 200);
+  const auto b = pattern(params(0.0, 0.0, 0.5, 11), 200);
+  const auto c = pattern(params(0.0, 0.0, 0.5, 12), 200);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);  // two seeds agreeing on 200 fair draws: 2^-200
+}
+
+TEST(Channel, DueReturnsTimeOrderStableForEqualTimes) {
+  Channel ch(params(0.5), {true, true});
+  ch.submit(0, bytes(1), 2.0, kLine);  // due 2.5
+  ch.submit(0, bytes(2), 1.0, kLine);  // due 1.5
+  ch.submit(0, bytes(3), 1.0, kLine);  // due 1.5, after #2
+  ch.submit(0, bytes(4), 1.5, kLine);  // due 2.0
+  EXPECT_TRUE(ch.due(1.4).empty());
+  auto d = ch.due(2.0);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d[0].data, bytes(2));
+  EXPECT_EQ(d[1].data, bytes(3));
+  EXPECT_EQ(d[2].data, bytes(4));
+  d = ch.due(3.0);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].data, bytes(1));
+  EXPECT_EQ(ch.counters().delivered, 4u);
+}
+
+TEST(V2xPorts, TheBlockIsBasePlusOffsetThenChannelRsuAvs) {
+  using coopdrive::nodes::V2xPorts;
+  const V2xPorts p(47100, 30);  // block 47130
+  EXPECT_EQ(p.channel(), 47130);
+  EXPECT_EQ(p.rsu(), 47131);
+  EXPECT_EQ(p.av(0), 47132);
+  EXPECT_EQ(p.av(2), 47134);
+  EXPECT_EQ(p.senderOf(47131, 3), V2xPorts::kRsuSender);
+  EXPECT_EQ(p.senderOf(47132, 3), 0);
+  EXPECT_EQ(p.senderOf(47134, 3), 2);
+  EXPECT_FALSE(p.senderOf(47135, 3).has_value());  // a fourth AV the scenario does not have
+  EXPECT_FALSE(p.senderOf(47130, 3).has_value());  // the channel's own port
+  EXPECT_FALSE(p.senderOf(12345, 3).has_value());
+  // Past 65535: a clear error, not a wrapped port.
+  EXPECT_THROW(V2xPorts(65000, 600), std::invalid_argument);
+  EXPECT_THROW(V2xPorts(47100, -47100), std::invalid_argument);
+  const V2xPorts edge(65533, 0);
+  EXPECT_EQ(edge.av(0), 65535);
+  EXPECT_THROW(edge.av(1), std::invalid_argument);
+}
+
+TEST(V2xPorts, TheAvIndexIsItsPlaceInTheScenario) {
+  coopdrive::map::Scenario sc;
+  sc.folder = "/tmp/sc";
+  for (const char* id : {"lead", "av1", "truck"}) {
+    coopdrive::map::AvSpec a;
+    a.id = id;
+    sc.avs.push_back(a);
+  }
+  EXPECT_EQ(coopdrive::nodes::avIndex(sc, "lead"), 0u);
+  EXPECT_EQ(coopdrive::nodes::avIndex(sc, "truck"), 2u);
+  try {
+    coopdrive::nodes::avIndex(sc, "av9");
+    ADD_FAILURE() << "av9 found";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("av9"), std::string::npos) << e.what();
+  }
+}

@@ -4,6 +4,7 @@
 // an out-of-bounds read or an undefined shift fails the run.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -28,9 +29,45 @@ TEST(V2xFuzz, MutatedDatagramsOfEveryType) {
   g.max_end_time = 9.0;
   g.confidence = 0.5;
   g.zones = {{0, 50, 7.0}, {50, 120, 9.0}};
+  PlatoonMessage p;  // the extended platoon message: neighbours, distance state, planned trajectory
+  p.timestamp = 3.0;
+  p.sender_id = "av2";
+  p.platoon_id = "av1";
+  p.role = 2;
+  p.position = 1;
+  p.predecessor = "av1";
+  p.follower = "av3";
+  p.distance_state = 2;
+  p.x = 5.0;
+  p.y = 6.0;
+  p.speed = 12.0;
+  p.accel = -0.5;
+  p.time_gap = 1.5;
+  p.trajectory = {{3.0, 12.0}, {3.5, 12.1}, {4.0, 12.3}, {4.5, 12.4}};
+  PlatoonMessage leader = p;  // and one without trajectory or neighbours
+  leader.sender_id = "av1";
+  leader.role = 1;
+  leader.position = 0;
+  leader.predecessor.clear();
+  leader.trajectory.clear();
+  Cam c;
+  c.timestamp = 4.0;
+  c.sender_id = "av3";
+  c.x = -20.0;
+  c.y = 7.5;
+  c.heading = 3.0;
+  c.speed = 9.0;
+  c.accel = 0.25;
+  c.length = 4.6;
+  c.lane = "E1_0";
+  c.route_ahead = {"E1", "E2"};
+  c.platoon_capable = true;
+  c.platoon_desire = true;
+  c.lane_change = LaneChange::kLeft;
   const std::vector<std::vector<std::uint8_t>> seeds = {
-      encode(g), encode(LaneAdvice{2.0, "J1", "in_0", "in_1", 200.0, 40.0}),
-      encode(PlatoonMessage{3.0, "av2", "p1", 2, 1, 5.0, 6.0, 12.0, -0.5, 1.5})};
+      encode(g), encode(LaneAdvice{2.0, "J1", "in_0", "in_1", 200.0, 40.0}), encode(p), encode(leader), encode(c)};
+  // Per message type (1..4): how many of its datagrams the decoder accepted.
+  std::array<int, 5> accepted_by_type{};
   std::mt19937 rng(20261213);
   Decoder dec;
   int kRuns = 100000;
@@ -65,15 +102,23 @@ TEST(V2xFuzz, MutatedDatagramsOfEveryType) {
     const auto m = dec.decode(d.data(), d.size());
     if (m) {
       ++accepted;
+      accepted_by_type[d[5]]++;
       // Whatever gets through is a valid message that encodes to these very bytes.
       EXPECT_EQ(validate(*m), "");
       EXPECT_EQ(encode(*m), d);
     }
   }
-  std::printf("fuzz: %d mutated datagrams (GLOSA, LAM, platoon seeds), %d accepted, %.1f s under ASan + UBSan\n",
-              kRuns, accepted, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  std::printf("fuzz: %d mutated datagrams (GLOSA, LAM, 2 platoon, CAM seeds), %d accepted (GLOSA %d, LAM %d, "
+              "platoon %d, CAM %d), %.1f s under ASan + UBSan\n",
+              kRuns, accepted, accepted_by_type[1], accepted_by_type[2], accepted_by_type[3], accepted_by_type[4],
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   EXPECT_EQ(dec.accepted() + dec.droppedTotal(), static_cast<std::uint64_t>(kRuns));
   EXPECT_EQ(dec.accepted(), static_cast<std::uint64_t>(accepted));
+  // Mutations that leave a datagram valid (a changed value in range) reach
+  // every type's accepting path too, not only its rejections.
+  if (kRuns >= 10000) {
+    for (int t = 1; t <= 4; ++t) EXPECT_GT(accepted_by_type[static_cast<std::size_t>(t)], 0) << "type " << t;
+  }
   // Every kind of drop was reached by the mutations.
   for (int e = 0; e < static_cast<int>(DecodeError::kCount); ++e)
     EXPECT_GT(dec.dropped(static_cast<DecodeError>(e)), 0u) << toString(static_cast<DecodeError>(e));

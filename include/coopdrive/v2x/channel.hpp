@@ -1,0 +1,99 @@
+#pragma once
+// The radio between the cooperative vehicles and the road-side unit (DESIGN
+// section 2): every datagram an AV or the RSU sends is offered to every other
+// AV of the run; an AV out of range does not hear it, one in range hears it
+// after latency +- jitter unless the datagram is lost (probability `loss`,
+// independently per receiver). Seeded: the same seed and the same inputs give
+// the same drops and delays. ROS-free; the v2x_channel node feeds it.
+
+// STL
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace coopdrive {
+namespace v2x {
+
+/// Channel parameters (config/v2x.yaml `channel:`, units there).
+struct ChannelParams {
+  double range = 300.0;     ///< [m] V2V: an AV hears another within this distance (> 0)
+  double rsu_range = 0.0;   ///< [m] the RSU reaches AVs within this of one of its sites; <= 0: everyone
+  double latency = 0.0;     ///< [s] nominal delay from sending to delivery (>= 0)
+  double jitter = 0.0;      ///< [s] the delay varies uniformly by +- this (>= 0; never delivered before sent)
+  double loss = 0.0;        ///< [0, 1] probability that a receiver in range does not get a datagram
+  std::uint64_t seed = 0;   ///< of the loss and jitter draws
+  /// @throws std::invalid_argument "[ChannelParams::validate] <field> ...: <value>"
+  void validate() const;
+};
+
+/// A position in the map frame [m].
+struct ChannelPoint {
+  double x = 0.0, y = 0.0;
+};
+
+/// One datagram due at one AV.
+struct Delivery {
+  std::size_t receiver = 0;        ///< the receiving AV's index
+  int sender = 0;                  ///< the sender's index, or Channel::kRsu
+  double time = 0.0;               ///< [s] simulation time it is due
+  std::vector<std::uint8_t> data;  ///< the datagram, unchanged
+};
+
+/// Counters. `received` and `unknown_sender` count datagrams; `delivered`,
+/// `dropped_loss`, `dropped_range` count (datagram, receiving AV) pairs, so
+/// for the known senders: delivered + pending + dropped_loss + dropped_range
+/// = sum over datagrams of (the active AVs but the sender).
+struct ChannelCounters {
+  std::uint64_t received = 0;        ///< datagrams submitted (unknown senders included)
+  std::uint64_t unknown_sender = 0;  ///< datagrams from no active AV and not from the RSU: dropped
+  std::uint64_t delivered = 0;       ///< released by due()
+  std::uint64_t dropped_loss = 0;    ///< in range, lost
+  std::uint64_t dropped_range = 0;   ///< out of range (or a position unknown)
+};
+
+class Channel {
+ public:
+  static constexpr int kRsu = -1;      ///< the sender index of the road-side unit
+  static constexpr int kUnknown = -2;  ///< a sender the caller could not identify
+
+  /// @param active    one entry per AV index of the port block: whether that AV
+  ///                  takes part in the run (only active AVs send and receive)
+  /// @param rsu_sites where the RSU transmits from (needed when rsu_range > 0)
+  /// @throws std::invalid_argument on bad params, or rsu_range > 0 with no site
+  Channel(const ChannelParams& params, std::vector<bool> active, std::vector<ChannelPoint> rsu_sites = {});
+
+  /// Offers a datagram sent at `now` [s] by AV `sender` (or kRsu; anything
+  /// else not an active AV is counted as unknown and dropped) to every other
+  /// active AV. positions[i]: AV i's position now, nullopt = unknown (out of
+  /// range); a shorter vector leaves the rest unknown. An unknown sender
+  /// position puts every receiver out of V2V range. @throws std::invalid_argument
+  /// if now is not finite.
+  void submit(int sender, const std::vector<std::uint8_t>& data, double now,
+              const std::vector<std::optional<ChannelPoint>>& positions);
+
+  /// The deliveries due at `now` [s] (time <= now + 1 ns, ROS time's
+  /// resolution), removed from the queue, in time order (equal times in the
+  /// order they were scheduled).
+  std::vector<Delivery> due(double now);
+
+  std::size_t pending() const { return queue_.size(); }
+  const ChannelCounters& counters() const { return counters_; }
+  const ChannelParams& params() const { return params_; }
+
+ private:
+  double uniform01();  ///< [0, 1) with 53 bits, the same on every platform
+  bool inRange(const std::optional<ChannelPoint>& from, const std::optional<ChannelPoint>& to, double range) const;
+
+  ChannelParams params_;
+  std::vector<bool> active_;
+  std::vector<ChannelPoint> rsu_sites_;
+  std::mt19937_64 rng_;
+  std::multimap<double, Delivery> queue_;  ///< by due time; equal keys keep insertion order
+  ChannelCounters counters_;
+};
+
+}  // namespace v2x
+}  // namespace coopdrive
