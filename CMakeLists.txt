@@ -154,6 +154,11 @@ add_executable(planner_demo src/apps/planner_demo.cpp)
 target_link_libraries(planner_demo coopdrive_planning)
 target_compile_options(planner_demo PRIVATE ${COOPDRIVE_WARNINGS})
 
+# The HD map: parse vs cache read (bench/map_load.cpp): map_load [--reps 20] NET.net.xml...
+add_executable(map_load bench/map_load.cpp)
+target_link_libraries(map_load coopdrive_map)
+target_compile_options(map_load PRIVATE ${COOPDRIVE_WARNINGS})
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(planner_bench bench/planner_bench.cpp)

@@ -2,9 +2,23 @@
 
 // STL
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+
+// POSIX (flock: one parse per cache folder among concurrent processes)
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 // pugixml
 #include <pugixml.hpp>
@@ -72,11 +86,31 @@ double polylineLength(const std::vector<Eigen::Vector2d>& p) {
   return l;
 }
 
+/// The whole file into `bytes`; false (errno set) if it cannot be read.
+bool readFile(const std::string& path, std::string* bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 0) return false;
+  bytes->resize(static_cast<std::size_t>(size));
+  in.seekg(0);
+  in.read(bytes->data(), size);
+  return static_cast<bool>(in) || (size == 0 && in.eof());
+}
+
 }  // namespace
 
 HdMap HdMap::fromNetFile(const std::string& path) {
+  std::string bytes;
+  if (!readFile(path, &bytes))
+    throw std::runtime_error("[HdMap::fromNetFile] cannot read '" + path + "': " + std::strerror(errno));
+  return fromNetBytes(bytes, path);
+}
+
+HdMap HdMap::fromNetBytes(const std::string& bytes, const std::string& path) {
   pugi::xml_document doc;
-  const pugi::xml_parse_result res = doc.load_file(path.c_str());
+  const pugi::xml_parse_result res = doc.load_buffer(bytes.data(), bytes.size());
   if (!res)
     throw std::runtime_error("[HdMap::fromNetFile] cannot parse '" + path + "': " + res.description() +
                              " at offset " + std::to_string(res.offset));
@@ -359,6 +393,572 @@ Route HdMap::laneRoute(const std::vector<std::string>& edges, const std::string&
   if (it == edges.end())
     throw std::invalid_argument("[HdMap::laneRoute] lane '" + lane_id + "' is not on an edge of the route");
   return route(std::vector<std::string>(it, edges.end()), l.index, resolution, smoothing_passes);
+}
+
+
+// ---------------------------------------------------------------- the map cache
+//
+// Cache file layout, host byte order (the file never leaves the machine that
+// wrote it; one of the other byte order fails the version check):
+//   offset  0  char[8] magic "CDHDMAP\n"
+//           8  u32     kCacheFormatVersion
+//          12  u32     0 (reserved)
+//          16  u64     build stamp of this file (buildStamp())
+//          24  u64     size of the .net.xml [bytes]
+//          32  u64     hashBytes of the .net.xml
+//          40  u64     payload size [bytes]
+//          48  u64     hashBytes of the payload
+//          56  payload: lanes, edges, connections, signal programs, junctions
+//              (std::map entries as key + value, in key order)
+// Strings are a u32 length and their bytes, counts u32, ints i32, bools and
+// chars one byte, doubles their 8 bytes (bit-exact: the cached map equals the
+// parsed one).
+
+namespace {
+
+constexpr char kCacheMagic[8] = {'C', 'D', 'H', 'D', 'M', 'A', 'P', '\n'};
+constexpr std::size_t kCacheHeaderSize = 56;
+
+// Every field fromNetFile fills is serialized below: a new field changes the
+// size, and this reminds whoever adds it to write / read it and to bump
+// kCacheFormatVersion (a forgotten field would silently read back as its
+// default). Sizes of x86-64 libstdc++, the only platform we build on.
+static_assert(sizeof(Lane) == 232, "Lane changed: update HdMapCodec and bump HdMap::kCacheFormatVersion");
+static_assert(sizeof(Connection) == 144, "Connection changed: update HdMapCodec and bump kCacheFormatVersion");
+static_assert(sizeof(Edge) == 128, "Edge changed: update HdMapCodec and bump HdMap::kCacheFormatVersion");
+static_assert(sizeof(SignalPhase) == 56, "SignalPhase changed: update HdMapCodec and bump kCacheFormatVersion");
+static_assert(sizeof(SignalProgram) == 128, "SignalProgram changed: update HdMapCodec and bump kCacheFormatVersion");
+static_assert(sizeof(JunctionLinks) == 104, "JunctionLinks changed: update HdMapCodec and bump kCacheFormatVersion");
+
+/// splitmix64's finaliser: a bijective mix of 64 bits.
+std::uint64_t mix64(std::uint64_t x) {
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+/// A fast 64-bit hash of bytes, 8 at a time (not cryptographic: it tells one
+/// net, or one intact payload, from another; ~0.1 ms for Bologna's 257 kB).
+std::uint64_t hashBytes(const char* p, std::size_t n) {
+  std::uint64_t h = mix64(0x9e3779b97f4a7c15ULL ^ n);
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    h = mix64(h ^ w);
+  }
+  std::uint64_t w = 0;
+  std::memcpy(&w, p + i, n - i);
+  return mix64(h ^ w ^ (static_cast<std::uint64_t>(n - i) << 56));
+}
+
+/// Changes with every compilation of this file: a rebuilt parser does not
+/// trust the files of an older one (whose fromNetFile may have built another map).
+std::uint64_t buildStamp() {
+  static const char stamp[] = __DATE__ " " __TIME__;
+  return hashBytes(stamp, sizeof(stamp) - 1);
+}
+
+/// What identifies a net's content.
+struct NetKey {
+  std::uint64_t size = 0, hash = 0;
+  bool operator<(const NetKey& o) const { return size != o.size ? size < o.size : hash < o.hash; }
+};
+
+NetKey netKey(const std::string& bytes) { return {bytes.size(), hashBytes(bytes.data(), bytes.size())}; }
+
+class Writer {
+ public:
+  template <class T>
+  void pod(T v) {
+    out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  void count(std::size_t n) {
+    if (n > 0xffffffffULL) throw std::length_error("[HdMapCodec] more than 2^32 - 1 elements");
+    pod<std::uint32_t>(static_cast<std::uint32_t>(n));
+  }
+  void boolean(bool b) { pod<std::uint8_t>(b ? 1 : 0); }
+  void str(const std::string& s) {
+    count(s.size());
+    out.append(s);
+  }
+  void strs(const std::vector<std::string>& v) {
+    count(v.size());
+    for (const std::string& s : v) str(s);
+  }
+  void bits(const std::vector<std::vector<bool>>& m) {
+    count(m.size());
+    for (const auto& row : m) {
+      count(row.size());
+      for (const bool b : row) boolean(b);
+    }
+  }
+  std::string out;
+};
+
+/// Reads what Writer wrote; every read is bounds-checked (throws runtime_error),
+/// so a payload that passed its checksum but is malformed still cannot crash.
+class Reader {
+ public:
+  Reader(const char* data, std::size_t size) : p_(data), n_(size) {}
+  template <class T>
+  T pod() {
+    if (n_ - pos_ < sizeof(T)) throw std::runtime_error("payload ends early");
+    T v;
+    std::memcpy(&v, p_ + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  /// A count of elements of at least `min_bytes` each: no more than the rest holds.
+  std::size_t count(std::size_t min_bytes) {
+    const std::size_t c = pod<std::uint32_t>();
+    if (c > (n_ - pos_) / min_bytes) throw std::runtime_error("count " + std::to_string(c) + " beyond the payload");
+    return c;
+  }
+  bool boolean() {
+    const std::uint8_t b = pod<std::uint8_t>();
+    if (b > 1) throw std::runtime_error("bad bool " + std::to_string(b));
+    return b == 1;
+  }
+  std::string str() {
+    const std::size_t len = count(1);
+    std::string s(p_ + pos_, len);
+    pos_ += len;
+    return s;
+  }
+  std::vector<std::string> strs() {
+    std::vector<std::string> v(count(4));
+    for (std::string& s : v) s = str();
+    return v;
+  }
+  std::vector<std::vector<bool>> bits() {
+    std::vector<std::vector<bool>> m(count(4));
+    for (auto& row : m) {
+      row.resize(count(1));
+      for (std::size_t k = 0; k < row.size(); ++k) row[k] = boolean();
+    }
+    return m;
+  }
+  bool atEnd() const { return pos_ == n_; }
+
+ private:
+  const char* p_;
+  std::size_t n_;
+  std::size_t pos_ = 0;
+};
+
+/// An exclusive flock on `path` for the scope (released by close, and by the
+/// kernel if the process dies). Without one (the file cannot be opened or
+/// the file system does not lock) loading still works: the cache file is
+/// written atomically, so the worst case is a parse per concurrent starter.
+class FileLock {
+ public:
+  explicit FileLock(const std::string& path) : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) return;
+    while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+    }
+  }
+  ~FileLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+std::string hex64(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+/// `<net stem>-<hash>-<size>.v<format>.hdmap`: one file per net content and format.
+std::string cacheFileName(const std::string& net_path, const NetKey& key) {
+  std::string stem = std::filesystem::path(net_path).filename().string();
+  const std::string ext = ".net.xml";
+  if (stem.size() > ext.size() && stem.compare(stem.size() - ext.size(), ext.size(), ext) == 0)
+    stem.resize(stem.size() - ext.size());
+  return stem + "-" + hex64(key.hash) + "-" + std::to_string(key.size) + ".v" +
+         std::to_string(HdMap::kCacheFormatVersion) + ".hdmap";
+}
+
+std::string joined(const std::string& a, const std::string& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return a + "; " + b;
+}
+
+}  // namespace
+
+/// The cache file's (de)serialization: a friend of HdMap.
+struct HdMapCodec {
+  static std::string payload(const HdMap& m) {
+    Writer w;
+    w.count(m.lanes_.size());
+    for (const auto& [key, l] : m.lanes_) {
+      w.str(key);
+      w.str(l.id);
+      w.str(l.edge);
+      w.pod<std::int32_t>(l.index);
+      w.pod<double>(l.speed);
+      w.pod<double>(l.length);
+      w.pod<double>(l.width);
+      w.boolean(l.internal);
+      w.count(l.shape.size());
+      for (const Eigen::Vector2d& q : l.shape) {
+        w.pod<double>(q.x());
+        w.pod<double>(q.y());
+      }
+      w.strs(l.allow);
+      w.strs(l.disallow);
+      w.strs(l.change_left);
+      w.strs(l.change_right);
+      w.boolean(l.change_left_set);
+      w.boolean(l.change_right_set);
+    }
+    w.count(m.edges_.size());
+    for (const auto& [key, e] : m.edges_) {
+      w.str(key);
+      w.str(e.id);
+      w.str(e.from);
+      w.str(e.to);
+      w.boolean(e.internal);
+      w.strs(e.lanes);
+    }
+    w.count(m.connections_.size());
+    for (const Connection& c : m.connections_) {
+      w.str(c.from_edge);
+      w.str(c.to_edge);
+      w.pod<std::int32_t>(c.from_lane);
+      w.pod<std::int32_t>(c.to_lane);
+      w.str(c.via);
+      w.str(c.tl);
+      w.pod<std::int32_t>(c.link_index);
+      w.pod<char>(c.dir);
+    }
+    w.count(m.programs_.size());
+    for (const auto& [key, p] : m.programs_) {
+      w.str(key);
+      w.str(p.id);
+      w.str(p.program_id);
+      w.str(p.type);
+      w.pod<double>(p.offset);
+      w.count(p.phases.size());
+      for (const SignalPhase& ph : p.phases) {
+        w.pod<double>(ph.duration);
+        w.str(ph.state);
+        w.pod<double>(ph.min_dur);
+        w.pod<double>(ph.max_dur);
+      }
+    }
+    w.count(m.junctions_.size());
+    for (const auto& [key, j] : m.junctions_) {
+      w.str(key);
+      w.str(j.id);
+      w.strs(j.int_lanes);
+      w.bits(j.foes);
+      w.bits(j.response);
+    }
+    return std::move(w.out);
+  }
+
+  /// @throws std::runtime_error for a malformed payload.
+  static HdMap fromPayload(const char* data, std::size_t size) {
+    Reader r(data, size);
+    HdMap m;
+    // Minimum bytes of an element: its counts and fixed fields (bounds the counts).
+    for (std::size_t n = r.count(8); n > 0; --n) {
+      std::string key = r.str();
+      Lane l;
+      l.id = r.str();
+      l.edge = r.str();
+      l.index = r.pod<std::int32_t>();
+      l.speed = r.pod<double>();
+      l.length = r.pod<double>();
+      l.width = r.pod<double>();
+      l.internal = r.boolean();
+      l.shape.resize(r.count(16));
+      for (Eigen::Vector2d& q : l.shape) {
+        q.x() = r.pod<double>();
+        q.y() = r.pod<double>();
+      }
+      l.allow = r.strs();
+      l.disallow = r.strs();
+      l.change_left = r.strs();
+      l.change_right = r.strs();
+      l.change_left_set = r.boolean();
+      l.change_right_set = r.boolean();
+      m.lanes_.emplace_hint(m.lanes_.end(), std::move(key), std::move(l));
+    }
+    for (std::size_t n = r.count(8); n > 0; --n) {
+      std::string key = r.str();
+      Edge e;
+      e.id = r.str();
+      e.from = r.str();
+      e.to = r.str();
+      e.internal = r.boolean();
+      e.lanes = r.strs();
+      m.edges_.emplace_hint(m.edges_.end(), std::move(key), std::move(e));
+    }
+    m.connections_.resize(r.count(8));
+    for (Connection& c : m.connections_) {
+      c.from_edge = r.str();
+      c.to_edge = r.str();
+      c.from_lane = r.pod<std::int32_t>();
+      c.to_lane = r.pod<std::int32_t>();
+      c.via = r.str();
+      c.tl = r.str();
+      c.link_index = r.pod<std::int32_t>();
+      c.dir = r.pod<char>();
+    }
+    for (std::size_t n = r.count(8); n > 0; --n) {
+      std::string key = r.str();
+      SignalProgram p;
+      p.id = r.str();
+      p.program_id = r.str();
+      p.type = r.str();
+      p.offset = r.pod<double>();
+      p.phases.resize(r.count(28));
+      for (SignalPhase& ph : p.phases) {
+        ph.duration = r.pod<double>();
+        ph.state = r.str();
+        ph.min_dur = r.pod<double>();
+        ph.max_dur = r.pod<double>();
+      }
+      m.programs_.emplace_hint(m.programs_.end(), std::move(key), std::move(p));
+    }
+    for (std::size_t n = r.count(8); n > 0; --n) {
+      std::string key = r.str();
+      JunctionLinks j;
+      j.id = r.str();
+      j.int_lanes = r.strs();
+      j.foes = r.bits();
+      j.response = r.bits();
+      m.junctions_.emplace_hint(m.junctions_.end(), std::move(key), std::move(j));
+    }
+    if (!r.atEnd()) throw std::runtime_error("bytes after the last junction");
+    if (m.lanes_.empty()) throw std::runtime_error("no lanes");  // fromNetFile never returns such a map
+    return m;
+  }
+
+  /// The map in cache file `file` if it is intact and for `key`'s net; else
+  /// nothing, with `why` ("" when the file simply does not exist). Never throws.
+  static std::optional<HdMap> readCacheFile(const std::string& file, const NetKey& key, std::string* why) {
+    try {
+      return tryReadCacheFile(file, key, why);
+    } catch (const std::exception& e) {
+      *why = std::string("cannot read it: ") + e.what();
+      return std::nullopt;
+    }
+  }
+
+  static std::optional<HdMap> tryReadCacheFile(const std::string& file, const NetKey& key, std::string* why) {
+    why->clear();
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) return std::nullopt;
+    std::string bytes;
+    if (!readFile(file, &bytes)) {
+      *why = std::string("cannot read it: ") + std::strerror(errno);
+      return std::nullopt;
+    }
+    if (bytes.size() < kCacheHeaderSize) {
+      *why = "truncated (" + std::to_string(bytes.size()) + " bytes, shorter than its header)";
+      return std::nullopt;
+    }
+    const char* h = bytes.data();
+    auto u32At = [h](std::size_t off) {
+      std::uint32_t v;
+      std::memcpy(&v, h + off, 4);
+      return v;
+    };
+    auto u64At = [h](std::size_t off) {
+      std::uint64_t v;
+      std::memcpy(&v, h + off, 8);
+      return v;
+    };
+    if (std::memcmp(h, kCacheMagic, sizeof(kCacheMagic)) != 0) {
+      *why = "not a coopdrive map cache file";
+      return std::nullopt;
+    }
+    if (u32At(8) != HdMap::kCacheFormatVersion) {
+      *why = "format version " + std::to_string(u32At(8)) + ", this build reads " +
+             std::to_string(HdMap::kCacheFormatVersion);
+      return std::nullopt;
+    }
+    if (u64At(16) != buildStamp()) {
+      *why = "written by another build of the map parser";
+      return std::nullopt;
+    }
+    if (u64At(24) != key.size || u64At(32) != key.hash) {
+      *why = "of another net (size " + std::to_string(u64At(24)) + " bytes, this one " + std::to_string(key.size) +
+             ", or another hash)";
+      return std::nullopt;
+    }
+    const std::uint64_t payload_size = u64At(40);
+    if (payload_size != bytes.size() - kCacheHeaderSize) {
+      *why = "truncated or overlong (payload " + std::to_string(bytes.size() - kCacheHeaderSize) + " bytes, header says " +
+             std::to_string(payload_size) + ")";
+      return std::nullopt;
+    }
+    if (u64At(48) != hashBytes(h + kCacheHeaderSize, payload_size)) {
+      *why = "corrupt (payload checksum mismatch)";
+      return std::nullopt;
+    }
+    try {
+      return fromPayload(h + kCacheHeaderSize, payload_size);
+    } catch (const std::exception& e) {
+      *why = std::string("malformed payload: ") + e.what();
+      return std::nullopt;
+    }
+  }
+
+  /// Writes `m` to `file` atomically; "" or what went wrong (never throws).
+  static std::string writeCacheFile(const std::string& file, const NetKey& key, const HdMap& m) {
+    try {
+      return tryWriteCacheFile(file, key, m);
+    } catch (const std::exception& e) {
+      return "cannot write cache file '" + file + "': " + e.what();
+    }
+  }
+
+  static std::string tryWriteCacheFile(const std::string& file, const NetKey& key, const HdMap& m) {
+    static std::atomic<unsigned> counter{0};
+    const std::string payload_bytes = payload(m);
+    std::string header(kCacheHeaderSize, '\0');
+    auto put = [&header](std::size_t off, auto v) { std::memcpy(header.data() + off, &v, sizeof(v)); };
+    std::memcpy(header.data(), kCacheMagic, sizeof(kCacheMagic));
+    put(8, HdMap::kCacheFormatVersion);
+    put(12, std::uint32_t{0});
+    put(16, buildStamp());
+    put(24, key.size);
+    put(32, key.hash);
+    put(40, static_cast<std::uint64_t>(payload_bytes.size()));
+    put(48, hashBytes(payload_bytes.data(), payload_bytes.size()));
+    // A name no other writer (process or thread) uses: rename() makes it the
+    // cache file in one step, so a reader sees the old file or the whole new one.
+    const std::string tmp = file + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out.write(header.data(), static_cast<std::streamsize>(header.size()));
+      out.write(payload_bytes.data(), static_cast<std::streamsize>(payload_bytes.size()));
+      out.close();
+      if (!out) {
+        const std::string err = std::strerror(errno);
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        return "cannot write cache file '" + tmp + "': " + err;
+      }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, file, ec);
+    if (ec) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      return "cannot rename '" + tmp + "' to '" + file + "': " + ec.message();
+    }
+    return "";
+  }
+
+  static HdMap throughCacheDir(const std::string& bytes, const std::string& net_path, const std::string& cache_dir,
+                               MapLoadInfo& info) {
+    info = MapLoadInfo{};
+    if (cache_dir.empty()) return HdMap::fromNetBytes(bytes, net_path);
+    const NetKey key = netKey(bytes);
+    std::error_code ec;
+    std::filesystem::create_directories(cache_dir, ec);
+    if (ec) {
+      info.warning = "cannot create map cache folder '" + cache_dir + "': " + ec.message() + " (parsed the net)";
+      return HdMap::fromNetBytes(bytes, net_path);
+    }
+    info.cache_file = (std::filesystem::path(cache_dir) / cacheFileName(net_path, key)).string();
+    std::string why;
+    if (std::optional<HdMap> m = readCacheFile(info.cache_file, key, &why)) {
+      info.source = MapLoadInfo::Source::kCacheFile;
+      return std::move(*m);
+    }
+    // Absent or unusable: the first of the concurrent starters parses, the
+    // others wait here and then read its file.
+    const FileLock lock(info.cache_file + ".lock");
+    const std::string first_why = why;
+    if (std::optional<HdMap> m = readCacheFile(info.cache_file, key, &why)) {
+      info.source = MapLoadInfo::Source::kCacheFile;
+      return std::move(*m);
+    }
+    if (why.empty()) why = first_why;
+    HdMap m = HdMap::fromNetBytes(bytes, net_path);
+    info.source = MapLoadInfo::Source::kParsed;
+    const std::string ignored = why.empty() ? "" : "ignored map cache file '" + info.cache_file + "': " + why;
+    info.warning = joined(ignored, writeCacheFile(info.cache_file, key, m));
+    return m;
+  }
+};
+
+HdMap HdMap::loadThroughCacheDir(const std::string& net_path, const std::string& cache_dir, MapLoadInfo* info) {
+  std::string bytes;
+  if (!readFile(net_path, &bytes)) return fromNetFile(net_path);  // throws, naming the file
+  MapLoadInfo local;
+  return HdMapCodec::throughCacheDir(bytes, net_path, cache_dir, info != nullptr ? *info : local);
+}
+
+namespace {
+using MapPtr = std::shared_ptr<const HdMap>;
+/// load()'s process cache: a map per net content, or the future of one in flight.
+struct ProcessCache {
+  std::mutex mutex;
+  std::map<NetKey, std::shared_future<MapPtr>> maps;
+};
+ProcessCache& processCache() {
+  static ProcessCache cache;
+  return cache;
+}
+}  // namespace
+
+std::shared_ptr<const HdMap> HdMap::load(const std::string& net_path, const std::string& cache_dir,
+                                         MapLoadInfo* info) {
+  std::string bytes;
+  if (!readFile(net_path, &bytes)) return std::make_shared<const HdMap>(fromNetFile(net_path));  // throws, naming it
+  const NetKey key = netKey(bytes);
+  ProcessCache& cache = processCache();
+  std::promise<MapPtr> promise;
+  std::shared_future<MapPtr> shared;
+  {
+    const std::lock_guard<std::mutex> lock(cache.mutex);
+    const auto it = cache.maps.find(key);
+    if (it != cache.maps.end()) {
+      shared = it->second;
+    } else {
+      cache.maps.emplace(key, promise.get_future().share());
+    }
+  }
+  if (shared.valid()) {  // another call has it, or is loading it: wait for that one
+    MapPtr m = shared.get();
+    if (info != nullptr) *info = MapLoadInfo{MapLoadInfo::Source::kProcess, "", ""};
+    return m;
+  }
+  try {
+    MapLoadInfo local;
+    auto m = std::make_shared<const HdMap>(
+        HdMapCodec::throughCacheDir(bytes, net_path, cache_dir, info != nullptr ? *info : local));
+    promise.set_value(m);
+    return m;
+  } catch (...) {
+    {
+      const std::lock_guard<std::mutex> lock(cache.mutex);
+      cache.maps.erase(key);  // a later call tries again
+    }
+    promise.set_exception(std::current_exception());
+    throw;
+  }
+}
+
+void HdMap::clearProcessCache() {
+  ProcessCache& cache = processCache();
+  const std::lock_guard<std::mutex> lock(cache.mutex);
+  cache.maps.clear();
 }
 
 }  // namespace map

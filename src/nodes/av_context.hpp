@@ -28,8 +28,31 @@ struct AvContext {
   std::shared_ptr<RouteVariants> variants;
 };
 
-/// Reads ~scenario, ~av_id, ~route_resolution, ~route_smoothing and builds
-/// the AV's route on the scenario's network. @throws naming what is wrong.
+/// The HD map of `net_file` through the run's map cache (map::HdMap::load):
+/// the global parameter /coopdrive/map_cache_dir names the folder ("" = no
+/// disk cache; launch files set it inside the run's output folder). Logs how
+/// the map came (parsed / cache file / this process) and its time, and warns
+/// when a cache file was ignored or could not be written.
+/// @throws std::invalid_argument if the parameter is missing; what
+///         HdMap::fromNetFile throws for a bad net.
+inline std::shared_ptr<const map::HdMap> loadHdMap(const std::string& net_file) {
+  const std::string cache_dir = requireParam<std::string>(ros::NodeHandle(), "/coopdrive/map_cache_dir");
+  map::MapLoadInfo info;
+  const ros::WallTime start = ros::WallTime::now();
+  std::shared_ptr<const map::HdMap> m = map::HdMap::load(net_file, cache_dir, &info);
+  const double ms = (ros::WallTime::now() - start).toSec() * 1e3;
+  const char* how = info.source == map::MapLoadInfo::Source::kCacheFile ? "read from the map cache"
+                    : info.source == map::MapLoadInfo::Source::kProcess ? "shared in this process"
+                                                                         : "parsed";
+  ROS_INFO("%s: map %s %s in %.1f ms%s%s", ros::this_node::getName().c_str(), net_file.c_str(), how, ms,
+           info.cache_file.empty() ? "" : ", cache file ", info.cache_file.c_str());
+  if (!info.warning.empty()) ROS_WARN("%s: %s", ros::this_node::getName().c_str(), info.warning.c_str());
+  return m;
+}
+
+/// Reads ~scenario, ~av_id, ~route_resolution, ~route_smoothing and
+/// /coopdrive/map_cache_dir and builds the AV's route on the scenario's
+/// network. @throws naming what is wrong.
 inline AvContext loadAvContext(const ros::NodeHandle& pnh) {
   AvContext c;
   c.scenario = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
@@ -38,7 +61,7 @@ inline AvContext loadAvContext(const ros::NodeHandle& pnh) {
                                [&](const map::AvSpec& a) { return a.id == av; });
   if (it == c.scenario.avs.end()) throw std::invalid_argument("av_id '" + av + "' is not in the scenario");
   c.spec = *it;
-  auto m = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(c.scenario.net_file));
+  const std::shared_ptr<const map::HdMap> m = loadHdMap(c.scenario.net_file);
   map::validateAgainstNet(c.scenario, *m);
   const double resolution = requireParam<double>(pnh, "route_resolution");
   const int smoothing = requireParam<int>(pnh, "route_smoothing");

@@ -21,6 +21,7 @@
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/codec.hpp"
+#include "av_context.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
 #include "v2x_ports.hpp"
@@ -43,7 +44,7 @@ class RsuEmulatorRos {
     const std::string ctx = sc.folder + "/scenario.yaml:infrastructure";
     const YAML::Node inf = sc.infrastructure;
     period_ = 1.0 / common::requireValue<double>(inf, "broadcast_rate", ctx);
-    map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
+    map::HdMap m = *loadHdMap(sc.net_file);  // a copy: loadSignalPrograms adds to it
     for (const std::string& add : sc.additional_files) m.loadSignalPrograms(add);
     const double tolerance = requireParam<double>(pnh, "prediction_tolerance");
     std::set<std::string> wanted;

@@ -1,6 +1,7 @@
 #pragma once
 
 // STL
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -109,6 +110,20 @@ struct Route {
   std::vector<StopLine> stop_lines;                   ///< in driving order
 };
 
+/// How HdMap::load / loadThroughCacheDir came by a map, for the caller's log.
+struct MapLoadInfo {
+  enum class Source {
+    kProcess,    ///< this process had it already (no file read but the net's bytes, for the key)
+    kCacheFile,  ///< read from the cache folder
+    kParsed,     ///< parsed from the .net.xml (and written to the cache folder, if any)
+  };
+  Source source = Source::kParsed;
+  std::string cache_file;  ///< the cache file read or written; "" without a cache folder
+  /// Why a cache file was ignored (truncated, corrupt, other version or build,
+  /// another net) or could not be written; "" if nothing went wrong.
+  std::string warning;
+};
+
 /// The HD map derived from a SUMO .net.xml: lanes with shapes, widths, speed
 /// limits, neighbours, connections including internal junction lanes,
 /// stop lines and signal links (D3.3 3.1.1: the centre line from the map).
@@ -119,6 +134,36 @@ class HdMap {
   ///         not a SUMO network; std::invalid_argument naming the element for
   ///         a malformed lane.
   static HdMap fromNetFile(const std::string& path);
+
+  /// The map of `net_path`, parsed at most once per process and, with a
+  /// `cache_dir`, at most once per cache folder: every AV's nodes of a run
+  /// share the parse of the first (docs: "The map cache").
+  /// 1. Process cache, keyed by the net's content (size + 64-bit hash of its
+  ///    bytes): a hit, or a load another thread has in flight, is shared.
+  /// 2. loadThroughCacheDir(net_path, cache_dir).
+  /// Thread-safe. A cache file that is truncated, corrupt, of another format
+  /// version or build, or of another net is ignored and rewritten (`info`
+  /// says why); a cache folder that cannot be written only costs the parse.
+  /// @param cache_dir "" = no disk cache (created if missing).
+  /// @throws what fromNetFile throws for the net (never for the cache).
+  static std::shared_ptr<const HdMap> load(const std::string& net_path, const std::string& cache_dir,
+                                           MapLoadInfo* info = nullptr);
+  /// Step 2 of load() alone (no process cache): reads
+  /// `<cache_dir>/<net stem>-<hash>-<size>.v<format>.hdmap` if it is valid for
+  /// these bytes; else, holding `<that file>.lock` (flock: concurrent starters
+  /// wait for one parse instead of all parsing), reads it again or parses the
+  /// net and writes it atomically (temporary file + rename: a reader never
+  /// sees half a file). cache_dir "" = fromNetFile.
+  /// @throws what fromNetFile throws for the net (never for the cache).
+  static HdMap loadThroughCacheDir(const std::string& net_path, const std::string& cache_dir,
+                                   MapLoadInfo* info = nullptr);
+  /// Forgets the process cache of load() (tests; maps already handed out stay valid).
+  static void clearProcessCache();
+  /// Format version of the cache files: bump it whenever the serialization
+  /// or what fromNetFile builds changes (a field, a default, a rule). Files
+  /// are also stamped with the build of hd_map.cpp, so a rebuilt parser never
+  /// reads an older build's file even if the bump was forgotten.
+  static constexpr std::uint32_t kCacheFormatVersion = 1;
 
   bool hasLane(const std::string& id) const { return lanes_.count(id) > 0; }
   bool hasEdge(const std::string& id) const { return edges_.count(id) > 0; }
@@ -174,6 +219,10 @@ class HdMap {
                   int smoothing_passes) const;
 
  private:
+  friend struct HdMapCodec;  // the cache file's (de)serialization, hd_map.cpp
+  /// fromNetFile of bytes already read (load() hashes them first); `path` names them in errors.
+  static HdMap fromNetBytes(const std::string& bytes, const std::string& path);
+
   std::map<std::string, Lane> lanes_;
   std::map<std::string, Edge> edges_;
   std::vector<Connection> connections_;

@@ -1,9 +1,19 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <memory>
+#include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
+
+#include <unistd.h>
 
 #include "coopdrive/map/hd_map.hpp"
 
@@ -378,4 +388,424 @@ TEST(Scenario, ShippedScenariosAreValidOnTheirNetsAndMismatchesNameTheKey) {
   s = good;
   std::swap(s.avs[0].route[0], s.avs[0].route[2]);  // E2, E1, E0: not connected that way
   expectError(s, "route", "");
+}
+
+// ---------------------------------------------------------------- the map cache (HdMap::load)
+
+namespace {
+namespace fs = std::filesystem;
+using coopdrive::map::MapLoadInfo;
+using Source = coopdrive::map::MapLoadInfo::Source;
+
+const std::string kBologna = std::string(COOPDRIVE_MAPS_DIR) + "/bologna_acosta/acosta_buslanes.net.xml";
+const std::string kActuated = std::string(COOPDRIVE_MAPS_DIR) + "/actuated_intersection/actuated.net.xml";
+const std::string kPermissions = std::string(COOPDRIVE_TEST_DATA_DIR) + "/lane_permissions.net.xml";
+
+template <class T>
+std::string str(const T& v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+std::string str(const std::vector<std::string>& v) {
+  std::string s = "[";
+  for (const auto& x : v) s += x + " ";
+  return s + "]";
+}
+
+/// The first field in which b differs from a, "" if none: every field of
+/// every lane, edge, connection, signal program and junction the API
+/// exposes. Doubles must be bit-equal (the cache stores their 8 bytes).
+std::string firstDifference(const HdMap& a, const HdMap& b) {
+  auto differ = [](const std::string& what, const auto& x, const auto& y) -> std::string {
+    if (x == y) return "";
+    return what + ": " + str(x) + " vs " + str(y);
+  };
+#define CD_DIFF(what, x, y)                        \
+  if (std::string d = differ((what), (x), (y)); !d.empty()) return d
+  CD_DIFF("lane count", a.lanes().size(), b.lanes().size());
+  for (const auto& [id, la] : a.lanes()) {
+    if (!b.hasLane(id)) return "lane " + id + " missing";
+    const auto& lb = b.lane(id);
+    const std::string w = "lane " + id + " ";
+    CD_DIFF(w + "id", la.id, lb.id);
+    CD_DIFF(w + "edge", la.edge, lb.edge);
+    CD_DIFF(w + "index", la.index, lb.index);
+    CD_DIFF(w + "speed", la.speed, lb.speed);
+    CD_DIFF(w + "length", la.length, lb.length);
+    CD_DIFF(w + "width", la.width, lb.width);
+    CD_DIFF(w + "internal", la.internal, lb.internal);
+    CD_DIFF(w + "shape size", la.shape.size(), lb.shape.size());
+    for (std::size_t k = 0; k < la.shape.size(); ++k) {
+      CD_DIFF(w + "shape x " + str(k), la.shape[k].x(), lb.shape[k].x());
+      CD_DIFF(w + "shape y " + str(k), la.shape[k].y(), lb.shape[k].y());
+    }
+    CD_DIFF(w + "allow", la.allow, lb.allow);
+    CD_DIFF(w + "disallow", la.disallow, lb.disallow);
+    CD_DIFF(w + "change_left", la.change_left, lb.change_left);
+    CD_DIFF(w + "change_right", la.change_right, lb.change_right);
+    CD_DIFF(w + "change_left_set", la.change_left_set, lb.change_left_set);
+    CD_DIFF(w + "change_right_set", la.change_right_set, lb.change_right_set);
+  }
+  CD_DIFF("edge count", a.edges().size(), b.edges().size());
+  for (const auto& [id, ea] : a.edges()) {
+    if (!b.hasEdge(id)) return "edge " + id + " missing";
+    const auto& eb = b.edge(id);
+    const std::string w = "edge " + id + " ";
+    CD_DIFF(w + "id", ea.id, eb.id);
+    CD_DIFF(w + "from", ea.from, eb.from);
+    CD_DIFF(w + "to", ea.to, eb.to);
+    CD_DIFF(w + "internal", ea.internal, eb.internal);
+    CD_DIFF(w + "lanes", ea.lanes, eb.lanes);
+  }
+  CD_DIFF("connection count", a.connections().size(), b.connections().size());
+  for (std::size_t i = 0; i < a.connections().size(); ++i) {
+    const auto& ca = a.connections()[i];
+    const auto& cb = b.connections()[i];
+    const std::string w = "connection " + str(i) + " ";
+    CD_DIFF(w + "from_edge", ca.from_edge, cb.from_edge);
+    CD_DIFF(w + "to_edge", ca.to_edge, cb.to_edge);
+    CD_DIFF(w + "from_lane", ca.from_lane, cb.from_lane);
+    CD_DIFF(w + "to_lane", ca.to_lane, cb.to_lane);
+    CD_DIFF(w + "via", ca.via, cb.via);
+    CD_DIFF(w + "tl", ca.tl, cb.tl);
+    CD_DIFF(w + "link_index", ca.link_index, cb.link_index);
+    CD_DIFF(w + "dir", ca.dir, cb.dir);
+  }
+  CD_DIFF("program count", a.signalPrograms().size(), b.signalPrograms().size());
+  for (const auto& [id, pa] : a.signalPrograms()) {
+    if (!b.signalPrograms().count(id)) return "program " + id + " missing";
+    const auto& pb = b.signalPrograms().at(id);
+    const std::string w = "program " + id + " ";
+    CD_DIFF(w + "id", pa.id, pb.id);
+    CD_DIFF(w + "program_id", pa.program_id, pb.program_id);
+    CD_DIFF(w + "type", pa.type, pb.type);
+    CD_DIFF(w + "offset", pa.offset, pb.offset);
+    CD_DIFF(w + "phase count", pa.phases.size(), pb.phases.size());
+    for (std::size_t k = 0; k < pa.phases.size(); ++k) {
+      const std::string p = w + "phase " + str(k) + " ";
+      CD_DIFF(p + "duration", pa.phases[k].duration, pb.phases[k].duration);
+      CD_DIFF(p + "state", pa.phases[k].state, pb.phases[k].state);
+      CD_DIFF(p + "min_dur", pa.phases[k].min_dur, pb.phases[k].min_dur);
+      CD_DIFF(p + "max_dur", pa.phases[k].max_dur, pb.phases[k].max_dur);
+    }
+  }
+  CD_DIFF("junction count", a.junctions().size(), b.junctions().size());
+  for (const auto& [id, ja] : a.junctions()) {
+    if (!b.junctions().count(id)) return "junction " + id + " missing";
+    const auto& jb = b.junctions().at(id);
+    const std::string w = "junction " + id + " ";
+    CD_DIFF(w + "id", ja.id, jb.id);
+    CD_DIFF(w + "int_lanes", ja.int_lanes, jb.int_lanes);
+    if (ja.foes != jb.foes) return w + "foes differ";
+    if (ja.response != jb.response) return w + "response differs";
+  }
+#undef CD_DIFF
+  return "";
+}
+
+/// A fresh, empty folder of this test (tests of several users may run at once).
+std::string freshDir(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("coopdrive_map_cache." + std::to_string(::getpid()) + "." + name);
+  fs::remove_all(d);
+  return d.string();
+}
+
+/// The files in `dir` whose name ends with `suffix`.
+std::vector<std::string> filesEndingWith(const std::string& dir, const std::string& suffix) {
+  std::vector<std::string> out;
+  for (const auto& f : fs::directory_iterator(dir)) {
+    const std::string n = f.path().filename().string();
+    if (n.size() >= suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+      out.push_back(f.path().string());
+  }
+  return out;
+}
+
+std::string bytesOf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void writeBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+/// Files left behind by a writer (`<cache file>.tmp.<pid>.<n>`).
+std::size_t leftoverTmpFiles(const std::string& dir) {
+  std::size_t n = 0;
+  for (const auto& f : fs::directory_iterator(dir)) n += f.path().filename().string().find(".tmp.") != std::string::npos;
+  return n;
+}
+
+/// Loads `net` through `dir` once (it writes the cache file) and returns that file.
+std::string writtenCacheFile(const std::string& net, const std::string& dir) {
+  MapLoadInfo info;
+  HdMap::loadThroughCacheDir(net, dir, &info);
+  EXPECT_EQ(info.source, Source::kParsed);
+  EXPECT_EQ(info.warning, "");
+  EXPECT_TRUE(fs::exists(info.cache_file)) << info.cache_file;
+  return info.cache_file;
+}
+
+/// The spoilt cache file of `net` in `dir` is ignored with a warning naming
+/// it and containing `why`, the net parsed (the map equal to fromNetFile),
+/// and the file rewritten: the next load reads it.
+void expectIgnoredAndRewritten(const std::string& net, const std::string& dir, const std::string& why) {
+  const HdMap parsed = HdMap::fromNetFile(net);
+  MapLoadInfo info;
+  const HdMap m = HdMap::loadThroughCacheDir(net, dir, &info);
+  EXPECT_EQ(info.source, Source::kParsed);
+  EXPECT_NE(info.warning.find(why), std::string::npos) << info.warning;
+  EXPECT_NE(info.warning.find(info.cache_file), std::string::npos) << info.warning;  // names the file
+  EXPECT_EQ(firstDifference(parsed, m), "");
+  MapLoadInfo again;
+  const HdMap m2 = HdMap::loadThroughCacheDir(net, dir, &again);
+  EXPECT_EQ(again.source, Source::kCacheFile) << again.warning;
+  EXPECT_EQ(again.warning, "");
+  EXPECT_EQ(firstDifference(parsed, m2), "");
+}
+
+/// Removes this process's folders and files of freshDir when each test ends.
+class MapCache : public ::testing::Test {
+ protected:
+  void TearDown() override {
+    const std::string prefix = "coopdrive_map_cache." + std::to_string(::getpid()) + ".";
+    std::vector<fs::path> mine;
+    for (const auto& f : fs::directory_iterator(::testing::TempDir()))
+      if (f.path().filename().string().rfind(prefix, 0) == 0) mine.push_back(f.path());
+    for (const fs::path& p : mine) fs::remove_all(p);
+  }
+};
+}  // namespace
+
+// The comparison itself sees a difference (else the tests below prove nothing).
+TEST_F(MapCache, TheComparisonSeesEveryKindOfDifference) {
+  const HdMap grid = HdMap::fromNetFile(kGrid);
+  EXPECT_EQ(firstDifference(grid, HdMap::fromNetFile(kGrid)), "");
+  EXPECT_NE(firstDifference(grid, HdMap::fromNetFile(kCurvy)), "");
+  HdMap actuated = grid;  // only one program's phases change
+  const std::string add = freshDir("cmp") + ".add.xml";
+  std::ofstream(add) << "<additional><tlLogic id=\"A1\" type=\"actuated\" programID=\"a\" offset=\"0\">"
+                     << "<phase duration=\"31\" minDur=\"5\" maxDur=\"45\" state=\"GGGGrrrrGGGGrrrr\"/>"
+                     << "</tlLogic></additional>";
+  actuated.loadSignalPrograms(add);
+  EXPECT_NE(firstDifference(grid, actuated).find("program A1"), std::string::npos);
+}
+
+// On Bologna (650 lanes, bus lanes, 7 programs, 145 junctions) and small nets
+// covering lane-change permissions and an actuated program, the map read from
+// the cache file equals the parsed one field by field, and so does a route.
+TEST_F(MapCache, TheCachedMapEqualsTheParsedOne) {
+  int allow = 0, change = 0, actuated = 0, foes = 0;
+  for (const std::string& net : {kBologna, kGrid, kCurvy, kPermissions, kActuated}) {
+    SCOPED_TRACE(net);
+    const std::string dir = freshDir("equal");
+    const HdMap parsed = HdMap::fromNetFile(net);
+    MapLoadInfo first, second;
+    const HdMap written = HdMap::loadThroughCacheDir(net, dir, &first);
+    EXPECT_EQ(first.source, Source::kParsed);
+    EXPECT_EQ(first.warning, "");
+    const HdMap cached = HdMap::loadThroughCacheDir(net, dir, &second);
+    EXPECT_EQ(second.source, Source::kCacheFile);
+    EXPECT_EQ(second.warning, "");
+    EXPECT_EQ(second.cache_file, first.cache_file);
+    // <dir>/<stem>-<hash>-<size>.v<format>.hdmap
+    const std::string stem = fs::path(net).filename().string().substr(0, fs::path(net).filename().string().find('.'));
+    EXPECT_EQ(fs::path(second.cache_file).parent_path(), fs::path(dir));
+    EXPECT_EQ(fs::path(second.cache_file).filename().string().rfind(stem + "-", 0), 0u) << second.cache_file;
+    EXPECT_EQ(firstDifference(parsed, written), "");
+    EXPECT_EQ(firstDifference(parsed, cached), "");
+    EXPECT_EQ(filesEndingWith(dir, ".hdmap").size(), 1u);
+    EXPECT_EQ(leftoverTmpFiles(dir), 0u);
+    for (const auto& [id, l] : cached.lanes()) {
+      allow += !l.allow.empty() || !l.disallow.empty();
+      change += l.change_left_set || l.change_right_set;
+    }
+    for (const auto& [id, p] : cached.signalPrograms()) actuated += !p.fixedTime();
+    for (const auto& [id, j] : cached.junctions())
+      for (const auto& row : j.foes) foes += std::count(row.begin(), row.end(), true);
+  }
+  // The nets exercise the fields whose loss the comparison would catch.
+  EXPECT_GT(allow, 0);
+  EXPECT_GT(change, 0);
+  EXPECT_GT(actuated, 0);
+  EXPECT_GT(foes, 0);
+  // What the nodes build from it: av1's Bologna route (maps/bologna_acosta/scenario.yaml).
+  const std::vector<std::string> edges = {"85", "72[0]", "72[1]", "69", "161", "122", "3", "2", "202", "34", "113", "209"};
+  const std::string dir = freshDir("route");
+  HdMap::loadThroughCacheDir(kBologna, dir);
+  const auto a = HdMap::fromNetFile(kBologna).route(edges, 1, 2.0, 3);
+  const auto b = HdMap::loadThroughCacheDir(kBologna, dir).route(edges, 1, 2.0, 3);
+  EXPECT_EQ(a.path->centreLine().length(), b.path->centreLine().length());
+  ASSERT_EQ(a.lanes.size(), b.lanes.size());
+  for (std::size_t i = 0; i < a.lanes.size(); ++i) {
+    EXPECT_EQ(a.lanes[i].lane, b.lanes[i].lane);
+    EXPECT_EQ(a.lanes[i].s_end, b.lanes[i].s_end);
+  }
+  ASSERT_EQ(a.stop_lines.size(), b.stop_lines.size());
+  EXPECT_GE(a.stop_lines.size(), 7u);  // 7 signalised junctions on the way
+  for (std::size_t i = 0; i < a.stop_lines.size(); ++i) {
+    EXPECT_EQ(a.stop_lines[i].s, b.stop_lines[i].s);
+    EXPECT_EQ(a.stop_lines[i].tl, b.stop_lines[i].tl);
+    EXPECT_EQ(a.stop_lines[i].link_index, b.stop_lines[i].link_index);
+  }
+}
+
+TEST_F(MapCache, ATruncatedCacheFileIsIgnoredAndRewritten) {
+  for (const std::string& net : {kBologna, kGrid}) {
+    SCOPED_TRACE(net);
+    const std::string dir = freshDir("truncated");
+    const std::string file = writtenCacheFile(net, dir);
+    const std::string whole = bytesOf(file);
+    // Empty, inside the 56-byte header, half the payload, one byte short.
+    for (const std::size_t size : {std::size_t{0}, std::size_t{20}, whole.size() / 2, whole.size() - 1}) {
+      SCOPED_TRACE(size);
+      fs::resize_file(file, size);
+      expectIgnoredAndRewritten(net, dir, "truncated");
+      EXPECT_EQ(bytesOf(file), whole);  // rewritten in full
+    }
+    // One byte too many is no more trusted than one too few.
+    writeBytes(file, whole + "x");
+    expectIgnoredAndRewritten(net, dir, "overlong");
+  }
+}
+
+TEST_F(MapCache, ACorruptOrForeignCacheFileIsIgnoredAndRewritten) {
+  const std::string dir = freshDir("corrupt");
+  const std::string file = writtenCacheFile(kGrid, dir);
+  std::string bytes = bytesOf(file);
+  bytes[bytes.size() / 2] ^= 0x01;  // one bit of a payload byte (offset >= 56)
+  writeBytes(file, bytes);
+  expectIgnoredAndRewritten(kGrid, dir, "corrupt (payload checksum mismatch)");
+  writeBytes(file, std::string(bytes.size(), 'x'));
+  expectIgnoredAndRewritten(kGrid, dir, "not a coopdrive map cache file");
+}
+
+TEST_F(MapCache, ACacheFileOfAnotherFormatVersionIsIgnoredAndRewritten) {
+  const std::string dir = freshDir("version");
+  const std::string file = writtenCacheFile(kGrid, dir);
+  std::string bytes = bytesOf(file);
+  // Offset 8: the u32 format version (layout in hd_map.cpp).
+  const std::uint32_t other = HdMap::kCacheFormatVersion + 1;
+  std::memcpy(&bytes[8], &other, 4);
+  writeBytes(file, bytes);
+  expectIgnoredAndRewritten(kGrid, dir,
+                            "format version " + std::to_string(other) + ", this build reads " +
+                                std::to_string(HdMap::kCacheFormatVersion));
+}
+
+// Another net's cache file under this net's name (e.g. copied by hand) gives
+// this net's map, not the other one.
+TEST_F(MapCache, ACacheFileOfAnotherNetIsIgnoredAndRewritten) {
+  const std::string grid_file = writtenCacheFile(kGrid, freshDir("other_grid"));
+  const std::string dir = freshDir("other_curvy");
+  const std::string curvy_file = writtenCacheFile(kCurvy, dir);
+  fs::copy_file(grid_file, curvy_file, fs::copy_options::overwrite_existing);
+  expectIgnoredAndRewritten(kCurvy, dir, "of another net");
+  EXPECT_EQ(HdMap::loadThroughCacheDir(kCurvy, dir).lanes().size(), HdMap::fromNetFile(kCurvy).lanes().size());
+}
+
+// A net edited in place has another key: its new content is parsed, both by
+// the cache folder and by the process cache (never the stale map).
+TEST_F(MapCache, AnEditedNetIsParsedAgain) {
+  HdMap::clearProcessCache();
+  const std::string dir = freshDir("edited");
+  const std::string net = dir + ".net.xml";
+  fs::copy_file(kGrid, net, fs::copy_options::overwrite_existing);
+  const auto grid = HdMap::load(net, dir);
+  EXPECT_TRUE(grid->hasEdge("A0A1"));
+  fs::copy_file(kCurvy, net, fs::copy_options::overwrite_existing);
+  MapLoadInfo info;
+  const auto curvy = HdMap::load(net, dir, &info);
+  EXPECT_EQ(info.source, Source::kParsed);
+  EXPECT_EQ(firstDifference(HdMap::fromNetFile(kCurvy), *curvy), "");
+  EXPECT_EQ(filesEndingWith(dir, ".hdmap").size(), 2u);  // one per content
+}
+
+TEST_F(MapCache, WithoutACacheFolderOrWithAnUnusableOneTheNetIsParsed) {
+  HdMap::clearProcessCache();
+  MapLoadInfo info;
+  const auto m = HdMap::load(kGrid, "", &info);
+  EXPECT_EQ(info.source, Source::kParsed);
+  EXPECT_EQ(info.cache_file, "");
+  EXPECT_EQ(info.warning, "");
+  EXPECT_EQ(firstDifference(HdMap::fromNetFile(kGrid), *m), "");
+  // A folder that cannot be made (its parent is a file): parsed, with a warning, no throw.
+  const std::string blocker = freshDir("blocker");
+  writeBytes(blocker, "a file");
+  const HdMap p = HdMap::loadThroughCacheDir(kGrid, blocker + "/cache", &info);
+  EXPECT_EQ(info.source, Source::kParsed);
+  EXPECT_NE(info.warning.find("cannot create map cache folder"), std::string::npos) << info.warning;
+  EXPECT_EQ(firstDifference(HdMap::fromNetFile(kGrid), p), "");
+  // A net that cannot be read fails naming it, as fromNetFile does; the process cache is not poisoned.
+  EXPECT_NE(errorOf([] { HdMap::load("/nonexistent.net.xml", ""); }).find("/nonexistent.net.xml"), std::string::npos);
+  const std::string notnet = freshDir("notnet") + ".net.xml";
+  writeBytes(notnet, "<routes/>");
+  EXPECT_NE(errorOf([&] { HdMap::load(notnet, freshDir("notnet_cache")); }).find("not a SUMO network"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { HdMap::load(notnet, ""); }).find("not a SUMO network"), std::string::npos);
+}
+
+// One parse per process: the second load shares the first one's map.
+TEST_F(MapCache, TheProcessCacheSharesOneMap) {
+  HdMap::clearProcessCache();
+  const std::string dir = freshDir("process");
+  MapLoadInfo first, second;
+  const auto a = HdMap::load(kCurvy, dir, &first);
+  const auto b = HdMap::load(kCurvy, dir, &second);
+  EXPECT_EQ(first.source, Source::kParsed);
+  EXPECT_EQ(second.source, Source::kProcess);
+  EXPECT_EQ(a.get(), b.get());
+  // After clearProcessCache the next load reads the cache file.
+  HdMap::clearProcessCache();
+  const auto c = HdMap::load(kCurvy, dir, &second);
+  EXPECT_EQ(second.source, Source::kCacheFile);
+  EXPECT_NE(c.get(), a.get());
+  EXPECT_EQ(firstDifference(*a, *c), "");
+}
+
+// Threads starting together on an empty cache: all get the correct map and
+// the net is parsed once (load: the process cache; loadThroughCacheDir: the
+// lock file, as for concurrent processes).
+TEST_F(MapCache, ThreadsLoadingAtOnceAllGetTheCorrectMapFromOneParse) {
+  const HdMap parsed = HdMap::fromNetFile(kBologna);
+  auto runTogether = [](int n, const std::function<void(int)>& f) {
+    std::atomic<int> ready{0};
+    std::vector<std::thread> threads;
+    for (int i = 0; i < n; ++i)
+      threads.emplace_back([&, i] {
+        ++ready;
+        while (ready.load() < n) std::this_thread::yield();
+        f(i);
+      });
+    for (auto& t : threads) t.join();
+  };
+  {
+    HdMap::clearProcessCache();
+    const std::string dir = freshDir("threads_process");
+    std::vector<std::shared_ptr<const HdMap>> maps(2);
+    std::vector<MapLoadInfo> infos(2);
+    runTogether(2, [&](int i) { maps[i] = HdMap::load(kBologna, dir, &infos[i]); });
+    ASSERT_NE(maps[0], nullptr);
+    EXPECT_EQ(maps[0].get(), maps[1].get());
+    EXPECT_EQ(firstDifference(parsed, *maps[0]), "");
+    EXPECT_EQ((infos[0].source == Source::kProcess) + (infos[1].source == Source::kProcess), 1);
+  }
+  {
+    const std::string dir = freshDir("threads_dir");
+    constexpr int kThreads = 6;
+    std::vector<HdMap> maps(kThreads);
+    std::vector<MapLoadInfo> infos(kThreads);
+    runTogether(kThreads, [&](int i) { maps[i] = HdMap::loadThroughCacheDir(kBologna, dir, &infos[i]); });
+    int parses = 0;
+    for (int i = 0; i < kThreads; ++i) {
+      EXPECT_EQ(firstDifference(parsed, maps[i]), "") << "thread " << i;
+      EXPECT_EQ(infos[i].warning, "") << "thread " << i;
+      parses += infos[i].source == Source::kParsed;
+    }
+    EXPECT_EQ(parses, 1);
+    EXPECT_EQ(filesEndingWith(dir, ".hdmap").size(), 1u);
+    EXPECT_EQ(leftoverTmpFiles(dir), 0u);
+  }
 }
