@@ -212,9 +212,11 @@ if(CATKIN_ENABLE_TESTING)
                         test/integration/test_sumo_tools.py test/integration/test_actuated.py
                         test/integration/test_junctions.py test/integration/test_dmm_scenarios.py
                         test/integration/test_v2x_channel.py test/integration/test_platoon.py
+                        test/integration/test_fleet.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/v2x_channel.test DEPENDENCIES v2x_channel)
+  add_rostest(test/integration/fleet.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/robustness.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/infrastructure.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/replay.test DEPENDENCIES ${COOPDRIVE_NODES})

@@ -2,7 +2,9 @@
 """Plots one run of a scenario (the folder make run writes): per AV, speed over
 s with v_des and the limit, lateral deviation, and a histogram of solve times;
 runs with AGLOSA advice also get the fig. 13 / 24 panel and <av>_glosa.png
-(plot_glosa.py); prints the KPIs. Usage: plot_run.py <out/scenario folder>"""
+(plot_glosa.py); a run with several AVs also fleet.png (every AV's speed over
+time and its path in the map, in its sumo-gui colour); prints the KPIs (the
+fleet totals last). Usage: plot_run.py <out/scenario folder>"""
 import csv
 import glob
 import json
@@ -15,6 +17,44 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_glosa  # noqa: E402
+
+
+# The AVs' sumo-gui colours (include/coopdrive/sumo/fleet.hpp avColor), in the scenario's order.
+PALETTE = [(230, 25, 75), (0, 130, 200), (60, 180, 75), (145, 30, 180), (245, 130, 48),
+           (70, 240, 240), (240, 50, 230), (0, 128, 128), (128, 0, 0), (0, 0, 128)]
+
+
+def plot_fleet(d, kpi, logs):
+    """fleet.png: speed over time and the driven path of every AV."""
+    order = kpi.get('fleet', {}).get('ids') or list(kpi.get('per_av', {}))  # the run's order = the colours
+    fig, ax = plt.subplots(1, 2, figsize=(15, 6))
+    for path in logs:
+        av = os.path.basename(path)[:-len('_log.csv')]
+        with open(path) as f:
+            rows = list(csv.DictReader(f))
+        if not rows:
+            continue
+        i = order.index(av) if av in order else 0
+        c = tuple(x / 255.0 for x in PALETTE[i % len(PALETTE)])
+        a = kpi['per_av'].get(av, {})
+        label = '%s: %.1f s%s' % (av, a.get('travel_time_s') or 0.0, '' if a.get('arrived') else ' (not arrived)')
+        ax[0].plot([float(r['t']) for r in rows], [float(r['speed']) for r in rows], color=c, label=label)
+        ax[1].plot([float(r['x']) for r in rows], [float(r['y']) for r in rows], color=c, label=av)
+        ax[1].plot(float(rows[0]['x']), float(rows[0]['y']), 'o', color=c)
+    f = kpi.get('fleet', {})
+    ax[0].set_xlabel('t [s]')
+    ax[0].set_ylabel('speed [m/s]')
+    ax[0].legend(loc='lower right')
+    ax[0].set_title('%s: %s AVs, %s arrived, %s collisions, %s red-light violations' % (
+        kpi['scenario'], f.get('avs', len(logs)), f.get('arrived', '?'), f.get('collisions', '?'),
+        f.get('red_light_violations', '?')))
+    ax[1].set_xlabel('x [m]')
+    ax[1].set_ylabel('y [m]')
+    ax[1].set_aspect('equal', adjustable='datalim')
+    ax[1].set_title('driven paths (o: departure)')
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, 'fleet.png'), dpi=80)
+    plt.close(fig)
 
 
 def main():
@@ -76,8 +116,12 @@ def main():
         fig.tight_layout()
         fig.savefig(os.path.join(d, '%s.png' % av), dpi=80)
         plt.close(fig)
-    top = {k: v for k, v in kpi.items() if k != 'per_av'}
+    if len(logs) > 1:
+        plot_fleet(d, kpi, logs)
+    top = {k: v for k, v in kpi.items() if k not in ('per_av', 'fleet')}
     print(json.dumps(top, indent=1))
+    if 'fleet' in kpi:
+        print('fleet: ' + json.dumps(kpi['fleet']))
     return 0
 
 

@@ -1,16 +1,55 @@
 # Sourced by run_scenario.sh, record_glosa.sh and replay_glosa.sh: the ROS
 # environment of the built workspace, and one roslaunch into an output folder.
+# COOPDRIVE_SETUP names another setup.bash (e.g. build/coopdrive/devel/setup.bash
+# to run the devel space without an install).
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
-set +u; source "$here/install/setup.bash"; set -u
-# Each run its own ROS master port and V2X UDP ports unless told (ROS_PORT,
+set +u; source "${COOPDRIVE_SETUP:-$here/install/setup.bash}"; set -u
+# Each run its own ROS master port and V2X UDP port block unless told (ROS_PORT,
 # V2X_PORT_OFFSET): two runs at once on one machine must not meet.
 if [ -z "${ROS_PORT:-}" ]; then
   ROS_PORT=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 fi
-V2X_PORT_OFFSET=${V2X_PORT_OFFSET:-$(( (ROS_PORT % 1000) * 10 ))}
-export ROS_PORT V2X_PORT_OFFSET
+export ROS_PORT
 export ROS_MASTER_URI=http://localhost:$ROS_PORT
+user_v2x_offset=${V2X_PORT_OFFSET:-}
+
+# pick_v2x_offset <number of AVs>: V2X_PORT_OFFSET such that the run's whole UDP
+# block is free: config/v2x.yaml's port_base + offset + 0 (v2x_channel), + 1
+# (RSU), + 2 + i (AV i of the scenario), i < N. An offset given by the caller
+# (V2X_PORT_OFFSET in the environment) is kept as it is.
+pick_v2x_offset() {
+  if [ -n "$user_v2x_offset" ]; then V2X_PORT_OFFSET=$user_v2x_offset; export V2X_PORT_OFFSET; return 0; fi
+  V2X_PORT_OFFSET=$(/usr/bin/python3 - "$here/config/v2x.yaml" "$1" "$ROS_PORT" <<'EOF'
+import random, socket, sys, yaml
+cfg = yaml.safe_load(open(sys.argv[1]))
+base = int(cfg['port_base'])
+block = 2 + int(sys.argv[2])
+def free(first):
+    socks = []
+    try:
+        for p in range(first, first + block):
+            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            socks.append(s)
+            s.bind(('127.0.0.1', p))
+        return True
+    except OSError:
+        return False
+    finally:
+        for s in socks:
+            s.close()
+rng = random.Random(int(sys.argv[3]))  # the ROS port: runs started together try different blocks
+for _ in range(200):
+    offset = rng.randrange(0, (65535 - block - base) // 32) * 32
+    if free(base + offset):
+        print(offset)
+        sys.exit(0)
+sys.exit('ros_run: no free block of %d UDP ports above %d' % (block, base))
+EOF
+) || return 1
+  export V2X_PORT_OFFSET
+}
+pick_v2x_offset 1 || exit 1  # a one-AV run (record_glosa.sh, replay_glosa.sh); run_scenario.sh picks again for its N
 
 # launch_into <out folder> <launch file | package launch-file> [roslaunch args...]:
 # a fresh <out>, output_dir:=<out>, the log in <out>/roslaunch.log, its summary
@@ -18,10 +57,49 @@ export ROS_MASTER_URI=http://localhost:$ROS_PORT
 launch_into() {
   local out=$1; shift
   rm -rf "$out"; mkdir -p "$out"
+  launch_in "$out" "$@"
+}
+
+# launch_in <out folder> <launch file> [roslaunch args...]: launch_into without
+# clearing <out> first (for files prepared in it, e.g. the generated run.launch).
+launch_in() {
+  local out=$1; shift
   roslaunch -p "$ROS_PORT" "$@" v2x_port_offset:="$V2X_PORT_OFFSET" output_dir:="$out" > "$out/roslaunch.log" 2>&1
   local rc=$?
+  reap_run "$out/roslaunch.log"
   grep -E "sumo_bridge: |v2x_replay: |FATAL|ERROR" "$out/roslaunch.log" | sed 's/\x1b\[[0-9;]*m//g' | tail -5
   return $rc
+}
+
+# reap_run <roslaunch.log>: ends what that roslaunch left behind. roslaunch can exit
+# with nodes still running: a required node that dies while it is still starting
+# others ("cannot add process ... after process monitor has been shut down") takes
+# down only part of the run (seen with 20 AVs). The run's processes are the ones whose
+# __log:= lies in its run id's log folder; the master and rosout only if this
+# roslaunch started them ("auto-starting new master").
+reap_run() {
+  local log=$1 run_id own_master p cmd pids=""
+  run_id=$(sed -n 's#^.*logging to .*/\([0-9a-f-]\{36\}\)/roslaunch-.*#\1#p' "$log" | head -1)
+  [ -n "$run_id" ] || return 0
+  own_master=$(grep -c "auto-starting new master" "$log")
+  for p in /proc/[0-9]*; do
+    cmd=$(tr '\0' ' ' < "$p/cmdline" 2>/dev/null) || continue
+    case "$cmd" in
+      *"/$run_id/master.log"*|*"__name:=rosout "*"/$run_id/"*) [ "$own_master" -gt 0 ] && pids="$pids ${p#/proc/}" ;;
+      *"__log:="*"/$run_id/"*) pids="$pids ${p#/proc/}" ;;
+    esac
+  done
+  [ -n "$pids" ] || return 0
+  echo "ros_run: roslaunch left$(echo $pids | wc -w | xargs printf ' %s') process(es) of run $run_id behind: ending them" >&2
+  kill $pids 2>/dev/null
+  for _ in 1 2 3 4 5 6 7 8 9 10; do
+    local alive=""
+    for p in $pids; do [ -d "/proc/$p" ] && alive="$alive $p"; done
+    [ -z "$alive" ] && return 0
+    sleep 0.5
+  done
+  kill -9 $alive 2>/dev/null
+  return 0
 }
 
 # kpi_ok <out folder>: 0 if its kpi.json says the run was ok.

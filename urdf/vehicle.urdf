@@ -1,9 +1,18 @@
 <?xml version="1.0"?>
 <!-- The automated vehicle: the one source of its geometry (wheelbase, l_f, l_r, track,
      body dimensions) for planner, controller, plant and bridge. base_link is at the
-     centre of gravity; x forward, y left (REP-103). -->
+     centre of gravity; x forward, y left (REP-103). The <visual> elements are for RViz
+     only (RobotModel of <av>/robot_description): nothing reads their numbers. -->
 <robot name="coopdrive_vehicle">
+  <material name="body"><color rgba="0.85 0.1 0.1 0.9"/></material>
+  <material name="tyre"><color rgba="0.1 0.1 0.1 1"/></material>
   <link name="base_link">
+    <visual>
+      <!-- the collision box below, drawn -->
+      <origin xyz="-0.1 0 0.75" rpy="0 0 0"/>
+      <geometry><box size="4.6 1.8 1.5"/></geometry>
+      <material name="body"/>
+    </visual>
     <collision>
       <!-- body box: 4.6 x 1.8 x 1.5 m, its centre 0.1 m behind the centre of gravity -->
       <origin xyz="-0.1 0 0.75" rpy="0 0 0"/>
@@ -12,8 +21,21 @@
   </link>
   <link name="front_axle"/>
   <link name="rear_axle"/>
-  <link name="front_left_wheel"/>
-  <link name="front_right_wheel"/>
+  <!-- front wheels, drawn only: radius 0.32 m, width 0.22 m, centre 0.32 m above the ground (base_link z = 0) -->
+  <link name="front_left_wheel">
+    <visual>
+      <origin xyz="0 0 0.32" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.32" length="0.22"/></geometry>
+      <material name="tyre"/>
+    </visual>
+  </link>
+  <link name="front_right_wheel">
+    <visual>
+      <origin xyz="0 0 0.32" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.32" length="0.22"/></geometry>
+      <material name="tyre"/>
+    </visual>
+  </link>
   <joint name="base_to_front_axle" type="fixed">
     <parent link="base_link"/><child link="front_axle"/>
     <origin xyz="1.2 0 0" rpy="0 0 0"/>   <!-- l_f -->

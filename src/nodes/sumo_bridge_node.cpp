@@ -7,13 +7,21 @@
 // It also runs the scenario's scripted events (scenario.yaml events:, each once,
 // on SUMO vehicles), judges arrival at an arrival_pos (docs/scenarios.md) and
 // records the DMM's Manoeuvre per AV (<av>_log.csv columns, kpi.json dmm).
+// ~av_ids (comma-separated, empty = all) names the scenario's AVs this run
+// drives: only those are inserted and waited for. ~realtime paces the lockstep
+// to the wall clock (for sumo-gui / RViz); with ~gui the view follows the
+// first AV and every AV has its own colour.
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <iterator>
+#include <sstream>
 #include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -28,6 +36,7 @@
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/model/vehicle_geometry.hpp"
+#include "coopdrive/sumo/fleet.hpp"
 #include "coopdrive/sumo/kpi.hpp"
 #include "coopdrive/sumo/sumo_session.hpp"
 #include "av_context.hpp"
@@ -44,6 +53,34 @@ constexpr double kStandTime = 1.0;         // [s] standing this long with the fr
 constexpr double kDestinationBand = 10.0;  // [m] |front - arrival point| within which standing is arriving
 constexpr double kOvershoot = 10.0;        // [m] front beyond the arrival point by more: arrived (overshot)
 constexpr double kDestinationReach = 2.0;  // [m] |error| for destination_reached
+// sumo-gui: the zoom [%] of the view that follows the first AV (100 = the whole
+// network) and its window [px]. Display choices, not behaviour.
+constexpr double kGuiZoom = 1500.0;
+constexpr const char* kGuiWindow = "1280,800";
+
+/// How long ago [s] the parent process (roslaunch) started, from /proc; < 0 when
+/// unknown (not Linux, no parent). The start-up figure is measured from it.
+double parentAge() {
+  std::ifstream self("/proc/self/stat");
+  std::string st((std::istreambuf_iterator<char>(self)), std::istreambuf_iterator<char>());
+  const auto close = st.rfind(')');
+  if (close == std::string::npos) return -1.0;
+  std::istringstream fields(st.substr(close + 2));  // state ppid ...
+  std::string state;
+  long ppid = 0;
+  if (!(fields >> state >> ppid) || ppid <= 1) return -1.0;
+  std::ifstream parent("/proc/" + std::to_string(ppid) + "/stat");
+  std::string pst((std::istreambuf_iterator<char>(parent)), std::istreambuf_iterator<char>());
+  const auto pclose = pst.rfind(')');
+  if (pclose == std::string::npos) return -1.0;
+  std::istringstream pf(pst.substr(pclose + 2));
+  std::string f;
+  for (int i = 3; i < 22 && pf >> f;) ++i;  // fields 3..21: state .. itrealvalue
+  unsigned long long start_ticks = 0;
+  double uptime = 0.0;
+  if (!(pf >> start_ticks) || !(std::ifstream("/proc/uptime") >> uptime)) return -1.0;
+  return uptime - static_cast<double>(start_ticks) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
 
 /// A field of the CSV log: commas and line breaks would break the columns.
 std::string csvField(std::string v) {
@@ -54,10 +91,26 @@ std::string csvField(std::string v) {
 
 class SumoBridgeRos {
  public:
-  SumoBridgeRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
+  SumoBridgeRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), launch_age_at_start_(parentAge()) {
     scenario_ = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
     out_dir_ = requireParam<std::string>(pnh, "output_dir");
     gui_ = requireParam<bool>(pnh, "gui");
+    pacer_ = sumo::RealTimePacer(requireParam<bool>(pnh, "realtime"));
+    // The AVs this run drives: the scenario's, in its order, or those of ~av_ids.
+    {
+      std::vector<std::string> ids;
+      for (const map::AvSpec& av : scenario_.avs) ids.push_back(av.id);
+      std::vector<map::AvSpec> driven;
+      try {
+        for (std::size_t i : sumo::selectAvs(ids, sumo::parseAvIds(requireParam<std::string>(pnh, "av_ids"))))
+          driven.push_back(scenario_.avs[i]);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(pnh.resolveName("av_ids") + " ('" + requireParam<std::string>(pnh, "av_ids") +
+                                    "') against " + scenario_.folder + "/scenario.yaml: " + e.what());
+      }
+      if (driven.empty()) throw std::invalid_argument(scenario_.folder + "/scenario.yaml lists no AV to drive");
+      scenario_.avs = driven;
+    }
     // The traffic seed: the scenario's unless the launch overrides it (seed:=N, for seed sweeps).
     const int seed = requireParam<int>(pnh, "seed");
     if (seed >= 0) scenario_.seed = seed;
@@ -69,11 +122,22 @@ class SumoBridgeRos {
     arrival_margin_ = requireParam<double>(pnh, "arrival_margin");
     const double resolution = requireParam<double>(pnh, "route_resolution");
     const int smoothing = requireParam<int>(pnh, "route_smoothing");
-    map_ = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(scenario_.net_file));
+    map_ = loadHdMap(scenario_.net_file);  // through the run's map cache, as the AVs' nodes
     map::validateAgainstNet(scenario_, *map_);
     kpi_ = std::make_unique<sumo::KpiRecorder>(scenario_.name);
     kpi_->setEventCount(static_cast<int>(scenario_.events.size()));
     event_fired_.assign(scenario_.events.size(), false);
+    for (std::size_t i = 0; i < scenario_.events.size(); ++i) {
+      const map::ScenarioEvent& ev = scenario_.events[i];
+      if (ev.trigger != map::ScenarioEvent::Trigger::kDistance) continue;
+      const bool driven = std::any_of(scenario_.avs.begin(), scenario_.avs.end(),
+                                      [&](const map::AvSpec& a) { return a.id == ev.av; });
+      if (!driven) {  // its AV is not in this run: it cannot come (kpi.json events_not_fired)
+        event_fired_[i] = true;
+        ROS_WARN("sumo_bridge: scenario.yaml events[%zu] waits for %s, which this run does not drive: it never fires",
+                 i, ev.av.c_str());
+      }
+    }
     for (const map::AvSpec& av : scenario_.avs) {
       Av a;
       a.spec = av;
@@ -99,6 +163,7 @@ class SumoBridgeRos {
       a.traj_sub = nh.subscribe<coopdrive::Trajectory>(
           av.id + "/trajectory", 20, [this, id = av.id](const coopdrive::Trajectory::ConstPtr& m) {
             Av& me = avs_[id];
+            if (me.arrived) return;  // after its arrival an AV's stack no longer counts (others may drive on)
             if (m->header.stamp.toSec() > me.last_traj) {
               me.last_traj = m->header.stamp.toSec();
               me.last_solve_ms = m->solve_time_ms;
@@ -114,6 +179,7 @@ class SumoBridgeRos {
       a.manoeuvre_sub = nh.subscribe<coopdrive::Manoeuvre>(
           av.id + "/manoeuvre", 20, [this, id = av.id](const coopdrive::Manoeuvre::ConstPtr& m) {
             Av& me = avs_[id];
+            if (me.arrived) return;
             me.manoeuvre = m;
             const double t = m->header.stamp.toSec();
             if (t <= me.last_dmm_stamp) return;  // a republished cycle
@@ -140,6 +206,7 @@ class SumoBridgeRos {
   /// Runs the scenario to its end. Returns the process exit code.
   int run() {
     const auto wall0 = std::chrono::steady_clock::now();
+    auto step0 = wall0;  // the first lockstep step: the pacing's start
     int rc = 0;
     double t = 0.0;
     bool finished = false;
@@ -152,14 +219,28 @@ class SumoBridgeRos {
         publishWorld(t);
         // 2. Wait for every AV's plant to have integrated to t + dt.
         waitForStates(t + dt, t);
+        if (t == 0.0) {
+          // Start-up: roslaunch's start (the bridge's parent) to the first lockstep step.
+          step0 = std::chrono::steady_clock::now();
+          const double bridge = std::chrono::duration<double>(step0 - constructed_).count();
+          const double startup = bridge + std::max(0.0, launch_age_at_start_);
+          ROS_INFO("sumo_bridge: every AV (%zu) answered: the first lockstep step, startup %.2f s after %s%s",
+                   avs_.size(), startup, launch_age_at_start_ >= 0.0 ? "roslaunch started" : "the bridge started",
+                   pacer_.enabled() ? " (real-time pacing)" : "");
+        }
+        // 2b. Real time: the step to t + dt not before t + dt of wall time since the first step.
+        paceTo(t + dt, step0);
         // 3. Record, move the AVs, step SUMO, collisions.
         bool all_arrived = true;
         for (auto& [id, a] : avs_) {
+          if (a.arrived) continue;  // SUMO drives it off its route's end; its KPIs are final
           const auto& s = *a.state;
           record(id, a, s);
           if (!a.arrived) {
             session_->moveEgo(id, s.x, s.y, s.yaw, s.speed);
             all_arrived = false;
+          } else {
+            session_->removeEgo(id);  // arrived: out of the world (others drive on)
           }
         }
         fireEvents(t);
@@ -178,8 +259,9 @@ class SumoBridgeRos {
       kpi_->fail(e.what());
       rc = 1;
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    kpi_->setRealTimeFactor(wall > 0.0 ? t / wall : 0.0);
+    // Over the stepping loop (start-up apart): with real-time pacing it comes out at ~1.
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - step0).count();
+    kpi_->setRealTimeFactor(wall > 0.0 && step0 != wall0 ? t / wall : 0.0);
     session_.reset();  // closes SUMO: its outputs are complete after this
     for (auto& [id, a] : avs_) a.log.reset();
     finishOutputs();
@@ -213,6 +295,19 @@ class SumoBridgeRos {
     bool arrived = false, has_front = false;
   };
 
+  /// Real-time pacing: waits (spinning, so nothing queues up) until `sim_time`
+  /// [s] of wall time since `wall0` have passed; returns at once when off.
+  /// (real_time_factor stays measured over the whole run, SUMO's start included.)
+  void paceTo(double sim_time, std::chrono::steady_clock::time_point wall0) {
+    for (;;) {
+      const double wait =
+          pacer_.waitBefore(sim_time, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+      if (wait <= 0.0 || !ros::ok()) return;
+      ros::spinOnce();
+      std::this_thread::sleep_for(std::chrono::duration<double>(std::min(wait, 0.005)));
+    }
+  }
+
   void startSumo() {
     sumo::SessionParams p;
     p.binary = gui_ ? "sumo-gui" : "sumo";
@@ -220,7 +315,7 @@ class SumoBridgeRos {
     p.step_length = scenario_.step_length;
     p.seed = scenario_.seed;
     p.extra_args = {"--fcd-output", (fs::path(out_dir_) / "fcd.xml").string(), "--quit-on-end", "true"};
-    if (gui_) p.extra_args.insert(p.extra_args.end(), {"--start", "true"});
+    if (gui_) p.extra_args.insert(p.extra_args.end(), {"--start", "true", "--window-size", kGuiWindow});
     const auto& progs = map_->signalPrograms();
     has_tls_ = !progs.empty();
     if (has_tls_) {
@@ -243,9 +338,11 @@ class SumoBridgeRos {
                 "solve_ms,plan_source,front_gap,aglosa_speed,signal,lane_change,route_lane,gap_index,gap_following,"
                 "merge_speed,dmm_state,dmm_transition,dmm_condition,lam_status,dmm_events,threats\n";
     }
-    for (auto& [id, a] : avs_)
-      session_->addEgo({id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed, geometry_.length, geometry_.width,
-                         geometry_.front_offset});
+    for (std::size_t i = 0; i < scenario_.avs.size(); ++i) {  // the scenario's order: av i gets colour i
+      const Av& a = avs_.at(scenario_.avs[i].id);
+      session_->addEgo({a.spec.id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed,
+                        geometry_.length, geometry_.width, geometry_.front_offset, sumo::avColor(i)});
+    }
     session_->step();  // inserts the AVs; ROS time 0 is this SUMO time
     sumo_t0_ = session_->time();
     for (auto& [id, a] : avs_) {
@@ -254,6 +351,14 @@ class SumoBridgeRos {
     }
     session_->step();  // fills the subscriptions (the AVs stay where SUMO put them)
     sumo_t0_ = session_->time();
+    if (gui_) {
+      const std::string& first = scenario_.avs.front().id;
+      try {
+        session_->trackInGui(first, kGuiZoom);
+      } catch (const std::exception& e) {  // a view by another name: the run goes on untracked
+        ROS_WARN("sumo_bridge: sumo-gui cannot follow %s: %s", first.c_str(), e.what());
+      }
+    }
   }
 
   void publishWorld(double t) {
@@ -274,6 +379,7 @@ class SumoBridgeRos {
     }
 
     for (auto& [id, a] : avs_) {
+      if (a.arrived) continue;  // out of the network: its stack gets no more objects
       coopdrive::ObjectList ol;
       ol.header.stamp = ros::Time(t);
       ol.header.frame_id = "map";
@@ -288,6 +394,7 @@ class SumoBridgeRos {
         o.length = v.length;
         o.width = v.width;
         o.lane_id = v.lane_id;
+        o.turn_signal = static_cast<uint8_t>(v.turn_signal);  // Object::SIGNAL_NONE / LEFT / RIGHT
         double d = 0.0;
         o.s = a.route.path->centreLine().project({v.x, v.y}, &d);
         o.d = d;
@@ -295,19 +402,28 @@ class SumoBridgeRos {
       }
       a.last_objects = ol;
       a.objects_pub.publish(ol);
-      if (marker_pub_.getNumSubscribers() > 0) publishMarkers(ol);
     }
+    if (marker_pub_.getNumSubscribers() > 0) publishMarkers(t);
   }
 
-  void publishMarkers(const coopdrive::ObjectList& ol) {
+  /// Every AV's surrounding vehicles as one marker array (each vehicle once, the
+  /// AVs themselves left out: RViz draws them from their URDF).
+  void publishMarkers(double t) {
+    std::map<std::string, const coopdrive::Object*> seen;
+    for (const auto& [id, a] : avs_)
+      if (!a.arrived)
+        for (const auto& o : a.last_objects.objects)
+          if (!avs_.count(o.id)) seen.emplace(o.id, &o);
     visualization_msgs::MarkerArray ma;
     visualization_msgs::Marker clear;
     clear.action = visualization_msgs::Marker::DELETEALL;
     ma.markers.push_back(clear);
     int n = 0;
-    for (const auto& o : ol.objects) {
+    for (const auto& [oid, op] : seen) {
+      const coopdrive::Object& o = *op;
       visualization_msgs::Marker m;
-      m.header = ol.header;
+      m.header.stamp = ros::Time(t);
+      m.header.frame_id = "map";
       m.ns = "objects";
       m.id = n++;
       m.type = visualization_msgs::Marker::CUBE;
@@ -328,20 +444,23 @@ class SumoBridgeRos {
 
   void waitForStates(double target, double t) {
     const auto start = std::chrono::steady_clock::now();
+    // The first step also waits for every AV's stack to start: with many AVs on a
+    // few cores that takes longer than one step may, so lockstep_timeout per AV then.
+    const double limit = t == 0.0 ? timeout_ * static_cast<double>(avs_.size()) : timeout_;
     auto last_pub = start;
     for (;;) {
       ros::spinOnce();
       bool ready = true;
-      for (const auto& [id, a] : avs_)
-        if (!a.state || a.state->header.stamp.toSec() < target - 1e-6) ready = false;
+      for (const auto& [id, a] : avs_)  // an arrived AV is out of the world: not waited for
+        if (!a.arrived && (!a.state || a.state->header.stamp.toSec() < target - 1e-6)) ready = false;
       if (ready) return;
       const auto now = std::chrono::steady_clock::now();
-      if (std::chrono::duration<double>(now - start).count() > timeout_) {
+      if (std::chrono::duration<double>(now - start).count() > limit) {
         std::string missing;
         for (const auto& [id, a] : avs_)
-          if (!a.state || a.state->header.stamp.toSec() < target - 1e-6) missing += " " + id;
+          if (!a.arrived && (!a.state || a.state->header.stamp.toSec() < target - 1e-6)) missing += " " + id;
         throw std::runtime_error("lockstep timeout: no vehicle_state for t=" + std::to_string(target) + " from" +
-                                 missing + " within " + std::to_string(timeout_) + " s (a node died or hangs)");
+                                 missing + " within " + std::to_string(limit) + " s (a node died or hangs)");
       }
       if (std::chrono::duration<double>(now - last_pub).count() > republish_) {
         publishWorld(t);  // a late subscriber gets the step again (nodes ignore duplicates)
@@ -481,6 +600,9 @@ class SumoBridgeRos {
         case map::ScenarioEvent::Action::kResume:
           session_->resumeVehicle(ev.vehicle);
           break;
+        case map::ScenarioEvent::Action::kSignal:
+          session_->setTurnSignal(ev.vehicle, ev.left, ev.duration);
+          break;
       }
       kpi_->event(static_cast<int>(i), t, ev.vehicle, ev.actionName());
       ROS_INFO("sumo_bridge: event %zu fired at t=%.2f s: %s", i, t, what.c_str());
@@ -556,6 +678,9 @@ class SumoBridgeRos {
   ros::Publisher clock_pub_, signal_pub_, marker_pub_;
   std::string out_dir_;
   bool gui_ = false, has_tls_ = false;
+  sumo::RealTimePacer pacer_{false};
+  std::chrono::steady_clock::time_point constructed_ = std::chrono::steady_clock::now();
+  double launch_age_at_start_ = -1.0;  ///< [s] roslaunch's age when the bridge was constructed (< 0: unknown)
   double sensor_range_ = 0, timeout_ = 0, republish_ = 0, lane_half_width_ = 0;
   double arrival_margin_ = 0, sumo_t0_ = 0;
   model::VehicleGeometry geometry_;

@@ -1,12 +1,26 @@
 // vehicle_sim: the ego "real vehicle" (sim::VehiclePlant) in lockstep.
 // Publishes VehicleState stamped t; integrates [t, t + dt] on the
 // ActuatorCommand stamped t; publishes the state stamped t + dt (which is
-// what the sumo_bridge waits for before it steps SUMO). tf map -> base_link.
+// what the sumo_bridge waits for before it steps SUMO). tf map -> base_link
+// (~base_frame, e.g. av1/base_link), and the URDF's fixed joints as static
+// transforms between its links with the same prefix (av1/front_axle, ...), so
+// RViz draws the body of every AV from its robot_description.
 #include <cmath>
 #include <memory>
+#include <array>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+// Boost (header-only XML reading; urdfdom is linked into coopdrive_model only)
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
 
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "coopdrive/ActuatorCommand.h"
@@ -20,6 +34,75 @@
 
 namespace coopdrive {
 namespace nodes {
+
+/// The URDF's fixed joints as transforms parent -> child, the frames named
+/// `base_frame` minus the root link's name plus the link's ("av1/base_link"
+/// -> "av1/front_axle"). @throws std::runtime_error naming the file and what is
+/// wrong (unreadable, a joint without parent / child, a bad origin, a
+/// base_frame that does not end in the root link's name).
+std::vector<geometry_msgs::TransformStamped> urdfStaticTransforms(const std::string& urdf_path,
+                                                                  const std::string& base_frame) {
+  namespace pt = boost::property_tree;
+  pt::ptree doc;
+  try {
+    pt::read_xml(urdf_path, doc);
+  } catch (const pt::xml_parser_error& e) {
+    throw std::runtime_error("vehicle_sim: cannot read URDF '" + urdf_path + "': " + e.what());
+  }
+  const auto robot = doc.get_child_optional("robot");
+  if (!robot) throw std::runtime_error("vehicle_sim: URDF '" + urdf_path + "' has no <robot>");
+  auto fail = [&](const std::string& what) { throw std::runtime_error("vehicle_sim: URDF '" + urdf_path + "': " + what); };
+  auto vec3 = [&](const std::string& text, const std::string& joint) {
+    std::istringstream in(text);
+    double a = 0, b = 0, c = 0;
+    if (!(in >> a >> b >> c) || !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c))
+      fail("joint '" + joint + "': origin '" + text + "' is not three numbers");
+    return std::array<double, 3>{a, b, c};
+  };
+  std::set<std::string> links, children;
+  for (const auto& [tag, node] : *robot)
+    if (tag == "link") links.insert(node.get<std::string>("<xmlattr>.name", ""));
+  struct Fixed {
+    std::string joint, parent, child;
+    std::array<double, 3> xyz, rpy;
+  };
+  std::vector<Fixed> fixed;
+  for (const auto& [tag, node] : *robot) {
+    if (tag != "joint") continue;
+    const std::string name = node.get<std::string>("<xmlattr>.name", "?");
+    const std::string parent = node.get<std::string>("parent.<xmlattr>.link", "");
+    const std::string child = node.get<std::string>("child.<xmlattr>.link", "");
+    if (parent.empty() || child.empty()) fail("joint '" + name + "' lacks its parent or child link");
+    children.insert(child);
+    if (node.get<std::string>("<xmlattr>.type", "") != "fixed") continue;  // a moving joint: not static
+    fixed.push_back({name, parent, child, vec3(node.get<std::string>("origin.<xmlattr>.xyz", "0 0 0"), name),
+                     vec3(node.get<std::string>("origin.<xmlattr>.rpy", "0 0 0"), name)});
+  }
+  std::string root;
+  for (const std::string& l : links)
+    if (!children.count(l)) root = l;
+  if (root.empty()) fail("no root link");
+  if (base_frame.size() < root.size() || base_frame.compare(base_frame.size() - root.size(), root.size(), root) != 0)
+    fail("~base_frame '" + base_frame + "' does not end in the root link's name '" + root + "'");
+  const std::string prefix = base_frame.substr(0, base_frame.size() - root.size());
+  std::vector<geometry_msgs::TransformStamped> out;
+  for (const Fixed& f : fixed) {
+    geometry_msgs::TransformStamped t;
+    t.header.frame_id = prefix + f.parent;
+    t.child_frame_id = prefix + f.child;
+    t.transform.translation.x = f.xyz[0];
+    t.transform.translation.y = f.xyz[1];
+    t.transform.translation.z = f.xyz[2];
+    tf2::Quaternion q;
+    q.setRPY(f.rpy[0], f.rpy[1], f.rpy[2]);  // URDF: fixed axes roll, pitch, yaw
+    t.transform.rotation.x = q.x();
+    t.transform.rotation.y = q.y();
+    t.transform.rotation.z = q.z();
+    t.transform.rotation.w = q.w();
+    out.push_back(t);
+  }
+  return out;
+}
 
 class VehicleSimRos {
  public:
@@ -40,6 +123,8 @@ class VehicleSimRos {
     plant_ = std::make_unique<sim::VehiclePlant>(
         sim::loadPlantParams(requireParam<std::string>(pnh, "plant_config"), g.lf, g.lr), x0);
     frame_ = requireParam<std::string>(pnh, "base_frame");
+    // The body's frames for RViz: static, latched once.
+    static_tf_.sendTransform(urdfStaticTransforms(requireParam<std::string>(pnh, "vehicle_urdf"), frame_));
     pub_ = nh.advertise<coopdrive::VehicleState>("vehicle_state", 10);
     sub_ = nh.subscribe("actuator_cmd", 10, &VehicleSimRos::onCommand, this);
     // Until the chain has answered, the current state is offered again: a
@@ -99,6 +184,7 @@ class VehicleSimRos {
   ros::Subscriber sub_;
   ros::WallTimer timer_;
   tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
 };
 
 }  // namespace nodes

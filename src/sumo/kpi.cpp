@@ -82,7 +82,9 @@ KpiRecorder::Av& KpiRecorder::av(const std::string& id) {
   return it->second;
 }
 
-void KpiRecorder::addVehicle(const std::string& id) { avs_[id]; }
+void KpiRecorder::addVehicle(const std::string& id) {
+  if (avs_.emplace(id, Av{}).second) order_.push_back(id);
+}
 
 void KpiRecorder::sample(const std::string& id, const KpiSample& s) {
   Av& a = av(id);
@@ -260,6 +262,26 @@ std::string KpiRecorder::json() const {
       first_nf = false;
     }
   o << "]";
+  // The fleet: how many AVs, how many arrived, sums of the safety counts and the
+  // travel times as per_av reports them (time driven so far for an AV that did not arrive).
+  int arrived = 0, collisions = 0, red_light = 0, stops = 0;
+  double sum_travel = 0.0, max_travel = 0.0;
+  for (const auto& [id, a] : avs_) {
+    const double travel = a.travel_time >= 0.0 ? a.travel_time : a.last_t - std::max(0.0, a.first_t);
+    arrived += a.travel_time >= 0.0 ? 1 : 0;
+    collisions += a.collisions;
+    red_light += a.red_light;
+    stops += a.stops;
+    sum_travel += travel;
+    max_travel = std::max(max_travel, travel);
+  }
+  const bool any = !avs_.empty();
+  o << ",\n  \"fleet\": {\"avs\": " << avs_.size() << ", \"ids\": [";
+  for (std::size_t i = 0; i < order_.size(); ++i) o << (i ? ", " : "") << quoted(order_[i]);
+  o << "], \"arrived\": " << arrived << ", \"collisions\": " << collisions
+    << ", \"red_light_violations\": " << red_light << ", \"stops\": " << stops
+    << ", \"mean_travel_time_s\": " << num(any ? sum_travel / static_cast<double>(avs_.size()) : NAN)
+    << ", \"max_travel_time_s\": " << num(any ? max_travel : NAN) << "}";
   o << ",\n  \"per_av\": {";
   bool first = true;
   for (const auto& [id, a] : avs_) {

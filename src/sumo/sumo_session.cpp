@@ -16,6 +16,13 @@ namespace sumo {
 
 namespace {
 
+// SUMO's signal bits (TraCI/Vehicle Signalling): 1 right blinker, 2 left blinker.
+constexpr int kBlinkerRight = 1, kBlinkerLeft = 2;
+int turnSignal(int bits) {
+  const bool left = (bits & kBlinkerLeft) != 0, right = (bits & kBlinkerRight) != 0;
+  return left == right ? 0 : (left ? 1 : 2);  // both: hazard lights, no direction
+}
+
 // SUMO angle: degrees, 0 = north, clockwise. ENU yaw: radians, 0 = east, counter-clockwise.
 double sumoAngle(double yaw) { return 90.0 - yaw * 180.0 / M_PI; }
 double enuYaw(double angle_deg) { return common::wrapAngle((90.0 - angle_deg) * M_PI / 180.0); }
@@ -71,9 +78,13 @@ void SumoSession::addEgo(const EgoSpec& ego) {
     libtraci::VehicleType::copy("DEFAULT_VEHTYPE", type);
     libtraci::VehicleType::setLength(type, ego.length);
     libtraci::VehicleType::setWidth(type, ego.width);
-    libtraci::VehicleType::setColor(type, libsumo::TraCIColor(255, 0, 0, 255));
+    const libsumo::TraCIColor color(ego.color.r, ego.color.g, ego.color.b, ego.color.a);
+    libtraci::VehicleType::setColor(type, color);
     libtraci::Vehicle::add(ego.id, route, type, "now", std::to_string(ego.depart_lane),
                            std::to_string(ego.depart_pos), std::to_string(ego.depart_speed));
+    // The vehicle's own colour too: sumo-gui's default scheme ("given vehicle/type/route
+    // color") shows it whatever vTypes the scenario's additional files define.
+    libtraci::Vehicle::setColor(ego.id, color);
     libtraci::Vehicle::setSpeedMode(ego.id, 0);
     libtraci::Vehicle::setLaneChangeMode(ego.id, 0);
     return 0;
@@ -96,6 +107,22 @@ void SumoSession::moveEgo(const std::string& id, double x, double y, double yaw,
     libtraci::Vehicle::setSpeed(id, std::max(0.0, speed));
     return 0;
   });
+}
+
+void SumoSession::removeEgo(const std::string& id) {
+  const auto it = std::find_if(egos_.begin(), egos_.end(), [&](const EgoSpec& e) { return e.id == id; });
+  if (it == egos_.end()) throw std::invalid_argument("[SumoSession::removeEgo] unknown ego '" + id + "'");
+  egos_.erase(it);
+  const auto sub = context_range_.find(id);
+  const bool present = hasVehicle(id);
+  traci("removeEgo", [&] {
+    // Its context subscription first: SUMO quits on one of a vehicle it no longer knows.
+    if (sub != context_range_.end() && present)
+      libtraci::Vehicle::unsubscribeContext(id, libsumo::CMD_GET_VEHICLE_VARIABLE, sub->second);
+    if (present) libtraci::Vehicle::remove(id, libsumo::REMOVE_ARRIVED);
+    return 0;
+  });
+  if (sub != context_range_.end()) context_range_.erase(sub);
 }
 
 void SumoSession::step() {
@@ -121,6 +148,18 @@ void SumoSession::step() {
         if (present) libtraci::Vehicle::setSpeedMode(it->id, it->speed_mode);
         saved_speed_mode_.erase(it->id);
         it = holds_.erase(it);
+      }
+    }
+    if (!blinkers_.empty()) {
+      const double now = libtraci::Simulation::getTime();
+      const auto ids = libtraci::Vehicle::getIDList();
+      for (auto it = blinkers_.begin(); it != blinkers_.end();) {
+        if (now + 1e-9 >= it->until || std::find(ids.begin(), ids.end(), it->id) == ids.end()) {
+          it = blinkers_.erase(it);  // over (or the vehicle left): SUMO's own signals again
+          continue;
+        }
+        libtraci::Vehicle::setSignals(it->id, it->signals);
+        ++it;
       }
     }
     libtraci::Simulation::step();
@@ -157,6 +196,7 @@ std::vector<VehicleInfo> SumoSession::vehiclesNear(double x, double y, double ra
       v.speed = libtraci::Vehicle::getSpeed(id);
       v.accel = libtraci::Vehicle::getAcceleration(id);
       v.lane_id = libtraci::Vehicle::getLaneID(id);
+      v.turn_signal = turnSignal(libtraci::Vehicle::getSignals(id));
       out.push_back(std::move(v));
     }
     std::sort(out.begin(), out.end(), [](const VehicleInfo& a, const VehicleInfo& b) { return a.id < b.id; });
@@ -165,11 +205,12 @@ std::vector<VehicleInfo> SumoSession::vehiclesNear(double x, double y, double ra
 }
 
 void SumoSession::subscribeSurroundings(const std::string& ego, double range) {
+  context_range_[ego] = range;
   traci("subscribeSurroundings", [&] {
     libtraci::Vehicle::subscribeContext(ego, libsumo::CMD_GET_VEHICLE_VARIABLE, range,
                                         {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
                                          libsumo::VAR_WIDTH, libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION,
-                                         libsumo::VAR_LANE_ID});
+                                         libsumo::VAR_LANE_ID, libsumo::VAR_SIGNALS});
     return 0;
   });
 }
@@ -201,6 +242,10 @@ std::vector<VehicleInfo> SumoSession::surroundings(const std::string& ego) const
       v.speed = num(r, libsumo::VAR_SPEED);
       v.accel = num(r, libsumo::VAR_ACCELERATION);
       v.lane_id = lane->value;
+      const auto sit = r.find(libsumo::VAR_SIGNALS);
+      const auto* sig = sit == r.end() ? nullptr : dynamic_cast<const libsumo::TraCIInt*>(sit->second.get());
+      if (sig == nullptr) throw libsumo::TraCIException("context subscription lacks the signals");
+      v.turn_signal = turnSignal(sig->value);
       out.push_back(std::move(v));
     }
     std::sort(out.begin(), out.end(), [](const VehicleInfo& a, const VehicleInfo& b) { return a.id < b.id; });
@@ -286,6 +331,37 @@ void SumoSession::resumeVehicle(const std::string& id) {
     }
     holds_.erase(std::remove_if(holds_.begin(), holds_.end(), [&](const SpeedHold& h) { return h.id == id; }),
                  holds_.end());
+    return 0;
+  });
+}
+
+void SumoSession::setTurnSignal(const std::string& id, bool left, double duration) {
+  if (!(duration > 0.0) || !std::isfinite(duration))
+    throw std::invalid_argument("[SumoSession::setTurnSignal] duration must be > 0");
+  requireVehicle("setTurnSignal", id);
+  traci("setTurnSignal", [&] {
+    const int bits = left ? kBlinkerLeft : kBlinkerRight;
+    blinkers_.erase(std::remove_if(blinkers_.begin(), blinkers_.end(), [&](const Blinker& b) { return b.id == id; }),
+                    blinkers_.end());
+    blinkers_.push_back({id, bits, libtraci::Simulation::getTime() + duration});
+    return 0;
+  });
+}
+
+Rgba SumoSession::vehicleColor(const std::string& id) const {
+  requireVehicle("vehicleColor", id);
+  return traci("vehicleColor", [&] {
+    const libsumo::TraCIColor c = libtraci::Vehicle::getColor(id);
+    return Rgba{c.r, c.g, c.b, c.a};
+  });
+}
+
+void SumoSession::trackInGui(const std::string& id, double zoom) {
+  if (!(zoom > 0.0) || !std::isfinite(zoom)) throw std::invalid_argument("[SumoSession::trackInGui] zoom must be > 0");
+  requireVehicle("trackInGui", id);
+  traci("trackInGui", [&] {
+    libtraci::GUI::trackVehicle("View #0", id);
+    libtraci::GUI::setZoom("View #0", zoom);
     return 0;
   });
 }

@@ -90,7 +90,10 @@ class KpiRecorder {
   void event(int index, double t, const std::string& vehicle, const std::string& action);
   void fail(const std::string& why) { ok_ = false; error_ = why; }
   void setRealTimeFactor(double rtf) { real_time_factor_ = rtf; }
-  /// JSON text: worst case over the AVs at the top level, each AV's own under per_av.
+  /// JSON text: worst case over the AVs at the top level, each AV's own under
+  /// per_av, and `fleet`: avs, ids (in the order added), arrived, the summed collisions /
+  /// red_light_violations / stops, mean_travel_time_s and max_travel_time_s
+  /// over per_av's travel_time_s (null without AVs).
   std::string json() const;
   /// Writes json() to `path`. @throws std::runtime_error if it cannot.
   void write(const std::string& path) const;
@@ -125,6 +128,7 @@ class KpiRecorder {
 
   std::string scenario_;
   std::map<std::string, Av> avs_;
+  std::vector<std::string> order_;  ///< the AVs as added (the run's order: fleet.ids)
   bool ok_ = true;
   std::string error_;
   double real_time_factor_ = 0.0;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "coopdrive/sumo/fleet.hpp"
+
 namespace coopdrive {
 namespace sumo {
 
@@ -28,6 +30,7 @@ struct EgoSpec {
   double length = 0.0;             ///< [m] body length
   double width = 0.0;              ///< [m] body width
   double front_offset = 0.0;       ///< [m] from its state's reference point (CoG) to the front bumper
+  Rgba color;                      ///< its colour in sumo-gui (avColor(i) for the run's AV i)
 };
 
 /// A vehicle as SUMO sees it, at its geometric centre (SUMO reports the front bumper).
@@ -39,6 +42,7 @@ struct VehicleInfo {
   double accel = 0.0;       ///< [m/s^2]
   double length = 0.0, width = 0.0;
   std::string lane_id;
+  int turn_signal = 0;      ///< its blinker: 0 none (or both: hazard lights), 1 left, 2 right
 };
 
 /// A traffic light's state.
@@ -64,6 +68,9 @@ class SumoSession {
   void addEgo(const EgoSpec& ego);
   /// Moves an automated vehicle to its plant state (centre, ENU yaw [rad], speed [m/s]).
   void moveEgo(const std::string& id, double x, double y, double yaw, double speed);
+  /// Takes an automated vehicle out of the network (it arrived: SUMO must not drive it
+  /// on with its driver model off). @throws std::invalid_argument for an unknown ego.
+  void removeEgo(const std::string& id);
   /// Advances one step.
   void step();
   /// Simulation time [s].
@@ -83,6 +90,11 @@ class SumoSession {
   std::vector<std::string> collisions() const;
   /// Vehicles still to come or in the network (0 = scenario over).
   int expectedVehicles() const;
+  /// The vehicle's colour as SUMO has it. @throws std::runtime_error if it is not in the network.
+  Rgba vehicleColor(const std::string& id) const;
+  /// sumo-gui only: its main view ("View #0") follows vehicle `id` at `zoom` [%]
+  /// (100 = the whole network). @throws std::runtime_error (no GUI, unknown vehicle).
+  void trackInGui(const std::string& id, double zoom);
 
   // Scripted events (scenario.yaml events:, docs/scenarios.md) on SUMO-driven vehicles.
 
@@ -107,6 +119,12 @@ class SumoSession {
   void changeLane(const std::string& id, int index, double duration);
   /// Gives the vehicle back to SUMO's driver (setSpeed -1, its speed mode restored).
   void resumeVehicle(const std::string& id);
+  /// Switches SUMO vehicle `id`'s left (else right) blinker on for `duration` [s]
+  /// (a lane-change intention others see; it does not change lanes). SUMO keeps a
+  /// TraCI signal for one step only: step() sets it again each step until then.
+  /// @throws std::invalid_argument for duration <= 0, std::runtime_error if the
+  ///         vehicle is not in the network.
+  void setTurnSignal(const std::string& id, bool left, double duration);
 
  private:
   struct SpeedHold {
@@ -120,7 +138,14 @@ class SumoSession {
   SessionParams p_;
   std::vector<EgoSpec> egos_;
   std::vector<SpeedHold> holds_;
-  std::map<std::string, int> saved_speed_mode_;  ///< per vehicle changed by changeSpeed
+  struct Blinker {
+    std::string id;
+    int signals = 0;      ///< SUMO's signal bits (1 right, 2 left)
+    double until = 0.0;   ///< [s] SUMO time up to which it is on
+  };
+  std::vector<Blinker> blinkers_;
+  std::map<std::string, int> saved_speed_mode_;
+  std::map<std::string, double> context_range_;  ///< [m] per ego with a context subscription  ///< per vehicle changed by changeSpeed
   bool open_ = false;
 };
 

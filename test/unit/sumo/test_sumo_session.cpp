@@ -25,7 +25,7 @@ TEST(SumoSession, EgoFollowsMovesAndSeesTraffic) {
   const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
   const map::Route route = m.route(sc.avs[0].route, 0, 2.0, 3);
   sumo::SumoSession s(params(sc));
-  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3});
+  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3, sumo::avColor(0)});
   s.step();
   ASSERT_TRUE(s.hasVehicle("av1"));
   // Drive av1 along its lane centre at 10 m/s by moveToXY, 5 s.
@@ -137,7 +137,7 @@ TEST(KpiRecorder, ALaneChangeIsReportedAndLeftOutOfTheDeviation) {
 TEST(SumoSession, SurroundingsComeFromOneContextSubscription) {
   const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
   sumo::SumoSession s(params(sc));
-  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3});
+  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3, sumo::avColor(0)});
   s.step();
   s.subscribeSurroundings("av1", 150.0);
   for (int i = 0; i < 20; ++i) s.step();
@@ -271,4 +271,143 @@ TEST(KpiRecorder, DmmTransitionsDestinationAndEvents) {
   // An error text with quotes stays valid JSON.
   k.fail("event 1: vehicle \"L2\" missing");
   EXPECT_NE(k.json().find("\"error\": \"event 1: vehicle \\\"L2\\\" missing\""), std::string::npos) << k.json();
+}
+
+// ----------------------------------------------------------------- many AVs
+
+TEST(KpiRecorder, TheFleetSumsAndAveragesPerAv) {
+  sumo::KpiRecorder k("unit");
+  k.addVehicle("av2");  // the run's order, not the ids' (sumo-gui colours follow it)
+  k.addVehicle("av1");
+  k.addVehicle("av3");
+  k.addVehicle("av1");  // once only
+  // av1: samples from t = 0 to 10 s, stops once, arrives at 40 s: travel 40 s.
+  k.sample("av1", {0.0, 10.0, 13.89, 0.0, 0.0, 0.0, -1.0, 0.0});
+  k.sample("av1", {10.0, 0.0, 13.89, 0.0, 0.0, 0.0, -1.0, 0.0});
+  k.arrived("av1", 40.0);
+  // av2: from t = 2 s, arrives at 32 s: travel 30 s; one collision, one red light.
+  k.sample("av2", {2.0, 10.0, 13.89, 0.0, 0.0, 0.0, -1.0, 0.0});
+  k.arrived("av2", 32.0);
+  k.collision("av2", 20.0, "car7");
+  k.frontMoved("av2", 21.0, 10.0, 11.0, {{10.5, "J1", 'r'}});
+  // av3: samples from 0 to 50 s, never arrives: per_av travel 50 s (driven so far).
+  k.sample("av3", {0.0, 10.0, 13.89, 0.0, 0.0, 0.0, -1.0, 0.0});
+  k.sample("av3", {50.0, 10.0, 13.89, 0.0, 0.0, 0.0, -1.0, 0.0});
+  const std::string j = k.json();
+  // mean (40 + 30 + 50) / 3 = 40 s, max 50 s; 2 of 3 arrived; stops 1 (av1's).
+  EXPECT_NE(j.find("\"fleet\": {\"avs\": 3, \"ids\": [\"av2\", \"av1\", \"av3\"], \"arrived\": 2, \"collisions\": 1, \"red_light_violations\": 1, "
+                   "\"stops\": 1, \"mean_travel_time_s\": 40, \"max_travel_time_s\": 50}"),
+            std::string::npos)
+      << j;
+  // The top level stays the worst case: not every AV arrived.
+  EXPECT_NE(j.find("\"arrived\": false"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"av3\": {"), std::string::npos) << j;
+  sumo::KpiRecorder none("empty");
+  EXPECT_NE(none.json().find("\"fleet\": {\"avs\": 0, \"ids\": [], \"arrived\": 0, \"collisions\": 0, \"red_light_violations\": 0, "
+                             "\"stops\": 0, \"mean_travel_time_s\": null, \"max_travel_time_s\": null}"),
+            std::string::npos)
+      << none.json();
+}
+
+#include "coopdrive/sumo/fleet.hpp"
+
+TEST(Fleet, AvIdsAreParsedAndSelectedInScenarioOrder) {
+  EXPECT_TRUE(sumo::parseAvIds("").empty());
+  EXPECT_TRUE(sumo::parseAvIds("  ").empty());
+  EXPECT_EQ(sumo::parseAvIds("av1"), (std::vector<std::string>{"av1"}));
+  EXPECT_EQ(sumo::parseAvIds(" av3, av1 "), (std::vector<std::string>{"av3", "av1"}));
+  EXPECT_THROW(sumo::parseAvIds("av1,,av2"), std::invalid_argument);
+  EXPECT_THROW(sumo::parseAvIds("av1,"), std::invalid_argument);
+  EXPECT_THROW(sumo::parseAvIds("av1,av1"), std::invalid_argument);
+  const std::vector<std::string> scenario = {"av1", "av2", "av3"};
+  EXPECT_EQ(sumo::selectAvs(scenario, {}), (std::vector<std::size_t>{0, 1, 2}));            // empty = all
+  EXPECT_EQ(sumo::selectAvs(scenario, {"av3", "av1"}), (std::vector<std::size_t>{0, 2}));   // the scenario's order
+  EXPECT_EQ(sumo::selectAvs(scenario, {"av2"}), (std::vector<std::size_t>{1}));
+  try {
+    sumo::selectAvs(scenario, {"av1", "av9"});
+    FAIL() << "av9 is not in the scenario";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'av9'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Fleet, EveryAvOfTenHasItsOwnColourNoneYellow) {
+  for (std::size_t i = 0; i < 10; ++i) {
+    const sumo::Rgba c = sumo::avColor(i);
+    EXPECT_FALSE(c.r > 200 && c.g > 200 && c.b < 60) << i;  // SUMO's default vehicle colour is yellow
+    for (std::size_t j = 0; j < i; ++j) EXPECT_NE(c, sumo::avColor(j)) << i << " vs " << j;
+  }
+  EXPECT_EQ(sumo::avColor(10), sumo::avColor(0));  // the palette repeats
+}
+
+TEST(Fleet, RealTimePacingWaitsOnlyWhenTheSimulationWouldRunAhead) {
+  const sumo::RealTimePacer on(true), off(false);
+  // Step to 2.0 s simulated, 1.75 s of wall time gone: wait 0.25 s.
+  EXPECT_NEAR(on.waitBefore(2.0, 1.75), 0.25, 1e-12);
+  // The stack is slower than real time (3 s wall for 2 s simulated): no wait.
+  EXPECT_EQ(on.waitBefore(2.0, 3.0), 0.0);
+  EXPECT_EQ(off.waitBefore(2.0, 0.0), 0.0);
+  EXPECT_TRUE(on.enabled());
+  EXPECT_FALSE(off.enabled());
+}
+
+// Two AVs in one SUMO (maps/curvy_road, headless): each in its own colour, the
+// GUI calls fail clearly without a GUI, one leaves when it has arrived.
+TEST(SumoSession, TwoAvsKeepTheirColoursAndTrackingNeedsTheGui) {
+  const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
+  sumo::SumoSession s(params(sc));
+  sumo::EgoSpec a{"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3, {}};
+  sumo::EgoSpec b{"av2", sc.avs[0].route, 0, 30.0, 10.0, 4.6, 1.8, 2.3, {}};
+  a.color = sumo::avColor(0);
+  b.color = sumo::avColor(1);
+  s.addEgo(a);
+  s.addEgo(b);
+  s.step();
+  ASSERT_TRUE(s.hasVehicle("av1"));
+  ASSERT_TRUE(s.hasVehicle("av2"));
+  EXPECT_EQ(s.vehicleColor("av1"), sumo::avColor(0));
+  EXPECT_EQ(s.vehicleColor("av2"), sumo::avColor(1));
+  EXPECT_THROW(s.vehicleColor("ghost"), std::runtime_error);
+  EXPECT_THROW(s.trackInGui("av1", 0.0), std::invalid_argument);
+  EXPECT_THROW(s.trackInGui("av1", 800.0), std::runtime_error);  // headless sumo has no view
+  // An arrived AV leaves the network (its surroundings subscription with it: SUMO
+  // would quit on it); the other stays and is still moved.
+  s.subscribeSurroundings("av1", 150.0);
+  s.subscribeSurroundings("av2", 150.0);
+  s.step();
+  s.removeEgo("av2");
+  s.step();
+  s.step();
+  EXPECT_FALSE(s.surroundings("av1").empty());
+  EXPECT_FALSE(s.hasVehicle("av2"));
+  EXPECT_TRUE(s.hasVehicle("av1"));
+  EXPECT_THROW(s.moveEgo("av2", 0, 0, 0, 0), std::invalid_argument);
+  EXPECT_THROW(s.removeEgo("av2"), std::invalid_argument);
+}
+
+// A scripted blinker (scenario.yaml events: signal) shows in the AV's surroundings
+// for its duration and is gone after it (SUMO keeps a TraCI signal one step only).
+TEST(SumoSession, ATurnSignalShowsForItsDurationOnly) {
+  const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
+  sumo::SumoSession s(params(sc));
+  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3, sumo::avColor(0)});
+  s.step();
+  s.subscribeSurroundings("av1", 150.0);
+  s.step();
+  auto signalOf = [&](const std::string& id) {
+    for (const auto& v : s.surroundings("av1"))
+      if (v.id == id) return v.turn_signal;
+    return -1;
+  };
+  ASSERT_EQ(signalOf("slow_ahead"), 0);  // alone in its lane on a straight: no blinker of its own
+  EXPECT_THROW(s.setTurnSignal("slow_ahead", true, 0.0), std::invalid_argument);
+  EXPECT_THROW(s.setTurnSignal("ghost", true, 1.0), std::runtime_error);
+  s.setTurnSignal("slow_ahead", true, 1.0);  // left, 1 s = 10 steps
+  for (int i = 0; i < 5; ++i) s.step();
+  EXPECT_EQ(signalOf("slow_ahead"), 1);  // left, and still there after several steps
+  s.setTurnSignal("slow_ahead", false, 0.5);  // a new one replaces it: right
+  s.step();
+  EXPECT_EQ(signalOf("slow_ahead"), 2);
+  for (int i = 0; i < 10; ++i) s.step();
+  EXPECT_EQ(signalOf("slow_ahead"), 0);  // 1 s later: over
 }
