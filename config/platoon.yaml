@@ -19,9 +19,14 @@ standstill_gap: 4.0          # [m] the platoon spacing is max(standstill_gap, he
 headway_gain: 0.3            # [1/s] speed per metre of spacing error (> 0)
 max_brake: 3.0               # [m/s^2] the CLOSE / GAP profile never asks more deceleration, D3.3: 3 (> 0)
 brake_horizon: 1.0           # [s] T_c: candidate >= ego_speed - max_brake * T_c (> 0)
-max_catch_up: 4.0            # [m/s] a follower closes at most this much faster than its predecessor's feed-forward (> 0)
+max_catch_up: 5.0            # [m/s] a follower closes at most this much faster than its predecessor's feed-forward (> 0)
 trajectory_lookahead: 0.5    # [s] the predecessor's planned speed this far ahead is the feed-forward (>= 0)
-leader_wait_speed: 4.0       # [m/s] the leader drives up to this much below its limit (headway_gain per metre its follower is behind its spacing) (>= 0)
+leader_wait_rate: 2.0        # [m/s^2] the wait changes at most this fast: it does not answer a braking wave's transient (> 0)
+leader_wait_speed: 5.0       # [m/s] a member drives up to this much below its limit while its follower, held by the limit, is behind its spacing (>= 0)
+leader_wait_gain: 0.3        # [1/s] ... by this much per metre it is behind (> 0)
+platoon_headroom: 0.3        # [m/s] a member drives this far below its limit per member behind it: a follower held by the same limit can still close a small error (>= 0)
+leader_wait_start: 10.0      # [m] the wait starts when the follower is this far behind its spacing: closing from afar, not a braking wave's transient (> leader_wait_stop)
+leader_wait_stop: 1.0        # [m] ... and ends within this of it (>= 0)
 close_tolerance: 0.1         # [s] |spacing headway - target| within which the spacing is reached (> 0)
 
 # --- timing

@@ -93,9 +93,9 @@ def tls_program(net, tl, main_green, cycle, offset):
 # at J3 one leaves south (av2's turn).
 AV1_POS = 110.0     # [m] av1's front on a
 AV2_POS = 10.0      # [m] av2's front: 100 m behind
-MERGER_DEPART = 14.0  # [s] the merger enters lane 1 of a at 0 m ...
-SIGNAL_AT = 360.0   # [m] of av2's route (its centre): the merger blinks right (a lane-change intention)
-CHANGE_AT = 520.0   # [m] ... and changes into lane 0 (between av1 and av2) this much later
+MERGER_POS = 11.0     # [m] the merger's front on lane 1 of a at t = 0 (50 km/h): beside av2's gap to av1 when it blinks
+SIGNAL_AT = 480.0   # [m] of av2's route (its centre): the merger blinks right (a lane-change intention)
+CHANGE_AT = 640.0   # [m] ... and changes into lane 0 (between av1 and av2) this much later
 
 
 def platoon_urban():
@@ -110,25 +110,25 @@ def platoon_urban():
              ('s1in', 'N1', 'J1', 1, URBAN), ('s1out', 'J1', 'S1', 1, URBAN),
              ('s2in', 'N2', 'J2', 1, URBAN), ('s2out', 'J2', 'S2', 1, URBAN), ('s3out', 'J3', 'S3', 1, URBAN)]
     net = netconvert(folder, 'urban', nodes, edges)
-    # Green wave for the platoon (it reaches J1 at ~30-40 s, J2 at ~60-75 s); 90 s cycles.
+    # Green wave for the platoon (it reaches J1 at ~25 s, J2 at ~55 s): J1 green 0-60 s, J2 40-100 s; 90 s cycles.
     with open(os.path.join(folder, 'urban_tls.add.xml'), 'w') as f:
         f.write('<additional>\n')
         f.write(tls_program(net, 'J1', 60, 90, 0))
-        f.write(tls_program(net, 'J2', 60, 90, 80))
+        f.write(tls_program(net, 'J2', 60, 90, 40))
         f.write('</additional>\n')
     with open(os.path.join(folder, 'urban.rou.xml'), 'w') as f:
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n')
-        f.write('<!-- maps/platoon_urban (scripts/make_platoon_scenarios.py). merger: enters the left lane of a\n'
-                '     at t = %.0f s and keeps 50 km/h beside the platoon; scenario.yaml\'s events make it blink\n'
+        f.write('<!-- maps/platoon_urban (scripts/make_platoon_scenarios.py). merger: on the left lane of a at\n'
+                '     %.0f m at t = 0, keeps 50 km/h beside the platoon; scenario.yaml\'s events make it blink\n'
                 '     right, then change into the right lane (it turns right at J2). cross_*: side-road traffic\n'
-                '     at J1 / J2 in their green. av1 / av2 come from scenario.yaml. -->\n' % MERGER_DEPART)
+                '     at J1 / J2 in their green. av1 / av2 come from scenario.yaml. -->\n' % MERGER_POS)
         f.write('<routes>\n' + VTYPES.format(speed=URBAN))
         f.write('    <route id="merger_route" edges="a b s2out"/>\n')
         f.write('    <route id="cross1" edges="s1in s1out"/>\n')
         f.write('    <route id="cross2" edges="s2in s2out"/>\n')
-        f.write('    <vehicle id="merger" type="merger" route="merger_route" depart="%.1f" departLane="1" '
-                'departPos="0" departSpeed="%.2f"/>\n' % (MERGER_DEPART, URBAN))
-        f.write('    <flow id="cross_J2" type="cross" route="cross2" begin="52" end="78" period="6" departSpeed="max"/>\n')
+        f.write('    <vehicle id="merger" type="merger" route="merger_route" depart="0" departLane="1" '
+                'departPos="%.1f" departSpeed="%.2f"/>\n' % (MERGER_POS, URBAN))
+        f.write('    <flow id="cross_J2" type="cross" route="cross2" begin="2" end="38" period="6" departSpeed="max"/>\n')
         f.write('    <flow id="cross_J1" type="cross" route="cross1" begin="62" end="88" period="6" departSpeed="max"/>\n')
         f.write('</routes>\n')
     write_cfg(folder, 'urban', 'urban.net.xml', 'urban.rou.xml', 'urban_tls.add.xml')
@@ -185,52 +185,65 @@ header for the sequence it shows and test/integration/test_platoon.py for what i
 # ---------------------------------------------------------------- platoon_string
 STRING_AVS = 4
 STRING_SPACING = 45.0  # [m] front to front at depart
-STRING_FAST = 14.0     # [m/s] limit of e1
-STRING_SLOW = 8.0      # [m/s] limit of e2: the leader's speed step
+STRING_FAST = 14.0     # [m/s] the road's limit and the pace car's first speed
+STRING_SLOW = 8.0      # [m/s] the pace car's second speed: the leader's speed step
+STRING_STEP_AT = 50.0  # [s] when the pace car slows
+PACE_AHEAD = 40.0      # [m] the pace car's front ahead of av1's at depart
 
 
 def platoon_string():
     folder = os.path.join(MAPS, 'platoon_string')
     os.makedirs(folder, exist_ok=True)
-    nodes = [('N0', 0, 0, 'priority'), ('N1', 1400, 0, 'priority'), ('N2', 2400, 0, 'priority')]
-    edges = [('e1', 'N0', 'N1', 2, STRING_FAST), ('e2', 'N1', 'N2', 2, STRING_SLOW)]
+    nodes = [('N0', 0, 0, 'priority'), ('N1', 1600, 0, 'priority')]
+    edges = [('e1', 'N0', 'N1', 1, STRING_FAST)]  # one lane: the pace car is not overtaken
     netconvert(folder, 'road', nodes, edges)
+    lead = 10.0 + (STRING_AVS - 1) * STRING_SPACING
     with open(os.path.join(folder, 'road.rou.xml'), 'w') as f:
-        f.write('<?xml version="1.0" encoding="UTF-8"?>\n<!-- maps/platoon_string: no background traffic. -->\n'
-                '<routes>\n</routes>\n')
+        f.write('<?xml version="1.0" encoding="UTF-8"?>\n<!-- maps/platoon_string: the pace car ahead of av1 (no own\n'
+                '     lane changes, sigma 0); scenario.yaml\'s event slows it from %.0f to %.0f m/s at t = %.0f s. -->\n'
+                '<routes>\n' % (STRING_FAST, STRING_SLOW, STRING_STEP_AT))
+        f.write('    <vType id="pace" vClass="passenger" length="4.5" width="1.8" maxSpeed="%.2f" accel="2.6" decel="4.5"\n'
+                '           sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0" '
+                'color="1,0.5,0"/>\n' % STRING_FAST)
+        f.write('    <route id="road" edges="e1"/>\n')
+        f.write('    <vehicle id="pace" type="pace" route="road" depart="0" departLane="0" departPos="%.1f" '
+                'departSpeed="%.2f"/>\n' % (lead + PACE_AHEAD, STRING_FAST))
+        f.write('</routes>\n')
     write_cfg(folder, 'road', 'road.net.xml', 'road.rou.xml')
     avs = ''
     for i in range(STRING_AVS):
         pos = 10.0 + (STRING_AVS - 1 - i) * STRING_SPACING
         avs += f"""  - id: av{i + 1}
-    route: [e1, e2]
+    route: [e1]
     depart_lane: 0
     depart_pos: {pos:.1f}
-    depart_speed: 10.0            # [m/s]
+    depart_speed: {STRING_FAST:.1f}            # [m/s] at the limit: no one is a slower car to overtake
     arrival_pos: -1
     platoon: {{capable: true, desire: true}}
 """
     with open(os.path.join(folder, 'scenario.yaml'), 'w') as f:
-        f.write(f"""# maps/platoon_string (D3.3 3.1.3.3; docs/platoon.md): {STRING_AVS} AVs, {STRING_SPACING:.0f} m apart, on the right lane
-# of a straight two-lane road: e1 (1400 m, {STRING_FAST:.0f} m/s) then e2 ({STRING_SLOW:.0f} m/s). They form one platoon
-# (av1 leads) and close to 1.5 s on e1; at e2 the leader's speed steps {STRING_FAST:.0f} -> {STRING_SLOW:.0f} m/s while the
-# followers are still on e1: the platoon alone carries the step back (string stability).
+        f.write(f"""# maps/platoon_string (D3.3 3.1.3.3; docs/platoon.md): {STRING_AVS} AVs, {STRING_SPACING:.0f} m apart,
+# of a straight one-lane road (1600 m, {STRING_FAST:.0f} m/s), behind a pace car. They form one platoon (av1 leads,
+# following the pace car at the usual headway) and close to 1.5 s; at t = {STRING_STEP_AT:.0f} s the pace car slows
+# {STRING_FAST:.0f} -> {STRING_SLOW:.0f} m/s: the leader's speed step, which only the platoon carries back (string stability).
 # Made by scripts/make_platoon_scenarios.py.
 name: platoon_string
 sumo_config: road.sumocfg
 step_length: 0.1                  # [s]
 seed: 1
-duration: 150.0                   # [s]
+duration: 120.0                   # [s]
 avs:
-{avs}""")
-    with open(os.path.join(folder, 'README.md'), 'w') as f:
-        f.write("""# platoon_string
-
-Made by `scripts/make_platoon_scenarios.py`. Two edges: e1 (1400 m, 14 m/s), e2 (1000 m, 8 m/s);
-no background traffic. The speed-limit drop is the leader's speed step; the followers are still on e1
-(limit 14 m/s) when the leader brakes, so only the platoon makes them brake.
+{avs}events:
+  - {{at: {STRING_STEP_AT:.1f}, vehicle: pace, speed: {{speed: {STRING_SLOW:.1f}, decel: 3.0}}}}
 """)
-    check_sumo(folder, 'road.sumocfg', 150)
+    with open(os.path.join(folder, 'README.md'), 'w') as f:
+        f.write(f"""# platoon_string
+
+Made by `scripts/make_platoon_scenarios.py`. One edge e1 (1600 m, one lane, {STRING_FAST:.0f} m/s); the pace car
+`pace` {PACE_AHEAD:.0f} m ahead of av1, slowed by scenario.yaml's event at t = {STRING_STEP_AT:.0f} s to {STRING_SLOW:.0f} m/s
+(3 m/s^2): av1's speed steps {STRING_FAST:.0f} -> {STRING_SLOW:.0f} m/s; av2..av4 follow it in the platoon.
+""")
+    check_sumo(folder, 'road.sumocfg', 120)
 
 
 if __name__ == '__main__':

@@ -31,5 +31,6 @@ if /usr/bin/python3 -c "import sys,yaml; sys.exit(0 if yaml.safe_load(open(sys.a
 fi
 /usr/bin/python3 "$here/scripts/plot_run.py" "$out" || rc=1
 /usr/bin/python3 "$here/scripts/plot_manoeuvre.py" "$out" || rc=1
+/usr/bin/python3 "$here/scripts/plot_platoon.py" "$out" || rc=1
 kpi_ok "$out" || rc=1
 exit $rc

@@ -1,8 +1,8 @@
 # maps/platoon_urban (D3.3 3.1.3.3, figs. 14 / 15; docs/platoon.md): av1 and av2, 100 m behind it, on the
 # right lane of a two-lane urban main road (a J1 b J2 c J3 d, 400 m each, 50 km/h; J1 and J2 signalised
 # with a green wave for the platoon). Both desire a platoon: forming -> CLOSE (1.5 s) -> the car 'merger'
-# on the left lane blinks right (t ~ av2 at 360 m) and changes into the platoon's lane at
-# av2 520 m -> the GAP (3.0 s) opens before it changes in -> it turns right at J2 -> CLOSE
+# on the left lane blinks right (t ~ av2 at 480 m) and changes into the platoon's lane at
+# av2 640 m -> the GAP (3.0 s) opens before it changes in -> it turns right at J2 -> CLOSE
 # again on c -> av2 turns right at J3 (routes diverge: LEAVING), av1 drives on to d's end.
 # Made by scripts/make_platoon_scenarios.py.
 name: platoon_urban
@@ -33,5 +33,5 @@ infrastructure:
     min_speed: 5.0
 events:
   # The merger's lane-change intention (blinker), then the change itself: the gap must be open first.
-  - {when: {av: av2, distance: 360.0}, vehicle: merger, signal: {side: right, duration: 30.0}}
-  - {when: {av: av2, distance: 520.0}, vehicle: merger, lane: {index: 0, duration: 30.0}}
+  - {when: {av: av2, distance: 480.0}, vehicle: merger, signal: {side: right, duration: 30.0}}
+  - {when: {av: av2, distance: 640.0}, vehicle: merger, lane: {index: 0, duration: 30.0}}

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- maps/platoon_urban (scripts/make_platoon_scenarios.py). merger: enters the left lane of a
-     at t = 14 s and keeps 50 km/h beside the platoon; scenario.yaml's events make it blink
+<!-- maps/platoon_urban (scripts/make_platoon_scenarios.py). merger: on the left lane of a at
+     11 m at t = 0, keeps 50 km/h beside the platoon; scenario.yaml's events make it blink
      right, then change into the right lane (it turns right at J2). cross_*: side-road traffic
      at J1 / J2 in their green. av1 / av2 come from scenario.yaml. -->
 <routes>
@@ -11,7 +11,7 @@
     <route id="merger_route" edges="a b s2out"/>
     <route id="cross1" edges="s1in s1out"/>
     <route id="cross2" edges="s2in s2out"/>
-    <vehicle id="merger" type="merger" route="merger_route" depart="14.0" departLane="1" departPos="0" departSpeed="13.89"/>
-    <flow id="cross_J2" type="cross" route="cross2" begin="52" end="78" period="6" departSpeed="max"/>
+    <vehicle id="merger" type="merger" route="merger_route" depart="0" departLane="1" departPos="11.0" departSpeed="13.89"/>
+    <flow id="cross_J2" type="cross" route="cross2" begin="2" end="38" period="6" departSpeed="max"/>
     <flow id="cross_J1" type="cross" route="cross1" begin="62" end="88" period="6" departSpeed="max"/>
 </routes>

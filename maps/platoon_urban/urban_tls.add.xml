@@ -5,7 +5,7 @@
         <phase duration="24" state="GGrrr"/>
         <phase duration="3" state="yyrrr"/>
     </tlLogic>
-    <tlLogic id="J2" type="static" programID="platoon" offset="80">
+    <tlLogic id="J2" type="static" programID="platoon" offset="40">
         <phase duration="60" state="rrGGG"/>
         <phase duration="3" state="rryyy"/>
         <phase duration="24" state="GGrrr"/>

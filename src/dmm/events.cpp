@@ -223,7 +223,11 @@ EventSet generateEvents(const Snapshot& s, const DmmParams& p, State current, co
     const double v_set = setSpeed(s, p);
     ev.set(Event::kObstacleAhead, o.gap);
     is_static = o.speed < p.static_speed;
-    const bool platoon_pace = !s.platoon_predecessor.empty() && o.id == s.platoon_predecessor;
+    // Following in a platoon, the platoon sets the pace: neither the predecessor
+    // nor a car that changed in between (the GAP is open for it; it turns off or
+    // the platoon closes behind it) is a slower obstacle to overtake. A standing
+    // one still is a static obstacle.
+    const bool platoon_pace = !s.platoon_predecessor.empty();
     slower = is_static || (!platoon_pace && o.speed < v_set - p.slower_margin);
     if (is_static) ev.set(Event::kStaticObstacle, o.speed);
     if (slower) ev.set(Event::kSlowerObstacle, o.speed);

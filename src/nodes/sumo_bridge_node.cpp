@@ -28,6 +28,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "coopdrive/Manoeuvre.h"
+#include "coopdrive/PlatoonStatus.h"
 #include "coopdrive/ObjectList.h"
 #include "coopdrive/OcpRequest.h"
 #include "coopdrive/SignalState.h"
@@ -195,6 +196,13 @@ class SumoBridgeRos {
             c.lam_status = m->lam_status;
             kpi_->dmmCycle(id, c);
           });
+      a.platoon_sub = nh.subscribe<coopdrive::PlatoonStatus>(
+          av.id + "/platoon_status", 20, [this, id = av.id](const coopdrive::PlatoonStatus::ConstPtr& m) {
+            Av& me = avs_[id];
+            if (me.arrived) return;
+            me.platoon = m;
+            kpi_->platoonCycle(id, m->header.stamp.toSec(), m->platooning, m->distance, m->last_transition);
+          });
       kpi_->addVehicle(av.id);
       avs_[av.id] = std::move(a);
     }
@@ -278,7 +286,8 @@ class SumoBridgeRos {
     sumo::LaneChangeKpi lane_change;
     bool has_lane_change = false;
     ros::Publisher objects_pub;
-    ros::Subscriber state_sub, traj_sub, request_sub, manoeuvre_sub;
+    ros::Subscriber state_sub, traj_sub, request_sub, manoeuvre_sub, platoon_sub;
+    coopdrive::PlatoonStatus::ConstPtr platoon;  ///< the platoon logic's last cycle (msg/PlatoonStatus)
     coopdrive::VehicleState::ConstPtr state;
     coopdrive::OcpRequest::ConstPtr request;
     coopdrive::Manoeuvre::ConstPtr manoeuvre;  ///< the DMM's last cycle (none without a DMM)
@@ -336,7 +345,9 @@ class SumoBridgeRos {
       a.log = std::make_unique<std::ofstream>(fs::path(out_dir_) / (id + "_log.csv"));
       *a.log << "t,x,y,s,speed,speed_limit,desired_speed,speed_source,lateral_deviation,long_accel,lat_accel,"
                 "solve_ms,plan_source,front_gap,aglosa_speed,signal,lane_change,route_lane,gap_index,gap_following,"
-                "merge_speed,dmm_state,dmm_transition,dmm_condition,lam_status,dmm_events,threats\n";
+                "merge_speed,dmm_state,dmm_transition,dmm_condition,lam_status,dmm_events,threats,"
+                "pl_state,pl_distance,pl_role,pl_predecessor,pl_headway_target,pl_time_headway,pl_fresh,pl_speed,"
+                "pl_transition\n";
     }
     for (std::size_t i = 0; i < scenario_.avs.size(); ++i) {  // the scenario's order: av i gets colour i
       const Av& a = avs_.at(scenario_.avs[i].id);
@@ -532,9 +543,17 @@ class SumoBridgeRos {
       const coopdrive::Manoeuvre& m = *a.manoeuvre;
       *a.log << static_cast<int>(m.state) << ',' << static_cast<int>(m.transition) << ','
              << static_cast<int>(m.condition) << ',' << static_cast<int>(m.lam_status) << ',' << csvField(m.events)
-             << ',' << m.threats.size() << '\n';
+             << ',' << m.threats.size() << ',';
     } else {
-      *a.log << "-1,0,0,0,,0\n";  // no DMM
+      *a.log << "-1,0,0,0,,0,";  // no DMM
+    }
+    if (a.platoon) {
+      const coopdrive::PlatoonStatus& p = *a.platoon;
+      *a.log << static_cast<int>(p.platooning) << ',' << static_cast<int>(p.distance) << ',' << static_cast<int>(p.role)
+             << ',' << csvField(p.predecessor) << ',' << p.headway_target << ',' << p.time_headway << ','
+             << (p.predecessor_fresh ? 1 : 0) << ',' << p.speed << ',' << csvField(p.last_transition) << '\n';
+    } else {
+      *a.log << "0,0,0,,0,nan,0,0,\n";  // no platoon logic
     }
     a.last_s = s_ego;
     if (a.arrived) return;

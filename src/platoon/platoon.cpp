@@ -136,6 +136,11 @@ void Params::validate() const {
   check(brake_horizon > 0.0, "brake_horizon", "must be > 0", brake_horizon);
   check(max_catch_up > 0.0, "max_catch_up", "must be > 0", max_catch_up);
   check(leader_wait_speed >= 0.0, "leader_wait_speed", "must be >= 0", leader_wait_speed);
+  check(leader_wait_rate > 0.0, "leader_wait_rate", "must be > 0", leader_wait_rate);
+  check(leader_wait_gain > 0.0, "leader_wait_gain", "must be > 0", leader_wait_gain);
+  check(platoon_headroom >= 0.0, "platoon_headroom", "must be >= 0", platoon_headroom);
+  check(leader_wait_stop >= 0.0, "leader_wait_stop", "must be >= 0", leader_wait_stop);
+  check(leader_wait_start > leader_wait_stop, "leader_wait_start", "must be > leader_wait_stop", leader_wait_start);
   check(close_tolerance > 0.0, "close_tolerance", "must be > 0", close_tolerance);
   check(cam_timeout > 0.0, "cam_timeout", "must be > 0", cam_timeout);
   check(message_timeout > 0.0, "message_timeout", "must be > 0", message_timeout);
@@ -165,6 +170,11 @@ Params loadParams(const std::string& yaml_path) {
   p.brake_horizon = requireValue<double>(n, "brake_horizon", c);
   p.max_catch_up = requireValue<double>(n, "max_catch_up", c);
   p.leader_wait_speed = requireValue<double>(n, "leader_wait_speed", c);
+  p.leader_wait_rate = requireValue<double>(n, "leader_wait_rate", c);
+  p.leader_wait_gain = requireValue<double>(n, "leader_wait_gain", c);
+  p.platoon_headroom = requireValue<double>(n, "platoon_headroom", c);
+  p.leader_wait_start = requireValue<double>(n, "leader_wait_start", c);
+  p.leader_wait_stop = requireValue<double>(n, "leader_wait_stop", c);
   p.close_tolerance = requireValue<double>(n, "close_tolerance", c);
   p.cam_timeout = requireValue<double>(n, "cam_timeout", c);
   p.message_timeout = requireValue<double>(n, "message_timeout", c);
@@ -316,7 +326,7 @@ void PlatoonLogic::stepNotInPlatoon(Cycle& c) {
     const bool ok = a.gap <= p_.max_form_gap && a.common_route >= p_.min_common_route &&
                     std::abs(a.speed - in.ego_speed) <= p_.max_speed_difference && a.capable && a.desire &&
                     !(known && !a.follower.empty() && a.follower != in.ego_id) &&
-                    !(known && a.role == Role::kLeaver) && !blocked;
+                    !(known && a.role == Role::kLeaver) && !blocked && !a.others_between;
     if (ok) {
       enter(c, PlatooningState::kForming, "joins " + a.id + " (" + fixed(a.gap, 0) + " m ahead)");
       clearPlatoon(o);
@@ -524,6 +534,11 @@ void PlatoonLogic::updateDistance(Cycle& c) {
                                                 : p_.normal_headway;
 }
 
+/// [m/s] a follower this close to the limit (or above) is held by it: only then is it waited for.
+constexpr double kHeldByLimit = 0.5;
+/// [m/s^2] a follower decelerating harder than this is braking (a braking wave), not held by the limit.
+constexpr double kBraking = 1.0;
+
 void PlatoonLogic::computeSpeeds(Cycle& c) {
   const Input& in = c.in;
   Output& o = out_;
@@ -556,26 +571,64 @@ void PlatoonLogic::computeSpeeds(Cycle& c) {
       o.used_trajectory = traj;
     }
   }
-  // The leader waits below its limit while its follower still closes (with the leader at its limit a
-  // follower held to the limit too could never catch up): by headway_gain per metre the follower is
-  // behind its target spacing, at most leader_wait_speed. Proportional, so the platoon settles without a
-  // step when the follower arrives; a JOINER (not yet accepted) is waited for at the full amount.
-  const bool leading = o.platooning == PlatooningState::kInPlatoon && o.role == Role::kLeader && !o.follower.empty();
-  if (!leading || !(p_.leader_wait_speed > 0.0)) return;
-  const Peer* F = c.find(o.follower);
-  if (F == nullptr || !c.known(*F)) return;
-  double slow = 0.0;
-  if (F->role == Role::kJoiner) {
-    slow = p_.leader_wait_speed;
+  // Every member with a follower waits below its limit while that follower still closes from afar (with
+  // the platoon at the limit a follower held to the limit too could never catch up; a member in the
+  // middle that slows for its follower falls behind its own predecessor, which then waits for it: the
+  // platoon slows as a whole until its tail has closed). It starts when the follower, held by the limit
+  // (at it, not braking), is more than leader_wait_start behind its target spacing, and ends once it is
+  // within leader_wait_stop of it: by leader_wait_gain per metre behind, at most leader_wait_speed,
+  // changing at most at leader_wait_rate. A JOINER (not yet accepted) is waited for at the full amount.
+  // Within leader_wait_start the follower's own transients (a braking wave) are its own: waiting for
+  // them would pass them forward.
+  const bool with_follower = o.platooning == PlatooningState::kInPlatoon && !o.follower.empty() &&
+                             (o.role == Role::kLeader || o.role == Role::kFollower);
+  const Peer* F = with_follower ? c.find(o.follower) : nullptr;
+  // Members behind the ego (the tail's count is 0): the headroom below.
+  std::size_t behind_members = 0;
+  const auto me = std::find(o.members.begin(), o.members.end(), in.ego_id);
+  if (me != o.members.end()) behind_members = static_cast<std::size_t>(o.members.end() - me) - 1;
+  else if (!o.follower.empty()) behind_members = 1;
+  // The follower's own cap: its limit less its headroom (one member fewer behind it).
+  const double follower_cap =
+      in.speed_limit - p_.platoon_headroom * static_cast<double>(behind_members > 0 ? behind_members - 1 : 0);
+  double target_slow = 0.0;
+  if (F == nullptr || !c.known(*F) || !(p_.leader_wait_speed > 0.0)) {
+    waiting_ = false;
+  } else if (F->role == Role::kJoiner) {
+    waiting_ = true;
+    target_slow = p_.leader_wait_speed;
   } else if (std::isfinite(F->gap) && F->gap < 0.0) {
     const double target = F->distance == DistanceState::kClose ? p_.close_headway
                           : F->distance == DistanceState::kGap ? p_.gap_headway
                                                                : p_.normal_headway;
     const double behind = -F->gap - std::max(p_.standstill_gap, target * std::max(0.0, F->speed));  // [m]
-    slow = std::clamp(p_.headway_gain * behind, 0.0, p_.leader_wait_speed);
+    const bool held = F->speed >= follower_cap - kHeldByLimit && !(F->accel < -kBraking);
+    if (behind <= p_.leader_wait_stop) waiting_ = false;
+    else if (held && behind > p_.leader_wait_start) waiting_ = true;
+    // While it is not held (braking, or below the limit) it closes by itself: no wait, but the
+    // closing goes on (the hysteresis is not reset by its transients).
+    if (waiting_ && held) target_slow = std::clamp(p_.leader_wait_gain * behind, 0.0, p_.leader_wait_speed);
+  } else {
+    waiting_ = false;
   }
+  // Rate-limited towards its target (leader_wait_rate); without a follower to wait for it is gone at once.
+  const double dt = wait_time_ < 0.0 ? 0.0 : std::max(0.0, in.now - wait_time_);
+  wait_time_ = in.now;
+  if (F == nullptr) {
+    wait_ = 0.0;
+    return;
+  }
+  wait_ += std::clamp(target_slow - wait_, -p_.leader_wait_rate * dt, p_.leader_wait_rate * dt);
+  // Headroom: a member drives platoon_headroom below its limit per member behind it, so that every
+  // follower, held by the same limit, can still close a small spacing error by itself (the tail
+  // drives at the limit). Only the wait above closes a large one.
+  const double slow = wait_ + p_.platoon_headroom * static_cast<double>(behind_members);
   const double v = in.speed_limit - slow;
-  if (slow > 0.0 && std::isfinite(v) && v > 0.0) o.speed = v;
+  if (!(slow > 1e-3) || !std::isfinite(v) || !(v > 0.0)) return;
+  if (o.speed > 0.0 && o.speed <= v) return;  // its own following speed is lower anyway
+  // The lower of its following speed and the wait: a follower's candidate still stands for its
+  // headway rule to its predecessor (speed_for kept).
+  o.speed = v;
 }
 
 }  // namespace platoon

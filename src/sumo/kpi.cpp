@@ -52,6 +52,29 @@ void KpiRecorder::destination(const std::string& id, double error, bool reached)
   a.destination_reached = reached;
 }
 
+void KpiRecorder::platoonCycle(const std::string& id, double t, int platooning, int distance,
+                               const std::string& transition) {
+  Av& a = av(id);
+  a.has_platoon = true;
+  if (a.platoon_last_t >= 0.0 && t > a.platoon_last_t) {
+    const double dt = t - a.platoon_last_t;
+    if (a.platoon_last_state == 2) a.in_platoon_s += dt;
+    if (a.platoon_last_state == 1 || a.platoon_last_state == 2) {
+      if (a.platoon_last_distance == 1) a.close_s += dt;
+      if (a.platoon_last_distance == 2) a.gap_s += dt;
+    }
+  }
+  if (t >= a.platoon_last_t) {
+    a.platoon_last_t = t;
+    a.platoon_last_state = platooning;
+    a.platoon_last_distance = distance;
+  }
+  if (!transition.empty() && transition != a.platoon_last_transition) {
+    a.platoon_transitions.emplace_back(t, transition);
+    a.platoon_last_transition = transition;
+  }
+}
+
 void KpiRecorder::dmmCycle(const std::string& id, const DmmCycle& c) {
   Av& a = av(id);
   a.has_dmm = true;
@@ -195,6 +218,18 @@ std::string KpiRecorder::avJson(const Av& a, bool per_av) const {
       }
       o << "], \"lane_changes_completed\": " << a.lc_completed << ", \"lane_change_aborts\": " << a.lc_aborts
         << ", \"lam_refused\": " << a.lam_refused << ", \"lam_accepted\": " << a.lam_accepted;
+    }
+    o << "}";
+    o << ", \"platoon\": {";
+    if (a.has_platoon) {
+      o << "\"transitions\": [";
+      for (std::size_t i = 0; i < a.platoon_transitions.size(); ++i) {
+        std::string text;
+        for (char ch : a.platoon_transitions[i].second) text += (ch == '"' || ch == '\\') ? '\'' : ch;
+        o << (i ? ", " : "") << "{\"t\": " << num(a.platoon_transitions[i].first) << ", \"what\": \"" << text << "\"}";
+      }
+      o << "], \"in_platoon_s\": " << num(a.in_platoon_s) << ", \"close_s\": " << num(a.close_s)
+        << ", \"gap_s\": " << num(a.gap_s);
     }
     o << "}";
   }

@@ -76,6 +76,16 @@ platoon::Input buildPlatoonInput(world::WorldModel& w, const std::string& route_
     *f = w.objectOn(it->second, route_lane);
     return finite(f->s) && finite(f->d) && std::abs(f->d) <= on_route;
   };
+  // The nearest vehicle ahead in the ego's lane (|d| <= lane_half_width): a peer farther than it has
+  // others between.
+  double nearest_ahead = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < w.objects().size(); ++i) {
+    const world::Frenet f = w.objectOn(i, route_lane);
+    if (w.objects()[i].id == ego.id || !finite(f.s) || !finite(f.d) || f.s <= me.s ||
+        std::abs(f.d) > wp.lane_half_width)
+      continue;
+    nearest_ahead = std::min(nearest_ahead, f.s);
+  }
   double predecessor_gap = std::numeric_limits<double>::quiet_NaN();
   for (const auto& [id, c] : cams) {
     if (id == ego.id) continue;
@@ -92,6 +102,7 @@ platoon::Input buildPlatoonInput(world::WorldModel& w, const std::string& route_
       const double len = w.objects()[index.at(id)].length;
       p.same_lane = std::abs(f.d) <= wp.lane_half_width;
       p.gap = bumperGap(me.s, wp.front_offset, wp.ego_length, f.s, len);
+      p.others_between = f.s > me.s && f.s > nearest_ahead + 1e-6;
       other_s = f.s;
     }
     p.common_route = commonRoute(route, w.variants().hdMap(), me.s, other_s, c.route_ahead);
@@ -117,7 +128,8 @@ platoon::Input buildPlatoonInput(world::WorldModel& w, const std::string& route_
       if (o.id == ego.id || cams.count(o.id)) continue;  // cooperative vehicles speak for themselves
       const world::Frenet f = w.objectOn(i, route_lane);
       if (!finite(f.s) || !finite(f.d) || f.s <= me.s) continue;
-      const double gap = bumperGap(me.s, wp.front_offset, wp.ego_length, f.s, o.length);
+      // Its front ahead of the ego's (beside the ego, blinking, it wants in ahead of it).
+      const double gap = (f.s + 0.5 * o.length) - (me.s + wp.front_offset);
       if (gap <= 0.0 || gap > predecessor_gap + ego.merge_margin) continue;
       const bool in_lane = std::abs(f.d) <= wp.lane_half_width;
       const bool beside = !in_lane && std::abs(f.d) <= on_route;

@@ -110,8 +110,8 @@ def sim_t(steps):
     return min(steps)
 
 
-class PlatoonTest(unittest.TestCase):
-    group = 'urban'
+class PlatoonBase(unittest.TestCase):
+    """The run machinery; each group's class below holds only its own test (nothing skipped)."""
 
     @classmethod
     def setUpClass(cls):
@@ -145,9 +145,9 @@ class PlatoonTest(unittest.TestCase):
         self.assertTrue(kpi['per_av']['av2']['arrived'] and kpi['per_av']['av1']['arrived'], 'an AV did not arrive')
         return steps, av2, hw
 
+
+class UrbanTest(PlatoonBase):
     def test_urban(self):
-        if self.group != 'urban':
-            self.skipTest('group')
         out_dir, kpi = self._run('urban', 'platoon_urban')
         steps, av2, hw = self._urban_common(out_dir, kpi)
         states = [r['state'] for r in av2]
@@ -181,38 +181,40 @@ class PlatoonTest(unittest.TestCase):
         self.assertIn('diverge', next(r['transition'] for r in after if r['state'] == LEAVING))
         self.assertGreater(t_leave, next(r['t'] for r in after if r['distance'] == CLOSE))
 
+
+class LossyTest(PlatoonBase):
     def test_lossy(self):
-        if self.group != 'lossy':
-            self.skipTest('group')
         out_dir, kpi = self._run('lossy', 'platoon_urban', ['v2x_loss:=0.3', 'v2x_latency:=0.1', 'v2x_jitter:=0.02'])
         channel = json.load(open(os.path.join(out_dir, 'v2x_channel.json')))
-        self.assertGreater(channel['dropped_loss'], 0, 'the channel dropped nothing')
+        self.assertGreater(channel['counters']['dropped_loss'], 0, 'the channel dropped nothing')
         _steps, av2, _hw = self._urban_common(out_dir, kpi)
         self.assertIn(IN_PLATOON, [r['state'] for r in av2], 'never formed under loss')
         stale_close = [r['t'] for r in av2 if r['distance'] in (CLOSE, GAP) and not r['fresh']]
         self.assertFalse(stale_close, 'CLOSE / GAP on a stale predecessor message at t=%s' % stale_close[:5])
 
+
+class StringTest(PlatoonBase):
     def test_string(self):
-        if self.group != 'string':
-            self.skipTest('group')
         out_dir, kpi = self._run('string', 'platoon_string')
         avs = ['av1', 'av2', 'av3', 'av4']
         logs = {av: read_log(out_dir, av) for av in avs}
         steps = fcd(out_dir)
         t0 = sim_t(steps)
-        # all followers in the platoon before the leader's step (av1 reaches e2)
-        t_step = next(t - t0 for t in sorted(steps) if steps[t].get('av1', (0, 0, 0, ''))[3].startswith('e2'))
+        # all followers in the platoon before the leader's step (the pace car ahead of av1 slows)
+        scenario = yaml.safe_load(open(os.path.join(SHARE, 'maps', 'platoon_string', 'scenario.yaml')))
+        t_step = float(scenario['events'][0]['at'])
         for av in avs[1:]:
             st = [r for r in logs[av] if abs(r['t'] - (t_step - 1.0)) < 0.06]
             self.assertTrue(st and st[0]['state'] == IN_PLATOON and st[0]['distance'] == CLOSE,
                             '%s not in the platoon before the step' % av)
-        # peak errors over the step's response, from SUMO's positions
+        # peak errors over the step's response (the pace car slows at t_step; av1 reaches it later), from
+        # SUMO's positions: speed error |v_i - v_(i-1)|, spacing error |gap - max(s0, 1.5 s v_i)|
         speed_err, spacing_err = {}, {}
         for pred, av in zip(avs, avs[1:]):
             ev, es = 0.0, 0.0
             for t in sorted(steps):
                 tr = t - t0
-                if not (t_step - 2.0 <= tr <= t_step + 40.0):
+                if not (t_step <= tr <= t_step + 60.0):
                     continue
                 v = steps[t]
                 if av not in v or pred not in v:
@@ -221,9 +223,11 @@ class PlatoonTest(unittest.TestCase):
                 xf, _yf, vf, _ = v[av]
                 gap = xp - LENGTH - xf
                 ev = max(ev, abs(vf - vp))
-                es = max(es, abs(gap - (PLATOON['standstill_gap'] + PLATOON['close_headway'] * vf)))
+                es = max(es, abs(gap - max(PLATOON['standstill_gap'], PLATOON['close_headway'] * vf)))
             speed_err[av], spacing_err[av] = ev, es
         print('string: peak speed errors %s, spacing errors %s' % (speed_err, spacing_err))
+        v1 = [steps[t]['av1'][2] for t in sorted(steps) if t_step <= t - t0 <= t_step + 60.0 and 'av1' in steps[t]]
+        self.assertLess(min(v1), 9.0, 'the leader never slowed: no speed step')
         for a, b in zip(avs[1:], avs[2:]):
             self.assertLessEqual(speed_err[b], speed_err[a], 'speed error grows from %s to %s: %s' % (a, b, speed_err))
             self.assertLessEqual(spacing_err[b], spacing_err[a], 'spacing error grows from %s to %s: %s' % (a, b, spacing_err))
@@ -232,5 +236,4 @@ class PlatoonTest(unittest.TestCase):
 if __name__ == '__main__':
     import rostest
     group = next((a.split(':=')[1] for a in sys.argv if a.startswith('group:=')), 'urban')
-    PlatoonTest.group = group
-    rostest.rosrun(PKG, 'platoon_' + group, PlatoonTest)
+    rostest.rosrun(PKG, 'platoon_' + group, {'urban': UrbanTest, 'lossy': LossyTest, 'string': StringTest}[group])

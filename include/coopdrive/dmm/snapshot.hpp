@@ -74,8 +74,9 @@ struct Snapshot {
   std::string ego_lane;        ///< the SUMO lane the ego is on (its route variant's lane here)
   double ego_offset = 0.0;     ///< [m] lateral offset of the ego from ego_lane's centre (left > 0)
   Neighbour olv;               ///< own-lane leading vehicle
-  /// The vehicle the ego follows in a platoon (forming or in it, msg/PlatoonStatus):
-  /// as the OLV it sets the pace, it is not a slower obstacle to overtake.
+  /// The vehicle the ego follows in a platoon (forming or in it, msg/PlatoonStatus),
+  /// empty if none: the platoon sets the pace, the OLV (the predecessor or a car
+  /// that changed into the gap) is not a slower obstacle to overtake.
   std::string platoon_predecessor;
   SideLane left, right;
   StopLine stop;

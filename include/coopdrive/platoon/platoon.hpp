@@ -45,7 +45,14 @@ struct Params {
   double max_brake = 0.0;            ///< [m/s^2] the CLOSE / GAP speed profile never asks more deceleration (> 0), D3.3: 3
   double brake_horizon = 0.0;        ///< [s] T_c: the candidate is >= ego_speed - max_brake * T_c (> 0)
   double max_catch_up = 0.0;         ///< [m/s] a follower closes at most this much faster than its predecessor (> 0)
-  double leader_wait_speed = 0.0;    ///< [m/s] at most this much below its limit the leader drives while its follower closes (headway_gain per metre behind; >= 0)
+  double leader_wait_speed = 0.0;    ///< [m/s] at most this much below its limit a member drives while its follower, held by the limit, closes (>= 0)
+  /// [m/s^2] the wait changes at most this fast (> 0): it lets a follower held to the limit close over
+  /// tens of seconds, it does not answer a follower's transient (a braking wave) within seconds.
+  double leader_wait_rate = 0.0;
+  double leader_wait_gain = 0.0;     ///< [1/s] the wait per metre its follower is behind its spacing (> 0)
+  double platoon_headroom = 0.0;     ///< [m/s] a member drives this far below its limit per member behind it (>= 0)
+  double leader_wait_start = 0.0;    ///< [m] the wait starts when the follower is this far behind its spacing (> leader_wait_stop)
+  double leader_wait_stop = 0.0;     ///< [m] ... and ends within this of it (>= 0)
   double close_tolerance = 0.0;      ///< [s] |headway - target| within which the spacing is "reached" (> 0)
   double cam_timeout = 0.0;          ///< [s] a peer whose CAM is older is gone (> 0)
   double message_timeout = 0.0;      ///< [s] a predecessor's platoon message older -> NORMAL distance (> 0)
@@ -82,6 +89,9 @@ struct Peer {
   /// rear); NaN if not seen / not on the route.
   double gap = std::numeric_limits<double>::quiet_NaN();
   double common_route = 0.0;  ///< [m] route ahead the two share (from here)
+  /// Another vehicle (seen by the sensors) is between the ego and it on the ego's lane: no forming
+  /// with it (the nearest vehicle ahead is someone else, whose CAM may not have arrived yet).
+  bool others_between = false;
   // --- its platoon message (platoon_age = inf: none received) ---
   double platoon_age = std::numeric_limits<double>::infinity();  ///< [s]
   std::string platoon_id;     ///< empty: not in a platoon
@@ -97,7 +107,7 @@ struct Peer {
 /// (its turn signal in SUMO, or a lane-change intention in its CAM).
 struct Merger {
   std::string id;
-  double gap = 0.0;       ///< [m] along the ego's route, ahead of the ego's front (> 0)
+  double gap = 0.0;       ///< [m] along the ego's route, from the ego's front to its front (> 0: it may be beside the ego)
   bool in_lane = false;   ///< already in the ego's lane (between ego and predecessor)
 };
 
@@ -178,6 +188,9 @@ class PlatoonLogic {
   /// [s] stamps of the predecessor's / follower's last platoon message (now - platoon_age), kept while
   /// the peer is missing from the input, so "lost" is measured from the message, not the CAM.
   double pred_msg_time_ = 0.0, follower_msg_time_ = 0.0;
+  double wait_ = 0.0;          ///< [m/s] the wait applied (rate-limited towards its target)
+  bool waiting_ = false;       ///< waiting for its follower (leader_wait_start / _stop hysteresis)
+  double wait_time_ = -1.0;    ///< [s] when wait_ was last updated (< 0: never)
 };
 
 }  // namespace platoon

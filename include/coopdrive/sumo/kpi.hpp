@@ -84,6 +84,10 @@ class KpiRecorder {
   /// change state without an abort in it counts a completed change; an abort
   /// (rising edge), a LAM refused / accepted (entering that status) count once.
   void dmmCycle(const std::string& av, const DmmCycle& c);
+  /// One platoon logic cycle (msg/PlatoonStatus) of `av` at `t`: `platooning` 0..3 (NOT_IN_PLATOON,
+  /// FORMING, IN_PLATOON, LEAVING), `distance` 0..2 (NORMAL, CLOSE, GAP); a new `transition` text
+  /// joins per_av.platoon.transitions; the time IN_PLATOON and in each distance state is summed.
+  void platoonCycle(const std::string& av, double t, int platooning, int distance, const std::string& transition);
   /// The number of scripted events of the scenario (kpi.json events_not_fired).
   void setEventCount(int n) { event_count_ = n; }
   /// A scripted event fired (kpi.json events).
@@ -116,6 +120,11 @@ class KpiRecorder {
     int dmm_last_state = -1, dmm_last_lam = 0;
     int lc_completed = 0, lc_aborts = 0, lam_refused = 0, lam_accepted = 0;
     std::vector<DmmCycle> transitions;
+    bool has_platoon = false;
+    double platoon_last_t = -1.0, in_platoon_s = 0.0, close_s = 0.0, gap_s = 0.0;
+    int platoon_last_state = 0, platoon_last_distance = 0;
+    std::string platoon_last_transition;
+    std::vector<std::pair<double, std::string>> platoon_transitions;
   };
   struct Event {
     int index = 0;

@@ -927,10 +927,10 @@ TEST(DmmSequence, AChangeLongerThanTheTimeoutEndsCompletedIfAcrossElseAborted) {
   }
 }
 
-// A platoon predecessor (msg/PlatoonStatus: forming or in a platoon behind it)
-// sets the pace: as the OLV it is not a slower obstacle, so the follower does
-// not overtake its own platoon; any other slow OLV still is, and a standing
-// predecessor is still a static obstacle (stop and go behind it).
+// Following in a platoon (msg/PlatoonStatus: forming or in a platoon behind a
+// predecessor) the platoon sets the pace: the OLV is not a slower obstacle, so
+// the follower does not overtake its own platoon or a car in its gap; a
+// standing OLV is still a static obstacle (stop and go behind it).
 TEST(DmmPlatoon, ThePredecessorIsNotASlowerObstacle) {
   const DmmParams p = tableParams();
   Snapshot s = B().at(0).olv(30, 5, "av1").left();
@@ -941,9 +941,12 @@ TEST(DmmPlatoon, ThePredecessorIsNotASlowerObstacle) {
   EXPECT_TRUE(e.has(Event::kObstacleAhead));
   DecisionMaker dm(p, kEgoLane);
   EXPECT_EQ(dm.step(s).state, S::kLaneKeep);  // without it: T12 to the left (DmmSequence above)
-  Snapshot other = B().at(0).olv(30, 5, "truck").left();
-  other.platoon_predecessor = "av1";
+  // A car that changed into the platoon's gap is not overtaken either (it turns off, or the platoon closes
+  // behind it); without a platoon it is.
+  Snapshot other = B().at(0).olv(30, 5, "merger").left();
   EXPECT_TRUE(generateEvents(other, p, S::kLaneKeep).has(Event::kSlowerObstacle));
+  other.platoon_predecessor = "av1";
+  EXPECT_FALSE(generateEvents(other, p, S::kLaneKeep).has(Event::kSlowerObstacle));
   Snapshot standing = B().at(0).olv(20, 0.0, "av1");
   standing.platoon_predecessor = "av1";
   EXPECT_TRUE(generateEvents(standing, p, S::kDistanceKeep).has(Event::kStaticObstacle));

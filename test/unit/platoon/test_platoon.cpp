@@ -297,7 +297,9 @@ TEST(PlatoonForming, TwoVehiclesFormAPlatoon) {
   EXPECT_EQ(l.out.members, (std::vector<std::string>{"l", "f"}));
   EXPECT_EQ(l.out.message, MessageState::kPlatoonWithTrajectory);
   EXPECT_EQ(l.out.last_transition, "NOT_IN_PLATOON->IN_PLATOON: leads, f joins");
-  EXPECT_DOUBLE_EQ(l.out.speed, kLimit - params().leader_wait_speed);  // it waits for the joiner
+  // It starts waiting for the joiner (the wait ramps up at leader_wait_rate).
+  EXPECT_GT(l.out.speed, 0.0);
+  EXPECT_LT(l.out.speed, kLimit);
   EXPECT_TRUE(l.out.speed_for.empty());
   EXPECT_EQ(f.out.platooning, PlatooningState::kForming);
   // Cycle 3: the joiner reads the acceptance (its inputs: the state before this cycle's motion).
@@ -351,7 +353,8 @@ Closing closeFrom100m(bool follower_obeys_limit) {
     if (r.reached_at > 0.0) r.worst_after = std::max(r.worst_after, err);
     if (w.now > 50.0) r.worst_last_10 = std::max(r.worst_last_10, err);
   }
-  EXPECT_NEAR(w.car("l").v, kLimit, 0.05);  // the leader is back at its limit
+  // The leader is back at its limit less the headroom for its one follower.
+  EXPECT_NEAR(w.car("l").v, kLimit - params().platoon_headroom, 0.05);
   return r;
 }
 }  // namespace
@@ -362,7 +365,7 @@ TEST(PlatoonForming, FollowerClosesFrom100mTo1p5sWithin30s) {
   const Closing r = closeFrom100m(false);
   std::printf("[ measured ] candidate only: 1.5 s +- 0.1 at t = %.1f s, worst after %.3f s, last 10 s %.3f s, "
               "min gap %.1f m\n", r.reached_at, r.worst_after, r.worst_last_10, r.min_gap);
-  EXPECT_DOUBLE_EQ(r.leader_speed_at_10, kLimit - params().leader_wait_speed);  // far behind: the full wait
+  EXPECT_LT(r.leader_speed_at_10, kLimit - 1.0);  // it waits for the follower closing from afar
   EXPECT_TRUE(r.clamp_held);
   ASSERT_GT(r.reached_at, 0.0);
   EXPECT_LE(r.reached_at, 30.0);
@@ -405,6 +408,26 @@ TEST(PlatoonForming, ThreeVehiclesKnowTheWholePlatoon) {
   EXPECT_EQ(f2.out.speed_for, "f1");
 }
 
+// Four cars at the limit, 40 m apart: every member waits for its follower (a middle one that
+// slows falls behind its own predecessor, which then waits for it), so the tail closes too.
+TEST(PlatoonForming, AStringAtTheLimitClosesToItsTail) {
+  World w;
+  w.add("l", 400.0, kLimit);
+  w.add("f1", 355.5, kLimit);
+  w.add("f2", 311.0, kLimit);
+  w.add("f3", 266.5, kLimit);
+  w.run(60.0);
+  for (const char* id : {"f1", "f2", "f3"}) {
+    const Car& f = w.car(id);
+    const Car& p = w.car(f.out.predecessor);
+    EXPECT_EQ(f.out.platooning, PlatooningState::kInPlatoon) << id;
+    EXPECT_NEAR(World::gap(f, p) / f.v, 1.5, 0.1) << id;
+  }
+  // The leader back at its limit less the headroom for the three behind it (each follower can still
+  // close a small error by itself).
+  EXPECT_NEAR(w.car("l").v, kLimit - 3.0 * params().platoon_headroom, 0.2);
+}
+
 TEST(PlatoonForming, EachCriterionViolatedPreventsForming) {
   struct Case {
     const char* what;
@@ -433,6 +456,7 @@ TEST(PlatoonForming, EachCriterionViolatedPreventsForming) {
          in.peers[0].role = Role::kLeaver;
        }},
       {"stale CAM", [](Input& in) { in.peers[0].cam_age = 1.1; }},
+      {"another vehicle between", [](Input& in) { in.peers[0].others_between = true; }},
       {"ego no desire", [](Input& in) { in.desire = false; }},
       {"ego not capable", [](Input& in) { in.capable = false; }},
       {"nearer non-platooning peer ahead",
@@ -678,21 +702,22 @@ TEST(PlatoonSpeed, FeedForwardFromThePlannedTrajectoryWhenItCoversNowPlusLookahe
   l.accel = 1.0;
   l.trajectory = {{0.0, 10.0}, {0.5, 10.0}, {1.3, 12.0}};
   // now 0.3: v_ff at 0.8 = 10 + (0.3 / 0.8) * 2 = 10.75; desired gap max(4, 1.5 * 10) = 15 m;
-  // v = 10.75 + 0.3 * (30 - 15) = 15.25, capped at 10.75 + 4 = 14.75.
+  // v = 10.75 + 0.3 * (30 - 15) = 15.25 (below the cap 10.75 + max_catch_up).
+  const double cap = params().max_catch_up;
   Output o = f.step(egoIn(0.3, 10.0, {l}));
   EXPECT_TRUE(o.used_trajectory);
-  EXPECT_NEAR(o.speed, 14.75, 1e-9);
+  EXPECT_NEAR(o.speed, std::min(15.25, 10.75 + cap), 1e-9);
   EXPECT_EQ(o.speed_for, "l");
-  // Too short (ends before 0.9): the CAM's speed + accel * 0.5 = 10.5, v = 10.5 + 4.5 capped at 10.5 + 4.
+  // Too short (ends before 0.9): the CAM's speed + accel * 0.5 = 10.5, v = 10.5 + 4.5 (or the cap).
   l.trajectory = {{0.0, 10.0}, {0.8, 12.0}};
   o = f.step(egoIn(0.4, 10.0, {l}));
   EXPECT_FALSE(o.used_trajectory);
-  EXPECT_NEAR(o.speed, 14.5, 1e-9);
+  EXPECT_NEAR(o.speed, std::min(15.0, 10.5 + cap), 1e-9);
   // Stale (all in the past), or not in time order: the CAM again.
   l.trajectory = {{-3.0, 20.0}, {-1.0, 20.0}};
   o = f.step(egoIn(0.5, 10.0, {l}));
   EXPECT_FALSE(o.used_trajectory);
-  EXPECT_NEAR(o.speed, 14.5, 1e-9);
+  EXPECT_NEAR(o.speed, std::min(15.0, 10.5 + cap), 1e-9);
   l.trajectory = {{0.0, 20.0}, {2.0, 20.0}, {1.0, 20.0}};
   EXPECT_FALSE(f.step(egoIn(0.6, 10.0, {l})).used_trajectory);
 }
@@ -706,9 +731,9 @@ TEST(PlatoonSpeed, BrakingClampAndCatchUpLimit) {
     EXPECT_NEAR(f.step(egoIn(0.3, 14.0, {leaderOfF(8.0, 10.0)})).speed, 11.0, 1e-9);
   }
   {
-    // 100 m behind at the same speed: 10 + 0.3 * 81 = 34.3, capped at 10 + max_catch_up = 14.
+    // 100 m behind at the same speed: 10 + 0.3 * 85 = 35.5, capped at 10 + max_catch_up.
     PlatoonLogic f = followerInPlatoon();
-    EXPECT_NEAR(f.step(egoIn(0.3, 10.0, {leaderOfF(100.0, 10.0)})).speed, 14.0, 1e-9);
+    EXPECT_NEAR(f.step(egoIn(0.3, 10.0, {leaderOfF(100.0, 10.0)})).speed, 10.0 + p.max_catch_up, 1e-9);
   }
   {
     // Closer than the standstill gap: an emergency, the candidate is withdrawn for the tactical's own rule.
@@ -747,12 +772,14 @@ TEST(PlatoonSpeed, TimeHeadwayIsMeasuredAndNaNWhenSlow) {
 
 TEST(PlatoonSpeed, LeaderWaitsForAFarFollowerOnly) {
   const Params p = params();
+  // A leader with one follower drives platoon_headroom below its limit; the waits come on top.
+  const double base = kLimit - p.platoon_headroom;
   PlatoonLogic l(p);
   Peer f;
   f.id = "f";
   f.cam_age = 0.1;
   f.capable = f.desire = true;
-  f.speed = 10.0;
+  f.speed = kLimit;  // held by the limit: it cannot close on its own
   f.same_lane = true;
   f.gap = -60.0;
   f.common_route = 1000.0;
@@ -763,33 +790,60 @@ TEST(PlatoonSpeed, LeaderWaitsForAFarFollowerOnly) {
   Input in = egoIn(0.1, 10.0, {f});
   in.ego_id = "l";
   EXPECT_EQ(l.step(in).role, Role::kLeader);
-  EXPECT_DOUBLE_EQ(l.last().speed, kLimit - p.leader_wait_speed);
-  // A follower at 1.5 * 10 = 15 m (or closer) is where it should be: no wait.
+  // The wait ramps at leader_wait_rate: 0.1 s later it is 0.1 * rate, long after the whole of it.
+  in.now = 0.2;
+  EXPECT_NEAR(l.step(in).speed, base - 0.1 * p.leader_wait_rate, 1e-9);
+  in.now = 100.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base - p.leader_wait_speed);
+  // A follower at 1.5 * 13.89 = 20.8 m (or closer) is where it should be: no wait.
   f.role = Role::kFollower;
   f.distance = DistanceState::kClose;
   f.gap = -15.0;
   in.peers = {f};
-  in.now = 0.2;
-  EXPECT_DOUBLE_EQ(l.step(in).speed, 0.0);
-  in.peers[0].gap = -12.0;
-  in.now = 0.3;
-  EXPECT_DOUBLE_EQ(l.step(in).speed, 0.0);
-  // 5 m behind its spacing: headway_gain * 5 below the limit; 30 m behind: at most leader_wait_speed.
+  in.now = 200.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base);
   in.peers[0].gap = -20.0;
-  in.now = 0.4;
-  EXPECT_NEAR(l.step(in).speed, kLimit - p.headway_gain * 5.0, 1e-9);
-  in.peers[0].gap = -45.0;
-  in.now = 0.5;
-  EXPECT_DOUBLE_EQ(l.step(in).speed, kLimit - p.leader_wait_speed);
-  // In GAP its target is 3.0 s: 30 m is where it should be.
+  in.now = 300.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base);
+  // 5 m behind its spacing is within leader_wait_start: its own business, no wait.
+  in.peers[0].gap = -(1.5 * kLimit + 5.0);
+  in.now = 400.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base);
+  // 12 m behind: leader_wait_gain * 12 below the limit, and on down to leader_wait_stop (5 m: still).
+  in.peers[0].gap = -(1.5 * kLimit + 12.0);
+  in.now = 410.0;
+  EXPECT_NEAR(l.step(in).speed, base - std::min(p.leader_wait_speed, p.leader_wait_gain * 12.0), 1e-9);
+  in.peers[0].gap = -(1.5 * kLimit + 5.0);
+  in.now = 420.0;
+  EXPECT_NEAR(l.step(in).speed, base - p.leader_wait_gain * 5.0, 1e-9);
+  in.peers[0].gap = -(1.5 * kLimit + 0.5);
+  in.now = 430.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base);
+  // 30 m behind: at most leader_wait_speed.
+  in.peers[0].gap = -(1.5 * kLimit + 30.0);
+  in.now = 500.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base - p.leader_wait_speed);
+  // The same gap but the follower below the limit (braking after the ego, or accelerating back): it
+  // closes by itself, the ego does not pass its transient on.
+  in.peers[0].speed = kLimit - 1.0;
+  in.now = 550.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base);
+  in.peers[0].speed = kLimit;
+  in.peers[0].accel = -1.5;  // braking
+  in.now = 560.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base);
+  in.peers[0].accel = 0.0;
+  in.now = 570.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base - p.leader_wait_speed);
+  // In GAP its target is 3.0 s: 41.7 m is where it should be.
   in.peers[0].distance = DistanceState::kGap;
-  in.peers[0].gap = -30.0;
-  in.now = 0.6;
-  EXPECT_DOUBLE_EQ(l.step(in).speed, 0.0);
+  in.peers[0].gap = -3.0 * kLimit;
+  in.now = 600.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base);
   // Not seen (gap unknown): nothing to wait for.
   in.peers[0].gap = std::numeric_limits<double>::quiet_NaN();
-  in.now = 0.7;
-  EXPECT_DOUBLE_EQ(l.step(in).speed, 0.0);
+  in.now = 700.0;
+  EXPECT_DOUBLE_EQ(l.step(in).speed, base);
 }
 
 // ================================================================ messages

@@ -173,6 +173,7 @@ TEST_F(Core, ThePlatoonInputTakesGeometryFromTheSensorsAndTheRouteFromTheMap) {
   w->update({10.0, 100.0, kY0, 12.0},
             {car("av1", 140.0, kY0), car("blinker", 125.0, kY1, world::Object::Signal::kRight),
              car("straight", 120.0, kY1), car("left_blinker", 118.0, kY1, world::Object::Signal::kLeft),
+             car("behind_blinker", 98.0, kY1, world::Object::Signal::kRight),
              car("far", 200.0, kY1, world::Object::Signal::kRight)});
   PlatoonEgo ego;
   ego.id = "av2";
@@ -199,6 +200,7 @@ TEST_F(Core, ThePlatoonInputTakesGeometryFromTheSensorsAndTheRouteFromTheMap) {
   EXPECT_TRUE(a1.same_lane);
   EXPECT_NEAR(a1.gap, (140.0 - 2.25) - (100.0 + 2.3), 0.05);  // its rear to the ego's front
   EXPECT_NEAR(a1.common_route, len - 140.0, 0.05);
+  EXPECT_FALSE(a1.others_between);
   EXPECT_TRUE(std::isnan(a3.gap));  // heard, not seen
   EXPECT_FALSE(a3.same_lane);
   EXPECT_TRUE(std::isinf(a3.platoon_age));
@@ -206,11 +208,13 @@ TEST_F(Core, ThePlatoonInputTakesGeometryFromTheSensorsAndTheRouteFromTheMap) {
   ASSERT_EQ(in.mergers.size(), 1u);
   EXPECT_EQ(in.mergers[0].id, "blinker");
   EXPECT_FALSE(in.mergers[0].in_lane);
-  EXPECT_NEAR(in.mergers[0].gap, (125.0 - 2.25) - 102.3, 0.05);
+  EXPECT_NEAR(in.mergers[0].gap, (125.0 + 2.25) - 102.3, 0.05);  // its front from the ego's front
   // Once in the lane (no blinker needed), it is a merger in the lane; without a predecessor there is none.
   w->update({10.1, 100.0, kY0, 12.0}, {car("av1", 140.0, kY0), car("blinker", 126.0, kY0)});
   const platoon::Input in2 = buildPlatoonInput(*w, "in_W_0", ego, cams, msgs, "av1");
   ASSERT_EQ(in2.mergers.size(), 1u);
   EXPECT_TRUE(in2.mergers[0].in_lane);
   EXPECT_TRUE(buildPlatoonInput(*w, "in_W_0", ego, cams, msgs, "").mergers.empty());
+  // With the merger in the lane, av1 has another vehicle between: no forming with it.
+  EXPECT_TRUE(in2.peers[0].id == "av1" ? in2.peers[0].others_between : in2.peers[1].others_between);
 }
