@@ -216,13 +216,19 @@ TEST(LaneChanger, ValidateNamesTheField) {
 TEST(SpeedDecider, MergingAndPlatoonCandidatesJoinTheMinimum) {
   const SpeedDecider dec(loadSpeedParams(kConfig));
   const auto road = test::road("straight");
-  SpeedDecision d = dec.decide(*road, 100.0, 12.0, 4.6, {}, 2.2, nullptr, {11.0, 0.0});
+  auto coop = [](double merge, double platoon) {
+    CooperativeSpeeds c;
+    c.merge = merge;
+    c.platoon = platoon;
+    return c;
+  };
+  SpeedDecision d = dec.decide(*road, 100.0, 12.0, 4.6, {}, 2.2, nullptr, coop(11.0, 0.0));
   EXPECT_STREQ(toString(d.source), "merging");
   EXPECT_DOUBLE_EQ(d.desired_speed, 11.0);
-  d = dec.decide(*road, 100.0, 12.0, 4.6, {}, 2.2, nullptr, {11.0, 10.5});
+  d = dec.decide(*road, 100.0, 12.0, 4.6, {}, 2.2, nullptr, coop(11.0, 10.5));
   EXPECT_STREQ(toString(d.source), "platoon");
   EXPECT_DOUBLE_EQ(d.platoon_speed, 10.5);
-  d = dec.decide(*road, 100.0, 12.0, 4.6, {}, 2.2, nullptr, {std::nan(""), 0.0});
+  d = dec.decide(*road, 100.0, 12.0, 4.6, {}, 2.2, nullptr, coop(std::nan(""), 0.0));
   EXPECT_STREQ(toString(d.source), "speed_limit");  // a NaN candidate is none
 }
 
