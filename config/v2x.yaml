@@ -4,7 +4,7 @@
 # index i in scenario.yaml's avs list. Runs side by side need offsets at least
 # 2 + (number of AVs) apart.
 port_base: 47100         # [-] UDP port on 127.0.0.1
-poll_period: 0.002       # [s] wall time between socket polls of v2x_interface and v2x_channel
+poll_period: 0.002       # [s] wall time between socket polls of v2x_channel; v2x_interface blocks on its socket and sees a shutdown after this
 cam_rate: 10.0           # [Hz] simulation time: an AV's v2x_interface sends its latest CAM at most this often (> 0)
 platoon_rate: 10.0       # [Hz] ... and its latest platoon message (> 0; D3.3 3.1.3.3: 10 Hz)
 green_horizon: 180.0     # [s] the RSU looks this far ahead for green windows

@@ -2,6 +2,7 @@
 // Minimal UDP on loopback for the V2X nodes (POSIX sockets).
 #include <arpa/inet.h>
 #include <fcntl.h>
+#include <poll.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -36,6 +37,11 @@ class UdpSocket {
     ::fcntl(fd_, F_SETFL, O_NONBLOCK);
   }
   ~UdpSocket() { ::close(fd_); }
+  /// Waits up to `timeout_ms` for a datagram to be readable (no busy polling).
+  bool waitReadable(int timeout_ms) const {
+    pollfd p{fd_, POLLIN, 0};
+    return ::poll(&p, 1, timeout_ms) > 0 && (p.revents & POLLIN) != 0;
+  }
   UdpSocket(const UdpSocket&) = delete;
   UdpSocket& operator=(const UdpSocket&) = delete;
 

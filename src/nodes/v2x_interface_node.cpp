@@ -14,7 +14,11 @@
 //    sent is skipped (the next replaces it), one older than 2 / rate (by the
 //    clock) is stale and skipped.
 // Dropped datagrams are counted by reason, sent ones by type, in /diagnostics.
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <mutex>
+#include <thread>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
@@ -183,7 +187,13 @@ class V2xInterfaceRos {
     platoon_sub_ = nh.subscribe<coopdrive::PlatoonMessage>(
         "v2x/platoon_out", 10,
         [this](const coopdrive::PlatoonMessage::ConstPtr& m) { trySend(platoon_, *m, "platoon message"); });
-    poll_ = nh.createWallTimer(ros::WallDuration(poll_period), [this](const ros::WallTimerEvent&) { poll(); });
+    // A receive thread blocks on the socket (woken by a datagram, or after poll_period to see a
+    // shutdown): no busy polling, which with 20 AVs cost more CPU than their planners.
+    const int wait_ms = std::max(1, static_cast<int>(std::lround(poll_period * 1000.0)));
+    rx_ = std::thread([this, wait_ms] {
+      while (!stop_ && ros::ok())
+        if (socket_.waitReadable(wait_ms)) poll();
+    });
     diag_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics(); });
     ROS_INFO("v2x_interface: %s on UDP port %d, sends to the channel's port %d", av_id_.c_str(), av_port_,
              channel_port_);
@@ -245,7 +255,9 @@ class V2xInterfaceRos {
   void onReplay(const coopdrive::V2xDatagram& d) { handle(d.data); }
 
   // Decoded messages carry the sender's timestamp, not the reception time.
+  // From the receive thread and the replay subscription: the decoder (and its counters) under a lock.
   void handle(const std::vector<std::uint8_t>& data) {
+    std::lock_guard<std::mutex> lock(decoder_mutex_);
     const auto m = decoder_.decode(data.data(), data.size());
     if (!m) return;
     if (const auto* g = std::get_if<v2x::GlosaAdvice>(&*m)) {
@@ -260,6 +272,7 @@ class V2xInterfaceRos {
   }
 
   void diagnostics() {
+    std::lock_guard<std::mutex> lock(decoder_mutex_);
     diagnostic_msgs::DiagnosticArray d;
     d.header.stamp = ros::Time::now();
     diagnostic_msgs::DiagnosticStatus st;
@@ -301,7 +314,16 @@ class V2xInterfaceRos {
   std::uint64_t send_failed_ = 0;
   ros::Publisher raw_pub_, glosa_pub_, lam_pub_, platoon_pub_, cam_pub_, diag_pub_;
   ros::Subscriber replay_sub_, cam_sub_, platoon_sub_;
-  ros::WallTimer poll_, diag_;
+  ros::WallTimer diag_;
+  std::mutex decoder_mutex_;
+  std::atomic<bool> stop_{false};
+  std::thread rx_;  // last: started after everything it uses, joined first
+
+ public:
+  ~V2xInterfaceRos() {
+    stop_ = true;
+    if (rx_.joinable()) rx_.join();
+  }
 };
 
 }  // namespace nodes
