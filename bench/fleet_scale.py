@@ -91,16 +91,30 @@ def cpu_seconds(pid):
         return None
 
 
-class CpuSampler(threading.Thread):
-    """Samples the CPU time of every process under `root` every 0.5 s; keeps the last per pid."""
+def mentioning(text):
+    """Pids whose command line contains `text` (SUMO, started by libtraci, is not a descendant)."""
+    out = []
+    for p in os.listdir('/proc'):
+        if p.isdigit():
+            try:
+                if text.encode() in open('/proc/%s/cmdline' % p, 'rb').read():
+                    out.append(int(p))
+            except OSError:
+                pass
+    return out
 
-    def __init__(self, root):
+
+class CpuSampler(threading.Thread):
+    """Samples the CPU time of every process under `root` (and of those naming `marker` on their
+    command line) every 0.5 s; keeps the last per pid."""
+
+    def __init__(self, root, marker):
         super().__init__(daemon=True)
-        self.root, self.last, self.kind, self.stop = root, {}, {}, False
+        self.root, self.marker, self.last, self.kind, self.stop = root, marker, {}, {}, False
 
     def run(self):
         while not self.stop:
-            for p in descendants(self.root):
+            for p in set(descendants(self.root)) | set(mentioning(self.marker)):
                 c = cpu_seconds(p)
                 if c is None:
                     continue
@@ -126,7 +140,7 @@ def run_once(n, duration, out_root, seed):
     t0 = time.time()
     proc = subprocess.Popen([os.path.join(ROOT, 'scripts', 'run_scenario.sh'), folder], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    sampler = CpuSampler(proc.pid)
+    sampler = CpuSampler(proc.pid, os.path.join(out, 'fleet_%d' % n))
     sampler.start()
     log, = proc.communicate(timeout=7200)[:1]
     sampler.stop = True

@@ -39,8 +39,18 @@ def free(first):
         for s in socks:
             s.close()
 rng = random.Random(int(sys.argv[3]))  # the ROS port: runs started together try different blocks
+# Above the kernel's ephemeral range (ip_local_port_range, 32768-60999 here): a block inside it
+# can be taken by another process's unbound socket between this check and the nodes' bind.
+try:
+    eph_hi = int(open('/proc/sys/net/ipv4/ip_local_port_range').read().split()[1])
+except (OSError, ValueError, IndexError):
+    eph_hi = 60999
+lo = max(0, eph_hi + 1 - base)
+slots = (65535 - block - base - lo) // 32
+if slots <= 0:
+    lo, slots = 0, (65535 - block - base) // 32
 for _ in range(200):
-    offset = rng.randrange(0, (65535 - block - base) // 32) * 32
+    offset = lo + rng.randrange(0, slots) * 32
     if free(base + offset):
         print(offset)
         sys.exit(0)
