@@ -116,11 +116,11 @@ def main():
             rows = logs[av]
             ax_v.plot([r['t'] for r in rows], [r['speed'] for r in rows], lw=1.2, label=av)
             ax_e.plot([r['t'] for r in rows],
-                      [r['gap'] - (standstill + r['target'] * r['speed']) if r['predecessor'] and r['state'] == 2 else math.nan
+                      [r['gap'] - max(standstill, r['target'] * r['speed']) if r['predecessor'] and r['state'] == 2 else math.nan
                        for r in rows], lw=1.2, label=av)
         ax_v.set_ylabel('speed [m/s]')
         ax_v.legend(loc='upper right')
-        ax_e.set_ylabel('spacing error [m]\n(gap - (s0 + target headway * v))')
+        ax_e.set_ylabel('spacing error [m]\n(gap - max(s0, target headway * v))')
         ax_e.set_xlabel('t [s]')
         ax_e.axhline(0, color='grey', lw=0.8)
         ax_v.set_title('the platoon string: speeds and spacing errors')
