@@ -12,6 +12,12 @@ endif()
 if(PYTHON_EXECUTABLE)
   set(Python3_EXECUTABLE "${PYTHON_EXECUTABLE}" CACHE FILEPATH "the Python with ROS" FORCE)
 endif()
+# catkin snapshots the devel space's environment (PYTHONPATH, LD_LIBRARY_PATH) while configuring and
+# leaves out directories that do not exist yet: on a clean first build the tests' environment then
+# lacked the generated Python messages (rostopic / rospy tests: "Cannot load message class").
+foreach(d lib lib/pkgconfig lib/python3/dist-packages)
+  file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/devel/${d}")
+endforeach()
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs nav_msgs visualization_msgs rosgraph_msgs tf2_ros rosbag message_generation)
 find_package(Eigen3 REQUIRED)
