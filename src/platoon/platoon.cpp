@@ -529,15 +529,17 @@ void PlatoonLogic::updateDistance(Cycle& c) {
     c.notes.push_back(std::string(toString(o.distance)) + "->" + toString(d) + ": " + why);
     o.distance = d;
   }
-  o.headway_target = d == DistanceState::kClose ? p_.close_headway
-                     : d == DistanceState::kGap ? p_.gap_headway
-                                                : p_.normal_headway;
+  o.headway_target = headwayOf(d);
 }
 
 /// [m/s] a follower this close to the limit (or above) is held by it: only then is it waited for.
 constexpr double kHeldByLimit = 0.5;
 /// [m/s^2] a follower decelerating harder than this is braking (a braking wave), not held by the limit.
 constexpr double kBraking = 1.0;
+
+double PlatoonLogic::headwayOf(DistanceState d) const {
+  return d == DistanceState::kClose ? p_.close_headway : d == DistanceState::kGap ? p_.gap_headway : p_.normal_headway;
+}
 
 void PlatoonLogic::computeSpeeds(Cycle& c) {
   const Input& in = c.in;
@@ -598,9 +600,7 @@ void PlatoonLogic::computeSpeeds(Cycle& c) {
     waiting_ = true;
     target_slow = p_.leader_wait_speed;
   } else if (std::isfinite(F->gap) && F->gap < 0.0) {
-    const double target = F->distance == DistanceState::kClose ? p_.close_headway
-                          : F->distance == DistanceState::kGap ? p_.gap_headway
-                                                               : p_.normal_headway;
+    const double target = headwayOf(F->distance);
     const double behind = -F->gap - std::max(p_.standstill_gap, target * std::max(0.0, F->speed));  // [m]
     const bool held = F->speed >= follower_cap - kHeldByLimit && !(F->accel < -kBraking);
     if (behind <= p_.leader_wait_stop) waiting_ = false;

@@ -34,9 +34,8 @@ bool finite(double a) { return std::isfinite(a); }
 
 }  // namespace
 
-double commonRoute(const map::Route& ego_route, const map::HdMap& m, double ego_s, double other_s,
+double commonRoute(const map::Route& ego_route, double ego_s, double other_s,
                    const std::vector<std::string>& route_ahead) {
-  (void)m;
   std::vector<std::string> ahead;
   for (const std::string& e : route_ahead)
     if (!e.empty() && e[0] != ':') ahead.push_back(e);  // internal junction edges are not route edges
@@ -105,7 +104,7 @@ platoon::Input buildPlatoonInput(world::WorldModel& w, const std::string& route_
       p.others_between = f.s > me.s && f.s > nearest_ahead + 1e-6;
       other_s = f.s;
     }
-    p.common_route = commonRoute(route, w.variants().hdMap(), me.s, other_s, c.route_ahead);
+    p.common_route = commonRoute(route, me.s, other_s, c.route_ahead);
     const auto m = messages.find(id);
     if (m != messages.end()) {
       const PlatoonInfo& pm = m->second;

@@ -176,6 +176,9 @@ class PlatoonLogic {
   void enter(Cycle& c, PlatooningState to, const std::string& why);
   void leave(Cycle& c, const std::string& why, bool routes_diverged);
 
+  /// The time headway target of a distance state (NORMAL / CLOSE / GAP).
+  double headwayOf(DistanceState d) const;
+
   Params p_;
   Output out_;
   double state_since_ = 0.0;   ///< [s] when `platooning` last changed

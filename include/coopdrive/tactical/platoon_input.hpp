@@ -63,7 +63,7 @@ platoon::Input buildPlatoonInput(world::WorldModel& w, const std::string& route_
 /// farther of the two along the ego's route (`ego_s`, `other_s`), to the end
 /// of the last common edge (capped by the ego's route end); 0 if the other's
 /// current edge is not on the ego's route ahead.
-double commonRoute(const map::Route& ego_route, const map::HdMap& m, double ego_s, double other_s,
+double commonRoute(const map::Route& ego_route, double ego_s, double other_s,
                    const std::vector<std::string>& route_ahead);
 
 }  // namespace tactical

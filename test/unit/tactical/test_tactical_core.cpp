@@ -163,12 +163,12 @@ TEST_F(Core, ThePlatoonInputTakesGeometryFromTheSensorsAndTheRouteFromTheMap) {
   const map::Route& r = w->route("in_W_0");
   const double len = r.path->length();
   // The same route: shared from the farther of the two to the route's end.
-  EXPECT_NEAR(commonRoute(r, w->variants().hdMap(), 100.0, 140.0, {"in_W", "out_E"}), len - 140.0, 1e-6);
+  EXPECT_NEAR(commonRoute(r, 100.0, 140.0, {"in_W", "out_E"}), len - 140.0, 1e-6);
   // Internal junction edges in the list are skipped; a route that turns off after in_W
   // shares up to in_W's end (the stop line at 689.6 m).
-  EXPECT_NEAR(commonRoute(r, w->variants().hdMap(), 100.0, 140.0, {":J1_0", "in_W", "elsewhere"}), 689.6 - 140.0, 0.5);
-  EXPECT_DOUBLE_EQ(commonRoute(r, w->variants().hdMap(), 100.0, 140.0, {"elsewhere"}), 0.0);
-  EXPECT_DOUBLE_EQ(commonRoute(r, w->variants().hdMap(), 100.0, 140.0, {}), 0.0);
+  EXPECT_NEAR(commonRoute(r, 100.0, 140.0, {":J1_0", "in_W", "elsewhere"}), 689.6 - 140.0, 0.5);
+  EXPECT_DOUBLE_EQ(commonRoute(r, 100.0, 140.0, {"elsewhere"}), 0.0);
+  EXPECT_DOUBLE_EQ(commonRoute(r, 100.0, 140.0, {}), 0.0);
 
   w->update({10.0, 100.0, kY0, 12.0},
             {car("av1", 140.0, kY0), car("blinker", 125.0, kY1, world::Object::Signal::kRight),
