@@ -38,18 +38,25 @@ RUN_ARGS = ['realtime:=true']  # with the v2x_channel radio (sim.launch's defaul
 TF_STATIC_PROBE = r"""
 import sys, threading, time
 import genpy.dynamic, rospy
-want, got, lock = int(sys.argv[1]), [], threading.Lock()
+# Each AV's latched /tf_static, one message per publisher (callerid). A latched message can be
+# missed when its publisher's connection comes up late under load: subscribe afresh (which gets
+# every latched message again) up to three times before giving up.
+want, got, lock = int(sys.argv[1]), {}, threading.Lock()
 def cb(m):
     h = m._connection_header
     msg = genpy.dynamic.generate_dynamic(h['type'], h['message_definition'])[h['type']]().deserialize(m._buff)
     with lock:
-        got.append([(t.header.frame_id, t.child_frame_id) for t in msg.transforms])
+        got[h.get('callerid', str(len(got)))] = [(t.header.frame_id, t.child_frame_id) for t in msg.transforms]
 rospy.init_node('fleet_tf_static_probe', anonymous=True, disable_signals=True)
-sub = rospy.Subscriber('/tf_static', rospy.AnyMsg, cb)
-end = time.time() + 20
-while time.time() < end and len(got) < want:
-    time.sleep(0.1)
-for frames in got:
+for attempt in range(3):
+    sub = rospy.Subscriber('/tf_static', rospy.AnyMsg, cb)
+    end = time.time() + 10
+    while time.time() < end and len(got) < want:
+        time.sleep(0.1)
+    sub.unregister()
+    if len(got) >= want:
+        break
+for frames in got.values():
     for parent, child in frames:
         print(parent, child)
 """
