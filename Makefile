@@ -6,7 +6,7 @@ BUILD_ARGS := --base-paths . --cmake-args -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 BIN := build/coopdrive/devel/lib/coopdrive
 export SUMO_HOME ?= /usr/share/sumo
 
-.PHONY: help deps build demo test bench run replay record planner-demo fuzz clean
+.PHONY: help deps build demo test bench run replay record planner-demo fuzz sweep clean
 
 help:
 	@echo "make demo   - install deps, build, drive maps/curvy_road in SUMO (headless): out/curvy_road/ (kpi.json, plots)"
@@ -17,6 +17,7 @@ help:
 	@echo "make test   - install deps, build, run every test (gtest via colcon/ctest), print the counts"
 	@echo "make bench  - planner benchmark against a CasADi + Ipopt peer, writes out/bench/results.json"
 	@echo "make fuzz   - the V2X decoder fuzz (ASan + UBSan) with FUZZ_RUNS mutated datagrams (default 1000000)"
+	@echo "make sweep SWEEP=config/sweeps/<name>.yaml - scenarios x seeds x variants as Ray tasks: out/sweeps/<name>/ (summary.csv, summary.json, plots)"
 	@echo "make build  - build only"
 
 deps:
@@ -59,6 +60,10 @@ FUZZ_RUNS ?= 1000000
 fuzz: build
 	@cmake --build build/coopdrive --target test_codec_fuzz -- -j2 >/dev/null
 	@COOPDRIVE_FUZZ_RUNS=$(FUZZ_RUNS) $(BIN)/test_codec_fuzz
+
+SWEEP ?= config/sweeps/smoke.yaml
+sweep: build
+	@scripts/sweep.sh $(SWEEP)
 
 bench: build
 	@scripts/install_deps.sh --bench

@@ -5,6 +5,7 @@
 # name>/: kpi.json, fcd.xml, tls_states.xml, <av>_log.csv and plots (and, for a
 # scenario.yaml with baseline: true, kpi.json's "baseline": SUMO's own driver on
 # the same route, scripts/sumo_baseline.py). Exit code 0 only if the run is ok.
+# RUN_DIR=<folder> writes there instead of out/<name>.
 #   scripts/run_scenario.sh <scenario folder> [extra roslaunch args, e.g. gui:=true rviz:=true seed:=3]
 set -uo pipefail
 if [ $# -lt 1 ] || [ "$1" = "--help" ] || [ "$1" = "-h" ]; then
@@ -15,7 +16,9 @@ folder=$(realpath -m "$1"); shift
 if [ ! -f "$folder/scenario.yaml" ]; then echo "run_scenario: no scenario.yaml in $folder" >&2; exit 2; fi
 name=$(/usr/bin/python3 -c "import sys,yaml; print(yaml.safe_load(open(sys.argv[1]))['name'])" "$folder/scenario.yaml") \
   || { echo "run_scenario: $folder/scenario.yaml has no readable 'name'" >&2; exit 2; }
-out="$(realpath -m "${OUT_DIR:-$here/out}")/$name"  # absolute: the nodes run in their own working directory
+# absolute: the nodes run in their own working directory. RUN_DIR names the exact
+# folder (make sweep); else OUT_DIR (default out/) plus the scenario's name.
+if [ -n "${RUN_DIR:-}" ]; then out=$(realpath -m "$RUN_DIR"); else out="$(realpath -m "${OUT_DIR:-$here/out}")/$name"; fi
 n_avs=$(/usr/bin/python3 -c "import sys,yaml; print(len(yaml.safe_load(open(sys.argv[1])).get('avs') or []))" "$folder/scenario.yaml") \
   || { echo "run_scenario: $folder/scenario.yaml has no readable 'avs'" >&2; exit 2; }
 pick_v2x_offset "$n_avs" || exit 1  # the run's UDP block: channel, RSU and one port per AV
