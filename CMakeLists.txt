@@ -90,7 +90,7 @@ target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_package(ZLIB REQUIRED)
-add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp)
+add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp src/v2x/spoof.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC ZLIB::ZLIB)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
@@ -135,7 +135,7 @@ target_compile_options(coopdrive_planning PRIVATE ${COOPDRIVE_WARNINGS_AD})
 # ---------------------------------------------------------------- ROS nodes (thin wrappers)
 find_package(diagnostic_msgs REQUIRED)
 set(COOPDRIVE_NODES sumo_bridge vehicle_sim trajectory_planner vehicle_controller tactical_decision
-    v2x_interface rsu_emulator v2x_replay dmm v2x_channel)
+    v2x_interface rsu_emulator v2x_replay dmm v2x_channel input_fault)
 foreach(node ${COOPDRIVE_NODES})
   add_executable(${node} src/nodes/${node}_node.cpp)
   target_include_directories(${node} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${diagnostic_msgs_INCLUDE_DIRS})
@@ -189,9 +189,9 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
-  foreach(t infra/test_aglosa infra/test_spat v2x/test_codec v2x/test_channel tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
+  foreach(t infra/test_aglosa infra/test_spat v2x/test_codec v2x/test_channel v2x/test_spoof tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
-            planning/test_params world/test_world_model dmm/test_dmm dmm/test_extract tactical/test_tactical_core)
+            planning/test_params common/test_delay_drop world/test_world_model dmm/test_dmm dmm/test_extract tactical/test_tactical_core)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
     target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo

@@ -16,3 +16,12 @@ channel:                 # the radio between AVs and from the RSU (v2x_channel n
   latency: 0.0           # [s] simulation time from sending to delivery (>= 0)
   jitter: 0.0            # [s] the delay varies uniformly by +- this, never delivered before sent (>= 0)
   loss: 0.0              # [0, 1] probability a receiver in range misses a datagram (seeded: the run's seed)
+  # Faults (off by default; seeded; each per delivery). docs/faults.md.
+  duplicate: 0.0         # [0, 1] probability a delivery arrives twice
+  duplicate_delay: 0.05  # [s] the copy this much later (>= 0)
+  reorder: 0.0           # [0, 1] probability a delivery is held back reorder_delay (later ones overtake it)
+  reorder_delay: 0.2     # [s] (> 0)
+  corrupt: 0.0           # [0, 1] probability one random bit of a delivery is flipped (the CRC drops it)
+  spoof: none            # [-] a spoofing sender in range forging from each RSU GLOSA datagram:
+                         #     none | green_while_red | red_over | lam_blocked | future_stamp
+max_future_skew: 0.5     # [s] v2x_interface drops a message stamped later than its clock + this (counted as future_stamp)

@@ -9,6 +9,20 @@
   <arg name="config_dir" default="$(find coopdrive)/config"/>
   <arg name="urdf" default="$(find coopdrive)/urdf/vehicle.urdf" doc="the vehicle: one source of its geometry"/>
   <arg name="v2x_port_offset" default="0" doc="added to every UDP port of config/v2x.yaml (see sim.launch)"/>
+  <arg name="output_dir" default="$(env HOME)/.ros/coopdrive_out" doc="the run's folder (v2x_interface writes v2x_&lt;av&gt;.json there)"/>
+  <!-- Faults (docs/faults.md; off by default) -->
+  <arg name="planner_fail_every" default="0" doc="fault: every k-th OCP solve fails (0 = never)"/>
+  <arg name="planner_overrun_every" default="0" doc="fault: every k-th OCP solve overruns its budget (0 = never)"/>
+  <arg name="state_delay" default="0.0" doc="fault: [s] the planning stack (dmm, tactical, planner) sees the vehicle state this old"/>
+  <arg name="state_drop_at" default="-1.0" doc="fault: [s] from then the planning stack gets no vehicle state ... (&lt; 0 = never)"/>
+  <arg name="state_drop_for" default="0.0" doc="fault: [s] ... for this long"/>
+  <arg name="objects_delay" default="0.0" doc="fault: [s] the planning stack sees the objects this old"/>
+  <arg name="objects_drop_at" default="-1.0" doc="fault: [s] from then the planning stack gets no objects ... (&lt; 0 = never)"/>
+  <arg name="objects_drop_for" default="0.0" doc="fault: [s] ... for this long"/>
+  <arg name="state_fault" value="$(eval 'true' if float(arg('state_delay')) > 0 or float(arg('state_drop_at')) >= 0 else 'false')"/>
+  <arg name="objects_fault" value="$(eval 'true' if float(arg('objects_delay')) > 0 or float(arg('objects_drop_at')) >= 0 else 'false')"/>
+  <arg name="state_in" value="$(eval 'vehicle_state_faulty' if arg('state_fault') == 'true' else 'vehicle_state')"/>
+  <arg name="objects_in" value="$(eval 'objects_faulty' if arg('objects_fault') == 'true' else 'objects')"/>
 
   <group ns="$(arg av)">
     <param name="robot_description" textfile="$(arg urdf)"/>
@@ -17,6 +31,7 @@
       <param name="av_id" value="$(arg av)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="v2x_port_offset" value="$(arg v2x_port_offset)" type="int"/>
+      <param name="output_dir" value="$(arg output_dir)"/>
     </node>
     <node pkg="coopdrive" type="vehicle_sim" name="vehicle_sim" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
@@ -27,6 +42,8 @@
       <param name="base_frame" value="$(arg av)/base_link"/>
     </node>
     <node pkg="coopdrive" type="dmm" name="dmm" required="true" output="screen">
+      <remap from="vehicle_state" to="$(arg state_in)"/>
+      <remap from="objects" to="$(arg objects_in)"/>
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
       <param name="vehicle_urdf" value="$(arg urdf)"/>
       <param name="scenario" value="$(arg scenario)"/>
@@ -35,6 +52,8 @@
       <param name="tactical_config" value="$(arg config_dir)/tactical.yaml"/>
     </node>
     <node pkg="coopdrive" type="tactical_decision" name="tactical_decision" required="true" output="screen">
+      <remap from="vehicle_state" to="$(arg state_in)"/>
+      <remap from="objects" to="$(arg objects_in)"/>
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
       <param name="vehicle_urdf" value="$(arg urdf)"/>
       <param name="scenario" value="$(arg scenario)"/>
@@ -43,15 +62,35 @@
       <param name="platoon_config" value="$(arg config_dir)/platoon.yaml"/>
     </node>
     <node pkg="coopdrive" type="trajectory_planner" name="trajectory_planner" required="true" output="screen">
+      <remap from="vehicle_state" to="$(arg state_in)"/>
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
       <param name="vehicle_urdf" value="$(arg urdf)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="av_id" value="$(arg av)"/>
       <param name="planner_config" value="$(arg config_dir)/planner.yaml"/>
       <rosparam command="load" file="$(arg config_dir)/lockstep.yaml"/>
+      <param name="fault/fail_every" value="$(arg planner_fail_every)" type="int"/>
+      <param name="fault/overrun_every" value="$(arg planner_overrun_every)" type="int"/>
     </node>
     <node pkg="coopdrive" type="vehicle_controller" name="vehicle_controller" required="true" output="screen">
       <param name="controller_config" value="$(arg config_dir)/controller.yaml"/>
+    </node>
+    <!-- Faults on the planning stack's inputs (input_fault: delay / drop in simulation time). -->
+    <node if="$(arg state_fault)" pkg="coopdrive" type="input_fault" name="state_fault" required="true" output="screen">
+      <param name="kind" value="vehicle_state"/>
+      <param name="input" value="vehicle_state"/>
+      <param name="output" value="vehicle_state_faulty"/>
+      <param name="delay" value="$(arg state_delay)" type="double"/>
+      <param name="drop_at" value="$(arg state_drop_at)" type="double"/>
+      <param name="drop_for" value="$(arg state_drop_for)" type="double"/>
+    </node>
+    <node if="$(arg objects_fault)" pkg="coopdrive" type="input_fault" name="objects_fault" required="true" output="screen">
+      <param name="kind" value="objects"/>
+      <param name="input" value="objects"/>
+      <param name="output" value="objects_faulty"/>
+      <param name="delay" value="$(arg objects_delay)" type="double"/>
+      <param name="drop_at" value="$(arg objects_drop_at)" type="double"/>
+      <param name="drop_for" value="$(arg objects_drop_for)" type="double"/>
     </node>
   </group>
 </launch>

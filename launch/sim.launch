@@ -20,6 +20,12 @@
   <arg name="v2x_loss" default="" doc="override config/v2x.yaml's channel/loss"/>
   <arg name="v2x_latency" default="" doc="override config/v2x.yaml's channel/latency"/>
   <arg name="v2x_jitter" default="" doc="override config/v2x.yaml's channel/jitter"/>
+  <arg name="v2x_duplicate" default="" doc="fault: override config/v2x.yaml's channel/duplicate (probability)"/>
+  <arg name="v2x_reorder" default="" doc="fault: override channel/reorder (probability)"/>
+  <arg name="v2x_corrupt" default="" doc="fault: override channel/corrupt (probability of one flipped bit)"/>
+  <arg name="v2x_spoof" default="" doc="fault: override channel/spoof (none, green_while_red, red_over, lam_blocked, future_stamp)"/>
+  <arg name="kill_node" default="" doc="fault: the node (e.g. av1/trajectory_planner) scripts/fault_killer.py kills at kill_at"/>
+  <arg name="kill_at" default="30.0" doc="fault: [s] simulation time of kill_node's kill"/>
   <arg name="seed" default="-1" doc="SUMO's random seed (and the channel's); -1 = scenario.yaml's"/>
   <arg name="lockstep_timeout" default="" doc="override config/sumo_bridge.yaml's lockstep_timeout [s]"/>
   <arg name="map_cache_dir" default="$(arg output_dir)/map_cache" doc="the nodes' HD map cache (map::HdMap::load); empty = none"/>
@@ -57,6 +63,16 @@
     <param if="$(eval arg('v2x_loss') != '')" name="channel/loss" value="$(arg v2x_loss)" type="double"/>
     <param if="$(eval arg('v2x_latency') != '')" name="channel/latency" value="$(arg v2x_latency)" type="double"/>
     <param if="$(eval arg('v2x_jitter') != '')" name="channel/jitter" value="$(arg v2x_jitter)" type="double"/>
+    <param if="$(eval arg('v2x_duplicate') != '')" name="channel/duplicate" value="$(arg v2x_duplicate)" type="double"/>
+    <param if="$(eval arg('v2x_reorder') != '')" name="channel/reorder" value="$(arg v2x_reorder)" type="double"/>
+    <param if="$(eval arg('v2x_corrupt') != '')" name="channel/corrupt" value="$(arg v2x_corrupt)" type="double"/>
+    <param if="$(eval arg('v2x_spoof') != '')" name="channel/spoof" value="$(arg v2x_spoof)" type="str"/>
+  </node>
+
+  <!-- Fault: a node killed mid-run (the run must end with ok: false and a reason, nothing left hanging). -->
+  <node if="$(eval arg('kill_node') != '')" pkg="coopdrive" type="fault_killer.py" name="fault_killer" output="screen">
+    <param name="node" value="$(arg kill_node)"/>
+    <param name="at" value="$(arg kill_at)" type="double"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>

@@ -1,7 +1,22 @@
 #!/usr/bin/env bash
 # Installs what coopdrive needs on Debian 12 (as root). Idempotent: does
-# nothing when everything is there. Usage: scripts/install_deps.sh [--bench]
+# nothing when everything is there.
+#   scripts/install_deps.sh           Debian packages + the sweep venv (.venv/sweep: PyPI ray, tqdm)
+#   scripts/install_deps.sh --sweep   only the sweep venv (make sweep; no root needed when the debs are there)
+#   scripts/install_deps.sh --bench   Debian packages + the benchmark venv (.venv/bench: casadi, numpy)
 set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+# The sweep venv (scripts/sweep.sh runs scripts/sweep.py with it): Ray from PyPI, a progress bar.
+SWEEP_PIP=("ray>=2.9,<3" "pyyaml>=5" "tqdm>=4")
+sweep_venv() {
+  local venv=$root/.venv/sweep
+  if [ -x "$venv/bin/python" ] && "$venv/bin/python" -c "import ray, yaml, tqdm" 2>/dev/null; then return 0; fi
+  echo "install_deps: setting up $venv (PyPI: ${SWEEP_PIP[*]})"
+  /usr/bin/python3 -m venv "$venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check "${SWEEP_PIP[@]}"
+  "$venv/bin/python" -c "import ray, yaml, tqdm" || { echo "install_deps: $venv: ray does not import" >&2; exit 1; }
+}
+if [ "${1:-}" = "--sweep" ]; then sweep_venv; exit 0; fi
 DEBS=(build-essential cmake pkg-config git
       catkin ros-base-dev python3-rostest librostest-dev python3-roslaunch rosbash
       colcon python3-colcon-ros python3-colcon-cmake python3-colcon-test-result
@@ -27,9 +42,12 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 if [ "${1:-}" = "--bench" ]; then
   # The CasADi peer of the benchmark lives in its own venv (PyPI).
-  venv=.venv/bench
+  venv=$root/.venv/bench
   if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import casadi, numpy" 2>/dev/null; then
     /usr/bin/python3 -m venv "$venv"
     "$venv/bin/pip" install -q --disable-pip-version-check casadi numpy
   fi
+fi
+if [ "${1:-}" = "" ]; then
+  sweep_venv  # make test runs a smoke sweep
 fi

@@ -10,12 +10,16 @@
 
 The straight roads are SUMO nets made here with netconvert (two lanes, 50 km/h);
 the lam_* scenarios use a copy of maps/aglosa_intersection/aglosa.net.xml like
-maps/lam_lane_change. Background traffic is deterministic: sigma 0, speedFactor
-1, no lane changes of their own (lcStrategic -1, lcSpeedGain 0, lcKeepRight 0,
-lcCooperative 0), so every run sees the same traffic. Writes every file of
+maps/lam_lane_change. Background traffic has no lane changes of its own
+(lcStrategic -1, lcSpeedGain 0, lcKeepRight 0, lcCooperative 0) and no driver
+imperfection (sigma 0), but each car draws its own desired speed from a narrow
+normal distribution around the scenario's speed (vType speedFactor normc(...),
+relative to the 13.89 m/s limit): SUMO draws it from --seed, so one seed always
+gives the same traffic and other seeds give other traffic, each keeping the
+scenario's purpose (spreads chosen per scenario below). Writes every file of
 those folders (plain XML, net, .rou.xml, .sumocfg, scenario.yaml, README.md)
-and checks each with plain SUMO (no errors, no warnings). Run again only to
-change the scenarios."""
+and checks each with plain SUMO over seeds 1-5 (no errors, no warnings, no
+vehicle inserted late). Run again only to change the scenarios."""
 import os
 import shutil
 import subprocess
@@ -28,10 +32,25 @@ STREAM_SPEED = 12.0    # [m/s] left-lane streams
 STREAM_SPACING = 24.0  # [m] front to front: 19.5 m bumper gaps at 12 m/s (1.6 s), no gap to merge into
 CAR = dict(length=4.5, width=1.8)
 
-VTYPES = """    <!-- Deterministic background cars: no driver imperfection, exactly their maxSpeed, no own lane changes. -->
-    <vType id="stream" vClass="passenger" length="4.5" width="1.8" maxSpeed="{stream:.1f}" accel="2.6" decel="4.5"
-           sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
+
+
+def speed_factor(speed, rel_dev):
+    """SUMO vType speedFactor: desired speed = 13.89 m/s limit x a factor drawn per vehicle
+    (from --seed) around speed / limit, relative deviation rel_dev, cut at +-2 deviations."""
+    m = speed / SPEED
+    return 'normc(%.4f,%.4f,%.4f,%.4f)' % (m, m * rel_dev, m * (1 - 2 * rel_dev), m * (1 + 2 * rel_dev))
+
+
+STREAM_DEV = 0.015     # stream cars' desired speed: 12 m/s +- 1.5 % (11.64..12.36 m/s)
+VTYPES = """    <!-- Background cars: no driver imperfection, no own lane changes; each its own desired speed
+         ({stream:.0f} m/s +- {dev:.1f} %, drawn from SUMO's seed: speedFactor x the 13.89 m/s limit). -->
+    <vType id="stream" vClass="passenger" length="4.5" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5"
+           sigma="0" speedFactor="{sf}" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
 """
+
+
+def vtypes(stream=STREAM_SPEED, dev=STREAM_DEV):
+    return VTYPES.format(stream=stream, dev=100 * dev, sf=speed_factor(stream, dev))
 
 
 def sh(args, cwd):
@@ -77,8 +96,11 @@ def write_cfg(folder, name, net, routes):
 
 
 def stream_vehicles(prefix, route, lane, x_from, x_to, spacing=STREAM_SPACING, speed=STREAM_SPEED):
-    """Cars already on the lane at t = 0, front positions x_from..x_to every `spacing`."""
-    out, k, x = [], 0, x_to
+    """Cars already on the lane at t = 0, front positions x_from + k spacing up to x_to (front first).
+    The last one is at x_from (the edge start): the stream_flow that begins after spacing / speed
+    seconds continues the spacing (a last car at 18 m left a 42 m gap before the flow's first)."""
+    out, k = [], 0
+    x = x_from + spacing * int((x_to - x_from) / spacing + 1e-9)
     while x >= x_from - 1e-6:
         out.append('    <vehicle id="%s%02d" type="stream" route="%s" depart="0" departLane="%d" departPos="%.1f" '
                    'departSpeed="%.1f"/>\n' % (prefix, k, route, lane, x, speed))
@@ -94,14 +116,26 @@ def stream_flow(fid, route, lane, begin, end, spacing=STREAM_SPACING, speed=STRE
             'departPos="0" departSpeed="%s"/>\n' % (fid, route, begin, end, spacing / speed, lane, ds))
 
 
-def check_sumo(folder, cfg, duration):
-    """Plain SUMO alone on the scenario: no error, no warning (dropped demand, collisions, emergency braking)."""
-    out = sh(['sumo', '-c', cfg, '--no-step-log', 'true', '--step-length', '0.1', '--seed', '1',
-              '--end', str(duration), '--collision.check-junctions', 'true', '--duration-log.statistics', 'true'],
-             folder)
-    bad = [l for l in out.splitlines() if 'Warning' in l or 'Error' in l]
-    if bad:
-        raise SystemExit('sumo in %s:\n%s' % (folder, '\n'.join(bad)))
+def check_sumo(folder, cfg, duration, seeds=(1, 2, 3, 4, 5)):
+    """Plain SUMO alone on the scenario, per seed: no error, no warning (dropped demand, collisions,
+    emergency braking), every vehicle inserted at its depart time (tripinfo departDelay 0)."""
+    import tempfile
+
+    def late(vid, delay, step=0.1):
+        """A vehicle later than its depart time; a flow's vehicle (id flow.N) later than one step (a
+        period off the step grid inserts at the next step: that is the step, not the traffic)."""
+        return delay > step + 0.005 if '.' in vid else delay > 0.005
+    for seed in seeds:
+        with tempfile.TemporaryDirectory() as tmp:
+            trips = os.path.join(tmp, 'trips.xml')
+            out = sh(['sumo', '-c', cfg, '--no-step-log', 'true', '--step-length', '0.1', '--seed', str(seed),
+                      '--end', str(duration), '--collision.check-junctions', 'true', '--duration-log.statistics', 'true',
+                      '--tripinfo-output', trips, '--tripinfo-output.write-unfinished', 'true'], folder)
+            bad = [l for l in out.splitlines() if 'Warning' in l or 'Error' in l]
+            bad += ['%s inserted %s s late' % (t.get('id'), t.get('departDelay')) for t in ET.parse(trips).getroot()
+                    if late(t.get('id'), float(t.get('departDelay', 0)))]
+        if bad:
+            raise SystemExit('sumo --seed %d in %s:\n%s' % (seed, folder, '\n'.join(bad)))
     return out
 
 
@@ -110,6 +144,9 @@ OBST_ROAD = 700.0      # [m] one edge
 OBST_AV = 50.0         # [m] av1's depart (front) position, right lane
 OBST_POS = 250.0       # [m] the broken-down car's front, right lane: 200 m ahead of av1
 OBST_STREAM_END = 70.0 # [s] the left-lane flow's last insertion is before this
+# The stream's desired speeds spread less here: a slower car opens a gap ahead of it at the relative
+# speed, and over the ~90 s of the stream no gap may open that av1 could take from standstill.
+OBST_STREAM_DEV = 0.003
 
 
 def static_obstacle():
@@ -127,7 +164,7 @@ def static_obstacle():
                 '     entering every %.1f s until t = %.0f s; the last passes the obstacle at t = %.1f s, then\n'
                 '     the left lane is free. av1 comes from scenario.yaml. -->\n'
                 % (OBST_POS, STREAM_SPACING, STREAM_SPEED, period, last, free_at))
-        f.write('<routes>\n' + VTYPES.format(stream=STREAM_SPEED))
+        f.write('<routes>\n' + vtypes(dev=OBST_STREAM_DEV))
         f.write('    <vType id="broken" vClass="passenger" length="4.5" width="1.8" maxSpeed="13.9" accel="2.6" '
                 'decel="4.5" sigma="0" speedFactor="1" lcStrategic="-1" lcSpeedGain="0" lcKeepRight="0" '
                 'lcCooperative="0" color="1,1,0"/>\n')
@@ -174,7 +211,7 @@ edge `E0`, {OBST_ROAD:.0f} m, two lanes, 13.89 m/s.
 |---|---|
 | av1 | lane 0, front at {OBST_AV:.0f} m, 13.89 m/s at t = 0 |
 | `broken_down` | lane 0, front at {OBST_POS:.0f} m (rear {OBST_POS - CAR['length']:.1f} m), standing: scenario.yaml event 0 (`stop` at t = 0) |
-| left-lane stream | `s_*` on lane 1 at t = 0 every {STREAM_SPACING:.0f} m (0..{OBST_ROAD - 10:.0f} m), `l_stream` entering at 0 m every {period:.1f} s until t = {last:.0f} s, all {STREAM_SPEED:.0f} m/s, sigma 0 |
+| left-lane stream | `s_*` on lane 1 at t = 0 every {STREAM_SPACING:.0f} m (0..{STREAM_SPACING * int((OBST_ROAD - 10) / STREAM_SPACING):.0f} m), `l_stream` entering at 0 m every {period:.1f} s until t = {last:.0f} s, all {STREAM_SPEED:.0f} m/s (+- {100 * OBST_STREAM_DEV:.1f} %: each car's own desired speed, drawn from SUMO's seed), sigma 0 |
 | left lane free at the obstacle | from t = {free_at:.1f} s (the last stream car's front passes {OBST_POS:.0f} m) |
 
 av1 stands behind the obstacle from about t = 25 s (s ~ 237 m, its front ~6 m behind the
@@ -192,6 +229,7 @@ SLOW_ROAD = 1600.0
 SLOW_AV = 50.0
 SLOW_LEADER = 150.0
 SLOW_SPEED = 7.0
+SLOW_DEV = 0.03         # the leader's desired speed: 7 m/s +- 3 % (6.58..7.42 m/s), drawn from the seed
 SLOW_STREAM_END = 10.0  # [s] the left-lane flow's last insertion is before this
 
 
@@ -208,16 +246,16 @@ def slow_leader():
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n')
         f.write('<!-- maps/slow_leader (scripts/make_lane_change_scenarios.py). leader: %.0f m/s in the right\n'
                 '     lane, front at %.0f m at t = 0. s_*: the left lane full at t = 0 (every %.0f m, %.0f m/s)\n'
-                '     up to 400 m, l_stream: more entering every %.1f s until t = %.1f s; av1 (behind the\n'
+                '     up to 384 m, l_stream: more entering every %.1f s until t = %.1f s; av1 (behind the\n'
                 '     leader) has the left lane beside it free from about t = %.0f s on. -->\n'
                 % (SLOW_SPEED, SLOW_LEADER, STREAM_SPACING, STREAM_SPEED, period, last, free_at))
-        f.write('<routes>\n' + VTYPES.format(stream=STREAM_SPEED))
-        f.write('    <vType id="slow" vClass="passenger" length="4.5" width="1.8" maxSpeed="%.1f" accel="2.6" '
-                'decel="4.5" sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" '
-                'lcCooperative="0" color="0,0,1"/>\n' % SLOW_SPEED)
+        f.write('<routes>\n' + vtypes())
+        f.write('    <vType id="slow" vClass="passenger" length="4.5" width="1.8" maxSpeed="13.89" accel="2.6" '
+                'decel="4.5" sigma="0" speedFactor="%s" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" '
+                'lcCooperative="0" color="0,0,1"/>\n' % speed_factor(SLOW_SPEED, SLOW_DEV))
         f.write('    <route id="road" edges="E0"/>\n')
         f.write('    <vehicle id="leader" type="slow" route="road" depart="0" departLane="0" departPos="%.1f" '
-                'departSpeed="%.1f"/>\n' % (SLOW_LEADER, SLOW_SPEED))
+                'departSpeed="desired"/>\n' % SLOW_LEADER)
         for v in stream_vehicles('s_', 'road', 1, 0.0, 400.0):
             f.write(v)
         f.write(stream_flow('l_stream', 'road', 1, period, SLOW_STREAM_END))
@@ -252,8 +290,8 @@ One straight edge `E0`, {SLOW_ROAD:.0f} m, two lanes, 13.89 m/s (`netconvert --n
 | what | where / when |
 |---|---|
 | av1 | lane 0, front at {SLOW_AV:.0f} m, 13.89 m/s |
-| `leader` | lane 0, front at {SLOW_LEADER:.0f} m, {SLOW_SPEED:.0f} m/s constant (maxSpeed {SLOW_SPEED:.0f}, sigma 0, speedFactor 1) |
-| left-lane stream | `s_*` on lane 1 at t = 0 every {STREAM_SPACING:.0f} m (0..400 m), `l_stream` entering every {period:.1f} s until t = {last:.1f} s, {STREAM_SPEED:.0f} m/s |
+| `leader` | lane 0, front at {SLOW_LEADER:.0f} m, {SLOW_SPEED:.0f} m/s +- {100 * SLOW_DEV:.0f} % constant (its desired speed drawn from SUMO's seed: speedFactor x the 13.89 m/s limit; sigma 0) |
+| left-lane stream | `s_*` on lane 1 at t = 0 every {STREAM_SPACING:.0f} m (0..{STREAM_SPACING * int(400 / STREAM_SPACING):.0f} m), `l_stream` entering every {period:.1f} s until t = {last:.1f} s, {STREAM_SPEED:.0f} m/s +- {100 * STREAM_DEV:.1f} % (drawn from the seed) |
 | left lane beside av1 free | from about t = {free_at:.0f} s (av1 about 25 m behind the leader's front: x ~ {SLOW_LEADER - 25 + SLOW_SPEED * free_at:.0f} m) |
 
 av1 closes up to the leader in ~12 s and then follows it at {SLOW_SPEED:.0f} m/s while the stream
@@ -267,6 +305,7 @@ passes. Once free, an overtake leaves > 1000 m of road. Without an overtake av1 
 # ---------------------------------------------------------------- destination
 DEST_E0, DEST_E1 = 400.0, 400.0
 DEST_ARRIVAL = 150.0
+DEST_DEV = 0.05        # the slower car's desired speed: 9 m/s +- 5 % (8.1..9.9 m/s), drawn from the seed
 
 
 def destination():
@@ -278,13 +317,13 @@ def destination():
         f.write('<!-- maps/destination (scripts/make_lane_change_scenarios.py). slower: 9 m/s in the right lane\n'
                 '     ahead of av1; scenario.yaml event 0 moves it to the left lane at t = 5 s, clearing av1\'s\n'
                 '     way to its arrival point. -->\n')
-        f.write('<routes>\n' + VTYPES.format(stream=STREAM_SPEED))
-        f.write('    <vType id="slower" vClass="passenger" length="4.5" width="1.8" maxSpeed="9.0" accel="2.6" '
-                'decel="4.5" sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" '
-                'lcCooperative="0" color="0,0,1"/>\n')
+        f.write('<routes>\n' + vtypes())
+        f.write('    <vType id="slower" vClass="passenger" length="4.5" width="1.8" maxSpeed="13.89" accel="2.6" '
+                'decel="4.5" sigma="0" speedFactor="%s" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" '
+                'lcCooperative="0" color="0,0,1"/>\n' % speed_factor(9.0, DEST_DEV))
         f.write('    <route id="road" edges="E0 E1"/>\n')
         f.write('    <vehicle id="slower" type="slower" route="road" depart="0" departLane="0" departPos="120.0" '
-                'departSpeed="9.0"/>\n')
+                'departSpeed="desired"/>\n')
         f.write('</routes>\n')
     write_cfg(folder, 'road', 'road.net.xml', 'road.rou.xml')
     with open(os.path.join(folder, 'scenario.yaml'), 'w') as f:
@@ -321,7 +360,7 @@ av1 departs on `E0` lane 0 at 50 m (front) with 13.89 m/s; its `arrival_pos` is
 when it stands (< 0.1 m/s for 1 s) with its front bumper within 10 m of that
 point, or when its front passes it by more than 10 m (overshoot); kpi.json
 `destination_error` = front - arrival point [m], `destination_reached` = standing
-within 2 m. `slower` (9 m/s, lane 0, front at 120 m) is asked to change left at
+within 2 m. `slower` (9 m/s +- {100 * DEST_DEV:.0f} % from SUMO's seed, lane 0, front at 120 m) is asked to change left at
 t = 5 s (`lane` event) and stays there. A stack that does not stop for the
 arrival point drives through: arrived as an overshoot, `destination_reached: false`.
 """)
@@ -330,10 +369,19 @@ arrival point drives through: arrived as an overshoot, `destination_reached: fal
 
 # ---------------------------------------------------------------- lam_* (copies of lam_lane_change)
 LAM_SRC = os.path.join(MAPS, 'lam_lane_change')
-LAM_VTYPE = """    <vType id="steady_left" vClass="passenger" length="4.4" width="1.8" maxSpeed="12.0" accel="2.6" decel="4.5"
-           sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
+# The left-lane cars of the lam_* scenarios: 12 m/s +- LAM_DEV (drawn from the seed), sigma 0.
+LAM_DEV = 0.015        # 11.64..12.36 m/s: gap L2-L3 (62 m) changes by < 0.75 m/s x 15 s = 11 m before av1's change
+REFUSED_DEV = 0.005    # lam_refused's dense stream: < 0.25 m/s relative, < 8 m of gap opening by the threshold
+LAM_VTYPE_T = """    <!-- 12 m/s (+- {dev:.1f} %: each car's own desired speed from SUMO's seed, speedFactor x the 13.89 m/s
+         limit), no driver imperfection, no own lane changes. -->
+    <vType id="steady_left" vClass="passenger" length="4.4" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5"
+           sigma="0" speedFactor="{sf}" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
 """
-LAM_CARS = """    <vehicle id="L1" type="steady_left" route="W_E" depart="0" departLane="1" departPos="241.6" departSpeed="12"/>
+LAM_VTYPE = LAM_VTYPE_T.format(dev=100 * LAM_DEV, sf=speed_factor(12.0, LAM_DEV))
+REFUSED_VTYPE = LAM_VTYPE_T.format(dev=100 * REFUSED_DEV, sf=speed_factor(12.0, REFUSED_DEV))
+# L1 at 243.2 m (not 241.6): a 15.2 m bumper gap to L2, the least SUMO's insertion check takes at 12 m/s
+# (at 13.6 m it inserted L2, and L3 behind it, 0.1 s late).
+LAM_CARS = """    <vehicle id="L1" type="steady_left" route="W_E" depart="0" departLane="1" departPos="243.2" departSpeed="12"/>
     <vehicle id="L2" type="steady_left" route="W_E" depart="0" departLane="1" departPos="223.6" departSpeed="12"/>
     <vehicle id="L3" type="steady_left" route="W_E" depart="0" departLane="1" departPos="161.6" departSpeed="12"/>
 """
@@ -397,7 +445,7 @@ duration: 45.0                    # [s]
 
 Made by `scripts/make_lane_change_scenarios.py`. `aglosa.net.xml` is a copy of
 `aglosa_intersection`'s network, `lam.rou.xml` the three cars of `lam_lane_change`
-(L1 241.6 m, L2 223.6 m, L3 161.6 m on `in_W_1`, 12 m/s, sigma 0). The one
+(L1 243.2 m, L2 223.6 m, L3 161.6 m on `in_W_1`, 12 m/s +- 1.5 % from the seed, sigma 0). The one
 difference is scenario.yaml's event 0: when av1's s (centre, on its route; the
 `s` column of `av1_log.csv`) reaches {abort_s:.1f} m, `L2` brakes at 7 m/s^2 (harder
 than its vType's 4.5: the bridge lifts SUMO's decel limit for the event) to 3 m/s
@@ -428,7 +476,7 @@ def lam_refused():
                 '     run: d_* on the lane at t = 0 (0..540 m), d_stream entering every %.3f s. At J1\'s red\n'
                 '     (until t = 57 s) they queue, still without a gap. -->\n'
                 % (REFUSED_SPACING, REFUSED_SPACING - 4.4, period))
-        f.write('<routes>\n' + LAM_VTYPE + '    <route id="W_E" edges="in_W out_E"/>\n')
+        f.write('<routes>\n' + REFUSED_VTYPE + '    <route id="W_E" edges="in_W out_E"/>\n')
         for v in stream_vehicles('d_', 'W_E', 1, 0.0, 540.0, spacing=REFUSED_SPACING):
             f.write(v.replace('type="stream"', 'type="steady_left"'))
         f.write(stream_flow('d_stream', 'W_E', 1, period, 100.0, spacing=REFUSED_SPACING, depart_speed='max')
@@ -452,7 +500,7 @@ duration: 45.0                    # [s]
 
 Made by `scripts/make_lane_change_scenarios.py`. `aglosa.net.xml` is a copy of
 `aglosa_intersection`'s network. `lam.rou.xml`: the left lane `in_W_1` full of
-`steady_left` cars (lam_lane_change's type: 12 m/s, sigma 0, no own lane changes)
+`steady_left` cars (lam_lane_change's type: 12 m/s, here +- 0.5 % from the seed, sigma 0, no own lane changes)
 every {REFUSED_SPACING:.0f} m front to front ({REFUSED_SPACING - 4.4:.1f} m bumper gaps, 1.3 s at 12 m/s; a change at
 12 m/s needs ~37 m: 1.2 s headway front and rear + the ego + 2 x 2 m): `d_*` on the lane at
 t = 0 between 0 and 540 m, `d_stream` entering at 0 m every {period:.3f} s until t = 100 s
@@ -492,8 +540,8 @@ duration: 110.0                   # [s]
 
 Made by `scripts/make_lane_change_scenarios.py`. `aglosa.net.xml` is a copy of
 `aglosa_intersection`'s network (J1 red for in_W until t = 57 s, then 42 s green),
-`lam.rou.xml` the three cars of `lam_lane_change` (L1 241.6 m, L2 223.6 m, L3 161.6 m
-on `in_W_1`, 12 m/s, sigma 0). scenario.yaml has both infrastructure services of
+`lam.rou.xml` the three cars of `lam_lane_change` (L1 243.2 m, L2 223.6 m, L3 161.6 m
+on `in_W_1`, 12 m/s +- 1.5 % from the seed, sigma 0). scenario.yaml has both infrastructure services of
 J1: the LAM `in_W_0 -> in_W_1` (trigger 400 m, threshold 150 m) and the AGLOSA zones
 of `aglosa_intersection` (0..300 m upstream, 50 m zones, min 5 m/s) - D3.3 fig. 25.
 L1..L3 reach the red light before it turns green and stop there (SUMO's own drivers

@@ -9,9 +9,13 @@
   maps/platoon_string  four AVs on a straight two-lane road; the leader's speed steps from
                        14 to 8 m/s where the limit drops (string stability, D3.3 3.1.3.3).
 
-Plain netconvert nets made here (no external data); background cars deterministic (sigma 0,
-speedFactor 1, no lane changes of their own), so every run sees the same traffic. Each
-scenario is checked with plain SUMO (no error, no warning). Run again only to change them."""
+Plain netconvert nets made here (no external data); background cars without driver imperfection
+(sigma 0) and lane changes of their own. What the platoon reacts to is drawn from SUMO's seed
+within narrow bounds (one seed always gives the same traffic, other seeds other traffic): the
+pace car's desired speed (13.44..14 m/s), the side-road cars' insertion (probability per second)
+and desired speeds; the merger stays deterministic (the scenario's events are timed to it). Each
+scenario is checked with plain SUMO over seeds 1-5 (no error, no warning). Run again only to
+change them."""
 import os
 import subprocess
 import xml.etree.ElementTree as ET
@@ -22,8 +26,9 @@ URBAN = 13.89  # [m/s] 50 km/h
 
 VTYPES = """    <vType id="merger" vClass="passenger" length="4.5" width="1.8" maxSpeed="{speed:.2f}" accel="2.6" decel="4.5"
            sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0" color="1,0.5,0"/>
+    <!-- Side-road cars: each its own desired speed from SUMO's seed, 0.85..1 x the limit. -->
     <vType id="cross" vClass="passenger" length="4.5" width="1.8" maxSpeed="{speed:.2f}" accel="2.6" decel="4.5"
-           sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
+           sigma="0" speedFactor="normc(0.95,0.05,0.85,1.0)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
 """
 
 
@@ -63,10 +68,12 @@ def write_cfg(folder, name, net, routes, additional=None):
                 '    </input>\n</configuration>\n' % (net, routes, add))
 
 
-def check_sumo(folder, cfg, duration):
-    out = sh(['sumo', '-c', cfg, '--no-step-log', 'true', '--step-length', '0.1', '--seed', '1',
-              '--end', str(duration), '--collision.check-junctions', 'true'], folder)
-    bad = [l for l in out.splitlines() if 'Warning' in l or 'Error' in l]
+def check_sumo(folder, cfg, duration, seeds=(1, 2, 3, 4, 5)):
+    bad = []
+    for seed in seeds:
+        out = sh(['sumo', '-c', cfg, '--no-step-log', 'true', '--step-length', '0.1', '--seed', str(seed),
+                  '--end', str(duration), '--collision.check-junctions', 'true'], folder)
+        bad += ['--seed %d: %s' % (seed, l) for l in out.splitlines() if 'Warning' in l or 'Error' in l]
     if bad:
         raise SystemExit('sumo in %s:\n%s' % (folder, '\n'.join(bad)))
 
@@ -121,15 +128,16 @@ def platoon_urban():
         f.write('<!-- maps/platoon_urban (scripts/make_platoon_scenarios.py). merger: on the left lane of a at\n'
                 '     %.0f m at t = 0, keeps 50 km/h beside the platoon; scenario.yaml\'s events make it blink\n'
                 '     right, then change into the right lane (it turns right at J2). cross_*: side-road traffic\n'
-                '     at J1 / J2 in their green. av1 / av2 come from scenario.yaml. -->\n' % MERGER_POS)
+                '     at J1 / J2 in their green, random (insertion probability 1/6 per second, drawn from\n'
+                '     SUMO\'s seed). av1 / av2 come from scenario.yaml. -->\n' % MERGER_POS)
         f.write('<routes>\n' + VTYPES.format(speed=URBAN))
         f.write('    <route id="merger_route" edges="a b s2out"/>\n')
         f.write('    <route id="cross1" edges="s1in s1out"/>\n')
         f.write('    <route id="cross2" edges="s2in s2out"/>\n')
         f.write('    <vehicle id="merger" type="merger" route="merger_route" depart="0" departLane="1" '
                 'departPos="%.1f" departSpeed="%.2f"/>\n' % (MERGER_POS, URBAN))
-        f.write('    <flow id="cross_J2" type="cross" route="cross2" begin="2" end="38" period="6" departSpeed="max"/>\n')
-        f.write('    <flow id="cross_J1" type="cross" route="cross1" begin="62" end="88" period="6" departSpeed="max"/>\n')
+        f.write('    <flow id="cross_J2" type="cross" route="cross2" begin="2" end="38" probability="0.1667" departSpeed="max"/>\n')
+        f.write('    <flow id="cross_J1" type="cross" route="cross1" begin="62" end="88" probability="0.1667" departSpeed="max"/>\n')
         f.write('</routes>\n')
     write_cfg(folder, 'urban', 'urban.net.xml', 'urban.rou.xml', 'urban_tls.add.xml')
     with open(os.path.join(folder, 'scenario.yaml'), 'w') as f:
@@ -200,11 +208,13 @@ def platoon_string():
     lead = 10.0 + (STRING_AVS - 1) * STRING_SPACING
     with open(os.path.join(folder, 'road.rou.xml'), 'w') as f:
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n<!-- maps/platoon_string: the pace car ahead of av1 (no own\n'
-                '     lane changes, sigma 0); scenario.yaml\'s event slows it from %.0f to %.0f m/s at t = %.0f s. -->\n'
-                '<routes>\n' % (STRING_FAST, STRING_SLOW, STRING_STEP_AT))
+                '     lane changes, sigma 0); scenario.yaml\'s event slows it from %.0f to %.0f m/s at t = %.0f s.\n'
+                '     Its desired speed is drawn from SUMO\'s seed: the limit x normc(0.98, 0.01, 0.96, 1), at most\n'
+                '     its maxSpeed %.0f m/s (%.2f..%.2f m/s). -->\n'
+                '<routes>\n' % (STRING_FAST, STRING_SLOW, STRING_STEP_AT, STRING_FAST, 0.96 * STRING_FAST, STRING_FAST))
         f.write('    <vType id="pace" vClass="passenger" length="4.5" width="1.8" maxSpeed="%.2f" accel="2.6" decel="4.5"\n'
-                '           sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0" '
-                'color="1,0.5,0"/>\n' % STRING_FAST)
+                '           sigma="0" speedFactor="normc(0.98,0.01,0.96,1.0)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" '
+                'lcCooperative="0" color="1,0.5,0"/>\n' % STRING_FAST)
         f.write('    <route id="road" edges="e1"/>\n')
         f.write('    <vehicle id="pace" type="pace" route="road" depart="0" departLane="0" departPos="%.1f" '
                 'departSpeed="%.2f"/>\n' % (lead + PACE_AHEAD, STRING_FAST))

@@ -8,8 +8,16 @@ source "$(dirname "$0")/ros_run.sh"
 bag=$(realpath -m "$1"); shift
 mkdir -p "$(dirname "$bag")"
 out="$(realpath -m "${OUT_DIR:-$here/out}")/record_glosa"
-launch_into "$out" "$here/launch/record_glosa.launch" bag:="$bag" scenario:="$here/maps/griesheim_track" "$@"
+summary=$(launch_into "$out" "$here/launch/record_glosa.launch" bag:="$bag" scenario:="$here/maps/griesheim_track" "$@")
 rc=$?
+# Failed at start (never reached the first step): the first fatal error is the one message.
+if ! /usr/bin/python3 "$here/scripts/check_scenario.py" --started "$out/roslaunch.log"; then
+  rm -f "$out/kpi.json"
+  echo "record_glosa: $(/usr/bin/python3 "$here/scripts/check_scenario.py" --launch-log "$out/roslaunch.log")" >&2
+  echo "  (the run's log: $out/roslaunch.log)" >&2
+  exit 1
+fi
+[ -n "$summary" ] && printf '%s\n' "$summary"
 if [ ! -f "$bag" ]; then echo "record_glosa: no bag written (see $out/roslaunch.log)" >&2; exit 1; fi
 /usr/bin/python3 "$here/scripts/plot_glosa.py" "$bag" || rc=1
 exit $rc

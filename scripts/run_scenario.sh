@@ -5,27 +5,46 @@
 # name>/: kpi.json, fcd.xml, tls_states.xml, <av>_log.csv and plots (and, for a
 # scenario.yaml with baseline: true, kpi.json's "baseline": SUMO's own driver on
 # the same route, scripts/sumo_baseline.py). Exit code 0 only if the run is ok.
-# RUN_DIR=<folder> writes there instead of out/<name>.
+# Bad input (scenario folder, network, demand, config) ends it before or at start with
+# one message "run_scenario: <file>: <key or line>: ..." on stderr and no kpi.json:
+# exit code 2 before the launch, 1 at start. RUN_DIR=<folder> writes there instead of out/<name>.
 #   scripts/run_scenario.sh <scenario folder> [extra roslaunch args, e.g. gui:=true rviz:=true seed:=3]
 set -uo pipefail
 if [ $# -lt 1 ] || [ "$1" = "--help" ] || [ "$1" = "-h" ]; then
-  sed -n '2,8p' "$0"; exit 2
+  sed -n '2,11p' "$0"; exit 2
 fi
 source "$(dirname "$0")/ros_run.sh"
 folder=$(realpath -m "$1"); shift
 if [ ! -f "$folder/scenario.yaml" ]; then echo "run_scenario: no scenario.yaml in $folder" >&2; exit 2; fi
-name=$(/usr/bin/python3 -c "import sys,yaml; print(yaml.safe_load(open(sys.argv[1]))['name'])" "$folder/scenario.yaml") \
-  || { echo "run_scenario: $folder/scenario.yaml has no readable 'name'" >&2; exit 2; }
 # absolute: the nodes run in their own working directory. RUN_DIR names the exact
-# folder (make sweep); else OUT_DIR (default out/) plus the scenario's name.
-if [ -n "${RUN_DIR:-}" ]; then out=$(realpath -m "$RUN_DIR"); else out="$(realpath -m "${OUT_DIR:-$here/out}")/$name"; fi
-n_avs=$(/usr/bin/python3 -c "import sys,yaml; print(len(yaml.safe_load(open(sys.argv[1])).get('avs') or []))" "$folder/scenario.yaml") \
-  || { echo "run_scenario: $folder/scenario.yaml has no readable 'avs'" >&2; exit 2; }
-pick_v2x_offset "$n_avs" || exit 1  # the run's UDP block: channel, RSU and one port per AV
+# folder (make sweep); else OUT_DIR (default out/) plus the scenario's name. A run
+# that fails leaves no kpi.json of an earlier run there.
+if [ -n "${RUN_DIR:-}" ]; then out=$(realpath -m "$RUN_DIR"); rm -rf "$out"; fi
+# Bad input fails here or at start with one message naming the file and the key or
+# line (scripts/check_scenario.py): scenario.yaml's YAML, its name and AV count here;
+# the nodes check the rest at start (the scenario against its network, the config).
+info=$(/usr/bin/python3 "$here/scripts/check_scenario.py" --prog run_scenario "$folder") || exit 2
+IFS=$'\t' read -r name n_avs sumo_config <<< "$info"
+if [ -z "${RUN_DIR:-}" ]; then out="$(realpath -m "${OUT_DIR:-$here/out}")/$name"; fi
+# The run's UDP block: channel, RSU and one port per AV (port_base of config_dir:='s v2x.yaml when given).
+config_dir=$(printf '%s\n' "$@" | sed -n 's/^config_dir:=//p' | tail -1)
+pick_v2x_offset "$n_avs" "$config_dir" || exit 1
 rm -rf "$out"; mkdir -p "$out"
-/usr/bin/python3 "$here/scripts/make_launch.py" "$folder" "$out/run.launch" --rviz-out "$out/run.rviz" >/dev/null || exit 2
-launch_in "$out" "$out/run.launch" "$@"
+err=$(/usr/bin/python3 "$here/scripts/make_launch.py" "$folder" "$out/run.launch" --rviz-out "$out/run.rviz" 2>&1 >/dev/null) \
+  || { echo "run_scenario: ${err#make_launch: }" >&2; exit 2; }
+summary=$(launch_in "$out" "$out/run.launch" "$@")
 rc=$?
+# A run that never reached its first step failed at start: its first fatal error is
+# the one message (roslaunch's, a node's, SUMO's own text), and a kpi.json the bridge
+# wrote on its way down is no result.
+if ! /usr/bin/python3 "$here/scripts/check_scenario.py" --started "$out/roslaunch.log"; then
+  rm -f "$out/kpi.json"
+  echo "run_scenario: $(/usr/bin/python3 "$here/scripts/check_scenario.py" --launch-log "$out/roslaunch.log" \
+                          --sumo-config "$folder/$sumo_config")" >&2
+  echo "  (the run's log: $out/roslaunch.log)" >&2
+  exit 1
+fi
+[ -n "$summary" ] && printf '%s\n' "$summary"
 if [ ! -f "$out/kpi.json" ]; then echo "run_scenario: no kpi.json (see $out/roslaunch.log)" >&2; exit 1; fi
 # SUMO's own driver on the same route, depart and seed (scenario.yaml baseline: true): kpi.json's "baseline".
 if /usr/bin/python3 -c "import sys,yaml; sys.exit(0 if yaml.safe_load(open(sys.argv[1])).get('baseline') else 1)" "$folder/scenario.yaml"; then

@@ -8,7 +8,9 @@
     <route id="backward" edges="-E2 -E1 -E0"/>
     <!-- A slower vehicle ahead of av1 in its lane: av1 must keep its time headway. -->
     <vehicle id="slow_ahead" type="slow" route="forward" depart="0" departLane="0" departPos="60" departSpeed="8.0"/>
-    <!-- Traffic on the left lane, and oncoming traffic. -->
-    <flow id="left_lane" type="car" route="forward" begin="0" end="120" period="12" departLane="1" departPos="0" departSpeed="max"/>
-    <flow id="oncoming" type="car" route="backward" begin="0" end="120" period="8" departLane="random" departSpeed="max"/>
+    <!-- Traffic on the left lane, and oncoming traffic: random, drawn from SUMO's seed (insertion
+         probability per second = 1 / the mean headway of 12 s and 8 s; each car its own
+         speedFactor, SUMO's default normc(1, 0.1, 0.2, 2), and sigma 0.5). -->
+    <flow id="left_lane" type="car" route="forward" begin="0" end="120" probability="0.0833" departLane="1" departPos="0" departSpeed="max"/>
+    <flow id="oncoming" type="car" route="backward" begin="0" end="120" probability="0.1250" departLane="random" departSpeed="max"/>
 </routes>

@@ -4,8 +4,10 @@
      run: d_* on the lane at t = 0 (0..540 m), d_stream entering every 1.667 s. At J1's red
      (until t = 57 s) they queue, still without a gap. -->
 <routes>
-    <vType id="steady_left" vClass="passenger" length="4.4" width="1.8" maxSpeed="12.0" accel="2.6" decel="4.5"
-           sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
+    <!-- 12 m/s (+- 0.5 %: each car's own desired speed from SUMO's seed, speedFactor x the 13.89 m/s
+         limit), no driver imperfection, no own lane changes. -->
+    <vType id="steady_left" vClass="passenger" length="4.4" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5"
+           sigma="0" speedFactor="normc(0.8639,0.0043,0.8553,0.8726)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
     <route id="W_E" edges="in_W out_E"/>
     <vehicle id="d_00" type="steady_left" route="W_E" depart="0" departLane="1" departPos="540.0" departSpeed="12.0"/>
     <vehicle id="d_01" type="steady_left" route="W_E" depart="0" departLane="1" departPos="520.0" departSpeed="12.0"/>

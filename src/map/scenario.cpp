@@ -214,6 +214,45 @@ Scenario loadScenario(const std::string& folder) {
     sc.avs.push_back(std::move(av));
   }
   if (root["infrastructure"]) sc.infrastructure = root["infrastructure"];
+  if (const YAML::Node ex = root["expect"]) {
+    const std::string ctx = "[loadScenario] " + file + ": expect";
+    if (!ex.IsMap()) throw std::invalid_argument(ctx + " must be a map {headway_floor, avs}");
+    for (const auto& kv : ex) {
+      const std::string key = kv.first.as<std::string>();
+      if (key != "headway_floor" && key != "avs")
+        throw std::invalid_argument(ctx + "." + key + ": unknown key (headway_floor, avs)");
+    }
+    if (ex["headway_floor"]) {
+      try {
+        sc.expect.headway_floor = ex["headway_floor"].as<double>();
+      } catch (const YAML::Exception&) {
+        throw std::invalid_argument(ctx + ".headway_floor: not a number");
+      }
+      if (!std::isfinite(sc.expect.headway_floor) || sc.expect.headway_floor <= 0.0)
+        throw std::invalid_argument(ctx + ".headway_floor must be > 0 [s]");
+    }
+    if (const YAML::Node avs = ex["avs"]) {
+      if (!avs.IsMap()) throw std::invalid_argument(ctx + ".avs must be a map {<av id>: [kinds]}");
+      for (const auto& kv : avs) {
+        const std::string av = kv.first.as<std::string>();
+        if (!ids.count(av)) throw std::invalid_argument(ctx + ".avs." + av + ": not an AV of avs");
+        if (!kv.second.IsSequence()) throw std::invalid_argument(ctx + ".avs." + av + " must be a list");
+        std::vector<std::string> kinds;
+        for (std::size_t i = 0; i < kv.second.size(); ++i) {
+          const std::string k = kv.second[i].as<std::string>();
+          const auto& known = expectKinds();
+          if (std::find(known.begin(), known.end(), k) == known.end()) {
+            std::string list;
+            for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+            throw std::invalid_argument(ctx + ".avs." + av + "[" + std::to_string(i) + "]: unknown '" + k + "' (" +
+                                        list + ")");
+          }
+          kinds.push_back(k);
+        }
+        sc.expect.avs.emplace_back(av, kinds);
+      }
+    }
+  }
   if (const YAML::Node events = root["events"]) {
     if (!events.IsSequence() && !events.IsNull())
       throw std::invalid_argument("[loadScenario] " + file + ": events must be a list");
@@ -221,6 +260,12 @@ Scenario loadScenario(const std::string& folder) {
       sc.events.push_back(parseEvent(events[i], file + ": events[" + std::to_string(i) + "]", ids));
   }
   return sc;
+}
+
+const std::vector<std::string>& expectKinds() {
+  static const std::vector<std::string> k = {"arrive", "lane_change", "no_lane_change", "lam_accepted",
+                                             "lam_refused", "platoon", "destination"};
+  return k;
 }
 
 void validateAgainstNet(const Scenario& s, const HdMap& net) {

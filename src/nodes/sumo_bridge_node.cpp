@@ -127,6 +127,14 @@ class SumoBridgeRos {
     map::validateAgainstNet(scenario_, *map_);
     kpi_ = std::make_unique<sumo::KpiRecorder>(scenario_.name);
     kpi_->setEventCount(static_cast<int>(scenario_.events.size()));
+    {  // The run's promises (kpi.json safe / violations): scenario.yaml expect, else sumo_bridge.yaml's floor.
+      sumo::Promises promises;
+      promises.asked_duration = scenario_.duration;
+      promises.headway_floor = scenario_.expect.headway_floor > 0.0 ? scenario_.expect.headway_floor
+                                                                    : requireParam<double>(pnh, "headway_floor");
+      for (const auto& [av, kinds] : scenario_.expect.avs) promises.expect[av] = kinds;
+      kpi_->setPromises(promises);
+    }
     event_fired_.assign(scenario_.events.size(), false);
     for (std::size_t i = 0; i < scenario_.events.size(); ++i) {
       const map::ScenarioEvent& ev = scenario_.events[i];
@@ -253,6 +261,7 @@ class SumoBridgeRos {
         }
         fireEvents(t);
         session_->step();
+        checkDemand();
         for (const std::string& v : session_->collisions())
           if (avs_.count(v)) kpi_->collision(v, t + dt, "a vehicle");
         if (all_arrived) {
@@ -270,6 +279,7 @@ class SumoBridgeRos {
     // Over the stepping loop (start-up apart): with real-time pacing it comes out at ~1.
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - step0).count();
     kpi_->setRealTimeFactor(wall > 0.0 && step0 != wall0 ? t / wall : 0.0);
+    kpi_->setSimulated(t);
     session_.reset();  // closes SUMO: its outputs are complete after this
     for (auto& [id, a] : avs_) a.log.reset();
     finishOutputs();
@@ -317,6 +327,16 @@ class SumoBridgeRos {
     }
   }
 
+  /// A SUMO warning that dropped or moved demand fails the run with SUMO's text (issue 11).
+  void checkDemand() {
+    const std::vector<std::string> w = session_->demandWarnings();
+    if (w.empty()) return;
+    std::string text = w.front();
+    if (w.size() > 1) text += " (and " + std::to_string(w.size() - 1) + " more)";
+    throw std::runtime_error("the scenario's demand is broken: SUMO: " + text + " (all in " + out_dir_ +
+                             "/sumo_messages.log)");
+  }
+
   void startSumo() {
     sumo::SessionParams p;
     p.binary = gui_ ? "sumo-gui" : "sumo";
@@ -324,6 +344,7 @@ class SumoBridgeRos {
     p.step_length = scenario_.step_length;
     p.seed = scenario_.seed;
     p.extra_args = {"--fcd-output", (fs::path(out_dir_) / "fcd.xml").string(), "--quit-on-end", "true"};
+    p.error_log = (fs::path(out_dir_) / "sumo_messages.log").string();
     if (gui_) p.extra_args.insert(p.extra_args.end(), {"--start", "true", "--window-size", kGuiWindow});
     const auto& progs = map_->signalPrograms();
     has_tls_ = !progs.empty();
@@ -361,6 +382,7 @@ class SumoBridgeRos {
       session_->subscribeSurroundings(id, sensor_range_);
     }
     session_->step();  // fills the subscriptions (the AVs stay where SUMO put them)
+    checkDemand();
     sumo_t0_ = session_->time();
     if (gui_) {
       const std::string& first = scenario_.avs.front().id;

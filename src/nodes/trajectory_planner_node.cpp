@@ -54,6 +54,13 @@ class TrajectoryPlannerRos {
     if (std::abs(cfg.moving_horizon.executed_portion - sc.step_length) > 1e-9)
       throw std::invalid_argument("moving_horizon.executed_portion must equal the scenario's step_length (lockstep)");
     planner_ = std::make_unique<planning::MovingHorizonPlanner>(cfg, route.path);
+    planning::PlannerFaults faults;  // docs/faults.md: off (0) unless a run asks
+    faults.fail_every = requireParam<int>(pnh, "fault/fail_every");
+    faults.overrun_every = requireParam<int>(pnh, "fault/overrun_every");
+    planner_->setFaults(faults);
+    if (faults.fail_every > 0 || faults.overrun_every > 0)
+      ROS_WARN("trajectory_planner: fault injection: every %d-th solve fails, every %d-th overruns (0 = never)",
+               faults.fail_every, faults.overrun_every);
     variants_ = ctx.variants;
     reference_.lane = ctx.depart_lane_id;
     traj_pub_ = nh.advertise<coopdrive::Trajectory>("trajectory", 10);
@@ -138,7 +145,7 @@ class TrajectoryPlannerRos {
     m.solver_status = res.solve.status;
     m.iterations = res.solve.iterations;
     m.solve_time_ms = res.solve.solve_time_ms;
-    m.deadline_missed = res.solve.solve_time_ms > budget_ms_;
+    m.deadline_missed = res.solve.solve_time_ms > budget_ms_ || res.solve.overrun;
     m.objective = res.solve.objective;
     std::vector<std::pair<double, double>> xy;
     for (const auto& p : res.trajectory) {

@@ -8,12 +8,17 @@
 // is out of range), due deliveries released on every /clock tick and right
 // after each socket poll (wall timer, poll_period). Counters on /diagnostics
 // and in <output_dir>/v2x_channel.json (every second, and at shutdown).
+// Faults (docs/faults.md): duplication, reordering, corruption in the channel
+// core; ~channel/spoof a spoofing sender that forges from every RSU GLOSA
+// datagram (v2x::Spoofer) and is heard like the RSU.
 //   ~scenario ~v2x_port_offset ~port_base ~poll_period ~channel/{range,
-//   rsu_range, latency, jitter, loss} ~seed (-1: scenario.yaml's) ~av_ids
+//   rsu_range, latency, jitter, loss, duplicate, duplicate_delay, reorder,
+//   reorder_delay, corrupt, spoof} ~seed (-1: scenario.yaml's) ~av_ids
 //   (comma-separated; empty: all of scenario.yaml's) ~output_dir
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -26,6 +31,7 @@
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/channel.hpp"
+#include "coopdrive/v2x/spoof.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
 #include "v2x_ports.hpp"
@@ -86,6 +92,7 @@ class V2xChannelRos {
         channel_(params(pnh, scenario_), activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids")),
                  requireParam<double>(pnh, "channel/rsu_range") > 0.0 ? rsuSites(scenario_)
                                                                       : std::vector<v2x::ChannelPoint>{}),
+        spoofer_(makeSpoofer(requireParam<std::string>(pnh, "channel/spoof"), scenario_)),
         output_dir_(requireParam<std::string>(pnh, "output_dir")) {
     socket_.setReceiveBuffer(4 << 20);
     const double poll_period = requireParam<double>(pnh, "poll_period");
@@ -114,9 +121,9 @@ class V2xChannelRos {
     });
     const v2x::ChannelParams& p = channel_.params();
     ROS_INFO("v2x_channel: port %d (RSU %d), range %.0f m, rsu_range %.0f m, latency %.3f s, jitter %.3f s, "
-             "loss %.3f, seed %llu",
+             "loss %.3f, seed %llu; faults: duplicate %.3f, reorder %.3f, corrupt %.3f, spoof %s",
              ports_.channel(), ports_.rsu(), p.range, p.rsu_range, p.latency, p.jitter, p.loss,
-             static_cast<unsigned long long>(p.seed));
+             static_cast<unsigned long long>(p.seed), p.duplicate, p.reorder, p.corrupt, v2x::toString(spoofer_.kind()));
   }
 
   /// <output_dir>/v2x_channel.json: counters and parameters (written via a
@@ -129,9 +136,13 @@ class V2xChannelRos {
     j << "{\n  \"counters\": {\"received\": " << c.received << ", \"delivered\": " << c.delivered
       << ", \"dropped_loss\": " << c.dropped_loss << ", \"dropped_range\": " << c.dropped_range
       << ", \"unknown_sender\": " << c.unknown_sender << ", \"pending\": " << channel_.pending()
-      << ", \"send_failed\": " << send_failed_ << "},\n";
+      << ", \"send_failed\": " << send_failed_ << ", \"duplicated\": " << c.duplicated
+      << ", \"reordered\": " << c.reordered << ", \"corrupted\": " << c.corrupted
+      << ", \"spoofed\": " << spoofer_.forged() << "},\n";
     j << "  \"params\": {\"range\": " << p.range << ", \"rsu_range\": " << p.rsu_range << ", \"latency\": " << p.latency
-      << ", \"jitter\": " << p.jitter << ", \"loss\": " << p.loss << ", \"seed\": " << p.seed << "},\n";
+      << ", \"jitter\": " << p.jitter << ", \"loss\": " << p.loss << ", \"duplicate\": " << p.duplicate
+      << ", \"reorder\": " << p.reorder << ", \"corrupt\": " << p.corrupt << ", \"spoof\": \""
+      << v2x::toString(spoofer_.kind()) << "\", \"seed\": " << p.seed << "},\n";
     j << "  \"ports\": {\"channel\": " << ports_.channel() << ", \"rsu\": " << ports_.rsu() << ", \"avs\": {";
     bool first = true;
     for (std::size_t i = 0; i < scenario_.avs.size(); ++i) {
@@ -160,10 +171,38 @@ class V2xChannelRos {
     p.latency = requireParam<double>(pnh, "channel/latency");
     p.jitter = requireParam<double>(pnh, "channel/jitter");
     p.loss = requireParam<double>(pnh, "channel/loss");
+    p.duplicate = requireParam<double>(pnh, "channel/duplicate");
+    p.duplicate_delay = requireParam<double>(pnh, "channel/duplicate_delay");
+    p.reorder = requireParam<double>(pnh, "channel/reorder");
+    p.reorder_delay = requireParam<double>(pnh, "channel/reorder_delay");
+    p.corrupt = requireParam<double>(pnh, "channel/corrupt");
     const int seed = requireParam<int>(pnh, "seed");
     p.seed = static_cast<std::uint64_t>(seed >= 0 ? seed : sc.seed);
     p.validate();
     return p;
+  }
+
+  /// The spoofing sender of ~channel/spoof; lam_blocked forges into the lane
+  /// next to the advised one (index + 1, else - 1, on the same edge).
+  static v2x::Spoofer makeSpoofer(const std::string& kind_name, const map::Scenario& sc) {
+    const v2x::SpoofKind kind = v2x::parseSpoofKind(kind_name);
+    if (kind != v2x::SpoofKind::kLamBlocked) return v2x::Spoofer(kind);
+    auto net = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(sc.net_file));
+    return v2x::Spoofer(kind, [net](const std::string& lane) -> std::string {
+      const auto us = lane.rfind('_');
+      if (us == std::string::npos) return "";
+      int index = 0;
+      try {
+        index = std::stoi(lane.substr(us + 1));
+      } catch (const std::exception&) {
+        return "";
+      }
+      for (int d : {1, -1}) {
+        const std::string n = lane.substr(0, us + 1) + std::to_string(index + d);
+        if (index + d >= 0 && net->hasLane(n)) return n;
+      }
+      return "";
+    });
   }
 
   // The tick's datagrams were sent before it: they get the previous tick's time.
@@ -184,6 +223,9 @@ class V2xChannelRos {
                       data, now_, positions_);
       if (!sender)
         ROS_WARN_THROTTLE(5.0, "v2x_channel: datagram from %s, not a port of the block: dropped", source.c_str());
+      // The spoofer hears the RSU and answers at once, heard like the RSU.
+      if (sender && *sender == V2xPorts::kRsuSender && spoofer_.kind() != v2x::SpoofKind::kNone)
+        for (const auto& forged : spoofer_.forge(data, now_)) channel_.submit(v2x::Channel::kRsu, forged, now_, positions_);
     }
   }
 
@@ -226,6 +268,7 @@ class V2xChannelRos {
   V2xPorts ports_;
   UdpSocket socket_;
   v2x::Channel channel_;
+  v2x::Spoofer spoofer_;
   std::string output_dir_;
   std::vector<bool> active_;
   std::vector<std::optional<v2x::ChannelPoint>> positions_;  // by AV index; nullopt: no state yet

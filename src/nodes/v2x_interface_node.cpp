@@ -17,7 +17,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -171,7 +175,11 @@ class V2xInterfaceRos {
         ports_(requireParam<int>(pnh, "port_base"), requireParam<int>(pnh, "v2x_port_offset")),
         av_port_(ports_.av(avIndex(map::loadScenario(requireParam<std::string>(pnh, "scenario")), av_id_))),
         socket_(av_port_),
-        channel_port_(ports_.channel()) {
+        channel_port_(ports_.channel()),
+        max_future_skew_(requireParam<double>(pnh, "max_future_skew")),
+        report_path_(requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".json") {
+    if (!std::isfinite(max_future_skew_) || max_future_skew_ < 0.0)
+      throw std::invalid_argument("max_future_skew must be >= 0 [s], got " + std::to_string(max_future_skew_));
     cam_.rate = requireRate(pnh, "cam_rate");
     platoon_.rate = requireRate(pnh, "platoon_rate");
     const double poll_period = requireParam<double>(pnh, "poll_period");
@@ -194,7 +202,10 @@ class V2xInterfaceRos {
       while (!stop_ && ros::ok())
         if (socket_.waitReadable(wait_ms)) poll();
     });
-    diag_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics(); });
+    diag_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+      diagnostics();
+      writeReport();
+    });
     ROS_INFO("v2x_interface: %s on UDP port %d, sends to the channel's port %d", av_id_.c_str(), av_port_,
              channel_port_);
   }
@@ -258,7 +269,10 @@ class V2xInterfaceRos {
   // From the receive thread and the replay subscription: the decoder (and its counters) under a lock.
   void handle(const std::vector<std::uint8_t>& data) {
     std::lock_guard<std::mutex> lock(decoder_mutex_);
-    const auto m = decoder_.decode(data.data(), data.size());
+    // Against the receiver's simulation clock: a message from the future would never expire.
+    const double now = ros::Time::isValid() ? ros::Time::now().toSec() : std::numeric_limits<double>::quiet_NaN();
+    const auto m = decoder_.decode(data.data(), data.size(), now > 0.0 ? now : std::numeric_limits<double>::quiet_NaN(),
+                                   max_future_skew_);
     if (!m) return;
     if (const auto* g = std::get_if<v2x::GlosaAdvice>(&*m)) {
       glosa_pub_.publish(toMsg(*g));
@@ -271,6 +285,31 @@ class V2xInterfaceRos {
     }
   }
 
+  /// <output_dir>/v2x_<av>.json: accepted, dropped by reason, sent (via a temporary file).
+  void writeReport() {
+    std::lock_guard<std::mutex> lock(decoder_mutex_);
+    std::ostringstream j;
+    j << "{\"av\": \"" << av_id_ << "\", \"accepted\": " << decoder_.accepted() << ", \"dropped\": {";
+    for (int e = 0; e < static_cast<int>(v2x::DecodeError::kCount); ++e)
+      j << (e ? ", " : "") << "\"" << v2x::toString(static_cast<v2x::DecodeError>(e))
+        << "\": " << decoder_.dropped(static_cast<v2x::DecodeError>(e));
+    j << "}, \"dropped_total\": " << decoder_.droppedTotal() << ", \"sent_cam\": " << cam_.sent
+      << ", \"sent_platoon\": " << platoon_.sent << ", \"send_failed\": " << send_failed_ << "}\n";
+    {
+      std::ofstream f(report_path_ + ".tmp");
+      f << j.str();
+      if (!f) {
+        ROS_ERROR_THROTTLE(10.0, "v2x_interface: cannot write %s.tmp", report_path_.c_str());
+        return;
+      }
+    }
+    std::rename((report_path_ + ".tmp").c_str(), report_path_.c_str());
+  }
+
+ public:
+  void finalReport() { writeReport(); }
+
+ private:
   void diagnostics() {
     std::lock_guard<std::mutex> lock(decoder_mutex_);
     diagnostic_msgs::DiagnosticArray d;
@@ -309,6 +348,8 @@ class V2xInterfaceRos {
   int av_port_;
   UdpSocket socket_;  // bound to the AV's port: receives from, and sends to, the channel
   int channel_port_;
+  double max_future_skew_;  // [s]
+  std::string report_path_;
   v2x::Decoder decoder_;
   Outbox cam_, platoon_;
   std::uint64_t send_failed_ = 0;
@@ -329,6 +370,16 @@ class V2xInterfaceRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
+// init, construct, spin; then the final report (the counters at shutdown).
 int main(int argc, char** argv) {
-  return coopdrive::nodes::runNode<coopdrive::nodes::V2xInterfaceRos>(argc, argv, "v2x_interface");
+  ros::init(argc, argv, "v2x_interface");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    coopdrive::nodes::V2xInterfaceRos node(nh, pnh);
+    ros::spin();
+    node.finalReport();
+  } catch (const std::exception& e) {
+    return coopdrive::nodes::failAtStart("v2x_interface", e);
+  }
+  return 0;
 }

@@ -442,6 +442,13 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   return p;
 }
 
+void MovingHorizonPlanner::setFaults(const PlannerFaults& faults) {
+  if (faults.fail_every < 0 || faults.overrun_every < 0)
+    throw std::invalid_argument("[MovingHorizonPlanner::setFaults] fail_every and overrun_every must be >= 0 (0 = off), got " +
+                                std::to_string(faults.fail_every) + ", " + std::to_string(faults.overrun_every));
+  faults_ = faults;
+}
+
 PlanResult MovingHorizonPlanner::plan(double t, const State& measured, double desired_speed) {
   return plan(t, measured, desired_speed, std::numeric_limits<double>::infinity());
 }
@@ -490,6 +497,15 @@ PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, doub
   // 4. Solve, then choose: optimum, shifted previous, or braking.
   result.solve = solver_.solve(path_->centreLine(), p.instance, p.start, p.warm ? &p.duals : nullptr);
   reproject_start_ = false;
+  ++solves_;
+  if (faults_.fail_every > 0 && solves_ % faults_.fail_every == 0) {
+    result.solve.success = false;
+    result.solve.status = "injected failure";
+  } else if (faults_.overrun_every > 0 && solves_ % faults_.overrun_every == 0) {
+    result.solve.success = false;
+    result.solve.overrun = true;
+    result.solve.status = "injected overrun";
+  }
   if (result.solve.success) {
     result.source = PlanSource::kOptimal;
     result.trajectory = toTrajectory(result.solve.z, t);

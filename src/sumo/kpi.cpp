@@ -241,6 +241,52 @@ std::string KpiRecorder::avJson(const Av& a, bool per_av) const {
   return o.str();
 }
 
+std::vector<std::string> KpiRecorder::violations() const {
+  std::vector<std::string> v;
+  auto fmt = [](double x) {
+    std::ostringstream o;
+    o.setf(std::ios::fixed);
+    o.precision(2);
+    o << x;
+    return o.str();
+  };
+  bool all_arrived = !avs_.empty();
+  for (const std::string& id : order_) {
+    const Av& a = avs_.at(id);
+    all_arrived = all_arrived && a.travel_time >= 0.0;
+    if (a.collisions > 0)
+      v.push_back(id + ": collision (" + std::to_string(a.collisions) + ")" +
+                  (a.collision_log.empty() ? "" : ": " + a.collision_log.front()));
+    if (a.red_light > 0)
+      v.push_back(id + ": red-light violation (" + std::to_string(a.red_light) + ")" +
+                  (a.red_light_log.empty() ? "" : ": " + a.red_light_log.front()));
+    if (promises_.headway_floor > 0.0 && a.min_headway < promises_.headway_floor)
+      v.push_back(id + ": time headway " + fmt(a.min_headway) + " s below its floor " + fmt(promises_.headway_floor) +
+                  " s");
+    const auto ex = promises_.expect.find(id);
+    if (ex == promises_.expect.end()) continue;
+    for (const std::string& k : ex->second) {
+      std::string broken;
+      if (k == "arrive" && a.travel_time < 0.0) broken = "it did not arrive";
+      if (k == "lane_change" && a.lc_completed < 1)
+        broken = "no lane change completed (" + std::to_string(a.lc_aborts) + " aborted)";
+      if (k == "no_lane_change" && (a.lc_completed > 0 || a.lc_aborts > 0))
+        broken = std::to_string(a.lc_completed) + " lane change(s) completed, " + std::to_string(a.lc_aborts) + " aborted";
+      if (k == "lam_accepted" && a.lam_accepted < 1)
+        broken = a.lam_refused > 0 ? "the LAM was refused" : "no LAM accepted";
+      if (k == "lam_refused" && a.lam_refused < 1)
+        broken = a.lam_accepted > 0 ? "the LAM was accepted" : "no LAM refused";
+      if (k == "platoon" && !(a.in_platoon_s > 0.0)) broken = "never in a platoon";
+      if (k == "destination" && !(a.has_destination && a.destination_reached))
+        broken = a.has_destination ? "stopped " + fmt(a.destination_error) + " m from its destination" : "no destination stop";
+      if (!broken.empty()) v.push_back(id + ": expected " + k + ": " + broken);
+    }
+  }
+  if (simulated_ >= 0.0 && !all_arrived && simulated_ < promises_.asked_duration - 1e-6)
+    v.push_back("run shorter than asked: " + fmt(simulated_) + " of " + fmt(promises_.asked_duration) + " s simulated");
+  return v;
+}
+
 std::string KpiRecorder::json() const {
   // Worst case over the AVs (arrived: all of them).
   Av w;
@@ -280,6 +326,10 @@ std::string KpiRecorder::json() const {
   top = top.substr(1, top.size() - 2);  // without braces
   o << "{\n  \"scenario\": \"" << scenario_ << "\", \"ok\": " << (ok_ ? "true" : "false");
   if (!ok_) o << ", \"error\": " << quoted(error_);
+  const std::vector<std::string> broken = violations();
+  o << ", \"safe\": " << (broken.empty() ? "true" : "false") << ", \"violations\": [";
+  for (std::size_t i = 0; i < broken.size(); ++i) o << (i ? ", " : "") << quoted(broken[i]);
+  o << "]";
   o << ",\n  " << top << ",\n  \"real_time_factor\": " << num(real_time_factor_);
   o << ",\n  \"events\": [";
   std::vector<bool> fired(static_cast<std::size_t>(std::max(0, event_count_)), false);

@@ -27,6 +27,30 @@ int turnSignal(int bits) {
 double sumoAngle(double yaw) { return 90.0 - yaw * 180.0 / M_PI; }
 double enuYaw(double angle_deg) { return common::wrapAngle((90.0 - angle_deg) * M_PI / 180.0); }
 
+// The session's SUMO error log (one SUMO per process: libtraci has one connection).
+std::string g_error_log;
+
+/// The "Error: ..." lines of a SUMO error log, joined by "; " (at most 5).
+std::string errorLines(const std::string& path) {
+  if (path.empty()) return "";
+  std::ifstream f(path);
+  std::string line, out;
+  int n = 0;
+  while (std::getline(f, line) && n < 5)
+    if (line.rfind("Error:", 0) == 0) {
+      out += (out.empty() ? "" : "; ") + line;
+      ++n;
+    }
+  return out;
+}
+
+/// A lost connection names SUMO's own error (from its error log) when there is one.
+std::string lost(const char* what, const char* e) {
+  const std::string sumo = errorLines(g_error_log);
+  if (!sumo.empty()) return std::string("[SumoSession] ") + what + ": SUMO quit: " + sumo;
+  return std::string("[SumoSession] ") + what + ": SUMO connection lost: " + e;
+}
+
 template <class F>
 auto traci(const char* what, F&& f) -> decltype(f()) {
   try {
@@ -34,11 +58,18 @@ auto traci(const char* what, F&& f) -> decltype(f()) {
   } catch (const libsumo::TraCIException& e) {
     throw std::runtime_error(std::string("[SumoSession] ") + what + ": " + e.what());
   } catch (const libsumo::FatalTraCIError& e) {
-    throw std::runtime_error(std::string("[SumoSession] ") + what + ": SUMO connection lost: " + e.what());
+    throw std::runtime_error(lost(what, e.what()));
   } catch (const std::exception& e) {  // tcpip::SocketException when SUMO died
-    throw std::runtime_error(std::string("[SumoSession] ") + what + ": SUMO connection lost: " + e.what());
+    throw std::runtime_error(lost(what, e.what()));
   }
 }
+
+/// SUMO warnings that drop or move demand: the scenario is broken (issue 11).
+const char* const kDemandWarnings[] = {
+    "should be sorted by departure time", "Invalid departPos", "Invalid departLane", "Invalid departSpeed",
+    "will not be able to depart",         "No connection between", "has no valid route", "is not known",
+    "Invalid arrivalPos",                 "could not be inserted",
+};
 
 }  // namespace
 
@@ -54,6 +85,11 @@ SumoSession::SumoSession(const SessionParams& params) : p_(params) {
                                   "--seed", std::to_string(p_.seed), "--no-step-log", "true",
                                   "--collision.action", "warn", "--collision.check-junctions", "true"};
   cmd.insert(cmd.end(), p_.extra_args.begin(), p_.extra_args.end());
+  if (!p_.error_log.empty()) {
+    std::ofstream(p_.error_log, std::ios::trunc);  // this run's only
+    cmd.insert(cmd.end(), {"--error-log", p_.error_log});
+  }
+  g_error_log = p_.error_log;
   // A SUMO that quits on a bad file leaves libtraci retrying its connection:
   // check what can be checked first, and keep the retries short.
   if (!std::ifstream(p_.config_file))
@@ -124,6 +160,32 @@ void SumoSession::removeEgo(const std::string& id) {
   });
   if (sub != context_range_.end()) context_range_.erase(sub);
 }
+
+std::vector<std::string> SumoSession::demandWarnings() {
+  std::vector<std::string> out;
+  if (p_.error_log.empty()) return out;
+  std::ifstream f(p_.error_log);
+  if (!f) return out;
+  f.seekg(0, std::ios::end);
+  const std::streamoff size = f.tellg();
+  if (size <= error_log_read_) return out;
+  f.seekg(error_log_read_);
+  std::string line;
+  std::streamoff consumed = error_log_read_;
+  while (std::getline(f, line)) {
+    if (f.eof()) break;  // a line SUMO is still writing: read it next time
+    consumed += static_cast<std::streamoff>(line.size()) + 1;
+    for (const char* w : kDemandWarnings)
+      if (line.find(w) != std::string::npos) {
+        out.push_back(line);
+        break;
+      }
+  }
+  error_log_read_ = consumed;
+  return out;
+}
+
+std::string SumoSession::sumoErrors() const { return errorLines(p_.error_log); }
 
 void SumoSession::step() {
   traci("step", [&] {

@@ -23,6 +23,11 @@ void ChannelParams::validate() const {
   if (!std::isfinite(latency) || latency < 0.0) bad("latency must be >= 0 [s]", latency);
   if (!std::isfinite(jitter) || jitter < 0.0) bad("jitter must be >= 0 [s]", jitter);
   if (!(loss >= 0.0 && loss <= 1.0)) bad("loss must be in [0, 1]", loss);
+  if (!(duplicate >= 0.0 && duplicate <= 1.0)) bad("duplicate must be in [0, 1]", duplicate);
+  if (!std::isfinite(duplicate_delay) || duplicate_delay < 0.0) bad("duplicate_delay must be >= 0 [s]", duplicate_delay);
+  if (!(reorder >= 0.0 && reorder <= 1.0)) bad("reorder must be in [0, 1]", reorder);
+  if (!std::isfinite(reorder_delay) || !(reorder_delay > 0.0)) bad("reorder_delay must be > 0 [s]", reorder_delay);
+  if (!(corrupt >= 0.0 && corrupt <= 1.0)) bad("corrupt must be in [0, 1]", corrupt);
 }
 
 Channel::Channel(const ChannelParams& params, std::vector<bool> active, std::vector<ChannelPoint> rsu_sites)
@@ -80,8 +85,24 @@ void Channel::submit(int sender, const std::vector<std::uint8_t>& data, double n
     }
     double delay = params_.latency;
     if (params_.jitter > 0.0) delay += (2.0 * uniform01() - 1.0) * params_.jitter;
+    // The faults, each drawn only when it is on.
+    if (params_.reorder > 0.0 && uniform01() < params_.reorder) {
+      delay += params_.reorder_delay;
+      counters_.reordered++;
+    }
     const double time = now + std::max(0.0, delay);
-    queue_.emplace(time, Delivery{r, sender, time, data});
+    Delivery d{r, sender, time, data};
+    if (params_.corrupt > 0.0 && uniform01() < params_.corrupt && !d.data.empty()) {
+      const std::size_t bit = static_cast<std::size_t>(uniform01() * 8.0 * static_cast<double>(d.data.size()));
+      d.data[std::min(bit / 8, d.data.size() - 1)] ^= static_cast<std::uint8_t>(1u << (bit % 8));
+      counters_.corrupted++;
+    }
+    if (params_.duplicate > 0.0 && uniform01() < params_.duplicate) {
+      const double t2 = time + params_.duplicate_delay;
+      queue_.emplace(t2, Delivery{r, sender, t2, d.data});
+      counters_.duplicated++;
+    }
+    queue_.emplace(time, std::move(d));
   }
 }
 

@@ -163,6 +163,7 @@ const char* toString(DecodeError e) {
     case DecodeError::kMalformed: return "malformed";
     case DecodeError::kNonFinite: return "non_finite";
     case DecodeError::kOutOfRange: return "out_of_range";
+    case DecodeError::kFutureStamp: return "future_stamp";
     case DecodeError::kCount: break;
   }
   return "unknown";
@@ -432,6 +433,20 @@ std::optional<Message> Decoder::decode(const std::uint8_t* data, std::size_t siz
   if (!checkFinite(m).empty()) return drop(DecodeError::kNonFinite);
   if (!validate(m).empty()) return drop(DecodeError::kOutOfRange);
   accepted_++;
+  return m;
+}
+
+std::optional<Message> Decoder::decode(const std::uint8_t* data, std::size_t size, double now, double max_future_skew,
+                                       DecodeError* error) {
+  std::optional<Message> m = decode(data, size, error);
+  if (!m || !std::isfinite(now)) return m;
+  const double stamp = std::visit([](const auto& x) { return x.timestamp; }, *m);
+  if (!(stamp <= now + max_future_skew)) {  // a NaN skew drops too: never a message that cannot expire
+    accepted_--;
+    dropped_[static_cast<std::size_t>(DecodeError::kFutureStamp)]++;
+    if (error != nullptr) *error = DecodeError::kFutureStamp;
+    return std::nullopt;
+  }
   return m;
 }
 

@@ -168,8 +168,19 @@ StopLineView WorldModel::nextSignal(const std::string& lane) {
   }
   const auto adv = glosa_.find(v.line->lane);
   if (adv != glosa_.end() && adv->second.intersection_id == v.line->tl &&
-      ego_.t - adv->second.stamp <= p_.advice_timeout)
-    v.advice = &adv->second;
+      ego_.t - adv->second.stamp <= p_.advice_timeout) {
+    const GlosaAdvice& a = adv->second;
+    // The light seen decides; an advice that says otherwise is not believed
+    // (the two arrive on separate topics: a phase change seen one cycle
+    // before its advice costs that cycle's advice only).
+    const bool contradicts = a.stamp > ego_.t + 1e-6 || (v.seen && a.phase != v.phase) ||
+                             (v.seen && v.phase == v2x::SignalPhase::kRed && a.phase == v2x::SignalPhase::kRed &&
+                              a.max_end_time < ego_.t - p_.advice_timeout);
+    if (contradicts)
+      inconsistent_advice_++;
+    else
+      v.advice = &a;
+  }
   return v;
 }
 

@@ -44,6 +44,20 @@ struct ScenarioEvent {
   std::string actionName() const;
 };
 
+/// scenario.yaml `expect:` (optional, docs/scenarios.md): the promises of the
+/// scenario beyond safety, checked into kpi.json `violations`.
+///   expect: {headway_floor: 0.8, avs: {av1: [lam_accepted, lane_change]}}
+struct ScenarioExpect {
+  double headway_floor = -1.0;  ///< [s] overrides sumo_bridge.yaml's headway_floor (< 0: that one)
+  /// AV id -> what it must do: "arrive", "lane_change" (>= 1 completed),
+  /// "lam_accepted", "lam_refused", "platoon" (time IN_PLATOON > 0),
+  /// "destination" (stopped at its arrival_pos), "no_lane_change".
+  std::vector<std::pair<std::string, std::vector<std::string>>> avs;
+};
+
+/// The names ScenarioExpect::avs may hold.
+const std::vector<std::string>& expectKinds();
+
 /// A scenario folder: SUMO files plus scenario.yaml.
 struct Scenario {
   std::string name;
@@ -57,6 +71,7 @@ struct Scenario {
   std::vector<AvSpec> avs;
   YAML::Node infrastructure; ///< optional section, null when absent
   std::vector<ScenarioEvent> events;  ///< optional `events:` list, in file order
+  ScenarioExpect expect;              ///< optional `expect:`
 };
 
 /// Loads `<folder>/scenario.yaml` and the .sumocfg it names.

@@ -102,6 +102,7 @@ struct SolveOutcome {
   std::string status;            ///< Ipopt's status in words
   int iterations = 0;
   double solve_time_ms = 0.0;    ///< wall time of OptimizeTNLP [ms]
+  bool overrun = false;          ///< an injected overrun (PlannerFaults): too late to use, a deadline miss
   double objective = 0.0;
   std::vector<double> z;         ///< primal solution (ShootingLayout)
   OcpNlp::Duals duals;
@@ -156,6 +157,14 @@ Trajectory brakingTrajectory(const model::VehicleParams& vehicle, const OcpParam
                              const common::ReferencePath& path, const State& state, double t0,
                              double deceleration);
 
+/// Injected solver faults (issue 11, docs/faults.md; 0 = off): every k-th
+/// solve of the planner fails, or overruns its budget; either way the cycle
+/// falls back (shifted previous, else braking) as on a real failure.
+struct PlannerFaults {
+  int fail_every = 0;     ///< the solves k, 2k, ... fail (>= 0)
+  int overrun_every = 0;  ///< the solves k, 2k, ... overrun (>= 0; a solve both fails)
+};
+
 /// Result of one moving-horizon cycle.
 struct PlanResult {
   Trajectory trajectory;
@@ -200,6 +209,9 @@ class MovingHorizonPlanner {
   PreparedOcp prepare(double t, const State& measured, double desired_speed,
                       double stop_s = std::numeric_limits<double>::infinity()) const;
 
+  /// Turns on injected solver faults. @throws std::invalid_argument on a negative k.
+  void setFaults(const PlannerFaults& faults);
+
   /// Forgets the previous solution (the next plan is a cold start).
   void reset();
   /// Follows another reference path from the next plan on (a lane change of
@@ -222,6 +234,8 @@ class MovingHorizonPlanner {
   double rampSpeed(double t, double v0, double desired_speed) const;
 
   PlannerConfig config_;
+  PlannerFaults faults_;
+  long solves_ = 0;  ///< OCP solves so far (the faults' count)
   std::shared_ptr<const common::ReferencePath> path_;
   bool reproject_start_ = false;  ///< the warm start's s are on the previous path
   OcpSolver solver_;

@@ -56,6 +56,14 @@ struct DmmCycle {
 /// The name of a Manoeuvre state (LANE_KEEP, ..., DESTINATION; "?" otherwise).
 std::string dmmStateName(int state);
 
+/// What a run promises, checked into kpi.json `safe` and `violations`.
+struct Promises {
+  double asked_duration = 0.0;  ///< [s] simulated time the scenario asks for
+  double headway_floor = 0.0;   ///< [s] a time headway below this is a violation (> 0; <= 0: not checked)
+  /// AV -> the manoeuvres it must make (map::ScenarioExpect kinds).
+  std::map<std::string, std::vector<std::string>> expect;
+};
+
 /// Accumulates the KPIs of DESIGN section 3 and writes kpi.json.
 class KpiRecorder {
  public:
@@ -93,6 +101,14 @@ class KpiRecorder {
   /// A scripted event fired (kpi.json events).
   void event(int index, double t, const std::string& vehicle, const std::string& action);
   void fail(const std::string& why) { ok_ = false; error_ = why; }
+  void setPromises(const Promises& p) { promises_ = p; }
+  /// [s] how far the run got in simulated time.
+  void setSimulated(double t) { simulated_ = t; }
+  /// Each broken promise, named: "av1: collision (1): ...", "av1: red-light
+  /// violation (1) ...", "av1: time headway 0.41 s below its floor 0.50 s",
+  /// "av1: expected lam_accepted: ...", "run shorter than asked: ...". kpi.json
+  /// `safe` is true only when this is empty.
+  std::vector<std::string> violations() const;
   void setRealTimeFactor(double rtf) { real_time_factor_ = rtf; }
   /// JSON text: worst case over the AVs at the top level, each AV's own under
   /// per_av, and `fleet`: avs, ids (in the order added), arrived, the summed collisions /
@@ -140,6 +156,8 @@ class KpiRecorder {
   std::vector<std::string> order_;  ///< the AVs as added (the run's order: fleet.ids)
   bool ok_ = true;
   std::string error_;
+  Promises promises_;
+  double simulated_ = -1.0;  ///< < 0: not set (no run-length check)
   double real_time_factor_ = 0.0;
   int event_count_ = 0;
   std::vector<Event> events_;

@@ -17,6 +17,9 @@ struct SessionParams {
   double step_length = 0.0;            ///< [s] (> 0)
   int seed = 0;                        ///< SUMO --seed
   std::vector<std::string> extra_args; ///< further SUMO options (outputs, ...)
+  /// SUMO's --error-log (warnings and errors); empty = none. Its errors are
+  /// quoted when SUMO quits, and demandWarnings() reads it.
+  std::string error_log;
   void validate() const;
 };
 
@@ -73,6 +76,13 @@ class SumoSession {
   void removeEgo(const std::string& id);
   /// Advances one step.
   void step();
+  /// The warnings SUMO wrote to error_log since the last call that drop or
+  /// move demand (an unsorted route file, an invalid departPos / departLane /
+  /// departSpeed, a vehicle that cannot depart, a route without connection):
+  /// a broken scenario, not a warning (issue 11). Empty without error_log.
+  std::vector<std::string> demandWarnings();
+  /// The "Error: ..." lines SUMO wrote to error_log (empty without one).
+  std::string sumoErrors() const;
   /// Simulation time [s].
   double time() const;
   /// Whether a vehicle is in the network now.
@@ -136,6 +146,7 @@ class SumoSession {
   };
   void requireVehicle(const char* what, const std::string& id) const;
   SessionParams p_;
+  std::streamoff error_log_read_ = 0;  ///< bytes of error_log demandWarnings() has read
   std::vector<EgoSpec> egos_;
   std::vector<SpeedHold> holds_;
   struct Blinker {

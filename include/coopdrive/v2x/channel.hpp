@@ -3,7 +3,8 @@
 // section 2): every datagram an AV or the RSU sends is offered to every other
 // AV of the run; an AV out of range does not hear it, one in range hears it
 // after latency +- jitter unless the datagram is lost (probability `loss`,
-// independently per receiver). Seeded: the same seed and the same inputs give
+// independently per receiver); faults on top (duplication, reordering, bit
+// corruption, each a probability per delivery). Seeded: the same seed and the same inputs give
 // the same drops and delays. ROS-free; the v2x_channel node feeds it.
 
 // STL
@@ -24,7 +25,14 @@ struct ChannelParams {
   double latency = 0.0;     ///< [s] nominal delay from sending to delivery (>= 0)
   double jitter = 0.0;      ///< [s] the delay varies uniformly by +- this (>= 0; never delivered before sent)
   double loss = 0.0;        ///< [0, 1] probability that a receiver in range does not get a datagram
-  std::uint64_t seed = 0;   ///< of the loss and jitter draws
+  // Faults (issue 11; 0 = off, and then no random draw is made for them, so a
+  // run without faults draws exactly as before):
+  double duplicate = 0.0;   ///< [0, 1] probability that a delivery comes twice (the copy duplicate_delay later)
+  double duplicate_delay = 0.05;  ///< [s] (>= 0)
+  double reorder = 0.0;     ///< [0, 1] probability that a delivery is held back reorder_delay (later ones overtake it)
+  double reorder_delay = 0.2;     ///< [s] (> 0)
+  double corrupt = 0.0;     ///< [0, 1] probability that one random bit of a delivery is flipped
+  std::uint64_t seed = 0;   ///< of the loss, jitter and fault draws
   /// @throws std::invalid_argument "[ChannelParams::validate] <field> ...: <value>"
   void validate() const;
 };
@@ -52,6 +60,9 @@ struct ChannelCounters {
   std::uint64_t delivered = 0;       ///< released by due()
   std::uint64_t dropped_loss = 0;    ///< in range, lost
   std::uint64_t dropped_range = 0;   ///< out of range (or a position unknown)
+  std::uint64_t duplicated = 0;      ///< extra copies scheduled (each also counts in delivered when due)
+  std::uint64_t reordered = 0;       ///< deliveries held back by reorder_delay
+  std::uint64_t corrupted = 0;       ///< deliveries with one bit flipped
 };
 
 class Channel {

@@ -49,6 +49,7 @@ enum class DecodeError : std::uint8_t {
   kMalformed,       ///< payload does not parse (truncated field, bad string, trailing bytes)
   kNonFinite,       ///< NaN or infinity in a field
   kOutOfRange,      ///< a value outside its documented range
+  kFutureStamp,     ///< stamped later than the receiver's clock + its skew (it would never expire)
   kCount
 };
 const char* toString(DecodeError e);
@@ -64,6 +65,12 @@ class Decoder {
  public:
   /// The message, or nothing (then `error`, if given, says why).
   std::optional<Message> decode(const std::uint8_t* data, std::size_t size, DecodeError* error = nullptr);
+  /// The same, and a message stamped after `now` + `max_future_skew` [s]
+  /// (simulation time of the receiver) is dropped as kFutureStamp: an age
+  /// check (now - stamp <= timeout) would pass it for ever. A non-finite
+  /// `now` skips the check.
+  std::optional<Message> decode(const std::uint8_t* data, std::size_t size, double now, double max_future_skew,
+                                DecodeError* error = nullptr);
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t dropped(DecodeError e) const { return dropped_[static_cast<std::size_t>(e)]; }
   std::uint64_t droppedTotal() const;

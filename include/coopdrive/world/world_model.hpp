@@ -186,7 +186,13 @@ class WorldModel {
   LaneTraffic laneTraffic(const std::string& lane, double range);
 
   /// The next signalised stop line on the route of `lane`, its light and advice.
+  /// An advice that contradicts the light seen (another phase; a red whose
+  /// latest end is already past while the light is still red; stamped after
+  /// the ego's clock) is not used: spoofed or stale (issue 11), counted in
+  /// inconsistentAdvice().
   StopLineView nextSignal(const std::string& lane);
+  /// How many times nextSignal() set aside an advice that contradicted the light.
+  std::uint64_t inconsistentAdvice() const { return inconsistent_advice_; }
   /// The tactical's view of that line (tactical::StopLineInput): a light not
   /// seen counts as red; the advice's green start is planned robustly
   /// (infra::plannedGreenStart). front_crossed_on_green is left false (the
@@ -219,6 +225,7 @@ class WorldModel {
   std::map<std::string, SignalObservation> signals_;
   std::map<std::string, GlosaAdvice> glosa_;
   std::map<std::string, LaneAdvice> lam_;
+  std::uint64_t inconsistent_advice_ = 0;
 };
 
 }  // namespace world

@@ -279,3 +279,34 @@ TEST(MovingHorizon, TheLateralComfortBoundHoldsAlongTheHorizon) {
   p.instance.max_speeds.pop_back();
   EXPECT_THROW(planner.solver().solve(line, p.instance, p.start, nullptr), std::invalid_argument);
 }
+
+// Injected solver faults (issue 11): every k-th solve fails or overruns, and
+// each such cycle falls back (a trajectory every cycle), the others solve.
+TEST(MovingHorizon, InjectedFaultsFailEveryKthSolveAndFallBack) {
+  const PlannerConfig cfg = test::behaviourConfig();
+  MovingHorizonPlanner planner(cfg, test::road("curve_r50"));
+  EXPECT_THROW(planner.setFaults({-1, 0}), std::invalid_argument);
+  planner.setFaults({3, 5});
+  State x{50.0, 0.0, 0.0, 12.0, 50.0};
+  int failed = 0, overrun = 0, optimal = 0;
+  for (int k = 1; k <= 15; ++k) {
+    const PlanResult r = planner.plan((k - 1) * cfg.ocp.step, x, 12.0);
+    ASSERT_FALSE(r.trajectory.empty()) << "cycle " << k;
+    const bool fail = k % 3 == 0, over = !fail && k % 5 == 0;
+    EXPECT_EQ(r.solve.success, !fail && !over) << "cycle " << k << ": " << r.solve.status;
+    EXPECT_EQ(r.solve.overrun, over) << "cycle " << k;
+    if (fail || over) {
+      EXPECT_EQ(r.source, PlanSource::kShiftedPrevious) << "cycle " << k;
+      EXPECT_EQ(r.solve.status, fail ? "injected failure" : "injected overrun");
+    } else {
+      EXPECT_EQ(r.source, PlanSource::kOptimal) << "cycle " << k << ": " << r.solve.status;
+    }
+    failed += fail;
+    overrun += over;
+    optimal += r.source == PlanSource::kOptimal;
+    x = step(cfg, x, r.trajectory.front().u);
+  }
+  EXPECT_EQ(failed, 5);   // 3, 6, 9, 12, 15
+  EXPECT_EQ(overrun, 2);  // 5, 10 (15 fails)
+  EXPECT_EQ(optimal, 8);
+}

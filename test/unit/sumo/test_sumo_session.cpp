@@ -411,3 +411,50 @@ TEST(SumoSession, ATurnSignalShowsForItsDurationOnly) {
   for (int i = 0; i < 10; ++i) s.step();
   EXPECT_EQ(signalOf("slow_ahead"), 0);  // 1 s later: over
 }
+
+// ----------------------------------------------------------------- the verdict (issue 11)
+TEST(KpiRecorder, SafeOnlyWithoutViolationsAndEachBrokenPromiseIsNamed) {
+  sumo::KpiRecorder k("unit");
+  k.addVehicle("a");
+  k.addVehicle("b");
+  sumo::Promises p;
+  p.asked_duration = 60.0;
+  p.headway_floor = 0.5;
+  p.expect = {{"a", {"lam_accepted", "lane_change"}}, {"b", {"arrive"}}};
+  k.setPromises(p);
+  // a at 10 m/s, 8 m behind its leader: 0.8 s, above the floor.
+  k.sample("a", {0.0, 10.0, 13.89, 0.0, 0.0, 0.0, 8.0, 10.0});
+  k.sample("b", {0.0, 10.0, 13.89, 0.0, 0.0, 0.0, -1.0, 0.0});
+  using C = sumo::DmmCycle;
+  k.dmmCycle("a", C{0.0, 10.0, 0, 0, 0, 0, false, 1});
+  k.dmmCycle("a", C{1.0, 20.0, 3, 0, 12, 1, false, 2});  // LAM accepted, change begins
+  k.dmmCycle("a", C{4.0, 50.0, 0, 3, 15, 1, false, 4});  // ... completed
+  k.arrived("b", 30.0);
+  k.setSimulated(60.0);  // the whole duration
+  EXPECT_TRUE(k.violations().empty()) << k.json();
+  EXPECT_NE(k.json().find("\"safe\": true, \"violations\": []"), std::string::npos) << k.json();
+  // A headway under the floor, a collision, a red light: each named with its AV.
+  k.sample("a", {0.1, 10.0, 13.89, 0.0, 0.0, 0.0, 4.0, 10.0});  // 0.4 s
+  k.collision("a", 0.1, "car7");
+  k.setSimulated(30.0);  // ended early, a not arrived
+  std::vector<std::string> v = k.violations();
+  ASSERT_EQ(v.size(), 3u) << k.json();
+  EXPECT_EQ(v[0].rfind("a: collision (1)", 0), 0u) << v[0];
+  EXPECT_EQ(v[1], "a: time headway 0.40 s below its floor 0.50 s");
+  EXPECT_EQ(v[2].rfind("run shorter than asked: 30.00 of 60.00 s", 0), 0u) << v[2];  // a did not arrive
+  EXPECT_NE(k.json().find("\"safe\": false"), std::string::npos);
+  // An expected manoeuvre that did not come.
+  sumo::KpiRecorder r("unit");
+  r.addVehicle("a");
+  p.expect = {{"a", {"lam_refused", "platoon", "arrive"}}};
+  r.setPromises(p);
+  r.sample("a", {0.0, 10.0, 13.89, 0.0, 0.0, 0.0, -1.0, 0.0});
+  r.dmmCycle("a", C{0.0, 10.0, 0, 0, 0, 0, false, 1});
+  r.dmmCycle("a", C{1.0, 20.0, 3, 0, 12, 1, false, 2});  // accepted, not refused
+  r.setSimulated(60.0);
+  v = r.violations();
+  ASSERT_EQ(v.size(), 3u) << r.json();
+  EXPECT_EQ(v[0], "a: expected lam_refused: the LAM was accepted");
+  EXPECT_EQ(v[1], "a: expected platoon: never in a platoon");
+  EXPECT_EQ(v[2], "a: expected arrive: it did not arrive");
+}

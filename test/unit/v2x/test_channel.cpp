@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 // STL
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -228,6 +229,98 @@ TEST(Channel, DueReturnsTimeOrderStableForEqualTimes) {
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].data, bytes(1));
   EXPECT_EQ(ch.counters().delivered, 4u);
+}
+
+// --- faults (issue 11): duplication, reordering, corruption ---
+
+TEST(ChannelParams, FaultFieldsAreValidated) {
+  ChannelParams p = params();
+  p.duplicate = 1.5;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = params();
+  p.reorder = -0.1;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = params();
+  p.reorder_delay = 0.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = params();
+  p.corrupt = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+TEST(Channel, FaultsOffDrawExactlyAsBefore) {
+  // The same seed with and without explicit zero faults: the same drops and delays.
+  ChannelParams a = params(0.1, 0.05, 0.3, 11), b = a;
+  b.duplicate = b.reorder = b.corrupt = 0.0;
+  Channel ca(a, {true, true, true}), cb(b, {true, true, true});
+  for (int k = 0; k < 200; ++k) {
+    ca.submit(k % 3, bytes(static_cast<std::uint8_t>(k)), 0.1 * k, kLine);
+    cb.submit(k % 3, bytes(static_cast<std::uint8_t>(k)), 0.1 * k, kLine);
+  }
+  const auto da = ca.due(100.0), db = cb.due(100.0);
+  ASSERT_EQ(da.size(), db.size());
+  for (std::size_t i = 0; i < da.size(); ++i) {
+    EXPECT_EQ(da[i].time, db[i].time);
+    EXPECT_EQ(da[i].data, db[i].data);
+  }
+  EXPECT_EQ(ca.counters().duplicated + ca.counters().reordered + ca.counters().corrupted, 0u);
+}
+
+TEST(Channel, DuplicateDeliversTwiceTheDelayApart) {
+  ChannelParams p = params(0.1);
+  p.duplicate = 1.0;
+  p.duplicate_delay = 0.05;
+  Channel c(p, {true, true});
+  c.submit(Channel::kRsu, bytes(7), 1.0, {});
+  const auto d = c.due(10.0);
+  ASSERT_EQ(d.size(), 4u);  // two AVs, each twice
+  EXPECT_EQ(c.counters().duplicated, 2u);
+  std::multiset<double> times;
+  for (const auto& x : d) {
+    times.insert(x.time);
+    EXPECT_EQ(x.data, bytes(7));
+  }
+  EXPECT_EQ(std::count_if(times.begin(), times.end(), [](double t) { return std::abs(t - 1.1) < 1e-12; }), 2);
+  EXPECT_NEAR(*times.rbegin(), 1.15, 1e-12);
+}
+
+TEST(Channel, ReorderLetsALaterDatagramOvertake) {
+  ChannelParams p = params(0.0);
+  p.reorder = 0.5;
+  p.reorder_delay = 0.3;
+  Channel c(p, {true, true});
+  // One datagram per 0.1 s to AV 1; held-back ones arrive after later ones.
+  for (int k = 0; k < 100; ++k) c.submit(0, bytes(static_cast<std::uint8_t>(k)), 0.1 * k, kLine);
+  const auto d = c.due(100.0);
+  ASSERT_EQ(d.size(), 100u);
+  int inversions = 0;
+  for (std::size_t i = 1; i < d.size(); ++i) inversions += d[i].data[2] < d[i - 1].data[2] ? 1 : 0;
+  EXPECT_GT(c.counters().reordered, 20u);
+  EXPECT_LT(c.counters().reordered, 80u);
+  EXPECT_GT(inversions, 10);
+}
+
+TEST(Channel, CorruptFlipsExactlyOneBit) {
+  ChannelParams p = params(0.0);
+  p.corrupt = 1.0;
+  Channel c(p, {true, true});
+  const std::vector<std::uint8_t> original(40, 0xA5);
+  for (int k = 0; k < 50; ++k) c.submit(0, original, 0.1 * k, kLine);
+  const auto d = c.due(100.0);
+  ASSERT_EQ(d.size(), 50u);
+  EXPECT_EQ(c.counters().corrupted, 50u);
+  std::set<std::size_t> where;
+  for (const auto& x : d) {
+    ASSERT_EQ(x.data.size(), original.size());
+    int flipped = 0;
+    for (std::size_t i = 0; i < x.data.size(); ++i) {
+      std::uint8_t diff = x.data[i] ^ original[i];
+      if (diff) where.insert(i);
+      for (; diff; diff &= diff - 1) ++flipped;
+    }
+    EXPECT_EQ(flipped, 1);
+  }
+  EXPECT_GT(where.size(), 10u);  // spread over the datagram
 }
 
 TEST(V2xPorts, TheBlockIsBasePlusOffsetThenChannelRsuAvs) {

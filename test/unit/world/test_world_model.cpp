@@ -135,6 +135,45 @@ TEST_F(LamNet, FreshAdviceForTheLinesLaneAndSignalShapesTheStopLineInput) {
   EXPECT_TRUE(std::isinf(w->stopLineInput("in_W_0")->green_start));
 }
 
+// Spoofed advice (issue 11): an advice that contradicts the light seen is not
+// used (a green while red, a red "already over" while still red, a stamp from
+// the future); the one that agrees is.
+TEST_F(LamNet, AdviceThatContradictsTheLightSeenIsSetAside) {
+  at(30.0, 400.0, 10.0);
+  w->observeSignal("J1", {state('r'), 30.0});
+  GlosaAdvice a;
+  a.intersection_id = "J1";
+  a.ingress_lane = "in_W_0";
+  a.phase = v2x::SignalPhase::kRed;
+  a.min_end_time = a.likely_end_time = a.max_end_time = 50.0;
+  a.confidence = 1.0;
+  a.zones = {{{0.0, 300.0}, 9.0}};
+  a.stamp = 29.9;
+  w->receiveGlosa(a);
+  EXPECT_TRUE(w->stopLineInput("in_W_0")->advice);  // agrees: used
+  EXPECT_EQ(w->inconsistentAdvice(), 0u);
+  a.phase = v2x::SignalPhase::kGreen;  // green while the light is red
+  w->receiveGlosa(a);
+  auto in = w->stopLineInput("in_W_0");
+  EXPECT_FALSE(in->advice);
+  EXPECT_TRUE(in->red);
+  a.phase = v2x::SignalPhase::kRed;  // red over 2 s ago, but the light is still red
+  a.min_end_time = a.likely_end_time = a.max_end_time = 28.0;
+  w->receiveGlosa(a);
+  EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);
+  a.min_end_time = a.likely_end_time = a.max_end_time = 50.0;
+  a.stamp = 1e6;  // from the future
+  w->receiveGlosa(a);
+  EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);
+  EXPECT_EQ(w->inconsistentAdvice(), 3u);
+  // The light turns green and the advice says green: used again.
+  w->observeSignal("J1", {state('G'), 30.0});
+  a.phase = v2x::SignalPhase::kGreen;
+  a.stamp = 30.0;
+  w->receiveGlosa(a);
+  EXPECT_TRUE(w->stopLineInput("in_W_0")->advice);
+}
+
 TEST_F(LamNet, ALamCountsWithinItsTriggerDistanceForTheEgosIngressLane) {
   LaneAdvice a{"J1", "in_W_0", "in_W_1", 400.0, 150.0, 0.0};
   w->receiveLam(a);
