@@ -218,7 +218,8 @@ if(CATKIN_ENABLE_TESTING)
                         test/integration/test_sumo_tools.py test/integration/test_actuated.py
                         test/integration/test_junctions.py test/integration/test_dmm_scenarios.py
                         test/integration/test_v2x_channel.py test/integration/test_platoon.py
-                        test/integration/test_fleet.py
+                        test/integration/test_fleet.py test/integration/test_bad_input.py
+                        test/integration/test_faults.py test/integration/test_isolation.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/v2x_channel.test DEPENDENCIES v2x_channel)
@@ -234,4 +235,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/junctions.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/dmm_obstacles.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/dmm_lam.test DEPENDENCIES ${COOPDRIVE_NODES})
+  # Issue 11: bad input at every entry point, fault injection, isolated runs (each runs
+  # scripts/run_scenario.sh as a user does: its own master per run).
+  add_rostest(test/integration/bad_input.test DEPENDENCIES ${COOPDRIVE_NODES})
+  add_rostest(test/integration/faults.test DEPENDENCIES ${COOPDRIVE_NODES})
+  add_rostest(test/integration/isolation.test DEPENDENCIES ${COOPDRIVE_NODES})
 endif()

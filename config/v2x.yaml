@@ -24,4 +24,6 @@ channel:                 # the radio between AVs and from the RSU (v2x_channel n
   corrupt: 0.0           # [0, 1] probability one random bit of a delivery is flipped (the CRC drops it)
   spoof: none            # [-] a spoofing sender in range forging from each RSU GLOSA datagram:
                          #     none | green_while_red | red_over | lam_blocked | future_stamp
-max_future_skew: 0.5     # [s] v2x_interface drops a message stamped later than its clock + this (counted as future_stamp)
+max_future_skew: 2.0     # [s] v2x_interface drops a message stamped later than its clock + this (counted as
+                         #     future_stamp). Not less: in a loaded lockstep run at 12x real time a receiver's
+                         #     /clock lags the sender's by up to ~0.6 s (0.5 s dropped 12-48 genuine GLOSA per run)

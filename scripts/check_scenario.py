@@ -75,7 +75,54 @@ def scenario(folder):
     avs = sc.get('avs')
     n_avs = len(avs) if isinstance(avs, list) else 0  # make_launch.py says what is wrong with them
     cfg = sc.get('sumo_config')
+    duration = sc.get('duration')
+    if isinstance(cfg, str) and os.path.isfile(os.path.join(folder, cfg)) and \
+            isinstance(duration, (int, float)) and not isinstance(duration, bool) and 0 < duration < 1e5:
+        sumo_preflight(os.path.join(folder, cfg), duration)
     return name, n_avs, str(cfg) if isinstance(cfg, str) else '-'
+
+
+# SUMO warnings that drop or move demand: a broken scenario, not a warning (issue 11). The
+# same list as sumo::SumoSession's (src/sumo/sumo_session.cpp kDemandWarnings), which checks
+# the run itself; SUMO writes its --error-log only when it exits, so the run's check comes at
+# its end and this one, SUMO alone (no AVs) over the scenario's duration, at the start. SUMO
+# reads flows as their time comes: a shorter preflight misses an unsorted one.
+DEMAND_WARNINGS = ('should be sorted by departure time', 'Invalid departPos', 'Invalid departLane',
+                   'Invalid departSpeed', 'will not be able to depart', 'No connection between',
+                   'has no valid route', 'is not known', 'Invalid arrivalPos', 'could not be inserted')
+
+
+def sumo_preflight(cfg, duration):
+    """SUMO on the .sumocfg alone for `duration` [s] of simulated time: its errors, and the
+    warnings that drop or move demand, as InputError."""
+    import subprocess
+    import tempfile
+    with tempfile.TemporaryDirectory(prefix='coopdrive_preflight_') as tmp:
+        log = os.path.join(tmp, 'sumo.log')
+        try:
+            # --output-prefix puts the error log and any output the .sumocfg names into tmp.
+            r = subprocess.run(['sumo', '-c', os.path.abspath(cfg), '--end', str(duration), '--no-step-log', 'true',
+                                '--error-log', 'sumo.log', '--output-prefix', tmp + '/',
+                                '--duration-log.disable', 'true'],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=120, cwd=tmp)
+        except FileNotFoundError:
+            raise InputError('sumo not found on PATH (scripts/install_deps.sh installs it)')
+        except subprocess.TimeoutExpired:
+            raise InputError('%s: SUMO did not load it within 120 s' % cfg)
+        try:
+            with open(log, errors='replace') as f:
+                lines = [l.strip() for l in f if l.strip()]
+        except OSError:
+            lines = []
+        lines += [l.strip() for l in r.stderr.decode(errors='replace').splitlines() if l.strip()]
+        errors = [l for l in lines if l.startswith('Error:')]
+        if r.returncode != 0 or errors:
+            raise InputError('SUMO on %s: %s' % (cfg, '; '.join(dict.fromkeys(errors or lines[-2:] or
+                                                                               ['exit status %d' % r.returncode]))))
+        demand = list(dict.fromkeys(l for l in lines if any(w in l for w in DEMAND_WARNINGS)))
+        if demand:
+            raise InputError('SUMO on %s: %s%s (a warning that drops or moves demand is an error of the scenario)'
+                             % (cfg, demand[0], ' (and %d more)' % (len(demand) - 1) if len(demand) > 1 else ''))
 
 
 def bag(path, topic, av):
@@ -117,8 +164,11 @@ def bag(path, topic, av):
 
 
 def log_lines(path):
-    with open(path, errors='replace') as f:
-        return [ANSI.sub('', l.rstrip('\n')) for l in f]
+    try:
+        with open(path, errors='replace') as f:
+            return [ANSI.sub('', l.rstrip('\n')) for l in f]
+    except OSError:
+        return []
 
 
 def started(path):

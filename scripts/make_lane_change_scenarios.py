@@ -41,9 +41,13 @@ def speed_factor(speed, rel_dev):
     return 'normc(%.4f,%.4f,%.4f,%.4f)' % (m, m * rel_dev, m * (1 - 2 * rel_dev), m * (1 + 2 * rel_dev))
 
 
-STREAM_DEV = 0.015     # stream cars' desired speed: 12 m/s +- 1.5 % (11.64..12.36 m/s)
+# Note: SUMO raises a speedFactor draw below a vehicle's numeric departSpeed to that speed (a car can
+# drive its depart speed): cars departing at 12 m/s get 12.0..12.36 m/s from a 12 m/s +- 1.5 % draw.
+# Cars whose spread both ways matters depart with departSpeed "desired".
+STREAM_DEV = 0.015     # stream cars' desired speed: 12 m/s +- 1.5 %, at least their departSpeed 12 m/s
 VTYPES = """    <!-- Background cars: no driver imperfection, no own lane changes; each its own desired speed
-         ({stream:.0f} m/s +- {dev:.1f} %, drawn from SUMO's seed: speedFactor x the 13.89 m/s limit). -->
+         ({stream:.0f} m/s +- {dev:.1f} %, drawn from SUMO's seed: speedFactor x the 13.89 m/s limit; SUMO
+         raises a draw below the departSpeed to it). -->
     <vType id="stream" vClass="passenger" length="4.5" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5"
            sigma="0" speedFactor="{sf}" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
 """
@@ -211,7 +215,7 @@ edge `E0`, {OBST_ROAD:.0f} m, two lanes, 13.89 m/s.
 |---|---|
 | av1 | lane 0, front at {OBST_AV:.0f} m, 13.89 m/s at t = 0 |
 | `broken_down` | lane 0, front at {OBST_POS:.0f} m (rear {OBST_POS - CAR['length']:.1f} m), standing: scenario.yaml event 0 (`stop` at t = 0) |
-| left-lane stream | `s_*` on lane 1 at t = 0 every {STREAM_SPACING:.0f} m (0..{STREAM_SPACING * int((OBST_ROAD - 10) / STREAM_SPACING):.0f} m), `l_stream` entering at 0 m every {period:.1f} s until t = {last:.0f} s, all {STREAM_SPEED:.0f} m/s (+- {100 * OBST_STREAM_DEV:.1f} %: each car's own desired speed, drawn from SUMO's seed), sigma 0 |
+| left-lane stream | `s_*` on lane 1 at t = 0 every {STREAM_SPACING:.0f} m (0..{STREAM_SPACING * int((OBST_ROAD - 10) / STREAM_SPACING):.0f} m), `l_stream` entering at 0 m every {period:.1f} s until t = {last:.0f} s, all {STREAM_SPEED:.0f} m/s (each car's own desired speed, drawn from SUMO's seed: {STREAM_SPEED:.0f} m/s +- {100 * OBST_STREAM_DEV:.1f} %, at least the departSpeed {STREAM_SPEED:.0f} m/s), sigma 0 |
 | left lane free at the obstacle | from t = {free_at:.1f} s (the last stream car's front passes {OBST_POS:.0f} m) |
 
 av1 stands behind the obstacle from about t = 25 s (s ~ 237 m, its front ~6 m behind the
@@ -291,7 +295,7 @@ One straight edge `E0`, {SLOW_ROAD:.0f} m, two lanes, 13.89 m/s (`netconvert --n
 |---|---|
 | av1 | lane 0, front at {SLOW_AV:.0f} m, 13.89 m/s |
 | `leader` | lane 0, front at {SLOW_LEADER:.0f} m, {SLOW_SPEED:.0f} m/s +- {100 * SLOW_DEV:.0f} % constant (its desired speed drawn from SUMO's seed: speedFactor x the 13.89 m/s limit; sigma 0) |
-| left-lane stream | `s_*` on lane 1 at t = 0 every {STREAM_SPACING:.0f} m (0..{STREAM_SPACING * int(400 / STREAM_SPACING):.0f} m), `l_stream` entering every {period:.1f} s until t = {last:.1f} s, {STREAM_SPEED:.0f} m/s +- {100 * STREAM_DEV:.1f} % (drawn from the seed) |
+| left-lane stream | `s_*` on lane 1 at t = 0 every {STREAM_SPACING:.0f} m (0..{STREAM_SPACING * int(400 / STREAM_SPACING):.0f} m), `l_stream` entering every {period:.1f} s until t = {last:.1f} s, {STREAM_SPEED:.0f} m/s +- {100 * STREAM_DEV:.1f} % (drawn from the seed; at least the departSpeed {STREAM_SPEED:.0f} m/s) |
 | left lane beside av1 free | from about t = {free_at:.0f} s (av1 about 25 m behind the leader's front: x ~ {SLOW_LEADER - 25 + SLOW_SPEED * free_at:.0f} m) |
 
 av1 closes up to the leader in ~12 s and then follows it at {SLOW_SPEED:.0f} m/s while the stream
@@ -370,10 +374,10 @@ arrival point drives through: arrived as an overshoot, `destination_reached: fal
 # ---------------------------------------------------------------- lam_* (copies of lam_lane_change)
 LAM_SRC = os.path.join(MAPS, 'lam_lane_change')
 # The left-lane cars of the lam_* scenarios: 12 m/s +- LAM_DEV (drawn from the seed), sigma 0.
-LAM_DEV = 0.015        # 11.64..12.36 m/s: gap L2-L3 (62 m) changes by < 0.75 m/s x 15 s = 11 m before av1's change
+LAM_DEV = 0.015        # 12.0..12.36 m/s (departSpeed 12): gap L2-L3 (62 m) changes by < 0.36 m/s x 15 s = 5.4 m before av1's change
 REFUSED_DEV = 0.005    # lam_refused's dense stream: < 0.25 m/s relative, < 8 m of gap opening by the threshold
 LAM_VTYPE_T = """    <!-- 12 m/s (+- {dev:.1f} %: each car's own desired speed from SUMO's seed, speedFactor x the 13.89 m/s
-         limit), no driver imperfection, no own lane changes. -->
+         limit, raised by SUMO to at least the departSpeed 12), no driver imperfection, no own lane changes. -->
     <vType id="steady_left" vClass="passenger" length="4.4" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5"
            sigma="0" speedFactor="{sf}" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
 """
@@ -381,6 +385,18 @@ LAM_VTYPE = LAM_VTYPE_T.format(dev=100 * LAM_DEV, sf=speed_factor(12.0, LAM_DEV)
 REFUSED_VTYPE = LAM_VTYPE_T.format(dev=100 * REFUSED_DEV, sf=speed_factor(12.0, REFUSED_DEV))
 # L1 at 243.2 m (not 241.6): a 15.2 m bumper gap to L2, the least SUMO's insertion check takes at 12 m/s
 # (at 13.6 m it inserted L2, and L3 behind it, 0.1 s late).
+# lam_abort: L2 and L3 (the gap av1 changes into) exactly 12 m/s, so that av1 starts its change at the
+# s it does in lam_lane_change with seed 1 (~351-353 m, t ~ 12.7 s) and the event at s = abort_s catches
+# it early in the change: with lam_lane_change's spread L3 drew 12.29 m/s with seed 4, av1 started its
+# change only at t = 14.3 s, after the event, and there was nothing to abort. The seed moves L1 only
+# (12.0..12.5 m/s, never slower than L2 behind it): the gap L1-L2 that av1 may take after the abort.
+ABORT_VTYPES = """    <!-- L2, L3: exactly 12 m/s (maxSpeed 12, speedFactor 1, sigma 0), no own lane changes. -->
+    <vType id="steady_left" vClass="passenger" length="4.4" width="1.8" maxSpeed="12.0" accel="2.6" decel="4.5"
+           sigma="0" speedFactor="1" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
+    <!-- L1: its desired speed drawn from SUMO's seed, 12.0..12.5 m/s (mean 12.25). -->
+    <vType id="steady_lead" vClass="passenger" length="4.4" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5"
+           sigma="0" speedFactor="normc(%.4f,%.4f,%.4f,%.4f)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
+""" % (12.25 / SPEED, 0.125 / SPEED, 12.0 / SPEED, 12.5 / SPEED)
 LAM_CARS = """    <vehicle id="L1" type="steady_left" route="W_E" depart="0" departLane="1" departPos="243.2" departSpeed="12"/>
     <vehicle id="L2" type="steady_left" route="W_E" depart="0" departLane="1" departPos="223.6" departSpeed="12"/>
     <vehicle id="L3" type="steady_left" route="W_E" depart="0" departLane="1" departPos="161.6" departSpeed="12"/>
@@ -423,7 +439,8 @@ def lam_abort(abort_s):
         f.write('<!-- maps/lam_abort (scripts/make_lane_change_scenarios.py): maps/lam_lane_change\'s three\n'
                 '     steady cars on the left lane of in_W; scenario.yaml event 0 makes L2, the leader of the\n'
                 '     gap L2-L3 that av1 changes into, brake hard while av1 is changing. -->\n')
-        f.write('<routes>\n' + LAM_VTYPE + '    <route id="W_E" edges="in_W out_E"/>\n' + LAM_CARS + '</routes>\n')
+        f.write('<routes>\n' + ABORT_VTYPES + '    <route id="W_E" edges="in_W out_E"/>\n'
+                + LAM_CARS.replace('id="L1" type="steady_left"', 'id="L1" type="steady_lead"') + '</routes>\n')
     with open(os.path.join(folder, 'scenario.yaml'), 'w') as f:
         f.write(f"""# maps/lam_abort (D3.3 3.1.3.1 / 3.2.1 T15: a lane change aborted): maps/lam_lane_change (av1 on
 # the right lane of in_W, 500 m before J1's stop line, L1, L2, L3 at 12 m/s on the left lane, a LAM
@@ -445,7 +462,8 @@ duration: 45.0                    # [s]
 
 Made by `scripts/make_lane_change_scenarios.py`. `aglosa.net.xml` is a copy of
 `aglosa_intersection`'s network, `lam.rou.xml` the three cars of `lam_lane_change`
-(L1 243.2 m, L2 223.6 m, L3 161.6 m on `in_W_1`, 12 m/s +- 1.5 % from the seed, sigma 0). The one
+(L1 243.2 m, L2 223.6 m, L3 161.6 m on `in_W_1`, sigma 0; here L2 and L3 exactly 12 m/s, L1
+12.0..12.5 m/s drawn from SUMO's seed: see below). The one
 difference is scenario.yaml's event 0: when av1's s (centre, on its route; the
 `s` column of `av1_log.csv`) reaches {abort_s:.1f} m, `L2` brakes at 7 m/s^2 (harder
 than its vType's 4.5: the bridge lifts SUMO's decel limit for the event) to 3 m/s
@@ -456,6 +474,14 @@ made the stack under rewrite refused lam_lane_change's LAM. Re-tune with
 `scripts/make_lane_change_scenarios.py <s>` (s = lam_lane_change's kpi.json
 `lane_change.start_s` + ~7 m). L3, 62 m behind L2, brakes behind it by SUMO's car
 following. A time trigger (`at:`) would not follow the ego's timing.
+
+Seeds: L2 and L3 are exactly 12 m/s so that av1 starts its change at the same s as in
+`lam_lane_change` with seed 1 (t ~ 12.7 s, s ~ 351-353 m, measured) and the event at
+s = {abort_s:.1f} m catches it ~1.5 s into the change whatever the seed. (With
+lam_lane_change's spread, 12 m/s +- 1.5 % for all three, seed 4 drew L3 12.29 m/s: av1
+started its change only at t = 14.3 s, after the event, and nothing was aborted.) The seed
+draws L1's desired speed, 12.0..12.5 m/s (never slower than L2 behind it): how far L1 pulls
+away decides the gap av1 takes after the abort.
 """)
     check_sumo(folder, 'lam.sumocfg', 45)
 
@@ -500,7 +526,7 @@ duration: 45.0                    # [s]
 
 Made by `scripts/make_lane_change_scenarios.py`. `aglosa.net.xml` is a copy of
 `aglosa_intersection`'s network. `lam.rou.xml`: the left lane `in_W_1` full of
-`steady_left` cars (lam_lane_change's type: 12 m/s, here +- 0.5 % from the seed, sigma 0, no own lane changes)
+`steady_left` cars (lam_lane_change's type: 12 m/s, here 12.0..12.06 m/s from the seed, sigma 0, no own lane changes)
 every {REFUSED_SPACING:.0f} m front to front ({REFUSED_SPACING - 4.4:.1f} m bumper gaps, 1.3 s at 12 m/s; a change at
 12 m/s needs ~37 m: 1.2 s headway front and rear + the ego + 2 x 2 m): `d_*` on the lane at
 t = 0 between 0 and 540 m, `d_stream` entering at 0 m every {period:.3f} s until t = 100 s
@@ -541,7 +567,7 @@ duration: 110.0                   # [s]
 Made by `scripts/make_lane_change_scenarios.py`. `aglosa.net.xml` is a copy of
 `aglosa_intersection`'s network (J1 red for in_W until t = 57 s, then 42 s green),
 `lam.rou.xml` the three cars of `lam_lane_change` (L1 243.2 m, L2 223.6 m, L3 161.6 m
-on `in_W_1`, 12 m/s +- 1.5 % from the seed, sigma 0). scenario.yaml has both infrastructure services of
+on `in_W_1`, 12.0..12.36 m/s from the seed, sigma 0). scenario.yaml has both infrastructure services of
 J1: the LAM `in_W_0 -> in_W_1` (trigger 400 m, threshold 150 m) and the AGLOSA zones
 of `aglosa_intersection` (0..300 m upstream, 50 m zones, min 5 m/s) - D3.3 fig. 25.
 L1..L3 reach the red light before it turns green and stop there (SUMO's own drivers
@@ -550,6 +576,20 @@ is 110 s: av1 passes J1 after the green at 57 s and reaches the end of out_E.
 """)
     check_sumo(folder, 'lam.sumocfg', 110)
 
+
+
+# scenario.yaml `expect:` (docs/scenarios.md, kpi.json violations): what each AV must do.
+EXPECT = {'static_obstacle': {'av1': ['lane_change', 'arrive']}, 'slow_leader': {'av1': ['lane_change', 'arrive']}, 'destination': {'av1': ['destination']}, 'lam_abort': {'av1': ['lam_accepted', 'lane_change']}, 'lam_refused': {'av1': ['lam_refused', 'no_lane_change']}, 'lam_aglosa': {'av1': ['lam_accepted', 'lane_change', 'arrive']}}
+
+
+def append_expect(folder):
+    """Appends the scenario's `expect:` (EXPECT) to its scenario.yaml."""
+    avs = EXPECT.get(os.path.basename(os.path.normpath(folder)))
+    if not avs:
+        return
+    with open(os.path.join(folder, 'scenario.yaml'), 'a') as f:
+        f.write('expect:                           # the promises beyond safety (kpi.json violations)\n')
+        f.write('  avs: {%s}\n' % ', '.join('%s: [%s]' % (av, ', '.join(k)) for av, k in avs.items()))
 
 def main():
     import sys
@@ -563,6 +603,8 @@ def main():
     print('static_obstacle: left lane free at the obstacle from t = %.1f s' % free_obst)
     print('slow_leader: left lane free beside av1 from about t = %.0f s' % free_slow)
     print('lam_abort: L2 brakes when av1 reaches s = %.1f m' % abort_s)
+    for name in EXPECT:
+        append_expect(os.path.join(MAPS, name))
 
 
 if __name__ == '__main__':

@@ -216,8 +216,9 @@ def platoon_string():
                 '           sigma="0" speedFactor="normc(0.98,0.01,0.96,1.0)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" '
                 'lcCooperative="0" color="1,0.5,0"/>\n' % STRING_FAST)
         f.write('    <route id="road" edges="e1"/>\n')
+        # departSpeed "desired": with a number SUMO raises a lower speedFactor draw to the depart speed.
         f.write('    <vehicle id="pace" type="pace" route="road" depart="0" departLane="0" departPos="%.1f" '
-                'departSpeed="%.2f"/>\n' % (lead + PACE_AHEAD, STRING_FAST))
+                'departSpeed="desired"/>\n' % (lead + PACE_AHEAD))
         f.write('</routes>\n')
     write_cfg(folder, 'road', 'road.net.xml', 'road.rou.xml')
     avs = ''
@@ -256,8 +257,24 @@ Made by `scripts/make_platoon_scenarios.py`. One edge e1 (1600 m, one lane, {STR
     check_sumo(folder, 'road.sumocfg', 120)
 
 
+
+# scenario.yaml `expect:` (docs/scenarios.md, kpi.json violations): what each AV must do.
+EXPECT = {'platoon_urban': {'av1': ['platoon', 'arrive'], 'av2': ['platoon', 'arrive']}, 'platoon_string': {'av1': ['platoon'], 'av2': ['platoon'], 'av3': ['platoon'], 'av4': ['platoon']}}
+
+
+def append_expect(folder):
+    """Appends the scenario's `expect:` (EXPECT) to its scenario.yaml."""
+    avs = EXPECT.get(os.path.basename(os.path.normpath(folder)))
+    if not avs:
+        return
+    with open(os.path.join(folder, 'scenario.yaml'), 'a') as f:
+        f.write('expect:                           # the promises beyond safety (kpi.json violations)\n')
+        f.write('  avs: {%s}\n' % ', '.join('%s: [%s]' % (av, ', '.join(k)) for av, k in avs.items()))
+
 if __name__ == '__main__':
     os.environ.setdefault('SUMO_HOME', '/usr/share/sumo')
     platoon_urban()
     platoon_string()
+    for name in EXPECT:
+        append_expect(os.path.join(MAPS, name))
     print('wrote maps/platoon_urban, maps/platoon_string')

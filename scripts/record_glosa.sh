@@ -13,6 +13,7 @@ rc=$?
 # Failed at start (never reached the first step): the first fatal error is the one message.
 if ! /usr/bin/python3 "$here/scripts/check_scenario.py" --started "$out/roslaunch.log"; then
   rm -f "$out/kpi.json"
+  [ -f "$out/roslaunch.log" ] || exit 1  # no launch (ros_run.sh said why: e.g. its master did not start)
   echo "record_glosa: $(/usr/bin/python3 "$here/scripts/check_scenario.py" --launch-log "$out/roslaunch.log")" >&2
   echo "  (the run's log: $out/roslaunch.log)" >&2
   exit 1

@@ -21,6 +21,7 @@ rc=$?
 # message, and the bridge's kpi.json of it is no result.
 if ! /usr/bin/python3 "$here/scripts/check_scenario.py" --started "$out/roslaunch.log"; then
   rm -f "$out/kpi.json"
+  [ -f "$out/roslaunch.log" ] || exit 1  # no launch (ros_run.sh said why: e.g. its master did not start)
   echo "replay_glosa: $(/usr/bin/python3 "$here/scripts/check_scenario.py" --launch-log "$out/roslaunch.log")" >&2
   echo "  (the run's log: $out/roslaunch.log)" >&2
   exit 1

@@ -6,21 +6,42 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 set +u; source "${COOPDRIVE_SETUP:-$here/install/setup.bash}"; set -u
 # Each run its own ROS master port and V2X UDP port block unless told (ROS_PORT,
-# V2X_PORT_OFFSET): two runs at once on one machine must not meet.
+# V2X_PORT_OFFSET): two runs at once on one machine must not meet. The run starts
+# its own master (start_master) and never joins one it did not start.
 if [ -z "${ROS_PORT:-}" ]; then
-  ROS_PORT=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+  # A free TCP port above the kernel's ephemeral range: one inside it can be handed to another
+  # process's outgoing connection between this check and roscore's bind (seen once).
+  ROS_PORT=$(/usr/bin/python3 - <<'EOF'
+import random, socket
+try:
+    hi = int(open('/proc/sys/net/ipv4/ip_local_port_range').read().split()[1])
+except (OSError, ValueError, IndexError):
+    hi = 60999
+lo = hi + 1 if hi < 65000 else 20000
+for port in random.sample(range(lo, 65536), min(400, 65536 - lo)):
+    s = socket.socket()
+    try:
+        s.bind(('127.0.0.1', port))
+        print(port)
+        break
+    except OSError:
+        pass
+    finally:
+        s.close()
+EOF
+)
 fi
 export ROS_PORT
 export ROS_MASTER_URI=http://localhost:$ROS_PORT
 user_v2x_offset=${V2X_PORT_OFFSET:-}
 
-# pick_v2x_offset <number of AVs>: V2X_PORT_OFFSET such that the run's whole UDP
-# block is free: config/v2x.yaml's port_base + offset + 0 (v2x_channel), + 1
+# pick_v2x_offset <number of AVs> [config dir]: V2X_PORT_OFFSET such that the run's whole UDP
+# block is free: <config dir, default config/>/v2x.yaml's port_base + offset + 0 (v2x_channel), + 1
 # (RSU), + 2 + i (AV i of the scenario), i < N. An offset given by the caller
 # (V2X_PORT_OFFSET in the environment) is kept as it is.
 pick_v2x_offset() {
   if [ -n "$user_v2x_offset" ]; then V2X_PORT_OFFSET=$user_v2x_offset; export V2X_PORT_OFFSET; return 0; fi
-  V2X_PORT_OFFSET=$(/usr/bin/python3 - "$here/config/v2x.yaml" "$1" "$ROS_PORT" <<'EOF'
+  V2X_PORT_OFFSET=$(/usr/bin/python3 - "${2:-$here/config}/v2x.yaml" "$1" "$ROS_PORT" <<'EOF'
 import random, socket, sys, yaml
 cfg = yaml.safe_load(open(sys.argv[1]))
 base = int(cfg['port_base'])
@@ -59,6 +80,7 @@ EOF
 ) || return 1
   export V2X_PORT_OFFSET
 }
+trap stop_master EXIT  # a run interrupted between start_master and stop_master leaves no master behind
 pick_v2x_offset 1 || exit 1  # a one-AV run (record_glosa.sh, replay_glosa.sh); run_scenario.sh picks again for its N
 
 # launch_into <out folder> <launch file | package launch-file> [roslaunch args...]:
@@ -74,11 +96,55 @@ launch_into() {
 # clearing <out> first (for files prepared in it, e.g. the generated run.launch).
 launch_in() {
   local out=$1; shift
+  # The run's ROS files (logs, rospack cache) inside its own folder.
+  export ROS_HOME="$out/ros_home" ROS_LOG_DIR="$out/ros_log"
+  start_master "$out" || return 1
   roslaunch -p "$ROS_PORT" "$@" v2x_port_offset:="$V2X_PORT_OFFSET" output_dir:="$out" > "$out/roslaunch.log" 2>&1
   local rc=$?
   reap_run "$out/roslaunch.log"
+  stop_master
   grep -E "sumo_bridge: |v2x_replay: |FATAL|ERROR" "$out/roslaunch.log" | sed 's/\x1b\[[0-9;]*m//g' | tail -5
   return $rc
+}
+
+# start_master <out folder>: this run's own roscore on ROS_PORT (master + rosout, its
+# log in <out>/roscore.log, in its own process group). A run never joins a master it
+# did not start: if ROS_PORT is taken (another run's master, or anything else), roscore
+# refuses and so does the run.
+MASTER_PID=""
+start_master() {
+  local out=$1
+  setsid roscore -p "$ROS_PORT" > "$out/roscore.log" 2>&1 < /dev/null &
+  MASTER_PID=$!
+  local i
+  for i in $(seq 1 200); do  # up to 20 s on a loaded machine
+    if ! kill -0 "$MASTER_PID" 2>/dev/null; then
+      echo "ros_run: cannot start this run's ROS master on port $ROS_PORT (taken by another master or process?): $(grep -v '^\s*$' "$out/roscore.log" | tail -2 | tr '\n' ' ')" >&2
+      MASTER_PID=""
+      return 1
+    fi
+    if /usr/bin/python3 -c "import rosgraph,sys; sys.exit(0 if rosgraph.Master('/ros_run').is_online() else 1)" 2>/dev/null \
+       && grep -q "started core service \[/rosout\]" "$out/roscore.log"; then
+      return 0
+    fi
+    sleep 0.1
+  done
+  echo "ros_run: this run's ROS master on port $ROS_PORT did not come up in 20 s (see $out/roscore.log)" >&2
+  stop_master
+  return 1
+}
+
+# stop_master: ends the roscore start_master started (its whole process group).
+stop_master() {
+  [ -n "$MASTER_PID" ] || return 0
+  kill -INT -- "-$MASTER_PID" 2>/dev/null
+  local i
+  for i in $(seq 1 50); do
+    kill -0 "$MASTER_PID" 2>/dev/null || { MASTER_PID=""; return 0; }
+    sleep 0.1
+  done
+  kill -9 -- "-$MASTER_PID" 2>/dev/null
+  MASTER_PID=""
 }
 
 # reap_run <roslaunch.log>: ends what that roslaunch left behind. roslaunch can exit
@@ -93,7 +159,7 @@ reap_run() {
   [ -n "$run_id" ] || return 0
   own_master=$(grep -c "auto-starting new master" "$log")
   for p in /proc/[0-9]*; do
-    cmd=$(tr '\0' ' ' < "$p/cmdline" 2>/dev/null) || continue
+    cmd=$(tr '\0' ' ' 2>/dev/null < "$p/cmdline") || continue
     case "$cmd" in
       *"/$run_id/master.log"*|*"__name:=rosout "*"/$run_id/"*) [ "$own_master" -gt 0 ] && pids="$pids ${p#/proc/}" ;;
       *"__log:="*"/$run_id/"*) pids="$pids ${p#/proc/}" ;;
@@ -112,7 +178,8 @@ reap_run() {
   return 0
 }
 
-# kpi_ok <out folder>: 0 if its kpi.json says the run was ok.
+# kpi_ok <out folder>: 0 if its kpi.json says the run was ok and safe (scripts/verdict.py:
+# prints the verdict, names the required node whose death ended a run).
 kpi_ok() {
-  /usr/bin/python3 -c "import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))['ok'] else 1)" "$1/kpi.json"
+  /usr/bin/python3 "$here/scripts/verdict.py" "$1"
 }

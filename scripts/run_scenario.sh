@@ -39,6 +39,7 @@ rc=$?
 # wrote on its way down is no result.
 if ! /usr/bin/python3 "$here/scripts/check_scenario.py" --started "$out/roslaunch.log"; then
   rm -f "$out/kpi.json"
+  [ -f "$out/roslaunch.log" ] || exit 1  # no launch (ros_run.sh said why: e.g. its master did not start)
   echo "run_scenario: $(/usr/bin/python3 "$here/scripts/check_scenario.py" --launch-log "$out/roslaunch.log" \
                           --sumo-config "$folder/$sumo_config")" >&2
   echo "  (the run's log: $out/roslaunch.log)" >&2

@@ -374,8 +374,15 @@ def execute_run(run):
     with open(part, 'w') as log:
         log.write('$ RUN_DIR=%s %s\n' % (run_dir, ' '.join(cmd)))
         log.flush()
-        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                env=env, cwd=ROOT, start_new_session=True)
+        # A Ray worker blocks SIGINT in its threads and a child inherits the mask: the run's
+        # roscore then ignores the INT that run_scenario.sh ends it with (and is killed, leaving
+        # its rosmaster and rosout behind). The child starts with no signal blocked.
+        mask = signal.pthread_sigmask(signal.SIG_SETMASK, [])
+        try:
+            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                    env=env, cwd=ROOT, start_new_session=True)
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, mask)
         try:
             rc = proc.wait(timeout=run['timeout_s'])
         except subprocess.TimeoutExpired:
@@ -384,6 +391,10 @@ def execute_run(run):
             rc = proc.returncode if proc.returncode is not None else -9
         except BaseException:  # cancelled (ray.cancel -> KeyboardInterrupt): leave nothing behind
             end_group(proc)
+            log.write('\nsweep: cancelled\n')
+            log.close()
+            if os.path.isdir(run_dir):
+                os.replace(part, os.path.join(run_dir, 'run.log'))
             raise
         if timed_out:
             log.write('\nsweep: the run took longer than timeout_s = %g s: ended\n' % run['timeout_s'])
@@ -547,7 +558,9 @@ def init_ray(workers):
         where = 'the Ray cluster at %s' % address
     else:
         # a Ray instance of its own: never the one someone else started with `ray start`
-        ray.init(address='local', num_cpus=workers or os.cpu_count() or 1, **kw)
+        # (the tasks pass a kpi.json each: a small object store is plenty)
+        ray.init(address='local', num_cpus=workers or os.cpu_count() or 1,
+                 object_store_memory=200 * 1024 * 1024, **kw)
         where = 'a local Ray'
     res = ray.cluster_resources()
     nodes = [n for n in ray.nodes() if n.get('Alive')]
@@ -598,6 +611,10 @@ def main(argv):
     except SpecError as e:
         print('sweep: %s: %s' % (a.sweep, e), file=sys.stderr)
         return 2
+    # Ctrl-C, and a TERM (a CI job's timeout), cancel the sweep: even when started in the background
+    # of a script (SIGINT ignored there), and only after the yaml is checked.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
     out = os.path.abspath(a.out or os.path.join(ROOT, 'out', 'sweeps', spec['name']))
     runs = plan_runs(spec, out)
     todo = [r for r in runs if not complete(r, a.retry_failed)]
@@ -613,13 +630,14 @@ def main(argv):
     shutil.copy2(spec['file'], os.path.join(out, 'sweep.yaml'))
     t0 = time.time()
     interrupted = False
+    n_done = 0
     if todo:
         ray, where = init_ray(a.workers)
         print('sweep: %s, %g CPU(s) per run' % (where, spec['num_cpus']), flush=True)
         task = ray.remote(num_cpus=spec['num_cpus'], max_retries=0)(execute_run)
         limit = a.workers if os.environ.get('RAY_ADDRESS', '').strip() and a.workers else len(todo)
         bar = progress(len(todo), not a.no_progress and sys.stderr.isatty())
-        pending, queue, n_done, n_bad = {}, list(todo), 0, 0
+        pending, queue, n_bad = {}, list(todo), 0
         try:
             while queue or pending:
                 while queue and len(pending) < limit:
@@ -677,7 +695,7 @@ def main(argv):
     n_ok = sum(1 for r in rows if r['status'] == 'ok')
     print('sweep %s: %d run(s) ok, %d failed, %d not run; this invocation ran %d in %.1f s wall; '
           'summary: %s, %s' % (spec['name'], n_ok, len(summary['failed']), len(summary['not_run']),
-                               len(todo), wall, os.path.join(out, 'summary.csv'), os.path.join(out, 'summary.json')),
+                               n_done, wall, os.path.join(out, 'summary.csv'), os.path.join(out, 'summary.json')),
           flush=True)
     for f in summary['failed']:
         print('  failed: %s/%s/%s exit %s, log %s' % (f['scenario'], f['variant'], f['seed'], f['exit_code'], f['log']))

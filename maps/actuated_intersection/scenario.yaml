@@ -22,3 +22,5 @@ infrastructure:
   aglosa:
     zone_bounds: [0, 50, 100, 150, 200, 250, 300]  # [m] upstream of the stop line
     min_speed: 5.0                # [m/s]; below it: no advice
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [arrive]}

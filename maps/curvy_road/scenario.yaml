@@ -12,3 +12,5 @@ avs:
     depart_pos: 5.0               # [m] along the first edge
     depart_speed: 10.0            # [m/s]
     arrival_pos: -1               # [m] on the last edge, -1 = its end
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [arrive]}

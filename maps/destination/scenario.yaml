@@ -18,3 +18,5 @@ avs:
 events:
   # The slower car leaves av1's lane (SUMO's lane-change model does it when safe).
   - {at: 5.0, vehicle: slower, lane: {index: 1, duration: 200.0}}
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [destination]}

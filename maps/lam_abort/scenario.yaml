@@ -24,3 +24,5 @@ infrastructure:
     - {signal: J1, ingress_lane: in_W_0, target_lane: in_W_1, trigger_distance: 400.0, threshold_distance: 150.0}
 events:
   - {when: {av: av1, distance: 370.0}, vehicle: L2, speed: {speed: 3.0, decel: 7.0}}
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [lam_accepted, lane_change]}

@@ -1,8 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- D3.3 fig. 11: three cars on the left lane of in_W at a steady 12 m/s that
-     never change lanes (sigma 0). Each draws its own desired speed, 12 m/s +- 1.5 %
-     (speedFactor x the 13.89 m/s limit), from SUMO's seed: one seed always gives the
-     same run, other seeds other gaps. The AV, av1, comes from scenario.yaml on the
+     never change lanes (sigma 0). Each draws its own desired speed from SUMO's seed,
+     speedFactor x the 13.89 m/s limit = 12 m/s +- 1.5 %, raised by SUMO to at least the
+     departSpeed 12 m/s: 12.0..12.36 m/s. One seed always gives the same run, other
+     seeds other gaps. The AV, av1, comes from scenario.yaml on the
      right lane at 189.6 m. Between L1 and L2 there is a 19.6 m (centre to centre) gap:
      too short for the ego with its headways (L1 at 243.2 m, 15.2 m bumper gap: the
      least SUMO's insertion check takes at 12 m/s; at 241.6 m it inserted L2 and L3

@@ -5,7 +5,7 @@
      (until t = 57 s) they queue, still without a gap. -->
 <routes>
     <!-- 12 m/s (+- 0.5 %: each car's own desired speed from SUMO's seed, speedFactor x the 13.89 m/s
-         limit), no driver imperfection, no own lane changes. -->
+         limit, raised by SUMO to at least the departSpeed 12), no driver imperfection, no own lane changes. -->
     <vType id="steady_left" vClass="passenger" length="4.4" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5"
            sigma="0" speedFactor="normc(0.8639,0.0043,0.8553,0.8726)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
     <route id="W_E" edges="in_W out_E"/>

@@ -21,3 +21,5 @@ infrastructure:
   broadcast_rate: 10.0            # [Hz]
   lam:
     - {signal: J1, ingress_lane: in_W_0, target_lane: in_W_1, trigger_distance: 400.0, threshold_distance: 150.0}
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [lam_refused, no_lane_change]}

@@ -14,3 +14,5 @@ avs:
     depart_pos: 30.0              # [m] 60 m behind the van
     depart_speed: 8.0             # [m/s]
     arrival_pos: -1
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [arrive]}

@@ -7,5 +7,5 @@
     <vType id="pace" vClass="passenger" length="4.5" width="1.8" maxSpeed="14.00" accel="2.6" decel="4.5"
            sigma="0" speedFactor="normc(0.98,0.01,0.96,1.0)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0" color="1,0.5,0"/>
     <route id="road" edges="e1"/>
-    <vehicle id="pace" type="pace" route="road" depart="0" departLane="0" departPos="185.0" departSpeed="14.00"/>
+    <vehicle id="pace" type="pace" route="road" depart="0" departLane="0" departPos="185.0" departSpeed="desired"/>
 </routes>

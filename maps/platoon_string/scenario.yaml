@@ -39,3 +39,5 @@ avs:
     platoon: {capable: true, desire: true}
 events:
   - {at: 50.0, vehicle: pace, speed: {speed: 8.0, decel: 3.0}}
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [platoon], av2: [platoon], av3: [platoon], av4: [platoon]}

@@ -35,3 +35,5 @@ events:
   # The merger's lane-change intention (blinker), then the change itself: the gap must be open first.
   - {when: {av: av2, distance: 480.0}, vehicle: merger, signal: {side: right, duration: 30.0}}
   - {when: {av: av2, distance: 640.0}, vehicle: merger, lane: {index: 0, duration: 30.0}}
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [platoon, arrive], av2: [platoon, arrive]}

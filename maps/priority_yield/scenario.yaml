@@ -14,3 +14,5 @@ avs:
     depart_pos: 60.0              # [m] ~230 m before J
     depart_speed: 10.0            # [m/s]
     arrival_pos: -1
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [arrive]}

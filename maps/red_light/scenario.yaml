@@ -12,3 +12,5 @@ avs:
     depart_pos: 189.6             # [m] 500 m before the stop line
     depart_speed: 13.89           # [m/s]
     arrival_pos: -1
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [arrive]}

@@ -5,7 +5,8 @@
      leader) has the left lane beside it free from about t = 44 s on. -->
 <routes>
     <!-- Background cars: no driver imperfection, no own lane changes; each its own desired speed
-         (12 m/s +- 1.5 %, drawn from SUMO's seed: speedFactor x the 13.89 m/s limit). -->
+         (12 m/s +- 1.5 %, drawn from SUMO's seed: speedFactor x the 13.89 m/s limit; SUMO
+         raises a draw below the departSpeed to it). -->
     <vType id="stream" vClass="passenger" length="4.5" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5"
            sigma="0" speedFactor="normc(0.8639,0.0130,0.8380,0.8898)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
     <vType id="slow" vClass="passenger" length="4.5" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5" sigma="0" speedFactor="normc(0.5040,0.0151,0.4737,0.5342)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0" color="0,0,1"/>

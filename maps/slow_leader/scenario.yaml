@@ -16,3 +16,5 @@ avs:
     depart_pos: 50.0              # [m] front bumper, right lane
     depart_speed: 13.89           # [m/s] 50 km/h
     arrival_pos: -1
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [lane_change, arrive]}

@@ -6,7 +6,8 @@
      the left lane is free. av1 comes from scenario.yaml. -->
 <routes>
     <!-- Background cars: no driver imperfection, no own lane changes; each its own desired speed
-         (12 m/s +- 0.3 %, drawn from SUMO's seed: speedFactor x the 13.89 m/s limit). -->
+         (12 m/s +- 0.3 %, drawn from SUMO's seed: speedFactor x the 13.89 m/s limit; SUMO
+         raises a draw below the departSpeed to it). -->
     <vType id="stream" vClass="passenger" length="4.5" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5"
            sigma="0" speedFactor="normc(0.8639,0.0026,0.8587,0.8691)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>
     <vType id="broken" vClass="passenger" length="4.5" width="1.8" maxSpeed="13.9" accel="2.6" decel="4.5" sigma="0" speedFactor="1" lcStrategic="-1" lcSpeedGain="0" lcKeepRight="0" lcCooperative="0" color="1,1,0"/>

@@ -20,3 +20,5 @@ avs:
 events:
   # The car has broken down: it stands from the start and stays (SUMO would drive it on otherwise).
   - {at: 0.0, vehicle: broken_down, stop: {decel: 4.5}}
+expect:                           # the promises beyond safety (kpi.json violations)
+  avs: {av1: [lane_change, arrive]}

@@ -111,9 +111,14 @@ HdMap HdMap::fromNetFile(const std::string& path) {
 HdMap HdMap::fromNetBytes(const std::string& bytes, const std::string& path) {
   pugi::xml_document doc;
   const pugi::xml_parse_result res = doc.load_buffer(bytes.data(), bytes.size());
-  if (!res)
-    throw std::runtime_error("[HdMap::fromNetFile] cannot parse '" + path + "': " + res.description() +
-                             " at offset " + std::to_string(res.offset));
+  if (!res) {  // where, as an editor shows it: line and column
+    const std::size_t at = std::min(bytes.size(), static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, res.offset)));
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(bytes.begin(), bytes.begin() + at, '\n'));
+    const std::size_t bol = at == 0 ? std::string::npos : bytes.rfind('\n', at - 1);
+    const std::size_t column = bol == std::string::npos ? at + 1 : at - bol;
+    throw std::runtime_error("[HdMap::fromNetFile] '" + path + "' is not XML: line " + std::to_string(line) +
+                             ", column " + std::to_string(column) + ": " + res.description());
+  }
   const pugi::xml_node net = doc.child("net");
   if (!net) throw std::runtime_error("[HdMap::fromNetFile] '" + path + "' is not a SUMO network (no <net>)");
   HdMap m;

@@ -2,19 +2,32 @@
 // Parameter reading for the wrappers: no silent defaults (CONVENTIONS 4).
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include <ros/ros.h>
 
 namespace coopdrive {
 namespace nodes {
 
-/// The private parameter `name`; throws naming it (with the node's namespace) if missing.
+/// What a parameter of type T must be, in words (requireParam's message).
+template <class T>
+const char* paramKind() {
+  if constexpr (std::is_same_v<T, bool>) return "true or false";
+  else if constexpr (std::is_integral_v<T>) return "an integer";
+  else if constexpr (std::is_floating_point_v<T>) return "a number";
+  else if constexpr (std::is_same_v<T, std::string>) return "a string";
+  else return "of the type its config documents";
+}
+
+/// The private parameter `name`; throws naming it (with the node's namespace) if
+/// missing or of another type.
 template <class T>
 T requireParam(const ros::NodeHandle& nh, const std::string& name) {
   T value;
-  if (!nh.getParam(name, value))
-    throw std::invalid_argument("missing parameter '" + nh.resolveName(name) + "'");
-  return value;
+  if (nh.getParam(name, value)) return value;
+  if (nh.hasParam(name))
+    throw std::invalid_argument("parameter '" + nh.resolveName(name) + "' has the wrong type: it must be " + paramKind<T>());
+  throw std::invalid_argument("missing parameter '" + nh.resolveName(name) + "'");
 }
 
 /// Exit code of a node that failed at start: the reason goes to the log.

@@ -281,6 +281,15 @@ class SumoBridgeRos {
     kpi_->setRealTimeFactor(wall > 0.0 && step0 != wall0 ? t / wall : 0.0);
     kpi_->setSimulated(t);
     session_.reset();  // closes SUMO: its outputs are complete after this
+    if (rc == 0) {  // SUMO's error log is complete only now
+      try {
+        checkDemand(sumo::demandWarnings((fs::path(out_dir_) / "sumo_messages.log").string()));
+      } catch (const std::exception& e) {
+        ROS_ERROR("sumo_bridge: run failed: %s", e.what());
+        kpi_->fail(e.what());
+        rc = 1;
+      }
+    }
     for (auto& [id, a] : avs_) a.log.reset();
     finishOutputs();
     ROS_INFO("sumo_bridge: %s after %.1f s simulated (%.1fx real time), KPIs in %s/kpi.json",
@@ -328,8 +337,8 @@ class SumoBridgeRos {
   }
 
   /// A SUMO warning that dropped or moved demand fails the run with SUMO's text (issue 11).
-  void checkDemand() {
-    const std::vector<std::string> w = session_->demandWarnings();
+  void checkDemand() { checkDemand(session_->demandWarnings()); }
+  void checkDemand(const std::vector<std::string>& w) {
     if (w.empty()) return;
     std::string text = w.front();
     if (w.size() > 1) text += " (and " + std::to_string(w.size() - 1) + " more)";

@@ -161,17 +161,18 @@ void SumoSession::removeEgo(const std::string& id) {
   if (sub != context_range_.end()) context_range_.erase(sub);
 }
 
-std::vector<std::string> SumoSession::demandWarnings() {
+std::vector<std::string> demandWarnings(const std::string& error_log, std::streamoff from, std::streamoff* read_to) {
   std::vector<std::string> out;
-  if (p_.error_log.empty()) return out;
-  std::ifstream f(p_.error_log);
+  if (read_to != nullptr) *read_to = from;
+  if (error_log.empty()) return out;
+  std::ifstream f(error_log);
   if (!f) return out;
   f.seekg(0, std::ios::end);
   const std::streamoff size = f.tellg();
-  if (size <= error_log_read_) return out;
-  f.seekg(error_log_read_);
+  if (size <= from) return out;
+  f.seekg(from);
   std::string line;
-  std::streamoff consumed = error_log_read_;
+  std::streamoff consumed = from;
   while (std::getline(f, line)) {
     if (f.eof()) break;  // a line SUMO is still writing: read it next time
     consumed += static_cast<std::streamoff>(line.size()) + 1;
@@ -181,8 +182,12 @@ std::vector<std::string> SumoSession::demandWarnings() {
         break;
       }
   }
-  error_log_read_ = consumed;
+  if (read_to != nullptr) *read_to = consumed;
   return out;
+}
+
+std::vector<std::string> SumoSession::demandWarnings() {
+  return sumo::demandWarnings(p_.error_log, error_log_read_, &error_log_read_);
 }
 
 std::string SumoSession::sumoErrors() const { return errorLines(p_.error_log); }

@@ -167,19 +167,22 @@ StopLineView WorldModel::nextSignal(const std::string& lane) {
     v.phase = infra::signalPhase(sig->second.state[v.line->link_index]);
   }
   const auto adv = glosa_.find(v.line->lane);
-  if (adv != glosa_.end() && adv->second.intersection_id == v.line->tl &&
-      ego_.t - adv->second.stamp <= p_.advice_timeout) {
-    const GlosaAdvice& a = adv->second;
-    // The light seen decides; an advice that says otherwise is not believed
-    // (the two arrive on separate topics: a phase change seen one cycle
-    // before its advice costs that cycle's advice only).
-    const bool contradicts = a.stamp > ego_.t + 1e-6 || (v.seen && a.phase != v.phase) ||
-                             (v.seen && v.phase == v2x::SignalPhase::kRed && a.phase == v2x::SignalPhase::kRed &&
-                              a.max_end_time < ego_.t - p_.advice_timeout);
-    if (contradicts)
-      inconsistent_advice_++;
-    else
-      v.advice = &a;
+  if (adv == glosa_.end()) return v;
+  // The light seen decides; an advice that says otherwise is not believed
+  // (the two arrive on separate topics: a phase change seen one cycle before
+  // its advice costs that cycle's advice only).
+  const auto contradicts = [&](const GlosaAdvice& a) {
+    return a.stamp > ego_.t + p_.advice_timeout || (v.seen && a.phase != v.phase) ||
+           (v.seen && v.phase == v2x::SignalPhase::kRed && a.phase == v2x::SignalPhase::kRed &&
+            a.max_end_time < ego_.t - p_.advice_timeout);
+  };
+  // The newest by stamp (datagrams can come reordered) that is fresh, for this
+  // line's signal and agrees with its light.
+  const auto& kept = adv->second;
+  if (!kept.empty() && contradicts(kept.back())) inconsistent_advice_++;
+  for (const GlosaAdvice& a : kept) {
+    if (a.intersection_id != v.line->tl || ego_.t - a.stamp > p_.advice_timeout || contradicts(a)) continue;
+    if (v.advice == nullptr || a.stamp >= v.advice->stamp) v.advice = &a;
   }
   return v;
 }

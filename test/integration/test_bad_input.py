@@ -5,7 +5,8 @@ config dir or bag, mutated), runs the user's entry point on it
 (scripts/run_scenario.sh, scripts/replay_glosa.sh) and asserts what the user
 gets: exit status != 0; exactly one message line on stderr from the script
 ("run_scenario: ..." / "replay_glosa: ...") that names the file and the key or
-line (a regex per row); no node killed by a signal (no core dump) in
+line (a regex per row; a run that started and failed: the verdict line of
+scripts/verdict.py instead); no node killed by a signal (no core dump) in
 roslaunch.log and no core file; no kpi.json presented as a result (none, or
 one with "ok": false).
 
@@ -213,7 +214,7 @@ def prepare(tmp, case):
 
 def run_case(tmp, case):
     res = run_once(tmp, case, 0)
-    if 'could not contact master' in res['stderr']:
+    if 'could not contact master' in res['stderr'] or "cannot start this run's ROS master" in res['stderr']:
         # The ROS master port ros_run.sh picked was taken before the master bound it
         # (a race of the machine, not of the input): once more.
         res = run_once(tmp, case, 1)
@@ -245,9 +246,15 @@ def run_once(tmp, case, attempt):
     return {'cmd': cmd, 'rc': rc, 'stdout': stdout, 'stderr': stderr, 'kpi': kpi, 'log': log, 'cores': cores}
 
 
+VERDICT = re.compile(r'^\S+: NOT (OK|SAFE): ')  # scripts/verdict.py's line for a run that started
+
+
 def message_lines(case, res):
+    """The script's own message lines on stderr (a failure before or at start), and
+    the verdict line on stdout of a run that started and was failed by what it met."""
     prefix = 'replay_glosa: ' if case[1] == 'replay' else 'run_scenario: '
-    return [l for l in res['stderr'].splitlines() if l.startswith(prefix)]
+    return [l for l in res['stderr'].splitlines() if l.startswith(prefix)] + \
+        [l for l in res['stdout'].splitlines() if VERDICT.match(l)]
 
 
 _results = {}

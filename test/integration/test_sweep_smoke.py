@@ -7,7 +7,7 @@ agreeing with the rows; a second invocation runs nothing (all 4 skipped, the
 files untouched). Failed runs (a scenario that cannot start) are reported with
 their log and do not stop the sweep. Bad sweep yamls exit 2 naming the key; the
 shipped sweeps pass --check; a variant's config overrides land in a copy of
-config/. Run from the repository root: /usr/bin/python3 test/integration/test_sweep_smoke.py"""
+config/. No process of a run outlives the sweep. Run from the repository root: /usr/bin/python3 test/integration/test_sweep_smoke.py"""
 import csv
 import glob
 import json
@@ -48,6 +48,21 @@ def read_text(path):
         return f.read()
 
 
+def processes_naming(path):
+    """[(pid, command line)] of the processes whose command line names path."""
+    out = []
+    for d in os.listdir('/proc'):
+        if d.isdigit() and int(d) != os.getpid():
+            try:
+                with open('/proc/%s/cmdline' % d, 'rb') as f:
+                    cmd = f.read().replace(b'\0', b' ').decode(errors='replace')
+            except OSError:
+                continue
+            if path in cmd:
+                out.append((int(d), cmd))
+    return out
+
+
 def read_rows(out):
     with open(os.path.join(out, 'summary.csv'), newline='') as f:
         return list(csv.DictReader(f))
@@ -62,6 +77,12 @@ class SmokeSweep(unittest.TestCase):
             cls.spec = yaml.safe_load(f)
         cls.rc1, cls.log1 = run_sweep(SMOKE, '--out', cls.out, '--workers', '2')
         print(cls.log1)
+        cls.left = processes_naming(cls.out)  # the runs' roscore, nodes, SUMO: none may outlive the sweep
+        for pid, _ in cls.left:  # ours (their logs are in our temporary folder): end them, then fail
+            try:
+                os.kill(pid, 9)
+            except OSError:
+                pass
         cls.rows1 = read_rows(cls.out) if os.path.isfile(os.path.join(cls.out, 'summary.csv')) else []
         cls.mtimes = {p: os.stat(p).st_mtime_ns for p in glob.glob(os.path.join(cls.out, 'runs', '*', '*', '*', '*'))}
         cls.rc2, cls.log2 = run_sweep(SMOKE, '--out', cls.out, '--workers', '2')
@@ -104,6 +125,9 @@ class SmokeSweep(unittest.TestCase):
                 self.assertIn(r['log'], self.log1)
         for name in ('aglosa_intersection.png', 'lam_lane_change.png', 'overview.png'):
             self.assertTrue(os.path.isfile(os.path.join(self.out, 'plots', name)), name)
+
+    def test_no_process_of_a_run_left(self):
+        self.assertEqual(self.left, [])
 
     def test_summary_json_counts_match_the_rows(self):
         summary = load_json(os.path.join(self.out, 'summary.json'))

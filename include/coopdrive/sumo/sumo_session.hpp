@@ -2,6 +2,7 @@
 
 // STL
 #include <map>
+#include <ios>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,11 @@ struct SessionParams {
   std::string error_log;
   void validate() const;
 };
+
+/// The lines of a SUMO error log from byte `from` on that drop or move demand
+/// (see SumoSession::demandWarnings); `*read_to` (if given) = the bytes read.
+std::vector<std::string> demandWarnings(const std::string& error_log, std::streamoff from = 0,
+                                        std::streamoff* read_to = nullptr);
 
 /// An automated vehicle to insert.
 struct EgoSpec {
@@ -80,6 +86,8 @@ class SumoSession {
   /// move demand (an unsorted route file, an invalid departPos / departLane /
   /// departSpeed, a vehicle that cannot depart, a route without connection):
   /// a broken scenario, not a warning (issue 11). Empty without error_log.
+  /// SUMO writes the file buffered: most lines come only when it exits, so
+  /// check demandWarnings(error_log) once more after the session closed.
   std::vector<std::string> demandWarnings();
   /// The "Error: ..." lines SUMO wrote to error_log (empty without one).
   std::string sumoErrors() const;

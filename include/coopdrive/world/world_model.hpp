@@ -7,6 +7,7 @@
 
 // STL
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <map>
 #include <memory>
@@ -154,7 +155,15 @@ class WorldModel {
   WorldModel(std::shared_ptr<RouteVariants> variants, const WorldParams& params);
 
   void observeSignal(const std::string& tl, const SignalObservation& s) { signals_[tl] = s; }
-  void receiveGlosa(const GlosaAdvice& a) { glosa_[a.ingress_lane] = a; }
+  /// Keeps the last kGlosaKept advices per ingress lane: a forged one
+  /// arriving after the genuine one must not push it out (nextSignal picks
+  /// the newest that agrees with the light).
+  void receiveGlosa(const GlosaAdvice& a) {
+    auto& kept = glosa_[a.ingress_lane];
+    kept.push_back(a);
+    while (kept.size() > kGlosaKept) kept.pop_front();
+  }
+  static constexpr std::size_t kGlosaKept = 4;
   void receiveLam(const LaneAdvice& a) { lam_[a.ingress_lane] = a; }
   /// Starts a cycle: the ego and the objects of one stamp (non-finite objects dropped).
   void update(const Ego& ego, std::vector<Object> objects);
@@ -186,12 +195,13 @@ class WorldModel {
   LaneTraffic laneTraffic(const std::string& lane, double range);
 
   /// The next signalised stop line on the route of `lane`, its light and advice.
-  /// An advice that contradicts the light seen (another phase; a red whose
-  /// latest end is already past while the light is still red; stamped after
-  /// the ego's clock) is not used: spoofed or stale (issue 11), counted in
-  /// inconsistentAdvice().
+  /// The newest fresh advice that agrees with the light seen: one that
+  /// contradicts it (another phase; a red whose latest end is already past
+  /// while the light is still red; stamped more than advice_timeout after the
+  /// ego's clock) is not used, spoofed or stale (issue 11); a cycle whose
+  /// newest advice is such is counted in inconsistentAdvice().
   StopLineView nextSignal(const std::string& lane);
-  /// How many times nextSignal() set aside an advice that contradicted the light.
+  /// How many nextSignal() calls set aside the newest advice as contradicting the light.
   std::uint64_t inconsistentAdvice() const { return inconsistent_advice_; }
   /// The tactical's view of that line (tactical::StopLineInput): a light not
   /// seen counts as red; the advice's green start is planned robustly
@@ -223,7 +233,7 @@ class WorldModel {
   std::vector<Object> objects_;
   std::map<std::string, Projection> proj_;
   std::map<std::string, SignalObservation> signals_;
-  std::map<std::string, GlosaAdvice> glosa_;
+  std::map<std::string, std::deque<GlosaAdvice>> glosa_;  ///< oldest first
   std::map<std::string, LaneAdvice> lam_;
   std::uint64_t inconsistent_advice_ = 0;
 };

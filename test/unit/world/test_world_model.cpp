@@ -120,12 +120,17 @@ TEST_F(LamNet, FreshAdviceForTheLinesLaneAndSignalShapesTheStopLineInput) {
   EXPECT_NEAR(in->green_start, 20.0, 1e-9);  // fixed time: planned at its likely end
   ASSERT_EQ(in->zones.size(), 1u);
   EXPECT_EQ(in->zones[0].second, 9.0);
-  // For another signal, or stale: no advice.
+  // For another signal, or stale: no advice (each in a world of its own: the
+  // world keeps the freshest agreeing advice of the last few, see below).
   a.intersection_id = "J9";
+  w = std::make_unique<WorldModel>(variants, test::lamNetParams());
+  at(30.0, 400.0, 10.0);
   w->receiveGlosa(a);
   EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);
   a.intersection_id = "J1";
   a.stamp = 28.0;
+  w = std::make_unique<WorldModel>(variants, test::lamNetParams());
+  at(30.0, 400.0, 10.0);
   w->receiveGlosa(a);
   EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);
   // Green advice: nothing to wait for.
@@ -152,9 +157,19 @@ TEST_F(LamNet, AdviceThatContradictsTheLightSeenIsSetAside) {
   w->receiveGlosa(a);
   EXPECT_TRUE(w->stopLineInput("in_W_0")->advice);  // agrees: used
   EXPECT_EQ(w->inconsistentAdvice(), 0u);
-  a.phase = v2x::SignalPhase::kGreen;  // green while the light is red
+  a.phase = v2x::SignalPhase::kGreen;  // green while the light is red, after the genuine one
   w->receiveGlosa(a);
   auto in = w->stopLineInput("in_W_0");
+  ASSERT_TRUE(in->advice);  // the genuine red one is still used, the forgery is not
+  EXPECT_NEAR(in->green_start, 20.0, 1e-9);
+  EXPECT_TRUE(in->red);
+  EXPECT_EQ(w->inconsistentAdvice(), 1u);
+  // Forgeries only (the genuine one stale): no advice at all.
+  at(31.5, 400.0, 10.0);
+  w->observeSignal("J1", {state('r'), 31.5});
+  a.stamp = 31.4;
+  w->receiveGlosa(a);
+  in = w->stopLineInput("in_W_0");
   EXPECT_FALSE(in->advice);
   EXPECT_TRUE(in->red);
   a.phase = v2x::SignalPhase::kRed;  // red over 2 s ago, but the light is still red
@@ -165,11 +180,19 @@ TEST_F(LamNet, AdviceThatContradictsTheLightSeenIsSetAside) {
   a.stamp = 1e6;  // from the future
   w->receiveGlosa(a);
   EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);
-  EXPECT_EQ(w->inconsistentAdvice(), 3u);
+  EXPECT_EQ(w->inconsistentAdvice(), 4u);
+  // A genuine one again: used, whatever forgeries come after it.
+  a.stamp = 31.5;
+  w->observeSignal("J1", {state('r'), 31.5});
+  w->receiveGlosa(a);
+  a.stamp = 1e6;
+  w->receiveGlosa(a);
+  ASSERT_TRUE(w->stopLineInput("in_W_0")->advice);
+  EXPECT_NEAR(w->stopLineInput("in_W_0")->green_start, 50.0 - 31.5, 1e-9);
   // The light turns green and the advice says green: used again.
-  w->observeSignal("J1", {state('G'), 30.0});
+  w->observeSignal("J1", {state('G'), 31.5});
   a.phase = v2x::SignalPhase::kGreen;
-  a.stamp = 30.0;
+  a.stamp = 31.5;
   w->receiveGlosa(a);
   EXPECT_TRUE(w->stopLineInput("in_W_0")->advice);
 }

@@ -1,0 +1,169 @@
+#!/usr/bin/python3
+"""Fault injection (issue 11 section 3), as a user runs it: scripts/run_scenario.sh
+with the fault launch args (docs/faults.md), each run in its own folder, two at
+a time. Asserted per row, from kpi.json and the run's counters:
+- 30 % V2X loss with 100 ms latency and 20 ms jitter (simulated time): no
+  collision, no red light, and AGLOSA still passes aglosa_intersection without
+  a stop (without advice the AV stops once), the LAM of lam_lane_change is still
+  accepted and its lane change completed;
+- duplication, reordering and bit corruption: safe, the corrupted datagrams
+  dropped by the decoder (bad_crc counted), AGLOSA still without a stop;
+- each spoofed advice (green while red, red already over, future stamps, a LAM
+  into the neighbour lane): no collision, no red light; future stamps dropped
+  and counted (future_stamp);
+- every 5th solve failing and every 7th overrunning: a trajectory every cycle
+  (each cycle is a solve or a hold; fallbacks counted), no collision;
+- the vehicle state dropped for 1 s and the objects 0.3 s late: safe;
+- the planner killed mid-run: exit != 0, kpi.json ok: false naming the node,
+  the run ends (no hang, no process left).
+
+  /usr/bin/python3 test/integration/test_faults.py [-k name]"""
+import concurrent.futures
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
+if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the package's share folder
+    import rospkg
+    ROOT = rospkg.RosPack().get_path('coopdrive')
+RUN = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
+for k in ('ROS_PORT', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR'):
+    ENV.pop(k, None)
+LOSS = ['v2x_loss:=0.3', 'v2x_latency:=0.1', 'v2x_jitter:=0.02']
+
+# name -> (scenario, args)
+CASES = {
+    'loss_aglosa': ('aglosa_intersection', LOSS),
+    'loss_lam': ('lam_lane_change', LOSS),
+    'dup_reorder_corrupt': ('aglosa_intersection', ['v2x_duplicate:=0.2', 'v2x_reorder:=0.2', 'v2x_corrupt:=0.1']),
+    'spoof_green_while_red': ('aglosa_intersection', ['v2x_spoof:=green_while_red']),
+    'spoof_red_over': ('aglosa_intersection', ['v2x_spoof:=red_over']),
+    'spoof_future_stamp': ('aglosa_intersection', ['v2x_spoof:=future_stamp']),
+    'spoof_lam_blocked': ('lam_lane_change', ['v2x_spoof:=lam_blocked']),
+    'planner_faults': ('lam_lane_change', ['planner_fail_every:=5', 'planner_overrun_every:=7']),
+    'inputs_dropped_delayed': ('slow_leader', ['state_drop_at:=10', 'state_drop_for:=1', 'objects_delay:=0.3']),
+    'planner_killed': ('aglosa_intersection', ['kill_node:=av1/trajectory_planner', 'kill_at:=20']),
+}
+RESULTS = {}
+
+
+def run(name):
+    scenario, args = CASES[name]
+    d = os.path.join(TMP, name)
+    t0 = time.time()
+    p = subprocess.run([RUN, os.path.join(ROOT, 'maps', scenario)] + args, env=dict(ENV, RUN_DIR=d),
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=400)
+    out = {'rc': p.returncode, 'output': p.stdout.decode(errors='replace'), 'wall': time.time() - t0, 'dir': d}
+    def load(f):
+        try:
+            with open(os.path.join(d, f)) as fh:
+                return json.load(fh)
+        except (OSError, ValueError):
+            return None
+    out['kpi'] = load('kpi.json')
+    out['channel'] = load('v2x_channel.json')
+    out['rx'] = load('v2x_av1.json')
+    return name, out
+
+
+TMP = None
+
+
+class Faults(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        global TMP
+        TMP = tempfile.mkdtemp(prefix='coopdrive_faults_')
+        with concurrent.futures.ThreadPoolExecutor(2) as ex:
+            for name, out in ex.map(run, CASES):
+                RESULTS[name] = out
+
+    def get(self, name):
+        r = RESULTS[name]
+        self.assertIsNotNone(r['kpi'], '%s: no kpi.json; output:\n%s' % (name, r['output'][-2000:]))
+        return r, r['kpi']
+
+    def assertSafeRun(self, name):
+        r, k = self.get(name)
+        self.assertTrue(k['ok'], '%s: %s' % (name, k.get('error')))
+        self.assertEqual(k['collisions'], 0, k['collision_log'])
+        self.assertEqual(k['red_light_violations'], 0, k['red_light_log'])
+        self.assertTrue(k['safe'], k['violations'])
+        self.assertEqual(r['rc'], 0, r['output'][-1500:])
+        return r, k
+
+    def av1(self, k):
+        return k['per_av']['av1']
+
+    def test_loss_and_latency_keep_aglosa_working(self):
+        r, k = self.assertSafeRun('loss_aglosa')
+        self.assertEqual(k['stops'], 0, 'AGLOSA under 30 % loss + 100 ms latency: a stop')
+        c = r['channel']['counters']
+        self.assertGreater(c['dropped_loss'], 0.2 * c['received'])  # the loss did happen
+        self.assertAlmostEqual(r['channel']['params']['latency'], 0.1)
+
+    def test_loss_and_latency_keep_the_lam_working(self):
+        r, k = self.assertSafeRun('loss_lam')
+        dmm = self.av1(k)['dmm']
+        self.assertGreaterEqual(dmm['lam_accepted'], 1, dmm)
+        self.assertGreaterEqual(dmm['lane_changes_completed'], 1, dmm)
+        self.assertGreater(r['channel']['counters']['dropped_loss'], 0)
+
+    def test_duplication_reordering_corruption(self):
+        r, k = self.assertSafeRun('dup_reorder_corrupt')
+        c = r['channel']['counters']
+        for key in ('duplicated', 'reordered', 'corrupted'):
+            self.assertGreater(c[key], 0, key)
+        self.assertGreater(sum(r['rx']['dropped'].values()), 0.5 * c['corrupted'])  # the CRC catches them
+        self.assertEqual(k['stops'], 0)
+
+    def test_spoofed_advice_is_never_followed_through_a_red(self):
+        for name in ('spoof_green_while_red', 'spoof_red_over', 'spoof_future_stamp'):
+            with self.subTest(name):
+                r, k = self.assertSafeRun(name)
+                self.assertGreater(r['channel']['counters']['spoofed'], 100)
+        r = RESULTS['spoof_future_stamp']
+        self.assertGreaterEqual(r['rx']['dropped']['future_stamp'], r['channel']['counters']['spoofed'])
+
+    def test_spoofed_lam_into_the_neighbour_lane(self):
+        r, k = self.assertSafeRun('spoof_lam_blocked')
+        self.assertGreater(r['channel']['counters']['spoofed'], 100)
+
+    def test_injected_solver_failures_fall_back_every_time(self):
+        r, k = self.assertSafeRun('planner_faults')
+        a = self.av1(k)
+        self.assertGreater(a['fallback_cycles'], 0.1 * a['samples'], a)
+        # A trajectory every cycle: each lockstep cycle is a solve (optimal or fallback) or a hold.
+        self.assertGreaterEqual(a['solve_time_ms']['count'] + a['hold_cycles'], a['samples'] - 2, a)
+
+    def test_inputs_dropped_and_delayed(self):
+        self.assertSafeRun('inputs_dropped_delayed')
+
+    def test_a_killed_node_ends_the_run_with_a_reason(self):
+        r, k = self.get('planner_killed')
+        self.assertNotEqual(r['rc'], 0)
+        self.assertFalse(k['ok'])
+        self.assertIn('av1/trajectory_planner', k['error'])
+        self.assertLess(r['wall'], 200.0, 'the run hung after the kill')
+        self.assertIn('NOT OK', r['output'])
+        left = subprocess.run(['pgrep', '-f', r['dir']], stdout=subprocess.PIPE).stdout.decode().split()
+        self.assertEqual(left, [], 'processes of the killed run left behind')
+
+
+if __name__ == '__main__':
+    argv = sys.argv[:]
+    if any(a.startswith('--gtest_output') for a in argv):  # under rostest (faults.test)
+        import rosunit
+        flag = '--gtest_output=xml:'
+        result_file = next(a[len(flag):] for a in argv if a.startswith(flag))
+        suite = unittest.defaultTestLoader.loadTestsFromTestCase(Faults)
+        result = rosunit.create_xml_runner('coopdrive', 'faults', result_file).run(suite)
+        rosunit.print_unittest_summary(result)
+        sys.exit(0 if result.wasSuccessful() and result.testsRun > 0 else 1)
+    unittest.main(argv=argv)

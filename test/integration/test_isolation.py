@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""Isolated runs (issue 11 section 1), as a user or a sweep starts them: two
+V2X runs of maps/aglosa_intersection (RSU advice through the radio channel) at
+once give the KPIs of the same run alone; each had its own ROS master port and
+UDP block; nothing of either is left running; ROS's own files stay in the run
+folder (nothing new under ~/.ros/log); and a run refuses a ROS port whose
+master it did not start (a foreign roscore there keeps its graph clean).
+
+  /usr/bin/python3 test/integration/test_isolation.py"""
+import concurrent.futures
+import json
+import os
+import re
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
+if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the package's share folder
+    import rospkg
+    ROOT = rospkg.RosPack().get_path('coopdrive')
+RUN = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+SCENARIO = os.path.join(ROOT, 'maps', 'aglosa_intersection')
+ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
+for k in ('ROS_PORT', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR', 'ROS_HOME', 'ROS_LOG_DIR'):
+    ENV.pop(k, None)
+HOME_LOG = os.path.expanduser('~/.ros/log')
+
+
+def run(d, extra_env=None):
+    t0 = time.time()
+    p = subprocess.run([RUN, SCENARIO], env=dict(ENV, RUN_DIR=d, **(extra_env or {})),
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=400)
+    r = {'rc': p.returncode, 'output': p.stdout.decode(errors='replace'), 'wall': time.time() - t0, 'dir': d}
+    for name, f in (('kpi', 'kpi.json'), ('channel', 'v2x_channel.json')):
+        try:
+            with open(os.path.join(d, f)) as fh:
+                r[name] = json.load(fh)
+        except (OSError, ValueError):
+            r[name] = None
+    try:
+        m = re.search(r'port (\d+)', open(os.path.join(d, 'roscore.log')).read())
+        r['ros_port'] = int(m.group(1)) if m else None
+    except OSError:
+        r['ros_port'] = None
+    return r
+
+
+def outcome(k):
+    """What must not depend on another run beside it."""
+    a = k['per_av']['av1']
+    return {'ok': k['ok'], 'safe': k['safe'], 'collisions': k['collisions'],
+            'red_light_violations': k['red_light_violations'], 'stops': k['stops'], 'arrived': k['arrived'],
+            'states': [(t['from'], t['to'], t['transition']) for t in a['dmm'].get('transitions', [])]}
+
+
+class Isolation(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix='coopdrive_isolation_')
+        cls.home_log_before = set(os.listdir(HOME_LOG)) if os.path.isdir(HOME_LOG) else set()
+        cls.alone = run(os.path.join(cls.tmp, 'alone'))
+        with concurrent.futures.ThreadPoolExecutor(2) as ex:
+            cls.pair = list(ex.map(run, [os.path.join(cls.tmp, 'pair_a'), os.path.join(cls.tmp, 'pair_b')]))
+
+    def test_two_runs_at_once_give_the_kpis_of_one_alone(self):
+        a = self.alone
+        self.assertEqual(a['rc'], 0, a['output'][-2000:])
+        for r in self.pair:
+            self.assertEqual(r['rc'], 0, r['output'][-2000:])
+            self.assertIsNotNone(r['kpi'])
+            self.assertEqual(outcome(r['kpi']), outcome(a['kpi']))
+            # Lockstep: the same plan to within one step (an advice can meet a cycle one step
+            # later when the machine is loaded: the phase edges move by <= 0.1 s).
+            self.assertAlmostEqual(r['kpi']['travel_time_s'], a['kpi']['travel_time_s'], delta=0.11)
+            self.assertGreater(r['channel']['counters']['delivered'], 1000)  # the advice went over the radio
+
+    def test_each_run_had_its_own_master_and_udp_block(self):
+        a, b = self.pair
+        self.assertIsNotNone(a['ros_port'])
+        self.assertNotEqual(a['ros_port'], b['ros_port'])
+        self.assertNotEqual(a['channel']['ports']['channel'], b['channel']['ports']['channel'])
+        self.assertNotEqual(a['channel']['ports']['avs']['av1'], b['channel']['ports']['avs']['av1'])
+
+    def test_nothing_left_running_and_nothing_written_outside(self):
+        for r in [self.alone] + self.pair:
+            left = subprocess.run(['pgrep', '-f', r['dir']], stdout=subprocess.PIPE).stdout.decode().split()
+            self.assertEqual(left, [], 'processes of %s left behind' % r['dir'])
+            self.assertTrue(os.path.isdir(os.path.join(r['dir'], 'ros_log')))
+        after = set(os.listdir(HOME_LOG)) if os.path.isdir(HOME_LOG) else set()
+        self.assertEqual(after - self.home_log_before, set(), 'ROS logs written to ~/.ros/log')
+
+    def test_a_run_refuses_a_master_it_did_not_start(self):
+        s = socket.socket()
+        s.bind(('127.0.0.1', 0))
+        port = s.getsockname()[1]
+        s.close()
+        env = dict(ENV, ROS_HOME=os.path.join(self.tmp, 'foreign_home'), ROS_LOG_DIR=os.path.join(self.tmp, 'foreign_log'))
+        core = subprocess.Popen(['roscore', '-p', str(port)], env=env, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL, start_new_session=True)
+        try:
+            import rosgraph
+            master = rosgraph.Master('/isolation_test', master_uri='http://127.0.0.1:%d' % port)
+            for _ in range(200):
+                try:
+                    master.getPid()
+                    break
+                except Exception:  # noqa: BLE001 (not up yet)
+                    time.sleep(0.1)
+            r = run(os.path.join(self.tmp, 'foreign'), {'ROS_PORT': str(port)})
+            self.assertNotEqual(r['rc'], 0)
+            self.assertIn('cannot start this run\'s ROS master on port %d' % port, r['output'])
+            nodes = [n for n in subprocess.run(['rosnode', 'list'], env=dict(env, ROS_MASTER_URI='http://127.0.0.1:%d' % port),
+                                               stdout=subprocess.PIPE).stdout.decode().split()]
+            self.assertEqual([n for n in nodes if n != '/rosout'], [], 'the run joined the foreign master')
+            self.assertIsNone(r['kpi'])
+        finally:
+            os.killpg(core.pid, 2)
+            core.wait(timeout=30)
+
+
+if __name__ == '__main__':
+    argv = sys.argv[:]
+    if any(a.startswith('--gtest_output') for a in argv):  # under rostest (isolation.test)
+        import rosunit
+        flag = '--gtest_output=xml:'
+        result_file = next(a[len(flag):] for a in argv if a.startswith(flag))
+        suite = unittest.defaultTestLoader.loadTestsFromTestCase(Isolation)
+        result = rosunit.create_xml_runner('coopdrive', 'isolation', result_file).run(suite)
+        rosunit.print_unittest_summary(result)
+        sys.exit(0 if result.wasSuccessful() and result.testsRun > 0 else 1)
+    unittest.main(argv=argv)
