@@ -92,6 +92,16 @@ DEMAND_WARNINGS = ('should be sorted by departure time', 'Invalid departPos', 'I
                    'has no valid route', 'is not known', 'Invalid arrivalPos', 'could not be inserted')
 
 
+def net_file(cfg):
+    """The net-file a .sumocfg names (absolute), or '?'."""
+    import xml.etree.ElementTree as ET
+    try:
+        el = ET.parse(cfg).getroot().find('.//net-file')
+        return os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(cfg)), el.get('value')))
+    except Exception:  # noqa: BLE001 (SUMO has said what is wrong with the file)
+        return '?'
+
+
 def sumo_preflight(cfg, duration):
     """SUMO on the .sumocfg alone for `duration` [s] of simulated time: its errors, and the
     warnings that drop or move demand, as InputError."""
@@ -115,7 +125,21 @@ def sumo_preflight(cfg, duration):
         except OSError:
             lines = []
         lines += [l.strip() for l in r.stderr.decode(errors='replace').splitlines() if l.strip()]
-        errors = [l for l in lines if l.startswith('Error:')]
+        # An error with its context lines (" In file '...'", " At line/column 2/1.").
+        errors, raw = [], []
+        try:
+            with open(log, errors='replace') as f:
+                raw = [l.rstrip() for l in f]
+        except OSError:
+            pass
+        raw += r.stderr.decode(errors='replace').splitlines()
+        for l in raw:
+            if l.startswith('Error:'):
+                errors.append(l.strip())
+            elif errors and l.startswith(' ') and l.strip() and len(errors[-1]) < 600:
+                errors[-1] += ' ' + l.strip()
+        errors = [e if 'network' not in e or "In file" in e else '%s (net-file %s)' % (e, net_file(cfg))
+                  for e in errors]
         if r.returncode != 0 or errors:
             raise InputError('SUMO on %s: %s' % (cfg, '; '.join(dict.fromkeys(errors or lines[-2:] or
                                                                                ['exit status %d' % r.returncode]))))

@@ -12,7 +12,8 @@ writes into <sweep folder>/plots/ (or --out):
                      with collisions, with red-light violations
   advice_on_off.png  when the sweep has a variant with advice:=false and its
                      counterpart (the same overrides without it): travel time,
-                     stops and min TTC with and without advice, seed by seed
+                     stops and max |longitudinal acceleration| with and without
+                     advice, seed by seed
 Exit code 0, 2 on bad input (named on stderr)."""
 import argparse
 import csv
@@ -130,7 +131,9 @@ def overview_plot(summary, out):
     ax.set_xticks(range(len(labels)))
     ax.set_xticklabels(labels, rotation=40, ha='right', fontsize=7)
     ax.set_ylabel('runs')
-    ax.set_title('sweep %s: %d run(s)' % (summary['sweep'], summary['runs']))
+    clean = not any(sum(v) for v in data.values())
+    ax.set_title('sweep %s: %d run(s)%s' % (summary['sweep'], summary['runs'], ': none failed, not ok, unsafe, '
+                                            'with a collision or a red-light violation' if clean else ''))
     ax.legend(fontsize=8)
     ax.grid(True, axis='y', alpha=0.3)
     fig.tight_layout()
@@ -159,7 +162,8 @@ def advice_pairs(variants):
 
 
 def advice_plot(rows, summary, pairs, out):
-    keys = [('travel_time_s', 'travel time [s]'), ('stops', 'stops'), ('min_ttc_s', 'min TTC [s]')]
+    keys = [('travel_time_s', 'travel time [s]'), ('stops', 'stops'),
+            ('max_abs_long_accel', 'max |long. accel| [m/s^2]')]
     scens = list(summary['scenarios'])
     panels = [(s, on, off) for s in scens for on, off in pairs
               if any(r['scenario'] == s and r['variant'] == on for r in rows)
@@ -186,7 +190,8 @@ def advice_plot(rows, summary, pairs, out):
                 vals = [fnum(d[v].get(key)) for d in by_seed.values() if v in d]
                 vals = sorted(min(x_, BIG) for x_ in vals if x_ is not None)
                 if vals:
-                    med = vals[len(vals) // 2] if len(vals) % 2 else 0.5 * (vals[len(vals) // 2 - 1] + vals[len(vals) // 2])
+                    h = len(vals) // 2
+                    med = vals[h] if len(vals) % 2 else 0.5 * (vals[h - 1] + vals[h])
                     ax.plot([x - 0.2, x + 0.2], [med, med], '-', color='k', lw=2)
             ax.set_xticks([0, 1])
             ax.set_xticklabels(['%s\n(advice)' % on, '%s\n(no advice)' % off], fontsize=7)

@@ -78,9 +78,9 @@ NAME_RE = re.compile(r'^[A-Za-z0-9_.-]+$')
 DROP_ENV = ('ROS_PORT', 'ROS_MASTER_URI', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR', 'PYTHONBREAKPOINT')
 
 CSV_FIELDS = ['scenario', 'variant', 'seed', 'status', 'exit_code', 'ok', 'safe', 'violations', 'collisions',
-              'red_light_violations', 'min_ttc_s', 'min_time_headway_s', 'stops', 'travel_time_s',
-              'arrived', 'solve_p99_ms', 'real_time_factor', 'fallback_cycles', 'deadline_misses',
-              'wall_s', 'host', 'run_dir', 'log']
+              'red_light_violations', 'min_ttc_s', 'min_time_headway_s', 'stops', 'travel_time_s', 'arrived',
+              'max_abs_long_accel', 'max_abs_jerk', 'solve_p99_ms', 'real_time_factor', 'fallback_cycles',
+              'deadline_misses', 'wall_s', 'host', 'run_dir', 'log']
 STAT_KPIS = ['min_ttc_s', 'min_time_headway_s', 'stops', 'travel_time_s', 'solve_p99_ms', 'real_time_factor',
              'fallback_cycles']
 
@@ -266,7 +266,8 @@ def load_spec(path):
             raise SpecError('%s: a mapping with args and/or config' % where)
         unknown = set(v) - VARIANT_KEYS
         if unknown:
-            raise SpecError('%s.%s: unknown key (a variant has: args, config, description)' % (where, sorted(unknown)[0]))
+            raise SpecError('%s.%s: unknown key (a variant has: args, config, description)'
+                            % (where, sorted(unknown)[0]))
         args = dict(common_args)
         args.update(check_args(where + '.args', v.get('args'), known))
         cfg = merge(common_cfg, check_config(where + '.config', v.get('config')))
@@ -327,7 +328,7 @@ def write_config_copy(target, overrides):
             data = yaml.safe_load(f)
         with open(path, 'w') as f:
             f.write('# config/%s.yaml with the sweep variant\'s overrides: %s\n' % (stem, json.dumps(tree)))
-            yaml.safe_dump(merge(data, tree), f, sort_keys=False, default_flow_style=None)
+            yaml.safe_dump(merge(data, tree), f, sort_keys=False, default_flow_style=False)
     open(os.path.join(tmp, '.complete'), 'w').close()
     try:
         os.rename(tmp, target)
@@ -468,7 +469,7 @@ def row_of(run):
     viol = kpi.get('violations')
     row['violations'] = '; '.join(str(x) for x in viol) if isinstance(viol, list) else ''
     for k in ('collisions', 'red_light_violations', 'min_ttc_s', 'min_time_headway_s', 'stops', 'travel_time_s',
-              'real_time_factor', 'fallback_cycles', 'deadline_misses'):
+              'real_time_factor', 'fallback_cycles', 'deadline_misses', 'max_abs_long_accel', 'max_abs_jerk'):
         row[k] = kpi.get(k, '')
     row['arrived'] = kpi.get('arrived', '')
     st = kpi.get('solve_time_ms')

@@ -132,13 +132,13 @@ CASES = [
      r'scenario\.yaml.*sumo_config.*nope\.sumocfg'),
     # 2. the .net.xml
     ('net_not_xml', 'run', 'curvy_road', [write(CURVY_NET, 'this is not XML\n{]\n')], [],
-     r'(parse|XML).*curvy_road\.net\.xml|curvy_road\.net\.xml.*(XML|parse)'),
+     r'(parse|XML|document).*curvy_road\.net\.xml.*line'),
     ('net_truncated', 'run', 'curvy_road', [truncate(CURVY_NET, 0.5)], [],
-     r'(parse|XML).*curvy_road\.net\.xml|curvy_road\.net\.xml.*(XML|parse)'),
+     r'(parse|XML|end of input).*curvy_road\.net\.xml.*line'),
     ('net_missing', 'run', 'curvy_road', [lambda d: os.remove(os.path.join(d, CURVY_NET))], [],
-     r'curvy_road\.net\.xml.*does not exist'),
+     r'curvy_road\.net\.xml.*(does not exist|not accessible)'),
     ('net_not_sumo', 'run', 'curvy_road', [write(CURVY_NET, '<?xml version="1.0"?>\n<html><body>hi</body></html>\n')], [],
-     r'curvy_road\.net\.xml.*(net|SUMO)'),
+     r'(network|SUMO).*curvy_road\.net\.xml|curvy_road\.net\.xml.*(network|SUMO)'),
     # 3. routes
     ('route_not_connected', 'run', 'curvy_road', [edit(SC, 'route: [E0, E1, E2]', 'route: [E0, E2]')], [],
      r'scenario\.yaml.*avs\[0\]\.route.*(E0|E2)'),

@@ -128,8 +128,10 @@ class Faults(unittest.TestCase):
             with self.subTest(name):
                 r, k = self.assertSafeRun(name)
                 self.assertGreater(r['channel']['counters']['spoofed'], 100)
+        # Every forgery delivered was dropped as future_stamp (the last few can be still on the
+        # way when the run ends: at most one broadcast period's).
         r = RESULTS['spoof_future_stamp']
-        self.assertGreaterEqual(r['rx']['dropped']['future_stamp'], r['channel']['counters']['spoofed'])
+        self.assertGreaterEqual(r['rx']['dropped']['future_stamp'], 0.99 * r['channel']['counters']['spoofed'])
 
     def test_spoofed_lam_into_the_neighbour_lane(self):
         r, k = self.assertSafeRun('spoof_lam_blocked')

@@ -42,7 +42,8 @@ def run(d, extra_env=None):
         except (OSError, ValueError):
             r[name] = None
     try:
-        m = re.search(r'port (\d+)', open(os.path.join(d, 'roscore.log')).read())
+        with open(os.path.join(d, 'roscore.log'), errors='replace') as f:
+            m = re.search(r'ROS_MASTER_URI=http://[^:]+:(\d+)', f.read())
         r['ros_port'] = int(m.group(1)) if m else None
     except OSError:
         r['ros_port'] = None
@@ -94,10 +95,9 @@ class Isolation(unittest.TestCase):
         self.assertEqual(after - self.home_log_before, set(), 'ROS logs written to ~/.ros/log')
 
     def test_a_run_refuses_a_master_it_did_not_start(self):
-        s = socket.socket()
-        s.bind(('127.0.0.1', 0))
-        port = s.getsockname()[1]
-        s.close()
+        with socket.socket() as s:
+            s.bind(('127.0.0.1', 0))
+            port = s.getsockname()[1]
         env = dict(ENV, ROS_HOME=os.path.join(self.tmp, 'foreign_home'), ROS_LOG_DIR=os.path.join(self.tmp, 'foreign_log'))
         core = subprocess.Popen(['roscore', '-p', str(port)], env=env, stdout=subprocess.DEVNULL,
                                 stderr=subprocess.DEVNULL, start_new_session=True)

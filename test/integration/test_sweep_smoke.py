@@ -7,7 +7,8 @@ agreeing with the rows; a second invocation runs nothing (all 4 skipped, the
 files untouched). Failed runs (a scenario that cannot start) are reported with
 their log and do not stop the sweep. Bad sweep yamls exit 2 naming the key; the
 shipped sweeps pass --check; a variant's config overrides land in a copy of
-config/. No process of a run outlives the sweep. Run from the repository root: /usr/bin/python3 test/integration/test_sweep_smoke.py"""
+config/. No process of a run outlives the sweep. Run from the repository root:
+/usr/bin/python3 test/integration/test_sweep_smoke.py"""
 import csv
 import glob
 import json

@@ -17,6 +17,11 @@
 
 using namespace coopdrive::v2x;
 
+namespace {
+constexpr double kReceiverClock = 100.0;  // [s] simulation time of the receiver
+constexpr double kSkew = 2.0;             // [s] config/v2x.yaml max_future_skew
+}  // namespace
+
 TEST(V2xFuzz, MutatedDatagramsOfEveryType) {
   GlosaAdvice g;
   g.timestamp = 1.0;
@@ -99,7 +104,9 @@ TEST(V2xFuzz, MutatedDatagramsOfEveryType) {
         d[12 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
       }
     }
-    const auto m = dec.decode(d.data(), d.size());
+    // Against a receiver's clock (the seeds are stamped before it): a mutated
+    // timestamp far ahead is a future_stamp drop, as v2x_interface does.
+    const auto m = dec.decode(d.data(), d.size(), kReceiverClock, kSkew);
     if (m) {
       ++accepted;
       accepted_by_type[d[5]]++;
