@@ -220,6 +220,7 @@ if(CATKIN_ENABLE_TESTING)
                         test/integration/test_v2x_channel.py test/integration/test_platoon.py
                         test/integration/test_fleet.py test/integration/test_bad_input.py
                         test/integration/test_faults.py test/integration/test_isolation.py
+                        test/integration/test_sweep_smoke.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/v2x_channel.test DEPENDENCIES v2x_channel)
@@ -240,4 +241,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/bad_input.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/faults.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/isolation.test DEPENDENCIES ${COOPDRIVE_NODES})
+  add_rostest(test/integration/sweep_smoke.test DEPENDENCIES ${COOPDRIVE_NODES})
 endif()

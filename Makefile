@@ -17,7 +17,7 @@ help:
 	@echo "make test   - install deps, build, run every test (gtest via colcon/ctest), print the counts"
 	@echo "make bench  - planner benchmark against a CasADi + Ipopt peer, writes out/bench/results.json"
 	@echo "make fuzz   - the V2X decoder fuzz (ASan + UBSan) with FUZZ_RUNS mutated datagrams (default 1000000)"
-	@echo "make sweep SWEEP=config/sweeps/<name>.yaml - scenarios x seeds x variants as Ray tasks: out/sweeps/<name>/ (summary.csv, summary.json, plots)"
+	@echo "make sweep SWEEP=config/sweeps/<name>.yaml [SWEEP_ARGS="--workers 2 --seeds 1-5"] - scenarios x seeds x variants as Ray tasks: out/sweeps/<name>/ (summary.csv, summary.json, plots)"
 	@echo "make build  - build only"
 
 deps:
@@ -62,8 +62,9 @@ fuzz: build
 	@COOPDRIVE_FUZZ_RUNS=$(FUZZ_RUNS) $(BIN)/test_codec_fuzz
 
 SWEEP ?= config/sweeps/smoke.yaml
+SWEEP_ARGS ?=
 sweep: build
-	@scripts/sweep.sh $(SWEEP)
+	@scripts/sweep.sh $(SWEEP) $(SWEEP_ARGS)
 
 bench: build
 	@scripts/install_deps.sh --bench
