@@ -30,7 +30,9 @@ if [ -z "${RUN_DIR:-}" ]; then out="$(realpath -m "${OUT_DIR:-$here/out}")/$name
 config_dir=$(printf '%s\n' "$@" | sed -n 's/^config_dir:=//p' | tail -1)
 pick_v2x_offset "$n_avs" "$config_dir" || exit 1
 rm -rf "$out"; mkdir -p "$out"
-err=$(/usr/bin/python3 "$here/scripts/make_launch.py" "$folder" "$out/run.launch" --rviz-out "$out/run.rviz" 2>&1 >/dev/null) \
+# The user's name:=value args go to make_launch.py too: a misspelt one (sead:=3) is refused
+# there, naming the args there are, instead of roslaunch ignoring it.
+err=$(/usr/bin/python3 "$here/scripts/make_launch.py" "$folder" "$out/run.launch" --rviz-out "$out/run.rviz" "$@" 2>&1 >/dev/null) \
   || { echo "run_scenario: ${err#make_launch: }" >&2; exit 2; }
 summary=$(launch_in "$out" "$out/run.launch" "$@")
 rc=$?

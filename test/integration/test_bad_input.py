@@ -130,6 +130,7 @@ CASES = [
      r'scenario\.yaml.*avs\[0\]\.depart_speed'),
     ('sumo_config_missing', 'run', 'curvy_road', [edit(SC, 'sumo_config: curvy_road.sumocfg', 'sumo_config: nope.sumocfg')], [],
      r'scenario\.yaml.*sumo_config.*nope\.sumocfg'),
+    ('launch_arg_misspelt', 'run', 'curvy_road', [], ['sead:=3'], r"unknown arg 'sead'"),
     # 2. the .net.xml
     ('net_not_xml', 'run', 'curvy_road', [write(CURVY_NET, 'this is not XML\n{]\n')], [],
      r'(parse|XML|document).*curvy_road\.net\.xml.*line'),

@@ -213,7 +213,8 @@ class V2xChannel(unittest.TestCase):
         # av1 -> av3 (no state), av2 -> av3 (900 m).
         c = report['counters']
         self.assertEqual(c, {'received': 5, 'delivered': 7, 'dropped_loss': 0, 'dropped_range': 2,
-                             'unknown_sender': 1, 'pending': 0, 'send_failed': 0})
+                             'unknown_sender': 1, 'pending': 0, 'send_failed': 0,
+                             'duplicated': 0, 'reordered': 0, 'corrupted': 0, 'spoofed': 0})  # no faults
         self.assertEqual(report['params']['latency'], 0.5)
         self.assertEqual(report['params']['range'], self.config['channel']['range'])
         self.assertEqual(report['params']['seed'], SEED)
