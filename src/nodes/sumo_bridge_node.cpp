@@ -132,6 +132,8 @@ class SumoBridgeRos {
       promises.asked_duration = scenario_.duration;
       promises.headway_floor = scenario_.expect.headway_floor > 0.0 ? scenario_.expect.headway_floor
                                                                     : requireParam<double>(pnh, "headway_floor");
+      promises.headway_grace = requireParam<double>(pnh, "headway_grace");
+      if (!(promises.headway_grace >= 0.0)) throw std::invalid_argument("headway_grace must be >= 0 [s]");
       for (const auto& [av, kinds] : scenario_.expect.avs) promises.expect[av] = kinds;
       kpi_->setPromises(promises);
     }
@@ -545,6 +547,7 @@ class SumoBridgeRos {
       if (o.s > s_followed && (k.front_gap < 0.0 || gap < k.front_gap)) {
         k.front_gap = std::max(0.0, gap);
         k.front_speed = o.speed;
+        k.front_id = obj.id;
       }
     }
     kpi_->sample(id, k);

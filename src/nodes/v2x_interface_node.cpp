@@ -271,9 +271,15 @@ class V2xInterfaceRos {
     std::lock_guard<std::mutex> lock(decoder_mutex_);
     // Against the receiver's simulation clock: a message from the future would never expire.
     const double now = ros::Time::isValid() ? ros::Time::now().toSec() : std::numeric_limits<double>::quiet_NaN();
+    v2x::DecodeError why = v2x::DecodeError::kCount;
     const auto m = decoder_.decode(data.data(), data.size(), now > 0.0 ? now : std::numeric_limits<double>::quiet_NaN(),
-                                   max_future_skew_);
-    if (!m) return;
+                                   max_future_skew_, &why);
+    if (!m) {
+      if (why == v2x::DecodeError::kFutureStamp)
+        ROS_WARN_THROTTLE(5.0, "v2x_interface: %s: a datagram stamped beyond %.1f s after the clock (%.2f s): dropped",
+                          av_id_.c_str(), max_future_skew_, now);
+      return;
+    }
     if (const auto* g = std::get_if<v2x::GlosaAdvice>(&*m)) {
       glosa_pub_.publish(toMsg(*g));
     } else if (const auto* l = std::get_if<v2x::LaneAdvice>(&*m)) {

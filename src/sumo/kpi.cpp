@@ -3,6 +3,7 @@
 // STL
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -127,8 +128,17 @@ void KpiRecorder::sample(const std::string& id, const KpiSample& s) {
     a.moving = false;
   }
   if (s.front_gap >= 0.0) {
+    const std::string leader = s.front_id.empty() ? "?" : s.front_id;  // "?": one without a name
+    if (leader != a.leader) {
+      a.leader = leader;
+      a.leader_since = s.t;
+    }
     if (s.speed > kHeadwaySpeed) a.min_headway = std::min(a.min_headway, s.front_gap / s.speed);
+    if (s.speed > kHeadwaySpeed && s.t - a.leader_since >= promises_.headway_grace - 1e-9)
+      a.min_following = std::min(a.min_following, s.front_gap / s.speed);
     if (s.speed > s.front_speed) a.min_ttc = std::min(a.min_ttc, s.front_gap / (s.speed - s.front_speed));
+  } else {
+    a.leader.clear();
   }
   a.last_t = s.t;
   a.last_accel = s.long_accel;
@@ -179,6 +189,7 @@ std::string KpiRecorder::avJson(const Av& a, bool per_av) const {
   const double travel = a.travel_time >= 0.0 ? a.travel_time : a.last_t - std::max(0.0, a.first_t);
   o << "{\"collisions\": " << a.collisions << ", \"min_ttc_s\": " << num(a.min_ttc < 1e8 ? a.min_ttc : NAN)
     << ", \"min_time_headway_s\": " << num(a.min_headway < 1e8 ? a.min_headway : NAN)
+    << ", \"min_following_headway_s\": " << num(a.min_following < 1e8 ? a.min_following : NAN)
     << ", \"red_light_violations\": " << a.red_light << ", \"stops\": " << a.stops
     << ", \"travel_time_s\": " << num(travel) << ", \"arrived\": " << (a.travel_time >= 0.0 ? "true" : "false")
     << ", \"max_abs_long_accel\": " << num(a.max_long) << ", \"max_abs_lat_accel\": " << num(a.max_lat)
@@ -260,9 +271,9 @@ std::vector<std::string> KpiRecorder::violations() const {
     if (a.red_light > 0)
       v.push_back(id + ": red-light violation (" + std::to_string(a.red_light) + ")" +
                   (a.red_light_log.empty() ? "" : ": " + a.red_light_log.front()));
-    if (promises_.headway_floor > 0.0 && a.min_headway < promises_.headway_floor)
-      v.push_back(id + ": time headway " + fmt(a.min_headway) + " s below its floor " + fmt(promises_.headway_floor) +
-                  " s");
+    if (promises_.headway_floor > 0.0 && a.min_following < promises_.headway_floor)
+      v.push_back(id + ": following headway " + fmt(a.min_following) + " s below its floor " +
+                  fmt(promises_.headway_floor) + " s");
     const auto ex = promises_.expect.find(id);
     if (ex == promises_.expect.end()) continue;
     for (const std::string& k : ex->second) {
@@ -303,6 +314,7 @@ std::string KpiRecorder::json() const {
     w.holds += a.holds;
     w.min_ttc = std::min(w.min_ttc, a.min_ttc);
     w.min_headway = std::min(w.min_headway, a.min_headway);
+    w.min_following = std::min(w.min_following, a.min_following);
     w.max_long = std::max(w.max_long, a.max_long);
     w.max_lat = std::max(w.max_lat, a.max_lat);
     w.max_jerk = std::max(w.max_jerk, a.max_jerk);
@@ -378,9 +390,17 @@ std::string KpiRecorder::json() const {
 }
 
 void KpiRecorder::write(const std::string& path) const {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("[KpiRecorder::write] cannot write '" + path + "'");
-  f << json();
+  // Via a temporary file and a rename: a reader never sees half a kpi.json.
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error("[KpiRecorder::write] cannot write '" + tmp + "'");
+    f << json();
+    f.flush();
+    if (!f) throw std::runtime_error("[KpiRecorder::write] cannot write '" + tmp + "'");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("[KpiRecorder::write] cannot rename '" + tmp + "' to '" + path + "'");
 }
 
 }  // namespace sumo

@@ -18,6 +18,7 @@ struct KpiSample {
   double lateral_deviation = 0.0; ///< from the route's centre line [m]
   double front_gap = -1.0;        ///< bumper-to-bumper gap to the vehicle ahead in lane [m], < 0 = none
   double front_speed = 0.0;       ///< [m/s]
+  std::string front_id = "";      ///< that vehicle's id (a new one: a cut-in, see Promises::headway_grace)
   bool changing_lane = false;     ///< between two lanes: not part of the RMS lateral deviation
 };
 
@@ -59,7 +60,11 @@ std::string dmmStateName(int state);
 /// What a run promises, checked into kpi.json `safe` and `violations`.
 struct Promises {
   double asked_duration = 0.0;  ///< [s] simulated time the scenario asks for
-  double headway_floor = 0.0;   ///< [s] a time headway below this is a violation (> 0; <= 0: not checked)
+  double headway_floor = 0.0;   ///< [s] a following headway below this is a violation (> 0; <= 0: not checked)
+  /// [s] the following headway counts once the same leader has been ahead this
+  /// long: a car that cuts in close gives the AV this long to open the gap
+  /// (kpi.json min_following_headway_s; min_time_headway_s counts every sample).
+  double headway_grace = 0.0;
   /// AV -> the manoeuvres it must make (map::ScenarioExpect kinds).
   std::map<std::string, std::vector<std::string>> expect;
 };
@@ -125,6 +130,9 @@ class KpiRecorder {
     bool has_lane_change = false;
     LaneChangeKpi lane_change;
     double min_ttc = 1e9, min_headway = 1e9, max_long = 0.0, max_lat = 0.0, max_jerk = 0.0;
+    double min_following = 1e9;  ///< [s] time headway to a leader ahead for >= headway_grace
+    std::string leader;          ///< the vehicle ahead in the last sample ("" = none)
+    double leader_since = 0.0;   ///< [s] since when
     double sum_dev2 = 0.0, max_over_limit = -1e9, travel_time = -1.0, last_t = 0.0;
     double last_accel = 0.0, first_t = -1.0;
     bool moving = false, has_last = false;

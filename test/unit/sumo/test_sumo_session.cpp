@@ -440,7 +440,7 @@ TEST(KpiRecorder, SafeOnlyWithoutViolationsAndEachBrokenPromiseIsNamed) {
   std::vector<std::string> v = k.violations();
   ASSERT_EQ(v.size(), 3u) << k.json();
   EXPECT_EQ(v[0].rfind("a: collision (1)", 0), 0u) << v[0];
-  EXPECT_EQ(v[1], "a: time headway 0.40 s below its floor 0.50 s");
+  EXPECT_EQ(v[1], "a: following headway 0.40 s below its floor 0.50 s");
   EXPECT_EQ(v[2].rfind("run shorter than asked: 30.00 of 60.00 s", 0), 0u) << v[2];  // a did not arrive
   EXPECT_NE(k.json().find("\"safe\": false"), std::string::npos);
   // An expected manoeuvre that did not come.
@@ -457,4 +457,34 @@ TEST(KpiRecorder, SafeOnlyWithoutViolationsAndEachBrokenPromiseIsNamed) {
   EXPECT_EQ(v[0], "a: expected lam_refused: the LAM was accepted");
   EXPECT_EQ(v[1], "a: expected platoon: never in a platoon");
   EXPECT_EQ(v[2], "a: expected arrive: it did not arrive");
+}
+
+// A car that cuts in close (a new leader) gives the AV headway_grace to open
+// the gap: its first seconds count in min_time_headway_s, not in the following
+// headway the floor is checked against (found on bologna_acosta seeds 5 and 20:
+// a faster car changing into av1's lane 2.3 m ahead, pulling away).
+TEST(KpiRecorder, ACutInIsGivenTheGraceBeforeTheFloorCounts) {
+  sumo::KpiRecorder k("unit");
+  k.addVehicle("a");
+  sumo::Promises p;
+  p.asked_duration = 10.0;
+  p.headway_floor = 0.5;
+  p.headway_grace = 3.0;
+  k.setPromises(p);
+  sumo::KpiSample s{0.0, 10.0, 13.89, 0.0, 0.0, 0.0, 20.0, 10.0};
+  s.front_id = "lead";
+  for (int i = 0; i < 40; ++i, s.t += 0.1) k.sample("a", s);  // 2 s headway for 4 s
+  s.front_id = "cutter";  // 3 m ahead, faster: the gap opens 0.5 m per 0.1 s
+  s.front_gap = 3.0;
+  s.front_speed = 15.0;
+  for (int i = 0; i < 25; ++i, s.t += 0.1, s.front_gap += 0.5) k.sample("a", s);  // 0.3 s .. 1.5 s
+  k.setSimulated(10.0);
+  EXPECT_TRUE(k.violations().empty()) << k.json();
+  EXPECT_NE(k.json().find("\"min_time_headway_s\": 0.3"), std::string::npos) << k.json();
+  // The same car still that close after the grace: a violation.
+  s.front_gap = 3.0;
+  for (int i = 0; i < 40; ++i, s.t += 0.1) k.sample("a", s);
+  const auto v = k.violations();
+  ASSERT_EQ(v.size(), 1u) << k.json();
+  EXPECT_EQ(v[0], "a: following headway 0.30 s below its floor 0.50 s");
 }
