@@ -31,6 +31,8 @@ void SpeedParams::validate() const {
   check(stop_margin >= 0.0, "stop_margin", "must be >= 0", stop_margin);
   check(advice_timeout > 0.0, "advice_timeout", "must be > 0", advice_timeout);
   check(glosa_arrival_margin > 0.0, "glosa_arrival_margin", "must be > 0", glosa_arrival_margin);
+  check(leader_decel > 0.0, "leader_decel", "must be > 0", leader_decel);
+  check(follow_stop_decel > 0.0, "follow_stop_decel", "must be > 0", follow_stop_decel);
 }
 
 SpeedParams loadSpeedParams(const std::string& path) {
@@ -52,6 +54,8 @@ SpeedParams loadSpeedParams(const std::string& path) {
   p.stop_margin = requireValue<double>(n, "stop_margin", c);
   p.advice_timeout = requireValue<double>(n, "advice_timeout", c);
   p.glosa_arrival_margin = requireValue<double>(n, "glosa_arrival_margin", c);
+  p.leader_decel = requireValue<double>(n, "leader_decel", c);
+  p.follow_stop_decel = requireValue<double>(n, "follow_stop_decel", c);
   return common::validatedFrom(path, p);
 }
 
@@ -181,6 +185,22 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
   if (d.stop_s >= 0.0 && d.stop_speed < d.desired_speed) {
     d.desired_speed = d.stop_speed;
     d.source = SpeedSource::kStopPoint;
+  }
+  // The safe distance behind the vehicle ahead (found by the regression sweep:
+  // fleet_three seeds 5, 11, 17, a car cutting in 2.7-8.7 m ahead while it
+  // braked into a queue at red; with only the headway speed the planner ramped
+  // down at 2 m/s^2 and stood 1 m behind it). A stop point, not a speed: the
+  // planner brakes as hard as the point needs, and no harder.
+  if (front != nullptr) {
+    const double lead_rear = front->s - 0.5 * front->length;
+    const double lead_stop = lead_rear + front->speed * front->speed / (2.0 * p_.leader_decel);
+    const double follow_s = lead_stop - p_.standstill_gap - front_offset;
+    const double room = follow_s - ego_s;
+    const bool needed = room <= 0.0 || ego_speed * ego_speed / (2.0 * room) > p_.follow_stop_decel;
+    if (needed && (d.stop_s < 0.0 || follow_s < d.stop_s)) {
+      d.stop_s = std::max(follow_s, ego_s);
+      d.follow_stop = true;
+    }
   }
   // The DMM's stop point (STOP_AND_GO behind a static obstacle, DESTINATION):
   // the same profile and a hard stop point, the nearer of the two binding.

@@ -26,6 +26,13 @@ struct SpeedParams {
   double stop_margin = 0.0;        ///< the front bumper stops this far before the line [m] (>= 0)
   double advice_timeout = 0.0;     ///< advice older than this is absent [s] (> 0)
   double glosa_arrival_margin = 0.0; ///< inside a zone, aim at the line this long after green [s] (> 0)
+  /// The safe distance to the vehicle ahead: were it to brake at leader_decel
+  /// now, the ego must be able to stand standstill_gap behind it. When that
+  /// needs more than follow_stop_decel (a close cut-in, a leader braking into
+  /// a queue), the point becomes a hard stop point for the planner, which
+  /// otherwise ramps a lower v_des down at its comfort rate only.
+  double leader_decel = 0.0;       ///< [m/s^2] (> 0)
+  double follow_stop_decel = 0.0;  ///< [m/s^2] (> 0)
   void validate() const;
 };
 SpeedParams loadSpeedParams(const std::string& path);
@@ -111,6 +118,7 @@ struct SpeedDecision {
   double aglosa_speed = 0.0;   ///< candidate [m/s], 0 = no advice for where the ego is
   double stop_speed = 0.0;     ///< candidate [m/s] of the stop-point profile
   double stop_s = -1.0;        ///< hard stop point for the planner [m] (CoG), < 0 = none
+  bool follow_stop = false;    ///< stop_s is the safe distance behind the vehicle ahead (SpeedParams::leader_decel)
   double manoeuvre_speed = 0.0;///< candidate [m/s] of the DMM's stop point (ManoeuvreStop), 0 = none
   double merge_speed = 0.0;    ///< candidate [m/s], 0 = none
   double platoon_speed = 0.0;  ///< candidate [m/s], 0 = none

@@ -258,3 +258,33 @@ TEST(SpeedDecider, TheDmmsStopPointBindsBehindAStaticObstacleAndAtTheDestination
   EXPECT_NEAR(d.stop_s, 300.0 - 2.3, 1e-9);
   EXPECT_NEAR(d.desired_speed, std::sqrt(2.0 * p.stop_decel * (300.0 - 2.3 - 280.0)), 1e-9);
 }
+
+// The safe distance (regression sweep, fleet_three seeds 5/11/17): a car that
+// cuts in close while braking makes the point behind where it would stand,
+// braking at leader_decel, a hard stop point; ordinary following does not.
+TEST(SpeedDecider, ACloseCutInMakesTheSafeDistanceAHardStopPoint) {
+  const SpeedParams p = params();
+  const SpeedDecider dec(p);
+  const double fo = 2.3;  // CoG to front bumper
+  // Following at 1.8 s (as in the headway test): no stop point.
+  SpeedDecision d = dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, {{"slow", 130.0, 0.0, 8.0, 4.4}}, fo);
+  EXPECT_LT(d.stop_s, 0.0);
+  EXPECT_FALSE(d.follow_stop);
+  // Ordinary following at 14 m/s, 1.8 s + 4 m behind a car at the same speed: none either.
+  const double s_lead = 100.0 + 2.3 + 4.0 + 1.8 * 14.0 + 2.2;
+  d = dec.decide(*test::road("straight"), 100.0, 14.0, 4.6, {{"lead", s_lead, 0.0, 14.0, 4.4}}, fo);
+  EXPECT_FALSE(d.follow_stop);
+  // A car cuts in 3.5 m ahead at 9 m/s while the ego drives 11.6 m/s: were it to brake
+  // at 4 m/s^2 it would stand at 105.8 + 81 / 8 = 115.925; the ego's CoG must stop
+  // standstill_gap + fo before that.
+  d = dec.decide(*test::road("straight"), 100.0, 11.6, 4.6, {{"cutter", 108.0, 0.0, 9.0, 4.4}}, fo);
+  ASSERT_TRUE(d.follow_stop);
+  EXPECT_NEAR(d.stop_s, 105.8 + 81.0 / (2.0 * p.leader_decel) - p.standstill_gap - fo, 1e-9);
+  // Standing 3 m behind a standing car: held where it is.
+  d = dec.decide(*test::road("straight"), 100.0, 0.0, 4.6, {{"queue", 100.0 + 2.3 + 3.0 + 2.2, 0.0, 0.0, 4.4}}, fo);
+  ASSERT_TRUE(d.follow_stop);
+  EXPECT_DOUBLE_EQ(d.stop_s, 100.0);
+  // The same car driving off: no stop point once the ego could stand behind it at 3 m/s^2.
+  d = dec.decide(*test::road("straight"), 100.0, 0.0, 4.6, {{"queue", 100.0 + 2.3 + 3.0 + 2.2, 0.0, 6.0, 4.4}}, fo);
+  EXPECT_FALSE(d.follow_stop);
+}
