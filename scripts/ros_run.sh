@@ -41,7 +41,7 @@ user_v2x_offset=${V2X_PORT_OFFSET:-}
 # (V2X_PORT_OFFSET in the environment) is kept as it is.
 pick_v2x_offset() {
   if [ -n "$user_v2x_offset" ]; then V2X_PORT_OFFSET=$user_v2x_offset; export V2X_PORT_OFFSET; return 0; fi
-  V2X_PORT_OFFSET=$(/usr/bin/python3 - "${2:-$here/config}/v2x.yaml" "$1" "$ROS_PORT" <<'EOF'
+  V2X_PORT_OFFSET=$(/usr/bin/python3 - "${2:-$here/config}/v2x.yaml" "$1" "$ROS_PORT" "$$" <<'EOF'
 import random, socket, sys, yaml
 cfg = yaml.safe_load(open(sys.argv[1]))
 base = int(cfg['port_base'])
@@ -70,9 +70,38 @@ lo = max(0, eph_hi + 1 - base)
 slots = (65535 - block - base - lo) // 32
 if slots <= 0:
     lo, slots = 0, (65535 - block - base) // 32
+# A block free now can be taken by a run started at the same moment before either binds
+# (seen in a sweep: two runs, one RSU port): each run reserves its slot with a file
+# /tmp/coopdrive_ports/<first port> naming the run script's pid, created exclusively; a
+# reservation whose pid is gone is stale. release_v2x_block removes it after the run.
+import os
+lock_dir = '/tmp/coopdrive_ports'
+os.makedirs(lock_dir, exist_ok=True)
+owner = int(sys.argv[4])
+def reserve(first):
+    path = os.path.join(lock_dir, str(first))
+    for _ in range(2):
+        try:
+            fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+            os.write(fd, str(owner).encode())
+            os.close(fd)
+            return True
+        except FileExistsError:
+            try:
+                pid = int(open(path).read().strip() or 0)
+                os.kill(pid, 0)
+                return False  # a live run holds it
+            except (ValueError, ProcessLookupError, FileNotFoundError):
+                try:
+                    os.unlink(path)  # stale: its run is gone
+                except FileNotFoundError:
+                    pass
+            except PermissionError:
+                return False
+    return False
 for _ in range(200):
     offset = lo + rng.randrange(0, slots) * 32
-    if free(base + offset):
+    if free(base + offset) and reserve(base + offset):
         print(offset)
         sys.exit(0)
 sys.exit('ros_run: no free block of %d UDP ports above %d' % (block, base))
@@ -80,7 +109,7 @@ EOF
 ) || return 1
   export V2X_PORT_OFFSET
 }
-trap stop_master EXIT  # a run interrupted between start_master and stop_master leaves no master behind
+trap 'stop_master; release_v2x_block' EXIT  # nothing of the run left behind: no master, no port reservation
 pick_v2x_offset 1 || exit 1  # a one-AV run (record_glosa.sh, replay_glosa.sh); run_scenario.sh picks again for its N
 
 # launch_into <out folder> <launch file | package launch-file> [roslaunch args...]:
@@ -132,6 +161,15 @@ start_master() {
   echo "ros_run: this run's ROS master on port $ROS_PORT did not come up in 20 s (see $out/roscore.log)" >&2
   stop_master
   return 1
+}
+
+# release_v2x_block: removes this run's reservation of its UDP block (pick_v2x_offset).
+release_v2x_block() {
+  local f
+  for f in /tmp/coopdrive_ports/*; do
+    [ -f "$f" ] && [ "$(cat "$f" 2>/dev/null)" = "$$" ] && rm -f "$f"
+  done
+  return 0
 }
 
 # stop_master: ends the roscore start_master started (its whole process group).
