@@ -28,6 +28,7 @@
 #include <rosgraph_msgs/Clock.h>
 
 #include "coopdrive/VehicleState.h"
+#include "coopdrive/common/atomic_file.hpp"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/channel.hpp"
@@ -152,15 +153,8 @@ class V2xChannelRos {
     }
     j << "}},\n  \"sim_time\": " << now_ << "\n}\n";
     const std::string path = output_dir_ + "/v2x_channel.json";
-    {
-      std::ofstream f(path + ".tmp");
-      f << j.str();
-      if (!f) {
-        ROS_ERROR_THROTTLE(10.0, "v2x_channel: cannot write %s.tmp", path.c_str());
-        return;
-      }
-    }
-    std::rename((path + ".tmp").c_str(), path.c_str());
+    if (!common::writeFileAtomically(path, j.str()))
+      ROS_ERROR_THROTTLE(10.0, "v2x_channel: cannot write %s", path.c_str());
   }
 
  private:

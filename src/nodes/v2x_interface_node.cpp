@@ -32,6 +32,7 @@
 #include "coopdrive/LaneAdvice.h"
 #include "coopdrive/PlatoonMessage.h"
 #include "coopdrive/V2xDatagram.h"
+#include "coopdrive/common/atomic_file.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/codec.hpp"
 #include "ros_params.hpp"
@@ -301,15 +302,8 @@ class V2xInterfaceRos {
         << "\": " << decoder_.dropped(static_cast<v2x::DecodeError>(e));
     j << "}, \"dropped_total\": " << decoder_.droppedTotal() << ", \"sent_cam\": " << cam_.sent
       << ", \"sent_platoon\": " << platoon_.sent << ", \"send_failed\": " << send_failed_ << "}\n";
-    {
-      std::ofstream f(report_path_ + ".tmp");
-      f << j.str();
-      if (!f) {
-        ROS_ERROR_THROTTLE(10.0, "v2x_interface: cannot write %s.tmp", report_path_.c_str());
-        return;
-      }
-    }
-    std::rename((report_path_ + ".tmp").c_str(), report_path_.c_str());
+    if (!common::writeFileAtomically(report_path_, j.str()))
+      ROS_ERROR_THROTTLE(10.0, "v2x_interface: cannot write %s", report_path_.c_str());
   }
 
  public:

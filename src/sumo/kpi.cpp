@@ -1,5 +1,7 @@
 #include "coopdrive/sumo/kpi.hpp"
 
+#include "coopdrive/common/atomic_file.hpp"
+
 // STL
 #include <algorithm>
 #include <cmath>
@@ -390,17 +392,9 @@ std::string KpiRecorder::json() const {
 }
 
 void KpiRecorder::write(const std::string& path) const {
-  // Via a temporary file and a rename: a reader never sees half a kpi.json.
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error("[KpiRecorder::write] cannot write '" + tmp + "'");
-    f << json();
-    f.flush();
-    if (!f) throw std::runtime_error("[KpiRecorder::write] cannot write '" + tmp + "'");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("[KpiRecorder::write] cannot rename '" + tmp + "' to '" + path + "'");
+  // A reader never sees half a kpi.json.
+  if (!common::writeFileAtomically(path, json()))
+    throw std::runtime_error("[KpiRecorder::write] cannot write '" + path + "'");
 }
 
 }  // namespace sumo
