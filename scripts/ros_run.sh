@@ -8,105 +8,30 @@ set +u; source "${COOPDRIVE_SETUP:-$here/install/setup.bash}"; set -u
 # Each run its own ROS master port and V2X UDP port block unless told (ROS_PORT,
 # V2X_PORT_OFFSET): two runs at once on one machine must not meet. The run starts
 # its own master (start_master) and never joins one it did not start.
+# Both from scripts/free_ports.py (above the kernel's ephemeral range; the block reserved by
+# a /tmp/coopdrive_ports/<first port> file naming this script's pid until release_v2x_block).
 if [ -z "${ROS_PORT:-}" ]; then
-  # A free TCP port above the kernel's ephemeral range: one inside it can be handed to another
-  # process's outgoing connection between this check and roscore's bind (seen once).
-  ROS_PORT=$(/usr/bin/python3 - <<'EOF'
-import random, socket
-try:
-    hi = int(open('/proc/sys/net/ipv4/ip_local_port_range').read().split()[1])
-except (OSError, ValueError, IndexError):
-    hi = 60999
-lo = hi + 1 if hi < 65000 else 20000
-for port in random.sample(range(lo, 65536), min(400, 65536 - lo)):
-    s = socket.socket()
-    try:
-        s.bind(('127.0.0.1', port))
-        print(port)
-        break
-    except OSError:
-        pass
-    finally:
-        s.close()
-EOF
-)
+  ROS_PORT=$(/usr/bin/python3 "$here/scripts/free_ports.py" ros) || exit 1
 fi
 export ROS_PORT
 export ROS_MASTER_URI=http://localhost:$ROS_PORT
 user_v2x_offset=${V2X_PORT_OFFSET:-}
 
+# release_v2x_block: removes this run's reservation of its UDP block (pick_v2x_offset).
+release_v2x_block() {
+  /usr/bin/python3 "$here/scripts/free_ports.py" release "$$" 2>/dev/null
+  return 0
+}
+
 # pick_v2x_offset <number of AVs> [config dir]: V2X_PORT_OFFSET such that the run's whole UDP
-# block is free: <config dir, default config/>/v2x.yaml's port_base + offset + 0 (v2x_channel), + 1
-# (RSU), + 2 + i (AV i of the scenario), i < N. An offset given by the caller
-# (V2X_PORT_OFFSET in the environment) is kept as it is.
+# block is free and reserved for this run: <config dir, default config/>/v2x.yaml's port_base
+# + offset + 0 (v2x_channel), + 1 (RSU), + 2 + i (AV i of the scenario), i < N. An offset
+# given by the caller (V2X_PORT_OFFSET in the environment) is kept as it is.
 pick_v2x_offset() {
   if [ -n "$user_v2x_offset" ]; then V2X_PORT_OFFSET=$user_v2x_offset; export V2X_PORT_OFFSET; return 0; fi
-  V2X_PORT_OFFSET=$(/usr/bin/python3 - "${2:-$here/config}/v2x.yaml" "$1" "$ROS_PORT" "$$" <<'EOF'
-import random, socket, sys, yaml
-cfg = yaml.safe_load(open(sys.argv[1]))
-base = int(cfg['port_base'])
-block = 2 + int(sys.argv[2])
-def free(first):
-    socks = []
-    try:
-        for p in range(first, first + block):
-            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-            socks.append(s)
-            s.bind(('127.0.0.1', p))
-        return True
-    except OSError:
-        return False
-    finally:
-        for s in socks:
-            s.close()
-rng = random.Random(int(sys.argv[3]))  # the ROS port: runs started together try different blocks
-# Above the kernel's ephemeral range (ip_local_port_range, 32768-60999 here): a block inside it
-# can be taken by another process's unbound socket between this check and the nodes' bind.
-try:
-    eph_hi = int(open('/proc/sys/net/ipv4/ip_local_port_range').read().split()[1])
-except (OSError, ValueError, IndexError):
-    eph_hi = 60999
-lo = max(0, eph_hi + 1 - base)
-slots = (65535 - block - base - lo) // 32
-if slots <= 0:
-    lo, slots = 0, (65535 - block - base) // 32
-# A block free now can be taken by a run started at the same moment before either binds
-# (seen in a sweep: two runs, one RSU port): each run reserves its slot with a file
-# /tmp/coopdrive_ports/<first port> naming the run script's pid, created exclusively; a
-# reservation whose pid is gone is stale. release_v2x_block removes it after the run.
-import os
-lock_dir = '/tmp/coopdrive_ports'
-os.makedirs(lock_dir, exist_ok=True)
-owner = int(sys.argv[4])
-def reserve(first):
-    path = os.path.join(lock_dir, str(first))
-    for _ in range(2):
-        try:
-            fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
-            os.write(fd, str(owner).encode())
-            os.close(fd)
-            return True
-        except FileExistsError:
-            try:
-                pid = int(open(path).read().strip() or 0)
-                os.kill(pid, 0)
-                return False  # a live run holds it
-            except (ValueError, ProcessLookupError, FileNotFoundError):
-                try:
-                    os.unlink(path)  # stale: its run is gone
-                except FileNotFoundError:
-                    pass
-            except PermissionError:
-                return False
-    return False
-for _ in range(200):
-    offset = lo + rng.randrange(0, slots) * 32
-    if free(base + offset) and reserve(base + offset):
-        print(offset)
-        sys.exit(0)
-sys.exit('ros_run: no free block of %d UDP ports above %d' % (block, base))
-EOF
-) || return 1
+  release_v2x_block  # a block picked before, for fewer AVs
+  # seeded by the ROS port: runs started together try different blocks
+  V2X_PORT_OFFSET=$(/usr/bin/python3 "$here/scripts/free_ports.py" v2x "$1" "${2:-$here/config}/v2x.yaml" "$$" "$ROS_PORT") || return 1
   export V2X_PORT_OFFSET
 }
 trap 'stop_master; release_v2x_block' EXIT  # nothing of the run left behind: no master, no port reservation
@@ -161,15 +86,6 @@ start_master() {
   echo "ros_run: this run's ROS master on port $ROS_PORT did not come up in 20 s (see $out/roscore.log)" >&2
   stop_master
   return 1
-}
-
-# release_v2x_block: removes this run's reservation of its UDP block (pick_v2x_offset).
-release_v2x_block() {
-  local f
-  for f in /tmp/coopdrive_ports/*; do
-    [ -f "$f" ] && [ "$(cat "$f" 2>/dev/null)" = "$$" ] && rm -f "$f"
-  done
-  return 0
 }
 
 # stop_master: ends the roscore start_master started (its whole process group).

@@ -23,17 +23,17 @@ SCENARIO = os.path.join(SHARE, 'maps', 'actuated_intersection')
 NET = os.path.join(SCENARIO, 'actuated.net.xml')
 sys.path.insert(0, os.path.join(SHARE, 'scripts'))
 import red_violations  # noqa: E402
+import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
 
 SEEDS = range(1, 11)
-PORT0 = 11711
 
 
 def run(seed, out_dir):
-    port = PORT0 + seed
+    port, offset = free_ports.run_ports()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + SCENARIO, 'output_dir:=' + out_dir,
-           'seed:=%d' % seed, 'v2x_port_offset:=%d' % (700 + 10 * seed)]
+           'seed:=%d' % seed, 'v2x_port_offset:=%d' % offset]
     out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900).stdout
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None

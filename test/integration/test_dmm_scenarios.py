@@ -30,21 +30,21 @@ import yaml
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
+sys.path.insert(0, os.path.join(SHARE, 'scripts'))
+import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
 DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
 DMM = yaml.safe_load(open(os.path.join(SHARE, 'config', 'dmm.yaml')))['dmm']
 LK, DK, SG, LLC, RLC, DEST = range(6)
 GROUPS = {'obstacles': ['static_obstacle', 'slow_leader', 'destination'],
           'lam': ['lam_abort', 'lam_refused', 'lam_aglosa']}
-PORTS = {'static_obstacle': 11911, 'slow_leader': 11912, 'destination': 11913,
-         'lam_abort': 11914, 'lam_refused': 11915, 'lam_aglosa': 11916}
 
 
 def run(scenario, out_dir):
-    port = PORTS[scenario]
+    port, offset = free_ports.run_ports()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + os.path.join(SHARE, 'maps', scenario),
-           'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % (port - 11000)]
+           'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset]
     out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900).stdout
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None

@@ -15,6 +15,7 @@ import re
 import shutil
 import signal
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -26,10 +27,12 @@ import yaml
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
+sys.path.insert(0, os.path.join(SHARE, 'scripts'))
+import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
 FLEET = os.path.join(SHARE, 'maps', 'fleet_three')
 MAKE_LAUNCH = os.path.join(SHARE, 'scripts', 'make_launch.py')
-PORT = 24021              # this test's ROS master (the 24000-24999 block of the fleet tests)
-V2X_OFFSET = -23000       # config/v2x.yaml port_base 47100 - 23000: UDP 24100 .. 24104
+with open(os.path.join(FLEET, 'scenario.yaml')) as f:
+    PORT, V2X_OFFSET = free_ports.run_ports(len(yaml.safe_load(f)['avs']))  # the run's own master and block
 RUN_ARGS = ['realtime:=true']  # with the v2x_channel radio (sim.launch's default)
 
 

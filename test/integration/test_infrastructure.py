@@ -9,6 +9,7 @@ import random
 import shutil
 import socket
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -19,6 +20,8 @@ import yaml
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
+sys.path.insert(0, os.path.join(SHARE, 'scripts'))
+import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
 DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
 STOP_LINE_S = 689.6   # in_W_0's length: the stop line on av1's route [m]
 GREEN_AT = 57.0       # av1's link turns green [s]
@@ -39,11 +42,12 @@ def num(v):
         return v  # the text columns (sources, signal, lane change)
 
 
-def run(scenario, out_dir, port, extra=()):
+def run(scenario, out_dir, extra=(), ports=None):
+    port, offset = ports or free_ports.run_ports()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + os.path.join(SHARE, 'maps', scenario),
-           'output_dir:=' + out_dir] + list(extra)
+           'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset] + list(extra)
     out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900).stdout
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
@@ -57,10 +61,10 @@ class Infrastructure(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix='coopdrive_infra_')
-        cls.on = run('aglosa_intersection', os.path.join(cls.tmp, 'on'), 11611)
-        cls.off = run('aglosa_intersection', os.path.join(cls.tmp, 'off'), 11612, ['advice:=false'])
-        cls.red = run('red_light', os.path.join(cls.tmp, 'red'), 11613)
-        cls.lam = run('lam_lane_change', os.path.join(cls.tmp, 'lam'), 11615)
+        cls.on = run('aglosa_intersection', os.path.join(cls.tmp, 'on'))
+        cls.off = run('aglosa_intersection', os.path.join(cls.tmp, 'off'), ['advice:=false'])
+        cls.red = run('red_light', os.path.join(cls.tmp, 'red'))
+        cls.lam = run('lam_lane_change', os.path.join(cls.tmp, 'lam'))
 
     @classmethod
     def tearDownClass(cls):
@@ -133,6 +137,8 @@ class Infrastructure(unittest.TestCase):
     def test_garbage_datagrams_change_nothing(self):
         stop = threading.Event()
         sent = [0]
+        ports = free_ports.run_ports()
+        target = ('127.0.0.1', av1_port(ports[1]))
 
         def spam():
             rng = random.Random(7)
@@ -141,14 +147,14 @@ class Infrastructure(unittest.TestCase):
             while not stop.is_set():
                 n = rng.randrange(0, 300)
                 data = (good if rng.random() < 0.3 else b'') + bytes(rng.randrange(256) for _ in range(n))
-                sock.sendto(data, ('127.0.0.1', av1_port()))
+                sock.sendto(data, target)
                 sent[0] += 1
                 time.sleep(0.002)
 
         th = threading.Thread(target=spam, daemon=True)
         th.start()
         try:
-            kpi, log, out = run('aglosa_intersection', os.path.join(self.tmp, 'garbage'), 11614)
+            kpi, log, out = run('aglosa_intersection', os.path.join(self.tmp, 'garbage'), ports=ports)
         finally:
             stop.set()
             th.join()

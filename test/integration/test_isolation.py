@@ -122,13 +122,75 @@ class Isolation(unittest.TestCase):
             core.wait(timeout=30)
 
 
+sys.path.insert(0, os.path.join(ROOT, 'scripts'))
+import free_ports  # noqa: E402
+
+
+class PortReservations(unittest.TestCase):
+    """scripts/free_ports.py, the one source of ports of runs and rostests."""
+
+    def setUp(self):
+        self.v2x_yaml = os.path.join(ROOT, 'config', 'v2x.yaml')
+        self.base = free_ports.port_base(self.v2x_yaml)
+        self.sleeper = subprocess.Popen(['sleep', '60'])  # a live owner other than this process
+
+    def tearDown(self):
+        free_ports.release(self.sleeper.pid)
+        self.sleeper.kill()
+        self.sleeper.wait()
+
+    def test_blocks_never_overlap_and_avoid_the_ephemeral_range(self):
+        eph_hi = free_ports._ephemeral_high()
+        blocks = []
+        for n in (1, 3, 20, 1, 5, 2, 30, 1):
+            off = free_ports.v2x_offset(n, self.v2x_yaml, self.sleeper.pid, seed=1)  # the same seed each time
+            blocks.append(set(range(self.base + off, self.base + off + 2 + n)))
+            self.assertGreater(self.base + off, eph_hi)
+            self.assertLessEqual(self.base + off + 2 + n, 65536)
+        for i, a in enumerate(blocks):
+            for b in blocks[i + 1:]:
+                self.assertEqual(a & b, set())
+        self.assertGreater(free_ports.ros_port(), eph_hi)
+
+    def test_a_block_held_by_a_live_run_is_not_handed_out_a_stale_one_is(self):
+        seed = 12345
+        first = free_ports.v2x_offset(1, self.v2x_yaml, self.sleeper.pid, seed=seed)
+        # the same seed tries the same slot first: held by a live pid, it is skipped
+        self.assertNotEqual(free_ports.v2x_offset(1, self.v2x_yaml, self.sleeper.pid, seed=seed), first)
+        free_ports.release(self.sleeper.pid)
+        self.assertEqual(os.listdir(free_ports.LOCK_DIR).count(str(self.base + first)), 0)
+        dead = subprocess.Popen(['true'])
+        dead.wait()
+        self.assertEqual(free_ports.v2x_offset(1, self.v2x_yaml, dead.pid, seed=seed), first)  # reserved by a pid now gone
+        self.assertEqual(free_ports.v2x_offset(1, self.v2x_yaml, self.sleeper.pid, seed=seed), first)  # stale: reclaimed
+        with open(os.path.join(free_ports.LOCK_DIR, str(self.base + first))) as f:
+            self.assertEqual(f.read(), str(self.sleeper.pid))
+
+    def test_the_command_line(self):
+        script = os.path.join(ROOT, 'scripts', 'free_ports.py')
+        p = subprocess.run(['/usr/bin/python3', script, 'v2x', '2', self.v2x_yaml, str(self.sleeper.pid)],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        first = self.base + int(p.stdout)
+        self.assertTrue(os.path.exists(os.path.join(free_ports.LOCK_DIR, str(first))))
+        subprocess.run(['/usr/bin/python3', script, 'release', str(self.sleeper.pid)], check=True)
+        self.assertFalse(os.path.exists(os.path.join(free_ports.LOCK_DIR, str(first))))
+        bad = subprocess.run(['/usr/bin/python3', script, 'v2x', '2'], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        self.assertEqual(bad.returncode, 2)
+        missing = subprocess.run(['/usr/bin/python3', script, 'v2x', '2', '/nonexistent/v2x.yaml', '1'],
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.assertEqual(missing.returncode, 1)
+        self.assertIn('/nonexistent/v2x.yaml', missing.stderr)
+
+
 if __name__ == '__main__':
     argv = sys.argv[:]
     if any(a.startswith('--gtest_output') for a in argv):  # under rostest (isolation.test)
         import rosunit
         flag = '--gtest_output=xml:'
         result_file = next(a[len(flag):] for a in argv if a.startswith(flag))
-        suite = unittest.defaultTestLoader.loadTestsFromTestCase(Isolation)
+        suite = unittest.TestSuite([unittest.defaultTestLoader.loadTestsFromTestCase(c)
+                                    for c in (PortReservations, Isolation)])
         result = rosunit.create_xml_runner('coopdrive', 'isolation', result_file).run(suite)
         rosunit.print_unittest_summary(result)
         sys.exit(0 if result.wasSuccessful() and result.testsRun > 0 else 1)

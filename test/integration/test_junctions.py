@@ -30,13 +30,15 @@ DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
 SCRIPTS = os.path.join(SHARE, 'scripts')
 sys.path.insert(0, SCRIPTS)
 import red_violations  # noqa: E402
+import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
 
 
-def run(scenario, out_dir, port):
+def run(scenario, out_dir):
+    port, offset = free_ports.run_ports()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + os.path.join(SHARE, 'maps', scenario),
-           'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % (port - 11000)]
+           'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset]
     out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=1200).stdout
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
@@ -51,10 +53,10 @@ class Junctions(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix='coopdrive_junctions_')
-        cls.merge = run('merge_follow', os.path.join(cls.tmp, 'merge'), 11811)
-        cls.prio = run('priority_yield', os.path.join(cls.tmp, 'prio'), 11813)
+        cls.merge = run('merge_follow', os.path.join(cls.tmp, 'merge'))
+        cls.prio = run('priority_yield', os.path.join(cls.tmp, 'prio'))
         out = os.path.join(cls.tmp, 'bologna')
-        cls.bologna = run('bologna_acosta', out, 11812)
+        cls.bologna = run('bologna_acosta', out)
         cls.baseline = None
         if cls.bologna[0] is not None:
             p = subprocess.run([sys.executable, os.path.join(SCRIPTS, 'sumo_baseline.py'),

@@ -33,23 +33,25 @@ import yaml
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
+sys.path.insert(0, os.path.join(SHARE, 'scripts'))
+import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
 MAKE_LAUNCH = os.path.join(SHARE, 'scripts', 'make_launch.py')
 PLATOON = yaml.safe_load(open(os.path.join(SHARE, 'config', 'platoon.yaml')))
 NOT_IN, FORMING, IN_PLATOON, LEAVING = range(4)
 NORMAL, CLOSE, GAP = range(3)
-PORTS = {'urban': 11921, 'string': 11922, 'lossy': 11923}
 MOVING = 5.0  # [m/s] time headways are compared while the follower moves at least this fast
 
 
 def run(name, scenario, out_dir, extra=()):
-    port = PORTS[name]
+    with open(os.path.join(SHARE, 'maps', scenario, 'scenario.yaml')) as f:
+        port, offset = free_ports.run_ports(len(yaml.safe_load(f)['avs']))
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     launch = os.path.join(out_dir, 'run.launch')
     subprocess.run(['/usr/bin/python3', MAKE_LAUNCH, os.path.join(SHARE, 'maps', scenario), launch],
                    check=True, env=env, capture_output=True, text=True)
     cmd = ['roslaunch', '-p', str(port), launch, 'scenario:=' + os.path.join(SHARE, 'maps', scenario),
-           'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % (30000 + (port - 11900) * 40 - 47100)] + list(extra)
+           'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset] + list(extra)
     out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=1200).stdout
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None

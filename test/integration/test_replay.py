@@ -9,6 +9,7 @@ import json
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -16,6 +17,8 @@ import rospkg
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
+sys.path.insert(0, os.path.join(SHARE, 'scripts'))
+import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
 BAG = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'data', 'glosa_griesheim.bag')
 if not os.path.exists(BAG):  # installed test: the source tree's data
     BAG = os.path.join(SHARE, 'test', 'data', 'glosa_griesheim.bag')
@@ -32,11 +35,12 @@ def num(v):
         return v
 
 
-def launch(launch_file, out_dir, port, args):
+def launch(launch_file, out_dir, args):
+    port, offset = free_ports.run_ports()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), os.path.join(SHARE, 'launch', launch_file),
-           'output_dir:=' + out_dir] + list(args)
+           'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset] + list(args)
     p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
     out = p.stdout + p.stderr
     kpi_path = os.path.join(out_dir, 'kpi.json')
@@ -52,9 +56,9 @@ class Replay(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix='coopdrive_replay_')
-        cls.replay = launch('replay_glosa.launch', os.path.join(cls.tmp, 'replay'), 11621,
+        cls.replay = launch('replay_glosa.launch', os.path.join(cls.tmp, 'replay'),
                             ['bag:=' + os.path.abspath(BAG)])
-        cls.bare = launch('drive.launch', os.path.join(cls.tmp, 'bare'), 11622,
+        cls.bare = launch('drive.launch', os.path.join(cls.tmp, 'bare'),
                           ['scenario:=' + TRACK, 'rsu:=false'])
 
     @classmethod
@@ -96,7 +100,7 @@ class Replay(unittest.TestCase):
         self.assertGreater(kpi['travel_time_s'], self.replay[0]['travel_time_s'])
 
     def test_a_missing_bag_fails_at_start_naming_it(self):
-        kpi, log, out = launch('replay_glosa.launch', os.path.join(self.tmp, 'nobag'), 11623,
+        kpi, log, out = launch('replay_glosa.launch', os.path.join(self.tmp, 'nobag'),
                                ['bag:=/nonexistent/session.bag'])
         self.assertIn("cannot read bag '/nonexistent/session.bag'", out)
         self.assertFalse(kpi and kpi['ok'])

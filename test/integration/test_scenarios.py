@@ -8,6 +8,7 @@ import os
 import shutil
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -16,6 +17,8 @@ import rospkg
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
+sys.path.insert(0, os.path.join(SHARE, 'scripts'))
+import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
 CURVY = os.path.join(SHARE, 'maps', 'curvy_road')
 # By path: under colcon test the package is found both in the source tree and installed.
 DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
@@ -38,11 +41,12 @@ def run_is_under_way(out_dir):
     return os.path.exists(p) and os.path.getsize(p) > 2000
 
 
-def launch(scenario, out_dir, port, extra=(), kill_after=None, kill_node=None):
+def launch(scenario, out_dir, extra=(), kill_after=None, kill_node=None):
+    port, offset = free_ports.run_ports()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + scenario,
-           'output_dir:=' + out_dir] + list(extra)
+           'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset] + list(extra)
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if kill_after is not None:
         wait_for(lambda: run_is_under_way(out_dir))
@@ -66,9 +70,9 @@ class Scenarios(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix='coopdrive_rostest_')
         cls.kpi = []
         cls.logs = []
-        for i, port in enumerate((11511, 11512)):
+        for i in range(2):
             out = os.path.join(cls.tmp, 'run%d' % i)
-            rc, log = launch(CURVY, out, port)
+            rc, log = launch(CURVY, out)
             cls.logs.append(log)
             path = os.path.join(out, 'kpi.json')
             cls.kpi.append(json.load(open(path)) if os.path.exists(path) else None)
@@ -121,20 +125,20 @@ class Scenarios(unittest.TestCase):
     def test_missing_key_fails_at_start_naming_file_and_key(self):
         self.broken_copy()
         self.edit('    depart_speed: 10.0', '')
-        rc, log = launch(self.scenario, os.path.join(self.bad, 'out'), 11513)
+        rc, log = launch(self.scenario, os.path.join(self.bad, 'out'))
         self.assertIn('scenario.yaml:avs[0]', log)
         self.assertIn('depart_speed', log)
 
     def test_missing_route_edge_fails_at_start_naming_it(self):
         self.broken_copy()
         self.edit('route: [E0, E1, E2]', 'route: [E0, E1, E7]')
-        rc, log = launch(self.scenario, os.path.join(self.bad, 'out'), 11514)
+        rc, log = launch(self.scenario, os.path.join(self.bad, 'out'))
         self.assertIn("unknown route edge 'E7'", log)
 
     def test_a_dying_node_ends_the_run_marked_failed(self):
         self.broken_copy()  # an intact copy: only the run is disturbed
         out = os.path.join(self.bad, 'out')
-        rc, log = launch(self.scenario, out, 11515, extra=['lockstep_timeout:=5.0'], kill_after=0.5,
+        rc, log = launch(self.scenario, out, extra=['lockstep_timeout:=5.0'], kill_after=0.5,
                          kill_node='/av1/trajectory_planner')
         k = json.load(open(os.path.join(out, 'kpi.json')))
         self.assertFalse(k['ok'])
@@ -144,8 +148,10 @@ class Scenarios(unittest.TestCase):
         self.broken_copy()
         out = os.path.join(self.bad, 'out')
         cfg = os.path.join(self.scenario, 'curvy_road.sumocfg')
-        env = dict(os.environ, ROS_MASTER_URI='http://localhost:11516')
-        cmd = ['roslaunch', '-p', '11516', DRIVE_LAUNCH, 'scenario:=' + self.scenario, 'output_dir:=' + out]
+        port, offset = free_ports.run_ports()
+        env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
+        cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + self.scenario, 'output_dir:=' + out,
+               'v2x_port_offset:=%d' % offset]
         proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         self.assertTrue(wait_for(lambda: run_is_under_way(out)), 'the run did not start')
         subprocess.run(['pkill', '-9', '-f', cfg])  # only this run's SUMO has this config path

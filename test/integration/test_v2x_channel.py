@@ -7,13 +7,15 @@ range filtering, no echo, the RSU reaching everyone, latency in simulation
 time, an unknown sender dropped, loss 0.3 over 1000 datagrams within a
 binomial bound and the same drops for the same seed (scenario's via -1, or
 given), av_ids, and the counters of v2x_channel.json written at shutdown.
-UDP ports of this test: 23100-23104 (block at 23100) and 23150."""
+UDP ports of this test: a free block of 5 from scripts/free_ports.py, and a port
+of its slot outside the block."""
 import json
 import os
 import shutil
 import signal
 import socket
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -28,8 +30,11 @@ from coopdrive.msg import VehicleState
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
-BLOCK = 23100            # the test's port block: channel, RSU, av1, av2, av3
-UNKNOWN_PORT = 23150     # a port outside the block
+sys.path.insert(0, os.path.join(SHARE, 'scripts'))
+import free_ports  # noqa: E402
+_, _OFFSET = free_ports.run_ports(3)
+BLOCK = free_ports.port_base(os.path.join(SHARE, 'config', 'v2x.yaml')) + _OFFSET  # channel, RSU, av1..av3
+UNKNOWN_PORT = BLOCK + free_ports.SLOT - 2  # in this test's slot, outside the block: no other run's
 SEED = 7
 
 
