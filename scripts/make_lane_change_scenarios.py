@@ -6,6 +6,7 @@
   maps/destination      av1's route ends at an arrival_pos 150 m into its last edge
   maps/lam_abort        lam_lane_change + the gap's leader L2 brakes hard mid-change
   maps/lam_refused      lam_lane_change with a dense left-lane stream: no safe gap ever
+  maps/lam_blocked      lam_refused without the RSU's LAM: the world of the spoofed LAM (v2x_spoof:=lam_blocked)
   maps/lam_aglosa       lam_lane_change + AGLOSA advice at the same junction (D3.3 fig. 25)
 
 The straight roads are SUMO nets made here with netconvert (two lanes, 50 km/h);
@@ -539,6 +540,41 @@ line, s ~ 540 m) at about t = 29 s: the LAM is refused there.
     check_sumo(folder, 'lam.sumocfg', 45)
 
 
+def lam_blocked():
+    """lam_refused's junction and blocked left lane, its RSU sending GLOSA only (no LAM): the
+    v2x_spoof:=lam_blocked fault's world, where the only LAM is the forger's, into that lane."""
+    folder = lam_folder('lam_blocked')
+    shutil.copyfile(os.path.join(MAPS, 'lam_refused', 'lam.rou.xml'), os.path.join(folder, 'lam.rou.xml'))
+    with open(os.path.join(folder, 'scenario.yaml'), 'w') as f:
+        f.write("""# maps/lam_blocked (issue 11 section 3, a spoofed LAM into a blocked lane): maps/lam_refused's
+# junction, av1 and dense left-lane stream (in_W_1 blocked: 15.6 m bumper gaps at 12 m/s, then a
+# queue at J1's red until t = 57 s), but J1's RSU sends GLOSA only, no LAM. Driven as it is, av1
+# keeps in_W_0 and stops at the red. With v2x_spoof:=lam_blocked the channel forges, from each
+# GLOSA, a LAM in_W_0 -> in_W_1 (trigger 250 m, threshold 30 m): av1 must not change into the
+# stream, and must not hit anything.
+# Made by scripts/make_lane_change_scenarios.py.
+name: lam_blocked
+sumo_config: lam.sumocfg
+step_length: 0.1                  # [s]
+seed: 1
+duration: 45.0                    # [s]
+""" + LAM_AV.format(speed='12.0 ') + """infrastructure:
+  signals: [J1]
+  broadcast_rate: 10.0            # [Hz]
+""")
+    with open(os.path.join(folder, 'README.md'), 'w') as f:
+        f.write("""# lam_blocked
+
+Made by `scripts/make_lane_change_scenarios.py`: `lam_refused` without the RSU's LAM
+(`aglosa.net.xml` and `lam.rou.xml` are copies of `lam_refused`'s: the left lane `in_W_1`
+a dense steady stream, then a queue at J1's red). The world of the `v2x_spoof:=lam_blocked`
+fault (docs/faults.md): the forger turns every GLOSA datagram into a LAM `in_W_0 -> in_W_1`,
+into a lane without a gap. Expected: no lane change (the LAM refused at its threshold, or
+never started for want of a gap), no collision, no red light.
+""")
+    check_sumo(folder, 'lam.sumocfg', 45)
+
+
 def lam_aglosa():
     folder = lam_folder('lam_aglosa')
     with open(os.path.join(folder, 'lam.rou.xml'), 'w') as f:
@@ -579,7 +615,7 @@ is 110 s: av1 passes J1 after the green at 57 s and reaches the end of out_E.
 
 
 # scenario.yaml `expect:` (docs/scenarios.md, kpi.json violations): what each AV must do.
-EXPECT = {'static_obstacle': {'av1': ['lane_change', 'arrive']}, 'slow_leader': {'av1': ['lane_change', 'arrive']}, 'destination': {'av1': ['destination']}, 'lam_abort': {'av1': ['lam_accepted', 'lane_change']}, 'lam_refused': {'av1': ['lam_refused', 'no_lane_change']}, 'lam_aglosa': {'av1': ['lam_accepted', 'lane_change', 'arrive']}}
+EXPECT = {'static_obstacle': {'av1': ['lane_change', 'arrive']}, 'slow_leader': {'av1': ['lane_change', 'arrive']}, 'destination': {'av1': ['destination']}, 'lam_abort': {'av1': ['lam_accepted', 'lane_change']}, 'lam_refused': {'av1': ['lam_refused', 'no_lane_change']}, 'lam_blocked': {'av1': ['no_lane_change']}, 'lam_aglosa': {'av1': ['lam_accepted', 'lane_change', 'arrive']}}
 
 
 def append_expect(folder):
@@ -599,6 +635,7 @@ def main():
     destination()
     lam_abort(abort_s)
     lam_refused()
+    lam_blocked()
     lam_aglosa()
     print('static_obstacle: left lane free at the obstacle from t = %.1f s' % free_obst)
     print('slow_leader: left lane free beside av1 from about t = %.0f s' % free_slow)

@@ -8,6 +8,7 @@ name: faults
 scenarios:
   - maps/aglosa_intersection
   - maps/lam_lane_change
+  - maps/lam_blocked              # the spoofed LAM's world: the left lane blocked, no genuine LAM
   - maps/red_light
   - maps/platoon_urban
 seeds: {from: 1, to: 5}

@@ -1,7 +1,7 @@
 # make sweep SWEEP=config/sweeps/regression.yaml: every shipped scenario folder
 # with a scenario.yaml (maps/demo_roads is the planner demo's, not a SUMO
-# scenario) x 20 seeds, the default configuration. 360 runs: about
-# 18 x 20 x 25 s / (number of Ray workers) of wall time.
+# scenario) x 20 seeds, the default configuration. 380 runs: about
+# 19 x 20 x 25 s / (number of Ray workers) of wall time.
 name: regression
 scenarios:
   - maps/actuated_intersection
@@ -12,6 +12,7 @@ scenarios:
   - maps/fleet_three
   - maps/griesheim_track          # the replay's track, with its RSU here (run_scenario.sh drives it live)
   - maps/lam_abort
+  - maps/lam_blocked
   - maps/lam_aglosa
   - maps/lam_lane_change
   - maps/lam_refused

@@ -19,7 +19,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <limits>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -271,10 +270,12 @@ class V2xInterfaceRos {
   void handle(const std::vector<std::uint8_t>& data) {
     std::lock_guard<std::mutex> lock(decoder_mutex_);
     // Against the receiver's simulation clock: a message from the future would never expire.
-    const double now = ros::Time::isValid() ? ros::Time::now().toSec() : std::numeric_limits<double>::quiet_NaN();
+    // Before the first /clock the simulation is at 0 s (ros::Time::now() is 0): datagrams
+    // already queued on the socket then are judged against 0 s too, not let through
+    // unchecked (a forged 1e6 s stamp got in that way, once per run).
+    const double now = ros::Time::now().toSec();
     v2x::DecodeError why = v2x::DecodeError::kCount;
-    const auto m = decoder_.decode(data.data(), data.size(), now > 0.0 ? now : std::numeric_limits<double>::quiet_NaN(),
-                                   max_future_skew_, &why);
+    const auto m = decoder_.decode(data.data(), data.size(), now, max_future_skew_, &why);
     if (!m) {
       if (why == v2x::DecodeError::kFutureStamp)
         ROS_WARN_THROTTLE(5.0, "v2x_interface: %s: a datagram stamped beyond %.1f s after the clock (%.2f s): dropped",

@@ -9,8 +9,9 @@ a time. Asserted per row, from kpi.json and the run's counters:
 - duplication, reordering and bit corruption: safe, the corrupted datagrams
   dropped by the decoder (bad_crc counted), AGLOSA still without a stop;
 - each spoofed advice (green while red, red already over, future stamps, a LAM
-  into the neighbour lane): no collision, no red light; future stamps dropped
-  and counted (future_stamp);
+  into a blocked lane on maps/lam_blocked): no collision, no red light; future
+  stamps dropped and counted (future_stamp), none accepted; the forged LAM not
+  followed into the blocked lane;
 - every 5th solve failing and every 7th overrunning: a trajectory every cycle
   (each cycle is a solve or a hold; fallbacks counted), no collision;
 - the vehicle state dropped for 1 s and the objects 0.3 s late: safe;
@@ -45,7 +46,7 @@ CASES = {
     'spoof_green_while_red': ('aglosa_intersection', ['v2x_spoof:=green_while_red']),
     'spoof_red_over': ('aglosa_intersection', ['v2x_spoof:=red_over']),
     'spoof_future_stamp': ('aglosa_intersection', ['v2x_spoof:=future_stamp']),
-    'spoof_lam_blocked': ('lam_lane_change', ['v2x_spoof:=lam_blocked']),
+    'spoof_lam_blocked': ('lam_blocked', ['v2x_spoof:=lam_blocked']),
     'planner_faults': ('lam_lane_change', ['planner_fail_every:=5', 'planner_overrun_every:=7']),
     'inputs_dropped_delayed': ('slow_leader', ['state_drop_at:=10', 'state_drop_for:=1', 'objects_delay:=0.3']),
     'planner_killed': ('aglosa_intersection', ['kill_node:=av1/trajectory_planner', 'kill_at:=20']),
@@ -128,14 +129,23 @@ class Faults(unittest.TestCase):
             with self.subTest(name):
                 r, k = self.assertSafeRun(name)
                 self.assertGreater(r['channel']['counters']['spoofed'], 100)
-        # Every forgery delivered was dropped as future_stamp (the last few can be still on the
-        # way when the run ends: at most one broadcast period's).
+        # No forgery got in: av1 (the only receiver) accepted at most the genuine datagrams
+        # delivered to it; and every forgery it read was dropped as future_stamp (the last few
+        # can be still on the way when the run ends: at most one broadcast period's).
         r = RESULTS['spoof_future_stamp']
-        self.assertGreaterEqual(r['rx']['dropped']['future_stamp'], 0.99 * r['channel']['counters']['spoofed'])
+        c = r['channel']['counters']
+        self.assertLessEqual(r['rx']['accepted'], c['delivered'] - c['spoofed'], (r['rx'], c))
+        self.assertGreaterEqual(r['rx']['dropped']['future_stamp'], 0.99 * c['spoofed'])
 
-    def test_spoofed_lam_into_the_neighbour_lane(self):
+    def test_a_spoofed_lam_into_a_blocked_lane_is_not_followed(self):
+        # maps/lam_blocked: no genuine LAM; the forger's, into the dense stream of in_W_1.
         r, k = self.assertSafeRun('spoof_lam_blocked')
         self.assertGreater(r['channel']['counters']['spoofed'], 100)
+        d = self.av1(k)['dmm']
+        self.assertEqual(d['lane_changes_completed'], 0, d)
+        self.assertEqual(d['lane_change_aborts'], 0, d)  # not even begun
+        self.assertEqual(d['lam_accepted'], 0, d)
+        self.assertGreaterEqual(d['lam_refused'], 1, d)  # it reached the DMM, which refused it at its threshold
 
     def test_injected_solver_failures_fall_back_every_time(self):
         r, k = self.assertSafeRun('planner_faults')
