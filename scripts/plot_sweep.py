@@ -27,7 +27,8 @@ import matplotlib
 matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 
-KPIS = [('min_ttc_s', 'min TTC [s]'), ('min_time_headway_s', 'min time headway [s]'), ('stops', 'stops'),
+KPIS = [('min_ttc_s', 'min TTC [s]'), ('min_time_headway_s', 'min time headway [s]'),
+        ('min_following_headway_s', 'min following headway [s]'), ('stops', 'stops'),
         ('travel_time_s', 'travel time [s]'), ('solve_p99_ms', 'solve time p99 [ms]'),
         ('real_time_factor', 'real-time factor'), ('fallback_cycles', 'fallback cycles'),
         ('safety', 'collisions + red-light violations')]
@@ -88,7 +89,7 @@ def strip_box(ax, groups, labels):
 
 
 def scenario_plot(scen, rows, variants, out):
-    fig, axes = plt.subplots(2, 4, figsize=(16, 7.5))
+    fig, axes = plt.subplots(3, 3, figsize=(13, 10.5))  # one panel per KPIS entry
     n = len([r for r in rows if r.get('ok', '') != ''])
     seeds = sorted({int(r['seed']) for r in rows})
     for ax, (key, title) in zip(axes.flat, KPIS):

@@ -78,10 +78,11 @@ NAME_RE = re.compile(r'^[A-Za-z0-9_.-]+$')
 DROP_ENV = ('ROS_PORT', 'ROS_MASTER_URI', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR', 'PYTHONBREAKPOINT')
 
 CSV_FIELDS = ['scenario', 'variant', 'seed', 'status', 'exit_code', 'ok', 'safe', 'violations', 'collisions',
-              'red_light_violations', 'min_ttc_s', 'min_time_headway_s', 'stops', 'travel_time_s', 'arrived',
+              'red_light_violations', 'min_ttc_s', 'min_time_headway_s', 'min_following_headway_s', 'stops',
+              'travel_time_s', 'arrived',
               'max_abs_long_accel', 'max_abs_jerk', 'solve_p99_ms', 'real_time_factor', 'fallback_cycles',
               'deadline_misses', 'wall_s', 'host', 'run_dir', 'log']
-STAT_KPIS = ['min_ttc_s', 'min_time_headway_s', 'stops', 'travel_time_s', 'solve_p99_ms', 'real_time_factor',
+STAT_KPIS = ['min_ttc_s', 'min_time_headway_s', 'min_following_headway_s', 'stops', 'travel_time_s', 'solve_p99_ms', 'real_time_factor',
              'fallback_cycles']
 
 
@@ -468,7 +469,8 @@ def row_of(run):
     row['safe'] = kpi.get('safe', '')  # optional (missing = unknown)
     viol = kpi.get('violations')
     row['violations'] = '; '.join(str(x) for x in viol) if isinstance(viol, list) else ''
-    for k in ('collisions', 'red_light_violations', 'min_ttc_s', 'min_time_headway_s', 'stops', 'travel_time_s',
+    for k in ('collisions', 'red_light_violations', 'min_ttc_s', 'min_time_headway_s', 'min_following_headway_s',
+              'stops', 'travel_time_s',
               'real_time_factor', 'fallback_cycles', 'deadline_misses', 'max_abs_long_accel', 'max_abs_jerk'):
         row[k] = kpi.get(k, '')
     row['arrived'] = kpi.get('arrived', '')
