@@ -9,7 +9,6 @@ V2X port offset."""
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -24,6 +23,7 @@ NET = os.path.join(SCENARIO, 'actuated.net.xml')
 sys.path.insert(0, os.path.join(SHARE, 'scripts'))
 import red_violations  # noqa: E402
 import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
+import reap  # noqa: E402  (what a roslaunch left behind)
 
 SEEDS = range(1, 11)
 
@@ -34,7 +34,7 @@ def run(seed, out_dir):
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + SCENARIO, 'output_dir:=' + out_dir,
            'seed:=%d' % seed, 'v2x_port_offset:=%d' % offset]
-    out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900).stdout
+    _, out = reap.run_roslaunch(cmd, env, out_dir.rstrip('/') + '_ros_log', 900)
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
     return kpi, out

@@ -19,7 +19,6 @@ import csv
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -32,6 +31,7 @@ PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
 sys.path.insert(0, os.path.join(SHARE, 'scripts'))
 import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
+import reap  # noqa: E402  (what a roslaunch left behind)
 DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
 DMM = yaml.safe_load(open(os.path.join(SHARE, 'config', 'dmm.yaml')))['dmm']
 LK, DK, SG, LLC, RLC, DEST = range(6)
@@ -45,7 +45,7 @@ def run(scenario, out_dir):
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + os.path.join(SHARE, 'maps', scenario),
            'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset]
-    out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900).stdout
+    _, out = reap.run_roslaunch(cmd, env, out_dir.rstrip('/') + '_ros_log', 900)
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
     log = []

@@ -8,7 +8,6 @@ import os
 import random
 import shutil
 import socket
-import subprocess
 import sys
 import tempfile
 import threading
@@ -22,6 +21,7 @@ PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
 sys.path.insert(0, os.path.join(SHARE, 'scripts'))
 import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
+import reap  # noqa: E402  (what a roslaunch left behind)
 DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
 STOP_LINE_S = 689.6   # in_W_0's length: the stop line on av1's route [m]
 GREEN_AT = 57.0       # av1's link turns green [s]
@@ -48,7 +48,7 @@ def run(scenario, out_dir, extra=(), ports=None):
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + os.path.join(SHARE, 'maps', scenario),
            'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset] + list(extra)
-    out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900).stdout
+    _, out = reap.run_roslaunch(cmd, env, out_dir.rstrip('/') + '_ros_log', 900)
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
     with open(os.path.join(out_dir, 'av1_log.csv')) as f:

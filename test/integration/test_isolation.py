@@ -183,6 +183,26 @@ class PortReservations(unittest.TestCase):
         self.assertIn('/nonexistent/v2x.yaml', missing.stderr)
 
 
+import reap  # noqa: E402
+
+
+class Reaper(unittest.TestCase):
+    """scripts/reap.py: a process left behind by a launch, holding its output open, is ended."""
+
+    def test_a_left_behind_process_does_not_keep_the_caller_waiting(self):
+        tmp = tempfile.mkdtemp(prefix='coopdrive_reap_')
+        log_dir = os.path.join(tmp, 'ros_log')
+        # like a node started as roslaunch shut down: in the background, naming the run's log
+        # dir, holding the launch's stdout, waiting for ever
+        cmd = ['bash', '-c', '/usr/bin/python3 -c "import time; time.sleep(300)" %s/run/node.log & echo started'
+               % log_dir]
+        rc, out = reap.run_roslaunch(cmd, dict(os.environ), log_dir, timeout=60)  # returns: a pipe would wait 300 s
+        self.assertEqual(rc, 0)
+        self.assertIn('started', out)
+        self.assertIn('left 1 process(es) behind', out)
+        self.assertEqual(reap.processes_naming(log_dir), [])
+
+
 if __name__ == '__main__':
     argv = sys.argv[:]
     if any(a.startswith('--gtest_output') for a in argv):  # under rostest (isolation.test)
@@ -190,7 +210,7 @@ if __name__ == '__main__':
         flag = '--gtest_output=xml:'
         result_file = next(a[len(flag):] for a in argv if a.startswith(flag))
         suite = unittest.TestSuite([unittest.defaultTestLoader.loadTestsFromTestCase(c)
-                                    for c in (PortReservations, Isolation)])
+                                    for c in (PortReservations, Reaper, Isolation)])
         result = rosunit.create_xml_runner('coopdrive', 'isolation', result_file).run(suite)
         rosunit.print_unittest_summary(result)
         sys.exit(0 if result.wasSuccessful() and result.testsRun > 0 else 1)

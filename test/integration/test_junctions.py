@@ -31,6 +31,7 @@ SCRIPTS = os.path.join(SHARE, 'scripts')
 sys.path.insert(0, SCRIPTS)
 import red_violations  # noqa: E402
 import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
+import reap  # noqa: E402  (what a roslaunch left behind)
 
 
 def run(scenario, out_dir):
@@ -39,7 +40,7 @@ def run(scenario, out_dir):
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + os.path.join(SHARE, 'maps', scenario),
            'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset]
-    out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=1200).stdout
+    _, out = reap.run_roslaunch(cmd, env, out_dir.rstrip('/') + '_ros_log', 1200)
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
     log = []

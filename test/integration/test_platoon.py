@@ -35,6 +35,7 @@ PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
 sys.path.insert(0, os.path.join(SHARE, 'scripts'))
 import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
+import reap  # noqa: E402  (what a roslaunch left behind)
 MAKE_LAUNCH = os.path.join(SHARE, 'scripts', 'make_launch.py')
 PLATOON = yaml.safe_load(open(os.path.join(SHARE, 'config', 'platoon.yaml')))
 NOT_IN, FORMING, IN_PLATOON, LEAVING = range(4)
@@ -52,7 +53,7 @@ def run(name, scenario, out_dir, extra=()):
                    check=True, env=env, capture_output=True, text=True)
     cmd = ['roslaunch', '-p', str(port), launch, 'scenario:=' + os.path.join(SHARE, 'maps', scenario),
            'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset] + list(extra)
-    out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=1200).stdout
+    _, out = reap.run_roslaunch(cmd, env, out_dir.rstrip('/') + '_ros_log', 1200)
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
     return kpi, out

@@ -8,7 +8,6 @@ import csv
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -19,6 +18,7 @@ PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
 sys.path.insert(0, os.path.join(SHARE, 'scripts'))
 import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
+import reap  # noqa: E402  (what a roslaunch left behind)
 BAG = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'data', 'glosa_griesheim.bag')
 if not os.path.exists(BAG):  # installed test: the source tree's data
     BAG = os.path.join(SHARE, 'test', 'data', 'glosa_griesheim.bag')
@@ -41,8 +41,7 @@ def launch(launch_file, out_dir, args):
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), os.path.join(SHARE, 'launch', launch_file),
            'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset] + list(args)
-    p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
-    out = p.stdout + p.stderr
+    _, out = reap.run_roslaunch(cmd, env, out_dir.rstrip('/') + '_ros_log', 600)
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None
     log = []

@@ -6,7 +6,6 @@ kpi.json marked failed. Each run is a roslaunch of its own on its own port."""
 import json
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
@@ -19,6 +18,7 @@ PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
 sys.path.insert(0, os.path.join(SHARE, 'scripts'))
 import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
+import reap  # noqa: E402  (what a roslaunch left behind)
 CURVY = os.path.join(SHARE, 'maps', 'curvy_road')
 # By path: under colcon test the package is found both in the source tree and installed.
 DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
@@ -47,17 +47,14 @@ def launch(scenario, out_dir, extra=(), kill_after=None, kill_node=None):
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + scenario,
            'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset] + list(extra)
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if kill_after is not None:
+
+    def kill(proc):
         wait_for(lambda: run_is_under_way(out_dir))
         time.sleep(kill_after)
         subprocess.run(['rosnode', 'kill', kill_node], env=env, capture_output=True, timeout=30)
-    try:
-        out, _ = proc.communicate(timeout=600)
-    except subprocess.TimeoutExpired:
-        proc.send_signal(signal.SIGINT)
-        out, _ = proc.communicate(timeout=60)
-    return proc.returncode, out
+    # A node that dies at start can leave one started in that moment behind (reap.py)
+    return reap.run_roslaunch(cmd, env, out_dir.rstrip('/') + '_ros_log', 600,
+                              kill if kill_after is not None else None)
 
 
 def strip(d):
@@ -152,10 +149,13 @@ class Scenarios(unittest.TestCase):
         env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
         cmd = ['roslaunch', '-p', str(port), DRIVE_LAUNCH, 'scenario:=' + self.scenario, 'output_dir:=' + out,
                'v2x_port_offset:=%d' % offset]
-        proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        self.assertTrue(wait_for(lambda: run_is_under_way(out)), 'the run did not start')
-        subprocess.run(['pkill', '-9', '-f', cfg])  # only this run's SUMO has this config path
-        log, _ = proc.communicate(timeout=120)
+        started = []
+
+        def crash(proc):
+            started.append(wait_for(lambda: run_is_under_way(out)))
+            subprocess.run(['pkill', '-9', '-f', cfg])  # only this run's SUMO has this config path
+        rc, log = reap.run_roslaunch(cmd, env, out + '_ros_log', 120, crash)
+        self.assertTrue(started[0], 'the run did not start')
         k = json.load(open(os.path.join(out, 'kpi.json')))
         self.assertFalse(k['ok'], log[-2000:])
         self.assertIn('SUMO', k['error'])
