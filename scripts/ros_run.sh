@@ -55,8 +55,8 @@ launch_in() {
   start_master "$out" || return 1
   roslaunch -p "$ROS_PORT" "$@" v2x_port_offset:="$V2X_PORT_OFFSET" output_dir:="$out" > "$out/roslaunch.log" 2>&1
   local rc=$?
-  reap_run "$out/roslaunch.log"
   stop_master
+  reap_run  # after the master: what is still there was left behind
   grep -E "sumo_bridge: |v2x_replay: |FATAL|ERROR" "$out/roslaunch.log" | sed 's/\x1b\[[0-9;]*m//g' | tail -5
   return $rc
 }
@@ -101,34 +101,15 @@ stop_master() {
   MASTER_PID=""
 }
 
-# reap_run <roslaunch.log>: ends what that roslaunch left behind. roslaunch can exit
-# with nodes still running: a required node that dies while it is still starting
-# others ("cannot add process ... after process monitor has been shut down") takes
-# down only part of the run (seen with 20 AVs). The run's processes are the ones whose
-# __log:= lies in its run id's log folder; the master and rosout only if this
-# roslaunch started them ("auto-starting new master").
+# reap_run: ends what this run's roslaunch left behind (scripts/reap.py: every process naming
+# the run's own ROS_LOG_DIR, i.e. its nodes' __log:= files). roslaunch can exit with nodes still
+# running: a required node that dies while it is still starting others ("cannot add process
+# ... after process monitor has been shut down") leaves the one started in that moment waiting
+# for a master that is gone (seen with 20 AVs).
 reap_run() {
-  local log=$1 run_id own_master p cmd pids=""
-  run_id=$(sed -n 's#^.*logging to .*/\([0-9a-f-]\{36\}\)/roslaunch-.*#\1#p' "$log" | head -1)
-  [ -n "$run_id" ] || return 0
-  own_master=$(grep -c "auto-starting new master" "$log")
-  for p in /proc/[0-9]*; do
-    cmd=$(tr '\0' ' ' 2>/dev/null < "$p/cmdline") || continue
-    case "$cmd" in
-      *"/$run_id/master.log"*|*"__name:=rosout "*"/$run_id/"*) [ "$own_master" -gt 0 ] && pids="$pids ${p#/proc/}" ;;
-      *"__log:="*"/$run_id/"*) pids="$pids ${p#/proc/}" ;;
-    esac
-  done
-  [ -n "$pids" ] || return 0
-  echo "ros_run: roslaunch left$(echo $pids | wc -w | xargs printf ' %s') process(es) of run $run_id behind: ending them" >&2
-  kill $pids 2>/dev/null
-  for _ in 1 2 3 4 5 6 7 8 9 10; do
-    local alive=""
-    for p in $pids; do [ -d "/proc/$p" ] && alive="$alive $p"; done
-    [ -z "$alive" ] && return 0
-    sleep 0.5
-  done
-  kill -9 $alive 2>/dev/null
+  local n
+  n=$(/usr/bin/python3 "$here/scripts/reap.py" "$ROS_LOG_DIR" 2>/dev/null)
+  [ "${n:-0}" -gt 0 ] 2>/dev/null && echo "ros_run: roslaunch left $n process(es) of this run behind: ended them" >&2
   return 0
 }
 
