@@ -43,6 +43,9 @@
     <param name="realtime" value="$(arg realtime)" type="bool"/>
     <param name="seed" value="$(arg seed)" type="int"/>
     <param name="output_dir" value="$(arg output_dir)"/>
+    <!-- TraCI's TCP port = the number of the run's reserved V2X block (v2x/port_base + v2x_port_offset) -->
+    <rosparam command="load" file="$(arg config_dir)/v2x.yaml" ns="v2x"/>
+    <param name="v2x_port_offset" value="$(arg v2x_port_offset)" type="int"/>
     <param if="$(eval arg('lockstep_timeout') != '')" name="lockstep_timeout" value="$(arg lockstep_timeout)" type="double"/>
   </node>
 

@@ -42,6 +42,7 @@
 #include "coopdrive/sumo/sumo_session.hpp"
 #include "av_context.hpp"
 #include "ros_params.hpp"
+#include "v2x_ports.hpp"
 
 namespace coopdrive {
 namespace nodes {
@@ -96,6 +97,9 @@ class SumoBridgeRos {
     scenario_ = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
     out_dir_ = requireParam<std::string>(pnh, "output_dir");
     gui_ = requireParam<bool>(pnh, "gui");
+    // TraCI on the TCP port of the number of the run's reserved V2X block (its first
+    // port, src/nodes/v2x_ports.hpp): unique among the runs on this machine.
+    traci_port_ = V2xPorts(requireParam<int>(pnh, "v2x/port_base"), requireParam<int>(pnh, "v2x_port_offset")).block();
     pacer_ = sumo::RealTimePacer(requireParam<bool>(pnh, "realtime"));
     // The AVs this run drives: the scenario's, in its order, or those of ~av_ids.
     {
@@ -354,6 +358,7 @@ class SumoBridgeRos {
     p.config_file = scenario_.sumo_config;
     p.step_length = scenario_.step_length;
     p.seed = scenario_.seed;
+    p.port = traci_port_;
     p.extra_args = {"--fcd-output", (fs::path(out_dir_) / "fcd.xml").string(), "--quit-on-end", "true"};
     p.error_log = (fs::path(out_dir_) / "sumo_messages.log").string();
     if (gui_) p.extra_args.insert(p.extra_args.end(), {"--start", "true", "--window-size", kGuiWindow});
@@ -731,6 +736,7 @@ class SumoBridgeRos {
   ros::Publisher clock_pub_, signal_pub_, marker_pub_;
   std::string out_dir_;
   bool gui_ = false, has_tls_ = false;
+  int traci_port_ = -1;  // TraCI TCP port: the number of the run's V2X block
   sumo::RealTimePacer pacer_{false};
   std::chrono::steady_clock::time_point constructed_ = std::chrono::steady_clock::now();
   double launch_age_at_start_ = -1.0;  ///< [s] roslaunch's age when the bridge was constructed (< 0: unknown)

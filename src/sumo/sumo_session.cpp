@@ -77,6 +77,8 @@ void SessionParams::validate() const {
   if (binary.empty()) throw std::invalid_argument("[SessionParams::validate] binary must not be empty");
   if (config_file.empty()) throw std::invalid_argument("[SessionParams::validate] config_file must not be empty");
   if (!(step_length > 0.0)) throw std::invalid_argument("[SessionParams::validate] step_length must be > 0");
+  if (port != -1 && (port < 1 || port > 65535))
+    throw std::invalid_argument("[SessionParams::validate] port must be -1 (any free) or 1..65535");
 }
 
 SumoSession::SumoSession(const SessionParams& params) : p_(params) {
@@ -95,7 +97,7 @@ SumoSession::SumoSession(const SessionParams& params) : p_(params) {
   if (!std::ifstream(p_.config_file))
     throw std::runtime_error("[SumoSession] cannot read SUMO config '" + p_.config_file + "'");
   constexpr int kRetries = 20;  // [s] one connection attempt per second while SUMO starts
-  traci("start", [&] { return libtraci::Simulation::start(cmd, -1, kRetries); });
+  traci("start", [&] { return libtraci::Simulation::start(cmd, p_.port, kRetries); });
   open_ = true;
 }
 

@@ -17,6 +17,11 @@ struct SessionParams {
   std::string config_file;             ///< the scenario's .sumocfg
   double step_length = 0.0;            ///< [s] (> 0)
   int seed = 0;                        ///< SUMO --seed
+  /// TraCI's TCP port on 127.0.0.1; -1 = one libtraci finds free. Runs started
+  /// at the same moment can be handed the same free port (libtraci closes its
+  /// probe socket before SUMO binds): the second run's client then connects to
+  /// the first run's SUMO and waits for ever. A run passes a port it reserved.
+  int port = -1;
   std::vector<std::string> extra_args; ///< further SUMO options (outputs, ...)
   /// SUMO's --error-log (warnings and errors); empty = none. Its errors are
   /// quoted when SUMO quits, and demandWarnings() reads it.

@@ -2,6 +2,11 @@
 
 #include <cmath>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/sumo/sumo_session.hpp"
@@ -63,6 +68,41 @@ TEST(SumoSession, AMissingConfigFailsClearly) {
   p.config_file = "/nonexistent/x.sumocfg";
   p.step_length = 0.1;
   EXPECT_THROW(sumo::SumoSession s(p), std::runtime_error);
+}
+
+// TraCI on the port the run gives (its reserved block), not one libtraci finds free:
+// two runs started at once were handed the same port and one waited for ever.
+TEST(SumoSession, SumoListensOnTheGivenPortAndABadPortIsRefused) {
+  const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
+  int port = 0;
+  {  // a free port now (this test alone uses it)
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    socklen_t n = sizeof a;
+    ASSERT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n), 0);
+    port = ntohs(a.sin_port);
+    ::close(fd);
+  }
+  sumo::SessionParams p = params(sc);
+  p.port = port;
+  sumo::SumoSession s(p);
+  s.step();
+  // SUMO holds that port: binding it again fails.
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  EXPECT_NE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  ::close(fd);
+  for (int bad : {0, -2, 65536}) {
+    sumo::SessionParams q = params(sc);
+    q.port = bad;
+    EXPECT_THROW(q.validate(), std::invalid_argument) << bad;
+  }
 }
 
 #include "coopdrive/sumo/kpi.hpp"
