@@ -35,7 +35,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS message_runtime roscpp std_msgs
-  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon
+  LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval
 )
 
 # Our own targets build with warnings as errors (CONVENTIONS 10).
@@ -79,7 +79,7 @@ target_link_libraries(coopdrive_control PUBLIC coopdrive_common)
 target_compile_options(coopdrive_control PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_library(TRACICPP_LIBRARY tracicpp REQUIRED)
-add_library(coopdrive_sumo src/sumo/sumo_session.cpp src/sumo/kpi.cpp)
+add_library(coopdrive_sumo src/sumo/sumo_session.cpp)
 target_include_directories(coopdrive_sumo PUBLIC include)
 target_link_libraries(coopdrive_sumo PRIVATE ${TRACICPP_LIBRARY})
 target_compile_options(coopdrive_sumo PRIVATE ${COOPDRIVE_WARNINGS})
@@ -124,6 +124,13 @@ target_include_directories(coopdrive_dmm PUBLIC include)
 target_link_libraries(coopdrive_dmm PUBLIC coopdrive_common coopdrive_world)
 target_compile_options(coopdrive_dmm PRIVATE ${COOPDRIVE_WARNINGS})
 
+# The run's judge (issue 18): KPIs, verdict, contacts, the lockstep's bookkeeping, <av>_log.csv.
+# ROS-free and SUMO-free: sumo_bridge feeds it plain per-step structs.
+add_library(coopdrive_eval src/eval/kpi.cpp src/eval/contact.cpp src/eval/lockstep.cpp src/eval/run_recorder.cpp)
+target_include_directories(coopdrive_eval PUBLIC include)
+target_link_libraries(coopdrive_eval PUBLIC coopdrive_common coopdrive_map coopdrive_world)
+target_compile_options(coopdrive_eval PRIVATE ${COOPDRIVE_WARNINGS})
+
 add_library(coopdrive_planning
   src/planning/ocp_nlp.cpp
   src/planning/params.cpp
@@ -143,7 +150,7 @@ foreach(node ${COOPDRIVE_NODES})
   add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
   target_compile_options(${node} PRIVATE ${COOPDRIVE_WARNINGS_AD})
 endforeach()
-target_link_libraries(sumo_bridge coopdrive_sumo coopdrive_map)
+target_link_libraries(sumo_bridge coopdrive_sumo coopdrive_eval coopdrive_map)
 target_link_libraries(vehicle_sim coopdrive_sim coopdrive_map)
 target_link_libraries(trajectory_planner coopdrive_planning coopdrive_map)
 target_link_libraries(vehicle_controller coopdrive_control)
@@ -172,7 +179,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon planner_demo ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval planner_demo ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -198,6 +205,14 @@ if(CATKIN_ENABLE_TESTING)
                           coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_world coopdrive_dmm coopdrive_tactical_core gtest_main)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
+  endforeach()
+  # The run judge's tests link only it (and what it declares): no SUMO, no ROS.
+  foreach(t eval/test_kpi eval/test_contact eval/test_lockstep eval/test_run_recorder)
+    get_filename_component(name ${t} NAME)
+    catkin_add_gtest(${name} test/unit/${t}.cpp)
+    target_link_libraries(${name} coopdrive_eval gtest_main)
+    target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
+    target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS})
   endforeach()
   # The platoon logic's tests link only it (they build while other modules change).
   catkin_add_gtest(test_platoon test/unit/platoon/test_platoon.cpp)

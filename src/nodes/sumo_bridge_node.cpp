@@ -1,5 +1,7 @@
 // sumo_bridge: SUMO as the world clock, in lockstep with the automated
-// vehicles (DESIGN section 2). Per step t: publish /clock and each AV's
+// vehicles (docs/architecture.md §2). The judging (KPIs, verdict, red lights,
+// arrival, contacts, the CSV log) is eval::RunRecorder's and the lockstep's
+// bookkeeping eval::Lockstep's: this node reads, calls the cores and publishes. Per step t: publish /clock and each AV's
 // objects; wait until every AV's vehicle_sim has integrated to t + dt; move
 // the AVs in SUMO; step SUMO. Records the KPIs and writes kpi.json, SUMO's
 // fcd.xml and tls_states.xml into ~output_dir. A SUMO failure or a node that
@@ -12,10 +14,12 @@
 // to the wall clock (for sumo-gui / RViz); with ~gui the view follows the
 // first AV and every AV has its own colour.
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <set>
 #include <iterator>
 #include <sstream>
 #include <thread>
@@ -38,7 +42,8 @@
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/sumo/fleet.hpp"
-#include "coopdrive/sumo/kpi.hpp"
+#include "coopdrive/eval/lockstep.hpp"
+#include "coopdrive/eval/run_recorder.hpp"
 #include "coopdrive/sumo/sumo_session.hpp"
 #include "av_context.hpp"
 #include "ros_params.hpp"
@@ -49,12 +54,6 @@ namespace nodes {
 
 namespace fs = std::filesystem;
 
-// Arrival at a scenario arrival_pos (docs/scenarios.md "Destination").
-constexpr double kStandSpeed = 0.1;        // [m/s] below it the AV stands
-constexpr double kStandTime = 1.0;         // [s] standing this long with the front in the band: arrived
-constexpr double kDestinationBand = 10.0;  // [m] |front - arrival point| within which standing is arriving
-constexpr double kOvershoot = 10.0;        // [m] front beyond the arrival point by more: arrived (overshot)
-constexpr double kDestinationReach = 2.0;  // [m] |error| for destination_reached
 // sumo-gui: the zoom [%] of the view that follows the first AV (100 = the whole
 // network) and its window [px]. Display choices, not behaviour.
 constexpr double kGuiZoom = 1500.0;
@@ -82,13 +81,6 @@ double parentAge() {
   double uptime = 0.0;
   if (!(pf >> start_ticks) || !(std::ifstream("/proc/uptime") >> uptime)) return -1.0;
   return uptime - static_cast<double>(start_ticks) / static_cast<double>(sysconf(_SC_CLK_TCK));
-}
-
-/// A field of the CSV log: commas and line breaks would break the columns.
-std::string csvField(std::string v) {
-  for (char& c : v)
-    if (c == ',' || c == '\n' || c == '\r') c = ';';
-  return v;
 }
 
 class SumoBridgeRos {
@@ -123,24 +115,30 @@ class SumoBridgeRos {
     timeout_ = requireParam<double>(pnh, "lockstep_timeout");
     republish_ = requireParam<double>(pnh, "republish_period");
     geometry_ = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
-    lane_half_width_ = requireParam<double>(pnh, "lane_half_width");
-    arrival_margin_ = requireParam<double>(pnh, "arrival_margin");
     const double resolution = requireParam<double>(pnh, "route_resolution");
     const int smoothing = requireParam<int>(pnh, "route_smoothing");
     map_ = loadHdMap(scenario_.net_file);  // through the run's map cache, as the AVs' nodes
     map::validateAgainstNet(scenario_, *map_);
-    kpi_ = std::make_unique<sumo::KpiRecorder>(scenario_.name);
-    kpi_->setEventCount(static_cast<int>(scenario_.events.size()));
-    {  // The run's promises (kpi.json safe / violations): scenario.yaml expect, else sumo_bridge.yaml's floor.
-      sumo::Promises promises;
+    {  // The run's judge: scenario.yaml expect, else sumo_bridge.yaml's floor, are its promises.
+      eval::Promises promises;
       promises.asked_duration = scenario_.duration;
       promises.headway_floor = scenario_.expect.headway_floor > 0.0 ? scenario_.expect.headway_floor
                                                                     : requireParam<double>(pnh, "headway_floor");
       promises.headway_grace = requireParam<double>(pnh, "headway_grace");
       if (!(promises.headway_grace >= 0.0)) throw std::invalid_argument("headway_grace must be >= 0 [s]");
       for (const auto& [av, kinds] : scenario_.expect.avs) promises.expect[av] = kinds;
-      kpi_->setPromises(promises);
+      eval::RunParams rp;
+      rp.lane_half_width = requireParam<double>(pnh, "lane_half_width");
+      rp.arrival_margin = requireParam<double>(pnh, "arrival_margin");
+      rp.vehicle_length = geometry_.length;
+      rp.front_offset = geometry_.front_offset;
+      rp.contact_range = requireParam<double>(pnh, "contact_range");
+      rp.contact_tolerance = requireParam<double>(pnh, "contact_tolerance");
+      judge_ = std::make_unique<eval::RunRecorder>(scenario_, map_, rp, promises, resolution, smoothing);
     }
+    std::vector<std::string> ids;
+    for (const map::AvSpec& av : scenario_.avs) ids.push_back(av.id);
+    lockstep_ = std::make_unique<eval::Lockstep>(ids);
     event_fired_.assign(scenario_.events.size(), false);
     for (std::size_t i = 0; i < scenario_.events.size(); ++i) {
       const map::ScenarioEvent& ev = scenario_.events[i];
@@ -156,25 +154,14 @@ class SumoBridgeRos {
     for (const map::AvSpec& av : scenario_.avs) {
       Av a;
       a.spec = av;
-      a.route = map_->route(av.route, av.depart_lane, resolution, smoothing);
-      if (av.arrival_pos >= 0.0) {
-        // s of the arrival point: the start of the last edge on the route path + arrival_pos.
-        const map::Edge& last = map_->edge(av.route.back());
-        const auto it = std::find_if(a.route.lanes.begin(), a.route.lanes.end(),
-                                     [&](const map::RouteLane& l) { return map_->lane(l.lane).edge == last.id; });
-        if (it == a.route.lanes.end())
-          throw std::invalid_argument("sumo_bridge: " + av.id + "'s route path does not reach its last edge '" + last.id + "'");
-        const double len = map_->lane(it->lane).length;
-        if (av.arrival_pos > len)
-          throw std::invalid_argument(scenario_.folder + "/scenario.yaml: " + av.id + " arrival_pos " +
-                                      std::to_string(av.arrival_pos) + " is beyond its last edge '" + last.id +
-                                      "' (" + std::to_string(len) + " m)");
-        a.s_arrival = it->s_begin + av.arrival_pos * (it->s_end - it->s_begin) / std::max(len, 1e-9);
-      }
-      a.variants = std::make_shared<RouteVariants>(map_, av.route, resolution, smoothing);
+      a.route = &judge_->route(av.id);
       a.objects_pub = nh.advertise<coopdrive::ObjectList>(av.id + "/objects", 10);
       a.state_sub = nh.subscribe<coopdrive::VehicleState>(
-          av.id + "/vehicle_state", 20, [this, id = av.id](const coopdrive::VehicleState::ConstPtr& m) { avs_[id].state = m; });
+          av.id + "/vehicle_state", 20, [this, id = av.id](const coopdrive::VehicleState::ConstPtr& m) {
+            if (!std::isfinite(m->header.stamp.toSec())) return;
+            avs_[id].state = m;
+            lockstep_->answer(id, m->header.stamp.toSec());
+          });
       a.traj_sub = nh.subscribe<coopdrive::Trajectory>(
           av.id + "/trajectory", 20, [this, id = av.id](const coopdrive::Trajectory::ConstPtr& m) {
             Av& me = avs_[id];
@@ -184,9 +171,9 @@ class SumoBridgeRos {
               me.last_solve_ms = m->solve_time_ms;
               me.last_source = m->source;
               if (m->source == "hold")
-                kpi_->hold(id);  // standing at a stop point: no OCP solved, nothing missed
+                judge_->kpi().hold(id);  // standing at a stop point: no OCP solved, nothing missed
               else
-                kpi_->solve(id, m->solve_time_ms, m->deadline_missed, m->source != "optimal");
+                judge_->kpi().solve(id, m->solve_time_ms, m->deadline_missed, m->source != "optimal");
             }
           });
       a.request_sub = nh.subscribe<coopdrive::OcpRequest>(
@@ -199,7 +186,7 @@ class SumoBridgeRos {
             const double t = m->header.stamp.toSec();
             if (t <= me.last_dmm_stamp) return;  // a republished cycle
             me.last_dmm_stamp = t;
-            sumo::DmmCycle c;
+            eval::DmmCycle c;
             c.t = t;
             c.s = me.last_s;
             c.state = m->state;
@@ -208,16 +195,15 @@ class SumoBridgeRos {
             c.condition = m->condition;
             c.abort = m->abort;
             c.lam_status = m->lam_status;
-            kpi_->dmmCycle(id, c);
+            judge_->kpi().dmmCycle(id, c);
           });
       a.platoon_sub = nh.subscribe<coopdrive::PlatoonStatus>(
           av.id + "/platoon_status", 20, [this, id = av.id](const coopdrive::PlatoonStatus::ConstPtr& m) {
             Av& me = avs_[id];
             if (me.arrived) return;
             me.platoon = m;
-            kpi_->platoonCycle(id, m->header.stamp.toSec(), m->platooning, m->distance, m->last_transition);
+            judge_->kpi().platoonCycle(id, m->header.stamp.toSec(), m->platooning, m->distance, m->last_transition);
           });
-      kpi_->addVehicle(av.id);
       avs_[av.id] = std::move(a);
     }
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
@@ -268,8 +254,11 @@ class SumoBridgeRos {
         fireEvents(t);
         session_->step();
         checkDemand();
-        for (const std::string& v : session_->collisions())
-          if (avs_.count(v)) kpi_->collision(v, t + dt, "a vehicle");
+        // Contacts at t + dt: SUMO's collisions of the step and our box check over SUMO's placement.
+        for (const eval::ContactEpisode& e : judge_->contacts(t + dt, footprints(), session_->collisionPairs()))
+          ROS_ERROR("sumo_bridge: contact between %s and %s at t=%.1f s (%s%s%s, %.2f m deep)", e.a.c_str(),
+                    e.b.c_str(), t + dt, e.box ? "box overlap" : "", e.box && e.sumo ? ", " : "",
+                    e.sumo ? "SUMO collision" : "", e.depth);
         if (all_arrived) {
           finished = true;
           break;
@@ -279,24 +268,23 @@ class SumoBridgeRos {
       if (!finished) throw std::runtime_error("the run was shut down before its end (a required node died?)");
     } catch (const std::exception& e) {
       ROS_ERROR("sumo_bridge: run failed at t=%.2f s: %s", t, e.what());
-      kpi_->fail(e.what());
+      judge_->kpi().fail(e.what());
       rc = 1;
     }
     // Over the stepping loop (start-up apart): with real-time pacing it comes out at ~1.
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - step0).count();
-    kpi_->setRealTimeFactor(wall > 0.0 && step0 != wall0 ? t / wall : 0.0);
-    kpi_->setSimulated(t);
+    judge_->kpi().setRealTimeFactor(wall > 0.0 && step0 != wall0 ? t / wall : 0.0);
+    judge_->kpi().setSimulated(t);
     session_.reset();  // closes SUMO: its outputs are complete after this
     if (rc == 0) {  // SUMO's error log is complete only now
       try {
         checkDemand(sumo::demandWarnings((fs::path(out_dir_) / "sumo_messages.log").string()));
       } catch (const std::exception& e) {
         ROS_ERROR("sumo_bridge: run failed: %s", e.what());
-        kpi_->fail(e.what());
+        judge_->kpi().fail(e.what());
         rc = 1;
       }
     }
-    for (auto& [id, a] : avs_) a.log.reset();
     finishOutputs();
     ROS_INFO("sumo_bridge: %s after %.1f s simulated (%.1fx real time), KPIs in %s/kpi.json",
              rc == 0 ? "done" : "FAILED", t, wall > 0.0 ? t / wall : 0.0, out_dir_.c_str());
@@ -306,10 +294,7 @@ class SumoBridgeRos {
  private:
   struct Av {
     map::AvSpec spec;
-    map::Route route;                        ///< the depart lane's route: s of objects, stop lines
-    std::shared_ptr<RouteVariants> variants; ///< the lane the planner follows: lateral deviation
-    sumo::LaneChangeKpi lane_change;
-    bool has_lane_change = false;
+    const map::Route* route = nullptr;       ///< the depart lane's route (the judge's): s of objects
     ros::Publisher objects_pub;
     ros::Subscriber state_sub, traj_sub, request_sub, manoeuvre_sub, platoon_sub;
     coopdrive::PlatoonStatus::ConstPtr platoon;  ///< the platoon logic's last cycle (msg/PlatoonStatus)
@@ -318,15 +303,11 @@ class SumoBridgeRos {
     coopdrive::Manoeuvre::ConstPtr manoeuvre;  ///< the DMM's last cycle (none without a DMM)
     double last_dmm_stamp = -1.0;
     double last_s = 0.0;                       ///< [m] its s on the route at the last record
-    double s_arrival = -1.0;                   ///< [m] s of its arrival point, < 0 = the route's end
-    double stand_since = -1.0;                 ///< [s] standing since, < 0 = moving
-    double destination_error = 0.0;            ///< [m] front bumper - arrival point, last record
     double last_solve_ms = 0.0;
     std::string last_source;
-    std::unique_ptr<std::ofstream> log;
     coopdrive::ObjectList last_objects;
-    double last_traj = -1.0, last_front = 0.0;
-    bool arrived = false, has_front = false;
+    double last_traj = -1.0;
+    bool arrived = false;
   };
 
   /// Real-time pacing: waits (spinning, so nothing queues up) until `sim_time`
@@ -378,14 +359,8 @@ class SumoBridgeRos {
       p.extra_args.insert(p.extra_args.end(), {"--additional-files", adds + add});
     }
     session_ = std::make_unique<sumo::SumoSession>(p);
-    for (auto& [id, a] : avs_) {
-      a.log = std::make_unique<std::ofstream>(fs::path(out_dir_) / (id + "_log.csv"));
-      *a.log << "t,x,y,s,speed,speed_limit,desired_speed,speed_source,lateral_deviation,long_accel,lat_accel,"
-                "solve_ms,plan_source,front_gap,aglosa_speed,signal,lane_change,route_lane,gap_index,gap_following,"
-                "merge_speed,dmm_state,dmm_transition,dmm_condition,lam_status,dmm_events,threats,"
-                "pl_state,pl_distance,pl_role,pl_predecessor,pl_headway_target,pl_time_headway,pl_fresh,pl_speed,"
-                "pl_transition\n";
-    }
+    for (auto& [id, a] : avs_)
+      judge_->openLog(id, std::make_unique<std::ofstream>(fs::path(out_dir_) / (id + "_log.csv")));
     for (std::size_t i = 0; i < scenario_.avs.size(); ++i) {  // the scenario's order: av i gets colour i
       const Av& a = avs_.at(scenario_.avs[i].id);
       session_->addEgo({a.spec.id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed,
@@ -445,7 +420,7 @@ class SumoBridgeRos {
         o.lane_id = v.lane_id;
         o.turn_signal = static_cast<uint8_t>(v.turn_signal);  // Object::SIGNAL_NONE / LEFT / RIGHT
         double d = 0.0;
-        o.s = a.route.path->centreLine().project({v.x, v.y}, &d);
+        o.s = a.route->path->centreLine().project({v.x, v.y}, &d);
         o.d = d;
         ol.objects.push_back(o);
       }
@@ -499,15 +474,11 @@ class SumoBridgeRos {
     auto last_pub = start;
     for (;;) {
       ros::spinOnce();
-      bool ready = true;
-      for (const auto& [id, a] : avs_)  // an arrived AV is out of the world: not waited for
-        if (!a.arrived && (!a.state || a.state->header.stamp.toSec() < target - 1e-6)) ready = false;
-      if (ready) return;
+      if (lockstep_->ready(target)) return;  // an arrived AV is out of the world: not waited for
       const auto now = std::chrono::steady_clock::now();
       if (std::chrono::duration<double>(now - start).count() > limit) {
         std::string missing;
-        for (const auto& [id, a] : avs_)
-          if (!a.arrived && (!a.state || a.state->header.stamp.toSec() < target - 1e-6)) missing += " " + id;
+        for (const std::string& id : lockstep_->missing(target)) missing += " " + id;
         throw std::runtime_error("lockstep timeout: no vehicle_state for t=" + std::to_string(target) + " from" +
                                  missing + " within " + std::to_string(limit) + " s (a node died or hangs)");
       }
@@ -520,107 +491,81 @@ class SumoBridgeRos {
     }
   }
 
+  /// The AV's step for the judge: plain structs from the last messages.
   void record(const std::string& id, Av& a, const coopdrive::VehicleState& s) {
-    double d = 0.0;
-    const double s_ego = a.route.path->centreLine().project({s.x, s.y}, &d);
-    sumo::KpiSample k;
-    // The deviation from the lane the planner follows; between lanes it is a manoeuvre, not an error.
-    const std::string lc_state = a.request ? a.request->lane_change_state : "";
-    k.changing_lane = lc_state == "changing" || lc_state == "aborting";
-    const map::Route* followed = &a.route;  // the depart lane's route unless the planner follows another
-    if (a.request && !a.request->route_lane.empty() && a.request->route_lane != a.route.lanes.front().lane) {
-      try {
-        followed = &a.variants->lane(a.request->route_lane);
-      } catch (const std::exception& e) {
-        ROS_ERROR_THROTTLE(1.0, "sumo_bridge: %s follows an unknown lane: %s", id.c_str(), e.what());
-      }
+    eval::AvStep in;
+    in.t = s.header.stamp.toSec();
+    in.x = s.x;
+    in.y = s.y;
+    in.yaw = s.yaw;
+    in.speed = s.speed;
+    in.long_accel = s.long_accel;
+    in.lat_accel = s.lat_accel;
+    in.solve_ms = a.last_solve_ms;
+    in.plan_source = a.last_source;
+    if (a.request) {
+      const coopdrive::OcpRequest& r = *a.request;
+      eval::RequestSeen q;
+      q.lane_change_state = r.lane_change_state;
+      q.route_lane = r.route_lane;
+      q.target_lane = r.target_lane;
+      q.speed_source = r.speed_source;
+      q.gap_preceding = r.gap_preceding;
+      q.gap_following = r.gap_following;
+      q.desired_speed = r.desired_speed;
+      q.aglosa_speed = r.aglosa_speed;
+      q.merge_speed = r.merge_speed;
+      q.gap_index = r.gap_index;
+      in.request = q;
     }
-    const double s_followed = followed == &a.route ? s_ego : followed->path->centreLine().project({s.x, s.y}, &d);
-    recordLaneChange(id, a, s_ego, s.header.stamp.toSec());
-    k.t = s.header.stamp.toSec();
-    k.speed = s.speed;
-    k.speed_limit = a.route.path->speedLimit(s_ego);
-    k.long_accel = s.long_accel;
-    k.lat_accel = s.lat_accel;
-    k.lateral_deviation = d;
-    for (const auto& obj : a.last_objects.objects) {
-      // The vehicle ahead in the lane the planner follows.
-      Object o = {obj.s, obj.d, obj.speed, obj.length};
-      if (followed != &a.route) o.s = followed->path->centreLine().project({obj.x, obj.y}, &o.d);
-      if (std::abs(o.d) > lane_half_width_) continue;
-      const double gap = (o.s - 0.5 * o.length) - (s_followed + 0.5 * geometry_.length);
-      if (o.s > s_followed && (k.front_gap < 0.0 || gap < k.front_gap)) {
-        k.front_gap = std::max(0.0, gap);
-        k.front_speed = o.speed;
-        k.front_id = obj.id;
-      }
-    }
-    kpi_->sample(id, k);
-    // A red light is passed when the front crosses a stop line on red.
-    const double front = s_ego + geometry_.front_offset;
-    if (a.has_front) {
-      std::vector<sumo::StopLineState> lines;
-      for (const map::StopLine& sl : a.route.stop_lines) {
-        const auto st = last_signals_.find(sl.tl);
-        const bool known = st != last_signals_.end() && sl.link_index >= 0 &&
-                           sl.link_index < static_cast<int>(st->second.size());
-        lines.push_back({sl.s, sl.tl, known ? st->second[sl.link_index] : '?'});
-      }
-      if (kpi_->frontMoved(id, k.t, a.last_front, front, lines) > 0)
-        ROS_ERROR("sumo_bridge: %s passed a red light at t=%.1f", id.c_str(), k.t);
-    }
-    a.last_front = front;
-    a.has_front = true;
-    *a.log << k.t << ',' << s.x << ',' << s.y << ',' << s_ego << ',' << s.speed << ',' << k.speed_limit << ','
-           << (a.request ? a.request->desired_speed : NAN) << ',' << (a.request ? a.request->speed_source : "")
-           << ',' << d << ',' << s.long_accel << ',' << s.lat_accel << ',' << a.last_solve_ms << ','
-           << a.last_source << ',' << k.front_gap << ',' << (a.request ? a.request->aglosa_speed : 0.0) << ','
-           << nextSignal(a, s_ego) << ',' << lc_state << ',' << (a.request ? a.request->route_lane : "") << ','
-           << (a.request ? a.request->gap_index : -1) << ',' << (a.request ? a.request->gap_following : "") << ','
-           << (a.request ? a.request->merge_speed : 0.0) << ',';
     if (a.manoeuvre) {
       const coopdrive::Manoeuvre& m = *a.manoeuvre;
-      *a.log << static_cast<int>(m.state) << ',' << static_cast<int>(m.transition) << ','
-             << static_cast<int>(m.condition) << ',' << static_cast<int>(m.lam_status) << ',' << csvField(m.events)
-             << ',' << m.threats.size() << ',';
-    } else {
-      *a.log << "-1,0,0,0,,0,";  // no DMM
+      in.manoeuvre = eval::ManoeuvreSeen{m.state, m.transition, m.condition, m.lam_status, m.events,
+                                         static_cast<int>(m.threats.size())};
     }
     if (a.platoon) {
       const coopdrive::PlatoonStatus& p = *a.platoon;
-      *a.log << static_cast<int>(p.platooning) << ',' << static_cast<int>(p.distance) << ',' << static_cast<int>(p.role)
-             << ',' << csvField(p.predecessor) << ',' << p.headway_target << ',' << p.time_headway << ','
-             << (p.predecessor_fresh ? 1 : 0) << ',' << p.speed << ',' << csvField(p.last_transition) << '\n';
-    } else {
-      *a.log << "0,0,0,,0,nan,0,0,\n";  // no platoon logic
+      eval::PlatoonSeen ps;
+      ps.platooning = p.platooning;
+      ps.distance = p.distance;
+      ps.role = p.role;
+      ps.predecessor = p.predecessor;
+      ps.last_transition = p.last_transition;
+      ps.headway_target = p.headway_target;
+      ps.time_headway = p.time_headway;
+      ps.speed = p.speed;
+      ps.predecessor_fresh = p.predecessor_fresh;
+      in.platoon = ps;
     }
-    a.last_s = s_ego;
-    if (a.arrived) return;
-    if (a.s_arrival < 0.0) {
-      if (s_ego >= a.route.path->length() - arrival_margin_) {
-        a.arrived = true;
-        kpi_->arrived(id, k.t);
-      }
-      return;
+    for (const coopdrive::Object& o : a.last_objects.objects)
+      in.objects.push_back({o.id, o.x, o.y, o.s, o.d, o.speed, o.length});
+    const eval::AvStepResult r = judge_->step(id, in, last_signals_);
+    a.last_s = r.s;
+    if (r.unknown_route_lane)
+      ROS_ERROR_THROTTLE(1.0, "sumo_bridge: %s follows lane '%s', which is not on its route", id.c_str(),
+                         a.request->route_lane.c_str());
+    if (r.red_lights > 0) ROS_ERROR("sumo_bridge: %s passed a red light at t=%.1f", id.c_str(), in.t);
+    if (!r.arrived) return;
+    a.arrived = true;
+    lockstep_->retire(id);
+    if (a.spec.arrival_pos >= 0.0)
+      ROS_INFO("sumo_bridge: %s arrived at t=%.1f s, front %.2f m %s its arrival point%s", id.c_str(), in.t,
+               std::abs(r.destination_error), r.destination_error >= 0.0 ? "past" : "before",
+               r.standing_arrival ? "" : " (overshot, not standing)");
+  }
+
+  /// Every vehicle near an AV as SUMO placed it (the AVs too), for the contact check.
+  std::vector<eval::Footprint> footprints() const {
+    std::vector<eval::Footprint> out;
+    std::set<std::string> seen;
+    for (const auto& [id, a] : avs_) {
+      if (a.arrived || !session_->hasVehicle(id)) continue;
+      for (const sumo::VehicleInfo& v : session_->surroundings(id, true))
+        if (seen.insert(v.id).second)
+          out.push_back({v.id, v.x + 0.5 * v.length * std::cos(v.yaw), v.y + 0.5 * v.length * std::sin(v.yaw), v.yaw,
+                         v.length, v.width});
     }
-    // An arrival point: standing with the front near it, or past it (overshot).
-    const double err = front - a.s_arrival;
-    a.destination_error = err;
-    if (s.speed < kStandSpeed) {
-      if (a.stand_since < 0.0) a.stand_since = k.t;
-    } else {
-      a.stand_since = -1.0;
-    }
-    const bool stood = a.stand_since >= 0.0 && k.t - a.stand_since >= kStandTime - 1e-9 && std::abs(err) <= kDestinationBand;
-    const bool overshot = err > kOvershoot || s_ego >= a.route.path->length() - 0.5;
-    if (stood || overshot) {
-      a.arrived = true;
-      const bool reached = stood && std::abs(err) <= kDestinationReach;
-      kpi_->arrived(id, k.t);
-      kpi_->destination(id, err, reached);
-      ROS_INFO("sumo_bridge: %s arrived at t=%.1f s, front %.2f m %s its arrival point%s", id.c_str(), k.t,
-               std::abs(err), err >= 0.0 ? "past" : "before", stood ? "" : " (overshot, not standing)");
-    }
+    return out;
   }
 
   /// The scripted events whose trigger has come, each once (before SUMO steps
@@ -662,66 +607,17 @@ class SumoBridgeRos {
           session_->setTurnSignal(ev.vehicle, ev.left, ev.duration);
           break;
       }
-      kpi_->event(static_cast<int>(i), t, ev.vehicle, ev.actionName());
+      judge_->kpi().event(static_cast<int>(i), t, ev.vehicle, ev.actionName());
       ROS_INFO("sumo_bridge: event %zu fired at t=%.2f s: %s", i, t, what.c_str());
     }
   }
 
-  struct Object {
-    double s, d, speed, length;
-  };
-
-  /// The lane change as the tactical decision reports it, and the time headway
-  /// of the chosen gap's follower to the ego from the start of the change on.
-  void recordLaneChange(const std::string& id, Av& a, double s_ego, double t) {
-    if (!a.request || a.request->lane_change_state.empty()) return;
-    const coopdrive::OcpRequest& r = *a.request;
-    sumo::LaneChangeKpi& l = a.lane_change;
-    if (r.lane_change_state == "idle" && !a.has_lane_change) return;
-    a.has_lane_change = true;
-    if (r.lane_change_state != "idle") l.state = r.lane_change_state;
-    if (!r.target_lane.empty()) l.target_lane = r.target_lane;
-    if (r.lane_change_state == "changing" && l.state_before != "changing") {  // a (new) start
-      l.start_t = t;
-      l.start_s = s_ego;
-      l.gap_index = r.gap_index;
-      l.gap_preceding = r.gap_preceding;
-      l.gap_following = r.gap_following;
-      l.min_new_follower_headway = -1.0;
-    }
-    if (r.lane_change_state == "aborting" && l.state_before != "aborting") l.aborts++;
-    if (r.lane_change_state == "done" && l.done_t < 0.0) {
-      l.done_t = t;
-      if (const map::StopLine* sl = world::nextStopLine(a.route, s_ego)) l.done_distance_to_stop_line = sl->s - s_ego;
-    }
-    if (l.start_t >= 0.0 && !l.gap_following.empty()) {
-      for (const auto& o : a.last_objects.objects) {
-        if (o.id != l.gap_following || o.s > s_ego) continue;
-        const double h = (s_ego - 0.5 * geometry_.length - (o.s + 0.5 * o.length)) / std::max(o.speed, 0.1);
-        if (l.min_new_follower_headway < 0.0 || h < l.min_new_follower_headway) l.min_new_follower_headway = h;
-      }
-    }
-    l.state_before = r.lane_change_state;
-    kpi_->laneChange(id, l);
-  }
-
-  /// The state character of the next stop line's link on the AV's route ('-' = none).
-  char nextSignal(const Av& a, double s_ego) const {
-    const map::StopLine* sl = world::nextStopLine(a.route, s_ego - geometry_.front_offset);
-    if (sl == nullptr) return '-';
-    const auto st = last_signals_.find(sl->tl);
-    if (st == last_signals_.end() || sl->link_index < 0 || sl->link_index >= static_cast<int>(st->second.size()))
-      return '?';
-    return st->second[sl->link_index];
-  }
-
   void finishOutputs() {
     const fs::path dir(out_dir_);
-    for (auto& [id, a] : avs_)  // an arrival point never reached: where it ended
-      if (a.s_arrival >= 0.0 && !a.arrived && a.state) kpi_->destination(id, a.destination_error, false);
+    judge_->finish();  // an arrival point never reached: where it ended; the CSV logs closed
     if (!has_tls_ || !fs::exists(dir / "tls_states.xml")) std::ofstream(dir / "tls_states.xml") << "<tlsStates/>\n";
     try {
-      kpi_->write((dir / "kpi.json").string());
+      judge_->kpi().write((dir / "kpi.json").string());
     } catch (const std::exception& e) {
       ROS_ERROR("sumo_bridge: %s", e.what());
     }
@@ -731,7 +627,8 @@ class SumoBridgeRos {
   map::Scenario scenario_;
   std::shared_ptr<const map::HdMap> map_;
   std::unique_ptr<sumo::SumoSession> session_;
-  std::unique_ptr<sumo::KpiRecorder> kpi_;
+  std::unique_ptr<eval::RunRecorder> judge_;
+  std::unique_ptr<eval::Lockstep> lockstep_;
   std::map<std::string, Av> avs_;
   ros::Publisher clock_pub_, signal_pub_, marker_pub_;
   std::string out_dir_;
@@ -740,8 +637,7 @@ class SumoBridgeRos {
   sumo::RealTimePacer pacer_{false};
   std::chrono::steady_clock::time_point constructed_ = std::chrono::steady_clock::now();
   double launch_age_at_start_ = -1.0;  ///< [s] roslaunch's age when the bridge was constructed (< 0: unknown)
-  double sensor_range_ = 0, timeout_ = 0, republish_ = 0, lane_half_width_ = 0;
-  double arrival_margin_ = 0, sumo_t0_ = 0;
+  double sensor_range_ = 0, timeout_ = 0, republish_ = 0, sumo_t0_ = 0;
   model::VehicleGeometry geometry_;
   std::map<std::string, std::string> last_signals_;
   std::vector<bool> event_fired_;

@@ -284,7 +284,7 @@ void SumoSession::subscribeSurroundings(const std::string& ego, double range) {
   });
 }
 
-std::vector<VehicleInfo> SumoSession::surroundings(const std::string& ego) const {
+std::vector<VehicleInfo> SumoSession::surroundings(const std::string& ego, bool include_ego) const {
   return traci("surroundings", [&] {
     std::vector<VehicleInfo> out;
     const libsumo::SubscriptionResults res = libtraci::Vehicle::getContextSubscriptionResults(ego);
@@ -295,7 +295,7 @@ std::vector<VehicleInfo> SumoSession::surroundings(const std::string& ego) const
       return d->value;
     };
     for (const auto& [id, r] : res) {
-      if (id == ego) continue;
+      if (id == ego && !include_ego) continue;
       const auto pit = r.find(libsumo::VAR_POSITION);
       const auto* pos = pit == r.end() ? nullptr : dynamic_cast<const libsumo::TraCIPosition*>(pit->second.get());
       const auto lit = r.find(libsumo::VAR_LANE_ID);
@@ -334,6 +334,14 @@ std::vector<SignalInfo> SumoSession::signals() const {
 
 std::vector<std::string> SumoSession::collisions() const {
   return traci("collisions", [&] { return libtraci::Simulation::getCollidingVehiclesIDList(); });
+}
+
+std::vector<std::pair<std::string, std::string>> SumoSession::collisionPairs() const {
+  return traci("collisionPairs", [&] {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const libsumo::TraCICollision& c : libtraci::Simulation::getCollisions()) out.emplace_back(c.collider, c.victim);
+    return out;
+  });
 }
 
 void SumoSession::requireVehicle(const char* what, const std::string& id) const {

@@ -4,6 +4,7 @@
 #include <map>
 #include <ios>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coopdrive/sumo/fleet.hpp"
@@ -105,12 +106,16 @@ class SumoSession {
   /// Subscribes to the vehicles within `range` [m] of an automated vehicle:
   /// one TraCI round trip per step instead of seven per vehicle.
   void subscribeSurroundings(const std::string& ego, double range);
-  /// The subscribed vehicles around `ego` after the last step (ego excluded).
-  std::vector<VehicleInfo> surroundings(const std::string& ego) const;
+  /// The subscribed vehicles around `ego` after the last step (ego excluded
+  /// unless `include_ego`: then it comes too, as SUMO placed it).
+  std::vector<VehicleInfo> surroundings(const std::string& ego, bool include_ego = false) const;
   /// All traffic lights.
   std::vector<SignalInfo> signals() const;
   /// Vehicles that collided in the last step.
   std::vector<std::string> collisions() const;
+  /// The pairs (collider, victim) SUMO's collision check found in the last
+  /// step (junctions included: the session runs --collision.check-junctions).
+  std::vector<std::pair<std::string, std::string>> collisionPairs() const;
   /// Vehicles still to come or in the network (0 = scenario over).
   int expectedVehicles() const;
   /// The vehicle's colour as SUMO has it. @throws std::runtime_error if it is not in the network.

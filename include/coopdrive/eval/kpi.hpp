@@ -3,10 +3,11 @@
 // STL
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace coopdrive {
-namespace sumo {
+namespace eval {
 
 /// One step of one automated vehicle, as the run sees it.
 struct KpiSample {
@@ -69,7 +70,7 @@ struct Promises {
   std::map<std::string, std::vector<std::string>> expect;
 };
 
-/// Accumulates the KPIs of DESIGN section 3 and writes kpi.json.
+/// Accumulates the KPIs (docs/scenarios.md) and writes kpi.json.
 class KpiRecorder {
  public:
   explicit KpiRecorder(std::string scenario) : scenario_(std::move(scenario)) {}
@@ -81,6 +82,15 @@ class KpiRecorder {
   /// One planner cycle that held the car at standstill (no OCP solved).
   void hold(const std::string& av);
   void collision(const std::string& av, double t, const std::string& other);
+  /// One contact episode for kpi.json `contacts` (the AVs' collisions are counted with collision()).
+  struct Contact {
+    std::string a, b;
+    double t = 0.0;      ///< [s] its beginning
+    double depth = 0.0;  ///< [m] the deepest box overlap (0: SUMO's check only)
+    bool box = false, sumo = false;  ///< which checks saw it
+  };
+  /// The run's contact episodes so far (replaces the list: an episode's checks grow while it lasts).
+  void setContacts(std::vector<Contact> c) { contacts_ = std::move(c); }
   /// The AV's front bumper moved from `front_before` to `front_now` [m on
   /// its route] in the step ending at `t`: each stop line it crossed whose
   /// link showed red ('r', 'R', or red-amber 'u') is a red-light violation.
@@ -150,6 +160,7 @@ class KpiRecorder {
     std::string platoon_last_transition;
     std::vector<std::pair<double, std::string>> platoon_transitions;
   };
+  std::vector<Contact> contacts_;
   struct Event {
     int index = 0;
     double t = 0.0;
@@ -171,5 +182,5 @@ class KpiRecorder {
   std::vector<Event> events_;
 };
 
-}  // namespace sumo
+}  // namespace eval
 }  // namespace coopdrive

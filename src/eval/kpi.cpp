@@ -1,4 +1,4 @@
-#include "coopdrive/sumo/kpi.hpp"
+#include "coopdrive/eval/kpi.hpp"
 
 #include "coopdrive/common/atomic_file.hpp"
 
@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 namespace coopdrive {
-namespace sumo {
+namespace eval {
 
 namespace {
 constexpr double kStopSpeed = 0.1;    // [m/s] below it a moving car has stopped
@@ -361,6 +361,15 @@ std::string KpiRecorder::json() const {
       first_nf = false;
     }
   o << "]";
+  // Every contact episode (SUMO's collisions and the oriented-box check, issue 18).
+  o << ",\n  \"contacts\": [";
+  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+    const Contact& c = contacts_[i];
+    o << (i ? ", " : "") << "{\"a\": " << quoted(c.a) << ", \"b\": " << quoted(c.b) << ", \"t_s\": " << num(c.t)
+      << ", \"depth_m\": " << num(c.depth) << ", \"box\": " << (c.box ? "true" : "false")
+      << ", \"sumo\": " << (c.sumo ? "true" : "false") << "}";
+  }
+  o << "]";
   // The fleet: how many AVs, how many arrived, sums of the safety counts and the
   // travel times as per_av reports them (time driven so far for an AV that did not arrive).
   int arrived = 0, collisions = 0, red_light = 0, stops = 0;
@@ -397,5 +406,5 @@ void KpiRecorder::write(const std::string& path) const {
     throw std::runtime_error("[KpiRecorder::write] cannot write '" + path + "'");
 }
 
-}  // namespace sumo
+}  // namespace eval
 }  // namespace coopdrive

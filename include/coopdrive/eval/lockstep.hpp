@@ -1,0 +1,44 @@
+#pragma once
+
+// The lockstep's bookkeeping (docs/architecture.md §2): which AV has answered
+// for step t. The bridge steps SUMO from t only when every AV still driving
+// has integrated its plant to t + dt.
+
+// STL
+#include <map>
+#include <string>
+#include <vector>
+
+namespace coopdrive {
+namespace eval {
+
+class Lockstep {
+ public:
+  /// The AVs the run waits for. @throws std::invalid_argument for none or an id twice.
+  explicit Lockstep(const std::vector<std::string>& avs);
+  /// `av`'s plant has integrated to `stamp` [s] (an older stamp than one seen is ignored).
+  /// @throws std::invalid_argument for an AV not in the run, or a non-finite stamp.
+  void answer(const std::string& av, double stamp);
+  /// `av` is out of the world (arrived): no longer waited for.
+  void retire(const std::string& av);
+  bool retired(const std::string& av) const;
+  /// Every AV still driving has answered for `target` [s] (within 1e-6 s).
+  bool ready(double target) const;
+  /// The AVs still driving that have not answered for `target`, in id order.
+  std::vector<std::string> missing(double target) const;
+  /// The newest stamp of `av`, < 0 before its first answer.
+  double stamp(const std::string& av) const;
+  /// No AV is driving any more.
+  bool allRetired() const;
+
+ private:
+  struct Av {
+    double stamp = -1.0;
+    bool answered = false, retired = false;
+  };
+  const Av& at(const std::string& av) const;
+  std::map<std::string, Av> avs_;
+};
+
+}  // namespace eval
+}  // namespace coopdrive
