@@ -26,6 +26,7 @@ std::string ScenarioEvent::actionName() const {
     case Action::kLane: return "lane";
     case Action::kResume: return "resume";
     case Action::kSignal: return "signal";
+    case Action::kReckless: return "reckless";
   }
   return "?";
 }
@@ -52,7 +53,7 @@ double eventNumber(const YAML::Node& node, const std::string& key, const std::st
 
 ScenarioEvent parseEvent(const YAML::Node& e, const std::string& ctx, const std::set<std::string>& av_ids) {
   if (!e.IsMap()) eventError(ctx, " must be a map (at/when, vehicle, one action)");
-  static const std::set<std::string> kKeys = {"at", "when", "vehicle", "stop", "speed", "lane", "resume", "signal", "comment"};
+  static const std::set<std::string> kKeys = {"at", "when", "vehicle", "stop", "speed", "lane", "resume", "signal", "reckless", "comment"};
   for (const auto& kv : e) {
     const std::string k = kv.first.as<std::string>();
     if (!kKeys.count(k))
@@ -90,9 +91,9 @@ ScenarioEvent parseEvent(const YAML::Node& e, const std::string& ctx, const std:
   if (av_ids.count(ev.vehicle)) eventError(ctx, ".vehicle '" + ev.vehicle + "' is an AV (events act on SUMO vehicles)");
   // Action: exactly one.
   int n = 0;
-  for (const char* a : {"stop", "speed", "lane", "resume", "signal"}) n += e[a] ? 1 : 0;
-  if (n == 0) eventError(ctx, ": no action (stop, speed, lane, resume or signal)");
-  if (n > 1) eventError(ctx, ": more than one action (one of stop, speed, lane, resume, signal per event)");
+  for (const char* a : {"stop", "speed", "lane", "resume", "signal", "reckless"}) n += e[a] ? 1 : 0;
+  if (n == 0) eventError(ctx, ": no action (stop, speed, lane, resume, signal or reckless)");
+  if (n > 1) eventError(ctx, ": more than one action (one of stop, speed, lane, resume, signal, reckless per event)");
   auto actionMap = [&](const char* key) {
     const YAML::Node a = e[key];
     if (!a.IsMap() && !a.IsNull()) eventError(ctx, "." + std::string(key) + " must be a map");
@@ -119,6 +120,11 @@ ScenarioEvent parseEvent(const YAML::Node& e, const std::string& ctx, const std:
     ev.lane_index = static_cast<int>(idx);
     ev.duration = eventNumber(a, "duration", ctx, "lane.");
     if (!(ev.duration > 0.0)) eventError(ctx, ".lane.duration must be > 0");
+  } else if (e["reckless"]) {
+    const YAML::Node a = actionMap("reckless");
+    ev.action = ScenarioEvent::Action::kReckless;
+    ev.speed = eventNumber(a, "speed", ctx, "reckless.");
+    if (!(ev.speed > 0.0)) eventError(ctx, ".reckless.speed must be > 0");
   } else if (e["signal"]) {
     const YAML::Node a = actionMap("signal");
     ev.action = ScenarioEvent::Action::kSignal;

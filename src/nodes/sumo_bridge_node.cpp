@@ -606,6 +606,9 @@ class SumoBridgeRos {
         case map::ScenarioEvent::Action::kSignal:
           session_->setTurnSignal(ev.vehicle, ev.left, ev.duration);
           break;
+        case map::ScenarioEvent::Action::kReckless:
+          session_->driveReckless(ev.vehicle, ev.speed);
+          break;
       }
       judge_->kpi().event(static_cast<int>(i), t, ev.vehicle, ev.actionName());
       ROS_INFO("sumo_bridge: event %zu fired at t=%.2f s: %s", i, t, what.c_str());

@@ -340,6 +340,32 @@ std::vector<std::pair<std::string, std::string>> SumoSession::collisionPairs() c
   return traci("collisionPairs", [&] {
     std::vector<std::pair<std::string, std::string>> out;
     for (const libsumo::TraCICollision& c : libtraci::Simulation::getCollisions()) out.emplace_back(c.collider, c.victim);
+    if (!out.empty()) return out;
+    // libtraci 1.15's getCollisions() came back empty for a junction collision that SUMO logged
+    // and getCollidingVehiclesIDList() listed (maps/junction_contact): pair each listed vehicle
+    // with the nearest other listed one.
+    const std::vector<std::string> ids = libtraci::Simulation::getCollidingVehiclesIDList();
+    const auto vehicles = libtraci::Vehicle::getIDList();
+    std::vector<std::pair<std::string, libsumo::TraCIPosition>> at;
+    for (const std::string& id : ids)
+      if (std::find(vehicles.begin(), vehicles.end(), id) != vehicles.end())
+        at.emplace_back(id, libtraci::Vehicle::getPosition(id));
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      std::size_t best = at.size();
+      double best_d = 0.0;
+      for (std::size_t j = 0; j < at.size(); ++j) {
+        if (j == i || at[j].first == at[i].first) continue;
+        const double d = std::hypot(at[j].second.x - at[i].second.x, at[j].second.y - at[i].second.y);
+        if (best == at.size() || d < best_d) {
+          best = j;
+          best_d = d;
+        }
+      }
+      if (best < at.size() && at[i].first < at[best].first) out.emplace_back(at[i].first, at[best].first);
+      if (best < at.size() && at[best].first < at[i].first) out.emplace_back(at[best].first, at[i].first);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
   });
 }
@@ -408,6 +434,20 @@ void SumoSession::resumeVehicle(const std::string& id) {
     }
     holds_.erase(std::remove_if(holds_.begin(), holds_.end(), [&](const SpeedHold& h) { return h.id == id; }),
                  holds_.end());
+    return 0;
+  });
+}
+
+void SumoSession::driveReckless(const std::string& id, double speed) {
+  if (!(speed > 0.0) || !std::isfinite(speed))
+    throw std::invalid_argument("[SumoSession::driveReckless] speed must be > 0");
+  requireVehicle("driveReckless", id);
+  traci("driveReckless", [&] {
+    if (!saved_speed_mode_.count(id)) saved_speed_mode_.emplace(id, libtraci::Vehicle::getSpeedMode(id));
+    holds_.erase(std::remove_if(holds_.begin(), holds_.end(), [&](const SpeedHold& h) { return h.id == id; }),
+                 holds_.end());
+    libtraci::Vehicle::setSpeedMode(id, 0);
+    libtraci::Vehicle::setSpeed(id, speed);
     return 0;
   });
 }

@@ -28,19 +28,19 @@ struct AvSpec {
 /// trigger comes, the bridge makes SUMO vehicle `vehicle` do `action`, once.
 struct ScenarioEvent {
   enum class Trigger { kTime, kDistance };
-  enum class Action { kStop, kSpeed, kLane, kResume, kSignal };
+  enum class Action { kStop, kSpeed, kLane, kResume, kSignal, kReckless };
   Trigger trigger = Trigger::kTime;
   double at = 0.0;        ///< kTime: [s] scenario time (0 = the run's start)
   std::string av;         ///< kDistance: the AV whose position triggers it
   double distance = 0.0;  ///< kDistance: [m] the AV's s on its route (centre, from the start of its first edge)
   std::string vehicle;    ///< the SUMO vehicle it acts on
   Action action = Action::kStop;
-  double speed = 0.0;     ///< kSpeed: [m/s] target (kStop: 0)
+  double speed = 0.0;     ///< kSpeed / kReckless: [m/s] target (kStop: 0)
   double decel = 0.0;     ///< kStop / kSpeed: [m/s^2] the rate of the speed change (> 0)
   int lane_index = 0;     ///< kLane: target lane index on its edge
   double duration = 0.0;  ///< kLane: [s] SUMO keeps trying to change (and stays) this long; kSignal: [s] the blinker is on
   bool left = false;      ///< kSignal: the left blinker (else the right): a lane-change intention others see
-  /// "stop", "speed", "lane", "resume" or "signal".
+  /// "stop", "speed", "lane", "resume", "signal" or "reckless".
   std::string actionName() const;
 };
 

@@ -147,6 +147,11 @@ class SumoSession {
   void changeLane(const std::string& id, int index, double duration);
   /// Gives the vehicle back to SUMO's driver (setSpeed -1, its speed mode restored).
   void resumeVehicle(const std::string& id);
+  /// Drives `id` at `speed` [m/s] from now on with every check off (SUMO speed
+  /// mode 0: no safe speed, no right of way, no red light, no acceleration
+  /// limit): a test's way to drive a car into another. resumeVehicle ends it.
+  /// @throws std::invalid_argument for speed <= 0, std::runtime_error if it is not in the network.
+  void driveReckless(const std::string& id, double speed);
   /// Switches SUMO vehicle `id`'s left (else right) blinker on for `duration` [s]
   /// (a lane-change intention others see; it does not change lanes). SUMO keeps a
   /// TraCI signal for one step only: step() sets it again each step until then.
