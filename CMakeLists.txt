@@ -38,7 +38,7 @@ catkin_package(
   LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon
 )
 
-# Our own targets build with warnings as errors (CONVENTIONS 10).
+# Our own targets build with warnings as errors (docs/architecture.md §5.10).
 set(COOPDRIVE_WARNINGS -Wall -Wextra -Werror)
 # Eigen's AutoDiff trips -Wmaybe-uninitialized false positives under GCC 12 at -O2.
 set(COOPDRIVE_WARNINGS_AD ${COOPDRIVE_WARNINGS} -Wno-maybe-uninitialized)

@@ -39,7 +39,7 @@ solver:
 moving_horizon:
   fallback_validity: 1.0     # [s] a previous trajectory is reused at most this long
   max_deviation: 1.0         # [m] ... and only while the car is this close to it
-  braking_deceleration: 3.0  # [m/s^2] braking fallback (DESIGN section 4)
+  braking_deceleration: 3.0  # [m/s^2] braking fallback (docs/architecture.md §3.9)
   initial_acceleration: 1.5  # [m/s^2] speed change of the initial solution (3.1.1)
   executed_portion: 0.1      # [s] xi of fig. 3: replanning period, a multiple of ocp.step
   stop_deceleration: 2.0     # [m/s^2] v_des profile sqrt(2 a d) toward a stop point along the horizon

@@ -1,4 +1,4 @@
-<!-- One automated vehicle's stack in its namespace /<av> (DESIGN section 2): V2X,
+<!-- One automated vehicle's stack in its namespace /<av> (docs/architecture.md §4.1): V2X,
      plant, DMM, tactical decision, planner, controller, and its URDF as
      /<av>/robot_description (RViz draws it at <av>/base_link). The run-level nodes
      come from launch/sim.launch, whose sumo_bridge must drive this AV (av_ids).

@@ -1,4 +1,4 @@
-<!-- The run-level nodes of coopdrive, once per run (DESIGN section 2): SUMO (sumo_bridge),
+<!-- The run-level nodes of coopdrive, once per run (docs/architecture.md §4.1): SUMO (sumo_bridge),
      the road-side unit (rsu_emulator), the radio between the AVs (v2x_channel), RViz.
      Each AV's stack comes from launch/av.launch. drive.launch = this + one av.launch;
      scripts/make_launch.py writes a launch with this once and one av.launch per AV.

@@ -1,5 +1,5 @@
 #pragma once
-// Parameter reading for the wrappers: no silent defaults (CONVENTIONS 4).
+// Parameter reading for the wrappers: no silent defaults (docs/architecture.md §5.4).
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -36,7 +36,7 @@ inline int failAtStart(const std::string& node, const std::exception& e) {
   return 1;
 }
 
-/// main() of a node that spins: init, construct, spin (CONVENTIONS 2).
+/// main() of a node that spins: init, construct, spin (docs/architecture.md §5.2).
 template <class Node>
 int runNode(int argc, char** argv, const char* name) {
   ros::init(argc, argv, name);

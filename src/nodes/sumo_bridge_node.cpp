@@ -1,5 +1,5 @@
 // sumo_bridge: SUMO as the world clock, in lockstep with the automated
-// vehicles (DESIGN section 2). Per step t: publish /clock and each AV's
+// vehicles (docs/architecture.md §2.2). Per step t: publish /clock and each AV's
 // objects; wait until every AV's vehicle_sim has integrated to t + dt; move
 // the AVs in SUMO; step SUMO. Records the KPIs and writes kpi.json, SUMO's
 // fcd.xml and tls_states.xml into ~output_dir. A SUMO failure or a node that

@@ -48,7 +48,7 @@ class TrajectoryPlannerRos {
         requireParam<std::string>(pnh, "planner_config"),
         model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf")));
     // Lockstep (deterministic) runs wait for the solve: the budget then only
-    // counts deadline misses, it does not change the plan (DESIGN section 2).
+    // counts deadline misses, it does not change the plan (docs/architecture.md §2.5).
     budget_ms_ = 1e3 * cfg.solver.cpu_budget;
     if (requireParam<bool>(pnh, "lockstep")) cfg.solver.cpu_budget = requireParam<double>(pnh, "lockstep_solve_limit");
     if (std::abs(cfg.moving_horizon.executed_portion - sc.step_length) > 1e-9)

@@ -1,4 +1,4 @@
-// v2x_channel: the radio between the AVs and from the RSU (DESIGN section 2,
+// v2x_channel: the radio between the AVs and from the RSU (docs/architecture.md §4.1,
 // v2x::Channel). It binds the channel's port of the run's block
 // (src/nodes/v2x_ports.hpp), knows a datagram's sender by its source port (the
 // RSU's or an AV's port of the block; anything else: unknown sender, counted,

@@ -1,5 +1,5 @@
 #pragma once
-// Loads the very files the demo and the benchmark use (CONVENTIONS: tests
+// Loads the very files the demo and the benchmark use (docs/architecture.md §5.8: tests
 // load the same config file the node does).
 #include <memory>
 #include <string>

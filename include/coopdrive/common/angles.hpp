@@ -1,5 +1,5 @@
 #pragma once
-// Angles: the one wrap used everywhere (CONVENTIONS: no copies).
+// Angles: the one wrap used everywhere (docs/architecture.md §5.11: no copies).
 
 // STL
 #include <cmath>

@@ -10,7 +10,7 @@
 namespace coopdrive {
 namespace map {
 
-/// One automated vehicle of a scenario (DESIGN section 3).
+/// One automated vehicle of a scenario (docs/architecture.md §3.5).
 struct AvSpec {
   std::string id;
   std::vector<std::string> route;  ///< SUMO edge ids

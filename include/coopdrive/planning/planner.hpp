@@ -90,7 +90,7 @@ struct TrajectoryPoint {
 };
 using Trajectory = std::vector<TrajectoryPoint>;
 
-/// Where a plan came from (DESIGN section 4).
+/// Where a plan came from (docs/architecture.md §3.9).
 /// kHold: standing at a stop point, the car is held where it is without an OCP (not a fallback: at v = 0 against s <= stop_s the OCP has
 /// no interior, and Ipopt took 20-100 ms there and failed).
 enum class PlanSource { kOptimal, kShiftedPrevious, kBraking, kHold };

@@ -10,7 +10,7 @@ namespace sim {
 
 /// Parameters of the "real vehicle" (config/plant.yaml). On purpose richer
 /// than the planner's eq. 11: tyre side slip with linear cornering
-/// stiffness, yaw inertia, first-order actuator lags (DESIGN section 2).
+/// stiffness, yaw inertia, first-order actuator lags (docs/architecture.md §2.1).
 struct PlantParams {
   double mass = 0.0;               ///< [kg] (> 0)
   double yaw_inertia = 0.0;        ///< I_z [kg m^2] (> 0)

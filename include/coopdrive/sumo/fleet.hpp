@@ -1,6 +1,6 @@
 #pragma once
 
-// Many automated vehicles in one SUMO (DESIGN section 2): which of a
+// Many automated vehicles in one SUMO (docs/architecture.md §2.6): which of a
 // scenario's AVs a run drives, how each is told apart in sumo-gui, and the
 // real-time pacing of the lockstep.
 

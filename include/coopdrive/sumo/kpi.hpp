@@ -69,7 +69,7 @@ struct Promises {
   std::map<std::string, std::vector<std::string>> expect;
 };
 
-/// Accumulates the KPIs of DESIGN section 3 and writes kpi.json.
+/// Accumulates the KPIs of docs/architecture.md §3.6 and writes kpi.json.
 class KpiRecorder {
  public:
   explicit KpiRecorder(std::string scenario) : scenario_(std::move(scenario)) {}

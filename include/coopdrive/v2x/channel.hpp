@@ -1,6 +1,6 @@
 #pragma once
-// The radio between the cooperative vehicles and the road-side unit (DESIGN
-// section 2): every datagram an AV or the RSU sends is offered to every other
+// The radio between the cooperative vehicles and the road-side unit (docs/architecture.md
+// §4.1): every datagram an AV or the RSU sends is offered to every other
 // AV of the run; an AV out of range does not hear it, one in range hears it
 // after latency +- jitter unless the datagram is lost (probability `loss`,
 // independently per receiver); faults on top (duplication, reordering, bit
