@@ -1,7 +1,8 @@
 // sumo_bridge: SUMO as the world clock, in lockstep with the automated
-// vehicles (docs/architecture.md §2). The judging (KPIs, verdict, red lights,
+// vehicles (docs/architecture.md §2.2). The judging (KPIs, verdict, red lights,
 // arrival, contacts, the CSV log) is eval::RunRecorder's and the lockstep's
-// bookkeeping eval::Lockstep's: this node reads, calls the cores and publishes. Per step t: publish /clock and each AV's
+// bookkeeping eval::Lockstep's: this node reads, calls the cores and publishes.
+// Per step t: publish /clock and each AV's
 // objects; wait until every AV's vehicle_sim has integrated to t + dt; move
 // the AVs in SUMO; step SUMO. Records the KPIs and writes kpi.json, SUMO's
 // fcd.xml and tls_states.xml into ~output_dir. A SUMO failure or a node that
