@@ -81,12 +81,12 @@ target_compile_options(coopdrive_control PRIVATE ${COOPDRIVE_WARNINGS})
 find_library(TRACICPP_LIBRARY tracicpp REQUIRED)
 add_library(coopdrive_sumo src/sumo/sumo_session.cpp)
 target_include_directories(coopdrive_sumo PUBLIC include)
-target_link_libraries(coopdrive_sumo PRIVATE ${TRACICPP_LIBRARY})
+target_link_libraries(coopdrive_sumo PUBLIC coopdrive_common PRIVATE ${TRACICPP_LIBRARY})
 target_compile_options(coopdrive_sumo PRIVATE ${COOPDRIVE_WARNINGS})
 
 add_library(coopdrive_tactical src/tactical/speed_decision.cpp src/tactical/lane_change.cpp)
 target_include_directories(coopdrive_tactical PUBLIC include)
-target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common)
+target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common coopdrive_world)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_package(ZLIB REQUIRED)
@@ -97,18 +97,19 @@ target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
 
 add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp)
 target_include_directories(coopdrive_infra PUBLIC include)
+target_link_libraries(coopdrive_infra PUBLIC coopdrive_v2x)
 target_compile_options(coopdrive_infra PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The world model (what is where, per cycle) both decision layers read.
 add_library(coopdrive_world src/world/world_model.cpp)
 target_include_directories(coopdrive_world PUBLIC include)
-target_link_libraries(coopdrive_world PUBLIC coopdrive_map coopdrive_infra coopdrive_tactical)
+target_link_libraries(coopdrive_world PUBLIC coopdrive_map coopdrive_infra coopdrive_v2x)
 target_compile_options(coopdrive_world PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The tactical decision's cycle over the world model, following the DMM.
 add_library(coopdrive_tactical_core src/tactical_core/tactical_core.cpp src/tactical_core/platoon_input.cpp)
 target_include_directories(coopdrive_tactical_core PUBLIC include)
-target_link_libraries(coopdrive_tactical_core PUBLIC coopdrive_world coopdrive_tactical coopdrive_platoon)
+target_link_libraries(coopdrive_tactical_core PUBLIC coopdrive_world coopdrive_tactical coopdrive_platoon coopdrive_dmm)
 target_compile_options(coopdrive_tactical_core PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The platoon logic (D3.3 3.1.3.3): one library every AV uses, whatever its decision layer.
@@ -155,7 +156,7 @@ target_link_libraries(vehicle_sim coopdrive_sim coopdrive_map)
 target_link_libraries(trajectory_planner coopdrive_planning coopdrive_map)
 target_link_libraries(vehicle_controller coopdrive_control)
 target_link_libraries(tactical_decision coopdrive_platoon coopdrive_tactical_core coopdrive_map coopdrive_model coopdrive_infra)
-target_link_libraries(dmm coopdrive_dmm coopdrive_model)
+target_link_libraries(dmm coopdrive_dmm coopdrive_tactical coopdrive_model)
 target_link_libraries(sumo_bridge coopdrive_model)
 target_link_libraries(v2x_interface coopdrive_v2x coopdrive_map)
 target_link_libraries(v2x_channel coopdrive_v2x coopdrive_map)
@@ -196,13 +197,33 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
-  foreach(t infra/test_aglosa infra/test_spat v2x/test_codec v2x/test_channel v2x/test_spoof tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
-            planning/test_derivatives planning/test_ocp planning/test_moving_horizon
-            planning/test_params common/test_delay_drop world/test_world_model dmm/test_dmm dmm/test_extract tactical/test_tactical_core)
+  # Each test links its own library and what that library declares (docs/architecture.md §5.8):
+  # <dir>/<test> <library>. control/test_tracker is the closed-loop test (the controller on the
+  # plant, tracking the planner's trajectory) and links those three; model/test_single_track
+  # checks the model through the planner's RK4 and OCP.
+  set(COOPDRIVE_UNIT_TESTS
+    infra/test_aglosa:infra infra/test_spat:infra
+    v2x/test_codec:v2x v2x/test_channel:v2x v2x/test_spoof:v2x
+    tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
+    tactical_core/test_tactical_core:tactical_core
+    sumo/test_sumo_session:sumo,map
+    control/test_tracker:control,planning,sim
+    sim/test_vehicle_plant:sim,model
+    map/test_hd_map:map map/test_path_lanes:map
+    common/test_spline:common common/test_delay_drop:common
+    model/test_single_track:planning
+    planning/test_rk4:planning planning/test_derivatives:planning planning/test_ocp:planning
+    planning/test_moving_horizon:planning planning/test_params:planning
+    world/test_world_model:world dmm/test_dmm:dmm dmm/test_extract:dmm)
+  foreach(entry ${COOPDRIVE_UNIT_TESTS})
+    string(REPLACE ":" ";" parts ${entry})
+    list(GET parts 0 t)
+    list(GET parts 1 libs)
+    string(REPLACE "," ";" libs ${libs})
+    list(TRANSFORM libs PREPEND coopdrive_)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
-    target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo
-                          coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_world coopdrive_dmm coopdrive_tactical_core gtest_main)
+    target_link_libraries(${name} ${libs} gtest_main)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
   endforeach()

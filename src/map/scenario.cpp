@@ -310,5 +310,11 @@ void validateAgainstNet(const Scenario& s, const HdMap& net) {
   }
 }
 
+std::size_t avIndex(const Scenario& scenario, const std::string& id) {
+  for (std::size_t i = 0; i < scenario.avs.size(); ++i)
+    if (scenario.avs[i].id == id) return i;
+  throw std::invalid_argument("[avIndex] AV '" + id + "' is not in " + scenario.folder + "/scenario.yaml's avs");
+}
+
 }  // namespace map
 }  // namespace coopdrive

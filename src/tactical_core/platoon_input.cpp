@@ -1,4 +1,4 @@
-#include "coopdrive/tactical/platoon_input.hpp"
+#include "coopdrive/tactical_core/platoon_input.hpp"
 
 // STL
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "coopdrive/tactical/tactical_core.hpp"
+#include "coopdrive/tactical_core/tactical_core.hpp"
 
 // STL
 #include <cmath>

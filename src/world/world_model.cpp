@@ -91,11 +91,11 @@ Frenet WorldModel::objectOn(std::size_t i, const std::string& lane) {
   return *p.objects[i];
 }
 
-std::vector<tactical::RouteObject> WorldModel::pathObjects(const std::string& lane, const std::string& other_lane,
+std::vector<RouteObject> WorldModel::pathObjects(const std::string& lane, const std::string& other_lane,
                                                            bool between, const LateralPlan* plan) {
   const Frenet ego = egoOn(lane);
   const map::PathLanes& path = variants_->pathLanes(lane, p_.max_join_length);
-  std::vector<tactical::RouteObject> ro;
+  std::vector<RouteObject> ro;
   for (std::size_t i = 0; i < objects_.size(); ++i) {
     const Object& o = objects_[i];
     const Frenet f = objectOn(i, lane);
@@ -187,9 +187,9 @@ StopLineView WorldModel::nextSignal(const std::string& lane) {
   return v;
 }
 
-std::optional<tactical::StopLineInput> WorldModel::stopLineInput(const StopLineView& v) const {
+std::optional<StopLineInput> WorldModel::stopLineInput(const StopLineView& v) const {
   if (v.line == nullptr) return std::nullopt;
-  tactical::StopLineInput in;
+  StopLineInput in;
   in.s = v.line->s;
   in.signal_known = true;  // a light not seen counts as red (safe without it)
   in.amber = v.seen && v.phase == v2x::SignalPhase::kAmber;

@@ -80,6 +80,10 @@ struct Scenario {
 ///         event: "<file>: events[2].vehicle missing").
 Scenario loadScenario(const std::string& folder);
 
+/// The index of AV `id` in the scenario's avs list (the order of scenario.yaml:
+/// its V2X port, its colour). @throws std::invalid_argument naming the id and the scenario file
+std::size_t avIndex(const Scenario& scenario, const std::string& id);
+
 class HdMap;
 /// Checks the scenario's AVs against its network: every route edge exists
 /// and the edges connect, the depart lane exists, depart_pos lies on the

@@ -17,7 +17,7 @@
 
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/path_lanes.hpp"
-#include "coopdrive/tactical/speed_decision.hpp"
+#include "coopdrive/world/perception.hpp"
 #include "coopdrive/v2x/messages.hpp"
 
 namespace coopdrive {
@@ -189,7 +189,7 @@ class WorldModel {
   /// vehicle on the other lane that the planned transition `plan` passes
   /// beside with pass_clearance (a change pulling out around a standing car).
   /// One entry per objects() entry, in its order.
-  std::vector<tactical::RouteObject> pathObjects(const std::string& lane, const std::string& other_lane = "",
+  std::vector<RouteObject> pathObjects(const std::string& lane, const std::string& other_lane = "",
                                                  bool between = false, const LateralPlan* plan = nullptr);
   /// Leader and follower of the ego on the route of `lane` (|d| <= lane_half_width), within `range`.
   LaneTraffic laneTraffic(const std::string& lane, double range);
@@ -203,13 +203,13 @@ class WorldModel {
   StopLineView nextSignal(const std::string& lane);
   /// How many nextSignal() calls set aside the newest advice as contradicting the light.
   std::uint64_t inconsistentAdvice() const { return inconsistent_advice_; }
-  /// The tactical's view of that line (tactical::StopLineInput): a light not
+  /// The tactical's view of that line (StopLineInput): a light not
   /// seen counts as red; the advice's green start is planned robustly
   /// (infra::plannedGreenStart). front_crossed_on_green is left false (the
   /// tactical's CrossingMemory sets it). Null if no line is ahead.
-  std::optional<tactical::StopLineInput> stopLineInput(const std::string& lane) { return stopLineInput(nextSignal(lane)); }
+  std::optional<StopLineInput> stopLineInput(const std::string& lane) { return stopLineInput(nextSignal(lane)); }
   /// The same from a nextSignal() answer already at hand.
-  std::optional<tactical::StopLineInput> stopLineInput(const StopLineView& v) const;
+  std::optional<StopLineInput> stopLineInput(const StopLineView& v) const;
 
   /// A fresh LAM for the ego's current ingress lane on the route of `lane`
   /// whose stop line is next and within its trigger distance.

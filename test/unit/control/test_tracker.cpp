@@ -5,7 +5,7 @@
 #include "coopdrive/control/trajectory_tracker.hpp"
 #include "coopdrive/planning/planner.hpp"
 #include "coopdrive/sim/vehicle_plant.hpp"
-#include "../test_support.hpp"
+#include "../planning_support.hpp"
 
 using namespace coopdrive;
 using control::ReferencePoint;

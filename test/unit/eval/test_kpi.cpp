@@ -169,7 +169,6 @@ TEST(KpiRecorder, TheFleetSumsAndAveragesPerAv) {
       << none.json();
 }
 
-#include "coopdrive/sumo/fleet.hpp"
 
 // ----------------------------------------------------------------- the verdict (issue 11)
 TEST(KpiRecorder, SafeOnlyWithoutViolationsAndEachBrokenPromiseIsNamed) {

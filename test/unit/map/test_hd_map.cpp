@@ -809,3 +809,21 @@ TEST_F(MapCache, ThreadsLoadingAtOnceAllGetTheCorrectMapFromOneParse) {
     EXPECT_EQ(leftoverTmpFiles(dir), 0u);
   }
 }
+
+TEST(Scenario, TheAvIndexIsItsPlaceInTheScenario) {
+  coopdrive::map::Scenario sc;
+  sc.folder = "/tmp/sc";
+  for (const char* id : {"lead", "av1", "truck"}) {
+    coopdrive::map::AvSpec a;
+    a.id = id;
+    sc.avs.push_back(a);
+  }
+  EXPECT_EQ(coopdrive::map::avIndex(sc, "lead"), 0u);
+  EXPECT_EQ(coopdrive::map::avIndex(sc, "truck"), 2u);
+  try {
+    coopdrive::map::avIndex(sc, "av9");
+    ADD_FAILURE() << "av9 found";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("av9"), std::string::npos) << e.what();
+  }
+}

@@ -5,7 +5,7 @@
 #include "coopdrive/model/single_track.hpp"
 #include "coopdrive/planning/ocp.hpp"
 #include "coopdrive/planning/rk4.hpp"
-#include "../test_support.hpp"
+#include "../planning_support.hpp"
 
 using namespace coopdrive;
 

@@ -6,7 +6,7 @@
 
 #include "coopdrive/planning/ocp_nlp.hpp"
 #include "coopdrive/planning/planner.hpp"
-#include "../test_support.hpp"
+#include "../planning_support.hpp"
 
 using namespace coopdrive;
 using namespace coopdrive::planning;

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "coopdrive/planning/planner.hpp"
-#include "../test_support.hpp"
+#include "../planning_support.hpp"
 
 using namespace coopdrive;
 using namespace coopdrive::planning;

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "coopdrive/planning/planner.hpp"
-#include "../test_support.hpp"
+#include "../planning_support.hpp"
 
 using namespace coopdrive;
 using namespace coopdrive::planning;

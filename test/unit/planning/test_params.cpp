@@ -6,7 +6,7 @@
 #include <string>
 
 #include "coopdrive/planning/planner.hpp"
-#include "../test_support.hpp"
+#include "../planning_support.hpp"
 
 using namespace coopdrive::planning;
 

@@ -14,7 +14,7 @@
 
 #include "coopdrive/v2x/channel.hpp"
 // The port block's arithmetic (ROS-free, header-only; the nodes' one place for it).
-#include "../../../src/nodes/v2x_ports.hpp"
+#include "coopdrive/v2x/ports.hpp"
 
 using namespace coopdrive::v2x;
 
@@ -324,7 +324,7 @@ TEST(Channel, CorruptFlipsExactlyOneBit) {
 }
 
 TEST(V2xPorts, TheBlockIsBasePlusOffsetThenChannelRsuAvs) {
-  using coopdrive::nodes::V2xPorts;
+  using coopdrive::v2x::V2xPorts;
   const V2xPorts p(47100, 30);  // block 47130
   EXPECT_EQ(p.channel(), 47130);
   EXPECT_EQ(p.rsu(), 47131);
@@ -344,20 +344,3 @@ TEST(V2xPorts, TheBlockIsBasePlusOffsetThenChannelRsuAvs) {
   EXPECT_THROW(edge.av(1), std::invalid_argument);
 }
 
-TEST(V2xPorts, TheAvIndexIsItsPlaceInTheScenario) {
-  coopdrive::map::Scenario sc;
-  sc.folder = "/tmp/sc";
-  for (const char* id : {"lead", "av1", "truck"}) {
-    coopdrive::map::AvSpec a;
-    a.id = id;
-    sc.avs.push_back(a);
-  }
-  EXPECT_EQ(coopdrive::nodes::avIndex(sc, "lead"), 0u);
-  EXPECT_EQ(coopdrive::nodes::avIndex(sc, "truck"), 2u);
-  try {
-    coopdrive::nodes::avIndex(sc, "av9");
-    ADD_FAILURE() << "av9 found";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("av9"), std::string::npos) << e.what();
-  }
-}

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "coopdrive/tactical/platoon_input.hpp"
-#include "coopdrive/tactical/tactical_core.hpp"
+#include "coopdrive/tactical_core/platoon_input.hpp"
+#include "coopdrive/tactical_core/tactical_core.hpp"
 #include "../lam_net.hpp"
 
 using namespace coopdrive;
