@@ -26,7 +26,7 @@ DEBS=(build-essential cmake pkg-config git
       ros-message-generation libstd-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
       libtf2-ros-dev liburdfdom-dev librosbag-dev python3-rosbag libdiagnostic-updater-dev libdiagnostic-msgs-dev
       zlib1g-dev python3-rospkg rviz
-      python3-matplotlib python3-numpy python3-yaml python3-venv procps)
+      python3-matplotlib python3-numpy python3-yaml python3-venv procps stress-ng)
 missing=()
 for p in "${DEBS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
