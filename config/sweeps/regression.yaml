@@ -1,7 +1,8 @@
 # make sweep SWEEP=config/sweeps/regression.yaml: every shipped scenario folder
 # with a scenario.yaml (maps/demo_roads is the planner demo's, not a SUMO
 # scenario) x 20 seeds, the default configuration. 380 runs: about
-# 19 x 20 x 25 s / (number of Ray workers) of wall time.
+# 19 x 20 x 25 s / (number of Ray workers) of wall time. maps/junction_contact is left out:
+# it is NOT SAFE by design (a car driven into the AV; contact.test).
 name: regression
 scenarios:
   - maps/actuated_intersection
