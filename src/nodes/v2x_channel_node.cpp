@@ -3,7 +3,8 @@
 // (src/nodes/v2x_ports.hpp), knows a datagram's sender by its source port (the
 // RSU's or an AV's port of the block; anything else: unknown sender, counted,
 // dropped), and sends each datagram to every other AV of the run the channel
-// lets it reach (range, loss, latency, jitter; seeded), on that AV's port.
+// lets it reach (range, loss, latency, jitter; seeded), on that AV's port:
+// one datagram per receiver in range, found with the channel core's grid.
 // Simulation time: positions from /<av>/vehicle_state (an AV with no state yet
 // is out of range), due deliveries released on every /clock tick and right
 // after each socket poll (wall timer, poll_period). Counters on /diagnostics
@@ -97,14 +98,13 @@ class V2xChannelRos {
         output_dir_(requireParam<std::string>(pnh, "output_dir")) {
     socket_.setReceiveBuffer(4 << 20);
     const double poll_period = requireParam<double>(pnh, "poll_period");
-    positions_.resize(scenario_.avs.size());
     active_ = activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids"));
     for (std::size_t i = 0; i < scenario_.avs.size(); ++i) {
       const int port = ports_.av(i);  // throws if the block runs past 65535
       if (!active_[i]) continue;
       state_subs_.push_back(nh.subscribe<coopdrive::VehicleState>(
           "/" + scenario_.avs[i].id + "/vehicle_state", 10, [this, i](const coopdrive::VehicleState::ConstPtr& s) {
-            positions_[i] = v2x::ChannelPoint{s->x, s->y};
+            channel_.setPosition(i, v2x::ChannelPoint{s->x, s->y});  // the channel's grid: O(1)
           }));
       ROS_INFO("v2x_channel: %s on port %d", scenario_.avs[i].id.c_str(), port);
     }
@@ -140,6 +140,8 @@ class V2xChannelRos {
       << ", \"send_failed\": " << send_failed_ << ", \"duplicated\": " << c.duplicated
       << ", \"reordered\": " << c.reordered << ", \"corrupted\": " << c.corrupted
       << ", \"spoofed\": " << spoofer_.forged() << "},\n";
+    // The grid's work: deliveries scheduled (one per receiver in range), distances computed.
+    j << "  \"work\": {\"scheduled\": " << c.scheduled << ", \"range_checks\": " << c.range_checks << "},\n";
     j << "  \"params\": {\"range\": " << p.range << ", \"rsu_range\": " << p.rsu_range << ", \"latency\": " << p.latency
       << ", \"jitter\": " << p.jitter << ", \"loss\": " << p.loss << ", \"duplicate\": " << p.duplicate
       << ", \"reorder\": " << p.reorder << ", \"corrupt\": " << p.corrupt << ", \"spoof\": \""
@@ -214,12 +216,12 @@ class V2xChannelRos {
       const std::optional<int> sender = ports_.senderOf(port, scenario_.avs.size());
       channel_.submit(sender ? (*sender == V2xPorts::kRsuSender ? v2x::Channel::kRsu : *sender)
                              : v2x::Channel::kUnknown,
-                      data, now_, positions_);
+                      data, now_);
       if (!sender)
         ROS_WARN_THROTTLE(5.0, "v2x_channel: datagram from %s, not a port of the block: dropped", source.c_str());
       // The spoofer hears the RSU and answers at once, heard like the RSU.
       if (sender && *sender == V2xPorts::kRsuSender && spoofer_.kind() != v2x::SpoofKind::kNone)
-        for (const auto& forged : spoofer_.forge(data, now_)) channel_.submit(v2x::Channel::kRsu, forged, now_, positions_);
+        for (const auto& forged : spoofer_.forge(data, now_)) channel_.submit(v2x::Channel::kRsu, forged, now_);
     }
   }
 
@@ -265,7 +267,6 @@ class V2xChannelRos {
   v2x::Spoofer spoofer_;
   std::string output_dir_;
   std::vector<bool> active_;
-  std::vector<std::optional<v2x::ChannelPoint>> positions_;  // by AV index; nullopt: no state yet
   double now_ = 0.0;  // [s] simulation time of the last /clock tick
   std::uint64_t send_failed_ = 0;
   std::vector<ros::Subscriber> state_subs_;

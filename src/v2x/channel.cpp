@@ -30,27 +30,103 @@ void ChannelParams::validate() const {
   if (!(corrupt >= 0.0 && corrupt <= 1.0)) bad("corrupt must be in [0, 1]", corrupt);
 }
 
+// ------------------------------------------------------------ SpatialGrid
+SpatialGrid::SpatialGrid(double cell) : cell_(cell) {
+  if (!std::isfinite(cell) || !(cell > 0.0))
+    throw std::invalid_argument("[SpatialGrid] cell must be > 0 [m]: " + std::to_string(cell));
+}
+
+long SpatialGrid::coord(double v) const {
+  // Clamped to 32 bits: a farther AV shares an edge cell, which costs checks, never a receiver.
+  constexpr double kLimit = 2147483647.0;
+  return static_cast<long>(std::clamp(std::floor(v / cell_), -kLimit, kLimit));
+}
+
+SpatialGrid::Key SpatialGrid::key(long cx, long cy) const {
+  return static_cast<Key>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32) |
+                          static_cast<std::uint32_t>(cy));
+}
+
+void SpatialGrid::set(std::size_t i, const std::optional<ChannelPoint>& p) {
+  if (i >= pos_.size()) {
+    pos_.resize(i + 1);
+    key_.resize(i + 1, 0);
+  }
+  const std::optional<ChannelPoint> q =
+      p && std::isfinite(p->x) && std::isfinite(p->y) ? p : std::optional<ChannelPoint>{};
+  const std::optional<Key> k = q ? std::optional<Key>(key(coord(q->x), coord(q->y))) : std::nullopt;
+  if (pos_[i] && (!k || *k != key_[i])) {  // leaves its cell
+    std::vector<std::size_t>& c = cells_[key_[i]];
+    c.erase(std::find(c.begin(), c.end(), i));
+    if (c.empty()) cells_.erase(key_[i]);
+    --known_;
+  }
+  if (k && (!pos_[i] || *k != key_[i])) {  // enters one
+    cells_[*k].push_back(i);
+    ++known_;
+  }
+  pos_[i] = q;
+  if (k) key_[i] = *k;
+}
+
+std::optional<ChannelPoint> SpatialGrid::position(std::size_t i) const {
+  return i < pos_.size() ? pos_[i] : std::nullopt;
+}
+
+std::vector<std::size_t> SpatialGrid::within(const ChannelPoint& c, double radius, std::uint64_t* checked) const {
+  std::vector<std::size_t> out;
+  if (!std::isfinite(c.x) || !std::isfinite(c.y) || !(radius >= 0.0)) return out;
+  auto take = [&](const std::vector<std::size_t>& members) {
+    for (std::size_t i : members) {
+      if (checked) ++*checked;
+      if (std::hypot(pos_[i]->x - c.x, pos_[i]->y - c.y) <= radius) out.push_back(i);
+    }
+  };
+  const long x0 = coord(c.x - radius), x1 = coord(c.x + radius);
+  const long y0 = coord(c.y - radius), y1 = coord(c.y + radius);
+  const double span = (static_cast<double>(x1 - x0) + 1.0) * (static_cast<double>(y1 - y0) + 1.0);
+  // A radius of up to one cell covers at most 3 x 3 cells: look them up. A far
+  // larger one (an RSU's reach over a few occupied cells) walks the occupied ones.
+  if (span > 9.0 && span > static_cast<double>(cells_.size())) {
+    for (const auto& [k, members] : cells_) take(members);
+  } else {
+    for (long cx = x0; cx <= x1; ++cx)
+      for (long cy = y0; cy <= y1; ++cy) {
+        const auto it = cells_.find(key(cx, cy));
+        if (it != cells_.end()) take(it->second);
+      }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// ---------------------------------------------------------------- Channel
 Channel::Channel(const ChannelParams& params, std::vector<bool> active, std::vector<ChannelPoint> rsu_sites)
-    : params_(params), active_(std::move(active)), rsu_sites_(std::move(rsu_sites)), rng_(params.seed) {
-  params_.validate();
+    : params_(params), active_(std::move(active)), rsu_sites_(std::move(rsu_sites)),
+      grid_((params.validate(), params.range)), rng_(params.seed) {
   if (params_.rsu_range > 0.0 && rsu_sites_.empty())
     throw std::invalid_argument("[Channel::Channel] rsu_range " + std::to_string(params_.rsu_range) +
                                 " > 0 but no RSU site (the scenario's infrastructure signals)");
   for (const ChannelPoint& p : rsu_sites_)
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
       throw std::invalid_argument("[Channel::Channel] RSU site not finite");
+  active_count_ = static_cast<std::size_t>(std::count(active_.begin(), active_.end(), true));
 }
 
 double Channel::uniform01() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
 
-bool Channel::inRange(const std::optional<ChannelPoint>& from, const std::optional<ChannelPoint>& to,
-                      double range) const {
-  if (!from || !to) return false;
-  return std::hypot(from->x - to->x, from->y - to->y) <= range;
+void Channel::setPosition(std::size_t i, const std::optional<ChannelPoint>& p) {
+  if (i < active_.size() && active_[i]) grid_.set(i, p);  // only active AVs receive: only they are indexed
 }
 
 void Channel::submit(int sender, const std::vector<std::uint8_t>& data, double now,
                      const std::vector<std::optional<ChannelPoint>>& positions) {
+  for (std::size_t i = 0; i < active_.size(); ++i)
+    setPosition(i, i < positions.size() ? positions[i] : std::nullopt);
+  submit(sender, data, now);
+}
+
+void Channel::submit(int sender, const std::vector<std::uint8_t>& data, double now) {
   if (!std::isfinite(now)) throw std::invalid_argument("[Channel::submit] time not finite: " + std::to_string(now));
   counters_.received++;
   const bool from_rsu = sender == kRsu;
@@ -60,50 +136,59 @@ void Channel::submit(int sender, const std::vector<std::uint8_t>& data, double n
     counters_.unknown_sender++;
     return;
   }
-  auto positionOf = [&](std::size_t i) -> std::optional<ChannelPoint> {
-    return i < positions.size() ? positions[i] : std::nullopt;
-  };
-  for (std::size_t r = 0; r < active_.size(); ++r) {
-    if (!active_[r] || (from_av && r == static_cast<std::size_t>(sender))) continue;  // never back to the sender
-    bool reached = false;
-    if (from_av) {
-      reached = inRange(positionOf(static_cast<std::size_t>(sender)), positionOf(r), params_.range);
-    } else if (params_.rsu_range <= 0.0) {
-      reached = true;  // the RSU reaches everyone, known position or not
-    } else {
-      for (const ChannelPoint& site : rsu_sites_) reached = reached || inRange(site, positionOf(r), params_.rsu_range);
+  // The receivers in range, ascending (the draws below go in index order, as
+  // a scan over every AV would make them).
+  std::vector<std::size_t> reached;
+  if (from_av) {
+    const std::size_t s = static_cast<std::size_t>(sender);
+    if (const auto p = grid_.position(s)) {
+      reached = grid_.within(*p, params_.range, &counters_.range_checks);
+      reached.erase(std::remove(reached.begin(), reached.end(), s), reached.end());  // never back to the sender
     }
-    if (!reached) {
-      counters_.dropped_range++;
-      continue;
+  } else if (params_.rsu_range <= 0.0) {
+    for (std::size_t r = 0; r < active_.size(); ++r)
+      if (active_[r]) reached.push_back(r);  // the RSU reaches everyone, known position or not
+  } else {
+    for (const ChannelPoint& site : rsu_sites_) {
+      const std::vector<std::size_t> near = grid_.within(site, params_.rsu_range, &counters_.range_checks);
+      reached.insert(reached.end(), near.begin(), near.end());
     }
-    // One loss draw per (datagram, receiver in range), then one jitter draw if
-    // there is jitter: the draws depend on the inputs and the seed only.
-    if (uniform01() < params_.loss) {
-      counters_.dropped_loss++;
-      continue;
-    }
-    double delay = params_.latency;
-    if (params_.jitter > 0.0) delay += (2.0 * uniform01() - 1.0) * params_.jitter;
-    // The faults, each drawn only when it is on.
-    if (params_.reorder > 0.0 && uniform01() < params_.reorder) {
-      delay += params_.reorder_delay;
-      counters_.reordered++;
-    }
-    const double time = now + std::max(0.0, delay);
-    Delivery d{r, sender, time, data};
-    if (params_.corrupt > 0.0 && uniform01() < params_.corrupt && !d.data.empty()) {
-      const std::size_t bit = static_cast<std::size_t>(uniform01() * 8.0 * static_cast<double>(d.data.size()));
-      d.data[std::min(bit / 8, d.data.size() - 1)] ^= static_cast<std::uint8_t>(1u << (bit % 8));
-      counters_.corrupted++;
-    }
-    if (params_.duplicate > 0.0 && uniform01() < params_.duplicate) {
-      const double t2 = time + params_.duplicate_delay;
-      queue_.emplace(t2, Delivery{r, sender, t2, d.data});
-      counters_.duplicated++;
-    }
-    queue_.emplace(time, std::move(d));
+    std::sort(reached.begin(), reached.end());
+    reached.erase(std::unique(reached.begin(), reached.end()), reached.end());
   }
+  const std::size_t candidates = from_av ? active_count_ - 1 : active_count_;
+  counters_.dropped_range += candidates - reached.size();
+  for (std::size_t r : reached) schedule(r, sender, data, now);
+}
+
+void Channel::schedule(std::size_t r, int sender, const std::vector<std::uint8_t>& data, double now) {
+  // One loss draw per (datagram, receiver in range), then one jitter draw if
+  // there is jitter: the draws depend on the inputs and the seed only.
+  if (uniform01() < params_.loss) {
+    counters_.dropped_loss++;
+    return;
+  }
+  double delay = params_.latency;
+  if (params_.jitter > 0.0) delay += (2.0 * uniform01() - 1.0) * params_.jitter;
+  // The faults, each drawn only when it is on.
+  if (params_.reorder > 0.0 && uniform01() < params_.reorder) {
+    delay += params_.reorder_delay;
+    counters_.reordered++;
+  }
+  const double time = now + std::max(0.0, delay);
+  Delivery d{r, sender, time, data};
+  if (params_.corrupt > 0.0 && uniform01() < params_.corrupt && !d.data.empty()) {
+    const std::size_t bit = static_cast<std::size_t>(uniform01() * 8.0 * static_cast<double>(d.data.size()));
+    d.data[std::min(bit / 8, d.data.size() - 1)] ^= static_cast<std::uint8_t>(1u << (bit % 8));
+    counters_.corrupted++;
+  }
+  if (params_.duplicate > 0.0 && uniform01() < params_.duplicate) {
+    const double t2 = time + params_.duplicate_delay;
+    queue_.emplace(t2, Delivery{r, sender, t2, d.data});
+    counters_.duplicated++;
+  }
+  queue_.emplace(time, std::move(d));
+  counters_.scheduled++;
 }
 
 std::vector<Delivery> Channel::due(double now) {

@@ -220,6 +220,7 @@ class V2xChannel(unittest.TestCase):
         self.assertEqual(c, {'received': 5, 'delivered': 7, 'dropped_loss': 0, 'dropped_range': 2,
                              'unknown_sender': 1, 'pending': 0, 'send_failed': 0,
                              'duplicated': 0, 'reordered': 0, 'corrupted': 0, 'spoofed': 0})  # no faults
+        self.assertEqual(report['work']['scheduled'], 7)  # one datagram per receiver in range, none else
         self.assertEqual(report['params']['latency'], 0.5)
         self.assertEqual(report['params']['range'], self.config['channel']['range'])
         self.assertEqual(report['params']['seed'], SEED)

@@ -6,6 +6,10 @@
 // independently per receiver); faults on top (duplication, reordering, bit
 // corruption, each a probability per delivery). Seeded: the same seed and the same inputs give
 // the same drops and delays. ROS-free; the v2x_channel node feeds it.
+//
+// Receivers are found with a uniform grid (SpatialGrid, cell = range): a
+// datagram looks at the AVs of the sender's cell and its 8 neighbours only,
+// not at every AV of the run, and is scheduled once per receiver in range.
 
 // STL
 #include <cstddef>
@@ -13,6 +17,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <unordered_map>
 #include <vector>
 
 namespace coopdrive {
@@ -42,6 +47,37 @@ struct ChannelPoint {
   double x = 0.0, y = 0.0;
 };
 
+/// A uniform grid of square cells of side `cell` [m] over the map plane: which
+/// AV index is in which cell, updated one AV at a time (O(1)). within() lists
+/// the indices within a radius of a point, ascending, looking only at the
+/// cells the radius' square overlaps. ROS-free.
+class SpatialGrid {
+ public:
+  /// @throws std::invalid_argument unless cell is finite and > 0
+  explicit SpatialGrid(double cell);
+  /// AV i is at p now (nullopt or a non-finite p: unknown, not in the grid).
+  void set(std::size_t i, const std::optional<ChannelPoint>& p);
+  /// Where AV i is (nullopt: unknown).
+  std::optional<ChannelPoint> position(std::size_t i) const;
+  /// The indices at most `radius` [m] from c, ascending (i itself included if it is).
+  /// `checked`, if given, is increased by the number of distances computed.
+  std::vector<std::size_t> within(const ChannelPoint& c, double radius, std::uint64_t* checked = nullptr) const;
+  /// The number of AVs with a known position.
+  std::size_t size() const { return known_; }
+  double cell() const { return cell_; }
+
+ private:
+  using Key = std::int64_t;
+  Key key(long cx, long cy) const;
+  long coord(double v) const;
+
+  double cell_;
+  std::vector<std::optional<ChannelPoint>> pos_;  ///< by index
+  std::vector<Key> key_;                          ///< by index: its cell (valid if pos_ is set)
+  std::unordered_map<Key, std::vector<std::size_t>> cells_;
+  std::size_t known_ = 0;
+};
+
 /// One datagram due at one AV.
 struct Delivery {
   std::size_t receiver = 0;        ///< the receiving AV's index
@@ -63,6 +99,8 @@ struct ChannelCounters {
   std::uint64_t duplicated = 0;      ///< extra copies scheduled (each also counts in delivered when due)
   std::uint64_t reordered = 0;       ///< deliveries held back by reorder_delay
   std::uint64_t corrupted = 0;       ///< deliveries with one bit flipped
+  std::uint64_t scheduled = 0;       ///< deliveries scheduled (one per receiver in range not lost; copies not counted)
+  std::uint64_t range_checks = 0;    ///< receiver distances computed (the grid's work; brute force: N - 1 per datagram)
 };
 
 class Channel {
@@ -76,12 +114,20 @@ class Channel {
   /// @throws std::invalid_argument on bad params, or rsu_range > 0 with no site
   Channel(const ChannelParams& params, std::vector<bool> active, std::vector<ChannelPoint> rsu_sites = {});
 
+  /// AV i's position now (nullopt: unknown, out of range). O(1): call it on
+  /// every position update; an index beyond the AVs is ignored.
+  void setPosition(std::size_t i, const std::optional<ChannelPoint>& p);
+
   /// Offers a datagram sent at `now` [s] by AV `sender` (or kRsu; anything
   /// else not an active AV is counted as unknown and dropped) to every other
-  /// active AV. positions[i]: AV i's position now, nullopt = unknown (out of
-  /// range); a shorter vector leaves the rest unknown. An unknown sender
-  /// position puts every receiver out of V2V range. @throws std::invalid_argument
-  /// if now is not finite.
+  /// active AV, at the positions last set. Only the AVs in the grid cells
+  /// around the sender are looked at; one delivery is scheduled per receiver
+  /// in range (not lost). An unknown sender position puts every receiver out
+  /// of V2V range. @throws std::invalid_argument if now is not finite.
+  void submit(int sender, const std::vector<std::uint8_t>& data, double now);
+
+  /// The same after setting every position: positions[i] is AV i's, nullopt =
+  /// unknown; a shorter vector leaves the rest unknown.
   void submit(int sender, const std::vector<std::uint8_t>& data, double now,
               const std::vector<std::optional<ChannelPoint>>& positions);
 
@@ -96,11 +142,13 @@ class Channel {
 
  private:
   double uniform01();  ///< [0, 1) with 53 bits, the same on every platform
-  bool inRange(const std::optional<ChannelPoint>& from, const std::optional<ChannelPoint>& to, double range) const;
+  void schedule(std::size_t receiver, int sender, const std::vector<std::uint8_t>& data, double now);
 
   ChannelParams params_;
   std::vector<bool> active_;
+  std::size_t active_count_ = 0;
   std::vector<ChannelPoint> rsu_sites_;
+  SpatialGrid grid_;  ///< the active AVs' positions
   std::mt19937_64 rng_;
   std::multimap<double, Delivery> queue_;  ///< by due time; equal keys keep insertion order
   ChannelCounters counters_;

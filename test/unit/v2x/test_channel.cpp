@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <random>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -321,6 +322,134 @@ TEST(Channel, CorruptFlipsExactlyOneBit) {
     EXPECT_EQ(flipped, 1);
   }
   EXPECT_GT(where.size(), 10u);  // spread over the datagram
+}
+
+// ------------------------------------------------ the spatial index (issue 18)
+
+namespace {
+
+// The receivers of a datagram from `sender` by brute force: every other active AV within range.
+std::set<std::size_t> bruteForce(const Positions& pos, const std::vector<bool>& active, std::size_t sender,
+                                 double range) {
+  std::set<std::size_t> r;
+  if (!pos[sender]) return r;
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    if (i != sender && active[i] && pos[i] && std::hypot(pos[i]->x - pos[sender]->x, pos[i]->y - pos[sender]->y) <= range)
+      r.insert(i);
+  return r;
+}
+
+// n AVs uniformly in a w x h box (some unknown, some inactive when asked).
+Positions randomLayout(std::mt19937_64& rng, std::size_t n, double w, double h, double unknown_share) {
+  std::uniform_real_distribution<double> ux(-0.5 * w, 0.5 * w), uy(-0.5 * h, 0.5 * h), u(0.0, 1.0);
+  Positions p(n);
+  for (auto& q : p)
+    if (u(rng) >= unknown_share) q = ChannelPoint{ux(rng), uy(rng)};
+  return p;
+}
+
+}  // namespace
+
+TEST(SpatialGrid, WithinIsBruteForceOnRandomLayouts) {
+  std::mt19937_64 rng(7);
+  for (int layout = 0; layout < 200; ++layout) {
+    const double cell = 50.0 + 10.0 * (layout % 30);
+    SpatialGrid g(cell);
+    const Positions pos = randomLayout(rng, 1 + static_cast<std::size_t>(layout % 60), 4000.0, 1500.0, 0.1);
+    for (std::size_t i = 0; i < pos.size(); ++i) g.set(i, pos[i]);
+    std::uniform_real_distribution<double> ux(-2500.0, 2500.0), ur(0.0, 3.0 * cell);
+    for (int q = 0; q < 20; ++q) {
+      const ChannelPoint c{ux(rng), ux(rng) * 0.4};
+      const double radius = ur(rng);
+      std::vector<std::size_t> expected;
+      for (std::size_t i = 0; i < pos.size(); ++i)
+        if (pos[i] && std::hypot(pos[i]->x - c.x, pos[i]->y - c.y) <= radius) expected.push_back(i);
+      EXPECT_EQ(g.within(c, radius), expected) << "layout " << layout << " query " << q;
+    }
+  }
+  EXPECT_THROW(SpatialGrid(0.0), std::invalid_argument);
+  EXPECT_THROW(SpatialGrid(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+}
+
+TEST(SpatialGrid, AnAvMovesBetweenCellsAndLeavesWhenUnknown) {
+  SpatialGrid g(100.0);
+  g.set(0, ChannelPoint{10.0, 10.0});
+  g.set(1, ChannelPoint{20.0, 10.0});
+  EXPECT_EQ(g.size(), 2u);
+  EXPECT_EQ(g.within({0.0, 0.0}, 50.0), (std::vector<std::size_t>{0, 1}));
+  g.set(1, ChannelPoint{1020.0, 10.0});  // far away now: found there, not at its old cell
+  EXPECT_EQ(g.within({0.0, 0.0}, 50.0), (std::vector<std::size_t>{0}));
+  EXPECT_EQ(g.within({1000.0, 0.0}, 50.0), (std::vector<std::size_t>{1}));
+  g.set(1, ChannelPoint{1030.0, 10.0});  // within its cell
+  EXPECT_EQ(g.within({1000.0, 0.0}, 50.0), (std::vector<std::size_t>{1}));
+  g.set(0, std::nullopt);  // unknown: gone
+  g.set(1, ChannelPoint{std::numeric_limits<double>::infinity(), 0.0});  // not finite: unknown too
+  EXPECT_EQ(g.size(), 0u);
+  EXPECT_TRUE(g.within({0.0, 0.0}, 1e6).empty());
+  EXPECT_FALSE(g.position(0).has_value());
+  EXPECT_FALSE(g.position(5).has_value());
+  // Negative coordinates and cell borders: -0.5 and 0.5 are in different cells, 1 m apart.
+  g.set(2, ChannelPoint{-0.5, 0.0});
+  g.set(3, ChannelPoint{0.5, 0.0});
+  EXPECT_EQ(g.within({0.0, 0.0}, 1.0), (std::vector<std::size_t>{2, 3}));
+  EXPECT_EQ(g.within({-100.0, 0.0}, 99.5), (std::vector<std::size_t>{2}));
+}
+
+TEST(Channel, TheGridFindsTheBruteForceReceiversOnRandomLayouts) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int layout = 0; layout < 100; ++layout) {
+    const std::size_t n = 2 + static_cast<std::size_t>(layout % 40);
+    std::vector<bool> active(n);
+    for (std::size_t i = 0; i < n; ++i) active[i] = u(rng) > 0.15;
+    const Positions pos = randomLayout(rng, n, 3000.0, 800.0, 0.1);
+    Channel ch(params(), active);
+    std::uint64_t expected_sends = 0;
+    for (std::size_t s = 0; s < n; ++s) {
+      ch.submit(static_cast<int>(s), bytes(static_cast<std::uint8_t>(s)), 1.0, pos);
+      const std::vector<Delivery> d = ch.due(1.0);
+      if (!active[s]) {
+        EXPECT_TRUE(d.empty());
+        continue;
+      }
+      const std::set<std::size_t> expected = bruteForce(pos, active, s, 300.0);
+      EXPECT_EQ(receivers(d), expected) << "layout " << layout << " sender " << s;
+      EXPECT_EQ(d.size(), expected.size()) << "one datagram per receiver in range";
+      expected_sends += expected.size();
+    }
+    const ChannelCounters& c = ch.counters();
+    EXPECT_EQ(c.scheduled, expected_sends);
+    EXPECT_EQ(c.delivered, expected_sends);
+    // Every (datagram, other active AV) pair is delivered or out of range.
+    const std::uint64_t n_active = static_cast<std::uint64_t>(std::count(active.begin(), active.end(), true));
+    EXPECT_EQ(c.delivered + c.dropped_range, n_active * (n_active - 1)) << "layout " << layout;
+  }
+}
+
+TEST(Channel, AFleetAlongARoadIsNotNSquared) {
+  // 20 AVs 100 m apart along a 2 km road, range 300 m: each hears at most 6
+  // (3 each way), so 20 CAMs make at most 20 x 6 deliveries, not 20 x 19, and
+  // the grid computes the distances of the neighbouring cells' AVs only.
+  const std::size_t n = 20;
+  Channel ch(params(), std::vector<bool>(n, true));
+  for (std::size_t i = 0; i < n; ++i) ch.setPosition(i, ChannelPoint{100.0 * static_cast<double>(i), 3.5});
+  for (std::size_t s = 0; s < n; ++s) ch.submit(static_cast<int>(s), bytes(1), 2.0);
+  const std::vector<Delivery> d = ch.due(2.0);
+  // Ends hear 3, the next 4, 5, then 6: 2 x (3 + 4 + 5) + 14 x 6 = 108.
+  EXPECT_EQ(d.size(), 108u);
+  EXPECT_EQ(ch.counters().scheduled, 108u);
+  EXPECT_EQ(ch.counters().dropped_range, n * (n - 1) - 108u);
+  // A sender in cell k looks at cells k-1..k+1 (3 cells of 3 AVs): <= 9 per datagram, 180 in all, vs 380 brute force.
+  EXPECT_LE(ch.counters().range_checks, 9u * n);
+  EXPECT_LT(ch.counters().range_checks, n * (n - 1));
+  // RSU with a range: the grid again, around its site.
+  ChannelParams p = params();
+  p.rsu_range = 150.0;
+  Channel rsu(p, std::vector<bool>(n, true), {ChannelPoint{1000.0, 0.0}});
+  for (std::size_t i = 0; i < n; ++i) rsu.setPosition(i, ChannelPoint{100.0 * static_cast<double>(i), 3.5});
+  rsu.submit(Channel::kRsu, bytes(2), 0.0);
+  EXPECT_EQ(receivers(rsu.due(0.0)), (std::set<std::size_t>{9, 10, 11}));
+  EXPECT_EQ(rsu.counters().dropped_range, n - 3);
 }
 
 TEST(V2xPorts, TheBlockIsBasePlusOffsetThenChannelRsuAvs) {
