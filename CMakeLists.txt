@@ -90,7 +90,7 @@ target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_package(ZLIB REQUIRED)
-add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp src/v2x/spoof.cpp)
+add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC ZLIB::ZLIB)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
@@ -189,7 +189,7 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
-  foreach(t infra/test_aglosa infra/test_spat v2x/test_codec v2x/test_channel v2x/test_spoof tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
+  foreach(t infra/test_aglosa infra/test_spat v2x/test_codec v2x/test_channel v2x/test_spoof v2x/test_cam_trigger tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params common/test_delay_drop world/test_world_model dmm/test_dmm dmm/test_extract tactical/test_tactical_core)
     get_filename_component(name ${t} NAME)

@@ -6,6 +6,12 @@
 port_base: 47100         # [-] UDP port on 127.0.0.1
 poll_period: 0.002       # [s] wall time between socket polls of v2x_channel; v2x_interface blocks on its socket and sees a shutdown after this
 cam_rate: 10.0           # [Hz] simulation time: an AV's v2x_interface sends its latest CAM at most this often (> 0)
+cam:                     # when an AV generates a CAM (ETSI EN 302 637-2; v2x::CamTrigger; docs/v2x_wire_format.md)
+  heading_deg: 4.0       # [deg] the heading changed by more than this since the last CAM (> 0)
+  position_m: 4.0        # [m] ... or the position by more than this (> 0)
+  speed_mps: 0.5         # [m/s] ... or the speed by more than this (> 0)
+  min_interval_s: 0.1    # [s] at least this between CAMs; while platooning a CAM every this (10 Hz) (> 0)
+  max_interval_s: 1.0    # [s] at most this between CAMs (>= min_interval_s)
 platoon_rate: 10.0       # [Hz] ... and its latest platoon message (> 0; D3.3 3.1.3.3: 10 Hz)
 green_horizon: 180.0     # [s] the RSU looks this far ahead for green windows
 arrival_delay: 1.5       # [s] AGLOSA speeds aim this long after green starts

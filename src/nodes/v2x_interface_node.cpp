@@ -9,10 +9,11 @@
 //  - Sending: v2x/cam_out and v2x/platoon_out (the tactical decision's, each
 //    cycle) are encoded and sent from the same socket to the channel's port as
 //    they come, each kind at most at cam_rate / platoon_rate in simulation
-//    time: by the messages' own stamps (so the order in which /clock and the
-//    message arrive does not matter), one within 1 / rate of the last one
-//    sent is skipped (the next replaces it), one older than 2 / rate (by the
-//    clock) is stale and skipped.
+//    time (v2x::Outbox: by the messages' own stamps; within 1 / rate of the
+//    last one sent: skipped; older than 2 / rate: stale). A CAM goes out only
+//    when the ETSI generation rule says so (v2x::CamTrigger, ~cam/*: heading,
+//    position, speed change; 0.1 s .. 1 s), every 0.1 s while the AV is
+//    platooning (platoon_status, the tactical decision's).
 // Dropped datagrams are counted by reason, sent ones by type, in /diagnostics.
 #include <algorithm>
 #include <atomic>
@@ -30,10 +31,13 @@
 #include "coopdrive/GlosaAdvice.h"
 #include "coopdrive/LaneAdvice.h"
 #include "coopdrive/PlatoonMessage.h"
+#include "coopdrive/PlatoonStatus.h"
 #include "coopdrive/V2xDatagram.h"
 #include "coopdrive/common/atomic_file.hpp"
 #include "coopdrive/map/scenario.hpp"
+#include "coopdrive/v2x/cam_trigger.hpp"
 #include "coopdrive/v2x/codec.hpp"
+#include "coopdrive/v2x/outbox.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
 #include "v2x_ports.hpp"
@@ -49,6 +53,18 @@ double requireRate(const ros::NodeHandle& pnh, const std::string& name) {
   if (!std::isfinite(r) || !(r > 0.0))
     throw std::invalid_argument("parameter '" + pnh.resolveName(name) + "' must be > 0 [Hz]: " + std::to_string(r));
   return r;
+}
+
+/// ~cam/*: the CAM generation rule. @throws naming a missing key or a bad value
+v2x::CamTriggerParams camTriggerParams(const ros::NodeHandle& pnh) {
+  v2x::CamTriggerParams p;
+  p.heading_deg = requireParam<double>(pnh, "cam/heading_deg");
+  p.position_m = requireParam<double>(pnh, "cam/position_m");
+  p.speed_mps = requireParam<double>(pnh, "cam/speed_mps");
+  p.min_interval_s = requireParam<double>(pnh, "cam/min_interval_s");
+  p.max_interval_s = requireParam<double>(pnh, "cam/max_interval_s");
+  p.validate();
+  return p;
 }
 
 // ------------------------------------------------ msg <-> v2x (one place)
@@ -177,11 +193,12 @@ class V2xInterfaceRos {
         socket_(av_port_),
         channel_port_(ports_.channel()),
         max_future_skew_(requireParam<double>(pnh, "max_future_skew")),
-        report_path_(requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".json") {
+        report_path_(requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".json"),
+        cam_(requireRate(pnh, "cam_rate")),
+        platoon_(requireRate(pnh, "platoon_rate")),
+        cam_trigger_(camTriggerParams(pnh)) {
     if (!std::isfinite(max_future_skew_) || max_future_skew_ < 0.0)
       throw std::invalid_argument("max_future_skew must be >= 0 [s], got " + std::to_string(max_future_skew_));
-    cam_.rate = requireRate(pnh, "cam_rate");
-    platoon_.rate = requireRate(pnh, "platoon_rate");
     const double poll_period = requireParam<double>(pnh, "poll_period");
     raw_pub_ = nh.advertise<coopdrive::V2xDatagram>("v2x/raw", 100);
     glosa_pub_ = nh.advertise<coopdrive::GlosaAdvice>("v2x/glosa", 100);
@@ -192,6 +209,10 @@ class V2xInterfaceRos {
     replay_sub_ = nh.subscribe("v2x/replay", 100, &V2xInterfaceRos::onReplay, this);
     cam_sub_ = nh.subscribe<coopdrive::Cam>("v2x/cam_out", 10,
                                             [this](const coopdrive::Cam::ConstPtr& m) { trySend(cam_, *m, "CAM"); });
+    status_sub_ = nh.subscribe<coopdrive::PlatoonStatus>(
+        "platoon_status", 10, [this](const coopdrive::PlatoonStatus::ConstPtr& m) {
+          platooning_ = m->platooning != coopdrive::PlatoonStatus::NOT_IN_PLATOON;
+        });
     platoon_sub_ = nh.subscribe<coopdrive::PlatoonMessage>(
         "v2x/platoon_out", 10,
         [this](const coopdrive::PlatoonMessage::ConstPtr& m) { trySend(platoon_, *m, "platoon message"); });
@@ -211,26 +232,30 @@ class V2xInterfaceRos {
   }
 
  private:
-  // One kind of outgoing message: its rate and the stamp of the last one sent.
-  struct Outbox {
-    double rate = 0.0;        // [Hz]
-    double last_sent = -1e9;  // [s] simulation time: the stamp of the last one sent
-    std::uint64_t sent = 0, stale = 0, skipped_rate = 0, refused = 0;
-  };
+  // A CAM: is one due by the generation rule?
+  bool due(const coopdrive::Cam& m, v2x::CamReason* why) const {
+    *why = cam_trigger_.check({m.header.stamp.toSec(), m.x, m.y, m.heading, m.speed}, platooning_);
+    return *why != v2x::CamReason::kNone;
+  }
+  bool due(const coopdrive::PlatoonMessage&, v2x::CamReason* why) const {
+    *why = v2x::CamReason::kNone;
+    return true;  // every one the rate lets through
+  }
+  void generated(const coopdrive::Cam& m, v2x::CamReason why) {
+    cam_trigger_.generated({m.header.stamp.toSec(), m.x, m.y, m.heading, m.speed});
+    cam_reasons_[static_cast<int>(why)]++;
+  }
+  void generated(const coopdrive::PlatoonMessage&, v2x::CamReason) {}
 
-  // 1. check age and rate in simulation time, 2. encode (refusal: counted,
-  // logged), 3. send to the channel.
+  // 1. check age and rate in simulation time (and for a CAM the generation
+  // rule), 2. encode (refusal: counted, logged), 3. send to the channel.
   template <class Msg>
-  void trySend(Outbox& box, const Msg& msg, const char* kind) {
+  void trySend(v2x::Outbox& box, const Msg& msg, const char* kind) {
     const double stamp = msg.header.stamp.toSec();
-    const double now = ros::Time::now().toSec();
-    if (now < box.last_sent - 2.0 / box.rate) box.last_sent = -1e9;  // the clock went back (a new simulation)
-    if (now - stamp > 2.0 / box.rate) {
-      box.stale++;
-      return;
-    }
-    if (stamp - box.last_sent < 1.0 / box.rate - 1e-6) {
-      box.skipped_rate++;
+    if (box.admit(stamp, ros::Time::now().toSec()) != v2x::OutboxVerdict::kSend) return;
+    v2x::CamReason why = v2x::CamReason::kNone;
+    if (!due(msg, &why)) {
+      not_due_++;
       return;
     }
     std::vector<std::uint8_t> bytes;
@@ -239,14 +264,13 @@ class V2xInterfaceRos {
         throw std::invalid_argument("sender_id '" + msg.sender_id + "' is not this AV ('" + av_id_ + "')");
       bytes = v2x::encode(v2x::Message(fromMsg(msg, av_id_)));
     } catch (const std::invalid_argument& e) {
-      box.refused++;
+      box.refused();
       ROS_WARN_THROTTLE(1.0, "v2x_interface: %s: not sending a %s: %s", av_id_.c_str(), kind, e.what());
       return;
     }
-    box.last_sent = stamp;
-    if (socket_.sendTo(channel_port_, bytes)) {
-      box.sent++;
-    } else {
+    box.sent(stamp);
+    generated(msg, why);
+    if (!socket_.sendTo(channel_port_, bytes)) {
       send_failed_++;
       ROS_WARN_THROTTLE(1.0, "v2x_interface: %s: send to the channel's port %d failed", av_id_.c_str(), channel_port_);
     }
@@ -301,8 +325,12 @@ class V2xInterfaceRos {
     for (int e = 0; e < static_cast<int>(v2x::DecodeError::kCount); ++e)
       j << (e ? ", " : "") << "\"" << v2x::toString(static_cast<v2x::DecodeError>(e))
         << "\": " << decoder_.dropped(static_cast<v2x::DecodeError>(e));
-    j << "}, \"dropped_total\": " << decoder_.droppedTotal() << ", \"sent_cam\": " << cam_.sent
-      << ", \"sent_platoon\": " << platoon_.sent << ", \"send_failed\": " << send_failed_ << "}\n";
+    j << "}, \"dropped_total\": " << decoder_.droppedTotal() << ", \"sent_cam\": " << cam_.sentCount()
+      << ", \"sent_platoon\": " << platoon_.sentCount() << ", \"send_failed\": " << send_failed_
+      << ", \"cam_not_due\": " << not_due_ << ", \"cam_reasons\": {";
+    for (int r = 1; r < static_cast<int>(v2x::CamReason::kCount); ++r)
+      j << (r > 1 ? ", " : "") << "\"" << v2x::toString(static_cast<v2x::CamReason>(r)) << "\": " << cam_reasons_[r];
+    j << "}}\n";
     if (!common::writeFileAtomically(report_path_, j.str()))
       ROS_ERROR_THROTTLE(10.0, "v2x_interface: cannot write %s", report_path_.c_str());
   }
@@ -317,8 +345,9 @@ class V2xInterfaceRos {
     d.header.stamp = ros::Time::now();
     diagnostic_msgs::DiagnosticStatus st;
     st.name = ros::this_node::getName();
-    const std::uint64_t sent = cam_.sent + platoon_.sent;
-    const bool trouble = decoder_.droppedTotal() > 0 || send_failed_ > 0 || cam_.refused + platoon_.refused > 0;
+    const std::uint64_t sent = cam_.sentCount() + platoon_.sentCount();
+    const bool trouble =
+        decoder_.droppedTotal() > 0 || send_failed_ > 0 || cam_.refusedCount() + platoon_.refusedCount() > 0;
     st.level = trouble ? st.WARN : st.OK;
     st.message = std::to_string(decoder_.accepted()) + " accepted, " + std::to_string(decoder_.droppedTotal()) +
                  " dropped, " + std::to_string(sent) + " sent";
@@ -331,14 +360,17 @@ class V2xInterfaceRos {
     for (int e = 0; e < static_cast<int>(v2x::DecodeError::kCount); ++e)
       add(std::string("dropped_") + v2x::toString(static_cast<v2x::DecodeError>(e)),
           decoder_.dropped(static_cast<v2x::DecodeError>(e)));
-    add("sent_cam", cam_.sent);
-    add("sent_platoon", platoon_.sent);
-    add("stale_cam", cam_.stale);
-    add("stale_platoon", platoon_.stale);
-    add("skipped_rate_cam", cam_.skipped_rate);
-    add("skipped_rate_platoon", platoon_.skipped_rate);
-    add("refused_cam", cam_.refused);
-    add("refused_platoon", platoon_.refused);
+    add("sent_cam", cam_.sentCount());
+    add("sent_platoon", platoon_.sentCount());
+    add("stale_cam", cam_.stale());
+    add("stale_platoon", platoon_.stale());
+    add("skipped_rate_cam", cam_.skippedRate());
+    add("skipped_rate_platoon", platoon_.skippedRate());
+    add("refused_cam", cam_.refusedCount());
+    add("refused_platoon", platoon_.refusedCount());
+    add("cam_not_due", not_due_);
+    for (int r = 1; r < static_cast<int>(v2x::CamReason::kCount); ++r)
+      add(std::string("cam_") + v2x::toString(static_cast<v2x::CamReason>(r)), cam_reasons_[r]);
     add("send_failed", send_failed_);
     d.status.push_back(st);
     diag_pub_.publish(d);
@@ -352,10 +384,14 @@ class V2xInterfaceRos {
   double max_future_skew_;  // [s]
   std::string report_path_;
   v2x::Decoder decoder_;
-  Outbox cam_, platoon_;
+  v2x::Outbox cam_, platoon_;
+  v2x::CamTrigger cam_trigger_;
+  bool platooning_ = false;  // the tactical decision's platoon_status: CAMs at 10 Hz while platooning
+  std::uint64_t not_due_ = 0;  // CAMs the generation rule did not send
+  std::uint64_t cam_reasons_[static_cast<int>(v2x::CamReason::kCount)] = {};
   std::uint64_t send_failed_ = 0;
   ros::Publisher raw_pub_, glosa_pub_, lam_pub_, platoon_pub_, cam_pub_, diag_pub_;
-  ros::Subscriber replay_sub_, cam_sub_, platoon_sub_;
+  ros::Subscriber replay_sub_, cam_sub_, platoon_sub_, status_sub_;
   ros::WallTimer diag_;
   std::mutex decoder_mutex_;
   std::atomic<bool> stop_{false};

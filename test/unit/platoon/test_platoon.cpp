@@ -455,7 +455,7 @@ TEST(PlatoonForming, EachCriterionViolatedPreventsForming) {
          in.peers[0].platoon_age = 0.1;
          in.peers[0].role = Role::kLeaver;
        }},
-      {"stale CAM", [](Input& in) { in.peers[0].cam_age = 1.1; }},
+      {"stale CAM", [](Input& in) { in.peers[0].cam_age = params().cam_timeout + 0.1; }},
       {"another vehicle between", [](Input& in) { in.peers[0].others_between = true; }},
       {"ego no desire", [](Input& in) { in.desire = false; }},
       {"ego not capable", [](Input& in) { in.capable = false; }},
