@@ -106,9 +106,10 @@ target_link_libraries(coopdrive_world PUBLIC coopdrive_map coopdrive_infra coopd
 target_compile_options(coopdrive_world PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The tactical decision's cycle over the world model, following the DMM.
-add_library(coopdrive_tactical_core src/tactical_core/tactical_core.cpp src/tactical_core/platoon_input.cpp)
+add_library(coopdrive_tactical_core src/tactical_core/tactical_core.cpp src/tactical_core/platoon_input.cpp
+            src/tactical_core/v2x_compose.cpp)
 target_include_directories(coopdrive_tactical_core PUBLIC include)
-target_link_libraries(coopdrive_tactical_core PUBLIC coopdrive_world coopdrive_tactical coopdrive_platoon)
+target_link_libraries(coopdrive_tactical_core PUBLIC coopdrive_world coopdrive_tactical coopdrive_platoon coopdrive_v2x)
 target_compile_options(coopdrive_tactical_core PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The platoon logic (D3.3 3.1.3.3): one library every AV uses, whatever its decision layer.
@@ -191,7 +192,7 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
   foreach(t infra/test_aglosa infra/test_spat v2x/test_codec v2x/test_channel v2x/test_spoof v2x/test_cam_trigger tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
-            planning/test_params common/test_delay_drop world/test_world_model dmm/test_dmm dmm/test_extract tactical/test_tactical_core)
+            planning/test_params common/test_delay_drop world/test_world_model dmm/test_dmm dmm/test_extract tactical/test_tactical_core tactical/test_v2x_compose)
     get_filename_component(name ${t} NAME)
     catkin_add_gtest(${name} test/unit/${t}.cpp)
     target_link_libraries(${name} coopdrive_planning coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo

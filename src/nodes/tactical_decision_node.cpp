@@ -5,9 +5,10 @@
 // tactical::TacticalCore -> publish. It also runs the AV's platoon logic
 // (docs/platoon.md) on the CAMs and platoon messages received (v2x/cam,
 // v2x/platoon), publishes its state (platoon_status), and composes what
-// v2x_interface sends: the AV's CAM (v2x/cam_out) every cycle, its platoon
-// message (v2x/platoon_out, with its planned speed profile) while forming,
-// in or leaving a platoon.
+// v2x_interface sends (tactical::composeCam / composePlatoonMessage): the
+// AV's CAM (v2x/cam_out) every cycle (v2x_interface's CamTrigger picks which
+// go out), its platoon message (v2x/platoon_out, with its planned speed
+// profile) while forming, in or leaving a platoon.
 #include <algorithm>
 #include <map>
 #include <memory>
@@ -31,6 +32,7 @@
 #include "coopdrive/platoon/platoon.hpp"
 #include "coopdrive/tactical/platoon_input.hpp"
 #include "coopdrive/tactical/tactical_core.hpp"
+#include "coopdrive/tactical/v2x_compose.hpp"
 #include "coopdrive/world/world_model.hpp"
 #include "av_context.hpp"
 #include "ros_params.hpp"
@@ -69,7 +71,7 @@ class TacticalDecisionRos {
     ego_.desire = ctx.spec.platoon_desire;
     ego_.merge_margin = merge_margin_;
     length_ = g.length;
-    route_edges_ = ctx.spec.route;
+    route_ahead_ = std::make_unique<tactical::RouteAhead>(ctx.spec.route, route_ahead_edges_);
     cam_sub_ = nh.subscribe<coopdrive::Cam>("v2x/cam", 100, [this](const coopdrive::Cam::ConstPtr& m) { onCam(*m); });
     pm_sub_ = nh.subscribe<coopdrive::PlatoonMessage>("v2x/platoon", 100,
                                                       [this](const coopdrive::PlatoonMessage::ConstPtr& m) { onPlatoon(*m); });
@@ -227,69 +229,49 @@ class TacticalDecisionRos {
     st.last_transition = po.last_transition;
     status_pub_.publish(st);
 
+    const tactical::EgoKinematics k{s.header.stamp.toSec(), s.x, s.y, s.yaw, s.speed, s.long_accel};
+    const v2x::Cam c = tactical::composeCam(k, {ego_.id, length_, ego_.capable, ego_.desire}, q.reference_lane,
+                                            route_ahead_->from(q.reference_lane), static_cast<dmm::State>(m.state));
     coopdrive::Cam cam;
     cam.header = s.header;
-    cam.sender_id = ego_.id;
-    cam.x = s.x;
-    cam.y = s.y;
-    cam.heading = s.yaw;
-    cam.speed = std::max(0.0, s.speed);
-    cam.accel = s.long_accel;
-    cam.length = length_;
-    cam.lane = q.reference_lane;
-    cam.route_ahead = routeAhead(q.reference_lane);
-    cam.platoon_capable = ego_.capable;
-    cam.platoon_desire = ego_.desire;
-    cam.lane_change = m.state == coopdrive::Manoeuvre::LEFT_LANE_CHANGE    ? coopdrive::Cam::LANE_CHANGE_LEFT
-                      : m.state == coopdrive::Manoeuvre::RIGHT_LANE_CHANGE ? coopdrive::Cam::LANE_CHANGE_RIGHT
-                                                                           : coopdrive::Cam::LANE_CHANGE_NONE;
+    cam.sender_id = c.sender_id;
+    cam.x = c.x;
+    cam.y = c.y;
+    cam.heading = c.heading;
+    cam.speed = c.speed;
+    cam.accel = c.accel;
+    cam.length = c.length;
+    cam.lane = c.lane;
+    cam.route_ahead = c.route_ahead;
+    cam.platoon_capable = c.platoon_capable;
+    cam.platoon_desire = c.platoon_desire;
+    cam.lane_change = static_cast<std::uint8_t>(c.lane_change);  // LANE_CHANGE_NONE / LEFT / RIGHT
     cam_pub_.publish(cam);
 
-    if (po.platooning == platoon::PlatooningState::kNotInPlatoon) return;
+    std::vector<v2x::TrajectorySample> planned;
+    if (po.message == platoon::MessageState::kPlatoonWithTrajectory && trajectory_)
+      for (const auto& point : trajectory_->points) planned.push_back({point.t, point.speed});
+    const std::optional<v2x::PlatoonMessage> p = tactical::composePlatoonMessage(k, ego_.id, po, planned, trajectory_samples_);
+    if (!p) return;
     coopdrive::PlatoonMessage pm;
     pm.header = s.header;
-    pm.sender_id = ego_.id;
-    pm.platoon_id = po.platoon_id;
-    pm.role = static_cast<std::uint8_t>(po.role);
-    pm.position = po.position;
-    pm.predecessor = po.predecessor;
-    pm.follower = po.follower;
-    pm.distance_state = static_cast<std::uint8_t>(po.distance);
-    pm.x = s.x;
-    pm.y = s.y;
-    pm.speed = std::max(0.0, s.speed);
-    pm.accel = s.long_accel;
-    pm.time_gap = po.headway_target;
-    if (po.message == platoon::MessageState::kPlatoonWithTrajectory && trajectory_) {
-      // Its planned speed profile from now on, at most trajectory_samples points.
-      const auto& pts = trajectory_->points;
-      std::vector<std::size_t> ahead;
-      for (std::size_t i = 0; i < pts.size(); ++i)
-        if (pts[i].t >= s.header.stamp.toSec() && std::isfinite(pts[i].t) && std::isfinite(pts[i].speed)) ahead.push_back(i);
-      const std::size_t n = std::min<std::size_t>(ahead.size(), static_cast<std::size_t>(trajectory_samples_));
-      for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t i = ahead[n == 1 ? 0 : k * (ahead.size() - 1) / (n - 1)];
-        pm.trajectory_t.push_back(pts[i].t);
-        pm.trajectory_speed.push_back(std::max(0.0, pts[i].speed));
-      }
+    pm.sender_id = p->sender_id;
+    pm.platoon_id = p->platoon_id;
+    pm.role = p->role;
+    pm.position = p->position;
+    pm.predecessor = p->predecessor;
+    pm.follower = p->follower;
+    pm.distance_state = p->distance_state;
+    pm.x = p->x;
+    pm.y = p->y;
+    pm.speed = p->speed;
+    pm.accel = p->accel;
+    pm.time_gap = p->time_gap;
+    for (const v2x::TrajectorySample& sample : p->trajectory) {
+      pm.trajectory_t.push_back(sample.t);
+      pm.trajectory_speed.push_back(sample.speed);
     }
     pm_pub_.publish(pm);
-  }
-
-  /// The route's edges from the one of `lane` on (the next one on a junction's internal lane).
-  std::vector<std::string> routeAhead(const std::string& lane) const {
-    std::vector<std::string> out;
-    const std::string edge = tactical::edgeOfLane(lane);
-    auto it = std::find(route_edges_.begin(), route_edges_.end(), edge);
-    if (it == route_edges_.end()) {
-      // An internal lane: the route edge after the last one passed.
-      it = std::find(route_edges_.begin(), route_edges_.end(), last_edge_);
-      if (it != route_edges_.end()) ++it;
-    } else {
-      last_edge_ = edge;
-    }
-    for (; it != route_edges_.end() && static_cast<int>(out.size()) < route_ahead_edges_; ++it) out.push_back(*it);
-    return out;
   }
 
   StampSync<coopdrive::VehicleState, coopdrive::ObjectList, coopdrive::Manoeuvre> sync_;
@@ -300,8 +282,7 @@ class TacticalDecisionRos {
   std::map<std::string, tactical::CamInfo> cams_;
   std::map<std::string, tactical::PlatoonInfo> messages_;
   coopdrive::Trajectory::ConstPtr trajectory_;
-  std::vector<std::string> route_edges_;
-  mutable std::string last_edge_;
+  std::unique_ptr<tactical::RouteAhead> route_ahead_;
   std::string last_transition_;
   double merge_margin_ = 0.0, length_ = 0.0;
   int trajectory_samples_ = 0, route_ahead_edges_ = 0;
