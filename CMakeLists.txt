@@ -95,8 +95,9 @@ target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC ZLIB::ZLIB)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp)
+add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp src/infra/rsu_layout.cpp)
 target_include_directories(coopdrive_infra PUBLIC include)
+target_link_libraries(coopdrive_infra PUBLIC coopdrive_map coopdrive_v2x)
 target_compile_options(coopdrive_infra PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The world model (what is where, per cycle) both decision layers read.
@@ -152,7 +153,7 @@ target_link_libraries(tactical_decision coopdrive_platoon coopdrive_tactical_cor
 target_link_libraries(dmm coopdrive_dmm coopdrive_model)
 target_link_libraries(sumo_bridge coopdrive_model)
 target_link_libraries(v2x_interface coopdrive_v2x coopdrive_map)
-target_link_libraries(v2x_channel coopdrive_v2x coopdrive_map)
+target_link_libraries(v2x_channel coopdrive_v2x coopdrive_map coopdrive_infra)
 target_link_libraries(rsu_emulator coopdrive_v2x coopdrive_infra coopdrive_map)
 target_link_libraries(vehicle_sim coopdrive_model)
 
@@ -190,7 +191,7 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
-  foreach(t infra/test_aglosa infra/test_spat v2x/test_codec v2x/test_channel v2x/test_spoof v2x/test_cam_trigger tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
+  foreach(t infra/test_aglosa infra/test_spat infra/test_rsu_layout v2x/test_codec v2x/test_channel v2x/test_spoof v2x/test_cam_trigger tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params common/test_delay_drop world/test_world_model dmm/test_dmm dmm/test_extract tactical/test_tactical_core tactical/test_v2x_compose)
     get_filename_component(name ${t} NAME)

@@ -4,19 +4,19 @@
 // (min / likely / max end and confidence: infra::SignalPredictor, exact for
 // fixed-time programs, predicted for actuated ones), the AGLOSA zones and
 // speeds per ingress lane (infra::aglosaZones on the robust timing) and the LAM
-// rules, encoded (v2x::encode) and sent over UDP at
+// rules (scenario.yaml's infrastructure: infra::loadRsuLayout), encoded
+// (v2x::encode) and sent over UDP at
 // infrastructure.broadcast_rate: each datagram once, from the RSU's port of the
 // run's block to the v2x_channel's port (src/nodes/v2x_ports.hpp), which
 // forwards it to the AVs. Idle when the scenario has no infrastructure or
 // ~enabled is false (the "advice off" runs).
 #include <map>
-#include <set>
 
 #include <ros/ros.h>
 
 #include "coopdrive/SignalState.h"
-#include "coopdrive/common/yaml.hpp"
 #include "coopdrive/infra/aglosa.hpp"
+#include "coopdrive/infra/rsu_layout.hpp"
 #include "coopdrive/infra/spat.hpp"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
@@ -41,84 +41,31 @@ class RsuEmulatorRos {
       ROS_INFO("rsu_emulator: %s", !enabled_ ? "disabled (advice off)" : "the scenario has no infrastructure");
       return;
     }
-    const std::string ctx = sc.folder + "/scenario.yaml:infrastructure";
-    const YAML::Node inf = sc.infrastructure;
-    period_ = 1.0 / common::requireValue<double>(inf, "broadcast_rate", ctx);
     map::HdMap m = *loadHdMap(sc.net_file);  // a copy: loadSignalPrograms adds to it
     for (const std::string& add : sc.additional_files) m.loadSignalPrograms(add);
+    const infra::RsuLayout layout = *infra::loadRsuLayout(sc, m);  // scenario.yaml's infrastructure
+    period_ = 1.0 / layout.broadcast_rate;
     const double tolerance = requireParam<double>(pnh, "prediction_tolerance");
-    std::set<std::string> wanted;
-    const YAML::Node sig = common::requireNode(inf, "signals", ctx);
-    const bool all = sig.IsScalar() && sig.as<std::string>() == "all";
-    if (!all)
-      for (const auto& s : sig) wanted.insert(s.as<std::string>());
-    if (const YAML::Node ag = inf["aglosa"]) {
-      aglosa_.zone_bounds = common::requireValue<std::vector<double>>(ag, "zone_bounds", ctx + ".aglosa");
-      aglosa_.min_speed = common::requireValue<double>(ag, "min_speed", ctx + ".aglosa");
+    if (layout.aglosa) {
+      aglosa_ = *layout.aglosa;
       aglosa_.horizon = requireParam<double>(pnh, "green_horizon");
       aglosa_.arrival_delay = requireParam<double>(pnh, "arrival_delay");
       aglosa_.validate();
       has_aglosa_ = true;
     }
-    for (const auto& [id, prog] : m.signalPrograms()) {
-      if (!all && !wanted.count(id)) continue;
-      std::vector<infra::PhaseBounds> bounds;
-      for (const auto& ph : prog.phases) bounds.push_back({ph.duration, ph.min_dur, ph.max_dur, ph.state});
-      Signal s{infra::SignalPredictor(bounds, prog.fixedTime(), tolerance), {}, -1e9};
-      ROS_INFO("rsu_emulator: %s program '%s' (%s): %s timing", id.c_str(), prog.program_id.c_str(), prog.type.c_str(),
-               prog.fixedTime() ? "fixed" : "predicted");
-      // One advice per ingress lane: its straight link if it has one, else its first.
-      std::map<std::string, const map::Connection*> by_lane;
-      for (const map::Connection& c : m.connections()) {
-        if (c.tl != id || m.edge(c.from_edge).internal) continue;
-        const std::string lane = m.edge(c.from_edge).lanes.at(c.from_lane);
-        auto& best = by_lane[lane];
-        if (best == nullptr || (c.dir == 's' && best->dir != 's')) best = &c;
-      }
-      for (const auto& [lane_id, c] : by_lane) {
-        Ingress in;
-        in.lane = lane_id;
-        in.link_index = c->link_index;
-        in.limit = m.lane(lane_id).speed;
-        in.stop_line = m.lane(lane_id).shape.back();
-        for (const map::Connection& k : m.connections())
-          if (k.tl == id && m.edge(k.from_edge).lanes.at(k.from_lane) == lane_id)
-            in.egress.push_back(m.edge(k.to_edge).lanes.at(k.to_lane));
-        s.ingress.push_back(in);
-      }
-      signals_.emplace(id, std::move(s));
-      wanted.erase(id);
+    for (const infra::RsuSignal& sig : layout.signals) {
+      signals_.emplace(sig.id, Signal{infra::SignalPredictor(sig.phases, sig.fixed_time, tolerance), sig.ingress, -1e9});
+      ROS_INFO("rsu_emulator: %s program '%s' (%s): %s timing", sig.id.c_str(), sig.program_id.c_str(),
+               sig.type.c_str(), sig.fixed_time ? "fixed" : "predicted");
     }
-    if (!wanted.empty()) throw std::invalid_argument(ctx + ".signals names unknown traffic light '" + *wanted.begin() + "'");
-    if (const YAML::Node lam = inf["lam"]) {
-      for (std::size_t i = 0; i < lam.size(); ++i) {
-        const std::string c = ctx + ".lam[" + std::to_string(i) + "]";
-        v2x::LaneAdvice a;
-        a.intersection_id = common::requireValue<std::string>(lam[i], "signal", c);
-        a.ingress_lane = common::requireValue<std::string>(lam[i], "ingress_lane", c);
-        a.target_lane = common::requireValue<std::string>(lam[i], "target_lane", c);
-        a.trigger_distance = common::requireValue<double>(lam[i], "trigger_distance", c);
-        a.threshold_distance = common::requireValue<double>(lam[i], "threshold_distance", c);
-        if (!m.hasLane(a.ingress_lane) || !m.hasLane(a.target_lane))
-          throw std::invalid_argument(c + " names a lane the network does not have");
-        if (!v2x::validate(a).empty()) throw std::invalid_argument(c + ": " + v2x::validate(a));
-        lam_.push_back(a);
-      }
-    }
+    lam_ = layout.lam;
     sub_ = nh.subscribe("/sumo/signals", 100, &RsuEmulatorRos::onSignal, this);
   }
 
  private:
-  struct Ingress {
-    std::string lane;
-    int link_index = -1;
-    double limit = 0.0;
-    Eigen::Vector2d stop_line;
-    std::vector<std::string> egress;
-  };
   struct Signal {
     infra::SignalPredictor predictor;
-    std::vector<Ingress> ingress;
+    std::vector<infra::RsuIngress> ingress;
     double last_sent = -1e9;
   };
 
@@ -131,7 +78,7 @@ class RsuEmulatorRos {
       s.predictor.observe(t, msg.phase, msg.next_switch);  // every step: the phases' durations are learnt
       if (t - s.last_sent < period_ - 1e-6) return;
       s.last_sent = t;
-      for (const Ingress& in : s.ingress) {
+      for (const infra::RsuIngress& in : s.ingress) {
         v2x::GlosaAdvice g;
         g.timestamp = t;
         g.intersection_id = msg.id;

@@ -30,6 +30,7 @@
 
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/common/atomic_file.hpp"
+#include "coopdrive/infra/rsu_layout.hpp"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/channel.hpp"
@@ -57,29 +58,12 @@ std::vector<bool> activeAvs(const map::Scenario& sc, const std::string& av_ids) 
 }
 
 /// Where the RSU transmits from: per signal it serves (infrastructure.signals,
-/// or all), the centroid of its ingress lanes' stop lines.
+/// or all), the centroid of its ingress lanes' stop lines (infra::RsuLayout).
 std::vector<v2x::ChannelPoint> rsuSites(const map::Scenario& sc) {
   std::vector<v2x::ChannelPoint> sites;
-  if (!sc.infrastructure || sc.infrastructure.IsNull() || !sc.infrastructure["signals"]) return sites;
-  const YAML::Node sig = sc.infrastructure["signals"];
-  const bool all = sig.IsScalar() && sig.as<std::string>() == "all";
-  std::set<std::string> wanted;
-  if (!all)
-    for (const auto& s : sig) wanted.insert(s.as<std::string>());
-  const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
-  for (const auto& [id, prog] : m.signalPrograms()) {
-    if (!all && !wanted.count(id)) continue;
-    double x = 0.0, y = 0.0;
-    int n = 0;
-    for (const map::Connection& c : m.connections()) {
-      if (c.tl != id || m.edge(c.from_edge).internal) continue;
-      const auto& stop = m.lane(m.edge(c.from_edge).lanes.at(c.from_lane)).shape.back();
-      x += stop.x();
-      y += stop.y();
-      ++n;
-    }
-    if (n > 0) sites.push_back({x / n, y / n});
-  }
+  const auto layout = infra::loadRsuLayout(sc, map::HdMap::fromNetFile(sc.net_file));
+  if (layout)
+    for (const Eigen::Vector2d& p : layout->sites()) sites.push_back({p.x(), p.y()});
   return sites;
 }
 
