@@ -53,7 +53,7 @@ target_link_libraries(coopdrive_common PUBLIC Eigen3::Eigen yaml-cpp)
 target_compile_options(coopdrive_common PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_package(urdfdom REQUIRED)
-add_library(coopdrive_model src/model/vehicle_params.cpp src/model/vehicle_geometry.cpp)
+add_library(coopdrive_model src/model/vehicle_params.cpp src/model/vehicle_geometry.cpp src/model/urdf_frames.cpp)
 target_include_directories(coopdrive_model PUBLIC include)
 target_include_directories(coopdrive_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(coopdrive_model PUBLIC coopdrive_common PRIVATE ${urdfdom_LIBRARIES})
@@ -191,7 +191,7 @@ if(CATKIN_ENABLE_TESTING)
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
-  foreach(t infra/test_aglosa infra/test_spat infra/test_rsu_layout v2x/test_codec v2x/test_channel v2x/test_spoof v2x/test_cam_trigger tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track planning/test_rk4
+  foreach(t infra/test_aglosa infra/test_spat infra/test_rsu_layout v2x/test_codec v2x/test_channel v2x/test_spoof v2x/test_cam_trigger tactical/test_speed_decision tactical/test_lane_change sumo/test_sumo_session control/test_tracker sim/test_vehicle_plant map/test_hd_map map/test_path_lanes common/test_spline model/test_single_track model/test_urdf_frames planning/test_rk4
             planning/test_derivatives planning/test_ocp planning/test_moving_horizon
             planning/test_params common/test_delay_drop world/test_world_model dmm/test_dmm dmm/test_extract tactical/test_tactical_core tactical/test_v2x_compose)
     get_filename_component(name ${t} NAME)

@@ -7,19 +7,11 @@
 // RViz draws the body of every AV from its robot_description.
 #include <cmath>
 #include <memory>
-#include <array>
-#include <set>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
-// Boost (header-only XML reading; urdfdom is linked into coopdrive_model only)
-#include <boost/property_tree/ptree.hpp>
-#include <boost/property_tree/xml_parser.hpp>
-
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -27,6 +19,7 @@
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
+#include "coopdrive/model/urdf_frames.hpp"
 #include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/sim/vehicle_plant.hpp"
 #include "av_context.hpp"
@@ -35,70 +28,21 @@
 namespace coopdrive {
 namespace nodes {
 
-/// The URDF's fixed joints as transforms parent -> child, the frames named
-/// `base_frame` minus the root link's name plus the link's ("av1/base_link"
-/// -> "av1/front_axle"). @throws std::runtime_error naming the file and what is
-/// wrong (unreadable, a joint without parent / child, a bad origin, a
-/// base_frame that does not end in the root link's name).
+/// The URDF's fixed joints as static transforms (model::loadStaticFrames).
 std::vector<geometry_msgs::TransformStamped> urdfStaticTransforms(const std::string& urdf_path,
                                                                   const std::string& base_frame) {
-  namespace pt = boost::property_tree;
-  pt::ptree doc;
-  try {
-    pt::read_xml(urdf_path, doc);
-  } catch (const pt::xml_parser_error& e) {
-    throw std::runtime_error("vehicle_sim: cannot read URDF '" + urdf_path + "': " + e.what());
-  }
-  const auto robot = doc.get_child_optional("robot");
-  if (!robot) throw std::runtime_error("vehicle_sim: URDF '" + urdf_path + "' has no <robot>");
-  auto fail = [&](const std::string& what) { throw std::runtime_error("vehicle_sim: URDF '" + urdf_path + "': " + what); };
-  auto vec3 = [&](const std::string& text, const std::string& joint) {
-    std::istringstream in(text);
-    double a = 0, b = 0, c = 0;
-    if (!(in >> a >> b >> c) || !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c))
-      fail("joint '" + joint + "': origin '" + text + "' is not three numbers");
-    return std::array<double, 3>{a, b, c};
-  };
-  std::set<std::string> links, children;
-  for (const auto& [tag, node] : *robot)
-    if (tag == "link") links.insert(node.get<std::string>("<xmlattr>.name", ""));
-  struct Fixed {
-    std::string joint, parent, child;
-    std::array<double, 3> xyz, rpy;
-  };
-  std::vector<Fixed> fixed;
-  for (const auto& [tag, node] : *robot) {
-    if (tag != "joint") continue;
-    const std::string name = node.get<std::string>("<xmlattr>.name", "?");
-    const std::string parent = node.get<std::string>("parent.<xmlattr>.link", "");
-    const std::string child = node.get<std::string>("child.<xmlattr>.link", "");
-    if (parent.empty() || child.empty()) fail("joint '" + name + "' lacks its parent or child link");
-    children.insert(child);
-    if (node.get<std::string>("<xmlattr>.type", "") != "fixed") continue;  // a moving joint: not static
-    fixed.push_back({name, parent, child, vec3(node.get<std::string>("origin.<xmlattr>.xyz", "0 0 0"), name),
-                     vec3(node.get<std::string>("origin.<xmlattr>.rpy", "0 0 0"), name)});
-  }
-  std::string root;
-  for (const std::string& l : links)
-    if (!children.count(l)) root = l;
-  if (root.empty()) fail("no root link");
-  if (base_frame.size() < root.size() || base_frame.compare(base_frame.size() - root.size(), root.size(), root) != 0)
-    fail("~base_frame '" + base_frame + "' does not end in the root link's name '" + root + "'");
-  const std::string prefix = base_frame.substr(0, base_frame.size() - root.size());
   std::vector<geometry_msgs::TransformStamped> out;
-  for (const Fixed& f : fixed) {
+  for (const model::StaticFrame& f : model::loadStaticFrames(urdf_path, base_frame)) {
     geometry_msgs::TransformStamped t;
-    t.header.frame_id = prefix + f.parent;
-    t.child_frame_id = prefix + f.child;
+    t.header.frame_id = f.parent_frame;
+    t.child_frame_id = f.child_frame;
     t.transform.translation.x = f.xyz[0];
     t.transform.translation.y = f.xyz[1];
     t.transform.translation.z = f.xyz[2];
-    tf2::Quaternion q;
-    q.setRPY(f.rpy[0], f.rpy[1], f.rpy[2]);  // URDF: fixed axes roll, pitch, yaw
-    t.transform.rotation.x = q.x();
-    t.transform.rotation.y = q.y();
-    t.transform.rotation.z = q.z();
-    t.transform.rotation.w = q.w();
+    t.transform.rotation.x = f.quaternion[0];
+    t.transform.rotation.y = f.quaternion[1];
+    t.transform.rotation.z = f.quaternion[2];
+    t.transform.rotation.w = f.quaternion[3];
     out.push_back(t);
   }
   return out;
