@@ -268,9 +268,10 @@ class V2xInterfaceRos {
       ROS_WARN_THROTTLE(1.0, "v2x_interface: %s: not sending a %s: %s", av_id_.c_str(), kind, e.what());
       return;
     }
-    box.sent(stamp);
+    const bool ok = socket_.sendTo(channel_port_, bytes);
+    box.sent(stamp, ok);
     generated(msg, why);
-    if (!socket_.sendTo(channel_port_, bytes)) {
+    if (!ok) {
       send_failed_++;
       ROS_WARN_THROTTLE(1.0, "v2x_interface: %s: send to the channel's port %d failed", av_id_.c_str(), channel_port_);
     }

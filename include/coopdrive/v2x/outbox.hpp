@@ -21,19 +21,20 @@ class Outbox {
   explicit Outbox(double rate);
 
   /// Whether a message stamped `stamp` [s] may go out at clock `now` [s];
-  /// counts stale / skipped_rate. Call sent() when it went out.
+  /// counts stale / skipped_rate. Call sent() when it went to the socket.
   OutboxVerdict admit(double stamp, double now);
-  /// A message stamped `stamp` was handed to the socket: the rate counts from it.
-  void sent(double stamp) {
+  /// A message stamped `stamp` was encoded and handed to the socket: the rate
+  /// counts from it; counted as sent if the socket took it (`ok`).
+  void sent(double stamp, bool ok) {
     last_sent_ = stamp;
-    ++sent_;
+    if (ok) ++sent_;
   }
   /// A message admitted but not sent (its encoding refused): counted, the rate unchanged.
   void refused() { ++refused_; }
 
   double rate() const { return rate_; }
   double lastSent() const { return last_sent_; }
-  std::uint64_t sentCount() const { return sent_; }
+  std::uint64_t sentCount() const { return sent_; }  ///< the socket took them
   std::uint64_t stale() const { return stale_; }
   std::uint64_t skippedRate() const { return skipped_rate_; }
   std::uint64_t refusedCount() const { return refused_; }

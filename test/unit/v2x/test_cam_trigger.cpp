@@ -218,17 +218,18 @@ TEST(Outbox, RateStaleAndANewSimulation) {
   EXPECT_THROW(Outbox(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
   Outbox o(10.0);
   EXPECT_EQ(o.admit(1.0, 1.0), OutboxVerdict::kSend);
-  o.sent(1.0);
+  o.sent(1.0, true);
   EXPECT_EQ(o.admit(1.05, 1.05), OutboxVerdict::kRate);  // within 1 / rate
   EXPECT_EQ(o.admit(1.1 - 1e-9, 1.1), OutboxVerdict::kSend);  // 100 ms up to rounding
-  o.sent(1.1);
+  o.sent(1.1, false);  // the socket refused it: not counted, but the rate counts from it
+  EXPECT_EQ(o.admit(1.15, 1.15), OutboxVerdict::kRate);
   EXPECT_EQ(o.admit(1.2, 1.45), OutboxVerdict::kStale);  // 250 ms old > 2 / rate
   EXPECT_EQ(o.admit(1.2, 1.4), OutboxVerdict::kSend);    // 200 ms: not yet
   o.refused();  // its encoding failed: the rate still counts from 1.1
   EXPECT_EQ(o.lastSent(), 1.1);
   EXPECT_EQ(o.admit(0.0, 0.0), OutboxVerdict::kSend);  // the clock went back: the last one is forgotten
-  EXPECT_EQ(o.sentCount(), 2u);
-  EXPECT_EQ(o.skippedRate(), 1u);
+  EXPECT_EQ(o.sentCount(), 1u);
+  EXPECT_EQ(o.skippedRate(), 2u);
   EXPECT_EQ(o.stale(), 1u);
   EXPECT_EQ(o.refusedCount(), 1u);
 }
