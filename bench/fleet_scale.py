@@ -131,14 +131,31 @@ class CpuSampler(threading.Thread):
         return t
 
 
-def run_once(n, duration, out_root, seed):
+def v2x_counts(run_dir):
+    """The run's V2X traffic: the channel's counters and work, the CAMs the AVs sent."""
+    out = {}
+    p = os.path.join(run_dir, 'v2x_channel.json')
+    if os.path.exists(p):
+        ch = json.load(open(p))
+        out['channel'] = dict(ch['counters'], **ch.get('work', {}))
+    cams = platoon = 0
+    for f in os.listdir(run_dir) if os.path.isdir(run_dir) else []:
+        if f.startswith('v2x_') and f.endswith('.json') and f != 'v2x_channel.json':
+            r = json.load(open(os.path.join(run_dir, f)))
+            cams += r.get('sent_cam', 0)
+            platoon += r.get('sent_platoon', 0)
+    out['sent_cam'], out['sent_platoon'] = cams, platoon
+    return out
+
+
+def run_once(n, duration, out_root, seed, launch_args=()):
     folder = os.path.join(out_root, 'fleet_%d' % n)
     subprocess.run(['/usr/bin/python3', os.path.join(ROOT, 'scripts', 'make_fleet_scenario.py'), '--avs', str(n),
                     '--out', folder, '--duration', str(duration), '--seed', str(seed)], check=True)
     out = os.path.join(out_root, 'runs')
     env = dict(os.environ, OUT_DIR=out)
     t0 = time.time()
-    proc = subprocess.Popen([os.path.join(ROOT, 'scripts', 'run_scenario.sh'), folder], env=env,
+    proc = subprocess.Popen([os.path.join(ROOT, 'scripts', 'run_scenario.sh'), folder] + list(launch_args), env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     sampler = CpuSampler(proc.pid, os.path.join(out, 'fleet_%d' % n))
     sampler.start()
@@ -158,6 +175,7 @@ def run_once(n, duration, out_root, seed):
             'startup_s': startup, 'solve_p99_ms_median': statistics.median(p99) if p99 else None,
             'solve_p99_ms_max': max(p99) if p99 else None, 'deadline_misses': kpi.get('deadline_misses'),
             'collisions': kpi.get('collisions'), 'cpu_s': sampler.totals(), 'run_dir': os.path.join(out, name),
+            'v2x': v2x_counts(os.path.join(out, name)),
             'tail': log[-800:] if not kpi['ok'] else ''}
 
 
@@ -168,13 +186,16 @@ def main():
     ap.add_argument('--repeats', type=int, default=1)
     ap.add_argument('--seed', type=int, default=1)
     ap.add_argument('--out', default=os.path.join(ROOT, 'out', 'bench'))
+    ap.add_argument('--config-dir', default='', help='a config folder to run with (roslaunch config_dir:=), e.g. a '
+                    'copy of config/ with another CAM rule')
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     work = tempfile.mkdtemp(prefix='fleet_scale_', dir=args.out)
     results = []
     for n in args.avs:
         for r in range(args.repeats):
-            res = run_once(n, args.duration, work, args.seed + r)
+            res = run_once(n, args.duration, work, args.seed + r,
+                           ['config_dir:=' + os.path.abspath(args.config_dir)] if args.config_dir else [])
             print('N=%d run %d: RTF %.2f, startup %s s, solve p99 median %.1f ms' % (
                 n, r, res['real_time_factor'] or 0, res['startup_s'], res['solve_p99_ms_median'] or 0), flush=True)
             results.append(res)
@@ -191,6 +212,13 @@ def main():
             r['solve_p99_ms_median'] or 0, r['solve_p99_ms_max'] or 0, r['deadline_misses'],
             g('trajectory_planner'), g('tactical_decision', 'dmm'), g('vehicle_sim', 'vehicle_controller'),
             g('v2x_interface', 'v2x_channel', 'rsu_emulator'), g('sumo_bridge'), g('sumo'), g('ros')))
+    for r in results:
+        v, c = r['v2x'], r['cpu_s']
+        ch = v.get('channel', {})
+        print('N=%d V2X: %d CAMs, %d platoon messages sent; channel: %s datagrams in, %s deliveries, %s distance '
+              'checks; CPU s v2x_channel %.1f, v2x_interface %.1f' % (
+                  r['avs'], v['sent_cam'], v['sent_platoon'], ch.get('received'), ch.get('delivered'),
+                  ch.get('range_checks'), c.get('v2x_channel', 0.0), c.get('v2x_interface', 0.0)))
     print('wrote', path)
     return 0
 
