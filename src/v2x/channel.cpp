@@ -73,43 +73,62 @@ std::optional<ChannelPoint> SpatialGrid::position(std::size_t i) const {
   return i < pos_.size() ? pos_[i] : std::nullopt;
 }
 
-std::vector<std::size_t> SpatialGrid::within(const ChannelPoint& c, double radius, std::uint64_t* checked) const {
-  std::vector<std::size_t> out;
-  if (!std::isfinite(c.x) || !std::isfinite(c.y) || !(radius >= 0.0)) return out;
-  auto take = [&](const std::vector<std::size_t>& members) {
-    for (std::size_t i : members) {
-      if (checked) ++*checked;
-      if (std::hypot(pos_[i]->x - c.x, pos_[i]->y - c.y) <= radius) out.push_back(i);
-    }
-  };
+template <class F>
+bool SpatialGrid::visit(const ChannelPoint& c, double radius, F f) const {
+  if (!std::isfinite(c.x) || !std::isfinite(c.y) || !(radius >= 0.0)) return false;
   const long x0 = coord(c.x - radius), x1 = coord(c.x + radius);
   const long y0 = coord(c.y - radius), y1 = coord(c.y + radius);
   const double span = (static_cast<double>(x1 - x0) + 1.0) * (static_cast<double>(y1 - y0) + 1.0);
   // A radius of up to one cell covers at most 3 x 3 cells: look them up. A far
-  // larger one (an RSU's reach over a few occupied cells) walks the occupied ones.
+  // larger one over a few occupied cells walks the occupied ones.
   if (span > 9.0 && span > static_cast<double>(cells_.size())) {
-    for (const auto& [k, members] : cells_) take(members);
-  } else {
-    for (long cx = x0; cx <= x1; ++cx)
-      for (long cy = y0; cy <= y1; ++cy) {
-        const auto it = cells_.find(key(cx, cy));
-        if (it != cells_.end()) take(it->second);
-      }
+    for (const auto& [k, members] : cells_)
+      for (std::size_t i : members)
+        if (f(i)) return true;
+    return false;
   }
+  for (long cx = x0; cx <= x1; ++cx)
+    for (long cy = y0; cy <= y1; ++cy) {
+      const auto it = cells_.find(key(cx, cy));
+      if (it == cells_.end()) continue;
+      for (std::size_t i : it->second)
+        if (f(i)) return true;
+    }
+  return false;
+}
+
+std::vector<std::size_t> SpatialGrid::within(const ChannelPoint& c, double radius, std::uint64_t* checked) const {
+  std::vector<std::size_t> out;
+  visit(c, radius, [&](std::size_t i) {
+    if (checked) ++*checked;
+    if (std::hypot(pos_[i]->x - c.x, pos_[i]->y - c.y) <= radius) out.push_back(i);
+    return false;
+  });
   std::sort(out.begin(), out.end());
   return out;
+}
+
+bool SpatialGrid::any(const ChannelPoint& c, double radius, std::uint64_t* checked) const {
+  return visit(c, radius, [&](std::size_t i) {
+    if (checked) ++*checked;
+    return std::hypot(pos_[i]->x - c.x, pos_[i]->y - c.y) <= radius;
+  });
 }
 
 // ---------------------------------------------------------------- Channel
 Channel::Channel(const ChannelParams& params, std::vector<bool> active, std::vector<ChannelPoint> rsu_sites)
     : params_(params), active_(std::move(active)), rsu_sites_(std::move(rsu_sites)),
-      grid_((params.validate(), params.range)), rng_(params.seed) {
+      grid_((params.validate(), params.range)), site_grid_(params.rsu_range > 0.0 ? params.rsu_range : params.range),
+      rng_(params.seed) {
   if (params_.rsu_range > 0.0 && rsu_sites_.empty())
     throw std::invalid_argument("[Channel::Channel] rsu_range " + std::to_string(params_.rsu_range) +
                                 " > 0 but no RSU site (the scenario's infrastructure signals)");
-  for (const ChannelPoint& p : rsu_sites_)
+  for (std::size_t k = 0; k < rsu_sites_.size(); ++k) {
+    const ChannelPoint& p = rsu_sites_[k];
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
       throw std::invalid_argument("[Channel::Channel] RSU site not finite");
+    site_grid_.set(k, p);
+  }
   active_count_ = static_cast<std::size_t>(std::count(active_.begin(), active_.end(), true));
 }
 
@@ -149,12 +168,13 @@ void Channel::submit(int sender, const std::vector<std::uint8_t>& data, double n
     for (std::size_t r = 0; r < active_.size(); ++r)
       if (active_[r]) reached.push_back(r);  // the RSU reaches everyone, known position or not
   } else {
-    for (const ChannelPoint& site : rsu_sites_) {
-      const std::vector<std::size_t> near = grid_.within(site, params_.rsu_range, &counters_.range_checks);
-      reached.insert(reached.end(), near.begin(), near.end());
+    // Each AV with a position: is a site within rsu_range (the sites' grid: the
+    // ones in its 3 x 3 cells)? N small lookups, whatever the number of sites.
+    for (std::size_t r = 0; r < active_.size(); ++r) {
+      if (!active_[r]) continue;
+      const auto p = grid_.position(r);
+      if (p && site_grid_.any(*p, params_.rsu_range, &counters_.range_checks)) reached.push_back(r);
     }
-    std::sort(reached.begin(), reached.end());
-    reached.erase(std::unique(reached.begin(), reached.end()), reached.end());
   }
   const std::size_t candidates = from_av ? active_count_ - 1 : active_count_;
   counters_.dropped_range += candidates - reached.size();

@@ -62,6 +62,8 @@ class SpatialGrid {
   /// The indices at most `radius` [m] from c, ascending (i itself included if it is).
   /// `checked`, if given, is increased by the number of distances computed.
   std::vector<std::size_t> within(const ChannelPoint& c, double radius, std::uint64_t* checked = nullptr) const;
+  /// Whether any index is at most `radius` [m] from c (stops at the first).
+  bool any(const ChannelPoint& c, double radius, std::uint64_t* checked = nullptr) const;
   /// The number of AVs with a known position.
   std::size_t size() const { return known_; }
   double cell() const { return cell_; }
@@ -70,6 +72,9 @@ class SpatialGrid {
   using Key = std::int64_t;
   Key key(long cx, long cy) const;
   long coord(double v) const;
+  /// Calls f(i) for the indices in the cells the square of `radius` around c overlaps, until f returns true.
+  template <class F>
+  bool visit(const ChannelPoint& c, double radius, F f) const;
 
   double cell_;
   std::vector<std::optional<ChannelPoint>> pos_;  ///< by index
@@ -149,6 +154,7 @@ class Channel {
   std::size_t active_count_ = 0;
   std::vector<ChannelPoint> rsu_sites_;
   SpatialGrid grid_;  ///< the active AVs' positions
+  SpatialGrid site_grid_;  ///< the RSU sites (cell = rsu_range, or range if the RSU reaches everyone)
   std::mt19937_64 rng_;
   std::multimap<double, Delivery> queue_;  ///< by due time; equal keys keep insertion order
   ChannelCounters counters_;

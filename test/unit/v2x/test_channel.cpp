@@ -450,6 +450,33 @@ TEST(Channel, AFleetAlongARoadIsNotNSquared) {
   rsu.submit(Channel::kRsu, bytes(2), 0.0);
   EXPECT_EQ(receivers(rsu.due(0.0)), (std::set<std::size_t>{9, 10, 11}));
   EXPECT_EQ(rsu.counters().dropped_range, n - 3);
+  EXPECT_LE(rsu.counters().range_checks, 3u * 3u) << "only the AVs whose 3 x 3 cells hold the site look at it";
+}
+
+TEST(Channel, TheRsuReachesTheBruteForceAvsOnRandomLayouts) {
+  // Many sites (a city's signals), rsu_range 200 m: an AV hears the RSU iff a site is within 200 m.
+  std::mt19937_64 rng(3);
+  for (int layout = 0; layout < 50; ++layout) {
+    const std::size_t n = 1 + static_cast<std::size_t>(layout % 25);
+    const Positions pos = randomLayout(rng, n, 4000.0, 3000.0, 0.1);
+    std::vector<ChannelPoint> sites;
+    for (const auto& q : randomLayout(rng, 5 + static_cast<std::size_t>(layout % 40), 4000.0, 3000.0, 0.0))
+      sites.push_back(*q);
+    ChannelParams p = params();
+    p.rsu_range = 200.0;
+    Channel ch(p, std::vector<bool>(n, true), sites);
+    ch.submit(Channel::kRsu, bytes(9), 0.0, pos);
+    std::set<std::size_t> expected;
+    for (std::size_t i = 0; i < n; ++i)
+      for (const ChannelPoint& s : sites)
+        if (pos[i] && std::hypot(pos[i]->x - s.x, pos[i]->y - s.y) <= 200.0) expected.insert(i);
+    const std::vector<Delivery> d = ch.due(0.0);
+    EXPECT_EQ(receivers(d), expected) << "layout " << layout;
+    EXPECT_EQ(d.size(), expected.size());
+    EXPECT_EQ(ch.counters().dropped_range, n - expected.size());
+    // The work: per AV the sites of its 3 x 3 cells, not every site.
+    EXPECT_LE(ch.counters().range_checks, n * sites.size());
+  }
 }
 
 TEST(V2xPorts, TheBlockIsBasePlusOffsetThenChannelRsuAvs) {
