@@ -53,7 +53,7 @@ target_link_libraries(coopdrive_common PUBLIC Eigen3::Eigen yaml-cpp)
 target_compile_options(coopdrive_common PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_package(urdfdom REQUIRED)
-add_library(coopdrive_model src/model/vehicle_params.cpp src/model/vehicle_geometry.cpp)
+add_library(coopdrive_model src/model/vehicle_params.cpp src/model/vehicle_geometry.cpp src/model/urdf_frames.cpp)
 target_include_directories(coopdrive_model PUBLIC include)
 target_include_directories(coopdrive_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(coopdrive_model PUBLIC coopdrive_common PRIVATE ${urdfdom_LIBRARIES})
@@ -90,14 +90,14 @@ target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common coopdrive_world
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_package(ZLIB REQUIRED)
-add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp src/v2x/spoof.cpp)
+add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC ZLIB::ZLIB)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp)
+add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp src/infra/rsu_layout.cpp)
 target_include_directories(coopdrive_infra PUBLIC include)
-target_link_libraries(coopdrive_infra PUBLIC coopdrive_v2x)
+target_link_libraries(coopdrive_infra PUBLIC coopdrive_map coopdrive_v2x)
 target_compile_options(coopdrive_infra PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The world model (what is where, per cycle) both decision layers read.
@@ -107,9 +107,10 @@ target_link_libraries(coopdrive_world PUBLIC coopdrive_map coopdrive_infra coopd
 target_compile_options(coopdrive_world PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The tactical decision's cycle over the world model, following the DMM.
-add_library(coopdrive_tactical_core src/tactical_core/tactical_core.cpp src/tactical_core/platoon_input.cpp)
+add_library(coopdrive_tactical_core src/tactical_core/tactical_core.cpp src/tactical_core/platoon_input.cpp
+            src/tactical_core/v2x_compose.cpp)
 target_include_directories(coopdrive_tactical_core PUBLIC include)
-target_link_libraries(coopdrive_tactical_core PUBLIC coopdrive_world coopdrive_tactical coopdrive_platoon coopdrive_dmm)
+target_link_libraries(coopdrive_tactical_core PUBLIC coopdrive_world coopdrive_tactical coopdrive_platoon coopdrive_dmm coopdrive_v2x)
 target_compile_options(coopdrive_tactical_core PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The platoon logic (D3.3 3.1.3.3): one library every AV uses, whatever its decision layer.
@@ -159,7 +160,7 @@ target_link_libraries(tactical_decision coopdrive_platoon coopdrive_tactical_cor
 target_link_libraries(dmm coopdrive_dmm coopdrive_tactical coopdrive_model)
 target_link_libraries(sumo_bridge coopdrive_model)
 target_link_libraries(v2x_interface coopdrive_v2x coopdrive_map)
-target_link_libraries(v2x_channel coopdrive_v2x coopdrive_map)
+target_link_libraries(v2x_channel coopdrive_v2x coopdrive_map coopdrive_infra)
 target_link_libraries(rsu_emulator coopdrive_v2x coopdrive_infra coopdrive_map)
 target_link_libraries(vehicle_sim coopdrive_model)
 
@@ -200,15 +201,16 @@ if(CATKIN_ENABLE_TESTING)
   # Each test links its own library and what that library declares (docs/architecture.md §5.8):
   # <dir>/<test> <library>. control/test_tracker is the closed-loop test (the controller on the
   # plant, tracking the planner's trajectory) and links those three; model/test_single_track
-  # checks the model through the planner's RK4 and OCP.
+  # checks the model through the planner's RK4 and OCP; infra/test_rsu_layout builds its map with
+  # the world model's test net (lam_net.hpp).
   set(COOPDRIVE_UNIT_TESTS
-    infra/test_aglosa:infra infra/test_spat:infra
-    v2x/test_codec:v2x v2x/test_channel:v2x v2x/test_spoof:v2x
+    infra/test_aglosa:infra infra/test_spat:infra infra/test_rsu_layout:infra,world
+    v2x/test_codec:v2x v2x/test_channel:v2x v2x/test_spoof:v2x v2x/test_cam_trigger:v2x
     tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
-    tactical_core/test_tactical_core:tactical_core
+    tactical_core/test_tactical_core:tactical_core tactical_core/test_v2x_compose:tactical_core
     sumo/test_sumo_session:sumo,map
     control/test_tracker:control,planning,sim
-    sim/test_vehicle_plant:sim,model
+    sim/test_vehicle_plant:sim,model model/test_urdf_frames:model
     map/test_hd_map:map map/test_path_lanes:map
     common/test_spline:common common/test_delay_drop:common
     model/test_single_track:planning
