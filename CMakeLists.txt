@@ -92,7 +92,7 @@ target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 find_package(ZLIB REQUIRED)
 add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
-target_link_libraries(coopdrive_v2x PUBLIC ZLIB::ZLIB)
+target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
 
 add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp src/infra/rsu_layout.cpp)

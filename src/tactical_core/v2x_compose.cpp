@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "coopdrive/tactical/platoon_input.hpp"
+#include "coopdrive/tactical_core/platoon_input.hpp"
 
 namespace coopdrive {
 namespace tactical {
