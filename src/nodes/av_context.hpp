@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 #include <stdexcept>
 #include <string>
@@ -30,12 +31,13 @@ struct AvContext {
 
 /// The HD map of `net_file` through the run's map cache (map::HdMap::load):
 /// the global parameter /coopdrive/map_cache_dir names the folder ("" = no
-/// disk cache; launch files set it inside the run's output folder). Logs how
-/// the map came (parsed / cache file / this process) and its time, and warns
-/// when a cache file was ignored or could not be written.
+/// disk cache; launch files set it inside the run's output folder). Logs, as
+/// `who` (the node: its private namespace, e.g. /av1/dmm), how the map came
+/// (parsed / cache file / this process) and its time, and warns when a cache
+/// file was ignored or could not be written.
 /// @throws std::invalid_argument if the parameter is missing; what
 ///         HdMap::fromNetFile throws for a bad net.
-inline std::shared_ptr<const map::HdMap> loadHdMap(const std::string& net_file) {
+inline std::shared_ptr<const map::HdMap> loadHdMap(const std::string& net_file, const std::string& who) {
   const std::string cache_dir = requireParam<std::string>(ros::NodeHandle(), "/coopdrive/map_cache_dir");
   map::MapLoadInfo info;
   const ros::WallTime start = ros::WallTime::now();
@@ -44,30 +46,52 @@ inline std::shared_ptr<const map::HdMap> loadHdMap(const std::string& net_file) 
   const char* how = info.source == map::MapLoadInfo::Source::kCacheFile ? "read from the map cache"
                     : info.source == map::MapLoadInfo::Source::kProcess ? "shared in this process"
                                                                          : "parsed";
-  ROS_INFO("%s: map %s %s in %.1f ms%s%s", ros::this_node::getName().c_str(), net_file.c_str(), how, ms,
+  ROS_INFO("%s: map %s %s in %.1f ms%s%s", who.c_str(), net_file.c_str(), how, ms,
            info.cache_file.empty() ? "" : ", cache file ", info.cache_file.c_str());
-  if (!info.warning.empty()) ROS_WARN("%s: %s", ros::this_node::getName().c_str(), info.warning.c_str());
+  if (!info.warning.empty()) ROS_WARN("%s: %s", who.c_str(), info.warning.c_str());
   return m;
+}
+
+/// loadHdMap as the process's node (sumo_bridge, rsu_emulator: never nodelets).
+inline std::shared_ptr<const map::HdMap> loadHdMap(const std::string& net_file) {
+  return loadHdMap(net_file, ros::this_node::getName());
 }
 
 /// Reads ~scenario, ~av_id, ~route_resolution, ~route_smoothing and
 /// /coopdrive/map_cache_dir and builds the AV's route on the scenario's
-/// network. @throws naming what is wrong.
+/// network: once per process for the same (scenario, AV, resolution,
+/// smoothing). The nodes of an AV's process (its nodelet manager) share it:
+/// one route and one RouteVariants (thread-safe) per AV, not one per node.
+/// @throws naming what is wrong (a failed build is not cached: the next node
+///         tries again and fails the same way).
 inline AvContext loadAvContext(const ros::NodeHandle& pnh) {
-  AvContext c;
-  c.scenario = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
+  const std::string who = pnh.getNamespace();
+  const std::string scenario_path = requireParam<std::string>(pnh, "scenario");
   const std::string av = requireParam<std::string>(pnh, "av_id");
+  const double resolution = requireParam<double>(pnh, "route_resolution");
+  const int smoothing = requireParam<int>(pnh, "route_smoothing");
+  static std::mutex mutex;
+  static std::map<std::string, AvContext> built;  // per process
+  const std::string key = scenario_path + '\n' + av + '\n' + std::to_string(resolution) + '\n' + std::to_string(smoothing);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = built.find(key); it != built.end()) {
+    ROS_INFO("%s: route of %s shared in this process", who.c_str(), av.c_str());
+    return it->second;
+  }
+  const ros::WallTime start = ros::WallTime::now();
+  AvContext c;
+  c.scenario = map::loadScenario(scenario_path);
   const auto it = std::find_if(c.scenario.avs.begin(), c.scenario.avs.end(),
                                [&](const map::AvSpec& a) { return a.id == av; });
   if (it == c.scenario.avs.end()) throw std::invalid_argument("av_id '" + av + "' is not in the scenario");
   c.spec = *it;
-  const std::shared_ptr<const map::HdMap> m = loadHdMap(c.scenario.net_file);
+  const std::shared_ptr<const map::HdMap> m = loadHdMap(c.scenario.net_file, who);
   map::validateAgainstNet(c.scenario, *m);
-  const double resolution = requireParam<double>(pnh, "route_resolution");
-  const int smoothing = requireParam<int>(pnh, "route_smoothing");
   c.route = m->route(c.spec.route, c.spec.depart_lane, resolution, smoothing);
   c.depart_lane_id = c.route.lanes.front().lane;
   c.variants = std::make_shared<RouteVariants>(m, c.spec.route, resolution, smoothing);
+  ROS_INFO("%s: route of %s built in %.1f ms", who.c_str(), av.c_str(), (ros::WallTime::now() - start).toSec() * 1e3);
+  built.emplace(key, c);
   return c;
 }
 

@@ -18,6 +18,7 @@ RouteVariants::RouteVariants(std::shared_ptr<const map::HdMap> m, std::vector<st
     : map_(std::move(m)), edges_(std::move(edges)), resolution_(resolution), smoothing_(smoothing) {}
 
 const map::Route& RouteVariants::lane(const std::string& lane_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
   auto it = cache_.find(lane_id);
   if (it == cache_.end()) it = cache_.emplace(lane_id, map_->laneRoute(edges_, lane_id, resolution_, smoothing_)).first;
   return it->second;
@@ -25,7 +26,7 @@ const map::Route& RouteVariants::lane(const std::string& lane_id) {
 
 bool RouteVariants::carries(const std::string& lane_id) {
   try {
-    lane(lane_id);
+    lane(lane_id);  // takes the lock
     return true;
   } catch (const std::invalid_argument&) {
     return false;
@@ -33,8 +34,10 @@ bool RouteVariants::carries(const std::string& lane_id) {
 }
 
 const map::PathLanes& RouteVariants::pathLanes(const std::string& lane_id, double max_join_length) {
+  const map::Route& route = lane(lane_id);  // before the lock: lane() takes it
+  std::lock_guard<std::mutex> lock(mutex_);
   auto it = paths_.find(lane_id);
-  if (it == paths_.end()) it = paths_.emplace(lane_id, map::PathLanes(*map_, lane(lane_id), max_join_length)).first;
+  if (it == paths_.end()) it = paths_.emplace(lane_id, map::PathLanes(*map_, route, max_join_length)).first;
   return it->second;
 }
 

@@ -10,6 +10,7 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,6 +45,11 @@ class RouteVariants {
   std::vector<std::string> edges_;
   double resolution_;
   int smoothing_;
+  // Built on first use. One RouteVariants serves every node of an AV's process (the
+  // nodelets of launch/av.launch, on the manager's threads): the caches under a lock.
+  // std::map keeps references valid across insertions, so what lane() / pathLanes()
+  // return stays valid without it.
+  std::mutex mutex_;
   std::map<std::string, map::Route> cache_;
   std::map<std::string, map::PathLanes> paths_;
 };
