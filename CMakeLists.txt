@@ -19,7 +19,8 @@ foreach(d lib lib/pkgconfig lib/python3/dist-packages)
   file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/devel/${d}")
 endforeach()
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs rosgraph_msgs tf2_ros rosbag message_generation)
+  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs rosgraph_msgs tf2_ros rosbag message_generation
+  nodelet pluginlib)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -34,7 +35,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  CATKIN_DEPENDS message_runtime roscpp std_msgs
+  CATKIN_DEPENDS message_runtime roscpp std_msgs nodelet
   LIBRARIES coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon
 )
 
@@ -134,9 +135,12 @@ target_compile_options(coopdrive_planning PRIVATE ${COOPDRIVE_WARNINGS_AD})
 
 # ---------------------------------------------------------------- ROS nodes (thin wrappers)
 find_package(diagnostic_msgs REQUIRED)
-set(COOPDRIVE_NODES sumo_bridge vehicle_sim trajectory_planner vehicle_controller tactical_decision
-    v2x_interface rsu_emulator v2x_replay dmm v2x_channel input_fault)
-foreach(node ${COOPDRIVE_NODES})
+# The run's nodes (one process each) and the per-AV nodes (launch/av.launch: nodelets of
+# the AV's one process, or each its own process with nodelets:=false).
+set(COOPDRIVE_RUN_NODES sumo_bridge rsu_emulator v2x_replay v2x_channel)
+set(COOPDRIVE_AV_NODES vehicle_sim trajectory_planner vehicle_controller tactical_decision dmm v2x_interface input_fault)
+set(COOPDRIVE_NODES ${COOPDRIVE_RUN_NODES} ${COOPDRIVE_AV_NODES})
+foreach(node ${COOPDRIVE_RUN_NODES})
   add_executable(${node} src/nodes/${node}_node.cpp)
   target_include_directories(${node} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${diagnostic_msgs_INCLUDE_DIRS})
   target_link_libraries(${node} ${catkin_LIBRARIES} coopdrive_world)
@@ -144,16 +148,29 @@ foreach(node ${COOPDRIVE_NODES})
   target_compile_options(${node} PRIVATE ${COOPDRIVE_WARNINGS_AD})
 endforeach()
 target_link_libraries(sumo_bridge coopdrive_sumo coopdrive_map)
-target_link_libraries(vehicle_sim coopdrive_sim coopdrive_map)
-target_link_libraries(trajectory_planner coopdrive_planning coopdrive_map)
-target_link_libraries(vehicle_controller coopdrive_control)
-target_link_libraries(tactical_decision coopdrive_platoon coopdrive_tactical_core coopdrive_map coopdrive_model coopdrive_infra)
-target_link_libraries(dmm coopdrive_dmm coopdrive_model)
 target_link_libraries(sumo_bridge coopdrive_model)
-target_link_libraries(v2x_interface coopdrive_v2x coopdrive_map)
 target_link_libraries(v2x_channel coopdrive_v2x coopdrive_map)
 target_link_libraries(rsu_emulator coopdrive_v2x coopdrive_infra coopdrive_map)
-target_link_libraries(vehicle_sim coopdrive_model)
+
+# The per-AV nodes: each file's class is a nodelet (COOPDRIVE_NODE, src/nodes/nodelet_of.hpp;
+# nodelet_plugins.xml) and the main() of its executable (src/nodes/node_main.cpp) - one
+# compiled copy, in this library.
+add_library(coopdrive_nodelets SHARED)
+foreach(node ${COOPDRIVE_AV_NODES})
+  target_sources(coopdrive_nodelets PRIVATE src/nodes/${node}_node.cpp)
+endforeach()
+target_include_directories(coopdrive_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${diagnostic_msgs_INCLUDE_DIRS})
+target_link_libraries(coopdrive_nodelets ${catkin_LIBRARIES} coopdrive_world coopdrive_sim coopdrive_map
+                      coopdrive_planning coopdrive_control coopdrive_platoon coopdrive_tactical_core coopdrive_model
+                      coopdrive_infra coopdrive_dmm coopdrive_v2x)
+add_dependencies(coopdrive_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+target_compile_options(coopdrive_nodelets PRIVATE ${COOPDRIVE_WARNINGS_AD})
+foreach(node ${COOPDRIVE_AV_NODES})
+  add_executable(${node} src/nodes/node_main.cpp)
+  target_compile_definitions(${node} PRIVATE COOPDRIVE_NODE_NAME=${node})
+  target_link_libraries(${node} coopdrive_nodelets)
+  target_compile_options(${node} PRIVATE ${COOPDRIVE_WARNINGS})
+endforeach()
 
 # ---------------------------------------------------------------- executables
 add_executable(planner_demo src/apps/planner_demo.cpp)
@@ -172,10 +189,11 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon planner_demo ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_nodelets planner_demo ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config maps launch rviz urdf scripts DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} USE_SOURCE_PERMISSIONS
         PATTERN "__pycache__" EXCLUDE)

@@ -23,6 +23,9 @@
   <depend>tf2_ros</depend>
   <depend>rosbag</depend>
   <depend>diagnostic_msgs</depend>
+  <!-- one process per AV: its nodes are nodelets (nodelet_plugins.xml) -->
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <build_depend>eigen</build_depend>
@@ -46,4 +49,8 @@
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -2,6 +2,13 @@
      plant, DMM, tactical decision, planner, controller, and its URDF as
      /<av>/robot_description (RViz draws it at <av>/base_link). The run-level nodes
      come from launch/sim.launch, whose sumo_bridge must drive this AV (av_ids).
+     Processes (docs/running.md): with nodelets:=true (the default) the AV is one
+     process, the nodelet manager /<av>/stack, and each node below is a nodelet in it
+     (started by a small `nodelet load` process with the node's name, required: if
+     the nodelet fails at start or that process dies, roslaunch ends the run naming
+     /<av>/<node>); nodelets:=false runs each node as its own process, as
+     `rosrun coopdrive <node>` does. Either way the nodes' names, parameters
+     (/<av>/<node>/...) and topics are the same.
      roslaunch coopdrive av.launch scenario:=/abs/path/to/maps/fleet_three av:=av2 -->
 <launch>
   <arg name="av" doc="the automated vehicle of the scenario this stack drives (its id in scenario.yaml)"/>
@@ -10,6 +17,7 @@
   <arg name="urdf" default="$(find coopdrive)/urdf/vehicle.urdf" doc="the vehicle: one source of its geometry"/>
   <arg name="v2x_port_offset" default="0" doc="added to every UDP port of config/v2x.yaml (see sim.launch)"/>
   <arg name="output_dir" default="$(env HOME)/.ros/coopdrive_out" doc="the run's folder (v2x_interface writes v2x_&lt;av&gt;.json there)"/>
+  <arg name="nodelets" default="true" doc="true: the AV's nodes are nodelets in one process (/&lt;av&gt;/stack); false: each node its own process"/>
   <!-- Faults (docs/faults.md; off by default) -->
   <arg name="planner_fail_every" default="0" doc="fault: every k-th OCP solve fails (0 = never)"/>
   <arg name="planner_overrun_every" default="0" doc="fault: every k-th OCP solve overruns its budget (0 = never)"/>
@@ -24,16 +32,25 @@
   <arg name="state_in" value="$(eval 'vehicle_state_faulty' if arg('state_fault') == 'true' else 'vehicle_state')"/>
   <arg name="objects_in" value="$(eval 'objects_faulty' if arg('objects_fault') == 'true' else 'objects')"/>
 
+  <!-- pkg / type / args of a node: a nodelet of /<av>/stack, or its own executable -->
+  <arg name="pkg" value="$(eval 'nodelet' if arg('nodelets') == 'true' else 'coopdrive')"/>
+  <arg name="nl" value="$(eval 'load coopdrive/' if arg('nodelets') == 'true' else '')"/>
+  <arg name="mgr" value="$(eval ' stack' if arg('nodelets') == 'true' else '')"/>
+
   <group ns="$(arg av)">
     <param name="robot_description" textfile="$(arg urdf)"/>
-    <node pkg="coopdrive" type="v2x_interface" name="v2x_interface" required="true" output="screen">
+    <!-- The AV's process: its nodes load into it (nodelets:=true). -->
+    <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="stack" args="manager" required="true" output="screen"/>
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'v2x_interface')" name="v2x_interface"
+          args="$(arg nl)$(eval 'v2x_interface' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/v2x.yaml"/>
       <param name="av_id" value="$(arg av)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="v2x_port_offset" value="$(arg v2x_port_offset)" type="int"/>
       <param name="output_dir" value="$(arg output_dir)"/>
     </node>
-    <node pkg="coopdrive" type="vehicle_sim" name="vehicle_sim" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'vehicle_sim')" name="vehicle_sim"
+          args="$(arg nl)$(eval 'vehicle_sim' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
       <param name="vehicle_urdf" value="$(arg urdf)"/>
       <param name="scenario" value="$(arg scenario)"/>
@@ -41,7 +58,8 @@
       <param name="plant_config" value="$(arg config_dir)/plant.yaml"/>
       <param name="base_frame" value="$(arg av)/base_link"/>
     </node>
-    <node pkg="coopdrive" type="dmm" name="dmm" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'dmm')" name="dmm"
+          args="$(arg nl)$(eval 'dmm' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
       <remap from="vehicle_state" to="$(arg state_in)"/>
       <remap from="objects" to="$(arg objects_in)"/>
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
@@ -51,7 +69,8 @@
       <param name="dmm_config" value="$(arg config_dir)/dmm.yaml"/>
       <param name="tactical_config" value="$(arg config_dir)/tactical.yaml"/>
     </node>
-    <node pkg="coopdrive" type="tactical_decision" name="tactical_decision" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'tactical_decision')" name="tactical_decision"
+          args="$(arg nl)$(eval 'tactical_decision' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
       <remap from="vehicle_state" to="$(arg state_in)"/>
       <remap from="objects" to="$(arg objects_in)"/>
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
@@ -61,7 +80,8 @@
       <param name="tactical_config" value="$(arg config_dir)/tactical.yaml"/>
       <param name="platoon_config" value="$(arg config_dir)/platoon.yaml"/>
     </node>
-    <node pkg="coopdrive" type="trajectory_planner" name="trajectory_planner" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'trajectory_planner')" name="trajectory_planner"
+          args="$(arg nl)$(eval 'trajectory_planner' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
       <remap from="vehicle_state" to="$(arg state_in)"/>
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
       <param name="vehicle_urdf" value="$(arg urdf)"/>
@@ -72,11 +92,13 @@
       <param name="fault/fail_every" value="$(arg planner_fail_every)" type="int"/>
       <param name="fault/overrun_every" value="$(arg planner_overrun_every)" type="int"/>
     </node>
-    <node pkg="coopdrive" type="vehicle_controller" name="vehicle_controller" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'vehicle_controller')" name="vehicle_controller"
+          args="$(arg nl)$(eval 'vehicle_controller' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
       <param name="controller_config" value="$(arg config_dir)/controller.yaml"/>
     </node>
     <!-- Faults on the planning stack's inputs (input_fault: delay / drop in simulation time). -->
-    <node if="$(arg state_fault)" pkg="coopdrive" type="input_fault" name="state_fault" required="true" output="screen">
+    <node if="$(arg state_fault)" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'input_fault')" name="state_fault"
+          args="$(arg nl)$(eval 'input_fault' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
       <param name="kind" value="vehicle_state"/>
       <param name="input" value="vehicle_state"/>
       <param name="output" value="vehicle_state_faulty"/>
@@ -84,7 +106,8 @@
       <param name="drop_at" value="$(arg state_drop_at)" type="double"/>
       <param name="drop_for" value="$(arg state_drop_for)" type="double"/>
     </node>
-    <node if="$(arg objects_fault)" pkg="coopdrive" type="input_fault" name="objects_fault" required="true" output="screen">
+    <node if="$(arg objects_fault)" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'input_fault')" name="objects_fault"
+          args="$(arg nl)$(eval 'input_fault' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
       <param name="kind" value="objects"/>
       <param name="input" value="objects"/>
       <param name="output" value="objects_faulty"/>

@@ -16,6 +16,7 @@
   <arg name="v2x_port_offset" default="0" doc="added to every UDP port of config/v2x.yaml: two runs at once on one machine need different offsets"/>
   <arg name="seed" default="-1" doc="SUMO's random seed; -1 = scenario.yaml's"/>
   <arg name="lockstep_timeout" default="" doc="override config/sumo_bridge.yaml's lockstep_timeout [s]"/>
+  <arg name="nodelets" default="true" doc="true: the AV is one process (its nodes nodelets of /&lt;av&gt;/stack); false: each node its own process"/>
   <!-- new with sim.launch (see there) -->
   <arg name="realtime" default="$(eval arg('gui') or arg('rviz'))" doc="pace the lockstep to the wall clock"/>
   <arg name="rviz_config" default="$(find coopdrive)/rviz/drive.rviz"/>

@@ -25,6 +25,7 @@ DEBS=(build-essential cmake pkg-config git
       libgtest-dev googletest libbenchmark-dev sumo sumo-tools
       ros-message-generation libstd-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
       libtf2-ros-dev liburdfdom-dev librosbag-dev python3-rosbag libdiagnostic-updater-dev libdiagnostic-msgs-dev
+      libnodeletlib-dev libnodeletlib-tools pluginlib-dev
       zlib1g-dev python3-rospkg rviz
       python3-matplotlib python3-numpy python3-yaml python3-venv procps)
 missing=()

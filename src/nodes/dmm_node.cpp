@@ -18,6 +18,7 @@
 #include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/world/world_model.hpp"
 #include "av_context.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
 #include "world_io.hpp"
@@ -52,7 +53,7 @@ class DmmRos {
     });
     pub_ = nh.advertise<coopdrive::Manoeuvre>("manoeuvre", 10);
     sync_.onRepeat([this] {
-      if (last_msg_) pub_.publish(*last_msg_);
+      if (last_msg_) pub_.publish(last_msg_);
     });
     state_sub_ = nh.subscribe<coopdrive::VehicleState>(
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
@@ -85,7 +86,7 @@ class DmmRos {
       ROS_INFO("dmm: t=%.1f LAM to %s %s", t, d.lam_target_lane.c_str(), dmm::toString(d.lam_status));
     last_lam_ = d.lam_status;
     last_msg_ = boost::make_shared<coopdrive::Manoeuvre>(toMsg(s.header, d));
-    pub_.publish(*last_msg_);
+    pub_.publish(last_msg_);  // shared: in the AV's process, no serialisation
   }
 
   static coopdrive::Manoeuvre toMsg(const std_msgs::Header& h, const dmm::Decision& d) {
@@ -125,7 +126,7 @@ class DmmRos {
   std::string last_target_;
   std::string platoon_predecessor_;  ///< from platoon_status: forming / in a platoon behind it
   dmm::LamStatus last_lam_ = dmm::LamStatus::kNone;
-  boost::shared_ptr<coopdrive::Manoeuvre> last_msg_;
+  coopdrive::Manoeuvre::ConstPtr last_msg_;  ///< published (and offered again) as is: never changed
   ros::Publisher pub_;
   ros::Subscriber state_sub_, obj_sub_, glosa_sub_, lam_sub_, signal_sub_, platoon_sub_;
 };
@@ -133,4 +134,4 @@ class DmmRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-int main(int argc, char** argv) { return coopdrive::nodes::runNode<coopdrive::nodes::DmmRos>(argc, argv, "dmm"); }
+COOPDRIVE_NODE(coopdrive::nodes::DmmRos, dmm)

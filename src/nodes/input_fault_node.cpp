@@ -12,6 +12,7 @@
 #include "coopdrive/ObjectList.h"
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/common/delay_drop.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 
 namespace coopdrive {
@@ -52,8 +53,8 @@ class InputFaultRos {
     return nh.subscribe<Msg>(in, 10, [this, s](const typename Msg::ConstPtr& m) {
       const auto passed = s->push(m->header.stamp.toSec(), *m);
       if (!passed) return;
-      Msg o = *passed;
-      o.header.stamp = m->header.stamp;  // stale content under the current stamp
+      const boost::shared_ptr<Msg> o = boost::make_shared<Msg>(*passed);  // shared: no serialisation in-process
+      o->header.stamp = m->header.stamp;  // stale content under the current stamp
       pub_.publish(o);
     });
   }
@@ -68,6 +69,4 @@ class InputFaultRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-int main(int argc, char** argv) {
-  return coopdrive::nodes::runNode<coopdrive::nodes::InputFaultRos>(argc, argv, "input_fault");
-}
+COOPDRIVE_NODE(coopdrive::nodes::InputFaultRos, input_fault)

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include <ros/ros.h>
 
@@ -36,7 +37,14 @@ inline int failAtStart(const std::string& node, const std::exception& e) {
   return 1;
 }
 
-/// main() of a node that spins: init, construct, spin (CONVENTIONS 2).
+/// Node has finalReport(), written once at shutdown (v2x_interface's counters).
+template <class Node, class = void>
+struct HasFinalReport : std::false_type {};
+template <class Node>
+struct HasFinalReport<Node, std::void_t<decltype(std::declval<Node&>().finalReport())>> : std::true_type {};
+
+/// main() of a node that spins: init, construct, spin (CONVENTIONS 2); then its
+/// final report, if it has one.
 template <class Node>
 int runNode(int argc, char** argv, const char* name) {
   ros::init(argc, argv, name);
@@ -44,6 +52,7 @@ int runNode(int argc, char** argv, const char* name) {
   try {
     Node node(nh, pnh);
     ros::spin();
+    if constexpr (HasFinalReport<Node>::value) node.finalReport();
   } catch (const std::exception& e) {
     return failAtStart(name, e);
   }

@@ -33,6 +33,7 @@
 #include "coopdrive/tactical/tactical_core.hpp"
 #include "coopdrive/world/world_model.hpp"
 #include "av_context.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
 #include "world_io.hpp"
@@ -85,7 +86,7 @@ class TacticalDecisionRos {
     });
     pub_ = nh.advertise<coopdrive::OcpRequest>("ocp_request", 10);
     sync_.onRepeat([this] {
-      if (last_) pub_.publish(*last_);
+      if (last_) pub_.publish(last_);
     });
     state_sub_ = nh.subscribe<coopdrive::VehicleState>(
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
@@ -162,8 +163,8 @@ class TacticalDecisionRos {
     r.gap_preceding = lc.gap.preceding;
     r.gap_following = lc.gap.following;
     r.gap_cost = std::isfinite(lc.gap.cost) ? lc.gap.cost : -1.0;
-    last_ = boost::make_shared<coopdrive::OcpRequest>(r);
-    pub_.publish(r);
+    last_ = boost::make_shared<const coopdrive::OcpRequest>(std::move(r));
+    pub_.publish(last_);  // shared: in the AV's process, no serialisation
     publishPlatoon(s, q, m, po);
   }
 
@@ -305,7 +306,7 @@ class TacticalDecisionRos {
   std::string last_transition_;
   double merge_margin_ = 0.0, length_ = 0.0;
   int trajectory_samples_ = 0, route_ahead_edges_ = 0;
-  boost::shared_ptr<coopdrive::OcpRequest> last_;
+  coopdrive::OcpRequest::ConstPtr last_;  ///< published (and offered again) as is: never changed
   ros::Publisher pub_, status_pub_, cam_pub_, pm_pub_;
   ros::Subscriber state_sub_, obj_sub_, man_sub_, glosa_sub_, signal_sub_, cam_sub_, pm_sub_, traj_sub_;
 };
@@ -313,6 +314,4 @@ class TacticalDecisionRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-int main(int argc, char** argv) {
-  return coopdrive::nodes::runNode<coopdrive::nodes::TacticalDecisionRos>(argc, argv, "tactical_decision");
-}
+COOPDRIVE_NODE(coopdrive::nodes::TacticalDecisionRos, tactical_decision)

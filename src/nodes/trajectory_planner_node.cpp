@@ -16,6 +16,7 @@
 #include "coopdrive/common/reference_path.hpp"
 #include "coopdrive/planning/planner.hpp"
 #include "av_context.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
 
@@ -40,7 +41,8 @@ nav_msgs::Path toPath(const std::vector<std::pair<double, double>>& xy, const ro
 class TrajectoryPlannerRos {
  public:
   TrajectoryPlannerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : sync_([this](const coopdrive::VehicleState& s, const coopdrive::OcpRequest& r) { onCycle(s, r); }) {
+      : name_(pnh.getNamespace()),
+        sync_([this](const coopdrive::VehicleState& s, const coopdrive::OcpRequest& r) { onCycle(s, r); }) {
     const AvContext ctx = loadAvContext(pnh);
     const map::Scenario& sc = ctx.scenario;
     const map::Route& route = ctx.route;
@@ -139,7 +141,9 @@ class TrajectoryPlannerRos {
       ROS_ERROR_THROTTLE(1.0, "trajectory_planner: bad input at t=%.2f: %s", t, e.what());
       return;
     }
-    coopdrive::Trajectory m;
+    // A shared pointer: in the AV's process its nodes get it without serialisation.
+    const coopdrive::Trajectory::Ptr mp = boost::make_shared<coopdrive::Trajectory>();
+    coopdrive::Trajectory& m = *mp;
     m.header = s.header;
     m.source = planning::toString(res.source);
     m.solver_status = res.solve.status;
@@ -161,7 +165,7 @@ class TrajectoryPlannerRos {
       m.points.push_back(q);
       xy.emplace_back(q.x, q.y);
     }
-    traj_pub_.publish(m);
+    traj_pub_.publish(mp);
     path_pub_.publish(toPath(xy, s.header.stamp));
     const bool nominal = res.source == planning::PlanSource::kOptimal || res.source == planning::PlanSource::kHold;
     if (!nominal)
@@ -169,7 +173,7 @@ class TrajectoryPlannerRos {
     diagnostic_msgs::DiagnosticArray d;
     d.header.stamp = s.header.stamp;
     diagnostic_msgs::DiagnosticStatus st;
-    st.name = ros::this_node::getName();
+    st.name = name_;
     st.level = nominal ? st.OK : st.WARN;
     st.message = m.source + " / " + m.solver_status;
     diagnostic_msgs::KeyValue kv;
@@ -183,6 +187,7 @@ class TrajectoryPlannerRos {
     diag_pub_.publish(d);
   }
 
+  std::string name_;  ///< the node's: /<av>/trajectory_planner (a nodelet or a process)
   StampSync<coopdrive::VehicleState, coopdrive::OcpRequest> sync_;
   std::unique_ptr<planning::MovingHorizonPlanner> planner_;
   std::shared_ptr<RouteVariants> variants_;
@@ -195,6 +200,4 @@ class TrajectoryPlannerRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-int main(int argc, char** argv) {
-  return coopdrive::nodes::runNode<coopdrive::nodes::TrajectoryPlannerRos>(argc, argv, "trajectory_planner");
-}
+COOPDRIVE_NODE(coopdrive::nodes::TrajectoryPlannerRos, trajectory_planner)

@@ -34,6 +34,7 @@
 #include "coopdrive/common/atomic_file.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/codec.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
 #include "v2x_ports.hpp"
@@ -177,7 +178,8 @@ class V2xInterfaceRos {
         socket_(av_port_),
         channel_port_(ports_.channel()),
         max_future_skew_(requireParam<double>(pnh, "max_future_skew")),
-        report_path_(requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".json") {
+        report_path_(requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".json"),
+        name_(pnh.getNamespace()) {
     if (!std::isfinite(max_future_skew_) || max_future_skew_ < 0.0)
       throw std::invalid_argument("max_future_skew must be >= 0 [s], got " + std::to_string(max_future_skew_));
     cam_.rate = requireRate(pnh, "cam_rate");
@@ -316,7 +318,7 @@ class V2xInterfaceRos {
     diagnostic_msgs::DiagnosticArray d;
     d.header.stamp = ros::Time::now();
     diagnostic_msgs::DiagnosticStatus st;
-    st.name = ros::this_node::getName();
+    st.name = name_;
     const std::uint64_t sent = cam_.sent + platoon_.sent;
     const bool trouble = decoder_.droppedTotal() > 0 || send_failed_ > 0 || cam_.refused + platoon_.refused > 0;
     st.level = trouble ? st.WARN : st.OK;
@@ -351,6 +353,7 @@ class V2xInterfaceRos {
   int channel_port_;
   double max_future_skew_;  // [s]
   std::string report_path_;
+  std::string name_;  ///< the node's: /<av>/v2x_interface (a nodelet or a process)
   v2x::Decoder decoder_;
   Outbox cam_, platoon_;
   std::uint64_t send_failed_ = 0;
@@ -371,16 +374,6 @@ class V2xInterfaceRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-// init, construct, spin; then the final report (the counters at shutdown).
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "v2x_interface");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    coopdrive::nodes::V2xInterfaceRos node(nh, pnh);
-    ros::spin();
-    node.finalReport();
-  } catch (const std::exception& e) {
-    return coopdrive::nodes::failAtStart("v2x_interface", e);
-  }
-  return 0;
-}
+// init, construct, spin; then the final report (the counters at shutdown): runNode alone,
+// NodeletOf's destructor in the AV's process (both call finalReport()).
+COOPDRIVE_NODE(coopdrive::nodes::V2xInterfaceRos, v2x_interface)

@@ -8,6 +8,7 @@
 #include "coopdrive/Trajectory.h"
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/control/trajectory_tracker.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
 
@@ -39,14 +40,16 @@ class VehicleControllerRos {
       c.steering = 0.0;
       c.force = -4500.0;
     }
-    coopdrive::ActuatorCommand m;
+    // A shared pointer: in the AV's process vehicle_sim gets it without serialisation.
+    const coopdrive::ActuatorCommand::Ptr mp = boost::make_shared<coopdrive::ActuatorCommand>();
+    coopdrive::ActuatorCommand& m = *mp;
     m.header = s.header;
     m.steering = c.steering;
     m.drive_force = c.force;
     m.lateral_error = c.lateral_error;
     m.heading_error = c.heading_error;
     m.speed_error = c.speed_error;
-    pub_.publish(m);
+    pub_.publish(mp);
   }
 
   control::TrajectoryTracker tracker_;
@@ -58,6 +61,4 @@ class VehicleControllerRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-int main(int argc, char** argv) {
-  return coopdrive::nodes::runNode<coopdrive::nodes::VehicleControllerRos>(argc, argv, "vehicle_controller");
-}
+COOPDRIVE_NODE(coopdrive::nodes::VehicleControllerRos, vehicle_controller)

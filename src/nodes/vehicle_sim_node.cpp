@@ -30,6 +30,7 @@
 #include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/sim/vehicle_plant.hpp"
 #include "av_context.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 
 namespace coopdrive {
@@ -152,7 +153,9 @@ class VehicleSimRos {
   void publish() {
     const sim::PlantState& s = plant_->state();
     const auto a = plant_->acceleration();
-    coopdrive::VehicleState m;
+    // A shared pointer: in the AV's process its nodes get it without serialisation.
+    const coopdrive::VehicleState::Ptr mp = boost::make_shared<coopdrive::VehicleState>();
+    coopdrive::VehicleState& m = *mp;
     m.header.stamp = ros::Time(plant_->time());
     m.header.frame_id = "map";
     m.x = s.x;
@@ -166,7 +169,7 @@ class VehicleSimRos {
     m.lat_accel = a[1];
     m.steering = s.delta;
     m.drive_force = s.force;
-    pub_.publish(m);
+    pub_.publish(mp);
     geometry_msgs::TransformStamped tf;
     tf.header = m.header;
     tf.child_frame_id = frame_;
@@ -190,6 +193,4 @@ class VehicleSimRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-int main(int argc, char** argv) {
-  return coopdrive::nodes::runNode<coopdrive::nodes::VehicleSimRos>(argc, argv, "vehicle_sim");
-}
+COOPDRIVE_NODE(coopdrive::nodes::VehicleSimRos, vehicle_sim)
