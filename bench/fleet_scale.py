@@ -12,12 +12,16 @@ lockstep at full speed, its own ROS master and V2X port block
     until it exits), summed per kind: trajectory_planner, tactical_decision,
     dmm, vehicle_sim, vehicle_controller, v2x_interface, v2x_channel,
     sumo_bridge (libtraci client + KPIs), sumo (SUMO itself), rsu_emulator,
-    rosmaster/rosout/roslaunch (ROS); the map load is its own figure
-    (bench/map_load).
+    rosmaster/rosout/roslaunch (ROS); with the AVs' nodes as nodelets
+    (launch/av.launch nodelets:=true, the default) an AV's nodes are one
+    process, av_process (its nodelet manager; their CPU is not split by node),
+    plus its idle `nodelet load` processes (nodelet_load); the map load is its
+    own figure (bench/map_load)
+  - the process count: every process of the run seen (by kind)
 Writes out/bench/fleet_scale.json and prints a markdown table. The machine
 (nproc, CPU model) goes with it.
 
-  bench/fleet_scale.py [--avs 1 5 10 20] [--duration 60] [--repeats 1] [--out out/bench]"""
+  bench/fleet_scale.py [--avs 1 5 10 20] [--duration 60] [--repeats 1] [--out out/bench] [--launch-args nodelets:=false]"""
 import argparse
 import json
 import os
@@ -74,6 +78,9 @@ def kind_of(pid):
     args = b' '.join(cmd).decode(errors='replace')
     if exe in KINDS:
         return exe
+    if exe == 'nodelet':
+        return 'av_process' if cmd[1:2] == [b'manager'] else 'nodelet_load'
+
     if exe in ('sumo', 'sumo-gui'):
         return 'sumo'
     if 'rosmaster' in args or 'rosout' in args or 'roslaunch' in args:
@@ -123,6 +130,13 @@ class CpuSampler(threading.Thread):
                 self.last[p] = c
             time.sleep(0.5)
 
+    def counts(self):
+        n = {}
+        for p in self.last:
+            k = self.kind.get(p) or 'other'
+            n[k] = n.get(k, 0) + 1
+        return n
+
     def totals(self):
         t = {}
         for p, c in self.last.items():
@@ -131,14 +145,14 @@ class CpuSampler(threading.Thread):
         return t
 
 
-def run_once(n, duration, out_root, seed):
+def run_once(n, duration, out_root, seed, launch_args=()):
     folder = os.path.join(out_root, 'fleet_%d' % n)
     subprocess.run(['/usr/bin/python3', os.path.join(ROOT, 'scripts', 'make_fleet_scenario.py'), '--avs', str(n),
                     '--out', folder, '--duration', str(duration), '--seed', str(seed)], check=True)
     out = os.path.join(out_root, 'runs')
     env = dict(os.environ, OUT_DIR=out)
     t0 = time.time()
-    proc = subprocess.Popen([os.path.join(ROOT, 'scripts', 'run_scenario.sh'), folder], env=env,
+    proc = subprocess.Popen([os.path.join(ROOT, 'scripts', 'run_scenario.sh'), folder] + list(launch_args), env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     sampler = CpuSampler(proc.pid, os.path.join(out, 'fleet_%d' % n))
     sampler.start()
@@ -157,7 +171,8 @@ def run_once(n, duration, out_root, seed):
     return {'avs': n, 'ok': kpi['ok'], 'real_time_factor': kpi.get('real_time_factor'), 'wall_s': wall,
             'startup_s': startup, 'solve_p99_ms_median': statistics.median(p99) if p99 else None,
             'solve_p99_ms_max': max(p99) if p99 else None, 'deadline_misses': kpi.get('deadline_misses'),
-            'collisions': kpi.get('collisions'), 'cpu_s': sampler.totals(), 'run_dir': os.path.join(out, name),
+            'collisions': kpi.get('collisions'), 'cpu_s': sampler.totals(), 'processes': sampler.counts(),
+            'run_dir': os.path.join(out, name),
             'tail': log[-800:] if not kpi['ok'] else ''}
 
 
@@ -168,29 +183,36 @@ def main():
     ap.add_argument('--repeats', type=int, default=1)
     ap.add_argument('--seed', type=int, default=1)
     ap.add_argument('--out', default=os.path.join(ROOT, 'out', 'bench'))
+    ap.add_argument('--launch-args', nargs='*', default=[], metavar='name:=value',
+                    help='launch args of every run (e.g. nodelets:=false: each node its own process)')
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     work = tempfile.mkdtemp(prefix='fleet_scale_', dir=args.out)
     results = []
     for n in args.avs:
         for r in range(args.repeats):
-            res = run_once(n, args.duration, work, args.seed + r)
+            res = run_once(n, args.duration, work, args.seed + r, args.launch_args)
             print('N=%d run %d: RTF %.2f, startup %s s, solve p99 median %.1f ms' % (
                 n, r, res['real_time_factor'] or 0, res['startup_s'], res['solve_p99_ms_median'] or 0), flush=True)
             results.append(res)
-    doc = {'machine': {'nproc': os.cpu_count(), 'cpu': cpu_model()}, 'duration_s': args.duration, 'runs': results}
+    doc = {'machine': {'nproc': os.cpu_count(), 'cpu': cpu_model()}, 'duration_s': args.duration,
+           'launch_args': args.launch_args, 'runs': results}
     path = os.path.join(args.out, 'fleet_scale.json')
     json.dump(doc, open(path, 'w'), indent=1)
-    print('\n| AVs | RTF | start-up [s] | solve p99 [ms] median / max over AVs | deadline misses | CPU s: planner / tactical+dmm / sim+ctrl / v2x / bridge / SUMO / ROS |')
-    print('|---|---|---|---|---|---|')
+    print('\n| AVs | RTF | start-up [s] | solve p99 [ms] median / max over AVs | deadline misses | processes (AV stacks) '
+          '| CPU s: planner / tactical+dmm / sim+ctrl / v2x / AV process (nodelets) / bridge / SUMO / ROS |')
+    print('|---|---|---|---|---|---|---|')
     for r in results:
         c = r['cpu_s']
         g = lambda *ks: sum(c.get(k, 0.0) for k in ks)
-        print('| %d | %.2f | %s | %.1f / %.1f | %s | %.0f / %.0f / %.0f / %.0f / %.0f / %.0f / %.0f |' % (
+        n = r['processes']
+        stacks = sum(v for k, v in n.items() if k in KINDS[:6] or k in ('av_process', 'nodelet_load'))
+        print('| %d | %.2f | %s | %.1f / %.1f | %s | %d (%d: %d busy) | %.0f / %.0f / %.0f / %.0f / %.0f / %.0f / %.0f / %.0f |' % (
             r['avs'], r['real_time_factor'] or 0, '%.1f' % r['startup_s'] if r['startup_s'] else '?',
             r['solve_p99_ms_median'] or 0, r['solve_p99_ms_max'] or 0, r['deadline_misses'],
+            sum(n.values()), stacks, stacks - n.get('nodelet_load', 0),
             g('trajectory_planner'), g('tactical_decision', 'dmm'), g('vehicle_sim', 'vehicle_controller'),
-            g('v2x_interface', 'v2x_channel', 'rsu_emulator'), g('sumo_bridge'), g('sumo'), g('ros')))
+            g('v2x_interface', 'v2x_channel', 'rsu_emulator'), g('av_process'), g('sumo_bridge'), g('sumo'), g('ros')))
     print('wrote', path)
     return 0
 
