@@ -109,6 +109,15 @@ def ros(cmd, timeout=30):
         return -1, '%s timed out: %s' % (' '.join(cmd), e.stdout or '')
 
 
+# The pid of a node (argv[1]) from its XML-RPC API, as fault_killer.py finds it.
+PID_PROBE = r"""
+import sys, xmlrpc.client, rosgraph, rosnode
+uri = rosnode.get_api_uri(rosgraph.Master('/fleet_pid_probe'), sys.argv[1], skip_cache=True)
+print(xmlrpc.client.ServerProxy(uri).getPid('/fleet_pid_probe')[2])
+"""
+AV_NODES = ('v2x_interface', 'vehicle_sim', 'dmm', 'tactical_decision', 'trajectory_planner', 'vehicle_controller')
+
+
 class Fleet(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -152,6 +161,9 @@ class Fleet(unittest.TestCase):
                 'tf_static': ros(['/usr/bin/python3', '-c', TF_STATIC_PROBE, str(len(cls.ids))])[1]}
         for av in cls.ids:
             live['state_' + av] = ros(['rostopic', 'echo', '-n', '1', '/%s/vehicle_state/header/stamp' % av])
+            live['nodelets_' + av] = ros(['rosservice', 'call', '/%s/stack/list' % av])
+            live['stack_pid_' + av] = ros(['/usr/bin/python3', '-c', PID_PROBE, '/%s/stack' % av])
+            live['planner_pid_' + av] = ros(['/usr/bin/python3', '-c', PID_PROBE, '/%s/trajectory_planner' % av])
             live['urdf_' + av] = ros(['rosparam', 'get', '/%s/robot_description' % av])
         return live
 
@@ -215,6 +227,22 @@ class Fleet(unittest.TestCase):
             rc, out = self.live['urdf_' + av]
             self.assertEqual(rc, 0, out)
             self.assertIn('coopdrive_vehicle', out)  # the URDF's robot name
+
+    def test_each_av_is_one_process_with_its_nodes_as_nodelets(self):
+        # launch/av.launch nodelets:=true (the default): the AV's nodelet manager hosts its six
+        # nodes; a node's name belongs to its small `nodelet load` process, not to the AV's.
+        pids = set()
+        for av in self.ids:
+            rc, out = self.live.get('nodelets_' + av, (-1, 'not probed'))
+            self.assertEqual(rc, 0, out)
+            self.assertEqual(sorted(yaml.safe_load(out)['nodelets']), sorted('/%s/%s' % (av, n) for n in AV_NODES))
+            rc, stack = self.live['stack_pid_' + av]
+            self.assertEqual(rc, 0, stack)
+            rc, loader = self.live['planner_pid_' + av]
+            self.assertEqual(rc, 0, loader)
+            self.assertNotEqual(int(stack), int(loader))
+            pids.add(int(stack))
+        self.assertEqual(len(pids), len(self.ids))  # one process per AV
 
     def test_every_body_has_its_urdf_frames_as_static_transforms(self):
         pairs = set(tuple(line.split()) for line in self.live.get('tf_static', '').splitlines() if len(line.split()) == 2)

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "coopdrive/world/world_model.hpp"
 #include "../lam_net.hpp"
@@ -271,4 +273,32 @@ TEST_F(LamNet, DuringAChangeACarOnTheLaneLeftIsBesideThePlannedPathOnlyWithClear
   EXPECT_DOUBLE_EQ(ro[0].d, 0.0);
   // Without a plan (the old rule) both lanes count as the ego's.
   EXPECT_DOUBLE_EQ(w->pathObjects("in_W_1", "in_W_0", true)[0].d, 0.0);
+}
+
+// The nodes of one AV's process (nodelets on the manager's threads) share its RouteVariants:
+// concurrent first uses build each variant once and hand every caller the same one.
+TEST(RouteVariantsShared, ConcurrentFirstUsesGetTheSameVariantsAndPaths) {
+  const std::shared_ptr<world::RouteVariants> v = test::lamNetVariants();
+  constexpr int kThreads = 4;
+  std::vector<const map::Route*> routes0(kThreads), routes1(kThreads);
+  std::vector<const map::PathLanes*> paths(kThreads);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kThreads; ++i)
+    threads.emplace_back([&, i] {
+      // Half start with the path lanes (which build the variant inside), half with the variant.
+      if (i % 2 == 0) paths[i] = &v->pathLanes("in_W_0", 150.0);
+      routes0[i] = &v->lane("in_W_0");
+      routes1[i] = &v->lane("in_W_1");
+      if (i % 2 == 1) paths[i] = &v->pathLanes("in_W_0", 150.0);
+    });
+  for (auto& t : threads) t.join();
+  for (int i = 1; i < kThreads; ++i) {
+    EXPECT_EQ(routes0[i], routes0[0]);
+    EXPECT_EQ(routes1[i], routes1[0]);
+    EXPECT_EQ(paths[i], paths[0]);
+  }
+  EXPECT_NE(routes0[0], routes1[0]);
+  EXPECT_EQ(routes0[0]->lanes.front().lane, "in_W_0");
+  EXPECT_EQ(routes1[0]->lanes.front().lane, "in_W_1");
+  EXPECT_FALSE(v->carries("no_such_lane"));
 }
