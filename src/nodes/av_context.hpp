@@ -27,6 +27,9 @@ struct AvContext {
   map::Route route;              ///< the depart lane's route
   std::string depart_lane_id;    ///< its first lane
   std::shared_ptr<RouteVariants> variants;
+  /// One projection of the world per cycle for the AV's process: the DMM's and the
+  /// tactical decision's world models share it (world::ProjectionCache).
+  std::shared_ptr<world::ProjectionCache> projections;
 };
 
 /// The HD map of `net_file` through the run's map cache (map::HdMap::load):
@@ -61,7 +64,8 @@ inline std::shared_ptr<const map::HdMap> loadHdMap(const std::string& net_file) 
 /// /coopdrive/map_cache_dir and builds the AV's route on the scenario's
 /// network: once per process for the same (scenario, AV, resolution,
 /// smoothing). The nodes of an AV's process (its nodelet manager) share it:
-/// one route and one RouteVariants (thread-safe) per AV, not one per node.
+/// one route, one RouteVariants and one ProjectionCache (thread-safe) per AV,
+/// not one per node.
 /// @throws naming what is wrong (a failed build is not cached: the next node
 ///         tries again and fails the same way).
 inline AvContext loadAvContext(const ros::NodeHandle& pnh) {
@@ -90,6 +94,7 @@ inline AvContext loadAvContext(const ros::NodeHandle& pnh) {
   c.route = m->route(c.spec.route, c.spec.depart_lane, resolution, smoothing);
   c.depart_lane_id = c.route.lanes.front().lane;
   c.variants = std::make_shared<RouteVariants>(m, c.spec.route, resolution, smoothing);
+  c.projections = std::make_shared<world::ProjectionCache>();
   ROS_INFO("%s: route of %s built in %.1f ms", who.c_str(), av.c_str(), (ros::WallTime::now() - start).toSec() * 1e3);
   built.emplace(key, c);
   return c;

@@ -33,8 +33,8 @@ class DmmRos {
         sync_([this](const coopdrive::VehicleState& s, const coopdrive::ObjectList& o) { onCycle(s, o); }) {
     const AvContext ctx = loadAvContext(pnh);
     const model::VehicleGeometry g = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
-    world_ = std::make_unique<world::WorldModel>(ctx.variants,
-                                                 loadWorldParams(requireParam<std::string>(pnh, "tactical_config"), g));
+    world_ = std::make_unique<world::WorldModel>(
+        ctx.variants, loadWorldParams(requireParam<std::string>(pnh, "tactical_config"), g), ctx.projections);
     dm_.reset(ctx.depart_lane_id);
     xp_.range = dm_.params().obstacle_range;
     xp_.arrival_pos = ctx.spec.arrival_pos;

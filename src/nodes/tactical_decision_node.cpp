@@ -52,7 +52,7 @@ class TacticalDecisionRos {
     const model::VehicleGeometry g = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
     core_ = std::make_unique<tactical::TacticalCore>(tactical::loadSpeedParams(cfg), tactical::loadLaneChangeParams(cfg),
                                                      ctx.depart_lane_id, g.length, g.front_offset);
-    world_ = std::make_unique<world::WorldModel>(ctx.variants, loadWorldParams(cfg, g));
+    world_ = std::make_unique<world::WorldModel>(ctx.variants, loadWorldParams(cfg, g), ctx.projections);
     platoon_ = std::make_unique<platoon::PlatoonLogic>(platoon::loadParams(requireParam<std::string>(pnh, "platoon_config")));
     {
       const YAML::Node pn = common::requireNode(common::loadYamlFile(cfg), "platoon", cfg);

@@ -59,8 +59,44 @@ const map::StopLine* nextStopLine(const map::Route& r, double s) {
   return nullptr;
 }
 
-WorldModel::WorldModel(std::shared_ptr<RouteVariants> variants, const WorldParams& params)
-    : variants_(std::move(variants)), p_(params) {
+namespace {
+
+bool sameEgo(const Ego& a, const Ego& b) { return a.t == b.t && a.x == b.x && a.y == b.y && a.speed == b.speed; }
+
+bool sameObjects(const std::vector<Object>& a, const std::vector<Object>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Object& p = a[i];
+    const Object& q = b[i];
+    if (p.id != q.id || p.x != q.x || p.y != q.y || p.speed != q.speed || p.accel != q.accel || p.length != q.length ||
+        p.lane != q.lane || p.width != q.width || p.turn_signal != q.turn_signal)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::shared_ptr<ProjectionCache::Cycle> ProjectionCache::cycle(const Ego& ego, const std::vector<Object>& objects) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto it = recent_.rbegin(); it != recent_.rend(); ++it)
+    if (sameEgo((*it)->ego, ego) && sameObjects((*it)->objects, objects)) {
+      joined_++;
+      return *it;
+    }
+  auto c = std::make_shared<Cycle>();
+  c->ego = ego;
+  c->objects = objects;
+  recent_.push_back(c);
+  while (recent_.size() > kKept) recent_.pop_front();
+  started_++;
+  return c;
+}
+
+WorldModel::WorldModel(std::shared_ptr<RouteVariants> variants, const WorldParams& params,
+                       std::shared_ptr<ProjectionCache> shared)
+    : variants_(std::move(variants)), p_(params), shared_(std::move(shared)),
+      cycle_(std::make_shared<ProjectionCache::Cycle>()) {
   if (!variants_) throw std::invalid_argument("[WorldModel] no route variants");
   if (!(p_.advice_timeout > 0.0) || !(p_.lane_half_width > 0.0) || !(p_.max_join_length > 0.0))
     throw std::invalid_argument("[WorldModel] advice_timeout, lane_half_width and max_join_length must be > 0");
@@ -74,21 +110,30 @@ void WorldModel::update(const Ego& ego, std::vector<Object> objects) {
       if (!std::isfinite(o.accel)) o.accel = 0.0;
       objects_.push_back(std::move(o));
     }
-  proj_.clear();
+  if (shared_) {
+    cycle_ = shared_->cycle(ego_, objects_);
+  } else {
+    cycle_ = std::make_shared<ProjectionCache::Cycle>();
+    cycle_->ego = ego_;
+  }
 }
 
 WorldModel::Projection& WorldModel::projection(const std::string& lane) {
-  auto it = proj_.find(lane);
-  if (it != proj_.end()) return it->second;
+  auto it = cycle_->proj.find(lane);
+  if (it != cycle_->proj.end()) return it->second;
   Projection p;
   p.ego = project(route(lane), ego_.x, ego_.y);
   p.objects.resize(objects_.size());
-  return proj_.emplace(lane, std::move(p)).first->second;
+  return cycle_->proj.emplace(lane, std::move(p)).first->second;
 }
 
-Frenet WorldModel::egoOn(const std::string& lane) { return projection(lane).ego; }
+Frenet WorldModel::egoOn(const std::string& lane) {
+  std::lock_guard<std::mutex> lock(cycle_->mutex);
+  return projection(lane).ego;
+}
 
 Frenet WorldModel::objectOn(std::size_t i, const std::string& lane) {
+  std::lock_guard<std::mutex> lock(cycle_->mutex);
   Projection& p = projection(lane);
   if (!p.objects.at(i)) p.objects[i] = project(route(lane), objects_[i].x, objects_[i].y);
   return *p.objects[i];

@@ -6,6 +6,7 @@
 // messages into the plain structs below).
 
 // STL
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <limits>
@@ -154,11 +155,43 @@ struct LamView {
   std::string invalid;                  ///< non-empty: why the target lane cannot be taken (not on the edge, does not carry the route)
 };
 
+/// The projections of one cycle (the ego and each object on each route
+/// variant, computed on first use), shared by the world models of one AV that
+/// see the same cycle: in an AV's process (its nodelet manager) the DMM and the
+/// tactical decision read one projection per cycle, not one each. A model joins
+/// the cycle another one started when its ego and objects are the same (same
+/// stamp and content); else it starts its own. Thread-safe.
+class ProjectionCache {
+ public:
+  struct Projection {
+    Frenet ego;
+    std::vector<std::optional<Frenet>> objects;
+  };
+  struct Cycle {
+    Ego ego;
+    std::vector<Object> objects;
+    std::mutex mutex;  ///< guards proj (filled on first use)
+    std::map<std::string, Projection> proj;
+  };
+  /// The cycle of `ego` and `objects`: a recent one with the same, or a new one.
+  std::shared_ptr<Cycle> cycle(const Ego& ego, const std::vector<Object>& objects);
+  std::uint64_t started() const { return started_; }  ///< cycles begun
+  std::uint64_t joined() const { return joined_; }    ///< cycles a second model took as they were
+  static constexpr std::size_t kKept = 4;             ///< recent cycles one can join
+
+ private:
+  std::mutex mutex_;
+  std::deque<std::shared_ptr<Cycle>> recent_;  ///< newest last
+  std::atomic<std::uint64_t> started_{0}, joined_{0};
+};
+
 /// One cycle's world. Projections are computed once per route variant and
-/// cycle; the asynchronous streams (signals, advice) keep their latest.
+/// cycle (and, given a ProjectionCache, once for every model of the AV that
+/// shares it); the asynchronous streams (signals, advice) keep their latest.
 class WorldModel {
  public:
-  WorldModel(std::shared_ptr<RouteVariants> variants, const WorldParams& params);
+  WorldModel(std::shared_ptr<RouteVariants> variants, const WorldParams& params,
+             std::shared_ptr<ProjectionCache> shared = nullptr);
 
   void observeSignal(const std::string& tl, const SignalObservation& s) { signals_[tl] = s; }
   /// Keeps the last kGlosaKept advices per ingress lane: a forged one
@@ -227,17 +260,16 @@ class WorldModel {
   std::optional<double> destinationDistance(const std::string& lane, double arrival_pos);
 
  private:
-  struct Projection {
-    Frenet ego;
-    std::vector<std::optional<Frenet>> objects;
-  };
+  using Projection = ProjectionCache::Projection;
+  /// The lane's projection of this cycle; the caller holds cycle_->mutex.
   Projection& projection(const std::string& lane);
 
   std::shared_ptr<RouteVariants> variants_;
   WorldParams p_;
+  std::shared_ptr<ProjectionCache> shared_;  ///< null: projections of its own
   Ego ego_;
   std::vector<Object> objects_;
-  std::map<std::string, Projection> proj_;
+  std::shared_ptr<ProjectionCache::Cycle> cycle_;  ///< this cycle's projections (shared or its own)
   std::map<std::string, SignalObservation> signals_;
   std::map<std::string, std::deque<GlosaAdvice>> glosa_;  ///< oldest first
   std::map<std::string, LaneAdvice> lam_;

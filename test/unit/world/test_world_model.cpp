@@ -302,3 +302,41 @@ TEST(RouteVariantsShared, ConcurrentFirstUsesGetTheSameVariantsAndPaths) {
   EXPECT_EQ(routes1[0]->lanes.front().lane, "in_W_1");
   EXPECT_FALSE(v->carries("no_such_lane"));
 }
+
+// The DMM's and the tactical decision's world models of one AV share one projection per cycle
+// (world::ProjectionCache): the second model of a cycle joins the first's, and reads what a
+// model of its own would compute; another cycle (or other objects) starts a new one.
+TEST(ProjectionCacheShared, TwoModelsOfOneCycleShareItsProjections) {
+  const auto variants = test::lamNetVariants();
+  const auto cache = std::make_shared<world::ProjectionCache>();
+  WorldModel dmm(variants, test::lamNetParams(), cache), tactical(variants, test::lamNetParams(), cache);
+  WorldModel alone(variants, test::lamNetParams());
+  const std::vector<Object> objs{{"own", 240.0, kY0, 8.0, 0.0, 4.4, "in_W_0"}, {"left", 230.0, kY1, 8.0, 0.0, 4.4, "in_W_1"}};
+  dmm.update({1.0, 200.0, kY0, 12.0}, objs);
+  tactical.update({1.0, 200.0, kY0, 12.0}, objs);
+  alone.update({1.0, 200.0, kY0, 12.0}, objs);
+  EXPECT_EQ(cache->started(), 1u);
+  EXPECT_EQ(cache->joined(), 1u);
+  const auto a = dmm.pathObjects("in_W_0");  // computes the projections ...
+  const auto b = tactical.pathObjects("in_W_0");  // ... which this one reads
+  const auto c = alone.pathObjects("in_W_0");
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), a.size());
+  ASSERT_EQ(c.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, c[i].id);
+    EXPECT_EQ(b[i].id, c[i].id);
+    EXPECT_EQ(a[i].s, c[i].s);
+    EXPECT_EQ(b[i].s, c[i].s);
+    EXPECT_EQ(b[i].d, c[i].d);
+  }
+  EXPECT_EQ(tactical.egoOn("in_W_1").d, alone.egoOn("in_W_1").d);
+  // The next cycle, and one with other objects: new cycles, not joined.
+  dmm.update({1.1, 201.2, kY0, 12.0}, objs);
+  tactical.update({1.1, 201.2, kY0, 12.0}, {objs[0]});
+  EXPECT_EQ(cache->started(), 3u);
+  EXPECT_EQ(cache->joined(), 1u);
+  EXPECT_EQ(tactical.objects().size(), 1u);
+  EXPECT_EQ(tactical.pathObjects("in_W_0").size(), 1u);
+  EXPECT_EQ(dmm.pathObjects("in_W_0").size(), 2u);
+}
