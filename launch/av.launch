@@ -29,28 +29,26 @@
   <arg name="objects_drop_for" default="0.0" doc="fault: [s] ... for this long"/>
   <arg name="state_fault" value="$(eval 'true' if float(arg('state_delay')) > 0 or float(arg('state_drop_at')) >= 0 else 'false')"/>
   <arg name="objects_fault" value="$(eval 'true' if float(arg('objects_delay')) > 0 or float(arg('objects_drop_at')) >= 0 else 'false')"/>
-  <arg name="state_in" value="$(eval 'vehicle_state_faulty' if arg('state_fault') == 'true' else 'vehicle_state')"/>
-  <arg name="objects_in" value="$(eval 'objects_faulty' if arg('objects_fault') == 'true' else 'objects')"/>
+  <arg name="state_in" value="$(eval 'vehicle_state_faulty' if arg('state_fault') else 'vehicle_state')"/>
+  <arg name="objects_in" value="$(eval 'objects_faulty' if arg('objects_fault') else 'objects')"/>
 
   <!-- pkg / type / args of a node: a nodelet of /<av>/stack, or its own executable -->
-  <arg name="pkg" value="$(eval 'nodelet' if arg('nodelets') == 'true' else 'coopdrive')"/>
-  <arg name="nl" value="$(eval 'load coopdrive/' if arg('nodelets') == 'true' else '')"/>
-  <arg name="mgr" value="$(eval ' stack' if arg('nodelets') == 'true' else '')"/>
+  <arg name="pkg" value="$(eval 'nodelet' if arg('nodelets') else 'coopdrive')"/>
 
   <group ns="$(arg av)">
     <param name="robot_description" textfile="$(arg urdf)"/>
     <!-- The AV's process: its nodes load into it (nodelets:=true). -->
     <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="stack" args="manager" required="true" output="screen"/>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'v2x_interface')" name="v2x_interface"
-          args="$(arg nl)$(eval 'v2x_interface' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'v2x_interface')" name="v2x_interface"
+          args="$(eval 'load coopdrive/v2x_interface stack' if arg('nodelets') else '')" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/v2x.yaml"/>
       <param name="av_id" value="$(arg av)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="v2x_port_offset" value="$(arg v2x_port_offset)" type="int"/>
       <param name="output_dir" value="$(arg output_dir)"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'vehicle_sim')" name="vehicle_sim"
-          args="$(arg nl)$(eval 'vehicle_sim' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'vehicle_sim')" name="vehicle_sim"
+          args="$(eval 'load coopdrive/vehicle_sim stack' if arg('nodelets') else '')" required="true" output="screen">
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
       <param name="vehicle_urdf" value="$(arg urdf)"/>
       <param name="scenario" value="$(arg scenario)"/>
@@ -58,8 +56,8 @@
       <param name="plant_config" value="$(arg config_dir)/plant.yaml"/>
       <param name="base_frame" value="$(arg av)/base_link"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'dmm')" name="dmm"
-          args="$(arg nl)$(eval 'dmm' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'dmm')" name="dmm"
+          args="$(eval 'load coopdrive/dmm stack' if arg('nodelets') else '')" required="true" output="screen">
       <remap from="vehicle_state" to="$(arg state_in)"/>
       <remap from="objects" to="$(arg objects_in)"/>
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
@@ -69,8 +67,8 @@
       <param name="dmm_config" value="$(arg config_dir)/dmm.yaml"/>
       <param name="tactical_config" value="$(arg config_dir)/tactical.yaml"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'tactical_decision')" name="tactical_decision"
-          args="$(arg nl)$(eval 'tactical_decision' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'tactical_decision')" name="tactical_decision"
+          args="$(eval 'load coopdrive/tactical_decision stack' if arg('nodelets') else '')" required="true" output="screen">
       <remap from="vehicle_state" to="$(arg state_in)"/>
       <remap from="objects" to="$(arg objects_in)"/>
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
@@ -80,8 +78,8 @@
       <param name="tactical_config" value="$(arg config_dir)/tactical.yaml"/>
       <param name="platoon_config" value="$(arg config_dir)/platoon.yaml"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'trajectory_planner')" name="trajectory_planner"
-          args="$(arg nl)$(eval 'trajectory_planner' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'trajectory_planner')" name="trajectory_planner"
+          args="$(eval 'load coopdrive/trajectory_planner stack' if arg('nodelets') else '')" required="true" output="screen">
       <remap from="vehicle_state" to="$(arg state_in)"/>
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
       <param name="vehicle_urdf" value="$(arg urdf)"/>
@@ -92,13 +90,13 @@
       <param name="fault/fail_every" value="$(arg planner_fail_every)" type="int"/>
       <param name="fault/overrun_every" value="$(arg planner_overrun_every)" type="int"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'vehicle_controller')" name="vehicle_controller"
-          args="$(arg nl)$(eval 'vehicle_controller' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
+    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'vehicle_controller')" name="vehicle_controller"
+          args="$(eval 'load coopdrive/vehicle_controller stack' if arg('nodelets') else '')" required="true" output="screen">
       <param name="controller_config" value="$(arg config_dir)/controller.yaml"/>
     </node>
     <!-- Faults on the planning stack's inputs (input_fault: delay / drop in simulation time). -->
-    <node if="$(arg state_fault)" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'input_fault')" name="state_fault"
-          args="$(arg nl)$(eval 'input_fault' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
+    <node if="$(arg state_fault)" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'input_fault')" name="state_fault"
+          args="$(eval 'load coopdrive/input_fault stack' if arg('nodelets') else '')" required="true" output="screen">
       <param name="kind" value="vehicle_state"/>
       <param name="input" value="vehicle_state"/>
       <param name="output" value="vehicle_state_faulty"/>
@@ -106,8 +104,8 @@
       <param name="drop_at" value="$(arg state_drop_at)" type="double"/>
       <param name="drop_for" value="$(arg state_drop_for)" type="double"/>
     </node>
-    <node if="$(arg objects_fault)" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') == 'true' else 'input_fault')" name="objects_fault"
-          args="$(arg nl)$(eval 'input_fault' if arg('nodelets') == 'true' else '')$(arg mgr)" required="true" output="screen">
+    <node if="$(arg objects_fault)" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'input_fault')" name="objects_fault"
+          args="$(eval 'load coopdrive/input_fault stack' if arg('nodelets') else '')" required="true" output="screen">
       <param name="kind" value="objects"/>
       <param name="input" value="objects"/>
       <param name="output" value="objects_faulty"/>
