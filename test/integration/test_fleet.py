@@ -115,7 +115,16 @@ import sys, xmlrpc.client, rosgraph, rosnode
 uri = rosnode.get_api_uri(rosgraph.Master('/fleet_pid_probe'), sys.argv[1], skip_cache=True)
 print(xmlrpc.client.ServerProxy(uri).getPid('/fleet_pid_probe')[2])
 """
-AV_NODES = ('v2x_interface', 'vehicle_sim', 'dmm', 'tactical_decision', 'trajectory_planner', 'vehicle_controller')
+# The publishers of each topic (argv[1:]) as the master has them: a line "topic node node ...".
+PUBLISHERS_PROBE = r"""
+import sys, rosgraph
+pubs = dict(rosgraph.Master('/fleet_publishers_probe').getSystemState()[0])
+for t in sys.argv[1:]:
+    print(t, *sorted(pubs.get(t, [])))
+"""
+# One topic of each per-AV node: vehicle_sim, dmm, tactical_decision, trajectory_planner,
+# vehicle_controller, v2x_interface.
+AV_TOPICS = ('vehicle_state', 'manoeuvre', 'ocp_request', 'trajectory', 'actuator_cmd', 'v2x/raw')
 
 
 class Fleet(unittest.TestCase):
@@ -161,7 +170,7 @@ class Fleet(unittest.TestCase):
                 'tf_static': ros(['/usr/bin/python3', '-c', TF_STATIC_PROBE, str(len(cls.ids))])[1]}
         for av in cls.ids:
             live['state_' + av] = ros(['rostopic', 'echo', '-n', '1', '/%s/vehicle_state/header/stamp' % av])
-            live['nodelets_' + av] = ros(['rosservice', 'call', '/%s/stack/list' % av])
+            live['publishers_' + av] = ros(['/usr/bin/python3', '-c', PUBLISHERS_PROBE] + ['/%s/%s' % (av, t) for t in AV_TOPICS])
             live['stack_pid_' + av] = ros(['/usr/bin/python3', '-c', PID_PROBE, '/%s/stack' % av])
             live['planner_pid_' + av] = ros(['/usr/bin/python3', '-c', PID_PROBE, '/%s/trajectory_planner' % av])
             live['urdf_' + av] = ros(['rosparam', 'get', '/%s/robot_description' % av])
@@ -229,13 +238,15 @@ class Fleet(unittest.TestCase):
             self.assertIn('coopdrive_vehicle', out)  # the URDF's robot name
 
     def test_each_av_is_one_process_with_its_nodes_as_nodelets(self):
-        # launch/av.launch nodelets:=true (the default): the AV's nodelet manager hosts its six
-        # nodes; a node's name belongs to its small `nodelet load` process, not to the AV's.
+        # launch/av.launch nodelets:=true (the default): the AV's nodelet manager /<av>/stack
+        # hosts its six nodes, so it is the one publisher of each node's topics; a node's name
+        # belongs to its small `nodelet load` process, not to the AV's.
         pids = set()
         for av in self.ids:
-            rc, out = self.live.get('nodelets_' + av, (-1, 'not probed'))
+            rc, out = self.live.get('publishers_' + av, (-1, 'not probed'))
             self.assertEqual(rc, 0, out)
-            self.assertEqual(sorted(yaml.safe_load(out)['nodelets']), sorted('/%s/%s' % (av, n) for n in AV_NODES))
+            pubs = {l.split()[0]: l.split()[1:] for l in out.splitlines() if l.strip()}
+            self.assertEqual(pubs, {'/%s/%s' % (av, t): ['/%s/stack' % av] for t in AV_TOPICS}, out)
             rc, stack = self.live['stack_pid_' + av]
             self.assertEqual(rc, 0, stack)
             rc, loader = self.live['planner_pid_' + av]
