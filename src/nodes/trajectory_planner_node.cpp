@@ -69,6 +69,12 @@ class TrajectoryPlannerRos {
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 2);
     ref_pub_ = nh.advertise<nav_msgs::Path>("reference_path", 1, true);
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+    // The lockstep step again (the plant re-offering its state): offer the trajectory again, so
+    // a controller that missed it gets the step too (in an AV's process a nodelet drops what
+    // arrives while it is still starting).
+    sync_.onRepeat([this] {
+      if (last_traj_) traj_pub_.publish(last_traj_);
+    });
     state_sub_ = nh.subscribe<coopdrive::VehicleState>("vehicle_state", 10,
                                                        [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.onA(m); });
     req_sub_ = nh.subscribe<coopdrive::OcpRequest>("ocp_request", 10,
@@ -165,7 +171,8 @@ class TrajectoryPlannerRos {
       m.points.push_back(q);
       xy.emplace_back(q.x, q.y);
     }
-    traj_pub_.publish(mp);
+    last_traj_ = mp;
+    traj_pub_.publish(last_traj_);
     path_pub_.publish(toPath(xy, s.header.stamp));
     const bool nominal = res.source == planning::PlanSource::kOptimal || res.source == planning::PlanSource::kHold;
     if (!nominal)
@@ -192,6 +199,7 @@ class TrajectoryPlannerRos {
   std::unique_ptr<planning::MovingHorizonPlanner> planner_;
   std::shared_ptr<RouteVariants> variants_;
   Reference reference_;  ///< the one followed now
+  coopdrive::Trajectory::ConstPtr last_traj_;  ///< published (and offered again) as is: never changed
   double budget_ms_ = 0.0;
   ros::Publisher traj_pub_, path_pub_, ref_pub_, diag_pub_;
   ros::Subscriber state_sub_, req_sub_;

@@ -21,6 +21,12 @@ class VehicleControllerRos {
       : tracker_(control::loadTrackerParams(requireParam<std::string>(pnh, "controller_config"))),
         sync_([this](const coopdrive::Trajectory& t, const coopdrive::VehicleState& s) { onCycle(t, s); }) {
     pub_ = nh.advertise<coopdrive::ActuatorCommand>("actuator_cmd", 10);
+    // The lockstep step again (the plant re-offering its state): offer the command again, so a
+    // plant that missed it steps (in an AV's process a nodelet drops what arrives while it is
+    // still starting).
+    sync_.onRepeat([this] {
+      if (last_) pub_.publish(last_);
+    });
     traj_sub_ = nh.subscribe<coopdrive::Trajectory>("trajectory", 10,
                                                     [this](const coopdrive::Trajectory::ConstPtr& m) { sync_.onA(m); });
     state_sub_ = nh.subscribe<coopdrive::VehicleState>("vehicle_state", 10,
@@ -49,11 +55,13 @@ class VehicleControllerRos {
     m.lateral_error = c.lateral_error;
     m.heading_error = c.heading_error;
     m.speed_error = c.speed_error;
-    pub_.publish(mp);
+    last_ = mp;
+    pub_.publish(last_);
   }
 
   control::TrajectoryTracker tracker_;
   StampSync<coopdrive::Trajectory, coopdrive::VehicleState> sync_;
+  coopdrive::ActuatorCommand::ConstPtr last_;  ///< published (and offered again) as is: never changed
   ros::Publisher pub_;
   ros::Subscriber traj_sub_, state_sub_;
 };
