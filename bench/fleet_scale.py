@@ -12,12 +12,16 @@ lockstep at full speed, its own ROS master and V2X port block
     until it exits), summed per kind: trajectory_planner, tactical_decision,
     dmm, vehicle_sim, vehicle_controller, v2x_interface, v2x_channel,
     sumo_bridge (libtraci client + KPIs), sumo (SUMO itself), rsu_emulator,
-    rosmaster/rosout/roslaunch (ROS); the map load is its own figure
-    (bench/map_load).
+    rosmaster/rosout/roslaunch (ROS); with the AVs' nodes as nodelets
+    (launch/av.launch nodelets:=true, the default) an AV's nodes are one
+    process, av_process (its nodelet manager; their CPU is not split by node),
+    plus its idle `nodelet load` processes (nodelet_load); the map load is its
+    own figure (bench/map_load)
+  - the process count: every process of the run seen (by kind)
 Writes out/bench/fleet_scale.json and prints a markdown table. The machine
 (nproc, CPU model) goes with it.
 
-  bench/fleet_scale.py [--avs 1 5 10 20] [--duration 60] [--repeats 1] [--out out/bench]"""
+  bench/fleet_scale.py [--avs 1 5 10 20] [--duration 60] [--repeats 1] [--out out/bench] [--launch-args nodelets:=false]"""
 import argparse
 import json
 import os
@@ -74,6 +78,9 @@ def kind_of(pid):
     args = b' '.join(cmd).decode(errors='replace')
     if exe in KINDS:
         return exe
+    if exe == 'nodelet':
+        return 'av_process' if cmd[1:2] == [b'manager'] else 'nodelet_load'
+
     if exe in ('sumo', 'sumo-gui'):
         return 'sumo'
     if 'rosmaster' in args or 'rosout' in args or 'roslaunch' in args:
@@ -122,6 +129,13 @@ class CpuSampler(threading.Thread):
                     self.kind[p] = kind_of(p)
                 self.last[p] = c
             time.sleep(0.5)
+
+    def counts(self):
+        n = {}
+        for p in self.last:
+            k = self.kind.get(p) or 'other'
+            n[k] = n.get(k, 0) + 1
+        return n
 
     def totals(self):
         t = {}
@@ -174,8 +188,8 @@ def run_once(n, duration, out_root, seed, launch_args=()):
     return {'avs': n, 'ok': kpi['ok'], 'real_time_factor': kpi.get('real_time_factor'), 'wall_s': wall,
             'startup_s': startup, 'solve_p99_ms_median': statistics.median(p99) if p99 else None,
             'solve_p99_ms_max': max(p99) if p99 else None, 'deadline_misses': kpi.get('deadline_misses'),
-            'collisions': kpi.get('collisions'), 'cpu_s': sampler.totals(), 'run_dir': os.path.join(out, name),
-            'v2x': v2x_counts(os.path.join(out, name)),
+            'collisions': kpi.get('collisions'), 'cpu_s': sampler.totals(), 'processes': sampler.counts(),
+            'run_dir': os.path.join(out, name), 'v2x': v2x_counts(os.path.join(out, name)),
             'tail': log[-800:] if not kpi['ok'] else ''}
 
 
@@ -188,30 +202,37 @@ def main():
     ap.add_argument('--out', default=os.path.join(ROOT, 'out', 'bench'))
     ap.add_argument('--config-dir', default='', help='a config folder to run with (roslaunch config_dir:=), e.g. a '
                     'copy of config/ with another CAM rule')
+    ap.add_argument('--launch-args', nargs='*', default=[], metavar='name:=value',
+                    help='launch args of every run (e.g. nodelets:=false: each node its own process)')
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     work = tempfile.mkdtemp(prefix='fleet_scale_', dir=args.out)
     results = []
     for n in args.avs:
         for r in range(args.repeats):
-            res = run_once(n, args.duration, work, args.seed + r,
-                           ['config_dir:=' + os.path.abspath(args.config_dir)] if args.config_dir else [])
+            res = run_once(n, args.duration, work, args.seed + r, list(args.launch_args) +
+                           (['config_dir:=' + os.path.abspath(args.config_dir)] if args.config_dir else []))
             print('N=%d run %d: RTF %.2f, startup %s s, solve p99 median %.1f ms' % (
                 n, r, res['real_time_factor'] or 0, res['startup_s'], res['solve_p99_ms_median'] or 0), flush=True)
             results.append(res)
-    doc = {'machine': {'nproc': os.cpu_count(), 'cpu': cpu_model()}, 'duration_s': args.duration, 'runs': results}
+    doc = {'machine': {'nproc': os.cpu_count(), 'cpu': cpu_model()}, 'duration_s': args.duration,
+           'launch_args': args.launch_args, 'runs': results}
     path = os.path.join(args.out, 'fleet_scale.json')
     json.dump(doc, open(path, 'w'), indent=1)
-    print('\n| AVs | RTF | start-up [s] | solve p99 [ms] median / max over AVs | deadline misses | CPU s: planner / tactical+dmm / sim+ctrl / v2x / bridge / SUMO / ROS |')
-    print('|---|---|---|---|---|---|')
+    print('\n| AVs | RTF | start-up [s] | solve p99 [ms] median / max over AVs | deadline misses | processes (AV stacks) '
+          '| CPU s: planner / tactical+dmm / sim+ctrl / v2x / AV process (nodelets) / bridge / SUMO / ROS |')
+    print('|---|---|---|---|---|---|---|')
     for r in results:
         c = r['cpu_s']
         g = lambda *ks: sum(c.get(k, 0.0) for k in ks)
-        print('| %d | %.2f | %s | %.1f / %.1f | %s | %.0f / %.0f / %.0f / %.0f / %.0f / %.0f / %.0f |' % (
+        n = r['processes']
+        stacks = sum(v for k, v in n.items() if k in KINDS[:6] or k in ('av_process', 'nodelet_load'))
+        print('| %d | %.2f | %s | %.1f / %.1f | %s | %d (%d: %d busy) | %.0f / %.0f / %.0f / %.0f / %.0f / %.0f / %.0f / %.0f |' % (
             r['avs'], r['real_time_factor'] or 0, '%.1f' % r['startup_s'] if r['startup_s'] else '?',
             r['solve_p99_ms_median'] or 0, r['solve_p99_ms_max'] or 0, r['deadline_misses'],
+            sum(n.values()), stacks, stacks - n.get('nodelet_load', 0),
             g('trajectory_planner'), g('tactical_decision', 'dmm'), g('vehicle_sim', 'vehicle_controller'),
-            g('v2x_interface', 'v2x_channel', 'rsu_emulator'), g('sumo_bridge'), g('sumo'), g('ros')))
+            g('v2x_interface', 'v2x_channel', 'rsu_emulator'), g('av_process'), g('sumo_bridge'), g('sumo'), g('ros')))
     for r in results:
         v, c = r['v2x'], r['cpu_s']
         ch = v.get('channel', {})

@@ -35,6 +35,7 @@
 #include "coopdrive/tactical_core/v2x_compose.hpp"
 #include "coopdrive/world/world_model.hpp"
 #include "av_context.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
 #include "world_io.hpp"
@@ -53,7 +54,7 @@ class TacticalDecisionRos {
     const model::VehicleGeometry g = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
     core_ = std::make_unique<tactical::TacticalCore>(tactical::loadSpeedParams(cfg), tactical::loadLaneChangeParams(cfg),
                                                      ctx.depart_lane_id, g.length, g.front_offset);
-    world_ = std::make_unique<world::WorldModel>(ctx.variants, loadWorldParams(cfg, g));
+    world_ = std::make_unique<world::WorldModel>(ctx.variants, loadWorldParams(cfg, g), ctx.projections);
     platoon_ = std::make_unique<platoon::PlatoonLogic>(platoon::loadParams(requireParam<std::string>(pnh, "platoon_config")));
     {
       const YAML::Node pn = common::requireNode(common::loadYamlFile(cfg), "platoon", cfg);
@@ -87,7 +88,7 @@ class TacticalDecisionRos {
     });
     pub_ = nh.advertise<coopdrive::OcpRequest>("ocp_request", 10);
     sync_.onRepeat([this] {
-      if (last_) pub_.publish(*last_);
+      if (last_) pub_.publish(last_);
     });
     state_sub_ = nh.subscribe<coopdrive::VehicleState>(
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
@@ -164,8 +165,8 @@ class TacticalDecisionRos {
     r.gap_preceding = lc.gap.preceding;
     r.gap_following = lc.gap.following;
     r.gap_cost = std::isfinite(lc.gap.cost) ? lc.gap.cost : -1.0;
-    last_ = boost::make_shared<coopdrive::OcpRequest>(r);
-    pub_.publish(r);
+    last_ = boost::make_shared<const coopdrive::OcpRequest>(std::move(r));
+    pub_.publish(last_);  // shared: in the AV's process, no serialisation
     publishPlatoon(s, q, m, po);
   }
 
@@ -286,7 +287,7 @@ class TacticalDecisionRos {
   std::string last_transition_;
   double merge_margin_ = 0.0, length_ = 0.0;
   int trajectory_samples_ = 0, route_ahead_edges_ = 0;
-  boost::shared_ptr<coopdrive::OcpRequest> last_;
+  coopdrive::OcpRequest::ConstPtr last_;  ///< published (and offered again) as is: never changed
   ros::Publisher pub_, status_pub_, cam_pub_, pm_pub_;
   ros::Subscriber state_sub_, obj_sub_, man_sub_, glosa_sub_, signal_sub_, cam_sub_, pm_sub_, traj_sub_;
 };
@@ -294,6 +295,4 @@ class TacticalDecisionRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-int main(int argc, char** argv) {
-  return coopdrive::nodes::runNode<coopdrive::nodes::TacticalDecisionRos>(argc, argv, "tactical_decision");
-}
+COOPDRIVE_NODE(coopdrive::nodes::TacticalDecisionRos, tactical_decision)

@@ -16,6 +16,7 @@
 #include "coopdrive/common/reference_path.hpp"
 #include "coopdrive/planning/planner.hpp"
 #include "av_context.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
 
@@ -40,7 +41,8 @@ nav_msgs::Path toPath(const std::vector<std::pair<double, double>>& xy, const ro
 class TrajectoryPlannerRos {
  public:
   TrajectoryPlannerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : sync_([this](const coopdrive::VehicleState& s, const coopdrive::OcpRequest& r) { onCycle(s, r); }) {
+      : name_(pnh.getNamespace()),
+        sync_([this](const coopdrive::VehicleState& s, const coopdrive::OcpRequest& r) { onCycle(s, r); }) {
     const AvContext ctx = loadAvContext(pnh);
     const map::Scenario& sc = ctx.scenario;
     const map::Route& route = ctx.route;
@@ -67,6 +69,12 @@ class TrajectoryPlannerRos {
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 2);
     ref_pub_ = nh.advertise<nav_msgs::Path>("reference_path", 1, true);
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+    // The lockstep step again (the plant re-offering its state): offer the trajectory again, so
+    // a controller that missed it gets the step too (in an AV's process a nodelet drops what
+    // arrives while it is still starting).
+    sync_.onRepeat([this] {
+      if (last_traj_) traj_pub_.publish(last_traj_);
+    });
     state_sub_ = nh.subscribe<coopdrive::VehicleState>("vehicle_state", 10,
                                                        [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.onA(m); });
     req_sub_ = nh.subscribe<coopdrive::OcpRequest>("ocp_request", 10,
@@ -139,7 +147,9 @@ class TrajectoryPlannerRos {
       ROS_ERROR_THROTTLE(1.0, "trajectory_planner: bad input at t=%.2f: %s", t, e.what());
       return;
     }
-    coopdrive::Trajectory m;
+    // A shared pointer: in the AV's process its nodes get it without serialisation.
+    const coopdrive::Trajectory::Ptr mp = boost::make_shared<coopdrive::Trajectory>();
+    coopdrive::Trajectory& m = *mp;
     m.header = s.header;
     m.source = planning::toString(res.source);
     m.solver_status = res.solve.status;
@@ -161,7 +171,8 @@ class TrajectoryPlannerRos {
       m.points.push_back(q);
       xy.emplace_back(q.x, q.y);
     }
-    traj_pub_.publish(m);
+    last_traj_ = mp;
+    traj_pub_.publish(last_traj_);
     path_pub_.publish(toPath(xy, s.header.stamp));
     const bool nominal = res.source == planning::PlanSource::kOptimal || res.source == planning::PlanSource::kHold;
     if (!nominal)
@@ -169,7 +180,7 @@ class TrajectoryPlannerRos {
     diagnostic_msgs::DiagnosticArray d;
     d.header.stamp = s.header.stamp;
     diagnostic_msgs::DiagnosticStatus st;
-    st.name = ros::this_node::getName();
+    st.name = name_;
     st.level = nominal ? st.OK : st.WARN;
     st.message = m.source + " / " + m.solver_status;
     diagnostic_msgs::KeyValue kv;
@@ -183,10 +194,12 @@ class TrajectoryPlannerRos {
     diag_pub_.publish(d);
   }
 
+  std::string name_;  ///< the node's: /<av>/trajectory_planner (a nodelet or a process)
   StampSync<coopdrive::VehicleState, coopdrive::OcpRequest> sync_;
   std::unique_ptr<planning::MovingHorizonPlanner> planner_;
   std::shared_ptr<RouteVariants> variants_;
   Reference reference_;  ///< the one followed now
+  coopdrive::Trajectory::ConstPtr last_traj_;  ///< published (and offered again) as is: never changed
   double budget_ms_ = 0.0;
   ros::Publisher traj_pub_, path_pub_, ref_pub_, diag_pub_;
   ros::Subscriber state_sub_, req_sub_;
@@ -195,6 +208,4 @@ class TrajectoryPlannerRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-int main(int argc, char** argv) {
-  return coopdrive::nodes::runNode<coopdrive::nodes::TrajectoryPlannerRos>(argc, argv, "trajectory_planner");
-}
+COOPDRIVE_NODE(coopdrive::nodes::TrajectoryPlannerRos, trajectory_planner)

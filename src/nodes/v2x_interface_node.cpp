@@ -38,6 +38,7 @@
 #include "coopdrive/v2x/cam_trigger.hpp"
 #include "coopdrive/v2x/codec.hpp"
 #include "coopdrive/v2x/outbox.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
 #include "v2x_ports.hpp"
@@ -194,6 +195,7 @@ class V2xInterfaceRos {
         channel_port_(ports_.channel()),
         max_future_skew_(requireParam<double>(pnh, "max_future_skew")),
         report_path_(requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".json"),
+        name_(pnh.getNamespace()),
         cam_(requireRate(pnh, "cam_rate")),
         platoon_(requireRate(pnh, "platoon_rate")),
         cam_trigger_(camTriggerParams(pnh)) {
@@ -345,7 +347,7 @@ class V2xInterfaceRos {
     diagnostic_msgs::DiagnosticArray d;
     d.header.stamp = ros::Time::now();
     diagnostic_msgs::DiagnosticStatus st;
-    st.name = ros::this_node::getName();
+    st.name = name_;
     const std::uint64_t sent = cam_.sentCount() + platoon_.sentCount();
     const bool trouble =
         decoder_.droppedTotal() > 0 || send_failed_ > 0 || cam_.refusedCount() + platoon_.refusedCount() > 0;
@@ -384,6 +386,7 @@ class V2xInterfaceRos {
   int channel_port_;
   double max_future_skew_;  // [s]
   std::string report_path_;
+  std::string name_;  ///< the node's: /<av>/v2x_interface (a nodelet or a process)
   v2x::Decoder decoder_;
   v2x::Outbox cam_, platoon_;
   v2x::CamTrigger cam_trigger_;
@@ -408,16 +411,6 @@ class V2xInterfaceRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-// init, construct, spin; then the final report (the counters at shutdown).
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "v2x_interface");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    coopdrive::nodes::V2xInterfaceRos node(nh, pnh);
-    ros::spin();
-    node.finalReport();
-  } catch (const std::exception& e) {
-    return coopdrive::nodes::failAtStart("v2x_interface", e);
-  }
-  return 0;
-}
+// init, construct, spin; then the final report (the counters at shutdown): runNode alone,
+// NodeletOf's destructor in the AV's process (both call finalReport()).
+COOPDRIVE_NODE(coopdrive::nodes::V2xInterfaceRos, v2x_interface)

@@ -8,6 +8,7 @@
 #include "coopdrive/Trajectory.h"
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/control/trajectory_tracker.hpp"
+#include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
 
@@ -20,6 +21,12 @@ class VehicleControllerRos {
       : tracker_(control::loadTrackerParams(requireParam<std::string>(pnh, "controller_config"))),
         sync_([this](const coopdrive::Trajectory& t, const coopdrive::VehicleState& s) { onCycle(t, s); }) {
     pub_ = nh.advertise<coopdrive::ActuatorCommand>("actuator_cmd", 10);
+    // The lockstep step again (the plant re-offering its state): offer the command again, so a
+    // plant that missed it steps (in an AV's process a nodelet drops what arrives while it is
+    // still starting).
+    sync_.onRepeat([this] {
+      if (last_) pub_.publish(last_);
+    });
     traj_sub_ = nh.subscribe<coopdrive::Trajectory>("trajectory", 10,
                                                     [this](const coopdrive::Trajectory::ConstPtr& m) { sync_.onA(m); });
     state_sub_ = nh.subscribe<coopdrive::VehicleState>("vehicle_state", 10,
@@ -39,18 +46,22 @@ class VehicleControllerRos {
       c.steering = 0.0;
       c.force = -4500.0;
     }
-    coopdrive::ActuatorCommand m;
+    // A shared pointer: in the AV's process vehicle_sim gets it without serialisation.
+    const coopdrive::ActuatorCommand::Ptr mp = boost::make_shared<coopdrive::ActuatorCommand>();
+    coopdrive::ActuatorCommand& m = *mp;
     m.header = s.header;
     m.steering = c.steering;
     m.drive_force = c.force;
     m.lateral_error = c.lateral_error;
     m.heading_error = c.heading_error;
     m.speed_error = c.speed_error;
-    pub_.publish(m);
+    last_ = mp;
+    pub_.publish(last_);
   }
 
   control::TrajectoryTracker tracker_;
   StampSync<coopdrive::Trajectory, coopdrive::VehicleState> sync_;
+  coopdrive::ActuatorCommand::ConstPtr last_;  ///< published (and offered again) as is: never changed
   ros::Publisher pub_;
   ros::Subscriber traj_sub_, state_sub_;
 };
@@ -58,6 +69,4 @@ class VehicleControllerRos {
 }  // namespace nodes
 }  // namespace coopdrive
 
-int main(int argc, char** argv) {
-  return coopdrive::nodes::runNode<coopdrive::nodes::VehicleControllerRos>(argc, argv, "vehicle_controller");
-}
+COOPDRIVE_NODE(coopdrive::nodes::VehicleControllerRos, vehicle_controller)

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "coopdrive/world/world_model.hpp"
 #include "../lam_net.hpp"
@@ -271,4 +273,70 @@ TEST_F(LamNet, DuringAChangeACarOnTheLaneLeftIsBesideThePlannedPathOnlyWithClear
   EXPECT_DOUBLE_EQ(ro[0].d, 0.0);
   // Without a plan (the old rule) both lanes count as the ego's.
   EXPECT_DOUBLE_EQ(w->pathObjects("in_W_1", "in_W_0", true)[0].d, 0.0);
+}
+
+// The nodes of one AV's process (nodelets on the manager's threads) share its RouteVariants:
+// concurrent first uses build each variant once and hand every caller the same one.
+TEST(RouteVariantsShared, ConcurrentFirstUsesGetTheSameVariantsAndPaths) {
+  const std::shared_ptr<world::RouteVariants> v = test::lamNetVariants();
+  constexpr int kThreads = 4;
+  std::vector<const map::Route*> routes0(kThreads), routes1(kThreads);
+  std::vector<const map::PathLanes*> paths(kThreads);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kThreads; ++i)
+    threads.emplace_back([&, i] {
+      // Half start with the path lanes (which build the variant inside), half with the variant.
+      if (i % 2 == 0) paths[i] = &v->pathLanes("in_W_0", 150.0);
+      routes0[i] = &v->lane("in_W_0");
+      routes1[i] = &v->lane("in_W_1");
+      if (i % 2 == 1) paths[i] = &v->pathLanes("in_W_0", 150.0);
+    });
+  for (auto& t : threads) t.join();
+  for (int i = 1; i < kThreads; ++i) {
+    EXPECT_EQ(routes0[i], routes0[0]);
+    EXPECT_EQ(routes1[i], routes1[0]);
+    EXPECT_EQ(paths[i], paths[0]);
+  }
+  EXPECT_NE(routes0[0], routes1[0]);
+  EXPECT_EQ(routes0[0]->lanes.front().lane, "in_W_0");
+  EXPECT_EQ(routes1[0]->lanes.front().lane, "in_W_1");
+  EXPECT_FALSE(v->carries("no_such_lane"));
+}
+
+// The DMM's and the tactical decision's world models of one AV share one projection per cycle
+// (world::ProjectionCache): the second model of a cycle joins the first's, and reads what a
+// model of its own would compute; another cycle (or other objects) starts a new one.
+TEST(ProjectionCacheShared, TwoModelsOfOneCycleShareItsProjections) {
+  const auto variants = test::lamNetVariants();
+  const auto cache = std::make_shared<world::ProjectionCache>();
+  WorldModel dmm(variants, test::lamNetParams(), cache), tactical(variants, test::lamNetParams(), cache);
+  WorldModel alone(variants, test::lamNetParams());
+  const std::vector<Object> objs{{"own", 240.0, kY0, 8.0, 0.0, 4.4, "in_W_0"}, {"left", 230.0, kY1, 8.0, 0.0, 4.4, "in_W_1"}};
+  dmm.update({1.0, 200.0, kY0, 12.0}, objs);
+  tactical.update({1.0, 200.0, kY0, 12.0}, objs);
+  alone.update({1.0, 200.0, kY0, 12.0}, objs);
+  EXPECT_EQ(cache->started(), 1u);
+  EXPECT_EQ(cache->joined(), 1u);
+  const auto a = dmm.pathObjects("in_W_0");  // computes the projections ...
+  const auto b = tactical.pathObjects("in_W_0");  // ... which this one reads
+  const auto c = alone.pathObjects("in_W_0");
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), a.size());
+  ASSERT_EQ(c.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, c[i].id);
+    EXPECT_EQ(b[i].id, c[i].id);
+    EXPECT_EQ(a[i].s, c[i].s);
+    EXPECT_EQ(b[i].s, c[i].s);
+    EXPECT_EQ(b[i].d, c[i].d);
+  }
+  EXPECT_EQ(tactical.egoOn("in_W_1").d, alone.egoOn("in_W_1").d);
+  // The next cycle, and one with other objects: new cycles, not joined.
+  dmm.update({1.1, 201.2, kY0, 12.0}, objs);
+  tactical.update({1.1, 201.2, kY0, 12.0}, {objs[0]});
+  EXPECT_EQ(cache->started(), 3u);
+  EXPECT_EQ(cache->joined(), 1u);
+  EXPECT_EQ(tactical.objects().size(), 1u);
+  EXPECT_EQ(tactical.pathObjects("in_W_0").size(), 1u);
+  EXPECT_EQ(dmm.pathObjects("in_W_0").size(), 2u);
 }
