@@ -234,9 +234,13 @@ class V2xInterfaceRos {
   }
 
  private:
-  // A CAM: is one due by the generation rule?
+  // A CAM: is one due by the generation rule? 10 Hz in a platoon and while the AV seeks one
+  // (platoon capable and desired): the platoon logic forms from the CAMs it hears, and with
+  // the slower rule a follower-to-be missed its predecessor and led a platoon of its own
+  // (maps/platoon_string: av3 led av4 instead of joining av2 in one run of two).
   bool due(const coopdrive::Cam& m, v2x::CamReason* why) const {
-    *why = cam_trigger_.check({m.header.stamp.toSec(), m.x, m.y, m.heading, m.speed}, platooning_);
+    const bool platoon_rate = platooning_ || (m.platoon_capable && m.platoon_desire);
+    *why = cam_trigger_.check({m.header.stamp.toSec(), m.x, m.y, m.heading, m.speed}, platoon_rate);
     return *why != v2x::CamReason::kNone;
   }
   bool due(const coopdrive::PlatoonMessage&, v2x::CamReason* why) const {
