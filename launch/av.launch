@@ -2,11 +2,12 @@
      plant, DMM, tactical decision, planner, controller, and its URDF as
      /<av>/robot_description (RViz draws it at <av>/base_link). The run-level nodes
      come from launch/sim.launch, whose sumo_bridge must drive this AV (av_ids).
-     Processes (docs/running.md): with nodelets:=true (the default) the AV is one
+     Processes (docs/running.md): with nodelets:=true the AV is one
      process, the nodelet manager /<av>/stack, and each node below is a nodelet in it
      (started by a small `nodelet load` process with the node's name, required: if
      the nodelet fails at start or that process dies, roslaunch ends the run naming
-     /<av>/<node>); nodelets:=false runs each node as its own process, as
+     /<av>/<node>); nodelets:=false (the default: measured faster, docs/running.md)
+     runs each node as its own process, as
      `rosrun coopdrive <node>` does. Either way the nodes' names, parameters
      (/<av>/<node>/...) and topics are the same.
      roslaunch coopdrive av.launch scenario:=/abs/path/to/maps/fleet_three av:=av2 -->
@@ -17,7 +18,7 @@
   <arg name="urdf" default="$(find coopdrive)/urdf/vehicle.urdf" doc="the vehicle: one source of its geometry"/>
   <arg name="v2x_port_offset" default="0" doc="added to every UDP port of config/v2x.yaml (see sim.launch)"/>
   <arg name="output_dir" default="$(env HOME)/.ros/coopdrive_out" doc="the run's folder (v2x_interface writes v2x_&lt;av&gt;.json there)"/>
-  <arg name="nodelets" default="true" doc="true: the AV's nodes are nodelets in one process (/&lt;av&gt;/stack); false: each node its own process"/>
+  <arg name="nodelets" default="false" doc="true: the AV's nodes are nodelets in one process (/&lt;av&gt;/stack); false: each node its own process"/>
   <!-- Faults (docs/faults.md; off by default) -->
   <arg name="planner_fail_every" default="0" doc="fault: every k-th OCP solve fails (0 = never)"/>
   <arg name="planner_overrun_every" default="0" doc="fault: every k-th OCP solve overruns its budget (0 = never)"/>

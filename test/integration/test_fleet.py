@@ -33,7 +33,7 @@ FLEET = os.path.join(SHARE, 'maps', 'fleet_three')
 MAKE_LAUNCH = os.path.join(SHARE, 'scripts', 'make_launch.py')
 with open(os.path.join(FLEET, 'scenario.yaml')) as f:
     PORT, V2X_OFFSET = free_ports.run_ports(len(yaml.safe_load(f)['avs']))  # the run's own master and block
-RUN_ARGS = ['realtime:=true']  # with the v2x_channel radio (sim.launch's default)
+RUN_ARGS = ['realtime:=true', 'nodelets:=true']  # with the v2x_channel radio (sim.launch's default); the AVs as nodelets
 
 
 # /tf_static's frames as "parent child" lines, from its publishers' own message
@@ -238,7 +238,7 @@ class Fleet(unittest.TestCase):
             self.assertIn('coopdrive_vehicle', out)  # the URDF's robot name
 
     def test_each_av_is_one_process_with_its_nodes_as_nodelets(self):
-        # launch/av.launch nodelets:=true (the default): the AV's nodelet manager /<av>/stack
+        # launch/av.launch nodelets:=true (RUN_ARGS): the AV's nodelet manager /<av>/stack
         # hosts its six nodes, so it is the one publisher of each node's topics; a node's name
         # belongs to its small `nodelet load` process, not to the AV's.
         pids = set()
