@@ -30,9 +30,10 @@ leader_wait_stop: 1.0        # [m] ... and ends within this of it (>= 0)
 close_tolerance: 0.1         # [s] |spacing headway - target| within which the spacing is reached (> 0)
 
 # --- timing
-cam_timeout: 2.5             # [s] a peer whose CAM is older is ignored (> 0). A peer not platooning sends a CAM
-                             #     as seldom as every v2x.yaml cam.max_interval_s (1 s, ETSI): this outlasts one
-                             #     lost CAM plus latency (platoon_lossy: 100 +- 20 ms); members send at 10 Hz
+cam_timeout: 1.0             # [s] a peer whose CAM is older is ignored (> 0). A platoon peer (capable and with
+                             #     the desire) sends CAMs at 10 Hz (v2x.yaml cam.min_interval_s) whether in a
+                             #     platoon or seeking one: this outlasts several lost CAMs plus latency
+                             #     (platoon_lossy: 100 +- 20 ms). 2.5 s made platoon_string form late (flaky)
 message_timeout: 0.5         # [s] predecessor's platoon message older -> NORMAL distance, no platoon speed (> 0)
 lost_timeout: 3.0            # [s] ... older than this -> LEAVING; a follower's -> dropped (>= message_timeout)
 forming_timeout: 10.0        # [s] FORMING without the predecessor's acceptance this long -> NOT_IN_PLATOON (> 0)

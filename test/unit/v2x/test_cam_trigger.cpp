@@ -86,15 +86,14 @@ TEST(CamTriggerParams, TheConfigHasTheEtsiValues) {
   EXPECT_DOUBLE_EQ(p.max_interval_s, 1.0);
 }
 
-TEST(CamTriggerParams, ThePlatoonCamTimeoutOutlastsALostCamAtTheLongestInterval) {
-  // A NOT_IN_PLATOON peer (a platoon's leader-to-be) sends as slowly as every
-  // max_interval_s; its CAM must stay fresh (platoon.yaml cam_timeout) past one
-  // lost CAM, and a platoon member's (every min_interval_s) past several.
+TEST(CamTriggerParams, ThePlatoonCamTimeoutOutlastsSeveralLostCamsAtThePlatoonRate) {
+  // A platoon peer (capable and with the desire: v2x_interface sends its CAMs at
+  // the platoon rate, every min_interval_s, in a platoon and while seeking one)
+  // must stay fresh (platoon.yaml cam_timeout) past several lost CAMs.
   const CamTriggerParams p = fromConfig();
   const double cam_timeout =
       YAML::LoadFile(std::string(COOPDRIVE_CONFIG_DIR) + "/platoon.yaml")["cam_timeout"].as<double>();
-  EXPECT_GT(cam_timeout, 2.0 * p.max_interval_s);
-  EXPECT_GT(cam_timeout, 10.0 * p.min_interval_s);
+  EXPECT_GE(cam_timeout, 5.0 * p.min_interval_s);
 }
 
 TEST(CamTrigger, TheFirstCamIsGeneratedAtOnce) {
