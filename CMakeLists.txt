@@ -30,7 +30,7 @@ add_message_files(DIRECTORY msg FILES
   VehicleState.msg Object.msg ObjectList.msg TrajectoryPoint.msg Trajectory.msg
   ActuatorCommand.msg OcpRequest.msg SignalState.msg
   GlosaZone.msg GlosaAdvice.msg LaneAdvice.msg V2xDatagram.msg PlatoonMessage.msg
-  Threat.msg Manoeuvre.msg Cam.msg PlatoonStatus.msg)
+  Threat.msg Manoeuvre.msg Cam.msg PlatoonStatus.msg SimStep.msg V2xOut.msg V2xInbox.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -91,7 +91,8 @@ target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common coopdrive_world
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_package(ZLIB REQUIRED)
-add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp)
+add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
+            src/v2x/step_frame.cpp src/v2x/stepped_channel.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
@@ -223,7 +224,7 @@ if(CATKIN_ENABLE_TESTING)
   # the world model's test net (lam_net.hpp).
   set(COOPDRIVE_UNIT_TESTS
     infra/test_aglosa:infra infra/test_spat:infra infra/test_rsu_layout:infra,world
-    v2x/test_codec:v2x v2x/test_channel:v2x v2x/test_spoof:v2x v2x/test_cam_trigger:v2x
+    v2x/test_codec:v2x v2x/test_channel:v2x v2x/test_spoof:v2x v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
     tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
     tactical_core/test_tactical_core:tactical_core tactical_core/test_v2x_compose:tactical_core
     sumo/test_sumo_session:sumo,map

@@ -18,6 +18,7 @@
   <arg name="urdf" default="$(find coopdrive)/urdf/vehicle.urdf" doc="the vehicle: one source of its geometry"/>
   <arg name="v2x_port_offset" default="0" doc="added to every UDP port of config/v2x.yaml (see sim.launch)"/>
   <arg name="output_dir" default="$(env HOME)/.ros/coopdrive_out" doc="the run's folder (v2x_interface writes v2x_&lt;av&gt;.json there)"/>
+  <arg name="channel" default="true" doc="false: the run has no v2x_channel (sim.launch channel:=false): v2x_interface publishes its inbox on /clock, not in the channel's step"/>
   <arg name="nodelets" default="false" doc="true: the AV's nodes are nodelets in one process (/&lt;av&gt;/stack); false: each node its own process"/>
   <!-- Faults (docs/faults.md; off by default) -->
   <arg name="planner_fail_every" default="0" doc="fault: every k-th OCP solve fails (0 = never)"/>
@@ -47,6 +48,7 @@
       <param name="scenario" value="$(arg scenario)"/>
       <param name="v2x_port_offset" value="$(arg v2x_port_offset)" type="int"/>
       <param name="output_dir" value="$(arg output_dir)"/>
+      <param name="stepped" value="$(arg channel)" type="bool"/>
     </node>
     <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'vehicle_sim')" name="vehicle_sim"
           args="$(eval 'load coopdrive/vehicle_sim stack' if arg('nodelets') else '')" required="true" output="screen">

@@ -62,6 +62,7 @@
     <param name="v2x_port_offset" value="$(arg v2x_port_offset)" type="int"/>
     <param name="seed" value="$(arg seed)" type="int"/>
     <param name="av_ids" value="$(arg av_ids)"/>
+    <param name="rsu" value="$(arg rsu)" type="bool"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param if="$(eval arg('v2x_loss') != '')" name="channel/loss" value="$(arg v2x_loss)" type="double"/>
     <param if="$(eval arg('v2x_latency') != '')" name="channel/latency" value="$(arg v2x_latency)" type="double"/>

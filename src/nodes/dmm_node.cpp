@@ -1,17 +1,18 @@
 // dmm: the HMETC Decision Making Module of one AV (D3.3 3.2.1, docs/dmm.md):
 // world model -> data extraction -> World Model Events -> T1..T19 ->
-// Manoeuvre (with the object threat list). On VehicleState and ObjectList of
-// the same stamp; the tactical decision follows its Manoeuvre of that stamp.
+// Manoeuvre (with the object threat list). On VehicleState, ObjectList,
+// /sumo/step (the signals) and v2x/inbox (the advice) of the same stamp t, and
+// platoon_status of the step before (docs/architecture.md §2.3); the tactical
+// decision follows its Manoeuvre of that stamp.
 #include <memory>
 
 #include <ros/ros.h>
 
-#include "coopdrive/GlosaAdvice.h"
-#include "coopdrive/LaneAdvice.h"
 #include "coopdrive/Manoeuvre.h"
-#include "coopdrive/PlatoonStatus.h"
 #include "coopdrive/ObjectList.h"
-#include "coopdrive/SignalState.h"
+#include "coopdrive/PlatoonStatus.h"
+#include "coopdrive/SimStep.h"
+#include "coopdrive/V2xInbox.h"
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/dmm/dmm.hpp"
 #include "coopdrive/dmm/extract.hpp"
@@ -30,7 +31,8 @@ class DmmRos {
  public:
   DmmRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : dm_(dmm::loadDmmParams(requireParam<std::string>(pnh, "dmm_config"))),
-        sync_([this](const coopdrive::VehicleState& s, const coopdrive::ObjectList& o) { onCycle(s, o); }) {
+        sync_([this](const coopdrive::VehicleState& s, const coopdrive::ObjectList& o, const coopdrive::SimStep& step,
+                     const coopdrive::V2xInbox& in) { onCycle(s, o, step, in); }) {
     const AvContext ctx = loadAvContext(pnh);
     const model::VehicleGeometry g = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
     world_ = std::make_unique<world::WorldModel>(
@@ -38,19 +40,13 @@ class DmmRos {
     dm_.reset(ctx.depart_lane_id);
     xp_.range = dm_.params().obstacle_range;
     xp_.arrival_pos = ctx.spec.arrival_pos;
-    glosa_sub_ = nh.subscribe<coopdrive::GlosaAdvice>(
-        "v2x/glosa", 100, [this](const coopdrive::GlosaAdvice::ConstPtr& m) { world_->receiveGlosa(toWorld(*m)); });
-    lam_sub_ = nh.subscribe<coopdrive::LaneAdvice>(
-        "v2x/lam", 100, [this](const coopdrive::LaneAdvice::ConstPtr& m) { world_->receiveLam(toWorld(*m)); });
-    signal_sub_ = nh.subscribe<coopdrive::SignalState>("/sumo/signals", 100, [this](const coopdrive::SignalState::ConstPtr& m) {
-      world_->observeSignal(m->id, {m->state, m->header.stamp.toSec()});
-    });
     // The platoon logic runs in tactical_decision; its predecessor sets the pace (not a slower OLV).
+    // Its platoon_status of the step before: the cycle waits for it.
     platoon_sub_ = nh.subscribe<coopdrive::PlatoonStatus>("platoon_status", 10, [this](const coopdrive::PlatoonStatus::ConstPtr& m) {
-      const bool following = (m->platooning == coopdrive::PlatoonStatus::FORMING ||
-                              m->platooning == coopdrive::PlatoonStatus::IN_PLATOON) && !m->predecessor.empty();
-      platoon_predecessor_ = following ? m->predecessor : "";
+      platoon_ = m;
+      sync_.retry();
     });
+    sync_.gate([this](double last) { return last < 0.0 || (platoon_ && platoon_->header.stamp.toSec() >= last - 1e-6); });
     pub_ = nh.advertise<coopdrive::Manoeuvre>("manoeuvre", 10);
     sync_.onRepeat([this] {
       if (last_msg_) pub_.publish(last_msg_);
@@ -59,11 +55,25 @@ class DmmRos {
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
     obj_sub_ = nh.subscribe<coopdrive::ObjectList>("objects", 10,
                                                    [this](const coopdrive::ObjectList::ConstPtr& m) { sync_.on<1>(m); });
+    step_sub_ = nh.subscribe<coopdrive::SimStep>("/sumo/step", 10,
+                                                 [this](const coopdrive::SimStep::ConstPtr& m) { sync_.on<2>(m); });
+    inbox_sub_ = nh.subscribe<coopdrive::V2xInbox>("v2x/inbox", 10,
+                                                   [this](const coopdrive::V2xInbox::ConstPtr& m) { sync_.on<3>(m); });
   }
 
  private:
-  void onCycle(const coopdrive::VehicleState& s, const coopdrive::ObjectList& objs) {
+  void onCycle(const coopdrive::VehicleState& s, const coopdrive::ObjectList& objs, const coopdrive::SimStep& step,
+               const coopdrive::V2xInbox& in) {
     const double t = s.header.stamp.toSec();
+    for (const coopdrive::SignalState& m : step.signals) world_->observeSignal(m.id, {m.state, m.header.stamp.toSec()});
+    for (const coopdrive::GlosaAdvice& g : in.glosa) world_->receiveGlosa(toWorld(g));
+    for (const coopdrive::LaneAdvice& l : in.lam) world_->receiveLam(toWorld(l));
+    if (platoon_) {
+      const coopdrive::PlatoonStatus& m = *platoon_;
+      const bool following = (m.platooning == coopdrive::PlatoonStatus::FORMING ||
+                              m.platooning == coopdrive::PlatoonStatus::IN_PLATOON) && !m.predecessor.empty();
+      platoon_predecessor_ = following ? m.predecessor : "";
+    }
     dmm::Snapshot snap;
     if (std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.speed)) {
       world_->update({t, s.x, s.y, s.speed}, toWorld(objs));
@@ -120,15 +130,16 @@ class DmmRos {
   }
 
   dmm::DecisionMaker dm_;
-  StampSync<coopdrive::VehicleState, coopdrive::ObjectList> sync_;
+  StampSync<coopdrive::VehicleState, coopdrive::ObjectList, coopdrive::SimStep, coopdrive::V2xInbox> sync_;
   std::unique_ptr<world::WorldModel> world_;
   dmm::ExtractParams xp_;
   std::string last_target_;
   std::string platoon_predecessor_;  ///< from platoon_status: forming / in a platoon behind it
+  coopdrive::PlatoonStatus::ConstPtr platoon_;  ///< the latest (the step before's when a cycle fires)
   dmm::LamStatus last_lam_ = dmm::LamStatus::kNone;
   coopdrive::Manoeuvre::ConstPtr last_msg_;  ///< published (and offered again) as is: never changed
   ros::Publisher pub_;
-  ros::Subscriber state_sub_, obj_sub_, glosa_sub_, lam_sub_, signal_sub_, platoon_sub_;
+  ros::Subscriber state_sub_, obj_sub_, step_sub_, inbox_sub_, platoon_sub_;
 };
 
 }  // namespace nodes

@@ -8,19 +8,26 @@
 // (v2x::encode) and sent over UDP at
 // infrastructure.broadcast_rate: each datagram once, from the RSU's port of the
 // run's block to the v2x_channel's port (src/nodes/v2x_ports.hpp), which
-// forwards it to the AVs. Idle when the scenario has no infrastructure or
-// ~enabled is false (the "advice off" runs).
+// forwards it to the AVs. In the run's step (docs/architecture.md §2.3): it
+// reads the signals of /sumo/step t, and sends step t's datagrams as step
+// frames followed by the step's end frame (v2x/step_frame.hpp), also when it
+// has nothing to send; the step again (the bridge waiting) sends the same
+// frames again. Nothing but end frames when the scenario has no
+// infrastructure or ~enabled is false (the "advice off" runs).
+#include <cmath>
 #include <map>
+#include <vector>
 
 #include <ros/ros.h>
 
-#include "coopdrive/SignalState.h"
+#include "coopdrive/SimStep.h"
 #include "coopdrive/infra/aglosa.hpp"
 #include "coopdrive/infra/rsu_layout.hpp"
 #include "coopdrive/infra/spat.hpp"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/codec.hpp"
+#include "coopdrive/v2x/step_frame.hpp"
 #include "av_context.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
@@ -37,8 +44,9 @@ class RsuEmulatorRos {
         channel_port_(ports_.channel()) {
     const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
     enabled_ = requireParam<bool>(pnh, "enabled");
+    sub_ = nh.subscribe("/sumo/step", 10, &RsuEmulatorRos::onStep, this);
     if (!sc.infrastructure || sc.infrastructure.IsNull() || !enabled_) {
-      ROS_INFO("rsu_emulator: %s", !enabled_ ? "disabled (advice off)" : "the scenario has no infrastructure");
+      ROS_INFO("rsu_emulator: %s: end frames only", !enabled_ ? "disabled (advice off)" : "the scenario has no infrastructure");
       return;
     }
     map::HdMap m = *loadHdMap(sc.net_file);  // a copy: loadSignalPrograms adds to it
@@ -59,7 +67,6 @@ class RsuEmulatorRos {
                sig.type.c_str(), sig.fixed_time ? "fixed" : "predicted");
     }
     lam_ = layout.lam;
-    sub_ = nh.subscribe("/sumo/signals", 100, &RsuEmulatorRos::onSignal, this);
   }
 
  private:
@@ -69,11 +76,25 @@ class RsuEmulatorRos {
     double last_sent = -1e9;
   };
 
-  void onSignal(const coopdrive::SignalState& msg) {
+  // Step t: every signal's datagrams, then the end frame; step t again: the same frames again.
+  void onStep(const coopdrive::SimStep& step) {
+    const double t = step.header.stamp.toSec();
+    if (std::abs(t - last_step_) < 1e-6) {
+      for (const auto& f : frames_) send(f);
+      return;
+    }
+    if (t < last_step_) return;
+    last_step_ = t;
+    std::vector<std::vector<std::uint8_t>> datagrams;
+    for (const coopdrive::SignalState& sig : step.signals) onSignal(sig, t, datagrams);
+    frames_ = v2x::encodeStep(t, datagrams);
+    for (const auto& f : frames_) send(f);
+  }
+
+  void onSignal(const coopdrive::SignalState& msg, double t, std::vector<std::vector<std::uint8_t>>& out) {
     const auto it = signals_.find(msg.id);
     if (it == signals_.end()) return;
     Signal& s = it->second;
-    const double t = msg.header.stamp.toSec();
     try {
       s.predictor.observe(t, msg.phase, msg.next_switch);  // every step: the phases' durations are learnt
       if (t - s.last_sent < period_ - 1e-6) return;
@@ -95,12 +116,12 @@ class RsuEmulatorRos {
         g.stop_line_x = in.stop_line.x();
         g.stop_line_y = in.stop_line.y();
         if (has_aglosa_) g.zones = infra::aglosaZones(aglosa_, s.predictor.robustTiming(in.link_index), in.link_index, in.limit);
-        send(v2x::encode(g));
+        out.push_back(v2x::encode(g));
       }
       for (v2x::LaneAdvice a : lam_)
         if (a.intersection_id == msg.id) {
           a.timestamp = t;
-          send(v2x::encode(a));
+          out.push_back(v2x::encode(a));
         }
     } catch (const std::exception& e) {
       ROS_ERROR_THROTTLE(1.0, "rsu_emulator: %s: %s", msg.id.c_str(), e.what());
@@ -120,6 +141,8 @@ class RsuEmulatorRos {
   infra::AglosaParams aglosa_;
   std::map<std::string, Signal> signals_;
   std::vector<v2x::LaneAdvice> lam_;
+  double last_step_ = -1e300;                     // [s] the last step sent
+  std::vector<std::vector<std::uint8_t>> frames_;  // its frames, to send again
   ros::Subscriber sub_;
 };
 

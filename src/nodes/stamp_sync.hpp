@@ -1,6 +1,9 @@
 #pragma once
 // Lockstep helper: keeps the latest message of N streams and fires once per
-// stamp when all carry the same stamp (duplicates from republishing ignored).
+// stamp when all carry the same stamp (duplicates from republishing ignored),
+// and, with a gate, when the feedback of the step before is in too (a stream
+// joined at stamp t - dt: the gate says whether it has reached the stamp that
+// fired last; call retry() when it arrives). docs/architecture.md §2.3.
 // The lockstep chain is sumo_bridge -> (vehicle_state, objects) -> dmm ->
 // manoeuvre -> tactical_decision -> ocp_request -> trajectory_planner: each
 // node fires on the stamp all its inputs share, so one more node in the
@@ -24,6 +27,12 @@ class StampSync {
   /// bridge republishing a step for a late subscriber): a node offers its
   /// last output again, so the chain behind it gets the step too.
   void onRepeat(std::function<void()> f) { repeat_ = std::move(f); }
+  /// What the cycle at a new stamp also waits for (given the stamp that fired last, -1 before the first).
+  void gate(std::function<bool(double last)> g) { gate_ = std::move(g); }
+  /// A gated input arrived: fire if everything else was waiting for it.
+  void retry() { fire(std::index_sequence_for<Ms...>{}); }
+  /// The stamp that fired last (-1 before the first).
+  double last() const { return last_; }
   /// The latest message of stream I.
   template <std::size_t I>
   void on(const boost::shared_ptr<const std::tuple_element_t<I, std::tuple<Ms...>>>& m) {
@@ -46,11 +55,13 @@ class StampSync {
       if (std::abs(t - last_) <= 1e-6 && repeat_) repeat_();
       return;
     }
+    if (gate_ && !gate_(last_)) return;
     last_ = t;
     cb_(*std::get<I>(latest_)...);
   }
   Callback cb_;
   std::function<void()> repeat_;
+  std::function<bool(double)> gate_;
   std::tuple<boost::shared_ptr<const Ms>...> latest_;
   double last_ = -1.0;
 };

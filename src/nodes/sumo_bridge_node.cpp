@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -37,6 +38,7 @@
 #include "coopdrive/ObjectList.h"
 #include "coopdrive/OcpRequest.h"
 #include "coopdrive/SignalState.h"
+#include "coopdrive/SimStep.h"
 #include "coopdrive/Trajectory.h"
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/map/hd_map.hpp"
@@ -209,6 +211,7 @@ class SumoBridgeRos {
     }
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     signal_pub_ = nh.advertise<coopdrive::SignalState>("/sumo/signals", 50);
+    step_pub_ = nh.advertise<coopdrive::SimStep>("/sumo/step", 10, true);  // latched: a late subscriber gets the step
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("/sumo/objects_markers", 2);
   }
 
@@ -390,7 +393,10 @@ class SumoBridgeRos {
     rosgraph_msgs::Clock c;
     c.clock = ros::Time(t);
     clock_pub_.publish(c);
-    // Signals first: the tactical decision reads them when the objects arrive.
+    // The step: the signals and the AVs in the world at t, in one message that the
+    // RSU, the channel and the AVs' decision layers join by stamp (docs/architecture.md §2.3).
+    coopdrive::SimStep step;
+    step.header.stamp = ros::Time(t);
     last_signals_.clear();
     for (const sumo::SignalInfo& s : session_->signals()) {
       last_signals_[s.id] = s.state;
@@ -400,15 +406,24 @@ class SumoBridgeRos {
       m.state = s.state;
       m.phase = s.phase;
       m.next_switch = s.next_switch - sumo_t0_;
-      signal_pub_.publish(m);
+      step.signals.push_back(m);
     }
-
-    for (auto& [id, a] : avs_) {
+    std::map<std::string, coopdrive::ObjectList> lists;
+    for (const map::AvSpec& spec : scenario_.avs) {  // scenario order: the channel's sender order
+      Av& a = avs_.at(spec.id);
       if (a.arrived) continue;  // out of the network: its stack gets no more objects
-      coopdrive::ObjectList ol;
+      coopdrive::ObjectList& ol = lists[spec.id];
       ol.header.stamp = ros::Time(t);
       ol.header.frame_id = "map";
-      for (const sumo::VehicleInfo& v : session_->surroundings(id)) {
+      bool placed = false;
+      for (const sumo::VehicleInfo& v : session_->surroundings(spec.id, true)) {
+        if (v.id == spec.id) {  // the AV itself: where SUMO has it at t (the channel's position)
+          step.avs.push_back(spec.id);
+          step.x.push_back(v.x);
+          step.y.push_back(v.y);
+          placed = true;
+          continue;
+        }
         coopdrive::Object o;
         o.id = v.id;
         o.x = v.x;
@@ -425,6 +440,16 @@ class SumoBridgeRos {
         o.d = d;
         ol.objects.push_back(o);
       }
+      if (!placed) {  // not in its own context subscription (cannot happen for an AV SUMO has): radio unknown
+        step.avs.push_back(spec.id);
+        step.x.push_back(std::numeric_limits<double>::quiet_NaN());
+        step.y.push_back(std::numeric_limits<double>::quiet_NaN());
+      }
+    }
+    step_pub_.publish(step);
+    for (const coopdrive::SignalState& m : step.signals) signal_pub_.publish(m);  // for tools and bags
+    for (auto& [id, ol] : lists) {
+      Av& a = avs_.at(id);
       a.last_objects = ol;
       a.objects_pub.publish(ol);
     }
@@ -634,7 +659,7 @@ class SumoBridgeRos {
   std::unique_ptr<eval::RunRecorder> judge_;
   std::unique_ptr<eval::Lockstep> lockstep_;
   std::map<std::string, Av> avs_;
-  ros::Publisher clock_pub_, signal_pub_, marker_pub_;
+  ros::Publisher clock_pub_, signal_pub_, step_pub_, marker_pub_;
   std::string out_dir_;
   bool gui_ = false, has_tls_ = false;
   int traci_port_ = -1;  // TraCI TCP port: the number of the run's V2X block

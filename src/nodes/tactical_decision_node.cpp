@@ -1,14 +1,16 @@
 // tactical_decision: the speed candidates of 3.1.3 and the lane change's
 // gap analysis and execution (3.1.3.1) -> OcpRequest, following the DMM's
-// manoeuvre (docs/dmm.md). On VehicleState, ObjectList and Manoeuvre of the
-// same stamp. Read -> world::WorldModel + platoon::PlatoonLogic +
+// manoeuvre (docs/dmm.md). On VehicleState, ObjectList, Manoeuvre, /sumo/step
+// (the signals) and v2x/inbox (advice, CAMs, platoon messages) of the same
+// stamp t, and its planner's trajectory of the step before (docs/architecture.md
+// §2.3). Read -> world::WorldModel + platoon::PlatoonLogic +
 // tactical::TacticalCore -> publish. It also runs the AV's platoon logic
-// (docs/platoon.md) on the CAMs and platoon messages received (v2x/cam,
-// v2x/platoon), publishes its state (platoon_status), and composes what
-// v2x_interface sends (tactical::composeCam / composePlatoonMessage): the
-// AV's CAM (v2x/cam_out) every cycle (v2x_interface's CamTrigger picks which
-// go out), its platoon message (v2x/platoon_out, with its planned speed
-// profile) while forming, in or leaving a platoon.
+// (docs/platoon.md) on the CAMs and platoon messages received, publishes its
+// state (platoon_status), and composes what v2x_interface sends
+// (tactical::composeCam / composePlatoonMessage) as one v2x/out per cycle:
+// the AV's CAM (v2x_interface's CamTrigger picks which go out) and, while
+// forming, in or leaving a platoon, its platoon message with its planned
+// speed profile.
 #include <algorithm>
 #include <map>
 #include <memory>
@@ -18,14 +20,15 @@
 #include <ros/ros.h>
 
 #include "coopdrive/Cam.h"
-#include "coopdrive/GlosaAdvice.h"
 #include "coopdrive/PlatoonMessage.h"
 #include "coopdrive/PlatoonStatus.h"
 #include "coopdrive/Trajectory.h"
 #include "coopdrive/Manoeuvre.h"
 #include "coopdrive/ObjectList.h"
 #include "coopdrive/OcpRequest.h"
-#include "coopdrive/SignalState.h"
+#include "coopdrive/SimStep.h"
+#include "coopdrive/V2xInbox.h"
+#include "coopdrive/V2xOut.h"
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/model/vehicle_geometry.hpp"
 #include "coopdrive/common/yaml.hpp"
@@ -46,9 +49,8 @@ namespace nodes {
 class TacticalDecisionRos {
  public:
   TacticalDecisionRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : sync_([this](const coopdrive::VehicleState& s, const coopdrive::ObjectList& o, const coopdrive::Manoeuvre& m) {
-          onCycle(s, o, m);
-        }) {
+      : sync_([this](const coopdrive::VehicleState& s, const coopdrive::ObjectList& o, const coopdrive::Manoeuvre& m,
+                     const coopdrive::SimStep& step, const coopdrive::V2xInbox& inbox) { onCycle(s, o, m, step, inbox); }) {
     const std::string cfg = requireParam<std::string>(pnh, "tactical_config");
     const AvContext ctx = loadAvContext(pnh);
     const model::VehicleGeometry g = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
@@ -73,22 +75,18 @@ class TacticalDecisionRos {
     ego_.merge_margin = merge_margin_;
     length_ = g.length;
     route_ahead_ = std::make_unique<tactical::RouteAhead>(ctx.spec.route, route_ahead_edges_);
-    cam_sub_ = nh.subscribe<coopdrive::Cam>("v2x/cam", 100, [this](const coopdrive::Cam::ConstPtr& m) { onCam(*m); });
-    pm_sub_ = nh.subscribe<coopdrive::PlatoonMessage>("v2x/platoon", 100,
-                                                      [this](const coopdrive::PlatoonMessage::ConstPtr& m) { onPlatoon(*m); });
-    traj_sub_ = nh.subscribe<coopdrive::Trajectory>("trajectory", 10,
-                                                    [this](const coopdrive::Trajectory::ConstPtr& m) { trajectory_ = m; });
-    status_pub_ = nh.advertise<coopdrive::PlatoonStatus>("platoon_status", 10);
-    cam_pub_ = nh.advertise<coopdrive::Cam>("v2x/cam_out", 10);
-    pm_pub_ = nh.advertise<coopdrive::PlatoonMessage>("v2x/platoon_out", 10);
-    glosa_sub_ = nh.subscribe<coopdrive::GlosaAdvice>(
-        "v2x/glosa", 100, [this](const coopdrive::GlosaAdvice::ConstPtr& m) { world_->receiveGlosa(toWorld(*m)); });
-    signal_sub_ = nh.subscribe<coopdrive::SignalState>("/sumo/signals", 100, [this](const coopdrive::SignalState::ConstPtr& m) {
-      world_->observeSignal(m->id, {m->state, m->header.stamp.toSec()});
+    // The planner's trajectory of the step before: the cycle waits for it.
+    traj_sub_ = nh.subscribe<coopdrive::Trajectory>("trajectory", 10, [this](const coopdrive::Trajectory::ConstPtr& m) {
+      trajectory_ = m;
+      sync_.retry();
     });
+    sync_.gate([this](double last) { return last < 0.0 || (trajectory_ && trajectory_->header.stamp.toSec() >= last - 1e-6); });
+    status_pub_ = nh.advertise<coopdrive::PlatoonStatus>("platoon_status", 10);
+    out_pub_ = nh.advertise<coopdrive::V2xOut>("v2x/out", 10);
     pub_ = nh.advertise<coopdrive::OcpRequest>("ocp_request", 10);
     sync_.onRepeat([this] {
       if (last_) pub_.publish(last_);
+      if (last_out_) out_pub_.publish(last_out_);  // v2x_interface sends the step's frames again
     });
     state_sub_ = nh.subscribe<coopdrive::VehicleState>(
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
@@ -96,17 +94,29 @@ class TacticalDecisionRos {
                                                    [this](const coopdrive::ObjectList::ConstPtr& m) { sync_.on<1>(m); });
     man_sub_ = nh.subscribe<coopdrive::Manoeuvre>("manoeuvre", 10,
                                                   [this](const coopdrive::Manoeuvre::ConstPtr& m) { sync_.on<2>(m); });
+    step_sub_ = nh.subscribe<coopdrive::SimStep>("/sumo/step", 10,
+                                                 [this](const coopdrive::SimStep::ConstPtr& m) { sync_.on<3>(m); });
+    inbox_sub_ = nh.subscribe<coopdrive::V2xInbox>("v2x/inbox", 10,
+                                                   [this](const coopdrive::V2xInbox::ConstPtr& m) { sync_.on<4>(m); });
   }
 
  private:
-  void onCycle(const coopdrive::VehicleState& s, const coopdrive::ObjectList& objs, const coopdrive::Manoeuvre& m) {
+  void onCycle(const coopdrive::VehicleState& s, const coopdrive::ObjectList& objs, const coopdrive::Manoeuvre& m,
+               const coopdrive::SimStep& step, const coopdrive::V2xInbox& inbox) {
+    for (const coopdrive::SignalState& sig : step.signals)
+      world_->observeSignal(sig.id, {sig.state, sig.header.stamp.toSec()});
+    for (const coopdrive::GlosaAdvice& g : inbox.glosa) world_->receiveGlosa(toWorld(g));
+    for (const coopdrive::Cam& c : inbox.cam) onCam(c);
+    for (const coopdrive::PlatoonMessage& p : inbox.platoon) onPlatoon(p);
     if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.speed)) {
       ROS_ERROR_THROTTLE(1.0, "tactical_decision: non-finite vehicle state ignored");
+      skipCycle(s.header);
       return;
     }
     if (m.state > coopdrive::Manoeuvre::DESTINATION || m.lam_status > coopdrive::Manoeuvre::LAM_ABORTED) {
       ROS_ERROR_THROTTLE(1.0, "tactical_decision: a Manoeuvre with unknown state %d / LAM status %d ignored", m.state,
                          m.lam_status);
+      skipCycle(s.header);
       return;
     }
     const double now = s.header.stamp.toSec();
@@ -170,6 +180,20 @@ class TacticalDecisionRos {
     publishPlatoon(s, q, m, po);
   }
 
+  /// A cycle that decides nothing still ends the step for those joined on it: the last
+  /// platoon status restamped (the DMM's next cycle waits for it) and a v2x/out with
+  /// nothing to send (the channel waits for the step's end).
+  void skipCycle(const std_msgs::Header& h) {
+    coopdrive::PlatoonStatus st = last_status_;
+    st.header = h;
+    status_pub_.publish(st);
+    auto out = boost::make_shared<coopdrive::V2xOut>();
+    out->header = h;
+    out->platooning = st.platooning != coopdrive::PlatoonStatus::NOT_IN_PLATOON;
+    last_out_ = out;
+    out_pub_.publish(last_out_);
+  }
+
   void onCam(const coopdrive::Cam& m) {
     if (m.sender_id.empty() || m.sender_id == ego_.id) return;
     tactical::CamInfo& c = cams_[m.sender_id];
@@ -229,6 +253,10 @@ class TacticalDecisionRos {
     st.desire = ego_.desire;
     st.last_transition = po.last_transition;
     status_pub_.publish(st);
+    last_status_ = st;
+    auto out = boost::make_shared<coopdrive::V2xOut>();
+    out->header = s.header;
+    out->platooning = po.platooning != platoon::PlatooningState::kNotInPlatoon;
 
     const tactical::EgoKinematics k{s.header.stamp.toSec(), s.x, s.y, s.yaw, s.speed, s.long_accel};
     const v2x::Cam c = tactical::composeCam(k, {ego_.id, length_, ego_.capable, ego_.desire}, q.reference_lane,
@@ -247,15 +275,21 @@ class TacticalDecisionRos {
     cam.platoon_capable = c.platoon_capable;
     cam.platoon_desire = c.platoon_desire;
     cam.lane_change = static_cast<std::uint8_t>(c.lane_change);  // LANE_CHANGE_NONE / LEFT / RIGHT
-    cam_pub_.publish(cam);
+    out->cam.push_back(cam);
 
     std::vector<v2x::TrajectorySample> planned;
     if (po.message == platoon::MessageState::kPlatoonWithTrajectory && trajectory_)
       for (const auto& point : trajectory_->points) planned.push_back({point.t, point.speed});
     const std::optional<v2x::PlatoonMessage> p = tactical::composePlatoonMessage(k, ego_.id, po, planned, trajectory_samples_);
-    if (!p) return;
+    if (p) out->platoon.push_back(toMsg(s.header, *p));
+    last_out_ = out;
+    out_pub_.publish(last_out_);  // shared: in the AV's process, no serialisation
+  }
+
+  static coopdrive::PlatoonMessage toMsg(const std_msgs::Header& h, const v2x::PlatoonMessage& msg) {
+    const v2x::PlatoonMessage* p = &msg;
     coopdrive::PlatoonMessage pm;
-    pm.header = s.header;
+    pm.header = h;
     pm.sender_id = p->sender_id;
     pm.platoon_id = p->platoon_id;
     pm.role = p->role;
@@ -272,10 +306,11 @@ class TacticalDecisionRos {
       pm.trajectory_t.push_back(sample.t);
       pm.trajectory_speed.push_back(sample.speed);
     }
-    pm_pub_.publish(pm);
+    return pm;
   }
 
-  StampSync<coopdrive::VehicleState, coopdrive::ObjectList, coopdrive::Manoeuvre> sync_;
+  StampSync<coopdrive::VehicleState, coopdrive::ObjectList, coopdrive::Manoeuvre, coopdrive::SimStep, coopdrive::V2xInbox>
+      sync_;
   std::unique_ptr<tactical::TacticalCore> core_;
   std::unique_ptr<world::WorldModel> world_;
   std::unique_ptr<platoon::PlatoonLogic> platoon_;
@@ -288,8 +323,10 @@ class TacticalDecisionRos {
   double merge_margin_ = 0.0, length_ = 0.0;
   int trajectory_samples_ = 0, route_ahead_edges_ = 0;
   coopdrive::OcpRequest::ConstPtr last_;  ///< published (and offered again) as is: never changed
-  ros::Publisher pub_, status_pub_, cam_pub_, pm_pub_;
-  ros::Subscriber state_sub_, obj_sub_, man_sub_, glosa_sub_, signal_sub_, cam_sub_, pm_sub_, traj_sub_;
+  coopdrive::V2xOut::ConstPtr last_out_;   ///< the same
+  coopdrive::PlatoonStatus last_status_;
+  ros::Publisher pub_, status_pub_, out_pub_;
+  ros::Subscriber state_sub_, obj_sub_, man_sub_, step_sub_, inbox_sub_, traj_sub_;
 };
 
 }  // namespace nodes

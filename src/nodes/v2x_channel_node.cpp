@@ -5,36 +5,45 @@
 // dropped), and sends each datagram to every other AV of the run the channel
 // lets it reach (range, loss, latency, jitter; seeded), on that AV's port:
 // one datagram per receiver in range, found with the channel core's grid.
-// Simulation time: positions from /<av>/vehicle_state (an AV with no state yet
-// is out of range), due deliveries released on every /clock tick and right
-// after each socket poll (wall timer, poll_period). Counters on /diagnostics
-// and in <output_dir>/v2x_channel.json (every second, and at shutdown).
+// In the run's step (docs/architecture.md §2.3, v2x::SteppedChannel): every
+// datagram comes and goes in a step frame (v2x/step_frame.hpp). What the
+// senders (the RSU if ~rsu, every AV in the world) sent during step t is
+// offered when each of them has ended step t, at the AVs' positions of
+// /sumo/step t, and what is due at the next step t' is released to each AV in
+// the world at t', tagged t', with an end frame (also when nothing is due).
+// A receive thread blocks on the socket. Counters on /diagnostics and in
+// <output_dir>/v2x_channel.json (every second, and at shutdown).
 // Faults (docs/faults.md): duplication, reordering, corruption in the channel
 // core; ~channel/spoof a spoofing sender that forges from every RSU GLOSA
 // datagram (v2x::Spoofer) and is heard like the RSU.
-//   ~scenario ~v2x_port_offset ~port_base ~poll_period ~channel/{range,
+//   ~scenario ~v2x_port_offset ~port_base ~poll_period ~rsu ~channel/{range,
 //   rsu_range, latency, jitter, loss, duplicate, duplicate_delay, reorder,
 //   reorder_delay, corrupt, spoof} ~seed (-1: scenario.yaml's) ~av_ids
 //   (comma-separated; empty: all of scenario.yaml's) ~output_dir
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
-#include <rosgraph_msgs/Clock.h>
 
-#include "coopdrive/VehicleState.h"
+#include "coopdrive/SimStep.h"
 #include "coopdrive/common/atomic_file.hpp"
 #include "coopdrive/infra/rsu_layout.hpp"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/channel.hpp"
 #include "coopdrive/v2x/spoof.hpp"
+#include "coopdrive/v2x/stepped_channel.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
 #include "v2x_ports.hpp"
@@ -75,55 +84,74 @@ class V2xChannelRos {
       : scenario_(map::loadScenario(requireParam<std::string>(pnh, "scenario"))),
         ports_(requireParam<int>(pnh, "port_base"), requireParam<int>(pnh, "v2x_port_offset")),
         socket_(ports_.channel()),
-        channel_(params(pnh, scenario_), activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids")),
-                 requireParam<double>(pnh, "channel/rsu_range") > 0.0 ? rsuSites(scenario_)
-                                                                      : std::vector<v2x::ChannelPoint>{}),
         spoofer_(makeSpoofer(requireParam<std::string>(pnh, "channel/spoof"), scenario_)),
+        stepped_(v2x::Channel(params(pnh, scenario_), activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids")),
+                              requireParam<double>(pnh, "channel/rsu_range") > 0.0 ? rsuSites(scenario_)
+                                                                                   : std::vector<v2x::ChannelPoint>{}),
+                 scenario_.avs.size(), requireParam<bool>(pnh, "rsu"), forger()),
         output_dir_(requireParam<std::string>(pnh, "output_dir")) {
     socket_.setReceiveBuffer(4 << 20);
     const double poll_period = requireParam<double>(pnh, "poll_period");
     active_ = activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids"));
     for (std::size_t i = 0; i < scenario_.avs.size(); ++i) {
       const int port = ports_.av(i);  // throws if the block runs past 65535
-      if (!active_[i]) continue;
-      state_subs_.push_back(nh.subscribe<coopdrive::VehicleState>(
-          "/" + scenario_.avs[i].id + "/vehicle_state", 10, [this, i](const coopdrive::VehicleState::ConstPtr& s) {
-            channel_.setPosition(i, v2x::ChannelPoint{s->x, s->y});  // the channel's grid: O(1)
-          }));
-      ROS_INFO("v2x_channel: %s on port %d", scenario_.avs[i].id.c_str(), port);
+      if (active_[i]) ROS_INFO("v2x_channel: %s on port %d", scenario_.avs[i].id.c_str(), port);
     }
     std::filesystem::create_directories(output_dir_);
-    now_ = ros::Time::now().toSec();
-    clock_sub_ = nh.subscribe("/clock", 10, &V2xChannelRos::onClock, this);
-    poll_ = nh.createWallTimer(ros::WallDuration(poll_period), [this](const ros::WallTimerEvent&) {
-      poll();
-      release();
+    step_sub_ = nh.subscribe("/sumo/step", 10, &V2xChannelRos::onStep, this);
+    // A receive thread blocks on the socket: a step is released as soon as its last end frame is in.
+    const int wait_ms = std::max(1, static_cast<int>(std::lround(poll_period * 1000.0)));
+    rx_ = std::thread([this, wait_ms] {
+      while (!stop_ && ros::ok())
+        if (socket_.waitReadable(wait_ms)) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          poll();
+          release();
+        }
     });
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
     diag_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+      std::lock_guard<std::mutex> lock(mutex_);
       diagnostics();
       writeReport();
     });
-    const v2x::ChannelParams& p = channel_.params();
-    ROS_INFO("v2x_channel: port %d (RSU %d), range %.0f m, rsu_range %.0f m, latency %.3f s, jitter %.3f s, "
+    const v2x::ChannelParams& p = stepped_.channel().params();
+    ROS_INFO("v2x_channel: port %d (RSU %d%s), range %.0f m, rsu_range %.0f m, latency %.3f s, jitter %.3f s, "
              "loss %.3f, seed %llu; faults: duplicate %.3f, reorder %.3f, corrupt %.3f, spoof %s",
-             ports_.channel(), ports_.rsu(), p.range, p.rsu_range, p.latency, p.jitter, p.loss,
-             static_cast<unsigned long long>(p.seed), p.duplicate, p.reorder, p.corrupt, v2x::toString(spoofer_.kind()));
+             ports_.channel(), ports_.rsu(), requireParam<bool>(pnh, "rsu") ? "" : ", no RSU in the run", p.range,
+             p.rsu_range, p.latency, p.jitter, p.loss, static_cast<unsigned long long>(p.seed), p.duplicate, p.reorder,
+             p.corrupt, v2x::toString(spoofer_.kind()));
+  }
+
+  ~V2xChannelRos() {
+    stop_ = true;
+    if (rx_.joinable()) rx_.join();
+  }
+
+  void finalReport() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    writeReport();
   }
 
   /// <output_dir>/v2x_channel.json: counters and parameters (written via a
   /// temporary file, so a reader never sees half of it).
   void writeReport() const {
-    const v2x::ChannelCounters& c = channel_.counters();
-    const v2x::ChannelParams& p = channel_.params();
+    const v2x::Channel& channel = stepped_.channel();
+    const v2x::ChannelCounters& c = channel.counters();
+    const v2x::SteppedCounters& sc = stepped_.counters();
+    const v2x::ChannelParams& p = channel.params();
     std::ostringstream j;
     j.precision(17);
     j << "{\n  \"counters\": {\"received\": " << c.received << ", \"delivered\": " << c.delivered
       << ", \"dropped_loss\": " << c.dropped_loss << ", \"dropped_range\": " << c.dropped_range
-      << ", \"unknown_sender\": " << c.unknown_sender << ", \"pending\": " << channel_.pending()
+      << ", \"unknown_sender\": " << c.unknown_sender << ", \"pending\": " << channel.pending()
       << ", \"send_failed\": " << send_failed_ << ", \"duplicated\": " << c.duplicated
       << ", \"reordered\": " << c.reordered << ", \"corrupted\": " << c.corrupted
-      << ", \"spoofed\": " << spoofer_.forged() << "},\n";
+      << ", \"spoofed\": " << spoofer_.forged() << ", \"bare\": " << sc.bare << ", \"late\": " << sc.late
+      << ", \"lost\": " << sc.lost << ", \"receiver_gone\": " << sc.receiver_gone << "},\n";
+    // The step (docs/architecture.md §2.3): steps released, and the last one.
+    j << "  \"steps\": {\"released\": " << sc.steps << ", \"last\": " << (stepped_.last() ? stepped_.last()->step : -1.0)
+      << "},\n";
     // The grid's work: deliveries scheduled (one per receiver in range), distances computed.
     j << "  \"work\": {\"scheduled\": " << c.scheduled << ", \"range_checks\": " << c.range_checks << "},\n";
     j << "  \"params\": {\"range\": " << p.range << ", \"rsu_range\": " << p.rsu_range << ", \"latency\": " << p.latency
@@ -137,7 +165,7 @@ class V2xChannelRos {
       j << (first ? "" : ", ") << "\"" << scenario_.avs[i].id << "\": " << ports_.av(i);
       first = false;
     }
-    j << "}},\n  \"sim_time\": " << now_ << "\n}\n";
+    j << "}},\n  \"sim_time\": " << stepped_.current().value_or(0.0) << "\n}\n";
     const std::string path = output_dir_ + "/v2x_channel.json";
     if (!common::writeFileAtomically(path, j.str()))
       ROS_ERROR_THROTTLE(10.0, "v2x_channel: cannot write %s", path.c_str());
@@ -185,11 +213,40 @@ class V2xChannelRos {
     });
   }
 
-  // The tick's datagrams were sent before it: they get the previous tick's time.
-  void onClock(const rosgraph_msgs::Clock& c) {
-    poll();
-    now_ = c.clock.toSec();
-    release();
+  /// The spoofing fault: forged datagrams for each RSU datagram, heard like the RSU.
+  v2x::SteppedChannel::Forger forger() {
+    if (spoofer_.kind() == v2x::SpoofKind::kNone) return {};
+    return [this](const std::vector<std::uint8_t>& d, double t) { return spoofer_.forge(d, t); };
+  }
+
+  // The bridge's step: a new one may be released at once (its senders' frames are in);
+  // the same one again (the bridge waiting) sends the last release again, for an AV
+  // whose socket was not bound yet (receivers drop what they already have).
+  void onStep(const coopdrive::SimStep::ConstPtr& m) {
+    v2x::WorldStep w;
+    w.t = m->header.stamp.toSec();
+    if (m->x.size() != m->avs.size() || m->y.size() != m->avs.size()) {
+      ROS_ERROR_THROTTLE(1.0, "v2x_channel: /sumo/step with %zu AVs and %zu / %zu positions ignored", m->avs.size(),
+                         m->x.size(), m->y.size());
+      return;
+    }
+    for (std::size_t k = 0; k < m->avs.size(); ++k) {
+      const auto it = std::find_if(scenario_.avs.begin(), scenario_.avs.end(),
+                                   [&](const map::AvSpec& a) { return a.id == m->avs[k]; });
+      if (it == scenario_.avs.end()) continue;
+      const std::size_t i = static_cast<std::size_t>(it - scenario_.avs.begin());
+      if (active_[i]) w.avs.push_back({i, v2x::ChannelPoint{m->x[k], m->y[k]}});
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stepped_.step(w)) {
+      release();
+    } else if (stepped_.last() && std::abs(stepped_.last()->step - w.t) < 1e-6) {
+      send(*stepped_.last());
+    } else if (!stepped_.waitingFor().empty()) {
+      std::string who;
+      for (int s : stepped_.waitingFor()) who += " " + (s == v2x::Channel::kRsu ? std::string("rsu") : scenario_.avs[s].id);
+      ROS_WARN_THROTTLE(5.0, "v2x_channel: step %.2f waits for the end of the step before from%s", w.t, who.c_str());
+    }
   }
 
   void poll() {
@@ -198,29 +255,43 @@ class V2xChannelRos {
     int port = 0;
     while (socket_.receive(data, source, &port)) {
       const std::optional<int> sender = ports_.senderOf(port, scenario_.avs.size());
-      channel_.submit(sender ? (*sender == V2xPorts::kRsuSender ? v2x::Channel::kRsu : *sender)
-                             : v2x::Channel::kUnknown,
-                      data, now_);
-      if (!sender)
+      if (!sender) {
+        stepped_.unknown(data);
         ROS_WARN_THROTTLE(5.0, "v2x_channel: datagram from %s, not a port of the block: dropped", source.c_str());
-      // The spoofer hears the RSU and answers at once, heard like the RSU.
-      if (sender && *sender == V2xPorts::kRsuSender && spoofer_.kind() != v2x::SpoofKind::kNone)
-        for (const auto& forged : spoofer_.forge(data, now_)) channel_.submit(v2x::Channel::kRsu, forged, now_);
+        continue;
+      }
+      const int who = *sender == V2xPorts::kRsuSender ? v2x::Channel::kRsu : *sender;
+      const std::optional<v2x::StepFrame> f = v2x::decodeFrame(data.data(), data.size());
+      if (!f) {
+        stepped_.bare();
+        ROS_WARN_THROTTLE(5.0, "v2x_channel: a datagram from %s without a step frame: dropped", source.c_str());
+        continue;
+      }
+      if (who >= 0 && !active_[static_cast<std::size_t>(who)]) {  // an AV of the scenario this run does not drive
+        if (f->kind == v2x::FrameKind::kData) stepped_.unknown(f->payload);
+        continue;
+      }
+      stepped_.frame(who, *f);
     }
   }
 
   void release() {
-    for (const v2x::Delivery& d : channel_.due(now_)) {
-      const int port = ports_.av(d.receiver);
-      if (!socket_.sendTo(port, d.data)) {
-        send_failed_++;
-        ROS_WARN_THROTTLE(1.0, "v2x_channel: send to port %d failed", port);
-      }
+    if (const std::optional<v2x::StepRelease> r = stepped_.release()) send(*r);
+  }
+
+  void send(const v2x::StepRelease& r) {
+    for (const auto& [receiver, datagrams] : r.receivers) {
+      const int port = ports_.av(receiver);
+      for (const std::vector<std::uint8_t>& frame : v2x::encodeStep(r.step, datagrams))
+        if (!socket_.sendTo(port, frame)) {
+          send_failed_++;
+          ROS_WARN_THROTTLE(1.0, "v2x_channel: send to port %d failed", port);
+        }
     }
   }
 
   void diagnostics() {
-    const v2x::ChannelCounters& c = channel_.counters();
+    const v2x::ChannelCounters& c = stepped_.channel().counters();
     diagnostic_msgs::DiagnosticArray d;
     d.header.stamp = ros::Time::now();
     diagnostic_msgs::DiagnosticStatus st;
@@ -238,7 +309,10 @@ class V2xChannelRos {
     add("dropped_loss", c.dropped_loss);
     add("dropped_range", c.dropped_range);
     add("unknown_sender", c.unknown_sender);
-    add("pending", channel_.pending());
+    add("pending", stepped_.channel().pending());
+    add("bare", stepped_.counters().bare);
+    add("late", stepped_.counters().late);
+    add("steps", stepped_.counters().steps);
     add("send_failed", send_failed_);
     d.status.push_back(st);
     diag_pub_.publish(d);
@@ -247,16 +321,17 @@ class V2xChannelRos {
   map::Scenario scenario_;
   V2xPorts ports_;
   UdpSocket socket_;
-  v2x::Channel channel_;
-  v2x::Spoofer spoofer_;
+  v2x::Spoofer spoofer_;  // before stepped_: its forger calls it
+  v2x::SteppedChannel stepped_;
   std::string output_dir_;
   std::vector<bool> active_;
-  double now_ = 0.0;  // [s] simulation time of the last /clock tick
   std::uint64_t send_failed_ = 0;
-  std::vector<ros::Subscriber> state_subs_;
-  ros::Subscriber clock_sub_;
+  ros::Subscriber step_sub_;
   ros::Publisher diag_pub_;
-  ros::WallTimer poll_, diag_;
+  ros::WallTimer diag_;
+  std::mutex mutex_;  // stepped_ and the counters: the receive thread and the ROS callbacks
+  std::atomic<bool> stop_{false};
+  std::thread rx_;  // last: started after everything it uses, joined first
 };
 
 }  // namespace nodes
@@ -269,7 +344,7 @@ int main(int argc, char** argv) {
   try {
     coopdrive::nodes::V2xChannelRos node(nh, pnh);
     ros::spin();
-    node.writeReport();
+    node.finalReport();
   } catch (const std::exception& e) {
     return coopdrive::nodes::failAtStart("v2x_channel", e);
   }

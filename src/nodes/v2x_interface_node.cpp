@@ -1,19 +1,24 @@
 // v2x_interface: the AV's V2X radio interface. It binds the AV's port of the
 // run's block (src/nodes/v2x_ports.hpp: port_base + v2x_port_offset + 2 + the
 // AV's index in scenario.yaml's avs).
-//  - Receiving: datagrams on that port (the v2x_channel forwards the RSU's and
-//    the other AVs') are published raw (v2x/raw) and decoded (v2x/glosa,
-//    v2x/lam, v2x/platoon, v2x/cam, stamped with the sender's timestamp);
-//    datagrams on v2x/replay (a recorded bag's v2x/raw, remapped) go through
-//    the same decoder.
-//  - Sending: v2x/cam_out and v2x/platoon_out (the tactical decision's, each
-//    cycle) are encoded and sent from the same socket to the channel's port as
-//    they come, each kind at most at cam_rate / platoon_rate in simulation
-//    time (v2x::Outbox: by the messages' own stamps; within 1 / rate of the
-//    last one sent: skipped; older than 2 / rate: stale). A CAM goes out only
-//    when the ETSI generation rule says so (v2x::CamTrigger, ~cam/*: heading,
-//    position, speed change; 0.1 s .. 1 s), every 0.1 s while the AV is
-//    platooning (platoon_status, the tactical decision's).
+//  - Receiving, in the run's step (docs/architecture.md §2.3): the channel
+//    releases step t's datagrams (the RSU's and the other AVs') as step frames
+//    (v2x/step_frame.hpp); once the step's end frame and all its frames are in,
+//    they are decoded in their order and published together as v2x/inbox
+//    (stamped t, latched), which the DMM and the tactical decision join by
+//    stamp. Each is also published raw (v2x/raw) and decoded on its own topic
+//    (v2x/glosa, v2x/lam, v2x/platoon, v2x/cam, stamped with the sender's
+//    timestamp) for tools and bags. Datagrams on v2x/replay (a recorded bag's
+//    v2x/raw, remapped) and bare ones go into the next inbox. With ~stepped
+//    false (no channel in the run) an inbox is published on each /clock tick.
+//  - Sending: v2x/out (the tactical decision's, one per cycle t): its CAM and
+//    platoon message are encoded and sent from the same socket to the channel's
+//    port as step t's frames, then step t's end frame; each kind at most at
+//    cam_rate / platoon_rate in simulation time (v2x::Outbox, by the messages'
+//    stamps). A CAM goes out only when the ETSI generation rule says so
+//    (v2x::CamTrigger, ~cam/*: heading, position, speed change; 0.1 s .. 1 s),
+//    every 0.1 s while the AV is platooning. v2x/out of the same step again
+//    (the chain republishing) sends the same frames again.
 // Dropped datagrams are counted by reason, sent ones by type, in /diagnostics.
 #include <algorithm>
 #include <atomic>
@@ -21,23 +26,27 @@
 #include <cstdio>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
 
 #include "coopdrive/Cam.h"
 #include "coopdrive/GlosaAdvice.h"
 #include "coopdrive/LaneAdvice.h"
 #include "coopdrive/PlatoonMessage.h"
-#include "coopdrive/PlatoonStatus.h"
 #include "coopdrive/V2xDatagram.h"
+#include "coopdrive/V2xInbox.h"
+#include "coopdrive/V2xOut.h"
 #include "coopdrive/common/atomic_file.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/cam_trigger.hpp"
 #include "coopdrive/v2x/codec.hpp"
 #include "coopdrive/v2x/outbox.hpp"
+#include "coopdrive/v2x/step_frame.hpp"
 #include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
@@ -208,16 +217,15 @@ class V2xInterfaceRos {
     platoon_pub_ = nh.advertise<coopdrive::PlatoonMessage>("v2x/platoon", 100);
     cam_pub_ = nh.advertise<coopdrive::Cam>("v2x/cam", 100);
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+    inbox_pub_ = nh.advertise<coopdrive::V2xInbox>("v2x/inbox", 10, true);  // latched: a late subscriber gets it
     replay_sub_ = nh.subscribe("v2x/replay", 100, &V2xInterfaceRos::onReplay, this);
-    cam_sub_ = nh.subscribe<coopdrive::Cam>("v2x/cam_out", 10,
-                                            [this](const coopdrive::Cam::ConstPtr& m) { trySend(cam_, *m, "CAM"); });
-    status_sub_ = nh.subscribe<coopdrive::PlatoonStatus>(
-        "platoon_status", 10, [this](const coopdrive::PlatoonStatus::ConstPtr& m) {
-          platooning_ = m->platooning != coopdrive::PlatoonStatus::NOT_IN_PLATOON;
-        });
-    platoon_sub_ = nh.subscribe<coopdrive::PlatoonMessage>(
-        "v2x/platoon_out", 10,
-        [this](const coopdrive::PlatoonMessage::ConstPtr& m) { trySend(platoon_, *m, "platoon message"); });
+    out_sub_ = nh.subscribe<coopdrive::V2xOut>("v2x/out", 10, [this](const coopdrive::V2xOut::ConstPtr& m) { onOut(*m); });
+    stepped_ = requireParam<bool>(pnh, "stepped");
+    if (!stepped_)  // no channel: the inbox follows the clock (not joined with anyone's sending)
+      clock_sub_ = nh.subscribe<rosgraph_msgs::Clock>("/clock", 10, [this](const rosgraph_msgs::Clock::ConstPtr& c) {
+        std::lock_guard<std::mutex> lock(decoder_mutex_);
+        if (c->clock.toSec() > last_inbox_ + 1e-6) publishInbox(c->clock.toSec(), {});
+      });
     // A receive thread blocks on the socket (woken by a datagram, or after poll_period to see a
     // shutdown): no busy polling, which with 20 AVs cost more CPU than their planners.
     const int wait_ms = std::max(1, static_cast<int>(std::lround(poll_period * 1000.0)));
@@ -254,15 +262,15 @@ class V2xInterfaceRos {
   void generated(const coopdrive::PlatoonMessage&, v2x::CamReason) {}
 
   // 1. check age and rate in simulation time (and for a CAM the generation
-  // rule), 2. encode (refusal: counted, logged), 3. send to the channel.
+  // rule), 2. encode (refusal: counted, logged). The bytes to send, or none.
   template <class Msg>
-  void trySend(v2x::Outbox& box, const Msg& msg, const char* kind) {
+  std::optional<std::vector<std::uint8_t>> compose(v2x::Outbox& box, const Msg& msg, const char* kind) {
     const double stamp = msg.header.stamp.toSec();
-    if (box.admit(stamp, ros::Time::now().toSec()) != v2x::OutboxVerdict::kSend) return;
+    if (box.admit(stamp, stamp) != v2x::OutboxVerdict::kSend) return std::nullopt;  // the step's own time: never stale
     v2x::CamReason why = v2x::CamReason::kNone;
     if (!due(msg, &why)) {
       not_due_++;
-      return;
+      return std::nullopt;
     }
     std::vector<std::uint8_t> bytes;
     try {
@@ -272,39 +280,98 @@ class V2xInterfaceRos {
     } catch (const std::invalid_argument& e) {
       box.refused();
       ROS_WARN_THROTTLE(1.0, "v2x_interface: %s: not sending a %s: %s", av_id_.c_str(), kind, e.what());
+      return std::nullopt;
+    }
+    box.sent(stamp, true);
+    generated(msg, why);
+    return bytes;
+  }
+
+  // Step t's sending: its datagrams, then its end frame (the channel waits for it).
+  void onOut(const coopdrive::V2xOut& m) {
+    const double t = m.header.stamp.toSec();
+    if (std::abs(t - last_out_) < 1e-6) {  // the step again: the same frames again
+      sendFrames();
       return;
     }
-    const bool ok = socket_.sendTo(channel_port_, bytes);
-    box.sent(stamp, ok);
-    generated(msg, why);
-    if (!ok) {
-      send_failed_++;
-      ROS_WARN_THROTTLE(1.0, "v2x_interface: %s: send to the channel's port %d failed", av_id_.c_str(), channel_port_);
-    }
+    if (t < last_out_) return;
+    last_out_ = t;
+    platooning_ = m.platooning;
+    std::vector<std::vector<std::uint8_t>> datagrams;
+    for (const coopdrive::Cam& c : m.cam)
+      if (auto b = compose(cam_, c, "CAM")) datagrams.push_back(std::move(*b));
+    for (const coopdrive::PlatoonMessage& p : m.platoon)
+      if (auto b = compose(platoon_, p, "platoon message")) datagrams.push_back(std::move(*b));
+    frames_ = v2x::encodeStep(t, datagrams);
+    sendFrames();
   }
+  void sendFrames() {
+    for (const std::vector<std::uint8_t>& f : frames_)
+      if (!socket_.sendTo(channel_port_, f)) {
+        send_failed_++;
+        ROS_WARN_THROTTLE(1.0, "v2x_interface: %s: send to the channel's port %d failed", av_id_.c_str(), channel_port_);
+      }
+  }
+
+  // From the channel: step frames, assembled into steps; a step complete: its inbox.
   void poll() {
     std::vector<std::uint8_t> data;
     std::string source;
     while (socket_.receive(data, source)) {
-      coopdrive::V2xDatagram raw;
-      raw.header.stamp = ros::Time::now();
-      raw.source = source;
-      raw.data = data;
-      raw_pub_.publish(raw);
-      handle(data);
+      std::lock_guard<std::mutex> lock(decoder_mutex_);
+      const std::optional<v2x::StepFrame> f = v2x::decodeFrame(data.data(), data.size());
+      if (!f) {  // not from the step carrier: into the next inbox
+        bare_++;
+        publishRaw(data, source);
+        handle(data, ros::Time::now().toSec(), &pending_);
+        continue;
+      }
+      if (f->kind == v2x::FrameKind::kEnd && std::abs(f->step - last_inbox_) < 1e-6) {
+        inbox_pub_.publish(last_inbox_msg_);  // the channel sending the step again: a late subscriber gets it
+        continue;
+      }
+      steps_.add(*f);
+      while (const std::optional<double> t = steps_.earliestEnded()) {
+        if (!steps_.complete(*t)) break;
+        const std::vector<std::vector<std::uint8_t>> datagrams = steps_.take(*t);
+        for (const auto& d : datagrams) publishRaw(d, source);
+        publishInbox(*t, datagrams);
+      }
     }
   }
-  void onReplay(const coopdrive::V2xDatagram& d) { handle(d.data); }
-
-  // Decoded messages carry the sender's timestamp, not the reception time.
-  // From the receive thread and the replay subscription: the decoder (and its counters) under a lock.
-  void handle(const std::vector<std::uint8_t>& data) {
+  void publishRaw(const std::vector<std::uint8_t>& data, const std::string& source) {
+    coopdrive::V2xDatagram raw;
+    raw.header.stamp = ros::Time::now();
+    raw.source = source;
+    raw.data = data;
+    raw_pub_.publish(raw);
+  }
+  /// Step t's inbox: what came outside the steps since the last one, then the step's datagrams
+  /// (decoded against t: the same verdicts whatever the receiver's clock says).
+  void publishInbox(double t, const std::vector<std::vector<std::uint8_t>>& datagrams) {
+    auto inbox = boost::make_shared<coopdrive::V2xInbox>(std::move(pending_));
+    pending_ = coopdrive::V2xInbox();
+    inbox->header.stamp = ros::Time(t);
+    for (const auto& d : datagrams) handle(d, t, inbox.get());
+    inbox->datagrams += static_cast<std::uint32_t>(datagrams.size());
+    last_inbox_ = t;
+    last_inbox_msg_ = inbox;
+    inbox_pub_.publish(last_inbox_msg_);
+  }
+  void onReplay(const coopdrive::V2xDatagram& d) {
     std::lock_guard<std::mutex> lock(decoder_mutex_);
-    // Against the receiver's simulation clock: a message from the future would never expire.
-    // Before the first /clock the simulation is at 0 s (ros::Time::now() is 0): datagrams
-    // already queued on the socket then are judged against 0 s too, not let through
-    // unchecked (a forged 1e6 s stamp got in that way, once per run).
-    const double now = ros::Time::now().toSec();
+    handle(d.data, ros::Time::now().toSec(), &pending_);
+  }
+
+  // Decoded messages carry the sender's timestamp, not the reception time; each
+  // goes on its own topic and into `inbox`. Under decoder_mutex_ (the receive
+  // thread, the replay subscription, the clock).
+  // Against `now`, the receiver's simulation time: a message from the future would never expire.
+  // Before the first /clock the simulation is at 0 s (ros::Time::now() is 0): datagrams
+  // already queued on the socket then are judged against 0 s too, not let through
+  // unchecked (a forged 1e6 s stamp got in that way, once per run).
+  void handle(const std::vector<std::uint8_t>& data, double now, coopdrive::V2xInbox* inbox) {
+    inbox->datagrams++;
     v2x::DecodeError why = v2x::DecodeError::kCount;
     const auto m = decoder_.decode(data.data(), data.size(), now, max_future_skew_, &why);
     if (!m) {
@@ -314,13 +381,17 @@ class V2xInterfaceRos {
       return;
     }
     if (const auto* g = std::get_if<v2x::GlosaAdvice>(&*m)) {
-      glosa_pub_.publish(toMsg(*g));
+      inbox->glosa.push_back(toMsg(*g));
+      glosa_pub_.publish(inbox->glosa.back());
     } else if (const auto* l = std::get_if<v2x::LaneAdvice>(&*m)) {
-      lam_pub_.publish(toMsg(*l));
+      inbox->lam.push_back(toMsg(*l));
+      lam_pub_.publish(inbox->lam.back());
     } else if (const auto* p = std::get_if<v2x::PlatoonMessage>(&*m)) {
-      platoon_pub_.publish(toMsg(*p));
+      inbox->platoon.push_back(toMsg(*p));
+      platoon_pub_.publish(inbox->platoon.back());
     } else if (const auto* c = std::get_if<v2x::Cam>(&*m)) {
-      cam_pub_.publish(toMsg(*c));
+      inbox->cam.push_back(toMsg(*c));
+      cam_pub_.publish(inbox->cam.back());
     }
   }
 
@@ -334,7 +405,8 @@ class V2xInterfaceRos {
         << "\": " << decoder_.dropped(static_cast<v2x::DecodeError>(e));
     j << "}, \"dropped_total\": " << decoder_.droppedTotal() << ", \"sent_cam\": " << cam_.sentCount()
       << ", \"sent_platoon\": " << platoon_.sentCount() << ", \"send_failed\": " << send_failed_
-      << ", \"cam_not_due\": " << not_due_ << ", \"cam_reasons\": {";
+      << ", \"cam_not_due\": " << not_due_ << ", \"bare\": " << bare_ << ", \"step_lost\": " << steps_.lost()
+      << ", \"step_late\": " << steps_.late() << ", \"inboxes_last\": " << last_inbox_ << ", \"cam_reasons\": {";
     for (int r = 1; r < static_cast<int>(v2x::CamReason::kCount); ++r)
       j << (r > 1 ? ", " : "") << "\"" << v2x::toString(static_cast<v2x::CamReason>(r)) << "\": " << cam_reasons_[r];
     j << "}}\n";
@@ -394,12 +466,20 @@ class V2xInterfaceRos {
   v2x::Decoder decoder_;
   v2x::Outbox cam_, platoon_;
   v2x::CamTrigger cam_trigger_;
-  bool platooning_ = false;  // the tactical decision's platoon_status: CAMs at 10 Hz while platooning
+  bool platooning_ = false;  // the tactical decision's (v2x/out): CAMs at 10 Hz while platooning
+  bool stepped_ = true;      // the channel releases steps (false: no channel, the inbox follows /clock)
+  double last_out_ = -1e300;   // [s] the last step sent
+  std::vector<std::vector<std::uint8_t>> frames_;  // its frames, to send again
+  v2x::StepAssembler steps_;   // the channel's frames
+  coopdrive::V2xInbox pending_;  // what came outside the steps (replay, bare datagrams): the next inbox's
+  double last_inbox_ = -1e300;   // [s]
+  coopdrive::V2xInbox::ConstPtr last_inbox_msg_;
+  std::uint64_t bare_ = 0;       // datagrams without a step frame
   std::uint64_t not_due_ = 0;  // CAMs the generation rule did not send
   std::uint64_t cam_reasons_[static_cast<int>(v2x::CamReason::kCount)] = {};
   std::uint64_t send_failed_ = 0;
-  ros::Publisher raw_pub_, glosa_pub_, lam_pub_, platoon_pub_, cam_pub_, diag_pub_;
-  ros::Subscriber replay_sub_, cam_sub_, platoon_sub_, status_sub_;
+  ros::Publisher raw_pub_, glosa_pub_, lam_pub_, platoon_pub_, cam_pub_, inbox_pub_, diag_pub_;
+  ros::Subscriber replay_sub_, out_sub_, clock_sub_;
   ros::WallTimer diag_;
   std::mutex decoder_mutex_;
   std::atomic<bool> stop_{false};

@@ -1,12 +1,16 @@
 #!/usr/bin/python3
-"""rostest: the v2x_channel node alone, in simulation time. The test writes a
+"""rostest: the v2x_channel node alone, in the run's step. The test writes a
 3-AV scenario folder, starts the node itself under the rostest master with
-config/v2x.yaml's parameters (some overridden), publishes /clock and the AVs'
-vehicle_state, binds the block's RSU and AV ports and sends from them:
-range filtering, no echo, the RSU reaching everyone, latency in simulation
-time, an unknown sender dropped, loss 0.3 over 1000 datagrams within a
-binomial bound and the same drops for the same seed (scenario's via -1, or
-given), av_ids, and the counters of v2x_channel.json written at shutdown.
+config/v2x.yaml's parameters (some overridden), plays the bridge (publishes
+/sumo/step with the AVs' positions), binds the block's RSU and AV ports and
+sends step frames from them (docs/v2x_wire_format.md "Step frames"): a step is
+released only when every sender has ended the step before; range filtering at
+the sending step's positions, no echo, the RSU reaching everyone, latency in
+simulation time (steps), each step's datagrams in index order whatever their
+arrival order and the RSU's first, an unknown sender and a bare datagram
+dropped, loss 0.3 over 1000 datagrams within a binomial bound and the same
+drops for the same seed (scenario's via -1, or given), av_ids, and the
+counters of v2x_channel.json written at shutdown.
 UDP ports of this test: a free block of 5 from scripts/free_ports.py, and a port
 of its slot outside the block."""
 import json
@@ -14,6 +18,7 @@ import os
 import shutil
 import signal
 import socket
+import struct
 import subprocess
 import sys
 import tempfile
@@ -21,12 +26,11 @@ import threading
 import time
 import unittest
 
-import rosgraph_msgs.msg
 import roslib.packages
 import rospkg
 import rospy
 import yaml
-from coopdrive.msg import VehicleState
+from coopdrive.msg import SimStep
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
@@ -36,6 +40,18 @@ _, _OFFSET = free_ports.run_ports(3)
 BLOCK = free_ports.port_base(os.path.join(SHARE, 'config', 'v2x.yaml')) + _OFFSET  # channel, RSU, av1..av3
 UNKNOWN_PORT = BLOCK + free_ports.SLOT - 2  # in this test's slot, outside the block: no other run's
 SEED = 7
+AVS = ('av1', 'av2', 'av3')
+NAN = float('nan')
+
+# The step carrier (include/coopdrive/v2x/step_frame.hpp), written here from its documentation.
+FRAME = struct.Struct('<IBBHdI')
+MAGIC = 0x54534443
+
+
+def frames(step, payloads):
+    """Step `step`'s frames: the data frames 0..n-1, then the end frame (n)."""
+    return ([FRAME.pack(MAGIC, 1, 0, 0, step, i) + p for i, p in enumerate(payloads)] +
+            [FRAME.pack(MAGIC, 1, 1, 0, step, len(payloads))])
 
 
 def v2x_config():
@@ -53,15 +69,17 @@ def wait_for(cond, timeout=5.0):
 
 
 class Port(object):
-    """A bound UDP socket of the block; a thread collects what reaches it."""
+    """A bound UDP socket of the block; a thread collects the frames that reach it."""
 
     def __init__(self, port):
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1 << 22)
         self.sock.bind(('127.0.0.1', port))
         self.sock.settimeout(0.05)
-        self.got = []  # (payload, the test's simulation time when it arrived)
-        self.clock = None
+        self.lock = threading.Lock()
+        self.data = {}   # step -> {index: payload}
+        self.ends = {}   # step -> count
+        self.other = []  # anything that is not a frame
         self.stop = False
         self.thread = threading.Thread(target=self._run, daemon=True)
         self.thread.start()
@@ -69,18 +87,45 @@ class Port(object):
     def _run(self):
         while not self.stop:
             try:
-                data, _ = self.sock.recvfrom(65536)
+                b, _ = self.sock.recvfrom(65536)
             except socket.timeout:
                 continue
             except OSError:
                 return
-            self.got.append((data, self.clock[0] if self.clock else None))
+            with self.lock:
+                if len(b) < FRAME.size or FRAME.unpack_from(b)[0] != MAGIC:
+                    self.other.append(b)
+                    continue
+                _, _, kind, _, step, index = FRAME.unpack_from(b)
+                step = round(step, 6)
+                if kind == 1:
+                    self.ends[step] = index
+                else:
+                    self.data.setdefault(step, {})[index] = b[FRAME.size:]
+
+    def released(self, step):
+        """Step `step`'s datagrams in index order once its end frame and all of them are here, else None."""
+        step = round(step, 6)
+        with self.lock:
+            if step not in self.ends:
+                return None
+            got = self.data.get(step, {})
+            n = self.ends[step]
+            if any(i not in got for i in range(n)):
+                return None
+            return [got[i] for i in range(n)]
+
+    def send_step(self, step, payloads, order=None):
+        f = frames(step, payloads)
+        for i in (order or range(len(f))):
+            self.sock.sendto(f[i], ('127.0.0.1', BLOCK))
 
     def send(self, data):
         self.sock.sendto(data, ('127.0.0.1', BLOCK))
 
-    def payloads(self):
-        return [d for d, _ in self.got]
+    def reset(self):
+        with self.lock:
+            self.data, self.ends, self.other = {}, {}, []
 
     def close(self):
         self.stop = True
@@ -105,15 +150,11 @@ class V2xChannel(unittest.TestCase):
                             'seed': SEED, 'duration': 60.0, 'avs': avs}, f)
         cls.config = v2x_config()
         cls.offset = BLOCK - cls.config['port_base']
-        cls.clock = [0.0]
-        cls.clock_pub = rospy.Publisher('/clock', rosgraph_msgs.msg.Clock, queue_size=10, latch=True)
-        cls.state_pub = {a: rospy.Publisher('/%s/vehicle_state' % a, VehicleState, queue_size=10, latch=True)
-                         for a in ('av1', 'av2', 'av3')}
+        # not latched: a channel started again must not get the last run's step first
+        cls.step_pub = rospy.Publisher('/sumo/step', SimStep, queue_size=10)
         cls.rsu = Port(BLOCK + 1)
-        cls.av = {a: Port(BLOCK + 2 + i) for i, a in enumerate(('av1', 'av2', 'av3'))}
+        cls.av = {a: Port(BLOCK + 2 + i) for i, a in enumerate(AVS)}
         cls.stranger = Port(UNKNOWN_PORT)
-        for p in list(cls.av.values()) + [cls.rsu, cls.stranger]:
-            p.clock = cls.clock
         cls.binary = roslib.packages.find_node(PKG, 'v2x_channel')[0]
 
     @classmethod
@@ -123,35 +164,37 @@ class V2xChannel(unittest.TestCase):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
     # ------------------------------------------------------------ helpers
-    def set_clock(self, t, settle=0.3):
-        self.clock[0] = t
-        msg = rosgraph_msgs.msg.Clock()
-        msg.clock = rospy.Time.from_sec(t)
-        self.clock_pub.publish(msg)
-        time.sleep(settle)
+    def step(self, t, positions):
+        """The bridge's step t with the AVs in the world at `positions` ({av: (x, y)}, NaN: unknown)."""
+        m = SimStep()
+        m.header.stamp = rospy.Time.from_sec(t)
+        for a in AVS:
+            if a in positions:
+                m.avs.append(a)
+                m.x.append(positions[a][0])
+                m.y.append(positions[a][1])
+        self.step_pub.publish(m)
 
-    def set_state(self, av, x, y):
-        s = VehicleState()
-        s.header.stamp = rospy.Time.from_sec(self.clock[0])
-        s.header.frame_id = 'map'
-        s.x, s.y = x, y
-        self.state_pub[av].publish(s)
+    def released(self, t, avs, timeout=5.0):
+        """{av: step t's datagrams} once every AV of `avs` has step t's release."""
+        self.assertTrue(wait_for(lambda: all(self.av[a].released(t) is not None for a in avs), timeout),
+                        'no release of step %.1f at %s' % (t, [a for a in avs if self.av[a].released(t) is None]))
+        return {a: self.av[a].released(t) for a in avs}
 
     def start(self, out, seed, av_ids='', **channel):
         params = dict(self.config)
         params['channel'] = dict(params['channel'], **channel)
         params.update({'scenario': self.scenario, 'v2x_port_offset': self.offset, 'seed': seed,
-                       'av_ids': av_ids, 'output_dir': out})
+                       'av_ids': av_ids, 'output_dir': out, 'rsu': True})
         if rospy.has_param('/v2x_channel'):
             rospy.delete_param('/v2x_channel')
         rospy.set_param('/v2x_channel', params)
         for p in list(self.av.values()) + [self.rsu, self.stranger]:
-            p.got = []
+            p.reset()
         proc = subprocess.Popen([self.binary, '__name:=v2x_channel'])
-        active = [a for a in ('av1', 'av2', 'av3') if not av_ids or a in av_ids]
-        self.assertTrue(wait_for(lambda: all(self.state_pub[a].get_num_connections() > 0 for a in active), 15.0),
-                        'v2x_channel did not subscribe to the vehicle states')
-        time.sleep(0.5)  # the latched clock and states reach it
+        self.assertTrue(wait_for(lambda: self.step_pub.get_num_connections() > 0, 15.0),
+                        'v2x_channel did not subscribe to /sumo/step')
+        time.sleep(0.3)
         return proc
 
     def stop(self, proc, out):
@@ -161,67 +204,72 @@ class V2xChannel(unittest.TestCase):
             return json.load(f)
 
     # ------------------------------------------------------------ tests
-    def test_range_latency_rsu_unknown_sender(self):
+    def test_steps_range_latency_rsu_order_unknown_sender(self):
         out = os.path.join(self.tmp, 'lossless')
-        self.set_clock(10.0, 0.0)
-        self.set_state('av1', 0.0, 0.0)
-        self.set_state('av2', 100.0, 0.0)     # 100 m from av1: in the 300 m range
-        # av3 has no state yet: out of every AV's range, but not of the RSU's.
-        proc = self.start(out, SEED, latency=0.5)
+        proc = self.start(out, SEED, latency=0.25)  # due 0.25 s after the sending step: released 3 steps later
+        av1, av2, av3 = self.av['av1'], self.av['av2'], self.av['av3']
+        # av1 at 0 m, av2 at 100 m (in the 300 m range); av3's position unknown: out of every AV's range,
+        # not of the RSU's.
+        pos = {'av1': (0.0, 0.0), 'av2': (100.0, 0.0), 'av3': (NAN, NAN)}
+        sends = {  # step -> {sender: [payloads]}; every sender of the world ends every step
+            10.0: {'av1': [b'from av1 #1']},
+            10.2: {'rsu': [b'from the RSU']},
+            10.5: {'av2': [b'from av2']},
+            10.8: {'av1': [b'from av1 #2']},
+            11.1: {'rsu': [b'r'], 'av1': [b'a', b'b']},
+        }
+        got = {a: {} for a in AVS}
         try:
-            av1, av2, av3 = self.av['av1'], self.av['av2'], self.av['av3']
-            # 1. av1 at t = 10.0: due at 10.5 in simulation time, never before.
-            av1.send(b'from av1 #1')
+            t = 10.0
+            for k in range(16):
+                t = round(10.0 + 0.1 * k, 6)
+                if t >= 10.5:
+                    pos['av3'] = (1000.0, 0.0)  # 900 m from av2, 1000 m from av1
+                if t >= 10.8:
+                    pos['av3'] = (250.0, 0.0)   # in range of av1 (250 m) and av2 (150 m)
+                self.step(t, pos)
+                if t == 10.2:
+                    # av3 has not ended step 10.1 yet: step 10.2 is not released
+                    time.sleep(0.5)
+                    self.assertIsNone(av1.released(t), 'released before every sender ended the step before')
+                    av3.send_step(10.1, [])
+                r = self.released(t, AVS)
+                for a in AVS:
+                    if r[a]:
+                        got[a][t] = r[a]
+                s = sends.get(t, {})
+                self.rsu.send_step(t, s.get('rsu', []))
+                for a in AVS:
+                    if a == 'av3' and t == 10.1:
+                        continue  # sent at 10.2, above
+                    payloads = s.get(a, [])
+                    # av1's two datagrams of 11.1 arrive end frame first, then b, then a
+                    order = [2, 1, 0] if len(payloads) == 2 else None
+                    self.av[a].send_step(t, payloads, order)
+                if t == 10.0:
+                    self.stranger.send(b'from a stranger')  # a port outside the block: dropped
+                    av2.send(b'bare')                        # not a step frame: dropped
             time.sleep(0.3)
-            self.assertEqual(av2.got, [])
-            self.set_clock(10.4)
-            self.assertEqual(av2.got, [], 'delivered before now + latency')
-            self.set_clock(10.5, 0.0)
-            self.assertTrue(wait_for(lambda: len(av2.got) == 1))
-            self.assertEqual(av2.got[0], (b'from av1 #1', 10.5))
-            # 2. the RSU at 10.5 reaches all three at 11.0, av3 without a state too.
-            self.rsu.send(b'from the RSU')
-            time.sleep(0.3)
-            self.set_clock(11.0, 0.0)
-            for a in (av1, av2, av3):
-                self.assertTrue(wait_for(lambda: b'from the RSU' in a.payloads()))
-            # 3. a port outside the block: dropped.
-            self.stranger.send(b'from a stranger')
-            time.sleep(0.3)
-            self.set_clock(12.0)
-            # 4. av3 at 1000 m: av2 (900 m away) does not reach it, av1 (100 m) is reached.
-            self.set_state('av3', 1000.0, 0.0)
-            time.sleep(0.3)
-            av2.send(b'from av2')
-            time.sleep(0.3)
-            self.set_clock(12.5, 0.0)
-            self.assertTrue(wait_for(lambda: b'from av2' in av1.payloads()))
-            # 5. av3 moves to 250 m: av1's next datagram reaches av2 and av3.
-            self.set_state('av3', 250.0, 0.0)
-            time.sleep(0.3)
-            av1.send(b'from av1 #2')
-            time.sleep(0.3)
-            self.set_clock(13.0, 0.0)
-            self.assertTrue(wait_for(lambda: b'from av1 #2' in av3.payloads() and b'from av1 #2' in av2.payloads()))
-            time.sleep(0.3)
-            self.set_clock(14.0)
         finally:
             report = self.stop(proc, out)
-        # What each AV got: never its own datagram, nothing from the stranger.
-        self.assertEqual(av1.payloads(), [b'from the RSU', b'from av2'])
-        self.assertEqual(av2.payloads(), [b'from av1 #1', b'from the RSU', b'from av1 #2'])
-        self.assertEqual(av3.payloads(), [b'from the RSU', b'from av1 #2'])
-        for a in (av1, av2, av3):
-            for _, t in a.got:
-                self.assertIn(t, (10.5, 11.0, 12.5, 13.0))  # each exactly at send + 0.5 s
-        # received 5 (one of them unknown); delivered 1 + 3 + 1 + 2; out of range:
-        # av1 -> av3 (no state), av2 -> av3 (900 m).
+        # What each AV got and when: never its own datagram, nothing from the stranger, the RSU's first,
+        # a step's datagrams in index order, each 3 steps (0.25 s rounded up) after it was sent.
+        self.assertEqual(got['av1'], {10.5: [b'from the RSU'], 10.8: [b'from av2'], 11.4: [b'r']})
+        self.assertEqual(got['av2'], {10.3: [b'from av1 #1'], 10.5: [b'from the RSU'], 11.1: [b'from av1 #2'],
+                                      11.4: [b'r', b'a', b'b']})
+        self.assertEqual(got['av3'], {10.5: [b'from the RSU'], 11.1: [b'from av1 #2'], 11.4: [b'r', b'a', b'b']})
+        for p in list(self.av.values()):
+            self.assertEqual(p.other, [])
+        # received 8 (one of them unknown); delivered 1 + 3 + 1 + 2 + 3 + 2 + 2; out of range:
+        # av1 -> av3 (unknown position), av2 -> av3 (900 m).
         c = report['counters']
-        self.assertEqual(c, {'received': 5, 'delivered': 7, 'dropped_loss': 0, 'dropped_range': 2,
+        self.assertEqual(c, {'received': 8, 'delivered': 14, 'dropped_loss': 0, 'dropped_range': 2,
                              'unknown_sender': 1, 'pending': 0, 'send_failed': 0,
-                             'duplicated': 0, 'reordered': 0, 'corrupted': 0, 'spoofed': 0})  # no faults
-        self.assertEqual(report['work']['scheduled'], 7)  # one datagram per receiver in range, none else
-        self.assertEqual(report['params']['latency'], 0.5)
+                             'duplicated': 0, 'reordered': 0, 'corrupted': 0, 'spoofed': 0,
+                             'bare': 1, 'late': 0, 'lost': 0, 'receiver_gone': 0})  # no faults
+        self.assertEqual(report['work']['scheduled'], 14)  # one datagram per receiver in range, none else
+        self.assertEqual(report['steps'], {'released': 16, 'last': 11.5})
+        self.assertEqual(report['params']['latency'], 0.25)
         self.assertEqual(report['params']['range'], self.config['channel']['range'])
         self.assertEqual(report['params']['seed'], SEED)
         self.assertEqual(report['ports'], {'channel': BLOCK, 'rsu': BLOCK + 1,
@@ -229,27 +277,31 @@ class V2xChannel(unittest.TestCase):
 
     def lossy_run(self, name, seed, av_ids):
         out = os.path.join(self.tmp, name)
-        self.set_clock(20.0, 0.0)
-        self.set_state('av1', 0.0, 0.0)
-        self.set_state('av2', 100.0, 0.0)
-        self.set_state('av3', 1000.0, 0.0)   # out of av1's range
         proc = self.start(out, seed, av_ids, loss=0.3, latency=0.0)
-        n = 1000
+        driven = [a for a in AVS if not av_ids or a in av_ids]
+        pos = {'av1': (0.0, 0.0), 'av2': (100.0, 0.0), 'av3': (1000.0, 0.0)}   # av3 out of av1's range
+        pos = {a: p for a, p in pos.items() if a in driven}
+        got = []
+        n, per_step = 1000, 10
         try:
-            for i in range(n):
-                self.av['av1'].send(b'%04d' % i)
-                if i % 10 == 9:
-                    time.sleep(0.01)  # paced: no datagram lost in a socket buffer
-            self.av['av3'].send(b'av3')   # an AV not in av_ids is an unknown sender
-            time.sleep(1.0)
+            for k in range(n // per_step + 3):
+                t = round(20.0 + 0.1 * k, 6)
+                self.step(t, pos)
+                r = self.released(t, driven)
+                got += r['av2']
+                self.assertEqual(r['av1'], [])
+                if 'av3' in r:
+                    self.assertEqual(r['av3'], [])
+                first = k * per_step
+                self.rsu.send_step(t, [])
+                self.av['av1'].send_step(t, [b'%04d' % i for i in range(first, min(first + per_step, n))])
+                self.av['av2'].send_step(t, [])
+                # av3 once, after av1's last: in av_ids an AV whose datagram reaches no one, else an unknown sender
+                self.av['av3'].send_step(t, [b'av3'] if k == n // per_step else [])
         finally:
             report = self.stop(proc, out)
         print('v2x_channel %s (seed %d, av_ids "%s"): %s' % (name, seed, av_ids, report['counters']))
-        got = sorted(int(d) for d in self.av['av2'].payloads())
-        self.assertEqual(self.av['av1'].got, [])
-        self.assertEqual(self.av['av3'].got, [])
-        return report['counters'], got
-
+        return report['counters'], sorted(int(d) for d in got)
     def test_loss_is_seeded_and_within_a_binomial_bound(self):
         all_avs, got1 = self.lossy_run('lossy_all', -1, '')            # -1: scenario.yaml's seed (7)
         two_avs, got2 = self.lossy_run('lossy_two', SEED, 'av1, av2')  # the same seed, av3 not driven

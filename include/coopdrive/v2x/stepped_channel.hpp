@@ -1,0 +1,99 @@
+#pragma once
+// The radio in the run's step (docs/architecture.md §2.3): v2x::Channel driven
+// by the bridge's steps and the senders' step frames instead of by arrival
+// time. What the AVs and the RSU send during step t (tagged t) is offered to
+// the receivers when every sender of step t has ended it, at the positions of
+// step t, in a fixed order (the RSU first, then the AVs by index, each
+// sender's datagrams by their index in the step); what is then due at the
+// next step t' (latency, jitter, faults: the channel's seeded draws) is
+// released to each AV in the world at t', tagged t'. The same inputs give the
+// same releases whatever the processes' timing. ROS-free; v2x_channel feeds it.
+
+// STL
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "coopdrive/v2x/channel.hpp"
+#include "coopdrive/v2x/step_frame.hpp"
+
+namespace coopdrive {
+namespace v2x {
+
+/// The bridge's step: its time and the AVs in the world then (their index in
+/// the port block and position [m], map frame).
+struct WorldStep {
+  double t = 0.0;  ///< [s]
+  std::vector<std::pair<std::size_t, ChannelPoint>> avs;
+};
+
+/// What the channel releases at a step: every AV in the world at that step,
+/// ascending, with its datagrams in delivery order (possibly none).
+struct StepRelease {
+  double step = 0.0;  ///< [s]
+  std::vector<std::pair<std::size_t, std::vector<std::vector<std::uint8_t>>>> receivers;
+};
+
+struct SteppedCounters {
+  std::uint64_t bare = 0;        ///< datagrams from a known sender without a step frame: dropped
+  std::uint64_t late = 0;        ///< frames of a step already released: dropped
+  std::uint64_t lost = 0;        ///< data frames an end frame announced that never came
+  std::uint64_t receiver_gone = 0;  ///< deliveries due at an AV no longer in the world
+  std::uint64_t steps = 0;       ///< steps released
+};
+
+class SteppedChannel {
+ public:
+  /// Forged datagrams to offer, heard like the RSU, for each datagram the RSU sends (the spoofing fault).
+  using Forger = std::function<std::vector<std::vector<std::uint8_t>>(const std::vector<std::uint8_t>&, double)>;
+
+  /// @param av_slots  the AV indices of the port block (positions beyond are ignored)
+  /// @param rsu_sends whether an RSU takes part: then every step waits for its end frame too
+  SteppedChannel(Channel channel, std::size_t av_slots, bool rsu_sends, Forger forge = {});
+
+  /// A frame from `sender` (an AV index or Channel::kRsu).
+  void frame(int sender, const StepFrame& f);
+  /// A datagram from a known sender that is not a step frame: counted, dropped.
+  void bare() { counters_.bare++; }
+  /// A datagram from no sender of the run: counted by the channel as unknown, dropped.
+  void unknown(const std::vector<std::uint8_t>& d) { channel_.submit(Channel::kUnknown, d, cur_ ? cur_->t : 0.0); }
+
+  /// The bridge's step. true: a new step (later than the current one); false: the
+  /// current one again (the bridge republishing) or an older one (ignored).
+  bool step(const WorldStep& s);
+
+  /// The current step's release, once every sender of the previous step has
+  /// ended it (the first step: at once, with nothing in it). nullopt while it
+  /// waits, and once released (last() keeps it, to send again).
+  std::optional<StepRelease> release();
+  /// The last release (nullopt before the first).
+  const std::optional<StepRelease>& last() const { return last_; }
+  /// The senders the current step still waits for (Channel::kRsu, AV indices).
+  std::vector<int> waitingFor() const;
+  /// The current step's time (nullopt before the first step).
+  std::optional<double> current() const;
+
+  const Channel& channel() const { return channel_; }
+  const SteppedCounters& counters() const { return counters_; }
+
+ private:
+  StepAssembler& peer(int sender);
+  std::vector<int> senders(const WorldStep& s) const;
+
+  Channel channel_;
+  std::size_t av_slots_;
+  bool rsu_sends_;
+  Forger forge_;
+  std::map<int, StepAssembler> peers_;
+  std::optional<WorldStep> prev_, cur_;
+  bool released_ = false;
+  std::optional<StepRelease> last_;
+  SteppedCounters counters_;
+};
+
+}  // namespace v2x
+}  // namespace coopdrive
