@@ -278,6 +278,7 @@ if(CATKIN_ENABLE_TESTING)
                         test/integration/test_fleet.py test/integration/test_bad_input.py
                         test/integration/test_faults.py test/integration/test_isolation.py
                         test/integration/test_sweep_smoke.py test/integration/test_contact.py
+                        test/integration/test_determinism.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/v2x_channel.test DEPENDENCIES v2x_channel)
@@ -301,4 +302,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/sweep_smoke.test DEPENDENCIES ${COOPDRIVE_NODES})
   # Issue 18: a contact inside a junction is counted (SUMO's check and our oriented boxes).
   add_rostest(test/integration/contact.test DEPENDENCIES ${COOPDRIVE_NODES})
+  # Issue 18: the same run, the same fcd.xml beside a CPU hog (V2X and feedback in the step).
+  add_rostest(test/integration/determinism.test DEPENDENCIES ${COOPDRIVE_NODES})
 endif()
