@@ -4,7 +4,8 @@
 # index i in scenario.yaml's avs list. Runs side by side need offsets at least
 # 2 + (number of AVs) apart.
 port_base: 47100         # [-] UDP port on 127.0.0.1
-poll_period: 0.002       # [s] wall time between socket polls of v2x_channel; v2x_interface blocks on its socket and sees a shutdown after this
+poll_period: 0.05        # [s] wall time: v2x_channel and v2x_interface block on their sockets and wake after this without a datagram (to see a shutdown, a frame that never came)
+step_frame_wait: 1.0     # [s] wall time a step waits for a frame its end frame announced before it goes on without it (counted lost)
 cam_rate: 10.0           # [Hz] simulation time: an AV's v2x_interface sends its latest CAM at most this often (> 0)
 cam:                     # when an AV generates a CAM (ETSI EN 302 637-2; v2x::CamTrigger; docs/v2x_wire_format.md)
   heading_deg: 4.0       # [deg] the heading changed by more than this since the last CAM (> 0)

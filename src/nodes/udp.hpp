@@ -54,10 +54,12 @@ class UdpSocket {
     return ::sendto(fd_, data.data(), data.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof(a)) ==
            static_cast<ssize_t>(data.size());
   }
-  /// Asks the kernel for a receive buffer of `bytes` (it may grant less, up to
-  /// net.core.rmem_max): a socket that takes bursts (the channel) loses none.
+  /// Asks the kernel for a receive buffer of `bytes`: beyond net.core.rmem_max
+  /// (208 KiB on a stock Debian) when the process may (SO_RCVBUFFORCE, root),
+  /// else up to rmem_max. A socket that takes bursts (a step's release) loses none.
   void setReceiveBuffer(int bytes) const {
-    ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof(bytes));
+    if (::setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof(bytes)) != 0)
+      ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof(bytes));
   }
   /// One pending datagram (false = none); `source` gets "address:port", and
   /// `source_port` (if given) the sender's port.

@@ -16,10 +16,11 @@
 // Faults (docs/faults.md): duplication, reordering, corruption in the channel
 // core; ~channel/spoof a spoofing sender that forges from every RSU GLOSA
 // datagram (v2x::Spoofer) and is heard like the RSU.
-//   ~scenario ~v2x_port_offset ~port_base ~poll_period ~rsu ~channel/{range,
+//   ~scenario ~v2x_port_offset ~port_base ~poll_period ~step_frame_wait ~rsu ~channel/{range,
 //   rsu_range, latency, jitter, loss, duplicate, duplicate_delay, reorder,
 //   reorder_delay, corrupt, spoof} ~seed (-1: scenario.yaml's) ~av_ids
 //   (comma-separated; empty: all of scenario.yaml's) ~output_dir
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -101,13 +102,15 @@ class V2xChannelRos {
     step_sub_ = nh.subscribe("/sumo/step", 10, &V2xChannelRos::onStep, this);
     // A receive thread blocks on the socket: a step is released as soon as its last end frame is in.
     const int wait_ms = std::max(1, static_cast<int>(std::lround(poll_period * 1000.0)));
+    step_frame_wait_ = requireParam<double>(pnh, "step_frame_wait");
+    if (!(step_frame_wait_ > 0.0)) throw std::invalid_argument("step_frame_wait must be > 0 [s]");
     rx_ = std::thread([this, wait_ms] {
-      while (!stop_ && ros::ok())
-        if (socket_.waitReadable(wait_ms)) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          poll();
-          release();
-        }
+      while (!stop_ && ros::ok()) {
+        const bool readable = socket_.waitReadable(wait_ms);
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (readable) poll();
+        release();
+      }
     });
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
     diag_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
@@ -275,8 +278,27 @@ class V2xChannelRos {
     }
   }
 
+  // The step once every sender has ended the step before; if the only ones missing have
+  // ended it but some of their frames never came (a full socket buffer) for step_frame_wait
+  // of wall time, without them (counted lost): the run goes on, no longer reproducible.
   void release() {
-    if (const std::optional<v2x::StepRelease> r = stepped_.release()) send(*r);
+    std::optional<v2x::StepRelease> r = stepped_.release();
+    if (!r) {
+      const std::vector<int> missing = stepped_.incomplete();
+      if (missing.empty() || missing.size() != stepped_.waitingFor().size()) {
+        incomplete_since_.reset();
+        return;
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (!incomplete_since_) incomplete_since_ = now;
+      if (std::chrono::duration<double>(now - *incomplete_since_).count() < step_frame_wait_) return;
+      ROS_ERROR("v2x_channel: step %.2f: %zu sender(s) ended the step before without all of its frames for %.1f s: "
+                "released without them (lost; this run is no longer reproducible)",
+                stepped_.current().value_or(0.0), missing.size(), step_frame_wait_);
+      r = stepped_.release(true);
+    }
+    incomplete_since_.reset();
+    if (r) send(*r);
   }
 
   void send(const v2x::StepRelease& r) {
@@ -326,6 +348,8 @@ class V2xChannelRos {
   std::string output_dir_;
   std::vector<bool> active_;
   std::uint64_t send_failed_ = 0;
+  double step_frame_wait_ = 1.0;  // [s] wall time
+  std::optional<std::chrono::steady_clock::time_point> incomplete_since_;
   ros::Subscriber step_sub_;
   ros::Publisher diag_pub_;
   ros::WallTimer diag_;

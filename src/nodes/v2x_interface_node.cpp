@@ -22,6 +22,7 @@
 // Dropped datagrams are counted by reason, sent ones by type, in /diagnostics.
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -229,9 +230,14 @@ class V2xInterfaceRos {
     // A receive thread blocks on the socket (woken by a datagram, or after poll_period to see a
     // shutdown): no busy polling, which with 20 AVs cost more CPU than their planners.
     const int wait_ms = std::max(1, static_cast<int>(std::lround(poll_period * 1000.0)));
+    step_frame_wait_ = requireParam<double>(pnh, "step_frame_wait");
+    if (!(step_frame_wait_ > 0.0)) throw std::invalid_argument("step_frame_wait must be > 0 [s]");
+    socket_.setReceiveBuffer(4 << 20);  // a step's release comes as a burst
     rx_ = std::thread([this, wait_ms] {
-      while (!stop_ && ros::ok())
+      while (!stop_ && ros::ok()) {
         if (socket_.waitReadable(wait_ms)) poll();
+        takeIncomplete();
+      }
     });
     diag_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
       diagnostics();
@@ -339,6 +345,23 @@ class V2xInterfaceRos {
       }
     }
   }
+  // A step whose end frame came but some of whose frames did not (a full socket buffer) for
+  // step_frame_wait of wall time: taken without them (counted step_lost), so the run goes on.
+  void takeIncomplete() {
+    std::lock_guard<std::mutex> lock(decoder_mutex_);
+    const std::optional<double> t = steps_.earliestEnded();
+    if (!t || steps_.complete(*t)) {
+      incomplete_since_.reset();
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (!incomplete_since_) incomplete_since_ = now;
+    if (std::chrono::duration<double>(now - *incomplete_since_).count() < step_frame_wait_) return;
+    incomplete_since_.reset();
+    ROS_ERROR("v2x_interface: %s: step %.2f ended without all of its frames for %.1f s: taken without them (lost; "
+              "this run is no longer reproducible)", av_id_.c_str(), *t, step_frame_wait_);
+    publishInbox(*t, steps_.take(*t));
+  }
   void publishRaw(const std::vector<std::uint8_t>& data, const std::string& source) {
     coopdrive::V2xDatagram raw;
     raw.header.stamp = ros::Time::now();
@@ -353,7 +376,6 @@ class V2xInterfaceRos {
     pending_ = coopdrive::V2xInbox();
     inbox->header.stamp = ros::Time(t);
     for (const auto& d : datagrams) handle(d, t, inbox.get());
-    inbox->datagrams += static_cast<std::uint32_t>(datagrams.size());
     last_inbox_ = t;
     last_inbox_msg_ = inbox;
     inbox_pub_.publish(last_inbox_msg_);
@@ -475,6 +497,8 @@ class V2xInterfaceRos {
   double last_inbox_ = -1e300;   // [s]
   coopdrive::V2xInbox::ConstPtr last_inbox_msg_;
   std::uint64_t bare_ = 0;       // datagrams without a step frame
+  double step_frame_wait_ = 1.0;  // [s] wall time
+  std::optional<std::chrono::steady_clock::time_point> incomplete_since_;
   std::uint64_t not_due_ = 0;  // CAMs the generation rule did not send
   std::uint64_t cam_reasons_[static_cast<int>(v2x::CamReason::kCount)] = {};
   std::uint64_t send_failed_ = 0;

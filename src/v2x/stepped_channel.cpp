@@ -44,10 +44,21 @@ std::vector<int> SteppedChannel::waitingFor() const {
   return out;
 }
 
-std::optional<StepRelease> SteppedChannel::release() {
+std::vector<int> SteppedChannel::incomplete() const {
+  std::vector<int> out;
+  if (!prev_) return out;
+  for (int s : waitingFor()) {
+    const auto it = peers_.find(s);
+    if (it != peers_.end() && it->second.ended(prev_->t)) out.push_back(s);
+  }
+  return out;
+}
+
+std::optional<StepRelease> SteppedChannel::release(bool force) {
   if (!cur_ || released_) return std::nullopt;
   if (prev_) {
-    if (!waitingFor().empty()) return std::nullopt;
+    const std::vector<int> waiting = waitingFor();
+    if (!waiting.empty() && !(force && incomplete().size() == waiting.size())) return std::nullopt;
     // The positions of step t: an AV not in the world then is out of range.
     std::vector<bool> known(av_slots_, false);
     for (const auto& [i, p] : prev_->avs)

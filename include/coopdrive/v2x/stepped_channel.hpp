@@ -69,11 +69,16 @@ class SteppedChannel {
   /// The current step's release, once every sender of the previous step has
   /// ended it (the first step: at once, with nothing in it). nullopt while it
   /// waits, and once released (last() keeps it, to send again).
-  std::optional<StepRelease> release();
+  /// With `force`, a sender that has sent the step's end frame but not all of
+  /// its data frames counts as done (the missing ones lost): the way out when a
+  /// frame was dropped by a full socket buffer, instead of waiting for ever.
+  std::optional<StepRelease> release(bool force = false);
   /// The last release (nullopt before the first).
   const std::optional<StepRelease>& last() const { return last_; }
   /// The senders the current step still waits for (Channel::kRsu, AV indices).
   std::vector<int> waitingFor() const;
+  /// Of waitingFor(), the senders that have ended the step before but miss some of its frames.
+  std::vector<int> incomplete() const;
   /// The current step's time (nullopt before the first step).
   std::optional<double> current() const;
 

@@ -245,3 +245,25 @@ TEST(SteppedChannel, PositionsAreTheSendingStepsAndGoneReceiversGetNothing) {
   EXPECT_TRUE(r2->receivers[1].second.empty());  // out of range at step 0.0, when it was sent
   EXPECT_EQ(ch.counters().receiver_gone, 1u);   // av1's delivery: av1 is no longer in the world
 }
+
+TEST(SteppedChannel, ForceReleasesWithoutAFrameThatNeverCame) {
+  ChannelParams p;
+  p.range = 300.0;
+  SteppedChannel ch(Channel(p, {true, true, true}), 3, false);
+  ch.step(worldStep(0.0));
+  ch.release();
+  ch.step(worldStep(0.1));
+  const auto av0 = encodeStep(0.0, {datagram(1, 0), datagram(1, 1)});
+  ch.frame(0, decoded(av0[0]));  // frame 1 is lost
+  ch.frame(0, decoded(av0[2]));
+  ch.frame(1, decoded(encodeStep(0.0, {}).back()));
+  EXPECT_EQ(ch.incomplete(), (std::vector<int>{0}));  // av0 ended the step short of a frame ...
+  EXPECT_FALSE(ch.release(true).has_value());          // ... but av2 has not ended it: forcing does not help
+  ch.frame(2, decoded(encodeStep(0.0, {}).back()));
+  EXPECT_EQ(ch.incomplete(), (std::vector<int>{0}));
+  EXPECT_FALSE(ch.release().has_value());  // not without force
+  const auto r = ch.release(true);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->receivers[1].second, (std::vector<Bytes>{datagram(1, 0)}));
+  EXPECT_EQ(ch.counters().lost, 1u);
+}
