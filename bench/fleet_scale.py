@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The many-AVs scale figure (issue 10, section 5): N AVs, each with its full
 stack, plus background traffic on the Bologna network (maps/bologna_acosta's
-net, scripts/make_fleet_scenario.py), for N in --avs (default 1 5 10 20).
+net, scripts/make_fleet_scenario.py; above 40 AVs with --lanes-apart), for N in --avs (default 1 5 10 20).
 Per N, --repeats runs (default 1: a 20-AV run is minutes), each headless in
 lockstep at full speed, its own ROS master and V2X port block
 (scripts/run_scenario.sh). Reports per N:
@@ -13,7 +13,7 @@ lockstep at full speed, its own ROS master and V2X port block
     dmm, vehicle_sim, vehicle_controller, v2x_interface, v2x_channel,
     sumo_bridge (libtraci client + KPIs), sumo (SUMO itself), rsu_emulator,
     rosmaster/rosout/roslaunch (ROS); with the AVs' nodes as nodelets
-    (launch/av.launch nodelets:=true, the default) an AV's nodes are one
+    (launch/av.launch nodelets:=true; the default is false) an AV's nodes are one
     process, av_process (its nodelet manager; their CPU is not split by node),
     plus its idle `nodelet load` processes (nodelet_load); the map load is its
     own figure (bench/map_load)
@@ -164,8 +164,10 @@ def v2x_counts(run_dir):
 
 def run_once(n, duration, out_root, seed, launch_args=()):
     folder = os.path.join(out_root, 'fleet_%d' % n)
+    # Beyond the ~43 routes with distinct first edges, two AVs may start side by side on one edge.
     subprocess.run(['/usr/bin/python3', os.path.join(ROOT, 'scripts', 'make_fleet_scenario.py'), '--avs', str(n),
-                    '--out', folder, '--duration', str(duration), '--seed', str(seed)], check=True)
+                    '--out', folder, '--duration', str(duration), '--seed', str(seed)] +
+                   (['--lanes-apart'] if n > 40 else []), check=True)
     out = os.path.join(out_root, 'runs')
     env = dict(os.environ, OUT_DIR=out)
     t0 = time.time()

@@ -4,7 +4,7 @@ Andrea Costa area with its real morning-peak demand and signal programs) for
 runs with many AVs in one SUMO (docs/scenarios.md "Many AVs").
 
   make_fleet_scenario.py --avs N --out <folder> [--name NAME] [--duration S] [--seed K]
-                         [--min-length M] [--max-length M] [--depart-speed V]
+                         [--min-length M] [--max-length M] [--depart-speed V] [--lanes-apart]
 
 The AVs' routes are routes of the background demand (acosta.rou.xml), each
 driven once, that
@@ -16,7 +16,8 @@ driven once, that
     dense traffic is not what a fleet run is about),
   - do not end at a traffic light (an AV that waits at the last stop line of its
     route has not arrived),
-  - start on distinct first edges where no demand vehicle is inserted (SUMO
+  - start on distinct first edges (with --lanes-apart: distinct first lanes)
+    where no demand vehicle is inserted (SUMO
     inserts an edge's vehicles in turn: a bus waiting to go in at an edge's
     start keeps an AV there from being inserted at t = 0; no two AVs insert at
     one place; the first
@@ -40,7 +41,7 @@ BOLOGNA = os.path.join(SHARE, 'maps', 'bologna_acosta')
 NET = 'acosta_buslanes.net.xml'
 ROUTES = ['acosta.rou.xml', 'acosta_busses.rou.xml']
 ADDITIONAL = ['acosta_vtypes.add.xml', 'acosta_detectors.add.xml', 'acosta_bus_stops.add.xml', 'acosta_tls.add.xml']
-MAX_AVS = 20
+MAX_AVS = 60  # the routes with distinct first edges run out at about that on Bologna
 
 
 class InputError(Exception):
@@ -147,16 +148,17 @@ def candidates(net, routes, a):
     return list(out.values())
 
 
-def choose(cands, n, seed, per_route):
+def choose(cands, n, seed, per_route, lanes_apart=False):
     rng = random.Random(seed)
     rng.shuffle(cands)
     cands.sort(key=lambda c: (-c[0], -c[4]))  # stable: the most used first, then the longest
     chosen, firsts, per = [], set(), collections.Counter()
     for c in cands:
-        if c[1][0] in firsts or (per_route > 0 and per[c[5]] >= per_route):
+        first = (c[1][0], c[2]) if lanes_apart else c[1][0]  # (edge, lane): side by side on one edge
+        if first in firsts or (per_route > 0 and per[c[5]] >= per_route):
             continue
         chosen.append(c)
-        firsts.add(c[1][0])
+        firsts.add(first)
         per[c[5]] += 1
         if len(chosen) == n:
             break
@@ -225,6 +227,9 @@ def main(argv):
     ap.add_argument('--per-route', type=int, default=0,
                     help='at most this many AVs on parts of one demand route (0 = no limit, the default): '
                          '1 spreads the AVs over the corridors, more let them follow each other')
+    ap.add_argument('--lanes-apart', action='store_true',
+                    help='two AVs may start on one first edge, on different lanes (side by side at the depart '
+                         'position): more AVs than first edges (Bologna: about 43 with distinct first edges)')
     a = ap.parse_args(argv)
     try:
         if not 1 <= a.avs <= MAX_AVS:
@@ -236,10 +241,11 @@ def main(argv):
         routes = demand_routes(BOLOGNA)
         a.departures = departure_edges(routes)
         cands = candidates(net, routes, a)
-        chosen = choose(cands, a.avs, a.seed, a.per_route)
+        chosen = choose(cands, a.avs, a.seed, a.per_route, a.lanes_apart)
         if len(chosen) < a.avs:
-            raise InputError('only %d routes with distinct first edges fit (%d candidates): fewer AVs, or widen '
-                             '--min-length / --max-length' % (len(chosen), len(cands)))
+            raise InputError('only %d routes with distinct first %s fit (%d candidates): fewer AVs, widen '
+                             '--min-length / --max-length%s' % (len(chosen), 'lanes' if a.lanes_apart else 'edges',
+                                                               len(cands), '' if a.lanes_apart else ', or --lanes-apart'))
         write(a, chosen)
     except (InputError, OSError, ET.ParseError) as e:
         print('make_fleet_scenario: %s' % e, file=sys.stderr)

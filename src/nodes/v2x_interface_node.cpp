@@ -363,6 +363,7 @@ class V2xInterfaceRos {
     publishInbox(*t, steps_.take(*t));
   }
   void publishRaw(const std::vector<std::uint8_t>& data, const std::string& source) {
+    if (raw_pub_.getNumSubscribers() == 0) return;  // a recording (record_glosa.launch) listens
     coopdrive::V2xDatagram raw;
     raw.header.stamp = ros::Time::now();
     raw.source = source;
@@ -402,18 +403,20 @@ class V2xInterfaceRos {
                           av_id_.c_str(), max_future_skew_, now);
       return;
     }
+    // The per-type topics are for tools and bags (the stack reads v2x/inbox): published only
+    // while someone listens, since a city's RSU sends ~85 datagrams per step to every AV.
     if (const auto* g = std::get_if<v2x::GlosaAdvice>(&*m)) {
       inbox->glosa.push_back(toMsg(*g));
-      glosa_pub_.publish(inbox->glosa.back());
+      if (glosa_pub_.getNumSubscribers() > 0) glosa_pub_.publish(inbox->glosa.back());
     } else if (const auto* l = std::get_if<v2x::LaneAdvice>(&*m)) {
       inbox->lam.push_back(toMsg(*l));
-      lam_pub_.publish(inbox->lam.back());
+      if (lam_pub_.getNumSubscribers() > 0) lam_pub_.publish(inbox->lam.back());
     } else if (const auto* p = std::get_if<v2x::PlatoonMessage>(&*m)) {
       inbox->platoon.push_back(toMsg(*p));
-      platoon_pub_.publish(inbox->platoon.back());
+      if (platoon_pub_.getNumSubscribers() > 0) platoon_pub_.publish(inbox->platoon.back());
     } else if (const auto* c = std::get_if<v2x::Cam>(&*m)) {
       inbox->cam.push_back(toMsg(*c));
-      cam_pub_.publish(inbox->cam.back());
+      if (cam_pub_.getNumSubscribers() > 0) cam_pub_.publish(inbox->cam.back());
     }
   }
 
