@@ -9,8 +9,9 @@
 // datagram comes and goes in a step frame (v2x/step_frame.hpp). What the
 // senders (the RSU if ~rsu, every AV in the world) sent during step t is
 // offered when each of them has ended step t, at the AVs' positions of
-// /sumo/step t, and what is due at the next step t' is released to each AV in
-// the world at t', tagged t', with an end frame (also when nothing is due).
+// /sumo/step t, and what is due at the next step t + dt is released at once
+// to each AV in the world at t, tagged t + dt, with an end frame (also when
+// nothing is due): while the bridge steps SUMO, before the AVs need it.
 // A receive thread blocks on the socket. Counters on /diagnostics and in
 // <output_dir>/v2x_channel.json (every second, and at shutdown).
 // Faults (docs/faults.md): duplication, reordering, corruption in the channel
@@ -89,7 +90,7 @@ class V2xChannelRos {
         stepped_(v2x::Channel(params(pnh, scenario_), activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids")),
                               requireParam<double>(pnh, "channel/rsu_range") > 0.0 ? rsuSites(scenario_)
                                                                                    : std::vector<v2x::ChannelPoint>{}),
-                 scenario_.avs.size(), requireParam<bool>(pnh, "rsu"), forger()),
+                 scenario_.avs.size(), requireParam<bool>(pnh, "rsu"), scenario_.step_length, forger()),
         output_dir_(requireParam<std::string>(pnh, "output_dir")) {
     socket_.setReceiveBuffer(4 << 20);
     const double poll_period = requireParam<double>(pnh, "poll_period");
@@ -222,8 +223,8 @@ class V2xChannelRos {
     return [this](const std::vector<std::uint8_t>& d, double t) { return spoofer_.forge(d, t); };
   }
 
-  // The bridge's step: a new one may be released at once (its senders' frames are in);
-  // the same one again (the bridge waiting) sends the last release again, for an AV
+  // The bridge's step: the first one is released at once, a later one's senders are waited
+  // for; the same one again (the bridge waiting) sends the last release again, for an AV
   // whose socket was not bound yet (receivers drop what they already have).
   void onStep(const coopdrive::SimStep::ConstPtr& m) {
     v2x::WorldStep w;
@@ -243,9 +244,10 @@ class V2xChannelRos {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stepped_.step(w)) {
       release();
-    } else if (stepped_.last() && std::abs(stepped_.last()->step - w.t) < 1e-6) {
-      send(*stepped_.last());
-    } else if (!stepped_.waitingFor().empty()) {
+      return;
+    }
+    if (stepped_.last()) send(*stepped_.last());
+    if (!stepped_.waitingFor().empty()) {
       std::string who;
       for (int s : stepped_.waitingFor()) who += " " + (s == v2x::Channel::kRsu ? std::string("rsu") : scenario_.avs[s].id);
       ROS_WARN_THROTTLE(5.0, "v2x_channel: step %.2f waits for the end of the step before from%s", w.t, who.c_str());
@@ -282,8 +284,12 @@ class V2xChannelRos {
   // ended it but some of their frames never came (a full socket buffer) for step_frame_wait
   // of wall time, without them (counted lost): the run goes on, no longer reproducible.
   void release() {
-    std::optional<v2x::StepRelease> r = stepped_.release();
-    if (!r) {
+    while (std::optional<v2x::StepRelease> r = stepped_.release()) {
+      incomplete_since_.reset();
+      send(*r);
+    }
+    std::optional<v2x::StepRelease> r;
+    {
       const std::vector<int> missing = stepped_.incomplete();
       if (missing.empty() || missing.size() != stepped_.waitingFor().size()) {
         incomplete_since_.reset();
@@ -298,7 +304,10 @@ class V2xChannelRos {
       r = stepped_.release(true);
     }
     incomplete_since_.reset();
-    if (r) send(*r);
+    if (r) {
+      send(*r);
+      release();  // what waited behind it
+    }
   }
 
   void send(const v2x::StepRelease& r) {

@@ -1,12 +1,15 @@
 #include "coopdrive/v2x/stepped_channel.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace coopdrive {
 namespace v2x {
 
-SteppedChannel::SteppedChannel(Channel channel, std::size_t av_slots, bool rsu_sends, Forger forge)
-    : channel_(std::move(channel)), av_slots_(av_slots), rsu_sends_(rsu_sends), forge_(std::move(forge)) {}
+SteppedChannel::SteppedChannel(Channel channel, std::size_t av_slots, bool rsu_sends, double dt, Forger forge)
+    : channel_(std::move(channel)), av_slots_(av_slots), rsu_sends_(rsu_sends), dt_(dt), forge_(std::move(forge)) {
+  if (!(dt_ > 0.0) || !std::isfinite(dt_)) throw std::invalid_argument("[SteppedChannel] dt must be > 0 [s]");
+}
 
 StepAssembler& SteppedChannel::peer(int sender) { return peers_[sender]; }
 
@@ -15,17 +18,14 @@ void SteppedChannel::frame(int sender, const StepFrame& f) {
 }
 
 bool SteppedChannel::step(const WorldStep& s) {
-  if (cur_ && std::llround(s.t * 1e6) <= std::llround(cur_->t * 1e6)) return false;
-  prev_ = std::move(cur_);
-  cur_ = s;
-  released_ = false;
+  if (last_step_ && std::llround(s.t * 1e6) <= std::llround(*last_step_ * 1e6)) return false;
+  if (!last_step_) first_ = s;
+  last_step_ = s.t;
+  sending_.push_back(s);
   return true;
 }
 
-std::optional<double> SteppedChannel::current() const {
-  if (!cur_) return std::nullopt;
-  return cur_->t;
-}
+std::optional<double> SteppedChannel::current() const { return last_step_; }
 
 std::vector<int> SteppedChannel::senders(const WorldStep& s) const {
   std::vector<int> out;
@@ -36,54 +36,31 @@ std::vector<int> SteppedChannel::senders(const WorldStep& s) const {
 
 std::vector<int> SteppedChannel::waitingFor() const {
   std::vector<int> out;
-  if (!cur_ || released_ || !prev_) return out;
-  for (int s : senders(*prev_)) {
+  if (first_ || sending_.empty()) return out;
+  const WorldStep& w = sending_.front();
+  for (int s : senders(w)) {
     const auto it = peers_.find(s);
-    if (it == peers_.end() || !it->second.complete(prev_->t)) out.push_back(s);
+    if (it == peers_.end() || !it->second.complete(w.t)) out.push_back(s);
   }
   return out;
 }
 
 std::vector<int> SteppedChannel::incomplete() const {
   std::vector<int> out;
-  if (!prev_) return out;
+  if (sending_.empty()) return out;
   for (int s : waitingFor()) {
     const auto it = peers_.find(s);
-    if (it != peers_.end() && it->second.ended(prev_->t)) out.push_back(s);
+    if (it != peers_.end() && it->second.ended(sending_.front().t)) out.push_back(s);
   }
   return out;
 }
 
-std::optional<StepRelease> SteppedChannel::release(bool force) {
-  if (!cur_ || released_) return std::nullopt;
-  if (prev_) {
-    const std::vector<int> waiting = waitingFor();
-    if (!waiting.empty() && !(force && incomplete().size() == waiting.size())) return std::nullopt;
-    // The positions of step t: an AV not in the world then is out of range.
-    std::vector<bool> known(av_slots_, false);
-    for (const auto& [i, p] : prev_->avs)
-      if (i < av_slots_) {
-        channel_.setPosition(i, p);
-        known[i] = true;
-      }
-    for (std::size_t i = 0; i < av_slots_; ++i)
-      if (!known[i]) channel_.setPosition(i, std::nullopt);
-    for (int s : senders(*prev_)) {
-      StepAssembler& a = peer(s);
-      const std::uint64_t lost_before = a.lost();
-      for (const std::vector<std::uint8_t>& d : a.take(prev_->t)) {
-        channel_.submit(s, d, prev_->t);
-        if (s == Channel::kRsu && forge_)
-          for (const std::vector<std::uint8_t>& forged : forge_(d, prev_->t)) channel_.submit(Channel::kRsu, forged, prev_->t);
-      }
-      counters_.lost += a.lost() - lost_before;
-    }
-  }
+StepRelease SteppedChannel::deliver(double t, const WorldStep& receivers) {
   StepRelease r;
-  r.step = cur_->t;
+  r.step = t;
   std::map<std::size_t, std::vector<std::vector<std::uint8_t>>> by;
-  for (const auto& [i, p] : cur_->avs) by[i];
-  for (Delivery& d : channel_.due(cur_->t)) {
+  for (const auto& [i, p] : receivers.avs) by[i];
+  for (Delivery& d : channel_.due(t)) {
     const auto it = by.find(d.receiver);
     if (it == by.end()) {
       counters_.receiver_gone++;
@@ -92,10 +69,43 @@ std::optional<StepRelease> SteppedChannel::release(bool force) {
     it->second.push_back(std::move(d.data));
   }
   for (auto& [i, list] : by) r.receivers.emplace_back(i, std::move(list));
-  released_ = true;
   counters_.steps++;
   last_ = r;
   return r;
+}
+
+std::optional<StepRelease> SteppedChannel::release(bool force) {
+  if (first_) {  // nothing was sent before the first step
+    const WorldStep w = *first_;
+    first_.reset();
+    return deliver(w.t, w);
+  }
+  if (sending_.empty()) return std::nullopt;
+  const std::vector<int> waiting = waitingFor();
+  if (!waiting.empty() && !(force && incomplete().size() == waiting.size())) return std::nullopt;
+  const WorldStep w = sending_.front();
+  sending_.pop_front();
+  // The positions of step t: an AV not in the world then is out of range.
+  std::vector<bool> known(av_slots_, false);
+  for (const auto& [i, p] : w.avs)
+    if (i < av_slots_) {
+      channel_.setPosition(i, p);
+      known[i] = true;
+    }
+  for (std::size_t i = 0; i < av_slots_; ++i)
+    if (!known[i]) channel_.setPosition(i, std::nullopt);
+  for (int s : senders(w)) {
+    StepAssembler& a = peer(s);
+    const std::uint64_t lost_before = a.lost();
+    for (const std::vector<std::uint8_t>& d : a.take(w.t)) {
+      channel_.submit(s, d, w.t);
+      if (s == Channel::kRsu && forge_)
+        for (const std::vector<std::uint8_t>& forged : forge_(d, w.t)) channel_.submit(Channel::kRsu, forged, w.t);
+    }
+    counters_.lost += a.lost() - lost_before;
+  }
+  // Step t + dt, to the AVs in the world at t (one that arrives meanwhile reads nothing more).
+  return deliver(std::round((w.t + dt_) * 1e9) * 1e-9, w);
 }
 
 }  // namespace v2x

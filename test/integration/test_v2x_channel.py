@@ -268,7 +268,9 @@ class V2xChannel(unittest.TestCase):
                              'duplicated': 0, 'reordered': 0, 'corrupted': 0, 'spoofed': 0,
                              'bare': 1, 'late': 0, 'lost': 0, 'receiver_gone': 0})  # no faults
         self.assertEqual(report['work']['scheduled'], 14)  # one datagram per receiver in range, none else
-        self.assertEqual(report['steps'], {'released': 16, 'last': 11.5})
+        # the first step's, 15 after it, and 11.6's at once after the last frames of 11.5
+        self.assertEqual(report['steps']['released'], 17)
+        self.assertAlmostEqual(report['steps']['last'], 11.6, places=6)
         self.assertEqual(report['params']['latency'], 0.25)
         self.assertEqual(report['params']['range'], self.config['channel']['range'])
         self.assertEqual(report['params']['seed'], SEED)

@@ -63,7 +63,7 @@ std::vector<std::pair<int, Bytes>> sent(int k) {
 /// Runs 20 steps; each step's frames arrive in an order drawn from `order_seed`
 /// (0: as sent), some before the bridge's step message. Returns every release.
 std::vector<StepRelease> run(unsigned order_seed) {
-  SteppedChannel ch(Channel(lossyParams(), {true, true, true}), 3, true);
+  SteppedChannel ch(Channel(lossyParams(), {true, true, true}), 3, true, 0.1);
   std::mt19937 shuffle(order_seed);
   std::vector<StepRelease> releases;
   for (int k = 0; k < 20; ++k) {
@@ -180,7 +180,7 @@ TEST(SteppedChannel, TheSameReleasesWhateverTheArrivalOrder) {
 TEST(SteppedChannel, AStepWaitsForEverySenderOfTheStepBefore) {
   ChannelParams p;
   p.range = 300.0;
-  SteppedChannel ch(Channel(p, {true, true, true}), 3, true);
+  SteppedChannel ch(Channel(p, {true, true, true}), 3, true, 0.1);
   ASSERT_TRUE(ch.step(worldStep(0.0)));
   auto first = ch.release();  // the first step: nothing was sent before it
   ASSERT_TRUE(first.has_value());
@@ -216,7 +216,7 @@ TEST(SteppedChannel, PositionsAreTheSendingStepsAndGoneReceiversGetNothing) {
   ChannelParams p;
   p.range = 300.0;
   p.latency = 0.15;  // due one step after the next
-  SteppedChannel ch(Channel(p, {true, true, true}), 3, false);
+  SteppedChannel ch(Channel(p, {true, true, true}), 3, false, 0.1);
   WorldStep s0;
   s0.t = 0.0;
   s0.avs = {{0, {0.0, 0.0}}, {1, {200.0, 0.0}}, {2, {1000.0, 0.0}}};
@@ -233,23 +233,51 @@ TEST(SteppedChannel, PositionsAreTheSendingStepsAndGoneReceiversGetNothing) {
   for (const auto& [i, list] : r1->receivers) EXPECT_TRUE(list.empty()) << i;  // 0.15 s latency: not yet due
   WorldStep s2 = s1;
   s2.t = 0.2;
-  s2.avs = {{0, {0.0, 0.0}}, {2, {100.0, 0.0}}};  // av1 has arrived
+  s2.avs = {{0, {0.0, 0.0}}, {2, {100.0, 0.0}}};  // av1 arrives in the step from 0.1 to 0.2
   ch.step(s2);
   for (int s : {0, 1, 2}) ch.frame(s, decoded(encodeStep(0.1, {}).back()));
-  auto r2 = ch.release();
+  auto r2 = ch.release();  // step 0.2: to the AVs in the world at 0.1, the sending step
   ASSERT_TRUE(r2.has_value());
-  ASSERT_EQ(r2->receivers.size(), 2u);
-  EXPECT_EQ(r2->receivers[0].first, 0u);
+  EXPECT_EQ(r2->step, 0.2);
+  ASSERT_EQ(r2->receivers.size(), 3u);
   EXPECT_TRUE(r2->receivers[0].second.empty());  // its own datagram
-  EXPECT_EQ(r2->receivers[1].first, 2u);
-  EXPECT_TRUE(r2->receivers[1].second.empty());  // out of range at step 0.0, when it was sent
-  EXPECT_EQ(ch.counters().receiver_gone, 1u);   // av1's delivery: av1 is no longer in the world
+  EXPECT_EQ(r2->receivers[1].second, (std::vector<Bytes>{datagram(1, 1)}));  // in range at step 0.0
+  EXPECT_TRUE(r2->receivers[2].second.empty());  // out of range at step 0.0, when it was sent
+  EXPECT_EQ(ch.counters().receiver_gone, 0u);
+  // step 0.3 waits for the senders of step 0.2 only: av1 is no longer one
+  ch.frame(0, decoded(encodeStep(0.2, {}).back()));
+  EXPECT_EQ(ch.waitingFor(), (std::vector<int>{2}));
+  ch.frame(2, decoded(encodeStep(0.2, {}).back()));
+  const auto r3 = ch.release();
+  ASSERT_TRUE(r3.has_value());
+  ASSERT_EQ(r3->receivers.size(), 2u);
+  EXPECT_EQ(r3->receivers[1].first, 2u);
+}
+
+TEST(SteppedChannel, AStepIsReleasedAsSoonAsItsSendersAreDoneBeforeTheBridgesNextStep) {
+  ChannelParams p;
+  p.range = 300.0;
+  SteppedChannel ch(Channel(p, {true, true}), 2, true, 0.1);
+  WorldStep s0;
+  s0.t = 4.0;
+  s0.avs = {{0, {0.0, 0.0}}, {1, {50.0, 0.0}}};
+  ch.step(s0);
+  ASSERT_TRUE(ch.release().has_value());
+  for (const Bytes& f : encodeStep(4.0, {datagram(0, 7)})) ch.frame(-1, decoded(f));
+  for (int s : {0, 1}) ch.frame(s, decoded(encodeStep(4.0, {}).back()));
+  const auto r = ch.release();  // no step(4.1) yet: the AVs find it waiting when the bridge gets there
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(r->step, 4.1, 1e-9);
+  EXPECT_EQ(r->receivers[0].second, (std::vector<Bytes>{datagram(0, 7)}));
+  EXPECT_EQ(r->receivers[1].second, (std::vector<Bytes>{datagram(0, 7)}));
+  EXPECT_FALSE(ch.release().has_value());
+  EXPECT_THROW(SteppedChannel(Channel(p, {true}), 1, false, 0.0), std::invalid_argument);
 }
 
 TEST(SteppedChannel, ForceReleasesWithoutAFrameThatNeverCame) {
   ChannelParams p;
   p.range = 300.0;
-  SteppedChannel ch(Channel(p, {true, true, true}), 3, false);
+  SteppedChannel ch(Channel(p, {true, true, true}), 3, false, 0.1);
   ch.step(worldStep(0.0));
   ch.release();
   ch.step(worldStep(0.1));
