@@ -31,8 +31,10 @@
   <arg name="objects_drop_for" default="0.0" doc="fault: [s] ... for this long"/>
   <arg name="state_fault" value="$(eval 'true' if float(arg('state_delay')) > 0 or float(arg('state_drop_at')) >= 0 else 'false')"/>
   <arg name="objects_fault" value="$(eval 'true' if float(arg('objects_delay')) > 0 or float(arg('objects_drop_at')) >= 0 else 'false')"/>
-  <arg name="state_in" value="$(eval 'vehicle_state_faulty' if arg('state_fault') == 'true' else 'vehicle_state')"/>
-  <arg name="objects_in" value="$(eval 'objects_faulty' if arg('objects_fault') == 'true' else 'objects')"/>
+  <!-- roslaunch's eval gives arg() typed: 'true' is True. (Comparing with the string 'true' was always
+       false: the faults ran beside a stack that never read them.) -->
+  <arg name="state_in" value="$(eval 'vehicle_state_faulty' if arg('state_fault') else 'vehicle_state')"/>
+  <arg name="objects_in" value="$(eval 'objects_faulty' if arg('objects_fault') else 'objects')"/>
 
   <!-- pkg / type / args of a node: a nodelet of /<av>/stack, or its own executable -->
   <arg name="pkg" value="$(eval 'nodelet' if arg('nodelets') else 'coopdrive')"/>

@@ -1,9 +1,10 @@
 // input_fault: a fault stage between a producer and the planning stack
 // (issue 11, docs/faults.md). Republishes ~input on ~output through
 // common::DelayDropStage in simulation time: each message's content `~delay`
-// [s] old under the current stamp (lockstep consumers pair by stamp), nothing
-// in [~drop_at, ~drop_at + ~drop_for). ~kind: vehicle_state | objects.
-// Logs its counts (passed / dropped) at shutdown.
+// [s] old under the current stamp (lockstep consumers pair by stamp), the
+// content frozen in [~drop_at, ~drop_at + ~drop_for) (every stamp still goes
+// on: the lockstep needs it). ~kind: vehicle_state | objects.
+// Logs its counts (passed / held) at shutdown.
 #include <memory>
 #include <string>
 
@@ -36,8 +37,8 @@ class InputFaultRos {
   }
   ~InputFaultRos() {
     const auto report = [&](auto& stage) {
-      if (stage) ROS_INFO("input_fault: %s: %llu passed, %llu dropped", kind_.c_str(),
-                          static_cast<unsigned long long>(stage->passed()), static_cast<unsigned long long>(stage->dropped()));
+      if (stage) ROS_INFO("input_fault: %s: %llu passed, %llu held (older content)", kind_.c_str(),
+                          static_cast<unsigned long long>(stage->passed()), static_cast<unsigned long long>(stage->held()));
     };
     report(state_);
     report(objects_);
@@ -51,15 +52,20 @@ class InputFaultRos {
     pub_ = nh.advertise<Msg>(out, 10);
     auto* s = stage.get();
     return nh.subscribe<Msg>(in, 10, [this, s](const typename Msg::ConstPtr& m) {
-      const auto passed = s->push(m->header.stamp.toSec(), *m);
-      if (!passed) return;
-      const boost::shared_ptr<Msg> o = boost::make_shared<Msg>(*passed);  // shared: no serialisation in-process
+      const std::uint64_t held = s->held();
+      const boost::shared_ptr<Msg> o = boost::make_shared<Msg>(s->push(m->header.stamp.toSec(), *m));  // shared: no serialisation in-process
+      if (s->held() == held && held > logged_held_) {  // fresh content again after held steps: say so while running
+        ROS_WARN("input_fault: %s: %llu held in all, fresh at %.2f s", kind_.c_str(),
+                 static_cast<unsigned long long>(held), m->header.stamp.toSec());
+        logged_held_ = held;
+      }
       o->header.stamp = m->header.stamp;  // stale content under the current stamp
       pub_.publish(o);
     });
   }
 
   std::string kind_;
+  std::uint64_t logged_held_ = 0;
   std::unique_ptr<common::DelayDropStage<coopdrive::VehicleState>> state_;
   std::unique_ptr<common::DelayDropStage<coopdrive::ObjectList>> objects_;
   ros::Publisher pub_;

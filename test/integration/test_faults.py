@@ -21,6 +21,7 @@ a time. Asserted per row, from kpi.json and the run's counters:
   /usr/bin/python3 test/integration/test_faults.py [-k name]"""
 import concurrent.futures
 import json
+import re
 import os
 import subprocess
 import sys
@@ -155,7 +156,22 @@ class Faults(unittest.TestCase):
         self.assertGreaterEqual(a['solve_time_ms']['count'] + a['hold_cycles'], a['samples'] - 2, a)
 
     def test_inputs_dropped_and_delayed(self):
-        self.assertSafeRun('inputs_dropped_delayed')
+        r, _ = self.assertSafeRun('inputs_dropped_delayed')
+        # The stages ran in the stack's path and handed it every step: the state frozen for the
+        # 1 s drop from 10 s (10 steps, fresh again at 11 s), the objects' first content held for
+        # the 0.3 s delay (3 steps, fresh at 0.3 s); the run went on (ok above).
+        # (A message offered again while a node waits is held again: at least, not exactly, 10 and 3.)
+        with open(os.path.join(r['dir'], 'roslaunch.log'), errors='replace') as f:  # the nodes' output
+            log = f.read()
+        held = dict((m.group(1), (int(m.group(2)), float(m.group(3)))) for m in
+                    re.finditer(r'input_fault: (vehicle_state|objects): (\d+) held in all, fresh at ([\d.]+) s', log))
+        self.assertEqual(set(held), {'vehicle_state', 'objects'}, log[-1500:])
+        self.assertGreaterEqual(held['vehicle_state'][0], 10, held)
+        self.assertLess(held['vehicle_state'][0], 20, held)
+        self.assertAlmostEqual(held['vehicle_state'][1], 11.0, places=3)
+        self.assertGreaterEqual(held['objects'][0], 3, held)
+        self.assertLess(held['objects'][0], 10, held)
+        self.assertAlmostEqual(held['objects'][1], 0.3, places=3)
 
     def test_a_killed_node_ends_the_run_with_a_reason(self):
         r, k = self.get('planner_killed')

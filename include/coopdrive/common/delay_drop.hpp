@@ -1,9 +1,13 @@
 #pragma once
 // A fault stage on a stream of stamped messages (issue 11, docs/faults.md):
 // the consumer sees each message `delay` [s] late (the content of the newest
-// message at least `delay` old, when a new one arrives) and nothing while the
-// drop window [drop_at, drop_at + drop_for) lasts. Simulation time, so a fault
-// means the same at any real-time factor. ROS-free; the input_fault node uses it.
+// message at least `delay` old, when a new one arrives) and no new content
+// while the drop window [drop_at, drop_at + drop_for) lasts. The consumer is in
+// the run's lockstep and fires once per stamp, so it gets something for every
+// message: before any is `delay` old, the first one (held); in the drop
+// window, the last content it got before the window (frozen). Both count as
+// held. Simulation time, so a fault means the same at any real-time factor.
+// ROS-free; the input_fault node uses it.
 
 // STL
 #include <cmath>
@@ -31,33 +35,36 @@ class DelayDropStage {
       throw std::invalid_argument("[DelayDropStage] drop_for must be >= 0 [s]: " + std::to_string(drop_for));
   }
 
-  /// A message stamped `t` arrived: what the consumer gets now (nullopt:
-  /// nothing, inside the drop window or before any message is `delay` old).
-  /// Stamps going back (a new simulation) restart the stage.
-  std::optional<T> push(double t, const T& msg) {
-    if (!buffer_.empty() && t < buffer_.back().first) buffer_.clear();
+  /// A message stamped `t` arrived: the content the consumer gets now, under
+  /// stamp t (never none: see above). Stamps going back (a new simulation)
+  /// restart the stage.
+  T push(double t, const T& msg) {
+    if (!buffer_.empty() && t < buffer_.back().first) {
+      buffer_.clear();
+      last_.reset();
+    }
     buffer_.emplace_back(t, msg);
     // Keep the newest message at least `delay` old and everything after it.
     while (buffer_.size() > 1 && buffer_[1].first <= t - delay_ + 1e-9) buffer_.pop_front();
     if (drop_at_ >= 0.0 && t >= drop_at_ - 1e-9 && t < drop_at_ + drop_for_ - 1e-9) {
-      dropped_++;
-      return std::nullopt;
+      held_++;
+      if (!last_) last_ = buffer_.front().second;  // nothing handed out before the window: the oldest
+      return *last_;
     }
-    if (buffer_.front().first > t - delay_ + 1e-9) {
-      dropped_++;  // none old enough yet (the first `delay` seconds)
-      return std::nullopt;
-    }
-    passed_++;
-    return buffer_.front().second;
+    if (buffer_.front().first > t - delay_ + 1e-9) held_++;  // none old enough yet (the first `delay` seconds)
+    else passed_++;
+    last_ = buffer_.front().second;
+    return *last_;
   }
 
-  std::uint64_t passed() const { return passed_; }
-  std::uint64_t dropped() const { return dropped_; }
+  std::uint64_t passed() const { return passed_; }  ///< as the rule says (`delay` old)
+  std::uint64_t held() const { return held_; }      ///< an older one: at the start, in the drop window
 
  private:
   double delay_, drop_at_, drop_for_;
   std::deque<std::pair<double, T>> buffer_;  ///< (stamp, message), oldest first
-  std::uint64_t passed_ = 0, dropped_ = 0;
+  std::optional<T> last_;                    ///< what the consumer got last
+  std::uint64_t passed_ = 0, held_ = 0;
 };
 
 }  // namespace common
