@@ -81,8 +81,11 @@ class TacticalDecisionRos {
       sync_.retry();
     });
     sync_.gate([this](double last) { return last < 0.0 || (trajectory_ && trajectory_->header.stamp.toSec() >= last - 1e-6); });
-    status_pub_ = nh.advertise<coopdrive::PlatoonStatus>("platoon_status", 10);
-    out_pub_ = nh.advertise<coopdrive::V2xOut>("v2x/out", 10);
+    // Latched: the DMM's next cycle waits for platoon_status, the channel for v2x/out's end of
+    // the step. A subscriber that connects after the first one was published (20 stacks
+    // starting on 2 cores) must still get it, or the run waits for ever (docs/architecture.md §2.5).
+    status_pub_ = nh.advertise<coopdrive::PlatoonStatus>("platoon_status", 10, true);
+    out_pub_ = nh.advertise<coopdrive::V2xOut>("v2x/out", 10, true);
     pub_ = nh.advertise<coopdrive::OcpRequest>("ocp_request", 10);
     sync_.onRepeat([this] {
       if (last_) pub_.publish(last_);

@@ -65,7 +65,9 @@ class TrajectoryPlannerRos {
                faults.fail_every, faults.overrun_every);
     variants_ = ctx.variants;
     reference_.lane = ctx.depart_lane_id;
-    traj_pub_ = nh.advertise<coopdrive::Trajectory>("trajectory", 10);
+    // Latched: the tactical decision's next cycle waits for it (joined at t - dt); a late
+    // subscriber at start-up must still get the first one.
+    traj_pub_ = nh.advertise<coopdrive::Trajectory>("trajectory", 10, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 2);
     ref_pub_ = nh.advertise<nav_msgs::Path>("reference_path", 1, true);
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
