@@ -447,7 +447,8 @@ class SumoBridgeRos {
       }
     }
     step_pub_.publish(step);
-    for (const coopdrive::SignalState& m : step.signals) signal_pub_.publish(m);  // for tools and bags
+    if (signal_pub_.getNumSubscribers() > 0)  // for tools and bags (the stack reads /sumo/step)
+      for (const coopdrive::SignalState& m : step.signals) signal_pub_.publish(m);
     for (auto& [id, ol] : lists) {
       Av& a = avs_.at(id);
       a.last_objects = ol;

@@ -41,6 +41,7 @@
 #include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
+#include "v2x_convert.hpp"
 #include "world_io.hpp"
 
 namespace coopdrive {
@@ -264,52 +265,20 @@ class TacticalDecisionRos {
     const tactical::EgoKinematics k{s.header.stamp.toSec(), s.x, s.y, s.yaw, s.speed, s.long_accel};
     const v2x::Cam c = tactical::composeCam(k, {ego_.id, length_, ego_.capable, ego_.desire}, q.reference_lane,
                                             route_ahead_->from(q.reference_lane), static_cast<dmm::State>(m.state));
-    coopdrive::Cam cam;
+    coopdrive::Cam cam = toMsg(c);  // v2x_convert.hpp: the one msg <-> v2x place
     cam.header = s.header;
-    cam.sender_id = c.sender_id;
-    cam.x = c.x;
-    cam.y = c.y;
-    cam.heading = c.heading;
-    cam.speed = c.speed;
-    cam.accel = c.accel;
-    cam.length = c.length;
-    cam.lane = c.lane;
-    cam.route_ahead = c.route_ahead;
-    cam.platoon_capable = c.platoon_capable;
-    cam.platoon_desire = c.platoon_desire;
-    cam.lane_change = static_cast<std::uint8_t>(c.lane_change);  // LANE_CHANGE_NONE / LEFT / RIGHT
     out->cam.push_back(cam);
 
     std::vector<v2x::TrajectorySample> planned;
     if (po.message == platoon::MessageState::kPlatoonWithTrajectory && trajectory_)
       for (const auto& point : trajectory_->points) planned.push_back({point.t, point.speed});
     const std::optional<v2x::PlatoonMessage> p = tactical::composePlatoonMessage(k, ego_.id, po, planned, trajectory_samples_);
-    if (p) out->platoon.push_back(toMsg(s.header, *p));
+    if (p) {
+      out->platoon.push_back(toMsg(*p));
+      out->platoon.back().header = s.header;
+    }
     last_out_ = out;
     out_pub_.publish(last_out_);  // shared: in the AV's process, no serialisation
-  }
-
-  static coopdrive::PlatoonMessage toMsg(const std_msgs::Header& h, const v2x::PlatoonMessage& msg) {
-    const v2x::PlatoonMessage* p = &msg;
-    coopdrive::PlatoonMessage pm;
-    pm.header = h;
-    pm.sender_id = p->sender_id;
-    pm.platoon_id = p->platoon_id;
-    pm.role = p->role;
-    pm.position = p->position;
-    pm.predecessor = p->predecessor;
-    pm.follower = p->follower;
-    pm.distance_state = p->distance_state;
-    pm.x = p->x;
-    pm.y = p->y;
-    pm.speed = p->speed;
-    pm.accel = p->accel;
-    pm.time_gap = p->time_gap;
-    for (const v2x::TrajectorySample& sample : p->trajectory) {
-      pm.trajectory_t.push_back(sample.t);
-      pm.trajectory_speed.push_back(sample.speed);
-    }
-    return pm;
   }
 
   StampSync<coopdrive::VehicleState, coopdrive::ObjectList, coopdrive::Manoeuvre, coopdrive::SimStep, coopdrive::V2xInbox>

@@ -51,6 +51,7 @@
 #include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
+#include "v2x_convert.hpp"
 #include "v2x_ports.hpp"
 
 namespace coopdrive {
@@ -76,121 +77,6 @@ v2x::CamTriggerParams camTriggerParams(const ros::NodeHandle& pnh) {
   p.max_interval_s = requireParam<double>(pnh, "cam/max_interval_s");
   p.validate();
   return p;
-}
-
-// ------------------------------------------------ msg <-> v2x (one place)
-v2x::Cam fromMsg(const coopdrive::Cam& m, const std::string& sender) {
-  v2x::Cam c;
-  c.timestamp = m.header.stamp.toSec();
-  c.sender_id = sender;
-  c.x = m.x;
-  c.y = m.y;
-  c.heading = std::atan2(std::sin(m.heading), std::cos(m.heading));  // the wire takes [-pi, pi]
-  c.speed = m.speed;
-  c.accel = m.accel;
-  c.length = m.length;
-  c.lane = m.lane;
-  // The nearest edges first: a longer route is cut, not refused.
-  c.route_ahead.assign(m.route_ahead.begin(),
-                       m.route_ahead.begin() + static_cast<long>(std::min(m.route_ahead.size(), v2x::kMaxRouteAhead)));
-  c.platoon_capable = m.platoon_capable;
-  c.platoon_desire = m.platoon_desire;
-  c.lane_change = static_cast<v2x::LaneChange>(m.lane_change);  // > 2: encode() refuses it
-  return c;
-}
-coopdrive::Cam toMsg(const v2x::Cam& c) {
-  coopdrive::Cam o;
-  o.header.stamp = ros::Time(c.timestamp);
-  o.sender_id = c.sender_id;
-  o.x = c.x;
-  o.y = c.y;
-  o.heading = c.heading;
-  o.speed = c.speed;
-  o.accel = c.accel;
-  o.length = c.length;
-  o.lane = c.lane;
-  o.route_ahead = c.route_ahead;
-  o.platoon_capable = c.platoon_capable;
-  o.platoon_desire = c.platoon_desire;
-  o.lane_change = static_cast<std::uint8_t>(c.lane_change);
-  return o;
-}
-/// @throws std::invalid_argument if the trajectory's two arrays differ in length
-v2x::PlatoonMessage fromMsg(const coopdrive::PlatoonMessage& m, const std::string& sender) {
-  if (m.trajectory_t.size() != m.trajectory_speed.size())
-    throw std::invalid_argument("trajectory_t has " + std::to_string(m.trajectory_t.size()) +
-                                " samples, trajectory_speed " + std::to_string(m.trajectory_speed.size()));
-  v2x::PlatoonMessage p;
-  p.timestamp = m.header.stamp.toSec();
-  p.sender_id = sender;
-  p.platoon_id = m.platoon_id;
-  p.role = m.role;
-  p.position = m.position;
-  p.predecessor = m.predecessor;
-  p.follower = m.follower;
-  p.distance_state = m.distance_state;
-  p.x = m.x;
-  p.y = m.y;
-  p.speed = m.speed;
-  p.accel = m.accel;
-  p.time_gap = m.time_gap;
-  // The nearest samples first: a longer plan is cut, not refused.
-  const std::size_t n = std::min(m.trajectory_t.size(), v2x::kMaxTrajectory);
-  for (std::size_t k = 0; k < n; ++k) p.trajectory.push_back({m.trajectory_t[k], m.trajectory_speed[k]});
-  return p;
-}
-coopdrive::PlatoonMessage toMsg(const v2x::PlatoonMessage& p) {
-  coopdrive::PlatoonMessage o;
-  o.header.stamp = ros::Time(p.timestamp);
-  o.sender_id = p.sender_id;
-  o.platoon_id = p.platoon_id;
-  o.role = p.role;
-  o.position = p.position;
-  o.predecessor = p.predecessor;
-  o.follower = p.follower;
-  o.distance_state = p.distance_state;
-  o.x = p.x;
-  o.y = p.y;
-  o.speed = p.speed;
-  o.accel = p.accel;
-  o.time_gap = p.time_gap;
-  for (const v2x::TrajectorySample& q : p.trajectory) {
-    o.trajectory_t.push_back(q.t);
-    o.trajectory_speed.push_back(q.speed);
-  }
-  return o;
-}
-coopdrive::GlosaAdvice toMsg(const v2x::GlosaAdvice& g) {
-  coopdrive::GlosaAdvice o;
-  o.header.stamp = ros::Time(g.timestamp);
-  o.intersection_id = g.intersection_id;
-  o.ingress_lane = g.ingress_lane;
-  o.egress_lanes = g.egress_lanes;
-  o.phase = static_cast<std::uint8_t>(g.phase);
-  o.min_end_time = g.min_end_time;
-  o.likely_end_time = g.likely_end_time;
-  o.max_end_time = g.max_end_time;
-  o.confidence = g.confidence;
-  o.stop_line_x = g.stop_line_x;
-  o.stop_line_y = g.stop_line_y;
-  for (const auto& z : g.zones) {
-    coopdrive::GlosaZone q;
-    q.from = z.from;
-    q.to = z.to;
-    q.speed = z.speed;
-    o.zones.push_back(q);
-  }
-  return o;
-}
-coopdrive::LaneAdvice toMsg(const v2x::LaneAdvice& l) {
-  coopdrive::LaneAdvice o;
-  o.header.stamp = ros::Time(l.timestamp);
-  o.intersection_id = l.intersection_id;
-  o.ingress_lane = l.ingress_lane;
-  o.target_lane = l.target_lane;
-  o.trigger_distance = l.trigger_distance;
-  o.threshold_distance = l.threshold_distance;
-  return o;
 }
 
 }  // namespace
