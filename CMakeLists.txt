@@ -304,4 +304,13 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/contact.test DEPENDENCIES ${COOPDRIVE_NODES})
   # Issue 18: the same run, the same fcd.xml beside a CPU hog (V2X and feedback in the step).
   add_rostest(test/integration/determinism.test DEPENDENCIES ${COOPDRIVE_NODES})
+  # Issue 19: the benchmark's CasADi peer still solves the planner's OCP (objectives
+  # equal on three bench cases, no timing); its venv comes from scripts/install_deps.sh.
+  set(COOPDRIVE_PEER_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/bench-peer_objective.xml)
+  catkin_run_tests_target(bench peer_objective bench-peer_objective.xml
+    COMMAND "${PROJECT_SOURCE_DIR}/.venv/bench/bin/python ${PROJECT_SOURCE_DIR}/bench/check_peer.py \
+--bin $<TARGET_FILE:planner_bench> --config ${PROJECT_SOURCE_DIR}/config/planner.yaml \
+--roads ${PROJECT_SOURCE_DIR}/maps/demo_roads --urdf ${PROJECT_SOURCE_DIR}/urdf/vehicle.urdf \
+--junit ${COOPDRIVE_PEER_RESULT}"
+    DEPENDENCIES planner_bench)
 endif()

@@ -3,7 +3,9 @@
 
 Same dynamics (eq. 11 in the same atan-free form), same RK4 step with the
 Lagrange integrand as a sixth state (eq. 7, 12, 13), same comfort terms,
-Mayer term (eq. 14), bounds, N, dt, start point, duals and Ipopt options.
+Mayer term (eq. 14), bounds (with the per-node speed bound of the lateral
+comfort rule and the stop point), v_des per interval, N, dt, start point,
+duals and Ipopt options: every field of OcpInstance the planner's NLP reads.
 The centre line is the very spline coopdrive fits. SX has no table lookup
 by a symbolic index, so for each shooting interval the cubic pieces around
 that interval's start guess are written exactly in the truncated-power basis
@@ -78,6 +80,9 @@ class Peer:
             self.windows.append((lo, hi, knots[lo] if lo > 0 else -np.inf,
                                  ends[hi] if hi < len(knots) - 1 else sp['window_end']))
 
+        # v_des per interval (eq. 13 with the planner's stop / slow-down ramp).
+        v_des_k = p.get('v_des_k') or [p['v_des']] * N
+
         def integrand(xs, k):
             lo, hi = self.windows[k][0], self.windows[k][1]
             cx, dcx = _spline_expr(sp, xs[4], 'x', lo, hi)
@@ -86,7 +91,7 @@ class Peer:
             alpha = ((xs[1] - cy) * dcx - (xs[0] - cx) * dcy) / norm
             e_u = ca.fmax(0, alpha - p['rb_upper'][k])
             e_l = ca.fmax(0, p['rb_lower'][k] - alpha)
-            dv = xs[3] - p['v_des']
+            dv = xs[3] - v_des_k[k]
             return (w['centre_line'] * alpha * alpha + w['offset'] * (e_u * e_u * e_u + e_l * e_l * e_l)
                     + w['velocity'] * dv * dv)
 
@@ -152,6 +157,10 @@ class Peer:
                 lbx[0:5] = ubx[0:5] = p['x0']
             else:
                 lbx[7 * kk + 3], ubx[7 * kk + 3] = 0.0, b['max_speed']
+                if p.get('max_speeds'):  # the lateral comfort bound, per node 1..N
+                    ubx[7 * kk + 3] = min(b['max_speed'], p['max_speeds'][kk - 1])
+                if p.get('max_s', 1e300) < 1e299:  # a stop point
+                    ubx[7 * kk + 4] = max(p['max_s'], p['x0'][4])
             if kk < N:
                 lbx[7 * kk + 5], ubx[7 * kk + 5] = -b['max_steering'], b['max_steering']
                 lbx[7 * kk + 6], ubx[7 * kk + 6] = b['min_drive_force'] / m, b['max_drive_force'] / m

@@ -11,6 +11,7 @@
 // from the initial solution of 3.1.1.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -150,6 +151,14 @@ void exportCases(const std::vector<std::unique_ptr<Case>>& cases, const std::str
     o << ",\"x0\":"; writeArray(o, {in.initial_state.begin(), in.initial_state.end()});
     o << ",\"u_prev\":"; writeArray(o, {in.previous_input.begin(), in.previous_input.end()});
     o << ",\"v_des\":" << in.desired_speed;
+    // v_des per interval (eq. 13 with the stop / slow-down ramp), the hard
+    // speed bound per node 1..N (lateral comfort, sqrt(a (1 + margin) / kappa))
+    // and the stop point: every part of OcpInstance the NLP reads.
+    std::vector<double> vdes(static_cast<std::size_t>(c.steps));
+    for (int k = 0; k < c.steps; ++k) vdes[static_cast<std::size_t>(k)] = in.desiredSpeed(k);
+    o << ",\"v_des_k\":"; writeArray(o, vdes);
+    o << ",\"max_speeds\":"; writeArray(o, in.max_speeds);
+    o << ",\"max_s\":" << (std::isfinite(in.max_s) ? in.max_s : 1e300);
     o << ",\"rb_upper\":"; writeArray(o, in.rb_upper);
     o << ",\"rb_lower\":"; writeArray(o, in.rb_lower);
     o << ",\"start\":"; writeArray(o, c.problem.start);

@@ -21,9 +21,17 @@ def percentile(v, q):
     return float(np.percentile(np.array(v), q))
 
 
-def ours(bin_, config, roads, name, reps):
+def same_problem(obj, pobj, in_windows):
+    """The two solvers solved the same OCP: the objectives agree to the solver
+    tolerance (tol = 1e-6 on the scaled KKT error; 1e-5 relative on f is what
+    two Ipopt builds reach), and the peer's spline windows held the solution."""
+    return abs(obj - pobj) <= 1e-5 * max(1.0, abs(pobj)) and in_windows
+
+
+def ours(bin_, config, roads, name, reps, urdf=None):
     out = subprocess.run(
-        [bin_, '--config', config, '--roads', roads, '--benchmark_filter=^%s/' % name,
+        [bin_, '--config', config, '--roads', roads] + (['--urdf', urdf] if urdf else []) +
+        ['--benchmark_filter=^%s/' % name,
          '--benchmark_repetitions=%d' % reps, '--benchmark_format=json'],
         check=True, capture_output=True, text=True).stdout
     runs = [b for b in json.loads(out)['benchmarks'] if b.get('run_type') == 'iteration']
@@ -69,10 +77,7 @@ def main():
         name = p['name']
         o, q = samples[name]['ours'], samples[name]['peer']
         it, obj, pit, pobj, in_windows = meta[name]
-        # Same problem: the objectives agree to the solver tolerance (tol = 1e-6 on
-        # the scaled KKT error; 1e-5 relative on f is what two Ipopt builds reach),
-        # and the peer's spline windows held the solution.
-        same = abs(obj - pobj) <= 1e-5 * max(1.0, abs(pobj)) and in_windows
+        same = same_problem(obj, pobj, in_windows)
         rows.append({
             'N': p['N'], 'case': p['road'], 'warm': p['warm'],
             'median_ms': float(np.median(o)), 'p99_ms': percentile(o, 99), 'max_ms': float(np.max(o)),

@@ -2,6 +2,7 @@
 # Installs what coopdrive needs on Debian 12 (as root). Idempotent: does
 # nothing when everything is there.
 #   scripts/install_deps.sh           Debian packages + the sweep venv (.venv/sweep: PyPI ray, tqdm)
+#                                     + the benchmark venv (make test checks the bench peer)
 #   scripts/install_deps.sh --sweep   only the sweep venv (make sweep; no root needed when the debs are there)
 #   scripts/install_deps.sh --bench   Debian packages + the benchmark venv (.venv/bench: casadi, numpy)
 set -euo pipefail
@@ -15,6 +16,18 @@ sweep_venv() {
   /usr/bin/python3 -m venv "$venv"
   "$venv/bin/pip" install -q --disable-pip-version-check "${SWEEP_PIP[@]}"
   "$venv/bin/python" -c "import ray, yaml, tqdm" || { echo "install_deps: $venv: ray does not import" >&2; exit 1; }
+}
+# The benchmark's CasADi peer (bench/casadi_peer.py) in its own venv, pinned:
+# a new CasADi (Ipopt, MUMPS) changes the peer's iterations and times.
+BENCH_PIP=("casadi==3.8.2" "numpy>=1.24,<3")
+bench_venv() {
+  local venv=$root/.venv/bench
+  if [ -x "$venv/bin/python" ] && "$venv/bin/python" -c \
+       "import casadi, numpy, sys; sys.exit(casadi.__version__ != '3.8.2')" 2>/dev/null; then return 0; fi
+  echo "install_deps: setting up $venv (PyPI: ${BENCH_PIP[*]})"
+  /usr/bin/python3 -m venv "$venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check "${BENCH_PIP[@]}"
+  "$venv/bin/python" -c "import casadi, numpy" || { echo "install_deps: $venv: casadi does not import" >&2; exit 1; }
 }
 if [ "${1:-}" = "--sweep" ]; then sweep_venv; exit 0; fi
 DEBS=(build-essential cmake pkg-config git
@@ -41,13 +54,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-if [ "${1:-}" = "--bench" ]; then
-  # The CasADi peer of the benchmark lives in its own venv (PyPI).
-  venv=$root/.venv/bench
-  if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import casadi, numpy" 2>/dev/null; then
-    /usr/bin/python3 -m venv "$venv"
-    "$venv/bin/pip" install -q --disable-pip-version-check casadi numpy
-  fi
+if [ "${1:-}" = "--bench" ] || [ "${1:-}" = "" ]; then
+  bench_venv  # make bench; make test checks that the peer solves the planner's OCP
 fi
 if [ "${1:-}" = "" ]; then
   sweep_venv  # make test runs a smoke sweep
