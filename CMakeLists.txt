@@ -136,6 +136,7 @@ target_link_libraries(coopdrive_eval PUBLIC coopdrive_common coopdrive_map coopd
 target_compile_options(coopdrive_eval PRIVATE ${COOPDRIVE_WARNINGS})
 
 add_library(coopdrive_planning
+  src/planning/ocp_derivatives.cpp
   src/planning/ocp_nlp.cpp
   src/planning/params.cpp
   src/planning/planner.cpp)

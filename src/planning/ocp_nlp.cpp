@@ -4,10 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-// Eigen
-#include <unsupported/Eigen/AutoDiff>
-
-#include "coopdrive/planning/jet2.hpp"
+#include "coopdrive/planning/ocp_derivatives.hpp"
 
 namespace coopdrive {
 namespace planning {
@@ -15,95 +12,7 @@ namespace planning {
 namespace {
 
 constexpr int kB = ShootingLayout::kBlock;
-using Vec7 = Eigen::Matrix<double, kB, 1>;
-using AD1 = Eigen::AutoDiffScalar<Vec7>;                          // first order
-
 constexpr double kInf = 1e20;  // Ipopt's default nlp_upper_bound_inf
-
-using J4 = Jet2<4>;
-using Mat7 = Eigen::Matrix<double, kB, kB>;
-using Mat4 = Eigen::Matrix<double, 4, 4>;
-// The model's right-hand side does not depend on the position (x, y, s):
-// q = (psi, v, delta, F_D) carries all of the dynamics' curvature, and the
-// position enters only additively in the stage positions that the cost
-// reads. So the Hessian of an interval's Lagrangian is built from
-// second-order jets in 4 variables (dynamics) and in the 4 cost inputs
-// (X, Y, S, V), chained by hand: ~2.5x less work than jets in all 7.
-constexpr int kQ[4] = {model::kPsi, model::kV, model::kStateDim + model::kDelta,
-                       model::kStateDim + model::kForce};
-
-Mat4 unpack(const J4& j) {
-  Mat4 m;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c <= r; ++c) m(r, c) = m(c, r) = j.hessian(r, c);
-  return m;
-}
-
-// Hessian of sigma L_k - lambda . Phi_k w.r.t. [x_k, u_k] (7x7, full).
-Mat7 intervalHessian(const model::VehicleParams& vp, const OcpParams& op,
-                     const common::ArcLengthSpline& line, double rb_upper, double rb_lower,
-                     double v_des, const double* z, double sigma, const double* lambda) {
-  const double dt = op.step;
-  const J4 u[2] = {J4::variable(z[model::kStateDim + model::kDelta], 2),
-                   J4::variable(z[model::kStateDim + model::kForce], 3)};
-  const model::InputTerms<J4> in = model::inputTerms(vp, u);
-  // Stage states relative to the interval's start position: [dX, dY, psi, v, dS].
-  std::array<J4, 5> st1{J4(0.0), J4(0.0), J4::variable(z[model::kPsi], 0),
-                        J4::variable(z[model::kV], 1), J4(0.0)};
-  auto f = [&](const std::array<J4, 5>& x) {
-    std::array<J4, 5> d;
-    model::singleTrackDerivative(vp, x.data(), in, d.data());
-    return d;
-  };
-  auto add = [](const std::array<J4, 5>& a, double h, const std::array<J4, 5>& k) {
-    std::array<J4, 5> r;
-    for (int i = 0; i < 5; ++i) r[i] = a[i] + h * k[i];
-    return r;
-  };
-  const std::array<J4, 5> k1 = f(st1);
-  const std::array<J4, 5> st2 = add(st1, 0.5 * dt, k1);
-  const std::array<J4, 5> k2 = f(st2);
-  const std::array<J4, 5> st3 = add(st1, 0.5 * dt, k2);
-  const std::array<J4, 5> k3 = f(st3);
-  const std::array<J4, 5> st4 = add(st1, dt, k3);
-  const std::array<J4, 5> k4 = f(st4);
-
-  Mat7 H = Mat7::Zero();
-  // Dynamics: -lambda . Phi; Phi = start + dt/6 (k1 + 2 k2 + 2 k3 + k4), the
-  // start part being linear.
-  Mat4 Hq = Mat4::Zero();
-  for (int i = 0; i < 5; ++i) {
-    const J4 phi = (dt / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) + st1[i];
-    Hq -= lambda[i] * unpack(phi);
-  }
-  // Cost: sigma dt/6 sum_j w_j g(x + dX_j, y + dY_j, s + dS_j, v_j) (eq. 12, 13).
-  const std::array<J4, 5>* stages[4] = {&st1, &st2, &st3, &st4};
-  const double w[4] = {1.0, 2.0, 2.0, 1.0};
-  const int posIndex[3] = {model::kX, model::kY, model::kS};
-  for (int j = 0; j < 4; ++j) {
-    const std::array<J4, 5>& st = *stages[j];
-    const J4* wq[4] = {&st[0], &st[1], &st[4], &st[3]};  // dX, dY, dS, v as functions of q
-    const J4 X = J4::variable(z[model::kX] + st[0].v, 0), Y = J4::variable(z[model::kY] + st[1].v, 1),
-             S = J4::variable(z[model::kS] + st[4].v, 2), V = J4::variable(st[3].v, 3);
-    const J4 alpha = lateralDeviation(line, X, Y, S);
-    const J4 dv = V - v_des;
-    const J4 g = op.w_centre_line * alpha * alpha + op.w_offset * boundaryPenalty(alpha, rb_upper, rb_lower) +
-                 op.w_velocity * dv * dv;
-    const double scale = sigma * w[j] * dt / 6.0;
-    // Jacobian of (X, Y, S, V) w.r.t. the 7 variables.
-    Eigen::Matrix<double, 4, kB> Jw = Eigen::Matrix<double, 4, kB>::Zero();
-    for (int r = 0; r < 4; ++r) {
-      if (r < 3) Jw(r, posIndex[r]) = 1.0;
-      for (int c = 0; c < 4; ++c) Jw(r, kQ[c]) = wq[r]->g[c];
-    }
-    const Mat4 G = unpack(g);
-    H.noalias() += scale * (Jw.transpose() * G * Jw);
-    for (int r = 0; r < 4; ++r) Hq += (scale * g.g[r]) * unpack(*wq[r]);
-  }
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) H(kQ[r], kQ[c]) += Hq(r, c);
-  return H;
-}
 
 }  // namespace
 
@@ -221,19 +130,10 @@ bool OcpNlp::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scal
 bool OcpNlp::updateFirstOrder(const Ipopt::Number* z) {
   const int n = layout_.numVariables();
   if (cache_valid_ && std::equal(z, z + n, cached_z_.begin())) return true;
-  std::array<AD1, kB> v;
-  for (int k = 0; k < layout_.steps; ++k) {
-    const int base = layout_.state(k);
-    for (int i = 0; i < kB; ++i) v[i] = AD1(z[base + i], kB, i);
-    const std::array<AD1, 6> out =
-        shootInterval<AD1>(vehicle_, ocp_, *line_, instance_->rb_upper[k], instance_->rb_lower[k],
-                           instance_->desiredSpeed(k), v.data(), v.data() + model::kStateDim);
-    for (int r = 0; r < 6; ++r) {
-      values_[k][r] = out[r].value();
-      if (!std::isfinite(values_[k][r])) return false;
-      jacobians_[k].row(r) = out[r].derivatives().transpose();
-    }
-  }
+  for (int k = 0; k < layout_.steps; ++k)
+    if (!intervalFirstOrder(vehicle_, ocp_, *line_, *instance_, k, z + layout_.state(k), values_[k],
+                            jacobians_[k]))
+      return false;
   std::copy(z, z + n, cached_z_.begin());
   cache_valid_ = true;
   return true;
@@ -355,9 +255,8 @@ bool OcpNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number si
   // Lagrangian of interval k: sigma L_k - lambda_k . Phi(x_k, u_k) (g = x_{k+1} - Phi).
   int e = 0;
   for (int k = 0; k < N; ++k) {
-    const Mat7 H = intervalHessian(vehicle_, ocp_, *line_, instance_->rb_upper[k], instance_->rb_lower[k],
-                                   instance_->desiredSpeed(k), z + layout_.state(k), sigma,
-                                   lambda + model::kStateDim * k);
+    const IntervalHessian H = intervalHessian(vehicle_, ocp_, *line_, *instance_, k, z + layout_.state(k),
+                                              sigma, lambda + model::kStateDim * k);
     for (int r = 0; r < kB; ++r)
       for (int c = 0; c <= r; ++c) values[e++] = H(r, c);
   }

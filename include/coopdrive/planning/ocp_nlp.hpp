@@ -14,6 +14,7 @@
 #include "coopdrive/common/spline.hpp"
 #include "coopdrive/model/vehicle_params.hpp"
 #include "coopdrive/planning/ocp.hpp"
+#include "coopdrive/planning/ocp_derivatives.hpp"
 
 namespace coopdrive {
 namespace planning {
@@ -103,7 +104,7 @@ class OcpNlp : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
-  using Jacobian = Eigen::Matrix<double, 6, ShootingLayout::kBlock, Eigen::RowMajor>;
+  using Jacobian = IntervalJacobian;
   // Evaluates every interval's [x_{k+1}, L_k] and their Jacobians at z (cached).
   bool updateFirstOrder(const Ipopt::Number* z);
   double comfortCost(const Ipopt::Number* z) const;
