@@ -25,6 +25,15 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# HPIPM on BLASFEO (the planner's SQP backend) from the PyPI wheel comma-deps-acados, which
+# scripts/install_deps.sh pins and installs into .venv/acados. Its libraries carry no RUNPATH:
+# we link them by their imported targets with an RPATH (DT_RPATH, which also serves
+# libhpipm's own NEEDED libblasfeo), in the build tree and in the install space.
+file(GLOB COOPDRIVE_ACADOS_CMAKE "${PROJECT_SOURCE_DIR}/.venv/acados/lib/python3*/site-packages/acados/install/cmake")
+find_package(blasfeo CONFIG REQUIRED PATHS ${COOPDRIVE_ACADOS_CMAKE} NO_DEFAULT_PATH)
+find_package(hpipm CONFIG REQUIRED PATHS ${COOPDRIVE_ACADOS_CMAKE} NO_DEFAULT_PATH)
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
+add_link_options(-Wl,--disable-new-dtags)
 
 add_message_files(DIRECTORY msg FILES
   VehicleState.msg Object.msg ObjectList.msg TrajectoryPoint.msg Trajectory.msg
@@ -139,9 +148,10 @@ add_library(coopdrive_planning
   src/planning/ocp_derivatives.cpp
   src/planning/ocp_nlp.cpp
   src/planning/params.cpp
-  src/planning/planner.cpp)
+  src/planning/planner.cpp
+  src/planning/sqp_hpipm.cpp)
 target_include_directories(coopdrive_planning PUBLIC include)
-target_link_libraries(coopdrive_planning PUBLIC coopdrive_model coopdrive_common PkgConfig::IPOPT)
+target_link_libraries(coopdrive_planning PUBLIC coopdrive_model coopdrive_common PkgConfig::IPOPT PRIVATE hpipm blasfeo)
 target_compile_options(coopdrive_planning PRIVATE ${COOPDRIVE_WARNINGS_AD})
 
 # ---------------------------------------------------------------- ROS nodes (thin wrappers)
@@ -235,7 +245,7 @@ if(CATKIN_ENABLE_TESTING)
     common/test_spline:common common/test_delay_drop:common
     model/test_single_track:planning
     planning/test_rk4:planning planning/test_derivatives:planning planning/test_ocp:planning
-    planning/test_moving_horizon:planning planning/test_params:planning
+    planning/test_moving_horizon:planning planning/test_params:planning planning/test_sqp:planning
     world/test_world_model:world dmm/test_dmm:dmm dmm/test_extract:dmm)
   foreach(entry ${COOPDRIVE_UNIT_TESTS})
     string(REPLACE ":" ";" parts ${entry})

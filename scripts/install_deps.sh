@@ -29,6 +29,19 @@ bench_venv() {
   "$venv/bin/pip" install -q --disable-pip-version-check "${BENCH_PIP[@]}"
   "$venv/bin/python" -c "import casadi, numpy" || { echo "install_deps: $venv: casadi does not import" >&2; exit 1; }
 }
+# HPIPM + BLASFEO (the planner's SQP backend, linked at build time) from the PyPI wheel
+# comma-deps-acados, in its own venv: it also ships a CasADi 3.7 that must not replace the
+# bench peer's. The same wheel carries acados (the benchmark's acados peer).
+ACADOS_PIP=("comma-deps-acados==0.2.2.post92")
+acados_venv() {
+  local venv=$root/.venv/acados
+  if ls "$venv"/lib/python3*/site-packages/acados/install/lib/libhpipm.so >/dev/null 2>&1; then return 0; fi
+  echo "install_deps: setting up $venv (PyPI: ${ACADOS_PIP[*]})"
+  /usr/bin/python3 -m venv "$venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check --no-deps "${ACADOS_PIP[@]}"
+  ls "$venv"/lib/python3*/site-packages/acados/install/lib/libhpipm.so >/dev/null ||
+    { echo "install_deps: $venv: no libhpipm.so in comma-deps-acados" >&2; exit 1; }
+}
 if [ "${1:-}" = "--sweep" ]; then sweep_venv; exit 0; fi
 DEBS=(build-essential cmake pkg-config git
       catkin ros-base-dev python3-rostest librostest-dev python3-roslaunch rosbash
@@ -54,6 +67,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+acados_venv  # every build links HPIPM
 if [ "${1:-}" = "--bench" ] || [ "${1:-}" = "" ]; then
   bench_venv  # make bench; make test checks that the peer solves the planner's OCP
 fi

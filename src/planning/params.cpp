@@ -45,6 +45,7 @@ void SolverSettings::validate() const {
   check(warm_mult_bound_push > 0.0, c, "warm_mult_bound_push", "must be > 0", warm_mult_bound_push);
   check(warm_mu_init > 0.0, c, "warm_mu_init", "must be > 0", warm_mu_init);
   check(print_level >= 0 && print_level <= 12, c, "print_level", "must be in [0, 12]", print_level);
+  if (backend == SolverBackend::kSqpHpipm) sqp.validate();
 }
 
 void MovingHorizonParams::validate() const {
@@ -113,6 +114,24 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
   {
     const std::string ctx = f + "solver";
     const YAML::Node n = requireNode(root, "solver", path);
+    const std::string backend = requireValue<std::string>(n, "backend", ctx);
+    if (backend != "sqp_hpipm" && backend != "ipopt")
+      throw std::invalid_argument("[loadPlannerConfig] key '" + ctx +
+                                  ".backend' must be 'sqp_hpipm' or 'ipopt', got '" + backend + "'");
+    c.solver.backend = backend == "ipopt" ? SolverBackend::kIpopt : SolverBackend::kSqpHpipm;
+    {
+      const std::string sctx = ctx + ".sqp";
+      const YAML::Node q = requireNode(n, "sqp", ctx);
+      c.solver.sqp.max_iterations = requireValue<int>(q, "max_iterations", sctx);
+      c.solver.sqp.tolerance = requireValue<double>(q, "tolerance", sctx);
+      c.solver.sqp.regularisation = requireValue<double>(q, "regularisation", sctx);
+      c.solver.sqp.armijo = requireValue<double>(q, "armijo", sctx);
+      c.solver.sqp.backtracking = requireValue<double>(q, "backtracking", sctx);
+      c.solver.sqp.line_search_trials = requireValue<int>(q, "line_search_trials", sctx);
+      c.solver.sqp.merit_noise = requireValue<double>(q, "merit_noise", sctx);
+      c.solver.sqp.qp_max_iterations = requireValue<int>(q, "qp_max_iterations", sctx);
+      c.solver.sqp.qp_tolerance = requireValue<double>(q, "qp_tolerance", sctx);
+    }
     c.solver.tolerance = requireValue<double>(n, "tolerance", ctx);
     c.solver.max_iterations = requireValue<int>(n, "max_iterations", ctx);
     const std::string hess = requireValue<std::string>(n, "hessian", ctx);

@@ -45,14 +45,45 @@ const char* toString(PlanSource source) {
 
 // ---------------------------------------------------------------- OcpSolver
 
+const char* toString(SolverBackend backend) {
+  return backend == SolverBackend::kIpopt ? "ipopt" : "sqp_hpipm";
+}
+
 OcpSolver::OcpSolver(const model::VehicleParams& vehicle, const OcpParams& ocp,
                      const SolverSettings& settings)
     : vehicle_(vehicle), ocp_(ocp), settings_(settings) {
   vehicle_.validate();
   ocp_.validate();
   settings_.validate();
-  cold_app_ = makeApplication(false);
-  warm_app_ = makeApplication(true);
+  if (settings_.backend == SolverBackend::kSqpHpipm) {
+    sqp_ = std::make_unique<SqpHpipmSolver>(vehicle_, ocp_, settings_.sqp);
+  } else {
+    cold_app_ = makeApplication(false);
+    warm_app_ = makeApplication(true);
+  }
+}
+
+SolveOutcome OcpSolver::solveSqp(const common::ArcLengthSpline& line, const OcpInstance& instance,
+                                 const std::vector<double>& start, const OcpNlp::Duals* duals) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(settings_.cpu_budget));
+  SqpResult r = sqp_->solve(line, instance, start, duals != nullptr ? &duals->lambda : nullptr, deadline);
+  const auto t1 = std::chrono::steady_clock::now();
+  SolveOutcome out;
+  out.solve_time_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  out.iterations = r.iterations;
+  out.status = r.converged ? "solve_succeeded" : r.status;
+  const bool in_budget = out.solve_time_ms <= 1e3 * settings_.cpu_budget;
+  if (r.converged && !in_budget) out.status = "wall_time_budget_exceeded";
+  out.objective = r.objective;
+  out.success = r.converged && in_budget && std::isfinite(r.objective) &&
+                std::all_of(r.z.begin(), r.z.end(), [](double v) { return std::isfinite(v); });
+  out.z = std::move(r.z);
+  out.duals.lambda = std::move(r.lambda);
+  out.duals.z_lower = std::move(r.z_lower);
+  out.duals.z_upper = std::move(r.z_upper);
+  return out;
 }
 
 Ipopt::SmartPtr<Ipopt::IpoptApplication> OcpSolver::makeApplication(bool warm) const {
@@ -97,6 +128,7 @@ void OcpSolver::setCpuBudget(double seconds) { settings_.cpu_budget = seconds; }
 
 SolveOutcome OcpSolver::solve(const common::ArcLengthSpline& line, const OcpInstance& instance,
                               const std::vector<double>& start, const OcpNlp::Duals* duals) {
+  if (sqp_) return solveSqp(line, instance, start, duals);
   const bool warm = duals != nullptr;
   Ipopt::ApplicationReturnStatus rs;
   Ipopt::SmartPtr<OcpNlp> nlp;

@@ -12,6 +12,7 @@
 #include "coopdrive/model/vehicle_params.hpp"
 #include "coopdrive/planning/ocp.hpp"
 #include "coopdrive/planning/ocp_nlp.hpp"
+#include "coopdrive/planning/sqp_hpipm.hpp"
 
 // Ipopt
 #include <coin/IpIpoptApplication.hpp>
@@ -19,8 +20,18 @@
 namespace coopdrive {
 namespace planning {
 
-/// Ipopt settings (config/planner.yaml, `solver`).
+/// Which solver solves the OCP (config/planner.yaml, `solver.backend`).
+enum class SolverBackend {
+  kSqpHpipm,  ///< "sqp_hpipm": SQP, each QP by HPIPM's Riccati interior point (sqp_hpipm.hpp)
+  kIpopt,     ///< "ipopt": the reference (OcpNlp)
+};
+const char* toString(SolverBackend backend);
+
+/// Solver settings (config/planner.yaml, `solver`): the backend, the SQP's
+/// and Ipopt's own.
 struct SolverSettings {
+  SolverBackend backend = SolverBackend::kSqpHpipm;
+  SqpSettings sqp;                  ///< `solver.sqp` (used by sqp_hpipm)
   double tolerance = 0.0;           ///< Ipopt `tol` [-] (> 0)
   int max_iterations = 0;           ///< Ipopt `max_iter` [-] (>= 1)
   bool exact_hessian = true;        ///< true: exact Hessian; false: L-BFGS
@@ -96,19 +107,20 @@ using Trajectory = std::vector<TrajectoryPoint>;
 enum class PlanSource { kOptimal, kShiftedPrevious, kBraking, kHold };
 const char* toString(PlanSource source);
 
-/// Outcome of one Ipopt solve.
+/// Outcome of one solve (either backend).
 struct SolveOutcome {
   bool success = false;          ///< converged (optimal or acceptable) within the budget
-  std::string status;            ///< Ipopt's status in words
-  int iterations = 0;
-  double solve_time_ms = 0.0;    ///< wall time of OptimizeTNLP [ms]
+  std::string status;            ///< the backend's status in words
+  int iterations = 0;            ///< Ipopt iterations, or SQP iterations (QPs)
+  double solve_time_ms = 0.0;    ///< wall time of the solve [ms]
   bool overrun = false;          ///< an injected overrun (PlannerFaults): too late to use, a deadline miss
   double objective = 0.0;
   std::vector<double> z;         ///< primal solution (ShootingLayout)
   OcpNlp::Duals duals;
 };
 
-/// Solves the OCP with one Ipopt application that lives as long as the solver.
+/// Solves the OCP with the configured backend: the SQP (one HPIPM workspace)
+/// or Ipopt (one application that lives as long as the solver).
 class OcpSolver {
  public:
   OcpSolver(const model::VehicleParams& vehicle, const OcpParams& ocp,
@@ -136,6 +148,9 @@ class OcpSolver {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> cold_app_, warm_app_;
   Ipopt::SmartPtr<OcpNlp> warm_nlp_;
   bool warm_ready_ = false;
+  std::unique_ptr<SqpHpipmSolver> sqp_;  ///< backend sqp_hpipm
+  SolveOutcome solveSqp(const common::ArcLengthSpline& line, const OcpInstance& instance,
+                        const std::vector<double>& start, const OcpNlp::Duals* duals);
 };
 
 /// Road boundaries per interval for eq. 12 at the arc lengths `s` (N values),

@@ -93,6 +93,7 @@ TEST(MovingHorizon, RejectsNonFiniteInput) {
 
 TEST(MovingHorizon, LbfgsIsSelectableAndReachesTheSameOptimum) {
   PlannerConfig cfg = test::behaviourConfig();
+  cfg.solver.backend = SolverBackend::kIpopt;  // L-BFGS is an Ipopt option
   cfg.ocp.horizon_steps = 10;  // L-BFGS converges slowly: a short horizon keeps the test quick
   const State x{50.0, 0.2, 0.0, 11.0, 50.0};
   MovingHorizonPlanner exact(cfg, test::road("s_curve"));

@@ -78,3 +78,21 @@ TEST(Params, ValidateRejectsEachBadFieldByName) {
     EXPECT_NE(msg.find(cs.field), std::string::npos) << cs.field << ": " << msg;
   }
 }
+
+TEST(Params, TheBackendAndTheSqpKeysAreRequiredAndChecked) {
+  const auto geo = coopdrive::test::vehicleGeometry();
+  const std::string bad = variant("backend", "qpoases");
+  const std::string msg = expectThrowMessage([&] { loadPlannerConfig(bad, geo); });
+  EXPECT_NE(msg.find("solver.backend"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("sqp_hpipm"), std::string::npos) << msg;
+  const std::string missing = variant("backend", "");
+  EXPECT_NE(expectThrowMessage([&] { loadPlannerConfig(missing, geo); }).find("solver.backend"), std::string::npos);
+  // The SQP's keys sit one level deeper (4 spaces).
+  const std::string no_reg = variant("  regularisation", "");
+  const std::string m2 = expectThrowMessage([&] { loadPlannerConfig(no_reg, geo); });
+  EXPECT_NE(m2.find("solver.sqp.regularisation"), std::string::npos) << m2;
+  const std::string bad_armijo = variant("  armijo", "0.9");
+  EXPECT_NE(expectThrowMessage([&] { loadPlannerConfig(bad_armijo, geo); }).find("armijo"), std::string::npos);
+  const std::string ipopt = variant("backend", "ipopt");
+  EXPECT_EQ(loadPlannerConfig(ipopt, geo).solver.backend, SolverBackend::kIpopt);
+}
