@@ -32,7 +32,10 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 file(GLOB COOPDRIVE_ACADOS_CMAKE "${PROJECT_SOURCE_DIR}/.venv/acados/lib/python3*/site-packages/acados/install/cmake")
 find_package(blasfeo CONFIG REQUIRED PATHS ${COOPDRIVE_ACADOS_CMAKE} NO_DEFAULT_PATH)
 find_package(hpipm CONFIG REQUIRED PATHS ${COOPDRIVE_ACADOS_CMAKE} NO_DEFAULT_PATH)
-set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
+# (CMAKE_INSTALL_RPATH_USE_LINK_PATH skips directories inside the project, as .venv is.)
+get_target_property(COOPDRIVE_HPIPM_LIB hpipm IMPORTED_LOCATION_RELEASE)
+get_filename_component(COOPDRIVE_HPIPM_LIBDIR "${COOPDRIVE_HPIPM_LIB}" DIRECTORY)
+list(APPEND CMAKE_INSTALL_RPATH "${COOPDRIVE_HPIPM_LIBDIR}")
 add_link_options(-Wl,--disable-new-dtags)
 
 add_message_files(DIRECTORY msg FILES

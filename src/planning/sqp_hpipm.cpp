@@ -419,6 +419,19 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
         if (has_stop) d_ocp_qp_set_lbx_mask(k, lmask, &W.qp);
       }
     }
+    {
+      // After a full step the last QP's slacks and multipliers are those of
+      // this QP at a zero step: HPIPM starts from them (primal zero).
+      int warm = full_step ? 2 : 0;
+      if (warm) {
+        double zero[kNa] = {0, 0, 0, 0, 0, 0, 0};
+        for (int k = 0; k <= N; ++k) {
+          if (k < N) d_ocp_qp_sol_set_u(k, zero, &W.sol);
+          if (k > 0) d_ocp_qp_sol_set_x(k, zero, &W.sol);
+        }
+      }
+      d_ocp_qp_ipm_arg_set_warm_start(&warm, &W.arg);
+    }
     d_ocp_qp_ipm_solve(&W.qp, &W.sol, &W.arg, &W.ws);
     int qp_status = 0, qp_iter = 0;
     d_ocp_qp_ipm_get_status(&W.ws, &qp_status);
