@@ -45,7 +45,7 @@ def _spline_expr(sp, s, comp, lo, hi):
 class Peer:
     """One OCP instance as a CasADi nlpsol, built once."""
 
-    def __init__(self, p):
+    def __init__(self, p, jit=False):
         self.p = p
         N, dt = p['N'], p['dt']
         v = p['vehicle']
@@ -148,6 +148,9 @@ class Peer:
                 'ipopt.warm_start_mult_bound_push': ip['warm_start_mult_bound_push'],
                 'ipopt.mu_init': ip['warm_mu_init'],
             })
+        if jit:  # the derivatives compiled to machine code (CasADi at its best; gcc, -O2)
+            self.base_opts.update({'jit': True, 'compiler': 'shell',
+                                   'jit_options': {'flags': ['-O2'], 'verbose': False}})
         self.solver = ca.nlpsol('peer', 'ipopt', nlp, self.base_opts)
         # Bounds, identical to OcpNlp::get_bounds_info (force scaled by 1/m).
         inf = np.inf

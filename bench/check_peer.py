@@ -2,8 +2,9 @@
 """The benchmark's peer still solves the planner's OCP (part of make test, no timing).
 
 Exports the bench problems with planner_bench, solves three of them once with
-coopdrive (planner_bench) and once with the CasADi peer (casadi_peer.py), and
-fails when the objectives differ by more than 1e-5 relative, when either
+coopdrive (planner_bench) (each backend) and once with the CasADi peer (casadi_peer.py), and
+fails when the objectives differ by more than 1e-6 relative (either of
+coopdrive's backends against the peer), when either
 solver fails, or when the peer left its spline windows. A change to the OCP
 (a term, a bound, an OcpInstance field) that the peer does not follow makes
 this fail in CI instead of in the next `make bench` nobody runs.
@@ -44,15 +45,16 @@ def main():
         with open(problems_file) as f:
             problems = {p['name']: p for p in json.load(f)}
     results = []
-    for name in a.cases:
+    for name, backend in [(c, b) for c in a.cases for b in ('sqp_hpipm', 'ipopt')]:
         t0 = time.time()
         failure = None
         try:
             if name not in problems:
                 raise RuntimeError('no exported problem %s (have %s)' % (name, sorted(problems)))
-            _, it, obj = ours(a.bin, a.config, a.roads, name, 1, urdf=a.urdf)
+            _, it, obj = ours(a.bin, a.config, a.roads, name, 1, urdf=a.urdf, backend=backend)[name]
             _, pit, pobj, ok, in_windows = Peer(problems[name]).solve()
-            line = '%s: coopdrive %.9f (%d it), CasADi peer %.9f (%d it)' % (name, obj, it, pobj, pit)
+            line = '%s: coopdrive (%s) %.9f (%d it), CasADi peer %.9f (%d it)' % (
+                name, backend, obj, it, pobj, pit)
             if not ok:
                 failure = line + ': the peer did not converge'
             elif not same_problem(obj, pobj, in_windows):
@@ -62,7 +64,7 @@ def main():
         except Exception as e:  # noqa: BLE001 - reported as the test's failure
             line, failure = name, '%s: %s' % (name, e)
         print(('FAIL ' + failure) if failure else ('ok   ' + line), flush=True)
-        results.append((name, time.time() - t0, failure))
+        results.append((name + ' ' + backend, time.time() - t0, failure))
     failed = sum(1 for r in results if r[2])
     print('%d passed, %d failed' % (len(results) - failed, failed))
     if a.junit:

@@ -1,4 +1,5 @@
-// planner_bench: times OcpSolver::solve (Ipopt on the OCP of eq. 2-15) with
+// planner_bench: times OcpSolver::solve (the configured backend, or --backend,
+// on the OCP of eq. 2-15) with
 // Google Benchmark, and exports the very same problems for the CasADi peer
 // (bench/casadi_peer.py). bench/run_bench.py runs both side by side.
 //
@@ -49,7 +50,7 @@ const RoadStart kStarts[] = {{"straight", {20.0, 0.3, 0.0, 10.0, 20.0}, 13.0},
                              {"s_curve", {55.0, 0.0, 0.0, 10.0, 55.0}, 10.0}};
 
 std::vector<std::unique_ptr<Case>> makeCases(const std::string& config, const std::string& urdf,
-                                             const std::string& roads) {
+                                             const std::string& roads, const std::string& backend) {
   std::vector<std::unique_ptr<Case>> cases;
   for (const RoadStart& rs : kStarts) {
     auto path = std::make_shared<const common::ReferencePath>(
@@ -58,6 +59,10 @@ std::vector<std::unique_ptr<Case>> makeCases(const std::string& config, const st
       PlannerConfig cfg = loadPlannerConfig(config, model::loadVehicleGeometry(urdf));
       cfg.ocp.horizon_steps = steps;
       cfg.solver.cpu_budget = 10.0;  // the benchmark times; it must not cut solves short
+      // The problems come from Ipopt, the reference, whichever backend is timed.
+      const SolverBackend timed = backend.empty() ? cfg.solver.backend
+                                  : backend == "ipopt" ? SolverBackend::kIpopt : SolverBackend::kSqpHpipm;
+      cfg.solver.backend = SolverBackend::kIpopt;
       MovingHorizonPlanner mh(cfg, path);
       const PlanResult first = mh.plan(0.0, rs.x0, rs.v_des);
       if (first.source != PlanSource::kOptimal)
@@ -73,6 +78,7 @@ std::vector<std::unique_ptr<Case>> makeCases(const std::string& config, const st
         c->warm = w;
         c->name = std::string(rs.road) + "/N" + std::to_string(steps) + (w ? "/warm" : "/cold");
         c->cfg = cfg;
+        c->cfg.solver.backend = timed;
         c->path = path;
         c->problem = warm;
         if (!w) {
@@ -81,7 +87,7 @@ std::vector<std::unique_ptr<Case>> makeCases(const std::string& config, const st
           c->problem.start = initialSolution(cfg.vehicle, cfg.ocp, *path, warm.instance.initial_state,
                                              rs.v_des, cfg.moving_horizon.initial_acceleration);
         }
-        c->solver = std::make_unique<OcpSolver>(cfg.vehicle, cfg.ocp, cfg.solver);
+        c->solver = std::make_unique<OcpSolver>(c->cfg.vehicle, c->cfg.ocp, c->cfg.solver);
         cases.push_back(std::move(c));
       }
     }
@@ -184,32 +190,38 @@ void runCase(benchmark::State& state, Case* c) {
     // side effects, so nothing is optimised away.
   }
   if (!out.success) state.SkipWithError(("solve failed: " + out.status).c_str());
-  state.counters["ipopt_iterations"] = out.iterations;
+  state.counters["iterations"] = out.iterations;
   state.counters["objective"] = out.objective;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string config = "config/planner.yaml", roads = "maps/demo_roads", urdf = "urdf/vehicle.urdf", exportFile;
+  std::string config = "config/planner.yaml", roads = "maps/demo_roads", urdf = "urdf/vehicle.urdf", exportFile,
+              backend;
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::cout << "usage: planner_bench [--config FILE] [--urdf FILE] [--roads DIR] [--export FILE] [benchmark flags]\n"
+      std::cout << "usage: planner_bench [--config FILE] [--urdf FILE] [--roads DIR] [--backend sqp_hpipm|ipopt]\n"
+                   "                     [--export FILE] [benchmark flags]\n"
+                   "  --backend NAME  time this backend instead of the config's solver.backend\n"
                    "  --export FILE  write the benchmark problems as JSON (for bench/casadi_peer.py) and exit\n"
                    "  other flags go to Google Benchmark (--benchmark_filter, --benchmark_repetitions, ...)\n";
       benchmark::PrintDefaultHelp();
       return 0;
     }
-    if ((a == "--config" || a == "--roads" || a == "--export" || a == "--urdf") && i + 1 < argc) {
-      (a == "--config" ? config : a == "--roads" ? roads : a == "--urdf" ? urdf : exportFile) = argv[++i];
+    if ((a == "--config" || a == "--roads" || a == "--export" || a == "--urdf" || a == "--backend") && i + 1 < argc) {
+      (a == "--config" ? config : a == "--roads" ? roads : a == "--urdf" ? urdf : a == "--backend" ? backend : exportFile) =
+          argv[++i];
     } else {
       rest.push_back(argv[i]);
     }
   }
   try {
-    auto cases = makeCases(config, urdf, roads);
+    if (!backend.empty() && backend != "sqp_hpipm" && backend != "ipopt")
+      throw std::invalid_argument("--backend must be sqp_hpipm or ipopt, got '" + backend + "'");
+    auto cases = makeCases(config, urdf, roads, backend);
     if (!exportFile.empty()) {
       exportCases(cases, exportFile);
       std::cout << "exported " << cases.size() << " problems to " << exportFile << "\n";

@@ -1,9 +1,21 @@
 #!/usr/bin/env python3
-"""make bench: coopdrive's planner solve (Google Benchmark) and the identical
-OCP in CasADi + Ipopt (bench/casadi_peer.py), side by side in one script,
-interleaved by case and round, on the same exported problems.
+"""make bench: coopdrive's planner solve, both backends (SQP + HPIPM, the
+default; Ipopt, the reference) timed by Google Benchmark in planner_bench, and
+the identical OCP in CasADi + Ipopt (bench/casadi_peer.py), side by side in
+one script on the same exported problems.
 
-Writes out/bench/results.json (one row per case) and out/bench/report.txt."""
+Protocol (../shared/BENCHMARKS.md):
+- rounds: each round times every case on every side; the order of the sides
+  alternates from one round to the next;
+- the first repetition of each case in each process / round is dropped
+  (first touch of the solver's memory);
+- per case and round the paired ratio median(ours) / median(peer); the
+  report gives the median of those ratios and their range over the rounds;
+- iteration counts of every side, and the objectives: a case whose three
+  objectives differ by more than 1e-6 (relative) is not the same problem and
+  the script exits 1.
+
+Writes out/bench/results.json (one row per case), report.txt, machine.json."""
 import argparse
 import json
 import os
@@ -16,79 +28,106 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from casadi_peer import Peer  # noqa: E402
 
+SIDES = ('sqp', 'ipopt', 'casadi')
+BACKEND = {'sqp': 'sqp_hpipm', 'ipopt': 'ipopt'}
+
 
 def percentile(v, q):
     return float(np.percentile(np.array(v), q))
 
 
-def same_problem(obj, pobj, in_windows):
-    """The two solvers solved the same OCP: the objectives agree to the solver
-    tolerance (tol = 1e-6 on the scaled KKT error; 1e-5 relative on f is what
-    two Ipopt builds reach), and the peer's spline windows held the solution."""
-    return abs(obj - pobj) <= 1e-5 * max(1.0, abs(pobj)) and in_windows
+def same_problem(obj, pobj, in_windows, rel=1e-6):
+    """Two solvers solved the same OCP: the objectives agree to `rel` relative
+    (Ipopt relaxes its bounds by 1e-8 and stops at tol 1e-6: on the curves,
+    where the lateral comfort speed bound is active, it ends 2e-8 below the
+    SQP), and the peer's spline windows held the solution."""
+    return abs(obj - pobj) <= rel * max(1.0, abs(pobj)) and in_windows
 
 
-def ours(bin_, config, roads, name, reps, urdf=None):
-    out = subprocess.run(
-        [bin_, '--config', config, '--roads', roads] + (['--urdf', urdf] if urdf else []) +
-        ['--benchmark_filter=^%s/' % name,
-         '--benchmark_repetitions=%d' % reps, '--benchmark_format=json'],
-        check=True, capture_output=True, text=True).stdout
+def ours(bin_, config, roads, name, reps, urdf=None, backend=None):
+    """Times one case (regex `name`, '.*' for all) in one planner_bench process.
+    Returns {case: (times_ms without the first repetition, iterations, objective)}."""
+    cmd = [bin_, '--config', config, '--roads', roads] + (['--urdf', urdf] if urdf else []) + \
+        (['--backend', backend] if backend else []) + \
+        ['--benchmark_filter=^%s/' % name, '--benchmark_repetitions=%d' % reps, '--benchmark_format=json']
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     runs = [b for b in json.loads(out)['benchmarks'] if b.get('run_type') == 'iteration']
     if not runs or any(b.get('error_occurred') for b in runs):
-        raise RuntimeError('coopdrive failed on %s: %s' % (name, runs[:1]))
-    return [b['real_time'] for b in runs], int(runs[-1]['ipopt_iterations']), runs[-1]['objective']
+        raise RuntimeError('coopdrive (%s) failed on %s: %s' % (backend, name, runs[:1]))
+    res = {}
+    for b in runs:
+        case = b['run_name'].rsplit('/iterations:', 1)[0]
+        t, _, _ = res.get(case, ([], 0, 0.0))
+        t.append(b['real_time'])
+        res[case] = (t, int(b['iterations']), b['objective'])
+    return {c: (t[1:] if len(t) > 1 else t, it, obj) for c, (t, it, obj) in res.items()}
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--bin', required=True)
     ap.add_argument('--config', required=True)
     ap.add_argument('--roads', required=True)
     ap.add_argument('--out', required=True)
     ap.add_argument('--rounds', type=int, default=5)
-    ap.add_argument('--reps', type=int, default=40, help='solves per case per round and side')
+    ap.add_argument('--reps', type=int, default=40, help='solves per case per round and side (+1 dropped)')
+    ap.add_argument('--jit', action='store_true',
+                    help='CasADi peer with JIT-compiled derivatives (about 6 minutes of gcc per case here)')
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     problems_file = os.path.join(a.out, 'problems.json')
     subprocess.run([a.bin, '--config', a.config, '--roads', a.roads, '--export', problems_file], check=True)
     with open(problems_file) as f:
         problems = json.load(f)
-    peers = {p['name']: Peer(p) for p in problems}
-    samples = {p['name']: {'ours': [], 'peer': []} for p in problems}
-    meta = {}
+    names = [p['name'] for p in problems]
+    peers = {p['name']: Peer(p, jit=a.jit) for p in problems}
+    samples = {n: {s: [] for s in SIDES} for n in names}  # per side: a list of rounds, each a list of ms
+    meta = {n: {} for n in names}
     for r in range(a.rounds):
-        for p in problems:
-            name = p['name']
-            # Interleaved: ours, then the peer, per case and round.
-            t, it, obj = ours(a.bin, a.config, a.roads, name, a.reps)
-            samples[name]['ours'] += t
-            pt = []
-            for _ in range(a.reps):
-                ms, pit, pobj, ok, in_windows = peers[name].solve()
-                if not ok:
-                    raise RuntimeError('CasADi failed on %s' % name)
-                pt.append(ms)
-            samples[name]['peer'] += pt
-            meta[name] = (it, obj, pit, pobj, in_windows)
-        print('round %d/%d done' % (r + 1, a.rounds), flush=True)
+        order = SIDES if r % 2 == 0 else tuple(reversed(SIDES))
+        for side in order:
+            if side == 'casadi':
+                for n in names:
+                    pt = []
+                    for i in range(a.reps + 1):
+                        ms, pit, pobj, ok, in_windows = peers[n].solve()
+                        if not ok:
+                            raise RuntimeError('CasADi failed on %s' % n)
+                        if i > 0:
+                            pt.append(ms)
+                    samples[n]['casadi'].append(pt)
+                    meta[n]['casadi'] = (pit, pobj, in_windows)
+            else:
+                res = ours(a.bin, a.config, a.roads, '.*', a.reps + 1, backend=BACKEND[side])
+                for n in names:
+                    t, it, obj = res[n]
+                    samples[n][side].append(t)
+                    meta[n][side] = (it, obj)
+        print('round %d/%d done (order %s)' % (r + 1, a.rounds, ', '.join(order)), flush=True)
     rows = []
     for p in problems:
-        name = p['name']
-        o, q = samples[name]['ours'], samples[name]['peer']
-        it, obj, pit, pobj, in_windows = meta[name]
-        same = same_problem(obj, pobj, in_windows)
-        rows.append({
-            'N': p['N'], 'case': p['road'], 'warm': p['warm'],
-            'median_ms': float(np.median(o)), 'p99_ms': percentile(o, 99), 'max_ms': float(np.max(o)),
-            'iterations': it, 'objective': obj,
-            'casadi_median_ms': float(np.median(q)), 'casadi_p99_ms': percentile(q, 99),
-            'casadi_iterations': pit, 'casadi_objective': pobj,
-            'ratio': float(np.median(o) / np.median(q)),
-            'same_problem': bool(same), 'samples': len(o),
-        })
-    machine = {'nproc': os.cpu_count(), 'cpu': platform.processor() or '',
-               'python': platform.python_version()}
+        n = p['name']
+        s = samples[n]
+        flat = {side: [x for rnd in s[side] for x in rnd] for side in SIDES}
+
+        def paired(num, den):
+            rs = [np.median(x) / np.median(y) for x, y in zip(s[num], s[den])]
+            return float(np.median(rs)), float(np.min(rs)), float(np.max(rs))
+        it, obj = meta[n]['sqp']
+        iit, iobj = meta[n]['ipopt']
+        pit, pobj, in_windows = meta[n]['casadi']
+        same = same_problem(obj, pobj, in_windows) and same_problem(iobj, pobj, in_windows)
+        row = {'N': p['N'], 'case': p['road'], 'warm': p['warm'], 'samples': len(flat['sqp'])}
+        for side, label in (('sqp', ''), ('ipopt', 'ipopt_'), ('casadi', 'casadi_')):
+            row[label + 'median_ms'] = float(np.median(flat[side]))
+            row[label + 'p99_ms'] = percentile(flat[side], 99)
+        row.update({'max_ms': float(np.max(flat['sqp'])), 'iterations': it, 'objective': obj,
+                    'ipopt_iterations': iit, 'ipopt_objective': iobj,
+                    'casadi_iterations': pit, 'casadi_objective': pobj, 'same_problem': bool(same)})
+        row['ratio'], row['ratio_min'], row['ratio_max'] = paired('sqp', 'casadi')
+        row['ratio_ipopt'], row['ratio_ipopt_min'], row['ratio_ipopt_max'] = paired('sqp', 'ipopt')
+        rows.append(row)
+    machine = {'nproc': os.cpu_count(), 'cpu': platform.processor() or '', 'python': platform.python_version()}
     try:
         with open('/proc/cpuinfo') as f:
             machine['cpu'] = next(l.split(':', 1)[1].strip() for l in f if l.startswith('model name'))
@@ -96,34 +135,42 @@ def main():
         pass
     import casadi
     machine['casadi'] = casadi.__version__
+    machine['casadi_jit'] = a.jit
+    machine['rounds'], machine['reps'] = a.rounds, a.reps
     with open(os.path.join(a.out, 'results.json'), 'w') as f:
         json.dump(rows, f, indent=1)
     with open(os.path.join(a.out, 'machine.json'), 'w') as f:
         json.dump(machine, f, indent=1)
-    lines = ['machine: %s, %d cores, CasADi %s' % (machine['cpu'], machine['nproc'], machine['casadi']),
-             '%-10s %4s %-5s %9s %9s %5s %11s %5s %7s %14s %14s %s' % (
-                 'case', 'N', 'start', 'med[ms]', 'p99[ms]', 'iter', 'casadi[ms]', 'iter', 'ratio',
-                 'objective', 'casadi_obj', 'same')]
+    lines = ['machine: %s, %d cores, CasADi %s%s; %d rounds x %d solves per side and case' % (
+        machine['cpu'], machine['nproc'], machine['casadi'], ' (JIT)' if a.jit else ' (SX, no JIT)',
+        a.rounds, a.reps),
+        'sqp = coopdrive SQP + HPIPM (default), ipopt = coopdrive on Ipopt 3.11, casadi = CasADi + Ipopt; '
+        'ratio = sqp / other, median of per-round paired ratios [min, max]',
+        '%-10s %4s %-5s %8s %8s %3s | %8s %3s | %9s %3s | %-19s | %-19s | %13s %s' % (
+            'case', 'N', 'start', 'sqp med', 'sqp p99', 'it', 'ipopt', 'it', 'casadi', 'it',
+            'sqp/ipopt', 'sqp/casadi', 'objective', 'same')]
     for r in rows:
-        lines.append('%-10s %4d %-5s %9.2f %9.2f %5d %11.2f %5d %7.2f %14.6f %14.6f %s' % (
-            r['case'], r['N'], 'warm' if r['warm'] else 'cold', r['median_ms'], r['p99_ms'],
-            r['iterations'], r['casadi_median_ms'], r['casadi_iterations'], r['ratio'], r['objective'],
-            r['casadi_objective'], 'yes' if r['same_problem'] else 'NO'))
+        lines.append('%-10s %4d %-5s %8.3f %8.3f %3d | %8.3f %3d | %9.3f %3d | %5.3f [%5.3f,%5.3f] | '
+                     '%5.3f [%5.3f,%5.3f] | %13.8f %s' % (
+                         r['case'], r['N'], 'warm' if r['warm'] else 'cold', r['median_ms'], r['p99_ms'],
+                         r['iterations'], r['ipopt_median_ms'], r['ipopt_iterations'], r['casadi_median_ms'],
+                         r['casadi_iterations'], r['ratio_ipopt'], r['ratio_ipopt_min'], r['ratio_ipopt_max'],
+                         r['ratio'], r['ratio_min'], r['ratio_max'], r['objective'],
+                         'yes' if r['same_problem'] else 'NO'))
+    lines.append('(times in ms; the acados peers, SQP and SQP-RTI, are not in this script yet)')
     for case in ('straight', 'curve_r50', 's_curve'):
         for warm in (False, True):
             t = {r['N']: r['median_ms'] for r in rows if r['case'] == case and r['warm'] == warm}
-            it = {r['N']: r['iterations'] for r in rows if r['case'] == case and r['warm'] == warm}
             if 50 in t and 100 in t:
-                lines.append('%s %s: time(N=100)/time(N=50) = %.2f, per iteration %.2f' % (
-                    case, 'warm' if warm else 'cold', t[100] / t[50],
-                    (t[100] / it[100]) / (t[50] / it[50])))
+                lines.append('%s %s: sqp time(N=100)/time(N=50) = %.2f' % (
+                    case, 'warm' if warm else 'cold', t[100] / t[50]))
     text = '\n'.join(lines) + '\n'
     with open(os.path.join(a.out, 'report.txt'), 'w') as f:
         f.write(text)
     print(text, end='')
     bad = [r for r in rows if not r['same_problem']]
     if bad:
-        print('NOT THE SAME PROBLEM for %d cases (objectives differ or the peer left its spline window)'
+        print('NOT THE SAME PROBLEM for %d cases (objectives differ by > 1e-6 or the peer left its spline window)'
               % len(bad))
         return 1
     return 0
