@@ -292,7 +292,7 @@ if(CATKIN_ENABLE_TESTING)
                         test/integration/test_fleet.py test/integration/test_bad_input.py
                         test/integration/test_faults.py test/integration/test_isolation.py
                         test/integration/test_sweep_smoke.py test/integration/test_contact.py
-                        test/integration/test_determinism.py
+                        test/integration/test_determinism.py test/integration/test_lane_add.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/v2x_channel.test DEPENDENCIES v2x_channel)
@@ -318,6 +318,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/contact.test DEPENDENCIES ${COOPDRIVE_NODES})
   # Issue 18: the same run, the same fcd.xml beside a CPU hog (V2X and feedback in the step).
   add_rostest(test/integration/determinism.test DEPENDENCIES ${COOPDRIVE_NODES})
+  # Issue 19: two AVs side by side through a lane-add junction (diagonal internal lanes).
+  add_rostest(test/integration/lane_add.test DEPENDENCIES ${COOPDRIVE_NODES})
   # Issue 19: the benchmark's CasADi peer still solves the planner's OCP (objectives
   # equal on three bench cases, no timing); its venv comes from scripts/install_deps.sh.
   set(COOPDRIVE_PEER_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/bench-peer_objective.xml)

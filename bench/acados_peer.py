@@ -29,6 +29,29 @@ Formulation in acados' terms
     nodes 1..N when there is a stop point (that shape has s as a bounded state;
     acados bounds are two-sided, so its lower bound is s_0 - 1e4, never active).
 
+Solver settings (each the fastest variant measured on the bench problems)
+  * hessian_approx EXACT, regularize_method CONVEXIFY (Verschueren et al.
+    2017, Alg. 6: convexifies the stage Hessians only as far as the QP needs).
+    MIRROR and PROJECT floor every eigenvalue of each stage block at 1e-4
+    (fixed in this acados, no reg_epsilon option); the stage blocks here have
+    near-zero eigenvalues, so that perturbs the Newton step and costs an
+    extra SQP iteration on most warm cases (linear tail 3e-8 -> 2e-10 instead
+    of 8e-6 -> 4e-12); NO_REGULARIZE and PROJECT_REDUC_HESS take CONVEXIFY's
+    iterations but their QPs were slower (measured without condensing).
+  * qp_solver PARTIAL_CONDENSING_HPIPM with qp_solver_cond_N = ceil(N/10):
+    faster than FULL_CONDENSING_HPIPM and than no condensing at N = 25, 50,
+    100 (FULL: about even at N = 25, 1.15x slower at N = 50, 1.6-1.8x at 100).
+  * nlp tolerances (stat, eq, ineq, comp) 1e-8, max 200 SQP iterations,
+    full steps (globalization FIXED_STEP), HPIPM mode BALANCE.
+  * Time steps are 1: this acados multiplies each stage cost by its time step;
+    the dynamics are discrete (dt is inside the RK4 expression), so Ts = 1
+    keeps the stage cost exactly L_k + comfort.
+  * Warm start: x, u from p['start']; pi from p['lambda'] with pi = -lambda
+    (this acados' Lagrangian is f + pi'(Phi(x_k, u_k) - x_{k+1}), Ipopt's is
+    f + lambda'(x_{k+1} - Phi)); the augmented states' multipliers are the
+    exact ones for the start (2 a (u_k - u_{k+1})); bound multipliers from
+    p['z_lower'], p['z_upper']. Cold starts: p['start'] with zero multipliers.
+
 The objective that solve() reports is not acados' internal cost: it is the
 exported problem's objective J(z) evaluated at acados' solution by a separate
 CasADi expression written like casadi_peer's J (from the exported spline
@@ -73,7 +96,7 @@ import casadi as ca  # noqa: E402  (the CasADi the wheel vendors)
 from acados.acados_template import AcadosModel, AcadosOcp, AcadosOcpSolver  # noqa: E402
 
 DEFAULT_BUILD_DIR = os.path.join(tempfile.gettempdir(), 'coopdrive_acados_peer')
-REGULARIZE = 'MIRROR'
+REGULARIZE = 'CONVEXIFY'
 QP_SOLVER = 'PARTIAL_CONDENSING_HPIPM'
 TERM_BUCKET = 4      # window terms padded up to a multiple of this (fewer shapes)
 S_LOWER_MARGIN = 1e4
@@ -98,10 +121,10 @@ def _windows(p):
 
 
 def _has_stop(p):
-    return p.get('max_s', 1e300) < 1e299
+    return bool(p.get('max_s', 1e300) < 1e299)
 
 
-def _vehicle_terms(v, xs, delta, force):
+def _vehicle_terms(v, delta, force):
     """eq. 11, the same expression tree as casadi_peer's f()."""
     m = v['mass']
     L = v['lf'] + v['lr']
@@ -180,7 +203,7 @@ def objective_function(p, windows):
         x = [z[7 * k + i] for i in range(5)]
         delta, fs = z[7 * k + 5], z[7 * k + 6]
         lo, hi = windows[k][0], windows[k][1]
-        f = _vehicle_terms(v, x, delta, fs * m)
+        f = _vehicle_terms(v, delta, fs * m)
         integrand = _integrand_factory(
             w, lambda s, lo=lo, hi=hi: (_spline_expr(sp, s, 'x', lo, hi), _spline_expr(sp, s, 'y', lo, hi)),
             v_des_k[k], p['rb_upper'][k], p['rb_lower'][k])
@@ -195,6 +218,11 @@ def objective_function(p, windows):
 
 # ----------------------------------------------------------------------------
 # The acados OCP (one per shape).
+
+def _cond_n(N):
+    """Partial condensing horizon: blocks of about 10 stages (fastest at N = 25, 50, 100)."""
+    return max(1, -(-N // 10))
+
 
 def _n_param(nt):
     return 9 + 3 * nt + 3
@@ -241,7 +269,7 @@ def _build_ocp(name, N, dt, v, w, b, nt, has_stop, rti, export_dir):
         return res
 
     pv = 9 + 3 * nt
-    f = _vehicle_terms(v, xs, delta, fs * m)
+    f = _vehicle_terms(v, delta, fs * m)
     integrand = _integrand_factory(w, spline_xy, prm[pv], prm[pv + 1], prm[pv + 2])
     nxt, Lk = _rk4(f, integrand, xs, dt)
     a_delta = w['steering_rate'] / dt
@@ -280,6 +308,8 @@ def _build_ocp(name, N, dt, v, w, b, nt, has_stop, rti, export_dir):
     o.hessian_approx = 'EXACT'
     o.regularize_method = REGULARIZE
     o.qp_solver = QP_SOLVER
+    if QP_SOLVER.startswith('PARTIAL'):
+        o.qp_solver_cond_N = _cond_n(N)
     o.nlp_solver_type = 'SQP_RTI' if rti else 'SQP'
     o.nlp_solver_max_iter = 200
     o.nlp_solver_tol_stat = o.nlp_solver_tol_eq = 1e-8
@@ -299,7 +329,7 @@ def _shape(p, rti):
     nt = max(TERM_BUCKET, -(-need // TERM_BUCKET) * TERM_BUCKET)
     const = {'N': N, 'dt': p['dt'], 'vehicle': p['vehicle'], 'weights': p['weights'],
              'bounds': p['bounds'], 'nt': nt, 'stop': _has_stop(p), 'rti': bool(rti),
-             'reg': REGULARIZE, 'qp': QP_SOLVER, 'version': 2}
+             'reg': REGULARIZE, 'qp': QP_SOLVER, 'cond_N': _cond_n(N), 'version': 3}
     digest = hashlib.sha1(json.dumps(const, sort_keys=True).encode()).hexdigest()[:10]
     name = 'coop_N%d_t%d_%s_%s_%s' % (N, nt, 'stop' if const['stop'] else 'free',
                                       'rti' if rti else 'sqp', digest)
@@ -498,6 +528,7 @@ def main():
     ap.add_argument('--out', help='write results as JSON here')
     ap.add_argument('--build-dir', default=DEFAULT_BUILD_DIR)
     ap.add_argument('--cases', nargs='*', help='only these problem names')
+    ap.add_argument('--drop-first', action='store_true', help='one more solve per case, the first not counted')
     a = ap.parse_args()
     with open(a.problems) as f:
         problems = json.load(f)
@@ -506,19 +537,27 @@ def main():
     results = {}
     for p in problems:
         peer = AcadosPeer(p, rti=a.rti, build_dir=a.build_dir)
-        runs = [peer.solve() for _ in range(max(1, a.reps))]
+        runs = [peer.solve() for _ in range(max(1, a.reps) + (1 if a.drop_first else 0))]
+        if a.drop_first:
+            runs = runs[1:]
         ms = float(np.median([r[0] for r in runs]))
         _, it, obj, ok = runs[-1]
         same = all(r[1] == it and r[2] == obj for r in runs)
         results[p['name']] = {
-            'ms_median': ms, 'ms_min': float(min(r[0] for r in runs)), 'iterations': it,
+            'ms_median': ms, 'ms_min': float(min(r[0] for r in runs)), 'ms_all': [r[0] for r in runs],
+            'iterations': it,
             'objective': obj, 'converged': ok, 'status': peer.last['status'],
             'in_windows': peer.last['in_windows'], 'defect': peer.last['defect'],
             'acados_cost_plus_Ws_s0': peer.last['acados_cost'], 'residuals': peer.last['residuals'],
             'repeatable': same, 'shape': peer.shape, 'build_s': peer.build_s, 'rti': a.rti,
         }
+        if a.rti:
+            state = 'RTI step ok' if ok else 'RTI step FAILED (status %d)' % peer.last['status']
+            state += ', dynamics defect %.1e' % peer.last['defect']
+        else:
+            state = 'converged' if ok else 'NOT converged (status %d)' % peer.last['status']
         print('%-22s %9.3f ms %4d it  %.12f  %s%s' % (
-            p['name'], ms, it, obj, 'converged' if ok else 'NOT converged (status %d)' % peer.last['status'],
+            p['name'], ms, it, obj, state,
             '' if peer.last['in_windows'] else '  LEFT SPLINE WINDOWS'), flush=True)
     if a.out:
         with open(a.out, 'w') as f:

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """make bench: coopdrive's planner solve, both backends (SQP + HPIPM, the
 default; Ipopt, the reference) timed by Google Benchmark in planner_bench, and
-the identical OCP in CasADi + Ipopt (bench/casadi_peer.py), side by side in
+the identical OCP in CasADi + Ipopt (bench/casadi_peer.py) and in acados, SQP
+converged and SQP-RTI (bench/acados_peer.py, in its own venv), side by side in
 one script on the same exported problems.
 
 Protocol (../shared/BENCHMARKS.md):
@@ -12,8 +13,8 @@ Protocol (../shared/BENCHMARKS.md):
 - per case and round the paired ratio median(ours) / median(peer); the
   report gives the median of those ratios and their range over the rounds;
 - iteration counts of every side, and the objectives: a case whose three
-  objectives differ by more than 1e-6 (relative) is not the same problem and
-  the script exits 1.
+  objectives (coopdrive's two, CasADi's, acados' converged) differ by more
+  than 1e-6 (relative) is not the same problem and the script exits 1.
 
 Writes out/bench/results.json (one row per case), report.txt, machine.json."""
 import argparse
@@ -28,7 +29,10 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from casadi_peer import Peer  # noqa: E402
 
-SIDES = ('sqp', 'ipopt', 'casadi')
+SIDES = ('sqp', 'ipopt', 'casadi', 'acados', 'acados_rti')
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+ACADOS_PY = os.path.join(ROOT, '.venv', 'acados', 'bin', 'python')
+ACADOS_PEER = os.path.join(ROOT, 'bench', 'acados_peer.py')
 BACKEND = {'sqp': 'sqp_hpipm', 'ipopt': 'ipopt'}
 
 
@@ -63,6 +67,20 @@ def ours(bin_, config, roads, name, reps, urdf=None, backend=None):
     return {c: (t[1:] if len(t) > 1 else t, it, obj) for c, (t, it, obj) in res.items()}
 
 
+def acados(problems_file, reps, rti, build_dir, out_dir):
+    """One round of the acados peer (bench/acados_peer.py in .venv/acados, its own
+    CasADi): {case: (times_ms without the first solve, iterations, objective, converged)}."""
+    out = os.path.join(out_dir, 'acados_round%s.json' % ('_rti' if rti else ''))
+    cmd = [ACADOS_PY, ACADOS_PEER, '--problems', problems_file, '--reps', str(reps), '--drop-first',
+           '--build-dir', build_dir, '--out', out] + (['--rti'] if rti else [])
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError('acados peer failed:\n%s' % (p.stdout[-2000:] + p.stderr[-3000:]))
+    with open(out) as f:
+        res = json.load(f)
+    return {n: (r['ms_all'], r['iterations'], r['objective'], r['converged']) for n, r in res.items()}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--bin', required=True)
@@ -81,12 +99,21 @@ def main():
         problems = json.load(f)
     names = [p['name'] for p in problems]
     peers = {p['name']: Peer(p, jit=a.jit) for p in problems}
+    build_dir = os.path.join(a.out, 'acados_build')  # generated solvers, one per shape, kept between runs
     samples = {n: {s: [] for s in SIDES} for n in names}  # per side: a list of rounds, each a list of ms
     meta = {n: {} for n in names}
     for r in range(a.rounds):
         order = SIDES if r % 2 == 0 else tuple(reversed(SIDES))
         for side in order:
-            if side == 'casadi':
+            if side in ('acados', 'acados_rti'):
+                res = acados(problems_file, a.reps, side == 'acados_rti', build_dir, a.out)
+                for n in names:
+                    t, it, obj, ok = res[n]
+                    if not ok:
+                        raise RuntimeError('%s failed on %s' % (side, n))
+                    samples[n][side].append(t)
+                    meta[n][side] = (it, obj)
+            elif side == 'casadi':
                 for n in names:
                     pt = []
                     for i in range(a.reps + 1):
@@ -116,14 +143,23 @@ def main():
         it, obj = meta[n]['sqp']
         iit, iobj = meta[n]['ipopt']
         pit, pobj, in_windows = meta[n]['casadi']
-        same = same_problem(obj, pobj, in_windows) and same_problem(iobj, pobj, in_windows)
+        ait, aobj = meta[n]['acados']
+        rit, robj = meta[n]['acados_rti']
+        same = (same_problem(obj, pobj, in_windows) and same_problem(iobj, pobj, in_windows) and
+                same_problem(aobj, pobj, True))
         row = {'N': p['N'], 'case': p['road'], 'warm': p['warm'], 'samples': len(flat['sqp'])}
-        for side, label in (('sqp', ''), ('ipopt', 'ipopt_'), ('casadi', 'casadi_')):
+        for side, label in (('sqp', ''), ('ipopt', 'ipopt_'), ('casadi', 'casadi_'), ('acados', 'acados_'),
+                            ('acados_rti', 'rti_')):
             row[label + 'median_ms'] = float(np.median(flat[side]))
             row[label + 'p99_ms'] = percentile(flat[side], 99)
         row.update({'max_ms': float(np.max(flat['sqp'])), 'iterations': it, 'objective': obj,
                     'ipopt_iterations': iit, 'ipopt_objective': iobj,
-                    'casadi_iterations': pit, 'casadi_objective': pobj, 'same_problem': bool(same)})
+                    'casadi_iterations': pit, 'casadi_objective': pobj,
+                    'acados_iterations': ait, 'acados_objective': aobj,
+                    # SQP-RTI: one iteration per call from the same start, not converged
+                    'rti_suboptimality': (robj - aobj) / max(1.0, abs(aobj)), 'same_problem': bool(same)})
+        row['ratio_acados'], row['ratio_acados_min'], row['ratio_acados_max'] = paired('sqp', 'acados')
+        row['ratio_rti'], row['ratio_rti_min'], row['ratio_rti_max'] = paired('sqp', 'acados_rti')
         row['ratio'], row['ratio_min'], row['ratio_max'] = paired('sqp', 'casadi')
         row['ratio_ipopt'], row['ratio_ipopt_min'], row['ratio_ipopt_max'] = paired('sqp', 'ipopt')
         rows.append(row)
@@ -144,26 +180,31 @@ def main():
     lines = ['machine: %s, %d cores, CasADi %s%s; %d rounds x %d solves per side and case' % (
         machine['cpu'], machine['nproc'], machine['casadi'], ' (JIT)' if a.jit else ' (SX, no JIT)',
         a.rounds, a.reps),
-        'sqp = coopdrive SQP + HPIPM (default), ipopt = coopdrive on Ipopt 3.11, casadi = CasADi + Ipopt; '
-        'ratio = sqp / other, median of per-round paired ratios [min, max]',
-        '%-10s %4s %-5s %8s %8s %3s | %8s %3s | %9s %3s | %-19s | %-19s | %13s %s' % (
-            'case', 'N', 'start', 'sqp med', 'sqp p99', 'it', 'ipopt', 'it', 'casadi', 'it',
-            'sqp/ipopt', 'sqp/casadi', 'objective', 'same')]
+        'sqp = coopdrive SQP + HPIPM (default); ipopt = coopdrive on Ipopt 3.11; casadi = CasADi + Ipopt;',
+        'acados = acados SQP + HPIPM converged (tol 1e-8); rti = acados SQP-RTI (one iteration, its',
+        'objective\'s excess over the converged one in "rti_subopt"). Times in ms (median, p99);',
+        'ratios = sqp / other, the median of the per-round paired ratios [min, max].',
+        '%-10s %4s %-5s %7s %7s %2s | %7s %2s | %8s %2s | %7s %2s | %6s %8s | %-17s | %-17s | %-17s | %s' % (
+            'case', 'N', 'start', 'sqp', 'p99', 'it', 'ipopt', 'it', 'casadi', 'it', 'acados', 'it',
+            'rti', 'rti_sub', 'sqp/acados', 'sqp/rti', 'sqp/ipopt', 'same')]
     for r in rows:
-        lines.append('%-10s %4d %-5s %8.3f %8.3f %3d | %8.3f %3d | %9.3f %3d | %5.3f [%5.3f,%5.3f] | '
-                     '%5.3f [%5.3f,%5.3f] | %13.8f %s' % (
+        lines.append('%-10s %4d %-5s %7.3f %7.3f %2d | %7.3f %2d | %8.3f %2d | %7.3f %2d | %6.3f %8.1e | '
+                     '%5.2f [%4.2f,%4.2f] | %5.2f [%4.2f,%4.2f] | %5.2f [%4.2f,%4.2f] | %s' % (
                          r['case'], r['N'], 'warm' if r['warm'] else 'cold', r['median_ms'], r['p99_ms'],
                          r['iterations'], r['ipopt_median_ms'], r['ipopt_iterations'], r['casadi_median_ms'],
-                         r['casadi_iterations'], r['ratio_ipopt'], r['ratio_ipopt_min'], r['ratio_ipopt_max'],
-                         r['ratio'], r['ratio_min'], r['ratio_max'], r['objective'],
+                         r['casadi_iterations'], r['acados_median_ms'], r['acados_iterations'],
+                         r['rti_median_ms'], r['rti_suboptimality'],
+                         r['ratio_acados'], r['ratio_acados_min'], r['ratio_acados_max'],
+                         r['ratio_rti'], r['ratio_rti_min'], r['ratio_rti_max'],
+                         r['ratio_ipopt'], r['ratio_ipopt_min'], r['ratio_ipopt_max'],
                          'yes' if r['same_problem'] else 'NO'))
-    lines.append('(times in ms; the acados peers, SQP and SQP-RTI, are not in this script yet)')
     for case in ('straight', 'curve_r50', 's_curve'):
         for warm in (False, True):
             t = {r['N']: r['median_ms'] for r in rows if r['case'] == case and r['warm'] == warm}
             if 50 in t and 100 in t:
-                lines.append('%s %s: sqp time(N=100)/time(N=50) = %.2f' % (
-                    case, 'warm' if warm else 'cold', t[100] / t[50]))
+                ta = {r['N']: r['acados_median_ms'] for r in rows if r['case'] == case and r['warm'] == warm}
+                lines.append('%s %s: time(N=100)/time(N=50) sqp %.2f, acados %.2f' % (
+                    case, 'warm' if warm else 'cold', t[100] / t[50], ta[100] / ta[50]))
     text = '\n'.join(lines) + '\n'
     with open(os.path.join(a.out, 'report.txt'), 'w') as f:
         f.write(text)

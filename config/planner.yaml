@@ -26,13 +26,14 @@ solver:
   sqp:                 # docs/planner.md, "SQP backend"
     max_iterations: 30      # [-] SQP iterations (QPs) per solve
     tolerance: 1.0e-8       # [-] converged: full step (F_D as F_D / m) and dynamics defects below this
-    regularisation: 1.0e-4  # [-] eigenvalue floor of each interval's 7x7 Hessian (F_D / m scaled)
+    regularisation: 1.0e-6  # [-] eigenvalue floor of each interval's 7x7 Hessian (F_D / m scaled; 1e-4 cost a 3rd iteration on warm curves)
     armijo: 1.0e-4          # [-] sufficient decrease of the l1 merit function
     backtracking: 0.5       # [-] line-search step factor per trial
     line_search_trials: 12  # [-] trials before a step is refused
     merit_noise: 1.0e-7     # [-] ... unless its merit rises by at most this x (1 + |merit|): rounding near the optimum
     qp_max_iterations: 50   # [-] HPIPM interior-point iterations per QP
     qp_tolerance: 1.0e-9    # [-] HPIPM stationarity / equality / inequality / complementarity
+    qp_condensing: 10       # [-] stages per block of HPIPM's partial condensing (0: none)
   tolerance: 1.0e-6    # [-] Ipopt tol
   max_iterations: 200  # [-] Ipopt max_iter
   hessian: exact       # exact | lbfgs

@@ -1,7 +1,7 @@
 # make sweep SWEEP=config/sweeps/regression.yaml: every shipped scenario folder
 # with a scenario.yaml (maps/demo_roads is the planner demo's, not a SUMO
-# scenario) x 20 seeds, the default configuration. 380 runs: about
-# 19 x 20 x 25 s / (number of Ray workers) of wall time. maps/junction_contact is left out:
+# scenario) x 20 seeds, the default configuration. 400 runs: about
+# 20 x 20 x 25 s / (number of Ray workers) of wall time. maps/junction_contact is left out:
 # it is NOT SAFE by design (a car driven into the AV; contact.test).
 name: regression
 scenarios:
@@ -17,6 +17,7 @@ scenarios:
   - maps/lam_aglosa
   - maps/lam_lane_change
   - maps/lam_refused
+  - maps/lane_add_junction        # issue 19: two AVs side by side through diagonal internal lanes
   - maps/merge_follow
   - maps/platoon_string
   - maps/platoon_urban

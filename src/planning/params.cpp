@@ -131,6 +131,7 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
       c.solver.sqp.merit_noise = requireValue<double>(q, "merit_noise", sctx);
       c.solver.sqp.qp_max_iterations = requireValue<int>(q, "qp_max_iterations", sctx);
       c.solver.sqp.qp_tolerance = requireValue<double>(q, "qp_tolerance", sctx);
+      c.solver.sqp.qp_condensing = requireValue<int>(q, "qp_condensing", sctx);
     }
     c.solver.tolerance = requireValue<double>(n, "tolerance", ctx);
     c.solver.max_iterations = requireValue<int>(n, "max_iterations", ctx);

@@ -17,6 +17,7 @@
 #include <hpipm_d_ocp_qp_dim.h>
 #include <hpipm_d_ocp_qp_ipm.h>
 #include <hpipm_d_ocp_qp_sol.h>
+#include <hpipm_d_part_cond.h>
 
 #include "coopdrive/planning/ocp_derivatives.hpp"
 
@@ -34,6 +35,7 @@ void SqpSettings::validate() const {
   if (!(merit_noise >= 0.0 && merit_noise < 1e-3)) fail("merit_noise must be in [0, 1e-3)");
   if (qp_max_iterations < 1) fail("qp_max_iterations must be >= 1");
   if (!(qp_tolerance > 0.0)) fail("qp_tolerance must be > 0");
+  if (qp_condensing < 0) fail("qp_condensing must be >= 0");
 }
 
 namespace {
@@ -80,6 +82,20 @@ struct SqpHpipmSolver::Impl {
     d_ocp_qp_ipm_arg arg{};
     d_ocp_qp_ipm_ws ws{};
     int nb_state = 0;  // 1: v; 2: v and s
+    // Partial condensing (sqp.qp_condensing stages per block): the IPM solves the
+    // condensed QP (qp2, sol2) of N2 stages; its solution is expanded into sol.
+    int N2 = 0;
+    std::vector<int> block;
+    std::unique_ptr<AlignedBuffer> dim2_mem, qp2_mem, sol2_mem, pc_arg_mem, pc_ws_mem;
+    d_ocp_qp_dim dim2{};
+    d_ocp_qp qp2{};
+    d_ocp_qp_sol sol2{};
+    d_part_cond_qp_arg pc_arg{};
+    d_part_cond_qp_ws pc_ws{};
+    bool condensed() const { return N2 > 0; }
+    d_ocp_qp_dim* ipmDim() { return condensed() ? &dim2 : &dim; }
+    d_ocp_qp* ipmQp() { return condensed() ? &qp2 : &qp; }
+    d_ocp_qp_sol* ipmSol() { return condensed() ? &sol2 : &sol; }
   };
   std::unique_ptr<QpSpace> spaces[2];
 
@@ -110,8 +126,27 @@ struct SqpHpipmSolver::Impl {
     d_ocp_qp_create(&Q.dim, &Q.qp, Q.qp_mem->p);
     Q.sol_mem = std::make_unique<AlignedBuffer>(d_ocp_qp_sol_memsize(&Q.dim));
     d_ocp_qp_sol_create(&Q.dim, &Q.sol, Q.sol_mem->p);
-    Q.arg_mem = std::make_unique<AlignedBuffer>(d_ocp_qp_ipm_arg_memsize(&Q.dim));
-    d_ocp_qp_ipm_arg_create(&Q.dim, &Q.arg, Q.arg_mem->p);
+    const int per_block = st.qp_condensing;
+    if (per_block > 1 && N > per_block) {
+      Q.N2 = (N + per_block - 1) / per_block;
+      Q.block.assign(static_cast<std::size_t>(Q.N2) + 1, 0);
+      d_part_cond_qp_compute_block_size(N, Q.N2, Q.block.data());
+      Q.dim2_mem = std::make_unique<AlignedBuffer>(d_ocp_qp_dim_memsize(Q.N2));
+      d_ocp_qp_dim_create(Q.N2, &Q.dim2, Q.dim2_mem->p);
+      d_part_cond_qp_compute_dim(&Q.dim, Q.block.data(), &Q.dim2);
+      Q.pc_arg_mem = std::make_unique<AlignedBuffer>(d_part_cond_qp_arg_memsize(Q.N2));
+      d_part_cond_qp_arg_create(Q.N2, &Q.pc_arg, Q.pc_arg_mem->p);
+      d_part_cond_qp_arg_set_default(&Q.pc_arg);
+      Q.pc_ws_mem = std::make_unique<AlignedBuffer>(
+          d_part_cond_qp_ws_memsize(&Q.dim, Q.block.data(), &Q.dim2, &Q.pc_arg));
+      d_part_cond_qp_ws_create(&Q.dim, Q.block.data(), &Q.dim2, &Q.pc_arg, &Q.pc_ws, Q.pc_ws_mem->p);
+      Q.qp2_mem = std::make_unique<AlignedBuffer>(d_ocp_qp_memsize(&Q.dim2));
+      d_ocp_qp_create(&Q.dim2, &Q.qp2, Q.qp2_mem->p);
+      Q.sol2_mem = std::make_unique<AlignedBuffer>(d_ocp_qp_sol_memsize(&Q.dim2));
+      d_ocp_qp_sol_create(&Q.dim2, &Q.sol2, Q.sol2_mem->p);
+    }
+    Q.arg_mem = std::make_unique<AlignedBuffer>(d_ocp_qp_ipm_arg_memsize(Q.ipmDim()));
+    d_ocp_qp_ipm_arg_create(Q.ipmDim(), &Q.arg, Q.arg_mem->p);
     d_ocp_qp_ipm_arg_set_default(SPEED, &Q.arg);
     int iter_max = st.qp_max_iterations;
     double tol = st.qp_tolerance;
@@ -120,8 +155,8 @@ struct SqpHpipmSolver::Impl {
     d_ocp_qp_ipm_arg_set_tol_eq(&tol, &Q.arg);
     d_ocp_qp_ipm_arg_set_tol_ineq(&tol, &Q.arg);
     d_ocp_qp_ipm_arg_set_tol_comp(&tol, &Q.arg);
-    Q.ws_mem = std::make_unique<AlignedBuffer>(d_ocp_qp_ipm_ws_memsize(&Q.dim, &Q.arg));
-    d_ocp_qp_ipm_ws_create(&Q.dim, &Q.arg, &Q.ws, Q.ws_mem->p);
+    Q.ws_mem = std::make_unique<AlignedBuffer>(d_ocp_qp_ipm_ws_memsize(Q.ipmDim(), &Q.arg));
+    d_ocp_qp_ipm_ws_create(Q.ipmDim(), &Q.arg, &Q.ws, Q.ws_mem->p);
     int idxbx[2] = {model::kV, model::kS};
     int idxbu[2] = {model::kDelta, model::kForce};
     for (int k = 0; k <= N; ++k) {
@@ -424,15 +459,19 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
       // this QP at a zero step: HPIPM starts from them (primal zero).
       int warm = full_step ? 2 : 0;
       if (warm) {
-        double zero[kNa] = {0, 0, 0, 0, 0, 0, 0};
-        for (int k = 0; k <= N; ++k) {
-          if (k < N) d_ocp_qp_sol_set_u(k, zero, &W.sol);
-          if (k > 0) d_ocp_qp_sol_set_x(k, zero, &W.sol);
+        static const std::vector<double> zero(256, 0.0);  // >= the widest condensed stage
+        d_ocp_qp_sol* s = W.ipmSol();
+        const int n_stages = W.condensed() ? W.N2 : N;
+        for (int k = 0; k <= n_stages; ++k) {
+          if (k < n_stages) d_ocp_qp_sol_set_u(k, const_cast<double*>(zero.data()), s);
+          if (k > 0) d_ocp_qp_sol_set_x(k, const_cast<double*>(zero.data()), s);
         }
       }
       d_ocp_qp_ipm_arg_set_warm_start(&warm, &W.arg);
     }
-    d_ocp_qp_ipm_solve(&W.qp, &W.sol, &W.arg, &W.ws);
+    if (W.condensed()) d_part_cond_qp_cond(&W.qp, &W.qp2, &W.pc_arg, &W.pc_ws);
+    d_ocp_qp_ipm_solve(W.ipmQp(), W.ipmSol(), &W.arg, &W.ws);
+    if (W.condensed()) d_part_cond_qp_expand_sol(&W.qp, &W.qp2, &W.sol2, &W.sol, &W.pc_arg, &W.pc_ws);
     int qp_status = 0, qp_iter = 0;
     d_ocp_qp_ipm_get_status(&W.ws, &qp_status);
     d_ocp_qp_ipm_get_iter(&W.ws, &qp_iter);

@@ -37,6 +37,9 @@ struct SqpSettings {
   double merit_noise = 0.0;
   int qp_max_iterations = 0;     ///< HPIPM interior-point iterations per QP [-] (>= 1)
   double qp_tolerance = 0.0;     ///< HPIPM's stationarity / equality / inequality / complementarity tolerance [-] (> 0)
+  /// Partial condensing: stages per block of the QP HPIPM's IPM solves [-]
+  /// (>= 0; 0 or 1: none, the QP of N stages itself)
+  int qp_condensing = 0;
   /// @throws std::invalid_argument "[SqpSettings::validate] <field> ...".
   void validate() const;
 };

@@ -155,3 +155,17 @@ TEST(Sqp, StopsAtTheDeadline) {
   EXPECT_EQ(r.status, "time_budget_exceeded");
   EXPECT_EQ(r.iterations, 1);
 }
+
+TEST(Sqp, WithoutPartialCondensingTheSameOptimum) {
+  for (const char* road : {"straight", "s_curve"}) {
+    const bool straight = std::string(road) == "straight";
+    Problem p = makeProblem(road, straight ? kStraight : kCurve, straight ? 13.0 : 10.0, 50);
+    ASSERT_GT(p.cfg.solver.sqp.qp_condensing, 1) << "the shipped config condenses; this test checks the other path";
+    const SqpResult condensed = sqp(p, p.warm);
+    p.cfg.solver.sqp.qp_condensing = 0;
+    expectSame(p, p.warm, std::string(road) + "/N50/warm/no_condensing");
+    const SqpResult plain = sqp(p, p.warm);
+    ASSERT_TRUE(condensed.converged && plain.converged);
+    EXPECT_NEAR(condensed.objective, plain.objective, 1e-9 * std::max(1.0, std::abs(plain.objective))) << road;
+  }
+}
