@@ -1,7 +1,8 @@
 # maps/lane_add_junction (issue 19): a straight 2-lane road ("in") becomes 3 lanes ("out") at the
-# priority junction J; both lanes keep their index, so each internal lane shifts 3.2 m to the
-# right over 8.8 m, its polyline 35 degrees off the road's direction at its middle. av1 (lane 0)
-# and av2 (lane 1) drive side by side through J at 10 m/s. test/integration/lane_add.test:
+# priority junction J, both laid around the same edge line; both lanes keep their index, so each
+# internal lane shifts 1.6 m to the right over 8.2 m, its polyline 19 degrees off the road's
+# direction at its middle. av1 (lane 0) and av2 (lane 1) drive side by side through J from
+# 10 m/s. test/integration/lane_add.test:
 # each car within 15 degrees of its lane's direction, its lateral deviation under 0.3 m, and
 # the two oriented boxes never overlap.
 name: lane_add_junction
