@@ -351,7 +351,12 @@ Route HdMap::route(const std::vector<std::string>& edges, int depart_lane, doubl
   // SUMO lane shapes are polylines: resampled points on their chords make a
   // spline's curvature ring between the vertices. [1 2 1] / 4 passes (ends
   // fixed) remove that; each pass moves a point on a curve of radius R inward
-  // by about resolution^2 / (4 R) (2.5 cm at 2 m on R = 40 m).
+  // by about resolution^2 / (4 R) (config/route.yaml: 1 m, 8 passes, 5 cm in
+  // all on R = 40 m). They also round the joins of a junction's internal
+  // lanes, whose polylines meet the lanes before and after at a kink: the
+  // smoothing spans about resolution * sqrt(2 passes) = 4 m, so heading and
+  // curvature run continuously across the join (maps/lane_add_junction: the
+  // centre of gravity within 0.3 m of SUMO's lanes, 2 m with 3 passes gave 0.32 m).
   for (int pass = 0; pass < smoothing_passes; ++pass) {
     std::vector<double> sx = xs, sy = ys;
     for (std::size_t k = 1; k + 1 < xs.size(); ++k) {
