@@ -95,6 +95,11 @@ _PRELOADED = [ctypes.CDLL(os.path.join(ACADOS_LIB_DIR, lib), mode=ctypes.RTLD_GL
 import casadi as ca  # noqa: E402  (the CasADi the wheel vendors)
 from acados.acados_template import AcadosModel, AcadosOcp, AcadosOcpSolver  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+# The OCP's expressions: one definition, shared with the CasADi peer.
+from casadi_peer import (lagrange_integrand, objective_and_defects, rk4_interval,  # noqa: E402
+                         vehicle_rhs, windows as _windows)
+
 DEFAULT_BUILD_DIR = os.path.join(tempfile.gettempdir(), 'coopdrive_acados_peer')
 REGULARIZE = 'CONVEXIFY'
 QP_SOLVER = 'PARTIAL_CONDENSING_HPIPM'
@@ -102,117 +107,17 @@ TERM_BUCKET = 4      # window terms padded up to a multiple of this (fewer shape
 S_LOWER_MARGIN = 1e4
 
 
-def _windows(p):
-    """(lo, hi, s_lo, s_hi) per interval, exactly as casadi_peer.Peer computes them."""
-    sp = p['spline']
-    knots = np.array(sp['knots'])
-    ends = np.append(knots[1:], sp['window_end'])
-    start = np.array(p['start'])
-    s0 = start[4]
-    out = []
-    for k in range(p['N']):
-        s_a, s_b = start[7 * k + 4], start[7 * (k + 1) + 4]
-        margin = 8.0 + 0.15 * (s_b - s0)
-        lo = max(0, int(np.searchsorted(knots, s_a - margin, side='right')) - 1)
-        hi = min(len(knots) - 1, int(np.searchsorted(knots, s_b + margin, side='right')) - 1)
-        out.append((lo, hi, knots[lo] if lo > 0 else -np.inf,
-                    ends[hi] if hi < len(knots) - 1 else sp['window_end']))
-    return out
-
-
 def _has_stop(p):
     return bool(p.get('max_s', 1e300) < 1e299)
-
-
-def _vehicle_terms(v, delta, force):
-    """eq. 11, the same expression tree as casadi_peer's f()."""
-    m = v['mass']
-    L = v['lf'] + v['lr']
-    f_roll = v['rolling'] * m * v['gravity']
-    k_drag = 0.5 * v['air_density'] * v['drag_area']
-    tan_d = ca.tan(delta)
-    t = (v['lr'] / L) * tan_d
-    inv_norm = 1 / ca.sqrt(1 + t * t)
-    yaw_gain = inv_norm * tan_d / L
-
-    def f(x):
-        c, s_ = ca.cos(x[2]), ca.sin(x[2])
-        vv = x[3]
-        return [vv * (c - t * s_) * inv_norm, vv * (s_ + t * c) * inv_norm, vv * yaw_gain,
-                (force - (f_roll + k_drag * vv * vv)) / m, vv]
-    return f
-
-
-def _rk4(f, integrand, xs, dt):
-    """One RK4 step of [f; integrand] from [xs; 0]: (next 5 states, L_k)."""
-    def faug(x):
-        return f(x) + [integrand(x)]
-    z0 = list(xs) + [0]
-    k1 = faug(z0)
-    k2 = faug([z0[i] + 0.5 * dt * k1[i] for i in range(5)])
-    k3 = faug([z0[i] + 0.5 * dt * k2[i] for i in range(5)])
-    k4 = faug([z0[i] + dt * k3[i] for i in range(5)])
-    out = [z0[i] + dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(6)]
-    return out[:5], out[5]
-
-
-def _integrand_factory(w, spline_xy, v_des, rb_up, rb_lo):
-    """The Lagrange integrand (eq. 12, 13) given a spline evaluator."""
-    def integrand(x):
-        (cx, dcx), (cy, dcy) = spline_xy(x[4])
-        norm = ca.sqrt(dcx * dcx + dcy * dcy)
-        alpha = ((x[1] - cy) * dcx - (x[0] - cx) * dcy) / norm
-        e_u = ca.fmax(0, alpha - rb_up)
-        e_l = ca.fmax(0, rb_lo - alpha)
-        dv = x[3] - v_des
-        return (w['centre_line'] * alpha * alpha + w['offset'] * (e_u * e_u * e_u + e_l * e_l * e_l)
-                + w['velocity'] * dv * dv)
-    return integrand
 
 
 # ----------------------------------------------------------------------------
 # The independent objective J(z) of the exported problem (casadi_peer's J).
 
-def _spline_expr(sp, s, comp, lo, hi):
-    k = sp['knots']
-    c = sp[comp]
-    h = s - k[lo]
-    val = c['a'][lo] + h * (c['b'][lo] + h * (c['c'][lo] + h * c['d'][lo]))
-    dval = c['b'][lo] + h * (2 * c['c'][lo] + 3 * h * c['d'][lo])
-    for j in range(lo + 1, hi + 1):
-        jump = c['d'][j] - c['d'][j - 1]
-        t = ca.fmax(0, s - k[j])
-        val = val + jump * t * t * t
-        dval = dval + 3 * jump * t * t
-    return val, dval
-
-
 def objective_function(p, windows):
     """CasADi Function z -> (J, g) on casadi_peer's vector z (F_D scaled by 1/m)."""
-    N, dt = p['N'], p['dt']
-    v, w, sp = p['vehicle'], p['weights'], p['spline']
-    m = v['mass']
-    z = ca.SX.sym('z', 7 * N + 5)
-    v_des_k = p.get('v_des_k') or [p['v_des']] * N
-    a_delta = w['steering_rate'] / dt
-    a_force = w['accel_rate'] / (m * m * dt)
-    prev_d, prev_f = p['u_prev'][0], p['u_prev'][1] / m
-    J = 0
-    g = []
-    for k in range(N):
-        x = [z[7 * k + i] for i in range(5)]
-        delta, fs = z[7 * k + 5], z[7 * k + 6]
-        lo, hi = windows[k][0], windows[k][1]
-        f = _vehicle_terms(v, delta, fs * m)
-        integrand = _integrand_factory(
-            w, lambda s, lo=lo, hi=hi: (_spline_expr(sp, s, 'x', lo, hi), _spline_expr(sp, s, 'y', lo, hi)),
-            v_des_k[k], p['rb_upper'][k], p['rb_lower'][k])
-        nxt, Lk = _rk4(f, integrand, x, dt)
-        g += [z[7 * (k + 1) + i] - nxt[i] for i in range(5)]
-        dd, df = delta - prev_d, (fs - prev_f) * m
-        J = J + Lk + a_delta * dd * dd + a_force * df * df
-        prev_d, prev_f = delta, fs
-    J = J - w['distance'] * (z[7 * N + 4] - z[4])
+    z = ca.SX.sym('z', 7 * p['N'] + 5)
+    J, g = objective_and_defects(p, windows, z)
     return ca.Function('J', [z], [J, ca.vertcat(*g)])
 
 
@@ -269,9 +174,9 @@ def _build_ocp(name, N, dt, v, w, b, nt, has_stop, rti, export_dir):
         return res
 
     pv = 9 + 3 * nt
-    f = _vehicle_terms(v, delta, fs * m)
-    integrand = _integrand_factory(w, spline_xy, prm[pv], prm[pv + 1], prm[pv + 2])
-    nxt, Lk = _rk4(f, integrand, xs, dt)
+    f = vehicle_rhs(v, delta, fs * m)
+    integrand = lagrange_integrand(w, spline_xy, prm[pv], prm[pv + 1], prm[pv + 2])
+    nxt, Lk = rk4_interval(f, integrand, xs, dt)
     a_delta = w['steering_rate'] / dt
     a_force = w['accel_rate'] / (m * m * dt)
     dd, df = delta - x[5], (fs - x[6]) * m

@@ -27,7 +27,7 @@ import casadi as ca
 import numpy as np
 
 
-def _spline_expr(sp, s, comp, lo, hi):
+def spline_expr(sp, s, comp, lo, hi):
     """Segments lo..hi of the exported spline as one truncated-power expression."""
     k = sp['knots']
     c = sp[comp]
@@ -42,90 +42,117 @@ def _spline_expr(sp, s, comp, lo, hi):
     return val, dval
 
 
+# The OCP's expressions, shared by this peer and bench/acados_peer.py (which
+# imports them): one definition of the problem both peers solve.
+
+def windows(p):
+    """(lo, hi, s_lo, s_hi) per interval: the knots around the interval's start
+    guess that its spline expression carries, and the s range they are exact on."""
+    sp = p['spline']
+    knots = np.array(sp['knots'])
+    ends = np.append(knots[1:], sp['window_end'])
+    start = np.array(p['start'])
+    s0 = start[4]
+    out = []
+    for k in range(p['N']):
+        s_a, s_b = start[7 * k + 4], start[7 * (k + 1) + 4]
+        margin = 8.0 + 0.15 * (s_b - s0)
+        lo = max(0, int(np.searchsorted(knots, s_a - margin, side='right')) - 1)
+        hi = min(len(knots) - 1, int(np.searchsorted(knots, s_b + margin, side='right')) - 1)
+        out.append((lo, hi, knots[lo] if lo > 0 else -np.inf,
+                    ends[hi] if hi < len(knots) - 1 else sp['window_end']))
+    return out
+
+
+def vehicle_rhs(v, delta, force):
+    """eq. 11 in coopdrive's atan-free form, the input held over the interval: x -> dx/dt."""
+    m = v['mass']
+    L = v['lf'] + v['lr']
+    f_roll = v['rolling'] * m * v['gravity']
+    k_drag = 0.5 * v['air_density'] * v['drag_area']
+    tan_d = ca.tan(delta)
+    t = (v['lr'] / L) * tan_d
+    inv_norm = 1 / ca.sqrt(1 + t * t)
+    yaw_gain = inv_norm * tan_d / L
+
+    def f(x):
+        c, s_ = ca.cos(x[2]), ca.sin(x[2])
+        vv = x[3]
+        return [vv * (c - t * s_) * inv_norm, vv * (s_ + t * c) * inv_norm, vv * yaw_gain,
+                (force - (f_roll + k_drag * vv * vv)) / m, vv]
+    return f
+
+
+def lagrange_integrand(w, spline_xy, v_des, rb_up, rb_lo):
+    """The Lagrange integrand of eq. 12, 13, given s -> ((c_x, dc_x), (c_y, dc_y))."""
+    def integrand(x):
+        (cx, dcx), (cy, dcy) = spline_xy(x[4])
+        norm = ca.sqrt(dcx * dcx + dcy * dcy)
+        alpha = ((x[1] - cy) * dcx - (x[0] - cx) * dcy) / norm
+        e_u = ca.fmax(0, alpha - rb_up)
+        e_l = ca.fmax(0, rb_lo - alpha)
+        dv = x[3] - v_des
+        return (w['centre_line'] * alpha * alpha + w['offset'] * (e_u * e_u * e_u + e_l * e_l * e_l)
+                + w['velocity'] * dv * dv)
+    return integrand
+
+
+def rk4_interval(f, integrand, xs, dt):
+    """One RK4 step of [f; integrand] from [xs; 0] (eq. 7): (next 5 states, L_k)."""
+    def faug(x):
+        return f(x) + [integrand(x)]
+    z0 = list(xs) + [0]
+    k1 = faug(z0)
+    k2 = faug([z0[i] + 0.5 * dt * k1[i] for i in range(5)])
+    k3 = faug([z0[i] + 0.5 * dt * k2[i] for i in range(5)])
+    k4 = faug([z0[i] + dt * k3[i] for i in range(5)])
+    out = [z0[i] + dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(6)]
+    return out[:5], out[5]
+
+
+def objective_and_defects(p, wins, z):
+    """The exported problem on z = [x_0, u_0, ..., x_N] (F_D scaled by 1/m):
+    its objective J (Lagrange + comfort + Mayer terms) and the dynamics defects
+    x_{k+1} - Phi(x_k, u_k) (5 N expressions)."""
+    N, dt = p['N'], p['dt']
+    v, w, sp = p['vehicle'], p['weights'], p['spline']
+    m = v['mass']
+    v_des_k = p.get('v_des_k') or [p['v_des']] * N  # eq. 13 with the planner's stop / slow-down ramp
+    a_delta = w['steering_rate'] / dt
+    a_force = w['accel_rate'] / (m * m * dt)
+    prev_d, prev_f = p['u_prev'][0], p['u_prev'][1] / m  # scaled force F_D / m
+    J = 0
+    g = []
+    for k in range(N):
+        x = [z[7 * k + i] for i in range(5)]
+        delta, fs = z[7 * k + 5], z[7 * k + 6]
+        lo, hi = wins[k][0], wins[k][1]
+        f = vehicle_rhs(v, delta, fs * m)
+        integrand = lagrange_integrand(
+            w, lambda s, lo=lo, hi=hi: (spline_expr(sp, s, 'x', lo, hi), spline_expr(sp, s, 'y', lo, hi)),
+            v_des_k[k], p['rb_upper'][k], p['rb_lower'][k])
+        nxt, Lk = rk4_interval(f, integrand, x, dt)
+        g += [z[7 * (k + 1) + i] - nxt[i] for i in range(5)]
+        dd, df = delta - prev_d, (fs - prev_f) * m
+        J = J + Lk + a_delta * dd * dd + a_force * df * df
+        prev_d, prev_f = delta, fs
+    J = J - w['distance'] * (z[7 * N + 4] - z[4])
+    return J, g
+
+
 class Peer:
     """One OCP instance as a CasADi nlpsol, built once."""
 
     def __init__(self, p, jit=False):
         self.p = p
-        N, dt = p['N'], p['dt']
-        v = p['vehicle']
-        w = p['weights']
+        N = p['N']
         b = p['bounds']
-        m = v['mass']
-        L = v['lf'] + v['lr']
+        m = p['vehicle']['mass']
         self.N = N
         nz = 7 * N + 5
         z = ca.SX.sym('z', nz)
-        sp = p['spline']
-        f_roll = v['rolling'] * m * v['gravity']
-        k_drag = 0.5 * v['air_density'] * v['drag_area']
-
-        def f(xs, delta_terms, force):
-            t, inv_norm, yaw_gain = delta_terms
-            c, s_ = ca.cos(xs[2]), ca.sin(xs[2])
-            vv = xs[3]
-            return [vv * (c - t * s_) * inv_norm, vv * (s_ + t * c) * inv_norm, vv * yaw_gain,
-                    (force - (f_roll + k_drag * vv * vv)) / m, vv]
-
-        knots = np.array(sp['knots'])
-        ends = np.append(knots[1:], sp['window_end'])
-        start = np.array(p['start'])
-        s0 = start[4]
-        self.windows = []
-        for k in range(N):
-            s_a, s_b = start[7 * k + 4], start[7 * (k + 1) + 4]
-            margin = 8.0 + 0.15 * (s_b - s0)
-            lo = max(0, int(np.searchsorted(knots, s_a - margin, side='right')) - 1)
-            hi = min(len(knots) - 1, int(np.searchsorted(knots, s_b + margin, side='right')) - 1)
-            self.windows.append((lo, hi, knots[lo] if lo > 0 else -np.inf,
-                                 ends[hi] if hi < len(knots) - 1 else sp['window_end']))
-
-        # v_des per interval (eq. 13 with the planner's stop / slow-down ramp).
-        v_des_k = p.get('v_des_k') or [p['v_des']] * N
-
-        def integrand(xs, k):
-            lo, hi = self.windows[k][0], self.windows[k][1]
-            cx, dcx = _spline_expr(sp, xs[4], 'x', lo, hi)
-            cy, dcy = _spline_expr(sp, xs[4], 'y', lo, hi)
-            norm = ca.sqrt(dcx * dcx + dcy * dcy)
-            alpha = ((xs[1] - cy) * dcx - (xs[0] - cx) * dcy) / norm
-            e_u = ca.fmax(0, alpha - p['rb_upper'][k])
-            e_l = ca.fmax(0, p['rb_lower'][k] - alpha)
-            dv = xs[3] - v_des_k[k]
-            return (w['centre_line'] * alpha * alpha + w['offset'] * (e_u * e_u * e_u + e_l * e_l * e_l)
-                    + w['velocity'] * dv * dv)
-
-        J = 0
-        g = []
-        a_delta = w['steering_rate'] / dt
-        a_force = w['accel_rate'] / (m * m * dt)
-        prev = p['u_prev']
-        prev_d, prev_f = prev[0], prev[1] / m  # scaled force F_D / m
-        for k in range(N):
-            x = [z[7 * k + i] for i in range(5)]
-            delta, fs = z[7 * k + 5], z[7 * k + 6]
-            force = fs * m
-            tan_d = ca.tan(delta)
-            t = (v['lr'] / L) * tan_d
-            inv_norm = 1 / ca.sqrt(1 + t * t)
-            terms = (t, inv_norm, inv_norm * tan_d / L)
-
-            def faug(xs):
-                return f(xs, terms, force) + [integrand(xs, k)]
-
-            z0 = x + [0]
-            k1 = faug(z0)
-            k2 = faug([z0[i] + 0.5 * dt * k1[i] for i in range(5)])
-            k3 = faug([z0[i] + 0.5 * dt * k2[i] for i in range(5)])
-            k4 = faug([z0[i] + dt * k3[i] for i in range(5)])
-            out = [z0[i] + dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(6)]
-            for i in range(5):
-                g.append(z[7 * (k + 1) + i] - out[i])
-            J = J + out[5]
-            dd, df = delta - prev_d, (fs - prev_f) * m
-            J = J + a_delta * dd * dd + a_force * df * df
-            prev_d, prev_f = delta, fs
-        J = J - w['distance'] * (z[7 * N + 4] - z[4])
+        self.windows = windows(p)
+        J, g = objective_and_defects(p, self.windows, z)
         nlp = {'x': z, 'f': J, 'g': ca.vertcat(*g)}
         ip = p['ipopt']
         self.base_opts = {
