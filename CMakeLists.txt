@@ -195,6 +195,12 @@ foreach(node ${COOPDRIVE_AV_NODES})
   target_link_libraries(${node} coopdrive_nodelets)
   target_compile_options(${node} PRIVATE ${COOPDRIVE_WARNINGS})
 endforeach()
+# One AV as one process: a nodelet manager that loads the nodes above itself (launch/av.launch).
+add_executable(av_stack src/nodes/av_stack_node.cpp)
+target_include_directories(av_stack SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(av_stack ${catkin_LIBRARIES})
+target_compile_options(av_stack PRIVATE ${COOPDRIVE_WARNINGS})
+list(APPEND COOPDRIVE_NODES av_stack)
 
 # ---------------------------------------------------------------- executables
 add_executable(planner_demo src/apps/planner_demo.cpp)

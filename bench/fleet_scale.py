@@ -13,9 +13,9 @@ lockstep at full speed, its own ROS master and V2X port block
     dmm, vehicle_sim, vehicle_controller, v2x_interface, v2x_channel,
     sumo_bridge (libtraci client + KPIs), sumo (SUMO itself), rsu_emulator,
     rosmaster/rosout/roslaunch (ROS); with the AVs' nodes as nodelets
-    (launch/av.launch nodelets:=true; the default is false) an AV's nodes are one
-    process, av_process (its nodelet manager; their CPU is not split by node),
-    plus its idle `nodelet load` processes (nodelet_load); the map load is its
+    (launch/av.launch nodelets:=true, the default) an AV's nodes are one
+    process, av_process (av_stack; their CPU is not split by node); with
+    nodelets:=false each node its own process, counted by kind; the map load is its
     own figure (bench/map_load)
   - the process count: every process of the run seen (by kind)
 Writes out/bench/fleet_scale.json and prints a markdown table. The machine
@@ -78,6 +78,8 @@ def kind_of(pid):
     args = b' '.join(cmd).decode(errors='replace')
     if exe in KINDS:
         return exe
+    if exe == 'av_stack':
+        return 'av_process'
     if exe == 'nodelet':
         return 'av_process' if cmd[1:2] == [b'manager'] else 'nodelet_load'
 

@@ -1,12 +1,16 @@
 #!/usr/bin/python3
 """fault_killer: a fault of issue 11 (docs/faults.md). Kills the ROS node ~node
-(e.g. av1/trajectory_planner) with SIGKILL (no chance to clean up, as a crash)
-when simulation time reaches ~at [s]. The run
-must then end with kpi.json ok: false and a reason naming the node (every node
-of the stack is required="true": roslaunch ends the run), nothing left hanging.
+(e.g. av1/trajectory_planner) when simulation time reaches ~at [s]: a node of its
+own process with SIGKILL (no chance to clean up, as a crash); a nodelet of its
+AV's process (launch/av.launch nodelets:=true, the default: /av1/stack) by
+unloading it from that process (`nodelet unload`), which then ends itself
+naming the node (src/nodes/av_stack_node.cpp). The run must then end with
+kpi.json ok: false and a reason naming the node (every node of the stack is
+required="true": roslaunch ends the run), nothing left hanging.
   sim.launch kill_node:=av1/trajectory_planner kill_at:=30"""
 import os
 import signal
+import subprocess
 import sys
 import xmlrpc.client
 
@@ -30,7 +34,18 @@ def main():
     if rospy.is_shutdown():
         return 0
     try:
-        uri = rosnode.get_api_uri(rosgraph.Master('/fault_killer'), node, skip_cache=True)
+        master = rosgraph.Master('/fault_killer')
+        uri = rosnode.get_api_uri(master, node, skip_cache=True)
+        stack = node.rsplit('/', 1)[0] + '/stack'
+        if not uri and rosnode.get_api_uri(master, stack, skip_cache=True):
+            rospy.logwarn('fault_killer: unloading nodelet %s from its AV process %s at t=%.2f s (fault injection)',
+                          node, stack, rospy.get_time())
+            p = subprocess.run(['rosrun', 'nodelet', 'nodelet', 'unload', node, stack],
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=30)
+            if p.returncode != 0:
+                raise RuntimeError('nodelet unload failed: %s' % p.stdout.decode(errors='replace').strip())
+            rospy.spin()
+            return 0
         if not uri:
             raise RuntimeError('not registered')
         code, _, pid = xmlrpc.client.ServerProxy(uri).getPid('/fault_killer')

@@ -3,7 +3,8 @@
   verdict.py <run folder>
 Reads <run folder>/kpi.json. When the run was shut down before its end and
 roslaunch.log names the required node whose death ended it ("REQUIRED process
-[av1/trajectory_planner-7] has died!"), that becomes kpi.json's error (the
+[av1/trajectory_planner-7] has died!"; for an AV's one process, av1/stack, the
+node it names as it ends: "av_stack: nodelet /av1/trajectory_planner ..."), that becomes kpi.json's error (the
 file is rewritten in place, atomically). Prints one line: "ok and safe", or
 "NOT OK: <error>" / "NOT SAFE: <violation>; ...". Exit status 0 only if the run
 is ok and safe; 1 if not; 2 if there is no readable kpi.json."""
@@ -26,6 +27,10 @@ def died_node(log_path):
     if not m:
         return None
     node = m.group(1)
+    # The AV's process (av_stack) names the nodelet whose failure ended it.
+    n = re.search(r'av_stack: nodelet /(\S+) (?:\(\S+\) failed to start|was unloaded)', text)
+    if node.endswith('/stack') and n:
+        node = '%s (a node of the AV process %s)' % (n.group(1), node)
     detail = ''
     d = re.search(r'process has died \[pid (\d+), exit code (-?\d+)[^\]]*\]', text)
     if d:

@@ -42,22 +42,22 @@ class DmmRos {
     xp_.arrival_pos = ctx.spec.arrival_pos;
     // The platoon logic runs in tactical_decision; its predecessor sets the pace (not a slower OLV).
     // Its platoon_status of the step before: the cycle waits for it.
-    platoon_sub_ = nh.subscribe<coopdrive::PlatoonStatus>("platoon_status", 10, [this](const coopdrive::PlatoonStatus::ConstPtr& m) {
+    platoon_sub_ = subscribeStep<coopdrive::PlatoonStatus>(nh, "platoon_status", 10, [this](const coopdrive::PlatoonStatus::ConstPtr& m) {
       platoon_ = m;
       sync_.retry();
     });
     sync_.gate([this](double last) { return last < 0.0 || (platoon_ && platoon_->header.stamp.toSec() >= last - 1e-6); });
-    pub_ = nh.advertise<coopdrive::Manoeuvre>("manoeuvre", 10);
+    pub_ = nh.advertise<coopdrive::Manoeuvre>("manoeuvre", kKpiQueue, true);  // the bridge counts each; latched: the first one too
     sync_.onRepeat([this] {
       if (last_msg_) pub_.publish(last_msg_);
     });
-    state_sub_ = nh.subscribe<coopdrive::VehicleState>(
+    state_sub_ = subscribeStep<coopdrive::VehicleState>(nh, 
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
-    obj_sub_ = nh.subscribe<coopdrive::ObjectList>("objects", 10,
+    obj_sub_ = subscribeStep<coopdrive::ObjectList>(nh, "objects", 10,
                                                    [this](const coopdrive::ObjectList::ConstPtr& m) { sync_.on<1>(m); });
-    step_sub_ = nh.subscribe<coopdrive::SimStep>("/sumo/step", 10,
+    step_sub_ = subscribeStep<coopdrive::SimStep>(nh, "/sumo/step", 10,
                                                  [this](const coopdrive::SimStep::ConstPtr& m) { sync_.on<2>(m); });
-    inbox_sub_ = nh.subscribe<coopdrive::V2xInbox>("v2x/inbox", 10,
+    inbox_sub_ = subscribeStep<coopdrive::V2xInbox>(nh, "v2x/inbox", 10,
                                                    [this](const coopdrive::V2xInbox::ConstPtr& m) { sync_.on<3>(m); });
   }
 

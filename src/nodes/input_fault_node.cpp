@@ -51,7 +51,7 @@ class InputFaultRos {
     stage = std::make_unique<common::DelayDropStage<Msg>>(delay, drop_at, drop_for);
     pub_ = nh.advertise<Msg>(out, 10);
     auto* s = stage.get();
-    return nh.subscribe<Msg>(in, 10, [this, s](const typename Msg::ConstPtr& m) {
+    return subscribeStep<Msg>(nh, in, 10, [this, s](const typename Msg::ConstPtr& m) {
       const std::uint64_t held = s->held();
       const boost::shared_ptr<Msg> o = boost::make_shared<Msg>(s->push(m->header.stamp.toSec(), *m));  // shared: no serialisation in-process
       if (s->held() == held && held > logged_held_) {  // fresh content again after held steps: say so while running

@@ -1,6 +1,7 @@
 #pragma once
 // Parameter reading for the wrappers: no silent defaults (docs/architecture.md §5.4).
 #include <stdexcept>
+#include <cstdint>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -32,6 +33,25 @@ T requireParam(const ros::NodeHandle& nh, const std::string& name) {
 }
 
 /// Exit code of a node that failed at start: the reason goes to the log.
+/// Queue size [messages] of the topics sumo_bridge records each message of in the KPIs
+/// (trajectory, manoeuvre, platoon_status), publisher and subscriber side. The bridge waits
+/// only for vehicle_state, so its reading of these may lag behind an AV process that runs
+/// far ahead of real time (RTF 30 at one AV); roscpp drops the oldest beyond the queue.
+constexpr std::uint32_t kKpiQueue = 200;
+
+/// Subscribes as the step's chain must: with TCP_NODELAY. A step's messages are small and
+/// each waits for the one before (the lockstep), so Nagle's algorithm holding a segment
+/// for the peer's delayed ACK stalls the whole run (one AV: RTF 6 instead of 20).
+/// Within one AV process (nodelets) messages do not touch TCP; this is for the others.
+inline ros::TransportHints stepHints() { return ros::TransportHints().tcpNoDelay(); }
+
+template <class M, class F>
+ros::Subscriber subscribeStep(ros::NodeHandle& nh, const std::string& topic, std::uint32_t queue, F&& callback) {
+  return nh.subscribe<M>(topic, queue,
+                         boost::function<void(const boost::shared_ptr<M const>&)>(std::forward<F>(callback)),
+                         ros::VoidConstPtr(), stepHints());
+}
+
 inline int failAtStart(const std::string& node, const std::exception& e) {
   ROS_FATAL("%s: %s", node.c_str(), e.what());
   return 1;

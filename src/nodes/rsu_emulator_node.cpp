@@ -44,7 +44,7 @@ class RsuEmulatorRos {
         channel_port_(ports_.channel()) {
     const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
     enabled_ = requireParam<bool>(pnh, "enabled");
-    sub_ = nh.subscribe("/sumo/step", 10, &RsuEmulatorRos::onStep, this);
+    sub_ = nh.subscribe("/sumo/step", 10, &RsuEmulatorRos::onStep, this, stepHints());
     if (!sc.infrastructure || sc.infrastructure.IsNull() || !enabled_) {
       ROS_INFO("rsu_emulator: %s: end frames only", !enabled_ ? "disabled (advice off)" : "the scenario has no infrastructure");
       return;

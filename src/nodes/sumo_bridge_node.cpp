@@ -159,14 +159,14 @@ class SumoBridgeRos {
       a.spec = av;
       a.route = &judge_->route(av.id);
       a.objects_pub = nh.advertise<coopdrive::ObjectList>(av.id + "/objects", 10);
-      a.state_sub = nh.subscribe<coopdrive::VehicleState>(
+      a.state_sub = subscribeStep<coopdrive::VehicleState>(nh, 
           av.id + "/vehicle_state", 20, [this, id = av.id](const coopdrive::VehicleState::ConstPtr& m) {
             if (!std::isfinite(m->header.stamp.toSec())) return;
             avs_[id].state = m;
             lockstep_->answer(id, m->header.stamp.toSec());
           });
-      a.traj_sub = nh.subscribe<coopdrive::Trajectory>(
-          av.id + "/trajectory", 20, [this, id = av.id](const coopdrive::Trajectory::ConstPtr& m) {
+      a.traj_sub = subscribeStep<coopdrive::Trajectory>(nh, 
+          av.id + "/trajectory", kKpiQueue, [this, id = av.id](const coopdrive::Trajectory::ConstPtr& m) {
             Av& me = avs_[id];
             if (me.arrived) return;  // after its arrival an AV's stack no longer counts (others may drive on)
             if (m->header.stamp.toSec() > me.last_traj) {
@@ -179,10 +179,10 @@ class SumoBridgeRos {
                 judge_->kpi().solve(id, m->solve_time_ms, m->deadline_missed, m->source != "optimal");
             }
           });
-      a.request_sub = nh.subscribe<coopdrive::OcpRequest>(
+      a.request_sub = subscribeStep<coopdrive::OcpRequest>(nh, 
           av.id + "/ocp_request", 20, [this, id = av.id](const coopdrive::OcpRequest::ConstPtr& m) { avs_[id].request = m; });
-      a.manoeuvre_sub = nh.subscribe<coopdrive::Manoeuvre>(
-          av.id + "/manoeuvre", 20, [this, id = av.id](const coopdrive::Manoeuvre::ConstPtr& m) {
+      a.manoeuvre_sub = subscribeStep<coopdrive::Manoeuvre>(nh, 
+          av.id + "/manoeuvre", kKpiQueue, [this, id = av.id](const coopdrive::Manoeuvre::ConstPtr& m) {
             Av& me = avs_[id];
             if (me.arrived) return;
             me.manoeuvre = m;
@@ -200,8 +200,8 @@ class SumoBridgeRos {
             c.lam_status = m->lam_status;
             judge_->kpi().dmmCycle(id, c);
           });
-      a.platoon_sub = nh.subscribe<coopdrive::PlatoonStatus>(
-          av.id + "/platoon_status", 20, [this, id = av.id](const coopdrive::PlatoonStatus::ConstPtr& m) {
+      a.platoon_sub = subscribeStep<coopdrive::PlatoonStatus>(nh, 
+          av.id + "/platoon_status", kKpiQueue, [this, id = av.id](const coopdrive::PlatoonStatus::ConstPtr& m) {
             Av& me = avs_[id];
             if (me.arrived) return;
             me.platoon = m;
@@ -501,13 +501,22 @@ class SumoBridgeRos {
     auto last_pub = start;
     for (;;) {
       ros::spinOnce();
-      if (lockstep_->ready(target)) return;  // an arrived AV is out of the world: not waited for
+      // An arrived AV is out of the world: not waited for. The step's trajectory(t) is
+      // waited for too (it came before vehicle_state(t + dt) in the AV's chain, but on
+      // another connection): the KPIs count every planning cycle, at start-up as well
+      // (a latched trajectory published before this subscription connected).
+      const std::string no_traj = trajectoriesMissing(t);
+      if (lockstep_->ready(target) && no_traj.empty()) return;
       const auto now = std::chrono::steady_clock::now();
       if (std::chrono::duration<double>(now - start).count() > limit) {
         std::string missing;
         for (const std::string& id : lockstep_->missing(target)) missing += " " + id;
-        throw std::runtime_error("lockstep timeout: no vehicle_state for t=" + std::to_string(target) + " from" +
-                                 missing + " within " + std::to_string(limit) + " s (a node died or hangs)");
+        throw std::runtime_error("lockstep timeout: " +
+                                 (missing.empty() ? std::string() : "no vehicle_state for t=" + std::to_string(target) +
+                                                                        " from" + missing + "; ") +
+                                 (no_traj.empty() ? std::string() : "no trajectory for t=" + std::to_string(t) +
+                                                                        " from" + no_traj + "; ") +
+                                 "within " + std::to_string(limit) + " s (a node died or hangs)");
       }
       if (std::chrono::duration<double>(now - last_pub).count() > republish_) {
         publishWorld(t);  // a late subscriber gets the step again (nodes ignore duplicates)
@@ -516,6 +525,14 @@ class SumoBridgeRos {
       if (!ros::ok()) throw std::runtime_error("ROS shut down during the run");
       std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
+  }
+
+  /// The AVs in the world whose trajectory of step t has not come (" av1 av3"; empty: none).
+  std::string trajectoriesMissing(double t) const {
+    std::string out;
+    for (const auto& [id, a] : avs_)
+      if (!a.arrived && a.last_traj < t - 1e-6) out += " " + id;
+    return out;
   }
 
   /// The AV's step for the judge: plain structs from the last messages.

@@ -77,7 +77,7 @@ class TacticalDecisionRos {
     length_ = g.length;
     route_ahead_ = std::make_unique<tactical::RouteAhead>(ctx.spec.route, route_ahead_edges_);
     // The planner's trajectory of the step before: the cycle waits for it.
-    traj_sub_ = nh.subscribe<coopdrive::Trajectory>("trajectory", 10, [this](const coopdrive::Trajectory::ConstPtr& m) {
+    traj_sub_ = subscribeStep<coopdrive::Trajectory>(nh, "trajectory", 10, [this](const coopdrive::Trajectory::ConstPtr& m) {
       trajectory_ = m;
       sync_.retry();
     });
@@ -85,22 +85,22 @@ class TacticalDecisionRos {
     // Latched: the DMM's next cycle waits for platoon_status, the channel for v2x/out's end of
     // the step. A subscriber that connects after the first one was published (20 stacks
     // starting on 2 cores) must still get it, or the run waits for ever (docs/architecture.md §2.5).
-    status_pub_ = nh.advertise<coopdrive::PlatoonStatus>("platoon_status", 10, true);
+    status_pub_ = nh.advertise<coopdrive::PlatoonStatus>("platoon_status", kKpiQueue, true);  // the bridge counts each
     out_pub_ = nh.advertise<coopdrive::V2xOut>("v2x/out", 10, true);
     pub_ = nh.advertise<coopdrive::OcpRequest>("ocp_request", 10);
     sync_.onRepeat([this] {
       if (last_) pub_.publish(last_);
       if (last_out_) out_pub_.publish(last_out_);  // v2x_interface sends the step's frames again
     });
-    state_sub_ = nh.subscribe<coopdrive::VehicleState>(
+    state_sub_ = subscribeStep<coopdrive::VehicleState>(nh, 
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
-    obj_sub_ = nh.subscribe<coopdrive::ObjectList>("objects", 10,
+    obj_sub_ = subscribeStep<coopdrive::ObjectList>(nh, "objects", 10,
                                                    [this](const coopdrive::ObjectList::ConstPtr& m) { sync_.on<1>(m); });
-    man_sub_ = nh.subscribe<coopdrive::Manoeuvre>("manoeuvre", 10,
+    man_sub_ = subscribeStep<coopdrive::Manoeuvre>(nh, "manoeuvre", 10,
                                                   [this](const coopdrive::Manoeuvre::ConstPtr& m) { sync_.on<2>(m); });
-    step_sub_ = nh.subscribe<coopdrive::SimStep>("/sumo/step", 10,
+    step_sub_ = subscribeStep<coopdrive::SimStep>(nh, "/sumo/step", 10,
                                                  [this](const coopdrive::SimStep::ConstPtr& m) { sync_.on<3>(m); });
-    inbox_sub_ = nh.subscribe<coopdrive::V2xInbox>("v2x/inbox", 10,
+    inbox_sub_ = subscribeStep<coopdrive::V2xInbox>(nh, "v2x/inbox", 10,
                                                    [this](const coopdrive::V2xInbox::ConstPtr& m) { sync_.on<4>(m); });
   }
 

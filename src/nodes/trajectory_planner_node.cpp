@@ -66,8 +66,10 @@ class TrajectoryPlannerRos {
     variants_ = ctx.variants;
     reference_.lane = ctx.depart_lane_id;
     // Latched: the tactical decision's next cycle waits for it (joined at t - dt); a late
-    // subscriber at start-up must still get the first one.
-    traj_pub_ = nh.advertise<coopdrive::Trajectory>("trajectory", 10, true);
+    // subscriber at start-up must still get the first one. The bridge counts every one in the
+    // KPIs but does not wait for it: queue_size (kKpiQueue) bounds how far its reading may lag
+    // behind a fast AV process before roscpp drops the oldest (at RTF 30, 10 was too few).
+    traj_pub_ = nh.advertise<coopdrive::Trajectory>("trajectory", kKpiQueue, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 2);
     ref_pub_ = nh.advertise<nav_msgs::Path>("reference_path", 1, true);
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
@@ -77,9 +79,9 @@ class TrajectoryPlannerRos {
     sync_.onRepeat([this] {
       if (last_traj_) traj_pub_.publish(last_traj_);
     });
-    state_sub_ = nh.subscribe<coopdrive::VehicleState>("vehicle_state", 10,
+    state_sub_ = subscribeStep<coopdrive::VehicleState>(nh, "vehicle_state", 10,
                                                        [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.onA(m); });
-    req_sub_ = nh.subscribe<coopdrive::OcpRequest>("ocp_request", 10,
+    req_sub_ = subscribeStep<coopdrive::OcpRequest>(nh, "ocp_request", 10,
                                                    [this](const coopdrive::OcpRequest::ConstPtr& m) { sync_.onB(m); });
     publishReference(*route.path, ros::Time(0));
   }

@@ -100,7 +100,7 @@ class V2xChannelRos {
       if (active_[i]) ROS_INFO("v2x_channel: %s on port %d", scenario_.avs[i].id.c_str(), port);
     }
     std::filesystem::create_directories(output_dir_);
-    step_sub_ = nh.subscribe("/sumo/step", 10, &V2xChannelRos::onStep, this);
+    step_sub_ = nh.subscribe("/sumo/step", 10, &V2xChannelRos::onStep, this, stepHints());
     // A receive thread blocks on the socket: a step is released as soon as its last end frame is in.
     const int wait_ms = std::max(1, static_cast<int>(std::lround(poll_period * 1000.0)));
     step_frame_wait_ = requireParam<double>(pnh, "step_frame_wait");

@@ -105,11 +105,11 @@ class V2xInterfaceRos {
     cam_pub_ = nh.advertise<coopdrive::Cam>("v2x/cam", 100);
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
     inbox_pub_ = nh.advertise<coopdrive::V2xInbox>("v2x/inbox", 10, true);  // latched: a late subscriber gets it
-    replay_sub_ = nh.subscribe("v2x/replay", 100, &V2xInterfaceRos::onReplay, this);
-    out_sub_ = nh.subscribe<coopdrive::V2xOut>("v2x/out", 10, [this](const coopdrive::V2xOut::ConstPtr& m) { onOut(*m); });
+    replay_sub_ = nh.subscribe("v2x/replay", 100, &V2xInterfaceRos::onReplay, this, stepHints());
+    out_sub_ = subscribeStep<coopdrive::V2xOut>(nh, "v2x/out", 10, [this](const coopdrive::V2xOut::ConstPtr& m) { onOut(*m); });
     stepped_ = requireParam<bool>(pnh, "stepped");
     if (!stepped_)  // no channel: the inbox follows the clock (not joined with anyone's sending)
-      clock_sub_ = nh.subscribe<rosgraph_msgs::Clock>("/clock", 10, [this](const rosgraph_msgs::Clock::ConstPtr& c) {
+      clock_sub_ = subscribeStep<rosgraph_msgs::Clock>(nh, "/clock", 10, [this](const rosgraph_msgs::Clock::ConstPtr& c) {
         std::lock_guard<std::mutex> lock(decoder_mutex_);
         if (c->clock.toSec() > last_inbox_ + 1e-6) publishInbox(c->clock.toSec(), {});
       });

@@ -49,7 +49,7 @@ class V2xReplayRos {
     ROS_INFO("v2x_replay: %zu datagrams from %s (%s), %.1f s to %.1f s", datagrams_.size(), file.c_str(),
              topic.c_str(), datagrams_.front().header.stamp.toSec(), datagrams_.back().header.stamp.toSec());
     pub_ = nh.advertise<coopdrive::V2xDatagram>("v2x/replay", 1000);
-    clock_sub_ = nh.subscribe("/clock", 100, &V2xReplayRos::onClock, this);
+    clock_sub_ = nh.subscribe("/clock", 100, &V2xReplayRos::onClock, this, stepHints());
   }
 
  private:

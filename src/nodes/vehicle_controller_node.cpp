@@ -27,9 +27,9 @@ class VehicleControllerRos {
     sync_.onRepeat([this] {
       if (last_) pub_.publish(last_);
     });
-    traj_sub_ = nh.subscribe<coopdrive::Trajectory>("trajectory", 10,
+    traj_sub_ = subscribeStep<coopdrive::Trajectory>(nh, "trajectory", 10,
                                                     [this](const coopdrive::Trajectory::ConstPtr& m) { sync_.onA(m); });
-    state_sub_ = nh.subscribe<coopdrive::VehicleState>("vehicle_state", 10,
+    state_sub_ = subscribeStep<coopdrive::VehicleState>(nh, "vehicle_state", 10,
                                                        [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.onB(m); });
   }
 

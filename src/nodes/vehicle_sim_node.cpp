@@ -71,7 +71,7 @@ class VehicleSimRos {
     // The body's frames for RViz: static, latched once.
     static_tf_.sendTransform(urdfStaticTransforms(requireParam<std::string>(pnh, "vehicle_urdf"), frame_));
     pub_ = nh.advertise<coopdrive::VehicleState>("vehicle_state", 10);
-    sub_ = nh.subscribe("actuator_cmd", 10, &VehicleSimRos::onCommand, this);
+    sub_ = nh.subscribe("actuator_cmd", 10, &VehicleSimRos::onCommand, this, stepHints());
     // Until the chain has answered, the current state is offered again: a
     // subscriber that connected late must not stall the lockstep.
     timer_ = nh.createWallTimer(ros::WallDuration(requireParam<double>(pnh, "republish_period")),

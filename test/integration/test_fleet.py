@@ -115,6 +115,12 @@ import sys, xmlrpc.client, rosgraph, rosnode
 uri = rosnode.get_api_uri(rosgraph.Master('/fleet_pid_probe'), sys.argv[1], skip_cache=True)
 print(xmlrpc.client.ServerProxy(uri).getPid('/fleet_pid_probe')[2])
 """
+# The nodes the master has, one per line.
+NODES_PROBE = r"""
+import rosgraph
+state = rosgraph.Master('/fleet_nodes_probe').getSystemState()
+print('\n'.join(sorted({n for kind in state for _, nodes in kind for n in nodes})))
+"""
 # The publishers of each topic (argv[1:]) as the master has them: a line "topic node node ...".
 PUBLISHERS_PROBE = r"""
 import sys, rosgraph
@@ -167,12 +173,17 @@ class Fleet(unittest.TestCase):
                 break
             time.sleep(0.5)
         live = {'topics': ros(['rostopic', 'list'])[1].split(),
-                'tf_static': ros(['/usr/bin/python3', '-c', TF_STATIC_PROBE, str(len(cls.ids))])[1]}
+                'tf_static': ros(['/usr/bin/python3', '-c', TF_STATIC_PROBE, str(len(cls.ids))])[1],
+                'nodes': ros(['/usr/bin/python3', '-c', NODES_PROBE])}
         for av in cls.ids:
             live['state_' + av] = ros(['rostopic', 'echo', '-n', '1', '/%s/vehicle_state/header/stamp' % av])
             live['publishers_' + av] = ros(['/usr/bin/python3', '-c', PUBLISHERS_PROBE] + ['/%s/%s' % (av, t) for t in AV_TOPICS])
             live['stack_pid_' + av] = ros(['/usr/bin/python3', '-c', PID_PROBE, '/%s/stack' % av])
-            live['planner_pid_' + av] = ros(['/usr/bin/python3', '-c', PID_PROBE, '/%s/trajectory_planner' % av])
+            try:
+                pid = int(live['stack_pid_' + av][1])
+                live['stack_cmdline_' + av] = open('/proc/%d/cmdline' % pid, 'rb').read().decode(errors='replace')
+            except (OSError, ValueError) as e:
+                live['stack_cmdline_' + av] = 'unreadable: %s' % e
             live['urdf_' + av] = ros(['rosparam', 'get', '/%s/robot_description' % av])
         return live
 
@@ -238,20 +249,21 @@ class Fleet(unittest.TestCase):
             self.assertIn('coopdrive_vehicle', out)  # the URDF's robot name
 
     def test_each_av_is_one_process_with_its_nodes_as_nodelets(self):
-        # launch/av.launch nodelets:=true (RUN_ARGS): the AV's nodelet manager /<av>/stack
-        # hosts its six nodes, so it is the one publisher of each node's topics; a node's name
-        # belongs to its small `nodelet load` process, not to the AV's.
+        # launch/av.launch nodelets:=true (RUN_ARGS, the default): the AV's process /<av>/stack
+        # (av_stack) loads its six nodes itself, so it is the one publisher of each node's
+        # topics and the only node of the AV at the master: no `nodelet load` process per node.
         pids = set()
+        rc, nodes = self.live.get('nodes', (-1, 'not probed'))
+        self.assertEqual(rc, 0, nodes)
         for av in self.ids:
             rc, out = self.live.get('publishers_' + av, (-1, 'not probed'))
             self.assertEqual(rc, 0, out)
             pubs = {l.split()[0]: l.split()[1:] for l in out.splitlines() if l.strip()}
             self.assertEqual(pubs, {'/%s/%s' % (av, t): ['/%s/stack' % av] for t in AV_TOPICS}, out)
+            self.assertEqual([n for n in nodes.split() if n.startswith('/%s/' % av)], ['/%s/stack' % av], nodes)
             rc, stack = self.live['stack_pid_' + av]
             self.assertEqual(rc, 0, stack)
-            rc, loader = self.live['planner_pid_' + av]
-            self.assertEqual(rc, 0, loader)
-            self.assertNotEqual(int(stack), int(loader))
+            self.assertIn('av_stack', self.live['stack_cmdline_' + av])
             pids.add(int(stack))
         self.assertEqual(len(pids), len(self.ids))  # one process per AV
 

@@ -136,7 +136,7 @@ class Scenarios(unittest.TestCase):
         self.broken_copy()  # an intact copy: only the run is disturbed
         out = os.path.join(self.bad, 'out')
         rc, log = launch(self.scenario, out, extra=['lockstep_timeout:=5.0'], kill_after=0.5,
-                         kill_node='/av1/trajectory_planner')
+                         kill_node='/av1/stack')  # the AV's one process (av.launch nodelets:=true)
         k = json.load(open(os.path.join(out, 'kpi.json')))
         self.assertFalse(k['ok'])
         self.assertTrue(k['error'], log[-2000:])
