@@ -28,8 +28,9 @@ def died_node(log_path):
         return None
     node = m.group(1)
     # The AV's process (av_stack) names the nodelet whose failure ended it.
-    n = re.search(r'av_stack: nodelet /(\S+) (?:\(\S+\) failed to start|was unloaded)', text)
-    if node.endswith('/stack') and n:
+    n = node.endswith('/stack') and re.search(
+        r'av_stack: nodelet /(%s/\S+) (?:\(\S+\) failed to start|was unloaded)' % re.escape(node[:-len('/stack')]), text)
+    if n:
         node = '%s (a node of the AV process %s)' % (n.group(1), node)
     detail = ''
     d = re.search(r'process has died \[pid (\d+), exit code (-?\d+)[^\]]*\]', text)

@@ -8,7 +8,8 @@
 //              nodelet coopdrive/<name> as /<ns>/<name>; `name=pkg/type` another type
 //              (the input faults: `state_fault=coopdrive/input_fault`)
 //   ~remap     [dict]   per node, its remappings: {dmm: {vehicle_state: vehicle_state_faulty}}
-//              (names relative to the AV's namespace, as a <remap> in its <node> tag)
+//              (plain names relative to the AV's namespace, as a <remap> in its <node> tag;
+//              a node not in ~nodelets is an error)
 //   ~num_worker_threads  nodelet's own (default: one per core)
 // Each node's parameters are /<ns>/<name>/..., as for the node run alone.
 //
@@ -86,6 +87,14 @@ int main(int argc, char** argv) {
     if (!pnh.getParam("nodelets", list)) throw std::invalid_argument("missing parameter '~nodelets'");
     specs = parseNodelets(list);
     for (const auto& s : specs) remaps[s.name] = remapsOf(pnh, s.name);
+    XmlRpc::XmlRpcValue all;
+    if (pnh.getParam("remap", all)) {  // a remap for a node not loaded here is a typo, not a no-op
+      if (all.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+        throw std::invalid_argument("~remap is not a dict {node: {from: to}}");
+      for (auto it = all.begin(); it != all.end(); ++it)
+        if (remaps.count(it->first) == 0)
+          throw std::invalid_argument("~remap names '" + it->first + "', which is not in ~nodelets ('" + list + "')");
+    }
   } catch (const std::exception& e) {
     ROS_FATAL("%s: %s", self.c_str(), e.what());
     return 1;
@@ -95,6 +104,7 @@ int main(int argc, char** argv) {
   const std::string& ns = ros::this_node::getNamespace();
   std::vector<std::string> names;
   for (const auto& s : specs) {
+    if (!ros::ok()) return 0;  // the run ends while the AV starts (another required node died): not this one's fault
     const std::string full = ros::names::resolve(ns, s.name, false);
     bool ok = false;
     try {
@@ -102,6 +112,7 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       ROS_FATAL("%s: %s", full.c_str(), e.what());
     }
+    if (!ok && !ros::ok()) return 0;
     if (!ok) {
       ROS_FATAL("av_stack: nodelet %s (%s) failed to start (its reason is above): the AV's process ends",
                 full.c_str(), s.type.c_str());
@@ -119,7 +130,7 @@ int main(int argc, char** argv) {
       if (std::find(loaded.begin(), loaded.end(), n) == loaded.end()) {
         ROS_FATAL("av_stack: nodelet %s was unloaded while the AV ran: the AV's process ends", n.c_str());
         exit_code = 1;
-        ros::shutdown();
+        ros::requestShutdown();
         return;
       }
     }

@@ -1,6 +1,6 @@
 #pragma once
 // One node class, two ways to run it (docs/running.md "How the processes are laid out"):
-//  - as a nodelet in its AV's process (the nodelet manager of /<av>, launch/av.launch
+//  - as a nodelet in its AV's process (/<av>/stack, av_stack, launch/av.launch
 //    nodelets:=true, the default): NodeletOf<Node> constructs Node(nh, pnh) in onInit();
 //  - alone, as its own process (rosrun coopdrive <node>, nodelets:=false): runNode<Node>.
 // Each node file ends in COOPDRIVE_NODE(Class, name): it exports the nodelet
@@ -36,9 +36,9 @@ class NodeletOf : public nodelet::Nodelet {
  private:
   /// A failure at start (a missing parameter, a bad scenario, ...) is logged as the
   /// process of the node logs it (failAtStart: "<node>: <reason>", FATAL) and fails
-  /// the load: the manager refuses the nodelet, its `nodelet load` process exits
-  /// with an error, and that process is required (launch/av.launch): roslaunch ends
-  /// the run naming /<av>/<node>.
+  /// the load: the AV's process (av_stack, src/nodes/av_stack_node.cpp) then ends
+  /// naming /<av>/<node>, and that process is required (launch/av.launch): roslaunch
+  /// ends the run.
   void onInit() override {
     try {
       node_ = std::make_unique<Node>(getNodeHandle(), getPrivateNodeHandle());

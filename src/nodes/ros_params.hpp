@@ -32,16 +32,16 @@ T requireParam(const ros::NodeHandle& nh, const std::string& name) {
   throw std::invalid_argument("missing parameter '" + nh.resolveName(name) + "'");
 }
 
-/// Exit code of a node that failed at start: the reason goes to the log.
 /// Queue size [messages] of the topics sumo_bridge records each message of in the KPIs
 /// (trajectory, manoeuvre, platoon_status), publisher and subscriber side. The bridge waits
-/// only for vehicle_state, so its reading of these may lag behind an AV process that runs
-/// far ahead of real time (RTF 30 at one AV); roscpp drops the oldest beyond the queue.
+/// in its step for vehicle_state and trajectory; manoeuvre and platoon_status it reads as
+/// they come, so their reading may lag behind an AV process that runs far ahead of real
+/// time (RTF 20-30 at one AV): roscpp drops the oldest beyond the queue.
 constexpr std::uint32_t kKpiQueue = 200;
 
 /// Subscribes as the step's chain must: with TCP_NODELAY. A step's messages are small and
 /// each waits for the one before (the lockstep), so Nagle's algorithm holding a segment
-/// for the peer's delayed ACK stalls the whole run (one AV: RTF 6 instead of 20).
+/// for the peer's delayed ACK stalls the whole run (one AV, a process per node: RTF 6 instead of 11).
 /// Within one AV process (nodelets) messages do not touch TCP; this is for the others.
 inline ros::TransportHints stepHints() { return ros::TransportHints().tcpNoDelay(); }
 
@@ -52,6 +52,7 @@ ros::Subscriber subscribeStep(ros::NodeHandle& nh, const std::string& topic, std
                          ros::VoidConstPtr(), stepHints());
 }
 
+/// Exit code of a node that failed at start: the reason goes to the log.
 inline int failAtStart(const std::string& node, const std::exception& e) {
   ROS_FATAL("%s: %s", node.c_str(), e.what());
   return 1;

@@ -67,8 +67,7 @@ class TrajectoryPlannerRos {
     reference_.lane = ctx.depart_lane_id;
     // Latched: the tactical decision's next cycle waits for it (joined at t - dt); a late
     // subscriber at start-up must still get the first one. The bridge counts every one in the
-    // KPIs but does not wait for it: queue_size (kKpiQueue) bounds how far its reading may lag
-    // behind a fast AV process before roscpp drops the oldest (at RTF 30, 10 was too few).
+    // KPIs (and waits for it in its step: kKpiQueue).
     traj_pub_ = nh.advertise<coopdrive::Trajectory>("trajectory", kKpiQueue, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 2);
     ref_pub_ = nh.advertise<nav_msgs::Path>("reference_path", 1, true);
