@@ -61,3 +61,4 @@ moving_horizon:
   curvature_window: 4.0      # [m] kappa at a node: the largest within +- this of its s
   hold_speed: 0.1            # [m/s] slower than this and ...
   hold_distance: 0.3         # [m] ... the stop point at most this far ahead: held without an OCP
+  stop_reach_margin: 0.2     # [m] a stop point closer than the car can stop (min_drive_force) moves to that reach + this: safety braking, counted

@@ -155,6 +155,7 @@ void KpiRecorder::solve(const std::string& id, double ms, bool missed, bool fall
 }
 
 void KpiRecorder::hold(const std::string& id) { av(id).holds++; }
+void KpiRecorder::safetyBraking(const std::string& id) { av(id).safety_braking++; }
 
 void KpiRecorder::collision(const std::string& id, double t, const std::string& other) {
   Av& a = av(id);
@@ -202,7 +203,7 @@ std::string KpiRecorder::avJson(const Av& a, bool per_av) const {
     << num(percentile(a.solve_ms, 0.99)) << ", \"max\": "
     << num(a.solve_ms.empty() ? 0.0 : *std::max_element(a.solve_ms.begin(), a.solve_ms.end()))
     << ", \"count\": " << a.solve_ms.size() << "}, \"deadline_misses\": " << a.deadline_misses
-    << ", \"fallback_cycles\": " << a.fallbacks << ", \"hold_cycles\": " << a.holds
+    << ", \"fallback_cycles\": " << a.fallbacks << ", \"hold_cycles\": " << a.holds << ", \"safety_braking_cycles\": " << a.safety_braking
     << ", \"samples\": " << a.samples;
   if (a.has_lane_change) {
     const LaneChangeKpi& l = a.lane_change;
@@ -314,6 +315,7 @@ std::string KpiRecorder::json() const {
     w.deadline_misses += a.deadline_misses;
     w.fallbacks += a.fallbacks;
     w.holds += a.holds;
+    w.safety_braking += a.safety_braking;
     w.min_ttc = std::min(w.min_ttc, a.min_ttc);
     w.min_headway = std::min(w.min_headway, a.min_headway);
     w.min_following = std::min(w.min_following, a.min_following);

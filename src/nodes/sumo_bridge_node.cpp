@@ -173,6 +173,7 @@ class SumoBridgeRos {
               me.last_traj = m->header.stamp.toSec();
               me.last_solve_ms = m->solve_time_ms;
               me.last_source = m->source;
+              if (m->safety_braking) judge_->kpi().safetyBraking(id);
               if (m->source == "hold")
                 judge_->kpi().hold(id);  // standing at a stop point: no OCP solved, nothing missed
               else

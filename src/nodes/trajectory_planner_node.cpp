@@ -156,6 +156,7 @@ class TrajectoryPlannerRos {
     m.header = s.header;
     m.source = planning::toString(res.source);
     m.solver_status = res.solve.status;
+    m.safety_braking = res.safety_braking;
     m.iterations = res.solve.iterations;
     m.solve_time_ms = res.solve.solve_time_ms;
     m.deadline_missed = res.solve.solve_time_ms > budget_ms_ || res.solve.overrun;
@@ -180,6 +181,9 @@ class TrajectoryPlannerRos {
     const bool nominal = res.source == planning::PlanSource::kOptimal || res.source == planning::PlanSource::kHold;
     if (!nominal)
       ROS_WARN_THROTTLE(1.0, "trajectory_planner: %s at t=%.2f (%s)", m.source.c_str(), t, m.solver_status.c_str());
+    if (res.safety_braking)
+      ROS_WARN_THROTTLE(1.0, "trajectory_planner: safety braking at t=%.2f: the stop point is closer than the car "
+                        "can stop from %.2f m/s; braking at the OCP's limit", t, s.speed);
     diagnostic_msgs::DiagnosticArray d;
     d.header.stamp = s.header.stamp;
     diagnostic_msgs::DiagnosticStatus st;

@@ -61,6 +61,8 @@ void MovingHorizonParams::validate() const {
   check(lateral_comfort_margin >= 0.0, c, "lateral_comfort_margin", "must be >= 0", lateral_comfort_margin);
   check(curvature_window >= 0.0, c, "curvature_window", "must be >= 0", curvature_window);
   check(hold_distance >= 0.0, c, "hold_distance", "must be >= 0", hold_distance);
+  check(stop_reach_margin > 0.0 && std::isfinite(stop_reach_margin), c, "stop_reach_margin", "must be > 0",
+        stop_reach_margin);
   check(executed_portion > 0.0 && std::isfinite(executed_portion), c, "executed_portion", "must be > 0",
         executed_portion);
 }
@@ -167,6 +169,7 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.moving_horizon.lateral_comfort_margin = requireValue<double>(n, "lateral_comfort_margin", ctx);
     c.moving_horizon.curvature_window = requireValue<double>(n, "curvature_window", ctx);
     c.moving_horizon.hold_distance = requireValue<double>(n, "hold_distance", ctx);
+    c.moving_horizon.stop_reach_margin = requireValue<double>(n, "stop_reach_margin", ctx);
   }
   return common::validatedFrom(path, c);
 }

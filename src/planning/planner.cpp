@@ -293,6 +293,7 @@ MovingHorizonPlanner::MovingHorizonPlanner(const PlannerConfig& config,
 
 void MovingHorizonPlanner::reset() {
   has_previous_ = false;
+  moved_stop_request_ = moved_stop_ = std::numeric_limits<double>::quiet_NaN();
   has_ramp_ = false;
   previous_trajectory_.clear();
   last_input_ = {0.0, 0.0};
@@ -405,6 +406,27 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   // 3. The instance: boundaries at the start's arc lengths, v_des, last input,
   //    the stop point (the start is kept inside it).
   if (std::isnan(stop_s)) throw std::invalid_argument("[MovingHorizonPlanner::plan] stop_s is NaN");
+  // A stop point the car can no longer keep (an object in the path appeared inside the
+  // stopping distance) would make the OCP infeasible, and the shifted previous plan
+  // would then drive on toward it: the stop goes to the nearest point the car can
+  // reach at the OCP's hardest braking (min_drive_force; the resistances only shorten it).
+  // Once moved, the stop stays where it was put while the same stop point is asked for
+  // (moving it on by the margin every cycle let the car creep past it), unless the car
+  // could not keep even that (a plant that braked less than planned).
+  if (std::isfinite(stop_s)) {
+    const double a_max = -op.min_drive_force / config_.vehicle.mass;
+    const double reach = x0[model::kS] + x0[model::kV] * x0[model::kV] / (2.0 * a_max);
+    const bool moved_before = std::abs(stop_s - moved_stop_request_) <= 1e-6;
+    double moved = stop_s;
+    if (moved_before)
+      moved = std::max(moved_stop_, reach + 1e-3);
+    else if (stop_s < reach)
+      moved = reach + config_.moving_horizon.stop_reach_margin;
+    if (moved > stop_s) {
+      stop_s = moved;
+      p.stop_unreachable = true;
+    }
+  }
   p.instance.max_s = stop_s;
   // A lower v_des is approached along the horizon at desired_speed_deceleration
   // (a new AGLOSA zone or a slower car must not mean a braking jump). The ramp
@@ -510,6 +532,9 @@ PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, doub
   const State& x0 = p.instance.initial_state;
   PlanResult result;
   result.warm_started = p.warm;
+  result.safety_braking = p.stop_unreachable;
+  moved_stop_request_ = p.stop_unreachable ? stop_s : std::numeric_limits<double>::quiet_NaN();
+  moved_stop_ = p.stop_unreachable ? p.instance.max_s : std::numeric_limits<double>::quiet_NaN();
 
   // Standing at the stop point: hold where it is. The next solve (the stop
   // point lifted) starts cold from the initial solution (3.1.1), which
@@ -520,6 +545,8 @@ PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, doub
   if (x0[model::kV] <= mh.hold_speed && at_stop) {
     result.source = PlanSource::kHold;
     result.solve.status = "hold";
+    result.safety_braking = false;  // standing still is not braking
+    moved_stop_request_ = moved_stop_ = std::numeric_limits<double>::quiet_NaN();
     result.trajectory = brakingTrajectory(config_.vehicle, op, *path_, x0, t, mh.braking_deceleration);
     has_previous_ = false;
     last_input_ = result.trajectory.front().u;

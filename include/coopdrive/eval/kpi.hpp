@@ -81,6 +81,9 @@ class KpiRecorder {
   void solve(const std::string& av, double solve_time_ms, bool deadline_missed, bool fallback = false);
   /// One planner cycle that held the car at standstill (no OCP solved).
   void hold(const std::string& av);
+  /// One planner cycle that braked for safety: its stop point was closer than the car
+  /// could stop (Trajectory.safety_braking); the comfort limits do not hold for it.
+  void safetyBraking(const std::string& av);
   void collision(const std::string& av, double t, const std::string& other);
   /// One contact episode for kpi.json `contacts` (the AVs' collisions are counted with collision()).
   struct Contact {
@@ -136,7 +139,7 @@ class KpiRecorder {
  private:
   struct Av {
     int collisions = 0, red_light = 0, stops = 0, deadline_misses = 0, samples = 0, dev_samples = 0;
-    int fallbacks = 0, holds = 0;
+    int fallbacks = 0, holds = 0, safety_braking = 0;
     bool has_lane_change = false;
     LaneChangeKpi lane_change;
     double min_ttc = 1e9, min_headway = 1e9, max_long = 0.0, max_lat = 0.0, max_jerk = 0.0;

@@ -72,6 +72,10 @@ struct MovingHorizonParams {
   double curvature_window = 0.0;
   double hold_speed = 0.0;     ///< slower than this the car is held ... [m/s] (> 0)
   double hold_distance = 0.0;  ///< ... when the stop point is at most this far ahead [m] (>= 0)
+  /// A stop point closer than the car can stop at the OCP's hardest braking
+  /// (min_drive_force) is moved to that reach plus this [m] (> 0): the OCP stays
+  /// feasible and brakes at its limit (safety braking, counted in kpi.json).
+  double stop_reach_margin = 0.0;
   double executed_portion = 0.0;       ///< xi of fig. 3: the part handed to the controller
                                        ///< before the next plan [s] (a multiple of dt, < tau)
 
@@ -185,6 +189,9 @@ struct PlanResult {
   Trajectory trajectory;
   PlanSource source = PlanSource::kBraking;
   SolveOutcome solve;      ///< the attempt of this cycle (also when it fell back)
+  /// Braking for safety: the stop point was closer than the car can stop, the OCP
+  /// braked at its limit to the nearest reachable stop (PreparedOcp::stop_unreachable).
+  bool safety_braking = false;
   bool warm_started = false;
   /// xi of fig. 3: the first points of `trajectory`, covering executed_portion
   /// (round(xi / dt) intervals, their inputs to apply in turn).
@@ -198,6 +205,9 @@ struct PreparedOcp {
   std::vector<double> start;
   OcpNlp::Duals duals;
   bool warm = false;  ///< start and duals are the shifted previous solution
+  /// The stop point asked for was closer than the car can stop: instance.max_s is
+  /// the nearest reachable one (MovingHorizonParams::stop_reach_margin).
+  bool stop_unreachable = false;
   double ramp_speed = 0.0;  ///< [m/s] v_des ramp value at this cycle (internal)
 };
 
@@ -257,6 +267,11 @@ class MovingHorizonPlanner {
   Input last_input_{};
   double ramp_speed_ = 0.0, ramp_time_ = 0.0;
   bool has_ramp_ = false;
+  /// The stop point asked for last cycle and where it was moved to (safety braking):
+  /// kept while the same one is asked for, so the stop does not creep ahead by the
+  /// margin every cycle. NaN: none moved.
+  double moved_stop_request_ = std::numeric_limits<double>::quiet_NaN();
+  double moved_stop_ = std::numeric_limits<double>::quiet_NaN();
   bool has_previous_ = false;
   double previous_time_ = 0.0;
   SolveOutcome previous_;

@@ -33,7 +33,9 @@ TEST(KpiRecorder, CountsStopsHeadwayAndWorstCase) {
   k.hold("a");
   const std::string j2 = k.json();
   EXPECT_NE(j2.find("\"deadline_misses\": 2"), std::string::npos) << j2;
-  EXPECT_NE(j2.find("\"fallback_cycles\": 1, \"hold_cycles\": 1"), std::string::npos) << j2;
+  EXPECT_NE(j2.find("\"fallback_cycles\": 1, \"hold_cycles\": 1, \"safety_braking_cycles\": 0"), std::string::npos) << j2;
+  k.safetyBraking("a");  // counted on its own: the cycle is also a solve or a fallback
+  EXPECT_NE(k.json().find("\"safety_braking_cycles\": 1"), std::string::npos);
   EXPECT_NE(j.find("\"rms_lateral_deviation_m\": 0.3"), std::string::npos) << j;
   EXPECT_NE(j.find("\"ok\": true"), std::string::npos);
   k.fail("sumo died");

@@ -245,6 +245,44 @@ TEST(MovingHorizon, StandingAtAStopPointIsHeldWithoutFallbackAndStartsCleanly) {
   EXPECT_GT(x[3], 2.0);  // it drove off
 }
 
+// A stop point that appears inside the stopping distance (an object cutting into the
+// path) used to make the OCP infeasible: the planner fell back to the shifted previous
+// plan, which drives on toward the old stop (red_light seed 4: 7 such cycles). Now the
+// stop moves to the nearest reachable point, the OCP brakes at its limit, and the cycle
+// says it braked for safety. Closed loop on the planner's own model until standstill.
+TEST(MovingHorizon, AStopPointInsideTheStoppingDistanceBrakesAtTheLimit) {
+  const PlannerConfig cfg = test::behaviourConfig();
+  MovingHorizonPlanner planner(cfg, test::road("straight"));
+  State x{100.0, 0.0, 0.0, 10.0, 100.0};
+  const PlanResult before = planner.plan(0.0, x, 10.0);  // driving on, then the stop point appears
+  ASSERT_EQ(before.source, PlanSource::kOptimal);
+  EXPECT_FALSE(before.safety_braking);
+  x = step(cfg, x, before.trajectory.front().u);
+  const double stop_s = x[4] + 1.0;  // 1 m ahead at 10 m/s: 6.25 m needed at 8 m/s^2
+  const double a_max = -cfg.ocp.min_drive_force / cfg.vehicle.mass;
+  const double reach = x[4] + x[3] * x[3] / (2.0 * a_max) + cfg.moving_horizon.stop_reach_margin;
+  const PreparedOcp p = planner.prepare(cfg.ocp.step, x, 0.0, stop_s);
+  EXPECT_TRUE(p.stop_unreachable);
+  EXPECT_NEAR(p.instance.max_s, reach, 1e-9);
+  double t = cfg.ocp.step;
+  int safety = 0;
+  for (int k = 0; k < 40 && x[3] > cfg.moving_horizon.hold_speed; ++k, t += cfg.ocp.step) {
+    const PlanResult r = planner.plan(t, x, 0.0, stop_s);
+    ASSERT_EQ(r.source, PlanSource::kOptimal) << "k = " << k << ": " << r.solve.status;
+    safety += r.safety_braking;
+    if (k == 0) {  // hard at once: beyond half the limit (the margin and the rate term leave it short of it)
+      EXPECT_LT(r.trajectory.front().u[1], 0.5 * cfg.ocp.min_drive_force);
+    }
+    x = step(cfg, x, r.trajectory.front().u);
+    x[3] = std::max(0.0, x[3]);
+  }
+  EXPECT_GE(safety, 1);
+  EXPECT_LE(x[3], cfg.moving_horizon.hold_speed);  // it stood ...
+  EXPECT_LE(x[4], reach + 0.05);                   // ... within the reach it was given
+  // A stop point the car can keep is left where it is.
+  EXPECT_FALSE(planner.prepare(t, State{100.0, 0.0, 0.0, 10.0, 100.0}, 0.0, 130.0).stop_unreachable);
+}
+
 TEST(MovingHorizon, TheLateralComfortBoundHoldsAlongTheHorizon) {
   // Into the R = 50 m arc at 14 m/s wanting 14 m/s: every node of the plan
   // keeps v^2 |kappa| <= lateral_comfort_accel (2 m/s^2: 10 m/s in the arc),

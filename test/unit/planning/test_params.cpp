@@ -47,6 +47,12 @@ TEST(Params, MissingKeyIsNamedWithItsFile) {
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
 }
 
+TEST(Params, TheStopReachMarginIsRequired) {
+  const std::string path = variant("stop_reach_margin", "");
+  const std::string msg = expectThrowMessage([&] { loadPlannerConfig(path, coopdrive::test::vehicleGeometry()); });
+  EXPECT_NE(msg.find("moving_horizon.stop_reach_margin"), std::string::npos) << msg;
+}
+
 TEST(Params, BadValueIsNamed) {
   const std::string path = variant("step", "-0.1");
   const std::string msg = expectThrowMessage([&] { loadPlannerConfig(path, coopdrive::test::vehicleGeometry()); });
@@ -69,6 +75,7 @@ TEST(Params, ValidateRejectsEachBadFieldByName) {
       {"cpu_budget", [](PlannerConfig& c) { c.solver.cpu_budget = -1.0; }},
       {"linear_solver", [](PlannerConfig& c) { c.solver.linear_solver.clear(); }},
       {"braking_deceleration", [](PlannerConfig& c) { c.moving_horizon.braking_deceleration = 0.0; }},
+      {"stop_reach_margin", [](PlannerConfig& c) { c.moving_horizon.stop_reach_margin = 0.0; }},
       {"mass", [](PlannerConfig& c) { c.vehicle.mass = 0.0; }},
   };
   for (const Case& cs : cases) {
