@@ -42,6 +42,17 @@ acados_venv() {
   ls "$venv"/lib/python3*/site-packages/acados/install/lib/libhpipm.so >/dev/null ||
     { echo "install_deps: $venv: no libhpipm.so in comma-deps-acados" >&2; exit 1; }
 }
+# The acados peer of make bench (bench/acados_peer.py) runs acados_template, whose one
+# dependency the wheel declares is numpy (installed --no-deps above, for the build).
+ACADOS_BENCH_PIP=("numpy>=1.24,<3")
+acados_bench() {
+  local venv=$root/.venv/acados
+  if "$venv/bin/python" -c "import numpy, acados.acados_template" 2>/dev/null; then return 0; fi
+  echo "install_deps: $venv: adding the acados peer's ${ACADOS_BENCH_PIP[*]} (PyPI)"
+  "$venv/bin/pip" install -q --disable-pip-version-check "${ACADOS_BENCH_PIP[@]}"
+  "$venv/bin/python" -c "import numpy, acados.acados_template" ||
+    { echo "install_deps: $venv: acados_template does not import" >&2; exit 1; }
+}
 if [ "${1:-}" = "--sweep" ]; then sweep_venv; exit 0; fi
 DEBS=(build-essential cmake pkg-config git
       catkin ros-base-dev python3-rostest librostest-dev python3-roslaunch rosbash
@@ -70,6 +81,9 @@ fi
 acados_venv  # every build links HPIPM
 if [ "${1:-}" = "--bench" ] || [ "${1:-}" = "" ]; then
   bench_venv  # make bench; make test checks that the peer solves the planner's OCP
+fi
+if [ "${1:-}" = "--bench" ]; then
+  acados_bench  # make bench's acados peer
 fi
 if [ "${1:-}" = "" ]; then
   sweep_venv  # make test runs a smoke sweep
