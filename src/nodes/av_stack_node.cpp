@@ -57,19 +57,27 @@ std::vector<NodeletSpec> parseNodelets(const std::string& list) {
   return out;
 }
 
-/// ~remap/<name> as resolved names (the form `nodelet load` sends its remappings in).
-nodelet::M_string remapsOf(const ros::NodeHandle& pnh, const std::string& name) {
-  nodelet::M_string out;
-  XmlRpc::XmlRpcValue v;
-  if (!pnh.getParam("remap/" + name, v)) return out;
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
-    throw std::invalid_argument("~remap/" + name + " is not a dict {from: to}");
+/// ~remap as resolved names per node (the form `nodelet load` sends its remappings in);
+/// a node not in `specs` is an error (a typo, not a no-op).
+std::map<std::string, nodelet::M_string> remapsOf(const ros::NodeHandle& pnh, const std::vector<NodeletSpec>& specs) {
+  std::map<std::string, nodelet::M_string> out;
+  for (const auto& s : specs) out[s.name];
+  XmlRpc::XmlRpcValue all;
+  if (!pnh.getParam("remap", all)) return out;
+  if (all.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    throw std::invalid_argument("~remap is not a dict {node: {from: to}}");
   const std::string& ns = ros::this_node::getNamespace();
-  for (auto it = v.begin(); it != v.end(); ++it) {
-    if (it->second.getType() != XmlRpc::XmlRpcValue::TypeString)
-      throw std::invalid_argument("~remap/" + name + "/" + it->first + " is not a name");
-    out[ros::names::resolve(ns, it->first, false)] =
-        ros::names::resolve(ns, static_cast<std::string>(it->second), false);
+  for (auto node = all.begin(); node != all.end(); ++node) {
+    if (out.count(node->first) == 0)
+      throw std::invalid_argument("~remap names '" + node->first + "', which is not in ~nodelets");
+    if (node->second.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+      throw std::invalid_argument("~remap/" + node->first + " is not a dict {from: to}");
+    for (auto it = node->second.begin(); it != node->second.end(); ++it) {
+      if (it->second.getType() != XmlRpc::XmlRpcValue::TypeString)
+        throw std::invalid_argument("~remap/" + node->first + "/" + it->first + " is not a name");
+      out[node->first][ros::names::resolve(ns, it->first, false)] =
+          ros::names::resolve(ns, static_cast<std::string>(it->second), false);
+    }
   }
   return out;
 }
@@ -86,15 +94,7 @@ int main(int argc, char** argv) {
     std::string list;
     if (!pnh.getParam("nodelets", list)) throw std::invalid_argument("missing parameter '~nodelets'");
     specs = parseNodelets(list);
-    for (const auto& s : specs) remaps[s.name] = remapsOf(pnh, s.name);
-    XmlRpc::XmlRpcValue all;
-    if (pnh.getParam("remap", all)) {  // a remap for a node not loaded here is a typo, not a no-op
-      if (all.getType() != XmlRpc::XmlRpcValue::TypeStruct)
-        throw std::invalid_argument("~remap is not a dict {node: {from: to}}");
-      for (auto it = all.begin(); it != all.end(); ++it)
-        if (remaps.count(it->first) == 0)
-          throw std::invalid_argument("~remap names '" + it->first + "', which is not in ~nodelets ('" + list + "')");
-    }
+    remaps = remapsOf(pnh, specs);
   } catch (const std::exception& e) {
     ROS_FATAL("%s: %s", self.c_str(), e.what());
     return 1;

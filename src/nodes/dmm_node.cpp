@@ -51,7 +51,7 @@ class DmmRos {
     sync_.onRepeat([this] {
       if (last_msg_) pub_.publish(last_msg_);
     });
-    state_sub_ = subscribeStep<coopdrive::VehicleState>(nh, 
+    state_sub_ = subscribeStep<coopdrive::VehicleState>(nh,
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
     obj_sub_ = subscribeStep<coopdrive::ObjectList>(nh, "objects", 10,
                                                    [this](const coopdrive::ObjectList::ConstPtr& m) { sync_.on<1>(m); });

@@ -159,13 +159,13 @@ class SumoBridgeRos {
       a.spec = av;
       a.route = &judge_->route(av.id);
       a.objects_pub = nh.advertise<coopdrive::ObjectList>(av.id + "/objects", 10);
-      a.state_sub = subscribeStep<coopdrive::VehicleState>(nh, 
+      a.state_sub = subscribeStep<coopdrive::VehicleState>(nh,
           av.id + "/vehicle_state", 20, [this, id = av.id](const coopdrive::VehicleState::ConstPtr& m) {
             if (!std::isfinite(m->header.stamp.toSec())) return;
             avs_[id].state = m;
             lockstep_->answer(id, m->header.stamp.toSec());
           });
-      a.traj_sub = subscribeStep<coopdrive::Trajectory>(nh, 
+      a.traj_sub = subscribeStep<coopdrive::Trajectory>(nh,
           av.id + "/trajectory", kKpiQueue, [this, id = av.id](const coopdrive::Trajectory::ConstPtr& m) {
             Av& me = avs_[id];
             if (me.arrived) return;  // after its arrival an AV's stack no longer counts (others may drive on)
@@ -180,9 +180,9 @@ class SumoBridgeRos {
                 judge_->kpi().solve(id, m->solve_time_ms, m->deadline_missed, m->source != "optimal");
             }
           });
-      a.request_sub = subscribeStep<coopdrive::OcpRequest>(nh, 
+      a.request_sub = subscribeStep<coopdrive::OcpRequest>(nh,
           av.id + "/ocp_request", 20, [this, id = av.id](const coopdrive::OcpRequest::ConstPtr& m) { avs_[id].request = m; });
-      a.manoeuvre_sub = subscribeStep<coopdrive::Manoeuvre>(nh, 
+      a.manoeuvre_sub = subscribeStep<coopdrive::Manoeuvre>(nh,
           av.id + "/manoeuvre", kKpiQueue, [this, id = av.id](const coopdrive::Manoeuvre::ConstPtr& m) {
             Av& me = avs_[id];
             if (me.arrived) return;
@@ -201,7 +201,7 @@ class SumoBridgeRos {
             c.lam_status = m->lam_status;
             judge_->kpi().dmmCycle(id, c);
           });
-      a.platoon_sub = subscribeStep<coopdrive::PlatoonStatus>(nh, 
+      a.platoon_sub = subscribeStep<coopdrive::PlatoonStatus>(nh,
           av.id + "/platoon_status", kKpiQueue, [this, id = av.id](const coopdrive::PlatoonStatus::ConstPtr& m) {
             Av& me = avs_[id];
             if (me.arrived) return;

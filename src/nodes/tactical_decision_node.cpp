@@ -92,7 +92,7 @@ class TacticalDecisionRos {
       if (last_) pub_.publish(last_);
       if (last_out_) out_pub_.publish(last_out_);  // v2x_interface sends the step's frames again
     });
-    state_sub_ = subscribeStep<coopdrive::VehicleState>(nh, 
+    state_sub_ = subscribeStep<coopdrive::VehicleState>(nh,
         "vehicle_state", 10, [this](const coopdrive::VehicleState::ConstPtr& m) { sync_.on<0>(m); });
     obj_sub_ = subscribeStep<coopdrive::ObjectList>(nh, "objects", 10,
                                                    [this](const coopdrive::ObjectList::ConstPtr& m) { sync_.on<1>(m); });
