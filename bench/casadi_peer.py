@@ -147,7 +147,9 @@ def objective_and_defects(p, wins, z):
 class Peer:
     """One OCP instance as a CasADi nlpsol, built once."""
 
-    def __init__(self, p, jit=False):
+    def __init__(self, p, jit=False, tol=None):
+        """tol: Ipopt's tol instead of the exported one (the bench's untimed reference
+        solve, tight enough that its objective is the problem's optimum to ~1e-10)."""
         self.p = p
         N = p['N']
         b = p['bounds']
@@ -172,6 +174,8 @@ class Peer:
                     break
                 except ValueError:
                     continue
+        if tol is not None:
+            self.base_opts.update({'ipopt.tol': tol, 'ipopt.max_iter': max(ip['max_iter'], 500)})
         if p['warm']:
             self.base_opts.update({
                 'ipopt.warm_start_init_point': 'yes',

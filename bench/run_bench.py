@@ -12,9 +12,13 @@ Protocol (../shared/BENCHMARKS.md):
   (first touch of the solver's memory);
 - per case and round the paired ratio median(ours) / median(peer); the
   report gives the median of those ratios and their range over the rounds;
-- iteration counts of every side, and the objectives: a case whose three
-  objectives (coopdrive's two, CasADi's, acados' converged) differ by more
-  than 1e-6 (relative) is not the same problem and the script exits 1.
+- iteration counts of every side, and the objectives. The problem's optimum
+  comes from one more, untimed, CasADi + Ipopt solve at tol 1e-10; coopdrive's
+  SQP and acados' converged SQP (both tol 1e-8) must reach it to 1e-6
+  (relative), and the two Ipopts (coopdrive's and CasADi's, both at the
+  config's tol 1e-6) each other. Otherwise the case is not the same problem
+  and the script exits 1. (An Ipopt at tol 1e-6 can stop up to ~1e-6 above
+  the optimum where many bounds are active: "ipopt_excess" in results.json.)
 
 Writes out/bench/results.json (one row per case), report.txt, machine.json."""
 import argparse
@@ -29,6 +33,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from casadi_peer import Peer  # noqa: E402
 
+REFERENCE_TOL = 1e-10  # [-] Ipopt tol of the untimed reference solve that decides "same problem"
 SIDES = ('sqp', 'ipopt', 'casadi', 'acados', 'acados_rti')
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
 ACADOS_PY = os.path.join(ROOT, '.venv', 'acados', 'bin', 'python')
@@ -145,8 +150,12 @@ def main():
         pit, pobj, in_windows = meta[n]['casadi']
         ait, aobj = meta[n]['acados']
         rit, robj = meta[n]['acados_rti']
-        same = (same_problem(obj, pobj, in_windows) and same_problem(iobj, pobj, in_windows) and
-                same_problem(aobj, pobj, True))
+        # The problem's optimum: the peer once more, untimed, at Ipopt tol 1e-10. The two
+        # converged SQPs (tol 1e-8) are held to it; the two Ipopts (tol 1e-6, which stop up
+        # to ~1e-6 relative above the optimum where many bounds are active) to each other.
+        _, _, ref, ref_ok, ref_windows = Peer(p, tol=REFERENCE_TOL).solve()
+        same = (ref_ok and same_problem(obj, ref, ref_windows) and same_problem(aobj, ref, True) and
+                same_problem(iobj, pobj, in_windows))
         row = {'N': p['N'], 'case': p['road'], 'warm': p['warm'], 'samples': len(flat['sqp'])}
         for side, label in (('sqp', ''), ('ipopt', 'ipopt_'), ('casadi', 'casadi_'), ('acados', 'acados_'),
                             ('acados_rti', 'rti_')):
@@ -155,7 +164,8 @@ def main():
         row.update({'max_ms': float(np.max(flat['sqp'])), 'iterations': it, 'objective': obj,
                     'ipopt_iterations': iit, 'ipopt_objective': iobj,
                     'casadi_iterations': pit, 'casadi_objective': pobj,
-                    'acados_iterations': ait, 'acados_objective': aobj,
+                    'acados_iterations': ait, 'acados_objective': aobj, 'reference_objective': ref,
+                    'ipopt_excess': (iobj - ref) / max(1.0, abs(ref)),
                     # SQP-RTI: one iteration per call from the same start, not converged
                     'rti_suboptimality': (robj - aobj) / max(1.0, abs(aobj)), 'same_problem': bool(same)})
         row['ratio_acados'], row['ratio_acados_min'], row['ratio_acados_max'] = paired('sqp', 'acados')
@@ -205,6 +215,8 @@ def main():
                 ta = {r['N']: r['acados_median_ms'] for r in rows if r['case'] == case and r['warm'] == warm}
                 lines.append('%s %s: time(N=100)/time(N=50) sqp %.2f, acados %.2f' % (
                     case, 'warm' if warm else 'cold', t[100] / t[50], ta[100] / ta[50]))
+    lines.append('coopdrive Ipopt (tol 1e-6) above the optimum (untimed peer at tol 1e-10): max %.1e relative'
+                 % max(r['ipopt_excess'] for r in rows))
     text = '\n'.join(lines) + '\n'
     with open(os.path.join(a.out, 'report.txt'), 'w') as f:
         f.write(text)
