@@ -164,7 +164,7 @@ def _stage_params(p, window, nt):
     return out + [0.0, 0.0, 0.0]   # v_des_k, rb_upper_k, rb_lower_k: set by the caller
 
 
-def _build_ocp(name, N, dt, v, w, b, nt, has_stop, rti, export_dir, rates):
+def _build_ocp(name, N, dt, v, w, b, nt, has_stop, rti, export_dir):
     m = v['mass']
     x = ca.SX.sym('x', 7)
     u = ca.SX.sym('u', 2)
@@ -219,7 +219,7 @@ def _build_ocp(name, N, dt, v, w, b, nt, has_stop, rti, export_dir, rates):
     c.idxbx = c.idxbx_e = np.array(idxbx)
     c.lbx = c.lbx_e = np.zeros(len(idxbx))
     c.ubx = c.ubx_e = np.full(len(idxbx), b['max_speed'])
-    rl, ru = rates   # _rates(p): the input-step bounds, part of the shape
+    rl, ru = _rates(p)
     c.C = np.hstack([np.zeros((2, 5)), -np.eye(2)])
     c.D = np.eye(2)
     c.lg = np.array(rl)
@@ -270,7 +270,7 @@ def get_solver(p, rti=False, build_dir=DEFAULT_BUILD_DIR, verbose=False):
     json_file = os.path.join(export_dir, name + '.json')
     lib = os.path.join(export_dir, 'libacados_ocp_solver_%s.so' % name)
     ocp = _build_ocp(name, const['N'], const['dt'], const['vehicle'], const['weights'],
-                     const['bounds'], nt, const['stop'], rti, export_dir, const['rates'])
+                     const['bounds'], nt, const['stop'], rti, export_dir)
     t0 = time.time()
     if not (os.path.isfile(lib) and os.path.isfile(json_file)):
         if os.path.isdir(export_dir):
