@@ -83,6 +83,7 @@
     </group>
     <group ns="vehicle_controller">
       <param name="controller_config" value="$(arg config_dir)/controller.yaml"/>
+      <param name="vehicle_urdf" value="$(arg urdf)"/>
     </group>
     <!-- Faults on the planning stack's inputs (input_fault: delay / drop in simulation time). -->
     <group if="$(arg state_fault)" ns="state_fault">

@@ -26,6 +26,8 @@ void TrackerParams::validate() const {
   check(speed_gain >= 0.0 && std::isfinite(speed_gain), "speed_gain", "must be >= 0", speed_gain);
   check(feedforward_preview >= 0.0 && std::isfinite(feedforward_preview), "feedforward_preview", "must be >= 0",
         feedforward_preview);
+  check(steering_preview >= 0.0 && std::isfinite(steering_preview), "steering_preview", "must be >= 0",
+        steering_preview);
   check(max_steering > 0.0 && std::isfinite(max_steering), "max_steering", "must be > 0", max_steering);
   check(min_force < 0.0 && std::isfinite(min_force), "min_force", "must be < 0", min_force);
   check(max_force > 0.0 && std::isfinite(max_force), "max_force", "must be > 0", max_force);
@@ -41,6 +43,7 @@ TrackerParams loadTrackerParams(const std::string& path) {
   p.heading_gain = requireValue<double>(n, "heading_gain", ctx);
   p.speed_gain = requireValue<double>(n, "speed_gain", ctx);
   p.feedforward_preview = requireValue<double>(n, "feedforward_preview", ctx);
+  p.steering_preview = requireValue<double>(n, "steering_preview", ctx);
   p.max_steering = requireValue<double>(n, "max_steering", ctx);
   p.min_force = requireValue<double>(n, "min_force", ctx);
   p.max_force = requireValue<double>(n, "max_force", ctx);
@@ -76,17 +79,20 @@ Command TrajectoryTracker::compute(const std::vector<ReferencePoint>& tr, double
   const double xr = a.x + w * (b.x - a.x), yr = a.y + w * (b.y - a.y), vr = a.v + w * (b.v - a.v);
   const double psir = a.psi + w * common::wrapAngle(b.psi - a.psi);
   // Feedforward: the planned inputs (zero-order hold), taken ahead by the preview.
-  const double tf = std::clamp(t + p_.feedforward_preview, tr.front().t, tr.back().t);
-  std::size_t j = static_cast<std::size_t>(
-      std::upper_bound(tr.begin(), tr.end(), tf, [](double v, const ReferencePoint& p) { return v < p.t; }) -
-      tr.begin());
-  j = std::clamp<std::size_t>(j, 1, tr.size()) - 1;
+  auto heldAt = [&tr](double when) {  // the index of the input held at `when`
+    const double tf = std::clamp(when, tr.front().t, tr.back().t);
+    std::size_t k = static_cast<std::size_t>(
+        std::upper_bound(tr.begin(), tr.end(), tf, [](double v, const ReferencePoint& p) { return v < p.t; }) -
+        tr.begin());
+    return std::clamp<std::size_t>(k, 1, tr.size()) - 1;
+  };
+  const std::size_t j = heldAt(t + p_.feedforward_preview), js = heldAt(t + p_.steering_preview);
 
   Command c;
   c.lateral_error = -std::sin(psir) * (st.x - xr) + std::cos(psir) * (st.y - yr);
   c.heading_error = common::wrapAngle(st.psi - psir);
   c.speed_error = vr - st.v;
-  c.steering = std::clamp(tr[j].steering - p_.lateral_gain * c.lateral_error - p_.heading_gain * c.heading_error,
+  c.steering = std::clamp(tr[js].steering - p_.lateral_gain * c.lateral_error - p_.heading_gain * c.heading_error,
                           -p_.max_steering, p_.max_steering);
   c.force = std::clamp(tr[j].force + p_.mass * p_.speed_gain * c.speed_error, p_.min_force, p_.max_force);
   return c;

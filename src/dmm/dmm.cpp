@@ -341,7 +341,12 @@ Decision DecisionMaker::step(const Snapshot& s) {
   }
   if (state_ == State::kStopAndGo && ev.has(Event::kStaticObstacle))
     d.stop_distance = std::max(0.0, s.olv.gap - p_.stop_standoff);
-  else if (state_ == State::kDestination && std::isfinite(s.destination_distance))
+  else if (std::isfinite(s.destination_distance) &&
+           (state_ == State::kDestination ||
+            (state_ == State::kDistanceKeep && ev.has(Event::kDestinationNear))))
+    // Following a slower car that is still before the destination (T8 waits for it
+    // to leave), the destination binds as well: otherwise its stop point appears
+    // only when the car ahead leaves the lane, 18 m ahead at 9 m/s (maps/destination).
     d.stop_distance = std::max(0.0, s.destination_distance);
 
   d.events = ev;

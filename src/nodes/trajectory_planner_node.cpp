@@ -14,6 +14,7 @@
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/common/reference_path.hpp"
+#include "coopdrive/model/single_track.hpp"
 #include "coopdrive/planning/planner.hpp"
 #include "av_context.hpp"
 #include "nodelet_of.hpp"
@@ -145,7 +146,10 @@ class TrajectoryPlannerRos {
     planning::PlanResult res;
     try {
       const double stop_s = r.stop_s >= 0.0 ? r.stop_s : std::numeric_limits<double>::infinity();
-      res = planner_->plan(t, {s.x, s.y, s.yaw, s.speed, 0.0}, r.desired_speed, stop_s);
+      // The model's yaw for the car's measured course (model::modelYaw).
+      const auto& vp = planner_->config().vehicle;
+      const double psi = model::modelYaw(vp.lr, vp.wheelbase(), s.yaw, s.vx, s.vy, s.steering);
+      res = planner_->plan(t, {s.x, s.y, psi, s.speed, 0.0}, r.desired_speed, stop_s);
     } catch (const std::invalid_argument& e) {
       ROS_ERROR_THROTTLE(1.0, "trajectory_planner: bad input at t=%.2f: %s", t, e.what());
       return;

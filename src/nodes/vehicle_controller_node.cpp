@@ -8,6 +8,8 @@
 #include "coopdrive/Trajectory.h"
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/control/trajectory_tracker.hpp"
+#include "coopdrive/model/single_track.hpp"
+#include "coopdrive/model/vehicle_geometry.hpp"
 #include "nodelet_of.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
@@ -19,6 +21,7 @@ class VehicleControllerRos {
  public:
   VehicleControllerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : tracker_(control::loadTrackerParams(requireParam<std::string>(pnh, "controller_config"))),
+        geometry_(model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"))),
         sync_([this](const coopdrive::Trajectory& t, const coopdrive::VehicleState& s) { onCycle(t, s); }) {
     pub_ = nh.advertise<coopdrive::ActuatorCommand>("actuator_cmd", 10);
     // The lockstep step again (the plant re-offering its state): offer the command again, so a
@@ -39,7 +42,9 @@ class VehicleControllerRos {
     for (const auto& p : tr.points) ref.push_back({p.t, p.x, p.y, p.yaw, p.speed, p.steering, p.drive_force});
     control::Command c;
     try {
-      c = tracker_.compute(ref, s.header.stamp.toSec(), {s.x, s.y, s.yaw, s.speed});
+      // The plan's yaw is the model's: compared with the measured course mapped into it.
+      const double psi = model::modelYaw(geometry_.lr, geometry_.wheelbase(), s.yaw, s.vx, s.vy, s.steering);
+      c = tracker_.compute(ref, s.header.stamp.toSec(), {s.x, s.y, psi, s.speed});
     } catch (const std::invalid_argument& e) {
       // Safe fallback: straight wheels, full comfortable braking force.
       ROS_ERROR_THROTTLE(1.0, "vehicle_controller: %s; braking", e.what());
@@ -60,6 +65,7 @@ class VehicleControllerRos {
   }
 
   control::TrajectoryTracker tracker_;
+  model::VehicleGeometry geometry_;
   StampSync<coopdrive::Trajectory, coopdrive::VehicleState> sync_;
   coopdrive::ActuatorCommand::ConstPtr last_;  ///< published (and offered again) as is: never changed
   ros::Publisher pub_;

@@ -91,9 +91,12 @@ Request TacticalCore::cycle(world::WorldModel& w, const ManoeuvreInput& m, const
   coop.platoon_headway = platoon.headway;
   // The DMM's stop point: behind a static obstacle (STOP_AND_GO) or at the destination.
   ManoeuvreStop ms;
-  if (m.stop_distance >= 0.0 && (m.state == dmm::State::kStopAndGo || m.state == dmm::State::kDestination) &&
+  if (m.stop_distance >= 0.0 &&
+      (m.state == dmm::State::kStopAndGo || m.state == dmm::State::kDestination ||
+       m.state == dmm::State::kDistanceKeep) &&
       !between) {
-    ms.kind = m.state == dmm::State::kDestination ? ManoeuvreStop::Kind::kDestination : ManoeuvreStop::Kind::kObstacle;
+    // STOP_AND_GO: behind the static obstacle; DESTINATION and DISTANCE_KEEP (near the destination): at it.
+    ms.kind = m.state == dmm::State::kStopAndGo ? ManoeuvreStop::Kind::kObstacle : ManoeuvreStop::Kind::kDestination;
     // Never nearer than the ego can stop at max_stop_decel (a stop point at
     // the ego's own position while it moves would be a step in the bound).
     const double v = w.ego().speed;

@@ -118,7 +118,8 @@ struct Decision {
   double obstacle_speed = 0.0;  ///< [m/s]
   double keep_distance = 0.0;   ///< [m] the distance-keep threshold at the ego speed
   /// [m] where the front bumper stops, from it now: STOP_AND_GO behind a static
-  /// OLV: max(0, gap - stop_standoff); DESTINATION: max(0, destination_distance);
+  /// OLV: max(0, gap - stop_standoff); DESTINATION, and DISTANCE_KEEP once the
+  /// destination is near (the car ahead still before it): max(0, destination_distance);
   /// else (and S&G for a red light) -1.
   double stop_distance = -1.0;
   LamStatus lam_status = LamStatus::kNone;

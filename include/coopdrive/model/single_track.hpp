@@ -20,6 +20,22 @@ inline double sideSlip(const VehicleParams& p, double delta) {
   return -std::atan(p.lr / p.wheelbase() * std::tan(delta));
 }
 
+/// The yaw [rad] to start the model of eq. 11 from, for a car measured with yaw
+/// psi [rad], body-frame velocity (v_x, v_y) [m/s] at the centre of gravity and
+/// steering angle delta [rad]: the model's course angle psi - beta must be the
+/// measured course psi + atan(v_y / v_x), so psi_model = course + beta(delta).
+/// A real (dynamic) car slips less at its centre of gravity than the kinematic
+/// relation says when it corners fast (its rear tyres carry the side force by a
+/// slip angle of their own): given its yaw as is, the model predicts a path
+/// that turns off by the difference (0.014 rad at 1.9 m/s^2 for the shipped
+/// plant), and the planner and the tracker steer against it. Below
+/// min_speed [m/s] the course is not measurable and psi is the course.
+inline double modelYaw(double lr, double wheelbase, double psi, double vx, double vy, double delta,
+                       double min_speed = 0.5) {
+  const double course = psi + (vx > min_speed ? std::atan(vy / vx) : 0.0);
+  return course - std::atan(lr / wheelbase * std::tan(delta));
+}
+
 /// Longitudinal resistance F_L [N] at speed v [m/s]: rolling + aerodynamic drag.
 template <class T>
 T resistance(const VehicleParams& p, const T& v) {

@@ -699,6 +699,18 @@ TEST(DmmOutput, StopDistanceObstacleAndKeepDistance) {
     EXPECT_DOUBLE_EQ(d.stop_distance, 30.0);
   }
   {
+    // Following a slower car that is before the destination (T8 waits): the
+    // destination binds as soon as it is near, not when the car ahead leaves.
+    DecisionMaker dm(p, kEgoLane);
+    const Decision d = dm.step(B().olv(20, 5, "slow").dest(35));
+    ASSERT_EQ(d.state, S::kDistanceKeep);
+    EXPECT_DOUBLE_EQ(d.stop_distance, 35.0);
+    DecisionMaker far(p, kEgoLane);
+    const Decision f = far.step(B().olv(20, 5, "slow").dest(400));  // not near yet
+    ASSERT_EQ(f.state, S::kDistanceKeep);
+    EXPECT_DOUBLE_EQ(f.stop_distance, -1.0);
+  }
+  {
     DecisionMaker dm(p, kEgoLane);
     const Decision d = dm.step(B().olv(30, 5, "slow"));
     ASSERT_EQ(d.state, S::kDistanceKeep);
