@@ -89,13 +89,10 @@ Request TacticalCore::cycle(world::WorldModel& w, const ManoeuvreInput& m, const
   coop.platoon = platoon.speed;
   coop.platoon_predecessor = platoon.predecessor;
   coop.platoon_headway = platoon.headway;
-  // The DMM's stop point: behind a static obstacle (STOP_AND_GO) or at the destination.
+  // The DMM's stop point (dmm::Decision::stop_distance, -1 = none; which states have
+  // one is the DMM's rule): behind a static obstacle in STOP_AND_GO, else at the destination.
   ManoeuvreStop ms;
-  if (m.stop_distance >= 0.0 &&
-      (m.state == dmm::State::kStopAndGo || m.state == dmm::State::kDestination ||
-       m.state == dmm::State::kDistanceKeep) &&
-      !between) {
-    // STOP_AND_GO: behind the static obstacle; DESTINATION and DISTANCE_KEEP (near the destination): at it.
+  if (m.stop_distance >= 0.0 && !between) {
     ms.kind = m.state == dmm::State::kStopAndGo ? ManoeuvreStop::Kind::kObstacle : ManoeuvreStop::Kind::kDestination;
     // Never nearer than the ego can stop at max_stop_decel (a stop point at
     // the ego's own position while it moves would be a step in the bound).

@@ -16,9 +16,10 @@ enum InputIndex { kDelta = 0, kForce = 1, kInputDim = 2 };
 /// Side-slip angle beta [rad] from the steering angle by the kinematic
 /// relation. Eq. 11 writes the course angle as psi - beta, so beta is counted
 /// positive to the right: beta = -atan(l_r / (l_f + l_r) * tan(delta)).
-inline double sideSlip(const VehicleParams& p, double delta) {
-  return -std::atan(p.lr / p.wheelbase() * std::tan(delta));
+inline double sideSlip(double lr, double wheelbase, double delta) {
+  return -std::atan(lr / wheelbase * std::tan(delta));
 }
+inline double sideSlip(const VehicleParams& p, double delta) { return sideSlip(p.lr, p.wheelbase(), delta); }
 
 /// The yaw [rad] to start the model of eq. 11 from, for a car measured with yaw
 /// psi [rad], body-frame velocity (v_x, v_y) [m/s] at the centre of gravity and
@@ -33,7 +34,7 @@ inline double sideSlip(const VehicleParams& p, double delta) {
 inline double modelYaw(double lr, double wheelbase, double psi, double vx, double vy, double delta,
                        double min_speed = 0.5) {
   const double course = psi + (vx > min_speed ? std::atan(vy / vx) : 0.0);
-  return course - std::atan(lr / wheelbase * std::tan(delta));
+  return course + sideSlip(lr, wheelbase, delta);
 }
 
 /// Longitudinal resistance F_L [N] at speed v [m/s]: rolling + aerodynamic drag.

@@ -23,7 +23,7 @@ struct ManoeuvreInput {
   std::string target_lane;    ///< LEFT / RIGHT_LANE_CHANGE: the lane changed to
   dmm::LamStatus lam_status = dmm::LamStatus::kNone;
   std::string lam_target_lane;
-  double stop_distance = -1.0;  ///< [m] STOP_AND_GO behind a static obstacle / DESTINATION: front bumper stop, from it now
+  double stop_distance = -1.0;  ///< [m] the DMM's front-bumper stop, from it now (dmm::Decision::stop_distance), -1 = none
 };
 
 /// The platoon logic's word for this cycle (platoon::Output): its speed
