@@ -24,6 +24,9 @@ Formulation in acados' terms
     zero jumps: [a_x, b_x, c_x, d_x, a_y, b_y, c_y, d_y of the first segment,
     its knot, (knot_j, jump_x_j, jump_y_j) per term, v_des_k, rb_upper_k,
     rb_lower_k].
+  * Input steps (comfort): rate_lower <= u_k - x_k[5:7] <= rate_upper on
+    stages 0..N-1, a linear general constraint (C, D); the force's row in F/m.
+    A side without a bound gets +-1e6 (rad, m/s^2: never active).
   * Bounds: delta, F_D/m on u_0..u_{N-1}; 0 <= v <= min(max_speed,
     max_speeds[k-1]) on nodes 1..N (set per stage at run time); s <= max_s on
     nodes 1..N when there is a stop point (that shape has s as a bounded state;
@@ -111,6 +114,18 @@ def _has_stop(p):
     return bool(p.get('max_s', 1e300) < 1e299)
 
 
+RATE_NONE = 1e6   # an input-step side without a bound (rad, m/s^2)
+
+
+def _rates(p):
+    """The input-step bounds in acados' units ([rad, F_D/m]), +-RATE_NONE for none."""
+    m = p['vehicle']['mass']
+    rl, ru = p.get('rate_lower', [-1e300] * 2), p.get('rate_upper', [1e300] * 2)
+    lo = [rl[0] if rl[0] > -1e299 else -RATE_NONE, rl[1] / m if rl[1] > -1e299 else -RATE_NONE]
+    hi = [ru[0] if ru[0] < 1e299 else RATE_NONE, ru[1] / m if ru[1] < 1e299 else RATE_NONE]
+    return lo, hi
+
+
 # ----------------------------------------------------------------------------
 # The independent objective J(z) of the exported problem (casadi_peer's J).
 
@@ -149,7 +164,7 @@ def _stage_params(p, window, nt):
     return out + [0.0, 0.0, 0.0]   # v_des_k, rb_upper_k, rb_lower_k: set by the caller
 
 
-def _build_ocp(name, N, dt, v, w, b, nt, has_stop, rti, export_dir):
+def _build_ocp(name, N, dt, v, w, b, nt, has_stop, rti, export_dir, rates):
     m = v['mass']
     x = ca.SX.sym('x', 7)
     u = ca.SX.sym('u', 2)
@@ -204,6 +219,11 @@ def _build_ocp(name, N, dt, v, w, b, nt, has_stop, rti, export_dir):
     c.idxbx = c.idxbx_e = np.array(idxbx)
     c.lbx = c.lbx_e = np.zeros(len(idxbx))
     c.ubx = c.ubx_e = np.full(len(idxbx), b['max_speed'])
+    rl, ru = rates   # _rates(p): the input-step bounds, part of the shape
+    c.C = np.hstack([np.zeros((2, 5)), -np.eye(2)])
+    c.D = np.eye(2)
+    c.lg = np.array(rl)
+    c.ug = np.array(ru)
     o = ocp.solver_options
     # This acados scales each stage cost by its time step ("scaling" = Ts). The
     # dynamics are discrete (dt is inside the RK4 expression), so Ts = 1 keeps the
@@ -234,7 +254,7 @@ def _shape(p, rti):
     nt = max(TERM_BUCKET, -(-need // TERM_BUCKET) * TERM_BUCKET)
     const = {'N': N, 'dt': p['dt'], 'vehicle': p['vehicle'], 'weights': p['weights'],
              'bounds': p['bounds'], 'nt': nt, 'stop': _has_stop(p), 'rti': bool(rti),
-             'reg': REGULARIZE, 'qp': QP_SOLVER, 'cond_N': _cond_n(N), 'version': 3}
+             'reg': REGULARIZE, 'qp': QP_SOLVER, 'cond_N': _cond_n(N), 'rates': _rates(p), 'version': 4}
     digest = hashlib.sha1(json.dumps(const, sort_keys=True).encode()).hexdigest()[:10]
     name = 'coop_N%d_t%d_%s_%s_%s' % (N, nt, 'stop' if const['stop'] else 'free',
                                       'rti' if rti else 'sqp', digest)
@@ -250,7 +270,7 @@ def get_solver(p, rti=False, build_dir=DEFAULT_BUILD_DIR, verbose=False):
     json_file = os.path.join(export_dir, name + '.json')
     lib = os.path.join(export_dir, 'libacados_ocp_solver_%s.so' % name)
     ocp = _build_ocp(name, const['N'], const['dt'], const['vehicle'], const['weights'],
-                     const['bounds'], nt, const['stop'], rti, export_dir)
+                     const['bounds'], nt, const['stop'], rti, export_dir, const['rates'])
     t0 = time.time()
     if not (os.path.isfile(lib) and os.path.isfile(json_file)):
         if os.path.isdir(export_dir):
@@ -338,8 +358,11 @@ class AcadosPeer:
         # not with +lam_g). Ipopt's lambda belongs to g = x_{k+1} - Phi: pi = -lambda.
         self.pi_init = [np.zeros(7) for _ in range(N)]
         self.lam_init = None
+        self.rate_mult = np.zeros((N, 2))   # Ipopt's multipliers of the input-step rows, acados' units
         if p['warm']:
             lam = np.array(p['lambda'])
+            if len(lam) == 7 * N:
+                self.rate_mult = lam[5 * N:].reshape(N, 2) * np.array([1.0, m])
             a_delta = p['weights']['steering_rate'] / p['dt']
             a_force_s = p['weights']['accel_rate'] / p['dt']   # a_force m^2 on F/m
             for k in range(N):
@@ -348,15 +371,16 @@ class AcadosPeer:
                     # The augmented components x_{k+1}[5:7] = u_k enter only stage k+1's
                     # comfort term: stationarity in x_{k+1}[5:7] gives
                     # pi = d l_{k+1} / d prev = -2 a (u_{k+1} - u_k).
+                    # The input-step row of stage k+1 (u_{k+1} - prev) adds -mu there.
                     du = self.u_init[k + 1] - self.u_init[k]
-                    self.pi_init[k][5] = -2 * a_delta * du[0]
-                    self.pi_init[k][6] = -2 * a_force_s * du[1]
+                    self.pi_init[k][5] = -2 * a_delta * du[0] - self.rate_mult[k + 1][0]
+                    self.pi_init[k][6] = -2 * a_force_s * du[1] - self.rate_mult[k + 1][1]
             if init_bound_multipliers and 'z_lower' in p:
                 self.lam_init = self._bound_multipliers(np.array(p['z_lower']), np.array(p['z_upper']))
 
     def _bound_multipliers(self, zl, zu):
-        """acados lam per stage, [lbu lbx ... ubu ubx] order, from Ipopt's z_L, z_U
-        (a bound multiplier scales with 1/scale)."""
+        """acados lam per stage, [lbu lbx lg ubu ubx ug] order, from Ipopt's z_L, z_U
+        (a bound multiplier scales with 1/scale) and the input-step rows' multipliers."""
         N = self.N
         zl, zu = zl / self.scale, zu / self.scale
         out = []
@@ -372,6 +396,10 @@ class AcadosPeer:
                 idx = [3, 4] if self.has_stop else [3]
                 lb += [zl[7 * k + i] for i in idx]
                 ub += [zu[7 * k + i] for i in idx]
+            if k < N:
+                mu = self.rate_mult[k]
+                lb += list(np.maximum(0.0, -mu))
+                ub += list(np.maximum(0.0, mu))
             out.append(np.array(lb + ub))
         return out
 
@@ -414,8 +442,9 @@ class AcadosPeer:
         it = 1 if self.rti else int(s.get_stats('sqp_iter')[0])
         zsol = self.z()
         J, g = self.J(zsol)
+        g = np.array(g).ravel()[:5 * self.N]   # the dynamics rows (the input steps follow)
         self.last = {
-            'status': int(status), 'z': zsol, 'defect': float(np.max(np.abs(np.array(g)))),
+            'status': int(status), 'z': zsol, 'defect': float(np.max(np.abs(g))),
             'acados_cost': float(s.get_cost()) + self.W_s * zsol[4],
             'residuals': [float(r) for r in s.get_residuals()],
             'in_windows': all(lo_s <= zsol[7 * k + 4] and zsol[7 * (k + 1) + 4] < hi_s

@@ -112,8 +112,10 @@ def rk4_interval(f, integrand, xs, dt):
 
 def objective_and_defects(p, wins, z):
     """The exported problem on z = [x_0, u_0, ..., x_N] (F_D scaled by 1/m):
-    its objective J (Lagrange + comfort + Mayer terms) and the dynamics defects
-    x_{k+1} - Phi(x_k, u_k) (5 N expressions)."""
+    its objective J (Lagrange + comfort + Mayer terms), the dynamics defects
+    x_{k+1} - Phi(x_k, u_k) (5 N expressions), then the input steps
+    u_k - u_{k-1} [rad, N] (2 N, bounded by rate_lower / rate_upper), in
+    OcpNlp's row order."""
     N, dt = p['N'], p['dt']
     v, w, sp = p['vehicle'], p['weights'], p['spline']
     m = v['mass']
@@ -123,6 +125,7 @@ def objective_and_defects(p, wins, z):
     prev_d, prev_f = p['u_prev'][0], p['u_prev'][1] / m  # scaled force F_D / m
     J = 0
     g = []
+    steps = []
     for k in range(N):
         x = [z[7 * k + i] for i in range(5)]
         delta, fs = z[7 * k + 5], z[7 * k + 6]
@@ -134,10 +137,11 @@ def objective_and_defects(p, wins, z):
         nxt, Lk = rk4_interval(f, integrand, x, dt)
         g += [z[7 * (k + 1) + i] - nxt[i] for i in range(5)]
         dd, df = delta - prev_d, (fs - prev_f) * m
+        steps += [dd, df]
         J = J + Lk + a_delta * dd * dd + a_force * df * df
         prev_d, prev_f = delta, fs
     J = J - w['distance'] * (z[7 * N + 4] - z[4])
-    return J, g
+    return J, g + steps
 
 
 class Peer:
@@ -202,7 +206,14 @@ class Peer:
         self.scale = np.ones(nz)
         self.scale[6:7 * N:7] = 1.0 / m  # z_casadi = scale * z_coopdrive
         self.x0 = np.array(p['start']) * self.scale
-        self.args = {'x0': self.x0, 'lbx': lbx, 'ubx': ubx, 'lbg': 0, 'ubg': 0}
+        # Rows: 5 N dynamics (= 0), then the 2 N input steps in their bounds.
+        lbg, ubg = np.zeros(7 * N), np.zeros(7 * N)
+        rl, ru = p.get('rate_lower', [-1e300] * 2), p.get('rate_upper', [1e300] * 2)
+        for kk in range(N):
+            for i in range(2):
+                lbg[5 * N + 2 * kk + i] = rl[i] if rl[i] > -1e299 else -inf
+                ubg[5 * N + 2 * kk + i] = ru[i] if ru[i] < 1e299 else inf
+        self.args = {'x0': self.x0, 'lbx': lbx, 'ubx': ubx, 'lbg': lbg, 'ubg': ubg}
         if p['warm']:
             self.args['lam_g0'] = np.array(p['lambda'])
             # CasADi's lam_x = z_U - z_L; a bound multiplier scales with 1/scale.

@@ -156,6 +156,11 @@ void exportCases(const std::vector<std::unique_ptr<Case>>& cases, const std::str
     o << "}}";
     o << ",\"x0\":"; writeArray(o, {in.initial_state.begin(), in.initial_state.end()});
     o << ",\"u_prev\":"; writeArray(o, {in.previous_input.begin(), in.previous_input.end()});
+    // The input-step bounds (comfort): u_k - u_{k-1} in [rate_lower, rate_upper]
+    // [rad, N], k = 0..N-1 with u_{-1} = u_prev; 1e300 = none.
+    auto finiteOr = [](double v) { return std::isfinite(v) ? v : (v > 0 ? 1e300 : -1e300); };
+    o << ",\"rate_lower\":"; writeArray(o, {finiteOr(in.rate_lower[0]), finiteOr(in.rate_lower[1])});
+    o << ",\"rate_upper\":"; writeArray(o, {finiteOr(in.rate_upper[0]), finiteOr(in.rate_upper[1])});
     o << ",\"v_des\":" << in.desired_speed;
     // v_des per interval (eq. 13 with the stop / slow-down ramp), the hard
     // speed bound per node 1..N (lateral comfort, sqrt(a (1 + margin) / kappa))

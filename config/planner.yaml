@@ -15,6 +15,8 @@ ocp:
   w_distance: 0.1      # [1/m] W_s, eq. 14 (the Mayer term against standstill)
   w_steering_rate: 1.0 # [s/rad^2] comfort, not in D3.3: integral of (d delta/dt)^2
   w_accel_rate: 0.05   # [s^5/m^2] comfort, not in D3.3: integral of (d(F_D/m)/dt)^2
+  max_jerk: 2.5        # [m/s^3] comfort, not in D3.3: hard bound on |d(F_D/m)/dt| (released for safety braking, counted)
+  max_steering_rate: 0.5 # [rad/s] comfort, not in D3.3: hard bound on |d delta/dt| (a road wheel rate of a passenger car)
   max_steering: 0.5    # [rad] |delta| bound (eq. 6)
   min_drive_force: -12000.0  # [N] F_D lower bound (braking, ~8 m/s^2)
   max_drive_force: 6000.0    # [N] F_D upper bound (~4 m/s^2)

@@ -123,7 +123,11 @@ void KpiRecorder::sample(const std::string& id, const KpiSample& s) {
   a.max_long = std::max(a.max_long, std::abs(s.long_accel));
   a.max_lat = std::max(a.max_lat, std::abs(s.lat_accel));
   a.max_over_limit = std::max(a.max_over_limit, s.speed - s.speed_limit);
-  if (a.has_last && s.t > a.last_t) a.max_jerk = std::max(a.max_jerk, std::abs(s.long_accel - a.last_accel) / (s.t - a.last_t));
+  if (a.has_last && s.t > a.last_t) {
+    const double jerk = std::abs(s.long_accel - a.last_accel) / (s.t - a.last_t);
+    a.max_jerk = std::max(a.max_jerk, jerk);
+    if (s.t - a.last_safety_braking > promises_.safety_braking_window + 1e-9) a.comfort_jerk.push_back(jerk);
+  }
   if (s.speed > kMoveSpeed) a.moving = true;
   if (a.moving && s.speed < kStopSpeed) {
     a.stops++;
@@ -155,7 +159,11 @@ void KpiRecorder::solve(const std::string& id, double ms, bool missed, bool fall
 }
 
 void KpiRecorder::hold(const std::string& id) { av(id).holds++; }
-void KpiRecorder::safetyBraking(const std::string& id) { av(id).safety_braking++; }
+void KpiRecorder::safetyBraking(const std::string& id) {
+  Av& a = av(id);
+  a.safety_braking++;
+  a.last_safety_braking = a.has_last ? a.last_t : 0.0;
+}
 
 void KpiRecorder::collision(const std::string& id, double t, const std::string& other) {
   Av& a = av(id);
@@ -197,6 +205,9 @@ std::string KpiRecorder::avJson(const Av& a, bool per_av) const {
     << ", \"travel_time_s\": " << num(travel) << ", \"arrived\": " << (a.travel_time >= 0.0 ? "true" : "false")
     << ", \"max_abs_long_accel\": " << num(a.max_long) << ", \"max_abs_lat_accel\": " << num(a.max_lat)
     << ", \"max_abs_jerk\": " << num(a.max_jerk)
+    << ", \"comfort_jerk\": {\"p99\": " << num(percentile(a.comfort_jerk, 0.99)) << ", \"max\": "
+    << num(a.comfort_jerk.empty() ? 0.0 : *std::max_element(a.comfort_jerk.begin(), a.comfort_jerk.end()))
+    << ", \"samples\": " << a.comfort_jerk.size() << "}"
     << ", \"rms_lateral_deviation_m\": " << num(a.dev_samples ? std::sqrt(a.sum_dev2 / a.dev_samples) : NAN)
     << ", \"max_speed_over_limit\": " << num(a.samples ? a.max_over_limit : NAN)
     << ", \"solve_time_ms\": {\"median\": " << num(percentile(a.solve_ms, 0.5)) << ", \"p99\": "
@@ -322,6 +333,7 @@ std::string KpiRecorder::json() const {
     w.max_long = std::max(w.max_long, a.max_long);
     w.max_lat = std::max(w.max_lat, a.max_lat);
     w.max_jerk = std::max(w.max_jerk, a.max_jerk);
+    w.comfort_jerk.insert(w.comfort_jerk.end(), a.comfort_jerk.begin(), a.comfort_jerk.end());
     w.max_over_limit = std::max(w.max_over_limit, a.max_over_limit);
     w.travel_time = std::max(w.travel_time, a.travel_time >= 0.0 ? a.travel_time : a.last_t - std::max(0.0, a.first_t));
     w.solve_ms.insert(w.solve_ms.end(), a.solve_ms.begin(), a.solve_ms.end());

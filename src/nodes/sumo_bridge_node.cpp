@@ -129,6 +129,9 @@ class SumoBridgeRos {
                                                                     : requireParam<double>(pnh, "headway_floor");
       promises.headway_grace = requireParam<double>(pnh, "headway_grace");
       if (!(promises.headway_grace >= 0.0)) throw std::invalid_argument("headway_grace must be >= 0 [s]");
+      promises.safety_braking_window = requireParam<double>(pnh, "safety_braking_window");
+      if (!(promises.safety_braking_window >= 0.0))
+        throw std::invalid_argument("safety_braking_window must be >= 0 [s]");
       for (const auto& [av, kinds] : scenario_.expect.avs) promises.expect[av] = kinds;
       eval::RunParams rp;
       rp.lane_half_width = requireParam<double>(pnh, "lane_half_width");

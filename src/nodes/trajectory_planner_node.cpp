@@ -186,8 +186,8 @@ class TrajectoryPlannerRos {
     if (!nominal)
       ROS_WARN_THROTTLE(1.0, "trajectory_planner: %s at t=%.2f (%s)", m.source.c_str(), t, m.solver_status.c_str());
     if (res.safety_braking)
-      ROS_WARN_THROTTLE(1.0, "trajectory_planner: safety braking at t=%.2f: the stop point is closer than the car "
-                        "can stop from %.2f m/s; braking at the OCP's limit", t, s.speed);
+      ROS_WARN_THROTTLE(1.0, "trajectory_planner: safety braking at t=%.2f from %.2f m/s: %s", t, s.speed,
+                        res.safety_reason.c_str());
     diagnostic_msgs::DiagnosticArray d;
     d.header.stamp = s.header.stamp;
     diagnostic_msgs::DiagnosticStatus st;

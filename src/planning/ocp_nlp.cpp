@@ -59,7 +59,7 @@ bool OcpNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_ja
   const int N = layout_.steps;
   n = layout_.numVariables();
   m = layout_.numConstraints();
-  nnz_jac_g = N * (model::kStateDim * kB + model::kStateDim);
+  nnz_jac_g = N * (model::kStateDim * kB + model::kStateDim) + model::kInputDim * (2 * N - 1);
   nnz_h_lag = N * (kB * (kB + 1) / 2) + 2 * (N - 1);
   index_style = C_STYLE;
   return true;
@@ -91,6 +91,12 @@ bool OcpNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* 
   }
   std::fill(g_l, g_l + m, 0.0);
   std::fill(g_u, g_u + m, 0.0);
+  for (int k = 0; k < layout_.steps; ++k)
+    for (int i = 0; i < model::kInputDim; ++i) {
+      const double lo = instance_->rate_lower[i], hi = instance_->rate_upper[i];
+      g_l[layout_.rateRow(k, i)] = std::isfinite(lo) ? lo : -kInf;
+      g_u[layout_.rateRow(k, i)] = std::isfinite(hi) ? hi : kInf;
+    }
   return true;
 }
 
@@ -118,12 +124,14 @@ bool OcpNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, b
 
 bool OcpNlp::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling,
                                     Ipopt::Index n, Ipopt::Number* x_scaling, bool& use_g_scaling,
-                                    Ipopt::Index, Ipopt::Number*) {
+                                    Ipopt::Index m, Ipopt::Number* g_scaling) {
   obj_scaling = 1.0;
   use_x_scaling = true;
-  use_g_scaling = false;
+  use_g_scaling = true;
   std::fill(x_scaling, x_scaling + n, 1.0);
   for (int k = 0; k < layout_.steps; ++k) x_scaling[layout_.input(k) + model::kForce] = 1.0 / vehicle_.mass;
+  std::fill(g_scaling, g_scaling + m, 1.0);
+  for (int k = 0; k < layout_.steps; ++k) g_scaling[layout_.rateRow(k, model::kForce)] = 1.0 / vehicle_.mass;
   return true;
 }
 
@@ -196,6 +204,11 @@ bool OcpNlp::eval_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Index, Ip
     for (int i = 0; i < model::kStateDim; ++i)
       g[model::kStateDim * k + i] = z[next + i] - values_[k][i];
   }
+  for (int k = 0; k < layout_.steps; ++k)
+    for (int i = 0; i < model::kInputDim; ++i) {
+      const double prev = k == 0 ? instance_->previous_input[i] : z[layout_.input(k - 1) + i];
+      g[layout_.rateRow(k, i)] = z[layout_.input(k) + i] - prev;
+    }
   return true;
 }
 
@@ -216,6 +229,17 @@ bool OcpNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Index
         ++e;
       }
     }
+    for (int k = 0; k < layout_.steps; ++k)  // the input steps (linear)
+      for (int i = 0; i < model::kInputDim; ++i) {
+        iRow[e] = layout_.rateRow(k, i);
+        jCol[e] = layout_.input(k) + i;
+        ++e;
+        if (k > 0) {
+          iRow[e] = layout_.rateRow(k, i);
+          jCol[e] = layout_.input(k - 1) + i;
+          ++e;
+        }
+      }
     return true;
   }
   if (!updateFirstOrder(z)) return false;
@@ -226,6 +250,11 @@ bool OcpNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Index
       values[e++] = 1.0;
     }
   }
+  for (int k = 0; k < layout_.steps; ++k)
+    for (int i = 0; i < model::kInputDim; ++i) {
+      values[e++] = 1.0;
+      if (k > 0) values[e++] = -1.0;
+    }
   return true;
 }
 

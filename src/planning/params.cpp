@@ -28,6 +28,9 @@ void OcpParams::validate() const {
   check(w_distance >= 0.0 && std::isfinite(w_distance), c, "w_distance", "must be >= 0", w_distance);
   check(w_steering_rate >= 0.0 && std::isfinite(w_steering_rate), c, "w_steering_rate", "must be >= 0", w_steering_rate);
   check(w_accel_rate >= 0.0 && std::isfinite(w_accel_rate), c, "w_accel_rate", "must be >= 0", w_accel_rate);
+  check(max_jerk > 0.0 && std::isfinite(max_jerk), c, "max_jerk", "must be > 0", max_jerk);
+  check(max_steering_rate > 0.0 && std::isfinite(max_steering_rate), c, "max_steering_rate", "must be > 0",
+        max_steering_rate);
   check(max_steering > 0.0 && max_steering < M_PI / 2.0, c, "max_steering", "must be in (0, pi/2)", max_steering);
   check(min_drive_force < 0.0 && std::isfinite(min_drive_force), c, "min_drive_force", "must be < 0", min_drive_force);
   check(max_drive_force > 0.0 && std::isfinite(max_drive_force), c, "max_drive_force", "must be > 0", max_drive_force);
@@ -107,6 +110,8 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.ocp.w_distance = requireValue<double>(n, "w_distance", ctx);
     c.ocp.w_steering_rate = requireValue<double>(n, "w_steering_rate", ctx);
     c.ocp.w_accel_rate = requireValue<double>(n, "w_accel_rate", ctx);
+    c.ocp.max_jerk = requireValue<double>(n, "max_jerk", ctx);
+    c.ocp.max_steering_rate = requireValue<double>(n, "max_steering_rate", ctx);
     c.ocp.max_steering = requireValue<double>(n, "max_steering", ctx);
     c.ocp.min_drive_force = requireValue<double>(n, "min_drive_force", ctx);
     c.ocp.max_drive_force = requireValue<double>(n, "max_drive_force", ctx);

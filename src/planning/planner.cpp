@@ -25,6 +25,51 @@ bool allFinite(const State& x) {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
 }
 
+// The shortest stop from speed v0 [m/s] and acceleration a0 [m/s^2] when the
+// acceleration changes by at most j [m/s^3] and brakes by at most a_brake
+// [m/s^2], ending at standstill with the brake released (zero acceleration, as
+// the v >= 0 bound and the step bounds of the drive force require): distance [m].
+double jerkLimitedStopDistance(double v0, double a0, double j, double a_brake) {
+  const double h = 0.002;
+  double v = v0, a = a0, s = 0.0;
+  for (int i = 0; i < 1000000 && v > 0.0; ++i) {
+    if (a < 0.0 && v <= a * a / (2.0 * j))
+      a = std::min(0.0, a + j * h);  // release: what is left is lost while a returns to 0
+    else
+      a = a < -a_brake ? -a_brake : std::max(-a_brake, a - j * h);
+    s += std::max(0.0, v * h + 0.5 * a * h * h);
+    v += a * h;
+  }
+  return s;
+}
+
+double neededStopDeceleration(double v0, double a0, double j, double d, double a_min, double a_max) {
+  if (jerkLimitedStopDistance(v0, a0, j, a_min) <= d) return a_min;
+  if (jerkLimitedStopDistance(v0, a0, j, a_max) > d) return a_max;
+  double lo = a_min, hi = a_max;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (jerkLimitedStopDistance(v0, a0, j, mid) <= d ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+// The speed [m/s] a jerk-limited stop passes with d [m] to go: braking builds up
+// at j [m/s^3] to a [m/s^2] and holds it (the speed from which that stop needs
+// exactly d: d = w^2 / (2a) + w T + a T^2 / 3 with T = a / j, v = w + a T / 2),
+// never above sqrt(2 a d). As d grows it runs a^2 / (2 j) below sqrt(2 a d):
+// a car that follows it starts braking that much earlier, by the ramp.
+double jerkAwareStopSpeed(double d, double a, double j) {
+  const double T = a / j;
+  const double v = std::sqrt(2.0 * a * d + a * a * T * T / 3.0) - 0.5 * a * T;
+  return std::min(std::max(0.0, v), std::sqrt(2.0 * a * std::max(0.0, d)));
+}
+
+// The braking that a jerk-limited stop from (v0, a0) needs to end within d [m]
+// (at jerk j, between a_min and a_max [m/s^2]): its peak deceleration, by bisection
+// on jerkLimitedStopDistance (decreasing in the peak). a_max if even that does not.
+double neededStopDeceleration(double v0, double a0, double j, double d, double a_min, double a_max);
+
 // One RK4 step of eq. 11 without the cost state.
 State propagate(const model::VehicleParams& vp, const OcpParams& op, const State& x, const Input& u) {
   auto f = [&](const double* z, double* dz) { model::singleTrackDerivative(vp, z, u.data(), dz); };
@@ -345,6 +390,12 @@ bool MovingHorizonPlanner::shiftedStart(double t, const State& x0, std::vector<d
   for (int k = 0; k < keep; ++k)
     for (int i = 0; i < kNx; ++i)
       duals.lambda[kNx * k + i] = dp.lambda[kNx * (k + shift) + i];
+  // The input-step rows' multipliers (after the 5 N dynamics rows) move with them;
+  // the new tail holds its input (step 0: inactive).
+  const bool has_rate_rows = static_cast<int>(dp.lambda.size()) == L.numConstraints();
+  if (has_rate_rows)
+    for (int k = 0; k < keep; ++k)
+      for (int i = 0; i < kNu; ++i) duals.lambda[L.rateRow(k, i)] = dp.lambda[L.rateRow(k + shift, i)];
   // The new tail: hold the last input and propagate the model (eq. 11).
   Input ulast{zp[L.input(L.steps - 1)], zp[L.input(L.steps - 1) + 1]};
   for (int k = keep; k < L.steps; ++k) {
@@ -413,6 +464,44 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   // Once moved, the stop stays where it was put while the same stop point is asked for
   // (moving it on by the margin every cycle let the car creep past it), unless the car
   // could not keep even that (a plant that braked less than planned).
+  // Comfort (docs/planner.md "Comfort"): each input step is bounded, the
+  // steering angle's by max_steering_rate, the drive force's by max_jerk (as
+  // F_D / m). A standing car's brake holds it without decelerating it, so from
+  // standstill the force steps from the one that balances the resistances.
+  const model::VehicleParams& vp = config_.vehicle;
+  Input previous_input = last_input_;
+  if (x0[model::kV] <= config_.moving_horizon.hold_speed)
+    previous_input[model::kForce] = std::max(previous_input[model::kForce], model::resistance(vp, 0.0));
+  const double a0 = (previous_input[model::kForce] - model::resistance(vp, x0[model::kV])) / vp.mass;
+  {
+    const double d_delta = op.max_steering_rate * op.step, d_force = op.max_jerk * vp.mass * op.step;
+    p.instance.rate_lower = {-d_delta, -d_force};
+    p.instance.rate_upper = {d_delta, d_force};
+    // Safety braking releases the force's step bounds: a stop point inside the
+    // jerk-limited stopping distance, or a car braking too hard to release the
+    // brake before it stands (the OCP would have no solution with them).
+    // Only where it is clear: a plan that stops at its stop point ends on the
+    // jerk-limited profile itself, and the measured state scatters around it (a
+    // borderline case that is infeasible is caught by the retry in planCycle).
+    // "Inside": even a jerk-limited stop at braking_deceleration (the braking
+    // fallback's, firmer than the stop profile's) ends beyond it, so the comfort
+    // envelope cannot stop there (a stop point that appears late: the
+    // destination once the car ahead left the lane, a cut-in).
+    const double a_max = config_.moving_horizon.braking_deceleration;
+    const double tol = config_.moving_horizon.stop_reach_margin;
+    const bool stop_inside =
+        std::isfinite(stop_s) &&
+        stop_s - x0[model::kS] < jerkLimitedStopDistance(x0[model::kV], a0, op.max_jerk, a_max) - tol;
+    const bool cannot_release = a0 < 0.0 && x0[model::kV] > config_.moving_horizon.hold_speed &&
+                                x0[model::kV] + tol < a0 * a0 / (2.0 * op.max_jerk);
+    if (stop_inside || cannot_release) {
+      p.instance.rate_lower[model::kForce] = -std::numeric_limits<double>::infinity();
+      p.instance.rate_upper[model::kForce] = std::numeric_limits<double>::infinity();
+      p.jerk_released = true;
+      p.jerk_release_reason = stop_inside ? "the stop point is inside the jerk-limited stopping distance"
+                                          : "braking too hard to release the brake before standstill";
+    }
+  }
   if (std::isfinite(stop_s)) {
     const double a_max = -op.min_drive_force / config_.vehicle.mass;
     const double reach = x0[model::kS] + x0[model::kV] * x0[model::kV] / (2.0 * a_max);
@@ -441,17 +530,53 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
       p.instance.desired_speeds[k] = std::max(desired_speed, ramp - a_ramp * (k + 1) * op.step);
   }
   if (std::isfinite(stop_s)) {
-    // v_des along the horizon follows the stop profile sqrt(2 a (stop_s - s_k)):
-    // a scalar v_des would only fall behind the car, cycle after cycle.
-    const double a = config_.moving_horizon.stop_deceleration;
+    // v_des along the horizon follows a stop profile in the stop's distance (a
+    // scalar v_des would only fall behind the car, cycle after cycle) that the
+    // jerk bound can follow: jerkAwareStopSpeed, braking built up at max_jerk to
+    // stop_deceleration. A car already above it (a stop point that appeared late:
+    // the destination once the car ahead left the lane) gets instead the
+    // jerk-limited stop from its own speed and acceleration that brakes no harder
+    // than it must: chasing the profile, the plan braked at 3.8 m/s^2 where 2.9 do.
+    const double a = config_.moving_horizon.stop_deceleration, j = op.max_jerk;
     if (p.instance.desired_speeds.empty()) p.instance.desired_speeds.assign(L.steps, desired_speed);
     for (int k = 1; k <= L.steps; ++k) {
       double& s = p.start[L.state(k) + model::kS];
       s = std::min(s, std::max(stop_s, x0[model::kS]));
     }
+    const double room0 = std::max(0.0, stop_s - x0[model::kS]);
+    const double v0 = x0[model::kV];
+    // Released (safety braking): the constant deceleration that stops there from now.
+    const double a_safety = p.jerk_released && room0 > 0.0 ? std::max(a, v0 * v0 / (2.0 * room0)) : 0.0;
+    const double a_peak = a_safety == 0.0 && v0 > jerkAwareStopSpeed(room0, a, j)
+                              ? neededStopDeceleration(v0, a0, j, room0, a, -op.min_drive_force / vp.mass)
+                              : 0.0;
+    std::vector<double> late_s, late_v;  // the late stop's v(s), from the car on
+    if (a_peak > 0.0) {
+      const double h = 0.01;
+      double v = v0, acc = a0, s = 0.0;
+      late_s.push_back(0.0);
+      late_v.push_back(v);
+      for (int i = 0; i < 100000 && v > 0.0 && s < room0; ++i) {
+        if (acc < 0.0 && v <= acc * acc / (2.0 * j))
+          acc = std::min(0.0, acc + j * h);
+        else
+          acc = std::max(-a_peak, acc - j * h);
+        s += std::max(0.0, v * h + 0.5 * acc * h * h);
+        v = std::max(0.0, v + acc * h);
+        late_s.push_back(s);
+        late_v.push_back(v);
+      }
+    }
     for (int k = 0; k < L.steps; ++k) {
-      const double room = std::max(0.0, stop_s - p.start[L.state(k + 1) + model::kS]);
-      p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], std::sqrt(2.0 * a * room));
+      const double sk = p.start[L.state(k + 1) + model::kS];
+      const double room = std::max(0.0, stop_s - sk);
+      double v_stop = a_safety > 0.0 ? std::sqrt(2.0 * a_safety * room) : jerkAwareStopSpeed(room, a, j);
+      if (a_peak > 0.0) {
+        const double ds = sk - x0[model::kS];
+        const auto it = std::lower_bound(late_s.begin(), late_s.end(), ds);
+        v_stop = it == late_s.end() ? 0.0 : late_v[static_cast<std::size_t>(it - late_s.begin())];
+      }
+      p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], v_stop);
     }
   }
   // Lateral comfort along the horizon: at each node at most sqrt(a / |kappa|)
@@ -476,19 +601,35 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
     if (any) {
       if (p.instance.desired_speeds.empty()) p.instance.desired_speeds.assign(L.steps, desired_speed);
       p.instance.max_speeds.resize(L.steps);
+      // The bound's floor: the speed at braking_deceleration, reached from the
+      // acceleration now at 90 % of the jerk bound (the resistances and the
+      // plan's own drive force make up the rest).
       const double b = config_.moving_horizon.braking_deceleration;
+      std::vector<double> floor(static_cast<std::size_t>(L.steps));
+      {
+        const int sub = 10;
+        const double h = op.step / sub, jf = 0.9 * op.max_jerk;
+        double v = x0[model::kV], a = a0;
+        for (int k = 0; k < L.steps; ++k) {
+          for (int i = 0; i < sub; ++i) {
+            a = a > -b ? std::max(-b, a - jf * h) : std::min(-b, a + jf * h);
+            v += a * h;
+          }
+          floor[static_cast<std::size_t>(k)] = v;
+        }
+      }
       const double bound_factor = std::sqrt(1.0 + config_.moving_horizon.lateral_comfort_margin);
       for (int k = 0; k < L.steps; ++k) {
         p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], cap[k]);
         // The hard bound sits bound_margin above the soft cap: the v_des cap
         // keeps the plan below it and the bound stays inactive unless the car
         // lags (active bounds cost the warm start its advantage).
-        p.instance.max_speeds[k] = std::max(cap[k] * bound_factor, x0[model::kV] - b * (k + 1) * op.step);
+        p.instance.max_speeds[k] = std::max(cap[k] * bound_factor, floor[static_cast<std::size_t>(k)]);
       }
     }
   }
   p.instance.initial_state = x0;
-  p.instance.previous_input = last_input_;
+  p.instance.previous_input = previous_input;
   p.instance.desired_speed = desired_speed;
   std::vector<double> s_nodes(L.steps);
   for (int k = 0; k < L.steps; ++k) s_nodes[k] = p.start[L.state(k) + model::kS];
@@ -532,7 +673,9 @@ PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, doub
   const State& x0 = p.instance.initial_state;
   PlanResult result;
   result.warm_started = p.warm;
-  result.safety_braking = p.stop_unreachable;
+  result.safety_braking = p.stop_unreachable || p.jerk_released;
+  result.safety_reason = p.stop_unreachable ? "the stop point is closer than the car can stop; braking at the OCP's limit"
+                                            : p.jerk_release_reason;
   moved_stop_request_ = p.stop_unreachable ? stop_s : std::numeric_limits<double>::quiet_NaN();
   moved_stop_ = p.stop_unreachable ? p.instance.max_s : std::numeric_limits<double>::quiet_NaN();
 
@@ -546,6 +689,7 @@ PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, doub
     result.source = PlanSource::kHold;
     result.solve.status = "hold";
     result.safety_braking = false;  // standing still is not braking
+    result.safety_reason.clear();
     moved_stop_request_ = moved_stop_ = std::numeric_limits<double>::quiet_NaN();
     result.trajectory = brakingTrajectory(config_.vehicle, op, *path_, x0, t, mh.braking_deceleration);
     has_previous_ = false;
@@ -555,6 +699,21 @@ PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, doub
 
   // 4. Solve, then choose: optimum, shifted previous, or braking.
   result.solve = solver_.solve(path_->centreLine(), p.instance, p.start, p.warm ? &p.duals : nullptr);
+  if (!result.solve.success && !result.solve.overrun && result.solve.status.find("budget") == std::string::npos &&
+      std::isfinite(p.instance.rate_upper[model::kForce])) {
+    // The OCP with the force's step bounds had no solution (a case the checks of
+    // prepare() did not foresee): once more without them, as safety braking.
+    OcpInstance released = p.instance;
+    released.rate_lower[model::kForce] = -std::numeric_limits<double>::infinity();
+    released.rate_upper[model::kForce] = std::numeric_limits<double>::infinity();
+    SolveOutcome retry = solver_.solve(path_->centreLine(), released, p.start, p.warm ? &p.duals : nullptr);
+    retry.solve_time_ms += result.solve.solve_time_ms;
+    if (retry.success) {
+      result.safety_reason = "the jerk-bounded OCP failed (" + result.solve.status + "); solved without the jerk bound";
+      result.solve = std::move(retry);
+      result.safety_braking = true;
+    }
+  }
   reproject_start_ = false;
   ++solves_;
   if (faults_.fail_every > 0 && solves_ % faults_.fail_every == 0) {

@@ -72,7 +72,7 @@ struct SqpHpipmSolver::Impl {
   int N = 0;
   // HPIPM's problem, solution, options and workspace for one shape of QP:
   // with or without the stop point's bound on s (a masked bound cost ~1/4
-  // of each QP).
+  // of each QP), with or without the input-step rows (comfort rate bounds).
   struct QpSpace {
     std::vector<int> nx, nu, nbx, nbu, ng, nsbx, nsbu, nsg;
     std::unique_ptr<AlignedBuffer> dim_mem, qp_mem, sol_mem, arg_mem, ws_mem;
@@ -82,6 +82,7 @@ struct SqpHpipmSolver::Impl {
     d_ocp_qp_ipm_arg arg{};
     d_ocp_qp_ipm_ws ws{};
     int nb_state = 0;  // 1: v; 2: v and s
+    bool rate_rows = false;  // stages 1..N-1: 2 general rows du~_k - du~_{k-1}
     // Partial condensing (sqp.qp_condensing stages per block): the IPM solves the
     // condensed QP (qp2, sol2) of N2 stages; its solution is expanded into sol.
     int N2 = 0;
@@ -97,25 +98,28 @@ struct SqpHpipmSolver::Impl {
     d_ocp_qp* ipmQp() { return condensed() ? &qp2 : &qp; }
     d_ocp_qp_sol* ipmSol() { return condensed() ? &sol2 : &sol; }
   };
-  std::unique_ptr<QpSpace> spaces[2];
+  std::unique_ptr<QpSpace> spaces[4];
 
-  QpSpace& space(bool with_stop) {
-    std::unique_ptr<QpSpace>& sp = spaces[with_stop ? 1 : 0];
+  QpSpace& space(bool with_stop, bool with_rate) {
+    std::unique_ptr<QpSpace>& sp = spaces[(with_stop ? 1 : 0) + (with_rate ? 2 : 0)];
     if (sp) return *sp;
     sp = std::make_unique<QpSpace>();
     QpSpace& Q = *sp;
     const std::size_t n1 = static_cast<std::size_t>(N) + 1;
     Q.nb_state = with_stop ? 2 : 1;
+    Q.rate_rows = with_rate;
     Q.nx.assign(n1, kNa);
     Q.nu.assign(n1, kNu);
     Q.nbx.assign(n1, Q.nb_state);
     Q.nbu.assign(n1, kNu);
-    Q.ng.assign(n1, 0);
+    Q.ng.assign(n1, with_rate ? kNu : 0);
     Q.nsbx.assign(n1, 0);
     Q.nsbu.assign(n1, 0);
     Q.nsg.assign(n1, 0);
     Q.nx[0] = 0;  // x_0 is the measured state: eliminated
     Q.nbx[0] = 0;
+    Q.ng[0] = 0;  // u_0 - u_{-1}: a bound on du~_0 (u_{-1} is given)
+    Q.ng[static_cast<std::size_t>(N)] = 0;
     Q.nu[static_cast<std::size_t>(N)] = 0;
     Q.nbu[static_cast<std::size_t>(N)] = 0;
     Q.dim_mem = std::make_unique<AlignedBuffer>(d_ocp_qp_dim_memsize(N));
@@ -163,6 +167,16 @@ struct SqpHpipmSolver::Impl {
       if (k > 0) d_ocp_qp_set_idxbx(k, idxbx, &Q.qp);
       if (k < N) d_ocp_qp_set_idxbu(k, idxbu, &Q.qp);
     }
+    if (with_rate) {
+      // Row i of stage k: du~_k,i - du~_{k-1},i, the second being the state's tail.
+      Eigen::Matrix<double, kNu, kNa> C = Eigen::Matrix<double, kNu, kNa>::Zero();
+      C.rightCols<kNu>() = -Eigen::Matrix<double, kNu, kNu>::Identity();
+      Eigen::Matrix<double, kNu, kNu> Dm = Eigen::Matrix<double, kNu, kNu>::Identity();
+      for (int k = 1; k < N; ++k) {
+        d_ocp_qp_set_C(k, C.data(), &Q.qp);
+        d_ocp_qp_set_D(k, Dm.data(), &Q.qp);
+      }
+    }
     return Q;
   }
 
@@ -173,6 +187,9 @@ struct SqpHpipmSolver::Impl {
   // Scaled gradient blocks of the QP (for the merit's directional derivative).
   std::vector<Eigen::Matrix<double, kNu, 1>> r;
   std::vector<Vec7> q;
+  // Multipliers of the input-step rows (NLP units, Ipopt's sign: + at the upper side), 2 N;
+  // row 0's are in the bound multipliers of u_0 (its rows are bounds of du~_0 in the QP).
+  std::vector<double> rate_mult;
 
   Impl(const model::VehicleParams& v, const OcpParams& o, const SqpSettings& s) : vp(v), op(o), st(s) {
     vp.validate();
@@ -185,6 +202,7 @@ struct SqpHpipmSolver::Impl {
     defect.resize(static_cast<std::size_t>(kNx * N));
     r.resize(static_cast<std::size_t>(N));
     q.resize(n1);
+    rate_mult.assign(static_cast<std::size_t>(kNu * N), 0.0);
   }
 
   int state(int k) const { return kB * k; }
@@ -244,6 +262,12 @@ struct SqpHpipmSolver::Impl {
         if (k > 0) grad[static_cast<std::size_t>(input(k - 1) + i)] -= g;
       }
     }
+    for (int k = 1; k < N; ++k)
+      for (int i = 0; i < kNu; ++i) {
+        const double l = rate_mult[static_cast<std::size_t>(kNu * k + i)];
+        grad[static_cast<std::size_t>(input(k) + i)] += l;
+        grad[static_cast<std::size_t>(input(k - 1) + i)] -= l;
+      }
     grad[static_cast<std::size_t>(state(N) + model::kS)] -= op.w_distance;
     double worst = 0.0;
     for (std::size_t j = static_cast<std::size_t>(kNx); j < grad.size(); ++j) {
@@ -302,7 +326,9 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
   const std::array<double, 2> u_lo = {-I.op.max_steering, I.op.min_drive_force};
   const std::array<double, 2> u_hi = {I.op.max_steering, I.op.max_drive_force};
 
-  Impl::QpSpace& W = I.space(has_stop);
+  const bool has_rate = in.rateBounded();
+  Impl::QpSpace& W = I.space(has_stop, has_rate);
+  std::fill(I.rate_mult.begin(), I.rate_mult.end(), 0.0);
   SqpResult res;
   std::vector<double> z = start;
   for (int i = 0; i < kNx; ++i) z[static_cast<std::size_t>(i)] = in.initial_state[static_cast<std::size_t>(i)];
@@ -322,7 +348,9 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
       }
   }
   std::vector<double> lam(static_cast<std::size_t>(kNx * N), 0.0);
-  if (lambda_start != nullptr && lambda_start->size() == lam.size()) lam = *lambda_start;
+  // The dynamics' multipliers come first (the input-step rows' follow: not used to start).
+  if (lambda_start != nullptr && lambda_start->size() >= lam.size())
+    std::copy(lambda_start->begin(), lambda_start->begin() + static_cast<std::ptrdiff_t>(lam.size()), lam.begin());
   std::vector<double> lam_qp(lam.size()), dz(n, 0.0), trial(n);
   double nu_pen = 0.0;
 
@@ -347,6 +375,12 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
         zl[static_cast<std::size_t>(I.state(k) + model::kV)] = lo[0];
         zu[static_cast<std::size_t>(I.state(k) + model::kV)] = hi[0];
         if (has_stop) zu[static_cast<std::size_t>(I.state(k) + model::kS)] = hi[1];
+      }
+      if (has_rate && k > 0 && k < N) {
+        d_ocp_qp_sol_get_lam_lg(k, &W.sol, lo);
+        d_ocp_qp_sol_get_lam_ug(k, &W.sol, hi);
+        for (int i = 0; i < kNu; ++i)
+          I.rate_mult[static_cast<std::size_t>(kNu * k + i)] = (hi[i] - lo[i]) / scale[static_cast<std::size_t>(i)];
       }
     }
   };
@@ -439,9 +473,35 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
           const double u = z[static_cast<std::size_t>(I.input(k) + i)];
           lbu[i] = (u_lo[ii] - u) / scale[ii];
           ubu[i] = (u_hi[ii] - u) / scale[ii];
+          if (has_rate && k == 0) {  // u_0 - u_{-1} in [rate_lower, rate_upper]: a bound of du~_0
+            const double step = u - in.previous_input[ii];
+            if (std::isfinite(in.rate_lower[ii])) lbu[i] = std::max(lbu[i], (in.rate_lower[ii] - step) / scale[ii]);
+            if (std::isfinite(in.rate_upper[ii])) ubu[i] = std::min(ubu[i], (in.rate_upper[ii] - step) / scale[ii]);
+            // A previous input outside its own box and a step bound that cannot reach it:
+            // the box wins (the rate row is then violated by the least possible).
+            if (lbu[i] > ubu[i]) {
+              if (in.previous_input[ii] < u_lo[ii]) ubu[i] = lbu[i];
+              else lbu[i] = ubu[i];
+            }
+          }
         }
         d_ocp_qp_set_lbu(k, lbu, &W.qp);
         d_ocp_qp_set_ubu(k, ubu, &W.qp);
+        if (has_rate && k > 0) {
+          double lg[2], ug[2], lgm[2], ugm[2];
+          for (int i = 0; i < kNu; ++i) {
+            const std::size_t ii = static_cast<std::size_t>(i);
+            const double step = z[static_cast<std::size_t>(I.input(k) + i)] - z[static_cast<std::size_t>(I.input(k - 1) + i)];
+            lgm[i] = std::isfinite(in.rate_lower[ii]) ? 1.0 : 0.0;
+            ugm[i] = std::isfinite(in.rate_upper[ii]) ? 1.0 : 0.0;
+            lg[i] = lgm[i] != 0.0 ? (in.rate_lower[ii] - step) / scale[ii] : -kNoBound;
+            ug[i] = ugm[i] != 0.0 ? (in.rate_upper[ii] - step) / scale[ii] : kNoBound;
+          }
+          d_ocp_qp_set_lg(k, lg, &W.qp);
+          d_ocp_qp_set_ug(k, ug, &W.qp);
+          d_ocp_qp_set_lg_mask(k, lgm, &W.qp);
+          d_ocp_qp_set_ug_mask(k, ugm, &W.qp);
+        }
       }
       if (k > 0) {
         const double v = z[static_cast<std::size_t>(I.state(k) + model::kV)];
@@ -570,6 +630,11 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
   // The objective at the returned point; the bound multipliers of the last QP.
   res.objective = I.merit(line, in, z, 0.0);
   res.z = std::move(z);
+  // Ipopt's row layout (OcpNlp): the dynamics, then the input steps.
+  lam.resize(static_cast<std::size_t>((kNx + kNu) * N), 0.0);
+  if (has_rate)
+    for (std::size_t j = static_cast<std::size_t>(kNu); j < I.rate_mult.size(); ++j)
+      lam[static_cast<std::size_t>(kNx * N) + j] = I.rate_mult[j];
   res.lambda = std::move(lam);
   res.z_lower = std::move(zl);
   res.z_upper = std::move(zu);

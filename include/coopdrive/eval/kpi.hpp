@@ -66,6 +66,9 @@ struct Promises {
   /// long: a car that cuts in close gives the AV this long to open the gap
   /// (kpi.json min_following_headway_s; min_time_headway_s counts every sample).
   double headway_grace = 0.0;
+  /// [s] a jerk sample this soon after a safety-braking cycle is not a comfort
+  /// sample (kpi.json comfort_jerk excludes it; max_abs_jerk counts everything).
+  double safety_braking_window = 0.0;
   /// AV -> the manoeuvres it must make (map::ScenarioExpect kinds).
   std::map<std::string, std::vector<std::string>> expect;
 };
@@ -143,6 +146,8 @@ class KpiRecorder {
     bool has_lane_change = false;
     LaneChangeKpi lane_change;
     double min_ttc = 1e9, min_headway = 1e9, max_long = 0.0, max_lat = 0.0, max_jerk = 0.0;
+    std::vector<double> comfort_jerk;   ///< |jerk| [m/s^3] of the samples outside safety braking
+    double last_safety_braking = -1e9;  ///< [s] the last sample time when a safety-braking cycle came
     double min_following = 1e9;  ///< [s] time headway to a leader ahead for >= headway_grace
     std::string leader;          ///< the vehicle ahead in the last sample ("" = none)
     double leader_since = 0.0;   ///< [s] since when

@@ -26,6 +26,8 @@ struct OcpParams {
   double w_distance = 0.0;        ///< W_s, eq. 14 [1/m] (>= 0)
   double w_steering_rate = 0.0;   ///< comfort: penalty on (d delta/dt)^2 [s/rad^2] (>= 0)
   double w_accel_rate = 0.0;      ///< comfort: penalty on (d(F_D/m)/dt)^2 [s^5/m^2] (>= 0)
+  double max_jerk = 0.0;          ///< comfort: hard bound |d(F_D/m)/dt| [m/s^3] (> 0; the planner may release it)
+  double max_steering_rate = 0.0; ///< comfort: hard bound |d delta/dt| [rad/s] (> 0)
   double max_steering = 0.0;      ///< |delta| bound [rad] (> 0, < pi/2)
   double min_drive_force = 0.0;   ///< lower F_D bound [N] (< 0: braking)
   double max_drive_force = 0.0;   ///< upper F_D bound [N] (> 0)
@@ -55,6 +57,16 @@ struct OcpInstance {
   /// Per node k = 1..N (index k - 1): v_k <= max_speeds[k - 1] [m/s], on top
   /// of OcpParams::max_speed; empty = none (the lateral comfort bound).
   std::vector<double> max_speeds;
+  /// Hard bounds on the input steps u_k - u_{k-1}, k = 0..N-1 with
+  /// u_{-1} = previous_input: rate_lower <= u_k - u_{k-1} <= rate_upper
+  /// [rad, N] (comfort: the rates of the steering angle and of the drive force,
+  /// docs/planner.md "Comfort"). +-infinity = no bound on that side.
+  Input rate_lower{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  Input rate_upper{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  bool rateBounded() const {
+    return std::isfinite(rate_lower[0]) || std::isfinite(rate_lower[1]) || std::isfinite(rate_upper[0]) ||
+           std::isfinite(rate_upper[1]);
+  }
 };
 
 /// Signed lateral distance alpha [m] of (x, y) from the centre line at the

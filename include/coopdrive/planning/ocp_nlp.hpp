@@ -26,7 +26,11 @@ struct ShootingLayout {
   static constexpr int kBlock = model::kStateDim + model::kInputDim;  // 7
   int steps = 0;                                                      // N
   int numVariables() const { return kBlock * steps + model::kStateDim; }
-  int numConstraints() const { return model::kStateDim * steps; }
+  /// Rows: the dynamics x_{k+1} - Phi_k (5 N), then the input steps
+  /// u_k - u_{k-1} (2 N, rateRow), bounded by OcpInstance::rate_lower/upper.
+  int numConstraints() const { return (model::kStateDim + model::kInputDim) * steps; }
+  int numDynamics() const { return model::kStateDim * steps; }
+  int rateRow(int k, int i) const { return numDynamics() + model::kInputDim * k + i; }
   int state(int k) const { return kBlock * k; }
   int input(int k) const { return kBlock * k + model::kStateDim; }
 };
@@ -36,6 +40,7 @@ struct ShootingLayout {
 ///   min  sum_k L_k(x_k, u_k) + comfort(u) - W_s (s_N - s_0)        (eq. 7, 14, 15)
 ///   s.t. x_{k+1} - Phi(x_k, u_k) = 0, x_0 = measured state           (eq. 3, 11)
 ///        |delta| <= delta_max, F_min <= F_D <= F_max, 0 <= v <= v_max (eq. 5, 6)
+///        rate_lower <= u_k - u_{k-1} <= rate_upper                       (comfort)
 class OcpNlp : public Ipopt::TNLP {
  public:
   /// Warm start for the dual variables (sizes: constraints, variables, variables).

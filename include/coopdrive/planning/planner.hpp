@@ -190,8 +190,10 @@ struct PlanResult {
   PlanSource source = PlanSource::kBraking;
   SolveOutcome solve;      ///< the attempt of this cycle (also when it fell back)
   /// Braking for safety: the stop point was closer than the car can stop, the OCP
-  /// braked at its limit to the nearest reachable stop (PreparedOcp::stop_unreachable).
+  /// braked at its limit to the nearest reachable stop (PreparedOcp::stop_unreachable),
+  /// or the jerk bound was released (PreparedOcp::jerk_released, or the solve with it failed).
   bool safety_braking = false;
+  std::string safety_reason;  ///< why it is safety braking (the log's text; empty when not)
   bool warm_started = false;
   /// xi of fig. 3: the first points of `trajectory`, covering executed_portion
   /// (round(xi / dt) intervals, their inputs to apply in turn).
@@ -208,6 +210,11 @@ struct PreparedOcp {
   /// The stop point asked for was closer than the car can stop: instance.max_s is
   /// the nearest reachable one (MovingHorizonParams::stop_reach_margin).
   bool stop_unreachable = false;
+  /// The drive force's step bounds (OcpParams::max_jerk) are released for this
+  /// cycle: the stop point lies inside the jerk-limited stopping distance, or the
+  /// car brakes too hard to release the brake before it stands (safety braking).
+  bool jerk_released = false;
+  std::string jerk_release_reason;  ///< why, for the log (empty when not released)
   double ramp_speed = 0.0;  ///< [m/s] v_des ramp value at this cycle (internal)
 };
 

@@ -248,3 +248,34 @@ TEST(KpiRecorder, ACutInIsGivenTheGraceBeforeTheFloorCounts) {
   ASSERT_EQ(v.size(), 1u) << k.json();
   EXPECT_EQ(v[0], "a: following headway 0.30 s below its floor 0.50 s");
 }
+
+// The comfort jerk leaves out the samples within safety_braking_window of a
+// safety-braking cycle (the jerk bound is released there); max_abs_jerk keeps them.
+TEST(KpiRecorder, ComfortJerkLeavesOutSafetyBraking) {
+  eval::KpiRecorder k("unit");
+  k.addVehicle("a");
+  eval::Promises p;
+  p.safety_braking_window = 0.5;
+  k.setPromises(p);
+  eval::KpiSample s{0.0, 10.0, 13.89, 0.0, 0.0, 0.0, -1.0, 0.0};
+  // 1 m/s^3 for 1 s (10 samples of jerk 1, t 0.1 .. 1.0), then a safety-braking
+  // cycle and a step 1.0 -> 0.2 m/s^2 in 0.1 s (8 m/s^3), then 1 s of 1 m/s^3 again.
+  for (int i = 0; i <= 10; ++i) {
+    s.t = 0.1 * i;
+    s.long_accel = 0.1 * i;
+    k.sample("a", s);
+  }
+  k.safetyBraking("a");
+  s.t = 1.1;
+  s.long_accel = 0.2;
+  k.sample("a", s);
+  for (int i = 1; i <= 10; ++i) {
+    s.t = 1.1 + 0.1 * i;
+    s.long_accel = 0.2 + 0.1 * i;
+    k.sample("a", s);
+  }
+  const std::string j = k.json();
+  EXPECT_NE(j.find("\"max_abs_jerk\": 8"), std::string::npos) << j;
+  // 10 before, 6 after: the braking step and the 4 samples within 0.5 s of it (t <= 1.5) are left out.
+  EXPECT_NE(j.find("\"comfort_jerk\": {\"p99\": 1, \"max\": 1, \"samples\": 16}"), std::string::npos) << j;
+}

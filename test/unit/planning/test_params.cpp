@@ -69,6 +69,8 @@ TEST(Params, ValidateRejectsEachBadFieldByName) {
       {"step", [](PlannerConfig& c) { c.ocp.step = 0.0; }},
       {"w_offset", [](PlannerConfig& c) { c.ocp.w_offset = -1.0; }},
       {"max_steering", [](PlannerConfig& c) { c.ocp.max_steering = 2.0; }},
+      {"max_jerk", [](PlannerConfig& c) { c.ocp.max_jerk = 0.0; }},
+      {"max_steering_rate", [](PlannerConfig& c) { c.ocp.max_steering_rate = INFINITY; }},
       {"min_drive_force", [](PlannerConfig& c) { c.ocp.min_drive_force = 10.0; }},
       {"max_speed", [](PlannerConfig& c) { c.ocp.max_speed = NAN; }},
       {"tolerance", [](PlannerConfig& c) { c.solver.tolerance = 0.0; }},

@@ -79,9 +79,12 @@ void expectSame(const Problem& p, const PreparedOcp& o, const std::string& what)
     }
   }
   EXPECT_LT(dev, 1e-4) << what << ": largest state / input difference (F_D / m)";
-  // The multipliers are the same too (so each backend warm-starts the other).
+  // The multipliers are the same too (so each backend warm-starts the other);
+  // the SQP holds u_0's input-step rows as bounds of u_0 (in z_lower / z_upper).
+  ASSERT_EQ(r.lambda.size(), ref.duals.lambda.size());
   double lam_dev = 0.0, lam_max = 0.0;
   for (std::size_t i = 0; i < ref.duals.lambda.size(); ++i) {
+    if (i == static_cast<std::size_t>(5 * N) || i == static_cast<std::size_t>(5 * N + 1)) continue;
     lam_dev = std::max(lam_dev, std::abs(r.lambda[i] - ref.duals.lambda[i]));
     lam_max = std::max(lam_max, std::abs(ref.duals.lambda[i]));
   }
@@ -167,5 +170,40 @@ TEST(Sqp, WithoutPartialCondensingTheSameOptimum) {
     const SqpResult plain = sqp(p, p.warm);
     ASSERT_TRUE(condensed.converged && plain.converged);
     EXPECT_NEAR(condensed.objective, plain.objective, 1e-9 * std::max(1.0, std::abs(plain.objective))) << road;
+  }
+}
+
+// The comfort bounds on the input steps (max_jerk, max_steering_rate): active
+// from the first step (a car 0.6 m off its lane, asked for 13 m/s from 10 with
+// the previous input zero), kept by both backends, and the same optimum.
+TEST(Sqp, KeepsTheInputStepBoundsAndMatchesIpopt) {
+  for (int steps : {25, 50}) {
+    Problem p = makeProblem("straight", State{20.0, 0.6, 0.0, 10.0, 20.0}, 13.0, steps);
+    const OcpInstance& in = p.warm.instance;
+    ASSERT_TRUE(in.rateBounded());
+    const double d_force = p.cfg.ocp.max_jerk * p.cfg.vehicle.mass * p.cfg.ocp.step;
+    const double d_delta = p.cfg.ocp.max_steering_rate * p.cfg.ocp.step;
+    EXPECT_NEAR(in.rate_upper[1], d_force, 1e-9);
+    EXPECT_NEAR(in.rate_lower[0], -d_delta, 1e-12);
+    for (const PreparedOcp* o : {&p.cold, &p.warm}) {
+      const std::string what = "straight/N" + std::to_string(steps) + (o->warm ? "/warm" : "/cold") + "/steps";
+      expectSame(p, *o, what);
+      const SqpResult r = sqp(p, *o);
+      const SolveOutcome ref = ipopt(p, *o);
+      int active = 0;
+      for (const std::vector<double>* z : {&r.z, &ref.z}) {
+        for (int k = 0; k < steps; ++k) {
+          for (int i = 0; i < 2; ++i) {
+            const double prev = k == 0 ? in.previous_input[i] : (*z)[7 * (k - 1) + 5 + i];
+            const double step = (*z)[7 * k + 5 + i] - prev;
+            const double tol = i == 1 ? 1e-6 * p.cfg.vehicle.mass : 1e-8;
+            EXPECT_LE(step, in.rate_upper[i] + tol) << what << " k " << k << " input " << i;
+            EXPECT_GE(step, in.rate_lower[i] - tol) << what << " k " << k << " input " << i;
+            if (std::abs(step - in.rate_upper[i]) < 1e-3 * std::abs(in.rate_upper[i])) ++active;
+          }
+        }
+      }
+      EXPECT_GT(active, 2) << what << ": the bound must be active for the test to mean anything";
+    }
   }
 }
