@@ -29,7 +29,7 @@ Formulation in acados' terms
     A side without a bound gets +-1e6 (rad, m/s^2: never active).
   * Bounds: delta, F_D/m on u_0..u_{N-1}; 0 <= v <= min(max_speed,
     max_speeds[k-1]) on nodes 1..N (set per stage at run time); s <= max_s on
-    nodes 1..N when there is a stop point (that shape has s as a bounded state;
+    nodes 1..max_s_nodes when there is a stop point (that shape has s as a bounded state;
     acados bounds are two-sided, so its lower bound is s_0 - 1e4, never active).
 
 Solver settings (each the fastest variant measured on the bench problems)
@@ -336,7 +336,11 @@ class AcadosPeer:
                 ub_v = min(b['max_speed'], p['max_speeds'][kk - 1])
             if self.has_stop:
                 self.lbx.append(np.array([0.0, p['x0'][4] - S_LOWER_MARGIN]))
-                self.ubx.append(np.array([ub_v, max(p['max_s'], p['x0'][4])]))
+                # The stop binds nodes 1..max_s_nodes (a red's latest end inside
+                # the horizon); beyond them the s bound is as far as the lower one.
+                binds = kk <= p.get('max_s_nodes', N)
+                s_ub = max(p['max_s'], p['x0'][4]) if binds else p['x0'][4] + S_LOWER_MARGIN
+                self.ubx.append(np.array([ub_v, s_ub]))
             else:
                 self.lbx.append(np.array([0.0]))
                 self.ubx.append(np.array([ub_v]))

@@ -197,7 +197,7 @@ class Peer:
                 lbx[7 * kk + 3], ubx[7 * kk + 3] = 0.0, b['max_speed']
                 if p.get('max_speeds'):  # the lateral comfort bound, per node 1..N
                     ubx[7 * kk + 3] = min(b['max_speed'], p['max_speeds'][kk - 1])
-                if p.get('max_s', 1e300) < 1e299:  # a stop point
+                if p.get('max_s', 1e300) < 1e299 and kk <= p.get('max_s_nodes', N):  # a stop point, on nodes 1..max_s_nodes
                     ubx[7 * kk + 4] = max(p['max_s'], p['x0'][4])
             if kk < N:
                 lbx[7 * kk + 5], ubx[7 * kk + 5] = -b['max_steering'], b['max_steering']

@@ -170,6 +170,7 @@ void exportCases(const std::vector<std::unique_ptr<Case>>& cases, const std::str
     o << ",\"v_des_k\":"; writeArray(o, vdes);
     o << ",\"max_speeds\":"; writeArray(o, in.max_speeds);
     o << ",\"max_s\":" << (std::isfinite(in.max_s) ? in.max_s : 1e300);
+    o << ",\"max_s_nodes\":" << std::min(in.max_s_nodes, op.horizon_steps);
     o << ",\"rb_upper\":"; writeArray(o, in.rb_upper);
     o << ",\"rb_lower\":"; writeArray(o, in.rb_lower);
     o << ",\"start\":"; writeArray(o, c.problem.start);

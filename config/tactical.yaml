@@ -10,7 +10,8 @@ speed:
   lane_half_width: 1.6       # [m] |d| within which a vehicle is in the ego lane
   front_range: 150.0         # [m] vehicles farther ahead are ignored
   stop_decel: 2.0            # [m/s^2] stop-point speed profile sqrt(2 a d)
-  max_stop_decel: 4.0        # [m/s^2] an amber light is run when stopping needs more
+  max_stop_decel: 4.0        # [m/s^2] an amber light is run when stopping needs more ...
+  stop_jerk: 2.5             # [m/s^3] ... the braking built up at this jerk (planner.yaml ocp.max_jerk)
   stop_margin: 1.5           # [m] the front bumper stops this far before the line
   advice_timeout: 1.0        # [s] GLOSA advice older than this is treated as absent
   glosa_arrival_margin: 1.0  # [s] inside an AGLOSA zone the ego aims at the line this long after green starts

@@ -9,6 +9,7 @@ string reference_lane    # SUMO lane id the OCP follows
 float64 aglosa_speed     # [m/s] the AGLOSA zone's advised speed, 0 = none
 float64 stop_speed       # [m/s] the stop-point profile's speed, 0 = no stop point
 float64 stop_s           # [m] hard stop point on the reference path (the planner's s bound), <= 0 = none
+float64 stop_until       # [s] simulation time: stop_s binds the plan until then only (a red's latest end, SPaT maxEndTime); 0 = throughout
 float64 merge_speed      # [m/s] merging speed of a lane change (the gap's follower), 0 = none
 float64 platoon_speed    # [m/s] platoon speed (the platoon logic), 0 = none
 bool advice_rejected     # the AGLOSA speed conflicted with the safe distance to the vehicle ahead

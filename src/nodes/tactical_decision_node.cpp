@@ -163,6 +163,7 @@ class TacticalDecisionRos {
     r.aglosa_speed = d.aglosa_speed;
     r.stop_speed = d.stop_speed > 0.0 || d.manoeuvre_speed <= 0.0 ? d.stop_speed : d.manoeuvre_speed;
     r.stop_s = d.stop_s;
+    r.stop_until = d.stop_s >= 0.0 && std::isfinite(d.stop_until) ? now + d.stop_until : 0.0;
     r.merge_speed = d.merge_speed;
     r.platoon_speed = d.platoon_speed;
     r.advice_rejected = d.advice_rejected;

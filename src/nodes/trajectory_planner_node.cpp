@@ -149,7 +149,8 @@ class TrajectoryPlannerRos {
       // The model's yaw for the car's measured course (model::modelYaw).
       const auto& vp = planner_->config().vehicle;
       const double psi = model::modelYaw(vp.lr, vp.wheelbase(), s.yaw, s.vx, s.vy, s.steering);
-      res = planner_->plan(t, {s.x, s.y, psi, s.speed, 0.0}, r.desired_speed, stop_s);
+      const double stop_until = r.stop_until > 0.0 ? r.stop_until : std::numeric_limits<double>::infinity();
+      res = planner_->plan(t, {s.x, s.y, psi, s.speed, 0.0}, r.desired_speed, stop_s, stop_until);
     } catch (const std::invalid_argument& e) {
       ROS_ERROR_THROTTLE(1.0, "trajectory_planner: bad input at t=%.2f: %s", t, e.what());
       return;

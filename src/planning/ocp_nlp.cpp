@@ -79,7 +79,7 @@ bool OcpNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* 
       if (!instance_->max_speeds.empty())
         x_u[xs + model::kV] = std::min(ocp_.max_speed, instance_->max_speeds[static_cast<std::size_t>(k - 1)]);
       // A red light's stop point (3.1.3): never beyond it.
-      if (std::isfinite(instance_->max_s)) x_u[xs + model::kS] = std::max(instance_->max_s, instance_->initial_state[model::kS]);
+      if (instance_->stopBinds(k)) x_u[xs + model::kS] = std::max(instance_->max_s, instance_->initial_state[model::kS]);
     }
     if (k < layout_.steps) {
       const int us = layout_.input(k);

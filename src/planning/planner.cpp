@@ -28,11 +28,19 @@ bool allFinite(const State& x) {
 // The shortest stop from speed v0 [m/s] and acceleration a0 [m/s^2] when the
 // acceleration changes by at most j [m/s^3] and brakes by at most a_brake
 // [m/s^2], ending at standstill with the brake released (zero acceleration, as
-// the v >= 0 bound and the step bounds of the drive force require): distance [m].
-double jerkLimitedStopDistance(double v0, double a0, double j, double a_brake) {
+// the v >= 0 bound and the step bounds of the drive force require): distance [m]
+// travelled, until standstill or for `duration` [s] if that ends first (a stop
+// point that binds until then only; j = +inf: constant deceleration).
+double jerkLimitedStopDistance(double v0, double a0, double j, double a_brake,
+                               double duration = std::numeric_limits<double>::infinity()) {
   const double h = 0.002;
+  if (!std::isfinite(j)) {  // braking at a_brake at once
+    const double t_stop = v0 / a_brake, T = std::min(duration, t_stop);
+    return std::max(0.0, v0 * T - 0.5 * a_brake * T * T);
+  }
   double v = v0, a = a0, s = 0.0;
-  for (int i = 0; i < 1000000 && v > 0.0; ++i) {
+  const long steps = std::isfinite(duration) ? static_cast<long>(std::ceil(duration / h)) : 1000000L;
+  for (long i = 0; i < std::min(steps, 1000000L) && v > 0.0; ++i) {
     if (a < 0.0 && v <= a * a / (2.0 * j))
       a = std::min(0.0, a + j * h);  // release: what is left is lost while a returns to 0
     else
@@ -43,6 +51,9 @@ double jerkLimitedStopDistance(double v0, double a0, double j, double a_brake) {
   return s;
 }
 
+// The braking that a jerk-limited stop from (v0, a0) needs to end within d [m]
+// (at jerk j, between a_min and a_max [m/s^2]): its peak deceleration, by bisection
+// on jerkLimitedStopDistance (decreasing in the peak). a_max if even that does not.
 double neededStopDeceleration(double v0, double a0, double j, double d, double a_min, double a_max) {
   if (jerkLimitedStopDistance(v0, a0, j, a_min) <= d) return a_min;
   if (jerkLimitedStopDistance(v0, a0, j, a_max) > d) return a_max;
@@ -65,10 +76,24 @@ double jerkAwareStopSpeed(double d, double a, double j) {
   return std::min(std::max(0.0, v), std::sqrt(2.0 * a * std::max(0.0, d)));
 }
 
-// The braking that a jerk-limited stop from (v0, a0) needs to end within d [m]
-// (at jerk j, between a_min and a_max [m/s^2]): its peak deceleration, by bisection
-// on jerkLimitedStopDistance (decreasing in the peak). a_max if even that does not.
-double neededStopDeceleration(double v0, double a0, double j, double d, double a_min, double a_max);
+}  // namespace
+
+double jerkAwareApproachSpeed(double d, double v_target, double a, double j) {
+  if (d <= 0.0) return v_target;
+  const double T = a / j;
+  // Full ramps: the root of v0^2 + a T v0 - (2 a d + v_target^2 - a T v_target) = 0.
+  const double v_full = 0.5 * (-a * T + std::sqrt(a * a * T * T + 4.0 * (2.0 * a * d + v_target * v_target - a * T * v_target)));
+  if (v_full - v_target >= a * T) return v_full;
+  // Short ramps: (v0 + v_target) sqrt((v0 - v_target) / j) = d, increasing in v0 on [v_target, v_target + a T].
+  double lo = v_target, hi = v_target + a * T;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    ((mid + v_target) * std::sqrt((mid - v_target) / j) <= d ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+namespace {
 
 // One RK4 step of eq. 11 without the cost state.
 State propagate(const model::VehicleParams& vp, const OcpParams& op, const State& x, const Input& u) {
@@ -420,7 +445,7 @@ bool MovingHorizonPlanner::shiftedStart(double t, const State& x0, std::vector<d
 }
 
 PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, double desired_speed,
-                                          double stop_s) const {
+                                          double stop_s, double stop_until) const {
   if (!allFinite(measured) || !std::isfinite(t))
     throw std::invalid_argument("[MovingHorizonPlanner::plan] measured state or time is not finite");
   if (!std::isfinite(desired_speed) || desired_speed < 0.0)
@@ -457,6 +482,21 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   // 3. The instance: boundaries at the start's arc lengths, v_des, last input,
   //    the stop point (the start is kept inside it).
   if (std::isnan(stop_s)) throw std::invalid_argument("[MovingHorizonPlanner::plan] stop_s is NaN");
+  if (std::isnan(stop_until)) throw std::invalid_argument("[MovingHorizonPlanner::plan] stop_until is NaN");
+  // A stop point that binds until stop_until only (a red light's latest end):
+  // the nodes before it, and always the executed part of the plan (the
+  // tactical holds the stop point until it sees green; its timing only lets
+  // the plan look past it). Binding past the horizon, it is a stop.
+  const int n_exec = std::max(1, static_cast<int>(std::lround(config_.moving_horizon.executed_portion / op.step)));
+  if (std::isfinite(stop_s) && std::isfinite(stop_until)) {
+    const double nodes = std::ceil((stop_until - t) / op.step - 1e-9);
+    p.instance.max_s_nodes = std::max(n_exec, static_cast<int>(std::min<double>(nodes, L.steps)));
+    if (p.instance.max_s_nodes >= L.steps) p.instance.max_s_nodes = std::numeric_limits<int>::max();
+  }
+  const bool timed_stop = std::isfinite(stop_s) && p.instance.max_s_nodes < L.steps;
+  // How long the stop binds from now [s] (+inf: throughout).
+  const double stop_binds_for =
+      timed_stop ? p.instance.max_s_nodes * op.step : std::numeric_limits<double>::infinity();
   // A stop point the car can no longer keep (an object in the path appeared inside the
   // stopping distance) would make the OCP infeasible, and the shifted previous plan
   // would then drive on toward it: the stop goes to the nearest point the car can
@@ -491,7 +531,7 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
     const double tol = config_.moving_horizon.stop_reach_margin;
     const bool stop_inside =
         std::isfinite(stop_s) &&
-        stop_s - x0[model::kS] < jerkLimitedStopDistance(x0[model::kV], a0, op.max_jerk, a_max) - tol;
+        stop_s - x0[model::kS] < jerkLimitedStopDistance(x0[model::kV], a0, op.max_jerk, a_max, stop_binds_for) - tol;
     const bool cannot_release = a0 < 0.0 && x0[model::kV] > config_.moving_horizon.hold_speed &&
                                 x0[model::kV] + tol < a0 * a0 / (2.0 * op.max_jerk);
     if (stop_inside || cannot_release) {
@@ -504,7 +544,8 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   }
   if (std::isfinite(stop_s)) {
     const double a_max = -op.min_drive_force / config_.vehicle.mass;
-    const double reach = x0[model::kS] + x0[model::kV] * x0[model::kV] / (2.0 * a_max);
+    const double reach = x0[model::kS] + jerkLimitedStopDistance(x0[model::kV], a0, std::numeric_limits<double>::infinity(),
+                                                                 a_max, stop_binds_for);
     const bool moved_before = std::abs(stop_s - moved_stop_request_) <= 1e-6;
     double moved = stop_s;
     if (moved_before)
@@ -529,7 +570,14 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
     for (int k = 0; k < L.steps; ++k)
       p.instance.desired_speeds[k] = std::max(desired_speed, ramp - a_ramp * (k + 1) * op.step);
   }
-  if (std::isfinite(stop_s)) {
+  for (int k = 1; k <= L.steps; ++k)  // the start inside the stop point where it binds
+    if (p.instance.stopBinds(k)) {
+      double& s = p.start[L.state(k) + model::kS];
+      s = std::min(s, std::max(stop_s, x0[model::kS]));
+    }
+  // A timed stop has no v_des profile: the plan may pass once it ends, and the
+  // tactical's v_des (the advice) times the approach; the bound keeps it behind.
+  if (std::isfinite(stop_s) && !timed_stop) {
     // v_des along the horizon follows a stop profile in the stop's distance (a
     // scalar v_des would only fall behind the car, cycle after cycle) that the
     // jerk bound can follow: jerkAwareStopSpeed, braking built up at max_jerk to
@@ -539,10 +587,6 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
     // than it must: chasing the profile, the plan braked at 3.8 m/s^2 where 2.9 do.
     const double a = config_.moving_horizon.stop_deceleration, j = op.max_jerk;
     if (p.instance.desired_speeds.empty()) p.instance.desired_speeds.assign(L.steps, desired_speed);
-    for (int k = 1; k <= L.steps; ++k) {
-      double& s = p.start[L.state(k) + model::kS];
-      s = std::min(s, std::max(stop_s, x0[model::kS]));
-    }
     const double room0 = std::max(0.0, stop_s - x0[model::kS]);
     const double v0 = x0[model::kV];
     // Released (safety braking): the constant deceleration that stops there from now.
@@ -619,8 +663,23 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
         }
       }
       const double bound_factor = std::sqrt(1.0 + config_.moving_horizon.lateral_comfort_margin);
+      // v_des approaches each lower cap ahead by a jerk-limited slow-down at
+      // desired_speed_deceleration (jerkAwareApproachSpeed): with the cap at its
+      // own node only, the plan held speed until the corner was near, then braked
+      // harder than the jerk bound can release in time (Bologna: 3.6 m/s^2 into
+      // the corners of edge 69, and 2 m/s below the cap after the release).
+      const double a_approach = config_.moving_horizon.desired_speed_deceleration;
+      std::vector<double> approach(cap);
+      for (int jn = 0; jn < L.steps; ++jn) {
+        if (!(cap[jn] < desired_speed)) continue;
+        const double sj = p.start[L.state(jn + 1) + model::kS];
+        for (int k = 0; k < jn; ++k) {
+          const double d = sj - p.start[L.state(k + 1) + model::kS];
+          approach[k] = std::min(approach[k], jerkAwareApproachSpeed(d, cap[jn], a_approach, op.max_jerk));
+        }
+      }
       for (int k = 0; k < L.steps; ++k) {
-        p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], cap[k]);
+        p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], approach[k]);
         // The hard bound sits bound_margin above the soft cap: the v_des cap
         // keeps the plan below it and the bound stays inactive unless the car
         // lags (active bounds cost the warm start its advantage).
@@ -648,8 +707,9 @@ PlanResult MovingHorizonPlanner::plan(double t, const State& measured, double de
   return plan(t, measured, desired_speed, std::numeric_limits<double>::infinity());
 }
 
-PlanResult MovingHorizonPlanner::plan(double t, const State& measured, double desired_speed, double stop_s) {
-  PlanResult r = planCycle(t, measured, desired_speed, stop_s);
+PlanResult MovingHorizonPlanner::plan(double t, const State& measured, double desired_speed, double stop_s,
+                                      double stop_until) {
+  PlanResult r = planCycle(t, measured, desired_speed, stop_s, stop_until);
   const std::size_t n = static_cast<std::size_t>(
       std::lround(config_.moving_horizon.executed_portion / config_.ocp.step)) + 1;
   r.executed.assign(r.trajectory.begin(), r.trajectory.begin() + std::min(n, r.trajectory.size()));
@@ -664,8 +724,8 @@ double MovingHorizonPlanner::rampSpeed(double t, double v0, double desired_speed
 }
 
 PlanResult MovingHorizonPlanner::planCycle(double t, const State& measured, double desired_speed,
-                                           double stop_s) {
-  const PreparedOcp p = prepare(t, measured, desired_speed, stop_s);
+                                           double stop_s, double stop_until) {
+  const PreparedOcp p = prepare(t, measured, desired_speed, stop_s, stop_until);
   ramp_speed_ = p.ramp_speed;
   ramp_time_ = t;
   has_ramp_ = true;

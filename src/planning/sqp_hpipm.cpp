@@ -336,7 +336,7 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
     if (k > 0) {
       double& v = z[static_cast<std::size_t>(I.state(k) + model::kV)];
       v = std::clamp(v, 0.0, vMax(k));
-      if (has_stop) {
+      if (in.stopBinds(k)) {
         double& s = z[static_cast<std::size_t>(I.state(k) + model::kS)];
         s = std::min(s, s_max);
       }
@@ -374,7 +374,7 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
         d_ocp_qp_sol_get_lam_ubx(k, &W.sol, hi);
         zl[static_cast<std::size_t>(I.state(k) + model::kV)] = lo[0];
         zu[static_cast<std::size_t>(I.state(k) + model::kV)] = hi[0];
-        if (has_stop) zu[static_cast<std::size_t>(I.state(k) + model::kS)] = hi[1];
+        if (has_stop) zu[static_cast<std::size_t>(I.state(k) + model::kS)] = in.stopBinds(k) ? hi[1] : 0.0;
       }
       if (has_rate && k > 0 && k < N) {
         d_ocp_qp_sol_get_lam_lg(k, &W.sol, lo);
@@ -506,12 +506,17 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
       if (k > 0) {
         const double v = z[static_cast<std::size_t>(I.state(k) + model::kV)];
         const double s = z[static_cast<std::size_t>(I.state(k) + model::kS)];
-        // s has an upper bound only (a stop point): its lower side is masked out.
-        double lbx[2] = {-v, -kNoBound}, ubx[2] = {vMax(k) - v, s_max - s};
-        double lmask[2] = {1.0, 0.0};
+        // s has an upper bound only (a stop point): its lower side is masked
+        // out, and its upper side on the nodes it does not bind (max_s_nodes).
+        const bool binds = in.stopBinds(k);
+        double lbx[2] = {-v, -kNoBound}, ubx[2] = {vMax(k) - v, binds ? s_max - s : kNoBound};
+        double lmask[2] = {1.0, 0.0}, umask[2] = {1.0, binds ? 1.0 : 0.0};
         d_ocp_qp_set_lbx(k, lbx, &W.qp);
         d_ocp_qp_set_ubx(k, ubx, &W.qp);
-        if (has_stop) d_ocp_qp_set_lbx_mask(k, lmask, &W.qp);
+        if (has_stop) {
+          d_ocp_qp_set_lbx_mask(k, lmask, &W.qp);
+          d_ocp_qp_set_ubx_mask(k, umask, &W.qp);
+        }
       }
     }
     {

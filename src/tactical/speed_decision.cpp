@@ -28,6 +28,7 @@ void SpeedParams::validate() const {
   check(front_range > 0.0, "front_range", "must be > 0", front_range);
   check(stop_decel > 0.0, "stop_decel", "must be > 0", stop_decel);
   check(max_stop_decel >= stop_decel, "max_stop_decel", "must be >= stop_decel", max_stop_decel);
+  check(stop_jerk > 0.0, "stop_jerk", "must be > 0", stop_jerk);
   check(stop_margin >= 0.0, "stop_margin", "must be >= 0", stop_margin);
   check(advice_timeout > 0.0, "advice_timeout", "must be > 0", advice_timeout);
   check(glosa_arrival_margin > 0.0, "glosa_arrival_margin", "must be > 0", glosa_arrival_margin);
@@ -51,6 +52,7 @@ SpeedParams loadSpeedParams(const std::string& path) {
   p.front_range = requireValue<double>(n, "front_range", c);
   p.stop_decel = requireValue<double>(n, "stop_decel", c);
   p.max_stop_decel = requireValue<double>(n, "max_stop_decel", c);
+  p.stop_jerk = requireValue<double>(n, "stop_jerk", c);
   p.stop_margin = requireValue<double>(n, "stop_margin", c);
   p.advice_timeout = requireValue<double>(n, "advice_timeout", c);
   p.glosa_arrival_margin = requireValue<double>(n, "glosa_arrival_margin", c);
@@ -176,10 +178,24 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
     const double room = stop_s - ego_s;
     const double front_to_line = stop->s - (ego_s + front_offset);
     const bool clear_junction = front_to_line <= 0.0 && stop->front_crossed_on_green;
-    const bool amber_run = stop->amber && (front_to_line <= 0.0 || ego_speed * ego_speed / (2.0 * front_to_line) > p_.max_stop_decel);
+    // Amber: go when the front cannot stop before the line at max_stop_decel,
+    // the braking built up at stop_jerk (a stop asked for there is one the
+    // planner makes only by safety braking: Bologna, amber 11.8 m ahead at
+    // 8.6 m/s, 3.1 m/s^2 at once, 16 m built up at 2.5 m/s^3).
+    const double a = p_.max_stop_decel, T = a / p_.stop_jerk;
+    const double stop_need = ego_speed >= a * T ? ego_speed * ego_speed / (2.0 * a) + 0.5 * ego_speed * T
+                                                : ego_speed * std::sqrt(ego_speed / p_.stop_jerk);
+    const bool amber_run = stop->amber && (front_to_line <= 0.0 || stop_need > front_to_line);
     if (!clear_junction && !amber_run) {
       d.stop_s = std::max(stop_s, ego_s);
       d.stop_speed = std::sqrt(2.0 * p_.stop_decel * std::max(0.0, room));
+      // A red whose latest end is known (not amber: red follows it): the plan may
+      // reach the stop point then, so the profile asks no slower than arriving
+      // there at that time (D3.3 3.1.3: the feasible region defined dynamically).
+      if (!stop->amber && std::isfinite(stop->red_until) && stop->red_until > 0.0) {
+        d.stop_until = stop->red_until;
+        d.stop_speed = std::max(d.stop_speed, std::max(0.0, room) / stop->red_until);
+      }
     }
   }
   if (d.stop_s >= 0.0 && d.stop_speed < d.desired_speed) {
@@ -199,6 +215,7 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
     const bool needed = room <= 0.0 || ego_speed * ego_speed / (2.0 * room) > p_.follow_stop_decel;
     if (needed && (d.stop_s < 0.0 || follow_s < d.stop_s)) {
       d.stop_s = std::max(follow_s, ego_s);
+      d.stop_until = std::numeric_limits<double>::infinity();
       d.follow_stop = true;
     }
   }
@@ -208,7 +225,10 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
     const double stop_s = manoeuvre.front_s - front_offset;
     const double room = stop_s - ego_s;
     d.manoeuvre_speed = std::sqrt(2.0 * p_.stop_decel * std::max(0.0, room));
-    if (d.stop_s < 0.0 || stop_s < d.stop_s) d.stop_s = std::max(stop_s, ego_s);
+    if (d.stop_s < 0.0 || stop_s < d.stop_s) {
+      d.stop_s = std::max(stop_s, ego_s);
+      d.stop_until = std::numeric_limits<double>::infinity();
+    }
     if (d.manoeuvre_speed < d.desired_speed) {
       d.desired_speed = d.manoeuvre_speed;
       d.source = manoeuvre.kind == ManoeuvreStop::Kind::kObstacle ? SpeedSource::kObstacleStop : SpeedSource::kDestination;

@@ -170,6 +170,15 @@ std::vector<double> initialSolution(const model::VehicleParams& vehicle, const O
                                     const common::ReferencePath& path, const State& state,
                                     double desired_speed, double acceleration);
 
+/// The highest speed [m/s] from which a jerk-limited slow-down reaches v_target
+/// [m/s] within d [m]: the deceleration builds up at j [m/s^3] to at most a
+/// [m/s^2] and is released at j again, ending at v_target with zero
+/// acceleration (so the car can hold it). Full ramps (v0 - v_target >= a^2 / j):
+/// d = (v0^2 - v_target^2) / (2a) + (v0 + v_target) a / (2j); shorter ones peak
+/// at sqrt(j (v0 - v_target)): d = (v0 + v_target) sqrt((v0 - v_target) / j).
+/// The lateral comfort's v_des along the horizon approaches each node's cap by it.
+double jerkAwareApproachSpeed(double d, double v_target, double a, double j);
+
 /// Braking profile along the lane centre line from `state` at `deceleration`
 /// [m/s^2] until standstill, N + 1 points from time t0.
 Trajectory brakingTrajectory(const model::VehicleParams& vehicle, const OcpParams& ocp,
@@ -233,13 +242,17 @@ class MovingHorizonPlanner {
   PlanResult plan(double t, const State& measured, double desired_speed);
   /// The same with a hard stop point: the plan's s never exceeds stop_s [m]
   /// (+inf = none); the braking fallback stops before it when it can (> 3 m/s^2
-  /// only when it must).
-  PlanResult plan(double t, const State& measured, double desired_speed, double stop_s);
+  /// only when it must). stop_until [s, the clock of t]: the stop point binds the
+  /// plan until then only (a red light's latest end, SPaT maxEndTime; +inf =
+  /// throughout); the executed part of the plan is always bound by it.
+  PlanResult plan(double t, const State& measured, double desired_speed, double stop_s,
+                  double stop_until = std::numeric_limits<double>::infinity());
 
   /// Steps 1-3 of plan(): the OCP of this cycle without solving it (used by
   /// the benchmark to time the solve alone). Same preconditions as plan().
   PreparedOcp prepare(double t, const State& measured, double desired_speed,
-                      double stop_s = std::numeric_limits<double>::infinity()) const;
+                      double stop_s = std::numeric_limits<double>::infinity(),
+                      double stop_until = std::numeric_limits<double>::infinity()) const;
 
   /// Turns on injected solver faults. @throws std::invalid_argument on a negative k.
   void setFaults(const PlannerFaults& faults);
@@ -262,7 +275,7 @@ class MovingHorizonPlanner {
 
  private:
   bool shiftedStart(double t, const State& x0, std::vector<double>& z, OcpNlp::Duals& duals) const;
-  PlanResult planCycle(double t, const State& measured, double desired_speed, double stop_s);
+  PlanResult planCycle(double t, const State& measured, double desired_speed, double stop_s, double stop_until);
   double rampSpeed(double t, double v0, double desired_speed) const;
 
   PlannerConfig config_;

@@ -24,6 +24,9 @@ struct SpeedParams {
   double front_range = 0.0;        ///< vehicles farther ahead are ignored [m] (> 0)
   double stop_decel = 0.0;         ///< deceleration of the stop-point profile [m/s^2] (> 0)
   double max_stop_decel = 0.0;     ///< an amber light is run when stopping needs more [m/s^2] (>= stop_decel)
+  /// ... with the braking built up at this jerk (the planner's ocp.max_jerk):
+  /// stopping from v at a peak a takes v^2 / (2a) + v a / (2j) [m/s^3] (> 0)
+  double stop_jerk = 0.0;
   double stop_margin = 0.0;        ///< the front bumper stops this far before the line [m] (>= 0)
   double advice_timeout = 0.0;     ///< advice older than this is absent [s] (> 0)
   double glosa_arrival_margin = 0.0; ///< inside a zone, aim at the line this long after green [s] (> 0)
@@ -98,6 +101,10 @@ struct SpeedDecision {
   double aglosa_speed = 0.0;   ///< candidate [m/s], 0 = no advice for where the ego is
   double stop_speed = 0.0;     ///< candidate [m/s] of the stop-point profile
   double stop_s = -1.0;        ///< hard stop point for the planner [m] (CoG), < 0 = none
+  /// [s] from now: stop_s binds the plan until then only (a red light's stop
+  /// point with the red's latest end from the advice, StopLineInput::red_until);
+  /// +inf = throughout. The stop point itself stays until a green is seen.
+  double stop_until = std::numeric_limits<double>::infinity();
   bool follow_stop = false;    ///< stop_s is the safe distance behind the vehicle ahead (SpeedParams::leader_decel)
   double manoeuvre_speed = 0.0;///< candidate [m/s] of the DMM's stop point (ManoeuvreStop), 0 = none
   double merge_speed = 0.0;    ///< candidate [m/s], 0 = none

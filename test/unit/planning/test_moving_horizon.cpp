@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "coopdrive/planning/planner.hpp"
@@ -348,4 +349,74 @@ TEST(MovingHorizon, InjectedFaultsFailEveryKthSolveAndFallBack) {
   EXPECT_EQ(failed, 5);   // 3, 6, 9, 12, 15
   EXPECT_EQ(overrun, 2);  // 5, 10 (15 fails)
   EXPECT_EQ(optimal, 8);
+}
+
+// A red light whose latest end is known (SPaT maxEndTime, the tactical's
+// stop_until): the stop point binds the plan's nodes before it only, so a car
+// timed to arrive at the end of the red rolls through at speed instead of
+// braking for a stop it will not make (under the jerk bound a stop plan
+// brakes seconds earlier). The same approach without the timing stands.
+// Closed loop on the planner's own model; the stop point is held throughout,
+// as the tactical holds it until it sees green (here: at the red's end).
+TEST(MovingHorizon, ATimedStopPointIsPassedOnlyAfterItEnds) {
+  const PlannerConfig cfg = test::behaviourConfig();
+  const double dt = cfg.ocp.step, v0 = 8.0, stop_s = 130.0, until = 4.2;  // 30 m at 8 m/s: 3.75 s
+  auto drive = [&](double stop_until, double& v_min, double& s_at_until, int& safety, double& max_jerk) {
+    MovingHorizonPlanner planner(cfg, test::road("straight"));
+    State x{100.0, 0.0, 0.0, v0, 100.0};
+    v_min = v0;
+    s_at_until = 0.0;
+    safety = 0;
+    max_jerk = 0.0;
+    double a_prev = 0.0;
+    for (int k = 0; k < 90; ++k) {
+      const double t = k * dt;
+      // The tactical lifts the stop point once it sees green (at the red's end).
+      const double stop = t < stop_until ? stop_s : std::numeric_limits<double>::infinity();
+      const PlanResult r = planner.plan(t, x, v0, stop, stop_until);
+      if (r.source == PlanSource::kHold) break;  // stood at the stop point
+      EXPECT_EQ(r.source, PlanSource::kOptimal) << "t = " << t << ": " << r.solve.status;
+      if (r.source != PlanSource::kOptimal) return;
+      safety += r.safety_braking;
+      for (const TrajectoryPoint& q : r.trajectory) {  // every node before the end keeps behind it
+        if (q.t < stop_until) {
+          EXPECT_LE(q.x[4], stop_s + 1e-3) << "t = " << t << ", node t = " << q.t;
+        }
+      }
+      const State xn = step(cfg, x, r.trajectory.front().u);
+      const double a = (xn[3] - x[3]) / dt;
+      if (k > 0) max_jerk = std::max(max_jerk, std::abs(a - a_prev) / dt);
+      a_prev = a;
+      x = xn;
+      x[3] = std::max(0.0, x[3]);
+      if (t + dt < stop_until) {
+        EXPECT_LE(x[4], stop_s + 1e-3) << "t = " << t + dt;
+      }
+      if (std::abs(t + dt - until) < 0.5 * dt) s_at_until = x[4];
+      v_min = std::min(v_min, x[3]);
+    }
+  };
+  double v_min = 0.0, s_until = 0.0, jerk = 0.0;
+  int safety = 0;
+  drive(until, v_min, s_until, safety, jerk);
+  std::printf("timed stop: v_min %.2f m/s, s at its end %.2f m (stop %.1f), max jerk %.2f m/s^3\n", v_min, s_until,
+              stop_s, jerk);
+  EXPECT_GT(v_min, 4.0);                // rolls through: never close to standing
+  EXPECT_GT(s_until, stop_s - 4.0);     // at the stop point when the red ends, not far behind it
+  EXPECT_EQ(safety, 0);
+  EXPECT_LE(jerk, cfg.ocp.max_jerk + 0.3);  // plan rates hold on the model (+ the resistances' change)
+  double v_min_untimed = 0.0, s_dummy = 0.0, jerk_untimed = 0.0;
+  int safety_untimed = 0;
+  drive(std::numeric_limits<double>::infinity(), v_min_untimed, s_dummy, safety_untimed, jerk_untimed);
+  EXPECT_LT(v_min_untimed, 0.3);  // without the timing it stops (creeping into the hold at the end)
+
+  // Which nodes it binds: those before stop_until, and always the executed one;
+  // past the horizon it is a plain stop.
+  MovingHorizonPlanner planner(cfg, test::road("straight"));
+  const State x{100.0, 0.0, 0.0, v0, 100.0};
+  EXPECT_EQ(planner.prepare(0.0, x, v0, stop_s, 2.0).instance.max_s_nodes, 20);
+  EXPECT_EQ(planner.prepare(0.0, x, v0, stop_s, 2.05).instance.max_s_nodes, 21);
+  EXPECT_EQ(planner.prepare(0.0, x, v0, stop_s, -1.0).instance.max_s_nodes, 1);
+  EXPECT_FALSE(planner.prepare(0.0, x, v0, stop_s, 1e3).instance.max_s_nodes < cfg.ocp.horizon_steps);
+  EXPECT_THROW(planner.prepare(0.0, x, v0, stop_s, std::nan("")), std::invalid_argument);
 }

@@ -121,6 +121,21 @@ TEST(Sqp, KeepsAStopPointAndMatchesIpopt) {
   }
 }
 
+// A timed stop point (a red whose latest end falls in the horizon): the bound
+// on the nodes before it only; both backends reach the same optimum, and it
+// passes the stop point afterwards (the untimed one cannot).
+TEST(Sqp, KeepsATimedStopPointOnItsNodesOnlyAndMatchesIpopt) {
+  Problem p = makeProblem("straight", State{20.0, 0.0, 0.0, 10.0, 20.0}, 13.0, 50, 45.0);
+  p.warm.instance.max_s_nodes = 30;
+  expectSame(p, p.warm, "straight/timed stop/warm");
+  p.cold.instance.max_s_nodes = 30;
+  expectSame(p, p.cold, "straight/timed stop/cold");
+  const SqpResult r = sqp(p, p.warm);
+  ASSERT_TRUE(r.converged) << r.status;
+  for (int k = 1; k <= 30; ++k) EXPECT_LE(r.z[7 * k + 4], 45.0 + 1e-6) << "node " << k;
+  EXPECT_GT(r.z[7 * 50 + 4], 45.0 + 5.0);  // beyond it once the bound ends
+}
+
 TEST(Sqp, WarmStartTakesFewIterations) {
   for (const char* road : {"curve_r50", "s_curve"}) {
     const Problem p = makeProblem(road, kCurve, 10.0, 50);

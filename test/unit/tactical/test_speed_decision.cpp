@@ -116,6 +116,22 @@ TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
   EXPECT_STREQ(toString(d.source), "aglosa");
   // Inside the zone the ego keeps to the plan: 120 m in 20 + 1 s = 5.71 m/s (< 9.5).
   EXPECT_NEAR(d.aglosa_speed, 120.0 / (20.0 + p.glosa_arrival_margin), 1e-9);
+  EXPECT_TRUE(std::isinf(d.stop_until));  // no latest end known: it binds throughout
+  // The red's latest end known (20 s): the stop point binds the plan until
+  // then, and its profile asks no slower than arriving there at that time.
+  stop.red_until = 20.0;
+  d = dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop);
+  EXPECT_NEAR(d.stop_until, 20.0, 1e-9);
+  EXPECT_NEAR(d.stop_s, 296.3, 1e-9);
+  stop.red_until = 2.0;  // 6.3 m before it, 2 s to go: 3.15 m/s
+  d = dec.decide(*road, 290.0, 3.0, 4.6, {}, 2.2, &stop);
+  EXPECT_NEAR(d.stop_speed, std::max(std::sqrt(4.0 * 6.3), 6.3 / 2.0), 1e-9);
+  // A nearer stop point (the safe distance behind a car ahead) binds throughout.
+  const RouteObject slow{"lead", 294.0, 0.0, 0.0, 4.6};
+  d = dec.decide(*road, 285.0, 8.0, 4.6, {slow}, 2.2, &stop);
+  EXPECT_TRUE(d.follow_stop);
+  EXPECT_TRUE(std::isinf(d.stop_until));
+  stop.red_until = std::numeric_limits<double>::infinity();
   // The light still seen red while the advice already says green (green_start
   // +inf): the zone speed as advised, not an arrival plan toward "never"; the
   // red is still respected with a stop point.
@@ -135,6 +151,12 @@ TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
   // Amber 10 m before the line at 13 m/s needs 13^2 / (2 * 6.3) = 13.4 m/s^2 > 4: go.
   stop.amber = true;
   EXPECT_LT(dec.decide(*road, 290.0, 13.0, 4.6, {}, 2.2, &stop).stop_s, 0.0);
+  // Amber 11.8 m before the line (front) at 8.6 m/s: 8.6^2 / (2 * 4) = 9.2 m at
+  // once, but 9.2 + 8.6 * 1.6 / 2 = 16.1 m with the braking built up at
+  // stop_jerk: go. 20 m before it: stop.
+  EXPECT_EQ(p.stop_jerk, 2.5);
+  EXPECT_LT(dec.decide(*road, 300.0 - 2.2 - 11.8, 8.6, 4.6, {}, 2.2, &stop).stop_s, 0.0);
+  EXPECT_GE(dec.decide(*road, 300.0 - 2.2 - 20.0, 8.6, 4.6, {}, 2.2, &stop).stop_s, 0.0);
   // Red 10 m before at 13 m/s: stop point anyway (no red is passed).
   stop.amber = false;
   EXPECT_GE(dec.decide(*road, 290.0, 13.0, 4.6, {}, 2.2, &stop).stop_s, 0.0);

@@ -120,6 +120,7 @@ TEST_F(LamNet, FreshAdviceForTheLinesLaneAndSignalShapesTheStopLineInput) {
   auto in = w->stopLineInput("in_W_0");
   ASSERT_TRUE(in->advice);
   EXPECT_NEAR(in->green_start, 20.0, 1e-9);  // fixed time: planned at its likely end
+  EXPECT_NEAR(in->red_until, 20.0, 1e-9);    // and at the latest then
   ASSERT_EQ(in->zones.size(), 1u);
   EXPECT_EQ(in->zones[0].second, 9.0);
   // For another signal, or stale: no advice (each in a world of its own: the
@@ -140,6 +141,37 @@ TEST_F(LamNet, FreshAdviceForTheLinesLaneAndSignalShapesTheStopLineInput) {
   a.phase = v2x::SignalPhase::kGreen;
   w->receiveGlosa(a);
   EXPECT_TRUE(std::isinf(w->stopLineInput("in_W_0")->green_start));
+  EXPECT_TRUE(std::isinf(w->stopLineInput("in_W_0")->red_until));
+}
+
+// The red's latest end (SPaT maxEndTime) is what the stop point may be timed
+// by: an actuated red that may end between 40 and 60 s ends at the latest at
+// 60; one whose latest end lies behind (the light still red) has none.
+TEST_F(LamNet, TheRedsLatestEndComesFromTheAdvicesMaxEndTime) {
+  at(30.0, 400.0, 10.0);
+  GlosaAdvice a;
+  a.intersection_id = "J1";
+  a.ingress_lane = "in_W_0";
+  a.phase = v2x::SignalPhase::kRed;
+  a.min_end_time = 40.0;
+  a.likely_end_time = 45.0;
+  a.max_end_time = 60.0;
+  a.confidence = 0.5;
+  a.stamp = 29.9;
+  w->receiveGlosa(a);
+  auto in = w->stopLineInput("in_W_0");
+  ASSERT_TRUE(in->advice);
+  EXPECT_NEAR(in->red_until, 30.0, 1e-9);
+  EXPECT_LT(in->green_start, in->red_until);  // the approach is planned earlier than the bound ends
+  a.max_end_time = 29.95;  // already over (kept within the advice timeout)
+  a.min_end_time = a.likely_end_time = 29.95;
+  a.stamp = 30.0;
+  w = std::make_unique<WorldModel>(variants, test::lamNetParams());
+  at(30.0, 400.0, 10.0);
+  w->receiveGlosa(a);
+  in = w->stopLineInput("in_W_0");
+  ASSERT_TRUE(in->advice);
+  EXPECT_TRUE(std::isinf(in->red_until));
 }
 
 // Spoofed advice (issue 11): an advice that contradicts the light seen is not
