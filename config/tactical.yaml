@@ -15,6 +15,7 @@ speed:
   stop_margin: 1.5           # [m] the front bumper stops this far before the line
   advice_timeout: 1.0        # [s] GLOSA advice older than this is treated as absent
   glosa_arrival_margin: 1.0  # [s] inside an AGLOSA zone the ego aims at the line this long after green starts
+  red_end_margin: 0.5        # [s] a red's stop point binds the plan until this long after its latest end (SPaT maxEndTime)
   leader_decel: 4.0          # [m/s^2] safe distance: were the vehicle ahead to brake this hard now ...
   follow_stop_decel: 3.0     # [m/s^2] ... and standing behind it needs more than this, a hard stop point there
 

@@ -279,13 +279,23 @@ void fillBoundaries(const common::ReferencePath& path, const model::VehicleParam
 std::vector<double> initialSolution(const model::VehicleParams& vehicle, const OcpParams& ocp,
                                     const common::ReferencePath& path, const State& state,
                                     double desired_speed, double acceleration) {
+  return initialSolution(vehicle, ocp, path, state, std::vector<double>(ocp.horizon_steps, desired_speed), acceleration,
+                         acceleration);
+}
+
+std::vector<double> initialSolution(const model::VehicleParams& vehicle, const OcpParams& ocp,
+                                    const common::ReferencePath& path, const State& state,
+                                    const std::vector<double>& targets, double acceleration, double deceleration) {
   const ShootingLayout L{ocp.horizon_steps};
+  if (static_cast<int>(targets.size()) != L.steps)
+    throw std::invalid_argument("[initialSolution] targets needs N = " + std::to_string(L.steps) + " values, got " +
+                                std::to_string(targets.size()));
   std::vector<double> z(L.numVariables(), 0.0);
   const common::ArcLengthSpline& line = path.centreLine();
   double s = state[model::kS], v = state[model::kV];
-  const double target = std::clamp(desired_speed, 0.0, ocp.max_speed);
   for (int k = 0; k <= L.steps; ++k) {
-    const double dv = std::clamp(target - v, -acceleration * ocp.step, acceleration * ocp.step);
+    const double target = std::clamp(targets[static_cast<std::size_t>(std::min(k, L.steps - 1))], 0.0, ocp.max_speed);
+    const double dv = std::clamp(target - v, -deceleration * ocp.step, acceleration * ocp.step);
     const double accel = dv / ocp.step;
     // Kinematic model (fig. 6): steady-state steering for the centre line's
     // curvature, drive force for the speed change plus resistance (eq. 8).
@@ -465,6 +475,18 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   if (!p.warm) {
     p.start = initialSolution(config_.vehicle, op, *path_, x0, desired_speed,
                               config_.moving_horizon.initial_acceleration);
+    // The lateral comfort below is placed at the start's arc lengths: a start at
+    // v_des runs ahead of a plan that slows for a curve (15 m in 5 s into R = 50
+    // m at 14 m/s), and the caps land on the wrong nodes. So the start follows
+    // the v_des profile of its own caps, a few times to a consistent one.
+    for (int it = 0; it < 3; ++it) {
+      const LateralCaps c = lateralCaps(p.start, desired_speed);
+      if (!c.any) break;
+      std::vector<double> targets(c.approach);
+      for (double& v : targets) v = std::min(v, desired_speed);
+      p.start = initialSolution(config_.vehicle, op, *path_, x0, targets, config_.moving_horizon.initial_acceleration,
+                                config_.moving_horizon.desired_speed_deceleration);
+    }
     p.duals = OcpNlp::Duals{};
   } else {
     // psi of the start must not be 2 pi away from the warm start's.
@@ -623,26 +645,15 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
       p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], v_stop);
     }
   }
-  // Lateral comfort along the horizon: at each node at most sqrt(a / |kappa|)
-  // of the path within curvature_window of it, in v_des and as a hard bound on v_k (a soft
-  // v_des alone let the car lag 0.5 m/s behind it into an S-bend: 2.29 m/s^2
-  // in Bologna). The bound never asks for more than braking_deceleration
-  // from the measured speed, so it stays feasible.
+  // Lateral comfort along the horizon (lateralCaps): at each node at most
+  // sqrt(a / |kappa|) of the path within curvature_window of it, in v_des and as
+  // a hard bound on v_k (a soft v_des alone let the car lag 0.5 m/s behind it
+  // into an S-bend: 2.29 m/s^2 in Bologna), and v_des approaching the caps ahead.
+  // The bound never asks for more than braking_deceleration from the measured
+  // speed, so it stays feasible.
   {
-    const double a = config_.moving_horizon.lateral_comfort_accel;
-    const auto& line = path_->centreLine();
-    const double w = config_.moving_horizon.curvature_window, w_step = std::max(0.5, w / 4.0);
-    std::vector<double> cap(L.steps, std::numeric_limits<double>::infinity());
-    bool any = false;
-    for (int k = 0; k < L.steps; ++k) {
-      const double sk = p.start[L.state(k + 1) + model::kS];
-      double kappa = 0.0;
-      for (double ds = -w; ds <= w + 1e-9; ds += w_step)
-        kappa = std::max(kappa, std::abs(line.curvature(std::clamp(sk + ds, 0.0, line.length()))));
-      if (kappa > 1e-6) cap[k] = std::sqrt(a / kappa);
-      any = any || cap[k] < desired_speed;
-    }
-    if (any) {
+    const LateralCaps c = lateralCaps(p.start, desired_speed);
+    if (c.any) {
       if (p.instance.desired_speeds.empty()) p.instance.desired_speeds.assign(L.steps, desired_speed);
       p.instance.max_speeds.resize(L.steps);
       // The bound's floor: the speed at braking_deceleration, reached from the
@@ -663,27 +674,12 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
         }
       }
       const double bound_factor = std::sqrt(1.0 + config_.moving_horizon.lateral_comfort_margin);
-      // v_des approaches each lower cap ahead by a jerk-limited slow-down at
-      // desired_speed_deceleration (jerkAwareApproachSpeed): with the cap at its
-      // own node only, the plan held speed until the corner was near, then braked
-      // harder than the jerk bound can release in time (Bologna: 3.6 m/s^2 into
-      // the corners of edge 69, and 2 m/s below the cap after the release).
-      const double a_approach = config_.moving_horizon.desired_speed_deceleration;
-      std::vector<double> approach(cap);
-      for (int jn = 0; jn < L.steps; ++jn) {
-        if (!(cap[jn] < desired_speed)) continue;
-        const double sj = p.start[L.state(jn + 1) + model::kS];
-        for (int k = 0; k < jn; ++k) {
-          const double d = sj - p.start[L.state(k + 1) + model::kS];
-          approach[k] = std::min(approach[k], jerkAwareApproachSpeed(d, cap[jn], a_approach, op.max_jerk));
-        }
-      }
       for (int k = 0; k < L.steps; ++k) {
-        p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], approach[k]);
+        p.instance.desired_speeds[k] = std::min(p.instance.desired_speeds[k], c.approach[k]);
         // The hard bound sits bound_margin above the soft cap: the v_des cap
         // keeps the plan below it and the bound stays inactive unless the car
         // lags (active bounds cost the warm start its advantage).
-        p.instance.max_speeds[k] = std::max(cap[k] * bound_factor, floor[static_cast<std::size_t>(k)]);
+        p.instance.max_speeds[k] = std::max(c.cap[k] * bound_factor, floor[static_cast<std::size_t>(k)]);
       }
     }
   }
@@ -694,6 +690,44 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   for (int k = 0; k < L.steps; ++k) s_nodes[k] = p.start[L.state(k) + model::kS];
   fillBoundaries(*path_, config_.vehicle, op, s_nodes, p.instance);
   return p;
+}
+
+MovingHorizonPlanner::LateralCaps MovingHorizonPlanner::lateralCaps(const std::vector<double>& start,
+                                                                     double desired_speed) const {
+  const OcpParams& op = config_.ocp;
+  const ShootingLayout L{op.horizon_steps};
+  const double a = config_.moving_horizon.lateral_comfort_accel;
+  const auto& line = path_->centreLine();
+  // Sampled every 0.5 m: at w / 4 (1 m) a narrow curvature peak was missed or
+  // caught depending on where the node fell (curve_r50's clothoid join: the cap
+  // 9.83 m/s at one node, 9.63 at the plan's own s 0.3 m on).
+  const double w = config_.moving_horizon.curvature_window, w_step = std::min(0.5, w);
+  LateralCaps c;
+  c.cap.assign(L.steps, std::numeric_limits<double>::infinity());
+  for (int k = 0; k < L.steps; ++k) {
+    const double sk = start[L.state(k + 1) + model::kS];
+    double kappa = 0.0;
+    for (double ds = -w; ds <= w + 1e-9; ds += w_step)
+      kappa = std::max(kappa, std::abs(line.curvature(std::clamp(sk + ds, 0.0, line.length()))));
+    if (kappa > 1e-6) c.cap[k] = std::sqrt(a / kappa);
+    c.any = c.any || c.cap[k] < desired_speed;
+  }
+  // v_des approaches each lower cap ahead by a jerk-limited slow-down at
+  // desired_speed_deceleration (jerkAwareApproachSpeed): with the cap at its
+  // own node only, the plan held speed until the corner was near, then braked
+  // harder than the jerk bound can release in time (Bologna: 3.6 m/s^2 into
+  // the corners of edge 69, and 2 m/s below the cap after the release).
+  const double a_approach = config_.moving_horizon.desired_speed_deceleration;
+  c.approach = c.cap;
+  for (int jn = 0; jn < L.steps; ++jn) {
+    if (!(c.cap[jn] < desired_speed)) continue;
+    const double sj = start[L.state(jn + 1) + model::kS];
+    for (int k = 0; k < jn; ++k) {
+      const double d = sj - start[L.state(k + 1) + model::kS];
+      c.approach[k] = std::min(c.approach[k], jerkAwareApproachSpeed(d, c.cap[jn], a_approach, op.max_jerk));
+    }
+  }
+  return c;
 }
 
 void MovingHorizonPlanner::setFaults(const PlannerFaults& faults) {

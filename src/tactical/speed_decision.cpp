@@ -31,6 +31,8 @@ void SpeedParams::validate() const {
   check(stop_jerk > 0.0, "stop_jerk", "must be > 0", stop_jerk);
   check(stop_margin >= 0.0, "stop_margin", "must be >= 0", stop_margin);
   check(advice_timeout > 0.0, "advice_timeout", "must be > 0", advice_timeout);
+  check(red_end_margin >= 0.0 && red_end_margin < advice_timeout, "red_end_margin", "must be >= 0 and < advice_timeout",
+        red_end_margin);
   check(glosa_arrival_margin > 0.0, "glosa_arrival_margin", "must be > 0", glosa_arrival_margin);
   check(leader_decel > 0.0, "leader_decel", "must be > 0", leader_decel);
   check(follow_stop_decel > 0.0, "follow_stop_decel", "must be > 0", follow_stop_decel);
@@ -56,6 +58,7 @@ SpeedParams loadSpeedParams(const std::string& path) {
   p.stop_margin = requireValue<double>(n, "stop_margin", c);
   p.advice_timeout = requireValue<double>(n, "advice_timeout", c);
   p.glosa_arrival_margin = requireValue<double>(n, "glosa_arrival_margin", c);
+  p.red_end_margin = requireValue<double>(n, "red_end_margin", c);
   p.leader_decel = requireValue<double>(n, "leader_decel", c);
   p.follow_stop_decel = requireValue<double>(n, "follow_stop_decel", c);
   return common::validatedFrom(path, p);
@@ -192,9 +195,10 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
       // A red whose latest end is known (not amber: red follows it): the plan may
       // reach the stop point then, so the profile asks no slower than arriving
       // there at that time (D3.3 3.1.3: the feasible region defined dynamically).
-      if (!stop->amber && std::isfinite(stop->red_until) && stop->red_until > 0.0) {
-        d.stop_until = stop->red_until;
-        d.stop_speed = std::max(d.stop_speed, std::max(0.0, room) / stop->red_until);
+      const double until = stop->red_until + p_.red_end_margin;
+      if (!stop->amber && std::isfinite(until) && until > 0.0) {
+        d.stop_until = until;
+        d.stop_speed = std::max(d.stop_speed, std::max(0.0, room) / until);
       }
     }
   }

@@ -252,8 +252,9 @@ std::optional<StopLineInput> WorldModel::stopLineInput(const StopLineView& v) co
                          ? infra::plannedGreenStart(a.min_end_time, a.likely_end_time, a.max_end_time, a.confidence) -
                                ego_.t
                          : kInf;
-    // The red's latest end, while ahead (the light seen red past it: no end known).
-    if (a.phase == v2x::SignalPhase::kRed && a.max_end_time > ego_.t) in.red_until = a.max_end_time - ego_.t;
+    // The red's latest end (behind now while the light is still seen red: the
+    // advice runs ahead of the light seen, or it was wrong).
+    if (a.phase == v2x::SignalPhase::kRed) in.red_until = a.max_end_time - ego_.t;
     in.zones = a.zones;
   }
   return in;

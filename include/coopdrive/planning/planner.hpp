@@ -169,6 +169,12 @@ void fillBoundaries(const common::ReferencePath& path, const model::VehicleParam
 std::vector<double> initialSolution(const model::VehicleParams& vehicle, const OcpParams& ocp,
                                     const common::ReferencePath& path, const State& state,
                                     double desired_speed, double acceleration);
+/// The same toward a target speed per interval (N values [m/s]), slowing by at
+/// most `deceleration` [m/s^2] (the moving horizon's cold start follows the
+/// lateral comfort's v_des profile with it).
+std::vector<double> initialSolution(const model::VehicleParams& vehicle, const OcpParams& ocp,
+                                    const common::ReferencePath& path, const State& state,
+                                    const std::vector<double>& targets, double acceleration, double deceleration);
 
 /// The highest speed [m/s] from which a jerk-limited slow-down reaches v_target
 /// [m/s] within d [m]: the deceleration builds up at j [m/s^3] to at most a
@@ -277,6 +283,15 @@ class MovingHorizonPlanner {
   bool shiftedStart(double t, const State& x0, std::vector<double>& z, OcpNlp::Duals& duals) const;
   PlanResult planCycle(double t, const State& measured, double desired_speed, double stop_s, double stop_until);
   double rampSpeed(double t, double v0, double desired_speed) const;
+  /// The lateral comfort along the horizon at the start's arc lengths: per
+  /// node 1..N the cap sqrt(a / |kappa|) and v_des approaching the caps ahead
+  /// (jerkAwareApproachSpeed), both +inf where nothing limits; `any` when some
+  /// cap is below desired_speed.
+  struct LateralCaps {
+    std::vector<double> cap, approach;
+    bool any = false;
+  };
+  LateralCaps lateralCaps(const std::vector<double>& start, double desired_speed) const;
 
   PlannerConfig config_;
   PlannerFaults faults_;

@@ -30,6 +30,11 @@ struct SpeedParams {
   double stop_margin = 0.0;        ///< the front bumper stops this far before the line [m] (>= 0)
   double advice_timeout = 0.0;     ///< advice older than this is absent [s] (> 0)
   double glosa_arrival_margin = 0.0; ///< inside a zone, aim at the line this long after green [s] (> 0)
+  /// A red's stop point binds the plan until this long after its latest end
+  /// from the advice [s] (>= 0, < advice_timeout): the light seen lags the
+  /// SPaT by a step or two, and a plan that reached the stop point as the red
+  /// ended braked hard when the green was seen a cycle late.
+  double red_end_margin = 0.0;
   /// The safe distance to the vehicle ahead: were it to brake at leader_decel
   /// now, the ego must be able to stand standstill_gap behind it. When that
   /// needs more than follow_stop_decel (a close cut-in, a leader braking into
@@ -102,7 +107,8 @@ struct SpeedDecision {
   double stop_speed = 0.0;     ///< candidate [m/s] of the stop-point profile
   double stop_s = -1.0;        ///< hard stop point for the planner [m] (CoG), < 0 = none
   /// [s] from now: stop_s binds the plan until then only (a red light's stop
-  /// point with the red's latest end from the advice, StopLineInput::red_until);
+  /// point with the red's latest end from the advice, StopLineInput::red_until,
+  /// plus red_end_margin);
   /// +inf = throughout. The stop point itself stays until a green is seen.
   double stop_until = std::numeric_limits<double>::infinity();
   bool follow_stop = false;    ///< stop_s is the safe distance behind the vehicle ahead (SpeedParams::leader_decel)

@@ -37,7 +37,8 @@ struct StopLineInput {
   /// +inf if it says green (nothing to wait for) or does not know.
   double green_start = std::numeric_limits<double>::infinity();
   /// [s] from now, from the advice: the latest end of a red it says (SPaT
-  /// maxEndTime) while that lies ahead; +inf otherwise (amber, green, unknown).
+  /// maxEndTime; <= 0: already behind, the light still seen red); +inf
+  /// otherwise (amber, green, unknown).
   double red_until = std::numeric_limits<double>::infinity();
   std::vector<std::pair<std::pair<double, double>, double>> zones;  ///< [from, to) -> speed, from the advice
 };

@@ -305,7 +305,7 @@ TEST(MovingHorizon, TheLateralComfortBoundHoldsAlongTheHorizon) {
     const double s = r.trajectory[k].x[4], v = r.trajectory[k].x[3];
     double kappa = 0.0;
     const double w = cfg.moving_horizon.curvature_window;
-    for (double ds = -w; ds <= w + 1e-9; ds += std::max(0.5, w / 4.0)) kappa = std::max(kappa, std::abs(line.curvature(s + ds)));
+    for (double ds = -w; ds <= w + 1e-9; ds += 0.1) kappa = std::max(kappa, std::abs(line.curvature(s + ds)));
     if (kappa < 1e-3) continue;
     in_arc = true;
     const double bound = std::max(std::sqrt(a * (1.0 + cfg.moving_horizon.lateral_comfort_margin) / kappa),
@@ -419,4 +419,36 @@ TEST(MovingHorizon, ATimedStopPointIsPassedOnlyAfterItEnds) {
   EXPECT_EQ(planner.prepare(0.0, x, v0, stop_s, -1.0).instance.max_s_nodes, 1);
   EXPECT_FALSE(planner.prepare(0.0, x, v0, stop_s, 1e3).instance.max_s_nodes < cfg.ocp.horizon_steps);
   EXPECT_THROW(planner.prepare(0.0, x, v0, stop_s, std::nan("")), std::invalid_argument);
+}
+
+// jerkAwareApproachSpeed against a simulated slow-down: from the speed it
+// returns, braking built up at j to at most a and released at j again, the car
+// reaches v_target with zero acceleration within d (long and short ramps).
+TEST(JerkAwareApproach, ASimulatedJerkLimitedSlowDownReachesTheTargetWithinTheDistance) {
+  const double a = 2.0, j = 2.5;
+  for (const double v_target : {0.0, 5.0, 8.3}) {
+    double last = v_target;
+    for (const double d : {0.5, 2.0, 8.0, 25.0, 60.0}) {
+      const double v0 = jerkAwareApproachSpeed(d, v_target, a, j);
+      EXPECT_GT(v0, last) << "d = " << d;  // increasing in d
+      last = v0;
+      // Build up braking at j, hold at most a, release when the release alone
+      // (a_now^2 / (2j) of speed) just brings the speed to v_target.
+      const double h = 1e-5;
+      double v = v0, acc = 0.0, s = 0.0;
+      while (v > v_target + 1e-9 && s < 2.0 * d + 1.0) {
+        if (v - v_target <= acc * acc / (2.0 * j) + 1e-12)
+          acc = std::min(0.0, acc + j * h);
+        else
+          acc = std::max(-a, acc - j * h);
+        s += v * h;
+        v += acc * h;
+      }
+      EXPECT_NEAR(s, d, 0.01 * d + 0.02) << "v_target = " << v_target << ", d = " << d << ", v0 = " << v0;
+    }
+  }
+  EXPECT_DOUBLE_EQ(jerkAwareApproachSpeed(0.0, 7.0, a, j), 7.0);
+  // Long ramps: d = (v0^2 - vt^2) / (2a) + (v0 + vt) a / (2j).
+  const double v0 = jerkAwareApproachSpeed(60.0, 5.0, a, j);
+  EXPECT_NEAR((v0 * v0 - 25.0) / (2.0 * a) + (v0 + 5.0) * a / (2.0 * j), 60.0, 1e-9);
 }

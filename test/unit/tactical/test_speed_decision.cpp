@@ -119,13 +119,20 @@ TEST(SpeedDecider, AglosaZoneSpeedAndRedLightStopPoint) {
   EXPECT_TRUE(std::isinf(d.stop_until));  // no latest end known: it binds throughout
   // The red's latest end known (20 s): the stop point binds the plan until
   // then, and its profile asks no slower than arriving there at that time.
+  // (+ red_end_margin: the light seen lags the advice).
   stop.red_until = 20.0;
   d = dec.decide(*road, 180.0, 13.0, 4.6, {}, 2.2, &stop);
-  EXPECT_NEAR(d.stop_until, 20.0, 1e-9);
+  EXPECT_NEAR(d.stop_until, 20.0 + p.red_end_margin, 1e-9);
   EXPECT_NEAR(d.stop_s, 296.3, 1e-9);
-  stop.red_until = 2.0;  // 6.3 m before it, 2 s to go: 3.15 m/s
+  stop.red_until = 2.0;  // 6.3 m before it, 2.5 s to go: 2.52 m/s
   d = dec.decide(*road, 290.0, 3.0, 4.6, {}, 2.2, &stop);
-  EXPECT_NEAR(d.stop_speed, std::max(std::sqrt(4.0 * 6.3), 6.3 / 2.0), 1e-9);
+  EXPECT_NEAR(d.stop_speed, std::max(std::sqrt(4.0 * 6.3), 6.3 / (2.0 + p.red_end_margin)), 1e-9);
+  // The latest end just behind (the light still seen red a step later): timed
+  // by the margin; further behind it binds throughout.
+  stop.red_until = -0.1;
+  EXPECT_NEAR(dec.decide(*road, 290.0, 3.0, 4.6, {}, 2.2, &stop).stop_until, p.red_end_margin - 0.1, 1e-9);
+  stop.red_until = -p.red_end_margin;
+  EXPECT_TRUE(std::isinf(dec.decide(*road, 290.0, 3.0, 4.6, {}, 2.2, &stop).stop_until));
   // A nearer stop point (the safe distance behind a car ahead) binds throughout.
   const RouteObject slow{"lead", 294.0, 0.0, 0.0, 4.6};
   d = dec.decide(*road, 285.0, 8.0, 4.6, {slow}, 2.2, &stop);

@@ -163,7 +163,7 @@ TEST_F(LamNet, TheRedsLatestEndComesFromTheAdvicesMaxEndTime) {
   ASSERT_TRUE(in->advice);
   EXPECT_NEAR(in->red_until, 30.0, 1e-9);
   EXPECT_LT(in->green_start, in->red_until);  // the approach is planned earlier than the bound ends
-  a.max_end_time = 29.95;  // already over (kept within the advice timeout)
+  a.max_end_time = 29.95;  // already over (kept within the advice timeout): behind now
   a.min_end_time = a.likely_end_time = 29.95;
   a.stamp = 30.0;
   w = std::make_unique<WorldModel>(variants, test::lamNetParams());
@@ -171,7 +171,7 @@ TEST_F(LamNet, TheRedsLatestEndComesFromTheAdvicesMaxEndTime) {
   w->receiveGlosa(a);
   in = w->stopLineInput("in_W_0");
   ASSERT_TRUE(in->advice);
-  EXPECT_TRUE(std::isinf(in->red_until));
+  EXPECT_NEAR(in->red_until, -0.05, 1e-9);
 }
 
 // Spoofed advice (issue 11): an advice that contradicts the light seen is not
