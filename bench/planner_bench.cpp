@@ -84,8 +84,10 @@ std::vector<std::unique_ptr<Case>> makeCases(const std::string& config, const st
         if (!w) {
           c->problem.warm = false;
           c->problem.duals = OcpNlp::Duals{};
-          c->problem.start = initialSolution(cfg.vehicle, cfg.ocp, *path, warm.instance.initial_state,
-                                             rs.v_des, cfg.moving_horizon.initial_acceleration);
+          // The planner's own cold start from that state (the initial solution
+          // of 3.1.1, re-timed to the lateral comfort's v_des profile).
+          const MovingHorizonPlanner fresh(cfg, path);
+          c->problem.start = fresh.prepare(cfg.ocp.step, x1, rs.v_des).start;
         }
         c->solver = std::make_unique<OcpSolver>(c->cfg.vehicle, c->cfg.ocp, c->cfg.solver);
         cases.push_back(std::move(c));
