@@ -58,7 +58,7 @@ moving_horizon:
   executed_portion: 0.1      # [s] xi of fig. 3: replanning period, a multiple of ocp.step
   stop_deceleration: 2.0     # [m/s^2] v_des profile sqrt(2 a d) toward a stop point along the horizon
   desired_speed_deceleration: 2.0  # [m/s^2] a lower v_des is ramped to along the horizon
-  lateral_comfort_accel: 1.9 # [m/s^2] v_des at each horizon node <= sqrt(a / |kappa|) there: D3.3 3.1.3.2 says 2, less 0.1 for the plant's overshoot (curvy_road planned at 2.0: 2.08-2.09 measured)
+  lateral_comfort_accel: 2.0 # [m/s^2] v_des at each horizon node <= sqrt(a / |kappa|) there (D3.3 3.1.3.2: 2)
   lateral_comfort_margin: 0.05 # [-] and v_k <= sqrt(a (1 + this) / |kappa|) as a hard bound
   curvature_window: 4.0      # [m] kappa at a node: the largest within +- this of its s
   hold_speed: 0.1            # [m/s] slower than this and ...

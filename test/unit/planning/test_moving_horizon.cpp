@@ -286,7 +286,7 @@ TEST(MovingHorizon, AStopPointInsideTheStoppingDistanceBrakesAtTheLimit) {
 
 TEST(MovingHorizon, TheLateralComfortBoundHoldsAlongTheHorizon) {
   // Into the R = 50 m arc at 14 m/s wanting 14 m/s: every node of the plan
-  // keeps v^2 |kappa| <= lateral_comfort_accel (1.9 m/s^2: 9.7 m/s in the arc),
+  // keeps v^2 |kappa| <= lateral_comfort_accel (2 m/s^2: 10 m/s in the arc),
   // except where braking_deceleration from the measured speed cannot get there.
   const PlannerConfig cfg = test::behaviourConfig();
   const auto road = test::road("curve_r50");
