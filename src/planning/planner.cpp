@@ -1,6 +1,7 @@
 #include "coopdrive/planning/planner.hpp"
 
 #include "coopdrive/common/angles.hpp"
+#include "coopdrive/common/jerk_limited.hpp"
 
 // STL
 #include <algorithm>
@@ -25,26 +26,28 @@ bool allFinite(const State& x) {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
 }
 
+// One step h [s] of a jerk-limited stop at speed v [m/s] and acceleration a
+// [m/s^2]: the braking builds up at j [m/s^3] to at most a_brake [m/s^2], and is
+// released at j once the speed left is what the release loses (a^2 / (2j)), so
+// the car stands with zero acceleration. Returns the next acceleration.
+double brakeAccelStep(double v, double a, double j, double a_brake, double h) {
+  if (a < 0.0 && v <= a * a / (2.0 * j)) return std::min(0.0, a + j * h);
+  return std::max(-a_brake, a - j * h);
+}
+
 // The shortest stop from speed v0 [m/s] and acceleration a0 [m/s^2] when the
 // acceleration changes by at most j [m/s^3] and brakes by at most a_brake
 // [m/s^2], ending at standstill with the brake released (zero acceleration, as
 // the v >= 0 bound and the step bounds of the drive force require): distance [m]
 // travelled, until standstill or for `duration` [s] if that ends first (a stop
-// point that binds until then only; j = +inf: constant deceleration).
+// point that binds until then only).
 double jerkLimitedStopDistance(double v0, double a0, double j, double a_brake,
                                double duration = std::numeric_limits<double>::infinity()) {
   const double h = 0.002;
-  if (!std::isfinite(j)) {  // braking at a_brake at once
-    const double t_stop = v0 / a_brake, T = std::min(duration, t_stop);
-    return std::max(0.0, v0 * T - 0.5 * a_brake * T * T);
-  }
   double v = v0, a = a0, s = 0.0;
   const long steps = std::isfinite(duration) ? static_cast<long>(std::ceil(duration / h)) : 1000000L;
   for (long i = 0; i < std::min(steps, 1000000L) && v > 0.0; ++i) {
-    if (a < 0.0 && v <= a * a / (2.0 * j))
-      a = std::min(0.0, a + j * h);  // release: what is left is lost while a returns to 0
-    else
-      a = a < -a_brake ? -a_brake : std::max(-a_brake, a - j * h);
+    a = brakeAccelStep(v, a, j, a_brake, h);
     s += std::max(0.0, v * h + 0.5 * a * h * h);
     v += a * h;
   }
@@ -54,6 +57,13 @@ double jerkLimitedStopDistance(double v0, double a0, double j, double a_brake,
 // The braking that a jerk-limited stop from (v0, a0) needs to end within d [m]
 // (at jerk j, between a_min and a_max [m/s^2]): its peak deceleration, by bisection
 // on jerkLimitedStopDistance (decreasing in the peak). a_max if even that does not.
+// The distance [m] braking at a_brake [m/s^2] from v0 [m/s] at once covers,
+// until standstill or for `duration` [s] if that ends first.
+double brakingDistance(double v0, double a_brake, double duration) {
+  const double T = std::min(duration, v0 / a_brake);
+  return std::max(0.0, v0 * T - 0.5 * a_brake * T * T);
+}
+
 double neededStopDeceleration(double v0, double a0, double j, double d, double a_min, double a_max) {
   if (jerkLimitedStopDistance(v0, a0, j, a_min) <= d) return a_min;
   if (jerkLimitedStopDistance(v0, a0, j, a_max) > d) return a_max;
@@ -84,13 +94,18 @@ double jerkAwareApproachSpeed(double d, double v_target, double a, double j) {
   // Full ramps: the root of v0^2 + a T v0 - (2 a d + v_target^2 - a T v_target) = 0.
   const double v_full = 0.5 * (-a * T + std::sqrt(a * a * T * T + 4.0 * (2.0 * a * d + v_target * v_target - a * T * v_target)));
   if (v_full - v_target >= a * T) return v_full;
-  // Short ramps: (v0 + v_target) sqrt((v0 - v_target) / j) = d, increasing in v0 on [v_target, v_target + a T].
-  double lo = v_target, hi = v_target + a * T;
-  for (int i = 0; i < 40; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    ((mid + v_target) * std::sqrt((mid - v_target) / j) <= d ? lo : hi) = mid;
+  // Short ramps (common::jerkLimitedSlowDownDistance = d): with u = v0 - v_target,
+  // g(u) = (u + 2 v_target)^2 u - j d^2 = 0, increasing and convex on u >= 0 and
+  // > 0 at u = a T, so Newton from there falls monotonically onto the root (on
+  // the planner's hot path: 40 bisection steps took 90 % of prepare()).
+  double u = a * T;
+  for (int i = 0; i < 50; ++i) {
+    const double w = u + 2.0 * v_target;
+    const double step = (w * w * u - j * d * d) / (w * (3.0 * u + 2.0 * v_target));
+    u = std::max(0.0, u - step);
+    if (std::abs(step) <= 1e-14 * (1.0 + u)) break;
   }
-  return lo;
+  return v_target + u;
 }
 
 namespace {
@@ -566,8 +581,7 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   }
   if (std::isfinite(stop_s)) {
     const double a_max = -op.min_drive_force / config_.vehicle.mass;
-    const double reach = x0[model::kS] + jerkLimitedStopDistance(x0[model::kV], a0, std::numeric_limits<double>::infinity(),
-                                                                 a_max, stop_binds_for);
+    const double reach = x0[model::kS] + brakingDistance(x0[model::kV], a_max, stop_binds_for);
     const bool moved_before = std::abs(stop_s - moved_stop_request_) <= 1e-6;
     double moved = stop_s;
     if (moved_before)
@@ -623,10 +637,7 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
       late_s.push_back(0.0);
       late_v.push_back(v);
       for (int i = 0; i < 100000 && v > 0.0 && s < room0; ++i) {
-        if (acc < 0.0 && v <= acc * acc / (2.0 * j))
-          acc = std::min(0.0, acc + j * h);
-        else
-          acc = std::max(-a_peak, acc - j * h);
+        acc = brakeAccelStep(v, acc, j, a_peak, h);
         s += std::max(0.0, v * h + 0.5 * acc * h * h);
         v = std::max(0.0, v + acc * h);
         late_s.push_back(s);
@@ -723,6 +734,7 @@ MovingHorizonPlanner::LateralCaps MovingHorizonPlanner::lateralCaps(const std::v
     if (!(c.cap[jn] < desired_speed)) continue;
     const double sj = start[L.state(jn + 1) + model::kS];
     for (int k = 0; k < jn; ++k) {
+      if (c.cap[jn] >= c.approach[k]) continue;  // the approach speed is never below the cap it approaches
       const double d = sj - start[L.state(k + 1) + model::kS];
       c.approach[k] = std::min(c.approach[k], jerkAwareApproachSpeed(d, c.cap[jn], a_approach, op.max_jerk));
     }

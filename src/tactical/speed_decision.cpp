@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "coopdrive/common/jerk_limited.hpp"
 #include "coopdrive/common/yaml.hpp"
 
 namespace coopdrive {
@@ -185,9 +186,7 @@ SpeedDecision SpeedDecider::decide(const common::ReferencePath& path, double ego
     // the braking built up at stop_jerk (a stop asked for there is one the
     // planner makes only by safety braking: Bologna, amber 11.8 m ahead at
     // 8.6 m/s, 3.1 m/s^2 at once, 16 m built up at 2.5 m/s^3).
-    const double a = p_.max_stop_decel, T = a / p_.stop_jerk;
-    const double stop_need = ego_speed >= a * T ? ego_speed * ego_speed / (2.0 * a) + 0.5 * ego_speed * T
-                                                : ego_speed * std::sqrt(ego_speed / p_.stop_jerk);
+    const double stop_need = common::jerkLimitedSlowDownDistance(ego_speed, 0.0, p_.max_stop_decel, p_.stop_jerk);
     const bool amber_run = stop->amber && (front_to_line <= 0.0 || stop_need > front_to_line);
     if (!clear_junction && !amber_run) {
       d.stop_s = std::max(stop_s, ego_s);

@@ -177,12 +177,10 @@ std::vector<double> initialSolution(const model::VehicleParams& vehicle, const O
                                     const std::vector<double>& targets, double acceleration, double deceleration);
 
 /// The highest speed [m/s] from which a jerk-limited slow-down reaches v_target
-/// [m/s] within d [m]: the deceleration builds up at j [m/s^3] to at most a
-/// [m/s^2] and is released at j again, ending at v_target with zero
-/// acceleration (so the car can hold it). Full ramps (v0 - v_target >= a^2 / j):
-/// d = (v0^2 - v_target^2) / (2a) + (v0 + v_target) a / (2j); shorter ones peak
-/// at sqrt(j (v0 - v_target)): d = (v0 + v_target) sqrt((v0 - v_target) / j).
-/// The lateral comfort's v_des along the horizon approaches each node's cap by it.
+/// [m/s] within d [m]: the inverse in v0 of common::jerkLimitedSlowDownDistance
+/// (deceleration built up at j [m/s^3] to at most a [m/s^2], released at j,
+/// ending at v_target with zero acceleration). The lateral comfort's v_des
+/// along the horizon approaches each node's cap by it.
 double jerkAwareApproachSpeed(double d, double v_target, double a, double j);
 
 /// Braking profile along the lane centre line from `state` at `deceleration`

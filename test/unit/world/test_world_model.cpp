@@ -31,6 +31,20 @@ class LamNet : public ::testing::Test {
   std::shared_ptr<RouteVariants> variants;
   std::unique_ptr<WorldModel> w;
 };
+
+// An advice for in_W_0 at J1, sent at 29.9 s: red, ending at 50 s (fixed time),
+// 9 m/s in the zone [0, 300) m.
+GlosaAdvice fixedTimeRed() {
+  GlosaAdvice a;
+  a.intersection_id = "J1";
+  a.ingress_lane = "in_W_0";
+  a.phase = v2x::SignalPhase::kRed;
+  a.min_end_time = a.likely_end_time = a.max_end_time = 50.0;
+  a.confidence = 1.0;
+  a.zones = {{{0.0, 300.0}, 9.0}};
+  a.stamp = 29.9;
+  return a;
+}
 }  // namespace
 
 TEST_F(LamNet, ProjectsTheEgoAndNamesItsLaneAndTheNextStopLine) {
@@ -108,14 +122,7 @@ TEST_F(LamNet, ALightNotSeenOrStaleOrFromTheFutureCountsAsRed) {
 
 TEST_F(LamNet, FreshAdviceForTheLinesLaneAndSignalShapesTheStopLineInput) {
   at(30.0, 400.0, 10.0);
-  GlosaAdvice a;
-  a.intersection_id = "J1";
-  a.ingress_lane = "in_W_0";
-  a.phase = v2x::SignalPhase::kRed;
-  a.min_end_time = a.likely_end_time = a.max_end_time = 50.0;
-  a.confidence = 1.0;
-  a.zones = {{{0.0, 300.0}, 9.0}};
-  a.stamp = 29.9;
+  GlosaAdvice a = fixedTimeRed();
   w->receiveGlosa(a);
   auto in = w->stopLineInput("in_W_0");
   ASSERT_TRUE(in->advice);
@@ -149,15 +156,11 @@ TEST_F(LamNet, FreshAdviceForTheLinesLaneAndSignalShapesTheStopLineInput) {
 // 60; one whose latest end lies behind (the light still red) has none.
 TEST_F(LamNet, TheRedsLatestEndComesFromTheAdvicesMaxEndTime) {
   at(30.0, 400.0, 10.0);
-  GlosaAdvice a;
-  a.intersection_id = "J1";
-  a.ingress_lane = "in_W_0";
-  a.phase = v2x::SignalPhase::kRed;
-  a.min_end_time = 40.0;
+  GlosaAdvice a = fixedTimeRed();
+  a.min_end_time = 40.0;  // actuated: it may end between 40 and 60 s
   a.likely_end_time = 45.0;
   a.max_end_time = 60.0;
   a.confidence = 0.5;
-  a.stamp = 29.9;
   w->receiveGlosa(a);
   auto in = w->stopLineInput("in_W_0");
   ASSERT_TRUE(in->advice);
@@ -180,14 +183,7 @@ TEST_F(LamNet, TheRedsLatestEndComesFromTheAdvicesMaxEndTime) {
 TEST_F(LamNet, AdviceThatContradictsTheLightSeenIsSetAside) {
   at(30.0, 400.0, 10.0);
   w->observeSignal("J1", {state('r'), 30.0});
-  GlosaAdvice a;
-  a.intersection_id = "J1";
-  a.ingress_lane = "in_W_0";
-  a.phase = v2x::SignalPhase::kRed;
-  a.min_end_time = a.likely_end_time = a.max_end_time = 50.0;
-  a.confidence = 1.0;
-  a.zones = {{{0.0, 300.0}, 9.0}};
-  a.stamp = 29.9;
+  GlosaAdvice a = fixedTimeRed();
   w->receiveGlosa(a);
   EXPECT_TRUE(w->stopLineInput("in_W_0")->advice);  // agrees: used
   EXPECT_EQ(w->inconsistentAdvice(), 0u);
