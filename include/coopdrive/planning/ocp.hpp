@@ -56,7 +56,7 @@ struct OcpInstance {
   double max_s = std::numeric_limits<double>::infinity();  ///< hard stop point: s_k <= max_s [m]
   /// The stop point binds the nodes k = 1..max_s_nodes only [-]: a red light
   /// whose latest end (SPaT maxEndTime) falls inside the horizon may be
-  /// crossed after it (docs/planner.md "Stop points"). Default: every node.
+  /// crossed after it (docs/planner.md, "A timed stop point"). Default: every node.
   int max_s_nodes = std::numeric_limits<int>::max();
   /// Whether s_k <= max_s holds at node k (1..N).
   bool stopBinds(int k) const { return std::isfinite(max_s) && k <= max_s_nodes; }
