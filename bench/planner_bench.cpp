@@ -199,6 +199,7 @@ void runCase(benchmark::State& state, Case* c) {
   }
   if (!out.success) state.SkipWithError(("solve failed: " + out.status).c_str());
   state.counters["iterations"] = out.iterations;
+  state.counters["qp_iterations"] = out.qp_iterations;
   state.counters["objective"] = out.objective;
 }
 

@@ -28,7 +28,7 @@ solver:
   sqp:                 # docs/planner.md, "SQP backend"
     max_iterations: 30      # [-] SQP iterations (QPs) per solve
     tolerance: 1.0e-8       # [-] converged: full step (F_D as F_D / m) and dynamics defects below this
-    regularisation: 1.0e-6  # [-] eigenvalue floor of each interval's 7x7 Hessian (F_D / m scaled; 1e-4 cost a 3rd iteration on warm curves)
+    regularisation: 1.0e-6  # [-] each interval's 7x7 Hessian: + this x I if then PD, else eigenvalues floored here (F_D / m scaled; 1e-4 cost a 3rd iteration on warm curves)
     armijo: 1.0e-4          # [-] sufficient decrease of the l1 merit function
     backtracking: 0.5       # [-] line-search step factor per trial
     line_search_trials: 12  # [-] trials before a step is refused

@@ -35,6 +35,63 @@ Mat4 unpack(const J4& j) {
   return m;
 }
 
+// The stage cost g(X, Y, S, V) = w_c alpha^2 + w_o boundaryPenalty(alpha) +
+// w_v (V - v_des)^2 with its gradient and Hessian in (X, Y, S, V), in closed
+// form. alpha = P(X, Y, S) / |c'(S)| with P = (Y - c_y) c_x' - (X - c_x) c_y'
+// (lateralDeviation) is linear in X and Y, so only S needs the spline's
+// derivatives, up to c''' (the same polynomial as ArcLengthSpline's, to the
+// rounding). As jets in 4 variables it was ~1/3 of the Hessian's time.
+J4 stageCost(const common::ArcLengthSpline& line, const OcpParams& op, double X, double Y, double S, double V,
+             double rb_upper, double rb_lower, double v_des) {
+  const std::size_t i = line.segmentIndex(S);
+  const double h = S - line.knots()[i];
+  const auto& cx = line.coeffsX()[i];
+  const auto& cy = line.coeffsY()[i];
+  const double px = cx.a + h * (cx.b + h * (cx.c + h * cx.d));
+  const double py = cy.a + h * (cy.b + h * (cy.c + h * cy.d));
+  const double dx = cx.b + h * (2.0 * cx.c + h * (3.0 * cx.d)), dy = cy.b + h * (2.0 * cy.c + h * (3.0 * cy.d));
+  const double dx1 = 2.0 * cx.c + h * (6.0 * cx.d), dy1 = 2.0 * cy.c + h * (6.0 * cy.d);
+  const double dx2 = 6.0 * cx.d, dy2 = 6.0 * cy.d;
+  const double ex = X - px, ey = Y - py;
+  // P and its derivatives (P_XX = P_YY = P_XY = 0; c_x' = dx cancels in P_S).
+  const double P = ey * dx - ex * dy;
+  const double PX = -dy, PY = dx, PS = ey * dx1 - ex * dy1;
+  const double PXS = -dy1, PYS = dx1, PSS = -dy * dx1 + ey * dx2 + dx * dy1 - ex * dy2;
+  // m = 1 / |c'| as a function of S.
+  const double n2 = dx * dx + dy * dy, n = std::sqrt(n2), m = 1.0 / n, m3 = m / n2;
+  const double qq = dx * dx1 + dy * dy1, dq = dx1 * dx1 + dx * dx2 + dy1 * dy1 + dy * dy2;
+  const double mS = -qq * m3, mSS = -dq * m3 + 3.0 * qq * qq * m3 / n2;
+  // alpha = P m: gradient a[] and Hessian A in (X, Y, S).
+  const double alpha = P * m;
+  const double a[3] = {PX * m, PY * m, PS * m + P * mS};
+  const double AXS = PXS * m + PX * mS, AYS = PYS * m + PY * mS;
+  const double ASS = PSS * m + 2.0 * PS * mS + P * mSS;
+  // phi(alpha) = w_c alpha^2 + w_o boundaryPenalty(alpha) and its derivatives.
+  double phi = op.w_centre_line * alpha * alpha, d1 = 2.0 * op.w_centre_line * alpha, d2 = 2.0 * op.w_centre_line;
+  if (alpha > rb_upper) {
+    const double e = alpha - rb_upper;
+    phi += op.w_offset * e * e * e;
+    d1 += 3.0 * op.w_offset * e * e;
+    d2 += 6.0 * op.w_offset * e;
+  } else if (alpha < rb_lower) {
+    const double e = rb_lower - alpha;
+    phi += op.w_offset * e * e * e;
+    d1 -= 3.0 * op.w_offset * e * e;
+    d2 += 6.0 * op.w_offset * e;
+  }
+  const double dv = V - v_des;
+  J4 g(phi + op.w_velocity * dv * dv);
+  for (int r = 0; r < 3; ++r) g.g[r] = d1 * a[r];
+  g.g[3] = 2.0 * op.w_velocity * dv;
+  // Packed lower triangle (row-major): (0,0) (1,0) (1,1) (2,0) (2,1) (2,2) (3,0..3).
+  const double A[3][3] = {{0.0, 0.0, AXS}, {0.0, 0.0, AYS}, {AXS, AYS, ASS}};
+  int t = 0;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c <= r; ++c, ++t) g.h[t] = d2 * a[r] * a[c] + d1 * A[r][c];
+  g.h[t + 3] = 2.0 * op.w_velocity;  // (3,3); (3,0..2) stay 0
+  return g;
+}
+
 }  // namespace
 
 IntervalHessian intervalHessian(const model::VehicleParams& vp, const OcpParams& op,
@@ -83,12 +140,8 @@ IntervalHessian intervalHessian(const model::VehicleParams& vp, const OcpParams&
   for (int j = 0; j < 4; ++j) {
     const std::array<J4, 5>& st = *stages[j];
     const J4* wq[4] = {&st[0], &st[1], &st[4], &st[3]};  // dX, dY, dS, v as functions of q
-    const J4 X = J4::variable(z[model::kX] + st[0].v, 0), Y = J4::variable(z[model::kY] + st[1].v, 1),
-             S = J4::variable(z[model::kS] + st[4].v, 2), V = J4::variable(st[3].v, 3);
-    const J4 alpha = lateralDeviation(line, X, Y, S);
-    const J4 dv = V - v_des;
-    const J4 g = op.w_centre_line * alpha * alpha + op.w_offset * boundaryPenalty(alpha, rb_upper, rb_lower) +
-                 op.w_velocity * dv * dv;
+    const J4 g = stageCost(line, op, z[model::kX] + st[0].v, z[model::kY] + st[1].v, z[model::kS] + st[4].v,
+                           st[3].v, rb_upper, rb_lower, v_des);
     const double scale = sigma * w[j] * dt / 6.0;
     // Jacobian of (X, Y, S, V) w.r.t. the 7 variables.
     Eigen::Matrix<double, 4, kB> Jw = Eigen::Matrix<double, 4, kB>::Zero();

@@ -158,6 +158,7 @@ SolveOutcome OcpSolver::solveSqp(const common::ArcLengthSpline& line, const OcpI
   SolveOutcome out;
   out.solve_time_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   out.iterations = r.iterations;
+  out.qp_iterations = r.qp_iterations;
   out.status = r.converged ? "solve_succeeded" : r.status;
   const bool in_budget = out.solve_time_ms <= 1e3 * settings_.cpu_budget;
   if (r.converged && !in_budget) out.status = "wall_time_budget_exceeded";

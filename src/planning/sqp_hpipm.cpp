@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 // Eigen
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 // HPIPM (its headers carry their own extern "C")
@@ -418,10 +419,18 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
       } else {
         const double* xu = z.data() + I.state(k);
         Mat7 H = D * intervalHessian(I.vp, I.op, line, in, k, xu, 1.0, lam.data() + kNx * k) * D;
-        // Project onto the positive definite matrices (eigenvalues >= regularisation).
-        Eigen::SelfAdjointEigenSolver<Mat7> es(H);
-        const Vec7 ev = es.eigenvalues().cwiseMax(I.st.regularisation);
-        H = es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+        // Positive definite for the Riccati recursion: H + reg I if that is
+        // (a Cholesky test, ~1/10 of an eigendecomposition), else H projected
+        // with its eigenvalues floored at reg.
+        Mat7 Hs = H;
+        Hs.diagonal().array() += I.st.regularisation;
+        if (Eigen::LLT<Mat7>(Hs).info() == Eigen::Success) {
+          H = Hs;
+        } else {
+          Eigen::SelfAdjointEigenSolver<Mat7> es(H);
+          const Vec7 ev = es.eigenvalues().cwiseMax(I.st.regularisation);
+          H = es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+        }
         const Eigen::Matrix<double, 1, 7> g = I.jac[kk].row(5) * D;  // scaled gradient of L_k
         std::array<double, 2> du;
         for (int i = 0; i < kNu; ++i) {

@@ -116,6 +116,7 @@ struct SolveOutcome {
   bool success = false;          ///< converged (optimal or acceptable) within the budget
   std::string status;            ///< the backend's status in words
   int iterations = 0;            ///< Ipopt iterations, or SQP iterations (QPs)
+  int qp_iterations = 0;         ///< SQP: HPIPM interior-point iterations, all QPs together (Ipopt: 0)
   double solve_time_ms = 0.0;    ///< wall time of the solve [ms]
   bool overrun = false;          ///< an injected overrun (PlannerFaults): too late to use, a deadline miss
   double objective = 0.0;
