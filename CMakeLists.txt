@@ -155,7 +155,7 @@ add_library(coopdrive_planning
   src/planning/sqp_hpipm.cpp)
 target_include_directories(coopdrive_planning PUBLIC include)
 target_link_libraries(coopdrive_planning PUBLIC coopdrive_model coopdrive_common PkgConfig::IPOPT PRIVATE hpipm blasfeo)
-target_compile_options(coopdrive_planning PRIVATE ${COOPDRIVE_WARNINGS_AD})
+target_compile_options(coopdrive_planning PRIVATE ${COOPDRIVE_WARNINGS_AD} -mavx2 -mfma)
 
 # ---------------------------------------------------------------- ROS nodes (thin wrappers)
 find_package(diagnostic_msgs REQUIRED)

@@ -184,6 +184,7 @@ struct SqpHpipmSolver::Impl {
   // One evaluation of the NLP at the iterate.
   std::vector<std::array<double, 6>> value;
   std::vector<IntervalJacobian> jac;
+  std::vector<IntervalHessian> hess;  // when evaluate() was given the multipliers
   std::vector<double> defect;  // 5 N: Phi_k - x_{k+1}
   // Scaled gradient blocks of the QP (for the merit's directional derivative).
   std::vector<Eigen::Matrix<double, kNu, 1>> r;
@@ -200,6 +201,7 @@ struct SqpHpipmSolver::Impl {
     const std::size_t n1 = static_cast<std::size_t>(N) + 1;
     value.resize(static_cast<std::size_t>(N));
     jac.resize(static_cast<std::size_t>(N));
+    hess.resize(static_cast<std::size_t>(N));
     defect.resize(static_cast<std::size_t>(kNx * N));
     r.resize(static_cast<std::size_t>(N));
     q.resize(n1);
@@ -226,12 +228,17 @@ struct SqpHpipmSolver::Impl {
   }
 
   // Values, defects and Jacobians at z; returns the objective (NaN on failure).
-  double evaluate(const common::ArcLengthSpline& line, const OcpInstance& in, const std::vector<double>& z) {
+  // With lam != nullptr also the Hessian blocks at (z, lam), from the same
+  // jets (intervalSecondOrder: cheaper than the two passes).
+  double evaluate(const common::ArcLengthSpline& line, const OcpInstance& in, const std::vector<double>& z,
+                  const double* lam = nullptr) {
     double f = 0.0;
     for (int k = 0; k < N; ++k) {
       const std::size_t kk = static_cast<std::size_t>(k);
-      if (!intervalFirstOrder(vp, op, line, in, k, z.data() + state(k), value[kk], jac[kk]))
-        return std::numeric_limits<double>::quiet_NaN();
+      const bool ok = lam != nullptr ? intervalSecondOrder(vp, op, line, in, k, z.data() + state(k), 1.0,
+                                                           lam + kNx * k, value[kk], jac[kk], hess[kk])
+                                     : intervalFirstOrder(vp, op, line, in, k, z.data() + state(k), value[kk], jac[kk]);
+      if (!ok) return std::numeric_limits<double>::quiet_NaN();
       f += value[kk][5];
       for (int i = 0; i < kNx; ++i) defect[kk * kNx + static_cast<std::size_t>(i)] = value[kk][static_cast<std::size_t>(i)] - z[state(k + 1) + i];
     }
@@ -388,7 +395,10 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
   double f = 0.0;
   bool full_step = false;  // the last iteration took the QP's full step (its multipliers hold at z)
   for (int it = 0; it < I.st.max_iterations; ++it) {
-    f = I.evaluate(line, in, z);
+    // After a full step the KKT test may end the solve here: the Hessian
+    // waits for it. Otherwise it comes with the first derivatives.
+    const bool with_hessian = !full_step;
+    f = I.evaluate(line, in, z, with_hessian ? lam.data() : nullptr);
     if (!std::isfinite(f)) {
       res.status = "invalid_number_detected";
       break;
@@ -418,7 +428,7 @@ SqpResult SqpHpipmSolver::solve(const common::ArcLengthSpline& line, const OcpIn
         d_ocp_qp_set_q(k, qk.data(), &W.qp);
       } else {
         const double* xu = z.data() + I.state(k);
-        Mat7 H = D * intervalHessian(I.vp, I.op, line, in, k, xu, 1.0, lam.data() + kNx * k) * D;
+        Mat7 H = D * (with_hessian ? I.hess[kk] : intervalHessian(I.vp, I.op, line, in, k, xu, 1.0, lam.data() + kNx * k)) * D;
         // Positive definite for the Riccati recursion: H + reg I if that is
         // (a Cholesky test, ~1/10 of an eigendecomposition), else H projected
         // with its eigenvalues floored at reg.

@@ -40,6 +40,14 @@ IntervalHessian intervalHessian(const model::VehicleParams& vp, const OcpParams&
                                 const common::ArcLengthSpline& line, const OcpInstance& instance, int k,
                                 const double* xu, double sigma, const double* lambda);
 
+/// intervalFirstOrder and intervalHessian in one pass (the values and the
+/// Jacobian from the Hessian's jets; equal to intervalFirstOrder's to the
+/// rounding). Returns false on a non-finite value.
+bool intervalSecondOrder(const model::VehicleParams& vp, const OcpParams& op,
+                         const common::ArcLengthSpline& line, const OcpInstance& instance, int k,
+                         const double* xu, double sigma, const double* lambda, std::array<double, 6>& value,
+                         IntervalJacobian& jacobian, IntervalHessian& hessian);
+
 /// The comfort weights of the input-rate terms, a_i (u_k,i - u_{k-1},i)^2:
 /// [W_ddelta / dt, W_da / (m^2 dt)].
 inline std::array<double, 2> comfortWeights(const model::VehicleParams& vp, const OcpParams& op) {

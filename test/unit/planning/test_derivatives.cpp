@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
+#include "coopdrive/planning/ocp_derivatives.hpp"
 #include "coopdrive/planning/ocp_nlp.hpp"
 #include "coopdrive/planning/planner.hpp"
 #include "../planning_support.hpp"
@@ -151,4 +153,39 @@ TEST_F(Derivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
       EXPECT_NEAR(H[j][i], fd, 2e-4 * std::max(1.0, std::abs(fd))) << "H(" << j << "," << i << ")";
     }
   }
+}
+
+// The SQP's one-pass evaluation (values and Jacobian from the Hessian's jets)
+// equals the first-order AutoDiff pass and the Hessian on every interval.
+TEST_F(Derivatives, SecondOrderPassEqualsFirstOrderPassAndHessian) {
+  const ShootingLayout L{cfg_.ocp.horizon_steps};
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int k = 0; k < L.steps; ++k) {
+    const double lambda[5] = {n(rng), n(rng), n(rng), n(rng), n(rng)};
+    std::array<double, 6> v1{}, v2{};
+    IntervalJacobian j1, j2;
+    IntervalHessian h2;
+    ASSERT_TRUE(intervalFirstOrder(cfg_.vehicle, cfg_.ocp, path_->centreLine(), inst_, k, z_.data() + L.state(k), v1, j1));
+    ASSERT_TRUE(intervalSecondOrder(cfg_.vehicle, cfg_.ocp, path_->centreLine(), inst_, k, z_.data() + L.state(k),
+                                    0.7, lambda, v2, j2, h2));
+    for (int r = 0; r < 6; ++r) {
+      EXPECT_NEAR(v2[r], v1[r], 1e-11 * std::max(1.0, std::abs(v1[r]))) << "interval " << k << " value " << r;
+      for (int c = 0; c < kIntervalVars; ++c)
+        EXPECT_NEAR(j2(r, c), j1(r, c), 1e-11 * std::max(1.0, std::abs(j1(r, c))))
+            << "interval " << k << " d" << r << "/d" << c;
+    }
+    const IntervalHessian h = intervalHessian(cfg_.vehicle, cfg_.ocp, path_->centreLine(), inst_, k,
+                                              z_.data() + L.state(k), 0.7, lambda);
+    EXPECT_EQ((h2 - h).cwiseAbs().maxCoeff(), 0.0) << "interval " << k;
+  }
+  // A non-finite point is reported, as by the first-order pass.
+  std::vector<double> bad = z_;
+  bad[L.state(1) + 3] = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 6> v{};
+  IntervalJacobian j;
+  IntervalHessian h;
+  const double lambda[5] = {0, 0, 0, 0, 0};
+  EXPECT_FALSE(intervalSecondOrder(cfg_.vehicle, cfg_.ocp, path_->centreLine(), inst_, 1, bad.data() + L.state(1),
+                                   1.0, lambda, v, j, h));
 }
