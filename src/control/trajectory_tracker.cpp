@@ -28,6 +28,8 @@ void TrackerParams::validate() const {
         feedforward_preview);
   check(steering_preview >= 0.0 && std::isfinite(steering_preview), "steering_preview", "must be >= 0",
         steering_preview);
+  check(characteristic_speed > 0.0 && std::isfinite(characteristic_speed), "characteristic_speed", "must be > 0",
+        characteristic_speed);
   check(max_steering > 0.0 && std::isfinite(max_steering), "max_steering", "must be > 0", max_steering);
   check(min_force < 0.0 && std::isfinite(min_force), "min_force", "must be < 0", min_force);
   check(max_force > 0.0 && std::isfinite(max_force), "max_force", "must be > 0", max_force);
@@ -44,6 +46,7 @@ TrackerParams loadTrackerParams(const std::string& path) {
   p.speed_gain = requireValue<double>(n, "speed_gain", ctx);
   p.feedforward_preview = requireValue<double>(n, "feedforward_preview", ctx);
   p.steering_preview = requireValue<double>(n, "steering_preview", ctx);
+  p.characteristic_speed = requireValue<double>(n, "characteristic_speed", ctx);
   p.max_steering = requireValue<double>(n, "max_steering", ctx);
   p.min_force = requireValue<double>(n, "min_force", ctx);
   p.max_force = requireValue<double>(n, "max_force", ctx);
@@ -92,7 +95,12 @@ Command TrajectoryTracker::compute(const std::vector<ReferencePoint>& tr, double
   c.lateral_error = -std::sin(psir) * (st.x - xr) + std::cos(psir) * (st.y - yr);
   c.heading_error = common::wrapAngle(st.psi - psir);
   c.speed_error = vr - st.v;
-  c.steering = std::clamp(tr[js].steering - p_.lateral_gain * c.lateral_error - p_.heading_gain * c.heading_error,
+  // The plan's steering is the kinematic model's; an understeering car needs
+  // (1 + v^2 / v_ch^2) of it for the same curvature (steady state, linear tyres).
+  const double vs = tr[js].v;
+  const double understeer = 1.0 + vs * vs / (p_.characteristic_speed * p_.characteristic_speed);
+  c.steering = std::clamp(understeer * tr[js].steering - p_.lateral_gain * c.lateral_error -
+                              p_.heading_gain * c.heading_error,
                           -p_.max_steering, p_.max_steering);
   c.force = std::clamp(tr[j].force + p_.mass * p_.speed_gain * c.speed_error, p_.min_force, p_.max_force);
   return c;

@@ -147,7 +147,7 @@ class Junctions(unittest.TestCase):
 
     def test_bologna_comfort_and_timing(self):
         kpi, _, _ = self.bologna
-        self.assertLessEqual(kpi['max_abs_lat_accel'], 2.1)
+        self.assertLessEqual(kpi['max_abs_lat_accel'], 2.0)  # lateral comfort (3.1.3.2)
         # Lockstep: every solve converged (no fallback). Its wall time against the budget
         # (deadline_misses) is not asserted: a benchmark's matter, and on a loaded machine
         # (a fresh-machine run beside other runs) one solve went over it.

@@ -14,6 +14,9 @@ struct TrackerParams {
   double speed_gain = 0.0;          ///< acceleration per m/s of speed error [1/s] (>= 0)
   double feedforward_preview = 0.0; ///< the planned drive force taken this far ahead, against its lag [s] (>= 0)
   double steering_preview = 0.0;    ///< the planned steering taken this far ahead: actuator lag + yaw build-up [s] (>= 0)
+  /// The understeer the controller expects of the car: the planned (kinematic)
+  /// steering is scaled by 1 + v^2 / v_ch^2 [m/s] (> 0; 1e9: none).
+  double characteristic_speed = 0.0;
   double max_steering = 0.0;        ///< |steering command| [rad] (> 0)
   double min_force = 0.0;           ///< drive force command [N] (< 0)
   double max_force = 0.0;           ///< [N] (> 0)

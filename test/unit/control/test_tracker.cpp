@@ -31,8 +31,9 @@ TEST(TrajectoryTracker, FeedbackActsOnLateralHeadingAndSpeedError) {
   EXPECT_NEAR(c.lateral_error, 0.5, 1e-12);
   EXPECT_NEAR(c.heading_error, 0.1, 1e-12);
   EXPECT_NEAR(c.speed_error, 1.0, 1e-12);
-  // delta = 0.01 - 0.3 * 0.5 - 1.0 * 0.1 = -0.24 rad; F = 300 + 1500 * 1.0 * 1 = 1800 N.
-  EXPECT_NEAR(c.steering, 0.01 - p.lateral_gain * 0.5 - p.heading_gain * 0.1, 1e-12);
+  // delta = 0.01 (1 + 10^2 / v_ch^2) - k_lat 0.5 - k_psi 0.1; F = 300 + m k_v 1.0.
+  const double understeer = 1.0 + 100.0 / (p.characteristic_speed * p.characteristic_speed);
+  EXPECT_NEAR(c.steering, 0.01 * understeer - p.lateral_gain * 0.5 - p.heading_gain * 0.1, 1e-12);
   EXPECT_NEAR(c.force, 300.0 + p.mass * p.speed_gain * 1.0, 1e-9);
   // Saturation.
   const control::Command s = tracker.compute(straightAlongX(10.0, 300.0), 0.5, {5.0, -20.0, 0.0, 0.0});
@@ -122,6 +123,23 @@ TEST(TrajectoryTracker, TheModelsYawFromTheMeasuredCourseFollowsTheLaneCloser) {
             << mapped.max_lat_accel << " m/s^2\n";
   EXPECT_LT(mapped.rms_deviation, 0.7 * raw.rms_deviation);
   EXPECT_LE(mapped.max_lat_accel, raw.max_lat_accel * 1.02);
+}
+
+// The plant understeers (linear tyres, 80 / 90 kN/rad): the planned kinematic
+// steering alone leaves the car outside the curve until the feedback has built
+// up, and the correction overshoots the lateral acceleration. Scaled by the
+// understeer the controller expects, it follows closer at 12 m/s through the
+// S-curve with less peak lateral acceleration.
+TEST(TrajectoryTracker, UndersteerFeedforwardFollowsCloserWithLessLateralAcceleration) {
+  const control::TrackerParams p = trackerParams();
+  control::TrackerParams neutral = p;
+  neutral.characteristic_speed = 1e9;
+  const ClosedLoop with = closedLoop(p, true, 12.0), without = closedLoop(neutral, true, 12.0);
+  std::cout << "12 m/s, S-curve: RMS deviation " << with.rms_deviation << " m with the understeer feedforward, "
+            << without.rms_deviation << " m without; max |a_lat| " << with.max_lat_accel << " / "
+            << without.max_lat_accel << " m/s^2\n";
+  EXPECT_LT(with.rms_deviation, 0.8 * without.rms_deviation);
+  EXPECT_LT(with.max_lat_accel, without.max_lat_accel);
 }
 
 TEST(ModelYaw, MapsTheMeasuredCourseIntoTheKinematicModel) {
