@@ -6,7 +6,7 @@
 //   planner_bench --config config/planner.yaml --roads maps/demo_roads --export problems.json
 //   planner_bench --config config/planner.yaml --roads maps/demo_roads [benchmark flags]
 //
-// Cases: road (straight, curve_r50, s_curve) x N (25, 50, 100) x start (cold, warm).
+// Cases: road (straight, curve_r50, s_curve, red_light) x N (25, 50, 100) x start (cold, warm).
 // Both starts solve one OCP instance: the second cycle of a moving horizon,
 // started warm from the shifted first solution (primal and dual), or cold
 // from the initial solution of 3.1.1.
@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,15 +40,22 @@ struct Case {
 };
 
 struct RoadStart {
-  const char* road;
+  const char* name;  // the case
+  const char* road;  // maps/demo_roads/<road>.yaml
   State x0;
   double v_des;
+  double stop_s = std::numeric_limits<double>::infinity();      // [m] a stop point
+  double stop_until = std::numeric_limits<double>::infinity();  // [s] ... binding until then (a red's end)
 };
 // Straight: 0.3 m off the centre line, accelerating 10 -> 13 m/s.
 // Curve and S-curve: entering the first 50 m arc (it starts at s = 60 m) at 10 m/s.
-const RoadStart kStarts[] = {{"straight", {20.0, 0.3, 0.0, 10.0, 20.0}, 13.0},
-                             {"curve_r50", {55.0, 0.0, 0.0, 10.0, 55.0}, 10.0},
-                             {"s_curve", {55.0, 0.0, 0.0, 10.0, 55.0}, 10.0}};
+// Red light: the straight at 10 m/s, a stop line 40 m ahead whose red ends at
+// 3.5 s (timed stop point: it binds the nodes before 3.5 s + red_end_margin
+// only; with N = 25, 2.5 s, all of them).
+const RoadStart kStarts[] = {{"straight", "straight", {20.0, 0.3, 0.0, 10.0, 20.0}, 13.0},
+                             {"curve_r50", "curve_r50", {55.0, 0.0, 0.0, 10.0, 55.0}, 10.0},
+                             {"s_curve", "s_curve", {55.0, 0.0, 0.0, 10.0, 55.0}, 10.0},
+                             {"red_light", "straight", {20.0, 0.0, 0.0, 10.0, 20.0}, 13.0, 60.0, 3.5}};
 
 std::vector<std::unique_ptr<Case>> makeCases(const std::string& config, const std::string& urdf,
                                              const std::string& roads, const std::string& backend) {
@@ -64,19 +72,19 @@ std::vector<std::unique_ptr<Case>> makeCases(const std::string& config, const st
                                   : backend == "ipopt" ? SolverBackend::kIpopt : SolverBackend::kSqpHpipm;
       cfg.solver.backend = SolverBackend::kIpopt;
       MovingHorizonPlanner mh(cfg, path);
-      const PlanResult first = mh.plan(0.0, rs.x0, rs.v_des);
+      const PlanResult first = mh.plan(0.0, rs.x0, rs.v_des, rs.stop_s, rs.stop_until);
       if (first.source != PlanSource::kOptimal)
-        throw std::runtime_error(std::string("first solve failed on ") + rs.road);
+        throw std::runtime_error(std::string("first solve failed on ") + rs.name);
       const Input u = first.trajectory.front().u;
       auto f = [&](const double* z, double* dz) { model::singleTrackDerivative(cfg.vehicle, z, u.data(), dz); };
       const State x1 = rk4Step<double, 5>(f, rs.x0, cfg.ocp.step);
-      const PreparedOcp warm = mh.prepare(cfg.ocp.step, x1, rs.v_des);
+      const PreparedOcp warm = mh.prepare(cfg.ocp.step, x1, rs.v_des, rs.stop_s, rs.stop_until);
       for (bool w : {false, true}) {
         auto c = std::make_unique<Case>();
-        c->road = rs.road;
+        c->road = rs.name;
         c->steps = steps;
         c->warm = w;
-        c->name = std::string(rs.road) + "/N" + std::to_string(steps) + (w ? "/warm" : "/cold");
+        c->name = std::string(rs.name) + "/N" + std::to_string(steps) + (w ? "/warm" : "/cold");
         c->cfg = cfg;
         c->cfg.solver.backend = timed;
         c->path = path;
@@ -87,7 +95,7 @@ std::vector<std::unique_ptr<Case>> makeCases(const std::string& config, const st
           // The planner's own cold start from that state (the initial solution
           // of 3.1.1, re-timed to the lateral comfort's v_des profile).
           const MovingHorizonPlanner fresh(cfg, path);
-          c->problem.start = fresh.prepare(cfg.ocp.step, x1, rs.v_des).start;
+          c->problem.start = fresh.prepare(cfg.ocp.step, x1, rs.v_des, rs.stop_s, rs.stop_until).start;
         }
         c->solver = std::make_unique<OcpSolver>(c->cfg.vehicle, c->cfg.ocp, c->cfg.solver);
         cases.push_back(std::move(c));

@@ -208,7 +208,7 @@ def main():
                          r['ratio_rti'], r['ratio_rti_min'], r['ratio_rti_max'],
                          r['ratio_ipopt'], r['ratio_ipopt_min'], r['ratio_ipopt_max'],
                          'yes' if r['same_problem'] else 'NO'))
-    for case in ('straight', 'curve_r50', 's_curve'):
+    for case in ('straight', 'curve_r50', 's_curve', 'red_light'):
         for warm in (False, True):
             t = {r['N']: r['median_ms'] for r in rows if r['case'] == case and r['warm'] == warm}
             if 50 in t and 100 in t:
