@@ -92,9 +92,10 @@ target_link_libraries(coopdrive_control PUBLIC coopdrive_common)
 target_compile_options(coopdrive_control PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_library(TRACICPP_LIBRARY tracicpp REQUIRED)
-add_library(coopdrive_sumo src/sumo/sumo_session.cpp)
+add_library(coopdrive_sumo src/sumo/sumo_session.cpp src/sumo/sumo_outputs.cpp)
 target_include_directories(coopdrive_sumo PUBLIC include)
-target_link_libraries(coopdrive_sumo PUBLIC coopdrive_common PRIVATE ${TRACICPP_LIBRARY})
+target_include_directories(coopdrive_sumo SYSTEM PRIVATE ${PUGIXML_INCLUDE_DIR})
+target_link_libraries(coopdrive_sumo PUBLIC coopdrive_common PRIVATE ${TRACICPP_LIBRARY} ${PUGIXML_LIBRARY})
 target_compile_options(coopdrive_sumo PRIVATE ${COOPDRIVE_WARNINGS})
 
 add_library(coopdrive_tactical src/tactical/speed_decision.cpp src/tactical/lane_change.cpp)
@@ -203,6 +204,9 @@ target_compile_options(av_stack PRIVATE ${COOPDRIVE_WARNINGS})
 list(APPEND COOPDRIVE_NODES av_stack)
 
 # ---------------------------------------------------------------- executables
+add_executable(sumo_outputs src/apps/sumo_outputs.cpp)
+target_link_libraries(sumo_outputs coopdrive_sumo)
+target_compile_options(sumo_outputs PRIVATE ${COOPDRIVE_WARNINGS})
 add_executable(planner_demo src/apps/planner_demo.cpp)
 target_link_libraries(planner_demo coopdrive_planning)
 target_compile_options(planner_demo PRIVATE ${COOPDRIVE_WARNINGS})
@@ -219,7 +223,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -247,7 +251,7 @@ if(CATKIN_ENABLE_TESTING)
     v2x/test_codec:v2x v2x/test_channel:v2x v2x/test_spoof:v2x v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
     tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
     tactical_core/test_tactical_core:tactical_core tactical_core/test_v2x_compose:tactical_core
-    sumo/test_sumo_session:sumo,map
+    sumo/test_sumo_session:sumo,map sumo/test_sumo_outputs:sumo
     control/test_tracker:control,planning,sim
     sim/test_vehicle_plant:sim,model model/test_urdf_frames:model
     map/test_hd_map:map map/test_path_lanes:map
@@ -268,6 +272,8 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${name} PRIVATE ${COOPDRIVE_TEST_DEFS})
     target_compile_options(${name} PRIVATE ${COOPDRIVE_WARNINGS_AD})
   endforeach()
+  target_include_directories(test_sumo_outputs SYSTEM PRIVATE ${PUGIXML_INCLUDE_DIR})
+  target_link_libraries(test_sumo_outputs ${PUGIXML_LIBRARY})  # reads the rewritten files back
   # The run judge's tests link only it (and what it declares): no SUMO, no ROS.
   foreach(t eval/test_kpi eval/test_contact eval/test_lockstep eval/test_run_recorder)
     get_filename_component(name ${t} NAME)

@@ -109,11 +109,17 @@ def sumo_preflight(cfg, duration):
     import tempfile
     with tempfile.TemporaryDirectory(prefix='coopdrive_preflight_') as tmp:
         log = os.path.join(tmp, 'sumo.log')
+        # Every output the .sumocfg and its additional files name goes into tmp, whatever
+        # its path (sumo_outputs; an --output-prefix broke relative detector outputs).
+        import sumo_outputs
         try:
-            # --output-prefix puts the error log and any output the .sumocfg names into tmp.
+            files = sumo_outputs.run_files(os.path.abspath(cfg), tmp, own=['error-log'])
+        except sumo_outputs.ToolError as e:
+            raise InputError(str(e))
+        adds = ['--additional-files', ','.join(files['additional_files'])] if files['additional_files'] else []
+        try:
             r = subprocess.run(['sumo', '-c', os.path.abspath(cfg), '--end', str(duration), '--no-step-log', 'true',
-                                '--error-log', 'sumo.log', '--output-prefix', tmp + '/',
-                                '--duration-log.disable', 'true'],
+                                '--error-log', 'sumo.log', '--duration-log.disable', 'true'] + files['args'] + adds,
                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=120, cwd=tmp)
         except FileNotFoundError:
             raise InputError('sumo not found on PATH (scripts/install_deps.sh installs it)')

@@ -33,6 +33,7 @@ import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import red_violations  # noqa: E402
+import sumo_outputs  # noqa: E402
 
 STOP_SPEED = 0.1    # [m/s] below it a moving car has stopped (kpi.cpp kStopSpeed)
 MOVE_SPEED = 0.5    # [m/s] above it it moves again (kpi.cpp kMoveSpeed)
@@ -206,10 +207,17 @@ def run_sumo(sc, seed, out, depart, binary='sumo'):
              ('fcd.xml', 'tls_states.xml', 'tripinfo.xml', 'sumo.log')}
     paths['add'] = os.path.join(out, 'baseline.add.xml')
     write_additional(paths['add'], sc, depart, lights, paths['tls_states.xml'])
+    # What the scenario's own files write (tripinfo, logs, detectors) goes into out/baseline
+    # (sumo_outputs: the stack's rule), the additional files that name outputs rewritten there.
+    try:
+        files = sumo_outputs.run_files(sc['sumo_config'], os.path.join(out, 'baseline'),
+                                       own=['fcd-output', 'tripinfo-output'])
+    except sumo_outputs.ToolError as e:
+        raise InputError(str(e))
     cmd = [binary, '-c', sc['sumo_config'], '--seed', str(seed), '--step-length', repr(sc['step_length']),
-           '--end', repr(sc['duration']), '--no-step-log', 'true',
+           '--end', repr(sc['duration']), '--no-step-log', 'true'] + files['args'] + [
            # The cfg's own additional files stay: the command line would override them.
-           '--additional-files', ','.join(sc['additional_files'] + [paths['add']]),
+           '--additional-files', ','.join(files['additional_files'] + [paths['add']]),
            '--fcd-output', paths['fcd.xml'], '--fcd-output.acceleration', 'true',
            '--tripinfo-output', paths['tripinfo.xml'],
            # As the stack's SumoSession starts SUMO: collisions are reported, not resolved.

@@ -11,7 +11,7 @@
 # A SUMO car on this route needs 175-177 s (seeds 1-5), one stop (at 27, tl 210).
 name: bologna_acosta
 baseline: true                    # kpi.json gets SUMO's own driver on the same route, depart and seed (scripts/sumo_baseline.py)
-sumo_config: acosta.sumocfg
+sumo_config: run.sumocfg
 step_length: 0.1                  # [s]
 seed: 1
 duration: 330.0                   # [s] ~1.5 x 177 s + 60 s

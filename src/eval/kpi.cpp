@@ -359,6 +359,13 @@ std::string KpiRecorder::json() const {
   for (std::size_t i = 0; i < broken.size(); ++i) o << (i ? ", " : "") << quoted(broken[i]);
   o << "]";
   o << ",\n  " << top << ",\n  \"real_time_factor\": " << num(real_time_factor_);
+  o << ",\n  \"sumo_outputs\": [";
+  for (std::size_t i = 0; i < sumo_outputs_.size(); ++i) {
+    const RedirectedFile& f = sumo_outputs_[i];
+    o << (i ? ", " : "") << "{\"source\": " << quoted(f.source) << ", \"what\": " << quoted(f.what)
+      << ", \"from\": " << quoted(f.from) << ", \"to\": " << quoted(f.to) << "}";
+  }
+  o << "]";
   o << ",\n  \"events\": [";
   std::vector<bool> fired(static_cast<std::size_t>(std::max(0, event_count_)), false);
   for (std::size_t i = 0; i < events_.size(); ++i) {

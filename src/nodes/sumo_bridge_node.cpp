@@ -47,6 +47,7 @@
 #include "coopdrive/sumo/fleet.hpp"
 #include "coopdrive/eval/lockstep.hpp"
 #include "coopdrive/eval/run_recorder.hpp"
+#include "coopdrive/sumo/sumo_outputs.hpp"
 #include "coopdrive/sumo/sumo_session.hpp"
 #include "av_context.hpp"
 #include "ros_params.hpp"
@@ -351,6 +352,14 @@ class SumoBridgeRos {
     p.extra_args = {"--fcd-output", (fs::path(out_dir_) / "fcd.xml").string(), "--quit-on-end", "true"};
     p.error_log = (fs::path(out_dir_) / "sumo_messages.log").string();
     if (gui_) p.extra_args.insert(p.extra_args.end(), {"--start", "true", "--window-size", kGuiWindow});
+    // Whatever the scenario's .sumocfg and additional files write (tripinfo,
+    // logs, detectors) goes into the run folder, never next to the scenario.
+    const sumo::RunFiles files = sumo::redirectOutputs(scenario_.sumo_config, out_dir_, {"fcd-output", "error-log"});
+    p.extra_args.insert(p.extra_args.end(), files.args.begin(), files.args.end());
+    std::vector<eval::KpiRecorder::RedirectedFile> redirected;
+    for (const sumo::RedirectedOutput& o : files.outputs) redirected.push_back({o.source, o.what, o.from, o.to});
+    judge_->kpi().setSumoOutputs(std::move(redirected));
+    std::vector<std::string> adds = files.additional_files;
     const auto& progs = map_->signalPrograms();
     has_tls_ = !progs.empty();
     if (has_tls_) {
@@ -360,11 +369,14 @@ class SumoBridgeRos {
       for (const auto& [id, prog] : progs)
         f << "  <timedEvent type=\"SaveTLSStates\" source=\"" << id << "\" dest=\"tls_states.xml\"/>\n";
       f << "</additional>\n";
-      // On SUMO's command line --additional-files replaces the .sumocfg's list:
-      // the scenario's own additional files (vTypes, detectors, programs) go first.
-      std::string adds;
-      for (const std::string& f : scenario_.additional_files) adds += f + ",";
-      p.extra_args.insert(p.extra_args.end(), {"--additional-files", adds + add});
+      adds.push_back(add);
+    }
+    // On SUMO's command line --additional-files replaces the .sumocfg's list:
+    // the scenario's own additional files (vTypes, detectors, programs) go first.
+    if (!adds.empty()) {
+      std::string list;
+      for (const std::string& a : adds) list += (list.empty() ? "" : ",") + a;
+      p.extra_args.insert(p.extra_args.end(), {"--additional-files", list});
     }
     session_ = std::make_unique<sumo::SumoSession>(p);
     for (auto& [id, a] : avs_)

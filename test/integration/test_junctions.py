@@ -117,6 +117,33 @@ class Junctions(unittest.TestCase):
         self.assertTrue(kpi and kpi['ok'], out[-3000:])
         self.assertTrue(kpi['arrived'])
 
+    def test_bologna_runs_as_published_with_its_outputs_in_the_run_folder(self):
+        # The folder is DLR-TS/sumo-scenarios' bologna/acosta as published (SHA256SUMS,
+        # taken from the shared copy) plus scenario.yaml: its run.sumocfg writes tripinfos.xml
+        # and sumo_log.txt, its detectors e1_output.xml, all relative to the scenario.
+        import hashlib
+        folder = os.path.join(SHARE, 'maps', 'bologna_acosta')
+        with open(os.path.join(folder, 'SHA256SUMS')) as f:
+            sums = [l.split() for l in f if l.strip()]
+        self.assertGreaterEqual(len(sums), 9)
+        for digest, name in sums:
+            with open(os.path.join(folder, name), 'rb') as g:
+                self.assertEqual(hashlib.sha256(g.read()).hexdigest(), digest, name + ' differs from the published file')
+        kpi, _, _ = self.bologna
+        out = os.path.join(self.tmp, 'bologna', 'sumo_outputs')
+        whats = {o['what']: o for o in kpi['sumo_outputs']}
+        self.assertEqual(set(whats), {'tripinfo-output', 'log', 'e1Detector file'}, kpi['sumo_outputs'])
+        for what, name, tag in (('tripinfo-output', 'tripinfos.xml', '<tripinfo '),
+                                ('log', 'sumo_log.txt', ''), ('e1Detector file', 'e1_output.xml', '<interval ')):
+            self.assertEqual(whats[what]['to'], os.path.join(out, name))
+            with open(os.path.join(out, name), errors='replace') as g:
+                text = g.read()
+            self.assertTrue(text, name + ' is empty')
+            self.assertIn(tag, text)
+            self.assertFalse(os.path.exists(os.path.join(folder, name)), name + ' written next to the scenario')
+        # SUMO's own driver (the baseline) follows the same rule, into its own subfolder.
+        self.assertTrue(os.path.exists(os.path.join(self.tmp, 'bologna', 'baseline', 'sumo_outputs', 'sumo_log.txt')))
+
     def test_bologna_no_collision_no_red(self):
         kpi, _, _ = self.bologna
         self.assertEqual(kpi['collisions'], 0, kpi['collision_log'])

@@ -131,6 +131,12 @@ class KpiRecorder {
   /// `safe` is true only when this is empty.
   std::vector<std::string> violations() const;
   void setRealTimeFactor(double rtf) { real_time_factor_ = rtf; }
+  /// An output the scenario's SUMO files name and where this run wrote it
+  /// instead (sumo::redirectOutputs): kpi.json `sumo_outputs`.
+  struct RedirectedFile {
+    std::string source, what, from, to;
+  };
+  void setSumoOutputs(std::vector<RedirectedFile> f) { sumo_outputs_ = std::move(f); }
   /// JSON text: worst case over the AVs at the top level, each AV's own under
   /// per_av, and `fleet`: avs, ids (in the order added), arrived, the summed collisions /
   /// red_light_violations / stops, mean_travel_time_s and max_travel_time_s
@@ -186,6 +192,7 @@ class KpiRecorder {
   Promises promises_;
   double simulated_ = -1.0;  ///< < 0: not set (no run-length check)
   double real_time_factor_ = 0.0;
+  std::vector<RedirectedFile> sumo_outputs_;
   int event_count_ = 0;
   std::vector<Event> events_;
 };
