@@ -7,11 +7,12 @@
 # the same route, scripts/sumo_baseline.py). Exit code 0 only if the run is ok.
 # Bad input (scenario folder, network, demand, config) ends it before or at start with
 # one message "run_scenario: <file>: <key or line>: ..." on stderr and no kpi.json:
-# exit code 2 before the launch, 1 at start. RUN_DIR=<folder> writes there instead of out/<name>.
+# exit code 2 before the launch, 1 at start. RUN_DIR=<folder> writes there instead of out/<name>;
+# out/<name> that holds the run of another scenario folder of the same name is refused (exit 2).
 #   scripts/run_scenario.sh <scenario folder> [extra roslaunch args, e.g. gui:=true rviz:=true seed:=3]
 set -uo pipefail
 if [ $# -lt 1 ] || [ "$1" = "--help" ] || [ "$1" = "-h" ]; then
-  sed -n '2,11p' "$0"; exit 2
+  sed -n '2,12p' "$0"; [ $# -ge 1 ]; exit $((  $? == 0 ? 0 : 2 ))
 fi
 source "$(dirname "$0")/ros_run.sh"
 folder=$(realpath -m "$1"); shift
@@ -25,11 +26,21 @@ if [ -n "${RUN_DIR:-}" ]; then out=$(realpath -m "$RUN_DIR"); rm -rf "$out"; fi
 # the nodes check the rest at start (the scenario against its network, the config).
 info=$(/usr/bin/python3 "$here/scripts/check_scenario.py" --prog run_scenario "$folder") || exit 2
 IFS=$'\t' read -r name n_avs sumo_config <<< "$info"
-if [ -z "${RUN_DIR:-}" ]; then out="$(realpath -m "${OUT_DIR:-$here/out}")/$name"; fi
+if [ -z "${RUN_DIR:-}" ]; then
+  out="$(realpath -m "${OUT_DIR:-$here/out}")/$name"
+  # out/<name> is this scenario's: two folders with the same name: would overwrite each
+  # other's runs. A folder that holds another scenario's run (out/<name>/.scenario) is refused.
+  if [ -f "$out/.scenario" ] && [ "$(cat "$out/.scenario")" != "$folder" ]; then
+    echo "run_scenario: $out holds a run of $(cat "$out/.scenario"), which has the same name: '$name';" \
+         "rename one of them in its scenario.yaml, or give this run its own folder with RUN_DIR=<folder>" >&2
+    exit 2
+  fi
+fi
 # The run's UDP block: channel, RSU and one port per AV (port_base of config_dir:='s v2x.yaml when given).
 config_dir=$(printf '%s\n' "$@" | sed -n 's/^config_dir:=//p' | tail -1)
 pick_v2x_offset "$n_avs" "$config_dir" || exit 1
 rm -rf "$out"; mkdir -p "$out"
+printf '%s\n' "$folder" > "$out/.scenario"  # whose run this is (the check above)
 # The user's name:=value args go to make_launch.py too: a misspelt one (sead:=3) is refused
 # there, naming the args there are, instead of roslaunch ignoring it.
 err=$(/usr/bin/python3 "$here/scripts/make_launch.py" "$folder" "$out/run.launch" --rviz-out "$out/run.rviz" "$@" 2>&1 >/dev/null) \

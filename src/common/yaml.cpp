@@ -1,5 +1,8 @@
 #include "coopdrive/common/yaml.hpp"
 
+// STL
+#include <algorithm>
+
 namespace coopdrive {
 namespace common {
 
@@ -21,6 +24,50 @@ YAML::Node requireNode(const YAML::Node& node, const std::string& key, const std
     throw std::invalid_argument("[requireNode] missing key '" + context + "." + key + "'");
   }
   return child;
+}
+
+namespace {
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+}  // namespace
+
+std::string closestKey(const std::string& key, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(1, key.size() / 3) + 1;
+  for (const std::string& k : known) {
+    const std::size_t d = editDistance(key, k);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  return best;
+}
+
+void requireKnownKeys(const YAML::Node& node, const std::vector<std::string>& known, const std::string& context) {
+  if (!node.IsMap()) throw std::invalid_argument("[requireKnownKeys] '" + context + "' is not a mapping");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    const std::string near = closestKey(key, known);
+    std::string hint;
+    if (!near.empty()) {
+      hint = " (did you mean '" + near + "'?)";
+    } else {
+      for (const std::string& k : known) hint += (hint.empty() ? " (known: " : ", ") + k;
+      hint += ")";
+    }
+    throw std::invalid_argument(context + ": unknown key '" + key + "'" + hint);
+  }
 }
 
 }  // namespace common

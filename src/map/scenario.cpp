@@ -53,11 +53,11 @@ double eventNumber(const YAML::Node& node, const std::string& key, const std::st
 
 ScenarioEvent parseEvent(const YAML::Node& e, const std::string& ctx, const std::set<std::string>& av_ids) {
   if (!e.IsMap()) eventError(ctx, " must be a map (at/when, vehicle, one action)");
-  static const std::set<std::string> kKeys = {"at", "when", "vehicle", "stop", "speed", "lane", "resume", "signal", "reckless", "comment"};
-  for (const auto& kv : e) {
-    const std::string k = kv.first.as<std::string>();
-    if (!kKeys.count(k))
-      eventError(ctx, ": unknown key '" + k + "' (trigger at/when, vehicle, action stop/speed/lane/resume/signal)");
+  try {
+    common::requireKnownKeys(e, {"at", "when", "vehicle", "stop", "speed", "lane", "resume", "signal", "reckless", "comment"},
+                             ctx);
+  } catch (const std::invalid_argument& err) {
+    throw std::invalid_argument(std::string("[loadScenario] ") + err.what());
   }
   ScenarioEvent ev;
   // Trigger: exactly one of at / when.
@@ -161,6 +161,19 @@ Scenario loadScenario(const std::string& folder) {
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(e.what());
   }
+  // A key the loader does not know is a mistake, not an option: `expct:` would
+  // drop the run's promises unseen (docs/scenarios.md).
+  auto known = [](const YAML::Node& n, const std::vector<std::string>& keys, const std::string& ctx) {
+    try {
+      common::requireKnownKeys(n, keys, ctx);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("[loadScenario] ") + e.what());
+    }
+  };
+  if (!root.IsMap()) throw std::invalid_argument("[loadScenario] " + file + " is not a mapping");
+  known(root, {"name", "sumo_config", "step_length", "seed", "duration", "baseline", "avs", "infrastructure", "events",
+               "expect"},
+        file);
   Scenario sc;
   sc.folder = dir.string();
   sc.name = requireValue<std::string>(root, "name", file);
@@ -200,6 +213,8 @@ Scenario loadScenario(const std::string& folder) {
   std::set<std::string> ids;
   for (std::size_t i = 0; i < avs.size(); ++i) {
     const std::string ctx = file + ":avs[" + std::to_string(i) + "]";
+    if (avs[i].IsMap())
+      known(avs[i], {"id", "route", "depart_lane", "depart_pos", "depart_speed", "arrival_pos", "platoon"}, ctx);
     AvSpec av;
     av.id = requireValue<std::string>(avs[i], "id", ctx);
     av.route = requireValue<std::vector<std::string>>(avs[i], "route", ctx);
@@ -212,6 +227,7 @@ Scenario loadScenario(const std::string& folder) {
     if (!(av.depart_speed >= 0.0)) throw std::invalid_argument("[loadScenario] " + ctx + ".depart_speed must be >= 0");
     if (const YAML::Node pl = avs[i]["platoon"]) {
       if (!pl.IsMap()) throw std::invalid_argument("[loadScenario] " + ctx + ".platoon must be a map {capable: bool, desire: bool}");
+      known(pl, {"capable", "desire"}, ctx + ".platoon");
       av.platoon_capable = requireValue<bool>(pl, "capable", ctx + ".platoon");
       av.platoon_desire = requireValue<bool>(pl, "desire", ctx + ".platoon");
       if (av.platoon_desire && !av.platoon_capable)
@@ -223,11 +239,7 @@ Scenario loadScenario(const std::string& folder) {
   if (const YAML::Node ex = root["expect"]) {
     const std::string ctx = "[loadScenario] " + file + ": expect";
     if (!ex.IsMap()) throw std::invalid_argument(ctx + " must be a map {headway_floor, avs}");
-    for (const auto& kv : ex) {
-      const std::string key = kv.first.as<std::string>();
-      if (key != "headway_floor" && key != "avs")
-        throw std::invalid_argument(ctx + "." + key + ": unknown key (headway_floor, avs)");
-    }
+    known(ex, {"headway_floor", "avs"}, file + ": expect");
     if (ex["headway_floor"]) {
       try {
         sc.expect.headway_floor = ex["headway_floor"].as<double>();

@@ -116,6 +116,11 @@ CASES = [
      r'scenario\.yaml.*\bavs\b'),
     ('missing_route', 'run', 'curvy_road', [edit(SC, 'route: [E0, E1, E2]', 'path: [E0, E1, E2]')], [],
      r'scenario\.yaml.*avs\[0\].*\broute\b'),
+    # A key the loader does not know: `expct:` would drop the run's promises unseen.
+    ('unknown_key_expect', 'run', 'curvy_road', [edit(SC, 'expect:  ', 'expct:   ')], [],
+     r"scenario\.yaml: unknown key 'expct' \(did you mean 'expect'\?\)"),
+    ('unknown_key_av', 'run', 'curvy_road', [edit(SC, 'depart_speed: 10.0', 'depart_sped: 10.0')], [],
+     r"scenario\.yaml:avs\[0\]: unknown key 'depart_sped' \(did you mean 'depart_speed'\?\)"),
     ('duration_string', 'run', 'curvy_road', [edit(SC, 'duration: 160.0', 'duration: "abc"')], [],
      r'scenario\.yaml.*\bduration\b'),
     ('duration_negative', 'run', 'curvy_road', [edit(SC, 'duration: 160.0', 'duration: -5')], [],

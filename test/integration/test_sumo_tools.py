@@ -362,6 +362,33 @@ class SumoBaselineBadInput(unittest.TestCase):
             self.assertEqual(f.read(), '{not json')  # untouched
 
 
+class RunFolder(unittest.TestCase):
+    """out/<name> belongs to one scenario folder: a second folder with the same name: is
+    refused before anything runs, naming both, instead of overwriting the first one's run."""
+
+    def test_a_folder_of_another_scenario_with_the_same_name_is_refused(self):
+        tmp = tempfile.mkdtemp(prefix='test_run_folder_')
+        try:
+            other = os.path.join(tmp, 'elsewhere', 'red_light')
+            out = os.path.join(tmp, 'out')
+            os.makedirs(os.path.join(out, 'red_light'))
+            with open(os.path.join(out, 'red_light', '.scenario'), 'w') as f:
+                f.write(other + '\n')
+            with open(os.path.join(out, 'red_light', 'kpi.json'), 'w') as f:
+                f.write('{"scenario": "red_light"}')
+            env = {k: v for k, v in ENV.items() if k != 'RUN_DIR'}
+            env['OUT_DIR'] = out
+            p = subprocess.run(['bash', os.path.join(SCRIPTS, 'run_scenario.sh'), RED_LIGHT], capture_output=True,
+                               text=True, env=env, timeout=120)
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertIn('holds a run of %s' % other, p.stderr)
+            self.assertIn("'red_light'", p.stderr)
+            with open(os.path.join(out, 'red_light', 'kpi.json')) as f:
+                self.assertEqual(f.read(), '{"scenario": "red_light"}')  # the other's run untouched
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
 if __name__ == '__main__':
     if any(a.startswith('--gtest_output') for a in sys.argv):  # under rostest (sumo_tools.test)
         # rostest.rosrun loads one TestCase (or a name, which catkin's devel
@@ -370,7 +397,7 @@ if __name__ == '__main__':
         flag = '--gtest_output=xml:'
         result_file = next(a[len(flag):] for a in sys.argv if a.startswith(flag))
         suite = unittest.TestSuite(unittest.defaultTestLoader.loadTestsFromTestCase(c) for c in
-                                   (RedViolationsSynthetic, RedViolationsSumo, SumoBaseline, SumoBaselineBadInput))
+                                   (RedViolationsSynthetic, RedViolationsSumo, SumoBaseline, SumoBaselineBadInput, RunFolder))
         result = rosunit.create_xml_runner('coopdrive', 'sumo_tools', result_file).run(suite)
         rosunit.print_unittest_summary(result)
         sys.exit(0 if result.wasSuccessful() and result.testsRun > 0 else 1)

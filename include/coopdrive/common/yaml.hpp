@@ -3,6 +3,7 @@
 // STL
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 // yaml-cpp
 #include <yaml-cpp/yaml.h>
@@ -18,6 +19,15 @@ YAML::Node loadYamlFile(const std::string& path);
 /// the enclosing section for the error text.
 /// @throws std::invalid_argument "missing key '<context>.<key>'".
 YAML::Node requireNode(const YAML::Node& node, const std::string& key, const std::string& context);
+
+/// The known key closest to `key` by edit distance, or "" when none is
+/// within max(1, |key| / 3) edits ("expct" -> "expect").
+std::string closestKey(const std::string& key, const std::vector<std::string>& known);
+
+/// Every key of the mapping `node` must be one of `known`.
+/// @throws std::invalid_argument "<context>: unknown key 'expct' (did you mean 'expect'?)"
+///         (the known keys listed when none is close), or if `node` is not a mapping.
+void requireKnownKeys(const YAML::Node& node, const std::vector<std::string>& known, const std::string& context);
 
 /// The value of the child `key`, converted to T.
 /// @throws std::invalid_argument naming the key if it is missing or of the wrong type.

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "coopdrive/common/yaml.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -269,6 +271,44 @@ TEST(HdMap, LaneChangePermissionsFromChangeLeftAndChangeRight) {
   EXPECT_THROW(m.canChange("E0_0", 0), std::invalid_argument);
   EXPECT_THROW(m.canChange("nope_0", 1), std::invalid_argument);
   EXPECT_THROW(m.neighbourLane("E0_0", 2), std::invalid_argument);
+}
+
+// A key the loader does not know is an error naming the file, the key and the
+// closest known one: `expct:` must not drop the run's promises unseen.
+TEST(Scenario, AnUnknownKeyIsAnErrorWithTheClosestKnownKey) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "typo_scenario";
+  fs::create_directories(dir);
+  const std::string src = std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road/";
+  for (const char* f : {"curvy_road.sumocfg", "curvy_road.net.xml", "curvy_road.rou.xml"})
+    fs::copy_file(src + f, dir / f, fs::copy_options::overwrite_existing);
+  const std::string av = "  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, depart_speed: 10, arrival_pos: -1}\n";
+  const std::string head = "name: x\nsumo_config: curvy_road.sumocfg\nstep_length: 0.1\nseed: 1\nduration: 10\n";
+  auto error = [&](const std::string& text) {
+    std::ofstream(dir / "scenario.yaml") << text;
+    return errorOf([&] { coopdrive::map::loadScenario(dir.string()); });
+  };
+  std::ofstream(dir / "scenario.yaml") << head << "avs:\n" << av << "expect:\n  avs: {av1: [arrive]}\n";
+  EXPECT_NO_THROW(coopdrive::map::loadScenario(dir.string()));
+  std::string msg = error(head + "avs:\n" + av + "expct:\n  avs: {av1: [arrive]}\n");
+  EXPECT_NE(msg.find("scenario.yaml: unknown key 'expct' (did you mean 'expect'?)"), std::string::npos) << msg;
+  msg = error(head + "avs:\n  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, depart_sped: 10, arrival_pos: -1}\n");
+  EXPECT_NE(msg.find("avs[0]: unknown key 'depart_sped' (did you mean 'depart_speed'?)"), std::string::npos) << msg;
+  msg = error(head + "avs:\n" + av + "expect:\n  headway_flor: 0.5\n");
+  EXPECT_NE(msg.find("expect: unknown key 'headway_flor' (did you mean 'headway_floor'?)"), std::string::npos) << msg;
+  // Nothing close: the known keys are listed.
+  msg = error(head + "avs:\n" + av + "colour: red\n");
+  EXPECT_NE(msg.find("unknown key 'colour' (known: name, sumo_config"), std::string::npos) << msg;
+}
+
+TEST(Yaml, ClosestKeyIsWithinAThirdOfItsLength) {
+  using coopdrive::common::closestKey;
+  const std::vector<std::string> known = {"expect", "events", "seed", "step_length"};
+  EXPECT_EQ(closestKey("expct", known), "expect");
+  EXPECT_EQ(closestKey("evnets", known), "events");
+  EXPECT_EQ(closestKey("sed", known), "seed");
+  EXPECT_EQ(closestKey("steplength", known), "step_length");
+  EXPECT_EQ(closestKey("colour", known), "");
 }
 
 TEST(Scenario, EventsParseWithTriggersAndActions) {
