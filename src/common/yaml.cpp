@@ -14,7 +14,28 @@ YAML::Node loadYamlFile(const std::string& path) {
   }
 }
 
+namespace {
+thread_local std::vector<KnownKeys*> g_known;  // the live recorders, innermost last
+}  // namespace
+
+KnownKeys::KnownKeys(const YAML::Node& node, std::string context) : node_(node), context_(std::move(context)) {
+  g_known.push_back(this);
+}
+KnownKeys::~KnownKeys() { g_known.erase(std::remove(g_known.begin(), g_known.end(), this), g_known.end()); }
+void KnownKeys::also(const std::vector<std::string>& keys) { read_.insert(read_.end(), keys.begin(), keys.end()); }
+void KnownKeys::check() const { requireKnownKeys(node_, read_, context_); }
+void KnownKeys::record(const YAML::Node& node, const std::string& key) {
+  for (KnownKeys* k : g_known)
+    if (k->node_.is(node)) k->read_.push_back(key);
+}
+
+YAML::Node optionalNode(const YAML::Node& node, const std::string& key) {
+  KnownKeys::record(node, key);
+  return node.IsMap() ? node[key] : YAML::Node(YAML::NodeType::Undefined);
+}
+
 YAML::Node requireNode(const YAML::Node& node, const std::string& key, const std::string& context) {
+  KnownKeys::record(node, key);
   if (!node.IsMap()) {
     throw std::invalid_argument("[requireNode] '" + context + "' is not a mapping (looking for '" +
                                 key + "')");

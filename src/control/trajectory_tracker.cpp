@@ -40,6 +40,7 @@ TrackerParams loadTrackerParams(const std::string& path) {
   using common::requireValue;
   const YAML::Node n = common::requireNode(common::loadYamlFile(path), "controller", path);
   const std::string ctx = path + ":controller";
+  common::KnownKeys known(n, ctx);  // a key not read below is refused (did you mean ...)
   TrackerParams p;
   p.lateral_gain = requireValue<double>(n, "lateral_gain", ctx);
   p.heading_gain = requireValue<double>(n, "heading_gain", ctx);
@@ -51,6 +52,7 @@ TrackerParams loadTrackerParams(const std::string& path) {
   p.min_force = requireValue<double>(n, "min_force", ctx);
   p.max_force = requireValue<double>(n, "max_force", ctx);
   p.mass = requireValue<double>(n, "mass", ctx);
+  known.check();
   return common::validatedFrom(path, p);
 }
 

@@ -56,6 +56,7 @@ DmmParams loadDmmParams(const std::string& yaml_path) {
   using common::requireValue;
   const YAML::Node n = common::requireNode(common::loadYamlFile(yaml_path), "dmm", yaml_path);
   const std::string c = yaml_path + ":dmm";
+  common::KnownKeys known(n, c);  // a key not read below is refused (did you mean ...)
   DmmParams p;
   p.cruise_speed = requireValue<double>(n, "cruise_speed", c);
   p.static_speed = requireValue<double>(n, "static_speed", c);
@@ -85,6 +86,7 @@ DmmParams loadDmmParams(const std::string& yaml_path) {
   p.threat_ttc = requireValue<double>(n, "threat_ttc", c);
   p.threat_distance = requireValue<double>(n, "threat_distance", c);
   p.threat_time_gap = requireValue<double>(n, "threat_time_gap", c);
+  known.check();
   return common::validatedFrom(yaml_path, p);
 }
 

@@ -85,11 +85,13 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
   using common::requireNode;
   using common::requireValue;
   const YAML::Node root = common::loadYamlFile(path);
+  common::KnownKeys root_keys(root, path);  // each section's and the file's keys: a key not read is refused
   PlannerConfig c;
   const std::string f = path + ":";
   {
     const std::string ctx = f + "vehicle";
     const YAML::Node n = requireNode(root, "vehicle", path);
+    common::KnownKeys known(n, ctx);
     c.vehicle.lf = geometry.lf;
     c.vehicle.lr = geometry.lr;
     c.vehicle.width = geometry.width;
@@ -98,10 +100,12 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.vehicle.air_density = requireValue<double>(n, "air_density", ctx);
     c.vehicle.rolling = requireValue<double>(n, "rolling", ctx);
     c.vehicle.gravity = requireValue<double>(n, "gravity", ctx);
+    known.check();
   }
   {
     const std::string ctx = f + "ocp";
     const YAML::Node n = requireNode(root, "ocp", path);
+    common::KnownKeys known(n, ctx);
     c.ocp.horizon_steps = requireValue<int>(n, "horizon_steps", ctx);
     c.ocp.step = requireValue<double>(n, "step", ctx);
     c.ocp.w_centre_line = requireValue<double>(n, "w_centre_line", ctx);
@@ -117,10 +121,12 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.ocp.max_drive_force = requireValue<double>(n, "max_drive_force", ctx);
     c.ocp.max_speed = requireValue<double>(n, "max_speed", ctx);
     c.ocp.boundary_margin = requireValue<double>(n, "boundary_margin", ctx);
+    known.check();
   }
   {
     const std::string ctx = f + "solver";
     const YAML::Node n = requireNode(root, "solver", path);
+    common::KnownKeys known(n, ctx);
     const std::string backend = requireValue<std::string>(n, "backend", ctx);
     if (backend != "sqp_hpipm" && backend != "ipopt")
       throw std::invalid_argument("[loadPlannerConfig] key '" + ctx +
@@ -129,6 +135,7 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     {
       const std::string sctx = ctx + ".sqp";
       const YAML::Node q = requireNode(n, "sqp", ctx);
+      common::KnownKeys sqp_keys(q, sctx);
       c.solver.sqp.max_iterations = requireValue<int>(q, "max_iterations", sctx);
       c.solver.sqp.tolerance = requireValue<double>(q, "tolerance", sctx);
       c.solver.sqp.regularisation = requireValue<double>(q, "regularisation", sctx);
@@ -139,6 +146,7 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
       c.solver.sqp.qp_max_iterations = requireValue<int>(q, "qp_max_iterations", sctx);
       c.solver.sqp.qp_tolerance = requireValue<double>(q, "qp_tolerance", sctx);
       c.solver.sqp.qp_condensing = requireValue<int>(q, "qp_condensing", sctx);
+      sqp_keys.check();
     }
     c.solver.tolerance = requireValue<double>(n, "tolerance", ctx);
     c.solver.max_iterations = requireValue<int>(n, "max_iterations", ctx);
@@ -158,10 +166,12 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     if (!extra.IsMap())
       throw std::invalid_argument("[loadPlannerConfig] key '" + ctx + ".ipopt_options' must be a mapping");
     for (const auto& kv : extra) c.solver.ipopt_options[kv.first.as<std::string>()] = kv.second.as<std::string>();
+    known.check();  // ipopt_options itself holds Ipopt's own option names
   }
   {
     const std::string ctx = f + "moving_horizon";
     const YAML::Node n = requireNode(root, "moving_horizon", path);
+    common::KnownKeys known(n, ctx);
     c.moving_horizon.fallback_validity = requireValue<double>(n, "fallback_validity", ctx);
     c.moving_horizon.max_deviation = requireValue<double>(n, "max_deviation", ctx);
     c.moving_horizon.braking_deceleration = requireValue<double>(n, "braking_deceleration", ctx);
@@ -175,7 +185,9 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.moving_horizon.curvature_window = requireValue<double>(n, "curvature_window", ctx);
     c.moving_horizon.hold_distance = requireValue<double>(n, "hold_distance", ctx);
     c.moving_horizon.stop_reach_margin = requireValue<double>(n, "stop_reach_margin", ctx);
+    known.check();
   }
+  root_keys.check();
   return common::validatedFrom(path, c);
 }
 

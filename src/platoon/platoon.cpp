@@ -156,6 +156,7 @@ Params loadParams(const std::string& yaml_path) {
   using common::requireValue;
   const YAML::Node n = common::loadYamlFile(yaml_path);
   const std::string& c = yaml_path;
+  common::KnownKeys known(n, c);  // a key not read below is refused (did you mean ...)
   Params p;
   p.min_common_route = requireValue<double>(n, "min_common_route", c);
   p.leave_common_route = requireValue<double>(n, "leave_common_route", c);
@@ -184,6 +185,7 @@ Params loadParams(const std::string& yaml_path) {
   p.gap_hold_time = requireValue<double>(n, "gap_hold_time", c);
   p.rejoin_hold = requireValue<double>(n, "rejoin_hold", c);
   p.trajectory_lookahead = requireValue<double>(n, "trajectory_lookahead", c);
+  known.check();
   return common::validatedFrom(yaml_path, p);
 }
 

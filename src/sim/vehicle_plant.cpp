@@ -52,6 +52,7 @@ PlantParams loadPlantParams(const std::string& path, double lf, double lr) {
   using common::requireValue;
   const YAML::Node n = common::requireNode(common::loadYamlFile(path), "plant", path);
   const std::string ctx = path + ":plant";
+  common::KnownKeys known(n, ctx);  // a key not read below is refused (did you mean ...)
   PlantParams p;
   p.mass = requireValue<double>(n, "mass", ctx);
   p.yaw_inertia = requireValue<double>(n, "yaw_inertia", ctx);
@@ -69,6 +70,7 @@ PlantParams loadPlantParams(const std::string& path, double lf, double lr) {
   p.kinematic_speed = requireValue<double>(n, "kinematic_speed", ctx);
   p.relative_tolerance = requireValue<double>(n, "relative_tolerance", ctx);
   p.absolute_tolerance = requireValue<double>(n, "absolute_tolerance", ctx);
+  known.check();
   return common::validatedFrom(path, p);
 }
 

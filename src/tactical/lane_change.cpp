@@ -44,6 +44,7 @@ LaneChangeParams loadLaneChangeParams(const std::string& path) {
   using common::requireValue;
   const YAML::Node n = common::requireNode(common::loadYamlFile(path), "lane_change", path);
   const std::string c = path + ":lane_change";
+  common::KnownKeys known(n, c);  // a key not read below is refused (did you mean ...)
   LaneChangeParams p;
   p.lane_half_width = requireValue<double>(n, "lane_half_width", c);
   p.range_ahead = requireValue<double>(n, "range_ahead", c);
@@ -62,6 +63,7 @@ LaneChangeParams loadLaneChangeParams(const std::string& path) {
   p.min_transition_speed = requireValue<double>(n, "min_transition_speed", c);
   p.transition_lat_accel = requireValue<double>(n, "transition_lat_accel", c);
   p.done_offset = requireValue<double>(n, "done_offset", c);
+  known.check();
   return common::validatedFrom(path, p);
 }
 

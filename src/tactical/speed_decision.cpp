@@ -43,6 +43,7 @@ SpeedParams loadSpeedParams(const std::string& path) {
   using common::requireValue;
   const YAML::Node n = common::requireNode(common::loadYamlFile(path), "speed", path);
   const std::string c = path + ":speed";
+  common::KnownKeys known(n, c);  // a key not read below is refused (did you mean ...)
   SpeedParams p;
   p.max_lateral_accel = requireValue<double>(n, "max_lateral_accel", c);
   p.curvature_lookahead = requireValue<double>(n, "curvature_lookahead", c);
@@ -62,6 +63,7 @@ SpeedParams loadSpeedParams(const std::string& path) {
   p.red_end_margin = requireValue<double>(n, "red_end_margin", c);
   p.leader_decel = requireValue<double>(n, "leader_decel", c);
   p.follow_stop_decel = requireValue<double>(n, "follow_stop_decel", c);
+  known.check();
   return common::validatedFrom(path, p);
 }
 

@@ -175,6 +175,9 @@ CASES = [
      r'planner\.yaml.*horizon_steps'),
     ('config_string_for_number', 'config', 'config', [edit('planner.yaml', 'step: 0.1 ', 'step: fast ')], [],
      r'planner\.yaml.*\bstep\b'),
+    # A key nothing reads (common::KnownKeys): named with the closest known one.
+    ('config_unknown_key', 'config', 'config', [edit('planner.yaml', '  max_jerk: 2.5', '  max_jerkk: 3.0\n  max_jerk: 2.5')],
+     [], r"planner\.yaml:ocp: unknown key 'max_jerkk' \(did you mean 'max_jerk'\?\)"),
     ('config_yaml_syntax', 'config', 'config', [edit('controller.yaml', 'heading_gain: 1.0', 'heading_gain: [1.0')], [],
      r'controller\.yaml.*line \d+'),
     ('config_rosparam_syntax', 'config', 'config', [edit('sumo_bridge.yaml', 'sensor_range: 150.0', 'sensor_range: {150.0')], [],

@@ -29,6 +29,35 @@ std::string closestKey(const std::string& key, const std::vector<std::string>& k
 ///         (the known keys listed when none is close), or if `node` is not a mapping.
 void requireKnownKeys(const YAML::Node& node, const std::vector<std::string>& known, const std::string& context);
 
+/// The keys a loader reads from one mapping, recorded while this lives (every
+/// requireNode / requireValue / optionalNode on that node), so that check()
+/// can refuse any other key of it without a second list of names:
+///   const YAML::Node n = requireNode(root, "controller", path);
+///   common::KnownKeys keys(n, path + ":controller");
+///   ... requireValue<double>(n, "lateral_gain", ctx) ...
+///   keys.check();  // "...: unknown key 'lateral_gian' (did you mean 'lateral_gain'?)"
+class KnownKeys {
+ public:
+  KnownKeys(const YAML::Node& node, std::string context);
+  ~KnownKeys();
+  KnownKeys(const KnownKeys&) = delete;
+  KnownKeys& operator=(const KnownKeys&) = delete;
+  /// Keys of this mapping that another loader reads (known all the same).
+  void also(const std::vector<std::string>& keys);
+  /// @throws std::invalid_argument (requireKnownKeys) on a key that was not read.
+  void check() const;
+  /// Called by requireNode and optionalNode for each read.
+  static void record(const YAML::Node& node, const std::string& key);
+
+ private:
+  YAML::Node node_;
+  std::string context_;
+  std::vector<std::string> read_;
+};
+
+/// node[key] (undefined if absent), recorded as read for KnownKeys.
+YAML::Node optionalNode(const YAML::Node& node, const std::string& key);
+
 /// The value of the child `key`, converted to T.
 /// @throws std::invalid_argument naming the key if it is missing or of the wrong type.
 template <class T>

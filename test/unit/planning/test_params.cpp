@@ -105,3 +105,37 @@ TEST(Params, TheBackendAndTheSqpKeysAreRequiredAndChecked) {
   const std::string ipopt = variant("backend", "ipopt");
   EXPECT_EQ(loadPlannerConfig(ipopt, geo).solver.backend, SolverBackend::kIpopt);
 }
+
+// A key the loader does not read is a mistake (a typo keeps the default of
+// nothing: the value is simply not used): refused with the closest known key.
+TEST(Params, AnUnknownKeyIsRefusedWithTheClosestKnownOne) {
+  auto withExtra = [](const std::string& after, const std::string& extra, const std::string& name) {
+    std::ifstream in(std::string(COOPDRIVE_CONFIG_DIR) + "/planner.yaml");
+    std::stringstream out;
+    std::string line;
+    while (std::getline(in, line)) {
+      out << line << "\n";
+      if (line.find(after) == 0) out << extra << "\n";
+    }
+    const std::string path = ::testing::TempDir() + "planner_extra_" + name + ".yaml";
+    std::ofstream(path) << out.str();
+    return path;
+  };
+  const auto geometry = coopdrive::test::vehicleGeometry();
+  std::string path = withExtra("ocp:", "  max_jerkk: 2.0", "ocp");
+  std::string msg = expectThrowMessage([&] { loadPlannerConfig(path, geometry); });
+  EXPECT_NE(msg.find(path + ":ocp: unknown key 'max_jerkk' (did you mean 'max_jerk'?)"), std::string::npos) << msg;
+  path = withExtra("  sqp:", "    tolerence: 1.0e-8", "sqp");
+  msg = expectThrowMessage([&] { loadPlannerConfig(path, geometry); });
+  EXPECT_NE(msg.find(":solver.sqp: unknown key 'tolerence' (did you mean 'tolerance'?)"), std::string::npos) << msg;
+  path = withExtra("moving_horizon:", "  hold_sped: 0.1", "mh");
+  msg = expectThrowMessage([&] { loadPlannerConfig(path, geometry); });
+  EXPECT_NE(msg.find("unknown key 'hold_sped' (did you mean 'hold_speed'?)"), std::string::npos) << msg;
+  path = withExtra("ocp:", "", "none");  // a blank line changes nothing
+  EXPECT_NO_THROW(loadPlannerConfig(path, geometry));
+  // A section of its own that nothing reads.
+  std::ofstream(::testing::TempDir() + "planner_extra_root.yaml")
+      << std::ifstream(std::string(COOPDRIVE_CONFIG_DIR) + "/planner.yaml").rdbuf() << "solvr:\n  backend: ipopt\n";
+  msg = expectThrowMessage([&] { loadPlannerConfig(::testing::TempDir() + "planner_extra_root.yaml", geometry); });
+  EXPECT_NE(msg.find("unknown key 'solvr' (did you mean 'solver'?)"), std::string::npos) << msg;
+}
