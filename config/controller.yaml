@@ -11,3 +11,4 @@ controller:
   min_force: -12000.0       # [N]
   max_force: 6000.0         # [N]
   mass: 1500.0              # [kg] the controller's model of the car (the plant's is 1550)
+  fallback_deceleration: 3.0 # [m/s^2] braking without a usable trajectory (= planner.yaml moving_horizon.braking_deceleration)

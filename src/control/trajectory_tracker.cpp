@@ -34,6 +34,8 @@ void TrackerParams::validate() const {
   check(min_force < 0.0 && std::isfinite(min_force), "min_force", "must be < 0", min_force);
   check(max_force > 0.0 && std::isfinite(max_force), "max_force", "must be > 0", max_force);
   check(mass > 0.0 && std::isfinite(mass), "mass", "must be > 0", mass);
+  check(fallback_deceleration > 0.0 && std::isfinite(fallback_deceleration), "fallback_deceleration", "must be > 0",
+        fallback_deceleration);
 }
 
 TrackerParams loadTrackerParams(const std::string& path) {
@@ -52,6 +54,7 @@ TrackerParams loadTrackerParams(const std::string& path) {
   p.min_force = requireValue<double>(n, "min_force", ctx);
   p.max_force = requireValue<double>(n, "max_force", ctx);
   p.mass = requireValue<double>(n, "mass", ctx);
+  p.fallback_deceleration = requireValue<double>(n, "fallback_deceleration", ctx);
   known.check();
   return common::validatedFrom(path, p);
 }
@@ -105,6 +108,13 @@ Command TrajectoryTracker::compute(const std::vector<ReferencePoint>& tr, double
                               p_.heading_gain * c.heading_error,
                           -p_.max_steering, p_.max_steering);
   c.force = std::clamp(tr[j].force + p_.mass * p_.speed_gain * c.speed_error, p_.min_force, p_.max_force);
+  return c;
+}
+
+Command TrajectoryTracker::fallback() const {
+  Command c;
+  c.steering = 0.0;
+  c.force = std::max(-p_.mass * p_.fallback_deceleration, p_.min_force);
   return c;
 }
 

@@ -46,10 +46,9 @@ class VehicleControllerRos {
       const double psi = model::modelYaw(geometry_.lr, geometry_.wheelbase(), s.yaw, s.vx, s.vy, s.steering);
       c = tracker_.compute(ref, s.header.stamp.toSec(), {s.x, s.y, psi, s.speed});
     } catch (const std::invalid_argument& e) {
-      // Safe fallback: straight wheels, full comfortable braking force.
+      // Safe fallback: straight wheels, braking at controller.fallback_deceleration.
       ROS_ERROR_THROTTLE(1.0, "vehicle_controller: %s; braking", e.what());
-      c.steering = 0.0;
-      c.force = -4500.0;
+      c = tracker_.fallback();
     }
     // A shared pointer: in the AV's process vehicle_sim gets it without serialisation.
     const coopdrive::ActuatorCommand::Ptr mp = boost::make_shared<coopdrive::ActuatorCommand>();

@@ -21,6 +21,7 @@ struct TrackerParams {
   double min_force = 0.0;           ///< drive force command [N] (< 0)
   double max_force = 0.0;           ///< [N] (> 0)
   double mass = 0.0;                ///< turns the speed loop's acceleration into force [kg] (> 0)
+  double fallback_deceleration = 0.0;  ///< braking without a usable trajectory [m/s^2] (> 0)
 
   /// @throws std::invalid_argument "[TrackerParams::validate] <field> ...".
   void validate() const;
@@ -65,6 +66,9 @@ class TrajectoryTracker {
   /// @throws std::invalid_argument if the trajectory has fewer than 2 points,
   ///         is not increasing in time, or any input is not finite.
   Command compute(const std::vector<ReferencePoint>& trajectory, double t, const TrackedState& state) const;
+  /// Without a usable trajectory: straight wheels, braking at fallback_deceleration
+  /// (mass x deceleration, within min_force).
+  Command fallback() const;
 
  private:
   TrackerParams p_;

@@ -41,6 +41,19 @@ TEST(TrajectoryTracker, FeedbackActsOnLateralHeadingAndSpeedError) {
   EXPECT_DOUBLE_EQ(s.force, p.max_force);
 }
 
+// Without a usable trajectory the node brakes with straight wheels at the
+// configured deceleration of the controller's model of the car.
+TEST(TrajectoryTracker, TheFallbackBrakesAtTheConfiguredDeceleration) {
+  control::TrackerParams p = trackerParams();
+  const control::Command c = control::TrajectoryTracker(p).fallback();
+  EXPECT_DOUBLE_EQ(c.steering, 0.0);
+  EXPECT_DOUBLE_EQ(c.force, -p.mass * p.fallback_deceleration);
+  p.fallback_deceleration = 50.0;  // more than the actuator: held at min_force
+  EXPECT_DOUBLE_EQ(control::TrajectoryTracker(p).fallback().force, p.min_force);
+  p.fallback_deceleration = 0.0;
+  EXPECT_THROW(control::TrajectoryTracker{p}, std::invalid_argument);
+}
+
 TEST(TrajectoryTracker, RejectsBadTrajectories) {
   const control::TrajectoryTracker tracker(trackerParams());
   auto tr = straightAlongX(10.0, 0.0);
