@@ -11,9 +11,8 @@
 # out/<name> that holds the run of another scenario folder of the same name is refused (exit 2).
 #   scripts/run_scenario.sh <scenario folder> [extra roslaunch args, e.g. gui:=true rviz:=true seed:=3]
 set -uo pipefail
-if [ $# -lt 1 ] || [ "$1" = "--help" ] || [ "$1" = "-h" ]; then
-  sed -n '2,12p' "$0"; [ $# -ge 1 ]; exit $((  $? == 0 ? 0 : 2 ))
-fi
+if [ $# -lt 1 ]; then sed -n '2,12p' "$0" >&2; exit 2; fi
+if [ "$1" = "--help" ] || [ "$1" = "-h" ]; then sed -n '2,12p' "$0"; exit 0; fi
 source "$(dirname "$0")/ros_run.sh"
 folder=$(realpath -m "$1"); shift
 if [ ! -f "$folder/scenario.yaml" ]; then echo "run_scenario: no scenario.yaml in $folder" >&2; exit 2; fi

@@ -28,13 +28,12 @@ using Mat7 = IntervalHessian;
 constexpr int kQ[4] = {model::kPsi, model::kV, model::kStateDim + model::kDelta,
                        model::kStateDim + model::kForce};
 
-
 // The stage cost g(X, Y, S, V) = phi(alpha) + w_v (V - v_des)^2, phi(alpha) =
 // w_c alpha^2 + w_o boundaryPenalty(alpha), with its derivatives in closed
 // form. alpha = P(X, Y, S) / |c'(S)| with P = (Y - c_y) c_x' - (X - c_x) c_y'
 // (lateralDeviation) is linear in X and Y, so only S needs the spline's
-// derivatives, up to c''' (the same polynomial as ArcLengthSpline's, to the
-// rounding). As jets in 4 variables it was ~1/3 of the Hessian's time.
+// derivatives, up to c''' (ArcLengthSpline::evaluate). As jets in 4 variables
+// it was ~1/3 of the Hessian's time.
 struct StageCost {
   double a[3];           // d alpha / d(X, Y, S)
   double AXS, AYS, ASS;  // the non-zero second derivatives of alpha (XX = YY = XY = 0)
@@ -45,16 +44,9 @@ struct StageCost {
 
 StageCost stageCost(const common::ArcLengthSpline& line, const OcpParams& op, double X, double Y, double S,
                     double V, double rb_upper, double rb_lower, double v_des) {
-  const std::size_t i = line.segmentIndex(S);
-  const double h = S - line.knots()[i];
-  const auto& cx = line.coeffsX()[i];
-  const auto& cy = line.coeffsY()[i];
-  const double px = cx.a + h * (cx.b + h * (cx.c + h * cx.d));
-  const double py = cy.a + h * (cy.b + h * (cy.c + h * cy.d));
-  const double dx = cx.b + h * (2.0 * cx.c + h * (3.0 * cx.d)), dy = cy.b + h * (2.0 * cy.c + h * (3.0 * cy.d));
-  const double dx1 = 2.0 * cx.c + h * (6.0 * cx.d), dy1 = 2.0 * cy.c + h * (6.0 * cy.d);
-  const double dx2 = 6.0 * cx.d, dy2 = 6.0 * cy.d;
-  const double ex = X - px, ey = Y - py;
+  const common::CurvePoint<double> c3 = line.evaluate(S);
+  const double dx = c3.dx, dy = c3.dy, dx1 = c3.ddx, dy1 = c3.ddy, dx2 = c3.dddx, dy2 = c3.dddy;
+  const double ex = X - c3.x, ey = Y - c3.y;
   // P and its derivatives (P_XX = P_YY = P_XY = 0; c_x' = dx cancels in P_S).
   const double P = ey * dx - ex * dy;
   const double PX = -dy, PY = dx, PS = ey * dx1 - ex * dy1;
@@ -144,11 +136,11 @@ IntervalHessian secondOrder(const model::VehicleParams& vp, const OcpParams& op,
   Mat7 H = Mat7::Zero();
   // Dynamics: -lambda . Phi; Phi = start + dt/6 (k1 + 2 k2 + 2 k3 + k4), the
   // start part being linear. hq: the packed lower triangle in q.
+  std::array<J4, 5> phi;
   std::array<double, J4::kTri> hq{};
   for (int i = 0; i < 5; ++i) {
-    const double c = -lambda[i] * dt / 6.0;
-    for (int t = 0; t < J4::kTri; ++t)
-      hq[t] += c * (k1[i].h[t] + 2.0 * k2[i].h[t] + 2.0 * k3[i].h[t] + k4[i].h[t]);
+    phi[i] = (dt / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) + st1[i];
+    for (int t = 0; t < J4::kTri; ++t) hq[t] -= lambda[i] * phi[i].h[t];
   }
   // Cost: sigma dt/6 sum_j w_j g(x + dX_j, y + dY_j, s + dS_j, v_j) (eq. 12, 13).
   // With w = (X, Y, S, V) and its Jacobian J in the 7 variables (rows J_X, J_Y,
@@ -193,13 +185,12 @@ IntervalHessian secondOrder(const model::VehicleParams& vp, const OcpParams& op,
     }
   }
   if (value != nullptr) {
-    // Phi = start + dt/6 (k1 + 2 k2 + 2 k3 + k4): the start's positions enter
-    // with unit derivative, psi and v through st1's jets.
+    // Phi: the start's positions enter with unit derivative, psi and v
+    // through st1's jets.
     jacobian->setZero();
     for (int i = 0; i < 5; ++i) {
-      const J4 phi = (dt / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) + st1[i];
-      (*value)[static_cast<std::size_t>(i)] = phi.v;
-      for (int c = 0; c < 4; ++c) (*jacobian)(i, kQ[c]) = phi.g[c];
+      (*value)[static_cast<std::size_t>(i)] = phi[i].v;
+      for (int c = 0; c < 4; ++c) (*jacobian)(i, kQ[c]) = phi[i].g[c];
     }
     for (int r = 0; r < 3; ++r) {
       (*value)[static_cast<std::size_t>(posIndex[r])] += z[posIndex[r]];

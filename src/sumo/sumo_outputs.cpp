@@ -43,14 +43,12 @@ const std::map<std::string, std::string> kInputElements = {
 
 bool switchedOff(const std::string& v) { return v == "/dev/null" || v == "NUL" || v == "nul"; }
 
-std::vector<std::string> splitList(const std::string& s) {
+// A SUMO file list: comma or space separated (as map::loadScenario reads it).
+std::vector<std::string> splitList(std::string s) {
+  std::replace(s.begin(), s.end(), ',', ' ');
+  std::istringstream list(s);
   std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
-    if (b != std::string::npos) out.push_back(item.substr(b, e - b + 1));
-  }
+  for (std::string item; list >> item;) out.push_back(item);
   return out;
 }
 

@@ -25,6 +25,7 @@ struct CurvePoint {
   T x, y;    ///< position [m]
   T dx, dy;  ///< d(position)/ds [-]
   T ddx, ddy;  ///< d2(position)/ds2 [1/m]
+  T dddx, dddy;  ///< d3(position)/ds3 [1/m^2] (constant per segment)
 };
 
 /// A planar C2 curve parameterised by arc length: a natural cubic spline in
@@ -64,6 +65,8 @@ class ArcLengthSpline {
     p.dy = cy.b + h * (2.0 * cy.c + h * (3.0 * cy.d));
     p.ddx = 2.0 * cx.c + h * (6.0 * cx.d);
     p.ddy = 2.0 * cy.c + h * (6.0 * cy.d);
+    p.dddx = T(6.0 * cx.d);
+    p.dddy = T(6.0 * cy.d);
     return p;
   }
 

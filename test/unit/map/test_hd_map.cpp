@@ -169,13 +169,23 @@ TEST(Scenario, LoadsTheShippedCurvyRoad) {
   EXPECT_NO_THROW(m.route(sc.avs[0].route, sc.avs[0].depart_lane, 2.0, 3));
 }
 
-TEST(Scenario, BadScenariosNameFileAndKey) {
+namespace {
+// A scenario folder of its own under the test's temp dir with curvy_road's SUMO
+// files (the test writes its scenario.yaml).
+std::filesystem::path curvyRoadCopy(const std::string& name) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(::testing::TempDir()) / "bad_scenario";
+  const fs::path dir = fs::path(::testing::TempDir()) / name;
   fs::create_directories(dir);
   const std::string src = std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road/";
   for (const char* f : {"curvy_road.sumocfg", "curvy_road.net.xml", "curvy_road.rou.xml"})
     fs::copy_file(src + f, dir / f, fs::copy_options::overwrite_existing);
+  return dir;
+}
+}  // namespace
+
+TEST(Scenario, BadScenariosNameFileAndKey) {
+  namespace fs = std::filesystem;
+  const fs::path dir = curvyRoadCopy("bad_scenario");
   auto write = [&](const std::string& yaml) { std::ofstream(dir / "scenario.yaml") << yaml; };
   const std::string good =
       "name: x\nsumo_config: curvy_road.sumocfg\nstep_length: 0.1\nseed: 1\nduration: 10\n"
@@ -277,11 +287,7 @@ TEST(HdMap, LaneChangePermissionsFromChangeLeftAndChangeRight) {
 // closest known one: `expct:` must not drop the run's promises unseen.
 TEST(Scenario, AnUnknownKeyIsAnErrorWithTheClosestKnownKey) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(::testing::TempDir()) / "typo_scenario";
-  fs::create_directories(dir);
-  const std::string src = std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road/";
-  for (const char* f : {"curvy_road.sumocfg", "curvy_road.net.xml", "curvy_road.rou.xml"})
-    fs::copy_file(src + f, dir / f, fs::copy_options::overwrite_existing);
+  const fs::path dir = curvyRoadCopy("typo_scenario");
   const std::string av = "  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, depart_speed: 10, arrival_pos: -1}\n";
   const std::string head = "name: x\nsumo_config: curvy_road.sumocfg\nstep_length: 0.1\nseed: 1\nduration: 10\n";
   auto error = [&](const std::string& text) {
@@ -314,11 +320,7 @@ TEST(Yaml, ClosestKeyIsWithinAThirdOfItsLength) {
 TEST(Scenario, EventsParseWithTriggersAndActions) {
   namespace fs = std::filesystem;
   using coopdrive::map::ScenarioEvent;
-  const fs::path dir = fs::path(::testing::TempDir()) / "event_scenario";
-  fs::create_directories(dir);
-  const std::string src = std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road/";
-  for (const char* f : {"curvy_road.sumocfg", "curvy_road.net.xml", "curvy_road.rou.xml"})
-    fs::copy_file(src + f, dir / f, fs::copy_options::overwrite_existing);
+  const fs::path dir = curvyRoadCopy("event_scenario");
   const std::string head =
       "name: x\nsumo_config: curvy_road.sumocfg\nstep_length: 0.1\nseed: 1\nduration: 10\n"
       "avs:\n  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, depart_speed: 10, arrival_pos: -1}\n";
