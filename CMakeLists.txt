@@ -42,7 +42,7 @@ add_message_files(DIRECTORY msg FILES
   VehicleState.msg Object.msg ObjectList.msg TrajectoryPoint.msg Trajectory.msg
   ActuatorCommand.msg OcpRequest.msg SignalState.msg
   GlosaZone.msg GlosaAdvice.msg LaneAdvice.msg V2xDatagram.msg PlatoonMessage.msg
-  Threat.msg Manoeuvre.msg Cam.msg PlatoonStatus.msg SimStep.msg V2xOut.msg V2xInbox.msg)
+  Threat.msg Manoeuvre.msg Cam.msg PlatoonStatus.msg SimStep.msg V2xOut.msg V2xInbox.msg Departure.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -207,6 +207,9 @@ list(APPEND COOPDRIVE_NODES av_stack)
 add_executable(sumo_outputs src/apps/sumo_outputs.cpp)
 target_link_libraries(sumo_outputs coopdrive_sumo)
 target_compile_options(sumo_outputs PRIVATE ${COOPDRIVE_WARNINGS})
+add_executable(scenario_info src/apps/scenario_info.cpp)
+target_link_libraries(scenario_info coopdrive_map)
+target_compile_options(scenario_info PRIVATE ${COOPDRIVE_WARNINGS})
 add_executable(planner_demo src/apps/planner_demo.cpp)
 target_link_libraries(planner_demo coopdrive_planning)
 target_compile_options(planner_demo PRIVATE ${COOPDRIVE_WARNINGS})
@@ -223,7 +226,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs scenario_info ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -305,6 +308,7 @@ if(CATKIN_ENABLE_TESTING)
                         test/integration/test_faults.py test/integration/test_isolation.py
                         test/integration/test_sweep_smoke.py test/integration/test_contact.py
                         test/integration/test_determinism.py test/integration/test_lane_add.py
+                        test/integration/test_join.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/v2x_channel.test DEPENDENCIES v2x_channel)
@@ -332,6 +336,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/determinism.test DEPENDENCIES ${COOPDRIVE_NODES})
   # Issue 19: two AVs side by side through a lane-add junction (diagonal internal lanes).
   add_rostest(test/integration/lane_add.test DEPENDENCIES ${COOPDRIVE_NODES})
+  # Issue 21: AVs that join a running city (warm-up, depart, SUMO's insertion rule).
+  add_rostest(test/integration/join.test DEPENDENCIES ${COOPDRIVE_NODES})
   # Issue 19: the benchmark's CasADi peer still solves the planner's OCP (objectives
   # equal on three bench cases, no timing); its venv comes from scripts/install_deps.sh.
   set(COOPDRIVE_PEER_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/bench-peer_objective.xml)

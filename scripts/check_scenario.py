@@ -7,8 +7,9 @@ validateAgainstNet, each core's Params::validate); this only reads what the
 scripts need and says it with the file and the line or key.
 
   check_scenario.py <scenario folder>
-      scenario.yaml's YAML (errors with their line), name and AV count: prints
-      "<name>\t<number of AVs>\t<sumo_config>" (make_launch.py checks the avs).
+      scenario.yaml's YAML (errors with their line), name, then the whole file as the
+      stack reads it (scenario_info) and SUMO on its .sumocfg over the warm-up and the
+      run: prints "<name>\t<number of AVs>\t<absolute path of the sumo_config>\t<baseline|->".
   check_scenario.py --bag <file.bag> [--topic /av1/v2x/raw] [--av av1]
       a GLOSA recording replay_glosa.sh can drive: readable (not truncated),
       the datagram topic of coopdrive/V2xDatagram with messages, the AV's
@@ -72,14 +73,17 @@ def scenario(folder):
     if '/' in name or name in ('.', '..') or '\t' in name or '\n' in name:
         raise InputError('%s: name: %r must not contain slashes, tabs or line breaks (it names the output folder)'
                          % (path, name))
-    avs = sc.get('avs')
-    n_avs = len(avs) if isinstance(avs, list) else 0  # make_launch.py says what is wrong with them
-    cfg = sc.get('sumo_config')
-    duration = sc.get('duration')
-    if isinstance(cfg, str) and os.path.isfile(os.path.join(folder, cfg)) and \
-            isinstance(duration, (int, float)) and not isinstance(duration, bool) and 0 < duration < 1e5:
-        sumo_preflight(os.path.join(folder, cfg), duration)
-    return name, n_avs, str(cfg) if isinstance(cfg, str) else '-'
+    # The rest as the stack reads it (src/map/scenario.cpp through scenario_info): every key,
+    # value and file, with the same message the nodes would give at start.
+    import cpp_tool
+    import scenario_info
+    try:
+        info = scenario_info.load(folder)
+    except (scenario_info.InputError, cpp_tool.ToolError) as e:
+        raise InputError(str(e))
+    if info['duration'] < 1e5:  # SUMO alone over the warm-up and the run: its errors and broken demand
+        sumo_preflight(info['sumo_config'], info['start_time'] + info['duration'])
+    return name, len(info['avs']), info['sumo_config'], 'baseline' if info['baseline'] else '-'
 
 
 # SUMO warnings that drop or move demand: a broken scenario, not a warning (issue 11). The
@@ -294,7 +298,7 @@ def main():
         elif a.bag:
             bag(a.bag, a.topic or '/%s/v2x/raw' % a.av, a.av)
         elif a.folder:
-            print('%s\t%d\t%s' % scenario(a.folder))
+            print('%s\t%d\t%s\t%s' % scenario(a.folder))
         else:
             p.error('a scenario folder, --bag, --launch-log or --started')
     except InputError as e:

@@ -23,6 +23,9 @@ from xml.sax.saxutils import escape, quoteattr
 
 import yaml
 
+import cpp_tool
+import scenario_info
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 SHARE = os.path.dirname(HERE)
 SIM_LAUNCH = os.path.join(SHARE, 'launch', 'sim.launch')
@@ -57,29 +60,12 @@ def launch_args(path):
 
 
 def scenario_av_ids(folder):
-    """The ids of scenario.yaml's avs, in file order."""
-    path = os.path.join(folder, 'scenario.yaml')
-    if not os.path.isfile(path):
-        raise InputError('no scenario.yaml in %s' % folder)
+    """The ids of scenario.yaml's avs, in file order, as the stack reads the file
+    (scenario_info: every key checked, ids ROS names)."""
     try:
-        with open(path) as f:
-            sc = yaml.safe_load(f)
-    except yaml.YAMLError as e:
-        raise InputError('%s: %s' % (path, e))
-    avs = sc.get('avs') if isinstance(sc, dict) else None
-    if not isinstance(avs, list) or not avs:
-        raise InputError('%s: avs missing or empty (a list of {id, route, ...})' % path)
-    ids = []
-    for i, av in enumerate(avs):
-        av_id = av.get('id') if isinstance(av, dict) else None
-        if not isinstance(av_id, str) or not av_id.strip():
-            raise InputError('%s: avs[%d].id missing or not a string' % (path, i))
-        if av_id in ids:
-            raise InputError('%s: avs[%d].id %r twice' % (path, i, av_id))
-        if any(c in av_id for c in ' ,/'):
-            raise InputError('%s: avs[%d].id %r: no spaces, commas or slashes (it is a ROS namespace)' % (path, i, av_id))
-        ids.append(av_id)
-    return ids
+        return [av['id'] for av in scenario_info.load(folder)['avs']]
+    except (scenario_info.InputError, cpp_tool.ToolError) as e:
+        raise InputError(str(e))
 
 
 def parse_overrides(pairs, known):

@@ -24,7 +24,7 @@ if [ -n "${RUN_DIR:-}" ]; then out=$(realpath -m "$RUN_DIR"); rm -rf "$out"; fi
 # line (scripts/check_scenario.py): scenario.yaml's YAML, its name and AV count here;
 # the nodes check the rest at start (the scenario against its network, the config).
 info=$(/usr/bin/python3 "$here/scripts/check_scenario.py" --prog run_scenario "$folder") || exit 2
-IFS=$'\t' read -r name n_avs sumo_config <<< "$info"
+IFS=$'\t' read -r name n_avs sumo_config baseline <<< "$info"
 if [ -z "${RUN_DIR:-}" ]; then
   out="$(realpath -m "${OUT_DIR:-$here/out}")/$name"
   # out/<name> is this scenario's: two folders with the same name: would overwrite each
@@ -53,14 +53,14 @@ if ! /usr/bin/python3 "$here/scripts/check_scenario.py" --started "$out/roslaunc
   rm -f "$out/kpi.json"
   [ -f "$out/roslaunch.log" ] || exit 1  # no launch (ros_run.sh said why: e.g. its master did not start)
   echo "run_scenario: $(/usr/bin/python3 "$here/scripts/check_scenario.py" --launch-log "$out/roslaunch.log" \
-                          --sumo-config "$folder/$sumo_config")" >&2
+                          --sumo-config "$sumo_config")" >&2
   echo "  (the run's log: $out/roslaunch.log)" >&2
   exit 1
 fi
 [ -n "$summary" ] && printf '%s\n' "$summary"
 if [ ! -f "$out/kpi.json" ]; then echo "run_scenario: no kpi.json (see $out/roslaunch.log)" >&2; exit 1; fi
 # SUMO's own driver on the same route, depart and seed (scenario.yaml baseline: true): kpi.json's "baseline".
-if /usr/bin/python3 -c "import sys,yaml; sys.exit(0 if yaml.safe_load(open(sys.argv[1])).get('baseline') else 1)" "$folder/scenario.yaml"; then
+if [ "$baseline" = baseline ]; then
   seed=$(printf '%s\n' "$@" | sed -n 's/^seed:=//p' | tail -1)
   /usr/bin/python3 "$here/scripts/sumo_baseline.py" "$folder" --out "$out" ${seed:+--seed "$seed"} --merge-into "$out/kpi.json" || rc=1
 fi

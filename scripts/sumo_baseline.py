@@ -2,9 +2,11 @@
 """SUMO's own driver as the baseline of a coopdrive scenario: runs the
 scenario's SUMO configuration headless with, for each AV of scenario.yaml, an
 extra vehicle baseline_<av> of SUMO's default car (Krauss, DEFAULT_VEHTYPE
-attributes) on the AV's route, inserted as the stack inserts the AV (the first
-step, same lane, position and speed; src/sumo/sumo_session.cpp addEgo), next
-to the configuration's own background traffic. Writes into --out:
+attributes) on the AV's route, departing as the stack hands the AV to SUMO
+(after the warm-up, at the AV's depart; same lane, position and speed, SUMO's
+own `free` / `base`; src/nodes/sumo_bridge_node.cpp startSumo), next to the
+configuration's own background traffic. The scenario is read by the stack's
+own loader (scenario_info). Writes into --out:
   baseline.add.xml        the baseline vehicles and the SaveTLSStates events
   baseline_fcd.xml        SUMO's fcd-output (with acceleration)
   baseline_tls_states.xml SUMO's SaveTLSStates output for every tlLogic
@@ -29,10 +31,10 @@ import tempfile
 import xml.etree.ElementTree as ET
 from xml.sax.saxutils import quoteattr
 
-import yaml
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cpp_tool  # noqa: E402
 import red_violations  # noqa: E402
+import scenario_info  # noqa: E402
 import sumo_outputs  # noqa: E402
 
 STOP_SPEED = 0.1    # [m/s] below it a moving car has stopped (kpi.cpp kStopSpeed)
@@ -49,118 +51,28 @@ class SumoError(RuntimeError):
     """SUMO did not run the scenario to its end."""
 
 
-# --- scenario.yaml (as src/map/scenario.cpp loadScenario reads it) -----------
-
-def _require(node, key, ctx, file, kind):
-    """node[key] converted to `kind` ('str', 'float', 'int', 'str_list');
-    InputError naming file and key if it is missing, null or of the wrong type."""
-    if not isinstance(node, dict):
-        raise InputError("%s: '%s' is not a mapping (looking for '%s')" % (file, ctx or '<top level>', key))
-    name = '%s.%s' % (ctx, key) if ctx else key
-    if key not in node or node[key] is None:
-        raise InputError("%s: missing key '%s'" % (file, name))
-    v = node[key]
-    ok = {'str': isinstance(v, (str, int, float)) and not isinstance(v, bool),
-          'float': isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v),
-          'int': isinstance(v, int) and not isinstance(v, bool),
-          'str_list': isinstance(v, list) and all(isinstance(e, str) for e in v)}[kind]
-    if not ok:
-        want = {'str': 'a string', 'float': 'a finite number', 'int': 'an integer',
-                'str_list': 'a list of strings'}[kind]
-        raise InputError("%s: key '%s' has the wrong type (%r, expected %s)" % (file, name, v, want))
-    return {'str': str, 'float': float, 'int': int, 'str_list': list}[kind](v)
-
-
-def _file_list(value):
-    """A SUMO file-list option value: comma (or blank) separated."""
-    return [p for p in value.replace(',', ' ').split() if p]
-
+# --- scenario.yaml: through the stack's own loader (scenario_info) ---------
 
 def load_scenario(folder):
-    """Reads <folder>/scenario.yaml and the .sumocfg it names. Returns a dict
-    (name, folder, sumo_config, net_file, route_files, additional_files, begin,
-    step_length, seed, duration, avs [{id, route, depart_lane, depart_pos,
-    depart_speed, arrival_pos}]) with absolute paths. @raises InputError."""
-    folder = os.path.abspath(folder)
-    file = os.path.join(folder, 'scenario.yaml')
-    if not os.path.isfile(file):
-        raise InputError("no scenario.yaml in '%s'" % folder)
+    """The scenario as the stack reads it, checked against its network, depart_lane
+    best resolved (scenario_info.load). @raises InputError with the loader's message."""
     try:
-        with open(file) as f:
-            root = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError) as e:
-        raise InputError('%s: cannot read: %s' % (file, e))
-    sc = {'folder': folder, 'file': file}
-    sc['name'] = _require(root, 'name', '', file, 'str')
-    sc['step_length'] = _require(root, 'step_length', '', file, 'float')
-    sc['seed'] = _require(root, 'seed', '', file, 'int')
-    sc['duration'] = _require(root, 'duration', '', file, 'float')
-    if not sc['step_length'] > 0:
-        raise InputError('%s: step_length must be > 0' % file)
-    if not sc['duration'] > 0:
-        raise InputError('%s: duration must be > 0' % file)
-    cfg = _require(root, 'sumo_config', '', file, 'str')
-    sc['sumo_config'] = os.path.normpath(os.path.join(folder, cfg))
-    if not os.path.isfile(sc['sumo_config']):
-        raise InputError("%s: sumo_config '%s' does not exist" % (file, cfg))
-    try:
-        doc = ET.parse(sc['sumo_config']).getroot()
-    except ET.ParseError as e:
-        raise InputError("cannot parse '%s': %s" % (sc['sumo_config'], e))
-    cfg_dir = os.path.dirname(sc['sumo_config'])
-
-    def option(name):
-        el = doc.find('.//' + name)
-        return el.get('value') if el is not None else None
-
-    net = option('net-file')
-    if not net:
-        raise InputError("'%s' names no net-file" % sc['sumo_config'])
-    sc['net_file'] = os.path.normpath(os.path.join(cfg_dir, net))
-    if not os.path.isfile(sc['net_file']):
-        raise InputError("net-file '%s' does not exist" % sc['net_file'])
-    sc['route_files'] = [os.path.normpath(os.path.join(cfg_dir, p)) for p in _file_list(option('route-files') or '')]
-    sc['additional_files'] = [os.path.normpath(os.path.join(cfg_dir, p))
-                              for p in _file_list(option('additional-files') or '')]
-    for p in sc['additional_files']:
-        if not os.path.isfile(p):
-            raise InputError("additional file '%s' of '%s' does not exist" % (p, sc['sumo_config']))
-    try:
-        sc['begin'] = float(option('begin') or 0.0)
-    except ValueError:
-        raise InputError("'%s': begin is not a number" % sc['sumo_config'])
-    avs = root.get('avs')  # root is a mapping: _require checked it
-    if avs is None:
-        raise InputError("%s: missing key 'avs'" % file)
-    if not isinstance(avs, list) or not avs:
-        raise InputError('%s: avs must be a non-empty list' % file)
-    sc['avs'] = []
-    ids = set()
-    for i, node in enumerate(avs):
-        ctx = 'avs[%d]' % i
-        av = {'id': _require(node, 'id', ctx, file, 'str'),
-              'route': _require(node, 'route', ctx, file, 'str_list'),
-              'depart_lane': _require(node, 'depart_lane', ctx, file, 'int'),
-              'depart_pos': _require(node, 'depart_pos', ctx, file, 'float'),
-              'depart_speed': _require(node, 'depart_speed', ctx, file, 'float'),
-              'arrival_pos': _require(node, 'arrival_pos', ctx, file, 'float')}
-        if not av['route']:
-            raise InputError('%s: %s.route is empty' % (file, ctx))
-        if av['id'] in ids:
-            raise InputError("%s: %s.id '%s' twice" % (file, ctx, av['id']))
-        if not av['depart_speed'] >= 0:
-            raise InputError('%s: %s.depart_speed must be >= 0' % (file, ctx))
-        if av['arrival_pos'] < 0 and av['arrival_pos'] != -1:
-            raise InputError('%s: %s.arrival_pos must be >= 0 or -1 (the end of the route)' % (file, ctx))
-        ids.add(av['id'])
-        sc['avs'].append(av)
-    return sc
+        return scenario_info.load(folder, net=True)
+    except (scenario_info.InputError, cpp_tool.ToolError) as e:
+        raise InputError(str(e))
 
 
 # --- the SUMO run ------------------------------------------------------------
 
+def departs(sc, depart=None):
+    """{av id: SUMO depart time [s]}: each AV's as the stack hands it to SUMO (the
+    run's start time + its depart), or `depart` for all."""
+    return {av['id']: (sc['start_time'] + av['depart'] if depart is None else depart) for av in sc['avs']}
+
+
 def write_additional(path, sc, depart, tls_ids, tls_out):
-    """The baseline vehicles (DEFAULT_VEHTYPE + Krauss) and one SaveTLSStates per light."""
+    """The baseline vehicles (DEFAULT_VEHTYPE + Krauss), each departing at depart[av id]
+    (SUMO time), and one SaveTLSStates per light."""
     with open(path, 'w') as f:
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n'
                 '<!-- sumo_baseline.py: SUMO\'s driver on the AVs\' routes -->\n')
@@ -171,13 +83,14 @@ def write_additional(path, sc, depart, tls_ids, tls_out):
         # AV does (SUMO draws a factor per vehicle otherwise: 1.43 was seen, 71 km/h
         # in a 50 zone, which is no baseline for a car that keeps the limit).
         f.write('    <vType id=%s carFollowModel="Krauss" speedFactor="1" speedDev="0" color="0,0,255"/>\n' % quoteattr(VTYPE))
-        for av in sc['avs']:
+        for av in sorted(sc['avs'], key=lambda a: depart[a['id']]):  # by depart time, as SUMO wants them
             vid = PREFIX + av['id']
             f.write('    <route id=%s edges=%s/>\n' % (quoteattr('route_' + vid), quoteattr(' '.join(av['route']))))
             arrival = 'max' if av['arrival_pos'] == -1 else repr(av['arrival_pos'])
-            f.write('    <vehicle id=%s type=%s route=%s depart="%s" departLane="%d" departPos="%r" departSpeed="%r"'
+            pos = av['depart_pos'] if isinstance(av['depart_pos'], str) else repr(av['depart_pos'])  # free / base
+            f.write('    <vehicle id=%s type=%s route=%s depart="%r" departLane="%d" departPos="%s" departSpeed="%r"'
                     ' arrivalPos="%s"/>\n' % (quoteattr(vid), quoteattr(VTYPE), quoteattr('route_' + vid),
-                                              repr(depart), av['depart_lane'], av['depart_pos'],
+                                              depart[av['id']], av['depart_lane'], pos,
                                               av['depart_speed'], arrival))
         for tl in tls_ids:
             f.write('    <timedEvent type="SaveTLSStates" source=%s dest=%s/>\n' % (quoteattr(tl), quoteattr(tls_out)))
@@ -215,10 +128,12 @@ def run_sumo(sc, seed, out, depart, binary='sumo'):
     except sumo_outputs.ToolError as e:
         raise InputError(str(e))
     cmd = [binary, '-c', sc['sumo_config'], '--seed', str(seed), '--step-length', repr(sc['step_length']),
-           '--end', repr(sc['duration']), '--no-step-log', 'true'] + files['args'] + [
+           '--end', repr(sc['start_time'] + sc['duration']), '--no-step-log', 'true'] + files['args'] + [
            # The cfg's own additional files stay: the command line would override them.
            '--additional-files', ','.join(files['additional_files'] + [paths['add']]),
            '--fcd-output', paths['fcd.xml'], '--fcd-output.acceleration', 'true',
+           # from the warm-up's end, as the stack's fcd.xml
+           '--device.fcd.begin', repr(sc['begin'] + sc['warmup']),
            '--tripinfo-output', paths['tripinfo.xml'],
            # As the stack's SumoSession starts SUMO: collisions are reported, not resolved.
            '--collision.action', 'warn', '--collision.check-junctions', 'true']
@@ -346,8 +261,8 @@ def main(argv=None):
     ap.add_argument('--seed', type=int, help="SUMO --seed (default: the scenario's)")
     ap.add_argument('--out', help='output folder (default: that of --merge-into)')
     ap.add_argument('--depart', type=float,
-                    help="the baseline vehicles' depart time [s] (default: the .sumocfg's begin, 0 unless set: "
-                         'the stack inserts its AVs at the first step)')
+                    help="every baseline vehicle's depart time [s, SUMO time] (default: each AV's as the stack "
+                         "hands it to SUMO: the .sumocfg's begin + warmup + two steps + the AV's depart)")
     ap.add_argument('--merge-into', metavar='KPI_JSON',
                     help='add/replace the top-level "baseline" block of this kpi.json (written atomically)')
     ap.add_argument('--sumo', default='sumo', help='SUMO binary (default: sumo)')
@@ -358,10 +273,10 @@ def main(argv=None):
         sc = load_scenario(a.scenario)
         kpi = read_kpi(a.merge_into) if a.merge_into else None  # checked before the run
         seed = sc['seed'] if a.seed is None else a.seed
-        depart = sc['begin'] if a.depart is None else a.depart
-        if not (math.isfinite(depart) and sc['begin'] <= depart < sc['begin'] + sc['duration']):
-            raise InputError('--depart %g is outside the run [%g, %g)'
-                             % (depart, sc['begin'], sc['begin'] + sc['duration']))
+        end = sc['start_time'] + sc['duration']
+        if a.depart is not None and not (math.isfinite(a.depart) and sc['begin'] <= a.depart < end):
+            raise InputError('--depart %g is outside the run [%g, %g)' % (a.depart, sc['begin'], end))
+        depart = departs(sc, a.depart)
         out = os.path.abspath(a.out if a.out is not None else os.path.dirname(os.path.abspath(a.merge_into)))
         os.makedirs(out, exist_ok=True)
         if os.path.exists(os.path.join(out, 'baseline.json')):

@@ -8,30 +8,15 @@ implementation; the bridge links it) through its command-line tool
     cmd = ['sumo', '-c', cfg] + files['args'] + ['--additional-files', ','.join(files['additional_files'])]
 """
 import json
-import os
 import subprocess
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-class ToolError(RuntimeError):
-    pass
+import cpp_tool
+from cpp_tool import ToolError  # noqa: F401 (the callers catch sumo_outputs.ToolError)
 
 
 def tool():
-    """The sumo_outputs executable: $COOPDRIVE_SUMO_OUTPUTS, else next to the installed
-    scripts (<prefix>/share/coopdrive/scripts -> <prefix>/lib/coopdrive), else the
-    source tree's install/ or build/."""
-    env = os.environ.get('COOPDRIVE_SUMO_OUTPUTS')
-    candidates = [env] if env else []
-    candidates += [os.path.join(HERE, '..', '..', '..', 'lib', 'coopdrive', 'sumo_outputs'),
-                   os.path.join(HERE, '..', 'install', 'coopdrive', 'lib', 'coopdrive', 'sumo_outputs'),
-                   os.path.join(HERE, '..', 'build', 'coopdrive', 'devel', 'lib', 'coopdrive', 'sumo_outputs')]
-    for c in candidates:
-        if c and os.access(c, os.X_OK):
-            return os.path.normpath(c)
-    raise ToolError('sumo_outputs not found (looked in %s); `make build` builds it'
-                    % ', '.join(os.path.normpath(c) for c in candidates if c))
+    """The sumo_outputs executable ($COOPDRIVE_SUMO_OUTPUTS, installed, or the tree's build)."""
+    return cpp_tool.find('sumo_outputs')
 
 
 def run_files(cfg, out, own=()):

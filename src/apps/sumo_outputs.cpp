@@ -11,21 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "coopdrive/common/json.hpp"
 #include "coopdrive/sumo/sumo_outputs.hpp"
 
 namespace {
-std::string quoted(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      o += ' ';
-      continue;
-    }
-    o += c;
-  }
-  return o + "\"";
-}
+using coopdrive::common::jsonQuoted;
+std::string quoted(const std::string& s) { return jsonQuoted(s); }
 }  // namespace
 
 int main(int argc, char** argv) {

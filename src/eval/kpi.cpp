@@ -1,5 +1,7 @@
 #include "coopdrive/eval/kpi.hpp"
 
+#include "coopdrive/common/json.hpp"
+
 #include "coopdrive/common/atomic_file.hpp"
 
 // STL
@@ -25,20 +27,8 @@ double percentile(std::vector<double> v, double q) {
   const std::size_t i = static_cast<std::size_t>(std::ceil(q * v.size())) - 1;
   return v[std::min(i, v.size() - 1)];
 }
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream os;
-  os << std::setprecision(10) << v;
-  return os.str();
-}
-std::string quoted(const std::string& v) {
-  std::string o = "\"";
-  for (char c : v) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) o += c;
-  }
-  return o + "\"";
-}
+std::string num(double v) { return common::jsonNumber(v); }
+std::string quoted(const std::string& v) { return common::jsonQuoted(v); }
 bool changing(int state) { return state == 3 || state == 4; }  // LEFT/RIGHT_LANE_CHANGE
 }  // namespace
 
@@ -195,6 +185,18 @@ void KpiRecorder::arrived(const std::string& id, double t) {
   if (a.travel_time < 0.0) a.travel_time = t - std::max(0.0, a.first_t);
 }
 
+void KpiRecorder::departed(const std::string& id, double asked, double inserted) {
+  Av& a = av(id);
+  a.depart_asked = asked;
+  a.inserted = inserted;
+}
+
+void KpiRecorder::notInserted(const std::string& id, double asked) {
+  Av& a = av(id);
+  a.depart_asked = asked;
+  a.inserted = -1.0;
+}
+
 std::string KpiRecorder::avJson(const Av& a, bool per_av) const {
   std::ostringstream o;
   const double travel = a.travel_time >= 0.0 ? a.travel_time : a.last_t - std::max(0.0, a.first_t);
@@ -228,6 +230,9 @@ std::string KpiRecorder::avJson(const Av& a, bool per_av) const {
       << "}";
   }
   if (per_av) {
+    auto opt = [](double v) { return v < 0.0 ? std::string("null") : num(v); };
+    o << ", \"depart_s\": " << opt(a.depart_asked) << ", \"inserted_s\": " << opt(a.inserted)
+      << ", \"insertion_delay_s\": " << (a.inserted >= 0.0 ? num(a.inserted - a.depart_asked) : "null");
     o << ", \"destination_error\": " << (a.has_destination ? num(a.destination_error) : "null")
       << ", \"destination_reached\": " << (a.has_destination ? (a.destination_reached ? "true" : "false") : "null");
     o << ", \"dmm\": {";

@@ -32,6 +32,13 @@ void Lockstep::answer(const std::string& av, double stamp) {
 }
 
 void Lockstep::retire(const std::string& av) { const_cast<Av&>(at(av)).retired = true; }
+void Lockstep::hold(const std::string& av) { const_cast<Av&>(at(av)).held = true; }
+void Lockstep::join(const std::string& av) {
+  Av& a = const_cast<Av&>(at(av));
+  if (a.retired) throw std::invalid_argument("[eval::Lockstep::join] '" + av + "' has retired");
+  a.held = false;
+}
+bool Lockstep::held(const std::string& av) const { return at(av).held; }
 bool Lockstep::retired(const std::string& av) const { return at(av).retired; }
 double Lockstep::stamp(const std::string& av) const { return at(av).answered ? at(av).stamp : -1.0; }
 
@@ -40,13 +47,13 @@ bool Lockstep::ready(double target) const { return missing(target).empty(); }
 std::vector<std::string> Lockstep::missing(double target) const {
   std::vector<std::string> out;
   for (const auto& [id, a] : avs_)
-    if (!a.retired && (!a.answered || a.stamp < target - kStampTolerance)) out.push_back(id);
+    if (!a.retired && !a.held && (!a.answered || a.stamp < target - kStampTolerance)) out.push_back(id);
   return out;
 }
 
 bool Lockstep::allRetired() const {
   for (const auto& [id, a] : avs_)
-    if (!a.retired) return false;
+    if (!a.retired) return false;  // a held AV is still to come
   return true;
 }
 

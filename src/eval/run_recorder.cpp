@@ -107,7 +107,7 @@ RunRecorder::RunRecorder(const map::Scenario& scenario, std::shared_ptr<const ma
   for (const map::AvSpec& spec : scenario.avs) {
     Av a;
     a.spec = spec;
-    a.route = m->route(spec.route, spec.depart_lane, route_resolution, route_smoothing);
+    a.route = m->route(spec.route, map::departLaneIndex(spec, *m), route_resolution, route_smoothing);
     if (spec.arrival_pos >= 0.0) {
       // s of the arrival point: the start of the last edge on the route path + arrival_pos.
       const map::Edge& last = m->edge(spec.route.back());

@@ -272,6 +272,50 @@ std::vector<const Connection*> HdMap::connectionsFrom(const std::string& lane_id
   return out;
 }
 
+std::vector<const Connection*> HdMap::routeConnections(const std::vector<std::string>& edges, int depart_lane) const {
+  std::vector<const Connection*> out;
+  int current = depart_lane;
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+    const Connection* best = nullptr;
+    for (const Connection& c : connections_) {
+      if (c.from_edge != edges[i] || c.to_edge != edges[i + 1]) continue;
+      // Prefer the driven lane, then the nearest lane index, then straight on.
+      auto rank = [&](const Connection* k) {
+        return std::abs(k->from_lane - current) * 100 + std::abs(k->to_lane - current);
+      };
+      if (best == nullptr || rank(&c) < rank(best)) best = &c;
+    }
+    if (best == nullptr)
+      throw std::invalid_argument("[HdMap::route] no connection from edge '" + edges[i] + "' to '" +
+                                  edges[i + 1] + "'");
+    out.push_back(best);
+    current = best->to_lane;
+  }
+  return out;
+}
+
+int HdMap::bestDepartLane(const std::vector<std::string>& edges) const {
+  if (edges.empty() || !hasEdge(edges.front())) throw std::invalid_argument("[HdMap::bestDepartLane] unknown first edge");
+  const Edge& first = edge(edges.front());
+  int best = -1, best_changes = 0;
+  for (const std::string& id : first.lanes) {
+    const Lane& l = lane(id);
+    if (!l.allows("passenger")) continue;
+    int changes = 0, current = l.index;
+    for (const Connection* c : routeConnections(edges, l.index)) {
+      changes += std::abs(c->from_lane - current);
+      current = c->to_lane;
+    }
+    if (best < 0 || changes < best_changes) {
+      best = l.index;
+      best_changes = changes;
+    }
+  }
+  if (best < 0)
+    throw std::invalid_argument("[HdMap::bestDepartLane] no lane of edge '" + first.id + "' allows passenger cars");
+  return best;
+}
+
 Route HdMap::route(const std::vector<std::string>& edges, int depart_lane, double resolution,
                    int smoothing_passes) const {
   if (edges.empty()) throw std::invalid_argument("[HdMap::route] empty route");
@@ -292,19 +336,9 @@ Route HdMap::route(const std::vector<std::string>& edges, int depart_lane, doubl
   };
   std::vector<Piece> pieces;
   const Lane* current = &lane(first.lanes[depart_lane]);
+  const std::vector<const Connection*> chain = routeConnections(edges, depart_lane);
   for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
-    const Connection* best = nullptr;
-    for (const Connection& c : connections_) {
-      if (c.from_edge != edges[i] || c.to_edge != edges[i + 1]) continue;
-      // Prefer the driven lane, then the nearest lane index, then straight on.
-      auto rank = [&](const Connection* k) {
-        return std::abs(k->from_lane - current->index) * 100 + std::abs(k->to_lane - current->index);
-      };
-      if (best == nullptr || rank(&c) < rank(best)) best = &c;
-    }
-    if (best == nullptr)
-      throw std::invalid_argument("[HdMap::route] no connection from edge '" + edges[i] + "' to '" +
-                                  edges[i + 1] + "'");
+    const Connection* best = chain[i];
     // The route changes lanes only where it must; on this reference path the
     // change happens over the whole edge (the tactical layer refines it).
     current = &lane(edge(edges[i]).lanes.at(best->from_lane));

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -171,8 +172,8 @@ Scenario loadScenario(const std::string& folder) {
     }
   };
   if (!root.IsMap()) throw std::invalid_argument("[loadScenario] " + file + " is not a mapping");
-  known(root, {"name", "sumo_config", "step_length", "seed", "duration", "baseline", "avs", "infrastructure", "events",
-               "expect"},
+  known(root, {"name", "sumo_config", "step_length", "seed", "duration", "warmup", "baseline", "avs", "infrastructure",
+               "events", "expect"},
         file);
   Scenario sc;
   sc.folder = dir.string();
@@ -184,6 +185,12 @@ Scenario loadScenario(const std::string& folder) {
     throw std::invalid_argument("[loadScenario] " + file + ": step_length must be > 0");
   if (!(sc.duration > 0.0) || !std::isfinite(sc.duration))
     throw std::invalid_argument("[loadScenario] " + file + ": duration must be > 0");
+  if (root["baseline"]) sc.baseline = requireValue<bool>(root, "baseline", file);
+  if (root["warmup"]) {
+    sc.warmup = requireValue<double>(root, "warmup", file);
+    if (!(sc.warmup >= 0.0) || !std::isfinite(sc.warmup))
+      throw std::invalid_argument("[loadScenario] " + file + ": warmup must be >= 0 [s]");
+  }
   const std::string cfg = requireValue<std::string>(root, "sumo_config", file);
   sc.sumo_config = (dir / cfg).lexically_normal().string();
   if (!fs::is_regular_file(sc.sumo_config))
@@ -198,6 +205,14 @@ Scenario loadScenario(const std::string& folder) {
   sc.net_file = (fs::path(sc.sumo_config).parent_path() / net).lexically_normal().string();
   if (!fs::is_regular_file(sc.net_file))
     throw std::invalid_argument("[loadScenario] net-file '" + sc.net_file + "' does not exist");
+  if (const pugi::xml_node begin = doc.document_element().child("time").child("begin")) {
+    const std::string v = begin.attribute("value").as_string();
+    char* end = nullptr;
+    sc.begin = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !std::isfinite(sc.begin))  // SUMO also takes 12:00:00; we do not
+      throw std::invalid_argument("[loadScenario] '" + sc.sumo_config + "': <begin value=\"" + v +
+                                  "\"> is not a number of seconds");
+  }
   // additional-files: comma (or space) separated, relative to the .sumocfg.
   std::string adds = input.child("additional-files").attribute("value").as_string();
   std::replace(adds.begin(), adds.end(), ',', ' ');
@@ -214,15 +229,52 @@ Scenario loadScenario(const std::string& folder) {
   for (std::size_t i = 0; i < avs.size(); ++i) {
     const std::string ctx = file + ":avs[" + std::to_string(i) + "]";
     if (avs[i].IsMap())
-      known(avs[i], {"id", "route", "depart_lane", "depart_pos", "depart_speed", "arrival_pos", "platoon"}, ctx);
+      known(avs[i], {"id", "route", "depart", "depart_lane", "depart_pos", "depart_speed", "arrival_pos", "platoon"},
+            ctx);
     AvSpec av;
     av.id = requireValue<std::string>(avs[i], "id", ctx);
     av.route = requireValue<std::vector<std::string>>(avs[i], "route", ctx);
-    av.depart_lane = requireValue<int>(avs[i], "depart_lane", ctx);
-    av.depart_pos = requireValue<double>(avs[i], "depart_pos", ctx);
+    // depart_lane: an index or `best`; depart_pos: metres, `free` or `base` (SUMO's words).
+    const std::string lane = requireValue<std::string>(avs[i], "depart_lane", ctx);
+    const std::string pos = requireValue<std::string>(avs[i], "depart_pos", ctx);
+    if (lane == "best") {
+      av.depart_lane = AvSpec::kBestLane;
+    } else {
+      try {
+        av.depart_lane = requireValue<int>(avs[i], "depart_lane", ctx);
+      } catch (const std::invalid_argument&) {
+        av.depart_lane = -1;
+      }
+      if (av.depart_lane < 0)
+        throw std::invalid_argument("[loadScenario] " + ctx + ".depart_lane: '" + lane +
+                                    "' is neither a lane index (>= 0) nor 'best'");
+    }
+    if (pos == "free" || pos == "base") {
+      av.depart_pos_mode = pos == "free" ? AvSpec::DepartPos::kFree : AvSpec::DepartPos::kBase;
+    } else {
+      try {
+        av.depart_pos = requireValue<double>(avs[i], "depart_pos", ctx);
+      } catch (const std::invalid_argument&) {
+        throw std::invalid_argument("[loadScenario] " + ctx + ".depart_pos: '" + pos +
+                                    "' is neither metres nor 'free' / 'base'");
+      }
+    }
     av.depart_speed = requireValue<double>(avs[i], "depart_speed", ctx);
+    if (avs[i]["depart"]) {
+      av.depart = requireValue<double>(avs[i], "depart", ctx);
+      if (!(av.depart >= 0.0) || !(av.depart < sc.duration))
+        throw std::invalid_argument("[loadScenario] " + ctx + ".depart must be in [0, duration) [s after the warm-up]");
+    }
     av.arrival_pos = requireValue<double>(avs[i], "arrival_pos", ctx);
     if (av.route.empty()) throw std::invalid_argument("[loadScenario] " + ctx + ".route is empty");
+    // The id is the AV's ROS namespace (/av1/...) and its SUMO vehicle id: a ROS base name.
+    const bool ros_name = !av.id.empty() && std::isalpha(static_cast<unsigned char>(av.id[0])) &&
+                          std::all_of(av.id.begin(), av.id.end(), [](char c) {
+                            return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                          });
+    if (!ros_name)
+      throw std::invalid_argument("[loadScenario] " + ctx + ".id '" + av.id +
+                                  "': a letter, then letters, digits or '_' (it is the AV's ROS namespace)");
     if (!ids.insert(av.id).second) throw std::invalid_argument("[loadScenario] " + ctx + ".id '" + av.id + "' twice");
     if (!(av.depart_speed >= 0.0)) throw std::invalid_argument("[loadScenario] " + ctx + ".depart_speed must be >= 0");
     if (const YAML::Node pl = avs[i]["platoon"]) {
@@ -303,11 +355,18 @@ void validateAgainstNet(const Scenario& s, const HdMap& net) {
         fail(".route[" + std::to_string(k) + "]: unknown route edge '" + a.route[k] + "' (not in " + s.net_file + ")");
     const Edge& first = net.edge(a.route.front());
     const Edge& last = net.edge(a.route.back());
-    if (a.depart_lane < 0 || a.depart_lane >= static_cast<int>(first.lanes.size()))
+    if (a.depart_lane != AvSpec::kBestLane &&
+        (a.depart_lane < 0 || a.depart_lane >= static_cast<int>(first.lanes.size())))
       fail(".depart_lane: " + std::to_string(a.depart_lane) + " but edge '" + first.id + "' has " +
            std::to_string(first.lanes.size()) + " lane(s)");
-    const double first_len = net.lane(first.lanes[static_cast<std::size_t>(a.depart_lane)]).length;
-    if (!(a.depart_pos >= 0.0) || a.depart_pos > first_len)
+    int lane = 0;
+    try {
+      lane = departLaneIndex(a, net);
+    } catch (const std::exception& e) {
+      fail(".route: " + std::string(e.what()));
+    }
+    const double first_len = net.lane(first.lanes[static_cast<std::size_t>(lane)]).length;
+    if (a.depart_pos_mode == AvSpec::DepartPos::kGiven && (!(a.depart_pos >= 0.0) || a.depart_pos > first_len))
       fail(".depart_pos: " + num(a.depart_pos) + " m is not on edge '" + first.id + "' (0 .. " +
            num(first_len) + " m)");
     const double last_len = net.lane(last.lanes.front()).length;
@@ -315,11 +374,15 @@ void validateAgainstNet(const Scenario& s, const HdMap& net) {
       fail(".arrival_pos: " + num(a.arrival_pos) + " m is beyond edge '" + last.id + "' (" +
            num(last_len) + " m; -1 = its end)");
     try {
-      net.route(a.route, a.depart_lane, 5.0, 0);  // connections between the edges
+      net.route(a.route, lane, 5.0, 0);  // connections between the edges
     } catch (const std::exception& e) {
       fail(".route: " + std::string(e.what()));
     }
   }
+}
+
+int departLaneIndex(const AvSpec& av, const HdMap& net) {
+  return av.depart_lane == AvSpec::kBestLane ? net.bestDepartLane(av.route) : av.depart_lane;
 }
 
 std::size_t avIndex(const Scenario& scenario, const std::string& id) {

@@ -91,6 +91,7 @@ inline AvContext loadAvContext(const ros::NodeHandle& pnh) {
   c.spec = *it;
   const std::shared_ptr<const map::HdMap> m = loadHdMap(c.scenario.net_file, who);
   map::validateAgainstNet(c.scenario, *m);
+  c.spec.depart_lane = map::departLaneIndex(c.spec, *m);  // `best` resolved: the route starts on it
   c.route = m->route(c.spec.route, c.spec.depart_lane, resolution, smoothing);
   c.depart_lane_id = c.route.lanes.front().lane;
   c.variants = std::make_shared<RouteVariants>(m, c.spec.route, resolution, smoothing);

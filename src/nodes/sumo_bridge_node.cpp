@@ -14,6 +14,12 @@
 // drives: only those are inserted and waited for. ~realtime paces the lockstep
 // to the wall clock (for sumo-gui / RViz); with ~gui the view follows the
 // first AV and every AV has its own colour.
+// Warm-up and depart (docs/scenarios.md "Depart and warm-up"): SUMO first runs
+// the city alone for scenario.yaml warmup seconds (ROS time 0 is its end); each
+// AV is then handed to SUMO with its depart time, and SUMO inserts it by its
+// own rule. From the step it appears, the AV joins the lockstep: its
+// <av>/departure (latched) tells its vehicle_sim where its plant starts.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -25,6 +31,7 @@
 #include <iterator>
 #include <sstream>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include <unistd.h>
@@ -33,6 +40,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "coopdrive/Departure.h"
 #include "coopdrive/Manoeuvre.h"
 #include "coopdrive/PlatoonStatus.h"
 #include "coopdrive/ObjectList.h"
@@ -117,6 +125,8 @@ class SumoBridgeRos {
     if (seed >= 0) scenario_.seed = seed;
     sensor_range_ = requireParam<double>(pnh, "sensor_range");
     timeout_ = requireParam<double>(pnh, "lockstep_timeout");
+    insertion_timeout_ = requireParam<double>(pnh, "insertion_timeout");
+    if (!(insertion_timeout_ >= 0.0)) throw std::invalid_argument("insertion_timeout must be >= 0 [s]");
     republish_ = requireParam<double>(pnh, "republish_period");
     geometry_ = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
     const double resolution = requireParam<double>(pnh, "route_resolution");
@@ -163,6 +173,7 @@ class SumoBridgeRos {
       a.spec = av;
       a.route = &judge_->route(av.id);
       a.objects_pub = nh.advertise<coopdrive::ObjectList>(av.id + "/objects", 10);
+      a.departure_pub = nh.advertise<coopdrive::Departure>(av.id + "/departure", 1, true);
       a.state_sub = subscribeStep<coopdrive::VehicleState>(nh,
           av.id + "/vehicle_state", 20, [this, id = av.id](const coopdrive::VehicleState::ConstPtr& m) {
             if (!std::isfinite(m->header.stamp.toSec())) return;
@@ -236,6 +247,7 @@ class SumoBridgeRos {
         publishWorld(t);
         // 2. Wait for every AV's plant to have integrated to t + dt.
         waitForStates(t + dt, t);
+        joined_now_ = false;
         if (t == 0.0) {
           // Start-up: roslaunch's start (the bridge's parent) to the first lockstep step.
           step0 = std::chrono::steady_clock::now();
@@ -250,6 +262,10 @@ class SumoBridgeRos {
         // 3. Record, move the AVs, step SUMO, collisions.
         bool all_arrived = true;
         for (auto& [id, a] : avs_) {
+          if (!a.joined) {  // still to come
+            all_arrived = false;
+            continue;
+          }
           if (a.arrived) continue;  // SUMO drives it off its route's end; its KPIs are final
           const auto& s = *a.state;
           record(id, a, s);
@@ -261,8 +277,11 @@ class SumoBridgeRos {
           }
         }
         fireEvents(t);
+        addFree(t + dt);
         session_->step();
         checkDemand();
+        noteInserted();
+        joinInserted(t + dt);
         // Contacts at t + dt: SUMO's collisions of the step and our box check over SUMO's placement.
         for (const eval::ContactEpisode& e : judge_->contacts(t + dt, footprints(), session_->collisionPairs()))
           ROS_ERROR("sumo_bridge: contact between %s and %s at t=%.1f s (%s%s%s, %.2f m deep)", e.a.c_str(),
@@ -275,6 +294,12 @@ class SumoBridgeRos {
       }
       if (t >= scenario_.duration - 1e-9) finished = true;
       if (!finished) throw std::runtime_error("the run was shut down before its end (a required node died?)");
+      std::string never;
+      for (const auto& [id, a] : avs_)
+        if (!a.joined) never += " " + id + " (depart " + std::to_string(a.spec.depart) + " s)";
+      if (!never.empty())
+        throw std::runtime_error("SUMO never inserted" + never + " before the run's end: no room at the depart "
+                                 "position (kpi.json per_av inserted_s)");
     } catch (const std::exception& e) {
       ROS_ERROR("sumo_bridge: run failed at t=%.2f s: %s", t, e.what());
       judge_->kpi().fail(e.what());
@@ -317,7 +342,110 @@ class SumoBridgeRos {
     coopdrive::ObjectList last_objects;
     double last_traj = -1.0;
     bool arrived = false;
+    bool added = false;           ///< handed to SUMO (addEgo): it inserts it when there is room
+    bool inserted = false;        ///< SUMO has inserted it (noteInserted)
+    std::string insert_lane;      ///< where: its lane,
+    double insert_pos = 0.0;      ///< [m] its front bumper's lane position,
+    double insert_speed = 0.0;    ///< [m/s] its speed
+    bool joined = false;          ///< SUMO inserted it and it is in the lockstep
+    ros::Publisher departure_pub; ///< latched coopdrive/Departure once it joined
   };
+
+  /// The AV as SUMO gets it: its scenario.yaml depart lane and place, its URDF's body, its colour.
+  sumo::EgoSpec egoSpec(const map::AvSpec& s) const {
+    sumo::EgoSpec e;
+    e.id = s.id;
+    e.route = s.route;
+    e.depart_lane = map::departLaneIndex(s, *map_);
+    // SUMO places a vehicle by its front bumper: the AV's reference point at depart_pos.
+    e.depart_pos = std::min(s.depart_pos + geometry_.front_offset, departLaneLength(s));
+    if (s.depart_pos_mode == map::AvSpec::DepartPos::kBase) e.depart_pos_word = "base";
+    e.depart_speed = s.depart_speed;
+    e.length = geometry_.length;
+    e.width = geometry_.width;
+    e.front_offset = geometry_.front_offset;
+    e.color = sumo::avColor(map::avIndex(scenario_, s.id));  // the scenario's order: av i gets colour i
+    return e;
+  }
+
+  double departLaneLength(const map::AvSpec& s) const {
+    const map::Edge& first = map_->edge(s.route.front());
+    return map_->lane(first.lanes.at(static_cast<std::size_t>(map::departLaneIndex(s, *map_)))).length;
+  }
+
+  /// depart_pos `free`: each AV whose depart comes by `t` [s] and is not handed to
+  /// SUMO yet goes to the middle of its depart lane's longest free stretch
+  /// (sumo::freeDepartPos) once there is one; SUMO inserts it there in the step to t.
+  void addFree(double t) {
+    for (const map::AvSpec& s : scenario_.avs) {
+      Av& a = avs_.at(s.id);
+      if (a.added || s.depart_pos_mode != map::AvSpec::DepartPos::kFree || t + 1e-9 < s.depart) continue;
+      const std::string lane = map_->edge(s.route.front()).lanes.at(static_cast<std::size_t>(map::departLaneIndex(s, *map_)));
+      const std::optional<double> front = sumo::freeDepartPos(session_->laneOccupants(lane), departLaneLength(s),
+                                                              geometry_.length, session_->egoMinGap());
+      if (!front) continue;  // no room on the lane now: again at the next step (insertion_timeout)
+      sumo::EgoSpec e = egoSpec(s);
+      e.depart_pos = *front;
+      session_->addEgo(e);
+      a.added = true;
+    }
+  }
+
+  /// Where SUMO inserted the AVs that are new in the network since the last call:
+  /// their lane, front bumper position and speed then.
+  void noteInserted() {
+    for (auto& [id, a] : avs_)
+      if (!a.joined && !a.inserted && session_->hasVehicle(id)) {
+        std::tie(a.insert_lane, a.insert_pos) = session_->lanePosition(id);
+        a.insert_speed = session_->vehicleSpeed(id);
+        a.inserted = true;
+      }
+  }
+
+  /// The AVs SUMO has inserted join the lockstep at `t` [s]: their surroundings
+  /// subscribed, their departure published (their plant starts there). An AV
+  /// still waiting insertion_timeout after its depart fails the run.
+  void joinInserted(double t) {
+    noteInserted();
+    for (const map::AvSpec& spec : scenario_.avs) {
+      Av& a = avs_.at(spec.id);
+      if (a.joined) continue;
+      if (!a.inserted) {
+        if (t > spec.depart + insertion_timeout_ + 1e-9)
+          throw std::runtime_error("SUMO has not inserted '" + spec.id + "' " + std::to_string(insertion_timeout_) +
+                                   " s after its depart (" + std::to_string(spec.depart) +
+                                   " s): its depart position stays blocked (sumo_bridge.yaml insertion_timeout; "
+                                   "depart_pos: free lets SUMO choose the position)");
+        continue;
+      }
+      session_->subscribeSurroundings(spec.id, sensor_range_);
+      const std::string& lane = a.insert_lane;
+      const double pos = a.insert_pos;
+      coopdrive::Departure d;
+      d.header.stamp = ros::Time(t);
+      d.header.frame_id = "map";
+      // The plant's reference point: a given depart_pos exactly (SUMO was asked for
+      // the front bumper front_offset ahead of it), else front_offset behind the
+      // front bumper SUMO placed. On the first edge, so lane position = route s.
+      d.s = spec.depart_pos_mode == map::AvSpec::DepartPos::kGiven ? spec.depart_pos
+                                                                  : std::max(0.0, pos - geometry_.front_offset);
+      if (pos < geometry_.front_offset - 1e-6)  // cannot happen with base / free / a given depart_pos
+        ROS_WARN("sumo_bridge: %s entered with its front %.2f m into its lane: its plant starts at the lane's start",
+                 spec.id.c_str(), pos);
+      d.speed = a.insert_speed;
+      d.lane = lane;
+      a.departure_pub.publish(d);
+      a.joined = true;
+      joined_now_ = true;
+      lockstep_->join(spec.id);
+      judge_->kpi().departed(spec.id, spec.depart, t);
+      if (t > spec.depart + scenario_.step_length + 1e-9)
+        ROS_WARN("sumo_bridge: %s entered at t=%.1f s, %.1f s after its depart (no room before)", spec.id.c_str(), t,
+                 t - spec.depart);
+      else
+        ROS_INFO("sumo_bridge: %s entered at t=%.1f s on %s at %.1f m", spec.id.c_str(), t, lane.c_str(), pos);
+    }
+  }
 
   /// Real-time pacing: waits (spinning, so nothing queues up) until `sim_time`
   /// [s] of wall time since `wall0` have passed; returns at once when off.
@@ -350,6 +478,12 @@ class SumoBridgeRos {
     p.seed = scenario_.seed;
     p.port = traci_port_;
     p.extra_args = {"--fcd-output", (fs::path(out_dir_) / "fcd.xml").string(), "--quit-on-end", "true"};
+    if (scenario_.warmup > 0.0) {  // fcd.xml from the warm-up's end: the run's world (Bologna: 360 MB otherwise)
+      std::ostringstream w;
+      w.precision(17);
+      w << scenario_.begin + scenario_.warmup;
+      p.extra_args.insert(p.extra_args.end(), {"--device.fcd.begin", w.str()});
+    }
     p.error_log = (fs::path(out_dir_) / "sumo_messages.log").string();
     if (gui_) p.extra_args.insert(p.extra_args.end(), {"--start", "true", "--window-size", kGuiWindow});
     // Whatever the scenario's .sumocfg and additional files write (tripinfo,
@@ -381,20 +515,31 @@ class SumoBridgeRos {
     session_ = std::make_unique<sumo::SumoSession>(p);
     for (auto& [id, a] : avs_)
       judge_->openLog(id, std::make_unique<std::ofstream>(fs::path(out_dir_) / (id + "_log.csv")));
-    for (std::size_t i = 0; i < scenario_.avs.size(); ++i) {  // the scenario's order: av i gets colour i
-      const Av& a = avs_.at(scenario_.avs[i].id);
-      session_->addEgo({a.spec.id, a.spec.route, a.spec.depart_lane, a.spec.depart_pos, a.spec.depart_speed,
-                        geometry_.length, geometry_.width, geometry_.front_offset, sumo::avColor(i)});
+    // The warm-up: the city alone, at SUMO's own speed.
+    if (scenario_.warmup > 0.0) {
+      const auto w0 = std::chrono::steady_clock::now();
+      session_->runUntil(session_->time() + scenario_.warmup);
+      checkDemand();
+      ROS_INFO("sumo_bridge: warm-up of %.0f s simulated in %.1f s, SUMO at t=%.1f s", scenario_.warmup,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count(), session_->time());
     }
-    session_->step();  // inserts the AVs; ROS time 0 is this SUMO time
-    sumo_t0_ = session_->time();
-    for (auto& [id, a] : avs_) {
-      if (!session_->hasVehicle(id)) throw std::runtime_error("SUMO did not insert '" + id + "' at its depart position");
-      session_->subscribeSurroundings(id, sensor_range_);
+    // ROS time 0 is two steps on: the AVs of depart 0 inserted, their subscriptions filled.
+    const double t0 = session_->time() + 2.0 * scenario_.step_length;
+    for (const map::AvSpec& s : scenario_.avs) {
+      lockstep_->hold(s.id);
+      if (s.depart_pos_mode == map::AvSpec::DepartPos::kFree) continue;  // handed over at its depart (addFree)
+      sumo::EgoSpec e = egoSpec(s);
+      if (s.depart > 0.0) e.depart_time = t0 + s.depart;
+      session_->addEgo(e);
+      avs_.at(s.id).added = true;
     }
-    session_->step();  // fills the subscriptions (the AVs stay where SUMO put them)
+    addFree(0.0);
+    session_->step();  // inserts the AVs of depart 0 (when there is room)
+    noteInserted();
+    session_->step();  // the step before ROS time 0 (the AVs stay where SUMO put them)
     checkDemand();
     sumo_t0_ = session_->time();
+    joinInserted(0.0);
     if (gui_) {
       const std::string& first = scenario_.avs.front().id;
       try {
@@ -427,7 +572,7 @@ class SumoBridgeRos {
     std::map<std::string, coopdrive::ObjectList> lists;
     for (const map::AvSpec& spec : scenario_.avs) {  // scenario order: the channel's sender order
       Av& a = avs_.at(spec.id);
-      if (a.arrived) continue;  // out of the network: its stack gets no more objects
+      if (a.arrived || !a.joined) continue;  // out of the network: its stack gets no (more) objects
       coopdrive::ObjectList& ol = lists[spec.id];
       ol.header.stamp = ros::Time(t);
       ol.header.frame_id = "map";
@@ -513,7 +658,8 @@ class SumoBridgeRos {
     const auto start = std::chrono::steady_clock::now();
     // The first step also waits for every AV's stack to start: with many AVs on a
     // few cores that takes longer than one step may, so lockstep_timeout per AV then.
-    const double limit = t == 0.0 ? timeout_ * static_cast<double>(avs_.size()) : timeout_;
+    // So does the step an AV joins at (a later depart: its stack answers for the first time).
+    const double limit = t == 0.0 || joined_now_ ? timeout_ * static_cast<double>(avs_.size()) : timeout_;
     auto last_pub = start;
     for (;;) {
       ros::spinOnce();
@@ -547,7 +693,7 @@ class SumoBridgeRos {
   std::string trajectoriesMissing(double t) const {
     std::string out;
     for (const auto& [id, a] : avs_)
-      if (!a.arrived && a.last_traj < t - 1e-6) out += " " + id;
+      if (a.joined && !a.arrived && a.last_traj < t - 1e-6) out += " " + id;
     return out;
   }
 
@@ -700,7 +846,8 @@ class SumoBridgeRos {
   sumo::RealTimePacer pacer_{false};
   std::chrono::steady_clock::time_point constructed_ = std::chrono::steady_clock::now();
   double launch_age_at_start_ = -1.0;  ///< [s] roslaunch's age when the bridge was constructed (< 0: unknown)
-  double sensor_range_ = 0, timeout_ = 0, republish_ = 0, sumo_t0_ = 0;
+  double sensor_range_ = 0, timeout_ = 0, republish_ = 0, sumo_t0_ = 0, insertion_timeout_ = 0;
+  bool joined_now_ = false;  ///< an AV joined at the step being waited for
   model::VehicleGeometry geometry_;
   std::map<std::string, std::string> last_signals_;
   std::vector<bool> event_fired_;

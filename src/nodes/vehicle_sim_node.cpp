@@ -5,6 +5,10 @@
 // (~base_frame, e.g. av1/base_link), and the URDF's fixed joints as static
 // transforms between its links with the same prefix (av1/front_axle, ...), so
 // RViz draws the body of every AV from its robot_description.
+// The plant starts when the AV enters the world: on the bridge's latched
+// <av>/departure (coopdrive/Departure: its time, s on the route, speed), on the
+// lane centre there. Before that it publishes nothing (the AV is not driving).
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -16,6 +20,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "coopdrive/ActuatorCommand.h"
+#include "coopdrive/Departure.h"
 #include "coopdrive/VehicleState.h"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
@@ -53,34 +58,46 @@ class VehicleSimRos {
  public:
   VehicleSimRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     const AvContext ctx = loadAvContext(pnh);
-    const map::Route& route = ctx.route;
-    const map::AvSpec* spec = &ctx.spec;
+    route_ = ctx.route;
     dt_ = ctx.scenario.step_length;
-    // Start on the lane centre at depart_pos with depart_speed (as SUMO inserts it).
-    const double s0 = spec->depart_pos;
-    sim::PlantState x0;
-    const auto p = route.path->centreLine().position(s0);
-    x0.x = p.x();
-    x0.y = p.y();
-    x0.psi = route.path->centreLine().heading(s0);
-    x0.vx = spec->depart_speed;
     const model::VehicleGeometry g = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
-    plant_ = std::make_unique<sim::VehiclePlant>(
-        sim::loadPlantParams(requireParam<std::string>(pnh, "plant_config"), g.lf, g.lr), x0);
+    params_ = sim::loadPlantParams(requireParam<std::string>(pnh, "plant_config"), g.lf, g.lr);
     frame_ = requireParam<std::string>(pnh, "base_frame");
     // The body's frames for RViz: static, latched once.
     static_tf_.sendTransform(urdfStaticTransforms(requireParam<std::string>(pnh, "vehicle_urdf"), frame_));
     pub_ = nh.advertise<coopdrive::VehicleState>("vehicle_state", 10);
     sub_ = nh.subscribe("actuator_cmd", 10, &VehicleSimRos::onCommand, this, stepHints());
+    departure_sub_ = nh.subscribe("departure", 1, &VehicleSimRos::onDeparture, this, stepHints());
     // Until the chain has answered, the current state is offered again: a
     // subscriber that connected late must not stall the lockstep.
     timer_ = nh.createWallTimer(ros::WallDuration(requireParam<double>(pnh, "republish_period")),
-                                [this](const ros::WallTimerEvent&) { publish(); });
-    publish();
+                                [this](const ros::WallTimerEvent&) {
+                                  if (plant_) publish();
+                                });
   }
 
  private:
+  /// The AV entered the world: the plant starts on the lane centre at s, with its speed, at the stamp.
+  void onDeparture(const coopdrive::Departure& d) {
+    if (plant_) return;  // once (a latched message comes again on a reconnect)
+    const double t0 = d.header.stamp.toSec();
+    if (!std::isfinite(t0) || !std::isfinite(d.s) || !std::isfinite(d.speed) || d.speed < 0.0) {
+      ROS_ERROR("vehicle_sim: departure with a non-finite time, s or speed ignored");
+      return;
+    }
+    const double s0 = std::clamp(d.s, 0.0, route_.path->centreLine().length());
+    sim::PlantState x0;
+    const auto p = route_.path->centreLine().position(s0);
+    x0.x = p.x();
+    x0.y = p.y();
+    x0.psi = route_.path->centreLine().heading(s0);
+    x0.vx = d.speed;
+    plant_ = std::make_unique<sim::VehiclePlant>(params_, x0, t0);
+    publish();
+  }
+
   void onCommand(const coopdrive::ActuatorCommand& cmd) {
+    if (!plant_) return;  // not in the world yet
     // 1. Only the command for the current state's time advances the plant.
     if (std::abs(cmd.header.stamp.toSec() - plant_->time()) > 1e-6) return;
     if (!std::isfinite(cmd.steering) || !std::isfinite(cmd.drive_force)) {
@@ -124,11 +141,13 @@ class VehicleSimRos {
     tf_.sendTransform(tf);
   }
 
+  map::Route route_;
+  sim::PlantParams params_;
   std::unique_ptr<sim::VehiclePlant> plant_;
   double dt_ = 0.1, steering_ = 0.0, force_ = 0.0;
   std::string frame_;
   ros::Publisher pub_;
-  ros::Subscriber sub_;
+  ros::Subscriber sub_, departure_sub_;
   ros::WallTimer timer_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;

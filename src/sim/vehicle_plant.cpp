@@ -137,9 +137,10 @@ int plantRhs(realtype, N_Vector y, N_Vector ydot, void* user) {
 }
 }  // namespace
 
-VehiclePlant::VehiclePlant(const PlantParams& params, const PlantState& initial)
-    : p_(params), state_(initial), impl_(std::make_unique<Impl>()) {
+VehiclePlant::VehiclePlant(const PlantParams& params, const PlantState& initial, double t0)
+    : p_(params), state_(initial), time_(t0), impl_(std::make_unique<Impl>()) {
   p_.validate();
+  if (!std::isfinite(t0)) throw std::invalid_argument("[VehiclePlant::VehiclePlant] start time is not finite");
   const double init[kN] = {initial.x, initial.y, initial.psi, initial.vx, initial.vy,
                            initial.yaw_rate, initial.delta, initial.force};
   for (double v : init)
@@ -148,7 +149,7 @@ VehiclePlant::VehiclePlant(const PlantParams& params, const PlantState& initial)
   impl_->y = N_VNew_Serial(kN, impl_->ctx);
   if (impl_->y == nullptr) throw std::runtime_error("[VehiclePlant] N_VNew_Serial failed");
   std::copy(init, init + kN, N_VGetArrayPointer(impl_->y));
-  impl_->mem = ERKStepCreate(plantRhs, 0.0, impl_->y, impl_->ctx);
+  impl_->mem = ERKStepCreate(plantRhs, time_, impl_->y, impl_->ctx);
   if (impl_->mem == nullptr) throw std::runtime_error("[VehiclePlant] ERKStepCreate failed");
   if (ERKStepSStolerances(impl_->mem, p_.relative_tolerance, p_.absolute_tolerance) != ARK_SUCCESS ||
       ERKStepSetMaxNumSteps(impl_->mem, 100000) != ARK_SUCCESS)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 // SUMO
@@ -118,8 +119,15 @@ void SumoSession::addEgo(const EgoSpec& ego) {
     libtraci::VehicleType::setWidth(type, ego.width);
     const libsumo::TraCIColor color(ego.color.r, ego.color.g, ego.color.b, ego.color.a);
     libtraci::VehicleType::setColor(type, color);
-    libtraci::Vehicle::add(ego.id, route, type, "now", std::to_string(ego.depart_lane),
-                           std::to_string(ego.depart_pos), std::to_string(ego.depart_speed));
+    // SUMO inserts it by its own rule (a free gap at the depart position), at
+    // depart_time or at the first step after it where there is room.
+    std::ostringstream depart, pos;
+    depart.precision(17);
+    pos.precision(17);
+    if (ego.depart_time >= 0.0) depart << ego.depart_time; else depart << "now";
+    if (ego.depart_pos_word.empty()) pos << ego.depart_pos; else pos << ego.depart_pos_word;
+    libtraci::Vehicle::add(ego.id, route, type, depart.str(), std::to_string(ego.depart_lane), pos.str(),
+                           std::to_string(ego.depart_speed));
     // The vehicle's own colour too: sumo-gui's default scheme ("given vehicle/type/route
     // color") shows it whatever vTypes the scenario's additional files define.
     libtraci::Vehicle::setColor(ego.id, color);
@@ -232,6 +240,14 @@ void SumoSession::step() {
       }
     }
     libtraci::Simulation::step();
+    return 0;
+  });
+}
+
+void SumoSession::runUntil(double time) {
+  if (!std::isfinite(time)) throw std::invalid_argument("[SumoSession::runUntil] non-finite time");
+  traci("runUntil", [&] {
+    if (libtraci::Simulation::getTime() + 1e-9 < time) libtraci::Simulation::step(time);
     return 0;
   });
 }
@@ -379,6 +395,52 @@ void SumoSession::requireVehicle(const char* what, const std::string& id) const 
 double SumoSession::vehicleSpeed(const std::string& id) const {
   requireVehicle("vehicleSpeed", id);
   return traci("vehicleSpeed", [&] { return libtraci::Vehicle::getSpeed(id); });
+}
+
+std::pair<std::string, double> SumoSession::lanePosition(const std::string& id) const {
+  requireVehicle("lanePosition", id);
+  return traci("lanePosition", [&] {
+    return std::make_pair(libtraci::Vehicle::getLaneID(id), libtraci::Vehicle::getLanePosition(id));
+  });
+}
+
+std::vector<LaneOccupant> SumoSession::laneOccupants(const std::string& lane_id) const {
+  return traci("laneOccupants", [&] {
+    std::vector<LaneOccupant> out;
+    for (const std::string& v : libtraci::Lane::getLastStepVehicleIDs(lane_id))
+      out.push_back({libtraci::Vehicle::getLanePosition(v), libtraci::Vehicle::getLength(v),
+                     libtraci::Vehicle::getMinGap(v)});
+    return out;
+  });
+}
+
+double SumoSession::egoMinGap() const {
+  return traci("egoMinGap", [&] { return libtraci::VehicleType::getMinGap("DEFAULT_VEHTYPE"); });
+}
+
+std::optional<double> freeDepartPos(std::vector<LaneOccupant> occupants, double lane_length, double length,
+                                    double min_gap) {
+  if (!(length > 0.0) || !std::isfinite(length)) throw std::invalid_argument("[freeDepartPos] length must be > 0");
+  if (!(min_gap >= 0.0) || !std::isfinite(min_gap)) throw std::invalid_argument("[freeDepartPos] min_gap must be >= 0");
+  for (const LaneOccupant& o : occupants)
+    if (!std::isfinite(o.front) || !std::isfinite(o.length) || !std::isfinite(o.min_gap))
+      throw std::invalid_argument("[freeDepartPos] non-finite occupant");
+  std::sort(occupants.begin(), occupants.end(), [](const LaneOccupant& a, const LaneOccupant& b) { return a.front < b.front; });
+  std::optional<double> best;
+  double best_room = -1.0;
+  double lo = length;  // the lowest front: the body on the lane, behind it only what is below
+  auto consider = [&](double hi) {
+    if (hi >= lo && hi - lo > best_room) {
+      best_room = hi - lo;
+      best = 0.5 * (lo + hi);
+    }
+  };
+  for (const LaneOccupant& o : occupants) {
+    consider(o.front - o.length - min_gap);           // behind it, min_gap to its rear
+    lo = std::max(lo, o.front + o.min_gap + length);  // ahead of it, its min_gap to the AV's rear
+  }
+  consider(lane_length);
+  return best;
 }
 
 void SumoSession::changeSpeed(const std::string& id, double speed, double rate) {

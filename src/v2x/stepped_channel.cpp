@@ -1,5 +1,6 @@
 #include "coopdrive/v2x/stepped_channel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,6 +20,24 @@ void SteppedChannel::frame(int sender, const StepFrame& f) {
 
 bool SteppedChannel::step(const WorldStep& s) {
   if (last_step_ && std::llround(s.t * 1e6) <= std::llround(*last_step_ * 1e6)) return false;
+  std::set<std::size_t> world;
+  std::vector<std::size_t> joined;
+  for (const auto& [i, p] : s.avs) {
+    world.insert(i);
+    if (last_step_ && !world_.count(i)) joined.push_back(i);
+  }
+  world_ = world;
+  if (!joined.empty()) {
+    const long long key = std::llround(s.t * 1e6);
+    if (last_ && std::llround(last_->step * 1e6) >= key) {  // t's release is out: again, with them
+      for (std::size_t i : joined) last_->receivers.emplace_back(i, std::vector<std::vector<std::uint8_t>>{});
+      std::sort(last_->receivers.begin(), last_->receivers.end(),
+                [](const auto& a, const auto& b) { return a.first < b.first; });
+      again_ = true;
+    } else {
+      joining_[key] = joined;
+    }
+  }
   if (!last_step_) first_ = s;
   last_step_ = s.t;
   sending_.push_back(s);
@@ -60,6 +79,10 @@ StepRelease SteppedChannel::deliver(double t, const WorldStep& receivers) {
   r.step = t;
   std::map<std::size_t, std::vector<std::vector<std::uint8_t>>> by;
   for (const auto& [i, p] : receivers.avs) by[i];
+  if (const auto j = joining_.find(std::llround(t * 1e6)); j != joining_.end()) {
+    for (std::size_t i : j->second) by[i];  // new in the world at t: nothing was sent to it
+    joining_.erase(j);
+  }
   for (Delivery& d : channel_.due(t)) {
     const auto it = by.find(d.receiver);
     if (it == by.end()) {
@@ -79,6 +102,10 @@ std::optional<StepRelease> SteppedChannel::release(bool force) {
     const WorldStep w = *first_;
     first_.reset();
     return deliver(w.t, w);
+  }
+  if (again_) {
+    again_ = false;
+    return last_;
   }
   if (sending_.empty()) return std::nullopt;
   const std::vector<int> waiting = waitingFor();

@@ -266,7 +266,8 @@ class SumoBaseline(unittest.TestCase):
     def test_inserted_as_the_stack_inserts_the_av(self):
         av = self.scenario['avs'][0]
         t, first = self.samples('baseline_av1')[0]
-        self.assertEqual(t, 0.0)
+        # At the run's t = 0: SUMO's begin (0) + two steps, when the AV's plant starts.
+        self.assertAlmostEqual(t, 2 * self.scenario['step_length'], places=6)
         self.assertEqual(first['lane'], '%s_%d' % (av['route'][0], av['depart_lane']))
         self.assertAlmostEqual(float(first['pos']), av['depart_pos'], places=1)
         self.assertAlmostEqual(float(first['speed']), av['depart_speed'], places=1)
@@ -305,6 +306,48 @@ class SumoBaseline(unittest.TestCase):
         self.assertEqual([n for n in os.listdir(self.tmp) if n.startswith('.')], [])  # no temporary file left
 
 
+class SumoBaselineDepart(unittest.TestCase):
+    """After a warm-up, each baseline car departs when its AV does: SUMO time begin +
+    warmup + two steps + its depart; SUMO's own free / base; the scenario read by
+    the stack's loader (a typo is the loader's error)."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix='test_sumo_baseline_depart_')
+        self.folder = os.path.join(self.tmp, 'scenario')
+        shutil.copytree(RED_LIGHT, self.folder)
+        with open(os.path.join(self.folder, 'scenario.yaml')) as f:
+            self.sc = yaml.safe_load(f)
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def run_baseline(self):
+        with open(os.path.join(self.folder, 'scenario.yaml'), 'w') as f:
+            yaml.safe_dump(self.sc, f)
+        return run('sumo_baseline.py', self.folder, '--out', os.path.join(self.tmp, 'out'))
+
+    def test_departs_after_the_warmup_at_its_depart(self):
+        self.sc['warmup'] = 20.0
+        self.sc['avs'][0]['depart'] = 5.0
+        self.sc['avs'][0]['depart_pos'] = 'base'
+        p = self.run_baseline()
+        self.assertEqual(p.returncode, 0, p.stderr)
+        fcd = os.path.join(self.tmp, 'out', 'baseline_fcd.xml')
+        samples = [(t, v) for _, t, vs in red_violations.iter_fcd(fcd) for v in vs if v['id'] == 'baseline_av1']
+        self.assertTrue(samples)
+        t, first = samples[0]
+        self.assertAlmostEqual(t, 20.0 + 2 * self.sc['step_length'] + 5.0, places=6)
+        self.assertAlmostEqual(float(first['pos']), 5.0, delta=0.15)  # base: SUMO's vType length (5 m), whole on the lane
+        with open(os.path.join(self.tmp, 'out', 'baseline.json')) as f:
+            self.assertAlmostEqual(json.load(f)['depart']['av1'], 25.2, places=6)
+
+    def test_a_typo_is_the_loaders_error(self):
+        self.sc['warmpu'] = 20.0
+        p = self.run_baseline()
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("unknown key 'warmpu' (did you mean 'warmup'?)", p.stderr)
+
+
 class SumoBaselineBadInput(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.mkdtemp(prefix='test_sumo_baseline_bad_')
@@ -330,17 +373,17 @@ class SumoBaselineBadInput(unittest.TestCase):
     def test_missing_top_level_key(self):
         del self.sc['duration']
         self.write(self.sc)
-        self.check_exit_2(os.path.join(self.folder, 'scenario.yaml'), "'duration'")
+        self.check_exit_2(os.path.join(self.folder, 'scenario.yaml'), "missing key", ".duration'")
 
     def test_missing_av_key(self):
         del self.sc['avs'][0]['route']
         self.write(self.sc)
-        self.check_exit_2('scenario.yaml', "'avs[0].route'")
+        self.check_exit_2('scenario.yaml', "missing key", "avs[0].route'")
 
     def test_wrong_type(self):
         self.sc['step_length'] = 'fast'
         self.write(self.sc)
-        self.check_exit_2('scenario.yaml', "'step_length'")
+        self.check_exit_2('scenario.yaml', ".step_length' has the wrong type")
 
     def test_missing_sumo_config(self):
         os.remove(os.path.join(self.folder, 'aglosa.sumocfg'))
@@ -360,6 +403,61 @@ class SumoBaselineBadInput(unittest.TestCase):
         self.assertIn('kpi.json', p.stderr)
         with open(bad) as f:
             self.assertEqual(f.read(), '{not json')  # untouched
+
+
+class ScenarioInfo(unittest.TestCase):
+    """The Python tools read scenario.yaml through the stack's own loader (scenario_info):
+    one schema; a bad file is the loader's message."""
+
+    def test_the_scenario_as_the_stack_reads_it(self):
+        import scenario_info
+        sc = scenario_info.load(os.path.join(ROOT, 'maps', 'bologna_acosta'), net=True)
+        self.assertEqual(sc['name'], 'bologna_acosta')
+        self.assertTrue(sc['baseline'])
+        self.assertEqual(sc['warmup'], 0.0)
+        self.assertAlmostEqual(sc['start_time'], 0.2, places=9)
+        self.assertTrue(sc['sumo_config'].endswith('/maps/bologna_acosta/run.sumocfg'))
+        av = sc['avs'][0]
+        self.assertEqual((av['id'], av['depart_lane'], av['depart_pos'], av['depart']), ('av1', 1, 100.0, 0.0))
+        self.assertFalse(av['depart_lane_best'])
+
+    def test_best_is_resolved_with_the_net_only(self):
+        import scenario_info
+        tmp = tempfile.mkdtemp(prefix='test_scenario_info_')
+        try:
+            folder = os.path.join(tmp, 'sc')
+            shutil.copytree(RED_LIGHT, folder)
+            path = os.path.join(folder, 'scenario.yaml')
+            with open(path) as f:
+                sc = yaml.safe_load(f)
+            sc['avs'][0]['depart_lane'] = 'best'
+            sc['avs'][0]['depart_pos'] = 'free'
+            with open(path, 'w') as f:
+                yaml.safe_dump(sc, f)
+            plain = scenario_info.load(folder)
+            self.assertIsNone(plain['avs'][0]['depart_lane'])
+            self.assertTrue(plain['avs'][0]['depart_lane_best'])
+            self.assertEqual(plain['avs'][0]['depart_pos'], 'free')
+            self.assertEqual(scenario_info.load(folder, net=True)['avs'][0]['depart_lane'], 0)
+            sc['avs'][0]['route'] = ['nowhere']
+            with open(path, 'w') as f:
+                yaml.safe_dump(sc, f)
+            with self.assertRaises(scenario_info.InputError) as e:
+                scenario_info.load(folder, net=True)
+            self.assertIn("avs[0].route[0]: unknown route edge 'nowhere'", str(e.exception))
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+    def test_the_tool_says_how_it_is_used(self):
+        import cpp_tool
+        tool = cpp_tool.find('scenario_info')
+        p = subprocess.run([tool, '--help'], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0)
+        self.assertIn('usage: scenario_info', p.stdout)
+        self.assertEqual(p.stderr, '')
+        self.assertEqual(subprocess.run([tool], capture_output=True).returncode, 2)
+        self.assertEqual(subprocess.run([tool, RED_LIGHT, '--nett'], capture_output=True).returncode, 2)
+        self.assertEqual(subprocess.run([tool, '/nonexistent'], capture_output=True).returncode, 1)
 
 
 class RunFolder(unittest.TestCase):

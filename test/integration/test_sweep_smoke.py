@@ -169,7 +169,7 @@ class FailedRuns(unittest.TestCase):
         tmp = tempfile.mkdtemp(prefix='coopdrive_sweep_fail_')
         try:
             scen = []
-            for k in ('broken_a', 'broken_b'):  # scenario.yaml without AVs: make_launch.py refuses it
+            for k in ('broken_a', 'broken_b'):  # an incomplete scenario.yaml: the loader refuses it before the launch
                 os.makedirs(os.path.join(tmp, k))
                 with open(os.path.join(tmp, k, 'scenario.yaml'), 'w') as f:
                     f.write('name: %s\nsumo_config: none.sumocfg\navs: []\n' % k)
@@ -184,7 +184,8 @@ class FailedRuns(unittest.TestCase):
             self.assertEqual([r['status'] for r in rows], ['failed', 'failed'], log)
             for r in rows:
                 self.assertIn(r['log'], log)
-                self.assertIn('avs missing or empty', read_text(r['log']))
+                self.assertIn("missing key '%s/scenario.yaml.step_length'" % os.path.join(tmp, r['scenario']),
+                              read_text(r['log']))
                 self.assertNotEqual(r['exit_code'], '0')
             self.assertEqual(log.count('FAILED'), 2, log)
             # no kpi.json: not complete, run again next time

@@ -21,20 +21,27 @@ class Lockstep {
   void answer(const std::string& av, double stamp);
   /// `av` is out of the world (arrived): no longer waited for.
   void retire(const std::string& av);
+  /// `av` has not entered the world yet (a later depart, or SUMO found no room):
+  /// not waited for until join().
+  void hold(const std::string& av);
+  /// `av` entered the world: waited for from now on (its first answer is due
+  /// for the next target). @throws std::invalid_argument for a retired AV.
+  void join(const std::string& av);
+  bool held(const std::string& av) const;
   bool retired(const std::string& av) const;
-  /// Every AV still driving has answered for `target` [s] (within 1e-6 s).
+  /// Every AV in the world (joined, not retired) has answered for `target` [s] (within 1e-6 s).
   bool ready(double target) const;
   /// The AVs still driving that have not answered for `target`, in id order.
   std::vector<std::string> missing(double target) const;
   /// The newest stamp of `av`, < 0 before its first answer.
   double stamp(const std::string& av) const;
-  /// No AV is driving any more.
+  /// No AV is driving any more, and none is still to come (held).
   bool allRetired() const;
 
  private:
   struct Av {
     double stamp = -1.0;
-    bool answered = false, retired = false;
+    bool answered = false, retired = false, held = false;
   };
   const Av& at(const std::string& av) const;
   std::map<std::string, Av> avs_;

@@ -209,6 +209,12 @@ class HdMap {
   Route route(const std::vector<std::string>& edges, int depart_lane, double resolution,
               int smoothing_passes) const;
 
+  /// The first-edge lane index of `edges` from which route() needs the fewest
+  /// lane changes (summed over the lane indices it moves), the lowest such
+  /// index; lanes that do not allow passenger cars are skipped (depart_lane
+  /// `best`). @throws std::invalid_argument as route() does.
+  int bestDepartLane(const std::vector<std::string>& edges) const;
+
   /// The route variant that starts on lane `lane_id`: the rest of `edges` from
   /// that lane's edge on, starting on that lane (route() of that sub-route).
   /// A lane change follows this variant's reference path; the route of the
@@ -222,6 +228,8 @@ class HdMap {
   friend struct HdMapCodec;  // the cache file's (de)serialization, hd_map.cpp
   /// fromNetFile of bytes already read (load() hashes them first); `path` names them in errors.
   static HdMap fromNetBytes(const std::string& bytes, const std::string& path);
+  /// Per pair of consecutive edges, the connection route() drives from `depart_lane` on.
+  std::vector<const Connection*> routeConnections(const std::vector<std::string>& edges, int depart_lane) const;
 
   std::map<std::string, Lane> lanes_;
   std::map<std::string, Edge> edges_;

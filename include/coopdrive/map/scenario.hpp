@@ -12,11 +12,18 @@ namespace map {
 
 /// One automated vehicle of a scenario (docs/architecture.md §3.5).
 struct AvSpec {
+  /// depart_pos as scenario.yaml gives it: a position, or SUMO's `free` / `base`.
+  enum class DepartPos { kGiven, kFree, kBase };
+  static constexpr int kBestLane = -1;  ///< depart_lane `best` (departLaneIndex resolves it)
   std::string id;
   std::vector<std::string> route;  ///< SUMO edge ids
-  int depart_lane = 0;             ///< lane index on the first edge
-  double depart_pos = 0.0;         ///< [m] along the first edge
+  int depart_lane = 0;             ///< lane index on the first edge, or kBestLane
+  double depart_pos = 0.0;         ///< [m] along the first edge (kGiven; else SUMO chooses, 0 here)
+  DepartPos depart_pos_mode = DepartPos::kGiven;
   double depart_speed = 0.0;       ///< [m/s]
+  /// [s] after the run's start (the end of the warm-up): SUMO inserts it then,
+  /// or later when its depart position is not free (docs/scenarios.md).
+  double depart = 0.0;
   double arrival_pos = -1.0;       ///< [m] on the last edge, -1 = its end
   /// `platoon: {capable, desire}` (optional, both false when absent): the
   /// platoon logic's inputs the tactical sets (docs/platoon.md).
@@ -67,7 +74,15 @@ struct Scenario {
   std::vector<std::string> additional_files;  ///< absolute paths of its additional-files (e.g. tlLogic programs)
   double step_length = 0.0;  ///< [s]
   int seed = 0;
-  double duration = 0.0;     ///< [s] simulated
+  double duration = 0.0;     ///< [s] simulated after the warm-up
+  /// [s] `warmup:` SUMO runs the city alone this long before the run starts
+  /// (no lockstep, no AV; ROS time 0 is its end). 0: none.
+  double warmup = 0.0;
+  double begin = 0.0;        ///< [s] the .sumocfg's <begin> (SUMO's time at its start), 0 when absent
+  bool baseline = false;     ///< `baseline: true`: kpi.json gets SUMO's own driver on the AVs' routes
+  /// [s] SUMO's time at the run's t = 0: begin + warmup + two steps (the AVs of
+  /// depart 0 inserted, their surroundings read). An AV's depart d is SUMO time startTime() + d.
+  double startTime() const { return begin + warmup + 2.0 * step_length; }
   std::vector<AvSpec> avs;
   YAML::Node infrastructure; ///< optional section, null when absent
   std::vector<ScenarioEvent> events;  ///< optional `events:` list, in file order
@@ -91,6 +106,13 @@ class HdMap;
 /// the vehicle with only a warning (a run of 0 s that "arrived").
 /// @throws std::invalid_argument "<folder>/scenario.yaml: avs[i].<key>: ..."
 void validateAgainstNet(const Scenario& s, const HdMap& net);
+
+/// The AV's depart lane index on its first edge: depart_lane, or for `best` the
+/// lane from which its route needs the fewest lane changes (the lowest index
+/// of those). SUMO's own `best` also weighs the free space ahead; the stack
+/// resolves it from the map alone, since the AV's route (its reference path)
+/// is built from its depart lane before it departs. @throws as HdMap::route.
+int departLaneIndex(const AvSpec& av, const HdMap& net);
 
 }  // namespace map
 }  // namespace coopdrive

@@ -58,7 +58,8 @@ class VehiclePlant {
  public:
   /// @throws std::invalid_argument if params do not validate or the state is not finite;
   ///         std::runtime_error if ARKODE cannot be set up.
-  VehiclePlant(const PlantParams& params, const PlantState& initial);
+  /// The plant starts in `initial` at time `t0` [s] (time()).
+  VehiclePlant(const PlantParams& params, const PlantState& initial, double t0 = 0.0);
   ~VehiclePlant();
   VehiclePlant(const VehiclePlant&) = delete;
   VehiclePlant& operator=(const VehiclePlant&) = delete;

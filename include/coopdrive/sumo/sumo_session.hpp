@@ -3,6 +3,7 @@
 // STL
 #include <map>
 #include <ios>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,6 +47,8 @@ struct EgoSpec {
   double width = 0.0;              ///< [m] body width
   double front_offset = 0.0;       ///< [m] from its state's reference point (CoG) to the front bumper
   Rgba color;                      ///< its colour in sumo-gui (avColor(i) for the run's AV i)
+  std::string depart_pos_word;     ///< SUMO's "free" or "base" instead of depart_pos ("" = depart_pos)
+  double depart_time = -1.0;       ///< [s] SUMO time from which SUMO tries to insert it (< 0: now)
 };
 
 /// A vehicle as SUMO sees it, at its geometric centre (SUMO reports the front bumper).
@@ -68,6 +71,26 @@ struct SignalInfo {
   double next_switch = 0.0; ///< [s] simulation time
 };
 
+/// A vehicle on a lane, for freeDepartPos: its front bumper's lane position,
+/// its length and its minimum gap to a leader [m].
+struct LaneOccupant {
+  double front = 0.0;
+  double length = 0.0;
+  double min_gap = 0.0;
+};
+
+/// depart_pos `free` (docs/scenarios.md): the front bumper position [m] for a
+/// body of `length` on a lane of `lane_length` with `occupants`, in the middle
+/// of the longest free stretch where it keeps `min_gap` to the vehicle ahead,
+/// the vehicle behind keeps its own min_gap to it, and the whole body is on
+/// the lane. nullopt when no stretch fits. (SUMO's own `free` may place the
+/// front at the lane's start, the body hanging back over the junction: the
+/// AV's route, and so its plant, begins at the lane's start.) SUMO's insertion
+/// check still decides at the position. @throws std::invalid_argument for a
+/// length <= 0, a min_gap < 0 or a non-finite occupant.
+std::optional<double> freeDepartPos(std::vector<LaneOccupant> occupants, double lane_length, double length,
+                                    double min_gap);
+
 /// One SUMO simulation through libtraci: headless or with GUI, stepped by the
 /// caller (lockstep), automated vehicles moved to their plant states.
 /// Every libtraci failure surfaces as std::runtime_error with SUMO's text.
@@ -88,6 +111,10 @@ class SumoSession {
   void removeEgo(const std::string& id);
   /// Advances one step.
   void step();
+  /// Lets SUMO run on its own up to simulation time `time` [s] (the warm-up: the
+  /// city alone, one TraCI call). No-op when SUMO is there already.
+  /// @throws std::invalid_argument for a non-finite time.
+  void runUntil(double time);
   /// The warnings SUMO wrote to error_log since the last call that drop or
   /// move demand (an unsorted route file, an invalid departPos / departLane /
   /// departSpeed, a vehicle that cannot depart, a route without connection):
@@ -128,6 +155,13 @@ class SumoSession {
 
   /// The vehicle's speed [m/s]. @throws std::runtime_error if it is not in the network.
   double vehicleSpeed(const std::string& id) const;
+  /// The vehicle's lane and its front bumper's position on it [m] (SUMO's lane position).
+  /// @throws std::runtime_error if it is not in the network.
+  std::pair<std::string, double> lanePosition(const std::string& id) const;
+  /// The vehicles on lane `lane_id` now (for freeDepartPos). @throws std::runtime_error for an unknown lane.
+  std::vector<LaneOccupant> laneOccupants(const std::string& lane_id) const;
+  /// The minimum gap [m] of the AVs' SUMO type (SUMO's DEFAULT_VEHTYPE's, which addEgo copies).
+  double egoMinGap() const;
   /// Changes a SUMO vehicle's speed to `speed` [m/s] at `rate` [m/s^2] and
   /// holds it there (speed 0: it brakes to a standstill and stays). SUMO's
   /// slowDown changes the speed linearly from the current one, reaching it one

@@ -8,8 +8,9 @@
 // the next step t + dt (latency, jitter, faults: the channel's seeded draws)
 // is released at once to each AV in the world at t, tagged t + dt: while the
 // bridge still steps SUMO, off the step's critical path. The same inputs give
-// the same releases whatever the processes' timing. ROS-free; v2x_channel
-// feeds it.
+// the same releases whatever the processes' timing. An AV that enters the
+// world at step t (a later depart) gets an empty release for t (nothing was
+// sent to it before). ROS-free; v2x_channel feeds it.
 
 // STL
 #include <cstddef>
@@ -18,6 +19,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -73,6 +75,8 @@ class SteppedChannel {
 
   /// The next release: the first step's at once (nothing was sent before it),
   /// then step t + dt's once every sender in the world at step t has ended t.
+  /// An AV new in the world at step t is a receiver of t's release with nothing
+  /// for it: when t was released already, that release comes again with it added.
   /// nullopt while it waits (call it until it gives nullopt: one release per call).
   /// With `force`, a sender that has sent the step's end frame but not all of
   /// its data frames counts as done (the missing ones lost): the way out when a
@@ -106,6 +110,9 @@ class SteppedChannel {
   std::deque<WorldStep> sending_;         ///< steps whose senders' frames are awaited, oldest first
   std::optional<StepRelease> last_;
   SteppedCounters counters_;
+  std::set<std::size_t> world_;                            ///< the AVs in the world at the last step
+  std::map<long long, std::vector<std::size_t>> joining_;  ///< [us] step -> AVs new then, its release to come
+  bool again_ = false;                                     ///< last_ gained a new AV: release it once more
 };
 
 }  // namespace v2x

@@ -869,3 +869,94 @@ TEST(Scenario, TheAvIndexIsItsPlaceInTheScenario) {
     EXPECT_NE(std::string(e.what()).find("av9"), std::string::npos) << e.what();
   }
 }
+
+// depart: and warmup:, and SUMO's words for the depart place (docs/scenarios.md
+// "Depart and warm-up"): parsed, checked, and `best` resolved from the map.
+TEST(Scenario, DepartWarmupAndSumosDepartWords) {
+  namespace fs = std::filesystem;
+  using coopdrive::map::AvSpec;
+  const fs::path dir = curvyRoadCopy("depart_scenario");
+  const std::string head = "name: x\nsumo_config: curvy_road.sumocfg\nstep_length: 0.1\nseed: 1\nduration: 60\n";
+  auto load = [&](const std::string& text) {
+    std::ofstream(dir / "scenario.yaml") << text;
+    return coopdrive::map::loadScenario(dir.string());
+  };
+  auto error = [&](const std::string& text) { return errorOf([&] { load(text); }); };
+  const auto plain = load(head + "avs:\n  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, depart_speed: 10, "
+                                 "arrival_pos: -1}\n");
+  EXPECT_DOUBLE_EQ(plain.warmup, 0.0);
+  EXPECT_DOUBLE_EQ(plain.begin, 0.0);  // curvy_road.sumocfg has no <begin>
+  EXPECT_DOUBLE_EQ(plain.avs[0].depart, 0.0);
+  EXPECT_EQ(plain.avs[0].depart_pos_mode, AvSpec::DepartPos::kGiven);
+  const auto sc = load(head + "warmup: 300\navs:\n"
+                              "  - {id: av1, route: [E0, E1], depart: 12.5, depart_lane: best, depart_pos: free, "
+                              "depart_speed: 0, arrival_pos: -1}\n"
+                              "  - {id: av2, route: [E0], depart_lane: 0, depart_pos: base, depart_speed: 0, "
+                              "arrival_pos: -1}\n");
+  EXPECT_DOUBLE_EQ(sc.warmup, 300.0);
+  EXPECT_DOUBLE_EQ(sc.avs[0].depart, 12.5);
+  EXPECT_EQ(sc.avs[0].depart_lane, AvSpec::kBestLane);
+  EXPECT_EQ(sc.avs[0].depart_pos_mode, AvSpec::DepartPos::kFree);
+  EXPECT_EQ(sc.avs[1].depart_pos_mode, AvSpec::DepartPos::kBase);
+  const HdMap m = HdMap::fromNetFile(sc.net_file);
+  EXPECT_NO_THROW(coopdrive::map::validateAgainstNet(sc, m));
+  EXPECT_EQ(coopdrive::map::departLaneIndex(sc.avs[0], m), 0);  // one lane each way
+  EXPECT_EQ(coopdrive::map::departLaneIndex(sc.avs[1], m), 0);
+  const std::string av_tail = "depart_speed: 0, arrival_pos: -1}\n";
+  std::string msg = error(head + "avs:\n  - {id: av1, route: [E0], depart_lane: 0, depart_pos: middle, " + av_tail);
+  EXPECT_NE(msg.find("avs[0].depart_pos: 'middle' is neither metres nor 'free' / 'base'"), std::string::npos) << msg;
+  msg = error(head + "avs:\n  - {id: av1, route: [E0], depart_lane: left, depart_pos: 5, " + av_tail);
+  EXPECT_NE(msg.find("avs[0].depart_lane: 'left' is neither a lane index (>= 0) nor 'best'"), std::string::npos) << msg;
+  msg = error(head + "avs:\n  - {id: av1, route: [E0], depart: 60, depart_lane: 0, depart_pos: 5, " + av_tail);
+  EXPECT_NE(msg.find("avs[0].depart must be in [0, duration)"), std::string::npos) << msg;
+  msg = error(head + "warmup: -5\navs:\n  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, " + av_tail);
+  EXPECT_NE(msg.find("warmup must be >= 0"), std::string::npos) << msg;
+  msg = error(head + "warmpu: 5\navs:\n  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, " + av_tail);
+  EXPECT_NE(msg.find("unknown key 'warmpu' (did you mean 'warmup'?)"), std::string::npos) << msg;
+  // The .sumocfg's <begin> is read; a clock time SUMO would take is refused with its value.
+  std::ifstream in(dir / "curvy_road.sumocfg");
+  std::string cfg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  auto withBegin = [&](const std::string& v) {
+    std::string c = cfg;
+    c.insert(c.find("</configuration>"), "    <time>\n        <begin value=\"" + v + "\"/>\n    </time>\n");
+    std::ofstream(dir / "curvy_road.sumocfg") << c;
+  };
+  withBegin("50300");
+  EXPECT_DOUBLE_EQ(load(head + "avs:\n  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, " + av_tail).begin,
+                   50300.0);
+  withBegin("13:58:20");
+  msg = error(head + "avs:\n  - {id: av1, route: [E0], depart_lane: 0, depart_pos: 5, " + av_tail);
+  EXPECT_NE(msg.find("<begin value=\"13:58:20\"> is not a number of seconds"), std::string::npos) << msg;
+  std::ofstream(dir / "curvy_road.sumocfg") << cfg;
+}
+
+// `best`: the depart lane from which the route needs the fewest lane changes.
+TEST(HdMap, TheBestDepartLaneNeedsTheFewestLaneChanges) {
+  const HdMap g = HdMap::fromNetFile(kGrid);
+  EXPECT_EQ(g.bestDepartLane({"A0B0", "B0B1"}), 1);  // the left turn leaves from lane 1 only
+  EXPECT_EQ(g.bestDepartLane({"A0A1", "A1A2"}), 0);  // straight on from both: the lower index
+  EXPECT_EQ(g.bestDepartLane({"A0B0"}), 0);
+  // Lanes that do not allow passenger cars are not chosen: E0's lane 2 is a bus lane.
+  const HdMap p = HdMap::fromNetFile(std::string(COOPDRIVE_TEST_DATA_DIR) + "/lane_permissions.net.xml");
+  EXPECT_NE(p.bestDepartLane({"E0", "E1"}), 2);
+  EXPECT_THROW(g.bestDepartLane({"nowhere"}), std::invalid_argument);
+  EXPECT_THROW(g.bestDepartLane({"A0B0", "B1B2"}), std::invalid_argument);  // no connection
+}
+
+// An AV's id is its ROS namespace: a letter, then letters, digits or '_'.
+TEST(Scenario, AnAvIdMustBeARosName) {
+  namespace fs = std::filesystem;
+  const fs::path dir = curvyRoadCopy("id_scenario");
+  const std::string head = "name: x\nsumo_config: curvy_road.sumocfg\nstep_length: 0.1\nseed: 1\nduration: 10\n";
+  auto error = [&](const std::string& id) {
+    std::ofstream(dir / "scenario.yaml") << head << "avs:\n  - {id: '" << id
+                                         << "', route: [E0], depart_lane: 0, depart_pos: 5, depart_speed: 0, "
+                                            "arrival_pos: -1}\n";
+    return errorOf([&] { coopdrive::map::loadScenario(dir.string()); });
+  };
+  EXPECT_EQ(error("av_1"), "<no throw>");
+  EXPECT_EQ(error("Car7"), "<no throw>");
+  for (const char* bad : {"av/1", "av 1", "1av", "av-1", "", "av,2"})
+    EXPECT_NE(error(bad).find("(it is the AV's ROS namespace)"), std::string::npos) << bad;
+}

@@ -92,3 +92,22 @@ TEST(VehiclePlant, RejectsBadInput) {
     EXPECT_NE(std::string(e.what()).find("cornering_rear"), std::string::npos);
   }
 }
+
+// An AV that enters the world later (scenario.yaml depart) starts its plant at
+// that time: the clock starts there, the motion is the same as from t = 0.
+TEST(VehiclePlant, APlantStartedLaterKeepsItsOwnClockAndTheSameMotion) {
+  const PlantParams p = params();
+  PlantState s0;
+  s0.vx = 8.0;
+  VehiclePlant early(p, s0), late(p, s0, 13.4);
+  EXPECT_DOUBLE_EQ(late.time(), 13.4);
+  for (int i = 0; i < 20; ++i) {
+    early.step(0.1, 0.02, 800.0);
+    late.step(0.1, 0.02, 800.0);
+  }
+  EXPECT_NEAR(late.time(), 13.4 + 2.0, 1e-9);
+  EXPECT_NEAR(late.state().x, early.state().x, 1e-9);
+  EXPECT_NEAR(late.state().y, early.state().y, 1e-9);
+  EXPECT_NEAR(late.state().vx, early.state().vx, 1e-9);
+  EXPECT_THROW(VehiclePlant(p, s0, NAN), std::invalid_argument);
+}

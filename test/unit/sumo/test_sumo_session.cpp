@@ -25,12 +25,29 @@ sumo::SessionParams params(const map::Scenario& sc) {
 }  // namespace
 
 // Runs real SUMO (headless) on maps/curvy_road.
+namespace {
+/// An AV of the tests: 4.6 x 1.8 m, 10 m/s, on lane 0 at `pos` [m], colour `i`.
+sumo::EgoSpec ego(const std::string& id, const std::vector<std::string>& route, double pos, int i) {
+  sumo::EgoSpec e;
+  e.id = id;
+  e.route = route;
+  e.depart_lane = 0;
+  e.depart_pos = pos;
+  e.depart_speed = 10.0;
+  e.length = 4.6;
+  e.width = 1.8;
+  e.front_offset = 2.3;
+  e.color = sumo::avColor(i);
+  return e;
+}
+}  // namespace
+
 TEST(SumoSession, EgoFollowsMovesAndSeesTraffic) {
   const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
   const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
   const map::Route route = m.route(sc.avs[0].route, 0, 2.0, 3);
   sumo::SumoSession s(params(sc));
-  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3, sumo::avColor(0)});
+  s.addEgo(ego("av1", sc.avs[0].route, 5.0, 0));
   s.step();
   ASSERT_TRUE(s.hasVehicle("av1"));
   // Drive av1 along its lane centre at 10 m/s by moveToXY, 5 s.
@@ -108,7 +125,7 @@ TEST(SumoSession, SumoListensOnTheGivenPortAndABadPortIsRefused) {
 TEST(SumoSession, SurroundingsComeFromOneContextSubscription) {
   const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
   sumo::SumoSession s(params(sc));
-  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3, sumo::avColor(0)});
+  s.addEgo(ego("av1", sc.avs[0].route, 5.0, 0));
   s.step();
   s.subscribeSurroundings("av1", 150.0);
   for (int i = 0; i < 20; ++i) s.step();
@@ -229,8 +246,8 @@ TEST(Fleet, RealTimePacingWaitsOnlyWhenTheSimulationWouldRunAhead) {
 TEST(SumoSession, TwoAvsKeepTheirColoursAndTrackingNeedsTheGui) {
   const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
   sumo::SumoSession s(params(sc));
-  sumo::EgoSpec a{"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3, {}};
-  sumo::EgoSpec b{"av2", sc.avs[0].route, 0, 30.0, 10.0, 4.6, 1.8, 2.3, {}};
+  sumo::EgoSpec a = ego("av1", sc.avs[0].route, 5.0, 0);
+  sumo::EgoSpec b = ego("av2", sc.avs[0].route, 30.0, 1);
   a.color = sumo::avColor(0);
   b.color = sumo::avColor(1);
   s.addEgo(a);
@@ -263,7 +280,7 @@ TEST(SumoSession, TwoAvsKeepTheirColoursAndTrackingNeedsTheGui) {
 TEST(SumoSession, ATurnSignalShowsForItsDurationOnly) {
   const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
   sumo::SumoSession s(params(sc));
-  s.addEgo({"av1", sc.avs[0].route, 0, 5.0, 10.0, 4.6, 1.8, 2.3, sumo::avColor(0)});
+  s.addEgo(ego("av1", sc.avs[0].route, 5.0, 0));
   s.step();
   s.subscribeSurroundings("av1", 150.0);
   s.step();
@@ -283,4 +300,80 @@ TEST(SumoSession, ATurnSignalShowsForItsDurationOnly) {
   EXPECT_EQ(signalOf("slow_ahead"), 2);
   for (int i = 0; i < 10; ++i) s.step();
   EXPECT_EQ(signalOf("slow_ahead"), 0);  // 1 s later: over
+}
+
+// The warm-up runs SUMO alone; an ego given a depart time enters then, SUMO's
+// own rule decides whether there is room, and `free` lets SUMO choose the place.
+TEST(SumoSession, AnEgoEntersAtItsDepartTimeWhenItsPlaceIsFree) {
+  const map::Scenario sc = map::loadScenario(std::string(COOPDRIVE_MAPS_DIR) + "/curvy_road");
+  sumo::SumoSession s(params(sc));
+  const double begin = s.time();
+  s.runUntil(begin + 3.0);
+  EXPECT_NEAR(s.time(), begin + 3.0, 1e-9);
+  s.runUntil(begin + 1.0);  // already past: no-op
+  EXPECT_NEAR(s.time(), begin + 3.0, 1e-9);
+  EXPECT_THROW(s.runUntil(NAN), std::invalid_argument);
+  // av0 stands at 5 m (moved there every step); av1 asks for the same place at 4 s.
+  sumo::EgoSpec blocker = ego("av0", sc.avs[0].route, 5.0, 0);
+  blocker.depart_speed = 0.0;
+  s.addEgo(blocker);
+  // (SUMO tries the vehicles of one depart edge in order and stops at the first
+  // that finds no room, unless --eager-insert: av2 goes first.)
+  sumo::EgoSpec any = ego("av2", sc.avs[0].route, 5.0, 2);
+  any.depart_pos_word = "free";
+  any.depart_time = begin + 4.0;
+  s.addEgo(any);
+  sumo::EgoSpec late = ego("av1", sc.avs[0].route, 5.0, 1);
+  late.depart_time = begin + 4.0;
+  s.addEgo(late);
+  s.step();
+  ASSERT_TRUE(s.hasVehicle("av0"));
+  const map::HdMap m = map::HdMap::fromNetFile(sc.net_file);
+  const map::Route route = m.route(sc.avs[0].route, 0, 2.0, 3);
+  const auto hold = route.path->centreLine().position(5.0 - 2.3);
+  const double yaw = route.path->centreLine().heading(5.0 - 2.3);
+  while (s.time() < begin + 3.95) {
+    EXPECT_FALSE(s.hasVehicle("av1")) << "before its depart time, t = " << s.time();
+    EXPECT_FALSE(s.hasVehicle("av2")) << "before its depart time, t = " << s.time();
+    s.moveEgo("av0", hold.x(), hold.y(), yaw, 0.0);
+    s.step();
+  }
+  for (int i = 0; i < 30; ++i) {  // 3 s: av0 keeps standing on av1's place
+    s.moveEgo("av0", hold.x(), hold.y(), yaw, 0.0);
+    s.step();
+    EXPECT_FALSE(s.hasVehicle("av1")) << "inserted onto a standing car at t = " << s.time();
+  }
+  ASSERT_TRUE(s.hasVehicle("av2"));  // `free`: SUMO found a place elsewhere on the lane
+  const auto [lane, pos] = s.lanePosition("av2");
+  EXPECT_EQ(lane, m.edge(sc.avs[0].route.front()).lanes.front());
+  EXPECT_GT(std::abs(pos - 5.0), 4.6) << "av2 was put onto av0";
+  s.removeEgo("av0");
+  s.step();
+  s.step();
+  ASSERT_TRUE(s.hasVehicle("av1"));  // its place is free now
+  EXPECT_NEAR(s.lanePosition("av1").second, 5.0, 10.0 * 0.1 * 2 + 1e-6);
+  EXPECT_THROW(s.lanePosition("nobody"), std::runtime_error);
+}
+
+// depart_pos free: the middle of the longest stretch where the body fits with
+// both gaps kept, never hanging back over the lane's start.
+TEST(FreeDepartPos, TheMiddleOfTheLongestStretchThatFits) {
+  using sumo::freeDepartPos;
+  // An empty 100 m lane, a 5 m body: front from 5 to 100 m.
+  EXPECT_NEAR(freeDepartPos({}, 100.0, 5.0, 2.5).value(), 52.5, 1e-12);
+  // A 4 m car with its front at 30 m and one at 90 m (min gap 2.5 m each):
+  // before the first: front 5 .. 30 - 4 - 2.5 = 23.5 (18.5 m); between: 30 + 2.5 + 5 = 37.5 .. 90 - 4 - 2.5
+  // = 83.5 (46 m); after: 90 + 2.5 + 5 = 97.5 .. 100 (2.5 m). The middle one, in its middle.
+  const std::vector<sumo::LaneOccupant> two = {{90.0, 4.0, 2.5}, {30.0, 4.0, 2.5}};  // any order
+  EXPECT_NEAR(freeDepartPos(two, 100.0, 5.0, 2.5).value(), 60.5, 1e-12);
+  // A queue with 3 m between cars: no stretch fits a 5 m body with 2.5 m gaps.
+  std::vector<sumo::LaneOccupant> queue;
+  for (double f = 4.0; f <= 100.0; f += 7.0) queue.push_back({f, 4.0, 2.5});
+  EXPECT_FALSE(freeDepartPos(queue, 100.0, 5.0, 2.5).has_value());
+  // A car near the lane's start: the body must not hang back over it.
+  const double front = freeDepartPos({{12.0, 4.0, 2.5}}, 20.0, 5.0, 2.5).value_or(-1.0);
+  EXPECT_TRUE(front < 0.0 || front >= 5.0) << front;
+  EXPECT_THROW(freeDepartPos({}, 100.0, 0.0, 2.5), std::invalid_argument);
+  EXPECT_THROW(freeDepartPos({}, 100.0, 5.0, -1.0), std::invalid_argument);
+  EXPECT_THROW(freeDepartPos({{NAN, 4.0, 2.5}}, 100.0, 5.0, 2.5), std::invalid_argument);
 }

@@ -295,3 +295,46 @@ TEST(SteppedChannel, ForceReleasesWithoutAFrameThatNeverCame) {
   EXPECT_EQ(r->receivers[1].second, (std::vector<Bytes>{datagram(1, 0)}));
   EXPECT_EQ(ch.counters().lost, 1u);
 }
+
+// An AV that enters the world later (scenario.yaml depart) gets an empty
+// release for its first step, whether that step was released already or not.
+TEST(SteppedChannel, AnAvThatEntersLaterGetsItsFirstStepsReleaseEmpty) {
+  ChannelParams p;
+  p.range = 300.0;
+  SteppedChannel ch(Channel(p, {true, true, true}), 3, false, 0.1);
+  WorldStep s0;
+  s0.t = 0.0;
+  s0.avs = {{0, {0.0, 0.0}}};
+  ch.step(s0);
+  ASSERT_TRUE(ch.release().has_value());
+  // Step 0.1 released before the bridge's step 0.1 comes: av1 enters at 0.1.
+  for (const Bytes& f : encodeStep(0.0, {datagram(0, 1)})) ch.frame(0, decoded(f));
+  auto r1 = ch.release();
+  ASSERT_TRUE(r1.has_value());
+  ASSERT_EQ(r1->receivers.size(), 1u);
+  WorldStep s1 = s0;
+  s1.t = 0.1;
+  s1.avs = {{0, {0.0, 0.0}}, {1, {50.0, 0.0}}};
+  ASSERT_TRUE(ch.step(s1));
+  auto again = ch.release();  // 0.1 once more, av1 added with nothing
+  ASSERT_TRUE(again.has_value());
+  EXPECT_NEAR(again->step, 0.1, 1e-9);
+  ASSERT_EQ(again->receivers.size(), 2u);
+  EXPECT_EQ(again->receivers[1].first, 1u);
+  EXPECT_TRUE(again->receivers[1].second.empty());  // av0's datagram was sent before av1 was there
+  EXPECT_FALSE(ch.release().has_value());
+  EXPECT_EQ(ch.last()->receivers.size(), 2u);  // a republish reaches av1 too
+  // Step 0.2 with av2 new, before the senders of 0.1 are done: 0.2's release names it.
+  WorldStep s2 = s1;
+  s2.t = 0.2;
+  s2.avs = {{0, {0.0, 0.0}}, {1, {50.0, 0.0}}, {2, {80.0, 0.0}}};
+  ASSERT_TRUE(ch.step(s2));
+  EXPECT_FALSE(ch.release().has_value());  // av0 and av1 have not ended 0.1
+  for (int s : {0, 1}) ch.frame(s, decoded(encodeStep(0.1, {}).back()));
+  auto r2 = ch.release();
+  ASSERT_TRUE(r2.has_value());
+  EXPECT_NEAR(r2->step, 0.2, 1e-9);
+  ASSERT_EQ(r2->receivers.size(), 3u);
+  EXPECT_EQ(r2->receivers[2].first, 2u);
+  EXPECT_EQ(ch.waitingFor(), (std::vector<int>{0, 1, 2}));  // step 0.3 waits for av2 as well
+}
