@@ -74,10 +74,11 @@ target_compile_options(coopdrive_model PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_path(PUGIXML_INCLUDE_DIR pugixml.hpp REQUIRED)
 find_library(PUGIXML_LIBRARY pugixml REQUIRED)
+find_package(ZLIB REQUIRED)
 add_library(coopdrive_map src/map/hd_map.cpp src/map/scenario.cpp src/map/path_lanes.cpp)
 target_include_directories(coopdrive_map PUBLIC include)
 target_include_directories(coopdrive_map SYSTEM PRIVATE ${PUGIXML_INCLUDE_DIR})
-target_link_libraries(coopdrive_map PUBLIC coopdrive_common ${PUGIXML_LIBRARY})
+target_link_libraries(coopdrive_map PUBLIC coopdrive_common ${PUGIXML_LIBRARY} PRIVATE ZLIB::ZLIB)  # .net.xml.gz
 target_compile_options(coopdrive_map PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_package(SUNDIALS REQUIRED)
@@ -103,7 +104,6 @@ target_include_directories(coopdrive_tactical PUBLIC include)
 target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common coopdrive_world)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
-find_package(ZLIB REQUIRED)
 add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
             src/v2x/step_frame.cpp src/v2x/stepped_channel.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
@@ -308,7 +308,7 @@ if(CATKIN_ENABLE_TESTING)
                         test/integration/test_faults.py test/integration/test_isolation.py
                         test/integration/test_sweep_smoke.py test/integration/test_contact.py
                         test/integration/test_determinism.py test/integration/test_lane_add.py
-                        test/integration/test_join.py
+                        test/integration/test_join.py test/integration/test_sumo_current.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/integration/scenarios.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/v2x_channel.test DEPENDENCIES v2x_channel)
@@ -338,6 +338,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/lane_add.test DEPENDENCIES ${COOPDRIVE_NODES})
   # Issue 21: AVs that join a running city (warm-up, depart, SUMO's insertion rule).
   add_rostest(test/integration/join.test DEPENDENCIES ${COOPDRIVE_NODES})
+  # Issue 21: a smoke subset on the current SUMO (PyPI eclipse-sumo, .venv/sumo).
+  add_rostest(test/integration/sumo_current.test DEPENDENCIES ${COOPDRIVE_NODES} test_sumo_session)
   # Issue 19: the benchmark's CasADi peer still solves the planner's OCP (objectives
   # equal on three bench cases, no timing); its venv comes from scripts/install_deps.sh.
   set(COOPDRIVE_PEER_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/bench-peer_objective.xml)

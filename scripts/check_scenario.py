@@ -122,7 +122,7 @@ def sumo_preflight(cfg, duration):
             raise InputError(str(e))
         adds = ['--additional-files', ','.join(files['additional_files'])] if files['additional_files'] else []
         try:
-            r = subprocess.run(['sumo', '-c', os.path.abspath(cfg), '--end', str(duration), '--no-step-log', 'true',
+            r = subprocess.run([sumo_outputs.sumo_binary('sumo'), '-c', os.path.abspath(cfg), '--end', str(duration), '--no-step-log', 'true',
                                 '--error-log', 'sumo.log', '--duration-log.disable', 'true'] + files['args'] + adds,
                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=120, cwd=tmp)
         except FileNotFoundError:

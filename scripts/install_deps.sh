@@ -4,6 +4,7 @@
 #   scripts/install_deps.sh           Debian packages + the sweep venv (.venv/sweep: PyPI ray, tqdm)
 #                                     + the benchmark venv (make test checks the bench peer)
 #   scripts/install_deps.sh --sweep   only the sweep venv (make sweep; no root needed when the debs are there)
+#   scripts/install_deps.sh --sumo    only the current SUMO (.venv/sumo: PyPI eclipse-sumo)
 #   scripts/install_deps.sh --bench   Debian packages + the benchmark venv (.venv/bench: casadi, numpy)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -53,7 +54,21 @@ acados_bench() {
   "$venv/bin/python" -c "import numpy, acados.acados_template" ||
     { echo "install_deps: $venv: acados_template does not import" >&2; exit 1; }
 }
+# A current SUMO beside Debian's 1.15 (docs/running.md "Which SUMO"): the PyPI wheel
+# eclipse-sumo, pinned, in its own venv. SUMO_HOME=$(scripts/sumo_current.sh) selects it;
+# make test runs a smoke subset on it (test/integration/sumo_current.test).
+SUMO_PIP=("eclipse-sumo==1.29.0" "sumo-data==1.29.0")  # sumo-data: its shared libraries (GEOS, PROJ, ...)
+sumo_venv() {
+  local venv=$root/.venv/sumo
+  if "$venv"/lib/python3*/site-packages/sumo/bin/sumo --version >/dev/null 2>&1; then return 0; fi
+  echo "install_deps: setting up $venv (PyPI: ${SUMO_PIP[*]})"
+  /usr/bin/python3 -m venv "$venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check "${SUMO_PIP[@]}"
+  "$venv"/lib/python3*/site-packages/sumo/bin/sumo --version >/dev/null ||
+    { echo "install_deps: $venv: eclipse-sumo's sumo does not run" >&2; exit 1; }
+}
 if [ "${1:-}" = "--sweep" ]; then sweep_venv; exit 0; fi
+if [ "${1:-}" = "--sumo" ]; then sumo_venv; exit 0; fi
 DEBS=(build-essential cmake pkg-config git
       catkin ros-base-dev python3-rostest librostest-dev python3-roslaunch rosbash
       colcon python3-colcon-ros python3-colcon-cmake python3-colcon-test-result
@@ -87,4 +102,5 @@ if [ "${1:-}" = "--bench" ]; then
 fi
 if [ "${1:-}" = "" ]; then
   sweep_venv  # make test runs a smoke sweep
+  sumo_venv   # make test runs a smoke subset on the current SUMO
 fi

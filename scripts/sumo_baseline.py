@@ -127,6 +127,7 @@ def run_sumo(sc, seed, out, depart, binary='sumo'):
                                        own=['fcd-output', 'tripinfo-output'])
     except sumo_outputs.ToolError as e:
         raise InputError(str(e))
+    binary = sumo_outputs.sumo_binary(binary)
     cmd = [binary, '-c', sc['sumo_config'], '--seed', str(seed), '--step-length', repr(sc['step_length']),
            '--end', repr(sc['start_time'] + sc['duration']), '--no-step-log', 'true'] + files['args'] + [
            # The cfg's own additional files stay: the command line would override them.
@@ -265,7 +266,8 @@ def main(argv=None):
                          "hands it to SUMO: the .sumocfg's begin + warmup + two steps + the AV's depart)")
     ap.add_argument('--merge-into', metavar='KPI_JSON',
                     help='add/replace the top-level "baseline" block of this kpi.json (written atomically)')
-    ap.add_argument('--sumo', default='sumo', help='SUMO binary (default: sumo)')
+    ap.add_argument('--sumo', default='sumo',
+                    help="SUMO binary (default: sumo, from $SUMO_HOME/bin when there, as the stack's)")
     a = ap.parse_args(argv)
     if a.out is None and a.merge_into is None:
         ap.error('give --out DIR (or --merge-into KPI_JSON, whose folder is then used)')

@@ -8,10 +8,21 @@ implementation; the bridge links it) through its command-line tool
     cmd = ['sumo', '-c', cfg] + files['args'] + ['--additional-files', ','.join(files['additional_files'])]
 """
 import json
+import os
 import subprocess
 
 import cpp_tool
 from cpp_tool import ToolError  # noqa: F401 (the callers catch sumo_outputs.ToolError)
+
+
+def sumo_binary(name='sumo'):
+    """The SUMO program `name` of the selected SUMO install, as the stack picks it
+    (sumo::sumoBinary): $SUMO_HOME/bin/<name> when it is there, else `name` (PATH)."""
+    if '/' in name:
+        return name
+    home = os.environ.get('SUMO_HOME')
+    path = os.path.join(home, 'bin', name) if home else ''
+    return path if path and os.access(path, os.X_OK) else name
 
 
 def tool():

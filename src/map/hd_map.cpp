@@ -22,6 +22,7 @@
 
 // pugixml
 #include <pugixml.hpp>
+#include <zlib.h>
 
 namespace coopdrive {
 namespace map {
@@ -99,6 +100,38 @@ bool readFile(const std::string& path, std::string* bytes) {
   return static_cast<bool>(in) || (size == 0 && in.eof());
 }
 
+/// A gzip file's content (SUMO reads and writes .net.xml.gz); other bytes as they are.
+/// @throws std::runtime_error naming `path` for a broken gzip stream.
+std::string gunzipped(const std::string& bytes, const std::string& path) {
+  if (bytes.size() < 2 || static_cast<unsigned char>(bytes[0]) != 0x1f || static_cast<unsigned char>(bytes[1]) != 0x8b)
+    return bytes;
+  z_stream zs{};
+  if (inflateInit2(&zs, 16 + MAX_WBITS) != Z_OK) throw std::runtime_error("[HdMap::fromNetFile] zlib: inflateInit2 failed");
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  zs.avail_in = static_cast<uInt>(bytes.size());
+  std::string out;
+  char buf[1 << 16];
+  int rc = Z_OK;
+  for (;;) {
+    zs.next_out = reinterpret_cast<Bytef*>(buf);
+    zs.avail_out = sizeof buf;
+    rc = inflate(&zs, Z_NO_FLUSH);
+    out.append(buf, sizeof buf - zs.avail_out);
+    // A file of several gzip members (SUMO writes its nets so) goes on with the next one.
+    if (rc == Z_STREAM_END && zs.avail_in > 0 && inflateReset(&zs) == Z_OK) continue;
+    if (rc != Z_OK) break;
+    if (zs.avail_in == 0 && zs.avail_out != 0) {  // all read, the stream not ended: truncated
+      rc = Z_BUF_ERROR;
+      break;
+    }
+  }
+  inflateEnd(&zs);
+  if (rc != Z_STREAM_END)
+    throw std::runtime_error("[HdMap::fromNetFile] '" + path + "' is a broken gzip file (zlib: " +
+                             (zs.msg != nullptr ? zs.msg : "truncated") + ")");
+  return out;
+}
+
 }  // namespace
 
 HdMap HdMap::fromNetFile(const std::string& path) {
@@ -108,7 +141,8 @@ HdMap HdMap::fromNetFile(const std::string& path) {
   return fromNetBytes(bytes, path);
 }
 
-HdMap HdMap::fromNetBytes(const std::string& bytes, const std::string& path) {
+HdMap HdMap::fromNetBytes(const std::string& raw, const std::string& path) {
+  const std::string bytes = gunzipped(raw, path);
   pugi::xml_document doc;
   const pugi::xml_parse_result res = doc.load_buffer(bytes.data(), bytes.size());
   if (!res) {  // where, as an editor shows it: line and column

@@ -5,11 +5,14 @@
 // STL
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 // SUMO
+#include <unistd.h>
+
 #include <libsumo/libtraci.h>
 
 namespace coopdrive {
@@ -82,9 +85,17 @@ void SessionParams::validate() const {
     throw std::invalid_argument("[SessionParams::validate] port must be -1 (any free) or 1..65535");
 }
 
+std::string sumoBinary(const std::string& name) {
+  if (name.find('/') != std::string::npos) return name;
+  const char* home = std::getenv("SUMO_HOME");
+  if (home == nullptr || *home == '\0') return name;
+  const std::string path = std::string(home) + "/bin/" + name;
+  return ::access(path.c_str(), X_OK) == 0 ? path : name;
+}
+
 SumoSession::SumoSession(const SessionParams& params) : p_(params) {
   p_.validate();
-  std::vector<std::string> cmd = {p_.binary, "-c", p_.config_file, "--step-length", std::to_string(p_.step_length),
+  std::vector<std::string> cmd = {sumoBinary(p_.binary), "-c", p_.config_file, "--step-length", std::to_string(p_.step_length),
                                   "--seed", std::to_string(p_.seed), "--no-step-log", "true",
                                   "--collision.action", "warn", "--collision.check-junctions", "true"};
   cmd.insert(cmd.end(), p_.extra_args.begin(), p_.extra_args.end());

@@ -91,6 +91,12 @@ struct LaneOccupant {
 std::optional<double> freeDepartPos(std::vector<LaneOccupant> occupants, double lane_length, double length,
                                     double min_gap);
 
+/// The SUMO program `name` ("sumo", "sumo-gui") of the selected SUMO install:
+/// $SUMO_HOME/bin/<name> when it is there (Debian's SUMO_HOME=/usr/share/sumo
+/// has no bin/: then `name` from PATH, /usr/bin). A path is returned as it is.
+/// docs/running.md "Which SUMO".
+std::string sumoBinary(const std::string& name);
+
 /// One SUMO simulation through libtraci: headless or with GUI, stepped by the
 /// caller (lockstep), automated vehicles moved to their plant states.
 /// Every libtraci failure surfaces as std::runtime_error with SUMO's text.
