@@ -7,6 +7,7 @@ arms. Writes the plain XML, runs netconvert, and writes the .rou.xml,
 .sumocfg, scenario.yaml and README.md. Deterministic (no random numbers here:
 the flows are drawn by SUMO from --seed). The outputs are committed; run again
 only to change the scenario."""
+import argparse
 import os
 import subprocess
 import xml.etree.ElementTree as ET
@@ -202,7 +203,14 @@ infrastructure:
     return depart
 
 
+def parse_args(argv=None):
+    """--help prints this and writes nothing; an unknown argument exits 2."""
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    return ap.parse_args(argv)
+
+
 def main():
+    parse_args()
     os.makedirs(HERE, exist_ok=True)
     write_plain()
     netconvert()

@@ -2,6 +2,7 @@
 """Builds maps/curvy_road: a two-way road of two lanes per direction, ~1.1 km,
 with curves of 200, 80 and 40 m radius, as SUMO plain XML, then runs
 netconvert. The outputs are committed; run again only to change the road."""
+import argparse
 import math
 import os
 import subprocess
@@ -15,7 +16,14 @@ PIECES = [('straight', 150.0), ('arc', 200.0, math.pi / 2), ('straight', 100.0),
           ('arc', 40.0, 2 * math.pi / 3), ('straight', 200.0)]
 
 
+def parse_args(argv=None):
+    """--help prints this and writes nothing; an unknown argument exits 2."""
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    return ap.parse_args(argv)
+
+
 def main():
+    parse_args()
     x, y, h = 0.0, 0.0, 0.0
     pts = [[(x, y)]]
     for p in PIECES:

@@ -21,6 +21,7 @@ scenario's purpose (spreads chosen per scenario below). Writes every file of
 those folders (plain XML, net, .rou.xml, .sumocfg, scenario.yaml, README.md)
 and checks each with plain SUMO over seeds 1-5 (no errors, no warnings, no
 vehicle inserted late). Run again only to change the scenarios."""
+import argparse
 import os
 import shutil
 import subprocess
@@ -627,9 +628,11 @@ def append_expect(folder):
         f.write('expect:                           # the promises beyond safety (kpi.json violations)\n')
         f.write('  avs: {%s}\n' % ', '.join('%s: [%s]' % (av, ', '.join(k)) for av, k in avs.items()))
 
-def main():
-    import sys
-    abort_s = float(sys.argv[1]) if len(sys.argv) > 1 else ABORT_DEFAULT_S
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('abort_s', nargs='?', type=float, default=ABORT_DEFAULT_S,
+                    help="lam_abort: av1's s [m] at which L2 brakes (default %g)" % ABORT_DEFAULT_S)
+    abort_s = ap.parse_args(argv).abort_s
     free_obst = static_obstacle()
     free_slow = slow_leader()
     destination()

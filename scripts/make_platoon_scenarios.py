@@ -16,6 +16,7 @@ pace car's desired speed (13.44..14 m/s), the side-road cars' insertion (probabi
 and desired speeds; the merger stays deterministic (the scenario's events are timed to it). Each
 scenario is checked with plain SUMO over seeds 1-5 (no error, no warning). Run again only to
 change them."""
+import argparse
 import os
 import subprocess
 import xml.etree.ElementTree as ET
@@ -271,7 +272,14 @@ def append_expect(folder):
         f.write('expect:                           # the promises beyond safety (kpi.json violations)\n')
         f.write('  avs: {%s}\n' % ', '.join('%s: [%s]' % (av, ', '.join(k)) for av, k in avs.items()))
 
+def parse_args(argv=None):
+    """--help prints this and writes nothing; an unknown argument exits 2."""
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    return ap.parse_args(argv)
+
+
 if __name__ == '__main__':
+    parse_args()
     os.environ.setdefault('SUMO_HOME', '/usr/share/sumo')
     platoon_urban()
     platoon_string()

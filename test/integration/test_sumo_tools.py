@@ -405,6 +405,34 @@ class SumoBaselineBadInput(unittest.TestCase):
             self.assertEqual(f.read(), '{not json')  # untouched
 
 
+class GeneratorsHelp(unittest.TestCase):
+    """Every scenario generator (scripts/make_*.py): --help prints and writes nothing,
+    an unknown argument exits 2 (make_lane_change_scenarios.py crashed, make_curvy_road.py
+    regenerated the committed map)."""
+
+    GENERATORS = ['make_curvy_road.py', 'make_actuated_intersection.py', 'make_platoon_scenarios.py',
+                  'make_demo_roads.py', 'make_lane_change_scenarios.py', 'make_fleet_scenario.py']
+
+    def snapshot(self):
+        out = {}
+        for d, _, files in os.walk(os.path.join(ROOT, 'maps')):
+            for f in files:
+                st = os.stat(os.path.join(d, f))
+                out[os.path.join(d, f)] = (st.st_mtime_ns, st.st_size)
+        return out
+
+    def test_help_writes_nothing_and_a_bad_argument_exits_2(self):
+        self.assertEqual(sorted(self.GENERATORS + ['make_launch.py']),
+                         sorted(f for f in os.listdir(SCRIPTS) if f.startswith('make_') and f.endswith('.py')))
+        before = self.snapshot()
+        for g in self.GENERATORS:
+            p = run(g, '--help')
+            self.assertEqual(p.returncode, 0, g + p.stderr)
+            self.assertIn('usage: ' + g, p.stdout)
+            self.assertEqual(run(g, '--no-such-option').returncode, 2, g)
+        self.assertEqual(self.snapshot(), before)
+
+
 class ScenarioInfo(unittest.TestCase):
     """The Python tools read scenario.yaml through the stack's own loader (scenario_info):
     one schema; a bad file is the loader's message."""
