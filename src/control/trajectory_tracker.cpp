@@ -1,4 +1,5 @@
 #include "coopdrive/control/trajectory_tracker.hpp"
+#include "coopdrive/common/param_check.hpp"
 
 #include "coopdrive/common/angles.hpp"
 
@@ -13,11 +14,7 @@ namespace coopdrive {
 namespace control {
 
 namespace {
-void check(bool ok, const char* field, const char* what, double v) {
-  if (!ok)
-    throw std::invalid_argument(std::string("[TrackerParams::validate] ") + field + " " + what + ", got " +
-                                std::to_string(v));
-}
+const common::ParamCheck check("TrackerParams");
 }  // namespace
 
 void TrackerParams::validate() const {

@@ -1,4 +1,5 @@
 #include "coopdrive/dmm/params.hpp"
+#include "coopdrive/common/param_check.hpp"
 
 // STL
 #include <algorithm>
@@ -11,10 +12,7 @@ namespace coopdrive {
 namespace dmm {
 
 namespace {
-void check(bool ok, const char* f, const char* what, double v) {
-  if (!ok || !std::isfinite(v))
-    throw std::invalid_argument(std::string("[DmmParams::validate] ") + f + " " + what + ", got " + std::to_string(v));
-}
+const common::ParamCheck check("DmmParams");
 }  // namespace
 
 void DmmParams::validate() const {

@@ -3,70 +3,61 @@
 #include <string>
 
 #include "coopdrive/common/yaml.hpp"
+#include "coopdrive/common/param_check.hpp"
 #include "coopdrive/planning/planner.hpp"
 
 namespace coopdrive {
 namespace planning {
 
-namespace {
-
-void check(bool ok, const char* cls, const char* field, const std::string& what, double value) {
-  if (!ok)
-    throw std::invalid_argument(std::string("[") + cls + "::validate] " + field + " " + what +
-                                ", got " + std::to_string(value));
-}
-
-}  // namespace
-
 void OcpParams::validate() const {
-  const char* c = "OcpParams";
-  check(horizon_steps >= 2, c, "horizon_steps", "must be >= 2", horizon_steps);
-  check(step > 0.0 && std::isfinite(step), c, "step", "must be > 0", step);
-  check(w_centre_line >= 0.0 && std::isfinite(w_centre_line), c, "w_centre_line", "must be >= 0", w_centre_line);
-  check(w_offset >= 0.0 && std::isfinite(w_offset), c, "w_offset", "must be >= 0", w_offset);
-  check(w_velocity >= 0.0 && std::isfinite(w_velocity), c, "w_velocity", "must be >= 0", w_velocity);
-  check(w_distance >= 0.0 && std::isfinite(w_distance), c, "w_distance", "must be >= 0", w_distance);
-  check(w_steering_rate >= 0.0 && std::isfinite(w_steering_rate), c, "w_steering_rate", "must be >= 0", w_steering_rate);
-  check(w_accel_rate >= 0.0 && std::isfinite(w_accel_rate), c, "w_accel_rate", "must be >= 0", w_accel_rate);
-  check(max_jerk > 0.0 && std::isfinite(max_jerk), c, "max_jerk", "must be > 0", max_jerk);
-  check(max_steering_rate > 0.0 && std::isfinite(max_steering_rate), c, "max_steering_rate", "must be > 0",
+  const common::ParamCheck check("OcpParams");
+  check(horizon_steps >= 2, "horizon_steps", "must be >= 2", horizon_steps);
+  check(step > 0.0 && std::isfinite(step), "step", "must be > 0", step);
+  check(w_centre_line >= 0.0 && std::isfinite(w_centre_line), "w_centre_line", "must be >= 0", w_centre_line);
+  check(w_offset >= 0.0 && std::isfinite(w_offset), "w_offset", "must be >= 0", w_offset);
+  check(w_velocity >= 0.0 && std::isfinite(w_velocity), "w_velocity", "must be >= 0", w_velocity);
+  check(w_distance >= 0.0 && std::isfinite(w_distance), "w_distance", "must be >= 0", w_distance);
+  check(w_steering_rate >= 0.0 && std::isfinite(w_steering_rate), "w_steering_rate", "must be >= 0", w_steering_rate);
+  check(w_accel_rate >= 0.0 && std::isfinite(w_accel_rate), "w_accel_rate", "must be >= 0", w_accel_rate);
+  check(max_jerk > 0.0 && std::isfinite(max_jerk), "max_jerk", "must be > 0", max_jerk);
+  check(max_steering_rate > 0.0 && std::isfinite(max_steering_rate), "max_steering_rate", "must be > 0",
         max_steering_rate);
-  check(max_steering > 0.0 && max_steering < M_PI / 2.0, c, "max_steering", "must be in (0, pi/2)", max_steering);
-  check(min_drive_force < 0.0 && std::isfinite(min_drive_force), c, "min_drive_force", "must be < 0", min_drive_force);
-  check(max_drive_force > 0.0 && std::isfinite(max_drive_force), c, "max_drive_force", "must be > 0", max_drive_force);
-  check(max_speed > 0.0 && std::isfinite(max_speed), c, "max_speed", "must be > 0", max_speed);
-  check(boundary_margin >= 0.0 && std::isfinite(boundary_margin), c, "boundary_margin", "must be >= 0", boundary_margin);
+  check(max_steering > 0.0 && max_steering < M_PI / 2.0, "max_steering", "must be in (0, pi/2)", max_steering);
+  check(min_drive_force < 0.0 && std::isfinite(min_drive_force), "min_drive_force", "must be < 0", min_drive_force);
+  check(max_drive_force > 0.0 && std::isfinite(max_drive_force), "max_drive_force", "must be > 0", max_drive_force);
+  check(max_speed > 0.0 && std::isfinite(max_speed), "max_speed", "must be > 0", max_speed);
+  check(boundary_margin >= 0.0 && std::isfinite(boundary_margin), "boundary_margin", "must be >= 0", boundary_margin);
 }
 
 void SolverSettings::validate() const {
-  const char* c = "SolverSettings";
-  check(tolerance > 0.0 && std::isfinite(tolerance), c, "tolerance", "must be > 0", tolerance);
-  check(max_iterations >= 1, c, "max_iterations", "must be >= 1", max_iterations);
+  const common::ParamCheck check("SolverSettings");
+  check(tolerance > 0.0 && std::isfinite(tolerance), "tolerance", "must be > 0", tolerance);
+  check(max_iterations >= 1, "max_iterations", "must be >= 1", max_iterations);
   if (linear_solver.empty()) throw std::invalid_argument("[SolverSettings::validate] linear_solver must not be empty");
-  check(cpu_budget > 0.0 && std::isfinite(cpu_budget), c, "cpu_budget", "must be > 0", cpu_budget);
-  check(warm_bound_push > 0.0, c, "warm_bound_push", "must be > 0", warm_bound_push);
-  check(warm_mult_bound_push > 0.0, c, "warm_mult_bound_push", "must be > 0", warm_mult_bound_push);
-  check(warm_mu_init > 0.0, c, "warm_mu_init", "must be > 0", warm_mu_init);
-  check(print_level >= 0 && print_level <= 12, c, "print_level", "must be in [0, 12]", print_level);
+  check(cpu_budget > 0.0 && std::isfinite(cpu_budget), "cpu_budget", "must be > 0", cpu_budget);
+  check(warm_bound_push > 0.0, "warm_bound_push", "must be > 0", warm_bound_push);
+  check(warm_mult_bound_push > 0.0, "warm_mult_bound_push", "must be > 0", warm_mult_bound_push);
+  check(warm_mu_init > 0.0, "warm_mu_init", "must be > 0", warm_mu_init);
+  check(print_level >= 0 && print_level <= 12, "print_level", "must be in [0, 12]", print_level);
   if (backend == SolverBackend::kSqpHpipm) sqp.validate();
 }
 
 void MovingHorizonParams::validate() const {
-  const char* c = "MovingHorizonParams";
-  check(fallback_validity > 0.0, c, "fallback_validity", "must be > 0", fallback_validity);
-  check(max_deviation > 0.0, c, "max_deviation", "must be > 0", max_deviation);
-  check(braking_deceleration > 0.0, c, "braking_deceleration", "must be > 0", braking_deceleration);
-  check(initial_acceleration > 0.0, c, "initial_acceleration", "must be > 0", initial_acceleration);
-  check(stop_deceleration > 0.0, c, "stop_deceleration", "must be > 0", stop_deceleration);
-  check(desired_speed_deceleration > 0.0, c, "desired_speed_deceleration", "must be > 0", desired_speed_deceleration);
-  check(hold_speed > 0.0, c, "hold_speed", "must be > 0", hold_speed);
-  check(lateral_comfort_accel > 0.0, c, "lateral_comfort_accel", "must be > 0", lateral_comfort_accel);
-  check(lateral_comfort_margin >= 0.0, c, "lateral_comfort_margin", "must be >= 0", lateral_comfort_margin);
-  check(curvature_window >= 0.0, c, "curvature_window", "must be >= 0", curvature_window);
-  check(hold_distance >= 0.0, c, "hold_distance", "must be >= 0", hold_distance);
-  check(stop_reach_margin > 0.0 && std::isfinite(stop_reach_margin), c, "stop_reach_margin", "must be > 0",
+  const common::ParamCheck check("MovingHorizonParams");
+  check(fallback_validity > 0.0, "fallback_validity", "must be > 0", fallback_validity);
+  check(max_deviation > 0.0, "max_deviation", "must be > 0", max_deviation);
+  check(braking_deceleration > 0.0, "braking_deceleration", "must be > 0", braking_deceleration);
+  check(initial_acceleration > 0.0, "initial_acceleration", "must be > 0", initial_acceleration);
+  check(stop_deceleration > 0.0, "stop_deceleration", "must be > 0", stop_deceleration);
+  check(desired_speed_deceleration > 0.0, "desired_speed_deceleration", "must be > 0", desired_speed_deceleration);
+  check(hold_speed > 0.0, "hold_speed", "must be > 0", hold_speed);
+  check(lateral_comfort_accel > 0.0, "lateral_comfort_accel", "must be > 0", lateral_comfort_accel);
+  check(lateral_comfort_margin >= 0.0, "lateral_comfort_margin", "must be >= 0", lateral_comfort_margin);
+  check(curvature_window >= 0.0, "curvature_window", "must be >= 0", curvature_window);
+  check(hold_distance >= 0.0, "hold_distance", "must be >= 0", hold_distance);
+  check(stop_reach_margin > 0.0 && std::isfinite(stop_reach_margin), "stop_reach_margin", "must be > 0",
         stop_reach_margin);
-  check(executed_portion > 0.0 && std::isfinite(executed_portion), c, "executed_portion", "must be > 0",
+  check(executed_portion > 0.0 && std::isfinite(executed_portion), "executed_portion", "must be > 0",
         executed_portion);
 }
 

@@ -1,4 +1,5 @@
 #include "coopdrive/platoon/platoon.hpp"
+#include "coopdrive/common/param_check.hpp"
 
 // STL
 #include <algorithm>
@@ -26,11 +27,7 @@ constexpr std::size_t kMaxMembers = 256;
 
 using PeerIndex = std::map<std::string, const Peer*>;
 
-void check(bool ok, const char* field, const char* what, double v) {
-  if (!ok || !std::isfinite(v))
-    throw std::invalid_argument(std::string("[platoon::Params::validate] ") + field + " " + what + ", got " +
-                                std::to_string(v));
-}
+const common::ParamCheck check("platoon::Params");
 
 std::string fixed(double v, int decimals) {
   char b[48];

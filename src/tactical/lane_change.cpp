@@ -1,4 +1,5 @@
 #include "coopdrive/tactical/lane_change.hpp"
+#include "coopdrive/common/param_check.hpp"
 
 // STL
 #include <algorithm>
@@ -13,11 +14,7 @@ namespace tactical {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-void check(bool ok, const char* f, const char* what, double v) {
-  if (!ok)
-    throw std::invalid_argument(std::string("[LaneChangeParams::validate] ") + f + " " + what + ", got " +
-                                std::to_string(v));
-}
+const common::ParamCheck check("LaneChangeParams");
 }  // namespace
 
 void LaneChangeParams::validate() const {

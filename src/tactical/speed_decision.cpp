@@ -1,4 +1,5 @@
 #include "coopdrive/tactical/speed_decision.hpp"
+#include "coopdrive/common/param_check.hpp"
 
 // STL
 #include <algorithm>
@@ -12,9 +13,7 @@ namespace coopdrive {
 namespace tactical {
 
 namespace {
-void check(bool ok, const char* f, const char* what, double v) {
-  if (!ok) throw std::invalid_argument(std::string("[SpeedParams::validate] ") + f + " " + what + ", got " + std::to_string(v));
-}
+const common::ParamCheck check("SpeedParams");
 }  // namespace
 
 void SpeedParams::validate() const {
