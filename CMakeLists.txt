@@ -210,6 +210,9 @@ target_compile_options(sumo_outputs PRIVATE ${COOPDRIVE_WARNINGS})
 add_executable(scenario_info src/apps/scenario_info.cpp)
 target_link_libraries(scenario_info coopdrive_map)
 target_compile_options(scenario_info PRIVATE ${COOPDRIVE_WARNINGS})
+# The Python tools run these without a sourced setup.bash as well: the installed
+# ones find the package's libraries next to them (lib/coopdrive/.. = lib).
+set_target_properties(sumo_outputs scenario_info PROPERTIES INSTALL_RPATH "$ORIGIN/..")
 add_executable(planner_demo src/apps/planner_demo.cpp)
 target_link_libraries(planner_demo coopdrive_planning)
 target_compile_options(planner_demo PRIVATE ${COOPDRIVE_WARNINGS})

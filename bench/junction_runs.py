@@ -22,6 +22,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, 'scripts'))
 import red_violations  # noqa: E402
+import scenario_info  # noqa: E402
 
 
 def seeds(text):
@@ -33,12 +34,8 @@ def seeds(text):
 
 
 def net_of(folder):
-    import yaml
-    import xml.etree.ElementTree as ET
-    sc = yaml.safe_load(open(os.path.join(folder, 'scenario.yaml')))
-    cfg = os.path.join(folder, sc['sumo_config'])
-    net = ET.parse(cfg).getroot().find('input/net-file').get('value')
-    return os.path.join(os.path.dirname(cfg), net)
+    """The scenario's net-file, as the stack reads scenario.yaml (scenario_info)."""
+    return scenario_info.load(folder)['net_file']
 
 
 def main():
