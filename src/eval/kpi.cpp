@@ -191,12 +191,6 @@ void KpiRecorder::departed(const std::string& id, double asked, double inserted)
   a.inserted = inserted;
 }
 
-void KpiRecorder::notInserted(const std::string& id, double asked) {
-  Av& a = av(id);
-  a.depart_asked = asked;
-  a.inserted = -1.0;
-}
-
 std::string KpiRecorder::avJson(const Av& a, bool per_av) const {
   std::ostringstream o;
   const double travel = a.travel_time >= 0.0 ? a.travel_time : a.last_t - std::max(0.0, a.first_t);

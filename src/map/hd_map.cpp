@@ -100,11 +100,13 @@ bool readFile(const std::string& path, std::string* bytes) {
   return static_cast<bool>(in) || (size == 0 && in.eof());
 }
 
-/// A gzip file's content (SUMO reads and writes .net.xml.gz); other bytes as they are.
+bool isGzip(const std::string& bytes) {
+  return bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f && static_cast<unsigned char>(bytes[1]) == 0x8b;
+}
+
+/// A gzip file's content (SUMO reads and writes .net.xml.gz).
 /// @throws std::runtime_error naming `path` for a broken gzip stream.
 std::string gunzipped(const std::string& bytes, const std::string& path) {
-  if (bytes.size() < 2 || static_cast<unsigned char>(bytes[0]) != 0x1f || static_cast<unsigned char>(bytes[1]) != 0x8b)
-    return bytes;
   z_stream zs{};
   if (inflateInit2(&zs, 16 + MAX_WBITS) != Z_OK) throw std::runtime_error("[HdMap::fromNetFile] zlib: inflateInit2 failed");
   zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
@@ -142,7 +144,9 @@ HdMap HdMap::fromNetFile(const std::string& path) {
 }
 
 HdMap HdMap::fromNetBytes(const std::string& raw, const std::string& path) {
-  const std::string bytes = gunzipped(raw, path);
+  std::string inflated;
+  if (isGzip(raw)) inflated = gunzipped(raw, path);
+  const std::string& bytes = isGzip(raw) ? inflated : raw;  // a plain net is not copied
   pugi::xml_document doc;
   const pugi::xml_parse_result res = doc.load_buffer(bytes.data(), bytes.size());
   if (!res) {  // where, as an editor shows it: line and column

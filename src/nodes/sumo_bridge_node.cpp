@@ -133,6 +133,7 @@ class SumoBridgeRos {
     const int smoothing = requireParam<int>(pnh, "route_smoothing");
     map_ = loadHdMap(scenario_.net_file);  // through the run's map cache, as the AVs' nodes
     map::validateAgainstNet(scenario_, *map_);
+    for (map::AvSpec& av : scenario_.avs) av.depart_lane = map::departLaneIndex(av, *map_);  // `best` resolved once
     {  // The run's judge: scenario.yaml expect, else sumo_bridge.yaml's floor, are its promises.
       eval::Promises promises;
       promises.asked_duration = scenario_.duration;
@@ -280,7 +281,6 @@ class SumoBridgeRos {
         addFree(t + dt);
         session_->step();
         checkDemand();
-        noteInserted();
         joinInserted(t + dt);
         // Contacts at t + dt: SUMO's collisions of the step and our box check over SUMO's placement.
         for (const eval::ContactEpisode& e : judge_->contacts(t + dt, footprints(), session_->collisionPairs()))
@@ -356,7 +356,7 @@ class SumoBridgeRos {
     sumo::EgoSpec e;
     e.id = s.id;
     e.route = s.route;
-    e.depart_lane = map::departLaneIndex(s, *map_);
+    e.depart_lane = s.depart_lane;
     // SUMO places a vehicle by its front bumper: the AV's reference point at depart_pos.
     e.depart_pos = std::min(s.depart_pos + geometry_.front_offset, departLaneLength(s));
     if (s.depart_pos_mode == map::AvSpec::DepartPos::kBase) e.depart_pos_word = "base";
@@ -368,10 +368,10 @@ class SumoBridgeRos {
     return e;
   }
 
-  double departLaneLength(const map::AvSpec& s) const {
-    const map::Edge& first = map_->edge(s.route.front());
-    return map_->lane(first.lanes.at(static_cast<std::size_t>(map::departLaneIndex(s, *map_)))).length;
+  const std::string& departLane(const map::AvSpec& s) const {
+    return map_->edge(s.route.front()).lanes.at(static_cast<std::size_t>(s.depart_lane));
   }
+  double departLaneLength(const map::AvSpec& s) const { return map_->lane(departLane(s)).length; }
 
   /// depart_pos `free`: each AV whose depart comes by `t` [s] and is not handed to
   /// SUMO yet goes to the middle of its depart lane's longest free stretch
@@ -380,8 +380,7 @@ class SumoBridgeRos {
     for (const map::AvSpec& s : scenario_.avs) {
       Av& a = avs_.at(s.id);
       if (a.added || s.depart_pos_mode != map::AvSpec::DepartPos::kFree || t + 1e-9 < s.depart) continue;
-      const std::string lane = map_->edge(s.route.front()).lanes.at(static_cast<std::size_t>(map::departLaneIndex(s, *map_)));
-      const std::optional<double> front = sumo::freeDepartPos(session_->laneOccupants(lane), departLaneLength(s),
+      const std::optional<double> front = sumo::freeDepartPos(session_->laneOccupants(departLane(s)), departLaneLength(s),
                                                               geometry_.length, session_->egoMinGap());
       if (!front) continue;  // no room on the lane now: again at the next step (insertion_timeout)
       sumo::EgoSpec e = egoSpec(s);

@@ -306,13 +306,11 @@ class SumoBaseline(unittest.TestCase):
         self.assertEqual([n for n in os.listdir(self.tmp) if n.startswith('.')], [])  # no temporary file left
 
 
-class SumoBaselineDepart(unittest.TestCase):
-    """After a warm-up, each baseline car departs when its AV does: SUMO time begin +
-    warmup + two steps + its depart; SUMO's own free / base; the scenario read by
-    the stack's loader (a typo is the loader's error)."""
+class RedLightCopy(unittest.TestCase):
+    """A copy of maps/red_light in a temporary folder; self.sc its scenario.yaml, write() puts it back."""
 
     def setUp(self):
-        self.tmp = tempfile.mkdtemp(prefix='test_sumo_baseline_depart_')
+        self.tmp = tempfile.mkdtemp(prefix='test_sumo_tools_red_light_')
         self.folder = os.path.join(self.tmp, 'scenario')
         shutil.copytree(RED_LIGHT, self.folder)
         with open(os.path.join(self.folder, 'scenario.yaml')) as f:
@@ -321,9 +319,18 @@ class SumoBaselineDepart(unittest.TestCase):
     def tearDown(self):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
-    def run_baseline(self):
+    def write(self, sc):
         with open(os.path.join(self.folder, 'scenario.yaml'), 'w') as f:
-            yaml.safe_dump(self.sc, f)
+            yaml.safe_dump(sc, f)
+
+
+class SumoBaselineDepart(RedLightCopy):
+    """After a warm-up, each baseline car departs when its AV does: SUMO time begin +
+    warmup + two steps + its depart; SUMO's own free / base; the scenario read by
+    the stack's loader (a typo is the loader's error)."""
+
+    def run_baseline(self):
+        self.write(self.sc)
         return run('sumo_baseline.py', self.folder, '--out', os.path.join(self.tmp, 'out'))
 
     def test_departs_after_the_warmup_at_its_depart(self):
@@ -348,21 +355,7 @@ class SumoBaselineDepart(unittest.TestCase):
         self.assertIn("unknown key 'warmpu' (did you mean 'warmup'?)", p.stderr)
 
 
-class SumoBaselineBadInput(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.mkdtemp(prefix='test_sumo_baseline_bad_')
-        self.folder = os.path.join(self.tmp, 'scenario')
-        shutil.copytree(RED_LIGHT, self.folder)
-        with open(os.path.join(self.folder, 'scenario.yaml')) as f:
-            self.sc = yaml.safe_load(f)
-
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
-
-    def write(self, sc):
-        with open(os.path.join(self.folder, 'scenario.yaml'), 'w') as f:
-            yaml.safe_dump(sc, f)
-
+class SumoBaselineBadInput(RedLightCopy):
     def check_exit_2(self, *names):
         p = run('sumo_baseline.py', self.folder, '--out', os.path.join(self.tmp, 'out'))
         self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
@@ -433,7 +426,7 @@ class GeneratorsHelp(unittest.TestCase):
         self.assertEqual(self.snapshot(), before)
 
 
-class ScenarioInfo(unittest.TestCase):
+class ScenarioInfo(RedLightCopy):
     """The Python tools read scenario.yaml through the stack's own loader (scenario_info):
     one schema; a bad file is the loader's message."""
 
@@ -451,30 +444,19 @@ class ScenarioInfo(unittest.TestCase):
 
     def test_best_is_resolved_with_the_net_only(self):
         import scenario_info
-        tmp = tempfile.mkdtemp(prefix='test_scenario_info_')
-        try:
-            folder = os.path.join(tmp, 'sc')
-            shutil.copytree(RED_LIGHT, folder)
-            path = os.path.join(folder, 'scenario.yaml')
-            with open(path) as f:
-                sc = yaml.safe_load(f)
-            sc['avs'][0]['depart_lane'] = 'best'
-            sc['avs'][0]['depart_pos'] = 'free'
-            with open(path, 'w') as f:
-                yaml.safe_dump(sc, f)
-            plain = scenario_info.load(folder)
-            self.assertIsNone(plain['avs'][0]['depart_lane'])
-            self.assertTrue(plain['avs'][0]['depart_lane_best'])
-            self.assertEqual(plain['avs'][0]['depart_pos'], 'free')
-            self.assertEqual(scenario_info.load(folder, net=True)['avs'][0]['depart_lane'], 0)
-            sc['avs'][0]['route'] = ['nowhere']
-            with open(path, 'w') as f:
-                yaml.safe_dump(sc, f)
-            with self.assertRaises(scenario_info.InputError) as e:
-                scenario_info.load(folder, net=True)
-            self.assertIn("avs[0].route[0]: unknown route edge 'nowhere'", str(e.exception))
-        finally:
-            shutil.rmtree(tmp, ignore_errors=True)
+        self.sc['avs'][0]['depart_lane'] = 'best'
+        self.sc['avs'][0]['depart_pos'] = 'free'
+        self.write(self.sc)
+        plain = scenario_info.load(self.folder)
+        self.assertIsNone(plain['avs'][0]['depart_lane'])
+        self.assertTrue(plain['avs'][0]['depart_lane_best'])
+        self.assertEqual(plain['avs'][0]['depart_pos'], 'free')
+        self.assertEqual(scenario_info.load(self.folder, net=True)['avs'][0]['depart_lane'], 0)
+        self.sc['avs'][0]['route'] = ['nowhere']
+        self.write(self.sc)
+        with self.assertRaises(scenario_info.InputError) as e:
+            scenario_info.load(self.folder, net=True)
+        self.assertIn("avs[0].route[0]: unknown route edge 'nowhere'", str(e.exception))
 
     def test_the_tool_says_how_it_is_used(self):
         import cpp_tool

@@ -107,9 +107,6 @@ class KpiRecorder {
   /// The AV entered the world at `inserted` [s], asked for at `asked` [s] (scenario.yaml
   /// depart): kpi.json per_av depart_s, inserted_s and insertion_delay_s (null before).
   void departed(const std::string& av, double asked, double inserted);
-  /// The AV is still waiting to enter at the run's end (SUMO found no room): per_av
-  /// depart_s with inserted_s null.
-  void notInserted(const std::string& av, double asked);
   void laneChange(const std::string& av, const LaneChangeKpi& k);
   /// Where the AV ended against its arrival point (scenario arrival_pos):
   /// `error` [m] = front bumper minus arrival point (signed), `reached` = it
@@ -165,7 +162,7 @@ class KpiRecorder {
     double leader_since = 0.0;   ///< [s] since when
     double sum_dev2 = 0.0, max_over_limit = -1e9, travel_time = -1.0, last_t = 0.0;
     double last_accel = 0.0, first_t = -1.0;
-    double depart_asked = -1.0, inserted = -1.0;  ///< [s] departed() / notInserted(), < 0: not reported
+    double depart_asked = -1.0, inserted = -1.0;  ///< [s] departed(), < 0: not reported
     bool moving = false, has_last = false;
     std::vector<double> solve_ms;
     std::vector<std::string> collision_log, red_light_log;
