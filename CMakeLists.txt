@@ -347,9 +347,15 @@ if(CATKIN_ENABLE_TESTING)
   # equal on three bench cases, no timing); its venv comes from scripts/install_deps.sh.
   set(COOPDRIVE_PEER_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/bench-peer_objective.xml)
   catkin_run_tests_target(bench peer_objective bench-peer_objective.xml
-    COMMAND "${PROJECT_SOURCE_DIR}/.venv/bench/bin/python ${PROJECT_SOURCE_DIR}/bench/check_peer.py \
+    COMMAND "${PROJECT_SOURCE_DIR}/.venv/bench/bin/python -m coopdrive_tools.bench.check_peer \
 --bin $<TARGET_FILE:planner_bench> --config ${PROJECT_SOURCE_DIR}/config/planner.yaml \
 --roads ${PROJECT_SOURCE_DIR}/maps/demo_roads --urdf ${PROJECT_SOURCE_DIR}/urdf/vehicle.urdf \
 --junit ${COOPDRIVE_PEER_RESULT}"
     DEPENDENCIES planner_bench)
+  # Issue 21: pytest of the tools package (python/tests; coopdrive_tools in .venv/tools, the
+  # workspace's Python). The CLI tests call the C++ tools, so they come after the build.
+  catkin_run_tests_target(pytest coopdrive_tools pytest-coopdrive_tools.xml
+    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests \
+--junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-coopdrive_tools.xml"
+    DEPENDENCIES scenario_info sumo_outputs)
 endif()

@@ -2,7 +2,11 @@
 # Both install their Debian packages first (as root), then build with colcon.
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
-BUILD_ARGS := --base-paths . --cmake-args -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
+# The workspace's Python is the tools venv (.venv/tools: Debian's Python and site packages plus
+# coopdrive_tools), so the rostests' scripts import the package.
+PY := $(CURDIR)/.venv/tools/bin/python
+COOPDRIVE := $(CURDIR)/.venv/tools/bin/coopdrive
+BUILD_ARGS := --base-paths . --cmake-args -DPYTHON_EXECUTABLE=$(PY) -DCMAKE_BUILD_TYPE=Release
 BIN := build/coopdrive/devel/lib/coopdrive
 export SUMO_HOME ?= /usr/share/sumo
 
@@ -28,7 +32,7 @@ build: deps
 
 SCENARIO ?= maps/curvy_road
 run: build
-	@scripts/run_scenario.sh $(SCENARIO)
+	@$(COOPDRIVE) run $(SCENARIO)
 
 BAG ?= test/data/glosa_griesheim.bag
 replay: build
@@ -39,21 +43,21 @@ record: build
 	@scripts/record_glosa.sh $(BAG)
 
 demo: build
-	@scripts/run_scenario.sh maps/curvy_road
+	@$(COOPDRIVE) run maps/curvy_road
 
 planner-demo: build
 	@mkdir -p out/demo
 	@rc=0; for road in curve_r50 s_curve; do \
 	  $(BIN)/planner_demo --config config/planner.yaml --urdf urdf/vehicle.urdf --road maps/demo_roads/$$road.yaml --out out/demo || rc=1; \
 	done; \
-	/usr/bin/python3 scripts/plot_demo.py --dir out/demo --roads curve_r50 s_curve || rc=1; \
+	$(COOPDRIVE) plot demo --dir out/demo --roads curve_r50 s_curve || rc=1; \
 	exit $$rc
 
 test: build
 	@colcon test $(BUILD_ARGS) --event-handlers console_cohesion- >/dev/null; \
 	colcon test-result --verbose --test-result-base build/coopdrive/test_results; \
 	rc=$$?; \
-	/usr/bin/python3 scripts/test_summary.py build/coopdrive/test_results || rc=1; \
+	$(COOPDRIVE) test-summary build/coopdrive/test_results || rc=1; \
 	exit $$rc
 
 FUZZ_RUNS ?= 1000000
@@ -64,12 +68,12 @@ fuzz: build
 SWEEP ?= config/sweeps/smoke.yaml
 SWEEP_ARGS ?=
 sweep: build
-	@scripts/sweep.sh $(SWEEP) $(SWEEP_ARGS)
+	@$(COOPDRIVE) sweep $(SWEEP) $(SWEEP_ARGS)
 
 bench: build
 	@scripts/install_deps.sh --bench
 	@mkdir -p out/bench
-	@.venv/bench/bin/python bench/run_bench.py --bin $(BIN)/planner_bench --config config/planner.yaml \
+	@$(COOPDRIVE) bench planner --bin $(BIN)/planner_bench --config config/planner.yaml \
 	  --roads maps/demo_roads --out out/bench
 
 clean:

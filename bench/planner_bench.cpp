@@ -1,7 +1,7 @@
 // planner_bench: times OcpSolver::solve (the configured backend, or --backend,
 // on the OCP of eq. 2-15) with
 // Google Benchmark, and exports the very same problems for the CasADi peer
-// (bench/casadi_peer.py). bench/run_bench.py runs both side by side.
+// (coopdrive_tools.bench.casadi_peer). coopdrive_tools.bench.run runs both side by side.
 //
 //   planner_bench --config config/planner.yaml --roads maps/demo_roads --export problems.json
 //   planner_bench --config config/planner.yaml --roads maps/demo_roads [benchmark flags]
@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
       std::cout << "usage: planner_bench [--config FILE] [--urdf FILE] [--roads DIR] [--backend sqp_hpipm|ipopt]\n"
                    "                     [--export FILE] [benchmark flags]\n"
                    "  --backend NAME  time this backend instead of the config's solver.backend\n"
-                   "  --export FILE  write the benchmark problems as JSON (for bench/casadi_peer.py) and exit\n"
+                   "  --export FILE  write the benchmark problems as JSON (for coopdrive_tools.bench.casadi_peer) and exit\n"
                    "  other flags go to Google Benchmark (--benchmark_filter, --benchmark_repetitions, ...)\n";
       benchmark::PrintDefaultHelp();
       return 0;

@@ -1,6 +1,6 @@
 <!-- coopdrive in closed loop against SUMO (docs/architecture.md §2), one AV: sim.launch (SUMO, RSU,
      radio channel, RViz) + av.launch for `av`. The bridge drives only that AV even if the
-     scenario lists more (scripts/make_launch.py writes the launch that drives all of them).
+     scenario lists more (coopdrive_tools.launch writes the launch that drives all of them).
      roslaunch coopdrive drive.launch scenario:=/abs/path/to/maps/curvy_road [gui:=true] [av:=av1]
                                       [output_dir:=/abs/path/out/curvy_road] -->
 <launch>

@@ -1,7 +1,7 @@
 <!-- The run-level nodes of coopdrive, once per run (docs/architecture.md §4.1): SUMO (sumo_bridge),
      the road-side unit (rsu_emulator), the radio between the AVs (v2x_channel), RViz.
      Each AV's stack comes from launch/av.launch. drive.launch = this + one av.launch;
-     scripts/make_launch.py writes a launch with this once and one av.launch per AV.
+     coopdrive_tools.launch writes a launch with this once and one av.launch per AV.
      roslaunch coopdrive sim.launch scenario:=/abs/path/to/maps/fleet_three [av_ids:=av1,av2] ... -->
 <launch>
   <arg name="scenario" doc="scenario folder, absolute path (nodes do not run in your working directory)"/>

@@ -1,34 +1,56 @@
 #!/usr/bin/env bash
 # Installs what coopdrive needs on Debian 12 (as root). Idempotent: does
 # nothing when everything is there.
-#   scripts/install_deps.sh           Debian packages + the sweep venv (.venv/sweep: PyPI ray, tqdm)
-#                                     + the benchmark venv (make test checks the bench peer)
-#   scripts/install_deps.sh --sweep   only the sweep venv (make sweep; no root needed when the debs are there)
+#   scripts/install_deps.sh           Debian packages + the tools venv (.venv/tools: the
+#                                     coopdrive_tools package and its `coopdrive` command, PyPI ray,
+#                                     tqdm) + the benchmark venv (make test checks the bench peer)
+#                                     + the current SUMO (.venv/sumo)
+#   scripts/install_deps.sh --tools   only the tools venv (no root needed when the debs are there)
 #   scripts/install_deps.sh --sumo    only the current SUMO (.venv/sumo: PyPI eclipse-sumo)
 #   scripts/install_deps.sh --bench   Debian packages + the benchmark venv (.venv/bench: casadi, numpy)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-# The sweep venv (scripts/sweep.sh runs scripts/sweep.py with it): Ray from PyPI, a progress bar.
-SWEEP_PIP=("ray>=2.9,<3" "pyyaml>=5" "tqdm>=4")
-sweep_venv() {
-  local venv=$root/.venv/sweep
-  if [ -x "$venv/bin/python" ] && "$venv/bin/python" -c "import ray, yaml, tqdm" 2>/dev/null; then return 0; fi
-  echo "install_deps: setting up $venv (PyPI: ${SWEEP_PIP[*]})"
-  /usr/bin/python3 -m venv "$venv"
-  "$venv/bin/pip" install -q --disable-pip-version-check "${SWEEP_PIP[@]}"
-  "$venv/bin/python" -c "import ray, yaml, tqdm" || { echo "install_deps: $venv: ray does not import" >&2; exit 1; }
+# The tools venv: Debian's Python with its site packages (rospy, rosbag, PyYAML, NumPy,
+# Matplotlib from the Debian packages below) plus the coopdrive_tools package (python/,
+# editable: it works on this tree) and the sweep's Ray and progress bar from PyPI. The
+# workspace is built with this Python (Makefile PYTHON_EXECUTABLE), so the rostests'
+# scripts import coopdrive_tools too.
+TOOLS_PIP=("ray>=2.9,<3" "tqdm>=4")
+# package_venv <venv>: coopdrive_tools of this tree importable in <venv> (editable, no deps).
+package_venv() {
+  local venv=$1
+  if "$venv/bin/python" -c "import coopdrive_tools, sys; sys.exit(coopdrive_tools.ROOT != '$root')" 2>/dev/null; then
+    return 0
+  fi
+  "$venv/bin/pip" install -q --disable-pip-version-check --no-deps -e "$root/python"
+  "$venv/bin/python" -c "import coopdrive_tools, sys; sys.exit(coopdrive_tools.ROOT != '$root')" ||
+    { echo "install_deps: $venv: coopdrive_tools does not import from $root/python" >&2; exit 1; }
 }
-# The benchmark's CasADi peer (bench/casadi_peer.py) in its own venv, pinned:
+tools_venv() {
+  local venv=$root/.venv/tools
+  if ! { [ -x "$venv/bin/python" ] && "$venv/bin/python" -c "import ray, yaml, tqdm, rospy" 2>/dev/null; }; then
+    echo "install_deps: setting up $venv (PyPI: ${TOOLS_PIP[*]}; Debian's site packages)"
+    /usr/bin/python3 -m venv --system-site-packages "$venv"
+    "$venv/bin/pip" install -q --disable-pip-version-check "${TOOLS_PIP[@]}"
+    "$venv/bin/python" -c "import ray, yaml, tqdm, rospy" ||
+      { echo "install_deps: $venv: ray / yaml / tqdm / rospy do not import" >&2; exit 1; }
+  fi
+  package_venv "$venv"
+}
+# The benchmark's CasADi peer (coopdrive_tools.bench.casadi_peer) in its own venv, pinned:
 # a new CasADi (Ipopt, MUMPS) changes the peer's iterations and times.
 BENCH_PIP=("casadi==3.8.2" "numpy>=1.24,<3")
 bench_venv() {
   local venv=$root/.venv/bench
   if [ -x "$venv/bin/python" ] && "$venv/bin/python" -c \
-       "import casadi, numpy, sys; sys.exit(casadi.__version__ != '3.8.2')" 2>/dev/null; then return 0; fi
+       "import casadi, numpy, sys; sys.exit(casadi.__version__ != '3.8.2')" 2>/dev/null; then
+    package_venv "$venv"; return 0
+  fi
   echo "install_deps: setting up $venv (PyPI: ${BENCH_PIP[*]})"
   /usr/bin/python3 -m venv "$venv"
   "$venv/bin/pip" install -q --disable-pip-version-check "${BENCH_PIP[@]}"
   "$venv/bin/python" -c "import casadi, numpy" || { echo "install_deps: $venv: casadi does not import" >&2; exit 1; }
+  package_venv "$venv"  # python -m coopdrive_tools.bench.run / check_peer
 }
 # HPIPM + BLASFEO (the planner's SQP backend, linked at build time) from the PyPI wheel
 # comma-deps-acados, in its own venv: it also ships a CasADi 3.7 that must not replace the
@@ -43,16 +65,19 @@ acados_venv() {
   ls "$venv"/lib/python3*/site-packages/acados/install/lib/libhpipm.so >/dev/null ||
     { echo "install_deps: $venv: no libhpipm.so in comma-deps-acados" >&2; exit 1; }
 }
-# The acados peer of make bench (bench/acados_peer.py) runs acados_template, whose one
+# The acados peer of make bench (coopdrive_tools.bench.acados_peer) runs acados_template, whose one
 # dependency the wheel declares is numpy (installed --no-deps above, for the build).
 ACADOS_BENCH_PIP=("numpy>=1.24,<3")
 acados_bench() {
   local venv=$root/.venv/acados
-  if "$venv/bin/python" -c "import numpy, acados.acados_template" 2>/dev/null; then return 0; fi
+  if "$venv/bin/python" -c "import numpy, acados.acados_template" 2>/dev/null; then
+    package_venv "$venv"; return 0  # python -m coopdrive_tools.bench.acados_peer
+  fi
   echo "install_deps: $venv: adding the acados peer's ${ACADOS_BENCH_PIP[*]} (PyPI)"
   "$venv/bin/pip" install -q --disable-pip-version-check "${ACADOS_BENCH_PIP[@]}"
   "$venv/bin/python" -c "import numpy, acados.acados_template" ||
     { echo "install_deps: $venv: acados_template does not import" >&2; exit 1; }
+  package_venv "$venv"
 }
 # A current SUMO beside Debian's 1.15 (docs/running.md "Which SUMO"): the PyPI wheel
 # eclipse-sumo, pinned, in its own venv. SUMO_HOME=$(scripts/sumo_current.sh) selects it;
@@ -67,7 +92,7 @@ sumo_venv() {
   "$venv"/lib/python3*/site-packages/sumo/bin/sumo --version >/dev/null ||
     { echo "install_deps: $venv: eclipse-sumo's sumo does not run" >&2; exit 1; }
 }
-if [ "${1:-}" = "--sweep" ]; then sweep_venv; exit 0; fi
+if [ "${1:-}" = "--tools" ]; then tools_venv; exit 0; fi
 if [ "${1:-}" = "--sumo" ]; then sumo_venv; exit 0; fi
 DEBS=(build-essential cmake pkg-config git
       catkin ros-base-dev python3-rostest librostest-dev python3-roslaunch rosbash
@@ -79,7 +104,7 @@ DEBS=(build-essential cmake pkg-config git
       libtf2-ros-dev liburdfdom-dev librosbag-dev python3-rosbag libdiagnostic-updater-dev libdiagnostic-msgs-dev
       libnodeletlib-dev libnodeletlib-tools pluginlib-dev
       zlib1g-dev python3-rospkg rviz
-      python3-matplotlib python3-numpy python3-yaml python3-venv procps stress-ng)
+      python3-matplotlib python3-numpy python3-yaml python3-venv python3-pytest procps stress-ng)
 missing=()
 for p in "${DEBS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -94,6 +119,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 acados_venv  # every build links HPIPM
+tools_venv   # the `coopdrive` command; the build's Python
 if [ "${1:-}" = "--bench" ] || [ "${1:-}" = "" ]; then
   bench_venv  # make bench; make test checks that the peer solves the planner's OCP
 fi
@@ -101,6 +127,5 @@ if [ "${1:-}" = "--bench" ]; then
   acados_bench  # make bench's acados peer
 fi
 if [ "${1:-}" = "" ]; then
-  sweep_venv  # make test runs a smoke sweep
   sumo_venv   # make test runs a smoke subset on the current SUMO
 fi

@@ -11,14 +11,14 @@ out="$(realpath -m "${OUT_DIR:-$here/out}")/record_glosa"
 summary=$(launch_into "$out" "$here/launch/record_glosa.launch" bag:="$bag" scenario:="$here/maps/griesheim_track" "$@")
 rc=$?
 # Failed at start (never reached the first step): the first fatal error is the one message.
-if ! /usr/bin/python3 "$here/scripts/check_scenario.py" --started "$out/roslaunch.log"; then
+if ! "$PY" -m coopdrive_tools.check --started "$out/roslaunch.log"; then
   rm -f "$out/kpi.json"
   [ -f "$out/roslaunch.log" ] || exit 1  # no launch (ros_run.sh said why: e.g. its master did not start)
-  echo "record_glosa: $(/usr/bin/python3 "$here/scripts/check_scenario.py" --launch-log "$out/roslaunch.log")" >&2
+  echo "record_glosa: $("$PY" -m coopdrive_tools.check --launch-log "$out/roslaunch.log")" >&2
   echo "  (the run's log: $out/roslaunch.log)" >&2
   exit 1
 fi
 [ -n "$summary" ] && printf '%s\n' "$summary"
 if [ ! -f "$bag" ]; then echo "record_glosa: no bag written (see $out/roslaunch.log)" >&2; exit 1; fi
-/usr/bin/python3 "$here/scripts/plot_glosa.py" "$bag" || rc=1
+"$PY" -m coopdrive_tools.plots.glosa "$bag" || rc=1
 exit $rc

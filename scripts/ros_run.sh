@@ -3,15 +3,21 @@
 # COOPDRIVE_SETUP names another setup.bash (e.g. build/coopdrive/devel/setup.bash
 # to run the devel space without an install).
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+# The tools' Python (coopdrive_tools, scripts/install_deps.sh): the steps of a run are its modules.
+PY=${COOPDRIVE_PYTHON:-$here/.venv/tools/bin/python}
+if ! "$PY" -c "import coopdrive_tools" 2>/dev/null; then
+  echo "ros_run: $PY cannot import coopdrive_tools (scripts/install_deps.sh --tools sets up .venv/tools)" >&2
+  exit 1
+fi
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 set +u; source "${COOPDRIVE_SETUP:-$here/install/setup.bash}"; set -u
 # Each run its own ROS master port and V2X UDP port block unless told (ROS_PORT,
 # V2X_PORT_OFFSET): two runs at once on one machine must not meet. The run starts
 # its own master (start_master) and never joins one it did not start.
-# Both from scripts/free_ports.py (above the kernel's ephemeral range; the block reserved by
+# Both from coopdrive_tools.ports (above the kernel's ephemeral range; the block reserved by
 # a /tmp/coopdrive_ports/<first port> file naming this script's pid until release_v2x_block).
 if [ -z "${ROS_PORT:-}" ]; then
-  ROS_PORT=$(/usr/bin/python3 "$here/scripts/free_ports.py" ros) || exit 1
+  ROS_PORT=$("$PY" -m coopdrive_tools.ports ros) || exit 1
 fi
 export ROS_PORT
 export ROS_MASTER_URI=http://localhost:$ROS_PORT
@@ -19,7 +25,7 @@ user_v2x_offset=${V2X_PORT_OFFSET:-}
 
 # release_v2x_block: removes this run's reservation of its UDP block (pick_v2x_offset).
 release_v2x_block() {
-  /usr/bin/python3 "$here/scripts/free_ports.py" release "$$" 2>/dev/null
+  "$PY" -m coopdrive_tools.ports release "$$" 2>/dev/null
   return 0
 }
 
@@ -31,7 +37,7 @@ pick_v2x_offset() {
   if [ -n "$user_v2x_offset" ]; then V2X_PORT_OFFSET=$user_v2x_offset; export V2X_PORT_OFFSET; return 0; fi
   release_v2x_block  # a block picked before, for fewer AVs
   # seeded by the ROS port: runs started together try different blocks
-  V2X_PORT_OFFSET=$(/usr/bin/python3 "$here/scripts/free_ports.py" v2x "$1" "${2:-$here/config}/v2x.yaml" "$$" "$ROS_PORT") || return 1
+  V2X_PORT_OFFSET=$("$PY" -m coopdrive_tools.ports v2x "$1" "${2:-$here/config}/v2x.yaml" "$$" "$ROS_PORT") || return 1
   export V2X_PORT_OFFSET
 }
 trap 'stop_master; release_v2x_block' EXIT  # nothing of the run left behind: no master, no port reservation
@@ -77,7 +83,7 @@ start_master() {
       MASTER_PID=""
       return 1
     fi
-    if /usr/bin/python3 -c "import rosgraph,sys; sys.exit(0 if rosgraph.Master('/ros_run').is_online() else 1)" 2>/dev/null \
+    if "$PY" -c "import rosgraph,sys; sys.exit(0 if rosgraph.Master('/ros_run').is_online() else 1)" 2>/dev/null \
        && grep -q "started core service \[/rosout\]" "$out/roscore.log"; then
       return 0
     fi
@@ -101,20 +107,20 @@ stop_master() {
   MASTER_PID=""
 }
 
-# reap_run: ends what this run's roslaunch left behind (scripts/reap.py: every process naming
+# reap_run: ends what this run's roslaunch left behind (coopdrive_tools.procs: every process naming
 # the run's own ROS_LOG_DIR, i.e. its nodes' __log:= files). roslaunch can exit with nodes still
 # running: a required node that dies while it is still starting others ("cannot add process
 # ... after process monitor has been shut down") leaves the one started in that moment waiting
 # for a master that is gone (seen with 20 AVs).
 reap_run() {
   local n
-  n=$(/usr/bin/python3 "$here/scripts/reap.py" "$ROS_LOG_DIR" 2>/dev/null)
+  n=$("$PY" -m coopdrive_tools.procs "$ROS_LOG_DIR" 2>/dev/null)
   [ "${n:-0}" -gt 0 ] 2>/dev/null && echo "ros_run: roslaunch left $n process(es) of this run behind: ended them" >&2
   return 0
 }
 
-# kpi_ok <out folder>: 0 if its kpi.json says the run was ok and safe (scripts/verdict.py:
+# kpi_ok <out folder>: 0 if its kpi.json says the run was ok and safe (coopdrive_tools.verdict:
 # prints the verdict, names the required node whose death ended a run).
 kpi_ok() {
-  /usr/bin/python3 "$here/scripts/verdict.py" "$1"
+  "$PY" -m coopdrive_tools.verdict "$1"
 }

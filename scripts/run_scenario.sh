@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# make run SCENARIO=<folder>: runs a scenario headless to its end with the ROS
+# coopdrive run <folder> (make run SCENARIO=<folder>): runs a scenario headless to its end with the ROS
 # stack of every AV of its scenario.yaml in one SUMO (out/<name>/run.launch,
-# written by scripts/make_launch.py, with run.rviz) and writes out/<scenario
+# written by coopdrive_tools.launch, with run.rviz) and writes out/<scenario
 # name>/: kpi.json, fcd.xml, tls_states.xml, <av>_log.csv and plots (and, for a
 # scenario.yaml with baseline: true, kpi.json's "baseline": SUMO's own driver on
-# the same route, scripts/sumo_baseline.py). Exit code 0 only if the run is ok.
+# the same route, coopdrive_tools.sumo.baseline). Exit code 0 only if the run is ok.
 # Bad input (scenario folder, network, demand, config) ends it before or at start with
 # one message "run_scenario: <file>: <key or line>: ..." on stderr and no kpi.json:
 # exit code 2 before the launch, 1 at start. RUN_DIR=<folder> writes there instead of out/<name>;
@@ -21,9 +21,9 @@ if [ ! -f "$folder/scenario.yaml" ]; then echo "run_scenario: no scenario.yaml i
 # that fails leaves no kpi.json of an earlier run there.
 if [ -n "${RUN_DIR:-}" ]; then out=$(realpath -m "$RUN_DIR"); rm -rf "$out"; fi
 # Bad input fails here or at start with one message naming the file and the key or
-# line (scripts/check_scenario.py): scenario.yaml's YAML, its name and AV count here;
+# line (coopdrive_tools.check): scenario.yaml's YAML, its name and AV count here;
 # the nodes check the rest at start (the scenario against its network, the config).
-info=$(/usr/bin/python3 "$here/scripts/check_scenario.py" --prog run_scenario "$folder") || exit 2
+info=$("$PY" -m coopdrive_tools.check --prog run_scenario "$folder") || exit 2
 IFS=$'\t' read -r name n_avs sumo_config baseline <<< "$info"
 if [ -z "${RUN_DIR:-}" ]; then
   out="$(realpath -m "${OUT_DIR:-$here/out}")/$name"
@@ -41,18 +41,18 @@ pick_v2x_offset "$n_avs" "$config_dir" || exit 1
 rm -rf "$out"; mkdir -p "$out"
 printf '%s\n' "$folder" > "$out/.scenario"  # whose run this is (the check above)
 # The user's name:=value args go to make_launch.py too: a misspelt one (sead:=3) is refused
-# there, naming the args there are, instead of roslaunch ignoring it.
-err=$(/usr/bin/python3 "$here/scripts/make_launch.py" "$folder" "$out/run.launch" --rviz-out "$out/run.rviz" "$@" 2>&1 >/dev/null) \
+# there (coopdrive_tools.launch), naming the args there are, instead of roslaunch ignoring it.
+err=$("$PY" -m coopdrive_tools.launch "$folder" "$out/run.launch" --rviz-out "$out/run.rviz" "$@" 2>&1 >/dev/null) \
   || { echo "run_scenario: ${err#make_launch: }" >&2; exit 2; }
 summary=$(launch_in "$out" "$out/run.launch" "$@")
 rc=$?
 # A run that never reached its first step failed at start: its first fatal error is
 # the one message (roslaunch's, a node's, SUMO's own text), and a kpi.json the bridge
 # wrote on its way down is no result.
-if ! /usr/bin/python3 "$here/scripts/check_scenario.py" --started "$out/roslaunch.log"; then
+if ! "$PY" -m coopdrive_tools.check --started "$out/roslaunch.log"; then
   rm -f "$out/kpi.json"
   [ -f "$out/roslaunch.log" ] || exit 1  # no launch (ros_run.sh said why: e.g. its master did not start)
-  echo "run_scenario: $(/usr/bin/python3 "$here/scripts/check_scenario.py" --launch-log "$out/roslaunch.log" \
+  echo "run_scenario: $("$PY" -m coopdrive_tools.check --launch-log "$out/roslaunch.log" \
                           --sumo-config "$sumo_config")" >&2
   echo "  (the run's log: $out/roslaunch.log)" >&2
   exit 1
@@ -62,10 +62,10 @@ if [ ! -f "$out/kpi.json" ]; then echo "run_scenario: no kpi.json (see $out/rosl
 # SUMO's own driver on the same route, depart and seed (scenario.yaml baseline: true): kpi.json's "baseline".
 if [ "$baseline" = baseline ]; then
   seed=$(printf '%s\n' "$@" | sed -n 's/^seed:=//p' | tail -1)
-  /usr/bin/python3 "$here/scripts/sumo_baseline.py" "$folder" --out "$out" ${seed:+--seed "$seed"} --merge-into "$out/kpi.json" || rc=1
+  "$PY" -m coopdrive_tools.sumo.baseline "$folder" --out "$out" ${seed:+--seed "$seed"} --merge-into "$out/kpi.json" || rc=1
 fi
-/usr/bin/python3 "$here/scripts/plot_run.py" "$out" || rc=1
-/usr/bin/python3 "$here/scripts/plot_manoeuvre.py" "$out" || rc=1
-/usr/bin/python3 "$here/scripts/plot_platoon.py" "$out" || rc=1
+"$PY" -m coopdrive_tools.plots.run "$out" || rc=1
+"$PY" -m coopdrive_tools.plots.manoeuvre "$out" || rc=1
+"$PY" -m coopdrive_tools.plots.platoon "$out" || rc=1
 kpi_ok "$out" || rc=1
 exit $rc

@@ -2,9 +2,9 @@
 # with SUMO's vehicle-actuated signal program (phases with minDur/maxDur, extended by
 # SUMO's own induction loops) and random cross traffic on all arms. av1 starts
 # 400 m before the stop line on the right lane of in_W and goes straight
-# (link 13). Made by scripts/make_actuated_intersection.py.
+# (link 13). Made by coopdrive make-scenario actuated-intersection.
 name: actuated_intersection
-baseline: true                    # kpi.json gets SUMO's own driver on the same route, depart and seed (scripts/sumo_baseline.py)
+baseline: true                    # kpi.json gets SUMO's own driver on the same route, depart and seed (coopdrive_tools.sumo.baseline)
 sumo_config: actuated.sumocfg
 step_length: 0.1                  # [s]
 seed: 1

@@ -10,7 +10,7 @@
 # the previous one (85_1, 72[0]_1, then lane 0 from 72[1] on): no lane change.
 # A SUMO car on this route needs 175-177 s (seeds 1-5), one stop (at 27, tl 210).
 name: bologna_acosta
-baseline: true                    # kpi.json gets SUMO's own driver on the same route, depart and seed (scripts/sumo_baseline.py)
+baseline: true                    # kpi.json gets SUMO's own driver on the same route, depart and seed (coopdrive_tools.sumo.baseline)
 sumo_config: run.sumocfg
 step_length: 0.1                  # [s]
 seed: 1

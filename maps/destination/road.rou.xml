@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- maps/destination (scripts/make_lane_change_scenarios.py). slower: 9 m/s in the right lane
+<!-- maps/destination (coopdrive make-scenario lane-change). slower: 9 m/s in the right lane
      ahead of av1; scenario.yaml event 0 moves it to the left lane at t = 5 s, clearing av1's
      way to its arrival point. -->
 <routes>

@@ -2,7 +2,7 @@
 # (400 m), 50 km/h. av1's route ends 150 m into E1 (arrival_pos, its front bumper
 # like SUMO's arrivalPos): it must stop there (|error| <= 2 m standing = destination_reached).
 # A slower car (9 m/s) ahead of av1 changes to the left lane at t = 5 s (event 0) and leaves
-# av1's lane. Made by scripts/make_lane_change_scenarios.py.
+# av1's lane. Made by coopdrive make-scenario lane-change.
 name: destination
 sumo_config: road.sumocfg
 step_length: 0.1                  # [s]

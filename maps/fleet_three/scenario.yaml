@@ -1,5 +1,5 @@
 # fleet_three: 3 AVs on the Bologna network (maps/bologna_acosta, its real demand and signals),
-# written by scripts/make_fleet_scenario.py --avs 3 --seed 1 --min-length 300 --max-length 500 --per-route 1
+# written by coopdrive make-scenario fleet --avs 3 --seed 1 --min-length 300 --max-length 500 --per-route 1
 # --depart-speed 8 --duration 90. Each AV drives a route of the background demand (how many
 # demand vehicles take it in brackets) without a lane change, all inserted at t = 0 on distinct
 # first edges.

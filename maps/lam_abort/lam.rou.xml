@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- maps/lam_abort (scripts/make_lane_change_scenarios.py): maps/lam_lane_change's three
+<!-- maps/lam_abort (coopdrive make-scenario lane-change): maps/lam_lane_change's three
      steady cars on the left lane of in_W; scenario.yaml event 0 makes L2, the leader of the
      gap L2-L3 that av1 changes into, brake hard while av1 is changing. -->
 <routes>

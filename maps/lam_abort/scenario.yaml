@@ -4,7 +4,7 @@
 # reaches s = 370.0 m - early in its change into the gap L2-L3, which runs 11.4-15.7 s in
 # lam_lane_change (estimated, see README) - L2, the gap's leader, brakes at 7 m/s^2 to 3 m/s and stays. The gap
 # ahead of av1 collapses: the change must be aborted (back to in_W_0).
-# Made by scripts/make_lane_change_scenarios.py.
+# Made by coopdrive make-scenario lane-change.
 name: lam_abort
 sumo_config: lam.sumocfg
 step_length: 0.1                  # [s]

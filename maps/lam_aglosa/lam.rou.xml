@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- maps/lam_aglosa (scripts/make_lane_change_scenarios.py): maps/lam_lane_change's three
+<!-- maps/lam_aglosa (coopdrive make-scenario lane-change): maps/lam_lane_change's three
      steady cars on the left lane of in_W (L1-L2 too short a gap, L2-L3 the gap to take). -->
 <routes>
     <!-- 12 m/s (+- 1.5 %: each car's own desired speed from SUMO's seed, speedFactor x the 13.89 m/s

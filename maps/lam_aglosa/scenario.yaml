@@ -2,7 +2,7 @@
 # av1, cars and LAM (in_W_0 -> in_W_1, trigger 400 m, threshold 150 m before J1's stop line) with
 # maps/aglosa_intersection's AGLOSA zones for J1 (red for in_W until t = 57 s): av1 must change
 # into the gap L2-L3 and follow the AGLOSA advice of its new lane to pass J1 on green.
-# Made by scripts/make_lane_change_scenarios.py.
+# Made by coopdrive make-scenario lane-change.
 name: lam_aglosa
 sumo_config: lam.sumocfg
 step_length: 0.1                  # [s]

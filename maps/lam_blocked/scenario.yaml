@@ -4,7 +4,7 @@
 # keeps in_W_0 and stops at the red. With v2x_spoof:=lam_blocked the channel forges, from each
 # GLOSA, a LAM in_W_0 -> in_W_1 (trigger 250 m, threshold 30 m): av1 must not change into the
 # stream, and must not hit anything.
-# Made by scripts/make_lane_change_scenarios.py.
+# Made by coopdrive make-scenario lane-change.
 name: lam_blocked
 sumo_config: lam.sumocfg
 step_length: 0.1                  # [s]

@@ -8,7 +8,7 @@
      too short for the ego with its headways (L1 at 243.2 m, 15.2 m bumper gap: the
      least SUMO's insertion check takes at 12 m/s; at 241.6 m it inserted L2 and L3
      0.1 s late); L2-L3 is 62 m, the ego is beside it when the LAM arrives. The same
-     three cars are in lam_abort and lam_aglosa (scripts/make_lane_change_scenarios.py). -->
+     three cars are in lam_abort and lam_aglosa (coopdrive make-scenario lane-change). -->
 <routes>
     <vType id="steady_left" vClass="passenger" length="4.4" width="1.8" maxSpeed="13.89" accel="2.6" decel="4.5"
            sigma="0" speedFactor="normc(0.8639,0.0130,0.8380,0.8898)" lcKeepRight="0" lcSpeedGain="0" lcStrategic="-1" lcCooperative="0"/>

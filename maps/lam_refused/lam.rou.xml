@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- maps/lam_refused (scripts/make_lane_change_scenarios.py): the left lane of in_W is a dense
+<!-- maps/lam_refused (coopdrive make-scenario lane-change): the left lane of in_W is a dense
      steady stream (front to front 20 m at 12 m/s = 15.6 m bumper gaps, 1.3 s) for the whole
      run: d_* on the lane at t = 0 (0..540 m), d_stream entering every 1.667 s. At J1's red
      (until t = 57 s) they queue, still without a gap. -->

@@ -3,7 +3,7 @@
 # lane carries a dense steady stream (20 m front to front at 12 m/s, 15.6 m bumper gaps) from the
 # start to the end, queueing at J1's red (until t = 57 s): there is never a safe gap, the LAM must be
 # refused when av1 reaches the threshold, and av1 stays on in_W_0.
-# Made by scripts/make_lane_change_scenarios.py.
+# Made by coopdrive make-scenario lane-change.
 name: lam_refused
 sumo_config: lam.sumocfg
 step_length: 0.1                  # [s]

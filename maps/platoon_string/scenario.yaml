@@ -2,7 +2,7 @@
 # of a straight one-lane road (1600 m, 14 m/s), behind a pace car. They form one platoon (av1 leads,
 # following the pace car at the usual headway) and close to 1.5 s; at t = 50 s the pace car slows
 # 14 -> 8 m/s: the leader's speed step, which only the platoon carries back (string stability).
-# Made by scripts/make_platoon_scenarios.py.
+# Made by coopdrive make-scenario platoon.
 name: platoon_string
 sumo_config: road.sumocfg
 step_length: 0.1                  # [s]

@@ -4,7 +4,7 @@
 # on the left lane blinks right (t ~ av2 at 480 m) and changes into the platoon's lane at
 # av2 640 m -> the GAP (3.0 s) opens before it changes in -> it turns right at J2 -> CLOSE
 # again on c -> av2 turns right at J3 (routes diverge: LEAVING), av1 drives on to d's end.
-# Made by scripts/make_platoon_scenarios.py.
+# Made by coopdrive make-scenario platoon.
 name: platoon_urban
 sumo_config: urban.sumocfg
 step_length: 0.1                  # [s]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- maps/platoon_urban (scripts/make_platoon_scenarios.py). merger: on the left lane of a at
+<!-- maps/platoon_urban (coopdrive make-scenario platoon). merger: on the left lane of a at
      11 m at t = 0, keeps 50 km/h beside the platoon; scenario.yaml's events make it blink
      right, then change into the right lane (it turns right at J2). cross_*: side-road traffic
      at J1 / J2 in their green, random (insertion probability 1/6 per second, drawn from

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- maps/slow_leader (scripts/make_lane_change_scenarios.py). leader: 7 m/s in the right
+<!-- maps/slow_leader (coopdrive make-scenario lane-change). leader: 7 m/s in the right
      lane, front at 150 m at t = 0. s_*: the left lane full at t = 0 (every 24 m, 12 m/s)
      up to 384 m, l_stream: more entering every 2.0 s until t = 8.0 s; av1 (behind the
      leader) has the left lane beside it free from about t = 44 s on. -->

@@ -3,7 +3,7 @@
 # lane 100 m ahead of av1. The left lane carries a steady 12 m/s stream (every 24 m)
 # that overtakes both; beside av1 (following the leader) it is free from about t = 44 s on.
 # av1 should keep its distance, overtake on the left when the lane is free, return right and
-# reach the end. Made by scripts/make_lane_change_scenarios.py.
+# reach the end. Made by coopdrive make-scenario lane-change.
 name: slow_leader
 sumo_config: road.sumocfg
 step_length: 0.1                  # [s]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- maps/static_obstacle (scripts/make_lane_change_scenarios.py). broken_down: a car standing
+<!-- maps/static_obstacle (coopdrive make-scenario lane-change). broken_down: a car standing
      in the right lane with its front at 250 m (the scenario.yaml event keeps it there);
      s_*: the left lane already full at t = 0 (every 24 m, 12 m/s), l_stream: more of them
      entering every 2.0 s until t = 68 s; the last passes the obstacle at t = 88.8 s, then

@@ -4,7 +4,7 @@
 # carries a steady stream (every 24 m at 12 m/s: 19.5 m bumper gaps, none to merge into
 # from standstill) until its last car passes the obstacle at t = 88.8 s; then it is free. av1 must
 # stop behind the car (t ~ 25 s), wait >= 60 s, change left, pass and reach the road's end.
-# Made by scripts/make_lane_change_scenarios.py.
+# Made by coopdrive make-scenario lane-change.
 name: static_obstacle
 sumo_config: road.sumocfg
 step_length: 0.1                  # [s]

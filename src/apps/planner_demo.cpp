@@ -1,7 +1,7 @@
 // planner_demo: the moving-horizon planner in closed loop on a shipped road,
 // without ROS. The plant is the planner's own single-track model (the richer
 // plant and the controller arrive with the ROS stack). Writes CSV for
-// scripts/plot_demo.py.
+// coopdrive plot demo.
 #include <algorithm>
 #include <cmath>
 #include <fstream>

@@ -1,6 +1,6 @@
 // scenario_info: a scenario folder as the stack reads it (map::loadScenario, the
 // one parser of scenario.yaml), for the Python tools: they call this instead of
-// parsing the file again (scripts/scenario_info.py).
+// parsing the file again (coopdrive_tools.scenario).
 //
 //   scenario_info <folder> [--net]
 //

@@ -1,6 +1,6 @@
 // sumo_outputs: where a scenario's SUMO outputs go in a run (sumo::redirectOutputs),
-// for the Python tools that start SUMO themselves (scripts/check_scenario.py's
-// preflight, scripts/sumo_baseline.py): one implementation for all.
+// for the Python tools that start SUMO themselves (coopdrive_tools.check's
+// preflight, coopdrive_tools.sumo.baseline): one implementation for all.
 //
 //   sumo_outputs <file.sumocfg> <run folder> [OWN_OPTION...]
 //

@@ -14,7 +14,7 @@
 // Each node's parameters are /<ns>/<name>/..., as for the node run alone.
 //
 // A node that fails at start (its FATAL names it and says why) fails the whole process
-// with exit code 1 after "av_stack: nodelet /<ns>/<name> ...", which scripts/verdict.py
+// with exit code 1 after "av_stack: nodelet /<ns>/<name> ...", which coopdrive_tools.verdict
 // reads to name the node in kpi.json. So does a node unloaded while the AV runs (the
 // kill_node fault, scripts/fault_killer.py, through the manager's standard
 // ~unload_nodelet service): an AV that lost a node is not an AV, the process ends.

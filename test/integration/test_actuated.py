@@ -3,7 +3,7 @@
 program, random cross traffic, AGLOSA on with predicted SPaT timing) over ten
 traffic seeds. Per seed: the run is ok and arrives, no collision, no red-light
 violation judged independently from SUMO's own records (fcd.xml +
-tls_states.xml, scripts/red_violations.py), and kpi.json's red-light count
+tls_states.xml, coopdrive_tools.sumo.red), and kpi.json's red-light count
 equals that independent count. Each run is a roslaunch on its own ROS port and
 V2X port offset."""
 import json
@@ -20,10 +20,9 @@ SHARE = rospkg.RosPack().get_path(PKG)
 DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
 SCENARIO = os.path.join(SHARE, 'maps', 'actuated_intersection')
 NET = os.path.join(SCENARIO, 'actuated.net.xml')
-sys.path.insert(0, os.path.join(SHARE, 'scripts'))
-import red_violations  # noqa: E402
-import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
-import reap  # noqa: E402  (what a roslaunch left behind)
+from coopdrive_tools.sumo import red as red_violations
+from coopdrive_tools import ports as free_ports  # (each run its own ROS port and V2X block)
+from coopdrive_tools import procs as reap  # (what a roslaunch left behind)
 
 SEEDS = range(1, 11)
 

@@ -6,12 +6,12 @@ config dir or bag, mutated), runs the user's entry point on it
 gets: exit status != 0; exactly one message line on stderr from the script
 ("run_scenario: ..." / "replay_glosa: ...") that names the file and the key or
 line (a regex per row; a run that started and failed: the verdict line of
-scripts/verdict.py instead); no node killed by a signal (no core dump) in
+coopdrive_tools.verdict instead); no node killed by a signal (no core dump) in
 roslaunch.log and no core file; no kpi.json presented as a result (none, or
 one with "ok": false).
 
-  /usr/bin/python3 test/integration/test_bad_input.py [-k name]   # unittest
-  /usr/bin/python3 test/integration/test_bad_input.py --survey    # print what each case shows, no asserts
+  .venv/tools/bin/python test/integration/test_bad_input.py [-k name]   # unittest
+  .venv/tools/bin/python test/integration/test_bad_input.py --survey    # print what each case shows, no asserts
 
 COOPDRIVE_SETUP names the setup.bash the scripts source (scripts/ros_run.sh)."""
 import concurrent.futures
@@ -29,7 +29,7 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the package's share folder
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
-RUN = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with this test's Python
 REPLAY = os.path.join(ROOT, 'scripts', 'replay_glosa.sh')
 MAPS = os.path.join(ROOT, 'maps')
 BAG = os.path.join(ROOT, 'test', 'data', 'glosa_griesheim.bag')
@@ -207,11 +207,11 @@ def prepare(tmp, case):
         target = os.path.join(d, base)
         shutil.copytree(os.path.join(MAPS, base), target)
         work = target
-        cmd = [RUN, target] + args
+        cmd = RUN + [target] + args
     elif entry == 'config':
         work = os.path.join(d, 'config')
         shutil.copytree(os.path.join(ROOT, 'config'), work)
-        cmd = [RUN, os.path.join(MAPS, 'curvy_road'), 'config_dir:=' + work] + args
+        cmd = RUN + [os.path.join(MAPS, 'curvy_road'), 'config_dir:=' + work] + args
     else:
         work = d
         shutil.copy(BAG, os.path.join(d, 'session.bag'))
@@ -255,7 +255,7 @@ def run_once(tmp, case, attempt):
     return {'cmd': cmd, 'rc': rc, 'stdout': stdout, 'stderr': stderr, 'kpi': kpi, 'log': log, 'cores': cores}
 
 
-VERDICT = re.compile(r'^\S+: NOT (OK|SAFE): ')  # scripts/verdict.py's line for a run that started
+VERDICT = re.compile(r'^\S+: NOT (OK|SAFE): ')  # coopdrive_tools.verdict's line for a run that started
 
 
 def message_lines(case, res):

@@ -13,13 +13,14 @@ Asserted from kpi.json and, independently, from SUMO's fcd.xml:
   line while av1 crosses) is ok and safe with no contact of av1: the check does
   not see contacts that are not there.
 
-  /usr/bin/python3 test/integration/test_contact.py"""
+  .venv/tools/bin/python test/integration/test_contact.py"""
 import concurrent.futures
 import json
 import math
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 import xml.etree.ElementTree as ET
@@ -28,7 +29,7 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the package's share folder
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
-RUN = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with this test's Python
 ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
 for k in ('ROS_PORT', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR'):
     ENV.pop(k, None)
@@ -59,7 +60,7 @@ def boxes_overlap(p, q):
 
 
 def run(scenario, d):
-    p = subprocess.run([RUN, scenario], env=dict(ENV, RUN_DIR=d), stdout=subprocess.PIPE,
+    p = subprocess.run(RUN + [scenario], env=dict(ENV, RUN_DIR=d), stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, timeout=600)
     with open(os.path.join(d, 'kpi.json')) as f:
         return p.returncode, p.stdout.decode(errors='replace'), json.load(f)

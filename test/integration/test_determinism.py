@@ -6,10 +6,11 @@ network, real demand and signals) twice, the second time beside a CPU hog
 SUMO fcd.xml identical except for the header (SUMO's own comment with the
 command line and date), timestep by timestep.
 
-  /usr/bin/python3 test/integration/test_determinism.py"""
+  .venv/tools/bin/python test/integration/test_determinism.py"""
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 import json
@@ -18,7 +19,7 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the package's share folder
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
-RUN = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with this test's Python
 ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
 for k in ('ROS_PORT', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR'):
     ENV.pop(k, None)
@@ -34,7 +35,7 @@ def body(path):
 
 
 def run(d):
-    p = subprocess.run([RUN, os.path.join(ROOT, 'maps', 'fleet_three')], env=dict(ENV, RUN_DIR=d),
+    p = subprocess.run(RUN + [os.path.join(ROOT, 'maps', 'fleet_three')], env=dict(ENV, RUN_DIR=d),
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=900)
     with open(os.path.join(d, 'kpi.json')) as f:
         return p.returncode, p.stdout.decode(errors='replace'), json.load(f)

@@ -18,7 +18,7 @@ a time. Asserted per row, from kpi.json and the run's counters:
 - the planner killed mid-run: exit != 0, kpi.json ok: false naming the node,
   the run ends (no hang, no process left).
 
-  /usr/bin/python3 test/integration/test_faults.py [-k name]"""
+  .venv/tools/bin/python test/integration/test_faults.py [-k name]"""
 import concurrent.futures
 import json
 import re
@@ -33,7 +33,7 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the package's share folder
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
-RUN = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with this test's Python
 ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
 for k in ('ROS_PORT', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR'):
     ENV.pop(k, None)
@@ -59,7 +59,7 @@ def run(name):
     scenario, args = CASES[name]
     d = os.path.join(TMP, name)
     t0 = time.time()
-    p = subprocess.run([RUN, os.path.join(ROOT, 'maps', scenario)] + args, env=dict(ENV, RUN_DIR=d),
+    p = subprocess.run(RUN + [os.path.join(ROOT, 'maps', scenario)] + args, env=dict(ENV, RUN_DIR=d),
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=400)
     out = {'rc': p.returncode, 'output': p.stdout.decode(errors='replace'), 'wall': time.time() - t0, 'dir': d}
     def load(f):

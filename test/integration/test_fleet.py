@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest: many AVs in one SUMO. scripts/make_launch.py writes the launch for
+"""rostest: many AVs in one SUMO. coopdrive_tools.launch writes the launch for
 maps/fleet_three (3 AVs on the Bologna network), which is checked as XML (one
 sim.launch, one av.launch per AV of the scenario, named from it) and run
 headless with real-time pacing on its own ROS master and V2X port block; while
@@ -27,12 +27,11 @@ import yaml
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
-sys.path.insert(0, os.path.join(SHARE, 'scripts'))
-import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
+from coopdrive_tools import ports as free_ports  # (each run its own ROS port and V2X block)
 FLEET = os.path.join(SHARE, 'maps', 'fleet_three')
-MAKE_LAUNCH = os.path.join(SHARE, 'scripts', 'make_launch.py')
-with open(os.path.join(FLEET, 'scenario.yaml')) as f:
-    PORT, V2X_OFFSET = free_ports.run_ports(len(yaml.safe_load(f)['avs']))  # the run's own master and block
+MAKE_LAUNCH = [sys.executable, '-m', 'coopdrive_tools', 'launch']  # coopdrive launch
+from coopdrive_tools import scenario  # noqa: E402  (scenario.yaml as the stack reads it)
+PORT, V2X_OFFSET = free_ports.run_ports(len(scenario.load(FLEET)['avs']))  # the run's own master and block
 RUN_ARGS = ['realtime:=true', 'nodelets:=true']  # with the v2x_channel radio (sim.launch's default); the AVs as nodelets
 
 
@@ -91,8 +90,7 @@ def reap(log):
 
 
 def scenario_ids():
-    with open(os.path.join(FLEET, 'scenario.yaml')) as f:
-        return [a['id'] for a in yaml.safe_load(f)['avs']]
+    return [a['id'] for a in scenario.load(FLEET)['avs']]
 
 
 def env():
@@ -141,7 +139,7 @@ class Fleet(unittest.TestCase):
         cls.launch = os.path.join(cls.tmp, 'run.launch')
         cls.rviz = os.path.join(cls.tmp, 'run.rviz')
         cls.out = os.path.join(cls.tmp, 'out')
-        cls.make = subprocess.run(['/usr/bin/python3', MAKE_LAUNCH, FLEET, cls.launch, '--rviz-out', cls.rviz],
+        cls.make = subprocess.run(MAKE_LAUNCH + [FLEET, cls.launch, '--rviz-out', cls.rviz],
                                   capture_output=True, text=True)
         cls.live, cls.left_behind = {}, 0
         cls.rc, cls.log = None, ''
@@ -230,7 +228,7 @@ class Fleet(unittest.TestCase):
         for argv, needle in (([os.path.join(self.tmp, 'nowhere'), os.path.join(self.tmp, 'x.launch')], 'no scenario.yaml'),
                              ([FLEET, os.path.join(self.tmp, 'x.launch'), 'no_such_arg:=1'], "unknown arg 'no_such_arg'"),
                              ([FLEET, os.path.join(self.tmp, 'x.launch'), 'av:=' + self.ids[0]], 'set per AV')):
-            p = subprocess.run(['/usr/bin/python3', MAKE_LAUNCH] + argv, capture_output=True, text=True)
+            p = subprocess.run(MAKE_LAUNCH + argv, capture_output=True, text=True)
             self.assertEqual(p.returncode, 2, p.stderr)
             self.assertIn(needle, p.stderr)
 
@@ -316,9 +314,8 @@ class Fleet(unittest.TestCase):
         self.assertTrue(os.path.exists(p), 'no v2x_channel.json: ' + self.log[-2000:])
         with open(p) as f:
             ports = json.load(f)['ports']
-        with open(os.path.join(SHARE, 'config', 'v2x.yaml')) as f:
-            base = yaml.safe_load(f)['port_base']
-        self.assertEqual(ports['channel'], base + V2X_OFFSET)  # the run's own block
+        block = free_ports.block(os.path.join(SHARE, 'config', 'v2x.yaml'), V2X_OFFSET, len(self.ids))
+        self.assertEqual(ports['channel'], block['channel'])  # the run's own block
         self.assertEqual(sorted(ports['avs']), sorted(self.ids))
 
     def test_every_av_was_stepped_planned_and_decided_for(self):

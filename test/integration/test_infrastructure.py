@@ -19,9 +19,8 @@ import yaml
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
-sys.path.insert(0, os.path.join(SHARE, 'scripts'))
-import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
-import reap  # noqa: E402  (what a roslaunch left behind)
+from coopdrive_tools import ports as free_ports  # (each run its own ROS port and V2X block)
+from coopdrive_tools import procs as reap  # (what a roslaunch left behind)
 DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
 STOP_LINE_S = 689.6   # in_W_0's length: the stop line on av1's route [m]
 GREEN_AT = 57.0       # av1's link turns green [s]
@@ -31,8 +30,7 @@ FRONT = 2.2           # urdf: CoG to front bumper [m]
 def av1_port(v2x_port_offset=0):
     """av1's UDP port (src/nodes/v2x_ports.hpp): port_base + offset + 2 + its
     index in scenario.yaml's avs (av1 is the first: 0)."""
-    with open(os.path.join(SHARE, 'config', 'v2x.yaml')) as f:
-        return yaml.safe_load(f)['port_base'] + v2x_port_offset + 2 + 0
+    return free_ports.block(os.path.join(SHARE, 'config', 'v2x.yaml'), v2x_port_offset, 1)['avs'][0]
 
 
 def num(v):

@@ -6,7 +6,7 @@ UDP block; nothing of either is left running; ROS's own files stay in the run
 folder (nothing new under ~/.ros/log); and a run refuses a ROS port whose
 master it did not start (a foreign roscore there keeps its graph clean).
 
-  /usr/bin/python3 test/integration/test_isolation.py"""
+  .venv/tools/bin/python test/integration/test_isolation.py"""
 import concurrent.futures
 import json
 import os
@@ -22,7 +22,7 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the package's share folder
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
-RUN = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with this test's Python
 SCENARIO = os.path.join(ROOT, 'maps', 'aglosa_intersection')
 ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
 for k in ('ROS_PORT', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR', 'ROS_HOME', 'ROS_LOG_DIR'):
@@ -32,7 +32,7 @@ HOME_LOG = os.path.expanduser('~/.ros/log')
 
 def run(d, extra_env=None):
     t0 = time.time()
-    p = subprocess.run([RUN, SCENARIO], env=dict(ENV, RUN_DIR=d, **(extra_env or {})),
+    p = subprocess.run(RUN + [SCENARIO], env=dict(ENV, RUN_DIR=d, **(extra_env or {})),
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=400)
     r = {'rc': p.returncode, 'output': p.stdout.decode(errors='replace'), 'wall': time.time() - t0, 'dir': d}
     for name, f in (('kpi', 'kpi.json'), ('channel', 'v2x_channel.json')):
@@ -122,12 +122,11 @@ class Isolation(unittest.TestCase):
             core.wait(timeout=30)
 
 
-sys.path.insert(0, os.path.join(ROOT, 'scripts'))
-import free_ports  # noqa: E402
+from coopdrive_tools import ports as free_ports
 
 
 class PortReservations(unittest.TestCase):
-    """scripts/free_ports.py, the one source of ports of runs and rostests."""
+    """coopdrive_tools.ports, the one source of ports of runs and rostests."""
 
     def setUp(self):
         self.v2x_yaml = os.path.join(ROOT, 'config', 'v2x.yaml')
@@ -167,27 +166,27 @@ class PortReservations(unittest.TestCase):
             self.assertEqual(f.read(), str(self.sleeper.pid))
 
     def test_the_command_line(self):
-        script = os.path.join(ROOT, 'scripts', 'free_ports.py')
-        p = subprocess.run(['/usr/bin/python3', script, 'v2x', '2', self.v2x_yaml, str(self.sleeper.pid)],
+        ports = [sys.executable, '-m', 'coopdrive_tools.ports']
+        p = subprocess.run(ports + ['v2x', '2', self.v2x_yaml, str(self.sleeper.pid)],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         self.assertEqual(p.returncode, 0, p.stderr)
         first = self.base + int(p.stdout)
         self.assertTrue(os.path.exists(os.path.join(free_ports.LOCK_DIR, str(first))))
-        subprocess.run(['/usr/bin/python3', script, 'release', str(self.sleeper.pid)], check=True)
+        subprocess.run(ports + ['release', str(self.sleeper.pid)], check=True)
         self.assertFalse(os.path.exists(os.path.join(free_ports.LOCK_DIR, str(first))))
-        bad = subprocess.run(['/usr/bin/python3', script, 'v2x', '2'], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        bad = subprocess.run(ports + ['v2x', '2'], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         self.assertEqual(bad.returncode, 2)
-        missing = subprocess.run(['/usr/bin/python3', script, 'v2x', '2', '/nonexistent/v2x.yaml', '1'],
+        missing = subprocess.run(ports + ['v2x', '2', '/nonexistent/v2x.yaml', '1'],
                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         self.assertEqual(missing.returncode, 1)
         self.assertIn('/nonexistent/v2x.yaml', missing.stderr)
 
 
-import reap  # noqa: E402
+from coopdrive_tools import procs as reap  # noqa: E402
 
 
 class Reaper(unittest.TestCase):
-    """scripts/reap.py: a process left behind by a launch, holding its output open, is ended."""
+    """coopdrive_tools.procs (reap): a process left behind by a launch, holding its output open, is ended."""
 
     def test_a_left_behind_process_does_not_keep_the_caller_waiting(self):
         tmp = tempfile.mkdtemp(prefix='coopdrive_reap_')

@@ -16,6 +16,7 @@ import json
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 import xml.etree.ElementTree as ET
@@ -28,7 +29,7 @@ try:  # the source tree's scripts (make test), else the installed package's
 except AssertionError:
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
-RUN = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with this test's Python
 ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
 for k in ('ROS_PORT', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR'):
     ENV.pop(k, None)
@@ -40,7 +41,7 @@ BOLOGNA_ROUTE = ["85", "72[0]", "72[1]", "69", "161", "122", "3", "2", "202", "3
 def run(folder, out_dir, *args):
     """scripts/run_scenario.sh as a user runs it (its baseline, when asked for, merged
     into kpi.json): (kpi or None, its output)."""
-    p = subprocess.run([RUN, folder] + list(args), env=dict(ENV, RUN_DIR=out_dir), stdout=subprocess.PIPE,
+    p = subprocess.run(RUN + [folder] + list(args), env=dict(ENV, RUN_DIR=out_dir), stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, text=True, timeout=1200)
     kpi_path = os.path.join(out_dir, 'kpi.json')
     kpi = json.load(open(kpi_path)) if os.path.exists(kpi_path) else None

@@ -27,11 +27,9 @@ import rospkg
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
 DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')
-SCRIPTS = os.path.join(SHARE, 'scripts')
-sys.path.insert(0, SCRIPTS)
-import red_violations  # noqa: E402
-import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
-import reap  # noqa: E402  (what a roslaunch left behind)
+from coopdrive_tools.sumo import red as red_violations
+from coopdrive_tools import ports as free_ports  # (each run its own ROS port and V2X block)
+from coopdrive_tools import procs as reap  # (what a roslaunch left behind)
 
 
 def run(scenario, out_dir):
@@ -60,7 +58,7 @@ class Junctions(unittest.TestCase):
         cls.bologna = run('bologna_acosta', out)
         cls.baseline = None
         if cls.bologna[0] is not None:
-            p = subprocess.run([sys.executable, os.path.join(SCRIPTS, 'sumo_baseline.py'),
+            p = subprocess.run([sys.executable, '-m', 'coopdrive_tools', 'baseline',
                                 os.path.join(SHARE, 'maps', 'bologna_acosta'), '--out', out,
                                 '--merge-into', os.path.join(out, 'kpi.json')],
                                capture_output=True, text=True, timeout=600)

@@ -2,14 +2,14 @@
 """Two AVs side by side through a junction where a 2-lane road becomes 3 lanes and
 the internal lanes run diagonally (issue 19), as a user runs it:
 scripts/run_scenario.sh maps/lane_add_junction. Asserted from the plant's poses, SUMO's fcd.xml and
-the network's lane shapes (sumolib), independently of the planner's reference path:
+the network's lane shapes (read from the .net.xml), independently of the planner's reference path:
 - the run is ok and safe, both AVs arrive, kpi.json counts no contact;
 - at every step each AV's centre of gravity lies within 0.3 m of the centre line of
   the nearest lane it drives (its route's lanes, internal lanes included: SUMO's
   polylines), and its heading within 15 degrees of that lane's direction there;
 - the two oriented body boxes (4.6 x 1.8 m) never overlap.
 
-  /usr/bin/python3 test/integration/test_lane_add.py [--keep DIR]"""
+  .venv/tools/bin/python test/integration/test_lane_add.py [--keep DIR]"""
 import csv
 import json
 import math
@@ -25,10 +25,8 @@ if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the p
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
 SUMO_HOME = os.environ.get('SUMO_HOME', '/usr/share/sumo')
-sys.path.insert(0, os.path.join(SUMO_HOME, 'tools'))
-import sumolib  # noqa: E402
 
-RUN = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with this test's Python
 SCENARIO = os.path.join(ROOT, 'maps', 'lane_add_junction')
 ENV = dict(os.environ, SUMO_HOME=SUMO_HOME)
 for k in ('ROS_PORT', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR'):
@@ -72,6 +70,12 @@ def lane_frame(shape, x, y):
     return best
 
 
+def lane_shapes(net_file):
+    """Every lane's shape [(x, y), ...] of a .net.xml, internal lanes included."""
+    return {lane.get('id'): [tuple(float(c) for c in p.split(',')[:2]) for p in lane.get('shape').split()]
+            for lane in ET.parse(net_file).getroot().iter('lane')}
+
+
 def analyse(run_dir, net_file):
     """Per AV: worst lateral deviation [m] and heading error [deg] (with where), and the
     steps at which the two boxes overlap.
@@ -82,7 +86,7 @@ def analyse(run_dir, net_file):
     angle (the plant's yaw as the bridge hands it to SUMO), and the lanes are the ones
     fcd names for that AV (its route's lanes, internal lanes included): the centre of
     gravity is measured against the nearest of them."""
-    net = sumolib.net.readNet(net_file, withInternal=True)
+    net = lane_shapes(net_file)
     yaws, driven = {}, {}
     for _, step in ET.iterparse(os.path.join(run_dir, 'fcd.xml'), events=('end',)):
         if step.tag != 'timestep':
@@ -97,7 +101,7 @@ def analyse(run_dir, net_file):
             if lane not in driven[vid]:
                 driven[vid].append(lane)
         step.clear()
-    shapes = {l: net.getLane(l).getShape() for ls in driven.values() for l in ls}
+    shapes = {l: net[l] for ls in driven.values() for l in ls}
     worst, poses = {}, {}
     for vid in sorted(driven):
         with open(os.path.join(run_dir, vid + '_log.csv')) as f:
@@ -127,7 +131,7 @@ class LaneAddJunction(unittest.TestCase):
     def setUpClass(cls):
         if cls.run_dir is None:
             cls.run_dir = tempfile.mkdtemp(prefix='coopdrive_lane_add_')
-        p = subprocess.run([RUN, SCENARIO], env=dict(ENV, RUN_DIR=cls.run_dir), stdout=subprocess.PIPE,
+        p = subprocess.run(RUN + [SCENARIO], env=dict(ENV, RUN_DIR=cls.run_dir), stdout=subprocess.PIPE,
                            stderr=subprocess.STDOUT, timeout=600)
         cls.rc, cls.out = p.returncode, p.stdout.decode(errors='replace')
         with open(os.path.join(cls.run_dir, 'kpi.json')) as f:

@@ -2,7 +2,7 @@
 """rostest platoon_urban.test / platoon_string.test / platoon_lossy.test: the
 platoon logic (docs/platoon.md, D3.3 3.1.3.3) with several AVs, each with its
 full stack, in one real SUMO. Every AV's stack is started from the scenario's
-AV list (scripts/make_launch.py); the platoon states come from the recorded
+AV list (coopdrive_tools.launch); the platoon states come from the recorded
 PlatoonStatus (the pl_* columns of <av>_log.csv the bridge writes), the
 headways from SUMO's own positions (fcd.xml: the front bumper; the roads here
 are straight along x).
@@ -33,10 +33,9 @@ import yaml
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
-sys.path.insert(0, os.path.join(SHARE, 'scripts'))
-import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
-import reap  # noqa: E402  (what a roslaunch left behind)
-MAKE_LAUNCH = os.path.join(SHARE, 'scripts', 'make_launch.py')
+from coopdrive_tools import ports as free_ports  # (each run its own ROS port and V2X block)
+from coopdrive_tools import procs as reap  # (what a roslaunch left behind)
+MAKE_LAUNCH = [sys.executable, '-m', 'coopdrive_tools', 'launch']  # coopdrive launch
 PLATOON = yaml.safe_load(open(os.path.join(SHARE, 'config', 'platoon.yaml')))
 NOT_IN, FORMING, IN_PLATOON, LEAVING = range(4)
 NORMAL, CLOSE, GAP = range(3)
@@ -49,7 +48,7 @@ def run(name, scenario, out_dir, extra=()):
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
     launch = os.path.join(out_dir, 'run.launch')
-    subprocess.run(['/usr/bin/python3', MAKE_LAUNCH, os.path.join(SHARE, 'maps', scenario), launch],
+    subprocess.run(MAKE_LAUNCH + [os.path.join(SHARE, 'maps', scenario), launch],
                    check=True, env=env, capture_output=True, text=True)
     cmd = ['roslaunch', '-p', str(port), launch, 'scenario:=' + os.path.join(SHARE, 'maps', scenario),
            'output_dir:=' + out_dir, 'v2x_port_offset:=%d' % offset] + list(extra)

@@ -16,9 +16,8 @@ import rospkg
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
-sys.path.insert(0, os.path.join(SHARE, 'scripts'))
-import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
-import reap  # noqa: E402  (what a roslaunch left behind)
+from coopdrive_tools import ports as free_ports  # (each run its own ROS port and V2X block)
+from coopdrive_tools import procs as reap  # (what a roslaunch left behind)
 BAG = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'data', 'glosa_griesheim.bag')
 if not os.path.exists(BAG):  # installed test: the source tree's data
     BAG = os.path.join(SHARE, 'test', 'data', 'glosa_griesheim.bag')

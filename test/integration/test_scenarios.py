@@ -16,9 +16,8 @@ import rospkg
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
-sys.path.insert(0, os.path.join(SHARE, 'scripts'))
-import free_ports  # noqa: E402  (each run its own ROS port and V2X block)
-import reap  # noqa: E402  (what a roslaunch left behind)
+from coopdrive_tools import ports as free_ports  # (each run its own ROS port and V2X block)
+from coopdrive_tools import procs as reap  # (what a roslaunch left behind)
 CURVY = os.path.join(SHARE, 'maps', 'curvy_road')
 # By path: under colcon test the package is found both in the source tree and installed.
 DRIVE_LAUNCH = os.path.join(SHARE, 'launch', 'drive.launch')

@@ -11,6 +11,7 @@ import csv
 import json
 import os
 import subprocess
+import sys
 import tempfile
 import shutil
 import unittest
@@ -19,7 +20,7 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 if not os.path.isfile(os.path.join(ROOT, 'scripts', 'run_scenario.sh')):
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
-RUN = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with this test's Python
 GTEST = os.path.join(ROOT, 'build', 'coopdrive', 'devel', 'lib', 'coopdrive', 'test_sumo_session')
 BASE_ENV = dict(os.environ)
 for k in ('ROS_PORT', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR', 'SUMO_HOME'):
@@ -33,7 +34,7 @@ def current_sumo_home():
 
 
 def run(folder, out_dir, sumo_home):
-    p = subprocess.run([RUN, folder], env=dict(BASE_ENV, RUN_DIR=out_dir, SUMO_HOME=sumo_home),
+    p = subprocess.run(RUN + [folder], env=dict(BASE_ENV, RUN_DIR=out_dir, SUMO_HOME=sumo_home),
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=1200)
     kpi_path = os.path.join(out_dir, 'kpi.json')
     return p.returncode, (json.load(open(kpi_path)) if os.path.exists(kpi_path) else None), p.stdout

@@ -1,11 +1,11 @@
 #!/usr/bin/python3
-"""Plain unittest (no ROS) of scripts/red_violations.py and
-scripts/sumo_baseline.py: the red-light counter on a small synthetic network
+"""Plain unittest (no ROS) of coopdrive red-lights (coopdrive_tools.sumo.red) and
+coopdrive baseline (coopdrive_tools.sumo.baseline): the red-light counter on a small synthetic network
 with hand-written fcd and tls records (red, amber, green, red-amber, standing,
 a one-step jump past the internal lane, moveToXY oddities) and on a real SUMO
 red runner; the SUMO baseline of maps/red_light (arrives, stops at the red
 light, no violation, --merge-into keeps kpi.json's other keys); bad input.
-Run from the repository root: /usr/bin/python3 test/integration/test_sumo_tools.py"""
+Run from the repository root: .venv/tools/bin/python test/integration/test_sumo_tools.py"""
 import json
 import os
 import shutil
@@ -20,10 +20,8 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the package's share folder
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
-SCRIPTS = os.path.join(ROOT, 'scripts')
 RED_LIGHT = os.path.join(ROOT, 'maps', 'red_light')
-sys.path.insert(0, SCRIPTS)
-import red_violations  # noqa: E402
+from coopdrive_tools.sumo import red as red_violations
 
 HAVE_SUMO = shutil.which('sumo') is not None
 ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
@@ -97,8 +95,9 @@ def write_tls(path, entries, tl='J'):
         f.write('</tlsStates>\n')
 
 
-def run(script, *args):
-    return subprocess.run([sys.executable, os.path.join(SCRIPTS, script)] + list(args),
+def run(command, *args):
+    """coopdrive <command> args..., with this test's Python."""
+    return subprocess.run([sys.executable, '-m', 'coopdrive_tools', command] + list(args),
                           capture_output=True, text=True, env=ENV, timeout=120)
 
 
@@ -166,7 +165,7 @@ class RedViolationsSynthetic(unittest.TestCase):
         self.assertTrue(any('nobody' in w for w in r['warnings']))
 
     def test_cli_json(self):
-        p = run('red_violations.py', self.net, self.fcd, self.tls, '--json', '--vehicles', 'red,jump')
+        p = run('red-lights', self.net, self.fcd, self.tls, '--json', '--vehicles', 'red,jump')
         self.assertEqual(p.returncode, 0, p.stderr)
         out = json.loads(p.stdout)
         self.assertEqual(out['total'], 2)
@@ -174,13 +173,13 @@ class RedViolationsSynthetic(unittest.TestCase):
         self.assertEqual(set(out['violations'][0]), {'vehicle', 'time', 'tl', 'link_index', 'state', 'from_lane'})
 
     def test_cli_bad_input_exits_2_naming_the_file(self):
-        p = run('red_violations.py', self.net, os.path.join(self.tmp, 'missing_fcd.xml'), self.tls)
+        p = run('red-lights', self.net, os.path.join(self.tmp, 'missing_fcd.xml'), self.tls)
         self.assertEqual(p.returncode, 2)
         self.assertIn('missing_fcd.xml', p.stderr)
         # An fcd of another network: its lanes are unknown, which must not pass as "no violation".
         other = os.path.join(self.tmp, 'other_fcd.xml')
         write_fcd(other, {'x': [(0, 'in_W_0', 5, 10)]}, t_end=1)
-        p = run('red_violations.py', self.net, other, self.tls)
+        p = run('red-lights', self.net, other, self.tls)
         self.assertEqual(p.returncode, 2)
         self.assertIn('in_W_0', p.stderr)
 
@@ -237,7 +236,7 @@ class SumoBaseline(unittest.TestCase):
         with open(cls.kpi_path, 'w') as f:
             json.dump(cls.kpi_before, f)
         cls.out = os.path.join(cls.tmp, 'out')
-        cls.p = run('sumo_baseline.py', RED_LIGHT, '--out', cls.out, '--seed', str(cls.SEED),
+        cls.p = run('baseline', RED_LIGHT, '--out', cls.out, '--seed', str(cls.SEED),
                     '--merge-into', cls.kpi_path)
         with open(os.path.join(RED_LIGHT, 'scenario.yaml')) as f:
             cls.scenario = yaml.safe_load(f)
@@ -331,7 +330,7 @@ class SumoBaselineDepart(RedLightCopy):
 
     def run_baseline(self):
         self.write(self.sc)
-        return run('sumo_baseline.py', self.folder, '--out', os.path.join(self.tmp, 'out'))
+        return run('baseline', self.folder, '--out', os.path.join(self.tmp, 'out'))
 
     def test_departs_after_the_warmup_at_its_depart(self):
         self.sc['warmup'] = 20.0
@@ -357,7 +356,7 @@ class SumoBaselineDepart(RedLightCopy):
 
 class SumoBaselineBadInput(RedLightCopy):
     def check_exit_2(self, *names):
-        p = run('sumo_baseline.py', self.folder, '--out', os.path.join(self.tmp, 'out'))
+        p = run('baseline', self.folder, '--out', os.path.join(self.tmp, 'out'))
         self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
         for n in names:
             self.assertIn(n, p.stderr)
@@ -383,7 +382,7 @@ class SumoBaselineBadInput(RedLightCopy):
         self.check_exit_2('aglosa.sumocfg')
 
     def test_no_scenario_folder(self):
-        p = run('sumo_baseline.py', os.path.join(self.tmp, 'nowhere'), '--out', os.path.join(self.tmp, 'out'))
+        p = run('baseline', os.path.join(self.tmp, 'nowhere'), '--out', os.path.join(self.tmp, 'out'))
         self.assertEqual(p.returncode, 2)
         self.assertIn('scenario.yaml', p.stderr)
 
@@ -391,39 +390,11 @@ class SumoBaselineBadInput(RedLightCopy):
         bad = os.path.join(self.tmp, 'kpi.json')
         with open(bad, 'w') as f:
             f.write('{not json')
-        p = run('sumo_baseline.py', self.folder, '--out', os.path.join(self.tmp, 'out'), '--merge-into', bad)
+        p = run('baseline', self.folder, '--out', os.path.join(self.tmp, 'out'), '--merge-into', bad)
         self.assertEqual(p.returncode, 2)
         self.assertIn('kpi.json', p.stderr)
         with open(bad) as f:
             self.assertEqual(f.read(), '{not json')  # untouched
-
-
-class GeneratorsHelp(unittest.TestCase):
-    """Every scenario generator (scripts/make_*.py): --help prints and writes nothing,
-    an unknown argument exits 2 (make_lane_change_scenarios.py crashed, make_curvy_road.py
-    regenerated the committed map)."""
-
-    GENERATORS = ['make_curvy_road.py', 'make_actuated_intersection.py', 'make_platoon_scenarios.py',
-                  'make_demo_roads.py', 'make_lane_change_scenarios.py', 'make_fleet_scenario.py']
-
-    def snapshot(self):
-        out = {}
-        for d, _, files in os.walk(os.path.join(ROOT, 'maps')):
-            for f in files:
-                st = os.stat(os.path.join(d, f))
-                out[os.path.join(d, f)] = (st.st_mtime_ns, st.st_size)
-        return out
-
-    def test_help_writes_nothing_and_a_bad_argument_exits_2(self):
-        self.assertEqual(sorted(self.GENERATORS + ['make_launch.py']),
-                         sorted(f for f in os.listdir(SCRIPTS) if f.startswith('make_') and f.endswith('.py')))
-        before = self.snapshot()
-        for g in self.GENERATORS:
-            p = run(g, '--help')
-            self.assertEqual(p.returncode, 0, g + p.stderr)
-            self.assertIn('usage: ' + g, p.stdout)
-            self.assertEqual(run(g, '--no-such-option').returncode, 2, g)
-        self.assertEqual(self.snapshot(), before)
 
 
 class ScenarioInfo(RedLightCopy):
@@ -486,7 +457,7 @@ class RunFolder(unittest.TestCase):
                 f.write('{"scenario": "red_light"}')
             env = {k: v for k, v in ENV.items() if k != 'RUN_DIR'}
             env['OUT_DIR'] = out
-            p = subprocess.run(['bash', os.path.join(SCRIPTS, 'run_scenario.sh'), RED_LIGHT], capture_output=True,
+            p = subprocess.run([sys.executable, '-m', 'coopdrive_tools', 'run', RED_LIGHT], capture_output=True,
                                text=True, env=env, timeout=120)
             self.assertEqual(p.returncode, 2, p.stderr)
             self.assertIn('holds a run of %s' % other, p.stderr)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The sweep machinery (scripts/sweep.sh -> scripts/sweep.py on Ray): the smoke
+"""The sweep machinery (coopdrive sweep: coopdrive_tools.sweep on Ray): the smoke
 sweep (config/sweeps/smoke.yaml, 2 scenarios x 2 seeds) into a temporary
 folder with a local Ray of 2 CPUs: 4 rows in summary.csv, each run's kpi.json,
 done.json and run.log, summary.json's counts equal to the rows, the exit code
@@ -8,7 +8,7 @@ files untouched). Failed runs (a scenario that cannot start) are reported with
 their log and do not stop the sweep. Bad sweep yamls exit 2 naming the key; the
 shipped sweeps pass --check; a variant's config overrides land in a copy of
 config/. No process of a run outlives the sweep. Run from the repository root:
-/usr/bin/python3 test/integration/test_sweep_smoke.py"""
+.venv/tools/bin/python test/integration/test_sweep_smoke.py"""
 import csv
 import glob
 import json
@@ -22,19 +22,18 @@ import unittest
 import yaml
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
-if not os.path.isfile(os.path.join(ROOT, 'scripts', 'sweep.py')):  # an installed copy: the package's share folder
+if not os.path.isfile(os.path.join(ROOT, 'scripts', 'run_scenario.sh')):  # an installed copy: the package's share folder
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
-SWEEP_SH = os.path.join(ROOT, 'scripts', 'sweep.sh')
+SWEEP = [sys.executable, '-m', 'coopdrive_tools', 'sweep']  # coopdrive sweep, with this test's Python
 SMOKE = os.path.join(ROOT, 'config', 'sweeps', 'smoke.yaml')
-sys.path.insert(0, os.path.join(ROOT, 'scripts'))
-import sweep  # noqa: E402  (the yaml checks and the config copy, without Ray)
+from coopdrive_tools import sweep  # (the yaml checks and the config copy, without Ray)
 
 ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
 
 
 def run_sweep(*args, timeout=900):
-    p = subprocess.run([SWEEP_SH] + list(args) + ['--no-progress'], stdout=subprocess.PIPE,
+    p = subprocess.run(SWEEP + list(args) + ['--no-progress'], stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, universal_newlines=True, env=ENV, cwd=ROOT, timeout=timeout)
     return p.returncode, p.stdout
 

@@ -11,7 +11,7 @@ arrival order and the RSU's first, an unknown sender and a bare datagram
 dropped, loss 0.3 over 1000 datagrams within a binomial bound and the same
 drops for the same seed (scenario's via -1, or given), av_ids, and the
 counters of v2x_channel.json written at shutdown.
-UDP ports of this test: a free block of 5 from scripts/free_ports.py, and a port
+UDP ports of this test: a free block of 5 from coopdrive_tools.ports, and a port
 of its slot outside the block."""
 import json
 import os
@@ -34,8 +34,7 @@ from coopdrive.msg import SimStep
 
 PKG = 'coopdrive'
 SHARE = rospkg.RosPack().get_path(PKG)
-sys.path.insert(0, os.path.join(SHARE, 'scripts'))
-import free_ports  # noqa: E402
+from coopdrive_tools import ports as free_ports
 _, _OFFSET = free_ports.run_ports(3)
 BLOCK = free_ports.port_base(os.path.join(SHARE, 'config', 'v2x.yaml')) + _OFFSET  # channel, RSU, av1..av3
 UNKNOWN_PORT = BLOCK + free_ports.SLOT - 2  # in this test's slot, outside the block: no other run's

@@ -1,0 +1,145 @@
+"""coopdrive: the project's tools behind one command.
+
+  coopdrive run <scenario folder> [--out DIR] [name:=value ...]
+                                  drive a scenario headless (its AVs' stacks in one SUMO):
+                                  kpi.json, fcd.xml, logs and plots in out/<name>/ (or --out)
+  coopdrive sweep <sweep.yaml> [...]
+                                  scenarios x seeds x variants as Ray tasks: out/sweeps/<name>/
+  coopdrive plot <run|glosa|platoon|manoeuvre|demo|sweep> ...
+                                  the plots of a run folder, a GLOSA bag, the planner demo, a sweep
+  coopdrive check <scenario folder> | --bag <file.bag> | --launch-log <roslaunch.log> | --started <log>
+                                  the start-up checks of a run, without running it
+  coopdrive make-scenario <name> [...]
+                                  write a shipped synthetic scenario (or road set) again: <names below>
+  coopdrive bench [planner|peer|fleet|junctions] [...]
+                                  make bench (the planner against its CasADi and acados peers),
+                                  the peer check of make test, the fleet scale and junction figures
+  coopdrive baseline | red-lights | launch | verdict | test-summary ...
+                                  the single steps a run is made of (SUMO's own driver, the red-light
+                                  judge, the launch file, the verdict, the test counts)
+
+`coopdrive <command> --help` prints that command's arguments and does nothing else; an
+unknown argument exits 2. Installed into .venv/tools by scripts/install_deps.sh
+(`source .venv/tools/bin/activate`, or call .venv/tools/bin/coopdrive).
+"""
+import importlib
+import os
+import re
+import sys
+
+from coopdrive_tools import ROOT, __version__
+
+PLOTS = {'run': 'coopdrive_tools.plots.run', 'glosa': 'coopdrive_tools.plots.glosa',
+         'platoon': 'coopdrive_tools.plots.platoon', 'manoeuvre': 'coopdrive_tools.plots.manoeuvre',
+         'demo': 'coopdrive_tools.plots.demo', 'sweep': 'coopdrive_tools.plots.sweep'}
+GENERATORS = {'curvy-road': 'coopdrive_tools.generators.curvy_road',
+              'demo-roads': 'coopdrive_tools.generators.demo_roads',
+              'actuated-intersection': 'coopdrive_tools.generators.actuated_intersection',
+              'fleet': 'coopdrive_tools.generators.fleet',
+              'lane-change': 'coopdrive_tools.generators.lane_change',
+              'platoon': 'coopdrive_tools.generators.platoon'}
+# The bench modules and the venv each runs in (casadi / acados are not in .venv/tools).
+BENCH = {'planner': ('coopdrive_tools.bench.run', 'bench'), 'peer': ('coopdrive_tools.bench.check_peer', 'bench'),
+         'fleet': ('coopdrive_tools.bench.fleet_scale', None), 'junctions': ('coopdrive_tools.bench.junction_runs', None)}
+STEPS = {'baseline': 'coopdrive_tools.sumo.baseline', 'red-lights': 'coopdrive_tools.sumo.red',
+         'launch': 'coopdrive_tools.launch', 'verdict': 'coopdrive_tools.verdict',
+         'test-summary': 'coopdrive_tools.testsummary'}
+LAUNCH_ARG = re.compile(r'^[A-Za-z_][A-Za-z0-9_]*:=')
+
+
+class UsageError(Exception):
+    pass
+
+
+def call(module, prog, argv):
+    """module.main(argv) with argparse's prog = `prog`; its exit status."""
+    sys.argv[0] = prog  # argparse names the command in its usage and errors
+    try:
+        rc = importlib.import_module(module).main(argv)
+    except SystemExit as e:  # argparse: --help (0), a bad argument (2)
+        rc = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+    return rc or 0
+
+
+def pick(table, argv, what, default=None):
+    """(key, rest) for the sub-name in argv[0]; a missing or unknown one is a UsageError."""
+    if argv and argv[0] in table:
+        return argv[0], argv[1:]
+    if default is not None and (not argv or argv[0].startswith('-')):
+        return default, argv
+    got = ('%r' % argv[0]) if argv else 'nothing'
+    raise UsageError('%s: one of %s, not %s' % (what, ', '.join(table), got))
+
+
+def run(argv):
+    """coopdrive run: scripts/run_scenario.sh, the runner (its own ROS master, V2X port block,
+    preflight, launch, baseline, plots, verdict)."""
+    import argparse
+    ap = argparse.ArgumentParser(prog='coopdrive run', description=run.__doc__.split('\n')[0] + ' Exit 0 only if '
+                                 'the run is ok and safe; 2 for bad input before the launch, 1 at or after it.',
+                                 epilog='name:=value: the launch arguments (seed:=3 gui:=true rviz:=true '
+                                 'config_dir:=DIR ...); a misspelt one is refused, naming those there are.')
+    ap.add_argument('folder', help='a scenario folder (scenario.yaml beside a .sumocfg)')
+    ap.add_argument('--out', metavar='DIR', help='the run folder (default out/<name>; RUN_DIR in the environment)')
+    ap.add_argument('launch_args', nargs='*', metavar='name:=value')
+    a = ap.parse_args(argv)
+    bad = [x for x in a.launch_args if not LAUNCH_ARG.match(x)]
+    if bad:
+        ap.error('not a launch argument name:=value: %s' % ' '.join(bad))
+    env = dict(os.environ)
+    if a.out:
+        env['RUN_DIR'] = a.out
+    script = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+    os.execve('/bin/bash', ['bash', script, a.folder] + a.launch_args, env)
+
+
+def bench(argv):
+    key, rest = pick(BENCH, argv, 'coopdrive bench', default='planner')
+    module, venv = BENCH[key]
+    if venv is None:
+        return call(module, 'coopdrive bench ' + key, rest)
+    py = os.path.join(ROOT, '.venv', venv, 'bin', 'python')
+    if not os.access(py, os.X_OK):
+        print('coopdrive bench: no %s (`scripts/install_deps.sh --bench` sets it up)' % py, file=sys.stderr)
+        return 1
+    os.execv(py, [py, '-m', module] + rest)
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if not argv or argv[0] in ('-h', '--help'):
+        print(__doc__.replace('<names below>', ', '.join(GENERATORS)).strip())
+        return 0 if argv else 2
+    if argv[0] == '--version':
+        print('coopdrive_tools %s (%s)' % (__version__, ROOT))
+        return 0
+    cmd, rest = argv[0], argv[1:]
+    try:
+        if cmd == 'run':
+            return run(rest)
+        if cmd == 'sweep':
+            os.environ.setdefault('SUMO_HOME', '/usr/share/sumo')
+            os.environ.setdefault('RAY_USAGE_STATS_ENABLED', '0')  # no usage reports to Anyscale
+            return call('coopdrive_tools.sweep', 'coopdrive sweep', rest)
+        if cmd == 'plot':
+            kind, rest = pick(PLOTS, rest, 'coopdrive plot')
+            return call(PLOTS[kind], 'coopdrive plot ' + kind, rest)
+        if cmd == 'check':
+            return call('coopdrive_tools.check', 'coopdrive check', rest)
+        if cmd == 'make-scenario':
+            name, rest = pick(GENERATORS, rest, 'coopdrive make-scenario')
+            return call(GENERATORS[name], 'coopdrive make-scenario ' + name, rest)
+        if cmd == 'bench':
+            return bench(rest)
+        if cmd in STEPS:
+            return call(STEPS[cmd], 'coopdrive ' + cmd, rest)
+    except UsageError as e:
+        print('%s\n(coopdrive --help lists the commands)' % e, file=sys.stderr)
+        return 2
+    print('coopdrive: unknown command %r: one of run, sweep, plot, check, make-scenario, bench, %s '
+          '(coopdrive --help)' % (cmd, ', '.join(STEPS)), file=sys.stderr)
+    return 2
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,2 @@
+"""The shipped synthetic scenarios and roads: each module writes its maps/ folder
+(`coopdrive make-scenario <name>`)."""
