@@ -60,7 +60,9 @@ set(COOPDRIVE_WARNINGS_AD ${COOPDRIVE_WARNINGS} -Wno-maybe-uninitialized)
 add_library(coopdrive_common
   src/common/spline.cpp
   src/common/reference_path.cpp
-  src/common/yaml.cpp)
+  src/common/yaml.cpp
+  src/common/param_source.cpp
+  src/common/run_config.cpp)
 target_include_directories(coopdrive_common PUBLIC include)
 target_link_libraries(coopdrive_common PUBLIC Eigen3::Eigen yaml-cpp)
 target_compile_options(coopdrive_common PRIVATE ${COOPDRIVE_WARNINGS})
@@ -261,7 +263,7 @@ if(CATKIN_ENABLE_TESTING)
     control/test_tracker:control,planning,sim
     sim/test_vehicle_plant:sim,model model/test_urdf_frames:model
     map/test_hd_map:map map/test_path_lanes:map
-    common/test_spline:common common/test_delay_drop:common
+    common/test_spline:common common/test_delay_drop:common common/test_run_config:common
     model/test_single_track:planning
     planning/test_rk4:planning planning/test_derivatives:planning planning/test_ocp:planning
     planning/test_moving_horizon:planning planning/test_params:planning planning/test_sqp:planning

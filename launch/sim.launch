@@ -37,6 +37,7 @@
     <rosparam command="load" file="$(arg config_dir)/route.yaml"/>
     <param name="vehicle_urdf" value="$(arg urdf)"/>
     <rosparam command="load" file="$(arg config_dir)/sumo_bridge.yaml"/>
+    <param name="config_dir" value="$(arg config_dir)"/>  <!-- its rosparam files checked against their readers -->
     <param name="scenario" value="$(arg scenario)"/>
     <param name="av_ids" value="$(arg av_ids)" type="str"/>
     <param name="gui" value="$(arg gui)"/>

@@ -82,7 +82,7 @@ def run(argv):
     ap.add_argument('folder', help='a scenario folder (scenario.yaml beside a .sumocfg)')
     ap.add_argument('--out', metavar='DIR', help='the run folder (default out/<name>; RUN_DIR in the environment)')
     ap.add_argument('launch_args', nargs='*', metavar='name:=value')
-    a = ap.parse_args(argv)
+    a = ap.parse_intermixed_args(argv)  # --out anywhere among the launch args
     bad = [x for x in a.launch_args if not LAUNCH_ARG.match(x)]
     if bad:
         ap.error('not a launch argument name:=value: %s' % ' '.join(bad))

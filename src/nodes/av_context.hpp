@@ -14,6 +14,7 @@
 #include "coopdrive/map/path_lanes.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/world/world_model.hpp"
+#include "coopdrive/common/run_config.hpp"
 #include "ros_params.hpp"
 
 namespace coopdrive {
@@ -60,7 +61,7 @@ inline std::shared_ptr<const map::HdMap> loadHdMap(const std::string& net_file) 
   return loadHdMap(net_file, ros::this_node::getName());
 }
 
-/// Reads ~scenario, ~av_id, ~route_resolution, ~route_smoothing and
+/// Reads ~scenario, ~av_id, route.yaml (common::readRouteConfig) and
 /// /coopdrive/map_cache_dir and builds the AV's route on the scenario's
 /// network: once per process for the same (scenario, AV, resolution,
 /// smoothing). The nodes of an AV's process (its nodelet manager) share it:
@@ -72,8 +73,9 @@ inline AvContext loadAvContext(const ros::NodeHandle& pnh) {
   const std::string who = pnh.getNamespace();
   const std::string scenario_path = requireParam<std::string>(pnh, "scenario");
   const std::string av = requireParam<std::string>(pnh, "av_id");
-  const double resolution = requireParam<double>(pnh, "route_resolution");
-  const int smoothing = requireParam<int>(pnh, "route_smoothing");
+  const common::RouteConfig route_cfg = common::readRouteConfig(RosParamSource(pnh));
+  const double resolution = route_cfg.route_resolution;
+  const int smoothing = route_cfg.route_smoothing;
   static std::mutex mutex;
   static std::map<std::string, AvContext> built;  // per process
   const std::string key = scenario_path + '\n' + av + '\n' + std::to_string(resolution) + '\n' + std::to_string(smoothing);

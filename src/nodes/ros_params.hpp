@@ -5,8 +5,12 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include <ros/ros.h>
+
+#include "coopdrive/common/param_source.hpp"
+#include "coopdrive/common/yaml.hpp"
 
 namespace coopdrive {
 namespace nodes {
@@ -21,6 +25,18 @@ const char* paramKind() {
   else return "of the type its config documents";
 }
 
+/// " (the namespace has '<ns>/channel/los': misspelt in its config file?)" when a parameter
+/// of nh's namespace is a near miss of `name` (common::closestKey), else "".
+inline std::string closeParamHint(const ros::NodeHandle& nh, const std::string& name) {
+  std::vector<std::string> all, mine;
+  if (!ros::param::getParamNames(all)) return "";
+  const std::string ns = nh.resolveName("") + "/";
+  for (const std::string& p : all)
+    if (p.rfind(ns, 0) == 0) mine.push_back(p.substr(ns.size()));
+  const std::string close = common::closestKey(name, mine);
+  return close.empty() ? "" : " (the namespace has '" + ns + close + "': misspelt in its config file?)";
+}
+
 /// The private parameter `name`; throws naming it (with the node's namespace) if
 /// missing or of another type.
 template <class T>
@@ -29,8 +45,23 @@ T requireParam(const ros::NodeHandle& nh, const std::string& name) {
   if (nh.getParam(name, value)) return value;
   if (nh.hasParam(name))
     throw std::invalid_argument("parameter '" + nh.resolveName(name) + "' has the wrong type: it must be " + paramKind<T>());
-  throw std::invalid_argument("missing parameter '" + nh.resolveName(name) + "'");
+  throw std::invalid_argument("missing parameter '" + nh.resolveName(name) + "'" + closeParamHint(nh, name));
 }
+
+/// A node's parameters as a common::ParamSource: the readers of the rosparam-loaded config
+/// files (common/run_config.hpp) read the node's namespace through it, with requireParam's
+/// messages (the full name of a missing or mistyped parameter).
+class RosParamSource : public common::ParamSource {
+ public:
+  explicit RosParamSource(ros::NodeHandle nh) : nh_(std::move(nh)) {}
+  bool boolean(const std::string& name) const override { return requireParam<bool>(nh_, name); }
+  int integer(const std::string& name) const override { return requireParam<int>(nh_, name); }
+  double number(const std::string& name) const override { return requireParam<double>(nh_, name); }
+  std::string text(const std::string& name) const override { return requireParam<std::string>(nh_, name); }
+
+ private:
+  ros::NodeHandle nh_;
+};
 
 /// Queue size [messages] of the topics sumo_bridge records each message of in the KPIs
 /// (trajectory, manoeuvre, platoon_status), publisher and subscriber side. The bridge waits

@@ -29,6 +29,7 @@
 #include "coopdrive/v2x/codec.hpp"
 #include "coopdrive/v2x/step_frame.hpp"
 #include "av_context.hpp"
+#include "coopdrive/common/run_config.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
 #include "v2x_ports.hpp"
@@ -39,7 +40,8 @@ namespace nodes {
 class RsuEmulatorRos {
  public:
   RsuEmulatorRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : ports_(requireParam<int>(pnh, "port_base"), requireParam<int>(pnh, "v2x_port_offset")),
+      : cfg_(common::readV2xConfig(RosParamSource(pnh))),
+        ports_(cfg_.port_base, requireParam<int>(pnh, "v2x_port_offset")),
         socket_(ports_.rsu()),
         channel_port_(ports_.channel()) {
     const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
@@ -53,11 +55,11 @@ class RsuEmulatorRos {
     for (const std::string& add : sc.additional_files) m.loadSignalPrograms(add);
     const infra::RsuLayout layout = *infra::loadRsuLayout(sc, m);  // scenario.yaml's infrastructure
     period_ = 1.0 / layout.broadcast_rate;
-    const double tolerance = requireParam<double>(pnh, "prediction_tolerance");
+    const double tolerance = cfg_.prediction_tolerance;
     if (layout.aglosa) {
       aglosa_ = *layout.aglosa;
-      aglosa_.horizon = requireParam<double>(pnh, "green_horizon");
-      aglosa_.arrival_delay = requireParam<double>(pnh, "arrival_delay");
+      aglosa_.horizon = cfg_.green_horizon;
+      aglosa_.arrival_delay = cfg_.arrival_delay;
       aglosa_.validate();
       has_aglosa_ = true;
     }
@@ -133,6 +135,7 @@ class RsuEmulatorRos {
     if (!socket_.sendTo(channel_port_, d)) ROS_WARN_THROTTLE(1.0, "rsu_emulator: send to the channel's port %d failed", channel_port_);
   }
 
+  const common::V2xConfig cfg_;  // first: the members below are built from it
   V2xPorts ports_;
   UdpSocket socket_;  // bound to the RSU's port: the channel knows the sender by it
   int channel_port_;

@@ -58,6 +58,7 @@
 #include "coopdrive/sumo/sumo_outputs.hpp"
 #include "coopdrive/sumo/sumo_session.hpp"
 #include "av_context.hpp"
+#include "coopdrive/common/run_config.hpp"
 #include "ros_params.hpp"
 #include "v2x_ports.hpp"
 
@@ -98,12 +99,20 @@ double parentAge() {
 class SumoBridgeRos {
  public:
   SumoBridgeRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), launch_age_at_start_(parentAge()) {
+    // The config files loaded as ROS parameters, each against its reader (its schema): a key
+    // nothing reads is an error naming the file and the closest known key. Checked once per
+    // run, here: the bridge is the run's judge, and the first to fail the run at start.
+    common::checkRosparamFiles(requireParam<std::string>(pnh, "config_dir"));
+    const common::BridgeConfig bridge = common::readBridgeConfig(RosParamSource(pnh));
+    const common::RouteConfig route = common::readRouteConfig(RosParamSource(pnh));
     scenario_ = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
     out_dir_ = requireParam<std::string>(pnh, "output_dir");
     gui_ = requireParam<bool>(pnh, "gui");
     // TraCI on the TCP port of the number of the run's reserved V2X block (its first
     // port, src/nodes/v2x_ports.hpp): unique among the runs on this machine.
-    traci_port_ = V2xPorts(requireParam<int>(pnh, "v2x/port_base"), requireParam<int>(pnh, "v2x_port_offset")).block();
+    traci_port_ = V2xPorts(common::readV2xConfig(RosParamSource(ros::NodeHandle(pnh, "v2x"))).port_base,
+                           requireParam<int>(pnh, "v2x_port_offset"))
+                      .block();
     pacer_ = sumo::RealTimePacer(requireParam<bool>(pnh, "realtime"));
     // The AVs this run drives: the scenario's, in its order, or those of ~av_ids.
     {
@@ -123,14 +132,14 @@ class SumoBridgeRos {
     // The traffic seed: the scenario's unless the launch overrides it (seed:=N, for seed sweeps).
     const int seed = requireParam<int>(pnh, "seed");
     if (seed >= 0) scenario_.seed = seed;
-    sensor_range_ = requireParam<double>(pnh, "sensor_range");
-    timeout_ = requireParam<double>(pnh, "lockstep_timeout");
-    insertion_timeout_ = requireParam<double>(pnh, "insertion_timeout");
+    sensor_range_ = bridge.sensor_range;
+    timeout_ = bridge.lockstep_timeout;
+    insertion_timeout_ = bridge.insertion_timeout;
     if (!(insertion_timeout_ >= 0.0)) throw std::invalid_argument("insertion_timeout must be >= 0 [s]");
-    republish_ = requireParam<double>(pnh, "republish_period");
+    republish_ = route.republish_period;
     geometry_ = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
-    const double resolution = requireParam<double>(pnh, "route_resolution");
-    const int smoothing = requireParam<int>(pnh, "route_smoothing");
+    const double resolution = route.route_resolution;
+    const int smoothing = route.route_smoothing;
     map_ = loadHdMap(scenario_.net_file);  // through the run's map cache, as the AVs' nodes
     map::validateAgainstNet(scenario_, *map_);
     for (map::AvSpec& av : scenario_.avs) av.depart_lane = map::departLaneIndex(av, *map_);  // `best` resolved once
@@ -138,20 +147,20 @@ class SumoBridgeRos {
       eval::Promises promises;
       promises.asked_duration = scenario_.duration;
       promises.headway_floor = scenario_.expect.headway_floor > 0.0 ? scenario_.expect.headway_floor
-                                                                    : requireParam<double>(pnh, "headway_floor");
-      promises.headway_grace = requireParam<double>(pnh, "headway_grace");
+                                                                    : bridge.headway_floor;
+      promises.headway_grace = bridge.headway_grace;
       if (!(promises.headway_grace >= 0.0)) throw std::invalid_argument("headway_grace must be >= 0 [s]");
-      promises.safety_braking_window = requireParam<double>(pnh, "safety_braking_window");
+      promises.safety_braking_window = bridge.safety_braking_window;
       if (!(promises.safety_braking_window >= 0.0))
         throw std::invalid_argument("safety_braking_window must be >= 0 [s]");
       for (const auto& [av, kinds] : scenario_.expect.avs) promises.expect[av] = kinds;
       eval::RunParams rp;
-      rp.lane_half_width = requireParam<double>(pnh, "lane_half_width");
-      rp.arrival_margin = requireParam<double>(pnh, "arrival_margin");
+      rp.lane_half_width = bridge.lane_half_width;
+      rp.arrival_margin = bridge.arrival_margin;
       rp.vehicle_length = geometry_.length;
       rp.front_offset = geometry_.front_offset;
-      rp.contact_range = requireParam<double>(pnh, "contact_range");
-      rp.contact_tolerance = requireParam<double>(pnh, "contact_tolerance");
+      rp.contact_range = bridge.contact_range;
+      rp.contact_tolerance = bridge.contact_tolerance;
       judge_ = std::make_unique<eval::RunRecorder>(scenario_, map_, rp, promises, resolution, smoothing);
     }
     std::vector<std::string> ids;

@@ -60,10 +60,16 @@ class TacticalDecisionRos {
     world_ = std::make_unique<world::WorldModel>(ctx.variants, loadWorldParams(cfg, g), ctx.projections);
     platoon_ = std::make_unique<platoon::PlatoonLogic>(platoon::loadParams(requireParam<std::string>(pnh, "platoon_config")));
     {
-      const YAML::Node pn = common::requireNode(common::loadYamlFile(cfg), "platoon", cfg);
+      const YAML::Node root = common::loadYamlFile(cfg);
+      // tactical.yaml's sections, each read by its own loader (speed, lane_change: the
+      // tactical core; path: the world model; platoon: here): any other is a typo.
+      common::requireKnownKeys(root, {"speed", "lane_change", "path", "platoon"}, cfg);
+      const YAML::Node pn = common::requireNode(root, "platoon", cfg);
+      common::KnownKeys known(pn, cfg + ":platoon");  // a key not read below is refused
       merge_margin_ = common::requireValue<double>(pn, "merge_margin", cfg + ":platoon");
       trajectory_samples_ = common::requireValue<int>(pn, "trajectory_samples", cfg + ":platoon");
       route_ahead_edges_ = common::requireValue<int>(pn, "route_ahead_edges", cfg + ":platoon");
+      known.check();
       if (!(merge_margin_ >= 0.0)) throw std::invalid_argument(cfg + ":platoon.merge_margin must be >= 0");
       if (trajectory_samples_ < 2 || trajectory_samples_ > 50)
         throw std::invalid_argument(cfg + ":platoon.trajectory_samples must be in [2, 50] (the wire format's limit)");

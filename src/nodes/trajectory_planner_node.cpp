@@ -18,6 +18,7 @@
 #include "coopdrive/planning/planner.hpp"
 #include "av_context.hpp"
 #include "nodelet_of.hpp"
+#include "coopdrive/common/run_config.hpp"
 #include "ros_params.hpp"
 #include "stamp_sync.hpp"
 
@@ -53,7 +54,8 @@ class TrajectoryPlannerRos {
     // Lockstep (deterministic) runs wait for the solve: the budget then only
     // counts deadline misses, it does not change the plan (docs/architecture.md §2.5).
     budget_ms_ = 1e3 * cfg.solver.cpu_budget;
-    if (requireParam<bool>(pnh, "lockstep")) cfg.solver.cpu_budget = requireParam<double>(pnh, "lockstep_solve_limit");
+    const common::LockstepConfig lockstep = common::readLockstepConfig(RosParamSource(pnh));
+    if (lockstep.lockstep) cfg.solver.cpu_budget = lockstep.lockstep_solve_limit;
     if (std::abs(cfg.moving_horizon.executed_portion - sc.step_length) > 1e-9)
       throw std::invalid_argument("moving_horizon.executed_portion must equal the scenario's step_length (lockstep)");
     planner_ = std::make_unique<planning::MovingHorizonPlanner>(cfg, route.path);

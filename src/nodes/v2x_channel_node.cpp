@@ -46,6 +46,7 @@
 #include "coopdrive/v2x/channel.hpp"
 #include "coopdrive/v2x/spoof.hpp"
 #include "coopdrive/v2x/stepped_channel.hpp"
+#include "coopdrive/common/run_config.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
 #include "v2x_ports.hpp"
@@ -83,17 +84,18 @@ std::vector<v2x::ChannelPoint> rsuSites(const map::Scenario& sc) {
 class V2xChannelRos {
  public:
   V2xChannelRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : scenario_(map::loadScenario(requireParam<std::string>(pnh, "scenario"))),
-        ports_(requireParam<int>(pnh, "port_base"), requireParam<int>(pnh, "v2x_port_offset")),
+      : cfg_(common::readV2xConfig(RosParamSource(pnh))),
+        scenario_(map::loadScenario(requireParam<std::string>(pnh, "scenario"))),
+        ports_(cfg_.port_base, requireParam<int>(pnh, "v2x_port_offset")),
         socket_(ports_.channel()),
-        spoofer_(makeSpoofer(requireParam<std::string>(pnh, "channel/spoof"), scenario_)),
-        stepped_(v2x::Channel(params(pnh, scenario_), activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids")),
-                              requireParam<double>(pnh, "channel/rsu_range") > 0.0 ? rsuSites(scenario_)
-                                                                                   : std::vector<v2x::ChannelPoint>{}),
+        spoofer_(makeSpoofer(cfg_.channel.spoof, scenario_)),
+        stepped_(v2x::Channel(params(cfg_.channel, requireParam<int>(pnh, "seed"), scenario_),
+                              activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids")),
+                              cfg_.channel.rsu_range > 0.0 ? rsuSites(scenario_) : std::vector<v2x::ChannelPoint>{}),
                  scenario_.avs.size(), requireParam<bool>(pnh, "rsu"), scenario_.step_length, forger()),
         output_dir_(requireParam<std::string>(pnh, "output_dir")) {
     socket_.setReceiveBuffer(4 << 20);
-    const double poll_period = requireParam<double>(pnh, "poll_period");
+    const double poll_period = cfg_.poll_period;
     active_ = activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids"));
     for (std::size_t i = 0; i < scenario_.avs.size(); ++i) {
       const int port = ports_.av(i);  // throws if the block runs past 65535
@@ -103,7 +105,7 @@ class V2xChannelRos {
     step_sub_ = nh.subscribe("/sumo/step", 10, &V2xChannelRos::onStep, this, stepHints());
     // A receive thread blocks on the socket: a step is released as soon as its last end frame is in.
     const int wait_ms = std::max(1, static_cast<int>(std::lround(poll_period * 1000.0)));
-    step_frame_wait_ = requireParam<double>(pnh, "step_frame_wait");
+    step_frame_wait_ = cfg_.step_frame_wait;
     if (!(step_frame_wait_ > 0.0)) throw std::invalid_argument("step_frame_wait must be > 0 [s]");
     rx_ = std::thread([this, wait_ms] {
       while (!stop_ && ros::ok()) {
@@ -176,19 +178,20 @@ class V2xChannelRos {
   }
 
  private:
-  static v2x::ChannelParams params(const ros::NodeHandle& pnh, const map::Scenario& sc) {
+  /// The radio of v2x.yaml's channel (a launch arg may override a value), seeded by ~seed
+  /// (< 0: the scenario's seed).
+  static v2x::ChannelParams params(const common::V2xConfig::Channel& c, int seed, const map::Scenario& sc) {
     v2x::ChannelParams p;
-    p.range = requireParam<double>(pnh, "channel/range");
-    p.rsu_range = requireParam<double>(pnh, "channel/rsu_range");
-    p.latency = requireParam<double>(pnh, "channel/latency");
-    p.jitter = requireParam<double>(pnh, "channel/jitter");
-    p.loss = requireParam<double>(pnh, "channel/loss");
-    p.duplicate = requireParam<double>(pnh, "channel/duplicate");
-    p.duplicate_delay = requireParam<double>(pnh, "channel/duplicate_delay");
-    p.reorder = requireParam<double>(pnh, "channel/reorder");
-    p.reorder_delay = requireParam<double>(pnh, "channel/reorder_delay");
-    p.corrupt = requireParam<double>(pnh, "channel/corrupt");
-    const int seed = requireParam<int>(pnh, "seed");
+    p.range = c.range;
+    p.rsu_range = c.rsu_range;
+    p.latency = c.latency;
+    p.jitter = c.jitter;
+    p.loss = c.loss;
+    p.duplicate = c.duplicate;
+    p.duplicate_delay = c.duplicate_delay;
+    p.reorder = c.reorder;
+    p.reorder_delay = c.reorder_delay;
+    p.corrupt = c.corrupt;
     p.seed = static_cast<std::uint64_t>(seed >= 0 ? seed : sc.seed);
     p.validate();
     return p;
@@ -349,6 +352,7 @@ class V2xChannelRos {
     diag_pub_.publish(d);
   }
 
+  const common::V2xConfig cfg_;  // first: the members below are built from it
   map::Scenario scenario_;
   V2xPorts ports_;
   UdpSocket socket_;

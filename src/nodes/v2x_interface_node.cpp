@@ -49,6 +49,7 @@
 #include "coopdrive/v2x/outbox.hpp"
 #include "coopdrive/v2x/step_frame.hpp"
 #include "nodelet_of.hpp"
+#include "coopdrive/common/run_config.hpp"
 #include "ros_params.hpp"
 #include "udp.hpp"
 #include "v2x_convert.hpp"
@@ -59,22 +60,21 @@ namespace nodes {
 
 namespace {
 
-/// A positive finite rate [Hz] parameter. @throws std::invalid_argument naming it
-double requireRate(const ros::NodeHandle& pnh, const std::string& name) {
-  const double r = requireParam<double>(pnh, name);
+/// A positive finite rate [Hz] of v2x.yaml. @throws std::invalid_argument naming it
+double requireRate(const ros::NodeHandle& pnh, const std::string& name, double r) {
   if (!std::isfinite(r) || !(r > 0.0))
     throw std::invalid_argument("parameter '" + pnh.resolveName(name) + "' must be > 0 [Hz]: " + std::to_string(r));
   return r;
 }
 
-/// ~cam/*: the CAM generation rule. @throws naming a missing key or a bad value
-v2x::CamTriggerParams camTriggerParams(const ros::NodeHandle& pnh) {
+/// v2x.yaml's cam: the CAM generation rule. @throws naming a bad value
+v2x::CamTriggerParams camTriggerParams(const common::V2xConfig::Cam& c) {
   v2x::CamTriggerParams p;
-  p.heading_deg = requireParam<double>(pnh, "cam/heading_deg");
-  p.position_m = requireParam<double>(pnh, "cam/position_m");
-  p.speed_mps = requireParam<double>(pnh, "cam/speed_mps");
-  p.min_interval_s = requireParam<double>(pnh, "cam/min_interval_s");
-  p.max_interval_s = requireParam<double>(pnh, "cam/max_interval_s");
+  p.heading_deg = c.heading_deg;
+  p.position_m = c.position_m;
+  p.speed_mps = c.speed_mps;
+  p.min_interval_s = c.min_interval_s;
+  p.max_interval_s = c.max_interval_s;
   p.validate();
   return p;
 }
@@ -84,20 +84,21 @@ v2x::CamTriggerParams camTriggerParams(const ros::NodeHandle& pnh) {
 class V2xInterfaceRos {
  public:
   V2xInterfaceRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : av_id_(requireParam<std::string>(pnh, "av_id")),
-        ports_(requireParam<int>(pnh, "port_base"), requireParam<int>(pnh, "v2x_port_offset")),
+      : cfg_(common::readV2xConfig(RosParamSource(pnh))),
+        av_id_(requireParam<std::string>(pnh, "av_id")),
+        ports_(cfg_.port_base, requireParam<int>(pnh, "v2x_port_offset")),
         av_port_(ports_.av(avIndex(map::loadScenario(requireParam<std::string>(pnh, "scenario")), av_id_))),
         socket_(av_port_),
         channel_port_(ports_.channel()),
-        max_future_skew_(requireParam<double>(pnh, "max_future_skew")),
+        max_future_skew_(cfg_.max_future_skew),
         report_path_(requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".json"),
         name_(pnh.getNamespace()),
-        cam_(requireRate(pnh, "cam_rate")),
-        platoon_(requireRate(pnh, "platoon_rate")),
-        cam_trigger_(camTriggerParams(pnh)) {
+        cam_(requireRate(pnh, "cam_rate", cfg_.cam_rate)),
+        platoon_(requireRate(pnh, "platoon_rate", cfg_.platoon_rate)),
+        cam_trigger_(camTriggerParams(cfg_.cam)) {
     if (!std::isfinite(max_future_skew_) || max_future_skew_ < 0.0)
       throw std::invalid_argument("max_future_skew must be >= 0 [s], got " + std::to_string(max_future_skew_));
-    const double poll_period = requireParam<double>(pnh, "poll_period");
+    const double poll_period = cfg_.poll_period;
     raw_pub_ = nh.advertise<coopdrive::V2xDatagram>("v2x/raw", 100);
     glosa_pub_ = nh.advertise<coopdrive::GlosaAdvice>("v2x/glosa", 100);
     lam_pub_ = nh.advertise<coopdrive::LaneAdvice>("v2x/lam", 100);
@@ -116,7 +117,7 @@ class V2xInterfaceRos {
     // A receive thread blocks on the socket (woken by a datagram, or after poll_period to see a
     // shutdown): no busy polling, which with 20 AVs cost more CPU than their planners.
     const int wait_ms = std::max(1, static_cast<int>(std::lround(poll_period * 1000.0)));
-    step_frame_wait_ = requireParam<double>(pnh, "step_frame_wait");
+    step_frame_wait_ = cfg_.step_frame_wait;
     if (!(step_frame_wait_ > 0.0)) throw std::invalid_argument("step_frame_wait must be > 0 [s]");
     socket_.setReceiveBuffer(4 << 20);  // a step's release comes as a burst
     rx_ = std::thread([this, wait_ms] {
@@ -366,6 +367,7 @@ class V2xInterfaceRos {
     diag_pub_.publish(d);
   }
 
+  const common::V2xConfig cfg_;  // first: the members below are built from it
   std::string av_id_;
   V2xPorts ports_;
   int av_port_;

@@ -29,6 +29,7 @@
 #include "coopdrive/sim/vehicle_plant.hpp"
 #include "av_context.hpp"
 #include "nodelet_of.hpp"
+#include "coopdrive/common/run_config.hpp"
 #include "ros_params.hpp"
 
 namespace coopdrive {
@@ -70,7 +71,7 @@ class VehicleSimRos {
     departure_sub_ = nh.subscribe("departure", 1, &VehicleSimRos::onDeparture, this, stepHints());
     // Until the chain has answered, the current state is offered again: a
     // subscriber that connected late must not stall the lockstep.
-    timer_ = nh.createWallTimer(ros::WallDuration(requireParam<double>(pnh, "republish_period")),
+    timer_ = nh.createWallTimer(ros::WallDuration(common::readRouteConfig(RosParamSource(pnh)).republish_period),
                                 [this](const ros::WallTimerEvent&) {
                                   if (plant_) publish();
                                 });

@@ -48,6 +48,7 @@ inline world::WorldParams loadWorldParams(const std::string& tactical_yaml, cons
   const tactical::SpeedParams sp = tactical::loadSpeedParams(tactical_yaml);
   const YAML::Node pn = common::requireNode(common::loadYamlFile(tactical_yaml), "path", tactical_yaml);
   const std::string c = tactical_yaml + ":path";
+  common::KnownKeys known(pn, c);  // a key not read below is refused (did you mean ...)
   world::WorldParams p;
   p.advice_timeout = sp.advice_timeout;
   p.lane_half_width = sp.lane_half_width;
@@ -60,6 +61,7 @@ inline world::WorldParams loadWorldParams(const std::string& tactical_yaml, cons
   p.ego_width = g.width;
   p.pass_clearance = common::requireValue<double>(pn, "pass_clearance", c);
   p.front_offset = g.front_offset;
+  known.check();
   return p;
 }
 

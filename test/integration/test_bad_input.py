@@ -178,6 +178,15 @@ CASES = [
     # A key nothing reads (common::KnownKeys): named with the closest known one.
     ('config_unknown_key', 'config', 'config', [edit('planner.yaml', '  max_jerk: 2.5', '  max_jerkk: 3.0\n  max_jerk: 2.5')],
      [], r"planner\.yaml:ocp: unknown key 'max_jerkk' \(did you mean 'max_jerk'\?\)"),
+    # The rosparam-loaded files, each against its reader (common/run_config.hpp): a key nothing
+    # reads, and a misspelt one whose real key is then missing (either message may come first:
+    # the bridge's file check, or a node's own read).
+    ('config_rosparam_unknown_key', 'config', 'config', [edit('v2x.yaml', '  corrupt: 0.0 ', '  corrupt: 0.0\n  corrupts: 0.1 ')],
+     [], r"v2x\.yaml: unknown key 'channel/corrupts' \(did you mean 'channel/corrupt'\?\)"),
+    ('config_rosparam_misspelt', 'config', 'config', [edit('route.yaml', 'route_smoothing:', 'route_smothing:')], [],
+     r"route_smoothing'.*route_smothing'.*misspelt"),
+    ('config_tactical_section_key', 'config', 'config', [edit('tactical.yaml', '  foe_range: 60.0', '  foe_rnge: 60.0\n  foe_range: 60.0')],
+     [], r"tactical\.yaml:path: unknown key 'foe_rnge' \(did you mean 'foe_range'\?\)"),
     ('config_yaml_syntax', 'config', 'config', [edit('controller.yaml', 'heading_gain: 1.0', 'heading_gain: [1.0')], [],
      r'controller\.yaml.*line \d+'),
     ('config_rosparam_syntax', 'config', 'config', [edit('sumo_bridge.yaml', 'sensor_range: 150.0', 'sensor_range: {150.0')], [],

@@ -1,0 +1,83 @@
+#include "coopdrive/common/run_config.hpp"
+
+namespace coopdrive {
+namespace common {
+
+V2xConfig readV2xConfig(const ParamSource& p) {
+  V2xConfig c;
+  c.port_base = p.integer("port_base");
+  c.poll_period = p.number("poll_period");
+  c.step_frame_wait = p.number("step_frame_wait");
+  c.cam_rate = p.number("cam_rate");
+  c.cam.heading_deg = p.number("cam/heading_deg");
+  c.cam.position_m = p.number("cam/position_m");
+  c.cam.speed_mps = p.number("cam/speed_mps");
+  c.cam.min_interval_s = p.number("cam/min_interval_s");
+  c.cam.max_interval_s = p.number("cam/max_interval_s");
+  c.platoon_rate = p.number("platoon_rate");
+  c.green_horizon = p.number("green_horizon");
+  c.arrival_delay = p.number("arrival_delay");
+  c.prediction_tolerance = p.number("prediction_tolerance");
+  c.channel.range = p.number("channel/range");
+  c.channel.rsu_range = p.number("channel/rsu_range");
+  c.channel.latency = p.number("channel/latency");
+  c.channel.jitter = p.number("channel/jitter");
+  c.channel.loss = p.number("channel/loss");
+  c.channel.duplicate = p.number("channel/duplicate");
+  c.channel.duplicate_delay = p.number("channel/duplicate_delay");
+  c.channel.reorder = p.number("channel/reorder");
+  c.channel.reorder_delay = p.number("channel/reorder_delay");
+  c.channel.corrupt = p.number("channel/corrupt");
+  c.channel.spoof = p.text("channel/spoof");
+  c.max_future_skew = p.number("max_future_skew");
+  return c;
+}
+
+RouteConfig readRouteConfig(const ParamSource& p) {
+  RouteConfig c;
+  c.route_resolution = p.number("route_resolution");
+  c.route_smoothing = p.integer("route_smoothing");
+  c.republish_period = p.number("republish_period");
+  return c;
+}
+
+BridgeConfig readBridgeConfig(const ParamSource& p) {
+  BridgeConfig c;
+  c.sensor_range = p.number("sensor_range");
+  c.lockstep_timeout = p.number("lockstep_timeout");
+  c.insertion_timeout = p.number("insertion_timeout");
+  c.lane_half_width = p.number("lane_half_width");
+  c.arrival_margin = p.number("arrival_margin");
+  c.headway_floor = p.number("headway_floor");
+  c.safety_braking_window = p.number("safety_braking_window");
+  c.headway_grace = p.number("headway_grace");
+  c.contact_range = p.number("contact_range");
+  c.contact_tolerance = p.number("contact_tolerance");
+  return c;
+}
+
+LockstepConfig readLockstepConfig(const ParamSource& p) {
+  LockstepConfig c;
+  c.lockstep = p.boolean("lockstep");
+  c.lockstep_solve_limit = p.number("lockstep_solve_limit");
+  return c;
+}
+
+namespace {
+template <class Read>
+void checkFile(const std::string& path, Read read) {
+  const YamlParamSource src(path);
+  read(src);
+  src.checkKnown();
+}
+}  // namespace
+
+void checkRosparamFiles(const std::string& config_dir) {
+  checkFile(config_dir + "/v2x.yaml", readV2xConfig);
+  checkFile(config_dir + "/route.yaml", readRouteConfig);
+  checkFile(config_dir + "/sumo_bridge.yaml", readBridgeConfig);
+  checkFile(config_dir + "/lockstep.yaml", readLockstepConfig);
+}
+
+}  // namespace common
+}  // namespace coopdrive
