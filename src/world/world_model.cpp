@@ -20,8 +20,26 @@ RouteVariants::RouteVariants(std::shared_ptr<const map::HdMap> m, std::vector<st
 const map::Route& RouteVariants::lane(const std::string& lane_id) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = cache_.find(lane_id);
-  if (it == cache_.end()) it = cache_.emplace(lane_id, map_->laneRoute(edges_, lane_id, resolution_, smoothing_)).first;
-  return it->second;
+  if (it != cache_.end()) return it->second;
+  if (const auto r = refused_.find(lane_id); r != refused_.end()) throw std::invalid_argument(r->second);
+  map::Route route;
+  try {
+    route = map_->laneRoute(edges_, lane_id, resolution_, smoothing_);
+  } catch (const std::invalid_argument& e) {
+    refused_.emplace(lane_id, e.what());
+    throw;
+  }
+  // The map's route leaves a lane with no connection on at once: it runs on the lane of its
+  // next connection over the whole edge. Such a "variant" is another lane's path: the ego
+  // projected on it is on its own lane, and a change to it would be completed at the start
+  // (Bologna's 85_2 in its morning peak: the DMM went LK -> LLC -> LK every 0.1 s for 16 s).
+  if (route.lanes.empty() || route.lanes.front().lane != lane_id) {
+    const std::string why = "[RouteVariants::lane] the route does not go on from lane '" + lane_id +
+                            "' (its path runs on '" + (route.lanes.empty() ? "" : route.lanes.front().lane) + "')";
+    refused_.emplace(lane_id, why);
+    throw std::invalid_argument(why);
+  }
+  return cache_.emplace(lane_id, std::move(route)).first->second;
 }
 
 bool RouteVariants::carries(const std::string& lane_id) {

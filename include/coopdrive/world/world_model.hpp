@@ -31,7 +31,9 @@ class RouteVariants {
  public:
   RouteVariants(std::shared_ptr<const map::HdMap> m, std::vector<std::string> edges, double resolution,
                 int smoothing);
-  /// @throws std::invalid_argument if the lane is not on the route or no connection carries it on.
+  /// The route from `lane_id` on: its path starts on that lane.
+  /// @throws std::invalid_argument if the lane is not on the route, or the route cannot go on
+  ///         from it (no connection of its own lane on: the map's path would run on another lane).
   const map::Route& lane(const std::string& lane_id);
   /// The variant exists (the lane is on the route and carries it on to its end).
   bool carries(const std::string& lane_id);
@@ -52,6 +54,7 @@ class RouteVariants {
   // return stays valid without it.
   std::mutex mutex_;
   std::map<std::string, map::Route> cache_;
+  std::map<std::string, std::string> refused_;  ///< lanes without a variant, and why
   std::map<std::string, map::PathLanes> paths_;
 };
 

@@ -368,3 +368,29 @@ TEST(ProjectionCacheShared, TwoModelsOfOneCycleShareItsProjections) {
   EXPECT_EQ(tactical.pathObjects("in_W_0").size(), 1u);
   EXPECT_EQ(dmm.pathObjects("in_W_0").size(), 2u);
 }
+
+// A lane the route cannot go on from has no variant: the map's route from it would run on
+// another lane over the whole edge (HdMap::route takes the lane of the next connection), so
+// the ego projected on that "variant" sits on its centre line and a change to it would be
+// completed at the start. Bologna's 85 (3 lanes) into 72[0]: only 85_0 and 85_1 connect on; in
+// its morning peak the DMM went LK -> LLC -> LK every 0.1 s for 16 s to "overtake" on 85_2.
+TEST(RouteVariantsBologna, ALaneWithNoConnectionOnHasNoVariant) {
+  const auto m = std::make_shared<const map::HdMap>(
+      map::HdMap::fromNetFile(std::string(COOPDRIVE_MAPS_DIR) + "/bologna_acosta/acosta_buslanes.net.xml"));
+  const std::vector<std::string> edges = {"85", "72[0]", "72[1]", "69", "161"};
+  // The map's route from lane index 2 of 85 runs on another lane from the start: 85_2 does
+  // not lead into 72[0].
+  ASSERT_NE(m->route(edges, 2, 1.0, 8).lanes.front().lane, "85_2");
+  ASSERT_EQ(m->route(edges, 1, 1.0, 8).lanes.front().lane, "85_1");
+  RouteVariants v(m, edges, 1.0, 8);
+  EXPECT_TRUE(v.carries("85_1"));
+  EXPECT_EQ(v.lane("85_1").lanes.front().lane, "85_1");
+  EXPECT_FALSE(v.carries("85_2"));
+  try {
+    v.lane("85_2");
+    ADD_FAILURE() << "a variant for 85_2";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("does not go on from lane '85_2'"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(v.carries("85_2"));  // refused again, from the cache of refusals
+}
