@@ -6,8 +6,8 @@ validateAgainstNet, each core's Params::validate); this only reads what the
 scripts need and says it with the file and the line or key.
 
   check_scenario.py <scenario folder>
-      scenario.yaml's YAML (errors with their line), name, then the whole file as the
-      stack reads it (scenario_info) and SUMO on its .sumocfg over the warm-up and the
+      scenario.yaml as the stack reads it (scenario_info: its YAML with the line of an
+      error, its keys, values and files) and SUMO on its .sumocfg over the warm-up and the
       run: prints "<name>\t<number of AVs>\t<absolute path of the sumo_config>\t<baseline|->".
   check_scenario.py --bag <file.bag> [--topic /av1/v2x/raw] [--av av1]
       a GLOSA recording replay_glosa.sh can drive: readable (not truncated),
@@ -36,42 +36,12 @@ class InputError(Exception):
     pass
 
 
-def yaml_error_text(path, e):
-    """A PyYAML error as '<file>: line L, column C: <problem> (<context> at line ...)'."""
-    mark = getattr(e, 'problem_mark', None)
-    problem = getattr(e, 'problem', None) or str(e)
-    where = 'line %d, column %d: ' % (mark.line + 1, mark.column + 1) if mark is not None else ''
-    text = '%s: %s%s' % (path, where, problem)
-    ctx, cmark = getattr(e, 'context', None), getattr(e, 'context_mark', None)
-    if ctx:
-        text += ' (%s%s)' % (ctx, ' at line %d, column %d' % (cmark.line + 1, cmark.column + 1) if cmark else '')
-    return text
-
-
 def scenario(folder):
-    import yaml
-    path = os.path.join(folder, 'scenario.yaml')
-    if not os.path.isfile(path):
+    """(name, number of AVs, absolute .sumocfg, 'baseline' | '-') of a scenario folder, read by
+    the stack's own loader (coopdrive_tools.scenario: scenario.yaml's one parser, its YAML, keys,
+    values and files), then SUMO alone over its warm-up and run."""
+    if not os.path.isfile(os.path.join(folder, 'scenario.yaml')):
         raise InputError('no scenario.yaml in %s' % folder)
-    try:
-        with open(path) as f:
-            sc = yaml.safe_load(f)
-    except yaml.YAMLError as e:
-        raise InputError(yaml_error_text(path, e))
-    except (OSError, UnicodeDecodeError) as e:
-        raise InputError('%s: cannot read: %s' % (path, e))
-    if not isinstance(sc, dict):
-        raise InputError('%s: not a map of keys (name, sumo_config, step_length, seed, duration, avs, ...) but %s'
-                         % (path, 'an empty file' if sc is None else 'a %s' % type(sc).__name__))
-    name = sc.get('name')
-    if name is None:
-        raise InputError('%s: name: missing (the scenario\'s name, the folder of its outputs)' % path)
-    if isinstance(name, (dict, list, bool)) or not str(name).strip():
-        raise InputError('%s: name: must be a non-empty string, not %r' % (path, name))
-    name = str(name)
-    if '/' in name or name in ('.', '..') or '\t' in name or '\n' in name:
-        raise InputError('%s: name: %r must not contain slashes, tabs or line breaks (it names the output folder)'
-                         % (path, name))
     # The rest as the stack reads it (src/map/scenario.cpp through scenario_info): every key,
     # value and file, with the same message the nodes would give at start.
     from coopdrive_tools import cpp as cpp_tool
@@ -82,7 +52,7 @@ def scenario(folder):
         raise InputError(str(e))
     if info['duration'] < 1e5:  # SUMO alone over the warm-up and the run: its errors and broken demand
         sumo_preflight(info['sumo_config'], info['start_time'] + info['duration'])
-    return name, len(info['avs']), info['sumo_config'], 'baseline' if info['baseline'] else '-'
+    return info['name'], len(info['avs']), info['sumo_config'], 'baseline' if info['baseline'] else '-'
 
 
 # SUMO warnings that drop or move demand: a broken scenario, not a warning (issue 11). The

@@ -2,6 +2,7 @@
 
 // STL
 #include <algorithm>
+#include <fstream>
 
 namespace coopdrive {
 namespace common {
@@ -10,7 +11,16 @@ YAML::Node loadYamlFile(const std::string& path) {
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw std::runtime_error("[loadYamlFile] cannot read '" + path + "': " + e.what());
+    // yaml-cpp's text for a tab ("end of map not found") does not say what is wrong with the line.
+    std::string hint;
+    if (!e.mark.is_null()) {
+      std::ifstream in(path);
+      std::string line;
+      for (int i = 0; i <= e.mark.line && std::getline(in, line); ++i) {
+      }
+      if (line.find('\t') != std::string::npos) hint = " (line " + std::to_string(e.mark.line + 1) + " has a tab: YAML indents with spaces)";
+    }
+    throw std::runtime_error("[loadYamlFile] cannot read '" + path + "': " + e.what() + hint);
   }
 }
 

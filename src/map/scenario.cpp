@@ -178,6 +178,12 @@ Scenario loadScenario(const std::string& folder) {
   Scenario sc;
   sc.folder = dir.string();
   sc.name = requireValue<std::string>(root, "name", file);
+  // The name names the run's output folder (out/<name>): one path component.
+  if (sc.name.find_first_not_of(" \t") == std::string::npos || sc.name == "." || sc.name == ".." ||
+      sc.name.find_first_of("/\t\n") != std::string::npos)
+    throw std::invalid_argument("[loadScenario] " + file + ": name: '" + sc.name +
+                                "' must be a non-empty name without slashes, tabs or line breaks (it names the "
+                                "output folder out/<name>)");
   sc.step_length = requireValue<double>(root, "step_length", file);
   sc.seed = requireValue<int>(root, "seed", file);
   sc.duration = requireValue<double>(root, "duration", file);

@@ -103,14 +103,19 @@ void VehiclePlant::derivative(const double* z, double steering_command, double f
   const double alpha_f = delta - std::atan2(vy + p_.lf * r, vxs);
   const double alpha_r = -std::atan2(vy - p_.lr * r, vxs);
   const double Fyf = p_.cornering_front * alpha_f, Fyr = p_.cornering_rear * alpha_r;
-  double ax = (force - Fyf * std::sin(delta)) / p_.mass + vy * r;
+  // 0 (kinematic) below half of kinematic_speed, 1 (dynamic) from kinematic_speed on.
+  const double w = std::clamp(2.0 * vx / p_.kinematic_speed - 1.0, 0.0, 1.0);
+  // The front tyre's lateral force brakes the car along its axis (Fyf sin delta) only where
+  // the tyre model holds. Below it the car rolls as the kinematic bicycle, whose wheels do
+  // not slip: at standstill with the wheels turned, alpha_f = delta (vx clamped to half of
+  // kinematic_speed) made Fyf sin delta larger than any drive force, and a car stopped on a
+  // curve never started again (maps/doerpfeldstr: av1 stood on a 7 m radius for 130 s).
+  double ax = (force - w * Fyf * std::sin(delta)) / p_.mass + vy * r;
   const double ay_dyn = (Fyf * std::cos(delta) + Fyr) / p_.mass - vx * r;
   const double r_dot_dyn = (p_.lf * Fyf * std::cos(delta) - p_.lr * Fyr) / p_.yaw_inertia;
   // Kinematic bicycle targets for vy and r: relax toward them at low speed.
   const double beta = std::atan(p_.lr / L * std::tan(delta));
   const double vy_kin = vx * std::tan(beta), r_kin = vx * std::tan(delta) / L;
-  // 0 (kinematic) below half of kinematic_speed, 1 (dynamic) from kinematic_speed on.
-  const double w = std::clamp(2.0 * vx / p_.kinematic_speed - 1.0, 0.0, 1.0);
   constexpr double kRelax = 0.05;  // [s] time constant of the kinematic blend
   ax -= resist / p_.mass;
   // Braking holds the car, it does not roll back: a net deceleration fades out

@@ -82,10 +82,16 @@ class SumoCurrent(unittest.TestCase):
         self.assertTrue(kpi['arrived'])
         self.assertIn('SUMO sumo 1.29', sumo_version_of(os.path.join(self.tmp, 'curvy', 'fcd.xml')))
 
-    def test_doerpfeldstr_runs_with_an_av_that_joins_after_the_warmup(self):
+    def test_doerpfeldstr_is_safe_and_arrives_with_an_av_that_joins_after_the_warmup(self):
         rc, kpi, out = self.doerpfeld
         self.assertIsNotNone(kpi, out[-3000:])
-        self.assertTrue(kpi['ok'], kpi.get('error'))  # ran to its end (not asserted: safe, see the note)
+        self.assertTrue(kpi['ok'], kpi.get('error'))
+        # Safe: av1 stops at a red on a 7 m radius and drives off at green (the plant held a
+        # car standing with its wheels turned for good: 4 rear contacts, no arrival).
+        self.assertTrue(kpi['safe'], kpi.get('violations'))
+        self.assertEqual(rc, 0, out[-3000:])
+        self.assertTrue(kpi['per_av']['av1']['arrived'])
+        self.assertEqual(kpi['collisions'], 0, kpi.get('collision_log'))
         self.assertEqual([v for v in kpi['violations'] if 'shorter' in v], [])  # all 240 s
         av = kpi['per_av']['av1']
         self.assertIsNotNone(av['inserted_s'])

@@ -111,3 +111,24 @@ TEST(VehiclePlant, APlantStartedLaterKeepsItsOwnClockAndTheSameMotion) {
   EXPECT_NEAR(late.state().vx, early.state().vx, 1e-9);
   EXPECT_THROW(VehiclePlant(p, s0, NAN), std::invalid_argument);
 }
+
+// A car standing with its wheels turned (stopped on a tight curve) drives off when driven: the
+// tyre model's lateral force does not hold it back below kinematic_speed, where the car rolls as
+// the kinematic bicycle. Before, alpha_f = delta at standstill gave Fyf sin(delta) ~ C_f delta^2
+// (here 80000 * 0.36^2 = 10 kN) against the drive force, and the car never moved again
+// (maps/doerpfeldstr, a 7 m radius).
+TEST(VehiclePlant, AStandingCarWithItsWheelsTurnedDrivesOff) {
+  PlantParams p = params();
+  p.max_steering = 0.5;  // this test's own limit: the turned wheels are its point
+  PlantState s0;
+  s0.delta = 0.36;  // [rad] atan(L kappa) on kappa = 0.14 1/m
+  VehiclePlant plant(p, s0);
+  const double force = 2000.0;  // [N] ~1.3 m/s^2 net of rolling resistance
+  for (int i = 0; i < 20; ++i) plant.step(0.1, 0.36, force);  // the force lag builds it up in ~1 s
+  EXPECT_GT(plant.state().vx, 0.8);
+  // Kinematic at low speed: the path's curvature is tan(delta) / L, so the heading turned by
+  // about the distance driven times it (within the lag of the blend).
+  const double driven = std::hypot(plant.state().x, plant.state().y);
+  EXPECT_GT(driven, 0.5);
+  EXPECT_NEAR(plant.state().psi / driven, std::tan(0.36) / (p.lf + p.lr), 0.05);
+}
