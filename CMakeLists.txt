@@ -245,7 +245,10 @@ install(FILES test/data/glosa_griesheim.bag DESTINATION ${CATKIN_PACKAGE_SHARE_D
 # ---------------------------------------------------------------- tests
 if(CATKIN_ENABLE_TESTING)
   set(COOPDRIVE_TEST_DEFS
-    COOPDRIVE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
+    # The unit tests' own parameters (test/data/config: a fixture with the shipped files' keys,
+    # test_config_fixture checks that): tuning config/ never changes a test's arithmetic.
+    COOPDRIVE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data/config"
+    COOPDRIVE_SHIPPED_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
     COOPDRIVE_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/maps"
     COOPDRIVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     COOPDRIVE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
@@ -264,6 +267,7 @@ if(CATKIN_ENABLE_TESTING)
     sim/test_vehicle_plant:sim,model model/test_urdf_frames:model
     map/test_hd_map:map map/test_path_lanes:map
     common/test_spline:common common/test_delay_drop:common common/test_run_config:common
+    common/test_config_fixture:common
     model/test_single_track:planning
     planning/test_rk4:planning planning/test_derivatives:planning planning/test_ocp:planning
     planning/test_moving_horizon:planning planning/test_params:planning planning/test_sqp:planning

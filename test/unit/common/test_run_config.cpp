@@ -66,7 +66,7 @@ TEST_F(RunConfigFiles, CompleteFilesPassAndReadAsWritten) {
   EXPECT_NO_THROW(src.checkKnown());
 }
 
-TEST_F(RunConfigFiles, TheShippedConfigPasses) { EXPECT_NO_THROW(checkRosparamFiles(COOPDRIVE_CONFIG_DIR)); }
+TEST_F(RunConfigFiles, TheShippedConfigPasses) { EXPECT_NO_THROW(checkRosparamFiles(COOPDRIVE_SHIPPED_CONFIG_DIR)); }
 
 TEST_F(RunConfigFiles, AMisspeltNestedKeyNamesTheFileTheKeyAndTheClosestOne) {
   std::ifstream in(dir_ / "v2x.yaml");
