@@ -402,7 +402,7 @@ class ScenarioInfo(RedLightCopy):
     one schema; a bad file is the loader's message."""
 
     def test_the_scenario_as_the_stack_reads_it(self):
-        import scenario_info
+        from coopdrive_tools import scenario as scenario_info
         sc = scenario_info.load(os.path.join(ROOT, 'maps', 'bologna_acosta'), net=True)
         self.assertEqual(sc['name'], 'bologna_acosta')
         self.assertTrue(sc['baseline'])
@@ -414,7 +414,7 @@ class ScenarioInfo(RedLightCopy):
         self.assertFalse(av['depart_lane_best'])
 
     def test_best_is_resolved_with_the_net_only(self):
-        import scenario_info
+        from coopdrive_tools import scenario as scenario_info
         self.sc['avs'][0]['depart_lane'] = 'best'
         self.sc['avs'][0]['depart_pos'] = 'free'
         self.write(self.sc)
@@ -430,7 +430,7 @@ class ScenarioInfo(RedLightCopy):
         self.assertIn("avs[0].route[0]: unknown route edge 'nowhere'", str(e.exception))
 
     def test_the_tool_says_how_it_is_used(self):
-        import cpp_tool
+        from coopdrive_tools import cpp as cpp_tool
         tool = cpp_tool.find('scenario_info')
         p = subprocess.run([tool, '--help'], capture_output=True, text=True)
         self.assertEqual(p.returncode, 0)
@@ -475,8 +475,12 @@ if __name__ == '__main__':
         import rosunit
         flag = '--gtest_output=xml:'
         result_file = next(a[len(flag):] for a in sys.argv if a.startswith(flag))
-        suite = unittest.TestSuite(unittest.defaultTestLoader.loadTestsFromTestCase(c) for c in
-                                   (RedViolationsSynthetic, RedViolationsSumo, SumoBaseline, SumoBaselineBadInput, RunFolder))
+        # Every TestCase of this file (a hand-kept list left SumoBaselineDepart and ScenarioInfo
+        # out). From globals(): catkin's devel relay execs this file in a namespace of its own,
+        # so sys.modules['__main__'] is the relay, without these classes.
+        cases = [c for c in list(globals().values())
+                 if isinstance(c, type) and issubclass(c, unittest.TestCase) and c is not unittest.TestCase]
+        suite = unittest.TestSuite(unittest.defaultTestLoader.loadTestsFromTestCase(c) for c in cases)
         result = rosunit.create_xml_runner('coopdrive', 'sumo_tools', result_file).run(suite)
         rosunit.print_unittest_summary(result)
         sys.exit(0 if result.wasSuccessful() and result.testsRun > 0 else 1)
