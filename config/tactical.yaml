@@ -7,7 +7,7 @@ speed:
   time_headway: 1.8          # [s] to the vehicle ahead (kept >= 1.0 s, the test's floor)
   standstill_gap: 4.0        # [m]
   headway_gain: 0.3          # [1/s] speed per metre of gap error
-  lane_half_width: 1.6       # [m] |d| within which a vehicle is in the ego lane
+  lane_half_width: 1.6       # [m] |d| within which a vehicle is on a lane (the ego's, the target of a change, the world model's)
   front_range: 150.0         # [m] vehicles farther ahead are ignored
   stop_decel: 2.0            # [m/s^2] stop-point speed profile sqrt(2 a d)
   max_stop_decel: 4.0        # [m/s^2] an amber light is run when stopping needs more ...
@@ -21,7 +21,6 @@ speed:
 
 # Gap analysis and lane change (D3.3 3.1.3.1, fig. 10/11).
 lane_change:
-  lane_half_width: 1.6       # [m] a vehicle is on the target lane within this |d| of its centre
   range_ahead: 150.0         # [m] target-lane vehicles this far ahead are considered
   range_behind: 100.0        # [m] ... and this far behind
   standstill_gap: 5.0        # [m] bumper gap on top of the headways (>= dmm.yaml gap_min: the fitting position is a gap the DMM calls safe)

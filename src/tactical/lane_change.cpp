@@ -39,11 +39,14 @@ void LaneChangeParams::validate() const {
 
 LaneChangeParams loadLaneChangeParams(const std::string& path) {
   using common::requireValue;
-  const YAML::Node n = common::requireNode(common::loadYamlFile(path), "lane_change", path);
+  const YAML::Node root = common::loadYamlFile(path);
+  const YAML::Node n = common::requireNode(root, "lane_change", path);
   const std::string c = path + ":lane_change";
   common::KnownKeys known(n, c);  // a key not read below is refused (did you mean ...)
   LaneChangeParams p;
-  p.lane_half_width = requireValue<double>(n, "lane_half_width", c);
+  // One half width for every "a vehicle is on that lane" of the tactical layer (the speed
+  // decision's, the world model's, the gap analysis's): speed.lane_half_width.
+  p.lane_half_width = requireValue<double>(common::requireNode(root, "speed", path), "lane_half_width", path + ":speed");
   p.range_ahead = requireValue<double>(n, "range_ahead", c);
   p.range_behind = requireValue<double>(n, "range_behind", c);
   p.standstill_gap = requireValue<double>(n, "standstill_gap", c);
