@@ -8,13 +8,18 @@
 # 233 m before the first stop line on lane 1 of edge 85 (lane 0 of 72[0] ends
 # without a connection). Along the route every connection continues the lane of
 # the previous one (85_1, 72[0]_1, then lane 0 from 72[1] on): no lane change.
-# A SUMO car on this route needs 175-177 s (seeds 1-5), one stop (at 27, tl 210).
+# The city runs alone for 300 s first (warmup): av1 enters its morning peak as it flows.
+# Edge 85 is queued then: SUMO inserts av1 (and its own car, the baseline) about 58 s after
+# the warm-up, when there is room, and the trip takes about 270 s (seed 1: av1 271.6 s, 1
+# stop; SUMO's driver 268.7 s, 2 stops). From an empty city (no warm-up) SUMO's car needs
+# 175-177 s (seeds 1-5), one stop (at 27, tl 210).
 name: bologna_acosta
 baseline: true                    # kpi.json gets SUMO's own driver on the same route, depart and seed (coopdrive_tools.sumo.baseline)
 sumo_config: run.sumocfg
 step_length: 0.1                  # [s]
 seed: 1
-duration: 330.0                   # [s] ~1.5 x 177 s + 60 s
+warmup: 300.0                     # [s] SUMO alone first, at its own speed
+duration: 420.0                   # [s] the insertion wait (~60 s) + ~1.3 x 270 s
 avs:
   - id: av1
     route: ["85", "72[0]", "72[1]", "69", "161", "122", "3", "2", "202", "34", "113", "209"]

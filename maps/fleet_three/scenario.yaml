@@ -1,12 +1,13 @@
 # fleet_three: 3 AVs on the Bologna network (maps/bologna_acosta, its real demand and signals),
 # written by coopdrive make-scenario fleet --avs 3 --seed 1 --min-length 300 --max-length 500 --per-route 1
-# --depart-speed 8 --duration 90. Each AV drives a route of the background demand (how many
-# demand vehicles take it in brackets) without a lane change, all inserted at t = 0 on distinct
-# first edges.
+# --depart-speed 8 --duration 90 --warmup 300. Each AV drives a route of the background demand
+# (how many demand vehicles take it in brackets) without a lane change, all handed to SUMO at
+# t = 0 (after the warm-up: the morning peak is flowing) on distinct first edges.
 name: fleet_three
 sumo_config: fleet.sumocfg
 step_length: 0.1                  # [s]
 seed: 1
+warmup: 300.0                     # [s] the city alone first, at SUMO speed
 duration: 90.0                   # [s]
 avs:
   - id: av1                       # 488 m (782 demand vehicles)

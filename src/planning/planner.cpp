@@ -64,6 +64,26 @@ double brakingDistance(double v0, double a_brake, double duration) {
   return std::max(0.0, v0 * T - 0.5 * a_brake * T * T);
 }
 
+// The same as the OCP can brake: its input is held over each step dt [s] and v >= 0 holds at
+// the nodes, so a car that can stop within one step stops exactly at its end (deceleration
+// v / dt: v dt / 2 covered), not where braking at a_brake would stop it (v^2 / (2 a_brake),
+// shorter). A stop point between the two made the OCP infeasible near standstill: Bologna
+// after a 300 s warm-up, behind a queue, 1.1 cm ahead at 0.29 m/s (HPIPM status 2, Ipopt
+// "infeasible_problem_detected"), the plan falling back to the shifted previous one.
+double nodeBrakingDistance(double v0, double a_brake, double dt, double duration) {
+  double s = 0.0, v = v0, t = 0.0;
+  for (int k = 0; v > 0.0 && t < duration - 1e-9 && k < 100000; ++k, t += dt) {
+    if (v <= a_brake * dt) {
+      s += 0.5 * v * dt;
+      v = 0.0;
+    } else {
+      s += v * dt - 0.5 * a_brake * dt * dt;
+      v -= a_brake * dt;
+    }
+  }
+  return s;
+}
+
 double neededStopDeceleration(double v0, double a0, double j, double d, double a_min, double a_max) {
   if (jerkLimitedStopDistance(v0, a0, j, a_min) <= d) return a_min;
   if (jerkLimitedStopDistance(v0, a0, j, a_max) > d) return a_max;
@@ -582,7 +602,8 @@ PreparedOcp MovingHorizonPlanner::prepare(double t, const State& measured, doubl
   }
   if (std::isfinite(stop_s)) {
     const double a_max = -op.min_drive_force / config_.vehicle.mass;
-    const double reach = x0[model::kS] + brakingDistance(x0[model::kV], a_max, stop_binds_for);
+    const double reach = x0[model::kS] + std::max(brakingDistance(x0[model::kV], a_max, stop_binds_for),
+                                                  nodeBrakingDistance(x0[model::kV], a_max, op.step, stop_binds_for));
     const bool moved_before = std::abs(stop_s - moved_stop_request_) <= 1e-6;
     double moved = stop_s;
     if (moved_before)

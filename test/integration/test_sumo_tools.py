@@ -406,8 +406,8 @@ class ScenarioInfo(RedLightCopy):
         sc = scenario_info.load(os.path.join(ROOT, 'maps', 'bologna_acosta'), net=True)
         self.assertEqual(sc['name'], 'bologna_acosta')
         self.assertTrue(sc['baseline'])
-        self.assertEqual(sc['warmup'], 0.0)
-        self.assertAlmostEqual(sc['start_time'], 0.2, places=9)
+        self.assertEqual(sc['warmup'], 300.0)  # its morning peak flows when av1 enters
+        self.assertAlmostEqual(sc['start_time'], 300.2, places=9)
         self.assertTrue(sc['sumo_config'].endswith('/maps/bologna_acosta/run.sumocfg'))
         av = sc['avs'][0]
         self.assertEqual((av['id'], av['depart_lane'], av['depart_pos'], av['depart']), ('av1', 1, 100.0, 0.0))

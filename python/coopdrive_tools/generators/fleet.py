@@ -2,7 +2,7 @@
 Andrea Costa area with its real morning-peak demand and signal programs) for
 runs with many AVs in one SUMO (docs/scenarios.md "Many AVs").
 
-  make_fleet_scenario.py --avs N --out <folder> [--name NAME] [--duration S] [--seed K]
+  coopdrive make-scenario fleet --avs N --out <folder> [--name NAME] [--duration S] [--warmup S] [--seed K]
                          [--min-length M] [--max-length M] [--depart-speed V] [--lanes-apart]
 
 The AVs' routes are routes of the background demand (acosta.rou.xml), each
@@ -183,13 +183,15 @@ def write(a, chosen):
     lines = ['# %s: %d AVs on the Bologna network (maps/bologna_acosta, its real demand and signals),' % (a.name, len(chosen)),
              '# written by coopdrive make-scenario fleet --avs %d --seed %d --min-length %g --max-length %g --per-route %d'
              % (a.avs, a.seed, a.min_length, a.max_length, a.per_route),
-             '# --depart-speed %g --duration %g. Each AV drives a route of the background demand (how many' % (a.depart_speed, a.duration),
-             '# demand vehicles take it in brackets) without a lane change, all inserted at t = 0 on distinct',
-             '# first edges.',
+             '# --depart-speed %g --duration %g --warmup %g. Each AV drives a route of the background demand'
+             % (a.depart_speed, a.duration, a.warmup),
+             '# (how many demand vehicles take it in brackets) without a lane change, all handed to SUMO at',
+             '# t = 0 (after the warm-up: the morning peak is flowing) on distinct first edges.',
              'name: %s' % a.name,
              'sumo_config: fleet.sumocfg',
              'step_length: 0.1                  # [s]',
              'seed: 1',
+             'warmup: %.1f                     # [s] the city alone first, at SUMO speed' % a.warmup,
              'duration: %.1f                   # [s]' % a.duration,
              'avs:']
     for i, (uses, edges, lane, pos, length, _) in enumerate(chosen):
@@ -217,6 +219,8 @@ def main(argv=None):
     ap.add_argument('--name', help='scenario name (default: fleet_<N>)')
     ap.add_argument('--duration', type=float, default=90.0, help='[s] simulated (default 90)')
     ap.add_argument('--seed', type=int, default=1, help='order among equally used routes (default 1)')
+    ap.add_argument('--warmup', type=float, default=300.0,
+                    help='[s] the city runs alone this long before the AVs enter (default 300: its morning peak flows)')
     ap.add_argument('--min-length', type=float, default=400.0, help='[m] shortest route from the depart (default 400)')
     ap.add_argument('--max-length', type=float, default=900.0, help='[m] longest route (default 900)')
     ap.add_argument('--depart-pos', type=float, default=30.0,
@@ -234,8 +238,10 @@ def main(argv=None):
     try:
         if not 1 <= a.avs <= MAX_AVS:
             raise InputError('--avs %d: 1..%d' % (a.avs, MAX_AVS))
-        if not (0 < a.min_length <= a.max_length) or a.duration <= 0 or a.depart_speed < 0 or a.depart_pos < 0:
-            raise InputError('need 0 < --min-length <= --max-length, --duration > 0, --depart-speed >= 0, --depart-pos >= 0')
+        if not (0 < a.min_length <= a.max_length) or a.duration <= 0 or a.depart_speed < 0 or a.depart_pos < 0 \
+                or a.warmup < 0:
+            raise InputError('need 0 < --min-length <= --max-length, --duration > 0, --depart-speed >= 0, '
+                             '--depart-pos >= 0, --warmup >= 0')
         a.name = a.name or 'fleet_%d' % a.avs
         net = Net(os.path.join(BOLOGNA, NET))
         routes = demand_routes(BOLOGNA)

@@ -261,7 +261,17 @@ TEST(MovingHorizon, AStopPointInsideTheStoppingDistanceBrakesAtTheLimit) {
   x = step(cfg, x, before.trajectory.front().u);
   const double stop_s = x[4] + 1.0;  // 1 m ahead at 10 m/s: 6.25 m needed at 8 m/s^2
   const double a_max = -cfg.ocp.min_drive_force / cfg.vehicle.mass;
-  const double reach = x[4] + x[3] * x[3] / (2.0 * a_max) + cfg.moving_horizon.stop_reach_margin;
+  // The nearest point the OCP's nodes reach: whole steps braking at a_max, the last one
+  // ending at standstill (v >= 0 at the nodes, the input held over a step), so a little
+  // beyond v^2 / (2 a_max).
+  double node_reach = 0.0;
+  for (double v = x[3]; v > 0.0;) {
+    const double dt = cfg.ocp.step;
+    node_reach += v <= a_max * dt ? 0.5 * v * dt : v * dt - 0.5 * a_max * dt * dt;
+    v = v <= a_max * dt ? 0.0 : v - a_max * dt;
+  }
+  EXPECT_GT(node_reach, x[3] * x[3] / (2.0 * a_max));
+  const double reach = x[4] + node_reach + cfg.moving_horizon.stop_reach_margin;
   const PreparedOcp p = planner.prepare(cfg.ocp.step, x, 0.0, stop_s);
   EXPECT_TRUE(p.stop_unreachable);
   EXPECT_NEAR(p.instance.max_s, reach, 1e-9);
@@ -282,6 +292,27 @@ TEST(MovingHorizon, AStopPointInsideTheStoppingDistanceBrakesAtTheLimit) {
   EXPECT_LE(x[4], reach + 0.05);                   // ... within the reach it was given
   // A stop point the car can keep is left where it is.
   EXPECT_FALSE(planner.prepare(t, State{100.0, 0.0, 0.0, 10.0, 100.0}, 0.0, 130.0).stop_unreachable);
+}
+
+// Near standstill a moved stop point the car has crept up to stays reachable by the OCP:
+// at 0.29 m/s the car stops within one step, and its nodes can only stop it at that step's
+// end (v dt / 2 = 1.5 cm), not at v^2 / (2 a_max) = 1.0 cm. The stop point was kept 1.1 cm
+// ahead, between the two, and the OCP had no solution (HPIPM status 2, Ipopt infeasible):
+// Bologna after a 300 s warm-up, behind a queue, two cycles on the shifted previous plan.
+TEST(MovingHorizon, AMovedStopPointNearStandstillStaysReachableByTheNodes) {
+  const PlannerConfig cfg = test::behaviourConfig();
+  MovingHorizonPlanner planner(cfg, test::road("straight"));
+  const double stop_s = 100.3;  // 0.3 m ahead at 3 m/s: unreachable, so it is moved
+  const State a{100.0, 0.0, 0.0, 3.0, 100.0};
+  const double moved = planner.prepare(0.0, a, 0.0, stop_s).instance.max_s;
+  ASSERT_GT(moved, stop_s);
+  ASSERT_EQ(planner.plan(0.0, a, 0.0, stop_s).source, PlanSource::kOptimal);
+  // The car braked less than planned and stands 1.1 cm before the moved stop at 0.2945 m/s.
+  const State b{100.0 + (moved - 100.0) - 0.011, 0.0, 0.0, 0.2945, moved - 0.011};
+  const PreparedOcp p = planner.prepare(cfg.ocp.step, b, 0.0, stop_s);
+  EXPECT_GE(p.instance.max_s - b[4], 0.5 * b[3] * cfg.ocp.step);  // the nodes can stop there
+  const PlanResult r = planner.plan(cfg.ocp.step, b, 0.0, stop_s);
+  EXPECT_EQ(r.source, PlanSource::kOptimal) << r.solve.status;
 }
 
 TEST(MovingHorizon, TheLateralComfortBoundHoldsAlongTheHorizon) {
