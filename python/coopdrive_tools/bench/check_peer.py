@@ -21,7 +21,7 @@ from xml.sax.saxutils import escape, quoteattr
 
 from coopdrive_tools.bench.casadi_peer import Peer  # noqa: E402
 from coopdrive_tools import ROOT  # noqa: E402
-from coopdrive_tools.bench.run import PLANNER_BENCH, ours, same_problem  # noqa: E402
+from coopdrive_tools.bench.run import add_problem_args, ours, same_problem  # noqa: E402
 
 # One per road and start: the curvature bound (curve), both signs of curvature
 # and a cold start (S-curve), the plain problem warm (straight).
@@ -30,9 +30,7 @@ CASES = ['curve_r50/N25/warm', 's_curve/N25/cold', 'straight/N25/warm']
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('--bin', default=PLANNER_BENCH, help='planner_bench (default: the build tree\'s)')
-    ap.add_argument('--config', default=os.path.join(ROOT, 'config', 'planner.yaml'))
-    ap.add_argument('--roads', default=os.path.join(ROOT, 'maps', 'demo_roads'))
+    add_problem_args(ap)
     ap.add_argument('--urdf', default=os.path.join(ROOT, 'urdf', 'vehicle.urdf'))
     ap.add_argument('--junit', help='write a JUnit XML result here')
     ap.add_argument('--cases', nargs='+', default=CASES)

@@ -85,11 +85,17 @@ def acados(problems_file, reps, rti, build_dir, out_dir):
     return {n: (r['ms_all'], r['iterations'], r['objective'], r['converged']) for n, r in res.items()}
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_problem_args(ap):
+    """--bin, --config, --roads: what planner_bench exports the problems from (the build tree's
+    planner_bench, the shipped planner.yaml and demo roads by default)."""
     ap.add_argument('--bin', default=PLANNER_BENCH, help='planner_bench (default: the build tree\'s)')
     ap.add_argument('--config', default=os.path.join(ROOT, 'config', 'planner.yaml'))
     ap.add_argument('--roads', default=os.path.join(ROOT, 'maps', 'demo_roads'))
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_problem_args(ap)
     ap.add_argument('--out', default=os.path.join(ROOT, 'out', 'bench'))
     ap.add_argument('--rounds', type=int, default=5)
     ap.add_argument('--reps', type=int, default=40, help='solves per case per round and side (+1 dropped)')
