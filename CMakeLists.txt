@@ -62,7 +62,8 @@ add_library(coopdrive_common
   src/common/reference_path.cpp
   src/common/yaml.cpp
   src/common/param_source.cpp
-  src/common/run_config.cpp)
+  src/common/run_config.cpp
+  src/common/vehicle_config.cpp)
 target_include_directories(coopdrive_common PUBLIC include)
 target_link_libraries(coopdrive_common PUBLIC Eigen3::Eigen yaml-cpp)
 target_compile_options(coopdrive_common PRIVATE ${COOPDRIVE_WARNINGS})

@@ -1,11 +1,7 @@
 # coopdrive trajectory planner (D3.3 2.1, 3.1.1-3.1.2). Every value has its unit.
-vehicle:               # l_f, l_r and the body width come from urdf/vehicle.urdf
-  mass: 1500.0         # [kg]
-  drag_area: 0.7       # [m^2] c_w * A
-  air_density: 1.2     # [kg/m^3]
-  rolling: 0.012       # [-] rolling resistance coefficient
-  gravity: 9.81        # [m/s^2]
-
+# The model of the car (mass, drag, F_D bounds) and the limits the tactical decision and the
+# controller share (jerk, stop and braking decelerations, lateral comfort) are vehicle.yaml's,
+# beside this file; l_f, l_r, the width and the steering limit the URDF's.
 ocp:
   horizon_steps: 50    # [-] N; horizon tau = N * step
   step: 0.1            # [s] dt of one RK4 shooting interval
@@ -15,11 +11,8 @@ ocp:
   w_distance: 0.1      # [1/m] W_s, eq. 14 (the Mayer term against standstill)
   w_steering_rate: 1.0 # [s/rad^2] comfort, not in D3.3: integral of (d delta/dt)^2
   w_accel_rate: 0.05   # [s^5/m^2] comfort, not in D3.3: integral of (d(F_D/m)/dt)^2
-  max_jerk: 2.5        # [m/s^3] comfort, not in D3.3: hard bound on |d(F_D/m)/dt| (released for safety braking, counted)
-  max_steering_rate: 0.5 # [rad/s] comfort, not in D3.3: hard bound on |d delta/dt| (a road wheel rate of a passenger car)
-  max_steering: 0.5    # [rad] |delta| bound (eq. 6)
-  min_drive_force: -12000.0  # [N] F_D lower bound (braking, ~8 m/s^2)
-  max_drive_force: 6000.0    # [N] F_D upper bound (~4 m/s^2)
+  max_steering_rate: 0.5 # [rad/s] comfort, not in D3.3: hard bound on |d delta/dt| (a road wheel rate of a passenger car; <= the URDF steering joints' velocity)
+  # the |delta| bound (eq. 6) is the URDF steering joints' <limit>
   max_speed: 40.0      # [m/s] v upper bound (eq. 5); lower bound is 0
   boundary_margin: 0.2 # [m] kept between car body and road boundary
 
@@ -53,13 +46,10 @@ solver:
 moving_horizon:
   fallback_validity: 1.0     # [s] a previous trajectory is reused at most this long
   max_deviation: 1.0         # [m] ... and only while the car is this close to it
-  braking_deceleration: 3.0  # [m/s^2] braking fallback (docs/architecture.md §3.9)
   initial_acceleration: 1.5  # [m/s^2] speed change of the initial solution (3.1.1)
   executed_portion: 0.1      # [s] xi of fig. 3: replanning period, a multiple of ocp.step
-  stop_deceleration: 2.0     # [m/s^2] v_des profile sqrt(2 a d) toward a stop point along the horizon
   desired_speed_deceleration: 2.0  # [m/s^2] a lower v_des is ramped to along the horizon
-  lateral_comfort_accel: 2.0 # [m/s^2] v_des at each horizon node <= sqrt(a / |kappa|) there (D3.3 3.1.3.2: 2)
-  lateral_comfort_margin: 0.05 # [-] and v_k <= sqrt(a (1 + this) / |kappa|) as a hard bound
+  lateral_comfort_margin: 0.05 # [-] v_des at each node <= sqrt(a / |kappa|) there (a: vehicle.yaml limits.lateral_accel), and v_k <= sqrt(a (1 + this) / |kappa|) as a hard bound
   curvature_window: 4.0      # [m] kappa at a node: the largest within +- this of its s
   hold_speed: 0.1            # [m/s] slower than this and ...
   hold_distance: 0.3         # [m] ... the stop point at most this far ahead: held without an OCP

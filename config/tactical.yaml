@@ -1,6 +1,6 @@
-# Tactical decision (D3.3 3.1.3): speed candidates.
+# Tactical decision (D3.3 3.1.3): speed candidates. Lateral comfort, the stop profile's
+# deceleration and the braking jerk are vehicle.yaml's limits (beside this file), the planner's too.
 speed:
-  max_lateral_accel: 2.0     # [m/s^2] lateral comfort (3.1.3.2)
   curvature_lookahead: 80.0  # [m] curvature ahead that limits the speed
   curvature_step: 2.0        # [m] sampling of the look-ahead
   comfort_decel: 1.0         # [m/s^2] a curve at distance d allows sqrt(v_c^2 + 2 a d)
@@ -9,9 +9,7 @@ speed:
   headway_gain: 0.3          # [1/s] speed per metre of gap error
   lane_half_width: 1.6       # [m] |d| within which a vehicle is on a lane (the ego's, the target of a change, the world model's)
   front_range: 150.0         # [m] vehicles farther ahead are ignored
-  stop_decel: 2.0            # [m/s^2] stop-point speed profile sqrt(2 a d)
-  max_stop_decel: 4.0        # [m/s^2] an amber light is run when stopping needs more ...
-  stop_jerk: 2.5             # [m/s^3] ... the braking built up at this jerk (planner.yaml ocp.max_jerk)
+  max_stop_decel: 4.0        # [m/s^2] an amber light is run when stopping needs more (the braking built up at vehicle.yaml limits.jerk)
   stop_margin: 1.5           # [m] the front bumper stops this far before the line
   advice_timeout: 1.0        # [s] GLOSA advice older than this is treated as absent
   glosa_arrival_margin: 1.0  # [s] inside an AGLOSA zone the ego aims at the line this long after green starts

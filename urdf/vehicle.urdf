@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- The automated vehicle: the one source of its geometry (wheelbase, l_f, l_r, track,
-     body dimensions) for planner, controller, plant and bridge. base_link is at the
+     body dimensions) and its steering limit for planner, controller, plant and bridge. base_link is at the
      centre of gravity; x forward, y left (REP-103). The <visual> elements are for RViz
      only (RobotModel of <av>/robot_description): nothing reads their numbers. -->
 <robot name="coopdrive_vehicle">
@@ -44,12 +44,22 @@
     <parent link="base_link"/><child link="rear_axle"/>
     <origin xyz="-1.5 0 0" rpy="0 0 0"/>  <!-- -l_r -->
   </joint>
-  <joint name="front_axle_to_left_wheel" type="fixed">
+  <!-- The steered front wheels: the road wheel angle delta of the single-track model
+       about z. Their <limit> is the car's steering: lower = -upper = max_steering [rad]
+       (the plant's actuator saturation, the controller's clamp, the planner's |delta|
+       bound, eq. 6), velocity = the actuator's rate [rad/s] (the planner's comfort bound
+       ocp.max_steering_rate may not exceed it). effort: unused. vehicle_sim publishes
+       them on /tf with the plant's delta (both wheels the same angle: no Ackermann). -->
+  <joint name="front_left_steering" type="revolute">
     <parent link="front_axle"/><child link="front_left_wheel"/>
     <origin xyz="0 0.8 0" rpy="0 0 0"/>   <!-- track / 2 -->
+    <axis xyz="0 0 1"/>
+    <limit lower="-0.5" upper="0.5" velocity="0.5" effort="0"/>
   </joint>
-  <joint name="front_axle_to_right_wheel" type="fixed">
+  <joint name="front_right_steering" type="revolute">
     <parent link="front_axle"/><child link="front_right_wheel"/>
     <origin xyz="0 -0.8 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-0.5" upper="0.5" velocity="0.5" effort="0"/>
   </joint>
 </robot>

@@ -1,4 +1,5 @@
 #include "coopdrive/control/trajectory_tracker.hpp"
+#include "coopdrive/common/vehicle_config.hpp"
 #include "coopdrive/common/param_check.hpp"
 
 #include "coopdrive/common/angles.hpp"
@@ -35,7 +36,7 @@ void TrackerParams::validate() const {
         fallback_deceleration);
 }
 
-TrackerParams loadTrackerParams(const std::string& path) {
+TrackerParams loadTrackerParams(const std::string& path, const model::VehicleGeometry& geometry) {
   using common::requireValue;
   const YAML::Node n = common::requireNode(common::loadYamlFile(path), "controller", path);
   const std::string ctx = path + ":controller";
@@ -47,11 +48,13 @@ TrackerParams loadTrackerParams(const std::string& path) {
   p.feedforward_preview = requireValue<double>(n, "feedforward_preview", ctx);
   p.steering_preview = requireValue<double>(n, "steering_preview", ctx);
   p.characteristic_speed = requireValue<double>(n, "characteristic_speed", ctx);
-  p.max_steering = requireValue<double>(n, "max_steering", ctx);
-  p.min_force = requireValue<double>(n, "min_force", ctx);
-  p.max_force = requireValue<double>(n, "max_force", ctx);
-  p.mass = requireValue<double>(n, "mass", ctx);
-  p.fallback_deceleration = requireValue<double>(n, "fallback_deceleration", ctx);
+  p.max_steering = geometry.max_steering;  // the URDF's steering joints' limit
+  // The model of the car and the braking fallback the planner shares: vehicle.yaml beside this file.
+  const common::VehicleConfig vc = common::vehicleConfigBeside(path);
+  p.min_force = vc.model.min_drive_force;
+  p.max_force = vc.model.max_drive_force;
+  p.mass = vc.model.mass;
+  p.fallback_deceleration = vc.limits.braking_decel;
   known.check();
   return common::validatedFrom(path, p);
 }

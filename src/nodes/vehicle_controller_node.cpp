@@ -20,8 +20,8 @@ namespace nodes {
 class VehicleControllerRos {
  public:
   VehicleControllerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : tracker_(control::loadTrackerParams(requireParam<std::string>(pnh, "controller_config"))),
-        geometry_(model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"))),
+      : geometry_(model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"))),
+        tracker_(control::loadTrackerParams(requireParam<std::string>(pnh, "controller_config"), geometry_)),
         sync_([this](const coopdrive::Trajectory& t, const coopdrive::VehicleState& s) { onCycle(t, s); }) {
     pub_ = nh.advertise<coopdrive::ActuatorCommand>("actuator_cmd", 10);
     // The lockstep step again (the plant re-offering its state): offer the command again, so a
@@ -46,7 +46,7 @@ class VehicleControllerRos {
       const double psi = model::modelYaw(geometry_.lr, geometry_.wheelbase(), s.yaw, s.vx, s.vy, s.steering);
       c = tracker_.compute(ref, s.header.stamp.toSec(), {s.x, s.y, psi, s.speed});
     } catch (const std::invalid_argument& e) {
-      // Safe fallback: straight wheels, braking at controller.fallback_deceleration.
+      // Safe fallback: straight wheels, braking at vehicle.yaml limits.braking_decel.
       ROS_ERROR_THROTTLE(1.0, "vehicle_controller: %s; braking", e.what());
       c = tracker_.fallback();
     }
@@ -63,8 +63,8 @@ class VehicleControllerRos {
     pub_.publish(last_);
   }
 
+  model::VehicleGeometry geometry_;  // before tracker_: its steering limit is the URDF's
   control::TrajectoryTracker tracker_;
-  model::VehicleGeometry geometry_;
   StampSync<coopdrive::Trajectory, coopdrive::VehicleState> sync_;
   coopdrive::ActuatorCommand::ConstPtr last_;  ///< published (and offered again) as is: never changed
   ros::Publisher pub_;

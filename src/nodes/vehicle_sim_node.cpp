@@ -3,12 +3,14 @@
 // ActuatorCommand stamped t; publishes the state stamped t + dt (which is
 // what the sumo_bridge waits for before it steps SUMO). tf map -> base_link
 // (~base_frame, e.g. av1/base_link), and the URDF's fixed joints as static
-// transforms between its links with the same prefix (av1/front_axle, ...), so
-// RViz draws the body of every AV from its robot_description.
+// transforms between its links with the same prefix (av1/front_axle, ...), and
+// its revolute joints (the steered front wheels) on /tf at the plant's steering
+// angle, so RViz draws the body of every AV from its robot_description.
 // The plant starts when the AV enters the world: on the bridge's latched
 // <av>/departure (coopdrive/Departure: its time, s on the route, speed), on the
 // lane centre there. Before that it publishes nothing (the AV is not driving).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -35,23 +37,27 @@
 namespace coopdrive {
 namespace nodes {
 
+/// One URDF joint's frame as a transform with the given rotation (x, y, z, w).
+geometry_msgs::TransformStamped frameTransform(const model::StaticFrame& f, const std::array<double, 4>& q) {
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = f.parent_frame;
+  t.child_frame_id = f.child_frame;
+  t.transform.translation.x = f.xyz[0];
+  t.transform.translation.y = f.xyz[1];
+  t.transform.translation.z = f.xyz[2];
+  t.transform.rotation.x = q[0];
+  t.transform.rotation.y = q[1];
+  t.transform.rotation.z = q[2];
+  t.transform.rotation.w = q[3];
+  return t;
+}
+
 /// The URDF's fixed joints as static transforms (model::loadStaticFrames).
 std::vector<geometry_msgs::TransformStamped> urdfStaticTransforms(const std::string& urdf_path,
                                                                   const std::string& base_frame) {
   std::vector<geometry_msgs::TransformStamped> out;
-  for (const model::StaticFrame& f : model::loadStaticFrames(urdf_path, base_frame)) {
-    geometry_msgs::TransformStamped t;
-    t.header.frame_id = f.parent_frame;
-    t.child_frame_id = f.child_frame;
-    t.transform.translation.x = f.xyz[0];
-    t.transform.translation.y = f.xyz[1];
-    t.transform.translation.z = f.xyz[2];
-    t.transform.rotation.x = f.quaternion[0];
-    t.transform.rotation.y = f.quaternion[1];
-    t.transform.rotation.z = f.quaternion[2];
-    t.transform.rotation.w = f.quaternion[3];
-    out.push_back(t);
-  }
+  for (const model::StaticFrame& f : model::loadStaticFrames(urdf_path, base_frame))
+    out.push_back(frameTransform(f, f.quaternion));
   return out;
 }
 
@@ -62,10 +68,11 @@ class VehicleSimRos {
     route_ = ctx.route;
     dt_ = ctx.scenario.step_length;
     const model::VehicleGeometry g = model::loadVehicleGeometry(requireParam<std::string>(pnh, "vehicle_urdf"));
-    params_ = sim::loadPlantParams(requireParam<std::string>(pnh, "plant_config"), g.lf, g.lr);
+    params_ = sim::loadPlantParams(requireParam<std::string>(pnh, "plant_config"), g);
     frame_ = requireParam<std::string>(pnh, "base_frame");
     // The body's frames for RViz: static, latched once.
     static_tf_.sendTransform(urdfStaticTransforms(requireParam<std::string>(pnh, "vehicle_urdf"), frame_));
+    steered_ = model::loadRevoluteFrames(requireParam<std::string>(pnh, "vehicle_urdf"), frame_);  // the front wheels
     pub_ = nh.advertise<coopdrive::VehicleState>("vehicle_state", 10);
     sub_ = nh.subscribe("actuator_cmd", 10, &VehicleSimRos::onCommand, this, stepHints());
     departure_sub_ = nh.subscribe("departure", 1, &VehicleSimRos::onDeparture, this, stepHints());
@@ -139,7 +146,12 @@ class VehicleSimRos {
     tf.transform.translation.y = s.y;
     tf.transform.rotation.z = std::sin(0.5 * s.psi);
     tf.transform.rotation.w = std::cos(0.5 * s.psi);
-    tf_.sendTransform(tf);
+    std::vector<geometry_msgs::TransformStamped> tfs = {tf};
+    for (const model::RevoluteFrame& w : steered_) {  // the wheels at the actual steering angle
+      tfs.push_back(frameTransform(w, w.rotationAt(s.delta)));
+      tfs.back().header.stamp = m.header.stamp;
+    }
+    tf_.sendTransform(tfs);
   }
 
   map::Route route_;
@@ -147,6 +159,7 @@ class VehicleSimRos {
   std::unique_ptr<sim::VehiclePlant> plant_;
   double dt_ = 0.1, steering_ = 0.0, force_ = 0.0;
   std::string frame_;
+  std::vector<model::RevoluteFrame> steered_;
   ros::Publisher pub_;
   ros::Subscriber sub_, departure_sub_;
   ros::WallTimer timer_;

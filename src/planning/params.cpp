@@ -2,6 +2,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "coopdrive/common/vehicle_config.hpp"
 #include "coopdrive/common/yaml.hpp"
 #include "coopdrive/common/param_check.hpp"
 #include "coopdrive/planning/planner.hpp"
@@ -79,20 +80,17 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
   common::KnownKeys root_keys(root, path);  // each section's and the file's keys: a key not read is refused
   PlannerConfig c;
   const std::string f = path + ":";
-  {
-    const std::string ctx = f + "vehicle";
-    const YAML::Node n = requireNode(root, "vehicle", path);
-    common::KnownKeys known(n, ctx);
-    c.vehicle.lf = geometry.lf;
-    c.vehicle.lr = geometry.lr;
-    c.vehicle.width = geometry.width;
-    c.vehicle.mass = requireValue<double>(n, "mass", ctx);
-    c.vehicle.drag_area = requireValue<double>(n, "drag_area", ctx);
-    c.vehicle.air_density = requireValue<double>(n, "air_density", ctx);
-    c.vehicle.rolling = requireValue<double>(n, "rolling", ctx);
-    c.vehicle.gravity = requireValue<double>(n, "gravity", ctx);
-    known.check();
-  }
+  // The model of the car and the limits other layers share: vehicle.yaml beside this file;
+  // its geometry and steering limit: the URDF's.
+  const common::VehicleConfig vc = common::vehicleConfigBeside(path);
+  c.vehicle.lf = geometry.lf;
+  c.vehicle.lr = geometry.lr;
+  c.vehicle.width = geometry.width;
+  c.vehicle.mass = vc.model.mass;
+  c.vehicle.drag_area = vc.model.drag_area;
+  c.vehicle.air_density = vc.model.air_density;
+  c.vehicle.rolling = vc.model.rolling;
+  c.vehicle.gravity = vc.model.gravity;
   {
     const std::string ctx = f + "ocp";
     const YAML::Node n = requireNode(root, "ocp", path);
@@ -105,11 +103,16 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     c.ocp.w_distance = requireValue<double>(n, "w_distance", ctx);
     c.ocp.w_steering_rate = requireValue<double>(n, "w_steering_rate", ctx);
     c.ocp.w_accel_rate = requireValue<double>(n, "w_accel_rate", ctx);
-    c.ocp.max_jerk = requireValue<double>(n, "max_jerk", ctx);
+    c.ocp.max_jerk = vc.limits.jerk;
     c.ocp.max_steering_rate = requireValue<double>(n, "max_steering_rate", ctx);
-    c.ocp.max_steering = requireValue<double>(n, "max_steering", ctx);
-    c.ocp.min_drive_force = requireValue<double>(n, "min_drive_force", ctx);
-    c.ocp.max_drive_force = requireValue<double>(n, "max_drive_force", ctx);
+    c.ocp.max_steering = geometry.max_steering;  // the URDF's steering joints' limit (eq. 6)
+    if (c.ocp.max_steering_rate > geometry.max_steering_rate)
+      throw std::invalid_argument("[loadPlannerConfig] key '" + ctx + ".max_steering_rate' (" +
+                                  std::to_string(c.ocp.max_steering_rate) +
+                                  " rad/s) exceeds the steering actuator's rate in the URDF (" +
+                                  std::to_string(geometry.max_steering_rate) + " rad/s)");
+    c.ocp.min_drive_force = vc.model.min_drive_force;
+    c.ocp.max_drive_force = vc.model.max_drive_force;
     c.ocp.max_speed = requireValue<double>(n, "max_speed", ctx);
     c.ocp.boundary_margin = requireValue<double>(n, "boundary_margin", ctx);
     known.check();
@@ -165,13 +168,13 @@ PlannerConfig loadPlannerConfig(const std::string& path, const model::VehicleGeo
     common::KnownKeys known(n, ctx);
     c.moving_horizon.fallback_validity = requireValue<double>(n, "fallback_validity", ctx);
     c.moving_horizon.max_deviation = requireValue<double>(n, "max_deviation", ctx);
-    c.moving_horizon.braking_deceleration = requireValue<double>(n, "braking_deceleration", ctx);
+    c.moving_horizon.braking_deceleration = vc.limits.braking_decel;
     c.moving_horizon.initial_acceleration = requireValue<double>(n, "initial_acceleration", ctx);
     c.moving_horizon.executed_portion = requireValue<double>(n, "executed_portion", ctx);
-    c.moving_horizon.stop_deceleration = requireValue<double>(n, "stop_deceleration", ctx);
+    c.moving_horizon.stop_deceleration = vc.limits.stop_decel;
     c.moving_horizon.desired_speed_deceleration = requireValue<double>(n, "desired_speed_deceleration", ctx);
     c.moving_horizon.hold_speed = requireValue<double>(n, "hold_speed", ctx);
-    c.moving_horizon.lateral_comfort_accel = requireValue<double>(n, "lateral_comfort_accel", ctx);
+    c.moving_horizon.lateral_comfort_accel = vc.limits.lateral_accel;
     c.moving_horizon.lateral_comfort_margin = requireValue<double>(n, "lateral_comfort_margin", ctx);
     c.moving_horizon.curvature_window = requireValue<double>(n, "curvature_window", ctx);
     c.moving_horizon.hold_distance = requireValue<double>(n, "hold_distance", ctx);

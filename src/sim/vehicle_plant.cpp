@@ -48,7 +48,7 @@ void PlantParams::validate() const {
   positive(absolute_tolerance, "absolute_tolerance");
 }
 
-PlantParams loadPlantParams(const std::string& path, double lf, double lr) {
+PlantParams loadPlantParams(const std::string& path, const model::VehicleGeometry& geometry) {
   using common::requireValue;
   const YAML::Node n = common::requireNode(common::loadYamlFile(path), "plant", path);
   const std::string ctx = path + ":plant";
@@ -56,13 +56,13 @@ PlantParams loadPlantParams(const std::string& path, double lf, double lr) {
   PlantParams p;
   p.mass = requireValue<double>(n, "mass", ctx);
   p.yaw_inertia = requireValue<double>(n, "yaw_inertia", ctx);
-  p.lf = lf;
-  p.lr = lr;
+  p.lf = geometry.lf;
+  p.lr = geometry.lr;
   p.cornering_front = requireValue<double>(n, "cornering_front", ctx);
   p.cornering_rear = requireValue<double>(n, "cornering_rear", ctx);
   p.steering_lag = requireValue<double>(n, "steering_lag", ctx);
   p.force_lag = requireValue<double>(n, "force_lag", ctx);
-  p.max_steering = requireValue<double>(n, "max_steering", ctx);
+  p.max_steering = geometry.max_steering;  // the URDF's steering joints' limit
   p.rolling = requireValue<double>(n, "rolling", ctx);
   p.drag_area = requireValue<double>(n, "drag_area", ctx);
   p.air_density = requireValue<double>(n, "air_density", ctx);

@@ -1,4 +1,5 @@
 #include "coopdrive/tactical/speed_decision.hpp"
+#include "coopdrive/common/vehicle_config.hpp"
 #include "coopdrive/common/param_check.hpp"
 
 // STL
@@ -44,7 +45,9 @@ SpeedParams loadSpeedParams(const std::string& path) {
   const std::string c = path + ":speed";
   common::KnownKeys known(n, c);  // a key not read below is refused (did you mean ...)
   SpeedParams p;
-  p.max_lateral_accel = requireValue<double>(n, "max_lateral_accel", c);
+  // The limits the planner applies as well: vehicle.yaml beside this file.
+  const common::DrivingLimits limits = common::vehicleConfigBeside(path).limits;
+  p.max_lateral_accel = limits.lateral_accel;
   p.curvature_lookahead = requireValue<double>(n, "curvature_lookahead", c);
   p.curvature_step = requireValue<double>(n, "curvature_step", c);
   p.comfort_decel = requireValue<double>(n, "comfort_decel", c);
@@ -53,9 +56,9 @@ SpeedParams loadSpeedParams(const std::string& path) {
   p.headway_gain = requireValue<double>(n, "headway_gain", c);
   p.lane_half_width = requireValue<double>(n, "lane_half_width", c);
   p.front_range = requireValue<double>(n, "front_range", c);
-  p.stop_decel = requireValue<double>(n, "stop_decel", c);
+  p.stop_decel = limits.stop_decel;
   p.max_stop_decel = requireValue<double>(n, "max_stop_decel", c);
-  p.stop_jerk = requireValue<double>(n, "stop_jerk", c);
+  p.stop_jerk = limits.jerk;
   p.stop_margin = requireValue<double>(n, "stop_margin", c);
   p.advice_timeout = requireValue<double>(n, "advice_timeout", c);
   p.glosa_arrival_margin = requireValue<double>(n, "glosa_arrival_margin", c);

@@ -63,10 +63,29 @@ for frames in got.values():
         print(parent, child)
 """
 
+# /tf's frames over 3 s as "parent child" lines (the moving ones: each AV's body and its steered
+# front wheels, urdf/vehicle.urdf's revolute joints at the plant's steering angle).
+TF_PROBE = r"""
+import threading, time
+import genpy.dynamic, rospy
+got, lock = set(), threading.Lock()
+def cb(m):
+    h = m._connection_header
+    msg = genpy.dynamic.generate_dynamic(h['type'], h['message_definition'])[h['type']]().deserialize(m._buff)
+    with lock:
+        got.update((t.header.frame_id, t.child_frame_id) for t in msg.transforms)
+rospy.init_node('fleet_tf_probe', anonymous=True, disable_signals=True)
+sub = rospy.Subscriber('/tf', rospy.AnyMsg, cb)
+time.sleep(3.0)
+sub.unregister()
+for parent, child in sorted(got):
+    print(parent, child)
+"""
+
 
 def reap(log):
     """Ends the processes a roslaunch left behind (a required node dying while it still
-    starts others, scripts/ros_run.sh reap_run): those of its run id. Returns their count."""
+    starts others, coopdrive_tools.procs.reap): those of its run id. Returns their count."""
     m = re.search(r'logging to .*/([0-9a-f-]{36})/roslaunch-', log)
     if not m:
         return 0
@@ -172,6 +191,7 @@ class Fleet(unittest.TestCase):
             time.sleep(0.5)
         live = {'topics': ros(['rostopic', 'list'])[1].split(),
                 'tf_static': ros(['/usr/bin/python3', '-c', TF_STATIC_PROBE, str(len(cls.ids))])[1],
+                'tf': ros(['/usr/bin/python3', '-c', TF_PROBE])[1],
                 'nodes': ros(['/usr/bin/python3', '-c', NODES_PROBE])}
         for av in cls.ids:
             live['state_' + av] = ros(['rostopic', 'echo', '-n', '1', '/%s/vehicle_state/header/stamp' % av])
@@ -265,13 +285,17 @@ class Fleet(unittest.TestCase):
             pids.add(int(stack))
         self.assertEqual(len(pids), len(self.ids))  # one process per AV
 
-    def test_every_body_has_its_urdf_frames_as_static_transforms(self):
+    def test_every_body_has_its_urdf_frames_and_its_wheels_steer(self):
         pairs = set(tuple(line.split()) for line in self.live.get('tf_static', '').splitlines() if len(line.split()) == 2)
+        moving = set(tuple(line.split()) for line in self.live.get('tf', '').splitlines() if len(line.split()) == 2)
         for av in self.ids:  # the URDF's fixed joints, each AV's frames under its own prefix
             self.assertIn(('%s/base_link' % av, '%s/front_axle' % av), pairs, self.live.get('tf_static'))
             self.assertIn(('%s/base_link' % av, '%s/rear_axle' % av), pairs)
-            self.assertIn(('%s/front_axle' % av, '%s/front_left_wheel' % av), pairs)
-            self.assertIn(('%s/front_axle' % av, '%s/front_right_wheel' % av), pairs)
+            # The front wheels are the URDF's steering joints: on /tf at the plant's angle, not static.
+            for wheel in ('front_left_wheel', 'front_right_wheel'):
+                self.assertIn(('%s/front_axle' % av, '%s/%s' % (av, wheel)), moving, self.live.get('tf'))
+                self.assertNotIn(('%s/front_axle' % av, '%s/%s' % (av, wheel)), pairs)
+            self.assertIn(('map', '%s/base_link' % av), moving)
 
     # ------------------------------------------------------- after it
     def test_the_run_is_ok_safe_and_paced(self):

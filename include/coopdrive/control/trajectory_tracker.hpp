@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "coopdrive/model/vehicle_geometry.hpp"
+
 namespace coopdrive {
 namespace control {
 
@@ -27,8 +29,9 @@ struct TrackerParams {
   void validate() const;
 };
 
-/// Reads config/controller.yaml (section `controller`), validates it.
-TrackerParams loadTrackerParams(const std::string& path);
+/// Reads config/controller.yaml (section `controller`), validates it. The steering
+/// clamp is the URDF's steering limit (model::loadVehicleGeometry).
+TrackerParams loadTrackerParams(const std::string& path, const model::VehicleGeometry& geometry);
 
 /// One point of the trajectory to track (the planner's output).
 struct ReferencePoint {

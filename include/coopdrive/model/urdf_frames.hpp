@@ -29,5 +29,17 @@ struct StaticFrame {
 ///         not end in the root link's name).
 std::vector<StaticFrame> loadStaticFrames(const std::string& urdf_path, const std::string& base_frame);
 
+/// One revolute joint (the steered wheels): the child frame's pose in the parent
+/// frame at angle q is the origin's, then a rotation by q about `axis`.
+struct RevoluteFrame : StaticFrame {
+  std::array<double, 3> axis{0.0, 0.0, 1.0};  ///< unit, in the joint frame
+  /// The child's orientation at angle q [rad]: quaternion (x, y, z, w) = origin * rot(axis, q).
+  std::array<double, 4> rotationAt(double q) const;
+};
+
+/// The revolute joints of the URDF at `urdf_path`, framed like loadStaticFrames.
+/// @throws std::runtime_error as loadStaticFrames, and for an axis of zero length.
+std::vector<RevoluteFrame> loadRevoluteFrames(const std::string& urdf_path, const std::string& base_frame);
+
 }  // namespace model
 }  // namespace coopdrive

@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "coopdrive/model/vehicle_geometry.hpp"
+
 namespace coopdrive {
 namespace sim {
 
@@ -34,9 +36,10 @@ struct PlantParams {
   void validate() const;
 };
 
-/// Reads config/plant.yaml (section `plant`); l_f and l_r are the URDF's
-/// (passed in, [m]). Validates it. @throws std::invalid_argument naming the file and the key.
-PlantParams loadPlantParams(const std::string& path, double lf, double lr);
+/// Reads config/plant.yaml (section `plant`); l_f, l_r and the steering saturation are
+/// the URDF's (model::loadVehicleGeometry). Validates it.
+/// @throws std::invalid_argument naming the file and the key.
+PlantParams loadPlantParams(const std::string& path, const model::VehicleGeometry& geometry);
 
 /// Plant state at the centre of gravity, map frame.
 struct PlantState {

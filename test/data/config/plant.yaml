@@ -7,7 +7,7 @@ plant:
   cornering_rear: 90000.0    # [N/rad] rear axle cornering stiffness (understeering car)
   steering_lag: 0.1          # [s] steering actuator time constant
   force_lag: 0.2             # [s] drive / brake force time constant
-  max_steering: 0.5          # [rad] actuator saturation
+  # the steering saturation is the URDF's steering joints' <limit>
   rolling: 0.013             # [-] (planner assumes 0.012)
   drag_area: 0.72            # [m^2] c_w A (planner assumes 0.7)
   air_density: 1.2           # [kg/m^3]

@@ -13,7 +13,7 @@ using control::ReferencePoint;
 
 namespace {
 control::TrackerParams trackerParams() {
-  return control::loadTrackerParams(std::string(COOPDRIVE_CONFIG_DIR) + "/controller.yaml");
+  return control::loadTrackerParams(std::string(COOPDRIVE_CONFIG_DIR) + "/controller.yaml", test::vehicleGeometry());
 }
 std::vector<ReferencePoint> straightAlongX(double v, double force) {
   std::vector<ReferencePoint> tr;
@@ -84,7 +84,7 @@ ClosedLoop closedLoop(const control::TrackerParams& tp, bool model_yaw, double s
   s0.x = 20.0;
   s0.vx = speed;
   const auto g = test::vehicleGeometry();
-  sim::VehiclePlant plant(sim::loadPlantParams(std::string(COOPDRIVE_CONFIG_DIR) + "/plant.yaml", g.lf, g.lr), s0);
+  sim::VehiclePlant plant(sim::loadPlantParams(std::string(COOPDRIVE_CONFIG_DIR) + "/plant.yaml", g), s0);
   auto yaw = [&](const sim::PlantState& q) {
     return model_yaw ? model::modelYaw(g.lr, g.wheelbase(), q.psi, q.vx, q.vy, q.delta) : q.psi;
   };

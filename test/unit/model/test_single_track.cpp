@@ -1,5 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include <iterator>
+
+#include <fstream>
+
 #include <cmath>
 
 #include "coopdrive/model/single_track.hpp"
@@ -85,7 +91,71 @@ TEST(VehicleGeometry, FromTheUrdf) {
   EXPECT_DOUBLE_EQ(g.length, 4.6);
   EXPECT_DOUBLE_EQ(g.width, 1.8);
   EXPECT_DOUBLE_EQ(g.front_offset, 2.2);
+  // The steering joints' <limit>: +-0.5 rad, 0.5 rad/s.
+  EXPECT_DOUBLE_EQ(g.max_steering, 0.5);
+  EXPECT_DOUBLE_EQ(g.max_steering_rate, 0.5);
   const planning::PlannerConfig c = test::plannerConfig();
   EXPECT_DOUBLE_EQ(c.vehicle.lf, g.lf);  // the planner's only source
+  EXPECT_DOUBLE_EQ(c.ocp.max_steering, g.max_steering);  // eq. 6's bound: the URDF's, nowhere else
   EXPECT_THROW(model::loadVehicleGeometry("/nonexistent.urdf"), std::runtime_error);
+}
+
+// The steering limit is read from the URDF's steering joints and nothing else: a joint that
+// does not steer, an asymmetric or missing limit, or two wheels that disagree is refused with
+// the file and the joint named.
+TEST(VehicleGeometry, SteeringLimitsComeFromTheSteeringJoints) {
+  std::ifstream in(std::string(COOPDRIVE_URDF_DIR) + "/vehicle.urdf");
+  const std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_NE(urdf.find("front_left_steering"), std::string::npos);
+  auto variant = [&](const std::string& name, const std::string& from, const std::string& to, int nth = 0) {
+    std::string t = urdf;
+    std::size_t at = t.find(from);
+    for (int i = 0; i < nth && at != std::string::npos; ++i) at = t.find(from, at + 1);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+    const std::string path = ::testing::TempDir() + name;
+    std::ofstream(path) << t;
+    return path;
+  };
+  auto expectError = [](const std::string& path, const std::string& what) {
+    try {
+      model::loadVehicleGeometry(path);
+      ADD_FAILURE() << "accepted " << path;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  // A tighter limit is read as it stands, on both wheels alike.
+  const std::string tight = variant("steer_tight.urdf", R"(lower="-0.5" upper="0.5" velocity="0.5")",
+                                    R"(lower="-0.4" upper="0.4" velocity="0.3")");
+  const std::string tight2 = variant("steer_tight2.urdf", R"(lower="-0.5" upper="0.5" velocity="0.5")",
+                                     R"(lower="-0.4" upper="0.4" velocity="0.3")", 1);
+  expectError(tight, "different limits");  // only the left one changed
+  {
+    std::ifstream a(tight);
+    const std::string t((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+    std::string both = t;
+    const std::string from = R"(lower="-0.5" upper="0.5" velocity="0.5")";
+    both.replace(both.find(from), from.size(), R"(lower="-0.4" upper="0.4" velocity="0.3")");
+    const std::string path = ::testing::TempDir() + "steer_both.urdf";
+    std::ofstream(path) << both;
+    const model::VehicleGeometry g = model::loadVehicleGeometry(path);
+    EXPECT_DOUBLE_EQ(g.max_steering, 0.4);
+    EXPECT_DOUBLE_EQ(g.max_steering_rate, 0.3);
+  }
+  expectError(tight2, "different limits");
+  expectError(variant("steer_fixed.urdf", R"(name="front_right_steering" type="revolute")",
+                      R"(name="front_right_steering" type="fixed")"),
+              "'front_right_steering' must be revolute about z");
+  expectError(variant("steer_axis.urdf", R"(<axis xyz="0 0 1"/>)", R"(<axis xyz="0 1 0"/>)"),
+              "'front_left_steering' must be revolute about z");
+  expectError(variant("steer_asym.urdf", R"(lower="-0.5" upper="0.5")", R"(lower="-0.3" upper="0.5")"),
+              "'front_left_steering' needs <limit");
+  // urdfdom itself refuses a revolute joint without a <limit>.
+  expectError(variant("steer_nolimit.urdf", R"(<limit lower="-0.5" upper="0.5" velocity="0.5" effort="0"/>)", ""),
+              "cannot parse URDF");
+  expectError(variant("steer_norate.urdf", R"(velocity="0.5")", R"(velocity="0")"), "'front_left_steering' needs <limit");
+  expectError(variant("steer_missing.urdf", R"(name="front_left_steering")", R"(name="front_left_hinge")"),
+              "has no joint 'front_left_steering'");
 }

@@ -1,9 +1,11 @@
 // The URDF's fixed joints as static frames (include/coopdrive/model/urdf_frames.hpp),
 // on urdf/vehicle.urdf: base_link -> front_axle (1.2 m) / rear_axle (-1.5 m),
-// front_axle -> front_left_wheel (+0.8 m) / front_right_wheel (-0.8 m).
+// and its revolute joints (the steered wheels) front_axle -> front_left_wheel (+0.8 m) /
+// front_right_wheel (-0.8 m), published at the steering angle.
 #include <gtest/gtest.h>
 
 // STL
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -28,23 +30,64 @@ TEST(StaticFrames, TheVehiclesFixedJointsPrefixedLikeTheBaseFrame) {
   const std::vector<StaticFrame> frames = loadStaticFrames(kUrdf, "av1/base_link");
   std::map<std::string, StaticFrame> by_child;
   for (const StaticFrame& f : frames) by_child[f.child_frame] = f;
-  ASSERT_EQ(by_child.size(), 4u);
-  ASSERT_EQ(frames.size(), 4u);
+  ASSERT_EQ(by_child.size(), 2u);  // the wheels steer: not static
+  ASSERT_EQ(frames.size(), 2u);
   const StaticFrame& front = by_child.at("av1/front_axle");
   EXPECT_EQ(front.parent_frame, "av1/base_link");
   EXPECT_EQ(front.joint, "base_to_front_axle");
   EXPECT_DOUBLE_EQ(front.xyz[0], 1.2);
   EXPECT_DOUBLE_EQ(front.xyz[1], 0.0);
   EXPECT_DOUBLE_EQ(by_child.at("av1/rear_axle").xyz[0], -1.5);
-  EXPECT_EQ(by_child.at("av1/front_left_wheel").parent_frame, "av1/front_axle");
-  EXPECT_DOUBLE_EQ(by_child.at("av1/front_left_wheel").xyz[1], 0.8);
-  EXPECT_DOUBLE_EQ(by_child.at("av1/front_right_wheel").xyz[1], -0.8);
+  EXPECT_EQ(by_child.count("av1/front_left_wheel"), 0u);
   for (const StaticFrame& f : frames) {  // rpy 0 0 0: the identity
     EXPECT_NEAR(f.quaternion[3], 1.0, 1e-12) << f.joint;
     EXPECT_NEAR(std::hypot(f.quaternion[0], f.quaternion[1], f.quaternion[2]), 0.0, 1e-12) << f.joint;
   }
   // Without a namespace the frames are the links' names.
   EXPECT_EQ(loadStaticFrames(kUrdf, "base_link").front().parent_frame.find('/'), std::string::npos);
+}
+
+TEST(RevoluteFrames, TheSteeredWheelsTurnAboutZByTheAngle) {
+  const std::vector<RevoluteFrame> wheels = loadRevoluteFrames(kUrdf, "av1/base_link");
+  std::map<std::string, RevoluteFrame> by_child;
+  for (const RevoluteFrame& f : wheels) by_child[f.child_frame] = f;
+  ASSERT_EQ(by_child.size(), 2u);
+  const RevoluteFrame& left = by_child.at("av1/front_left_wheel");
+  EXPECT_EQ(left.parent_frame, "av1/front_axle");
+  EXPECT_EQ(left.joint, "front_left_steering");
+  EXPECT_DOUBLE_EQ(left.xyz[1], 0.8);
+  EXPECT_DOUBLE_EQ(by_child.at("av1/front_right_wheel").xyz[1], -0.8);
+  EXPECT_DOUBLE_EQ(left.axis[2], 1.0);
+  // 0.3 rad to the left: a yaw of 0.3 about z, (0, 0, sin 0.15, cos 0.15).
+  const std::array<double, 4> q = left.rotationAt(0.3);
+  EXPECT_NEAR(q[0], 0.0, 1e-12);
+  EXPECT_NEAR(q[1], 0.0, 1e-12);
+  EXPECT_NEAR(q[2], std::sin(0.15), 1e-12);
+  EXPECT_NEAR(q[3], std::cos(0.15), 1e-12);
+}
+
+TEST(RevoluteFrames, TheAngleTurnsAfterTheOrigin) {
+  // origin yawed 90 deg, axis x (in the joint frame): q = rot_z(90) * rot_x(a).
+  const std::string path = writeUrdf("rev.urdf", R"(<?xml version="1.0"?>
+<robot name="r">
+  <link name="base_link"/><link name="flap"/>
+  <joint name="hinge" type="revolute">
+    <parent link="base_link"/><child link="flap"/>
+    <origin xyz="1 0 0" rpy="0 0 1.5707963267948966"/><axis xyz="2 0 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="0"/>
+  </joint>
+</robot>)");
+  const std::vector<RevoluteFrame> f = loadRevoluteFrames(path, "base_link");
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_DOUBLE_EQ(f[0].axis[0], 1.0);  // normalised
+  const double a = 0.4, h = std::sqrt(0.5);
+  const std::array<double, 4> q = f[0].rotationAt(a);
+  // (0, 0, h, h) * (sin a/2, 0, 0, cos a/2)
+  EXPECT_NEAR(q[0], h * std::sin(a / 2), 1e-12);
+  EXPECT_NEAR(q[1], h * std::sin(a / 2), 1e-12);
+  EXPECT_NEAR(q[2], h * std::cos(a / 2), 1e-12);
+  EXPECT_NEAR(q[3], h * std::cos(a / 2), 1e-12);
+  EXPECT_TRUE(loadStaticFrames(path, "base_link").empty());
 }
 
 TEST(StaticFrames, RotationsAndMovingJoints) {

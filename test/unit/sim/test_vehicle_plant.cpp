@@ -10,7 +10,7 @@ using namespace coopdrive::sim;
 namespace {
 PlantParams params() {
   const auto g = coopdrive::test::vehicleGeometry();
-  return loadPlantParams(std::string(COOPDRIVE_CONFIG_DIR) + "/plant.yaml", g.lf, g.lr);
+  return loadPlantParams(std::string(COOPDRIVE_CONFIG_DIR) + "/plant.yaml", g);
 }
 double resistance(const PlantParams& p, double v) {
   return p.rolling * p.mass * p.gravity + 0.5 * p.air_density * p.drag_area * v * v;

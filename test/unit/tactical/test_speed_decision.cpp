@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <utility>
+#include <vector>
 #include <limits>
 
 #include "coopdrive/tactical/speed_decision.hpp"
@@ -79,6 +84,39 @@ TEST(SpeedDecider, ThePlatoonHeadwayAppliesToThePredecessorOnly) {
   const SpeedDecision pl = dec.decide(*test::road("straight"), 100.0, 10.0, 4.6, objs, 0.0, nullptr, c);
   EXPECT_STREQ(toString(pl.source), "platoon");
   EXPECT_DOUBLE_EQ(pl.desired_speed, 9.0);
+}
+
+// Lateral comfort, the stop profile and the braking jerk are the vehicle.yaml beside tactical.yaml
+// (the planner reads the same): a folder whose vehicle.yaml says otherwise is read as it says.
+TEST(SpeedDecider, TheSharedLimitsAreTheVehicleFilesBesideIt) {
+  const std::string dir = ::testing::TempDir() + "speed_limits/";
+  std::filesystem::create_directories(dir);
+  std::ifstream t(std::string(COOPDRIVE_CONFIG_DIR) + "/tactical.yaml");
+  std::ofstream(dir + "tactical.yaml") << t.rdbuf();
+  std::ifstream v(std::string(COOPDRIVE_CONFIG_DIR) + "/vehicle.yaml");
+  std::string text((std::istreambuf_iterator<char>(v)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"lateral_accel: 2.0", "lateral_accel: 1.5"}, {"stop_decel: 2.0", "stop_decel: 1.25"}, {"jerk: 2.5", "jerk: 1.75"}}) {
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+  }
+  std::ofstream(dir + "vehicle.yaml") << text;
+  const SpeedParams p = loadSpeedParams(dir + "tactical.yaml");
+  EXPECT_DOUBLE_EQ(p.max_lateral_accel, 1.5);
+  EXPECT_DOUBLE_EQ(p.stop_decel, 1.25);
+  EXPECT_DOUBLE_EQ(p.stop_jerk, 1.75);
+  EXPECT_NE(params().max_lateral_accel, 1.5);
+  // In curve_r50's arc the comfort speed is then sqrt(1.5 x 50) = 8.66 m/s (2.0: 10 m/s).
+  const SpeedDecision d = SpeedDecider(p).decide(*test::road("curve_r50"), 100.0, 10.0, 4.6, {});
+  EXPECT_STREQ(toString(d.source), "lateral_comfort");
+  EXPECT_NEAR(d.desired_speed, std::sqrt(1.5 * 50.0), 0.15);
+  std::filesystem::remove(dir + "vehicle.yaml");
+  try {
+    loadSpeedParams(dir + "tactical.yaml");
+    ADD_FAILURE() << "a tactical.yaml without vehicle.yaml was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + "vehicle.yaml"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SpeedDecider, ValidateNamesTheField) {
