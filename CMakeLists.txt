@@ -335,7 +335,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/dmm_obstacles.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/dmm_lam.test DEPENDENCIES ${COOPDRIVE_NODES})
   # Issue 11: bad input at every entry point, fault injection, isolated runs (each runs
-  # scripts/run_scenario.sh as a user does: its own master per run).
+  # coopdrive run as a user does: its own master per run).
   add_rostest(test/integration/bad_input.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/faults.test DEPENDENCIES ${COOPDRIVE_NODES})
   add_rostest(test/integration/isolation.test DEPENDENCIES ${COOPDRIVE_NODES})

@@ -36,11 +36,11 @@ run: build
 
 BAG ?= test/data/glosa_griesheim.bag
 replay: build
-	@scripts/replay_glosa.sh $(BAG)
+	@$(COOPDRIVE) replay $(BAG)
 
 record: build
 	@[ "$(origin BAG)" = "command line" ] || { echo "make record BAG=<file.bag>: name the bag to write"; exit 2; }
-	@scripts/record_glosa.sh $(BAG)
+	@$(COOPDRIVE) record $(BAG)
 
 demo: build
 	@$(COOPDRIVE) run maps/curvy_road

@@ -11,7 +11,7 @@ scenarios:
   - maps/curvy_road
   - maps/destination
   - maps/fleet_three
-  - maps/griesheim_track          # the replay's track, with its RSU here (run_scenario.sh drives it live)
+  - maps/griesheim_track          # the replay's track, with its RSU here (coopdrive run drives it live)
   - maps/lam_abort
   - maps/lam_blocked
   - maps/lam_aglosa

@@ -3,7 +3,9 @@
     scenario    scenario.yaml as the stack reads it (the C++ loader, the one parser)
     check       the run's start-up checks and the one message of a run that failed at start
     ports       each run its own ROS master port and V2X UDP block
-    procs       what a roslaunch left behind (reap)
+    procs       one isolated ROS run (RosSession: environment, own master, port block,
+                roslaunch into a folder) and what a roslaunch left behind (reap)
+    run         the runner: coopdrive run | record | replay
     cpp         where the project's C++ command-line tools are
     launch      the launch file of a scenario's AVs in one SUMO
     verdict     a run's verdict from its kpi.json
@@ -12,7 +14,7 @@
     sweep       scenarios x seeds x variants as Ray tasks
     generators  the shipped synthetic scenarios and roads
     bench       make bench: the planner against its CasADi and acados peers
-    cli         the `coopdrive` command (run | sweep | plot | check | make-scenario | bench)
+    cli         the `coopdrive` command (run | record | replay | sweep | plot | check | make-scenario | bench)
 
 The package is installed editable into .venv/tools (scripts/install_deps.sh), so it
 works on the source tree it lives in: ROOT is that tree (COOPDRIVE_ROOT overrides it).

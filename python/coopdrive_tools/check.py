@@ -1,5 +1,5 @@
-"""Start-up checks of the run scripts (run_scenario.sh, replay_glosa.sh,
-record_glosa.sh): what they need before a launch, and the one message a run
+"""Start-up checks of the runner (coopdrive_tools.run: coopdrive run, replay,
+record): what they need before a launch, and the one message a run
 that failed at start leaves (issue 11 section 4). The nodes validate the
 scenario, its network and the config themselves (map::loadScenario,
 validateAgainstNet, each core's Params::validate); this only reads what the
@@ -10,7 +10,7 @@ scripts need and says it with the file and the line or key.
       error, its keys, values and files) and SUMO on its .sumocfg over the warm-up and the
       run: prints "<name>\t<number of AVs>\t<absolute path of the sumo_config>\t<baseline|->".
   check_scenario.py --bag <file.bag> [--topic /av1/v2x/raw] [--av av1]
-      a GLOSA recording replay_glosa.sh can drive: readable (not truncated),
+      a GLOSA recording `coopdrive replay` can drive: readable (not truncated),
       the datagram topic of coopdrive/V2xDatagram with messages, the AV's
       vehicle_state (plot_glosa.py plots the recording from it).
   check_scenario.py --launch-log <roslaunch.log> [--sumo-config <file.sumocfg>]
@@ -251,7 +251,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split('\n\n')[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument('folder', nargs='?', help='a scenario folder')
-    p.add_argument('--bag', help='check a bag for replay_glosa.sh')
+    p.add_argument('--bag', help='check a bag for coopdrive replay')
     p.add_argument('--topic', help='the datagram topic (default /<av>/v2x/raw)')
     p.add_argument('--av', default='av1')
     p.add_argument('--launch-log', help='print the start failure of a roslaunch.log')

@@ -3,6 +3,8 @@
   coopdrive run <scenario folder> [--out DIR] [name:=value ...]
                                   drive a scenario headless (its AVs' stacks in one SUMO):
                                   kpi.json, fcd.xml, logs and plots in out/<name>/ (or --out)
+  coopdrive record <bag> [name:=value ...] | replay [bag] [name:=value ...]
+                                  record a GLOSA session on maps/griesheim_track, or drive it from one
   coopdrive sweep <sweep.yaml> [...]
                                   scenarios x seeds x variants as Ray tasks: out/sweeps/<name>/
   coopdrive plot <run|glosa|platoon|manoeuvre|demo|sweep> ...
@@ -51,6 +53,16 @@ class UsageError(Exception):
     pass
 
 
+def call_main(main, prog, argv):
+    """main(argv) with argparse's prog = `prog`; its exit status."""
+    sys.argv[0] = prog
+    try:
+        rc = main(argv)
+    except SystemExit as e:
+        rc = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+    return rc or 0
+
+
 def call(module, prog, argv):
     """module.main(argv) with argparse's prog = `prog`; its exit status."""
     sys.argv[0] = prog  # argparse names the command in its usage and errors
@@ -71,26 +83,12 @@ def pick(table, argv, what, default=None):
     raise UsageError('%s: one of %s, not %s' % (what, ', '.join(table), got))
 
 
-def run(argv):
-    """coopdrive run: scripts/run_scenario.sh, the runner (its own ROS master, V2X port block,
-    preflight, launch, baseline, plots, verdict)."""
-    import argparse
-    ap = argparse.ArgumentParser(prog='coopdrive run', description=run.__doc__.split('\n')[0] + ' Exit 0 only if '
-                                 'the run is ok and safe; 2 for bad input before the launch, 1 at or after it.',
-                                 epilog='name:=value: the launch arguments (seed:=3 gui:=true rviz:=true '
-                                 'config_dir:=DIR ...); a misspelt one is refused, naming those there are.')
-    ap.add_argument('folder', help='a scenario folder (scenario.yaml beside a .sumocfg)')
-    ap.add_argument('--out', metavar='DIR', help='the run folder (default out/<name>; RUN_DIR in the environment)')
-    ap.add_argument('launch_args', nargs='*', metavar='name:=value')
-    a = ap.parse_intermixed_args(argv)  # --out anywhere among the launch args
-    bad = [x for x in a.launch_args if not LAUNCH_ARG.match(x)]
-    if bad:
-        ap.error('not a launch argument name:=value: %s' % ' '.join(bad))
-    env = dict(os.environ)
-    if a.out:
-        env['RUN_DIR'] = a.out
-    script = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
-    os.execve('/bin/bash', ['bash', script, a.folder] + a.launch_args, env)
+def run(argv, what='run'):
+    """coopdrive run | record | replay: coopdrive_tools.run, the runner (its own ROS master, V2X
+    port block, preflight, launch, baseline, plots, verdict)."""
+    from coopdrive_tools import run as runner
+    main = {'run': runner.main_run, 'record': runner.main_record, 'replay': runner.main_replay}[what]
+    return call_main(main, 'coopdrive ' + what, argv)
 
 
 def bench(argv):
@@ -115,8 +113,8 @@ def main(argv=None):
         return 0
     cmd, rest = argv[0], argv[1:]
     try:
-        if cmd == 'run':
-            return run(rest)
+        if cmd in ('run', 'record', 'replay'):
+            return run(rest, cmd)
         if cmd == 'sweep':
             os.environ.setdefault('SUMO_HOME', '/usr/share/sumo')
             os.environ.setdefault('RAY_USAGE_STATS_ENABLED', '0')  # no usage reports to Anyscale
@@ -136,7 +134,7 @@ def main(argv=None):
     except UsageError as e:
         print('%s\n(coopdrive --help lists the commands)' % e, file=sys.stderr)
         return 2
-    print('coopdrive: unknown command %r: one of run, sweep, plot, check, make-scenario, bench, %s '
+    print('coopdrive: unknown command %r: one of run, record, replay, sweep, plot, check, make-scenario, bench, %s '
           '(coopdrive --help)' % (cmd, ', '.join(STEPS)), file=sys.stderr)
     return 2
 

@@ -1,7 +1,7 @@
 """Free ports for one run: its ROS master port and its V2X UDP block.
 
-One mechanism for every caller: scripts/ros_run.sh (the run scripts, hence sweeps) uses
-the command line (python -m coopdrive_tools.ports), the rostests import it. Two runs on one machine (two sweeps, two
+One mechanism for every caller: the runner (coopdrive_tools.procs.RosSession, hence sweeps)
+and the rostests import it; the command line (python -m coopdrive_tools.ports) is the same. Two runs on one machine (two sweeps, two
 `make test`, a test next to a sweep) never get the same ports.
 
   ports ros                                          a free TCP port for the ROS master

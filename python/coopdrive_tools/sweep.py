@@ -1,5 +1,5 @@
 """make sweep SWEEP=config/sweeps/<name>.yaml: scenarios x seeds x variants, one
-isolated scripts/run_scenario.sh run each, executed as Ray tasks.
+isolated `coopdrive run` each, executed as Ray tasks.
 
   coopdrive sweep <sweep.yaml> [--workers N] [--out DIR] [--only SCENARIO] ...
   (sweep.sh runs this file with the .venv/sweep Python, which has ray)
@@ -23,14 +23,14 @@ The sweep yaml (every key but `scenarios` and `seeds` optional):
     no_advice: {args: {advice: false}}
     loss30: {args: {v2x_loss: 0.3}}
     slow_planner: {config: {planner: {max_iterations: 20}}}   # config/<file>.yaml's keys, nested
-A variant's args are passed to run_scenario.sh as name:=value (seed:= comes from
+A variant's args are passed to coopdrive run as name:=value (seed:= comes from
 `seeds`); its config overrides are applied to a copy of config/ in
 out/sweeps/<name>/configs/<variant>/, passed as config_dir:=<copy>; every key
 must exist in its file, with a value of the same type. Invalid yaml: a message
 naming the key, exit 2.
 
 Results: out/sweeps/<name>/runs/<scenario>/<variant>/<seed>/ (the run's
-kpi.json, records, run.log = run_scenario.sh's output, done.json = exit code,
+kpi.json, records, run.log = coopdrive run's output, done.json = exit code,
 wall time, host, the run's arguments), summary.csv (a row per run),
 summary.json (per scenario and variant: counts and min/median/max of the KPIs),
 plots/ (coopdrive plot sweep). A run with a done.json of the same arguments
@@ -61,13 +61,13 @@ import yaml
 
 from coopdrive_tools import ROOT
 
-RUN_SCENARIO = os.path.join(ROOT, 'scripts', 'run_scenario.sh')
+RUN_SCENARIO = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run (coopdrive_tools.run)
 CONFIG_DIR = os.path.join(ROOT, 'config')
 LAUNCH_FILES = [os.path.join(ROOT, 'launch', 'sim.launch'), os.path.join(ROOT, 'launch', 'av.launch')]
-# Args the sweep sets itself (or run_scenario.sh does): not settable per variant.
+# Args the sweep sets itself (or coopdrive run does): not settable per variant.
 RESERVED_ARGS = {'seed', 'scenario', 'output_dir', 'v2x_port_offset', 'config_dir', 'av', 'av_ids',
                  'gui', 'rviz', 'rviz_config', 'map_cache_dir'}
-# Config keys the run scripts read from the repository's config/ themselves (ros_run.sh picks the
+# Config keys the runner reads from the repository's config/ itself (RosSession.pick_v2x picks the
 # UDP block from config/v2x.yaml's port_base): a copy that changes them would not be used consistently.
 RESERVED_CONFIG = {('v2x', 'port_base')}
 TOP_KEYS = {'name', 'scenarios', 'seeds', 'variants', 'args', 'config', 'num_cpus', 'timeout_s', 'description'}
@@ -337,7 +337,7 @@ def write_config_copy(target, overrides):
 
 
 def end_group(proc):
-    """Ends the run's process group (run_scenario.sh, roslaunch, its nodes, SUMO): INT, then TERM, then KILL."""
+    """Ends the run's process group (coopdrive run, roslaunch, its nodes, SUMO): INT, then TERM, then KILL."""
     for sig, wait in ((signal.SIGINT, 20.0), (signal.SIGTERM, 10.0), (signal.SIGKILL, 5.0)):
         try:
             os.killpg(proc.pid, sig)
@@ -356,7 +356,7 @@ def end_group(proc):
 
 
 def execute_run(run):
-    """Runs one scenario with run_scenario.sh as a subprocess; returns what the driver needs."""
+    """Runs one scenario with coopdrive run as a subprocess; returns what the driver needs."""
     t0 = time.time()
     run_dir = run['run_dir']
     parent = os.path.dirname(run_dir)
@@ -368,15 +368,15 @@ def execute_run(run):
     env = {k: v for k, v in os.environ.items() if k not in DROP_ENV and not k.startswith('RAY_')}
     env['SUMO_HOME'] = env.get('SUMO_HOME') or '/usr/share/sumo'
     env['RUN_DIR'] = run_dir
-    cmd = [RUN_SCENARIO, run['folder']] + args
-    # run_scenario.sh clears RUN_DIR first: its output goes next to it, then into it as run.log.
+    cmd = RUN_SCENARIO + [run['folder']] + args
+    # coopdrive run clears RUN_DIR first: its output goes next to it, then into it as run.log.
     part = os.path.join(parent, '.%s.run.log' % os.path.basename(run_dir))
     timed_out = False
     with open(part, 'w') as log:
         log.write('$ RUN_DIR=%s %s\n' % (run_dir, ' '.join(cmd)))
         log.flush()
         # A Ray worker blocks SIGINT in its threads and a child inherits the mask: the run's
-        # roscore then ignores the INT that run_scenario.sh ends it with (and is killed, leaving
+        # roscore then ignores the INT that coopdrive run ends it with (and is killed, leaving
         # its rosmaster and rosout behind). The child starts with no signal blocked.
         mask = signal.pthread_sigmask(signal.SIG_SETMASK, [])
         try:

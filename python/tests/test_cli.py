@@ -8,14 +8,14 @@ import pytest
 from conftest import coopdrive, tree_state
 from coopdrive_tools import ROOT, cli, generators, plots
 
-COMMANDS = [['run'], ['sweep'], ['check'], ['bench', 'fleet'], ['bench', 'junctions']] + \
+COMMANDS = [['run'], ['record'], ['replay'], ['sweep'], ['check'], ['bench', 'fleet'], ['bench', 'junctions']] + \
     [['plot', k] for k in cli.PLOTS] + [['make-scenario', g] for g in cli.GENERATORS] + [[s] for s in cli.STEPS]
 
 
 def test_top_level_help_lists_the_commands():
     p = coopdrive('--help')
     assert p.returncode == 0, p.stderr
-    for c in ('run', 'sweep', 'plot', 'check', 'make-scenario', 'bench'):
+    for c in ('run', 'record', 'sweep', 'plot', 'check', 'make-scenario', 'bench'):
         assert 'coopdrive %s' % c in p.stdout
     assert coopdrive().returncode == 2  # nothing: the help, as an error
 
@@ -77,3 +77,24 @@ def test_bench_without_its_venv_says_how_to_get_it(monkeypatch, tmp_path, capsys
     monkeypatch.setattr(cli, 'ROOT', str(tmp_path))
     assert cli.main(['bench', 'planner', '--help']) == 1
     assert 'install_deps.sh --bench' in capsys.readouterr().err
+
+
+def test_replay_of_a_missing_bag_exits_2_naming_it(tmp_path):
+    p = coopdrive('replay', tmp_path / 'none.bag', 'av:=av1')
+    assert p.returncode == 2, (p.stdout, p.stderr)
+    assert "replay_glosa: no bag '%s'" % (tmp_path / 'none.bag') in p.stderr
+
+
+def test_record_needs_its_bag_and_refuses_what_is_not_a_launch_argument(tmp_path):
+    p = coopdrive('record')
+    assert p.returncode == 2 and 'bag' in p.stderr
+    p = coopdrive('record', tmp_path / 'x.bag', 'gui=true')
+    assert p.returncode == 2 and 'not a launch argument name:=value: gui=true' in p.stderr
+    assert not (tmp_path / 'x.bag').exists()
+
+
+def test_the_last_launch_argument_of_a_name_counts():
+    from coopdrive_tools.run import last_arg
+    assert last_arg(['seed:=1', 'gui:=true', 'seed:=7'], 'seed') == '7'
+    assert last_arg(['seeds:=1'], 'seed') is None
+    assert last_arg(['config_dir:=/a:=b'], 'config_dir') == '/a:=b'

@@ -2,7 +2,7 @@
 """Bad input at every entry point (issue 11 section 4), table-driven: each row
 builds one bad case in a temp folder (a copy of a small shipped scenario,
 config dir or bag, mutated), runs the user's entry point on it
-(scripts/run_scenario.sh, scripts/replay_glosa.sh) and asserts what the user
+(coopdrive run, coopdrive replay) and asserts what the user
 gets: exit status != 0; exactly one message line on stderr from the script
 ("run_scenario: ..." / "replay_glosa: ...") that names the file and the key or
 line (a regex per row; a run that started and failed: the verdict line of
@@ -13,7 +13,7 @@ one with "ok": false).
   .venv/tools/bin/python test/integration/test_bad_input.py [-k name]   # unittest
   .venv/tools/bin/python test/integration/test_bad_input.py --survey    # print what each case shows, no asserts
 
-COOPDRIVE_SETUP names the setup.bash the scripts source (scripts/ros_run.sh)."""
+COOPDRIVE_SETUP names the setup.bash the runner sources (coopdrive_tools.procs.ros_environment)."""
 import concurrent.futures
 import glob
 import json
@@ -30,7 +30,7 @@ if not os.path.isdir(os.path.join(ROOT, 'scripts')):  # an installed copy: the p
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
 RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with this test's Python
-REPLAY = os.path.join(ROOT, 'scripts', 'replay_glosa.sh')
+REPLAY = [sys.executable, '-m', 'coopdrive_tools', 'replay']  # coopdrive replay, with this test's Python
 MAPS = os.path.join(ROOT, 'maps')
 BAG = os.path.join(ROOT, 'test', 'data', 'glosa_griesheim.bag')
 ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
@@ -94,9 +94,9 @@ def bag_wrong_type(rel):
 
 # ---- the table ----------------------------------------------------------------------------
 # (name, entry, base, mutations, args, regex on the one message line)
-#   entry 'run': run_scenario.sh <case>/<base> [args]; base a folder under maps/
-#   entry 'config': run_scenario.sh maps/curvy_road config_dir:=<case>/config [args]; base 'config'
-#   entry 'replay': replay_glosa.sh <case>/session.bag [args]; base the shipped bag
+#   entry 'run': coopdrive run <case>/<base> [args]; base a folder under maps/
+#   entry 'config': coopdrive run maps/curvy_road config_dir:=<case>/config [args]; base 'config'
+#   entry 'replay': coopdrive replay <case>/session.bag [args]; base the shipped bag
 SC = 'scenario.yaml'
 CURVY_NET = 'curvy_road.net.xml'
 CURVY_ROU = 'curvy_road.rou.xml'
@@ -176,8 +176,11 @@ CASES = [
     ('config_string_for_number', 'config', 'config', [edit('planner.yaml', 'step: 0.1 ', 'step: fast ')], [],
      r'planner\.yaml.*\bstep\b'),
     # A key nothing reads (common::KnownKeys): named with the closest known one.
-    ('config_unknown_key', 'config', 'config', [edit('planner.yaml', '  max_jerk: 2.5', '  max_jerkk: 3.0\n  max_jerk: 2.5')],
-     [], r"planner\.yaml:ocp: unknown key 'max_jerkk' \(did you mean 'max_jerk'\?\)"),
+    ('config_unknown_key', 'config', 'config', [edit('planner.yaml', '  max_speed: 40.0', '  max_speedd: 30.0\n  max_speed: 40.0')],
+     [], r"planner\.yaml:ocp: unknown key 'max_speedd' \(did you mean 'max_speed'\?\)"),
+    # vehicle.yaml, read by three nodes (planner, tactical, controller), names itself.
+    ('config_vehicle_unknown_key', 'config', 'config', [edit('vehicle.yaml', '  jerk: 2.5', '  jerk: 2.5\n  jerks: 3.0')],
+     [], r"vehicle\.yaml:limits: unknown key 'jerks' \(did you mean 'jerk'\?\)"),
     # The rosparam-loaded files, each against its reader (common/run_config.hpp): a key nothing
     # reads, and a misspelt one whose real key is then missing (either message may come first:
     # the bridge's file check, or a node's own read).
@@ -224,7 +227,7 @@ def prepare(tmp, case):
     else:
         work = d
         shutil.copy(BAG, os.path.join(d, 'session.bag'))
-        cmd = [REPLAY, os.path.join(d, 'session.bag')] + args
+        cmd = REPLAY + [os.path.join(d, 'session.bag')] + args
     for m in mutations:
         m(work)
     return d, cmd
@@ -233,7 +236,7 @@ def prepare(tmp, case):
 def run_case(tmp, case):
     res = run_once(tmp, case, 0)
     if 'could not contact master' in res['stderr'] or "cannot start this run's ROS master" in res['stderr']:
-        # The ROS master port ros_run.sh picked was taken before the master bound it
+        # The ROS master port the runner picked was taken before the master bound it
         # (a race of the machine, not of the input): once more.
         res = run_once(tmp, case, 1)
     return res
@@ -242,7 +245,7 @@ def run_case(tmp, case):
 def run_once(tmp, case, attempt):
     d, cmd = prepare(tmp if attempt == 0 else os.path.join(tmp, 'retry'), case)
     out = os.path.join(d, 'out')
-    env = dict(ENV, RUN_DIR=os.path.join(out, 'run'), OUT_DIR=out)  # replay_glosa.sh: OUT_DIR/replay_glosa
+    env = dict(ENV, RUN_DIR=os.path.join(out, 'run'), OUT_DIR=out)  # coopdrive replay: OUT_DIR/replay_glosa
     try:
         p = subprocess.run(cmd, env=env, cwd=d, capture_output=True, text=True, timeout=TIMEOUT)
         rc, stdout, stderr = p.returncode, p.stdout, p.stderr

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """A contact inside a junction is counted (issue 18), as a user runs it:
-scripts/run_scenario.sh maps/junction_contact. A car standing at the crossing
+coopdrive run maps/junction_contact. A car standing at the crossing
 road's stop line is driven into av1 inside J1 by a scripted `reckless` event.
 Asserted from kpi.json and, independently, from SUMO's fcd.xml:
 - the run is NOT SAFE (exit != 0, kpi.json ok but not safe), its violation names

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The same run gives the same fcd on a loaded machine (issue 18), as a user
-runs it: scripts/run_scenario.sh maps/fleet_three (three AVs on the Bologna
+runs it: coopdrive run maps/fleet_three (three AVs on the Bologna
 network, real demand and signals) twice, the second time beside a CPU hog
 (stress-ng, one worker per core). Asserted: both runs ok and safe, and their
 SUMO fcd.xml identical except for the header (SUMO's own comment with the

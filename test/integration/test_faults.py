@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Fault injection (issue 11 section 3), as a user runs it: scripts/run_scenario.sh
+"""Fault injection (issue 11 section 3), as a user runs it: coopdrive run
 with the fault launch args (docs/faults.md), each run in its own folder, two at
 a time. Asserted per row, from kpi.json and the run's counters:
 - 30 % V2X loss with 100 ms latency and 20 ms jitter (simulated time): no

@@ -25,7 +25,7 @@ import yaml
 
 try:  # the source tree's scripts (make test), else the installed package's
     ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
-    assert os.path.isfile(os.path.join(ROOT, 'scripts', 'run_scenario.sh'))
+    assert os.path.isdir(os.path.join(ROOT, 'python', 'coopdrive_tools'))
 except AssertionError:
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
@@ -39,7 +39,7 @@ BOLOGNA_ROUTE = ["85", "72[0]", "72[1]", "69", "161", "122", "3", "2", "202", "3
 
 
 def run(folder, out_dir, *args):
-    """scripts/run_scenario.sh as a user runs it (its baseline, when asked for, merged
+    """coopdrive run as a user runs it (its baseline, when asked for, merged
     into kpi.json): (kpi or None, its output)."""
     p = subprocess.run(RUN + [folder] + list(args), env=dict(ENV, RUN_DIR=out_dir), stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, text=True, timeout=1200)
@@ -91,7 +91,7 @@ class Join(unittest.TestCase):
         copy_scenario(os.path.join(ROOT, 'maps', 'bologna_acosta'), folder, cls.bologna_sc)
         cls.bologna_out = os.path.join(cls.tmp, 'bologna_out')
         cls.bologna = run(folder, cls.bologna_out)
-        cls.baseline = (cls.bologna[0] or {}).get('baseline')  # baseline: true: run_scenario.sh merged it
+        cls.baseline = (cls.bologna[0] or {}).get('baseline')  # baseline: true: coopdrive run merged it
         # curvy_road: av2 asks for av1's place at t = 0.
         with open(os.path.join(ROOT, 'maps', 'curvy_road', 'scenario.yaml')) as f:
             curvy = yaml.safe_load(f)

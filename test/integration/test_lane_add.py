@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Two AVs side by side through a junction where a 2-lane road becomes 3 lanes and
 the internal lanes run diagonally (issue 19), as a user runs it:
-scripts/run_scenario.sh maps/lane_add_junction. Asserted from the plant's poses, SUMO's fcd.xml and
+coopdrive run maps/lane_add_junction. Asserted from the plant's poses, SUMO's fcd.xml and
 the network's lane shapes (read from the .net.xml), independently of the planner's reference path:
 - the run is ok and safe, both AVs arrive, kpi.json counts no contact;
 - at every step each AV's centre of gravity lies within 0.3 m of the centre line of

@@ -17,7 +17,7 @@ import shutil
 import unittest
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
-if not os.path.isfile(os.path.join(ROOT, 'scripts', 'run_scenario.sh')):
+if not os.path.isdir(os.path.join(ROOT, 'python', 'coopdrive_tools')):
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
 RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with this test's Python

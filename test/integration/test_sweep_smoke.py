@@ -22,7 +22,7 @@ import unittest
 import yaml
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
-if not os.path.isfile(os.path.join(ROOT, 'scripts', 'run_scenario.sh')):  # an installed copy: the package's share folder
+if not os.path.isdir(os.path.join(ROOT, 'python', 'coopdrive_tools')):  # an installed copy: the package's share folder
     import rospkg
     ROOT = rospkg.RosPack().get_path('coopdrive')
 SWEEP = [sys.executable, '-m', 'coopdrive_tools', 'sweep']  # coopdrive sweep, with this test's Python
@@ -117,7 +117,7 @@ class SmokeSweep(unittest.TestCase):
             self.assertEqual(float(r['travel_time_s']), kpi['travel_time_s'])
             self.assertEqual(float(r['solve_p99_ms']), kpi['solve_time_ms']['p99'])
             self.assertEqual(r['status'], 'ok' if done['exit_code'] == 0 else 'failed')
-            self.assertIn('run_scenario.sh', read_text(os.path.join(d, 'run.log')))
+            self.assertIn('coopdrive_tools run', read_text(os.path.join(d, 'run.log')))
         # the exit code is the rows' verdict; a failed run is named with its log
         self.assertEqual(self.rc1 == 0, all(r['status'] == 'ok' for r in self.rows1), self.log1)
         for r in self.rows1:

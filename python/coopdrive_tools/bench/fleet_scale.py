@@ -3,7 +3,7 @@ stack, plus background traffic on the Bologna network (maps/bologna_acosta's
 net, coopdrive make-scenario fleet; above 40 AVs with --lanes-apart), for N in --avs (default 1 5 10 20).
 Per N, --repeats runs (default 1: a 20-AV run is minutes), each headless in
 lockstep at full speed, its own ROS master and V2X port block
-(scripts/run_scenario.sh). Reports per N:
+(coopdrive run). Reports per N:
   - the real-time factor (kpi.json: simulated / wall time of the stepping loop)
   - per-AV solve time p99 (median and max over the AVs) and deadline misses
   - start-up: roslaunch start to the first SUMO step (the bridge's log line)
@@ -172,7 +172,7 @@ def run_once(n, duration, out_root, seed, launch_args=()):
     out = os.path.join(out_root, 'runs')
     env = dict(os.environ, OUT_DIR=out)
     t0 = time.time()
-    proc = subprocess.Popen([os.path.join(ROOT, 'scripts', 'run_scenario.sh'), folder] + list(launch_args), env=env,
+    proc = subprocess.Popen([sys.executable, '-m', 'coopdrive_tools', 'run', folder] + list(launch_args), env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     sampler = CpuSampler(proc.pid, os.path.join(out, 'fleet_%d' % n))
     sampler.start()

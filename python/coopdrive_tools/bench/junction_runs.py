@@ -4,7 +4,7 @@ default Krauss car; coopdrive_tools.sumo.baseline), run side by side per seed:
 
     coopdrive bench junctions [--seeds 1-10] [--scenarios actuated_intersection,bologna_acosta] [--out out/junctions]
 
-Per scenario and seed: make run's script (scripts/run_scenario.sh, headless,
+Per scenario and seed: make run's runner (coopdrive run, headless,
 its own ports) writes kpi.json with the baseline block; this collects stops,
 travel time, red violations (kpi and SUMO's records), collisions, solve
 median / p99 / max, deadline misses, fallback and hold cycles, real-time
@@ -52,7 +52,7 @@ def main(argv=None):
         for seed in seeds(a.seeds):
             out = os.path.join(a.out, '%s_seed%d' % (name, seed))
             env = dict(os.environ, OUT_DIR=out)
-            p = subprocess.run([os.path.join(ROOT, 'scripts', 'run_scenario.sh'), folder, 'seed:=%d' % seed],
+            p = subprocess.run([sys.executable, '-m', 'coopdrive_tools', 'run', folder, 'seed:=%d' % seed],
                                env=env, capture_output=True, text=True)
             kpi_path = os.path.join(out, name, 'kpi.json')
             if not os.path.exists(kpi_path):
