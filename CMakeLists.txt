@@ -107,7 +107,7 @@ target_include_directories(coopdrive_tactical PUBLIC include)
 target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common coopdrive_world)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
+add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/uper.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
             src/v2x/step_frame.cpp src/v2x/stepped_channel.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB)
@@ -213,9 +213,12 @@ target_compile_options(sumo_outputs PRIVATE ${COOPDRIVE_WARNINGS})
 add_executable(scenario_info src/apps/scenario_info.cpp)
 target_link_libraries(scenario_info coopdrive_map)
 target_compile_options(scenario_info PRIVATE ${COOPDRIVE_WARNINGS})
+add_executable(its_codec src/apps/its_codec.cpp)  # the ETSI ITS UPER codec for the interop tests (pycrate)
+target_link_libraries(its_codec coopdrive_v2x)
+target_compile_options(its_codec PRIVATE ${COOPDRIVE_WARNINGS})
 # The Python tools run these without a sourced setup.bash as well: the installed
 # ones find the package's libraries next to them (lib/coopdrive/.. = lib).
-set_target_properties(sumo_outputs scenario_info PROPERTIES INSTALL_RPATH "$ORIGIN/..")
+set_target_properties(sumo_outputs scenario_info its_codec PROPERTIES INSTALL_RPATH "$ORIGIN/..")
 add_executable(planner_demo src/apps/planner_demo.cpp)
 target_link_libraries(planner_demo coopdrive_planning)
 target_compile_options(planner_demo PRIVATE ${COOPDRIVE_WARNINGS})
@@ -232,7 +235,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs scenario_info ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs scenario_info its_codec ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -260,7 +263,7 @@ if(CATKIN_ENABLE_TESTING)
   # the world model's test net (lam_net.hpp).
   set(COOPDRIVE_UNIT_TESTS
     infra/test_aglosa:infra infra/test_spat:infra infra/test_rsu_layout:infra,world
-    v2x/test_codec:v2x v2x/test_channel:v2x v2x/test_spoof:v2x v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
+    v2x/test_codec:v2x v2x/test_uper:v2x v2x/test_channel:v2x v2x/test_spoof:v2x v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
     tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
     tactical_core/test_tactical_core:tactical_core tactical_core/test_v2x_compose:tactical_core
     sumo/test_sumo_session:sumo,map sumo/test_sumo_outputs:sumo
@@ -301,7 +304,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_platoon PRIVATE ${COOPDRIVE_TEST_DEFS})
   target_compile_options(test_platoon PRIVATE ${COOPDRIVE_WARNINGS})
   # The decoder fuzz test: codec sources rebuilt with AddressSanitizer + UBSan.
-  catkin_add_gtest(test_codec_fuzz test/unit/v2x/test_codec_fuzz.cpp src/v2x/codec.cpp)
+  catkin_add_gtest(test_codec_fuzz test/unit/v2x/test_codec_fuzz.cpp src/v2x/codec.cpp src/v2x/uper.cpp)
   target_include_directories(test_codec_fuzz PRIVATE include)
   target_link_libraries(test_codec_fuzz ZLIB::ZLIB gtest_main)
   set(COOPDRIVE_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -14,8 +14,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 # Matplotlib from the Debian packages below) plus the coopdrive_tools package (python/,
 # editable: it works on this tree) and the sweep's Ray and progress bar from PyPI. The
 # workspace is built with this Python (Makefile PYTHON_EXECUTABLE), so the rostests'
-# scripts import coopdrive_tools too.
-TOOLS_PIP=("ray>=2.9,<3" "tqdm>=4")
+# scripts import coopdrive_tools too. pycrate (pinned) is the independent ASN.1 decoder the
+# V2X interop tests check the stack's ETSI ITS codec against (python/tests/test_its_interop.py).
+TOOLS_PIP=("ray>=2.9,<3" "tqdm>=4" "pycrate==0.8.1")
 # package_venv <venv>: coopdrive_tools of this tree importable in <venv> (editable, no deps).
 package_venv() {
   local venv=$1
@@ -28,12 +29,12 @@ package_venv() {
 }
 tools_venv() {
   local venv=$root/.venv/tools
-  if ! { [ -x "$venv/bin/python" ] && "$venv/bin/python" -c "import ray, yaml, tqdm, rospy" 2>/dev/null; }; then
+  if ! { [ -x "$venv/bin/python" ] && "$venv/bin/python" -c "import ray, yaml, tqdm, rospy, pycrate_asn1dir.ITS" 2>/dev/null; }; then
     echo "install_deps: setting up $venv (PyPI: ${TOOLS_PIP[*]}; Debian's site packages)"
     /usr/bin/python3 -m venv --system-site-packages "$venv"
     "$venv/bin/pip" install -q --disable-pip-version-check "${TOOLS_PIP[@]}"
-    "$venv/bin/python" -c "import ray, yaml, tqdm, rospy" ||
-      { echo "install_deps: $venv: ray / yaml / tqdm / rospy do not import" >&2; exit 1; }
+    "$venv/bin/python" -c "import ray, yaml, tqdm, rospy, pycrate_asn1dir.ITS" ||
+      { echo "install_deps: $venv: ray / yaml / tqdm / rospy / pycrate do not import" >&2; exit 1; }
   fi
   package_venv "$venv"
 }

@@ -14,6 +14,10 @@
 #include <zlib.h>
 
 #include "coopdrive/v2x/codec.hpp"
+#include "coopdrive/v2x/its/cam.hpp"
+#include "coopdrive/v2x/its/mapem.hpp"
+#include "coopdrive/v2x/its/spatem.hpp"
+#include "coopdrive/v2x/uper.hpp"
 
 using namespace coopdrive::v2x;
 
@@ -130,3 +134,47 @@ TEST(V2xFuzz, MutatedDatagramsOfEveryType) {
   for (int e = 0; e < static_cast<int>(DecodeError::kCount); ++e)
     EXPECT_GT(dec.dropped(static_cast<DecodeError>(e)), 0u) << toString(static_cast<DecodeError>(e));
 }
+
+// The ETSI ITS UPER decoder (uper.hpp, the CAM, SPATEM and MAPEM of its/): mutated frames of random
+// messages. A frame that decodes is inside every constraint; no read past a frame, no undefined
+// shift, no allocation beyond what the frame's bits can hold.
+namespace {
+template <class T>
+void fuzzUper(const char* what, std::uint32_t seed) {
+  namespace uper = coopdrive::v2x::uper;
+  std::vector<std::vector<std::uint8_t>> seeds;
+  for (std::uint64_t s = 1; s <= 64; ++s) seeds.push_back(uper::encode(uper::random<T>(s)));
+  int runs = 100000;
+  if (const char* env = std::getenv("COOPDRIVE_FUZZ_RUNS")) runs = std::stoi(env);
+  std::mt19937 rng(seed);
+  int accepted = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int run = 0; run < runs; ++run) {
+    std::vector<std::uint8_t> d = seeds[run % seeds.size()];
+    const int mutations = 1 + static_cast<int>(rng() % 4);
+    for (int k = 0; k < mutations; ++k) {
+      switch (rng() % 5) {
+        case 0: if (!d.empty()) d[rng() % d.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8)); break;
+        case 1: if (!d.empty()) d[rng() % d.size()] = static_cast<std::uint8_t>(rng()); break;
+        case 2: d.resize(rng() % (d.size() + 1)); break;
+        case 3: for (int j = 0; j < 4 && !d.empty(); ++j) d[rng() % d.size()] = 0xff; break;  // long lengths
+        default: d.resize(d.size() + rng() % 32, static_cast<std::uint8_t>(rng())); break;
+      }
+    }
+    try {
+      const T m = uper::decode<T>(d);
+      ++accepted;
+      EXPECT_EQ(uper::validate(m), "");
+    } catch (const uper::DecodeError&) {
+    }
+  }
+  std::printf("fuzz: %d mutated UPER %s, %d decoded, %.1f s under ASan + UBSan\n", runs, what, accepted,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  EXPECT_GT(accepted, 0);  // some mutations leave a valid frame: the decoder's paths were run
+  EXPECT_LT(accepted, runs);
+}
+}  // namespace
+
+TEST(V2xFuzz, MutatedUperCams) { fuzzUper<its::Cam>("CAMs", 20261225); }
+TEST(V2xFuzz, MutatedUperSpatems) { fuzzUper<its::Spatem>("SPATEMs", 20261226); }
+TEST(V2xFuzz, MutatedUperMapems) { fuzzUper<its::Mapem>("MAPEMs", 20261227); }
