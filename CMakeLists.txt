@@ -230,6 +230,10 @@ target_compile_options(map_load PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
+  # The ETSI ITS codec's encode / decode per message (coopdrive bench its: beside pycrate's).
+  add_executable(its_bench bench/its_bench.cpp)
+  target_link_libraries(its_bench coopdrive_v2x benchmark::benchmark)
+  target_compile_options(its_bench PRIVATE ${COOPDRIVE_WARNINGS})
   add_executable(planner_bench bench/planner_bench.cpp)
   target_link_libraries(planner_bench coopdrive_planning benchmark::benchmark)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})

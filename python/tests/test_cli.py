@@ -8,7 +8,8 @@ import pytest
 from conftest import coopdrive, tree_state
 from coopdrive_tools import ROOT, cli, generators, plots
 
-COMMANDS = [['run'], ['record'], ['replay'], ['sweep'], ['check'], ['bench', 'fleet'], ['bench', 'junctions']] + \
+COMMANDS = [['run'], ['record'], ['replay'], ['sweep'], ['check'], ['bench', 'fleet'], ['bench', 'junctions'],
+            ['bench', 'its']] + \
     [['plot', k] for k in cli.PLOTS] + [['make-scenario', g] for g in cli.GENERATORS] + [[s] for s in cli.STEPS]
 
 
