@@ -14,6 +14,7 @@
 #include <zlib.h>
 
 #include "coopdrive/v2x/codec.hpp"
+#include "coopdrive/v2x/geonet.hpp"
 #include "coopdrive/v2x/its/cam.hpp"
 #include "coopdrive/v2x/its/mapem.hpp"
 #include "coopdrive/v2x/its/spatem.hpp"
@@ -178,3 +179,50 @@ void fuzzUper(const char* what, std::uint32_t seed) {
 TEST(V2xFuzz, MutatedUperCams) { fuzzUper<its::Cam>("CAMs", 20261225); }
 TEST(V2xFuzz, MutatedUperSpatems) { fuzzUper<its::Spatem>("SPATEMs", 20261226); }
 TEST(V2xFuzz, MutatedUperMapems) { fuzzUper<its::Mapem>("MAPEMs", 20261227); }
+
+// GeoNetworking + BTP-B frames (geonet.hpp) around UPER CAMs: a frame that decodes has a
+// payload length that is the frame's and encodes back to as many octets, and its payload goes
+// on to the UPER decoder.
+TEST(V2xFuzz, MutatedGeoNetworkingFrames) {
+  namespace uper = coopdrive::v2x::uper;
+  std::vector<std::vector<std::uint8_t>> seeds;
+  for (std::uint64_t s = 1; s <= 32; ++s) {
+    gn::Frame f;
+    f.kind = s % 2 ? gn::Kind::kSingleHopBroadcast : gn::Kind::kGeoBroadcast;
+    f.source.latitude = static_cast<std::int32_t>(s * 1000);
+    f.payload = uper::encode(uper::random<its::Cam>(s));
+    seeds.push_back(gn::encode(f));
+  }
+  int runs = 100000;
+  if (const char* env = std::getenv("COOPDRIVE_FUZZ_RUNS")) runs = std::stoi(env);
+  std::mt19937 rng(20261228);
+  int frames = 0, cams = 0;
+  for (int run = 0; run < runs; ++run) {
+    std::vector<std::uint8_t> d = seeds[run % seeds.size()];
+    const int mutations = 1 + static_cast<int>(rng() % 3);
+    for (int k = 0; k < mutations; ++k) {
+      switch (rng() % 4) {
+        case 0: if (!d.empty()) d[rng() % d.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8)); break;
+        case 1: if (!d.empty()) d[rng() % 60 % d.size()] = static_cast<std::uint8_t>(rng()); break;  // the headers
+        case 2: d.resize(rng() % (d.size() + 1)); break;
+        default: d.resize(d.size() + rng() % 16, static_cast<std::uint8_t>(rng())); break;
+      }
+    }
+    try {
+      const gn::Frame f = gn::decode(d);
+      ++frames;
+      // Reserved bits are ignored on receipt: what was read encodes to a frame that reads the same.
+      const std::vector<std::uint8_t> again = gn::encode(f);
+      EXPECT_EQ(gn::encode(gn::decode(again)), again);
+      EXPECT_EQ(again.size(), d.size());
+      const its::Cam c = uper::decode<its::Cam>(f.payload);
+      ++cams;
+      EXPECT_EQ(uper::validate(c), "");
+    } catch (const gn::DecodeError&) {
+    } catch (const uper::DecodeError&) {
+    }
+  }
+  std::printf("fuzz: %d mutated GN frames, %d decoded, %d with a CAM inside\n", runs, frames, cams);
+  EXPECT_GT(cams, 0);
+  EXPECT_LT(frames, runs);
+}
