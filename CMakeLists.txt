@@ -78,7 +78,7 @@ target_compile_options(coopdrive_model PRIVATE ${COOPDRIVE_WARNINGS})
 find_path(PUGIXML_INCLUDE_DIR pugixml.hpp REQUIRED)
 find_library(PUGIXML_LIBRARY pugixml REQUIRED)
 find_package(ZLIB REQUIRED)
-add_library(coopdrive_map src/map/hd_map.cpp src/map/scenario.cpp src/map/path_lanes.cpp)
+add_library(coopdrive_map src/map/hd_map.cpp src/map/scenario.cpp src/map/path_lanes.cpp src/map/geo.cpp)
 target_include_directories(coopdrive_map PUBLIC include)
 target_include_directories(coopdrive_map SYSTEM PRIVATE ${PUGIXML_INCLUDE_DIR})
 target_link_libraries(coopdrive_map PUBLIC coopdrive_common ${PUGIXML_LIBRARY} PRIVATE ZLIB::ZLIB)  # .net.xml.gz
@@ -113,13 +113,13 @@ target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp src/infra/rsu_layout.cpp)
+add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp src/infra/rsu_layout.cpp src/infra/mapem.cpp)
 target_include_directories(coopdrive_infra PUBLIC include)
 target_link_libraries(coopdrive_infra PUBLIC coopdrive_map coopdrive_v2x)
 target_compile_options(coopdrive_infra PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The world model (what is where, per cycle) both decision layers read.
-add_library(coopdrive_world src/world/world_model.cpp)
+add_library(coopdrive_world src/world/world_model.cpp src/world/mapem_match.cpp)
 target_include_directories(coopdrive_world PUBLIC include)
 target_link_libraries(coopdrive_world PUBLIC coopdrive_map coopdrive_infra coopdrive_v2x)
 target_compile_options(coopdrive_world PRIVATE ${COOPDRIVE_WARNINGS})
@@ -279,7 +279,7 @@ if(CATKIN_ENABLE_TESTING)
     model/test_single_track:planning
     planning/test_rk4:planning planning/test_derivatives:planning planning/test_ocp:planning
     planning/test_moving_horizon:planning planning/test_params:planning planning/test_sqp:planning
-    world/test_world_model:world dmm/test_dmm:dmm dmm/test_extract:dmm)
+    world/test_world_model:world world/test_mapem_match:world dmm/test_dmm:dmm dmm/test_extract:dmm)
   foreach(entry ${COOPDRIVE_UNIT_TESTS})
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 t)

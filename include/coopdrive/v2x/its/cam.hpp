@@ -15,8 +15,6 @@ namespace its {
 
 // ---------------------------------------------------------------- common data (DE / DF)
 
-using Latitude = Int<-900000000, 900000001>;     ///< 0.1 micro-degree, 900000001 = unavailable
-using Longitude = Int<-1800000000, 1800000001>;  ///< 0.1 micro-degree, 1800000001 = unavailable
 using HeadingValue = Int<0, 3601>;               ///< 0.1 degree, 3601 = unavailable
 using StationType = Int<0, 255>;                 ///< 5 = passengerCar, 15 = roadSideUnit
 

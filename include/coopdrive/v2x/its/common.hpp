@@ -41,6 +41,9 @@ struct ItsPduHeader {
   }
 };
 
+using Latitude = Int<-900000000, 900000001>;     ///< 0.1 micro-degree, 900000001 = unavailable
+using Longitude = Int<-1800000000, 1800000001>;  ///< 0.1 micro-degree, 1800000001 = unavailable
+
 /// RegionalExtension ::= SEQUENCE { regionId RegionId, regExtValue <open type> } (DSRC): a
 /// region's addition, kept as its octets (the MAVEN additions use their own, docs).
 struct RegionalExtension {
