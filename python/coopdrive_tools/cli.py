@@ -27,7 +27,6 @@ unknown argument exits 2. Installed into .venv/tools by scripts/install_deps.sh
 """
 import importlib
 import os
-import re
 import sys
 
 from coopdrive_tools import ROOT, __version__
@@ -48,7 +47,6 @@ BENCH = {'planner': ('coopdrive_tools.bench.run', 'bench'), 'peer': ('coopdrive_
 STEPS = {'baseline': 'coopdrive_tools.sumo.baseline', 'red-lights': 'coopdrive_tools.sumo.red',
          'launch': 'coopdrive_tools.launch', 'verdict': 'coopdrive_tools.verdict',
          'test-summary': 'coopdrive_tools.testsummary'}
-LAUNCH_ARG = re.compile(r'^[A-Za-z_][A-Za-z0-9_]*:=')
 
 
 class UsageError(Exception):

@@ -59,7 +59,6 @@ def run_roslaunch(cmd, env, log_dir, timeout=600, while_running=None):
     """Runs a roslaunch command line with ROS_LOG_DIR=log_dir, its output in a file (a node
     left behind cannot hold a pipe open), SIGINT after `timeout` s, then reaps what it left.
     while_running(proc) is called once it started. Returns (exit code, output)."""
-    import signal as _signal
     import subprocess
     import tempfile
     env = dict(env, ROS_LOG_DIR=log_dir)
@@ -70,12 +69,7 @@ def run_roslaunch(cmd, env, log_dir, timeout=600, while_running=None):
                 while_running(proc)
             proc.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
-            proc.send_signal(_signal.SIGINT)
-            try:
-                proc.wait(timeout=60)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
+            _end(proc, grace=60.0)
         finally:
             left = reap(log_dir)
         f.seek(0)

@@ -231,51 +231,42 @@ def _parse(ap, argv):
     return a
 
 
+def _guarded(prog, fn, *args):
+    """fn(*args), its exit code; an environment that cannot be set up is exit 1, an interrupt 130
+    (the session ended its master and freed its ports on the way out)."""
+    try:
+        return fn(*args)
+    except RuntimeError as e:
+        sys.stderr.write('%s: %s\n' % (prog, e))
+        return 1
+    except KeyboardInterrupt:
+        sys.stderr.write('%s: interrupted\n' % prog)
+        return 130
+
+
 def main_run(argv=None):
     ap = _parser('coopdrive run', 'Runs a scenario folder headless to its end, one isolated ROS run. Exit 0 only '
                  'if the run is ok and safe; 2 for bad input before the launch, 1 at or after it.',
                  ('folder', 'a scenario folder (scenario.yaml beside a .sumocfg)'), out=True)
     a = _parse(ap, sys.argv[1:] if argv is None else argv)
-    try:
-        return run_scenario(a.folder, a.launch_args, a.out)
-    except RuntimeError as e:
-        sys.stderr.write('run_scenario: %s\n' % e)
-        return 1
-    except KeyboardInterrupt:  # the session ended its master and freed its ports on the way out
-        sys.stderr.write('run_scenario: interrupted\n')
-        return 130
+    return _guarded('run_scenario', run_scenario, a.folder, a.launch_args, a.out)
 
 
 def main_record(argv=None):
     ap = _parser('coopdrive record', 'Records a GLOSA session on maps/griesheim_track (its RSU sends AGLOSA) '
                  'into a bag, with its plot.', ('bag', 'the bag to write'))
     a = _parse(ap, sys.argv[1:] if argv is None else argv)
-    try:
-        return record(a.bag, a.launch_args)
-    except RuntimeError as e:
-        sys.stderr.write('record_glosa: %s\n' % e)
-        return 1
-    except KeyboardInterrupt:  # the session ended its master and freed its ports on the way out
-        sys.stderr.write('record_glosa: interrupted\n')
-        return 130
+    return _guarded('record_glosa', record, a.bag, a.launch_args)
 
 
 def main_replay(argv=None):
     ap = _parser('coopdrive replay', 'Drives maps/griesheim_track from a recorded GLOSA bag with no RSU.',
                  ('bag', 'the recording (default test/data/glosa_griesheim.bag)'), nargs='?')
-    argv = list(sys.argv[1:] if argv is None else argv)
-    a = _parse(ap, argv)
+    a = _parse(ap, list(sys.argv[1:] if argv is None else argv))
     if a.bag is not None and LAUNCH_ARG.match(a.bag):  # only launch args: the default bag
         a.launch_args.insert(0, a.bag)
         a.bag = None
-    try:
-        return replay(a.bag, a.launch_args)
-    except RuntimeError as e:
-        sys.stderr.write('replay_glosa: %s\n' % e)
-        return 1
-    except KeyboardInterrupt:  # the session ended its master and freed its ports on the way out
-        sys.stderr.write('replay_glosa: interrupted\n')
-        return 130
+    return _guarded('replay_glosa', replay, a.bag, a.launch_args)
 
 
 if __name__ == '__main__':

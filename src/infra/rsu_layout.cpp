@@ -19,6 +19,41 @@ std::vector<Eigen::Vector2d> RsuLayout::sites() const {
   return out;
 }
 
+RsuSignal rsuSignal(const map::HdMap& m, const std::string& id) {
+  const map::SignalProgram& prog = m.signalPrograms().at(id);
+  RsuSignal s;
+  s.id = id;
+  s.program_id = prog.program_id;
+  s.type = prog.type;
+  s.fixed_time = prog.fixedTime();
+  for (const auto& ph : prog.phases) s.phases.push_back({ph.duration, ph.min_dur, ph.max_dur, ph.state});
+  // One advice per ingress lane: its straight link if it has one, else its first.
+  std::map<std::string, const map::Connection*> by_lane;
+  Eigen::Vector2d sum(0.0, 0.0);
+  int links = 0;
+  for (const map::Connection& c : m.connections()) {
+    if (c.tl != id || m.edge(c.from_edge).internal) continue;
+    const std::string lane = m.edge(c.from_edge).lanes.at(c.from_lane);
+    sum += m.lane(lane).shape.back();
+    ++links;
+    auto& best = by_lane[lane];
+    if (best == nullptr || (c.dir == 's' && best->dir != 's')) best = &c;
+  }
+  if (links > 0) s.site = Eigen::Vector2d(sum / static_cast<double>(links));
+  for (const auto& [lane_id, c] : by_lane) {
+    RsuIngress in;
+    in.lane = lane_id;
+    in.link_index = c->link_index;
+    in.limit = m.lane(lane_id).speed;
+    in.stop_line = m.lane(lane_id).shape.back();
+    for (const map::Connection& k : m.connections())
+      if (k.tl == id && m.edge(k.from_edge).lanes.at(k.from_lane) == lane_id)
+        in.egress.push_back(m.edge(k.to_edge).lanes.at(k.to_lane));
+    s.ingress.push_back(in);
+  }
+  return s;
+}
+
 std::optional<RsuLayout> loadRsuLayout(const map::Scenario& sc, const map::HdMap& m) {
   if (!sc.infrastructure || sc.infrastructure.IsNull()) return std::nullopt;
   const std::string ctx = sc.folder + "/scenario.yaml:infrastructure";
@@ -40,37 +75,7 @@ std::optional<RsuLayout> loadRsuLayout(const map::Scenario& sc, const map::HdMap
   }
   for (const auto& [id, prog] : m.signalPrograms()) {
     if (!all && !wanted.count(id)) continue;
-    RsuSignal s;
-    s.id = id;
-    s.program_id = prog.program_id;
-    s.type = prog.type;
-    s.fixed_time = prog.fixedTime();
-    for (const auto& ph : prog.phases) s.phases.push_back({ph.duration, ph.min_dur, ph.max_dur, ph.state});
-    // One advice per ingress lane: its straight link if it has one, else its first.
-    std::map<std::string, const map::Connection*> by_lane;
-    Eigen::Vector2d sum(0.0, 0.0);
-    int links = 0;
-    for (const map::Connection& c : m.connections()) {
-      if (c.tl != id || m.edge(c.from_edge).internal) continue;
-      const std::string lane = m.edge(c.from_edge).lanes.at(c.from_lane);
-      sum += m.lane(lane).shape.back();
-      ++links;
-      auto& best = by_lane[lane];
-      if (best == nullptr || (c.dir == 's' && best->dir != 's')) best = &c;
-    }
-    if (links > 0) s.site = Eigen::Vector2d(sum / static_cast<double>(links));
-    for (const auto& [lane_id, c] : by_lane) {
-      RsuIngress in;
-      in.lane = lane_id;
-      in.link_index = c->link_index;
-      in.limit = m.lane(lane_id).speed;
-      in.stop_line = m.lane(lane_id).shape.back();
-      for (const map::Connection& k : m.connections())
-        if (k.tl == id && m.edge(k.from_edge).lanes.at(k.from_lane) == lane_id)
-          in.egress.push_back(m.edge(k.to_edge).lanes.at(k.to_lane));
-      s.ingress.push_back(in);
-    }
-    out.signals.push_back(std::move(s));
+    out.signals.push_back(rsuSignal(m, id));
     wanted.erase(id);
   }
   if (!wanted.empty()) throw std::invalid_argument(ctx + ".signals names unknown traffic light '" + *wanted.begin() + "'");

@@ -54,6 +54,10 @@ struct RsuLayout {
   std::vector<Eigen::Vector2d> sites() const;
 };
 
+/// One traffic light of `net` as the RSU serves it (program, phases, ingress lanes, site).
+/// @throws std::out_of_range if `net` has no program `id`.
+RsuSignal rsuSignal(const map::HdMap& net, const std::string& id);
+
 /// The scenario's infrastructure over `net` (the scenario's net, with the
 /// signal programs of its additional files if the caller loaded them);
 /// nullopt when the scenario has none (no or a null `infrastructure:`).

@@ -26,22 +26,8 @@ const map::HdMap& grid() {
   return m;
 }
 
-/// The signal as infra::loadRsuLayout reads it (phases, site = the centroid of its stop lines).
-infra::RsuSignal signal(const std::string& id) {
-  const map::HdMap& m = grid();
-  infra::RsuSignal s;
-  s.id = id;
-  for (const auto& ph : m.signalPrograms().at(id).phases) s.phases.push_back({ph.duration, ph.min_dur, ph.max_dur, ph.state});
-  Vector2d sum(0.0, 0.0);
-  int n = 0;
-  for (const map::Connection& c : m.connections()) {
-    if (c.tl != id || m.edge(c.from_edge).internal) continue;
-    sum += m.lane(m.edge(c.from_edge).lanes.at(static_cast<std::size_t>(c.from_lane))).shape.back();
-    ++n;
-  }
-  s.site = sum / n;
-  return s;
-}
+/// The signal as the RSU serves it (infra::rsuSignal, what loadRsuLayout reads).
+infra::RsuSignal signal(const std::string& id) { return infra::rsuSignal(grid(), id); }
 
 /// The RSU's own frame: the AV's projection of (R p + shift), a survey that is off.
 class Skewed : public map::Projection {
@@ -208,18 +194,8 @@ TEST(MapemMatch, OnBolognasSignalsEveryLaneIsMatchedToItsOwn) {
   for (const auto& [deg, shift] : std::vector<std::pair<double, Vector2d>>{
            {0.0, Vector2d(0.0, 0.0)}, {2.0, Vector2d(1.0, -0.5)}, {-4.0, Vector2d(2.5, 1.0)}, {9.0, Vector2d(4.0, -4.0)}})
   for (const auto& [id, prog] : m.signalPrograms()) {
-    infra::RsuSignal s;
-    s.id = id;
-    for (const auto& ph : prog.phases) s.phases.push_back({ph.duration, ph.min_dur, ph.max_dur, ph.state});
-    Vector2d sum(0.0, 0.0);
-    int n = 0;
-    for (const map::Connection& c : m.connections())
-      if (c.tl == id && !m.edge(c.from_edge).internal) {
-        sum += m.lane(m.edge(c.from_edge).lanes.at(static_cast<std::size_t>(c.from_lane))).shape.back();
-        ++n;
-      }
-    if (n == 0) continue;
-    s.site = sum / n;
+    const infra::RsuSignal s = infra::rsuSignal(m, id);
+    if (!s.site) continue;
     const Skewed rsu(plane(), deg, shift, *s.site);
     const infra::MapemLayout b = infra::buildMapem(m, s, rsu, {});
     const world::MapemMatch got = world::matchMapem(b.intersection, m, plane(), {});
