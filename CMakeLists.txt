@@ -113,13 +113,14 @@ target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp src/infra/rsu_layout.cpp src/infra/mapem.cpp)
+add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp src/infra/rsu_layout.cpp src/infra/mapem.cpp
+            src/infra/rsu_broadcast.cpp)
 target_include_directories(coopdrive_infra PUBLIC include)
 target_link_libraries(coopdrive_infra PUBLIC coopdrive_map coopdrive_v2x)
 target_compile_options(coopdrive_infra PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The world model (what is where, per cycle) both decision layers read.
-add_library(coopdrive_world src/world/world_model.cpp src/world/mapem_match.cpp)
+add_library(coopdrive_world src/world/world_model.cpp src/world/mapem_match.cpp src/world/v2x_receiver.cpp)
 target_include_directories(coopdrive_world PUBLIC include)
 target_link_libraries(coopdrive_world PUBLIC coopdrive_map coopdrive_infra coopdrive_v2x)
 target_compile_options(coopdrive_world PRIVATE ${COOPDRIVE_WARNINGS})
@@ -267,7 +268,7 @@ if(CATKIN_ENABLE_TESTING)
   # the world model's test net (lam_net.hpp).
   set(COOPDRIVE_UNIT_TESTS
     infra/test_aglosa:infra infra/test_spat:infra infra/test_rsu_layout:infra,world
-    v2x/test_codec:v2x v2x/test_uper:v2x v2x/test_geonet:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:v2x v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
+    v2x/test_codec:v2x v2x/test_uper:v2x v2x/test_geonet:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
     tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
     tactical_core/test_tactical_core:tactical_core tactical_core/test_v2x_compose:tactical_core
     sumo/test_sumo_session:sumo,map sumo/test_sumo_outputs:sumo
@@ -279,7 +280,7 @@ if(CATKIN_ENABLE_TESTING)
     model/test_single_track:planning
     planning/test_rk4:planning planning/test_derivatives:planning planning/test_ocp:planning
     planning/test_moving_horizon:planning planning/test_params:planning planning/test_sqp:planning
-    world/test_world_model:world world/test_mapem_match:world dmm/test_dmm:dmm dmm/test_extract:dmm)
+    world/test_world_model:world world/test_mapem_match:world world/test_v2x_receiver:world dmm/test_dmm:dmm dmm/test_extract:dmm)
   foreach(entry ${COOPDRIVE_UNIT_TESTS})
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 t)

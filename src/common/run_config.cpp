@@ -30,6 +30,19 @@ V2xConfig readV2xConfig(const ParamSource& p) {
   c.channel.corrupt = p.number("channel/corrupt");
   c.channel.spoof = p.text("channel/spoof");
   c.max_future_skew = p.number("max_future_skew");
+  c.its.rsu_station_id = p.integer("its/rsu_station_id");
+  c.its.mapem_interval = p.number("its/mapem_interval");
+  c.its.utc_second_of_hour_at_zero = p.number("its/utc_second_of_hour_at_zero");
+  c.its.origin_latitude = p.number("its/origin_latitude");
+  c.its.origin_longitude = p.number("its/origin_longitude");
+  c.its.match.max_mean_distance = p.number("its/match/max_mean_distance");
+  c.its.match.max_end_distance = p.number("its/match/max_end_distance");
+  c.its.match.max_heading = p.number("its/match/max_heading");
+  c.its.match.ambiguity_margin = p.number("its/match/ambiguity_margin");
+  c.its.match.search_radius = p.number("its/match/search_radius");
+  c.its.match.max_rotation = p.number("its/match/max_rotation");
+  c.its.match.max_shift = p.number("its/match/max_shift");
+  c.its.match.fit_iterations = p.integer("its/match/fit_iterations");
   return c;
 }
 

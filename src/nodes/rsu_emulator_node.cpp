@@ -1,36 +1,39 @@
 // rsu_emulator: the emulated road-side unit. For each signal scenario.yaml
 // names (infrastructure.signals), from SUMO's program (the net's, or the one an
-// additional file of the .sumocfg loads) and /sumo/signals, the SPaT timing
-// (min / likely / max end and confidence: infra::SignalPredictor, exact for
-// fixed-time programs, predicted for actuated ones), the AGLOSA zones and
-// speeds per ingress lane (infra::aglosaZones on the robust timing) and the LAM
-// rules (scenario.yaml's infrastructure: infra::loadRsuLayout), encoded
-// (v2x::encode) and sent over UDP at
-// infrastructure.broadcast_rate: each datagram once, from the RSU's port of the
-// run's block to the v2x_channel's port (src/nodes/v2x_ports.hpp), which
-// forwards it to the AVs. In the run's step (docs/architecture.md §2.3): it
-// reads the signals of /sumo/step t, and sends step t's datagrams as step
-// frames followed by the step's end frame (v2x/step_frame.hpp), also when it
-// has nothing to send; the step again (the bridge waiting) sends the same
+// additional file of the .sumocfg loads) and /sumo/signals: its MAPEM (built
+// from the net, the MAPEM's own lane ids and signal groups), its SPATEM (per
+// signal group the min / likely / max end and confidence: infra::SignalPredictor,
+// exact for fixed-time programs, predicted for actuated ones; with AGLOSA the
+// zone speeds as AdvisorySpeed) and its LAM rules (MAVEN's LAM), each in a
+// GeoNetworking single-hop broadcast frame with BTP-B (infra::RsuBroadcaster,
+// docs/v2x_wire_format.md), sent over UDP: each frame once, from the RSU's port
+// of the run's block to the v2x_channel's port (src/nodes/v2x_ports.hpp), which
+// forwards it to the AVs. SPATEM and LAM at infrastructure.broadcast_rate, the
+// MAPEM every its.mapem_interval. In the run's step (docs/architecture.md
+// §2.3): it reads the signals of /sumo/step t, and sends step t's frames as
+// step frames followed by the step's end frame (v2x/step_frame.hpp), also when
+// it has nothing to send; the step again (the bridge waiting) sends the same
 // frames again. Nothing but end frames when the scenario has no
 // infrastructure or ~enabled is false (the "advice off" runs).
 #include <cmath>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include <ros/ros.h>
 
 #include "coopdrive/SimStep.h"
 #include "coopdrive/infra/aglosa.hpp"
+#include "coopdrive/infra/rsu_broadcast.hpp"
 #include "coopdrive/infra/rsu_layout.hpp"
 #include "coopdrive/infra/spat.hpp"
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/map/scenario.hpp"
-#include "coopdrive/v2x/codec.hpp"
 #include "coopdrive/v2x/step_frame.hpp"
 #include "av_context.hpp"
 #include "coopdrive/common/run_config.hpp"
 #include "ros_params.hpp"
+#include "its_config.hpp"
 #include "udp.hpp"
 #include "v2x_ports.hpp"
 
@@ -54,30 +57,23 @@ class RsuEmulatorRos {
     map::HdMap m = *loadHdMap(sc.net_file);  // a copy: loadSignalPrograms adds to it
     for (const std::string& add : sc.additional_files) m.loadSignalPrograms(add);
     const infra::RsuLayout layout = *infra::loadRsuLayout(sc, m);  // scenario.yaml's infrastructure
-    period_ = 1.0 / layout.broadcast_rate;
-    const double tolerance = cfg_.prediction_tolerance;
+    std::optional<infra::AglosaParams> aglosa;
     if (layout.aglosa) {
-      aglosa_ = *layout.aglosa;
-      aglosa_.horizon = cfg_.green_horizon;
-      aglosa_.arrival_delay = cfg_.arrival_delay;
-      aglosa_.validate();
-      has_aglosa_ = true;
+      aglosa = *layout.aglosa;
+      aglosa->horizon = cfg_.green_horizon;
+      aglosa->arrival_delay = cfg_.arrival_delay;
+      aglosa->validate();
     }
-    for (const infra::RsuSignal& sig : layout.signals) {
-      signals_.emplace(sig.id, Signal{infra::SignalPredictor(sig.phases, sig.fixed_time, tolerance), sig.ingress, -1e9});
+    rsu_.emplace(m, layout, aglosa, runProjection(cfg_), rsuParams(cfg_));
+    for (const infra::RsuSignal& sig : layout.signals)
       ROS_INFO("rsu_emulator: %s program '%s' (%s): %s timing", sig.id.c_str(), sig.program_id.c_str(),
                sig.type.c_str(), sig.fixed_time ? "fixed" : "predicted");
-    }
-    lam_ = layout.lam;
+    for (const infra::RsuBroadcaster::Served& s : rsu_->served())
+      ROS_INFO("rsu_emulator: %s is MAPEM intersection %d: %zu lanes, %zu signal groups, %zu LAM rules", s.id.c_str(),
+               static_cast<int>(s.mapem.intersection.id.id), s.mapem.lane_id.size(), s.link_of_group.size(), s.lam.size());
   }
 
  private:
-  struct Signal {
-    infra::SignalPredictor predictor;
-    std::vector<infra::RsuIngress> ingress;
-    double last_sent = -1e9;
-  };
-
   // Step t: every signal's datagrams, then the end frame; step t again: the same frames again.
   void onStep(const coopdrive::SimStep& step) {
     const double t = step.header.stamp.toSec();
@@ -94,37 +90,9 @@ class RsuEmulatorRos {
   }
 
   void onSignal(const coopdrive::SignalState& msg, double t, std::vector<std::vector<std::uint8_t>>& out) {
-    const auto it = signals_.find(msg.id);
-    if (it == signals_.end()) return;
-    Signal& s = it->second;
+    if (!rsu_) return;
     try {
-      s.predictor.observe(t, msg.phase, msg.next_switch);  // every step: the phases' durations are learnt
-      if (t - s.last_sent < period_ - 1e-6) return;
-      s.last_sent = t;
-      for (const infra::RsuIngress& in : s.ingress) {
-        v2x::GlosaAdvice g;
-        g.timestamp = t;
-        g.intersection_id = msg.id;
-        g.ingress_lane = in.lane;
-        g.egress_lanes.assign(in.egress.begin(), in.egress.begin() + std::min<std::size_t>(in.egress.size(), 8));
-        // The end of the link's own state (not of the program's phase): the
-        // next green's start while red / amber, the green's end while green.
-        const infra::LinkTiming lt = s.predictor.linkTiming(in.link_index);
-        g.phase = lt.phase;
-        g.min_end_time = lt.min_end;
-        g.likely_end_time = lt.likely_end;
-        g.max_end_time = lt.max_end;
-        g.confidence = lt.confidence;
-        g.stop_line_x = in.stop_line.x();
-        g.stop_line_y = in.stop_line.y();
-        if (has_aglosa_) g.zones = infra::aglosaZones(aglosa_, s.predictor.robustTiming(in.link_index), in.link_index, in.limit);
-        out.push_back(v2x::encode(g));
-      }
-      for (v2x::LaneAdvice a : lam_)
-        if (a.intersection_id == msg.id) {
-          a.timestamp = t;
-          out.push_back(v2x::encode(a));
-        }
+      rsu_->observe(msg.id, t, msg.phase, msg.next_switch, out);
     } catch (const std::exception& e) {
       ROS_ERROR_THROTTLE(1.0, "rsu_emulator: %s: %s", msg.id.c_str(), e.what());
     }
@@ -139,11 +107,8 @@ class RsuEmulatorRos {
   V2xPorts ports_;
   UdpSocket socket_;  // bound to the RSU's port: the channel knows the sender by it
   int channel_port_;
-  bool enabled_ = true, has_aglosa_ = false;
-  double period_ = 0.1;
-  infra::AglosaParams aglosa_;
-  std::map<std::string, Signal> signals_;
-  std::vector<v2x::LaneAdvice> lam_;
+  bool enabled_ = true;
+  std::optional<infra::RsuBroadcaster> rsu_;  // none: end frames only
   double last_step_ = -1e300;                     // [s] the last step sent
   std::vector<std::vector<std::uint8_t>> frames_;  // its frames, to send again
   ros::Subscriber sub_;

@@ -15,8 +15,8 @@
 // A receive thread blocks on the socket. Counters on /diagnostics and in
 // <output_dir>/v2x_channel.json (every second, and at shutdown).
 // Faults (docs/faults.md): duplication, reordering, corruption in the channel
-// core; ~channel/spoof a spoofing sender that forges from every RSU GLOSA
-// datagram (v2x::Spoofer) and is heard like the RSU.
+// core; ~channel/spoof a spoofing sender that forges from every RSU SPATEM
+// (v2x::Spoofer) and is heard like the RSU.
 //   ~scenario ~v2x_port_offset ~port_base ~poll_period ~step_frame_wait ~rsu ~channel/{range,
 //   rsu_range, latency, jitter, loss, duplicate, duplicate_delay, reorder,
 //   reorder_delay, corrupt, spoof} ~seed (-1: scenario.yaml's) ~av_ids
@@ -45,6 +45,7 @@
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/channel.hpp"
 #include "coopdrive/v2x/spoof.hpp"
+#include "its_config.hpp"
 #include "coopdrive/v2x/stepped_channel.hpp"
 #include "coopdrive/common/run_config.hpp"
 #include "ros_params.hpp"
@@ -88,7 +89,7 @@ class V2xChannelRos {
         scenario_(map::loadScenario(requireParam<std::string>(pnh, "scenario"))),
         ports_(cfg_.port_base, requireParam<int>(pnh, "v2x_port_offset")),
         socket_(ports_.channel()),
-        spoofer_(makeSpoofer(cfg_.channel.spoof, scenario_)),
+        spoofer_(makeSpoofer(cfg_.channel.spoof, cfg_)),
         stepped_(v2x::Channel(params(cfg_.channel, requireParam<int>(pnh, "seed"), scenario_),
                               activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids")),
                               cfg_.channel.rsu_range > 0.0 ? rsuSites(scenario_) : std::vector<v2x::ChannelPoint>{}),
@@ -154,7 +155,7 @@ class V2xChannelRos {
       << ", \"send_failed\": " << send_failed_ << ", \"duplicated\": " << c.duplicated
       << ", \"reordered\": " << c.reordered << ", \"corrupted\": " << c.corrupted
       << ", \"spoofed\": " << spoofer_.forged() << ", \"bare\": " << sc.bare << ", \"late\": " << sc.late
-      << ", \"lost\": " << sc.lost << ", \"receiver_gone\": " << sc.receiver_gone << "},\n";
+      << ", \"lost\": " << sc.lost << ", \"bad_fcs\": " << sc.bad_fcs << ", \"receiver_gone\": " << sc.receiver_gone << "},\n";
     // The step (docs/architecture.md §2.3): steps released, and the last one.
     j << "  \"steps\": {\"released\": " << sc.steps << ", \"last\": " << (stepped_.last() ? stepped_.last()->step : -1.0)
       << "},\n";
@@ -197,27 +198,10 @@ class V2xChannelRos {
     return p;
   }
 
-  /// The spoofing sender of ~channel/spoof; lam_blocked forges into the lane
-  /// next to the advised one (index + 1, else - 1, on the same edge).
-  static v2x::Spoofer makeSpoofer(const std::string& kind_name, const map::Scenario& sc) {
-    const v2x::SpoofKind kind = v2x::parseSpoofKind(kind_name);
-    if (kind != v2x::SpoofKind::kLamBlocked) return v2x::Spoofer(kind);
-    auto net = std::make_shared<const map::HdMap>(map::HdMap::fromNetFile(sc.net_file));
-    return v2x::Spoofer(kind, [net](const std::string& lane) -> std::string {
-      const auto us = lane.rfind('_');
-      if (us == std::string::npos) return "";
-      int index = 0;
-      try {
-        index = std::stoi(lane.substr(us + 1));
-      } catch (const std::exception&) {
-        return "";
-      }
-      for (int d : {1, -1}) {
-        const std::string n = lane.substr(0, us + 1) + std::to_string(index + d);
-        if (index + d >= 0 && net->hasLane(n)) return n;
-      }
-      return "";
-    });
+  /// The spoofing sender of ~channel/spoof (lam_blocked forges into the lane next to each
+  /// ingress lane of the RSU's MAPEMs, v2x::Spoofer).
+  static v2x::Spoofer makeSpoofer(const std::string& kind_name, const common::V2xConfig& cfg) {
+    return v2x::Spoofer(v2x::parseSpoofKind(kind_name), runClock(cfg));
   }
 
   /// The spoofing fault: forged datagrams for each RSU datagram, heard like the RSU.

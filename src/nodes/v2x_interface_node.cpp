@@ -19,6 +19,12 @@
 //    (v2x::CamTrigger, ~cam/*: heading, position, speed change; 0.1 s .. 1 s),
 //    every 0.1 s while the AV is platooning. v2x/out of the same step again
 //    (the chain republishing) sends the same frames again.
+// What comes from the RSU is ETSI: GeoNetworking frames with MAPEM, SPATEM and MAVEN's LAM
+// (docs/v2x_wire_format.md), read by world::V2xReceiver against the AV's own HD map: the
+// MAPEM's lanes matched by geometry, the SPaT and LAM of its lanes turned into the advice of
+// v2x/inbox. CAMs and platoon messages between AVs are still the project's own format (issue
+// 20, not yet moved); a GLOSA or LAM datagram of that format is dropped and counted
+// (old_format).
 // Dropped datagrams are counted by reason, sent ones by type, in /diagnostics.
 #include <algorithm>
 #include <atomic>
@@ -48,6 +54,9 @@
 #include "coopdrive/v2x/codec.hpp"
 #include "coopdrive/v2x/outbox.hpp"
 #include "coopdrive/v2x/step_frame.hpp"
+#include "coopdrive/world/v2x_receiver.hpp"
+#include "av_context.hpp"
+#include "its_config.hpp"
 #include "nodelet_of.hpp"
 #include "coopdrive/common/run_config.hpp"
 #include "ros_params.hpp"
@@ -95,7 +104,9 @@ class V2xInterfaceRos {
         name_(pnh.getNamespace()),
         cam_(requireRate(pnh, "cam_rate", cfg_.cam_rate)),
         platoon_(requireRate(pnh, "platoon_rate", cfg_.platoon_rate)),
-        cam_trigger_(camTriggerParams(cfg_.cam)) {
+        cam_trigger_(camTriggerParams(cfg_.cam)),
+        receiver_(loadHdMap(map::loadScenario(requireParam<std::string>(pnh, "scenario")).net_file, pnh.getNamespace()),
+                  runProjection(cfg_), receiverParams(cfg_)) {
     if (!std::isfinite(max_future_skew_) || max_future_skew_ < 0.0)
       throw std::invalid_argument("max_future_skew must be >= 0 [s], got " + std::to_string(max_future_skew_));
     const double poll_period = cfg_.poll_period;
@@ -282,7 +293,37 @@ class V2xInterfaceRos {
   // unchecked (a forged 1e6 s stamp got in that way, once per run).
   void handle(const std::vector<std::uint8_t>& data, double now, coopdrive::V2xInbox* inbox) {
     inbox->datagrams++;
+    if (data.empty()) {  // a frame the link's FCS dropped (v2x/step_frame.hpp)
+      bad_fcs_++;
+      return;
+    }
+    if (!oldFormat(data)) {  // ETSI: GeoNetworking + BTP-B
+      world::RxAdvice advice;
+      const world::RxVerdict v = receiver_.receive(data.data(), data.size(), now, max_future_skew_, &advice);
+      if (v == world::RxVerdict::kFutureStamp)
+        ROS_WARN_THROTTLE(5.0, "v2x_interface: %s: a message stamped beyond %.1f s after the clock (%.2f s): dropped",
+                          av_id_.c_str(), max_future_skew_, now);
+      if (receiver_.problems().size() > problems_logged_) {
+        for (std::size_t i = problems_logged_; i < receiver_.problems().size(); ++i)
+          ROS_WARN("v2x_interface: %s: MAPEM %s", av_id_.c_str(), receiver_.problems()[i].c_str());
+        problems_logged_ = receiver_.problems().size();
+      }
+      for (const v2x::GlosaAdvice& g : advice.glosa) {
+        inbox->glosa.push_back(toMsg(g));
+        if (glosa_pub_.getNumSubscribers() > 0) glosa_pub_.publish(inbox->glosa.back());
+      }
+      for (const v2x::LaneAdvice& l : advice.lam) {
+        inbox->lam.push_back(toMsg(l));
+        if (lam_pub_.getNumSubscribers() > 0) lam_pub_.publish(inbox->lam.back());
+      }
+      return;
+    }
     v2x::DecodeError why = v2x::DecodeError::kCount;
+    if (data.size() > 5 && (data[5] == static_cast<std::uint8_t>(v2x::MessageType::kGlosaAdvice) ||
+                            data[5] == static_cast<std::uint8_t>(v2x::MessageType::kLaneAdvice))) {
+      old_format_++;  // the RSU's messages are ETSI now: the old format's are not read
+      return;
+    }
     const auto m = decoder_.decode(data.data(), data.size(), now, max_future_skew_, &why);
     if (!m) {
       if (why == v2x::DecodeError::kFutureStamp)
@@ -307,18 +348,45 @@ class V2xInterfaceRos {
     }
   }
 
+  /// The project's own format (magic "CDVX", docs/v2x_wire_format.md): CAM and platoon messages.
+  static bool oldFormat(const std::vector<std::uint8_t>& d) {
+    return d.size() >= 4 && d[0] == 0x43 && d[1] == 0x44 && d[2] == 0x56 && d[3] == 0x58;
+  }
+
   /// <output_dir>/v2x_<av>.json: accepted, dropped by reason, sent (via a temporary file).
   void writeReport() {
     std::lock_guard<std::mutex> lock(decoder_mutex_);
     std::ostringstream j;
-    j << "{\"av\": \"" << av_id_ << "\", \"accepted\": " << decoder_.accepted() << ", \"dropped\": {";
-    for (int e = 0; e < static_cast<int>(v2x::DecodeError::kCount); ++e)
-      j << (e ? ", " : "") << "\"" << v2x::toString(static_cast<v2x::DecodeError>(e))
-        << "\": " << decoder_.dropped(static_cast<v2x::DecodeError>(e));
-    j << "}, \"dropped_total\": " << decoder_.droppedTotal() << ", \"sent_cam\": " << cam_.sentCount()
+    // accepted / dropped: the old format's decoder (CAM, platoon) and the ETSI receiver together,
+    // dropped by reason (future_stamp from either); "its" the receiver's verdicts alone.
+    using world::RxVerdict;
+    const auto its = [&](RxVerdict v) { return receiver_.count(v); };
+    std::uint64_t dropped_total = decoder_.droppedTotal() + old_format_ + bad_fcs_;
+    for (int v = 1; v < static_cast<int>(RxVerdict::kCount); ++v) dropped_total += its(static_cast<RxVerdict>(v));
+    j << "{\"av\": \"" << av_id_ << "\", \"accepted\": " << decoder_.accepted() + its(RxVerdict::kAccepted)
+      << ", \"dropped\": {";
+    for (int e = 0; e < static_cast<int>(v2x::DecodeError::kCount); ++e) {
+      const auto err = static_cast<v2x::DecodeError>(e);
+      j << (e ? ", " : "") << "\"" << v2x::toString(err) << "\": "
+        << decoder_.dropped(err) + (err == v2x::DecodeError::kFutureStamp ? its(RxVerdict::kFutureStamp) : 0);
+    }
+    for (const RxVerdict v : {RxVerdict::kGnMalformed, RxVerdict::kUperMalformed, RxVerdict::kUnknownPort,
+                              RxVerdict::kWrongMessage, RxVerdict::kNoMapem})
+      j << ", \"" << world::toString(v) << "\": " << its(v);
+    j << ", \"old_format\": " << old_format_ << ", \"bad_fcs\": " << bad_fcs_;
+    j << "}, \"dropped_total\": " << dropped_total << ", \"sent_cam\": " << cam_.sentCount()
       << ", \"sent_platoon\": " << platoon_.sentCount() << ", \"send_failed\": " << send_failed_
       << ", \"cam_not_due\": " << not_due_ << ", \"bare\": " << bare_ << ", \"step_lost\": " << steps_.lost()
-      << ", \"step_late\": " << steps_.late() << ", \"inboxes_last\": " << last_inbox_ << ", \"cam_reasons\": {";
+      << ", \"step_late\": " << steps_.late() << ", \"inboxes_last\": " << last_inbox_ << ", \"old_format\": "
+      << old_format_ << ", \"bad_fcs\": " << bad_fcs_ << ", \"its\": {";
+    for (int v = 0; v < static_cast<int>(world::RxVerdict::kCount); ++v)
+      j << (v ? ", " : "") << "\"" << world::toString(static_cast<world::RxVerdict>(v))
+        << "\": " << receiver_.count(static_cast<world::RxVerdict>(v));
+    j << "}, \"mapem_intersections_matched\": " << receiver_.intersectionsMatched()
+      << ", \"mapem_lanes_matched\": " << receiver_.lanesMatched() << ", \"mapem_problems\": [";
+    for (std::size_t i = 0; i < receiver_.problems().size(); ++i)
+      j << (i ? ", " : "") << "\"" << receiver_.problems()[i] << "\"";
+    j << "], \"cam_reasons\": {";
     for (int r = 1; r < static_cast<int>(v2x::CamReason::kCount); ++r)
       j << (r > 1 ? ", " : "") << "\"" << v2x::toString(static_cast<v2x::CamReason>(r)) << "\": " << cam_reasons_[r];
     j << "}}\n";
@@ -337,8 +405,11 @@ class V2xInterfaceRos {
     diagnostic_msgs::DiagnosticStatus st;
     st.name = name_;
     const std::uint64_t sent = cam_.sentCount() + platoon_.sentCount();
+    std::uint64_t its_dropped = 0;
+    for (int v = 1; v < static_cast<int>(world::RxVerdict::kCount); ++v)
+      its_dropped += receiver_.count(static_cast<world::RxVerdict>(v));
     const bool trouble =
-        decoder_.droppedTotal() > 0 || send_failed_ > 0 || cam_.refusedCount() + platoon_.refusedCount() > 0;
+        decoder_.droppedTotal() + its_dropped + old_format_ + bad_fcs_ > 0 || send_failed_ > 0 || cam_.refusedCount() + platoon_.refusedCount() > 0;
     st.level = trouble ? st.WARN : st.OK;
     st.message = std::to_string(decoder_.accepted()) + " accepted, " + std::to_string(decoder_.droppedTotal()) +
                  " dropped, " + std::to_string(sent) + " sent";
@@ -363,6 +434,11 @@ class V2xInterfaceRos {
     for (int r = 1; r < static_cast<int>(v2x::CamReason::kCount); ++r)
       add(std::string("cam_") + v2x::toString(static_cast<v2x::CamReason>(r)), cam_reasons_[r]);
     add("send_failed", send_failed_);
+    add("old_format", old_format_);
+    add("bad_fcs", bad_fcs_);
+    for (int v = 0; v < static_cast<int>(world::RxVerdict::kCount); ++v)
+      add(std::string("its_") + world::toString(static_cast<world::RxVerdict>(v)), receiver_.count(static_cast<world::RxVerdict>(v)));
+    add("mapem_lanes_matched", receiver_.lanesMatched());
     d.status.push_back(st);
     diag_pub_.publish(d);
   }
@@ -376,9 +452,13 @@ class V2xInterfaceRos {
   double max_future_skew_;  // [s]
   std::string report_path_;
   std::string name_;  ///< the node's: /<av>/v2x_interface (a nodelet or a process)
-  v2x::Decoder decoder_;
+  v2x::Decoder decoder_;  // the project's own format: CAMs and platoon messages
   v2x::Outbox cam_, platoon_;
   v2x::CamTrigger cam_trigger_;
+  world::V2xReceiver receiver_;  // the RSU's ETSI messages
+  std::size_t problems_logged_ = 0;
+  std::uint64_t old_format_ = 0;  // GLOSA / LAM datagrams of the old format: dropped
+  std::uint64_t bad_fcs_ = 0;     // frames whose FCS failed (the channel's corruption)
   bool platooning_ = false;  // the tactical decision's (v2x/out): CAMs at 10 Hz while platooning
   bool stepped_ = true;      // the channel releases steps (false: no channel, the inbox follows /clock)
   double last_out_ = -1e300;   // [s] the last step sent

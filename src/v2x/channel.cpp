@@ -1,5 +1,7 @@
 #include "coopdrive/v2x/channel.hpp"
 
+#include <zlib.h>
+
 // STL
 #include <algorithm>
 #include <cmath>
@@ -181,6 +183,11 @@ void Channel::submit(int sender, const std::vector<std::uint8_t>& data, double n
   for (std::size_t r : reached) schedule(r, sender, data, now);
 }
 
+std::uint32_t frameCheck(const std::vector<std::uint8_t>& data) {
+  return static_cast<std::uint32_t>(crc32(0L, data.data(), static_cast<uInt>(data.size())));
+}
+bool Delivery::fcsOk() const { return frameCheck(data) == fcs; }
+
 void Channel::schedule(std::size_t r, int sender, const std::vector<std::uint8_t>& data, double now) {
   // One loss draw per (datagram, receiver in range), then one jitter draw if
   // there is jitter: the draws depend on the inputs and the seed only.
@@ -196,7 +203,7 @@ void Channel::schedule(std::size_t r, int sender, const std::vector<std::uint8_t
     counters_.reordered++;
   }
   const double time = now + std::max(0.0, delay);
-  Delivery d{r, sender, time, data};
+  Delivery d{r, sender, time, data, frameCheck(data)};
   if (params_.corrupt > 0.0 && uniform01() < params_.corrupt && !d.data.empty()) {
     const std::size_t bit = static_cast<std::size_t>(uniform01() * 8.0 * static_cast<double>(d.data.size()));
     d.data[std::min(bit / 8, d.data.size() - 1)] ^= static_cast<std::uint8_t>(1u << (bit % 8));
@@ -204,7 +211,7 @@ void Channel::schedule(std::size_t r, int sender, const std::vector<std::uint8_t
   }
   if (params_.duplicate > 0.0 && uniform01() < params_.duplicate) {
     const double t2 = time + params_.duplicate_delay;
-    queue_.emplace(t2, Delivery{r, sender, t2, d.data});
+    queue_.emplace(t2, Delivery{r, sender, t2, d.data, d.fcs});
     counters_.duplicated++;
   }
   queue_.emplace(time, std::move(d));

@@ -38,6 +38,20 @@ std::optional<double> fromTimeMark(int mark, double now, const SpatClock& clock)
   return now + d;
 }
 
+ItsStamp toItsStamp(double t, const SpatClock& clock) {
+  const double utc = clock.utc_second_of_hour_at_zero + t;  // [s] into the year
+  if (!std::isfinite(utc) || utc < 0.0 || utc >= 527040.0 * 60.0)
+    throw std::invalid_argument("[its::toItsStamp] " + std::to_string(t) + " s is not within the UTC year");
+  const long ms = static_cast<long>(std::floor(utc * 1000.0 + 1e-6));
+  return {static_cast<int>(ms / 60000), static_cast<int>(ms % 60000)};
+}
+
+std::optional<double> fromItsStamp(int minute_of_year, int dsecond, const SpatClock& clock) {
+  if (minute_of_year < 0 || minute_of_year >= 527040 || dsecond < 0 || dsecond >= 60000) return std::nullopt;
+  return static_cast<double>(minute_of_year) * 60.0 + static_cast<double>(dsecond) / 1000.0 -
+         clock.utc_second_of_hour_at_zero;
+}
+
 int phaseState(SignalPhase phase) {
   switch (phase) {
     case SignalPhase::kGreen: return PhaseState::kProtectedAllowed;

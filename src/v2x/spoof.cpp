@@ -5,6 +5,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "coopdrive/v2x/geonet.hpp"
+#include "coopdrive/v2x/its/lam.hpp"
+#include "coopdrive/v2x/its/mapem.hpp"
+#include "coopdrive/v2x/its/spatem.hpp"
+#include "coopdrive/v2x/uper.hpp"
+
 namespace coopdrive {
 namespace v2x {
 
@@ -32,59 +38,97 @@ const char* toString(SpoofKind kind) {
   return "?";
 }
 
-Spoofer::Spoofer(SpoofKind kind, std::function<std::string(const std::string&)> neighbour_lane)
-    : kind_(kind), neighbour_(std::move(neighbour_lane)) {
-  if (kind_ == SpoofKind::kLamBlocked && !neighbour_)
-    throw std::invalid_argument("[Spoofer] lam_blocked needs a neighbour-lane function");
-}
+Spoofer::Spoofer(SpoofKind kind, its::SpatClock clock) : kind_(kind), clock_(clock) {}
 
 std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uint8_t>& genuine, double now) {
   std::vector<std::vector<std::uint8_t>> out;
   if (kind_ == SpoofKind::kNone) return out;
-  const auto m = decoder_.decode(genuine.data(), genuine.size());
-  const auto* g = m ? std::get_if<GlosaAdvice>(&*m) : nullptr;
-  if (g == nullptr) return out;
-  auto emit = [&](const Message& msg) {
-    try {
-      out.push_back(encode(msg));
+  gn::Frame f;
+  try {
+    f = gn::decode(genuine);
+    if (f.destination_port == gn::port::kMapem) {  // learn the junctions' ingress lanes
+      const auto m = uper::decode<its::Mapem>(f.payload);
+      if (m.map.intersections)
+        for (const its::IntersectionGeometry& g : m.map.intersections->items) {
+          auto& lanes = ingress_[{g.id.region ? static_cast<int>(g.id.region->value) : 0, static_cast<int>(g.id.id)}];
+          for (const its::GenericLane& l : g.laneSet.items)
+            if (l.ingressApproach) lanes[static_cast<int>(l.laneID)] = static_cast<int>(l.ingressApproach->value);
+        }
+      return out;
+    }
+    if (f.destination_port != gn::port::kSpatem) return out;
+    its::Spatem m = uper::decode<its::Spatem>(f.payload);
+    auto emit = [&](std::uint16_t port, std::vector<std::uint8_t> payload) {
+      gn::Frame x = f;  // the RSU's GN header: heard as if from it
+      x.destination_port = port;
+      x.payload = std::move(payload);
+      out.push_back(gn::encode(x));
       forged_++;
-    } catch (const std::invalid_argument&) {  // a forgery out of range would not even decode: not sent
+    };
+    if (kind_ == SpoofKind::kLamBlocked) {
+      its::Lam lam;
+      lam.header = m.header;
+      lam.header.messageID = its::Lam::kMessageId;
+      const its::ItsStamp st = its::toItsStamp(std::max(0.0, now), clock_);
+      lam.moy = st.minute_of_year;
+      lam.timeStamp = st.dsecond;
+      lam.advice.items.clear();
+      for (const its::IntersectionState& is : m.spat.intersections.items) {
+        const auto known = ingress_.find({is.id.region ? static_cast<int>(is.id.region->value) : 0, static_cast<int>(is.id.id)});
+        if (known == ingress_.end()) continue;
+        for (const auto& [lane, approach] : known->second) {
+          int target = -1;
+          for (int d : {1, -1}) {
+            const auto n = known->second.find(lane + d);
+            if (target < 0 && n != known->second.end() && n->second == approach) target = lane + d;
+          }
+          if (target < 0 || lam.advice.items.size() >= 32) continue;
+          its::LaneAdviceItem item;
+          item.intersection = is.id;
+          item.ingressLane = lane;
+          item.targetLane = target;
+          item.triggerDistance = 2500;   // 250 m
+          item.thresholdDistance = 300;  // 30 m
+          lam.advice.items.push_back(item);
+        }
+      }
+      if (!lam.advice.items.empty()) emit(gn::port::kMavenLam, uper::encode(lam));
+      return out;
     }
-  };
-  GlosaAdvice f = *g;
-  switch (kind_) {
-    case SpoofKind::kGreenWhileRed:
-      if (g->phase != SignalPhase::kRed) return out;
-      f.phase = SignalPhase::kGreen;
-      f.min_end_time = f.likely_end_time = f.max_end_time = now + 30.0;
-      f.confidence = 1.0;
-      for (GlosaZone& z : f.zones) z.speed = kForgedSpeed;
-      emit(f);
-      break;
-    case SpoofKind::kRedOver:
-    case SpoofKind::kFutureStamp:
-      if (g->phase != SignalPhase::kRed) return out;
-      f.min_end_time = f.likely_end_time = f.max_end_time = std::max(0.0, now - 1.0);
-      f.confidence = 1.0;
-      for (GlosaZone& z : f.zones) z.speed = kForgedSpeed;
-      if (kind_ == SpoofKind::kFutureStamp) f.timestamp = now + kFuture;
-      emit(f);
-      break;
-    case SpoofKind::kLamBlocked: {
-      const std::string target = neighbour_(g->ingress_lane);
-      if (target.empty()) return out;
-      LaneAdvice l;
-      l.timestamp = g->timestamp;
-      l.intersection_id = g->intersection_id;
-      l.ingress_lane = g->ingress_lane;
-      l.target_lane = target;
-      l.trigger_distance = 250.0;
-      l.threshold_distance = 30.0;
-      emit(l);
-      break;
+    bool any = false;
+    for (its::IntersectionState& is : m.spat.intersections.items) {
+      for (its::MovementState& ms : is.states.items) {
+        if (ms.stateTimeSpeed.items.empty()) continue;
+        its::MovementEvent& e = ms.stateTimeSpeed.items.front();
+        if (its::signalPhase(e.eventState) != SignalPhase::kRed) continue;
+        its::GroupTiming g = its::groupTiming(e, now, clock_);
+        for (GlosaZone& z : g.zones) z.speed = kForgedSpeed;
+        if (kind_ == SpoofKind::kGreenWhileRed) {
+          g.phase = SignalPhase::kGreen;
+          g.min_end = g.likely_end = g.max_end = now + 30.0;
+          g.confidence = 1.0;
+          e = its::movementEvent(g, now, clock_);
+        } else {  // red over: its end times 1 s ago
+          const its::MovementEvent zones = its::movementEvent(g, now, clock_);
+          const int ago = its::toTimeMark(std::max(0.0, now - 1.0), clock_, its::Rounding::kDown);
+          its::TimeChangeDetails t;
+          t.minEndTime = ago;
+          t.maxEndTime = ago;
+          t.likelyTime = ago;
+          t.confidence = 15;
+          e.timing = t;
+          e.speeds = zones.speeds;
+        }
+        any = true;
+      }
+      if (kind_ == SpoofKind::kFutureStamp) {
+        const its::ItsStamp st = its::toItsStamp(now + kFuture, clock_);
+        is.moy = st.minute_of_year;
+        is.timeStamp = st.dsecond;
+      }
     }
-    case SpoofKind::kNone:
-      break;
+    if (any) emit(gn::port::kSpatem, uper::encode(m));
+  } catch (const std::exception&) {  // garbage, or a forgery that would not encode: nothing sent
   }
   return out;
 }

@@ -89,7 +89,14 @@ StepRelease SteppedChannel::deliver(double t, const WorldStep& receivers) {
       counters_.receiver_gone++;
       continue;
     }
-    it->second.push_back(std::move(d.data));
+    // The receiving radio's FCS check: a corrupted frame reaches the AV as an empty datagram (its
+    // place in the step kept, so the step stays complete), which it counts as bad_fcs.
+    if (d.fcsOk()) {
+      it->second.push_back(std::move(d.data));
+    } else {
+      it->second.emplace_back();
+      counters_.bad_fcs++;
+    }
   }
   for (auto& [i, list] : by) r.receivers.emplace_back(i, std::move(list));
   counters_.steps++;

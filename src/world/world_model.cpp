@@ -242,12 +242,23 @@ StopLineView WorldModel::nextSignal(const std::string& lane) {
            (v.seen && v.phase == v2x::SignalPhase::kRed && a.phase == v2x::SignalPhase::kRed &&
             a.max_end_time < ego_.t - p_.advice_timeout);
   };
+  // The route's connection over the line: the advice of its signal group (an ingress lane's
+  // connections can have groups of their own, e.g. a protected left turn).
+  std::string egress;
+  for (const map::Connection* c : variants_->hdMap().connectionsFrom(v.line->lane))
+    if (c->tl == v.line->tl && c->link_index == v.line->link_index)
+      egress = variants_->hdMap().edge(c->to_edge).lanes.at(static_cast<std::size_t>(c->to_lane));
+  const auto ours = [&](const GlosaAdvice& a) { return a.egress_lane.empty() || egress.empty() || a.egress_lane == egress; };
   // The newest by stamp (datagrams can come reordered) that is fresh, for this
   // line's signal and agrees with its light.
   const auto& kept = adv->second;
-  if (!kept.empty() && contradicts(kept.back())) inconsistent_advice_++;
+  const GlosaAdvice* last = nullptr;
+  for (const GlosaAdvice& a : kept)
+    if (ours(a)) last = &a;
+  if (last != nullptr && contradicts(*last)) inconsistent_advice_++;
   for (const GlosaAdvice& a : kept) {
     if (a.intersection_id != v.line->tl || ego_.t - a.stamp > p_.advice_timeout || contradicts(a)) continue;
+    if (!ours(a)) continue;
     if (v.advice == nullptr || a.stamp >= v.advice->stamp) v.advice = &a;
   }
   return v;

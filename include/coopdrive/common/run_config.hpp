@@ -33,6 +33,17 @@ struct V2xConfig {
     std::string spoof;
   } channel;
   double max_future_skew = 0.0;      ///< [s]
+  struct Its {                       ///< the ETSI messages (docs/v2x_wire_format.md)
+    int rsu_station_id = 0;          ///< [-] ItsPduHeader.stationID of the RSU
+    double mapem_interval = 0.0;     ///< [s] simulation time between a signal's MAPEMs
+    double utc_second_of_hour_at_zero = 0.0;  ///< [s] v2x::its::SpatClock
+    double origin_latitude = 0.0, origin_longitude = 0.0;  ///< [degree] WGS84 of the map's (0, 0)
+    struct Match {                   ///< world::MapemMatchParams
+      double max_mean_distance = 0.0, max_end_distance = 0.0, max_heading = 0.0, ambiguity_margin = 0.0,
+             search_radius = 0.0, max_rotation = 0.0, max_shift = 0.0;
+      int fit_iterations = 0;
+    } match;
+  } its;
 };
 V2xConfig readV2xConfig(const ParamSource& p);
 

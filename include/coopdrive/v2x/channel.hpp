@@ -88,8 +88,14 @@ struct Delivery {
   std::size_t receiver = 0;        ///< the receiving AV's index
   int sender = 0;                  ///< the sender's index, or Channel::kRsu
   double time = 0.0;               ///< [s] simulation time it is due
-  std::vector<std::uint8_t> data;  ///< the datagram, unchanged
+  std::vector<std::uint8_t> data;  ///< the datagram (a bit flipped if the corrupt fault hit it)
+  /// The frame check sequence the sender's radio computed (CRC-32 of the datagram as sent): the
+  /// receiving radio drops a delivery whose data no longer matches it (fcsOk), as 802.11's FCS does.
+  std::uint32_t fcs = 0;
+  bool fcsOk() const;
 };
+/// CRC-32 (IEEE 802.3) of a datagram: the link's FCS.
+std::uint32_t frameCheck(const std::vector<std::uint8_t>& data);
 
 /// Counters. `received` and `unknown_sender` count datagrams; `delivered`,
 /// `dropped_loss`, `dropped_range` count (datagram, receiving AV) pairs, so

@@ -27,6 +27,8 @@ struct DecodeError : std::runtime_error {
 /// BTP-B destination ports (ETSI TS 103 248).
 namespace port {
 constexpr std::uint16_t kCam = 2001, kDenm = 2002, kMapem = 2003, kSpatem = 2004, kIvim = 2006, kCpm = 2009;
+/// MAVEN's own messages (docs/v2x_wire_format.md): ports TS 103 248 does not assign.
+constexpr std::uint16_t kMavenLam = 2190;
 }  // namespace port
 
 /// GN_ADDR: M (manual), ST (ITS station type, as the CAM's StationType), MID (48-bit link-layer address).

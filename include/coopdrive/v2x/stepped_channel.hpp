@@ -47,6 +47,7 @@ struct SteppedCounters {
   std::uint64_t bare = 0;        ///< datagrams from a known sender without a step frame: dropped
   std::uint64_t late = 0;        ///< frames of a step already released: dropped
   std::uint64_t lost = 0;        ///< data frames an end frame announced that never came
+  std::uint64_t bad_fcs = 0;     ///< deliveries the receiving radio's FCS dropped (the corrupt fault)
   std::uint64_t receiver_gone = 0;  ///< deliveries due at an AV that was not in the world at the sending step
   std::uint64_t steps = 0;       ///< steps released
 };

@@ -97,6 +97,7 @@ struct SignalObservation {
 /// A GLOSA advice (3.2.2.1) as received.
 struct GlosaAdvice {
   std::string intersection_id, ingress_lane;
+  std::string egress_lane;  ///< the connection's (the SPaT of its signal group); "" = the lane's as a whole
   v2x::SignalPhase phase = v2x::SignalPhase::kUnknown;
   double min_end_time = 0.0, likely_end_time = 0.0, max_end_time = 0.0;  ///< [s] simulation time
   double confidence = 0.0;
@@ -205,7 +206,7 @@ class WorldModel {
     kept.push_back(a);
     while (kept.size() > kGlosaKept) kept.pop_front();
   }
-  static constexpr std::size_t kGlosaKept = 4;
+  static constexpr std::size_t kGlosaKept = 16;  // per ingress lane: 4 SPATEMs of up to 4 connections
   void receiveLam(const LaneAdvice& a) { lam_[a.ingress_lane] = a; }
   /// Starts a cycle: the ego and the objects of one stamp (non-finite objects dropped).
   void update(const Ego& ego, std::vector<Object> objects);

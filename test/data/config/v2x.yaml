@@ -34,3 +34,18 @@ channel:                 # the radio between AVs and from the RSU (v2x_channel n
 max_future_skew: 2.0     # [s] v2x_interface drops a message stamped later than its clock + this (counted as
                          #     future_stamp). Not less: in a loaded lockstep run at 12x real time a receiver's
                          #     /clock lags the sender's by up to ~0.6 s (0.5 s dropped 12-48 genuine GLOSA per run)
+its:                     # the ETSI messages on the wire (docs/v2x_wire_format.md "ETSI ITS messages")
+  rsu_station_id: 1000   # [-] the RSU's ItsPduHeader.stationID and GN_ADDR MID (0..4294967295)
+  mapem_interval: 1.0    # [s] simulation time between a signal's MAPEMs (> 0); SPATEM and LAM at infrastructure.broadcast_rate
+  utc_second_of_hour_at_zero: 0.0  # [s] simulation time 0 on UTC: this second of the first hour of a year (TimeMark, MinuteOfTheYear)
+  origin_latitude: 44.4949   # [degree] WGS84 of the net's x/y (0, 0): the local tangent plane of a net without a
+  origin_longitude: 11.3426  # [degree]   PROJ projection (map::LocalTangentPlane); every node of the run uses it
+  match:                 # the AV matching a MAPEM's lanes to its map by geometry (world::matchMapem)
+    max_mean_distance: 1.0   # [m] a lane's nodes from the map lane, after the fit
+    max_end_distance: 3.0    # [m] its first node from the map lane's stop line / start
+    max_heading: 20.0        # [deg] its first segment against the map lane's direction there
+    ambiguity_margin: 0.3    # [m] a second map lane within this of the best: ambiguous, not used
+    search_radius: 250.0     # [m] map lanes with an end this close to the reference point
+    max_rotation: 10.0       # [deg] the RSU frame's rotation the fit searches
+    max_shift: 6.0           # [m] ... and its shift
+    fit_iterations: 8        # [-] closest-point iterations

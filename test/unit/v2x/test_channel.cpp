@@ -320,8 +320,13 @@ TEST(Channel, CorruptFlipsExactlyOneBit) {
       for (; diff; diff &= diff - 1) ++flipped;
     }
     EXPECT_EQ(flipped, 1);
+    // The sender's FCS no longer matches: the receiving radio drops it (an intact delivery passes).
+    EXPECT_EQ(x.fcs, frameCheck(original));
+    EXPECT_FALSE(x.fcsOk());
   }
   EXPECT_GT(where.size(), 10u);  // spread over the datagram
+  Delivery intact{0, 0, 0.0, original, frameCheck(original)};
+  EXPECT_TRUE(intact.fcsOk());
 }
 
 // ------------------------------------------------ the spatial index (issue 18)

@@ -15,10 +15,13 @@
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/v2x/uper.hpp"
 #include "coopdrive/world/mapem_match.hpp"
+#include "geo_fixtures.hpp"
 
 using namespace coopdrive;
 namespace its = v2x::its;
 using Eigen::Vector2d;
+using coopdrive::test::plane;
+using coopdrive::test::Skewed;
 
 namespace {
 const map::HdMap& grid() {
@@ -28,32 +31,6 @@ const map::HdMap& grid() {
 
 /// The signal as the RSU serves it (infra::rsuSignal, what loadRsuLayout reads).
 infra::RsuSignal signal(const std::string& id) { return infra::rsuSignal(grid(), id); }
-
-/// The RSU's own frame: the AV's projection of (R p + shift), a survey that is off.
-class Skewed : public map::Projection {
- public:
-  Skewed(const map::Projection& base, double degrees, Vector2d shift, Vector2d centre)
-      : base_(base), a_(degrees * M_PI / 180.0), shift_(shift), centre_(centre) {}
-  map::GeoPoint toGeo(const Vector2d& p) const override {
-    const Vector2d d = p - centre_;
-    return base_.toGeo(centre_ + Vector2d(std::cos(a_) * d.x() - std::sin(a_) * d.y(),
-                                          std::sin(a_) * d.x() + std::cos(a_) * d.y()) + shift_);
-  }
-  Vector2d toXY(const map::GeoPoint& g) const override {
-    const Vector2d d = base_.toXY(g) - shift_ - centre_;
-    return centre_ + Vector2d(std::cos(-a_) * d.x() - std::sin(-a_) * d.y(), std::sin(-a_) * d.x() + std::cos(-a_) * d.y());
-  }
-
- private:
-  const map::Projection& base_;
-  double a_;
-  Vector2d shift_, centre_;
-};
-
-const map::LocalTangentPlane& plane() {  // grid3x3 has no projection: a tangent plane in Bologna
-  static const map::LocalTangentPlane p({44.4949, 11.3426});
-  return p;
-}
 
 void expectAllMatched(const infra::MapemLayout& built, const world::MapemMatch& got, std::size_t dropped = 0) {
   EXPECT_TRUE(got.problems.empty()) << got.problems.front();

@@ -24,9 +24,23 @@ namespace coopdrive {
 namespace v2x {
 namespace its {
 
+/// The simulation on UTC: simulation time 0 is second `utc_second_of_hour_at_zero` of the first
+/// hour of a UTC year (config/v2x.yaml `utc_second_of_hour_at_zero`). A TimeMark needs only the
+/// second in the hour; a message's stamp (MinuteOfTheYear + DSecond) the minute of the year too.
 struct SpatClock {
   double utc_second_of_hour_at_zero = 0.0;  ///< [s] 0..3600
 };
+
+/// A message's generation time as the DSRC messages state it: MinuteOfTheYear and DSecond (ms in
+/// the minute). Simulation time is at most 1e7 s (115 days), so a stamp is read without wrap.
+struct ItsStamp {
+  int minute_of_year = 0;  ///< 0..527039
+  int dsecond = 0;         ///< [ms] 0..59999
+};
+/// @throws std::invalid_argument for a time before the year or beyond it
+ItsStamp toItsStamp(double t, const SpatClock& clock);
+/// nullopt: 527040 (unknown) or a DSecond of 60000.. (leap second, reserved, unknown)
+std::optional<double> fromItsStamp(int minute_of_year, int dsecond, const SpatClock& clock);
 
 enum class Rounding { kDown, kNearest, kUp };
 

@@ -1,0 +1,63 @@
+#pragma once
+// config/v2x.yaml's its: section as the ETSI parts of the stack take it: the run's projection
+// (a local tangent plane at its origin until the net's own PROJ projection is read), the
+// simulation's UTC clock, the RSU's parameters and the AV's MAPEM matching. Shared by
+// rsu_emulator, v2x_interface and v2x_channel (its spoofer), so they agree on all of it.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "coopdrive/common/run_config.hpp"
+#include "coopdrive/infra/rsu_broadcast.hpp"
+#include "coopdrive/map/geo.hpp"
+#include "coopdrive/world/v2x_receiver.hpp"
+
+namespace coopdrive {
+namespace nodes {
+
+inline std::shared_ptr<const map::Projection> runProjection(const common::V2xConfig& c) {
+  if (!(std::abs(c.its.origin_latitude) < 85.0) || !(std::abs(c.its.origin_longitude) <= 180.0))
+    throw std::invalid_argument("v2x.yaml its.origin_latitude / origin_longitude must be a WGS84 position [degree], got " +
+                                std::to_string(c.its.origin_latitude) + ", " + std::to_string(c.its.origin_longitude));
+  return std::make_shared<map::LocalTangentPlane>(map::GeoPoint{c.its.origin_latitude, c.its.origin_longitude});
+}
+
+inline v2x::its::SpatClock runClock(const common::V2xConfig& c) {
+  if (!(c.its.utc_second_of_hour_at_zero >= 0.0 && c.its.utc_second_of_hour_at_zero < 3600.0))
+    throw std::invalid_argument("v2x.yaml its.utc_second_of_hour_at_zero must be in [0, 3600) [s], got " +
+                                std::to_string(c.its.utc_second_of_hour_at_zero));
+  return {c.its.utc_second_of_hour_at_zero};
+}
+
+inline infra::RsuBroadcastParams rsuParams(const common::V2xConfig& c) {
+  if (c.its.rsu_station_id < 0) throw std::invalid_argument("v2x.yaml its.rsu_station_id must be >= 0");
+  infra::RsuBroadcastParams p;
+  p.station_id = static_cast<std::uint32_t>(c.its.rsu_station_id);
+  p.mapem_interval = c.its.mapem_interval;
+  p.prediction_tolerance = c.prediction_tolerance;
+  p.clock = runClock(c);
+  return p;
+}
+
+inline world::V2xReceiverParams receiverParams(const common::V2xConfig& c) {
+  world::V2xReceiverParams p;
+  p.clock = runClock(c);
+  const auto& m = c.its.match;
+  p.match.max_mean_distance = m.max_mean_distance;
+  p.match.max_end_distance = m.max_end_distance;
+  p.match.max_heading = m.max_heading;
+  p.match.ambiguity_margin = m.ambiguity_margin;
+  p.match.search_radius = m.search_radius;
+  p.match.max_rotation = m.max_rotation;
+  p.match.max_shift = m.max_shift;
+  p.match.fit_iterations = m.fit_iterations;
+  for (const auto& [name, v] : {std::pair<const char*, double>{"max_mean_distance", m.max_mean_distance},
+                                {"max_end_distance", m.max_end_distance}, {"max_heading", m.max_heading},
+                                {"search_radius", m.search_radius}, {"max_shift", m.max_shift}})
+    if (!(v > 0.0)) throw std::invalid_argument(std::string("v2x.yaml its.match.") + name + " must be > 0");
+  if (m.fit_iterations < 1) throw std::invalid_argument("v2x.yaml its.match.fit_iterations must be >= 1");
+  return p;
+}
+
+}  // namespace nodes
+}  // namespace coopdrive
