@@ -164,7 +164,10 @@ MapemMatch matchMapem(const its::IntersectionGeometry& geometry, const map::HdMa
   }
   // Too few lanes agree: the MAPEM does not fit the map within the searched frame errors
   // (another intersection, or a survey off by more): nothing is matched rather than a guess.
-  const int needed = std::max(3, static_cast<int>(std::ceil(0.5 * static_cast<double>(mlanes.size()))));
+  // Three lanes, or all of a smaller MAPEM (a junction of one ingress and one egress lane: both;
+  // a single lane is never enough, a shift of one lane width would fit it as well).
+  const int n = static_cast<int>(mlanes.size());
+  const int needed = n < 2 ? 2 : std::max(std::min(3, n), static_cast<int>(std::ceil(0.5 * static_cast<double>(n))));
   if (best_support < needed) {
     std::ostringstream why;
     why << "the MAPEM does not fit the map: the best rotation and shift (within " << params.max_rotation << " degree and "

@@ -3,7 +3,11 @@
 made with record_glosa.launch on maps/griesheim_track) through replay_glosa.launch:
 no RSU runs, the recorded datagrams go through v2x_interface's decoder. The ego
 follows the AGLOSA speed and crosses without stopping; without the replay the
-same track makes it stop at the red light; a bad bag fails at start by name."""
+same track makes it stop at the red light; a bad bag fails at start by name. The
+recorded datagrams are ETSI (GeoNetworking frames with MAPEM and SPATEM, issue 20):
+the AV matches the recorded MAPEM to its map and reads the SPaT through it. A bag
+of the project's old format (test/data/glosa_griesheim_old_format.bag) is read,
+every GLOSA datagram in it dropped and counted (old_format), and the ego stops."""
 import csv
 import json
 import os
@@ -21,6 +25,7 @@ from coopdrive_tools import procs as reap  # (what a roslaunch left behind)
 BAG = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'data', 'glosa_griesheim.bag')
 if not os.path.exists(BAG):  # installed test: the source tree's data
     BAG = os.path.join(SHARE, 'test', 'data', 'glosa_griesheim.bag')
+OLD_BAG = os.path.join(os.path.dirname(BAG), 'glosa_griesheim_old_format.bag')
 TRACK = os.path.join(SHARE, 'maps', 'griesheim_track')
 STOP_LINE_S = 850.0   # in_0's length [m]
 GREEN_AT = 75.0       # J turns green again [s] (track.tll.xml)
@@ -58,6 +63,7 @@ class Replay(unittest.TestCase):
                             ['bag:=' + os.path.abspath(BAG)])
         cls.bare = launch('drive.launch', os.path.join(cls.tmp, 'bare'),
                           ['scenario:=' + TRACK, 'rsu:=false'])
+        cls.old = launch('replay_glosa.launch', os.path.join(cls.tmp, 'old'), ['bag:=' + os.path.abspath(OLD_BAG)])
 
     @classmethod
     def tearDownClass(cls):
@@ -96,6 +102,28 @@ class Replay(unittest.TestCase):
         self.assertEqual(kpi['red_light_violations'], 0)
         self.assertGreaterEqual(kpi['stops'], 1)
         self.assertGreater(kpi['travel_time_s'], self.replay[0]['travel_time_s'])
+
+    def test_the_replayed_mapem_is_matched_and_read(self):
+        kpi, log, out = self.replay
+        rx = json.load(open(os.path.join(self.tmp, 'replay', 'v2x_av1.json')))
+        self.assertEqual(rx['mapem_intersections_matched'], 1, rx)
+        self.assertEqual(rx['mapem_lanes_matched'], 2, rx)  # the track's one ingress and one egress lane
+        self.assertEqual(rx['mapem_problems'], [])
+        self.assertGreater(rx['its']['accepted'], 500)
+        self.assertEqual(rx['old_format'], 0)
+
+    def test_a_bag_of_the_old_format_is_dropped_and_counted(self):
+        kpi, log, out = self.old
+        self.assertTrue(kpi and kpi['ok'], out[-3000:])
+        import rosbag
+        with rosbag.Bag(OLD_BAG) as b:
+            recorded = b.get_message_count(topic_filters=['/av1/v2x/raw'])
+        self.assertGreater(recorded, 500)
+        rx = json.load(open(os.path.join(self.tmp, 'old', 'v2x_av1.json')))
+        self.assertEqual(rx['old_format'], recorded, rx)  # every one of its GLOSA datagrams, none read
+        self.assertFalse([r for r in log if r['speed_source'] == 'aglosa'])
+        self.assertGreaterEqual(kpi['stops'], 1)  # without advice it stops at the red, as without the replay
+        self.assertEqual(kpi['red_light_violations'], 0)
 
     def test_a_missing_bag_fails_at_start_naming_it(self):
         kpi, log, out = launch('replay_glosa.launch', os.path.join(self.tmp, 'nobag'),

@@ -28,7 +28,7 @@ struct MapemMatchParams {
   double ambiguity_margin = 0.3;   ///< [m] a second map lane within this of the best: ambiguous
   double search_radius = 250.0;    ///< [m] map lanes with an end this close to the reference point
   double max_rotation = 10.0;      ///< [degree] the RSU frame's rotation the fit searches
-  double max_shift = 6.0;          ///< [m] ... and its shift (half the lanes must agree on one, else nothing is matched)
+  double max_shift = 6.0;          ///< [m] ... and its shift (3 lanes or half, all of a 2-lane MAPEM, must agree on one)
   int fit_iterations = 8;
 };
 

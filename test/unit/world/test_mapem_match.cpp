@@ -195,3 +195,19 @@ TEST(MapemMatch, AMapemThatDoesNotFitIsRefusedWhole) {
   ASSERT_EQ(got.problems.size(), 1u);
   EXPECT_NE(got.problems[0].find("the MAPEM does not fit the map"), std::string::npos) << got.problems[0];
 }
+
+// A junction of one ingress and one egress lane (maps/griesheim_track's signal): both lanes
+// agreeing is a fit; one lane alone never is (a shift of a lane width would fit it as well).
+TEST(MapemMatch, ATwoLaneJunctionMatchesAndOneLaneAloneDoesNot) {
+  const map::HdMap m = map::HdMap::fromNetFile(std::string(COOPDRIVE_MAPS_DIR) + "/griesheim_track/track.net.xml");
+  ASSERT_EQ(m.signalPrograms().size(), 1u);
+  const infra::RsuSignal s = infra::rsuSignal(m, m.signalPrograms().begin()->first);
+  const Skewed rsu(plane(), 3.0, Vector2d(1.5, -1.0), *s.site);
+  infra::MapemLayout b = infra::buildMapem(m, s, rsu, {});
+  ASSERT_EQ(b.lane_id.size(), 2u);
+  expectAllMatched(b, world::matchMapem(b.intersection, m, plane(), {}));
+  b.intersection.laneSet.items.resize(1);
+  const world::MapemMatch one = world::matchMapem(b.intersection, m, plane(), {});
+  EXPECT_TRUE(one.lanes.empty());
+  ASSERT_FALSE(one.problems.empty());
+}
