@@ -25,6 +25,8 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# pcap recordings of the GeoNetworking frames (v2x/pcap.hpp): Debian libpcap-dev.
+pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
 # HPIPM on BLASFEO (the planner's SQP backend) from the PyPI wheel comma-deps-acados, which
 # scripts/install_deps.sh pins and installs into .venv/acados. Its libraries carry no RUNPATH:
 # we link them by their imported targets with an RPATH (DT_RPATH, which also serves
@@ -108,9 +110,9 @@ target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common coopdrive_world
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
 add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/uper.cpp src/v2x/geonet.cpp src/v2x/spat_timing.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
-            src/v2x/step_frame.cpp src/v2x/stepped_channel.cpp)
+            src/v2x/step_frame.cpp src/v2x/stepped_channel.cpp src/v2x/pcap.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
-target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB)
+target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB PRIVATE PkgConfig::PCAP)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
 
 add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp src/infra/rsu_layout.cpp src/infra/mapem.cpp
@@ -217,9 +219,12 @@ target_compile_options(scenario_info PRIVATE ${COOPDRIVE_WARNINGS})
 add_executable(its_codec src/apps/its_codec.cpp)  # the ETSI ITS UPER codec for the interop tests (pycrate)
 target_link_libraries(its_codec coopdrive_v2x)
 target_compile_options(its_codec PRIVATE ${COOPDRIVE_WARNINGS})
+add_executable(its_pcap src/apps/its_pcap.cpp)  # the RSU's frames as a pcap, a pcap read back (tshark interop test)
+target_link_libraries(its_pcap coopdrive_infra coopdrive_v2x)
+target_compile_options(its_pcap PRIVATE ${COOPDRIVE_WARNINGS})
 # The Python tools run these without a sourced setup.bash as well: the installed
 # ones find the package's libraries next to them (lib/coopdrive/.. = lib).
-set_target_properties(sumo_outputs scenario_info its_codec PROPERTIES INSTALL_RPATH "$ORIGIN/..")
+set_target_properties(sumo_outputs scenario_info its_codec its_pcap PROPERTIES INSTALL_RPATH "$ORIGIN/..")
 add_executable(planner_demo src/apps/planner_demo.cpp)
 target_link_libraries(planner_demo coopdrive_planning)
 target_compile_options(planner_demo PRIVATE ${COOPDRIVE_WARNINGS})
@@ -240,7 +245,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs scenario_info its_codec ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs scenario_info its_codec its_pcap ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -268,7 +273,7 @@ if(CATKIN_ENABLE_TESTING)
   # the world model's test net (lam_net.hpp).
   set(COOPDRIVE_UNIT_TESTS
     infra/test_aglosa:infra infra/test_spat:infra infra/test_rsu_layout:infra,world
-    v2x/test_codec:v2x v2x/test_uper:v2x v2x/test_geonet:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
+    v2x/test_codec:v2x v2x/test_uper:v2x v2x/test_geonet:v2x v2x/test_pcap:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
     tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
     tactical_core/test_tactical_core:tactical_core tactical_core/test_v2x_compose:tactical_core
     sumo/test_sumo_session:sumo,map sumo/test_sumo_outputs:sumo

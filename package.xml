@@ -36,6 +36,7 @@
   <depend>pugixml-dev</depend>
   <depend>libsundials-dev</depend>
   <depend>zlib</depend>
+  <depend>libpcap</depend>
   <!-- SUMO and its C++ client (libtracicpp) -->
   <depend>sumo</depend>
   <exec_depend>sumo-tools</exec_depend>
@@ -49,6 +50,7 @@
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>tshark</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

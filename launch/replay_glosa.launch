@@ -4,7 +4,7 @@
      roslaunch coopdrive replay_glosa.launch bag:=/abs/path/session.bag
                                              [scenario:=/abs/path/maps/griesheim_track] [output_dir:=...] -->
 <launch>
-  <arg name="bag" doc="a bag written by record_glosa.launch (absolute path)"/>
+  <arg name="bag" doc="a bag written by record_glosa.launch, or a pcap of GeoNetworking frames (*.pcap; absolute path)"/>
   <arg name="scenario" default="$(find coopdrive)/maps/griesheim_track" doc="scenario folder, absolute path"/>
   <arg name="av" default="av1"/>
   <arg name="topic" default="/$(arg av)/v2x/raw" doc="the datagram topic in the bag"/>
@@ -24,6 +24,7 @@
     <arg name="rsu" value="false"/>
   </include>
   <node pkg="coopdrive" type="v2x_replay" name="v2x_replay" ns="$(arg av)" required="true" output="screen">
+    <rosparam command="load" file="$(arg config_dir)/v2x.yaml"/>  <!-- a pcap's capture times: its clock -->
     <param name="bag" value="$(arg bag)"/>
     <param name="topic" value="$(arg topic)"/>
     <param name="time_offset" value="$(arg time_offset)" type="double"/>

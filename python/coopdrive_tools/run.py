@@ -187,8 +187,9 @@ def replay(bag, launch_args):
         # av:= as given) and the recorded drive.
         av = last_arg(launch_args, 'av') or 'av1'
         topic = last_arg(launch_args, 'topic')
-        if step(s, 'coopdrive_tools.check', '--prog', prog, '--bag', bag, '--av', av,
-                *(['--topic', topic] if topic else []))[0]:
+        pcap = bag.endswith('.pcap')  # a pcap of GeoNetworking frames: v2x_replay checks it at start
+        if not pcap and step(s, 'coopdrive_tools.check', '--prog', prog, '--bag', bag, '--av', av,
+                             *(['--topic', topic] if topic else []))[0]:
             return 2
         if not s.pick_v2x(1, last_arg(launch_args, 'config_dir')):
             return 1
@@ -204,7 +205,8 @@ def replay(bag, launch_args):
         rc = 1 if rc else 0
         stem = os.path.splitext(os.path.basename(bag))[0]
         for module, args in (('coopdrive_tools.plots.run', [out]),
-                             ('coopdrive_tools.plots.glosa', [bag, '--av', av, '-o', os.path.join(out, stem + '.png')]),
+                             ('coopdrive_tools.plots.glosa', [out if pcap else bag, '--av', av,
+                                                             '-o', os.path.join(out, stem + '.png')]),
                              ('coopdrive_tools.verdict', [out])):
             if step(s, module, *args)[0]:
                 rc = 1
@@ -261,7 +263,8 @@ def main_record(argv=None):
 
 def main_replay(argv=None):
     ap = _parser('coopdrive replay', 'Drives maps/griesheim_track from a recorded GLOSA bag with no RSU.',
-                 ('bag', 'the recording (default test/data/glosa_griesheim.bag)'), nargs='?')
+                 ('bag', 'the recording: a bag, or a pcap of GeoNetworking frames (default '
+                         'test/data/glosa_griesheim.bag)'), nargs='?')
     a = _parse(ap, list(sys.argv[1:] if argv is None else argv))
     if a.bag is not None and LAUNCH_ARG.match(a.bag):  # only launch args: the default bag
         a.launch_args.insert(0, a.bag)

@@ -52,7 +52,9 @@
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/cam_trigger.hpp"
 #include "coopdrive/v2x/codec.hpp"
+#include "coopdrive/v2x/geonet.hpp"
 #include "coopdrive/v2x/outbox.hpp"
+#include "coopdrive/v2x/pcap.hpp"
 #include "coopdrive/v2x/step_frame.hpp"
 #include "coopdrive/world/v2x_receiver.hpp"
 #include "av_context.hpp"
@@ -107,6 +109,12 @@ class V2xInterfaceRos {
         cam_trigger_(camTriggerParams(cfg_.cam)),
         receiver_(loadHdMap(map::loadScenario(requireParam<std::string>(pnh, "scenario")).net_file, pnh.getNamespace()),
                   runProjection(cfg_), receiverParams(cfg_)) {
+    if (requireParam<bool>(pnh, "pcap")) {  // the ETSI frames it receives, for Wireshark (v2x/pcap.hpp)
+      pcap_path_ = requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".pcap";
+      pcap_ = std::make_unique<v2x::PcapWriter>(pcap_path_, runClock(cfg_));
+      ROS_INFO("v2x_interface: %s: recording the GeoNetworking frames it receives in %s", av_id_.c_str(),
+               pcap_path_.c_str());
+    }
     if (!std::isfinite(max_future_skew_) || max_future_skew_ < 0.0)
       throw std::invalid_argument("max_future_skew must be >= 0 [s], got " + std::to_string(max_future_skew_));
     const double poll_period = cfg_.poll_period;
@@ -138,6 +146,10 @@ class V2xInterfaceRos {
       }
     });
     diag_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+      if (pcap_) {
+        std::lock_guard<std::mutex> lock(decoder_mutex_);
+        pcap_->flush();
+      }
       diagnostics();
       writeReport();
     });
@@ -298,6 +310,7 @@ class V2xInterfaceRos {
       return;
     }
     if (!oldFormat(data)) {  // ETSI: GeoNetworking + BTP-B
+      if (pcap_) record(data, now);
       world::RxAdvice advice;
       const world::RxVerdict v = receiver_.receive(data.data(), data.size(), now, max_future_skew_, &advice);
       if (v == world::RxVerdict::kFutureStamp)
@@ -348,6 +361,16 @@ class V2xInterfaceRos {
     }
   }
 
+  /// Into the pcap: the frame as it came, from its sender's GN_ADDR MID (0 if it does not decode).
+  void record(const std::vector<std::uint8_t>& data, double t) {
+    std::uint64_t mid = 0;
+    try {
+      mid = v2x::gn::decode(data).source.address.mid;
+    } catch (const v2x::gn::DecodeError&) {  // recorded as it came: Wireshark shows what is wrong
+    }
+    pcap_->write({t, data, mid});
+  }
+
   /// The project's own format (magic "CDVX", docs/v2x_wire_format.md): CAM and platoon messages.
   static bool oldFormat(const std::vector<std::uint8_t>& d) {
     return d.size() >= 4 && d[0] == 0x43 && d[1] == 0x44 && d[2] == 0x56 && d[3] == 0x58;
@@ -383,7 +406,8 @@ class V2xInterfaceRos {
       j << (v ? ", " : "") << "\"" << world::toString(static_cast<world::RxVerdict>(v))
         << "\": " << receiver_.count(static_cast<world::RxVerdict>(v));
     j << "}, \"mapem_intersections_matched\": " << receiver_.intersectionsMatched()
-      << ", \"mapem_lanes_matched\": " << receiver_.lanesMatched() << ", \"mapem_problems\": [";
+      << ", \"mapem_lanes_matched\": " << receiver_.lanesMatched() << ", \"pcap\": \"" << pcap_path_
+      << "\", \"pcap_frames\": " << (pcap_ ? pcap_->written() : 0) << ", \"mapem_problems\": [";
     for (std::size_t i = 0; i < receiver_.problems().size(); ++i)
       j << (i ? ", " : "") << "\"" << receiver_.problems()[i] << "\"";
     j << "], \"cam_reasons\": {";
@@ -459,6 +483,8 @@ class V2xInterfaceRos {
   std::size_t problems_logged_ = 0;
   std::uint64_t old_format_ = 0;  // GLOSA / LAM datagrams of the old format: dropped
   std::uint64_t bad_fcs_ = 0;     // frames whose FCS failed (the channel's corruption)
+  std::string pcap_path_;
+  std::unique_ptr<v2x::PcapWriter> pcap_;  // ~pcap: the ETSI frames received (under decoder_mutex_)
   bool platooning_ = false;  // the tactical decision's (v2x/out): CAMs at 10 Hz while platooning
   bool stepped_ = true;      // the channel releases steps (false: no channel, the inbox follows /clock)
   double last_out_ = -1e300;   // [s] the last step sent

@@ -33,6 +33,7 @@ RUN = [sys.executable, '-m', 'coopdrive_tools', 'run']  # coopdrive run, with th
 REPLAY = [sys.executable, '-m', 'coopdrive_tools', 'replay']  # coopdrive replay, with this test's Python
 MAPS = os.path.join(ROOT, 'maps')
 BAG = os.path.join(ROOT, 'test', 'data', 'glosa_griesheim.bag')
+PCAP = os.path.join(ROOT, 'test', 'data', 'glosa_griesheim.pcap')
 ENV = dict(os.environ, SUMO_HOME=os.environ.get('SUMO_HOME', '/usr/share/sumo'))
 for k in ('ROS_PORT', 'V2X_PORT_OFFSET', 'RUN_DIR', 'OUT_DIR'):  # each run picks its own
     ENV.pop(k, None)
@@ -96,7 +97,8 @@ def bag_wrong_type(rel):
 # (name, entry, base, mutations, args, regex on the one message line)
 #   entry 'run': coopdrive run <case>/<base> [args]; base a folder under maps/
 #   entry 'config': coopdrive run maps/curvy_road config_dir:=<case>/config [args]; base 'config'
-#   entry 'replay': coopdrive replay <case>/session.bag [args]; base the shipped bag
+#   entry 'replay': coopdrive replay <case>/session.bag [args]; base the shipped bag ('bag') or
+#                   <case>/session.pcap, base the shipped pcap ('pcap')
 SC = 'scenario.yaml'
 CURVY_NET = 'curvy_road.net.xml'
 CURVY_ROU = 'curvy_road.rou.xml'
@@ -205,6 +207,11 @@ CASES = [
      r'session\.bag.*/av1/v2x/raw.*(V2xDatagram|std_msgs/String)'),
     ('bag_not_a_bag', 'replay', 'bag', [write('session.bag', 'not a bag at all\n')], [],
      r'session\.bag.*(not a (readable )?bag|cannot read)'),
+    # ... or a pcap of GeoNetworking frames (issue 20)
+    ('pcap_truncated', 'replay', 'pcap', [truncate('session.pcap', 0.5)], [],
+     r"v2x_replay: pcap '.*session\.pcap': truncated"),
+    ('pcap_not_a_pcap', 'replay', 'pcap', [write('session.pcap', 'not a capture at all\n')], [],
+     r"v2x_replay: cannot read pcap '.*session\.pcap'"),
 ]
 CASE_NAMES = [c[0] for c in CASES]
 assert len(set(CASE_NAMES)) == len(CASE_NAMES)
@@ -226,8 +233,9 @@ def prepare(tmp, case):
         cmd = RUN + [os.path.join(MAPS, 'curvy_road'), 'config_dir:=' + work] + args
     else:
         work = d
-        shutil.copy(BAG, os.path.join(d, 'session.bag'))
-        cmd = REPLAY + [os.path.join(d, 'session.bag')] + args
+        rec = 'session.pcap' if base == 'pcap' else 'session.bag'
+        shutil.copy(PCAP if base == 'pcap' else BAG, os.path.join(d, rec))
+        cmd = REPLAY + [os.path.join(d, rec)] + args
     for m in mutations:
         m(work)
     return d, cmd

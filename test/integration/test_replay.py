@@ -26,6 +26,7 @@ BAG = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'data', 'gl
 if not os.path.exists(BAG):  # installed test: the source tree's data
     BAG = os.path.join(SHARE, 'test', 'data', 'glosa_griesheim.bag')
 OLD_BAG = os.path.join(os.path.dirname(BAG), 'glosa_griesheim_old_format.bag')
+PCAP = os.path.join(os.path.dirname(BAG), 'glosa_griesheim.pcap')  # a session recorded with pcap:=true
 TRACK = os.path.join(SHARE, 'maps', 'griesheim_track')
 STOP_LINE_S = 850.0   # in_0's length [m]
 GREEN_AT = 75.0       # J turns green again [s] (track.tll.xml)
@@ -64,6 +65,7 @@ class Replay(unittest.TestCase):
         cls.bare = launch('drive.launch', os.path.join(cls.tmp, 'bare'),
                           ['scenario:=' + TRACK, 'rsu:=false'])
         cls.old = launch('replay_glosa.launch', os.path.join(cls.tmp, 'old'), ['bag:=' + os.path.abspath(OLD_BAG)])
+        cls.pcap = launch('replay_glosa.launch', os.path.join(cls.tmp, 'pcap'), ['bag:=' + os.path.abspath(PCAP)])
 
     @classmethod
     def tearDownClass(cls):
@@ -111,6 +113,21 @@ class Replay(unittest.TestCase):
         self.assertEqual(rx['mapem_problems'], [])
         self.assertGreater(rx['its']['accepted'], 500)
         self.assertEqual(rx['old_format'], 0)
+
+    def test_a_pcap_replays_like_the_bag(self):
+        import subprocess
+        from coopdrive_tools import cpp
+        kpi, log, out = self.pcap
+        self.assertTrue(kpi and kpi['ok'], out[-3000:])
+        frames = subprocess.run([cpp.find('its_pcap'), 'read', PCAP], capture_output=True, text=True, check=True)
+        n = len(frames.stdout.splitlines())
+        self.assertGreater(n, 500)
+        self.assertIn('v2x_replay: %d datagrams' % n, out)  # every captured frame fed
+        self.assertEqual(kpi['stops'], 0)
+        self.assertEqual(kpi['red_light_violations'], 0)
+        self.assertLess(kpi['travel_time_s'], self.bare[0]['travel_time_s'])
+        rx = json.load(open(os.path.join(self.tmp, 'pcap', 'v2x_av1.json')))
+        self.assertEqual(rx['mapem_lanes_matched'], 2, rx)
 
     def test_a_bag_of_the_old_format_is_dropped_and_counted(self):
         kpi, log, out = self.old

@@ -265,7 +265,7 @@ class V2xChannel(unittest.TestCase):
         self.assertEqual(c, {'received': 8, 'delivered': 14, 'dropped_loss': 0, 'dropped_range': 2,
                              'unknown_sender': 1, 'pending': 0, 'send_failed': 0,
                              'duplicated': 0, 'reordered': 0, 'corrupted': 0, 'spoofed': 0,
-                             'bare': 1, 'late': 0, 'lost': 0, 'receiver_gone': 0})  # no faults
+                             'bare': 1, 'late': 0, 'lost': 0, 'bad_fcs': 0, 'receiver_gone': 0})  # no faults
         self.assertEqual(report['work']['scheduled'], 14)  # one datagram per receiver in range, none else
         # the first step's, 15 after it, and 11.6's at once after the last frames of 11.5
         self.assertEqual(report['steps']['released'], 17)

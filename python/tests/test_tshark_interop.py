@@ -1,0 +1,130 @@
+"""The stack's GeoNetworking frames read by a decoder the project did not write: Wireshark's
+dissectors (tshark, Debian) on pcaps of the RSU's frames (issue 20). its_pcap (src/apps)
+writes the RSU's MAPEM / SPATEM frames for every signal of a net and prints what it sent (JER);
+tshark must dissect every frame without an error and read the same signal groups, event
+states, min / max / likely end times, advisory speeds and zone lengths (SPATEM), and lane ids,
+connections and signal groups (MAPEM). The shipped recording of a Bologna session
+(test/data/bologna_rsu.pcap) is read by tshark and by the stack alike."""
+import json
+import os
+import shutil
+import subprocess
+
+import pytest
+
+from coopdrive_tools import ROOT, cpp
+
+TSHARK = shutil.which('tshark')
+pytestmark = pytest.mark.skipif(TSHARK is None, reason='tshark (Debian) not installed: scripts/install_deps.sh')
+
+EVENT_STATES = ['unavailable', 'dark', 'stop-Then-Proceed', 'stop-And-Remain', 'pre-Movement',
+                'permissive-Movement-Allowed', 'protected-Movement-Allowed', 'permissive-clearance',
+                'protected-clearance', 'caution-Conflicting-Traffic']
+ADVISORY_TYPES = ['none', 'greenwave', 'ecoDrive', 'transit']
+SPATEM_FIELDS = ['dsrc.signalGroup', 'dsrc.eventState', 'dsrc.minEndTime', 'dsrc.maxEndTime', 'dsrc.likelyTime',
+                 'dsrc.type', 'dsrc.speed', 'dsrc.distance', 'dsrc.moy', 'dsrc.timeStamp']
+MAPEM_FIELDS = ['dsrc.laneID', 'dsrc.lane', 'dsrc.signalGroup', 'dsrc.ingressApproach', 'dsrc.egressApproach']
+
+
+def its_pcap(*args):
+    p = subprocess.run([cpp.find('its_pcap')] + list(args), capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    return p.stdout
+
+
+def tshark_fields(pcap, fields):
+    """{frame number: {field: [values in order]}} as tshark dissects the file."""
+    cmd = [TSHARK, '-r', pcap, '-T', 'fields', '-E', 'occurrence=a', '-E', 'aggregator=|', '-e', 'frame.number',
+           '-e', 'btpb.dstport', '-e', '_ws.expert'] + sum((['-e', f] for f in fields), [])
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    out = {}
+    for line in p.stdout.splitlines():
+        cols = line.split('\t')
+        n = int(cols[0])
+        out[n] = {'port': cols[1], 'expert': cols[2]}
+        for f, v in zip(fields, cols[3:]):
+            out[n][f] = [int(x) for x in v.split('|')] if v else []
+    return out
+
+
+def sent_spatem(m):
+    """What the SPATEM said, in tshark's field order (depth first, in the message's order)."""
+    f = {k: [] for k in SPATEM_FIELDS}
+    for ist in m['spat']['intersections']:
+        for k, jk in (('dsrc.moy', 'moy'), ('dsrc.timeStamp', 'timeStamp')):
+            if jk in ist:
+                f[k].append(ist[jk])
+        for st in ist['states']:
+            f['dsrc.signalGroup'].append(st['signalGroup'])
+            for ev in st['state-time-speed']:
+                f['dsrc.eventState'].append(EVENT_STATES.index(ev['eventState']))
+                for k in ('minEndTime', 'maxEndTime', 'likelyTime'):
+                    if k in ev.get('timing', {}):
+                        f['dsrc.' + k].append(ev['timing'][k])
+                for a in ev.get('speeds', []):
+                    f['dsrc.type'].append(ADVISORY_TYPES.index(a['type']))
+                    if 'speed' in a:
+                        f['dsrc.speed'].append(a['speed'])
+                    if 'distance' in a:
+                        f['dsrc.distance'].append(a['distance'])
+    return f
+
+
+def sent_mapem(m):
+    f = {k: [] for k in MAPEM_FIELDS}
+    for g in m['map']['intersections']:
+        for lane in g['laneSet']:
+            f['dsrc.laneID'].append(lane['laneID'])
+            for k in ('ingressApproach', 'egressApproach'):
+                if k in lane:
+                    f['dsrc.' + k].append(lane[k])
+            for c in lane.get('connectsTo', []):
+                f['dsrc.lane'].append(c['connectingLane']['lane'])
+                if 'signalGroup' in c:
+                    f['dsrc.signalGroup'].append(c['signalGroup'])
+    return f
+
+
+@pytest.mark.parametrize('net,seconds', [('test/data/grid3x3.net.xml', 40),
+                                         ('maps/bologna_acosta/acosta_buslanes.net.xml', 20)])
+def test_tshark_reads_what_the_rsu_sent(tmp_path, net, seconds):
+    pcap = str(tmp_path / 'rsu.pcap')
+    sent = {}
+    for line in its_pcap('rsu', os.path.join(ROOT, net), pcap, '--seconds', str(seconds), '--aglosa').splitlines():
+        n, port, jer = line.split('\t', 2)
+        sent[int(n)] = (int(port), json.loads(jer))
+    spatems = {n for n, (p, _) in sent.items() if p == 2004}
+    mapems = {n for n, (p, _) in sent.items() if p == 2003}
+    assert len(spatems) >= 10 * seconds and len(mapems) >= seconds
+    assert any(sent_spatem(sent[n][1])['dsrc.speed'] for n in spatems), 'no advisory speed was sent'
+    got_s = tshark_fields(pcap, SPATEM_FIELDS)
+    got_m = tshark_fields(pcap, MAPEM_FIELDS)
+    assert set(got_s) == set(sent), 'tshark read %d frames of %d' % (len(got_s), len(sent))
+    for n in spatems:
+        assert got_s[n]['port'] == '2004' and got_s[n]['expert'] == '', (n, got_s[n])
+        want = sent_spatem(sent[n][1])
+        for k in SPATEM_FIELDS:
+            assert got_s[n][k] == want[k], 'frame %d %s: tshark %s, sent %s' % (n, k, got_s[n][k], want[k])
+    for n in mapems:
+        assert got_m[n]['port'] == '2003' and got_m[n]['expert'] == '', (n, got_m[n])
+        want = sent_mapem(sent[n][1])
+        for k in MAPEM_FIELDS:
+            assert got_m[n][k] == want[k], 'frame %d %s: tshark %s, sent %s' % (n, k, got_m[n][k], want[k])
+
+
+def test_the_shipped_bologna_recording_reads_alike_in_tshark_and_the_stack():
+    pcap = os.path.join(ROOT, 'test', 'data', 'bologna_rsu.pcap')
+    ours = {}
+    for line in its_pcap('read', pcap).splitlines():
+        n, t, port, jer = line.split('\t', 3)
+        assert not jer.startswith('error'), line
+        ours[int(n)] = (int(port), json.loads(jer))
+    got = tshark_fields(pcap, SPATEM_FIELDS)
+    assert set(got) == set(ours) and len(ours) > 1000
+    for n, (port, m) in ours.items():
+        assert got[n]['expert'] == '', (n, got[n])
+        if port == 2004:
+            want = sent_spatem(m)
+            for k in SPATEM_FIELDS:
+                assert got[n][k] == want[k], 'frame %d %s: tshark %s, the stack %s' % (n, k, got[n][k], want[k])
