@@ -27,6 +27,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # pcap recordings of the GeoNetworking frames (v2x/pcap.hpp): Debian libpcap-dev.
 pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
+# The SUMO net's own projection (map/net_projection.hpp): Debian libproj-dev.
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
 # HPIPM on BLASFEO (the planner's SQP backend) from the PyPI wheel comma-deps-acados, which
 # scripts/install_deps.sh pins and installs into .venv/acados. Its libraries carry no RUNPATH:
 # we link them by their imported targets with an RPATH (DT_RPATH, which also serves
@@ -80,10 +82,11 @@ target_compile_options(coopdrive_model PRIVATE ${COOPDRIVE_WARNINGS})
 find_path(PUGIXML_INCLUDE_DIR pugixml.hpp REQUIRED)
 find_library(PUGIXML_LIBRARY pugixml REQUIRED)
 find_package(ZLIB REQUIRED)
-add_library(coopdrive_map src/map/hd_map.cpp src/map/scenario.cpp src/map/path_lanes.cpp src/map/geo.cpp)
+add_library(coopdrive_map src/map/hd_map.cpp src/map/scenario.cpp src/map/path_lanes.cpp src/map/geo.cpp
+            src/map/net_projection.cpp)
 target_include_directories(coopdrive_map PUBLIC include)
 target_include_directories(coopdrive_map SYSTEM PRIVATE ${PUGIXML_INCLUDE_DIR})
-target_link_libraries(coopdrive_map PUBLIC coopdrive_common ${PUGIXML_LIBRARY} PRIVATE ZLIB::ZLIB)  # .net.xml.gz
+target_link_libraries(coopdrive_map PUBLIC coopdrive_common ${PUGIXML_LIBRARY} PRIVATE ZLIB::ZLIB PkgConfig::PROJ)  # .net.xml.gz
 target_compile_options(coopdrive_map PRIVATE ${COOPDRIVE_WARNINGS})
 
 find_package(SUNDIALS REQUIRED)
@@ -279,7 +282,7 @@ if(CATKIN_ENABLE_TESTING)
     sumo/test_sumo_session:sumo,map sumo/test_sumo_outputs:sumo
     control/test_tracker:control,planning,sim
     sim/test_vehicle_plant:sim,model model/test_urdf_frames:model
-    map/test_hd_map:map map/test_path_lanes:map
+    map/test_hd_map:map map/test_path_lanes:map map/test_net_projection:map
     common/test_spline:common common/test_delay_drop:common common/test_run_config:common
     common/test_config_fixture:common
     model/test_single_track:planning

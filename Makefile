@@ -40,7 +40,7 @@ replay: build
 
 record: build
 	@[ "$(origin BAG)" = "command line" ] || { echo "make record BAG=<file.bag>: name the bag to write"; exit 2; }
-	@$(COOPDRIVE) record $(BAG)
+	@$(COOPDRIVE) record $(BAG) $(if $(PCAP),pcap:=true)
 
 demo: build
 	@$(COOPDRIVE) run maps/curvy_road

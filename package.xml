@@ -37,6 +37,7 @@
   <depend>libsundials-dev</depend>
   <depend>zlib</depend>
   <depend>libpcap</depend>
+  <depend>proj</depend>
   <!-- SUMO and its C++ client (libtracicpp) -->
   <depend>sumo</depend>
   <exec_depend>sumo-tools</exec_depend>

@@ -18,6 +18,7 @@
 
 #include "coopdrive/infra/rsu_broadcast.hpp"
 #include "coopdrive/map/hd_map.hpp"
+#include "coopdrive/map/net_projection.hpp"
 #include "coopdrive/v2x/geonet.hpp"
 #include "coopdrive/v2x/its/lam.hpp"
 #include "coopdrive/v2x/its/mapem.hpp"
@@ -72,8 +73,8 @@ int rsu(const std::string& net_file, const std::string& out, double seconds, boo
   }
   infra::RsuBroadcastParams bp;
   bp.clock.utc_second_of_hour_at_zero = 1800.0;  // TimeMarks away from 0
-  auto plane = std::make_shared<map::LocalTangentPlane>(map::GeoPoint{44.4949, 11.3426});
-  infra::RsuBroadcaster b(net, layout, a, plane, bp);
+  // The net's own projection, else a tangent plane (config/v2x.yaml's default origin).
+  infra::RsuBroadcaster b(net, layout, a, map::netProjection(net_file, {44.4949, 11.3426}), bp);
   v2x::PcapWriter w(out, bp.clock);
   std::uint64_t n = 0;
   for (double t = 0.0; t < seconds - 1e-9; t += 0.1) {

@@ -121,17 +121,25 @@ std::vector<std::uint8_t> RsuBroadcaster::spatem(const Served& s, const State& s
   is.timeStamp = stamp.dsecond;
   is.states.items.clear();
   for (const auto& [group, link] : s.link_of_group) {
-    const LinkTiming lt = st.predictor.linkTiming(link);
-    its::GroupTiming g;
-    g.phase = lt.phase;
-    g.min_end = lt.min_end;
-    g.likely_end = lt.likely_end;
-    g.max_end = lt.max_end;
-    g.confidence = lt.confidence;
-    if (aglosa_) g.zones = aglosaZones(*aglosa_, st.predictor.robustTiming(link), link, s.limit_of_group.at(group));
+    // The current state and the next one (state-time-speed): a receiver a step later than the
+    // switch reads the state that is on then, not a contradiction of the light it sees.
+    const std::vector<LinkTiming> states = st.predictor.linkTimings(link, 2);
     its::MovementState ms;
     ms.signalGroup = group;
-    ms.stateTimeSpeed.items = {its::movementEvent(g, t, params_.clock)};
+    ms.stateTimeSpeed.items.clear();
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      const LinkTiming& lt = states[k];
+      its::GroupTiming g;
+      g.phase = lt.phase;
+      g.min_end = lt.min_end;
+      g.likely_end = lt.likely_end;
+      g.max_end = lt.max_end;
+      g.confidence = lt.confidence;
+      if (k == 0 && aglosa_) g.zones = aglosaZones(*aglosa_, st.predictor.robustTiming(link), link, s.limit_of_group.at(group));
+      its::MovementEvent e = its::movementEvent(g, t, params_.clock);
+      if (k > 0) e.timing->startTime = its::toTimeMark(states[k - 1].likely_end, params_.clock, its::Rounding::kNearest);
+      ms.stateTimeSpeed.items.push_back(std::move(e));
+    }
     is.states.items.push_back(std::move(ms));
   }
   m.spat.intersections.items = {std::move(is)};

@@ -67,30 +67,42 @@ SignalPredictor::Estimate SignalPredictor::estimate(int i, bool current) const {
   return {min_rem, likely_rem, max_rem, conf};
 }
 
-LinkTiming SignalPredictor::linkTiming(int link) const {
+LinkTiming SignalPredictor::linkTiming(int link) const { return linkTimings(link, 1).front(); }
+
+std::vector<LinkTiming> SignalPredictor::linkTimings(int link, int count) const {
   if (phase_ < 0) throw std::invalid_argument("[SignalPredictor::linkTiming] no phase observed yet");
+  if (count < 1) throw std::invalid_argument("[SignalPredictor::linkTimings] count must be >= 1");
   const int n = static_cast<int>(phases_.size());
   for (const PhaseBounds& p : phases_)
     if (link < 0 || link >= static_cast<int>(p.state.size()))
       throw std::invalid_argument("[SignalPredictor::linkTiming] link index " + std::to_string(link) + " beyond the state");
-  const v2x::SignalPhase kind = signalPhase(phases_[static_cast<std::size_t>(phase_)].state[static_cast<std::size_t>(link)]);
-  LinkTiming out;
-  out.phase = kind;
+  auto kindOf = [&](int i) {
+    return signalPhase(phases_[static_cast<std::size_t>(i)].state[static_cast<std::size_t>(link)]);
+  };
+  std::vector<LinkTiming> out;
   double mn = 0.0, lk = 0.0, mx = 0.0, conf = 1.0;
   int i = phase_;
-  for (int k = 0; k < n; ++k) {  // at most one cycle: a link that never changes ends after a cycle
-    const Estimate est = estimate(i, k == 0);
-    mn += est.min_rem;
-    lk += est.likely_rem;
-    mx += est.max_rem;
-    conf *= est.confidence;
-    i = (i + 1) % n;
-    if (signalPhase(phases_[static_cast<std::size_t>(i)].state[static_cast<std::size_t>(link)]) != kind) break;
+  bool current = true;
+  for (int s = 0; s < count; ++s) {
+    const v2x::SignalPhase kind = kindOf(i);
+    LinkTiming t;
+    t.phase = kind;
+    for (int k = 0; k < n; ++k) {  // at most one cycle: a link that never changes ends after a cycle
+      const Estimate est = estimate(i, current);
+      current = false;
+      mn += est.min_rem;
+      lk += est.likely_rem;
+      mx += est.max_rem;
+      conf *= est.confidence;
+      i = (i + 1) % n;
+      if (kindOf(i) != kind) break;
+    }
+    t.min_end = now_ + mn;
+    t.likely_end = now_ + lk;
+    t.max_end = now_ + mx;
+    t.confidence = conf;
+    out.push_back(t);
   }
-  out.min_end = now_ + mn;
-  out.likely_end = now_ + lk;
-  out.max_end = now_ + mx;
-  out.confidence = conf;
   return out;
 }
 

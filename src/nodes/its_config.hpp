@@ -1,6 +1,6 @@
 #pragma once
 // config/v2x.yaml's its: section as the ETSI parts of the stack take it: the run's projection
-// (a local tangent plane at its origin until the net's own PROJ projection is read), the
+// (the SUMO net's own through PROJ, or a local tangent plane at its origin), the
 // simulation's UTC clock, the RSU's parameters and the AV's MAPEM matching. Shared by
 // rsu_emulator, v2x_interface and v2x_channel (its spoofer), so they agree on all of it.
 #include <memory>
@@ -10,16 +10,18 @@
 #include "coopdrive/common/run_config.hpp"
 #include "coopdrive/infra/rsu_broadcast.hpp"
 #include "coopdrive/map/geo.hpp"
+#include "coopdrive/map/net_projection.hpp"
 #include "coopdrive/world/v2x_receiver.hpp"
 
 namespace coopdrive {
 namespace nodes {
 
-inline std::shared_ptr<const map::Projection> runProjection(const common::V2xConfig& c) {
+/// The net's own projection (PROJ) if it has one, else the tangent plane at its.origin_*.
+inline std::shared_ptr<const map::Projection> runProjection(const common::V2xConfig& c, const std::string& net_file) {
   if (!(std::abs(c.its.origin_latitude) < 85.0) || !(std::abs(c.its.origin_longitude) <= 180.0))
     throw std::invalid_argument("v2x.yaml its.origin_latitude / origin_longitude must be a WGS84 position [degree], got " +
                                 std::to_string(c.its.origin_latitude) + ", " + std::to_string(c.its.origin_longitude));
-  return std::make_shared<map::LocalTangentPlane>(map::GeoPoint{c.its.origin_latitude, c.its.origin_longitude});
+  return map::netProjection(net_file, {c.its.origin_latitude, c.its.origin_longitude});
 }
 
 inline v2x::its::SpatClock runClock(const common::V2xConfig& c) {

@@ -64,7 +64,7 @@ class RsuEmulatorRos {
       aglosa->arrival_delay = cfg_.arrival_delay;
       aglosa->validate();
     }
-    rsu_.emplace(m, layout, aglosa, runProjection(cfg_), rsuParams(cfg_));
+    rsu_.emplace(m, layout, aglosa, runProjection(cfg_, sc.net_file), rsuParams(cfg_));
     for (const infra::RsuSignal& sig : layout.signals)
       ROS_INFO("rsu_emulator: %s program '%s' (%s): %s timing", sig.id.c_str(), sig.program_id.c_str(),
                sig.type.c_str(), sig.fixed_time ? "fixed" : "predicted");

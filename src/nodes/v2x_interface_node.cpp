@@ -107,8 +107,8 @@ class V2xInterfaceRos {
         cam_(requireRate(pnh, "cam_rate", cfg_.cam_rate)),
         platoon_(requireRate(pnh, "platoon_rate", cfg_.platoon_rate)),
         cam_trigger_(camTriggerParams(cfg_.cam)),
-        receiver_(loadHdMap(map::loadScenario(requireParam<std::string>(pnh, "scenario")).net_file, pnh.getNamespace()),
-                  runProjection(cfg_), receiverParams(cfg_)) {
+        net_file_(map::loadScenario(requireParam<std::string>(pnh, "scenario")).net_file),
+        receiver_(loadHdMap(net_file_, pnh.getNamespace()), runProjection(cfg_, net_file_), receiverParams(cfg_)) {
     if (requireParam<bool>(pnh, "pcap")) {  // the ETSI frames it receives, for Wireshark (v2x/pcap.hpp)
       pcap_path_ = requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".pcap";
       pcap_ = std::make_unique<v2x::PcapWriter>(pcap_path_, runClock(cfg_));
@@ -479,7 +479,8 @@ class V2xInterfaceRos {
   v2x::Decoder decoder_;  // the project's own format: CAMs and platoon messages
   v2x::Outbox cam_, platoon_;
   v2x::CamTrigger cam_trigger_;
-  world::V2xReceiver receiver_;  // the RSU's ETSI messages
+  std::string net_file_;
+  world::V2xReceiver receiver_;  // the RSU's ETSI messages (after net_file_)
   std::size_t problems_logged_ = 0;
   std::uint64_t old_format_ = 0;  // GLOSA / LAM datagrams of the old format: dropped
   std::uint64_t bad_fcs_ = 0;     // frames whose FCS failed (the channel's corruption)

@@ -137,6 +137,7 @@ GroupTiming groupTiming(const MovementEvent& e, double now, const SpatClock& clo
       if (const auto m = fromTimeMark(static_cast<int>(e.timing->likelyTime->value), now, clock))
         g.likely_end = std::clamp(*m, g.min_end, g.max_end);
     if (e.timing->confidence) g.confidence = confidenceOf(static_cast<int>(e.timing->confidence->value));
+    g.likely_end = std::clamp(g.likely_end, g.min_end, g.max_end);  // without likelyTime: the latest end
   }
   if (e.speeds) {
     double from = 0.0;
@@ -144,7 +145,8 @@ GroupTiming groupTiming(const MovementEvent& e, double now, const SpatClock& clo
       if (!a.distance) continue;  // no extent: nothing to place
       const double to = static_cast<double>(a.distance->value);
       if (to <= from) continue;
-      if (a.type == 1 && a.speed) g.zones.push_back({from, to, static_cast<double>(a.speed->value) / 10.0});
+      if (a.type == 1 && a.speed && a.speed->value > 0 && a.speed->value < 500)  // 0: no advice, 500: unavailable
+        g.zones.push_back({from, to, static_cast<double>(a.speed->value) / 10.0});
       from = to;
     }
   }

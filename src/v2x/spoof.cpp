@@ -119,6 +119,7 @@ std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uin
           e.timing = t;
           e.speeds = zones.speeds;
         }
+        ms.stateTimeSpeed.items.resize(1);  // the forged state alone: no genuine next state after it
         any = true;
       }
       if (kind_ == SpoofKind::kFutureStamp) {

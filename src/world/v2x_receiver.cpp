@@ -172,7 +172,15 @@ void V2xReceiver::onSpatem(const its::Spatem& m, double now, double, RxAdvice* o
         const std::string egress = k.match.laneOf(static_cast<int>(c.connectingLane.lane));
         const std::string tl = signalOf(lm.lane, egress);
         if (tl.empty()) continue;  // the AV's map has no signal there: not its advice
-        const its::GroupTiming t = its::groupTiming(g->second->stateTimeSpeed.items.front(), now, params_.clock);
+        // The state on now: the first event that has not ended (a SPATEM sent a step before a
+        // switch says the next state too); the AGLOSA zones of the first event that has them.
+        const auto& events = g->second->stateTimeSpeed.items;
+        its::GroupTiming t = its::groupTiming(events.front(), now, params_.clock);
+        for (std::size_t k = 1; k < events.size() && t.max_end < now - 1e-3; ++k) {  // ended before now
+          std::vector<v2x::GlosaZone> zones = std::move(t.zones);
+          t = its::groupTiming(events[k], now, params_.clock);
+          if (t.zones.empty()) t.zones = std::move(zones);
+        }
         v2x::GlosaAdvice a;
         a.timestamp = stamp;
         a.intersection_id = tl;

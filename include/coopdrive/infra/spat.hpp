@@ -49,6 +49,10 @@ class SignalPredictor {
   /// The timing of `link`'s current state (green, amber or red): when the run
   /// of phases that keep it ends. @throws std::invalid_argument before observe() or for a bad link.
   LinkTiming linkTiming(int link) const;
+  /// The link's current state and the `count` - 1 states after it (each ends when the run of
+  /// phases that keep it ends; a later state's bounds add up the ones before it). The first is
+  /// linkTiming(link). @throws as linkTiming, or for count < 1.
+  std::vector<LinkTiming> linkTimings(int link, int count) const;
   /// The program as AGLOSA should plan with it for `link` (SignalTiming for
   /// greenWindows / aglosaZones): each phase at its likely duration, moved by
   /// the spread its confidence c leaves toward the end that lets the car on

@@ -8,7 +8,7 @@
 // point: x east and y north of an origin on the WGS84 ellipsoid, scaled by the meridian and
 // prime-vertical radii of curvature at the origin's latitude (an equirectangular plane). Its
 // round trip is exact; against the ellipsoid it is within 1 cm up to about 1 km from the
-// origin. The SUMO net's own projection (PROJ, UTM) is not here yet.
+// origin. The SUMO net's own projection (PROJ, e.g. UTM) is map::NetProjection (net_projection.hpp).
 
 // Eigen
 #include <Eigen/Core>

@@ -16,6 +16,7 @@
 #include "coopdrive/v2x/codec.hpp"
 #include "coopdrive/v2x/geonet.hpp"
 #include "coopdrive/v2x/its/cam.hpp"
+#include "coopdrive/v2x/its/lam.hpp"
 #include "coopdrive/v2x/its/mapem.hpp"
 #include "coopdrive/v2x/its/spatem.hpp"
 #include "coopdrive/v2x/uper.hpp"
@@ -179,6 +180,7 @@ void fuzzUper(const char* what, std::uint32_t seed) {
 TEST(V2xFuzz, MutatedUperCams) { fuzzUper<its::Cam>("CAMs", 20261225); }
 TEST(V2xFuzz, MutatedUperSpatems) { fuzzUper<its::Spatem>("SPATEMs", 20261226); }
 TEST(V2xFuzz, MutatedUperMapems) { fuzzUper<its::Mapem>("MAPEMs", 20261227); }
+TEST(V2xFuzz, MutatedUperLams) { fuzzUper<its::Lam>("LAMs (MAVEN)", 20261228); }
 
 // GeoNetworking + BTP-B frames (geonet.hpp) around UPER CAMs: a frame that decodes has a
 // payload length that is the frame's and encodes back to as many octets, and its payload goes

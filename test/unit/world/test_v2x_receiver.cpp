@@ -10,6 +10,7 @@
 // STL
 #include <cmath>
 #include <memory>
+#include <random>
 #include <set>
 #include <string>
 
@@ -57,15 +58,17 @@ infra::AglosaParams aglosa() {
   return a;
 }
 
-/// SUMO running a fixed-time program: the phase index and its next switch at t.
+/// SUMO running a fixed-time program, as the bridge reports it: the phase index at step t and
+/// its next switch, the phase still shown at its switch time and the next one a step later
+/// (what a run shows: G at 39.8 with next switch 39.8, y at 39.9).
 std::pair<int, double> phaseAt(const map::SignalProgram& p, double t) {
   double cycle = 0.0;
   for (const auto& ph : p.phases) cycle += ph.duration;
-  const double c0 = std::floor(t / cycle) * cycle;
+  const double c0 = std::floor((t - 1e-6) / cycle) * cycle;
   double end = c0;
   for (std::size_t i = 0; i < p.phases.size(); ++i) {
     end += p.phases[i].duration;
-    if (t < end - 1e-9) return {static_cast<int>(i), end};
+    if (t <= end + 1e-6) return {static_cast<int>(i), end};
   }
   return {0, c0 + cycle + p.phases[0].duration};
 }
@@ -292,4 +295,84 @@ TEST(V2xReceiver, AMapemOfAnotherPlaceIsReportedAndNotUsed) {
   EXPECT_NE(rx.problems().back().find("not used"), std::string::npos) << rx.problems().back();
   EXPECT_TRUE(out.glosa.empty());
   EXPECT_EQ(rx.count(world::RxVerdict::kNoMapem), 1u);
+}
+
+// Mutated RSU frames (bits flipped, bytes set, cut, extended): the receiver never throws, and
+// what it gives is advice for the AV map's own lanes with finite, ordered times.
+TEST(V2xReceiver, MutatedFramesNeverThrowAndGiveOnlyWellFormedAdvice) {
+  const infra::RsuLayout layout = allSignals(*grid(), 10.0);
+  infra::RsuBroadcaster rsu(*grid(), layout, aglosa(), avPlane(), {});
+  std::vector<std::vector<std::uint8_t>> seeds;
+  for (double t = 0.0; t < 3.0; t += 0.1)
+    for (const infra::RsuSignal& s : layout.signals) rsu.observe(s.id, t, 0, 30.0, seeds);
+  world::V2xReceiver rx(grid(), avPlane(), {});
+  world::RxAdvice out;
+  for (const auto& f : seeds) rx.receive(f.data(), f.size(), 3.0, 2.0, &out);  // the MAPEMs known
+  std::mt19937 rng(7);
+  std::size_t advice = 0;
+  for (int run = 0; run < 20000; ++run) {
+    std::vector<std::uint8_t> d = seeds[static_cast<std::size_t>(run) % seeds.size()];
+    for (int k = 0, n = 1 + static_cast<int>(rng() % 3); k < n; ++k) {
+      switch (rng() % 4) {
+        case 0: d[rng() % d.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8)); break;
+        case 1: d[rng() % d.size()] = static_cast<std::uint8_t>(rng()); break;
+        case 2: d.resize(1 + rng() % d.size()); break;
+        default: d.resize(d.size() + rng() % 16, static_cast<std::uint8_t>(rng())); break;
+      }
+    }
+    world::RxAdvice got;
+    ASSERT_NO_THROW(rx.receive(d.data(), d.size(), 3.0, 2.0, &got));
+    for (const v2x::GlosaAdvice& a : got.glosa) {
+      ++advice;
+      ASSERT_TRUE(grid()->hasLane(a.ingress_lane));
+      ASSERT_TRUE(std::isfinite(a.min_end_time) && std::isfinite(a.timestamp));
+      ASSERT_LE(a.min_end_time, a.likely_end_time);
+      ASSERT_LE(a.likely_end_time, a.max_end_time);
+      for (const auto& z : a.zones) ASSERT_TRUE(z.from < z.to && z.speed > 0.0 && z.speed < 50.0);
+    }
+    for (const v2x::LaneAdvice& l : got.lam) ASSERT_TRUE(grid()->hasLane(l.target_lane));
+  }
+  EXPECT_GT(advice, 0u);  // some mutations leave a valid SPATEM: the paths were run
+  EXPECT_GT(rx.count(world::RxVerdict::kUperMalformed) + rx.count(world::RxVerdict::kGnMalformed), 1000u);
+}
+
+// The AV reads the RSU's SPATEM one step after it was sent (the channel's step). Each
+// MovementState carries the current and the next state, so at a switch the advice read is the
+// state on at the reception step (what the light then shows), not the one before: every step of
+// 130 s on grid3x3's fixed-time programs, every connection.
+TEST(V2xReceiver, ReadAStepLaterTheAdviceIsTheStateOnThen) {
+  const infra::RsuLayout layout = allSignals(*grid(), 10.0);
+  infra::RsuBroadcaster rsu(*grid(), layout, std::nullopt, avPlane(), {});
+  world::V2xReceiver rx(grid(), avPlane(), {});
+  std::vector<std::vector<std::uint8_t>> last;
+  int checked = 0, switches = 0;
+  std::map<std::string, v2x::SignalPhase> before;
+  for (double t = 0.0; t < 130.0; t += 0.1) {
+    std::vector<std::vector<std::uint8_t>> frames;
+    for (const infra::RsuSignal& s : layout.signals) {
+      const auto [phase, next] = phaseAt(grid()->signalPrograms().at(s.id), t);
+      rsu.observe(s.id, t, phase, next, frames);
+    }
+    world::RxAdvice out;
+    for (const auto& f : last) rx.receive(f.data(), f.size(), t, 2.0, &out);  // sent a step before
+    for (const v2x::GlosaAdvice& a : out.glosa) {
+      const map::Connection* link = nullptr;
+      for (const map::Connection* c : grid()->connectionsFrom(a.ingress_lane))
+        if (!a.egress_lanes.empty() && grid()->edge(c->to_edge).lanes.at(static_cast<std::size_t>(c->to_lane)) == a.egress_lanes[0])
+          link = c;
+      ASSERT_NE(link, nullptr);
+      // The light at t: SUMO's state string of the phase running at t.
+      const auto& prog = grid()->signalPrograms().at(link->tl);
+      const char c = prog.phases[static_cast<std::size_t>(phaseAt(prog, t).first)].state[static_cast<std::size_t>(link->link_index)];
+      const v2x::SignalPhase seen = infra::signalPhase(c);
+      EXPECT_EQ(a.phase, seen) << a.ingress_lane << " -> " << a.egress_lanes[0] << " at " << t;
+      const std::string key = a.ingress_lane + ">" + a.egress_lanes[0];
+      if (before.count(key) && before[key] != seen) ++switches;
+      before[key] = seen;
+      ++checked;
+    }
+    last = std::move(frames);
+  }
+  EXPECT_GT(checked, 10000);
+  EXPECT_GT(switches, 50);  // the switches were crossed
 }
