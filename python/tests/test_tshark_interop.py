@@ -15,7 +15,13 @@ import pytest
 from coopdrive_tools import ROOT, cpp
 
 TSHARK = shutil.which('tshark')
-pytestmark = pytest.mark.skipif(TSHARK is None, reason='tshark (Debian) not installed: scripts/install_deps.sh')
+
+
+@pytest.fixture(autouse=True)
+def _tshark():
+    # Not skipped: scripts/install_deps.sh installs it, and an interop test that did not run
+    # must not pass unseen.
+    assert TSHARK is not None, 'tshark (Debian) is not installed: run scripts/install_deps.sh'
 
 EVENT_STATES = ['unavailable', 'dark', 'stop-Then-Proceed', 'stop-And-Remain', 'pre-Movement',
                 'permissive-Movement-Allowed', 'protected-Movement-Allowed', 'permissive-clearance',

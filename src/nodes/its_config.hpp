@@ -3,6 +3,7 @@
 // (the SUMO net's own through PROJ, or a local tangent plane at its origin), the
 // simulation's UTC clock, the RSU's parameters and the AV's MAPEM matching. Shared by
 // rsu_emulator, v2x_interface and v2x_channel (its spoofer), so they agree on all of it.
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -25,9 +26,13 @@ inline std::shared_ptr<const map::Projection> runProjection(const common::V2xCon
 }
 
 inline v2x::its::SpatClock runClock(const common::V2xConfig& c) {
-  if (!(c.its.utc_second_of_hour_at_zero >= 0.0 && c.its.utc_second_of_hour_at_zero < 3600.0))
-    throw std::invalid_argument("v2x.yaml its.utc_second_of_hour_at_zero must be in [0, 3600) [s], got " +
-                                std::to_string(c.its.utc_second_of_hour_at_zero));
+  // A whole number of tenths: TimeMarks (0.1 s) then fall on the simulation's steps, and a state's
+  // end rounded up is the step it ends at, not one just after it.
+  const double tenths = c.its.utc_second_of_hour_at_zero * 10.0;
+  if (!(c.its.utc_second_of_hour_at_zero >= 0.0 && c.its.utc_second_of_hour_at_zero < 3600.0) ||
+      std::abs(tenths - std::round(tenths)) > 1e-6)
+    throw std::invalid_argument("v2x.yaml its.utc_second_of_hour_at_zero must be in [0, 3600) [s] and a multiple of "
+                                "0.1 s, got " + std::to_string(c.its.utc_second_of_hour_at_zero));
   return {c.its.utc_second_of_hour_at_zero};
 }
 
@@ -58,6 +63,10 @@ inline world::V2xReceiverParams receiverParams(const common::V2xConfig& c) {
                                 {"search_radius", m.search_radius}, {"max_shift", m.max_shift}})
     if (!(v > 0.0)) throw std::invalid_argument(std::string("v2x.yaml its.match.") + name + " must be > 0");
   if (m.fit_iterations < 1) throw std::invalid_argument("v2x.yaml its.match.fit_iterations must be >= 1");
+  if (!(m.max_rotation > 0.0 && m.max_rotation <= 45.0))
+    throw std::invalid_argument("v2x.yaml its.match.max_rotation must be in (0, 45] [deg], got " + std::to_string(m.max_rotation));
+  if (!(m.ambiguity_margin >= 0.0 && std::isfinite(m.ambiguity_margin)))
+    throw std::invalid_argument("v2x.yaml its.match.ambiguity_margin must be >= 0 [m]");
   return p;
 }
 

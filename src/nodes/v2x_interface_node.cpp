@@ -509,6 +509,12 @@ class V2xInterfaceRos {
 
  public:
   ~V2xInterfaceRos() {
+    // Nothing may call in while the members go: the timer and the subscriptions first, then the
+    // receive thread (the mutex they lock is destroyed after them).
+    diag_.stop();
+    replay_sub_.shutdown();
+    out_sub_.shutdown();
+    clock_sub_.shutdown();
     stop_ = true;
     if (rx_.joinable()) rx_.join();
   }

@@ -97,8 +97,19 @@ std::optional<int> MapemMatch::signalGroup(const its::IntersectionGeometry& geom
 MapemMatch matchMapem(const its::IntersectionGeometry& geometry, const map::HdMap& net,
                       const map::Projection& projection, const MapemMatchParams& params) {
   MapemMatch out;
-  const Vector2d ref = projection.toXY(
-      {map::fromTenthMicroDegree(geometry.refPoint.lat), map::fromTenthMicroDegree(geometry.refPoint.long_)});
+  // A reference point that is unavailable (900000001 / 1800000001) or near a pole (no tangent
+  // plane for the node offsets): nothing to place the lanes by.
+  const std::int64_t lat = geometry.refPoint.lat, lon = geometry.refPoint.long_;
+  if (std::abs(lat) > 890000000 || std::abs(lon) > 1800000000) {
+    out.problems.push_back("the reference point (" + std::to_string(lat) + ", " + std::to_string(lon) +
+                           ") is unavailable or beyond 89 degree: the MAPEM is not used");
+    return out;
+  }
+  const Vector2d ref = projection.toXY({map::fromTenthMicroDegree(lat), map::fromTenthMicroDegree(lon)});
+  if (!ref.allFinite()) {
+    out.problems.push_back("the reference point does not project onto the map: the MAPEM is not used");
+    return out;
+  }
   std::vector<MapemLane> mlanes;
   for (const its::GenericLane& l : geometry.laneSet.items) {
     MapemLane m;
@@ -107,6 +118,18 @@ MapemMatch matchMapem(const its::IntersectionGeometry& geometry, const map::HdMa
     m.points = infra::lanePoints(l, geometry.refPoint, projection);
     if (m.points.size() < 2) {
       out.problems.push_back("lane " + std::to_string(m.id) + ": no node list of two nodes or more: not used");
+      continue;
+    }
+    // Every node within twice the search radius of the reference point (a lane described from
+    // the junction, as MAPEMs are): a node far off (an absolute lat / lon anywhere) would cut the
+    // lane into millions of points and fit nothing.
+    const bool near = std::all_of(m.points.begin(), m.points.end(), [&](const Vector2d& p) {
+      return p.allFinite() && (p - ref).norm() <= 2.0 * params.search_radius;
+    });
+    if (!near) {
+      out.problems.push_back("lane " + std::to_string(m.id) + ": a node beyond " +
+                             std::to_string(static_cast<int>(2.0 * params.search_radius)) +
+                             " m of the reference point: not used");
       continue;
     }
     mlanes.push_back(std::move(m));

@@ -18,6 +18,7 @@ namespace gn = v2x::gn;
 
 namespace {
 constexpr std::size_t kMaxProblems = 64;
+constexpr std::size_t kMaxIntersections = 256;  // intersections remembered (a city's RSUs in range: tens)
 std::pair<int, int> keyOf(const its::IntersectionReferenceID& id) {
   return {id.region ? static_cast<int>(id.region->value) : 0, static_cast<int>(id.id)};
 }
@@ -97,7 +98,7 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
           any = true;
         }
         if (!any && no_mapem) return counted(RxVerdict::kNoMapem);
-        onSpatem(m, now, now, out);
+        onSpatem(m, now, out);
         return counted(RxVerdict::kAccepted);
       }
       case gn::port::kMavenLam: {
@@ -105,7 +106,7 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
         if (m.header.messageID != its::Lam::kMessageId) return counted(RxVerdict::kWrongMessage);
         const double stamp = stampOf(m.moy, m.timeStamp);
         if (future(stamp)) return counted(RxVerdict::kFutureStamp);
-        return counted(onLam(m, now, stamp, out));
+        return counted(onLam(m, stamp, out));
       }
       default:
         return counted(RxVerdict::kUnknownPort);
@@ -119,16 +120,25 @@ void V2xReceiver::onMapem(const its::Mapem& m) {
   if (!m.map.intersections) return;
   for (const its::IntersectionGeometry& g : m.map.intersections->items) {
     const Key key = keyOf(g.id);
+    if (!known_.count(key) && known_.size() >= kMaxIntersections) {  // a flood of ids: not kept, not matched
+      ignored_++;
+      continue;
+    }
     std::vector<std::uint8_t> octets = v2x::uper::encode(g);
     Known& k = known_[key];
     if (k.octets == octets) continue;  // the same again: matched already
-    k.octets = std::move(octets);
-    k.geometry = g;
-    k.match = matchMapem(g, *net_, *projection_, params_.match);
-    k.usable = !k.match.lanes.empty();
     auto report = [&](const std::string& p) {
       if (problems_.size() < kMaxProblems) problems_.push_back("intersection " + name(key) + ": " + p);
     };
+    k.octets = std::move(octets);
+    k.geometry = g;
+    try {
+      k.match = matchMapem(g, *net_, *projection_, params_.match);
+    } catch (const std::exception& e) {  // a geometry the matching cannot place: reported, never thrown
+      k.match = MapemMatch();
+      k.match.problems.push_back(std::string("cannot be matched: ") + e.what());
+    }
+    k.usable = !k.match.lanes.empty();
     for (const std::string& p : k.match.problems) report(p);
     if (!k.usable) report("no lane matched: the MAPEM is not used");
   }
@@ -147,7 +157,7 @@ std::string V2xReceiver::signalOf(const std::string& from, const std::string& to
   return any;
 }
 
-void V2xReceiver::onSpatem(const its::Spatem& m, double now, double, RxAdvice* out) {
+void V2xReceiver::onSpatem(const its::Spatem& m, double now, RxAdvice* out) {
   for (const its::IntersectionState& is : m.spat.intersections.items) {
     const auto it = known_.find(keyOf(is.id));
     if (it == known_.end() || !it->second.usable) continue;
@@ -170,6 +180,7 @@ void V2xReceiver::onSpatem(const its::Spatem& m, double now, double, RxAdvice* o
         const auto g = by_group.find(static_cast<int>(c.signalGroup->value));
         if (g == by_group.end() || g->second->stateTimeSpeed.items.empty()) continue;
         const std::string egress = k.match.laneOf(static_cast<int>(c.connectingLane.lane));
+        if (egress.empty()) continue;  // a connection to a lane not matched: whose route it is, is unknown
         const std::string tl = signalOf(lm.lane, egress);
         if (tl.empty()) continue;  // the AV's map has no signal there: not its advice
         // The state on now: the first event that has not ended (a SPATEM sent a step before a
@@ -185,7 +196,7 @@ void V2xReceiver::onSpatem(const its::Spatem& m, double now, double, RxAdvice* o
         a.timestamp = stamp;
         a.intersection_id = tl;
         a.ingress_lane = lm.lane;
-        if (!egress.empty()) a.egress_lanes = {egress};
+        a.egress_lanes = {egress};
         a.phase = t.phase;
         a.min_end_time = t.min_end;
         a.likely_end_time = t.likely_end;
@@ -201,7 +212,7 @@ void V2xReceiver::onSpatem(const its::Spatem& m, double now, double, RxAdvice* o
   }
 }
 
-RxVerdict V2xReceiver::onLam(const its::Lam& m, double, double stamp, RxAdvice* out) {
+RxVerdict V2xReceiver::onLam(const its::Lam& m, double stamp, RxAdvice* out) {
   bool any = false;
   for (const its::LaneAdviceItem& item : m.advice.items) {
     const Key key = keyOf(item.intersection);

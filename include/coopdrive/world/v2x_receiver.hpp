@@ -5,7 +5,7 @@
 //    (world::matchMapem), once per content: the same octets again are not matched again. A
 //    geometry of which no lane matches is reported (problems()) and not used.
 //  - SPATEM (port 2004): for an intersection whose MAPEM matched, each matched ingress lane gets
-//    one v2x::GlosaAdvice per connection of the MAPEM (to the matched egress lane), with the
+//    one v2x::GlosaAdvice per connection of the MAPEM to a matched egress lane, with the
 //    timing and AGLOSA zones of the connection's signal group; the intersection id is the AV
 //    map's traffic light of that lane, its stop line the AV map's lane end. A SPATEM of an
 //    intersection without a MAPEM yet is counted (no_mapem) and not used.
@@ -70,6 +70,8 @@ class V2xReceiver {
   std::size_t lanesMatched() const;
   /// What the matches reported (first 64), e.g. "intersection 0/3: lane 7: matches nothing ...".
   const std::vector<std::string>& problems() const { return problems_; }
+  /// MAPEM intersections not kept because 256 others already are (a flood of ids).
+  std::uint64_t ignoredIntersections() const { return ignored_; }
   /// The match of intersection (region, id), or null.
   const MapemMatch* match(int region, int id) const;
 
@@ -82,8 +84,8 @@ class V2xReceiver {
   };
   using Key = std::pair<int, int>;
   void onMapem(const v2x::its::Mapem& m);
-  void onSpatem(const v2x::its::Spatem& m, double now, double stamp, RxAdvice* out);
-  RxVerdict onLam(const v2x::its::Lam& m, double now, double stamp, RxAdvice* out);
+  void onSpatem(const v2x::its::Spatem& m, double now, RxAdvice* out);
+  RxVerdict onLam(const v2x::its::Lam& m, double stamp, RxAdvice* out);
   /// The AV map's traffic light for lane `from` (towards `to` if given), or "".
   std::string signalOf(const std::string& from, const std::string& to) const;
   RxVerdict counted(RxVerdict v) {
@@ -96,6 +98,7 @@ class V2xReceiver {
   V2xReceiverParams params_;
   std::map<Key, Known> known_;
   std::vector<std::string> problems_;
+  std::uint64_t ignored_ = 0;
   std::array<std::uint64_t, static_cast<std::size_t>(RxVerdict::kCount)> counts_{};
 };
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 // STL
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -16,6 +17,8 @@
 
 #include "coopdrive/infra/rsu_broadcast.hpp"
 #include "coopdrive/map/hd_map.hpp"
+#include "coopdrive/map/net_projection.hpp"
+#include "coopdrive/v2x/uper.hpp"
 #include "coopdrive/v2x/geonet.hpp"
 #include "coopdrive/world/v2x_receiver.hpp"
 #include "geo_fixtures.hpp"
@@ -375,4 +378,64 @@ TEST(V2xReceiver, ReadAStepLaterTheAdviceIsTheStateOnThen) {
   }
   EXPECT_GT(checked, 10000);
   EXPECT_GT(switches, 50);  // the switches were crossed
+}
+
+// Hostile MAPEMs that decode: a reference point "unavailable" (1800000001) or at a pole, and
+// lanes with a node on the other side of the Earth. Reported, not used, never thrown, and fast.
+TEST(V2xReceiver, AMapemThatCannotBePlacedIsReportedNotThrown) {
+  const infra::RsuLayout layout = allSignals(*grid(), 10.0);
+  infra::RsuBroadcaster rsu(*grid(), layout, std::nullopt, avPlane(), {});
+  std::vector<std::vector<std::uint8_t>> frames;
+  rsu.observe(layout.signals[0].id, 0.0, 0, 10.0, frames);
+  const v2x::gn::Frame genuine = v2x::gn::decode(frames[0]);
+  auto resend = [&](const v2x::its::Mapem& m) {
+    v2x::gn::Frame f = genuine;
+    f.payload = v2x::uper::encode(m);
+    return v2x::gn::encode(f);
+  };
+  for (int variant = 0; variant < 3; ++variant) {
+    v2x::its::Mapem m = v2x::uper::decode<v2x::its::Mapem>(genuine.payload);
+    v2x::its::IntersectionGeometry& g = m.map.intersections->items.front();
+    if (variant == 0) g.refPoint.long_ = 1800000001;  // unavailable
+    if (variant == 1) g.refPoint.lat = 899000000;     // 89.9 degree
+    if (variant == 2)
+      for (v2x::its::GenericLane& l : g.laneSet.items) {
+        auto& nodes = std::get<v2x::its::NodeSetXY>(l.nodeList.value);
+        v2x::its::NodeXY far;
+        v2x::its::NodeLLmD64b ll;
+        ll.lat = -900000000;
+        ll.lon = -1799999999;
+        far.delta.value = ll;
+        if (nodes.items.size() < 63) nodes.items.push_back(far);
+      }
+    world::V2xReceiver rx(grid(), avPlane(), {});
+    world::RxAdvice out;
+    const auto f = resend(m);
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(rx.receive(f.data(), f.size(), 0.0, 2.0, &out), world::RxVerdict::kAccepted) << variant;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << variant;
+    EXPECT_EQ(rx.intersectionsMatched(), 0u) << variant;
+    ASSERT_FALSE(rx.problems().empty()) << variant;
+    EXPECT_NE(rx.problems().back().find("not used"), std::string::npos) << rx.problems().back();
+  }
+}
+
+// The public Bologna net through its own projection (PROJ, UTM zone 32) on both sides.
+TEST(V2xReceiver, BolognaThroughTheNetsOwnProjection) {
+  const auto proj = map::netProjection(std::string(COOPDRIVE_MAPS_DIR) + "/bologna_acosta/acosta_buslanes.net.xml",
+                                       {0.0, 0.0});
+  ASSERT_NE(dynamic_cast<const map::NetProjection*>(proj.get()), nullptr);
+  const infra::RsuLayout layout = allSignals(*bologna(), 10.0);
+  infra::RsuBroadcaster rsu(*bologna(), layout, std::nullopt, proj, {});
+  world::V2xReceiver rx(bologna(), proj, {});
+  std::vector<std::vector<std::uint8_t>> frames;
+  for (const infra::RsuSignal& s : layout.signals) rsu.observe(s.id, 0.0, 0, 10.0, frames);
+  world::RxAdvice out;
+  for (const auto& f : frames) rx.receive(f.data(), f.size(), 0.0, 2.0, &out);
+  EXPECT_EQ(rx.intersectionsMatched(), 7u);
+  EXPECT_EQ(rx.lanesMatched(), 135u);
+  EXPECT_TRUE(rx.problems().empty()) << rx.problems().front();
+  std::set<std::string> lanes;
+  for (const auto& a : out.glosa) lanes.insert(a.ingress_lane);
+  EXPECT_EQ(lanes, signalisedLanes(*bologna()));
 }
