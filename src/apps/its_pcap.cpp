@@ -44,19 +44,6 @@ std::string jer(std::uint16_t port, const std::vector<std::uint8_t>& payload) {
   }
 }
 
-/// SUMO on a fixed-time program: the phase index and its next switch at t.
-std::pair<int, double> phaseAt(const map::SignalProgram& p, double t) {
-  double cycle = 0.0;
-  for (const auto& ph : p.phases) cycle += ph.duration;
-  const double c0 = std::floor(t / cycle) * cycle;
-  double end = c0;
-  for (std::size_t i = 0; i < p.phases.size(); ++i) {
-    end += p.phases[i].duration;
-    if (t < end - 1e-9) return {static_cast<int>(i), end};
-  }
-  return {0, c0 + cycle + p.phases[0].duration};
-}
-
 int rsu(const std::string& net_file, const std::string& out, double seconds, bool aglosa) {
   const map::HdMap net = map::HdMap::fromNetFile(net_file);
   infra::RsuLayout layout;
@@ -80,7 +67,7 @@ int rsu(const std::string& net_file, const std::string& out, double seconds, boo
   for (double t = 0.0; t < seconds - 1e-9; t += 0.1) {
     std::vector<std::vector<std::uint8_t>> frames;
     for (const infra::RsuSignal& s : layout.signals) {
-      const auto [phase, next] = phaseAt(net.signalPrograms().at(s.id), t);
+      const auto [phase, next] = infra::fixedTimePhaseAt(net.signalPrograms().at(s.id), t);
       b.observe(s.id, t, phase, next, frames);
     }
     for (const auto& f : frames) {

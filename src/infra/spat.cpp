@@ -67,6 +67,19 @@ SignalPredictor::Estimate SignalPredictor::estimate(int i, bool current) const {
   return {min_rem, likely_rem, max_rem, conf};
 }
 
+std::pair<int, double> fixedTimePhaseAt(const map::SignalProgram& p, double t) {
+  double cycle = 0.0;
+  for (const auto& ph : p.phases) cycle += ph.duration;
+  if (p.phases.empty() || !(cycle > 0.0)) throw std::invalid_argument("[fixedTimePhaseAt] program '" + p.id + "' has no cycle");
+  const double c0 = std::floor((t - 1e-6) / cycle) * cycle;
+  double end = c0;
+  for (std::size_t i = 0; i < p.phases.size(); ++i) {
+    end += p.phases[i].duration;
+    if (t <= end + 1e-6) return {static_cast<int>(i), end};
+  }
+  return {0, c0 + cycle + p.phases[0].duration};
+}
+
 LinkTiming SignalPredictor::linkTiming(int link) const { return linkTimings(link, 1).front(); }
 
 std::vector<LinkTiming> SignalPredictor::linkTimings(int link, int count) const {

@@ -460,7 +460,8 @@ Route HdMap::route(const std::vector<std::string>& edges, int depart_lane, doubl
       }
     }
     const Connection* c = pieces[i].into_junction;
-    if (c != nullptr && !c->tl.empty()) r.stop_lines.push_back({s1, l.id, c->tl, c->link_index});
+    if (c != nullptr && !c->tl.empty())
+      r.stop_lines.push_back({s1, l.id, c->tl, c->link_index, edge(c->to_edge).lanes.at(static_cast<std::size_t>(c->to_lane))});
     s0 = s1;
   }
   r.path = std::make_shared<const common::ReferencePath>(std::move(spline), st, left, right, limit);

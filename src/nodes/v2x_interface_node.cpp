@@ -373,7 +373,7 @@ class V2xInterfaceRos {
 
   /// The project's own format (magic "CDVX", docs/v2x_wire_format.md): CAM and platoon messages.
   static bool oldFormat(const std::vector<std::uint8_t>& d) {
-    return d.size() >= 4 && d[0] == 0x43 && d[1] == 0x44 && d[2] == 0x56 && d[3] == 0x58;
+    return d.size() >= 4 && (d[0] | d[1] << 8 | d[2] << 16 | static_cast<std::uint32_t>(d[3]) << 24) == v2x::kMagic;
   }
 
   /// <output_dir>/v2x_<av>.json: accepted, dropped by reason, sent (via a temporary file).

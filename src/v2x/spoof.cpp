@@ -50,7 +50,7 @@ std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uin
       const auto m = uper::decode<its::Mapem>(f.payload);
       if (m.map.intersections)
         for (const its::IntersectionGeometry& g : m.map.intersections->items) {
-          auto& lanes = ingress_[{g.id.region ? static_cast<int>(g.id.region->value) : 0, static_cast<int>(g.id.id)}];
+          auto& lanes = ingress_[its::intersectionKey(g.id)];
           for (const its::GenericLane& l : g.laneSet.items)
             if (l.ingressApproach) lanes[static_cast<int>(l.laneID)] = static_cast<int>(l.ingressApproach->value);
         }
@@ -74,7 +74,7 @@ std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uin
       lam.timeStamp = st.dsecond;
       lam.advice.items.clear();
       for (const its::IntersectionState& is : m.spat.intersections.items) {
-        const auto known = ingress_.find({is.id.region ? static_cast<int>(is.id.region->value) : 0, static_cast<int>(is.id.id)});
+        const auto known = ingress_.find(its::intersectionKey(is.id));
         if (known == ingress_.end()) continue;
         for (const auto& [lane, approach] : known->second) {
           int target = -1;

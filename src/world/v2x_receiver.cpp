@@ -19,8 +19,12 @@ namespace gn = v2x::gn;
 namespace {
 constexpr std::size_t kMaxProblems = 64;
 constexpr std::size_t kMaxIntersections = 256;  // intersections remembered (a city's RSUs in range: tens)
-std::pair<int, int> keyOf(const its::IntersectionReferenceID& id) {
-  return {id.region ? static_cast<int>(id.region->value) : 0, static_cast<int>(id.id)};
+/// A message's stamp (MinuteOfTheYear + DSecond), else the reception time `now`.
+double stampOf(const std::optional<its::MinuteOfTheYear>& moy, const std::optional<its::Int<0, 65535>>& ms, double now,
+               const its::SpatClock& clock) {
+  if (moy && ms)
+    if (const auto t = its::fromItsStamp(static_cast<int>(moy->value), static_cast<int>(ms->value), clock)) return *t;
+  return now;
 }
 std::string name(const std::pair<int, int>& k) { return std::to_string(k.first) + "/" + std::to_string(k.second); }
 }  // namespace
@@ -54,6 +58,10 @@ std::size_t V2xReceiver::lanesMatched() const {
     if (v.usable) n += v.match.lanes.size();
   return n;
 }
+bool V2xReceiver::usable(const Key& key) const {
+  const auto it = known_.find(key);
+  return it != known_.end() && it->second.usable;
+}
 const MapemMatch* V2xReceiver::match(int region, int id) const {
   const auto it = known_.find({region, id});
   return it == known_.end() || !it->second.usable ? nullptr : &it->second.match;
@@ -67,13 +75,6 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
   } catch (const gn::DecodeError&) {
     return counted(RxVerdict::kGnMalformed);
   }
-  // The message's stamp (MinuteOfTheYear + DSecond), else the reception time.
-  auto stampOf = [&](const std::optional<its::MinuteOfTheYear>& moy, const std::optional<its::Int<0, 65535>>& ms) {
-    if (moy && ms)
-      if (const auto t = its::fromItsStamp(static_cast<int>(moy->value), static_cast<int>(ms->value), params_.clock))
-        return *t;
-    return now;
-  };
   const auto future = [&](double stamp) { return std::isfinite(now) && stamp > now + max_future_skew; };
   try {
     switch (f.destination_port) {
@@ -89,9 +90,9 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
         // One stamp per intersection state; the SPATEM's is the first's.
         bool any = false, no_mapem = false;
         for (const its::IntersectionState& is : m.spat.intersections.items) {
-          const double stamp = stampOf(is.moy, is.timeStamp);
+          const double stamp = stampOf(is.moy, is.timeStamp, now, params_.clock);
           if (future(stamp)) return counted(RxVerdict::kFutureStamp);
-          if (match(keyOf(is.id).first, keyOf(is.id).second) == nullptr) {
+          if (!usable(its::intersectionKey(is.id))) {
             no_mapem = true;
             continue;
           }
@@ -104,7 +105,7 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
       case gn::port::kMavenLam: {
         const auto m = v2x::uper::decode<its::Lam>(f.payload);
         if (m.header.messageID != its::Lam::kMessageId) return counted(RxVerdict::kWrongMessage);
-        const double stamp = stampOf(m.moy, m.timeStamp);
+        const double stamp = stampOf(m.moy, m.timeStamp, now, params_.clock);
         if (future(stamp)) return counted(RxVerdict::kFutureStamp);
         return counted(onLam(m, stamp, out));
       }
@@ -119,7 +120,7 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
 void V2xReceiver::onMapem(const its::Mapem& m) {
   if (!m.map.intersections) return;
   for (const its::IntersectionGeometry& g : m.map.intersections->items) {
-    const Key key = keyOf(g.id);
+    const Key key = its::intersectionKey(g.id);
     if (!known_.count(key) && known_.size() >= kMaxIntersections) {  // a flood of ids: not kept, not matched
       ignored_++;
       continue;
@@ -131,7 +132,8 @@ void V2xReceiver::onMapem(const its::Mapem& m) {
       if (problems_.size() < kMaxProblems) problems_.push_back("intersection " + name(key) + ": " + p);
     };
     k.octets = std::move(octets);
-    k.geometry = g;
+    k.connections.clear();
+    k.signal_of_lane.clear();
     try {
       k.match = matchMapem(g, *net_, *projection_, params_.match);
     } catch (const std::exception& e) {  // a geometry the matching cannot place: reported, never thrown
@@ -139,6 +141,7 @@ void V2xReceiver::onMapem(const its::Mapem& m) {
       k.match.problems.push_back(std::string("cannot be matched: ") + e.what());
     }
     k.usable = !k.match.lanes.empty();
+    if (k.usable) prepare(g, k);
     for (const std::string& p : k.match.problems) report(p);
     if (!k.usable) report("no lane matched: the MAPEM is not used");
   }
@@ -157,57 +160,66 @@ std::string V2xReceiver::signalOf(const std::string& from, const std::string& to
   return any;
 }
 
+// Once per matched MAPEM: what each SPaT and LAM of it gives in the AV's lanes (the map's
+// connections looked up here, not on every SPATEM).
+void V2xReceiver::prepare(const its::IntersectionGeometry& g, Known& k) const {
+  for (const LaneMatch& lm : k.match.lanes) {
+    if (!lm.ingress) continue;
+    const std::string tl = signalOf(lm.lane, "");
+    if (!tl.empty()) k.signal_of_lane[lm.mapem_lane] = {lm.lane, tl};
+    const its::GenericLane* lane = nullptr;
+    for (const its::GenericLane& gl : g.laneSet.items)
+      if (static_cast<int>(gl.laneID) == lm.mapem_lane) lane = &gl;
+    if (lane == nullptr || !lane->connectsTo) continue;
+    for (const its::Connection& c : lane->connectsTo->items) {
+      if (!c.signalGroup) continue;
+      const std::string egress = k.match.laneOf(static_cast<int>(c.connectingLane.lane));
+      if (egress.empty()) continue;  // a connection to a lane not matched: whose route it is, is unknown
+      const std::string link_tl = signalOf(lm.lane, egress);
+      if (link_tl.empty()) continue;  // the AV's map has no signal there: not its advice
+      k.connections.push_back({lm.lane, egress, link_tl, static_cast<int>(c.signalGroup->value),
+                               net_->lane(lm.lane).shape.back()});
+    }
+  }
+}
+
 void V2xReceiver::onSpatem(const its::Spatem& m, double now, RxAdvice* out) {
   for (const its::IntersectionState& is : m.spat.intersections.items) {
-    const auto it = known_.find(keyOf(is.id));
+    const auto it = known_.find(its::intersectionKey(is.id));
     if (it == known_.end() || !it->second.usable) continue;
-    const Known& k = it->second;
-    double stamp = now;
-    if (is.moy && is.timeStamp)
-      if (const auto t = its::fromItsStamp(static_cast<int>(is.moy->value), static_cast<int>(is.timeStamp->value),
-                                           params_.clock))
-        stamp = *t;
-    std::map<int, const its::MovementState*> by_group;
-    for (const its::MovementState& ms : is.states.items) by_group[static_cast<int>(ms.signalGroup)] = &ms;
-    for (const LaneMatch& lm : k.match.lanes) {
-      if (!lm.ingress) continue;
-      const its::GenericLane* lane = nullptr;
-      for (const its::GenericLane& gl : k.geometry.laneSet.items)
-        if (static_cast<int>(gl.laneID) == lm.mapem_lane) lane = &gl;
-      if (lane == nullptr || !lane->connectsTo) continue;
-      for (const its::Connection& c : lane->connectsTo->items) {
-        if (!c.signalGroup) continue;
-        const auto g = by_group.find(static_cast<int>(c.signalGroup->value));
-        if (g == by_group.end() || g->second->stateTimeSpeed.items.empty()) continue;
-        const std::string egress = k.match.laneOf(static_cast<int>(c.connectingLane.lane));
-        if (egress.empty()) continue;  // a connection to a lane not matched: whose route it is, is unknown
-        const std::string tl = signalOf(lm.lane, egress);
-        if (tl.empty()) continue;  // the AV's map has no signal there: not its advice
-        // The state on now: the first event that has not ended (a SPATEM sent a step before a
-        // switch says the next state too); the AGLOSA zones of the first event that has them.
-        const auto& events = g->second->stateTimeSpeed.items;
-        its::GroupTiming t = its::groupTiming(events.front(), now, params_.clock);
-        for (std::size_t k = 1; k < events.size() && t.max_end < now - 1e-3; ++k) {  // ended before now
-          std::vector<v2x::GlosaZone> zones = std::move(t.zones);
-          t = its::groupTiming(events[k], now, params_.clock);
-          if (t.zones.empty()) t.zones = std::move(zones);
-        }
-        v2x::GlosaAdvice a;
-        a.timestamp = stamp;
-        a.intersection_id = tl;
-        a.ingress_lane = lm.lane;
-        a.egress_lanes = {egress};
-        a.phase = t.phase;
-        a.min_end_time = t.min_end;
-        a.likely_end_time = t.likely_end;
-        a.max_end_time = t.max_end;
-        a.confidence = t.confidence;
-        const Eigen::Vector2d& end = net_->lane(lm.lane).shape.back();
-        a.stop_line_x = end.x();
-        a.stop_line_y = end.y();
-        a.zones = t.zones;
-        out->glosa.push_back(std::move(a));
+    const double stamp = stampOf(is.moy, is.timeStamp, now, params_.clock);
+    // Each signal group's timing once: the state on now, the first event that has not ended (a
+    // SPATEM sent a step before a switch says the next state too); the AGLOSA zones of the
+    // first event that has them.
+    std::map<int, its::GroupTiming> timing;
+    for (const its::MovementState& ms : is.states.items) {
+      const auto& events = ms.stateTimeSpeed.items;
+      if (events.empty()) continue;
+      its::GroupTiming t = its::groupTiming(events.front(), now, params_.clock);
+      for (std::size_t e = 1; e < events.size() && t.max_end < now - 1e-3; ++e) {  // ended before now
+        std::vector<v2x::GlosaZone> zones = std::move(t.zones);
+        t = its::groupTiming(events[e], now, params_.clock);
+        if (t.zones.empty()) t.zones = std::move(zones);
       }
+      timing[static_cast<int>(ms.signalGroup)] = std::move(t);
+    }
+    for (const Known::Link& c : it->second.connections) {
+      const auto t = timing.find(c.signal_group);
+      if (t == timing.end()) continue;
+      v2x::GlosaAdvice a;
+      a.timestamp = stamp;
+      a.intersection_id = c.tl;
+      a.ingress_lane = c.ingress;
+      a.egress_lanes = {c.egress};
+      a.phase = t->second.phase;
+      a.min_end_time = t->second.min_end;
+      a.likely_end_time = t->second.likely_end;
+      a.max_end_time = t->second.max_end;
+      a.confidence = t->second.confidence;
+      a.stop_line_x = c.stop_line.x();
+      a.stop_line_y = c.stop_line.y();
+      a.zones = t->second.zones;
+      out->glosa.push_back(std::move(a));
     }
   }
 }
@@ -215,18 +227,15 @@ void V2xReceiver::onSpatem(const its::Spatem& m, double now, RxAdvice* out) {
 RxVerdict V2xReceiver::onLam(const its::Lam& m, double stamp, RxAdvice* out) {
   bool any = false;
   for (const its::LaneAdviceItem& item : m.advice.items) {
-    const Key key = keyOf(item.intersection);
-    const MapemMatch* mm = match(key.first, key.second);
-    if (mm == nullptr) continue;
-    const std::string from = mm->laneOf(static_cast<int>(item.ingressLane));
-    const std::string to = mm->laneOf(static_cast<int>(item.targetLane));
-    if (from.empty() || to.empty()) continue;
-    const std::string tl = signalOf(from, "");
-    if (tl.empty()) continue;
+    const auto k = known_.find(its::intersectionKey(item.intersection));
+    if (k == known_.end() || !k->second.usable) continue;
+    const auto from = k->second.signal_of_lane.find(static_cast<int>(item.ingressLane));
+    const std::string to = k->second.match.laneOf(static_cast<int>(item.targetLane));
+    if (from == k->second.signal_of_lane.end() || to.empty()) continue;
     v2x::LaneAdvice a;
     a.timestamp = stamp;
-    a.intersection_id = tl;
-    a.ingress_lane = from;
+    a.intersection_id = from->second.second;
+    a.ingress_lane = from->second.first;
     a.target_lane = to;
     a.trigger_distance = static_cast<double>(item.triggerDistance) / 10.0;
     a.threshold_distance = static_cast<double>(item.thresholdDistance) / 10.0;

@@ -244,10 +244,7 @@ StopLineView WorldModel::nextSignal(const std::string& lane) {
   };
   // The route's connection over the line: the advice of its signal group (an ingress lane's
   // connections can have groups of their own, e.g. a protected left turn).
-  std::string egress;
-  for (const map::Connection* c : variants_->hdMap().connectionsFrom(v.line->lane))
-    if (c->tl == v.line->tl && c->link_index == v.line->link_index)
-      egress = variants_->hdMap().edge(c->to_edge).lanes.at(static_cast<std::size_t>(c->to_lane));
+  const std::string& egress = v.line->egress;
   const auto ours = [&](const GlosaAdvice& a) { return a.egress_lane.empty() || egress.empty() || a.egress_lane == egress; };
   // The newest by stamp (datagrams can come reordered) that is fresh, for this
   // line's signal and agrees with its light.

@@ -7,6 +7,8 @@
 #include "coopdrive/infra/aglosa.hpp"
 #include "coopdrive/v2x/messages.hpp"
 
+#include "coopdrive/map/hd_map.hpp"
+
 namespace coopdrive {
 namespace infra {
 
@@ -83,6 +85,12 @@ class SignalPredictor {
 };
 
 /// The green start a vehicle plans with from an advice's timing while red:
+/// A fixed-time program as SUMO runs it and the bridge reports it, for the tools and tests that
+/// run the RSU without SUMO: the phase index at step t and its next switch, the phase still
+/// shown at its switch time and the next one a step later (G at 39.8 with next switch 39.8, y
+/// at 39.9). @throws std::invalid_argument for a program without phases or a cycle <= 0.
+std::pair<int, double> fixedTimePhaseAt(const map::SignalProgram& program, double t);
+
 /// likely - (1 - c) (likely - min) [s] (simulation time); the same rule as robustTiming.
 double plannedGreenStart(double min_end, double likely_end, double max_end, double confidence);
 

@@ -94,6 +94,7 @@ struct StopLine {
   std::string lane;        ///< the ingress lane
   std::string tl;          ///< traffic light id
   int link_index = -1;
+  std::string egress;      ///< the lane the route's link over the line leads to (an advice's connection)
 };
 
 /// The lanes a route drives, with their arc-length ranges on its path.

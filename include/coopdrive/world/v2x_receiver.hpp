@@ -77,12 +77,21 @@ class V2xReceiver {
 
  private:
   struct Known {
+    /// One connection of the MAPEM in the AV's lanes, with its signal group.
+    struct Link {
+      std::string ingress, egress, tl;  ///< the AV map's lanes and traffic light
+      int signal_group = 0;
+      Eigen::Vector2d stop_line{0.0, 0.0};  ///< [m] the AV map's end of the ingress lane
+    };
     std::vector<std::uint8_t> octets;   ///< the geometry's UPER octets: the same again is not re-matched
-    v2x::its::IntersectionGeometry geometry;
     MapemMatch match;
     bool usable = false;
+    std::vector<Link> connections;      ///< what a SPATEM of it gives, in the MAPEM's lane order
+    std::map<int, std::pair<std::string, std::string>> signal_of_lane;  ///< MAPEM ingress lane -> (AV lane, its light)
   };
   using Key = std::pair<int, int>;
+  void prepare(const v2x::its::IntersectionGeometry& g, Known& k) const;
+  bool usable(const Key& key) const;
   void onMapem(const v2x::its::Mapem& m);
   void onSpatem(const v2x::its::Spatem& m, double now, RxAdvice* out);
   RxVerdict onLam(const v2x::its::Lam& m, double stamp, RxAdvice* out);

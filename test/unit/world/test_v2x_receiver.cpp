@@ -61,21 +61,6 @@ infra::AglosaParams aglosa() {
   return a;
 }
 
-/// SUMO running a fixed-time program, as the bridge reports it: the phase index at step t and
-/// its next switch, the phase still shown at its switch time and the next one a step later
-/// (what a run shows: G at 39.8 with next switch 39.8, y at 39.9).
-std::pair<int, double> phaseAt(const map::SignalProgram& p, double t) {
-  double cycle = 0.0;
-  for (const auto& ph : p.phases) cycle += ph.duration;
-  const double c0 = std::floor((t - 1e-6) / cycle) * cycle;
-  double end = c0;
-  for (std::size_t i = 0; i < p.phases.size(); ++i) {
-    end += p.phases[i].duration;
-    if (t <= end + 1e-6) return {static_cast<int>(i), end};
-  }
-  return {0, c0 + cycle + p.phases[0].duration};
-}
-
 struct Broadcast {
   std::size_t advice = 0, lam = 0, checked = 0;
   std::set<std::string> lanes;
@@ -97,7 +82,7 @@ Broadcast broadcastAndCheck(const std::shared_ptr<const map::HdMap>& m, const in
   for (double t = 0.0; t < seconds; t += 0.1) {
     std::vector<std::vector<std::uint8_t>> frames;
     for (const infra::RsuSignal& s : layout.signals) {
-      const auto [phase, next] = phaseAt(m->signalPrograms().at(s.id), t);
+      const auto [phase, next] = infra::fixedTimePhaseAt(m->signalPrograms().at(s.id), t);
       rsu.observe(s.id, t, phase, next, frames);
       ref.at(s.id).observe(t, phase, next);
     }
@@ -353,7 +338,7 @@ TEST(V2xReceiver, ReadAStepLaterTheAdviceIsTheStateOnThen) {
   for (double t = 0.0; t < 130.0; t += 0.1) {
     std::vector<std::vector<std::uint8_t>> frames;
     for (const infra::RsuSignal& s : layout.signals) {
-      const auto [phase, next] = phaseAt(grid()->signalPrograms().at(s.id), t);
+      const auto [phase, next] = infra::fixedTimePhaseAt(grid()->signalPrograms().at(s.id), t);
       rsu.observe(s.id, t, phase, next, frames);
     }
     world::RxAdvice out;
@@ -366,7 +351,7 @@ TEST(V2xReceiver, ReadAStepLaterTheAdviceIsTheStateOnThen) {
       ASSERT_NE(link, nullptr);
       // The light at t: SUMO's state string of the phase running at t.
       const auto& prog = grid()->signalPrograms().at(link->tl);
-      const char c = prog.phases[static_cast<std::size_t>(phaseAt(prog, t).first)].state[static_cast<std::size_t>(link->link_index)];
+      const char c = prog.phases[static_cast<std::size_t>(infra::fixedTimePhaseAt(prog, t).first)].state[static_cast<std::size_t>(link->link_index)];
       const v2x::SignalPhase seen = infra::signalPhase(c);
       EXPECT_EQ(a.phase, seen) << a.ingress_lane << " -> " << a.egress_lanes[0] << " at " << t;
       const std::string key = a.ingress_lane + ">" + a.egress_lanes[0];

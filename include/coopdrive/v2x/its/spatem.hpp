@@ -5,6 +5,8 @@
 // AGLOSA zone speeds (MAVEN) are AdvisorySpeed entries of a MovementEvent: one per zone, its
 // `distance` the zone's length (docs/v2x_wire_format.md).
 
+#include <utility>
+
 #include "coopdrive/v2x/its/common.hpp"
 
 namespace coopdrive {
@@ -27,6 +29,11 @@ struct IntersectionReferenceID {
     v("id", id);
   }
 };
+
+/// An intersection's (region, id) as a key: region 0 when absent.
+inline std::pair<int, int> intersectionKey(const IntersectionReferenceID& r) {
+  return {r.region ? static_cast<int>(r.region->value) : 0, static_cast<int>(r.id)};
+}
 
 COOPDRIVE_ITS_NAMES(MovementPhaseStateNames, false, "unavailable", "dark", "stop-Then-Proceed", "stop-And-Remain",
                     "pre-Movement", "permissive-Movement-Allowed", "protected-Movement-Allowed",
