@@ -112,7 +112,7 @@ target_include_directories(coopdrive_tactical PUBLIC include)
 target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common coopdrive_world)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_v2x src/v2x/codec.cpp src/v2x/uper.cpp src/v2x/geonet.cpp src/v2x/spat_timing.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
+add_library(coopdrive_v2x src/v2x/messages.cpp src/v2x/uper.cpp src/v2x/geonet.cpp src/v2x/spat_timing.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
             src/v2x/step_frame.cpp src/v2x/stepped_channel.cpp src/v2x/pcap.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB PRIVATE PkgConfig::PCAP)
@@ -125,7 +125,7 @@ target_link_libraries(coopdrive_infra PUBLIC coopdrive_map coopdrive_v2x)
 target_compile_options(coopdrive_infra PRIVATE ${COOPDRIVE_WARNINGS})
 
 # The world model (what is where, per cycle) both decision layers read.
-add_library(coopdrive_world src/world/world_model.cpp src/world/mapem_match.cpp src/world/v2x_receiver.cpp)
+add_library(coopdrive_world src/world/world_model.cpp src/world/mapem_match.cpp src/world/v2x_receiver.cpp src/world/av_messages.cpp)
 target_include_directories(coopdrive_world PUBLIC include)
 target_link_libraries(coopdrive_world PUBLIC coopdrive_map coopdrive_infra coopdrive_v2x)
 target_compile_options(coopdrive_world PRIVATE ${COOPDRIVE_WARNINGS})
@@ -223,7 +223,7 @@ add_executable(its_codec src/apps/its_codec.cpp)  # the ETSI ITS UPER codec for 
 target_link_libraries(its_codec coopdrive_v2x)
 target_compile_options(its_codec PRIVATE ${COOPDRIVE_WARNINGS})
 add_executable(its_pcap src/apps/its_pcap.cpp)  # the RSU's frames as a pcap, a pcap read back (tshark interop test)
-target_link_libraries(its_pcap coopdrive_infra coopdrive_v2x)
+target_link_libraries(its_pcap coopdrive_world coopdrive_infra coopdrive_v2x)
 target_compile_options(its_pcap PRIVATE ${COOPDRIVE_WARNINGS})
 # The Python tools run these without a sourced setup.bash as well: the installed
 # ones find the package's libraries next to them (lib/coopdrive/.. = lib).
@@ -276,7 +276,7 @@ if(CATKIN_ENABLE_TESTING)
   # the world model's test net (lam_net.hpp).
   set(COOPDRIVE_UNIT_TESTS
     infra/test_aglosa:infra infra/test_spat:infra infra/test_rsu_layout:infra,world
-    v2x/test_codec:v2x v2x/test_uper:v2x v2x/test_geonet:v2x v2x/test_pcap:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
+    v2x/test_uper:v2x v2x/test_geonet:v2x v2x/test_pcap:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
     tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
     tactical_core/test_tactical_core:tactical_core tactical_core/test_v2x_compose:tactical_core
     sumo/test_sumo_session:sumo,map sumo/test_sumo_outputs:sumo
@@ -288,7 +288,7 @@ if(CATKIN_ENABLE_TESTING)
     model/test_single_track:planning
     planning/test_rk4:planning planning/test_derivatives:planning planning/test_ocp:planning
     planning/test_moving_horizon:planning planning/test_params:planning planning/test_sqp:planning
-    world/test_world_model:world world/test_mapem_match:world world/test_v2x_receiver:world dmm/test_dmm:dmm dmm/test_extract:dmm)
+    world/test_world_model:world world/test_mapem_match:world world/test_v2x_receiver:world world/test_av_messages:world dmm/test_dmm:dmm dmm/test_extract:dmm)
   foreach(entry ${COOPDRIVE_UNIT_TESTS})
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 t)
@@ -317,7 +317,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_platoon PRIVATE ${COOPDRIVE_TEST_DEFS})
   target_compile_options(test_platoon PRIVATE ${COOPDRIVE_WARNINGS})
   # The decoder fuzz test: codec sources rebuilt with AddressSanitizer + UBSan.
-  catkin_add_gtest(test_codec_fuzz test/unit/v2x/test_codec_fuzz.cpp src/v2x/codec.cpp src/v2x/uper.cpp src/v2x/geonet.cpp)
+  catkin_add_gtest(test_codec_fuzz test/unit/v2x/test_codec_fuzz.cpp src/v2x/uper.cpp src/v2x/geonet.cpp)
   target_include_directories(test_codec_fuzz PRIVATE include)
   target_link_libraries(test_codec_fuzz ZLIB::ZLIB gtest_main)
   set(COOPDRIVE_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

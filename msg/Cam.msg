@@ -1,4 +1,4 @@
-# A cooperative vehicle's status (CAM-like), as decoded from V2X (docs/v2x_wire_format.md).
+# A cooperative vehicle's status: an ETSI CAM with MAVEN's awareness message (docs/v2x_wire_format.md).
 Header header                  # stamp: the sender's timestamp (simulation time)
 string sender_id
 float64 x                      # [m] map frame, centre of gravity
@@ -7,7 +7,7 @@ float64 heading                # [rad]
 float64 speed                  # [m/s]
 float64 accel                  # [m/s^2]
 float64 length                 # [m]
-string lane                    # SUMO lane id it is on
+float64 width                  # [m] (0: unknown)
 string[] route_ahead           # SUMO edge ids from its current edge on (<= 16)
 bool platoon_capable
 bool platoon_desire

@@ -10,19 +10,20 @@ directions, on random messages of each type:
   encode in pycrate and decode in ours to pycrate's JER, and ours encodes them back to its
   octets.
 Regional extensions (open types whose content pycrate interprets by its own object set) are
-left out on both sides.
+left out on both sides. The CAM is pycrate's ITS_CAM_2: EN 302 637-2 V1.4.1 (protocolVersion 2)
+with the ITS-Container version 2 it imports, as Wireshark dissects a protocolVersion 2 CAM.
 """
 import json
 import random
 import subprocess
 
-from pycrate_asn1dir import ITS
+from pycrate_asn1dir import ITS, ITS_CAM_2
 
 from coopdrive_tools import cpp
 
 import pytest
 
-TYPES = {'cam': ITS.CAM_PDU_Descriptions.CAM, 'spatem': ITS.SPATEM_PDU_Descriptions.SPATEM,
+TYPES = {'cam': ITS_CAM_2.CAM_PDU_Descriptions.CAM, 'spatem': ITS.SPATEM_PDU_Descriptions.SPATEM,
          'mapem': ITS.MAPEM_PDU_Descriptions.MAPEM}
 # What carries a regional extension (an open type pycrate reads by its own object set): not drawn.
 NOT_DRAWN = {'regional', 'preemptPriorityData'}

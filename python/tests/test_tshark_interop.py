@@ -134,3 +134,52 @@ def test_the_shipped_bologna_recording_reads_alike_in_tshark_and_the_stack():
             want = sent_spatem(m)
             for k in SPATEM_FIELDS:
                 assert got[n][k] == want[k], 'frame %d %s: tshark %s, the stack %s' % (n, k, got[n][k], want[k])
+
+
+CAM_FIELDS = ['its.stationID', 'cam.generationDeltaTime', 'its.latitude', 'its.longitude', 'its.headingValue',
+              'its.speedValue', 'its.vehicleLengthValue', 'cam.vehicleWidth', 'its.longitudinalAccelerationValue',
+              'its.ExteriorLights.leftTurnSignalOn', 'its.ExteriorLights.rightTurnSignalOn']
+
+
+def sent_cam(m):
+    """What the CAM said, in tshark's fields (the ITS PDU header's stationID first)."""
+    p = m['cam']['camParameters']
+    pos = p['basicContainer']['referencePosition']
+    hf = p['highFrequencyContainer']['basicVehicleContainerHighFrequency']
+    lights = int(p['lowFrequencyContainer']['basicVehicleContainerLowFrequency']['exteriorLights'], 16)
+    return {'its.stationID': [m['header']['stationID']], 'cam.generationDeltaTime': [m['cam']['generationDeltaTime']],
+            'its.latitude': [pos['latitude']], 'its.longitude': [pos['longitude']],
+            'its.headingValue': [hf['heading']['headingValue']], 'its.speedValue': [hf['speed']['speedValue']],
+            'its.vehicleLengthValue': [hf['vehicleLength']['vehicleLengthValue']],
+            'cam.vehicleWidth': [hf['vehicleWidth']],
+            'its.longitudinalAccelerationValue': [hf['longitudinalAcceleration']['longitudinalAccelerationValue']],
+            # BIT STRING bit 0 is the octet's most significant: leftTurnSignalOn is bit 2, right bit 3
+            'its.ExteriorLights.leftTurnSignalOn': [(lights >> 5) & 1],
+            'its.ExteriorLights.rightTurnSignalOn': [(lights >> 4) & 1]}
+
+
+@pytest.mark.parametrize('net', ['test/data/grid3x3.net.xml', 'maps/bologna_acosta/acosta_buslanes.net.xml'])
+def test_tshark_reads_the_cams_the_avs_sent(tmp_path, net):
+    """The AVs' frames (world::AvSender): tshark dissects every CAM without expert info and reads
+    the position, speed, heading, size, acceleration and turn signal that were sent; MAVEN's
+    awareness and platoon messages are BTP-B packets on ports 2191 / 2192 that it does not
+    claim, also without expert info."""
+    pcap = str(tmp_path / 'avs.pcap')
+    sent = {}
+    for line in its_pcap('avs', os.path.join(ROOT, net), pcap, '--seconds', '12', '--avs', '4').splitlines():
+        n, port, jer = line.split('\t', 2)
+        sent[int(n)] = (int(port), json.loads(jer))
+    cams = {n for n, (p, _) in sent.items() if p == 2001}
+    assert len(cams) == 4 * 120
+    assert {p for p, _ in sent.values()} == {2001, 2191, 2192}
+    lights = [sent_cam(sent[n][1]) for n in cams]
+    assert any(s['its.ExteriorLights.leftTurnSignalOn'] == [1] for s in lights), 'no left turn signal was sent'
+    assert any(s['its.ExteriorLights.rightTurnSignalOn'] == [1] for s in lights), 'no right turn signal was sent'
+    got = tshark_fields(pcap, CAM_FIELDS)
+    assert set(got) == set(sent), 'tshark read %d frames of %d' % (len(got), len(sent))
+    for n, (port, m) in sent.items():
+        assert got[n]['port'] == str(port) and got[n]['expert'] == '', (n, got[n])
+        if port == 2001:
+            want = sent_cam(m)
+            for k in CAM_FIELDS:
+                assert got[n][k] == want[k], 'frame %d %s: tshark %s, sent %s' % (n, k, got[n][k], want[k])

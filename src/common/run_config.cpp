@@ -31,6 +31,7 @@ V2xConfig readV2xConfig(const ParamSource& p) {
   c.channel.spoof = p.text("channel/spoof");
   c.max_future_skew = p.number("max_future_skew");
   c.its.rsu_station_id = p.integer("its/rsu_station_id");
+  c.its.av_station_id_base = p.integer("its/av_station_id_base");
   c.its.mapem_interval = p.number("its/mapem_interval");
   c.its.utc_second_of_hour_at_zero = p.number("its/utc_second_of_hour_at_zero");
   c.its.origin_latitude = p.number("its/origin_latitude");

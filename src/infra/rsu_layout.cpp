@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "coopdrive/common/yaml.hpp"
-#include "coopdrive/v2x/codec.hpp"
+#include "coopdrive/v2x/messages.hpp"
 
 namespace coopdrive {
 namespace infra {
@@ -90,7 +90,11 @@ std::optional<RsuLayout> loadRsuLayout(const map::Scenario& sc, const map::HdMap
       a.threshold_distance = common::requireValue<double>(lam[i], "threshold_distance", c);
       if (!m.hasLane(a.ingress_lane) || !m.hasLane(a.target_lane))
         throw std::invalid_argument(c + " names a lane the network does not have");
-      if (!v2x::validate(a).empty()) throw std::invalid_argument(c + ": " + v2x::validate(a));
+      // What the LAM carries (its/lam.hpp: 0.1 m, 0..5000 m), the trigger before the threshold.
+      if (!(a.threshold_distance >= 0.0 && a.trigger_distance > a.threshold_distance && a.trigger_distance <= 5000.0))
+        throw std::invalid_argument(c + ": distances must satisfy 0 <= threshold_distance < trigger_distance <= "
+                                    "5000 [m], got " + std::to_string(a.threshold_distance) + ", " +
+                                    std::to_string(a.trigger_distance));
       out.lam.push_back(a);
     }
   }

@@ -12,6 +12,7 @@
 #include "coopdrive/infra/rsu_broadcast.hpp"
 #include "coopdrive/map/geo.hpp"
 #include "coopdrive/map/net_projection.hpp"
+#include "coopdrive/map/scenario.hpp"
 #include "coopdrive/world/v2x_receiver.hpp"
 
 namespace coopdrive {
@@ -46,9 +47,18 @@ inline infra::RsuBroadcastParams rsuParams(const common::V2xConfig& c) {
   return p;
 }
 
-inline world::V2xReceiverParams receiverParams(const common::V2xConfig& c) {
+/// The run's AVs as ITS stations: its.av_station_id_base + the index in scenario.yaml's avs.
+/// @throws std::invalid_argument naming v2x.yaml's keys when they overlap the RSU's id
+inline world::StationNames stationNames(const common::V2xConfig& c, const map::Scenario& scenario) {
+  std::vector<std::string> avs;
+  for (const map::AvSpec& a : scenario.avs) avs.push_back(a.id);
+  return world::StationNames(std::move(avs), c.its.av_station_id_base, c.its.rsu_station_id);
+}
+
+inline world::V2xReceiverParams receiverParams(const common::V2xConfig& c, const map::Scenario& scenario) {
   world::V2xReceiverParams p;
   p.clock = runClock(c);
+  p.stations = stationNames(c, scenario);
   const auto& m = c.its.match;
   p.match.max_mean_distance = m.max_mean_distance;
   p.match.max_end_distance = m.max_end_distance;

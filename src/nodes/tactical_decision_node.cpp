@@ -72,15 +72,16 @@ class TacticalDecisionRos {
       known.check();
       if (!(merge_margin_ >= 0.0)) throw std::invalid_argument(cfg + ":platoon.merge_margin must be >= 0");
       if (trajectory_samples_ < 2 || trajectory_samples_ > 50)
-        throw std::invalid_argument(cfg + ":platoon.trajectory_samples must be in [2, 50] (the wire format's limit)");
+        throw std::invalid_argument(cfg + ":platoon.trajectory_samples must be in [2, 50] (MAVEN's platoon message's limit)");
       if (route_ahead_edges_ < 1 || route_ahead_edges_ > 16)
-        throw std::invalid_argument(cfg + ":platoon.route_ahead_edges must be in [1, 16] (the wire format's limit)");
+        throw std::invalid_argument(cfg + ":platoon.route_ahead_edges must be in [1, 16] (MAVEN's awareness message's limit)");
     }
     ego_.id = ctx.spec.id;
     ego_.capable = ctx.spec.platoon_capable;
     ego_.desire = ctx.spec.platoon_desire;
     ego_.merge_margin = merge_margin_;
     length_ = g.length;
+    width_ = g.width;
     route_ahead_ = std::make_unique<tactical::RouteAhead>(ctx.spec.route, route_ahead_edges_);
     // The planner's trajectory of the step before: the cycle waits for it.
     traj_sub_ = subscribeStep<coopdrive::Trajectory>(nh, "trajectory", 10, [this](const coopdrive::Trajectory::ConstPtr& m) {
@@ -215,7 +216,6 @@ class TacticalDecisionRos {
     c.desire = m.platoon_desire;
     c.speed = m.speed;
     c.accel = m.accel;
-    c.lane = m.lane;
     c.route_ahead = m.route_ahead;
   }
 
@@ -270,7 +270,7 @@ class TacticalDecisionRos {
     out->platooning = po.platooning != platoon::PlatooningState::kNotInPlatoon;
 
     const tactical::EgoKinematics k{s.header.stamp.toSec(), s.x, s.y, s.yaw, s.speed, s.long_accel};
-    const v2x::Cam c = tactical::composeCam(k, {ego_.id, length_, ego_.capable, ego_.desire}, q.reference_lane,
+    const v2x::Cam c = tactical::composeCam(k, {ego_.id, length_, width_, ego_.capable, ego_.desire},
                                             route_ahead_->from(q.reference_lane), static_cast<dmm::State>(m.state));
     coopdrive::Cam cam = toMsg(c);  // v2x_convert.hpp: the one msg <-> v2x place
     cam.header = s.header;
@@ -299,7 +299,7 @@ class TacticalDecisionRos {
   coopdrive::Trajectory::ConstPtr trajectory_;
   std::unique_ptr<tactical::RouteAhead> route_ahead_;
   std::string last_transition_;
-  double merge_margin_ = 0.0, length_ = 0.0;
+  double merge_margin_ = 0.0, length_ = 0.0, width_ = 0.0;
   int trajectory_samples_ = 0, route_ahead_edges_ = 0;
   coopdrive::OcpRequest::ConstPtr last_;  ///< published (and offered again) as is: never changed
   coopdrive::V2xOut::ConstPtr last_out_;   ///< the same

@@ -15,7 +15,7 @@
 #include "coopdrive/GlosaAdvice.h"
 #include "coopdrive/LaneAdvice.h"
 #include "coopdrive/PlatoonMessage.h"
-#include "coopdrive/v2x/codec.hpp"  // the messages and the wire limits (kMaxRouteAhead, kMaxTrajectory)
+#include "coopdrive/v2x/messages.hpp"
 
 namespace coopdrive {
 namespace nodes {
@@ -30,13 +30,11 @@ inline v2x::Cam fromMsg(const coopdrive::Cam& m, const std::string& sender) {
   c.speed = m.speed;
   c.accel = m.accel;
   c.length = m.length;
-  c.lane = m.lane;
-  // The nearest edges first: a longer route is cut, not refused.
-  c.route_ahead.assign(m.route_ahead.begin(),
-                       m.route_ahead.begin() + static_cast<long>(std::min(m.route_ahead.size(), v2x::kMaxRouteAhead)));
+  c.width = m.width;
+  c.route_ahead = m.route_ahead;  // the sender cuts it to the wire's 16, the nearest first
   c.platoon_capable = m.platoon_capable;
   c.platoon_desire = m.platoon_desire;
-  c.lane_change = static_cast<v2x::LaneChange>(m.lane_change);  // > 2: encode() refuses it
+  c.lane_change = static_cast<v2x::LaneChange>(m.lane_change);  // > 2: the sender refuses it
   return c;
 }
 inline coopdrive::Cam toMsg(const v2x::Cam& c) {
@@ -49,7 +47,7 @@ inline coopdrive::Cam toMsg(const v2x::Cam& c) {
   o.speed = c.speed;
   o.accel = c.accel;
   o.length = c.length;
-  o.lane = c.lane;
+  o.width = c.width;
   o.route_ahead = c.route_ahead;
   o.platoon_capable = c.platoon_capable;
   o.platoon_desire = c.platoon_desire;
@@ -75,9 +73,8 @@ inline v2x::PlatoonMessage fromMsg(const coopdrive::PlatoonMessage& m, const std
   p.speed = m.speed;
   p.accel = m.accel;
   p.time_gap = m.time_gap;
-  // The nearest samples first: a longer plan is cut, not refused.
-  const std::size_t n = std::min(m.trajectory_t.size(), v2x::kMaxTrajectory);
-  for (std::size_t k = 0; k < n; ++k) p.trajectory.push_back({m.trajectory_t[k], m.trajectory_speed[k]});
+  // The sender cuts it to the wire's 50 samples, the nearest first.
+  for (std::size_t k = 0; k < m.trajectory_t.size(); ++k) p.trajectory.push_back({m.trajectory_t[k], m.trajectory_speed[k]});
   return p;
 }
 inline coopdrive::PlatoonMessage toMsg(const v2x::PlatoonMessage& p) {

@@ -19,12 +19,12 @@
 //    (v2x::CamTrigger, ~cam/*: heading, position, speed change; 0.1 s .. 1 s),
 //    every 0.1 s while the AV is platooning. v2x/out of the same step again
 //    (the chain republishing) sends the same frames again.
-// What comes from the RSU is ETSI: GeoNetworking frames with MAPEM, SPATEM and MAVEN's LAM
-// (docs/v2x_wire_format.md), read by world::V2xReceiver against the AV's own HD map: the
+// Everything on the wire is ETSI GeoNetworking + BTP-B (docs/v2x_wire_format.md). From the RSU:
+// MAPEM, SPATEM and MAVEN's LAM, read by world::V2xReceiver against the AV's own HD map (the
 // MAPEM's lanes matched by geometry, the SPaT and LAM of its lanes turned into the advice of
-// v2x/inbox. CAMs and platoon messages between AVs are still the project's own format (issue
-// 20, not yet moved); a GLOSA or LAM datagram of that format is dropped and counted
-// (old_format).
+// v2x/inbox). Between the AVs: the ETSI CAM with MAVEN's awareness message, and MAVEN's platoon
+// message (world::AvSender; stations its.av_station_id_base + the AV's index). A datagram of
+// the project's old format (magic "CDVX") is dropped and counted (old_format).
 // Dropped datagrams are counted by reason, sent ones by type, in /diagnostics.
 #include <algorithm>
 #include <atomic>
@@ -51,11 +51,11 @@
 #include "coopdrive/common/atomic_file.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/cam_trigger.hpp"
-#include "coopdrive/v2x/codec.hpp"
 #include "coopdrive/v2x/geonet.hpp"
 #include "coopdrive/v2x/outbox.hpp"
 #include "coopdrive/v2x/pcap.hpp"
 #include "coopdrive/v2x/step_frame.hpp"
+#include "coopdrive/world/av_messages.hpp"
 #include "coopdrive/world/v2x_receiver.hpp"
 #include "av_context.hpp"
 #include "its_config.hpp"
@@ -98,7 +98,8 @@ class V2xInterfaceRos {
       : cfg_(common::readV2xConfig(RosParamSource(pnh))),
         av_id_(requireParam<std::string>(pnh, "av_id")),
         ports_(cfg_.port_base, requireParam<int>(pnh, "v2x_port_offset")),
-        av_port_(ports_.av(avIndex(map::loadScenario(requireParam<std::string>(pnh, "scenario")), av_id_))),
+        scenario_(map::loadScenario(requireParam<std::string>(pnh, "scenario"))),
+        av_port_(ports_.av(avIndex(scenario_, av_id_))),
         socket_(av_port_),
         channel_port_(ports_.channel()),
         max_future_skew_(cfg_.max_future_skew),
@@ -107,8 +108,10 @@ class V2xInterfaceRos {
         cam_(requireRate(pnh, "cam_rate", cfg_.cam_rate)),
         platoon_(requireRate(pnh, "platoon_rate", cfg_.platoon_rate)),
         cam_trigger_(camTriggerParams(cfg_.cam)),
-        net_file_(map::loadScenario(requireParam<std::string>(pnh, "scenario")).net_file),
-        receiver_(loadHdMap(net_file_, pnh.getNamespace()), runProjection(cfg_, net_file_), receiverParams(cfg_)) {
+        net_file_(scenario_.net_file),
+        projection_(runProjection(cfg_, net_file_)),
+        receiver_(loadHdMap(net_file_, pnh.getNamespace()), projection_, receiverParams(cfg_, scenario_)),
+        sender_(projection_, runClock(cfg_), stationNames(cfg_, scenario_), stationNames(cfg_, scenario_).stationOf(av_id_)) {
     if (requireParam<bool>(pnh, "pcap")) {  // the ETSI frames it receives, for Wireshark (v2x/pcap.hpp)
       pcap_path_ = requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".pcap";
       pcap_ = std::make_unique<v2x::PcapWriter>(pcap_path_, runClock(cfg_));
@@ -177,10 +180,16 @@ class V2xInterfaceRos {
   }
   void generated(const coopdrive::PlatoonMessage&, v2x::CamReason) {}
 
+  std::vector<std::vector<std::uint8_t>> frames(const coopdrive::Cam& m) const { return sender_.cam(fromMsg(m, av_id_)); }
+  std::vector<std::vector<std::uint8_t>> frames(const coopdrive::PlatoonMessage& m) const {
+    return {sender_.platoon(fromMsg(m, av_id_))};
+  }
+
   // 1. check age and rate in simulation time (and for a CAM the generation
-  // rule), 2. encode (refusal: counted, logged). The bytes to send, or none.
+  // rule), 2. encode (refusal: counted, logged). The GN frames to send (a CAM: MAVEN's awareness
+  // message and the CAM), or none.
   template <class Msg>
-  std::optional<std::vector<std::uint8_t>> compose(v2x::Outbox& box, const Msg& msg, const char* kind) {
+  std::optional<std::vector<std::vector<std::uint8_t>>> compose(v2x::Outbox& box, const Msg& msg, const char* kind) {
     const double stamp = msg.header.stamp.toSec();
     if (box.admit(stamp, stamp) != v2x::OutboxVerdict::kSend) return std::nullopt;  // the step's own time: never stale
     v2x::CamReason why = v2x::CamReason::kNone;
@@ -188,11 +197,11 @@ class V2xInterfaceRos {
       not_due_++;
       return std::nullopt;
     }
-    std::vector<std::uint8_t> bytes;
+    std::vector<std::vector<std::uint8_t>> bytes;
     try {
       if (!msg.sender_id.empty() && msg.sender_id != av_id_)
         throw std::invalid_argument("sender_id '" + msg.sender_id + "' is not this AV ('" + av_id_ + "')");
-      bytes = v2x::encode(v2x::Message(fromMsg(msg, av_id_)));
+      bytes = frames(msg);
     } catch (const std::invalid_argument& e) {
       box.refused();
       ROS_WARN_THROTTLE(1.0, "v2x_interface: %s: not sending a %s: %s", av_id_.c_str(), kind, e.what());
@@ -215,9 +224,17 @@ class V2xInterfaceRos {
     platooning_ = m.platooning;
     std::vector<std::vector<std::uint8_t>> datagrams;
     for (const coopdrive::Cam& c : m.cam)
-      if (auto b = compose(cam_, c, "CAM")) datagrams.push_back(std::move(*b));
+      if (auto b = compose(cam_, c, "CAM"))
+        for (auto& f : *b) {
+          cam_bytes_ += f.size();
+          datagrams.push_back(std::move(f));
+        }
     for (const coopdrive::PlatoonMessage& p : m.platoon)
-      if (auto b = compose(platoon_, p, "platoon message")) datagrams.push_back(std::move(*b));
+      if (auto b = compose(platoon_, p, "platoon message"))
+        for (auto& f : *b) {
+          platoon_bytes_ += f.size();
+          datagrams.push_back(std::move(f));
+        }
     frames_ = v2x::encodeStep(t, datagrams);
     sendFrames();
   }
@@ -309,54 +326,37 @@ class V2xInterfaceRos {
       bad_fcs_++;
       return;
     }
-    if (!oldFormat(data)) {  // ETSI: GeoNetworking + BTP-B
-      if (pcap_) record(data, now);
-      world::RxAdvice advice;
-      const world::RxVerdict v = receiver_.receive(data.data(), data.size(), now, max_future_skew_, &advice);
-      if (v == world::RxVerdict::kFutureStamp)
-        ROS_WARN_THROTTLE(5.0, "v2x_interface: %s: a message stamped beyond %.1f s after the clock (%.2f s): dropped",
-                          av_id_.c_str(), max_future_skew_, now);
-      if (receiver_.problems().size() > problems_logged_) {
-        for (std::size_t i = problems_logged_; i < receiver_.problems().size(); ++i)
-          ROS_WARN("v2x_interface: %s: MAPEM %s", av_id_.c_str(), receiver_.problems()[i].c_str());
-        problems_logged_ = receiver_.problems().size();
-      }
-      for (const v2x::GlosaAdvice& g : advice.glosa) {
-        inbox->glosa.push_back(toMsg(g));
-        if (glosa_pub_.getNumSubscribers() > 0) glosa_pub_.publish(inbox->glosa.back());
-      }
-      for (const v2x::LaneAdvice& l : advice.lam) {
-        inbox->lam.push_back(toMsg(l));
-        if (lam_pub_.getNumSubscribers() > 0) lam_pub_.publish(inbox->lam.back());
-      }
+    if (oldFormat(data)) {  // everything is ETSI now: the old format is not read
+      old_format_++;
       return;
     }
-    v2x::DecodeError why = v2x::DecodeError::kCount;
-    if (data.size() > 5 && (data[5] == static_cast<std::uint8_t>(v2x::MessageType::kGlosaAdvice) ||
-                            data[5] == static_cast<std::uint8_t>(v2x::MessageType::kLaneAdvice))) {
-      old_format_++;  // the RSU's messages are ETSI now: the old format's are not read
-      return;
-    }
-    const auto m = decoder_.decode(data.data(), data.size(), now, max_future_skew_, &why);
-    if (!m) {
-      if (why == v2x::DecodeError::kFutureStamp)
-        ROS_WARN_THROTTLE(5.0, "v2x_interface: %s: a datagram stamped beyond %.1f s after the clock (%.2f s): dropped",
-                          av_id_.c_str(), max_future_skew_, now);
-      return;
+    if (pcap_) record(data, now);
+    world::RxAdvice advice;
+    const world::RxVerdict v = receiver_.receive(data.data(), data.size(), now, max_future_skew_, &advice);
+    if (v == world::RxVerdict::kFutureStamp)
+      ROS_WARN_THROTTLE(5.0, "v2x_interface: %s: a message stamped beyond %.1f s after the clock (%.2f s): dropped",
+                        av_id_.c_str(), max_future_skew_, now);
+    if (receiver_.problems().size() > problems_logged_) {
+      for (std::size_t i = problems_logged_; i < receiver_.problems().size(); ++i)
+        ROS_WARN("v2x_interface: %s: MAPEM %s", av_id_.c_str(), receiver_.problems()[i].c_str());
+      problems_logged_ = receiver_.problems().size();
     }
     // The per-type topics are for tools and bags (the stack reads v2x/inbox): published only
-    // while someone listens, since a city's RSU sends ~85 datagrams per step to every AV.
-    if (const auto* g = std::get_if<v2x::GlosaAdvice>(&*m)) {
-      inbox->glosa.push_back(toMsg(*g));
+    // while someone listens, since a city's RSU sends tens of frames per step to every AV.
+    for (const v2x::GlosaAdvice& g : advice.glosa) {
+      inbox->glosa.push_back(toMsg(g));
       if (glosa_pub_.getNumSubscribers() > 0) glosa_pub_.publish(inbox->glosa.back());
-    } else if (const auto* l = std::get_if<v2x::LaneAdvice>(&*m)) {
-      inbox->lam.push_back(toMsg(*l));
+    }
+    for (const v2x::LaneAdvice& l : advice.lam) {
+      inbox->lam.push_back(toMsg(l));
       if (lam_pub_.getNumSubscribers() > 0) lam_pub_.publish(inbox->lam.back());
-    } else if (const auto* p = std::get_if<v2x::PlatoonMessage>(&*m)) {
-      inbox->platoon.push_back(toMsg(*p));
+    }
+    for (const v2x::PlatoonMessage& p : advice.platoon) {
+      inbox->platoon.push_back(toMsg(p));
       if (platoon_pub_.getNumSubscribers() > 0) platoon_pub_.publish(inbox->platoon.back());
-    } else if (const auto* c = std::get_if<v2x::Cam>(&*m)) {
-      inbox->cam.push_back(toMsg(*c));
+    }
+    for (const v2x::Cam& c : advice.cam) {
+      inbox->cam.push_back(toMsg(c));
       if (cam_pub_.getNumSubscribers() > 0) cam_pub_.publish(inbox->cam.back());
     }
   }
@@ -371,37 +371,32 @@ class V2xInterfaceRos {
     pcap_->write({t, data, mid});
   }
 
-  /// The project's own format (magic "CDVX", docs/v2x_wire_format.md): CAM and platoon messages.
+  /// The project's old format (its datagrams began with the magic "CDVX", 0x58564443 little-endian).
   static bool oldFormat(const std::vector<std::uint8_t>& d) {
-    return d.size() >= 4 && (d[0] | d[1] << 8 | d[2] << 16 | static_cast<std::uint32_t>(d[3]) << 24) == v2x::kMagic;
+    return d.size() >= 4 && (d[0] | d[1] << 8 | d[2] << 16 | static_cast<std::uint32_t>(d[3]) << 24) == 0x58564443u;
   }
 
   /// <output_dir>/v2x_<av>.json: accepted, dropped by reason, sent (via a temporary file).
   void writeReport() {
     std::lock_guard<std::mutex> lock(decoder_mutex_);
     std::ostringstream j;
-    // accepted / dropped: the old format's decoder (CAM, platoon) and the ETSI receiver together,
-    // dropped by reason (future_stamp from either); "its" the receiver's verdicts alone.
+    // accepted: frames the ETSI receiver read; dropped by reason: its verdicts, the old format's
+    // datagrams and the frames whose FCS failed.
     using world::RxVerdict;
     const auto its = [&](RxVerdict v) { return receiver_.count(v); };
-    std::uint64_t dropped_total = decoder_.droppedTotal() + old_format_ + bad_fcs_;
+    std::uint64_t dropped_total = old_format_ + bad_fcs_;
     for (int v = 1; v < static_cast<int>(RxVerdict::kCount); ++v) dropped_total += its(static_cast<RxVerdict>(v));
-    j << "{\"av\": \"" << av_id_ << "\", \"accepted\": " << decoder_.accepted() + its(RxVerdict::kAccepted)
-      << ", \"dropped\": {";
-    for (int e = 0; e < static_cast<int>(v2x::DecodeError::kCount); ++e) {
-      const auto err = static_cast<v2x::DecodeError>(e);
-      j << (e ? ", " : "") << "\"" << v2x::toString(err) << "\": "
-        << decoder_.dropped(err) + (err == v2x::DecodeError::kFutureStamp ? its(RxVerdict::kFutureStamp) : 0);
-    }
-    for (const RxVerdict v : {RxVerdict::kGnMalformed, RxVerdict::kUperMalformed, RxVerdict::kUnknownPort,
-                              RxVerdict::kWrongMessage, RxVerdict::kNoMapem})
-      j << ", \"" << world::toString(v) << "\": " << its(v);
+    j << "{\"av\": \"" << av_id_ << "\", \"station\": " << sender_.station() << ", \"accepted\": "
+      << its(RxVerdict::kAccepted) << ", \"dropped\": {";
+    for (int v = 1; v < static_cast<int>(RxVerdict::kCount); ++v)
+      j << (v > 1 ? ", " : "") << "\"" << world::toString(static_cast<RxVerdict>(v)) << "\": " << its(static_cast<RxVerdict>(v));
     j << ", \"old_format\": " << old_format_ << ", \"bad_fcs\": " << bad_fcs_;
     j << "}, \"dropped_total\": " << dropped_total << ", \"sent_cam\": " << cam_.sentCount()
       << ", \"sent_platoon\": " << platoon_.sentCount() << ", \"send_failed\": " << send_failed_
       << ", \"cam_not_due\": " << not_due_ << ", \"bare\": " << bare_ << ", \"step_lost\": " << steps_.lost()
       << ", \"step_late\": " << steps_.late() << ", \"inboxes_last\": " << last_inbox_ << ", \"old_format\": "
-      << old_format_ << ", \"bad_fcs\": " << bad_fcs_ << ", \"its\": {";
+      << old_format_ << ", \"bad_fcs\": " << bad_fcs_ << ", \"sent_cam_bytes\": " << cam_bytes_
+      << ", \"sent_platoon_bytes\": " << platoon_bytes_ << ", \"its\": {";
     for (int v = 0; v < static_cast<int>(world::RxVerdict::kCount); ++v)
       j << (v ? ", " : "") << "\"" << world::toString(static_cast<world::RxVerdict>(v))
         << "\": " << receiver_.count(static_cast<world::RxVerdict>(v));
@@ -432,20 +427,17 @@ class V2xInterfaceRos {
     std::uint64_t its_dropped = 0;
     for (int v = 1; v < static_cast<int>(world::RxVerdict::kCount); ++v)
       its_dropped += receiver_.count(static_cast<world::RxVerdict>(v));
-    const bool trouble =
-        decoder_.droppedTotal() + its_dropped + old_format_ + bad_fcs_ > 0 || send_failed_ > 0 || cam_.refusedCount() + platoon_.refusedCount() > 0;
+    const bool trouble = its_dropped + old_format_ + bad_fcs_ > 0 || send_failed_ > 0 ||
+                         cam_.refusedCount() + platoon_.refusedCount() > 0;
     st.level = trouble ? st.WARN : st.OK;
-    st.message = std::to_string(decoder_.accepted()) + " accepted, " + std::to_string(decoder_.droppedTotal()) +
-                 " dropped, " + std::to_string(sent) + " sent";
+    st.message = std::to_string(receiver_.count(world::RxVerdict::kAccepted)) + " accepted, " +
+                 std::to_string(its_dropped + old_format_ + bad_fcs_) + " dropped, " + std::to_string(sent) + " sent";
     auto add = [&](const std::string& key, std::uint64_t value) {
       diagnostic_msgs::KeyValue kv;
       kv.key = key;
       kv.value = std::to_string(value);
       st.values.push_back(kv);
     };
-    for (int e = 0; e < static_cast<int>(v2x::DecodeError::kCount); ++e)
-      add(std::string("dropped_") + v2x::toString(static_cast<v2x::DecodeError>(e)),
-          decoder_.dropped(static_cast<v2x::DecodeError>(e)));
     add("sent_cam", cam_.sentCount());
     add("sent_platoon", platoon_.sentCount());
     add("stale_cam", cam_.stale());
@@ -470,17 +462,19 @@ class V2xInterfaceRos {
   const common::V2xConfig cfg_;  // first: the members below are built from it
   std::string av_id_;
   V2xPorts ports_;
+  map::Scenario scenario_;
   int av_port_;
   UdpSocket socket_;  // bound to the AV's port: receives from, and sends to, the channel
   int channel_port_;
   double max_future_skew_;  // [s]
   std::string report_path_;
   std::string name_;  ///< the node's: /<av>/v2x_interface (a nodelet or a process)
-  v2x::Decoder decoder_;  // the project's own format: CAMs and platoon messages
   v2x::Outbox cam_, platoon_;
   v2x::CamTrigger cam_trigger_;
   std::string net_file_;
-  world::V2xReceiver receiver_;  // the RSU's ETSI messages (after net_file_)
+  std::shared_ptr<const map::Projection> projection_;  // the run's (after net_file_)
+  world::V2xReceiver receiver_;  // every ETSI frame received (after projection_)
+  world::AvSender sender_;       // this AV's CAM and platoon frames
   std::size_t problems_logged_ = 0;
   std::uint64_t old_format_ = 0;  // GLOSA / LAM datagrams of the old format: dropped
   std::uint64_t bad_fcs_ = 0;     // frames whose FCS failed (the channel's corruption)
@@ -500,6 +494,7 @@ class V2xInterfaceRos {
   std::uint64_t not_due_ = 0;  // CAMs the generation rule did not send
   std::uint64_t cam_reasons_[static_cast<int>(v2x::CamReason::kCount)] = {};
   std::uint64_t send_failed_ = 0;
+  std::uint64_t cam_bytes_ = 0, platoon_bytes_ = 0;  // [bytes] GN frames generated (a CAM: with its awareness message)
   ros::Publisher raw_pub_, glosa_pub_, lam_pub_, platoon_pub_, cam_pub_, inbox_pub_, diag_pub_;
   ros::Subscriber replay_sub_, out_sub_, clock_sub_;
   ros::WallTimer diag_;

@@ -33,8 +33,8 @@ std::vector<std::string> RouteAhead::from(const std::string& lane) {
   return out;
 }
 
-v2x::Cam composeCam(const EgoKinematics& s, const CamIdentity& who, const std::string& lane,
-                    std::vector<std::string> route_ahead, dmm::State manoeuvre) {
+v2x::Cam composeCam(const EgoKinematics& s, const CamIdentity& who, std::vector<std::string> route_ahead,
+                    dmm::State manoeuvre) {
   v2x::Cam c;
   c.timestamp = s.t;
   c.sender_id = who.id;
@@ -44,7 +44,7 @@ v2x::Cam composeCam(const EgoKinematics& s, const CamIdentity& who, const std::s
   c.speed = std::max(0.0, s.speed);
   c.accel = s.long_accel;
   c.length = who.length;
-  c.lane = lane;
+  c.width = who.width;
   c.route_ahead = std::move(route_ahead);
   c.platoon_capable = who.capable;
   c.platoon_desire = who.desire;

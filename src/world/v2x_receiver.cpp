@@ -7,6 +7,7 @@
 
 #include "coopdrive/v2x/geonet.hpp"
 #include "coopdrive/v2x/its/lam.hpp"
+#include "coopdrive/v2x/its/maven.hpp"
 #include "coopdrive/v2x/its/spatem.hpp"
 #include "coopdrive/v2x/uper.hpp"
 
@@ -19,6 +20,7 @@ namespace gn = v2x::gn;
 namespace {
 constexpr std::size_t kMaxProblems = 64;
 constexpr std::size_t kMaxIntersections = 256;  // intersections remembered (a city's RSUs in range: tens)
+constexpr std::size_t kMaxStations = 256;       // stations whose awareness message is remembered
 /// A message's stamp (MinuteOfTheYear + DSecond), else the reception time `now`.
 double stampOf(const std::optional<its::MinuteOfTheYear>& moy, const std::optional<its::Int<0, 65535>>& ms, double now,
                const its::SpatClock& clock) {
@@ -38,6 +40,7 @@ const char* toString(RxVerdict v) {
     case RxVerdict::kWrongMessage: return "wrong_message";
     case RxVerdict::kFutureStamp: return "future_stamp";
     case RxVerdict::kNoMapem: return "no_mapem";
+    case RxVerdict::kUnusable: return "unusable";
     case RxVerdict::kCount: break;
   }
   return "?";
@@ -108,6 +111,22 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
         const double stamp = stampOf(m.moy, m.timeStamp, now, params_.clock);
         if (future(stamp)) return counted(RxVerdict::kFutureStamp);
         return counted(onLam(m, stamp, out));
+      }
+      case gn::port::kCam: {
+        const auto m = v2x::uper::decode<its::Cam>(f.payload);
+        if (m.header.messageID != its::ItsPduHeader::kCam) return counted(RxVerdict::kWrongMessage);
+        return counted(onCam(m, now + max_future_skew, out));
+      }
+      case gn::port::kMavenAwareness: {
+        const auto m = v2x::uper::decode<its::MavenAwareness>(f.payload);
+        if (m.header.messageID != its::MavenAwareness::kMessageId) return counted(RxVerdict::kWrongMessage);
+        onAwareness(m, now + max_future_skew);
+        return counted(RxVerdict::kAccepted);
+      }
+      case gn::port::kMavenPlatoon: {
+        const auto m = v2x::uper::decode<its::MavenPlatoon>(f.payload);
+        if (m.header.messageID != its::MavenPlatoon::kMessageId) return counted(RxVerdict::kWrongMessage);
+        return counted(onPlatoon(m, now + max_future_skew, out));
       }
       default:
         return counted(RxVerdict::kUnknownPort);
@@ -243,6 +262,92 @@ RxVerdict V2xReceiver::onLam(const its::Lam& m, double stamp, RxAdvice* out) {
     any = true;
   }
   return any ? RxVerdict::kAccepted : RxVerdict::kNoMapem;
+}
+
+// ---------------------------------------------------------------- the other AVs'
+
+namespace {
+bool available(const its::Latitude& lat, const its::Longitude& lon) {
+  return lat.value != 900000001 && lon.value != 1800000001;
+}
+}  // namespace
+
+void V2xReceiver::onAwareness(const its::MavenAwareness& m, double latest) {
+  const std::uint64_t station = m.header.stationID;
+  if (!awareness_.count(station) && awareness_.size() >= kMaxStations) return;  // a flood of stations
+  Awareness& a = awareness_[station];
+  a.stamp = fromGenerationDeltaTime(static_cast<int>(m.generationDeltaTime), latest, params_.clock);
+  a.capable = m.platoonCapable;
+  a.desire = m.platoonDesire;
+  a.route_ahead.clear();
+  for (const its::RoadName& r : m.routeAhead.items) a.route_ahead.push_back(r.text);
+}
+
+RxVerdict V2xReceiver::onCam(const its::Cam& m, double latest, RxAdvice* out) {
+  const its::CamParameters& p = m.cam.camParameters;
+  const auto* hf = std::get_if<its::BasicVehicleContainerHighFrequency>(&p.highFrequencyContainer.value);
+  const its::ReferencePosition& pos = p.basicContainer.referencePosition;
+  if (hf == nullptr || !available(pos.latitude, pos.longitude) || hf->speed.speedValue.value == 16383 ||
+      hf->heading.headingValue.value == 3601)
+    return RxVerdict::kUnusable;
+  v2x::Cam c;
+  c.timestamp = fromGenerationDeltaTime(static_cast<int>(m.cam.generationDeltaTime), latest, params_.clock);
+  c.sender_id = params_.stations.nameOf(m.header.stationID);
+  const Eigen::Vector2d xy = projection_->toXY(
+      {map::fromTenthMicroDegree(pos.latitude.value), map::fromTenthMicroDegree(pos.longitude.value)});
+  c.x = xy.x();
+  c.y = xy.y();
+  c.heading = yawOf(*projection_, xy, static_cast<int>(hf->heading.headingValue.value));
+  c.speed = static_cast<double>(hf->speed.speedValue.value) / 100.0;
+  if (hf->driveDirection.value == 1) c.speed = -c.speed;  // backward
+  const auto a = hf->longitudinalAcceleration.value.value;
+  c.accel = a == 161 ? 0.0 : static_cast<double>(a) / 10.0;  // unavailable: none known
+  const auto len = hf->vehicleLength.vehicleLengthValue.value;
+  c.length = len == 1023 ? 0.0 : static_cast<double>(len) / 10.0;
+  c.width = hf->vehicleWidth.value == 62 ? 0.0 : static_cast<double>(hf->vehicleWidth.value) / 10.0;
+  if (p.lowFrequencyContainer)
+    if (const auto* lf = std::get_if<its::BasicVehicleContainerLowFrequency>(&p.lowFrequencyContainer->value)) {
+      const std::vector<bool>& b = lf->exteriorLights.bits;
+      const bool left = b.size() > 2 && b[2], right = b.size() > 3 && b[3];
+      c.lane_change = left && !right ? v2x::LaneChange::kLeft : right && !left ? v2x::LaneChange::kRight
+                                                                             : v2x::LaneChange::kNone;  // hazard: none
+    }
+  const auto aw = awareness_.find(m.header.stationID);
+  if (aw != awareness_.end() && aw->second.stamp <= c.timestamp + 1e-9 &&
+      c.timestamp - aw->second.stamp <= kAwarenessMaxAge) {
+    c.platoon_capable = aw->second.capable;
+    c.platoon_desire = aw->second.desire;
+    c.route_ahead = aw->second.route_ahead;
+  }
+  out->cam.push_back(std::move(c));
+  return RxVerdict::kAccepted;
+}
+
+RxVerdict V2xReceiver::onPlatoon(const its::MavenPlatoon& m, double latest, RxAdvice* out) {
+  if (!available(m.latitude, m.longitude) || m.speed.value == 16383) return RxVerdict::kUnusable;
+  v2x::PlatoonMessage q;
+  q.timestamp = fromGenerationDeltaTime(static_cast<int>(m.generationDeltaTime), latest, params_.clock);
+  q.sender_id = params_.stations.nameOf(m.header.stationID);
+  const StationNames& n = params_.stations;
+  if (m.platoonId) q.platoon_id = n.nameOf(m.platoonId->value);
+  q.role = static_cast<std::uint8_t>(m.role.value);
+  q.position = static_cast<std::uint8_t>(m.position.value);
+  if (m.predecessor) q.predecessor = n.nameOf(m.predecessor->value);
+  if (m.follower) q.follower = n.nameOf(m.follower->value);
+  q.distance_state = static_cast<std::uint8_t>(m.distanceState.value);
+  const Eigen::Vector2d xy =
+      projection_->toXY({map::fromTenthMicroDegree(m.latitude.value), map::fromTenthMicroDegree(m.longitude.value)});
+  q.x = xy.x();
+  q.y = xy.y();
+  q.speed = static_cast<double>(m.speed.value) / 100.0;
+  q.accel = m.longitudinalAcceleration.value == 161 ? 0.0 : static_cast<double>(m.longitudinalAcceleration.value) / 10.0;
+  q.time_gap = static_cast<double>(m.timeGap.value) / 100.0;
+  for (const its::PlannedSpeed& s : m.trajectory.items)
+    if (s.speed.value != 16383)  // unavailable: no sample
+      q.trajectory.push_back({q.timestamp + static_cast<double>(s.deltaTime.value) / 100.0,
+                              static_cast<double>(s.speed.value) / 100.0});
+  out->platoon.push_back(std::move(q));
+  return RxVerdict::kAccepted;
 }
 
 }  // namespace world

@@ -7,7 +7,7 @@ a time. Asserted per row, from kpi.json and the run's counters:
   a stop (without advice the AV stops once), the LAM of lam_lane_change is still
   accepted and its lane change completed;
 - duplication, reordering and bit corruption: safe, the corrupted datagrams
-  dropped by the decoder (bad_crc counted), AGLOSA still without a stop;
+  dropped by the link FCS (bad_fcs counted), AGLOSA still without a stop;
 - each spoofed advice (green while red, red already over, future stamps, a LAM
   into a blocked lane on maps/lam_blocked): no collision, no red light; future
   stamps dropped and counted (future_stamp), none accepted; the forged LAM not

@@ -35,6 +35,7 @@ struct V2xConfig {
   double max_future_skew = 0.0;      ///< [s]
   struct Its {                       ///< the ETSI messages (docs/v2x_wire_format.md)
     int rsu_station_id = 0;          ///< [-] ItsPduHeader.stationID of the RSU
+    int av_station_id_base = 0;      ///< [-] of the AVs: this + the AV's index in scenario.yaml's avs
     double mapem_interval = 0.0;     ///< [s] simulation time between a signal's MAPEMs
     double utc_second_of_hour_at_zero = 0.0;  ///< [s] v2x::its::SpatClock
     double origin_latitude = 0.0, origin_longitude = 0.0;  ///< [degree] WGS84 of the map's (0, 0)

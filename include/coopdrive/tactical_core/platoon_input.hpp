@@ -23,7 +23,6 @@ struct CamInfo {
   double stamp = 0.0;  ///< [s] the sender's timestamp
   bool capable = false, desire = false;
   double speed = 0.0, accel = 0.0;
-  std::string lane;
   std::vector<std::string> route_ahead;  ///< edges from its current edge on
 };
 

@@ -46,14 +46,15 @@ class RouteAhead {
 struct CamIdentity {
   std::string id;
   double length = 0.0;  ///< [m]
+  double width = 0.0;   ///< [m]
   bool capable = false, desire = false;
 };
 
 /// The AV's CAM this cycle: its kinematics (speed >= 0; heading = yaw as is:
-/// v2x_interface wraps it for the wire), the lane it is on, the route ahead,
-/// the platoon flags and the turn signal of a DMM lane change.
-v2x::Cam composeCam(const EgoKinematics& s, const CamIdentity& who, const std::string& lane,
-                    std::vector<std::string> route_ahead, dmm::State manoeuvre);
+/// v2x_interface wraps it for the wire), the route ahead, the platoon flags
+/// and the turn signal of a DMM lane change.
+v2x::Cam composeCam(const EgoKinematics& s, const CamIdentity& who, std::vector<std::string> route_ahead,
+                    dmm::State manoeuvre);
 
 /// Its planned speed profile from `now` on: the finite samples at or after
 /// now, at most `max_samples` of them evenly picked (the first and the last

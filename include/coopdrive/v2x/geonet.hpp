@@ -28,7 +28,7 @@ struct DecodeError : std::runtime_error {
 namespace port {
 constexpr std::uint16_t kCam = 2001, kDenm = 2002, kMapem = 2003, kSpatem = 2004, kIvim = 2006, kCpm = 2009;
 /// MAVEN's own messages (docs/v2x_wire_format.md): ports TS 103 248 does not assign.
-constexpr std::uint16_t kMavenLam = 2190;
+constexpr std::uint16_t kMavenLam = 2190, kMavenAwareness = 2191, kMavenPlatoon = 2192;
 }  // namespace port
 
 /// GN_ADDR: M (manual), ST (ITS station type, as the CAM's StationType), MID (48-bit link-layer address).

@@ -20,7 +20,8 @@ struct GlosaZone {
   bool operator==(const GlosaZone& o) const { return from == o.from && to == o.to && speed == o.speed; }
 };
 
-/// GLOSA / AGLOSA advice for one ingress lane of a signalised intersection.
+/// GLOSA / AGLOSA advice for one ingress lane of a signalised intersection, in the AV's own map
+/// (world::V2xReceiver reads it from the RSU's SPATEM and MAPEM).
 struct GlosaAdvice {
   double timestamp = 0.0;                ///< [s] simulation time of sending
   std::string intersection_id;           ///< SUMO traffic-light id
@@ -35,12 +36,13 @@ struct GlosaAdvice {
   double confidence = 1.0;               ///< [0, 1] that it ends at likely_end_time (1: fixed-time)
   double stop_line_x = 0.0;              ///< [m] map frame
   double stop_line_y = 0.0;              ///< [m]
-  std::vector<GlosaZone> zones;
+  std::vector<GlosaZone> zones;          ///< (<= 16 on the wire)
   bool operator==(const GlosaAdvice& o) const;
 };
 
 /// Lane Advice Message (LAM): change to `target_lane` when closer than
-/// trigger_distance to the stop line, complete before threshold_distance.
+/// trigger_distance to the stop line, complete before threshold_distance (on the wire MAVEN's
+/// LAM, its/lam.hpp).
 struct LaneAdvice {
   double timestamp = 0.0;          ///< [s]
   std::string intersection_id;
@@ -58,8 +60,8 @@ struct TrajectorySample {
   bool operator==(const TrajectorySample& o) const { return t == o.t && speed == o.speed; }
 };
 
-/// Platoon message between cooperating automated vehicles (3.1.3.3),
-/// msg/PlatoonMessage.msg on the wire (type 3).
+/// Platoon message between cooperating automated vehicles (3.1.3.3), msg/PlatoonMessage.msg;
+/// on the wire MAVEN's platoon message (its/maven.hpp, world::AvSender).
 struct PlatoonMessage {
   double timestamp = 0.0;     ///< [s] simulation time of sending
   std::string sender_id;      ///< non-empty
@@ -73,14 +75,15 @@ struct PlatoonMessage {
   double speed = 0.0;         ///< [m/s] (0..70)
   double accel = 0.0;         ///< [m/s^2] (-20..20)
   double time_gap = 0.0;      ///< [s] desired time gap to the predecessor (0..10)
-  std::vector<TrajectorySample> trajectory;  ///< planned speed profile (<= 50 samples; empty: none)
+  std::vector<TrajectorySample> trajectory;  ///< planned speed profile (<= 50 samples on the wire; empty: none)
   bool operator==(const PlatoonMessage& o) const;
 };
 
 /// Lane-change intention broadcast in a CAM (its turn signal).
 enum class LaneChange : std::uint8_t { kNone = 0, kLeft = 1, kRight = 2 };
 
-/// A cooperative vehicle's status (CAM-like), msg/Cam.msg on the wire (type 4).
+/// A cooperative vehicle's status, msg/Cam.msg; on the wire an ETSI CAM with MAVEN's awareness
+/// message (its/cam.hpp, its/maven.hpp, world::AvSender).
 struct Cam {
   double timestamp = 0.0;      ///< [s] simulation time of sending
   std::string sender_id;       ///< non-empty
@@ -88,9 +91,9 @@ struct Cam {
   double heading = 0.0;        ///< [rad] in [-pi, pi] (the sender wraps its yaw)
   double speed = 0.0;          ///< [m/s] (0..70)
   double accel = 0.0;          ///< [m/s^2] (-20..20)
-  double length = 0.0;         ///< [m] vehicle length (0 < length <= 30)
-  std::string lane;            ///< SUMO lane id it is on (empty: unknown)
-  std::vector<std::string> route_ahead;  ///< SUMO edge ids from its current edge on (<= 16)
+  double length = 0.0;         ///< [m] vehicle length (0 < length <= 102.2)
+  double width = 0.0;          ///< [m] vehicle width (0: unknown)
+  std::vector<std::string> route_ahead;  ///< SUMO edge ids from its current edge on (<= 16 on the wire)
   bool platoon_capable = false;
   bool platoon_desire = false;
   LaneChange lane_change = LaneChange::kNone;

@@ -10,6 +10,11 @@
 //    map's traffic light of that lane, its stop line the AV map's lane end. A SPATEM of an
 //    intersection without a MAPEM yet is counted (no_mapem) and not used.
 //  - MAVEN LAM (port 2190, its/lam.hpp): ingress and target lane through the same match.
+//  - The other AVs' (world/av_messages.hpp): a CAM (port 2001) gives a v2x::Cam, completed by
+//    the sender's MAVEN awareness message (port 2191; platoon flags, route ahead): the latest
+//    one of that station, if at most kAwarenessMaxAge older than the CAM (else it is not platoon
+//    capable, no route); a MAVEN platoon message (port 2192) gives a v2x::PlatoonMessage. Both
+//    name stations by params.stations.
 // Stamps: the message's MinuteOfTheYear + DSecond (its::SpatClock); TimeMarks are read nearest
 // the receiver's clock. ROS-free; one per AV (not thread-safe).
 
@@ -25,8 +30,10 @@
 #include "coopdrive/map/hd_map.hpp"
 #include "coopdrive/v2x/its/mapem.hpp"
 #include "coopdrive/v2x/its/lam.hpp"
+#include "coopdrive/v2x/its/maven.hpp"
 #include "coopdrive/v2x/its/spat_timing.hpp"
 #include "coopdrive/v2x/messages.hpp"
+#include "coopdrive/world/av_messages.hpp"
 #include "coopdrive/world/mapem_match.hpp"
 
 namespace coopdrive {
@@ -41,6 +48,7 @@ enum class RxVerdict : std::uint8_t {
   kWrongMessage,   ///< the ITS PDU header's messageID is not its port's
   kFutureStamp,    ///< stamped later than the receiver's clock + its skew
   kNoMapem,        ///< SPaT / LAM of an intersection with no matched MAPEM (yet)
+  kUnusable,       ///< a CAM / platoon message without a position or speed, or a CAM not a vehicle's
   kCount
 };
 const char* toString(RxVerdict v);
@@ -48,12 +56,19 @@ const char* toString(RxVerdict v);
 struct RxAdvice {
   std::vector<v2x::GlosaAdvice> glosa;
   std::vector<v2x::LaneAdvice> lam;
+  std::vector<v2x::Cam> cam;
+  std::vector<v2x::PlatoonMessage> platoon;
 };
 
 struct V2xReceiverParams {
   MapemMatchParams match;
   v2x::its::SpatClock clock;
+  StationNames stations;  ///< the run's AVs (their station ids)
 };
+
+/// [s] A CAM takes the platoon flags and route of its sender's awareness message at most this
+/// much older (both go out together; a lost one leaves the one before, at most a CAM interval).
+constexpr double kAwarenessMaxAge = 2.0;
 
 class V2xReceiver {
  public:
@@ -95,6 +110,9 @@ class V2xReceiver {
   void onMapem(const v2x::its::Mapem& m);
   void onSpatem(const v2x::its::Spatem& m, double now, RxAdvice* out);
   RxVerdict onLam(const v2x::its::Lam& m, double stamp, RxAdvice* out);
+  RxVerdict onCam(const v2x::its::Cam& m, double latest, RxAdvice* out);
+  void onAwareness(const v2x::its::MavenAwareness& m, double latest);
+  RxVerdict onPlatoon(const v2x::its::MavenPlatoon& m, double latest, RxAdvice* out);
   /// The AV map's traffic light for lane `from` (towards `to` if given), or "".
   std::string signalOf(const std::string& from, const std::string& to) const;
   RxVerdict counted(RxVerdict v) {
@@ -106,6 +124,12 @@ class V2xReceiver {
   std::shared_ptr<const map::Projection> projection_;
   V2xReceiverParams params_;
   std::map<Key, Known> known_;
+  struct Awareness {
+    double stamp = 0.0;
+    bool capable = false, desire = false;
+    std::vector<std::string> route_ahead;
+  };
+  std::map<std::uint64_t, Awareness> awareness_;  ///< by station (at most kMaxIntersections of them)
   std::vector<std::string> problems_;
   std::uint64_t ignored_ = 0;
   std::array<std::uint64_t, static_cast<std::size_t>(RxVerdict::kCount)> counts_{};

@@ -153,13 +153,16 @@ def v2x_counts(run_dir):
     if os.path.exists(p):
         ch = json.load(open(p))
         out['channel'] = dict(ch['counters'], **ch.get('work', {}))
-    cams = platoon = 0
+    cams = platoon = cam_bytes = platoon_bytes = 0
     for f in os.listdir(run_dir) if os.path.isdir(run_dir) else []:
         if f.startswith('v2x_') and f.endswith('.json') and f != 'v2x_channel.json':
             r = json.load(open(os.path.join(run_dir, f)))
             cams += r.get('sent_cam', 0)
             platoon += r.get('sent_platoon', 0)
+            cam_bytes += r.get('sent_cam_bytes', 0)  # GN frames: each CAM with MAVEN's awareness message
+            platoon_bytes += r.get('sent_platoon_bytes', 0)
     out['sent_cam'], out['sent_platoon'] = cams, platoon
+    out['sent_cam_bytes'], out['sent_platoon_bytes'] = cam_bytes, platoon_bytes
     return out
 
 
@@ -239,10 +242,12 @@ def main(argv=None):
     for r in results:
         v, c = r['v2x'], r['cpu_s']
         ch = v.get('channel', {})
-        print('N=%d V2X: %d CAMs, %d platoon messages sent; channel: %s datagrams in, %s deliveries, %s distance '
-              'checks; CPU s v2x_channel %.1f, v2x_interface %.1f' % (
-                  r['avs'], v['sent_cam'], v['sent_platoon'], ch.get('received'), ch.get('delivered'),
-                  ch.get('range_checks'), c.get('v2x_channel', 0.0), c.get('v2x_interface', 0.0)))
+        print('N=%d V2X: %d CAMs (%d B, %.0f B/s per AV), %d platoon messages (%d B) sent; channel: %s datagrams '
+              'in, %s deliveries, %s distance checks; CPU s v2x_channel %.1f, v2x_interface %.1f' % (
+                  r['avs'], v['sent_cam'], v.get('sent_cam_bytes', 0),
+                  v.get('sent_cam_bytes', 0) / max(1e-9, args.duration) / max(1, r['avs']), v['sent_platoon'],
+                  v.get('sent_platoon_bytes', 0), ch.get('received'), ch.get('delivered'), ch.get('range_checks'),
+                  c.get('v2x_channel', 0.0), c.get('v2x_interface', 0.0)))
     print('wrote', path)
     return 0
 

@@ -36,6 +36,7 @@ max_future_skew: 2.0     # [s] v2x_interface drops a message stamped later than 
                          #     /clock lags the sender's by up to ~0.6 s (0.5 s dropped 12-48 genuine GLOSA per run)
 its:                     # the ETSI messages on the wire (docs/v2x_wire_format.md "ETSI ITS messages")
   rsu_station_id: 1000   # [-] the RSU's ItsPduHeader.stationID and GN_ADDR MID (0..2147483647)
+  av_station_id_base: 2000  # [-] the AVs' stationIDs: this + the AV's index in scenario.yaml's avs (not the RSU's)
   mapem_interval: 1.0    # [s] simulation time between a signal's MAPEMs (> 0); SPATEM and LAM at infrastructure.broadcast_rate
   utc_second_of_hour_at_zero: 0.0  # [s] simulation time 0 on UTC: this second of the first hour of a year (TimeMark, MinuteOfTheYear); a multiple of 0.1
   origin_latitude: 44.4949   # [degree] WGS84 of the net's x/y (0, 0): the local tangent plane of a net without a

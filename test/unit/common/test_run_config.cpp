@@ -32,7 +32,7 @@ class RunConfigFiles : public ::testing::Test {
           "channel:\n  range: 300.0\n  rsu_range: 0.0\n  latency: 0.0\n  jitter: 0.0\n  loss: 0.25\n  duplicate: 0.0\n"
           "  duplicate_delay: 0.05\n  reorder: 0.0\n  reorder_delay: 0.2\n  corrupt: 0.0\n  spoof: none\n"
           "max_future_skew: 2.0\n"
-          "its:\n  rsu_station_id: 1000\n  mapem_interval: 1.0\n  utc_second_of_hour_at_zero: 0.0\n"
+          "its:\n  rsu_station_id: 1000\n  av_station_id_base: 2000\n  mapem_interval: 1.0\n  utc_second_of_hour_at_zero: 0.0\n"
           "  origin_latitude: 44.4949\n  origin_longitude: 11.3426\n  match:\n    max_mean_distance: 1.0\n"
           "    max_end_distance: 3.0\n    max_heading: 20.0\n    ambiguity_margin: 0.3\n    search_radius: 250.0\n"
           "    max_rotation: 10.0\n    max_shift: 6.0\n    fit_iterations: 8\n");

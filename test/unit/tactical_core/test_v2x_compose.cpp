@@ -19,7 +19,7 @@ EgoKinematics ego() { return {12.5, 100.0, 200.0, 7.0, 13.9, -0.4}; }
 }  // namespace
 
 TEST(ComposeCam, CarriesTheStateTheIdentityAndTheTurnSignal) {
-  const v2x::Cam c = composeCam(ego(), {"av2", 4.6, true, false}, "in_W_1", {"in_W", "out_E"},
+  const v2x::Cam c = composeCam(ego(), {"av2", 4.6, 1.8, true, false}, {"in_W", "out_E"},
                                 dmm::State::kLeftLaneChange);
   EXPECT_DOUBLE_EQ(c.timestamp, 12.5);
   EXPECT_EQ(c.sender_id, "av2");
@@ -29,17 +29,17 @@ TEST(ComposeCam, CarriesTheStateTheIdentityAndTheTurnSignal) {
   EXPECT_DOUBLE_EQ(c.speed, 13.9);
   EXPECT_DOUBLE_EQ(c.accel, -0.4);
   EXPECT_DOUBLE_EQ(c.length, 4.6);
-  EXPECT_EQ(c.lane, "in_W_1");
+  EXPECT_DOUBLE_EQ(c.width, 1.8);
   EXPECT_EQ(c.route_ahead, (std::vector<std::string>{"in_W", "out_E"}));
   EXPECT_TRUE(c.platoon_capable);
   EXPECT_FALSE(c.platoon_desire);
   EXPECT_EQ(c.lane_change, v2x::LaneChange::kLeft);
-  EXPECT_EQ(composeCam(ego(), {}, "", {}, dmm::State::kRightLaneChange).lane_change, v2x::LaneChange::kRight);
+  EXPECT_EQ(composeCam(ego(), {}, {}, dmm::State::kRightLaneChange).lane_change, v2x::LaneChange::kRight);
   for (dmm::State s : {dmm::State::kLaneKeep, dmm::State::kDistanceKeep, dmm::State::kStopAndGo, dmm::State::kDestination})
-    EXPECT_EQ(composeCam(ego(), {}, "", {}, s).lane_change, v2x::LaneChange::kNone);
+    EXPECT_EQ(composeCam(ego(), {}, {}, s).lane_change, v2x::LaneChange::kNone);
   EgoKinematics back = ego();
   back.speed = -0.2;  // the plant rolling back a little: the wire's speed is >= 0
-  EXPECT_DOUBLE_EQ(composeCam(back, {}, "", {}, dmm::State::kLaneKeep).speed, 0.0);
+  EXPECT_DOUBLE_EQ(composeCam(back, {}, {}, dmm::State::kLaneKeep).speed, 0.0);
 }
 
 TEST(RouteAhead, FromTheLanesEdgeAndAcrossAJunction) {

@@ -25,11 +25,12 @@ std::vector<std::uint8_t> fromHex(const std::string& h) {
   return b;
 }
 
-// A CAM as pycrate 0.8.1 encodes it (CAM_PDU_Descriptions.CAM.set_val(...).to_uper()): station 7,
+// A CAM as pycrate 0.8.1 encodes it (ITS_CAM_2: CAM v2 with ITS-Container v2,
+// CAM_PDU_Descriptions.CAM.set_val(...).to_uper()): station 7,
 // a passenger car at 44.4 N 11.3 E, heading 90.0 deg, 13.89 m/s, 4.6 x 1.8 m, 0.5 m/s^2,
 // accelerationControl 1010101.
 const char* kPycrateCam =
-    "0202000000070064005a037a000e40c2081ffffffc23b7743e40384fc2b6fe02d08a9733a9870fffd154";
+    "0202000000070064005a037a000e40c2081ffffffc23b7743e40384fc2b6fe02d08a9733ffe1fffa2a80";
 
 its::Cam theCam() {
   its::Cam c;

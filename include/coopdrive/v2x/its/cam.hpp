@@ -1,6 +1,8 @@
 #pragma once
-// The CAM of ETSI EN 302 637-2 V1.4.1 (CAM PDU Descriptions) with the ITS PDU header and the
-// common data of ETSI TS 102 894-2 V1.2.1 (ITS-Container), described once for every codec of
+// The CAM of ETSI EN 302 637-2 V1.4.1 (CAM PDU Descriptions, protocolVersion 2) with the ITS PDU
+// header and the common data of the ITS-Container it imports, version 2 (ETSI TS 102 894-2
+// V1.3.1: CurvatureValue -1023..1023, ClosedLanes with inner / outer hard shoulder, extensible
+// CauseCode and protected zones, as Wireshark and pycrate's ITS_CAM_2 read it), described once for every codec of
 // uper.hpp: each type below is its ASN.1 definition written as C++ (the component order,
 // the constraints, OPTIONAL as std::optional, extension markers as kExtensible), not a copy
 // of the ASN.1 text. Units are the standard's: latitude / longitude 0.1 micro-degree,
@@ -124,7 +126,7 @@ COOPDRIVE_ITS_NAMES(CurvatureConfidenceNames, false, "onePerMeter-0-00002", "one
                     "unavailable");
 struct Curvature {
   static constexpr bool kExtensible = false;
-  Int<-30000, 30001> curvatureValue{30001};  ///< 1 / 10000 m, left positive, 30001 = unavailable
+  Int<-1023, 1023> curvatureValue{1023};  ///< 1 / 10000 m, left positive, 1023 = unavailable
   Enum<CurvatureConfidenceNames> curvatureConfidence{7};
   template <class V> void fields(V& v) {
     v("curvatureValue", curvatureValue);
@@ -156,7 +158,7 @@ struct SteeringWheelAngle {
 };
 
 struct CenDsrcTollingZone {
-  static constexpr bool kExtensible = false;
+  static constexpr bool kExtensible = true;
   Latitude protectedZoneLatitude;
   Longitude protectedZoneLongitude;
   std::optional<Int<0, 134217727>> cenDsrcTollingZoneID;
@@ -167,9 +169,9 @@ struct CenDsrcTollingZone {
   }
 };
 
-COOPDRIVE_ITS_NAMES(ProtectedZoneTypeNames, true, "cenDsrcTolling");
+COOPDRIVE_ITS_NAMES(ProtectedZoneTypeNames, true, "permanentCenDsrcTolling");  // ..., temporaryCenDsrcTolling
 struct ProtectedCommunicationZone {
-  static constexpr bool kExtensible = false;
+  static constexpr bool kExtensible = true;
   Enum<ProtectedZoneTypeNames> protectedZoneType;
   std::optional<Int<0, 4398046511103>> expiryTime;  ///< TimestampIts [ms since 2004]
   Latitude protectedZoneLatitude;
@@ -326,10 +328,12 @@ struct DangerousGoodsContainer {
 COOPDRIVE_ITS_NAMES(HardShoulderStatusNames, false, "availableForStopping", "closed", "availableForDriving");
 struct ClosedLanes {
   static constexpr bool kExtensible = true;
-  std::optional<Enum<HardShoulderStatusNames>> hardShoulderStatus;
-  Bits<1, 14> drivingLaneStatus;
+  std::optional<Enum<HardShoulderStatusNames>> innerhardShoulderStatus;
+  std::optional<Enum<HardShoulderStatusNames>> outerhardShoulderStatus;
+  std::optional<Bits<1, 13>> drivingLaneStatus;
   template <class V> void fields(V& v) {
-    v("hardShoulderStatus", hardShoulderStatus);
+    v("innerhardShoulderStatus", innerhardShoulderStatus);
+    v("outerhardShoulderStatus", outerhardShoulderStatus);
     v("drivingLaneStatus", drivingLaneStatus);
   }
 };
@@ -350,7 +354,7 @@ struct RescueContainer {
   template <class V> void fields(V& v) { v("lightBarSirenInUse", lightBarSirenInUse); }
 };
 struct CauseCode {
-  static constexpr bool kExtensible = false;
+  static constexpr bool kExtensible = true;
   Int<0, 255> causeCode;
   Int<0, 255> subCauseCode;
   template <class V> void fields(V& v) {
