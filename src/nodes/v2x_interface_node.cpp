@@ -331,6 +331,14 @@ class V2xInterfaceRos {
       return;
     }
     if (pcap_) record(data, now);
+    try {
+      read(data, now, inbox);
+    } catch (const std::exception& e) {  // the receiver never throws on input; a last guard for the rest
+      internal_errors_++;
+      ROS_ERROR_THROTTLE(5.0, "v2x_interface: %s: a received frame could not be handled: %s", av_id_.c_str(), e.what());
+    }
+  }
+  void read(const std::vector<std::uint8_t>& data, double now, coopdrive::V2xInbox* inbox) {
     world::RxAdvice advice;
     const world::RxVerdict v = receiver_.receive(data.data(), data.size(), now, max_future_skew_, &advice);
     if (v == world::RxVerdict::kFutureStamp)
@@ -384,13 +392,13 @@ class V2xInterfaceRos {
     // datagrams and the frames whose FCS failed.
     using world::RxVerdict;
     const auto its = [&](RxVerdict v) { return receiver_.count(v); };
-    std::uint64_t dropped_total = old_format_ + bad_fcs_;
+    std::uint64_t dropped_total = old_format_ + bad_fcs_ + internal_errors_;
     for (int v = 1; v < static_cast<int>(RxVerdict::kCount); ++v) dropped_total += its(static_cast<RxVerdict>(v));
     j << "{\"av\": \"" << av_id_ << "\", \"station\": " << sender_.station() << ", \"accepted\": "
       << its(RxVerdict::kAccepted) << ", \"dropped\": {";
     for (int v = 1; v < static_cast<int>(RxVerdict::kCount); ++v)
       j << (v > 1 ? ", " : "") << "\"" << world::toString(static_cast<RxVerdict>(v)) << "\": " << its(static_cast<RxVerdict>(v));
-    j << ", \"old_format\": " << old_format_ << ", \"bad_fcs\": " << bad_fcs_;
+    j << ", \"old_format\": " << old_format_ << ", \"bad_fcs\": " << bad_fcs_ << ", \"internal_error\": " << internal_errors_;
     j << "}, \"dropped_total\": " << dropped_total << ", \"sent_cam\": " << cam_.sentCount()
       << ", \"sent_platoon\": " << platoon_.sentCount() << ", \"send_failed\": " << send_failed_
       << ", \"cam_not_due\": " << not_due_ << ", \"bare\": " << bare_ << ", \"step_lost\": " << steps_.lost()
@@ -427,7 +435,7 @@ class V2xInterfaceRos {
     std::uint64_t its_dropped = 0;
     for (int v = 1; v < static_cast<int>(world::RxVerdict::kCount); ++v)
       its_dropped += receiver_.count(static_cast<world::RxVerdict>(v));
-    const bool trouble = its_dropped + old_format_ + bad_fcs_ > 0 || send_failed_ > 0 ||
+    const bool trouble = its_dropped + old_format_ + bad_fcs_ + internal_errors_ > 0 || send_failed_ > 0 ||
                          cam_.refusedCount() + platoon_.refusedCount() > 0;
     st.level = trouble ? st.WARN : st.OK;
     st.message = std::to_string(receiver_.count(world::RxVerdict::kAccepted)) + " accepted, " +
@@ -452,6 +460,7 @@ class V2xInterfaceRos {
     add("send_failed", send_failed_);
     add("old_format", old_format_);
     add("bad_fcs", bad_fcs_);
+    add("internal_error", internal_errors_);
     for (int v = 0; v < static_cast<int>(world::RxVerdict::kCount); ++v)
       add(std::string("its_") + world::toString(static_cast<world::RxVerdict>(v)), receiver_.count(static_cast<world::RxVerdict>(v)));
     add("mapem_lanes_matched", receiver_.lanesMatched());
@@ -478,6 +487,7 @@ class V2xInterfaceRos {
   std::size_t problems_logged_ = 0;
   std::uint64_t old_format_ = 0;  // GLOSA / LAM datagrams of the old format: dropped
   std::uint64_t bad_fcs_ = 0;     // frames whose FCS failed (the channel's corruption)
+  std::uint64_t internal_errors_ = 0;  // frames whose handling threw (a bug: logged, never a crash)
   std::string pcap_path_;
   std::unique_ptr<v2x::PcapWriter> pcap_;  // ~pcap: the ETSI frames received (under decoder_mutex_)
   bool platooning_ = false;  // the tactical decision's (v2x/out): CAMs at 10 Hz while platooning

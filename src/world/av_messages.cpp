@@ -126,14 +126,22 @@ gn::Frame frameOf(std::uint32_t station, std::int64_t its_ms, const map::GeoPoin
   f.source.latitude = static_cast<std::int32_t>(map::toTenthMicroDegree(g.latitude));
   f.source.longitude = static_cast<std::int32_t>(map::toTenthMicroDegree(g.longitude));
   f.source.position_accurate = true;
-  f.source.speed = static_cast<std::int16_t>(std::clamp(std::lround(speed * 100.0), -16384L, 16383L));
+  f.source.speed = static_cast<std::int16_t>(std::lround(std::clamp(speed * 100.0, -16384.0, 16383.0)));
   f.source.heading = static_cast<std::uint16_t>(heading);
   f.destination_port = port;
   f.payload = std::move(payload);
   return f;
 }
-long speedValue(double v) { return std::clamp(std::lround(v * 100.0), 0L, 16382L); }
-long accelValue(double a) { return std::clamp(std::lround(a * 10.0), -160L, 160L); }
+// Clamped before rounding (a huge finite value would overflow lround): the standard's top values
+// mean "this or more" (SpeedValue 16382: 163.82 m/s or more; acceleration -16 / 16 m/s^2).
+long speedValue(double v) { return std::lround(std::clamp(std::abs(v) * 100.0, 0.0, 16382.0)); }
+long accelValue(double a) { return std::lround(std::clamp(a * 10.0, -160.0, 160.0)); }
+/// A map position the messages can carry (|x|, |y| <= 1e7 m: far beyond any net).
+void onMap(double x, double y) {
+  if (!(std::abs(x) <= 1e7 && std::abs(y) <= 1e7))
+    throw std::invalid_argument("[AvSender] position (" + std::to_string(x) + ", " + std::to_string(y) +
+                                ") m is beyond 1e7 m of the map's origin");
+}
 }  // namespace
 
 std::vector<std::vector<std::uint8_t>> AvSender::cam(const v2x::Cam& c) const {
@@ -147,6 +155,11 @@ std::vector<std::vector<std::uint8_t>> AvSender::cam(const v2x::Cam& c) const {
   finite(c.width, "width");
   if (!(c.length > 0.0) || c.length > 102.2)
     throw std::invalid_argument("[AvSender] length " + std::to_string(c.length) + " m is not within (0, 102.2]");
+  onMap(c.x, c.y);
+  if (!(c.timestamp >= 0.0 && c.timestamp <= 1e7))
+    throw std::invalid_argument("[AvSender] timestamp " + std::to_string(c.timestamp) + " s is not within [0, 1e7]");
+  if (!(c.width >= 0.0 && c.width <= 10.0))
+    throw std::invalid_argument("[AvSender] width " + std::to_string(c.width) + " m is not within [0, 10]");
   const Eigen::Vector2d xy(c.x, c.y);
   const map::GeoPoint g = projection_->toGeo(xy);
   const std::int64_t ms = timestampIts(c.timestamp, clock_);
@@ -224,6 +237,9 @@ std::vector<std::uint8_t> AvSender::platoon(const v2x::PlatoonMessage& q) const 
     throw std::invalid_argument("[AvSender] distance state " + std::to_string(q.distance_state) + " is not 0..2");
   if (!(q.time_gap >= 0.0 && q.time_gap <= 10.0))
     throw std::invalid_argument("[AvSender] time_gap " + std::to_string(q.time_gap) + " s is not within [0, 10]");
+  onMap(q.x, q.y);
+  if (!(q.timestamp >= 0.0 && q.timestamp <= 1e7))
+    throw std::invalid_argument("[AvSender] timestamp " + std::to_string(q.timestamp) + " s is not within [0, 1e7]");
   const Eigen::Vector2d xy(q.x, q.y);
   const map::GeoPoint g = projection_->toGeo(xy);
   const std::int64_t ms = timestampIts(q.timestamp, clock_);
@@ -245,7 +261,11 @@ std::vector<std::uint8_t> AvSender::platoon(const v2x::PlatoonMessage& q) const 
     if (m.trajectory.items.size() == 50) break;  // the nearest first: a longer plan is cut
     finite(s.t, "a trajectory sample's time");
     finite(s.speed, "a trajectory sample's speed");
-    const long dt = std::lround((s.t - q.timestamp) * 100.0);
+    const double dt_s = s.t - q.timestamp;
+    if (!(dt_s > -0.005 && dt_s < 655.355))
+      throw std::invalid_argument("[AvSender] a trajectory sample at " + std::to_string(s.t) +
+                                  " s is not within 655 s after the message (" + std::to_string(q.timestamp) + " s)");
+    const long dt = std::lround(dt_s * 100.0);
     if (dt < 0 || dt > 65535)
       throw std::invalid_argument("[AvSender] a trajectory sample at " + std::to_string(s.t) +
                                   " s is not within 655 s after the message (" + std::to_string(q.timestamp) + " s)");

@@ -20,7 +20,6 @@ namespace gn = v2x::gn;
 namespace {
 constexpr std::size_t kMaxProblems = 64;
 constexpr std::size_t kMaxIntersections = 256;  // intersections remembered (a city's RSUs in range: tens)
-constexpr std::size_t kMaxStations = 256;       // stations whose awareness message is remembered
 /// A message's stamp (MinuteOfTheYear + DSecond), else the reception time `now`.
 double stampOf(const std::optional<its::MinuteOfTheYear>& moy, const std::optional<its::Int<0, 65535>>& ms, double now,
                const its::SpatClock& clock) {
@@ -41,6 +40,7 @@ const char* toString(RxVerdict v) {
     case RxVerdict::kFutureStamp: return "future_stamp";
     case RxVerdict::kNoMapem: return "no_mapem";
     case RxVerdict::kUnusable: return "unusable";
+    case RxVerdict::kBeforeStart: return "before_start";
     case RxVerdict::kCount: break;
   }
   return "?";
@@ -95,6 +95,7 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
         for (const its::IntersectionState& is : m.spat.intersections.items) {
           const double stamp = stampOf(is.moy, is.timeStamp, now, params_.clock);
           if (future(stamp)) return counted(RxVerdict::kFutureStamp);
+          if (stamp < 0.0) return counted(RxVerdict::kBeforeStart);
           if (!usable(its::intersectionKey(is.id))) {
             no_mapem = true;
             continue;
@@ -110,6 +111,7 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
         if (m.header.messageID != its::Lam::kMessageId) return counted(RxVerdict::kWrongMessage);
         const double stamp = stampOf(m.moy, m.timeStamp, now, params_.clock);
         if (future(stamp)) return counted(RxVerdict::kFutureStamp);
+        if (stamp < 0.0) return counted(RxVerdict::kBeforeStart);
         return counted(onLam(m, stamp, out));
       }
       case gn::port::kCam: {
@@ -120,6 +122,8 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
       case gn::port::kMavenAwareness: {
         const auto m = v2x::uper::decode<its::MavenAwareness>(f.payload);
         if (m.header.messageID != its::MavenAwareness::kMessageId) return counted(RxVerdict::kWrongMessage);
+        if (fromGenerationDeltaTime(static_cast<int>(m.generationDeltaTime), now + max_future_skew, params_.clock) < 0.0)
+          return counted(RxVerdict::kBeforeStart);
         onAwareness(m, now + max_future_skew);
         return counted(RxVerdict::kAccepted);
       }
@@ -274,13 +278,30 @@ bool available(const its::Latitude& lat, const its::Longitude& lon) {
 
 void V2xReceiver::onAwareness(const its::MavenAwareness& m, double latest) {
   const std::uint64_t station = m.header.stationID;
-  if (!awareness_.count(station) && awareness_.size() >= kMaxStations) return;  // a flood of stations
-  Awareness& a = awareness_[station];
+  const bool ours = params_.stations.nameOf(station).rfind("station_", 0) != 0;
+  if (!ours && !awareness_.count(station)) {
+    std::size_t foreign = 0;
+    auto stalest = awareness_.end();
+    for (auto it = awareness_.begin(); it != awareness_.end(); ++it) {
+      if (params_.stations.nameOf(it->first).rfind("station_", 0) != 0) continue;
+      foreign++;
+      if (stalest == awareness_.end() || it->second.back().stamp < stalest->second.back().stamp) stalest = it;
+    }
+    if (foreign >= kMaxForeignStations) awareness_.erase(stalest);  // a flood of stations: the stalest goes
+  }
+  Awareness a;
   a.stamp = fromGenerationDeltaTime(static_cast<int>(m.generationDeltaTime), latest, params_.clock);
   a.capable = m.platoonCapable;
   a.desire = m.platoonDesire;
-  a.route_ahead.clear();
   for (const its::RoadName& r : m.routeAhead.items) a.route_ahead.push_back(r.text);
+  std::vector<Awareness>& kept = awareness_[station];
+  // by stamp (a reordered one in its place; the same stamp again replaces it)
+  auto at = std::find_if(kept.begin(), kept.end(), [&](const Awareness& k) { return k.stamp >= a.stamp - 1e-9; });
+  if (at != kept.end() && std::abs(at->stamp - a.stamp) < 1e-9)
+    *at = std::move(a);
+  else
+    kept.insert(at, std::move(a));
+  if (kept.size() > kAwarenessKept) kept.erase(kept.begin());
 }
 
 RxVerdict V2xReceiver::onCam(const its::Cam& m, double latest, RxAdvice* out) {
@@ -292,12 +313,15 @@ RxVerdict V2xReceiver::onCam(const its::Cam& m, double latest, RxAdvice* out) {
     return RxVerdict::kUnusable;
   v2x::Cam c;
   c.timestamp = fromGenerationDeltaTime(static_cast<int>(m.cam.generationDeltaTime), latest, params_.clock);
+  if (c.timestamp < 0.0) return RxVerdict::kBeforeStart;
   c.sender_id = params_.stations.nameOf(m.header.stationID);
   const Eigen::Vector2d xy = projection_->toXY(
       {map::fromTenthMicroDegree(pos.latitude.value), map::fromTenthMicroDegree(pos.longitude.value)});
   c.x = xy.x();
   c.y = xy.y();
   c.heading = yawOf(*projection_, xy, static_cast<int>(hf->heading.headingValue.value));
+  // Outside the projection's domain (PROJ: infinite; near a pole: no north): not usable here.
+  if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.heading)) return RxVerdict::kUnusable;
   c.speed = static_cast<double>(hf->speed.speedValue.value) / 100.0;
   if (hf->driveDirection.value == 1) c.speed = -c.speed;  // backward
   const auto a = hf->longitudinalAcceleration.value.value;
@@ -312,12 +336,17 @@ RxVerdict V2xReceiver::onCam(const its::Cam& m, double latest, RxAdvice* out) {
       c.lane_change = left && !right ? v2x::LaneChange::kLeft : right && !left ? v2x::LaneChange::kRight
                                                                              : v2x::LaneChange::kNone;  // hazard: none
     }
+  // Its awareness: the one of its generation time, else the newest not after it (kept by stamp).
   const auto aw = awareness_.find(m.header.stationID);
-  if (aw != awareness_.end() && aw->second.stamp <= c.timestamp + 1e-9 &&
-      c.timestamp - aw->second.stamp <= kAwarenessMaxAge) {
-    c.platoon_capable = aw->second.capable;
-    c.platoon_desire = aw->second.desire;
-    c.route_ahead = aw->second.route_ahead;
+  if (aw != awareness_.end()) {
+    const Awareness* best = nullptr;
+    for (const Awareness& a : aw->second)
+      if (a.stamp <= c.timestamp + 1e-9) best = &a;
+    if (best != nullptr && c.timestamp - best->stamp <= kAwarenessMaxAge) {
+      c.platoon_capable = best->capable;
+      c.platoon_desire = best->desire;
+      c.route_ahead = best->route_ahead;
+    }
   }
   out->cam.push_back(std::move(c));
   return RxVerdict::kAccepted;
@@ -327,6 +356,7 @@ RxVerdict V2xReceiver::onPlatoon(const its::MavenPlatoon& m, double latest, RxAd
   if (!available(m.latitude, m.longitude) || m.speed.value == 16383) return RxVerdict::kUnusable;
   v2x::PlatoonMessage q;
   q.timestamp = fromGenerationDeltaTime(static_cast<int>(m.generationDeltaTime), latest, params_.clock);
+  if (q.timestamp < 0.0) return RxVerdict::kBeforeStart;
   q.sender_id = params_.stations.nameOf(m.header.stationID);
   const StationNames& n = params_.stations;
   if (m.platoonId) q.platoon_id = n.nameOf(m.platoonId->value);
@@ -339,6 +369,7 @@ RxVerdict V2xReceiver::onPlatoon(const its::MavenPlatoon& m, double latest, RxAd
       projection_->toXY({map::fromTenthMicroDegree(m.latitude.value), map::fromTenthMicroDegree(m.longitude.value)});
   q.x = xy.x();
   q.y = xy.y();
+  if (!std::isfinite(q.x) || !std::isfinite(q.y)) return RxVerdict::kUnusable;
   q.speed = static_cast<double>(m.speed.value) / 100.0;
   q.accel = m.longitudinalAcceleration.value == 161 ? 0.0 : static_cast<double>(m.longitudinalAcceleration.value) / 10.0;
   q.time_gap = static_cast<double>(m.timeGap.value) / 100.0;

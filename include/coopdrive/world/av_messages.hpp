@@ -10,7 +10,7 @@
 // Time: the CAM's generationDeltaTime is TimestampIts (ms since 2004-01-01) mod 65536 of the
 // emulation's UTC (its::SpatClock, the year 2026; leap seconds not counted); a receiver reads it
 // as the latest time not after its clock + max_future_skew with that remainder, so a message is
-// never from the future and at most 65.5 s old. Positions are WGS84 through the run's
+// at most max_future_skew ahead and at most 65.5 s old. Positions are WGS84 through the run's
 // projection; headings are from north, clockwise, the map's north taken at the vehicle.
 // ROS-free.
 
@@ -65,8 +65,10 @@ class AvSender {
   AvSender(std::shared_ptr<const map::Projection> projection, v2x::its::SpatClock clock, StationNames names,
            std::uint32_t station);
   /// MAVEN's awareness message, then the CAM: two GN frames.
-  /// @throws std::invalid_argument for a value the messages cannot carry (a non-finite field,
-  ///         a length beyond 102.2 m, a road name that is not 1..64 printable characters)
+  /// @throws std::invalid_argument for a value the messages cannot carry (a non-finite field, a
+  ///         time outside [0, 1e7] s, a position beyond 1e7 m, a length outside (0, 102.2] m, a
+  ///         width outside [0, 10] m, a road name that is not 1..64 IA5 characters). Speeds and
+  ///         accelerations beyond the standard's range are sent as its top values.
   std::vector<std::vector<std::uint8_t>> cam(const v2x::Cam& c) const;
   /// MAVEN's platoon message. @throws std::invalid_argument as cam(), or for a peer not of the run
   std::vector<std::uint8_t> platoon(const v2x::PlatoonMessage& p) const;

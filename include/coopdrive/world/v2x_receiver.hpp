@@ -11,10 +11,12 @@
 //    intersection without a MAPEM yet is counted (no_mapem) and not used.
 //  - MAVEN LAM (port 2190, its/lam.hpp): ingress and target lane through the same match.
 //  - The other AVs' (world/av_messages.hpp): a CAM (port 2001) gives a v2x::Cam, completed by
-//    the sender's MAVEN awareness message (port 2191; platoon flags, route ahead): the latest
-//    one of that station, if at most kAwarenessMaxAge older than the CAM (else it is not platoon
-//    capable, no route); a MAVEN platoon message (port 2192) gives a v2x::PlatoonMessage. Both
-//    name stations by params.stations.
+//    the sender's MAVEN awareness message (port 2191; platoon flags, route ahead): the one with
+//    the CAM's generation time, else the newest not after it, if at most kAwarenessMaxAge older
+//    (else it is not platoon capable, no route; the last kAwarenessKept of each station are
+//    kept, so a reordered pair still joins); a MAVEN platoon message (port 2192) gives a
+//    v2x::PlatoonMessage. Both name stations by params.stations. The run's own stations are
+//    always remembered; of the others at most kMaxForeignStations (the stalest forgotten).
 // Stamps: the message's MinuteOfTheYear + DSecond (its::SpatClock); TimeMarks are read nearest
 // the receiver's clock. ROS-free; one per AV (not thread-safe).
 
@@ -48,7 +50,9 @@ enum class RxVerdict : std::uint8_t {
   kWrongMessage,   ///< the ITS PDU header's messageID is not its port's
   kFutureStamp,    ///< stamped later than the receiver's clock + its skew
   kNoMapem,        ///< SPaT / LAM of an intersection with no matched MAPEM (yet)
-  kUnusable,       ///< a CAM / platoon message without a position or speed, or a CAM not a vehicle's
+  kUnusable,       ///< a CAM / platoon message without a finite position, speed or heading, or a CAM
+                   ///< not a vehicle's
+  kBeforeStart,    ///< stamped before simulation time 0: not of this run
   kCount
 };
 const char* toString(RxVerdict v);
@@ -69,6 +73,8 @@ struct V2xReceiverParams {
 /// [s] A CAM takes the platoon flags and route of its sender's awareness message at most this
 /// much older (both go out together; a lost one leaves the one before, at most a CAM interval).
 constexpr double kAwarenessMaxAge = 2.0;
+constexpr std::size_t kAwarenessKept = 8;          ///< awareness messages kept per station
+constexpr std::size_t kMaxForeignStations = 256;   ///< stations not of the run remembered
 
 class V2xReceiver {
  public:
@@ -129,7 +135,8 @@ class V2xReceiver {
     bool capable = false, desire = false;
     std::vector<std::string> route_ahead;
   };
-  std::map<std::uint64_t, Awareness> awareness_;  ///< by station (at most kMaxIntersections of them)
+  /// By station: its last kAwarenessKept awareness messages, by stamp.
+  std::map<std::uint64_t, std::vector<Awareness>> awareness_;
   std::vector<std::string> problems_;
   std::uint64_t ignored_ = 0;
   std::array<std::uint64_t, static_cast<std::size_t>(RxVerdict::kCount)> counts_{};

@@ -336,7 +336,7 @@ TEST(AvMessages, ACamWithoutPositionOrOfAnRsuIsUnusableAndCountedNeverThrown) {
     const auto d = v2x::gn::encode(f);
     world::RxAdvice out;
     const world::RxVerdict v = l.receiver.receive(d.data(), d.size(), 5.0, kSkew, &out);
-    EXPECT_TRUE(out.cam.empty());
+    EXPECT_EQ(out.cam.size(), v == world::RxVerdict::kAccepted ? 1u : 0u) << world::toString(v);
     return v;
   };
   v2x::its::Cam m;  // the defaults: position, speed, heading unavailable
@@ -351,8 +351,27 @@ TEST(AvMessages, ACamWithoutPositionOrOfAnRsuIsUnusableAndCountedNeverThrown) {
   m.header.messageID = 4;
   EXPECT_EQ(send(m), world::RxVerdict::kWrongMessage);
   EXPECT_EQ(l.receiver.count(world::RxVerdict::kUnusable), 2u);
-  // Random CAMs / platoon messages (root values inside every constraint) never throw, and
-  // what comes out is finite.
+  // Speed or heading unavailable alone
+  m.cam.camParameters.highFrequencyContainer.value = v2x::its::BasicVehicleContainerHighFrequency();
+  m.header.messageID = 2;
+  {
+    auto& hf = std::get<v2x::its::BasicVehicleContainerHighFrequency>(m.cam.camParameters.highFrequencyContainer.value);
+    hf.heading.headingValue = 900;  // speed still unavailable
+    EXPECT_EQ(send(m), world::RxVerdict::kUnusable);
+    hf.heading.headingValue = 3601;
+    hf.speed.speedValue = 500;
+    EXPECT_EQ(send(m), world::RxVerdict::kUnusable);
+    hf.heading.headingValue = 900;
+    EXPECT_EQ(send(m), world::RxVerdict::kAccepted);
+  }
+}
+
+TEST(AvMessages, RandomFramesNeverThrowAndGiveFiniteMessagesOfThisRunsTime) {
+  // Random CAMs / awareness / platoon messages (root values inside every constraint), on the
+  // tangent plane and through PROJ (UTM 32 gives infinity far from its zone): never a throw,
+  // what comes out is finite, stamped within [0, now + skew].
+  for (const auto& proj : {tangent(), bolognaProj()}) {
+  Link l(proj, "av1");
   for (std::uint64_t s = 1; s <= 300; ++s) {
     for (const std::uint16_t port : {v2x::gn::port::kCam, v2x::gn::port::kMavenAwareness, v2x::gn::port::kMavenPlatoon}) {
       v2x::gn::Frame f;
@@ -374,15 +393,93 @@ TEST(AvMessages, ACamWithoutPositionOrOfAnRsuIsUnusableAndCountedNeverThrown) {
       world::RxAdvice out;
       world::RxVerdict v = world::RxVerdict::kCount;
       ASSERT_NO_THROW(v = l.receiver.receive(d.data(), d.size(), 5.0, kSkew, &out));
-      EXPECT_TRUE(v == world::RxVerdict::kAccepted || v == world::RxVerdict::kUnusable) << world::toString(v);
+      EXPECT_TRUE(v == world::RxVerdict::kAccepted || v == world::RxVerdict::kUnusable ||
+                  v == world::RxVerdict::kBeforeStart) << world::toString(v);
       for (const auto& c : out.cam) {
         EXPECT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.heading) && std::isfinite(c.speed));
         EXPECT_LE(c.timestamp, 5.0 + kSkew);
+        EXPECT_GE(c.timestamp, 0.0);
       }
       for (const auto& p : out.platoon) {
         EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.speed));
         EXPECT_LE(p.timestamp, 5.0 + kSkew);
+        EXPECT_GE(p.timestamp, 0.0);
       }
     }
   }
+  EXPECT_GT(l.receiver.count(world::RxVerdict::kAccepted), 100u);
+  EXPECT_GT(l.receiver.count(world::RxVerdict::kBeforeStart), 100u) << "gdt drawn at random: most before 5 s";
+  }
+}
+
+TEST(AvMessages, AStampBeforeTheRunOrAPositionOutsideTheProjectionIsNotUsed) {
+  // At 10 s a CAM whose generationDeltaTime is 30 s ahead reads as 35.5 s before the run.
+  Link l(tangent(), "av1");
+  const auto early = l.sender.cam(cam(40.0));
+  world::RxAdvice out;
+  EXPECT_EQ(l.receiver.receive(early[1].data(), early[1].size(), 10.0, kSkew, &out), world::RxVerdict::kBeforeStart);
+  EXPECT_EQ(l.receiver.receive(early[0].data(), early[0].size(), 10.0, kSkew, &out), world::RxVerdict::kBeforeStart);
+  v2x::PlatoonMessage p;
+  p.timestamp = 40.0;
+  p.sender_id = "av2";
+  p.speed = 10.0;
+  const auto pf = l.sender.platoon(p);
+  EXPECT_EQ(l.receiver.receive(pf.data(), pf.size(), 10.0, kSkew, &out), world::RxVerdict::kBeforeStart);
+  EXPECT_TRUE(out.cam.empty() && out.platoon.empty());
+  // Through UTM 32, a position at 0 N 100 E is infinite: unusable, not an infinite CAM.
+  Link b(bolognaProj(), "av1");
+  v2x::its::Cam m = v2x::uper::decode<v2x::its::Cam>(v2x::gn::decode(b.sender.cam(cam(5.0))[1]).payload);
+  m.cam.camParameters.basicContainer.referencePosition.latitude = 0;
+  m.cam.camParameters.basicContainer.referencePosition.longitude = 1000000000;
+  v2x::gn::Frame f;
+  f.destination_port = v2x::gn::port::kCam;
+  f.payload = v2x::uper::encode(m);
+  const auto d = v2x::gn::encode(f);
+  EXPECT_EQ(b.receiver.receive(d.data(), d.size(), 5.0, kSkew, &out), world::RxVerdict::kUnusable);
+  EXPECT_TRUE(out.cam.empty());
+}
+
+TEST(AvMessages, AReorderedAwarenessStillJoinsItsCam) {
+  Link l(tangent(), "av2");
+  world::RxAdvice out;
+  v2x::Cam at10 = cam(10.0);
+  at10.route_ahead = {"E1"};
+  v2x::Cam at101 = cam(10.1);
+  at101.route_ahead = {"E2"};
+  at101.platoon_desire = false;
+  const auto a = l.sender.cam(at10), b = l.sender.cam(at101);
+  // arrive: awareness(10.1), awareness(10.0), CAM(10.1), CAM(10.0)
+  for (const auto* f : {&b[0], &a[0], &b[1], &a[1]}) l.receiver.receive(f->data(), f->size(), 10.2, kSkew, &out);
+  ASSERT_EQ(out.cam.size(), 2u);
+  EXPECT_EQ(out.cam[0].route_ahead, (std::vector<std::string>{"E2"}));
+  EXPECT_FALSE(out.cam[0].platoon_desire);
+  EXPECT_EQ(out.cam[1].route_ahead, (std::vector<std::string>{"E1"})) << "its own, not the newer one";
+  EXPECT_TRUE(out.cam[1].platoon_desire);
+}
+
+TEST(AvMessages, AFloodOfForeignStationsNeverPushesOutTheRunsAvs) {
+  Link l(tangent(), "av1");
+  world::RxAdvice out;
+  for (std::uint32_t st = 5000; st < 5600; ++st) {  // 600 forged stations' awareness
+    v2x::its::MavenAwareness a;
+    a.header.protocolVersion = 2;
+    a.header.messageID = 201;
+    a.header.stationID = st;
+    a.generationDeltaTime = static_cast<int>(world::timestampIts(9.9, {0.0}) % 65536);
+    a.platoonCapable = true;
+    v2x::gn::Frame f;
+    f.destination_port = v2x::gn::port::kMavenAwareness;
+    f.payload = v2x::uper::encode(a);
+    const auto d = v2x::gn::encode(f);
+    ASSERT_EQ(l.receiver.receive(d.data(), d.size(), 10.0, kSkew, &out), world::RxVerdict::kAccepted);
+    if (st == 5400)  // av2's own, after 400 of them
+      for (const auto& g : Link(tangent(), "av2").sender.cam(cam(10.0)))
+        l.receiver.receive(g.data(), g.size(), 10.0, kSkew, &out);
+  }
+  ASSERT_EQ(out.cam.size(), 1u);
+  out = {};
+  const auto later = Link(tangent(), "av2").sender.cam(cam(10.3));
+  l.receiver.receive(later[1].data(), later[1].size(), 10.3, kSkew, &out);  // its awareness lost
+  ASSERT_EQ(out.cam.size(), 1u);
+  EXPECT_TRUE(out.cam[0].platoon_capable) << "av2's awareness outlived 600 forged stations";
 }
