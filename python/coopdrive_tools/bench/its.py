@@ -33,8 +33,8 @@ def pct(xs, q):
 
 
 def pycrate_times(kind, frames, reps):
-    from pycrate_asn1dir import ITS
-    t = {'cam': ITS.CAM_PDU_Descriptions.CAM, 'spatem': ITS.SPATEM_PDU_Descriptions.SPATEM,
+    from pycrate_asn1dir import ITS, ITS_CAM_2  # the CAM of protocolVersion 2 (ITS-Container v2)
+    t = {'cam': ITS_CAM_2.CAM_PDU_Descriptions.CAM, 'spatem': ITS.SPATEM_PDU_Descriptions.SPATEM,
          'mapem': ITS.MAPEM_PDU_Descriptions.MAPEM}[kind]
     dec, enc = [], []
     for _ in range(reps):
