@@ -107,7 +107,11 @@ class Faults(unittest.TestCase):
         r, k = self.assertSafeRun('loss_aglosa')
         self.assertEqual(k['stops'], 0, 'AGLOSA under 30 % loss + 100 ms latency: a stop')
         c = r['channel']['counters']
-        self.assertGreater(c['dropped_loss'], 0.2 * c['received'])  # the loss did happen
+        # The loss did happen: 30 % of the loss draws, one per (datagram, receiver in range). Not of
+        # `received`: that counts the AV's own CAM frames too, which in a one-AV world reach no one.
+        draws = c['dropped_loss'] + r['channel']['work']['scheduled']
+        self.assertGreater(c['dropped_loss'], 0.2 * draws, c)
+        self.assertLess(c['dropped_loss'], 0.4 * draws, c)
         self.assertAlmostEqual(r['channel']['params']['latency'], 0.1)
 
     def test_loss_and_latency_keep_the_lam_working(self):
