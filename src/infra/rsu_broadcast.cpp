@@ -18,18 +18,10 @@ namespace its = v2x::its;
 namespace gn = v2x::gn;
 
 namespace {
-constexpr int kProtocolVersion = 2;  // ItsPduHeader of SPATEM / MAPEM (TS 103 301 V1.3.1)
 constexpr std::uint8_t kRoadsideUnit = 15;  // StationType
 
 long decimetres(double m) { return std::clamp(std::lround(m * 10.0), 0L, 50000L); }
 
-its::ItsPduHeader header(int message_id, std::uint32_t station) {
-  its::ItsPduHeader h;
-  h.protocolVersion = kProtocolVersion;
-  h.messageID = message_id;
-  h.stationID = station;
-  return h;
-}
 }  // namespace
 
 RsuBroadcaster::RsuBroadcaster(const map::HdMap& net, const RsuLayout& layout, std::optional<AglosaParams> aglosa,
@@ -83,7 +75,7 @@ RsuBroadcaster::RsuBroadcaster(const map::HdMap& net, const RsuLayout& layout, s
     }
     State st{SignalPredictor(sig.phases, sig.fixed_time, params_.prediction_tolerance), -1e300, -1e300, {}};
     its::Mapem m;
-    m.header = header(its::ItsPduHeader::kMapem, params_.station_id);
+    m.header = its::pduHeader(its::ItsPduHeader::kMapem, params_.station_id);
     m.map.msgIssueRevision = 1;
     m.map.intersections.emplace();
     m.map.intersections->items = {s.mapem.intersection};
@@ -116,7 +108,7 @@ std::vector<std::uint8_t> RsuBroadcaster::frame(std::uint16_t port, const Served
 
 std::vector<std::uint8_t> RsuBroadcaster::spatem(const Served& s, const State& st, double t) const {
   its::Spatem m;
-  m.header = header(its::ItsPduHeader::kSpatem, params_.station_id);
+  m.header = its::pduHeader(its::ItsPduHeader::kSpatem, params_.station_id);
   its::IntersectionState is;
   is.id = s.mapem.intersection.id;
   is.revision = 1;
@@ -152,7 +144,7 @@ std::vector<std::uint8_t> RsuBroadcaster::spatem(const Served& s, const State& s
 
 std::vector<std::uint8_t> RsuBroadcaster::lam(const Served& s, double t) const {
   its::Lam m;
-  m.header = header(its::Lam::kMessageId, params_.station_id);
+  m.header = its::pduHeader(its::Lam::kMessageId, params_.station_id);
   const its::ItsStamp stamp = its::toItsStamp(t, params_.clock);
   m.moy = stamp.minute_of_year;
   m.timeStamp = stamp.dsecond;

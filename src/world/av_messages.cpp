@@ -18,18 +18,10 @@ namespace gn = v2x::gn;
 
 namespace {
 constexpr std::int64_t kYearStartIts = 694310400000LL;  // [ms] 2026-01-01T00:00:00Z since 2004-01-01 (pcap.hpp's epoch)
-constexpr int kProtocolVersion = 2;                     // ItsPduHeader of CAM (EN 302 637-2 V1.4.1)
 constexpr std::uint8_t kPassengerCar = 5;               // StationType
 constexpr const char* kForeign = "station_";
 constexpr double kPi = 3.14159265358979323846;
 
-its::ItsPduHeader header(int message_id, std::uint32_t station) {
-  its::ItsPduHeader h;
-  h.protocolVersion = kProtocolVersion;
-  h.messageID = message_id;
-  h.stationID = station;
-  return h;
-}
 void finite(double v, const char* what) {
   if (!std::isfinite(v)) throw std::invalid_argument(std::string("[AvSender] ") + what + " is not finite");
 }
@@ -79,7 +71,7 @@ std::optional<std::uint32_t> StationNames::find(const std::string& name) const {
 }
 
 std::string StationNames::nameOf(std::uint64_t station) const {
-  if (station >= base_ && station - base_ < avs_.size()) return avs_[static_cast<std::size_t>(station - base_)];
+  if (isRunStation(station)) return avs_[static_cast<std::size_t>(station - base_)];
   return kForeign + std::to_string(station);
 }
 
@@ -137,10 +129,26 @@ gn::Frame frameOf(std::uint32_t station, std::int64_t its_ms, const map::GeoPoin
 long speedValue(double v) { return std::lround(std::clamp(std::abs(v) * 100.0, 0.0, 16382.0)); }
 long accelValue(double a) { return std::lround(std::clamp(a * 10.0, -160.0, 160.0)); }
 /// A map position the messages can carry (|x|, |y| <= 1e7 m: far beyond any net).
-void onMap(double x, double y) {
+/// When and where a message is generated, as its frame and payload carry it.
+struct Origin {
+  std::int64_t its_ms = 0;  ///< TimestampIts [ms]
+  int gdt = 0;              ///< generationDeltaTime: its_ms mod 65536
+  Eigen::Vector2d xy;
+  map::GeoPoint geo;
+};
+/// @throws std::invalid_argument for a time outside [0, 1e7] s or a position beyond 1e7 m of the map's origin
+Origin originOf(double t, double x, double y, const map::Projection& p, const its::SpatClock& clock) {
+  if (!(t >= 0.0 && t <= 1e7))
+    throw std::invalid_argument("[AvSender] timestamp " + std::to_string(t) + " s is not within [0, 1e7]");
   if (!(std::abs(x) <= 1e7 && std::abs(y) <= 1e7))
     throw std::invalid_argument("[AvSender] position (" + std::to_string(x) + ", " + std::to_string(y) +
                                 ") m is beyond 1e7 m of the map's origin");
+  Origin o;
+  o.its_ms = timestampIts(t, clock);
+  o.gdt = static_cast<int>(((o.its_ms % 65536) + 65536) % 65536);
+  o.xy = Eigen::Vector2d(x, y);
+  o.geo = p.toGeo(o.xy);
+  return o;
 }
 }  // namespace
 
@@ -155,19 +163,16 @@ std::vector<std::vector<std::uint8_t>> AvSender::cam(const v2x::Cam& c) const {
   finite(c.width, "width");
   if (!(c.length > 0.0) || c.length > 102.2)
     throw std::invalid_argument("[AvSender] length " + std::to_string(c.length) + " m is not within (0, 102.2]");
-  onMap(c.x, c.y);
-  if (!(c.timestamp >= 0.0 && c.timestamp <= 1e7))
-    throw std::invalid_argument("[AvSender] timestamp " + std::to_string(c.timestamp) + " s is not within [0, 1e7]");
   if (!(c.width >= 0.0 && c.width <= 10.0))
     throw std::invalid_argument("[AvSender] width " + std::to_string(c.width) + " m is not within [0, 10]");
-  const Eigen::Vector2d xy(c.x, c.y);
-  const map::GeoPoint g = projection_->toGeo(xy);
-  const std::int64_t ms = timestampIts(c.timestamp, clock_);
-  const int gdt = static_cast<int>(((ms % 65536) + 65536) % 65536);
-  const int heading = headingValue(*projection_, xy, c.heading);
+  const Origin o = originOf(c.timestamp, c.x, c.y, *projection_, clock_);
+  const map::GeoPoint& g = o.geo;
+  const std::int64_t ms = o.its_ms;
+  const int gdt = o.gdt;
+  const int heading = headingValue(*projection_, o.xy, c.heading);
 
   its::MavenAwareness a;
-  a.header = header(its::MavenAwareness::kMessageId, station_);
+  a.header = its::pduHeader(its::MavenAwareness::kMessageId, station_);
   a.generationDeltaTime = gdt;
   a.platoonCapable = c.platoon_capable;
   a.platoonDesire = c.platoon_desire;
@@ -179,7 +184,7 @@ std::vector<std::vector<std::uint8_t>> AvSender::cam(const v2x::Cam& c) const {
   }
 
   its::Cam m;
-  m.header = header(its::ItsPduHeader::kCam, station_);
+  m.header = its::pduHeader(its::ItsPduHeader::kCam, station_);
   m.cam.generationDeltaTime = gdt;
   its::CamParameters& p = m.cam.camParameters;
   p.basicContainer.stationType = kPassengerCar;
@@ -237,15 +242,12 @@ std::vector<std::uint8_t> AvSender::platoon(const v2x::PlatoonMessage& q) const 
     throw std::invalid_argument("[AvSender] distance state " + std::to_string(q.distance_state) + " is not 0..2");
   if (!(q.time_gap >= 0.0 && q.time_gap <= 10.0))
     throw std::invalid_argument("[AvSender] time_gap " + std::to_string(q.time_gap) + " s is not within [0, 10]");
-  onMap(q.x, q.y);
-  if (!(q.timestamp >= 0.0 && q.timestamp <= 1e7))
-    throw std::invalid_argument("[AvSender] timestamp " + std::to_string(q.timestamp) + " s is not within [0, 1e7]");
-  const Eigen::Vector2d xy(q.x, q.y);
-  const map::GeoPoint g = projection_->toGeo(xy);
-  const std::int64_t ms = timestampIts(q.timestamp, clock_);
+  const Origin o = originOf(q.timestamp, q.x, q.y, *projection_, clock_);
+  const map::GeoPoint& g = o.geo;
+  const std::int64_t ms = o.its_ms;
   its::MavenPlatoon m;
-  m.header = header(its::MavenPlatoon::kMessageId, station_);
-  m.generationDeltaTime = static_cast<int>(((ms % 65536) + 65536) % 65536);
+  m.header = its::pduHeader(its::MavenPlatoon::kMessageId, station_);
+  m.generationDeltaTime = o.gdt;
   if (!q.platoon_id.empty()) m.platoonId = its::StationID(names_.stationOf(q.platoon_id));
   m.role = q.role;
   m.position = q.position;

@@ -122,10 +122,7 @@ RxVerdict V2xReceiver::receive(const std::uint8_t* data, std::size_t size, doubl
       case gn::port::kMavenAwareness: {
         const auto m = v2x::uper::decode<its::MavenAwareness>(f.payload);
         if (m.header.messageID != its::MavenAwareness::kMessageId) return counted(RxVerdict::kWrongMessage);
-        if (fromGenerationDeltaTime(static_cast<int>(m.generationDeltaTime), now + max_future_skew, params_.clock) < 0.0)
-          return counted(RxVerdict::kBeforeStart);
-        onAwareness(m, now + max_future_skew);
-        return counted(RxVerdict::kAccepted);
+        return counted(onAwareness(m, now + max_future_skew));
       }
       case gn::port::kMavenPlatoon: {
         const auto m = v2x::uper::decode<its::MavenPlatoon>(f.payload);
@@ -276,21 +273,22 @@ bool available(const its::Latitude& lat, const its::Longitude& lon) {
 }
 }  // namespace
 
-void V2xReceiver::onAwareness(const its::MavenAwareness& m, double latest) {
+RxVerdict V2xReceiver::onAwareness(const its::MavenAwareness& m, double latest) {
+  const double stamp = fromGenerationDeltaTime(static_cast<int>(m.generationDeltaTime), latest, params_.clock);
+  if (stamp < 0.0) return RxVerdict::kBeforeStart;
   const std::uint64_t station = m.header.stationID;
-  const bool ours = params_.stations.nameOf(station).rfind("station_", 0) != 0;
-  if (!ours && !awareness_.count(station)) {
+  if (!params_.stations.isRunStation(station) && !awareness_.count(station)) {
     std::size_t foreign = 0;
     auto stalest = awareness_.end();
     for (auto it = awareness_.begin(); it != awareness_.end(); ++it) {
-      if (params_.stations.nameOf(it->first).rfind("station_", 0) != 0) continue;
+      if (params_.stations.isRunStation(it->first)) continue;
       foreign++;
       if (stalest == awareness_.end() || it->second.back().stamp < stalest->second.back().stamp) stalest = it;
     }
     if (foreign >= kMaxForeignStations) awareness_.erase(stalest);  // a flood of stations: the stalest goes
   }
   Awareness a;
-  a.stamp = fromGenerationDeltaTime(static_cast<int>(m.generationDeltaTime), latest, params_.clock);
+  a.stamp = stamp;
   a.capable = m.platoonCapable;
   a.desire = m.platoonDesire;
   for (const its::RoadName& r : m.routeAhead.items) a.route_ahead.push_back(r.text);
@@ -302,6 +300,7 @@ void V2xReceiver::onAwareness(const its::MavenAwareness& m, double latest) {
   else
     kept.insert(at, std::move(a));
   if (kept.size() > kAwarenessKept) kept.erase(kept.begin());
+  return RxVerdict::kAccepted;
 }
 
 RxVerdict V2xReceiver::onCam(const its::Cam& m, double latest, RxAdvice* out) {

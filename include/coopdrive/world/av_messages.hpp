@@ -40,6 +40,8 @@ class StationNames {
   std::uint32_t stationOf(const std::string& name) const;
   /// The AV of `station`, or "station_<id>".
   std::string nameOf(std::uint64_t station) const;
+  /// Whether `station` is one of the run's AVs.
+  bool isRunStation(std::uint64_t station) const { return station >= base_ && station - base_ < avs_.size(); }
   /// A station named by nameOf() back: the run's AV's, or the id in "station_<id>"; else none.
   std::optional<std::uint32_t> find(const std::string& name) const;
 

@@ -117,7 +117,7 @@ class V2xReceiver {
   void onSpatem(const v2x::its::Spatem& m, double now, RxAdvice* out);
   RxVerdict onLam(const v2x::its::Lam& m, double stamp, RxAdvice* out);
   RxVerdict onCam(const v2x::its::Cam& m, double latest, RxAdvice* out);
-  void onAwareness(const v2x::its::MavenAwareness& m, double latest);
+  RxVerdict onAwareness(const v2x::its::MavenAwareness& m, double latest);
   RxVerdict onPlatoon(const v2x::its::MavenPlatoon& m, double latest, RxAdvice* out);
   /// The AV map's traffic light for lane `from` (towards `to` if given), or "".
   std::string signalOf(const std::string& from, const std::string& to) const;

@@ -41,6 +41,16 @@ struct ItsPduHeader {
   }
 };
 
+/// The header of a message this stack sends: protocolVersion 2 (CAM of EN 302 637-2 V1.4.1,
+/// SPATEM / MAPEM of TS 103 301 V1.3.1, and MAVEN's own).
+inline ItsPduHeader pduHeader(int message_id, std::uint32_t station) {
+  ItsPduHeader h;
+  h.protocolVersion = 2;
+  h.messageID = message_id;
+  h.stationID = station;
+  return h;
+}
+
 using Latitude = Int<-900000000, 900000001>;     ///< 0.1 micro-degree, 900000001 = unavailable
 using Longitude = Int<-1800000000, 1800000001>;  ///< 0.1 micro-degree, 1800000001 = unavailable
 
