@@ -7,7 +7,8 @@
 //                                                    "error: <what>" (a line that does not decode)
 //   its_codec encode-check <type>                    "<hex>\t..." lines on stdin: re-encodes each
 //                                                    decoded value, prints "same" or "differs"
-// Types: cam, spatem, mapem. Exit 0; 2 for a bad command line.
+// Types: cam, spatem, mapem (UPER); ieee1609dot2data, certificate (COER, include/coopdrive/v2x/oer.hpp).
+// Exit 0; 2 for a bad command line.
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
@@ -17,6 +18,8 @@
 #include "coopdrive/v2x/its/cam.hpp"
 #include "coopdrive/v2x/its/mapem.hpp"
 #include "coopdrive/v2x/its/spatem.hpp"
+#include "coopdrive/v2x/oer.hpp"
+#include "coopdrive/v2x/sec/ieee1609dot2.hpp"
 #include "coopdrive/v2x/uper.hpp"
 
 namespace {
@@ -50,12 +53,22 @@ bool unhex(const std::string& s, std::vector<std::uint8_t>& out) {
   return true;
 }
 
-template <class T>
+/// The codec of a type: UPER (ETSI ITS), or COER (IEEE 1609.2).
+struct Uper {
+  template <class T> static std::vector<std::uint8_t> encode(const T& v) { return uper::encode(v); }
+  template <class T> static T decode(const std::vector<std::uint8_t>& b) { return uper::decode<T>(b); }
+};
+struct Coer {
+  template <class T> static std::vector<std::uint8_t> encode(const T& v) { return coopdrive::v2x::oer::encode(v); }
+  template <class T> static T decode(const std::vector<std::uint8_t>& b) { return coopdrive::v2x::oer::decode<T>(b); }
+};
+
+template <class T, class Codec = Uper>
 int run(const std::string& cmd, std::uint64_t seed, int count) {
   if (cmd == "random") {
     for (int i = 0; i < count; ++i) {
       const T v = uper::random<T>(seed + static_cast<std::uint64_t>(i));
-      std::cout << hex(uper::encode(v)) << '\t' << uper::toJer(v) << '\n';
+      std::cout << hex(Codec::encode(v)) << '\t' << uper::toJer(v) << '\n';
     }
     return 0;
   }
@@ -68,11 +81,11 @@ int run(const std::string& cmd, std::uint64_t seed, int count) {
       continue;
     }
     try {
-      const T v = uper::decode<T>(bytes);
+      const T v = Codec::template decode<T>(bytes);
       if (cmd == "decode")
         std::cout << uper::toJer(v) << '\n';
       else
-        std::cout << (uper::encode(v) == bytes ? "same" : "differs") << '\n';
+        std::cout << (Codec::encode(v) == bytes ? "same" : "differs") << '\n';
     } catch (const uper::DecodeError& e) {
       std::cout << "error: " << e.what() << '\n';
     }
@@ -82,7 +95,8 @@ int run(const std::string& cmd, std::uint64_t seed, int count) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string usage = "usage: its_codec random|decode|encode-check cam|spatem|mapem [--seed S] [--count N]";
+  const std::string usage =
+      "usage: its_codec random|decode|encode-check cam|spatem|mapem|ieee1609dot2data|certificate [--seed S] [--count N]";
   if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
     std::cout << usage << '\n';
     return 0;
@@ -112,6 +126,9 @@ int main(int argc, char** argv) {
   if (type == "cam") return run<its::Cam>(cmd, seed, count);
   if (type == "spatem") return run<its::Spatem>(cmd, seed, count);
   if (type == "mapem") return run<its::Mapem>(cmd, seed, count);
-  std::cerr << "its_codec: unknown type '" << type << "' (cam, spatem, mapem)\n";
+  namespace sec = coopdrive::v2x::sec;
+  if (type == "ieee1609dot2data") return run<sec::Ieee1609Dot2Data, Coer>(cmd, seed, count);
+  if (type == "certificate") return run<sec::Certificate, Coer>(cmd, seed, count);
+  std::cerr << "its_codec: unknown type '" << type << "' (cam, spatem, mapem, ieee1609dot2data, certificate)\n";
   return 2;
 }

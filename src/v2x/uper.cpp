@@ -52,6 +52,23 @@ void Encoder::unconstrained(std::int64_t v) {
   for (int i = octets - 1; i >= 0; --i) w_.put(static_cast<std::uint64_t>(v >> (8 * i)) & 0xFFu, 8);
 }
 
+// X.691 11.7: a semi-constrained whole number, as its length in octets and the minimal
+// unsigned octets of value - lb (at least one).
+void Encoder::semiConstrained(std::uint64_t offset) {
+  int octets = 1;
+  while (octets < 8 && (offset >> (8 * octets)) != 0) ++octets;
+  lengthDeterminant(static_cast<std::size_t>(octets));
+  for (int i = octets - 1; i >= 0; --i) w_.put((offset >> (8 * i)) & 0xFFu, 8);
+}
+
+std::uint64_t Decoder::semiConstrained() {
+  const std::size_t octets = lengthDeterminant();
+  if (octets == 0 || octets > 8) fail("has an integer of " + std::to_string(octets) + " octets");
+  std::uint64_t u = 0;
+  for (std::size_t i = 0; i < octets; ++i) u = (u << 8) | r_.get(8);
+  return u;
+}
+
 std::size_t Decoder::lengthDeterminant() {
   if (r_.get(1) == 0) return static_cast<std::size_t>(r_.get(7));
   if (r_.get(1) == 0) return static_cast<std::size_t>(r_.get(14));

@@ -159,6 +159,39 @@ struct Open {
   std::vector<std::uint8_t> bytes = std::vector<std::uint8_t>(1, 0);
 };
 
+/// NULL: no content (IEEE 1609.2's SignerIdentifier.self, EccP256CurvePoint.fill).
+struct Null {
+  bool operator==(const Null&) const { return true; }
+};
+
+/// A SEQUENCE component with a DEFAULT (X.680 25): absent means `D::value()`, and an encoder
+/// leaves it out when it holds that value (COER and canonical PER must; IEEE 1609.2's
+/// PsidGroupPermissions). `D` gives `static T value()` and `static bool is(const T&)`.
+template <class T, class D>
+struct Defaulted : std::optional<T> {
+  using std::optional<T>::optional;
+  using std::optional<T>::operator=;
+  /// Whether it is sent: present and not its default.
+  bool sent() const { return this->has_value() && !D::is(**this); }
+  /// Its value: the default when absent.
+  T get() const { return this->has_value() ? **this : D::value(); }
+};
+
+/// A component or alternative the stack does not describe (IEEE 1609.2's GeographicRegion):
+/// it never encodes, and a frame that holds one does not decode.
+struct Unsupported {};
+
+/// INTEGER (Lb..MAX), semi-constrained (IEEE 1609.2's Psid): UPER and OER send it as a length
+/// and the minimal octets of value - Lb. Values are held in 63 bits.
+template <std::int64_t Lb>
+struct SemiInt {
+  static constexpr std::int64_t lb = Lb;
+  std::int64_t value = Lb;
+  SemiInt() = default;
+  SemiInt(std::int64_t v) : value(v) {}  // NOLINT: written like an integer
+  operator std::int64_t() const { return value; }  // NOLINT
+};
+
 /// Types RandomFiller leaves absent where they are OPTIONAL (an open type whose content an
 /// independent decoder would interpret by its own object set): specialised by a message header.
 template <class T> struct NotRandom : std::false_type {};
@@ -190,6 +223,10 @@ template <class T> struct IsSeqOf : std::false_type {};
 template <class T, std::size_t L, std::size_t U, bool E> struct IsSeqOf<SeqOf<T, L, U, E>> : std::true_type {};
 template <class T> struct IsChoice : std::false_type {};
 template <class N, class... A> struct IsChoice<Choice<N, A...>> : std::true_type {};
+template <class T> struct IsSemiInt : std::false_type {};
+template <std::int64_t L> struct IsSemiInt<SemiInt<L>> : std::true_type {};
+template <class T> struct IsDefaulted : std::false_type {};
+template <class T, class D> struct IsDefaulted<Defaulted<T, D>> : std::true_type {};
 template <class T> struct IsOptional : std::false_type {};
 template <class T> struct IsOptional<std::optional<T>> : std::true_type {};
 
@@ -214,7 +251,10 @@ struct PresenceVisitor {
   std::vector<bool> present;
   template <class T>
   void operator()(std::string_view, const T& x) {
-    if constexpr (IsOptional<T>::value) present.push_back(x.has_value());
+    if constexpr (IsDefaulted<T>::value)
+      present.push_back(x.sent());
+    else if constexpr (IsOptional<T>::value)
+      present.push_back(x.has_value());
   }
 };
 
@@ -233,7 +273,9 @@ class Encoder {
 
   template <class T>
   void encode(const T& x) {
-    if constexpr (IsOptional<T>::value) {
+    if constexpr (IsDefaulted<T>::value) {
+      if (x.sent()) encode(*x);  // its presence bit is the SEQUENCE's
+    } else if constexpr (IsOptional<T>::value) {
       if (x) encode(*x);  // its presence bit is the SEQUENCE's
     } else if constexpr (IsInt<T>::value) {
       const bool inRoot = x.value >= T::lb && x.value <= T::ub;
@@ -245,6 +287,13 @@ class Encoder {
       constrained(static_cast<std::uint64_t>(x.value - T::lb), static_cast<std::uint64_t>(T::ub - T::lb) + 1);
     } else if constexpr (std::is_same_v<T, bool>) {
       w_.put(x ? 1 : 0, 1);
+    } else if constexpr (std::is_same_v<T, Unsupported>) {
+      fail("is not supported by this stack");
+    } else if constexpr (std::is_same_v<T, Null>) {
+      // X.691 24: nothing
+    } else if constexpr (IsSemiInt<T>::value) {
+      if (x.value < T::lb) fail("is " + std::to_string(x.value) + ", below " + std::to_string(T::lb));
+      semiConstrained(static_cast<std::uint64_t>(x.value - T::lb));
     } else if constexpr (IsEnum<T>::value) {
       if (x.value < 0 || static_cast<std::size_t>(x.value) >= T::size)
         fail("is " + std::to_string(x.value) + ", not one of its " + std::to_string(T::size) + " values");
@@ -302,6 +351,7 @@ class Encoder {
   }
   void lengthDeterminant(std::size_t n);
   void unconstrained(std::int64_t v);
+  void semiConstrained(std::uint64_t offset);
   [[noreturn]] void fail(const std::string& what) const { throw EncodeError(path_.str() + " " + what); }
 
   BitWriter& w_;
@@ -317,7 +367,7 @@ class Decoder {
   template <class T>
   void operator()(std::string_view name, T& x) {
     path_.push(name);
-    if constexpr (IsOptional<T>::value) {
+    if constexpr (IsOptional<T>::value || IsDefaulted<T>::value) {
       if (next_present_ >= present_.size()) fail("has no presence bit");  // a description error
       if (present_[next_present_++]) {
         x.emplace();
@@ -346,6 +396,13 @@ class Decoder {
       x.value = T::lb + static_cast<std::int64_t>(off);
     } else if constexpr (std::is_same_v<T, bool>) {
       x = r_.get(1) != 0;
+    } else if constexpr (std::is_same_v<T, Null>) {
+    } else if constexpr (std::is_same_v<T, Unsupported>) {
+      fail("is not supported by this stack");
+    } else if constexpr (IsSemiInt<T>::value) {
+      const std::uint64_t off = semiConstrained();
+      if (off > static_cast<std::uint64_t>(INT64_MAX - T::lb)) fail("is beyond 63 bits");
+      x.value = T::lb + static_cast<std::int64_t>(off);
     } else if constexpr (IsEnum<T>::value) {
       if constexpr (T::extensible) {
         if (r_.get(1)) fail("is an extension value this decoder does not know");
@@ -437,6 +494,7 @@ class Decoder {
   }
   std::size_t lengthDeterminant();
   std::int64_t unconstrained();
+  std::uint64_t semiConstrained();
   void skipExtensions();
   [[noreturn]] void fail(const std::string& what) const { throw DecodeError(path_.str() + " " + what); }
 
@@ -456,7 +514,10 @@ class JerWriter {
  public:
   template <class T>
   void operator()(std::string_view name, const T& x) {
-    if constexpr (IsOptional<T>::value) {
+    if constexpr (IsDefaulted<T>::value) {  // written with its default when absent, as pycrate does
+      key(name);
+      write(x.get());
+    } else if constexpr (IsOptional<T>::value) {
       if (!x) return;
       key(name);
       write(*x);
@@ -467,10 +528,12 @@ class JerWriter {
   }
   template <class T>
   void write(const T& x) {
-    if constexpr (IsInt<T>::value) {
+    if constexpr (IsInt<T>::value || IsSemiInt<T>::value) {
       out_ += std::to_string(x.value);
     } else if constexpr (std::is_same_v<T, bool>) {
       out_ += x ? "true" : "false";
+    } else if constexpr (std::is_same_v<T, Null> || std::is_same_v<T, Unsupported>) {
+      out_ += "null";
     } else if constexpr (IsEnum<T>::value) {
       str(x.name());
     } else if constexpr (IsBits<T>::value) {
@@ -553,7 +616,15 @@ class RandomFiller {
   }
   template <class T>
   void fill(T& x) {
-    if constexpr (IsOptional<T>::value) {
+    if constexpr (IsDefaulted<T>::value) {
+      if (coin()) {
+        x.emplace();
+        fill(*x);
+        if (!x.sent()) x.reset();  // its default: absent, as a canonical encoding reads it
+      } else {
+        x.reset();
+      }
+    } else if constexpr (IsOptional<T>::value) {
       if (!NotRandom<typename T::value_type>::value && coin()) {
         x.emplace();
         fill(*x);
@@ -562,8 +633,11 @@ class RandomFiller {
       }
     } else if constexpr (IsInt<T>::value) {
       x.value = uniform(T::lb, T::ub);
+    } else if constexpr (IsSemiInt<T>::value) {
+      x.value = uniform(T::lb, T::lb + (std::int64_t{1} << 40));
     } else if constexpr (std::is_same_v<T, bool>) {
       x = coin();
+    } else if constexpr (std::is_same_v<T, Null> || std::is_same_v<T, Unsupported>) {
     } else if constexpr (IsEnum<T>::value) {
       x.value = static_cast<int>(uniform(0, static_cast<std::int64_t>(T::size) - 1));
     } else if constexpr (IsBits<T>::value) {

@@ -18,6 +18,8 @@
 #include "coopdrive/v2x/its/mapem.hpp"
 #include "coopdrive/v2x/its/maven.hpp"
 #include "coopdrive/v2x/its/spatem.hpp"
+#include "coopdrive/v2x/oer.hpp"
+#include "coopdrive/v2x/sec/ieee1609dot2.hpp"
 #include "coopdrive/v2x/uper.hpp"
 
 using namespace coopdrive::v2x;
@@ -68,6 +70,55 @@ TEST(V2xFuzz, MutatedUperMapems) { fuzzUper<its::Mapem>("MAPEMs", 20261227); }
 TEST(V2xFuzz, MutatedUperLams) { fuzzUper<its::Lam>("LAMs (MAVEN)", 20261228); }
 TEST(V2xFuzz, MutatedUperMavenAwareness) { fuzzUper<its::MavenAwareness>("awareness messages (MAVEN)", 20261229); }
 TEST(V2xFuzz, MutatedUperMavenPlatoon) { fuzzUper<its::MavenPlatoon>("platoon messages (MAVEN)", 20261230); }
+
+// The COER decoder (oer.hpp) on mutated IEEE 1609.2 structures: what decodes is inside every
+// constraint and encodes back to the same octets (COER is canonical: one encoding per value).
+namespace {
+template <class T>
+void fuzzOer(const char* what, std::uint32_t seed) {
+  namespace oer = coopdrive::v2x::oer;
+  namespace uper = coopdrive::v2x::uper;
+  std::vector<std::vector<std::uint8_t>> seeds;
+  for (std::uint64_t s = 1; s <= 64; ++s) seeds.push_back(oer::encode(uper::random<T>(s)));
+  int runs = 100000;
+  if (const char* env = std::getenv("COOPDRIVE_FUZZ_RUNS")) runs = std::stoi(env);
+  std::mt19937 rng(seed);
+  int accepted = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int run = 0; run < runs; ++run) {
+    std::vector<std::uint8_t> d = seeds[run % seeds.size()];
+    const int mutations = 1 + static_cast<int>(rng() % 4);
+    for (int k = 0; k < mutations; ++k) {
+      switch (rng() % 5) {
+        case 0: if (!d.empty()) d[rng() % d.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8)); break;
+        case 1: if (!d.empty()) d[rng() % d.size()] = static_cast<std::uint8_t>(rng()); break;
+        case 2: d.resize(rng() % (d.size() + 1)); break;
+        case 3: for (int j = 0; j < 4 && !d.empty(); ++j) d[rng() % d.size()] = 0xff; break;  // long lengths
+        default: d.resize(d.size() + rng() % 32, static_cast<std::uint8_t>(rng())); break;
+      }
+    }
+    try {
+      oer::Reader r(d.data(), d.size());
+      oer::Decoder dec(r);
+      T m{};
+      dec.decode(m);
+      if (r.remaining() > 0) continue;  // trailing octets: oer::decode refuses them
+      ++accepted;
+      if (dec.skippedExtensions() == 0) {
+        EXPECT_EQ(oer::encode(m), d);  // one encoding per value
+      }
+    } catch (const uper::DecodeError&) {
+    }
+  }
+  std::printf("fuzz: %d mutated COER %s, %d decoded, %.1f s under ASan + UBSan\n", runs, what, accepted,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  EXPECT_GT(accepted, 0);
+  EXPECT_LT(accepted, runs);
+}
+}  // namespace
+
+TEST(V2xFuzz, MutatedCoerSecuredData) { fuzzOer<sec::Ieee1609Dot2Data>("IEEE 1609.2 secured data", 20261231); }
+TEST(V2xFuzz, MutatedCoerCertificates) { fuzzOer<sec::Certificate>("IEEE 1609.2 certificates", 20261232); }
 
 // GeoNetworking + BTP-B frames (geonet.hpp) around UPER CAMs: a frame that decodes has a
 // payload length that is the frame's and encodes back to as many octets, and its payload goes
