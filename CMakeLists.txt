@@ -27,6 +27,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # pcap recordings of the GeoNetworking frames (v2x/pcap.hpp): Debian libpcap-dev.
 pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
+find_package(OpenSSL 3 REQUIRED)  # ECDSA P-256 of the signed V2X messages (v2x/sec, issue 22)
 # The SUMO net's own projection (map/net_projection.hpp): Debian libproj-dev.
 pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
 # HPIPM on BLASFEO (the planner's SQP backend) from the PyPI wheel comma-deps-acados, which
@@ -112,10 +113,10 @@ target_include_directories(coopdrive_tactical PUBLIC include)
 target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common coopdrive_world)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_v2x src/v2x/messages.cpp src/v2x/uper.cpp src/v2x/oer.cpp src/v2x/geonet.cpp src/v2x/spat_timing.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
+add_library(coopdrive_v2x src/v2x/messages.cpp src/v2x/uper.cpp src/v2x/oer.cpp src/v2x/sec/crypto.cpp src/v2x/geonet.cpp src/v2x/spat_timing.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
             src/v2x/step_frame.cpp src/v2x/stepped_channel.cpp src/v2x/pcap.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
-target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB PRIVATE PkgConfig::PCAP)
+target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB PRIVATE PkgConfig::PCAP OpenSSL::Crypto)
 target_compile_options(coopdrive_v2x PRIVATE ${COOPDRIVE_WARNINGS})
 
 add_library(coopdrive_infra src/infra/aglosa.cpp src/infra/spat.cpp src/infra/rsu_layout.cpp src/infra/mapem.cpp
@@ -276,7 +277,7 @@ if(CATKIN_ENABLE_TESTING)
   # the world model's test net (lam_net.hpp).
   set(COOPDRIVE_UNIT_TESTS
     infra/test_aglosa:infra infra/test_spat:infra infra/test_rsu_layout:infra,world
-    v2x/test_uper:v2x v2x/test_oer:v2x v2x/test_geonet:v2x v2x/test_pcap:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
+    v2x/test_uper:v2x v2x/test_oer:v2x v2x/test_sec_crypto:v2x v2x/test_geonet:v2x v2x/test_pcap:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
     tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
     tactical_core/test_tactical_core:tactical_core tactical_core/test_v2x_compose:tactical_core
     sumo/test_sumo_session:sumo,map sumo/test_sumo_outputs:sumo

@@ -104,7 +104,7 @@ DEBS=(build-essential cmake pkg-config git
       ros-message-generation libstd-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
       libtf2-ros-dev liburdfdom-dev librosbag-dev python3-rosbag libdiagnostic-updater-dev libdiagnostic-msgs-dev
       libnodeletlib-dev libnodeletlib-tools pluginlib-dev
-      zlib1g-dev libpcap-dev tshark libproj-dev python3-rospkg rviz
+      zlib1g-dev libpcap-dev tshark libproj-dev libssl-dev openssl python3-rospkg rviz
       python3-matplotlib python3-numpy python3-yaml python3-venv python3-pytest procps stress-ng)
 missing=()
 for p in "${DEBS[@]}"; do
