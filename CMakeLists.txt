@@ -113,7 +113,7 @@ target_include_directories(coopdrive_tactical PUBLIC include)
 target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common coopdrive_world)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_v2x src/v2x/messages.cpp src/v2x/uper.cpp src/v2x/oer.cpp src/v2x/sec/crypto.cpp src/v2x/geonet.cpp src/v2x/spat_timing.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
+add_library(coopdrive_v2x src/v2x/messages.cpp src/v2x/uper.cpp src/v2x/oer.cpp src/v2x/sec/crypto.cpp src/v2x/sec/secured.cpp src/v2x/geonet.cpp src/v2x/spat_timing.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
             src/v2x/step_frame.cpp src/v2x/stepped_channel.cpp src/v2x/pcap.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB PRIVATE PkgConfig::PCAP OpenSSL::Crypto)
@@ -277,7 +277,7 @@ if(CATKIN_ENABLE_TESTING)
   # the world model's test net (lam_net.hpp).
   set(COOPDRIVE_UNIT_TESTS
     infra/test_aglosa:infra infra/test_spat:infra infra/test_rsu_layout:infra,world
-    v2x/test_uper:v2x v2x/test_oer:v2x v2x/test_sec_crypto:v2x v2x/test_geonet:v2x v2x/test_pcap:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
+    v2x/test_uper:v2x v2x/test_oer:v2x v2x/test_sec_crypto:v2x v2x/test_sec_secured:v2x v2x/test_geonet:v2x v2x/test_pcap:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
     tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
     tactical_core/test_tactical_core:tactical_core tactical_core/test_v2x_compose:tactical_core
     sumo/test_sumo_session:sumo,map sumo/test_sumo_outputs:sumo
