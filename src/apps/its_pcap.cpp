@@ -2,10 +2,12 @@
 // stack's own decoder, for the interoperability test against Wireshark's dissector (tshark,
 // python/tests/test_tshark_interop.py) and for looking at a recording.
 //
-//   its_pcap rsu <net.xml> <out.pcap> [--seconds S] [--aglosa]
+//   its_pcap rsu <net.xml> <out.pcap> [--seconds S] [--aglosa] [--signed]
 //       every signal of the net on its fixed-time program for S s (default 60) through
 //       infra::RsuBroadcaster (10 Hz, MAPEM every 1 s): the frames into <out.pcap>, and per
-//       frame one line "<frame number>\t<port>\t<JER of the message as sent>" on stdout
+//       frame one line "<frame number>\t<port>\t<JER of the message as sent>" on stdout; with
+//       --signed each frame a GN secured packet (TS 103 097, a PKI made for the run: root, AA,
+//       the RSU's ticket), and a fourth column {"psid", "generationTime", "signer", "digest"}
 //   its_pcap avs <net.xml> <out.pcap> [--seconds S] [--avs N]
 //       N AVs (default 3) driving the net's lanes for S s (default 20) through world::AvSender:
 //       every 0.1 s each sends MAVEN's awareness message and its CAM, and every other AV its
@@ -34,6 +36,8 @@
 #include "coopdrive/v2x/pcap.hpp"
 #include "coopdrive/v2x/uper.hpp"
 #include "coopdrive/world/av_messages.hpp"
+#include "coopdrive/v2x/oer.hpp"
+#include "coopdrive/v2x/sec/secured.hpp"
 
 namespace {
 using namespace coopdrive;
@@ -41,7 +45,7 @@ namespace its = v2x::its;
 namespace gn = v2x::gn;
 
 const char* kUsage =
-    "usage: its_pcap rsu <net.xml> <out.pcap> [--seconds S] [--aglosa]\n"
+    "usage: its_pcap rsu <net.xml> <out.pcap> [--seconds S] [--aglosa] [--signed]\n"
     "       its_pcap avs <net.xml> <out.pcap> [--seconds S] [--avs N]\n"
     "       its_pcap read <file.pcap>";
 
@@ -57,7 +61,27 @@ std::string jer(std::uint16_t port, const std::vector<std::uint8_t>& payload) {
   }
 }
 
-int rsu(const std::string& net_file, const std::string& out, double seconds, bool aglosa) {
+std::string hexOf(const std::vector<std::uint8_t>& b) {
+  static const char* h = "0123456789abcdef";
+  std::string s;
+  for (std::uint8_t x : b) {
+    s += h[x >> 4];
+    s += h[x & 15];
+  }
+  return s;
+}
+
+/// The ITS-AID a frame on BTP port `port` is signed for.
+std::int64_t psidOf(std::uint16_t port) {
+  switch (port) {
+    case gn::port::kSpatem: return v2x::sec::psid::kSpatem;
+    case gn::port::kMapem: return v2x::sec::psid::kMapem;
+    case gn::port::kCam: return v2x::sec::psid::kCam;
+    default: return v2x::sec::psid::kMaven;
+  }
+}
+
+int rsu(const std::string& net_file, const std::string& out, double seconds, bool aglosa, bool sign) {
   const map::HdMap net = map::HdMap::fromNetFile(net_file);
   infra::RsuLayout layout;
   layout.broadcast_rate = 10.0;
@@ -76,6 +100,20 @@ int rsu(const std::string& net_file, const std::string& out, double seconds, boo
   // The net's own projection, else a tangent plane (config/v2x.yaml's default origin).
   infra::RsuBroadcaster b(net, layout, a, map::netProjection(net_file, {44.4949, 11.3426}), bp);
   v2x::PcapWriter w(out, bp.clock);
+  // A PKI for this recording alone (keys in memory, never written).
+  namespace sec = v2x::sec;
+  std::unique_ptr<sec::Signer> signer;
+  if (sign) {
+    const std::int64_t start = sec::time32(0.0, bp.clock.utc_second_of_hour_at_zero) - 3600;
+    sec::EcKey rk = sec::EcKey::generate(), ak = sec::EcKey::generate(), tk = sec::EcKey::generate();
+    const sec::Certificate root = sec::issue({"root.its-pcap", start, 24, {}, {}, true}, rk.publicKey(), nullptr, rk);
+    const sec::Certificate aa =
+        sec::issue({"aa.its-pcap", start, 24, {}, {sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven}, false},
+                   ak.publicKey(), &root, rk);
+    const sec::Certificate at = sec::issue({"rsu.its-pcap", start, 24, {sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven}, {}, false},
+                                           tk.publicKey(), &aa, ak);
+    signer = std::make_unique<sec::Signer>(at, std::move(tk), sec::Signer::Params{1.0, bp.clock.utc_second_of_hour_at_zero});
+  }
   std::uint64_t n = 0;
   for (double t = 0.0; t < seconds - 1e-9; t += 0.1) {
     std::vector<std::vector<std::uint8_t>> frames;
@@ -85,8 +123,21 @@ int rsu(const std::string& net_file, const std::string& out, double seconds, boo
     }
     for (const auto& f : frames) {
       const gn::Frame g = gn::decode(f);
-      w.write({t, f, g.source.address.mid});
-      std::cout << ++n << '\t' << g.destination_port << '\t' << jer(g.destination_port, g.payload) << '\n';
+      std::string header;
+      std::vector<std::uint8_t> sent = f;
+      if (signer) {
+        sent = gn::secure(f, [&](const std::vector<std::uint8_t>& inner) {
+          return signer->sign(inner, psidOf(g.destination_port), t);
+        });
+        const auto d = v2x::oer::decode<sec::Ieee1609Dot2Data>(*gn::securedPart(sent.data(), sent.size()));
+        const sec::SignedData& sd = std::get<1>(d.content.value);
+        header = "\t{\"psid\":" + std::to_string(sd.tbsData.headerInfo.psid.value) + ",\"generationTime\":" +
+                 std::to_string(sd.tbsData.headerInfo.generationTime->value) + ",\"signer\":\"" +
+                 (sd.signer.value.index() == 0 ? "digest" : "certificate") + "\",\"digest\":\"" +
+                 hexOf(signer->digest().bytes) + "\"}";
+      }
+      w.write({t, sent, g.source.address.mid});
+      std::cout << ++n << '\t' << g.destination_port << '\t' << jer(g.destination_port, g.payload) << header << '\n';
     }
   }
   return 0;
@@ -204,7 +255,7 @@ int main(int argc, char** argv) {
     if (cmd == "read" && argc == 3) return read(argv[2]);
     if ((cmd == "rsu" || cmd == "avs") && argc >= 4) {
       double seconds = cmd == "rsu" ? 60.0 : 20.0;
-      bool aglosa = false;
+      bool aglosa = false, sign = false;
       int count = 3;
       for (int i = 4; i < argc; ++i) {
         const std::string a = argv[i];
@@ -212,6 +263,8 @@ int main(int argc, char** argv) {
           seconds = std::atof(argv[++i]);
         } else if (a == "--aglosa" && cmd == "rsu") {
           aglosa = true;
+        } else if (a == "--signed" && cmd == "rsu") {
+          sign = true;
         } else if (a == "--avs" && cmd == "avs" && i + 1 < argc) {
           count = std::atoi(argv[++i]);
           if (count < 1 || count > 100) {
@@ -227,7 +280,7 @@ int main(int argc, char** argv) {
         std::cerr << "its_pcap: --seconds must be > 0\n";
         return 2;
       }
-      return cmd == "rsu" ? rsu(argv[2], argv[3], seconds, aglosa) : avs(argv[2], argv[3], seconds, count);
+      return cmd == "rsu" ? rsu(argv[2], argv[3], seconds, aglosa, sign) : avs(argv[2], argv[3], seconds, count);
     }
     std::cerr << kUsage << '\n';
     return 2;

@@ -189,6 +189,38 @@ Frame decode(const std::uint8_t* data, std::size_t size) {
   return f;
 }
 
+namespace {
+void basicHeader(const std::uint8_t* data, std::size_t size) {
+  if (size < kBasic) throw DecodeError("the frame ends in its basic header (" + std::to_string(size) + " octets)");
+  if ((data[0] >> 4) != 1) throw DecodeError("basic header: GN version " + std::to_string(data[0] >> 4) + ", not 1");
+}
+}  // namespace
+
+std::vector<std::uint8_t> secure(const std::vector<std::uint8_t>& plain,
+                                 const std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)>& sign) {
+  basicHeader(plain.data(), plain.size());
+  if ((plain[0] & 15u) != kNhCommon) throw DecodeError("basic header: not a plain frame (next header 1)");
+  std::vector<std::uint8_t> out(plain.begin(), plain.begin() + kBasic);
+  out[0] = static_cast<std::uint8_t>((1u << 4) | kNhSecured);
+  const std::vector<std::uint8_t> secured = sign(std::vector<std::uint8_t>(plain.begin() + kBasic, plain.end()));
+  out.insert(out.end(), secured.begin(), secured.end());
+  return out;
+}
+
+std::optional<std::vector<std::uint8_t>> securedPart(const std::uint8_t* data, std::size_t size) {
+  basicHeader(data, size);
+  if ((data[0] & 15u) != kNhSecured) return std::nullopt;
+  return std::vector<std::uint8_t>(data + kBasic, data + size);
+}
+
+std::vector<std::uint8_t> unsecured(const std::uint8_t* data, std::size_t size, const std::vector<std::uint8_t>& inner) {
+  basicHeader(data, size);
+  std::vector<std::uint8_t> out(data, data + kBasic);
+  out[0] = static_cast<std::uint8_t>((1u << 4) | kNhCommon);
+  out.insert(out.end(), inner.begin(), inner.end());
+  return out;
+}
+
 }  // namespace gn
 }  // namespace v2x
 }  // namespace coopdrive

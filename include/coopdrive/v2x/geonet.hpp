@@ -11,6 +11,8 @@
 
 // STL
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -99,6 +101,20 @@ std::vector<std::uint8_t> encode(const Frame& f);
 ///         type other than SHB / GBC, BTP-A or IPv6, a payload length that is not the frame's.
 Frame decode(const std::uint8_t* data, std::size_t size);
 inline Frame decode(const std::vector<std::uint8_t>& d) { return decode(d.data(), d.size()); }
+
+/// A secured packet (EN 302 636-4-1 9.4: basic header with next header 2, then the secured
+/// packet, an EtsiTs103097Data whose payload is the common header, the extended header and BTP):
+/// the frame `plain` (from encode()) with its part after the basic header replaced by
+/// `secure(that part)`. @throws DecodeError if `plain` is not a GN frame of ours
+std::vector<std::uint8_t> secure(const std::vector<std::uint8_t>& plain,
+                                 const std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)>& secure);
+/// The secured packet of a frame (the octets after its basic header), or nothing if the frame is
+/// not secured (next header 1). @throws DecodeError for a frame too short for a basic header,
+/// or of a GN version other than 1
+std::optional<std::vector<std::uint8_t>> securedPart(const std::uint8_t* data, std::size_t size);
+/// The plain frame of a secured one whose secured packet verified: its basic header (next
+/// header 1) and `inner`, the verified payload. @throws DecodeError as securedPart()
+std::vector<std::uint8_t> unsecured(const std::uint8_t* data, std::size_t size, const std::vector<std::uint8_t>& inner);
 
 }  // namespace gn
 }  // namespace v2x
