@@ -188,9 +188,10 @@ def test_tshark_reads_the_cams_the_avs_sent(tmp_path, net):
 def test_tshark_reads_the_header_and_signer_of_signed_frames(tmp_path):
     """GN secured packets (issue 22, TS 103 097): its_pcap rsu --signed signs every RSU frame with
     a ticket of a PKI made for the recording. tshark dissects the secured packets without expert
-    info and reads the psid (137 SPATEM, 138 MAPEM), the generation time and the signer (the
-    ticket's HashedId8 as digest, or the certificate once a second) that were sent, and still
-    the SPATEM inside."""
+    info (but its note that a single-hop broadcast has a remaining hop limit of 1) and reads the
+    psid (137 SPATEM, 138 MAPEM), the generation time and the signer (the ticket's HashedId8 as
+    digest, or the certificate, by name, once a second) that were sent, and still the SPATEM
+    inside."""
     pcap = str(tmp_path / 'signed.pcap')
     sent = {}
     for line in its_pcap('rsu', os.path.join(ROOT, 'test/data/grid3x3.net.xml'), pcap, '--seconds', '5',
@@ -200,8 +201,8 @@ def test_tshark_reads_the_header_and_signer_of_signed_frames(tmp_path):
     assert {h['signer'] for _, _, h in sent.values()} == {'digest', 'certificate'}
     cmd = [TSHARK, '-r', pcap, '-T', 'fields', '-E', 'occurrence=a', '-E', 'aggregator=|', '-e', 'frame.number',
            '-e', '_ws.expert', '-e', 'ieee1609dot2.psid', '-e', 'ieee1609dot2.generationTime',
-           '-e', 'ieee1609dot2.digest', '-e', 'ieee1609dot2.certificate_element', '-e', 'dsrc.signalGroup',
-           '-e', 'btpb.dstport']
+           '-e', 'ieee1609dot2.digest', '-e', 'ieee1609dot2.name', '-e', 'dsrc.signalGroup',
+           '-e', 'btpb.dstport', '-e', 'ieee1609dot2.signer']
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stderr
     got = {}
@@ -211,13 +212,14 @@ def test_tshark_reads_the_header_and_signer_of_signed_frames(tmp_path):
     assert set(got) == set(sent)
     for n, (port, m, h) in sent.items():
         c = got[n]
-        assert c[1] == '', (n, c)
+        expert = [e for e in c[1].split('|') if e and 'Remain Hop Limit' not in e]
+        assert expert == [], (n, c)
         assert c[2].split('|')[0] == str(h['psid']), (n, c)
         assert c[3].split('|')[0] == str(h['generationTime']), (n, c)
         assert c[7] == str(port), (n, c)
         if h['signer'] == 'digest':
-            assert c[4].replace(':', '') == h['digest'], (n, c)
+            assert c[8] == '0' and c[4].replace(':', '') == h['digest'], (n, c)
         else:
-            assert c[5] != '', (n, c)
+            assert c[8] == '1' and c[5] == 'rsu.its-pcap', (n, c)
         if port == 2004:
             assert c[6] != '', 'tshark did not reach the SPATEM inside the secured packet'

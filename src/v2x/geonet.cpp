@@ -200,10 +200,11 @@ std::vector<std::uint8_t> secure(const std::vector<std::uint8_t>& plain,
                                  const std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)>& sign) {
   basicHeader(plain.data(), plain.size());
   if ((plain[0] & 15u) != kNhCommon) throw DecodeError("basic header: not a plain frame (next header 1)");
-  std::vector<std::uint8_t> out(plain.begin(), plain.begin() + kBasic);
-  out[0] = static_cast<std::uint8_t>((1u << 4) | kNhSecured);
   const std::vector<std::uint8_t> secured = sign(std::vector<std::uint8_t>(plain.begin() + kBasic, plain.end()));
-  out.insert(out.end(), secured.begin(), secured.end());
+  std::vector<std::uint8_t> out(kBasic + secured.size());
+  out[0] = static_cast<std::uint8_t>((1u << 4) | kNhSecured);
+  for (std::size_t i = 1; i < kBasic; ++i) out[i] = plain[i];
+  std::copy(secured.begin(), secured.end(), out.begin() + kBasic);
   return out;
 }
 
@@ -215,9 +216,10 @@ std::optional<std::vector<std::uint8_t>> securedPart(const std::uint8_t* data, s
 
 std::vector<std::uint8_t> unsecured(const std::uint8_t* data, std::size_t size, const std::vector<std::uint8_t>& inner) {
   basicHeader(data, size);
-  std::vector<std::uint8_t> out(data, data + kBasic);
+  std::vector<std::uint8_t> out(kBasic + inner.size());  // sized once (GCC 12 warns of insert after a range)
   out[0] = static_cast<std::uint8_t>((1u << 4) | kNhCommon);
-  out.insert(out.end(), inner.begin(), inner.end());
+  for (std::size_t i = 1; i < kBasic; ++i) out[i] = data[i];
+  std::copy(inner.begin(), inner.end(), out.begin() + kBasic);
   return out;
 }
 

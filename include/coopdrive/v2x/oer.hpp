@@ -50,7 +50,11 @@ constexpr int fixedOctets() {
 class Writer {
  public:
   void octet(std::uint8_t b) { out_.push_back(b); }
-  void octets(const std::vector<std::uint8_t>& b) { out_.insert(out_.end(), b.begin(), b.end()); }
+  void octets(const std::vector<std::uint8_t>& b) {  // resize + copy: GCC 12 false-warns on insert here
+    const std::size_t n = out_.size();
+    out_.resize(n + b.size());
+    std::copy(b.begin(), b.end(), out_.begin() + static_cast<std::ptrdiff_t>(n));
+  }
   /// `n` octets of `v`, most significant first.
   void number(std::uint64_t v, int n) {
     for (int i = n - 1; i >= 0; --i) out_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
