@@ -220,6 +220,9 @@ target_compile_options(sumo_outputs PRIVATE ${COOPDRIVE_WARNINGS})
 add_executable(scenario_info src/apps/scenario_info.cpp)
 target_link_libraries(scenario_info coopdrive_map)
 target_compile_options(scenario_info PRIVATE ${COOPDRIVE_WARNINGS})
+add_executable(coopdrive_pki src/apps/pki.cpp)  # the PKI of the signed V2X messages (docs/security.md)
+target_link_libraries(coopdrive_pki coopdrive_v2x)
+target_compile_options(coopdrive_pki PRIVATE ${COOPDRIVE_WARNINGS})
 add_executable(its_codec src/apps/its_codec.cpp)  # the ETSI ITS UPER codec for the interop tests (pycrate)
 target_link_libraries(its_codec coopdrive_v2x)
 target_compile_options(its_codec PRIVATE ${COOPDRIVE_WARNINGS})
@@ -228,7 +231,7 @@ target_link_libraries(its_pcap coopdrive_world coopdrive_infra coopdrive_v2x)
 target_compile_options(its_pcap PRIVATE ${COOPDRIVE_WARNINGS})
 # The Python tools run these without a sourced setup.bash as well: the installed
 # ones find the package's libraries next to them (lib/coopdrive/.. = lib).
-set_target_properties(sumo_outputs scenario_info its_codec its_pcap PROPERTIES INSTALL_RPATH "$ORIGIN/..")
+set_target_properties(sumo_outputs scenario_info its_codec its_pcap coopdrive_pki PROPERTIES INSTALL_RPATH "$ORIGIN/..")
 add_executable(planner_demo src/apps/planner_demo.cpp)
 target_link_libraries(planner_demo coopdrive_planning)
 target_compile_options(planner_demo PRIVATE ${COOPDRIVE_WARNINGS})
@@ -249,7 +252,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs scenario_info its_codec its_pcap ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs scenario_info its_codec its_pcap coopdrive_pki ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,0 +1,136 @@
+// coopdrive_pki: the stack's small PKI on the command line (issue 22, docs/security.md).
+//
+//   coopdrive_pki init <dir> --stations rsu,av1,av2 [--hours H] [--utc0 S]
+//       a root CA, an authorization authority and one authorization ticket per station into
+//       <dir> (created; it must not hold a PKI yet): <name>.cert (COER) and <name>.key.pem (the
+//       private key, 0600) for root, aa and every station, and trust.txt (the trust store: the
+//       root and the AA). A station named rsu* gets SPATEM, MAPEM and MAVEN's ITS-AID; any other
+//       (an AV) CA and MAVEN's. Valid from an hour before simulation time 0 for H hours (48).
+//   coopdrive_pki show <file.cert>
+//       its JER and HashedId8
+// Keys never go into the repository: a run makes its PKI in its own folder.
+// Exit 0; 1 for a file it cannot read or write; 2 for a bad command line.
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+#include "coopdrive/v2x/oer.hpp"
+#include "coopdrive/v2x/sec/secured.hpp"
+
+namespace {
+namespace sec = coopdrive::v2x::sec;
+namespace oer = coopdrive::v2x::oer;
+namespace uper = coopdrive::v2x::uper;
+
+const char* kUsage =
+    "usage: coopdrive_pki init <dir> --stations NAME[,NAME...] [--hours H] [--utc0 S]\n"
+    "       coopdrive_pki show <file.cert>";
+
+std::string hex(const std::vector<std::uint8_t>& b) {
+  static const char* h = "0123456789abcdef";
+  std::string s;
+  for (std::uint8_t x : b) {
+    s += h[x >> 4];
+    s += h[x & 15];
+  }
+  return s;
+}
+
+void writeCert(const std::string& path, const sec::Certificate& c) {
+  const std::vector<std::uint8_t> b = oer::encode(c);
+  std::ofstream f(path, std::ios::binary);
+  if (!f.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size())))
+    throw std::runtime_error("cannot write " + path);
+}
+
+sec::Certificate readCert(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  const std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  try {
+    return oer::decode<sec::Certificate>(b);
+  } catch (const uper::DecodeError& e) {
+    throw std::runtime_error(path + " is not a COER certificate: " + e.what());
+  }
+}
+
+int init(const std::string& dir, const std::vector<std::string>& stations, int hours, double utc0) {
+  if (mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST) throw std::runtime_error("cannot create " + dir);
+  if (std::ifstream(dir + "/root.cert")) throw std::runtime_error(dir + " already holds a PKI (root.cert)");
+  const std::int64_t start = sec::time32(0.0, utc0) - 3600;
+  const sec::EcKey root_key = sec::EcKey::generate(), aa_key = sec::EcKey::generate();
+  const sec::Certificate root = sec::issue({"root.coopdrive", start, hours, {}, {}, true}, root_key.publicKey(), nullptr, root_key);
+  const std::vector<std::int64_t> all = {sec::psid::kCam, sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven};
+  const sec::Certificate aa = sec::issue({"aa.coopdrive", start, hours, {}, all, false}, aa_key.publicKey(), &root, root_key);
+  writeCert(dir + "/root.cert", root);
+  root_key.writePem(dir + "/root.key.pem");
+  writeCert(dir + "/aa.cert", aa);
+  aa_key.writePem(dir + "/aa.key.pem");
+  for (const std::string& s : stations) {
+    if (s.empty() || s == "root" || s == "aa" || s.find('/') != std::string::npos)
+      throw std::invalid_argument("a station may not be named '" + s + "'");
+    const bool rsu = s.rfind("rsu", 0) == 0;
+    const std::vector<std::int64_t> app = rsu ? std::vector<std::int64_t>{sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven}
+                                              : std::vector<std::int64_t>{sec::psid::kCam, sec::psid::kMaven};
+    const sec::EcKey k = sec::EcKey::generate();
+    writeCert(dir + "/" + s + ".cert", sec::issue({s, start, hours, app, {}, false}, k.publicKey(), &aa, aa_key));
+    k.writePem(dir + "/" + s + ".key.pem");
+  }
+  std::ofstream t(dir + "/trust.txt");
+  t << "# the run's trust store (coopdrive_pki): roots, then authorities\nroot root.cert\nauthority aa.cert\n";
+  std::cout << "coopdrive_pki: " << dir << ": root, aa and " << stations.size() << " tickets, valid " << hours
+            << " h from " << start << " (Time32)\n";
+  return 0;
+}
+
+int show(const std::string& path) {
+  const sec::Certificate c = readCert(path);
+  std::cout << uper::toJer(c) << "\nHashedId8 " << hex(sec::hashedId8(c).bytes) << '\n';
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::cout << kUsage << '\n';
+    return 0;
+  }
+  try {
+    const std::string cmd = argc >= 2 ? argv[1] : "";
+    if (cmd == "show" && argc == 3) return show(argv[2]);
+    if (cmd == "init" && argc >= 3) {
+      std::vector<std::string> stations;
+      int hours = 48;
+      double utc0 = 0.0;
+      for (int i = 3; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--stations" && i + 1 < argc) {
+          std::stringstream ss(argv[++i]);
+          for (std::string s; std::getline(ss, s, ',');) stations.push_back(s);
+        } else if (a == "--hours" && i + 1 < argc) {
+          hours = std::atoi(argv[++i]);
+        } else if (a == "--utc0" && i + 1 < argc) {
+          utc0 = std::atof(argv[++i]);
+        } else {
+          std::cerr << "coopdrive_pki: unknown argument '" << a << "'\n" << kUsage << '\n';
+          return 2;
+        }
+      }
+      if (stations.empty() || hours < 1 || hours > 65535) {
+        std::cerr << "coopdrive_pki: --stations is required and --hours must be 1..65535\n" << kUsage << '\n';
+        return 2;
+      }
+      return init(argv[2], stations, hours, utc0);
+    }
+    std::cerr << kUsage << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "coopdrive_pki: " << e.what() << '\n';
+    return 1;
+  }
+}
