@@ -3,6 +3,9 @@
 // STL
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 #include "coopdrive/v2x/oer.hpp"
@@ -297,6 +300,45 @@ Verified Verifier::verify(const std::uint8_t* data, std::size_t size, double now
   v.verdict = Verdict::kOk;
   v.payload = std::get<0>(sd.tbsData.payload.data->content.value).bytes;
   return counted(v);
+}
+
+// ---------------------------------------------------------------- files
+
+Certificate readCertificate(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::invalid_argument("[sec] cannot read the certificate " + path);
+  const std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  try {
+    return oer::decode<Certificate>(b);
+  } catch (const uper::DecodeError& e) {
+    throw std::invalid_argument("[sec] " + path + " is not a COER certificate: " + e.what());
+  }
+}
+
+TrustStore readTrustStore(const std::string& dir) {
+  const std::string list = dir + "/trust.txt";
+  std::ifstream f(list);
+  if (!f) throw std::invalid_argument("[sec] cannot read the trust store " + list);
+  TrustStore t;
+  std::string line;
+  for (int n = 1; std::getline(f, line); ++n) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    std::string kind, file, extra;
+    ss >> kind >> file;
+    if (file.empty() || (ss >> extra) || (kind != "root" && kind != "authority"))
+      throw std::invalid_argument("[sec] " + list + ":" + std::to_string(n) + ": not 'root <file>' or 'authority <file>'");
+    if (file.find('/') != std::string::npos)
+      throw std::invalid_argument("[sec] " + list + ":" + std::to_string(n) + ": a file of the folder, not a path");
+    (kind == "root" ? t.roots : t.authorities).push_back(readCertificate(dir + "/" + file));
+  }
+  if (t.roots.empty()) throw std::invalid_argument("[sec] " + list + " names no root");
+  return t;
+}
+
+Signer signerOf(const std::string& dir, const std::string& name, Signer::Params params) {
+  Certificate ticket = readCertificate(dir + "/" + name + ".cert");  // first: the certificate names the station
+  return Signer(std::move(ticket), EcKey::readPem(dir + "/" + name + ".key.pem"), params);
 }
 
 }  // namespace sec

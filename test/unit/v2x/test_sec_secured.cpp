@@ -4,7 +4,10 @@
 // a ticket's chain is verified once and then known by its digest.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <random>
+#include <unistd.h>
 
 #include "coopdrive/v2x/oer.hpp"
 #include "coopdrive/v2x/sec/secured.hpp"
@@ -143,4 +146,41 @@ TEST(SecSecured, HostileFramesNeverThrow) {
     }
   }
   EXPECT_LT(ok, 30) << "only the signature's form may change";
+}
+
+TEST(SecSecured, APkiFolderGivesTheTrustStoreAndTheSigners) {
+  char tmpl[] = "/tmp/coopdrive_pki_XXXXXX";
+  const std::string dir = mkdtemp(tmpl);
+  Pki p;
+  auto write = [&](const std::string& name, const Certificate& c) {
+    const auto b = oer::encode(c);
+    std::ofstream(dir + "/" + name, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  };
+  write("root.cert", p.root);
+  write("aa.cert", p.aa);
+  write("av1.cert", p.av);
+  p.av_key.writePem(dir + "/av1.key.pem");
+  std::ofstream(dir + "/trust.txt") << "# test\nroot root.cert\nauthority aa.cert\n";
+  const TrustStore t = readTrustStore(dir);
+  ASSERT_EQ(t.roots.size(), 1u);
+  ASSERT_EQ(t.authorities.size(), 1u);
+  Verifier v(t.roots, t.authorities, {2.0, 10.0, kUtc0});
+  Signer s = signerOf(dir, "av1", {1.0, kUtc0});
+  EXPECT_EQ(check(v, s.sign(cam(), psid::kCam, 1.0), 1.0), Verdict::kOk);
+  std::ofstream(dir + "/trust.txt") << "root ../etc/passwd\n";
+  EXPECT_THROW(readTrustStore(dir), std::invalid_argument);
+  std::ofstream(dir + "/trust.txt") << "root root.cert extra\n";
+  EXPECT_THROW(readTrustStore(dir), std::invalid_argument);
+  std::ofstream(dir + "/bad.cert") << "xx";
+  std::ofstream(dir + "/trust.txt") << "root bad.cert\n";
+  try {
+    readTrustStore(dir);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.cert"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(signerOf(dir, "av9", {}), std::invalid_argument);
+  for (const char* f : {"root.cert", "aa.cert", "av1.cert", "av1.key.pem", "trust.txt", "bad.cert"})
+    std::remove((dir + "/" + f).c_str());
+  rmdir(dir.c_str());
 }

@@ -142,6 +142,19 @@ class Verifier {
   std::uint64_t ecdsa_ = 0;
 };
 
+/// A PKI folder of coopdrive_pki (docs/security.md): trust.txt lists the roots ("root <file>")
+/// and the authorities ("authority <file>"), each a COER certificate.
+struct TrustStore {
+  std::vector<Certificate> roots, authorities;
+};
+/// @throws std::invalid_argument naming the file for a missing or malformed trust.txt or certificate
+TrustStore readTrustStore(const std::string& dir);
+/// A COER certificate file. @throws std::invalid_argument naming the file
+Certificate readCertificate(const std::string& path);
+/// The signer of station `name` of a PKI folder: <name>.cert and <name>.key.pem.
+/// @throws std::invalid_argument / CryptoError naming the file
+Signer signerOf(const std::string& dir, const std::string& name, Signer::Params params);
+
 }  // namespace sec
 }  // namespace v2x
 }  // namespace coopdrive
