@@ -46,7 +46,7 @@ add_link_options(-Wl,--disable-new-dtags)
 add_message_files(DIRECTORY msg FILES
   VehicleState.msg Object.msg ObjectList.msg TrajectoryPoint.msg Trajectory.msg
   ActuatorCommand.msg OcpRequest.msg SignalState.msg
-  GlosaZone.msg GlosaAdvice.msg LaneAdvice.msg V2xDatagram.msg PlatoonMessage.msg
+  GlosaZone.msg GlosaAdvice.msg Misbehaviour.msg LaneAdvice.msg V2xDatagram.msg PlatoonMessage.msg
   Threat.msg Manoeuvre.msg Cam.msg PlatoonStatus.msg SimStep.msg V2xOut.msg V2xInbox.msg Departure.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -113,7 +113,7 @@ target_include_directories(coopdrive_tactical PUBLIC include)
 target_link_libraries(coopdrive_tactical PUBLIC coopdrive_common coopdrive_world)
 target_compile_options(coopdrive_tactical PRIVATE ${COOPDRIVE_WARNINGS})
 
-add_library(coopdrive_v2x src/v2x/messages.cpp src/v2x/uper.cpp src/v2x/oer.cpp src/v2x/sec/crypto.cpp src/v2x/sec/secured.cpp src/v2x/geonet.cpp src/v2x/spat_timing.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
+add_library(coopdrive_v2x src/v2x/messages.cpp src/v2x/uper.cpp src/v2x/oer.cpp src/v2x/sec/crypto.cpp src/v2x/sec/secured.cpp src/v2x/sec/secured_frames.cpp src/v2x/sec/pki.cpp src/v2x/geonet.cpp src/v2x/spat_timing.cpp src/v2x/channel.cpp src/v2x/spoof.cpp src/v2x/cam_trigger.cpp src/v2x/outbox.cpp
             src/v2x/step_frame.cpp src/v2x/stepped_channel.cpp src/v2x/pcap.cpp)
 target_include_directories(coopdrive_v2x PUBLIC include)
 target_link_libraries(coopdrive_v2x PUBLIC coopdrive_common ZLIB::ZLIB PRIVATE PkgConfig::PCAP OpenSSL::Crypto)

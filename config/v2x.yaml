@@ -34,6 +34,13 @@ channel:                 # the radio between AVs and from the RSU (v2x_channel n
 max_future_skew: 2.0     # [s] v2x_interface drops a message stamped later than its clock + this (counted as
                          #     future_stamp). Not less: in a loaded lockstep run at 12x real time a receiver's
                          #     /clock lags the sender's by up to ~0.6 s (0.5 s dropped 12-48 genuine GLOSA per run)
+security:                # signed messages (ETSI TS 103 097 on IEEE 1609.2, docs/security.md)
+  enabled: true          # [-] the RSU and the AVs sign what they send; v2x_interface verifies what it receives and
+                         #     drops what fails (counted by reason in v2x_<av>.json); false: nothing signed or verified
+  certificate_interval: 1.0  # [s] a station's ticket in full this often (and on its first message), else its HashedId8
+  max_age: 2.0           # [s] a message's generation time within this of the receiver's clock (TS 103 097: 2 s)
+  replay_window: 10.0    # [s] genuine messages remembered: the same signed message again is a replay
+  validity_hours: 48     # [h] the run's certificates (coopdrive_pki), from an hour before simulation time 0
 its:                     # the ETSI messages on the wire (docs/v2x_wire_format.md "ETSI ITS messages")
   rsu_station_id: 1000   # [-] the RSU's ItsPduHeader.stationID and GN_ADDR MID (0..2147483647)
   av_station_id_base: 2000  # [-] the AVs' stationIDs: this + the AV's index in scenario.yaml's avs (not the RSU's)

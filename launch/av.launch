@@ -17,6 +17,8 @@
   <arg name="urdf" default="$(find coopdrive)/urdf/vehicle.urdf" doc="the vehicle: one source of its geometry"/>
   <arg name="v2x_port_offset" default="0" doc="added to every UDP port of config/v2x.yaml (see sim.launch)"/>
   <arg name="output_dir" default="$(env HOME)/.ros/coopdrive_out" doc="the run's folder (v2x_interface writes v2x_&lt;av&gt;.json there)"/>
+  <arg name="security" default="" doc="override config/v2x.yaml's security/enabled (see sim.launch)"/>
+  <arg name="pki_dir" default="$(arg output_dir)/pki" doc="the run's PKI (see sim.launch)"/>
   <arg name="pcap" default="false" doc="true: v2x_interface records the GeoNetworking frames it receives in output_dir/v2x_&lt;av&gt;.pcap (Wireshark reads it)"/>
   <arg name="channel" default="true" doc="false: the run has no v2x_channel (sim.launch channel:=false): v2x_interface publishes its inbox on /clock, not in the channel's step"/>
   <arg name="nodelets" default="true" doc="true: the AV is one process, /&lt;av&gt;/stack (its nodes nodelets in it); false: each node its own process"/>
@@ -48,6 +50,8 @@
       <param name="output_dir" value="$(arg output_dir)"/>
       <param name="stepped" value="$(arg channel)" type="bool"/>
       <param name="pcap" value="$(arg pcap)" type="bool"/>
+      <param name="pki_dir" value="$(arg pki_dir)"/>
+      <param if="$(eval arg('security') != '')" name="security/enabled" value="$(arg security)" type="bool"/>
     </group>
     <group ns="vehicle_sim">
       <rosparam command="load" file="$(arg config_dir)/route.yaml"/>

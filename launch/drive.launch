@@ -22,6 +22,7 @@
   <arg name="rviz_config" default="$(find coopdrive)/rviz/drive.rviz"/>
   <arg name="channel" default="true" doc="false: no v2x_channel node"/>
   <arg name="pcap" default="false" doc="true: the AV records the GeoNetworking frames it receives in output_dir/v2x_&lt;av&gt;.pcap"/>
+  <arg name="security" default="" doc="override config/v2x.yaml's security/enabled"/>
   <arg name="v2x_loss" default=""/>
   <arg name="v2x_latency" default=""/>
   <arg name="v2x_jitter" default=""/>

@@ -22,6 +22,9 @@
     <arg name="v2x_port_offset" value="$(arg v2x_port_offset)"/>
     <arg name="gui" value="$(arg gui)"/>
     <arg name="rsu" value="false"/>
+    <!-- A recording is replayed as it was heard, not verified again: its frames were signed by the
+         recording run's PKI at the recording's times (docs/security.md). -->
+    <arg name="security" value="false"/>
   </include>
   <node pkg="coopdrive" type="v2x_replay" name="v2x_replay" ns="$(arg av)" required="true" output="screen">
     <rosparam command="load" file="$(arg config_dir)/v2x.yaml"/>  <!-- a pcap's capture times: its clock -->

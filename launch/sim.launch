@@ -23,7 +23,9 @@
   <arg name="v2x_duplicate" default="" doc="fault: override config/v2x.yaml's channel/duplicate (probability)"/>
   <arg name="v2x_reorder" default="" doc="fault: override channel/reorder (probability)"/>
   <arg name="v2x_corrupt" default="" doc="fault: override channel/corrupt (probability of one flipped bit)"/>
-  <arg name="v2x_spoof" default="" doc="fault: override channel/spoof (none, green_while_red, red_over, lam_blocked, future_stamp)"/>
+  <arg name="v2x_spoof" default="" doc="fault: override channel/spoof (none, green_while_red, red_over, lam_blocked, future_stamp; signed: unknown_certificate, av_ticket_spatem, replay, rsu_key_green_while_red)"/>
+  <arg name="security" default="" doc="override config/v2x.yaml's security/enabled (true: signed frames, verified; false: nothing signed)"/>
+  <arg name="pki_dir" default="$(arg output_dir)/pki" doc="the run's PKI (root CA, AA, a ticket per RSU and AV; docs/security.md): made there by the first node that needs it"/>
   <arg name="kill_node" default="" doc="fault: the node (e.g. av1/trajectory_planner) scripts/fault_killer.py kills at kill_at"/>
   <arg name="kill_at" default="30.0" doc="fault: [s] simulation time of kill_node's kill"/>
   <arg name="seed" default="-1" doc="SUMO's random seed (and the channel's); -1 = scenario.yaml's"/>
@@ -55,6 +57,8 @@
     <param name="scenario" value="$(arg scenario)"/>
     <param name="enabled" value="$(arg advice)"/>
     <param name="v2x_port_offset" value="$(arg v2x_port_offset)" type="int"/>
+    <param name="pki_dir" value="$(arg pki_dir)"/>
+    <param if="$(eval arg('security') != '')" name="security/enabled" value="$(arg security)" type="bool"/>
   </node>
 
   <node if="$(arg channel)" pkg="coopdrive" type="v2x_channel" name="v2x_channel" required="true" output="screen">
@@ -72,6 +76,8 @@
     <param if="$(eval arg('v2x_reorder') != '')" name="channel/reorder" value="$(arg v2x_reorder)" type="double"/>
     <param if="$(eval arg('v2x_corrupt') != '')" name="channel/corrupt" value="$(arg v2x_corrupt)" type="double"/>
     <param if="$(eval arg('v2x_spoof') != '')" name="channel/spoof" value="$(arg v2x_spoof)" type="str"/>
+    <param name="pki_dir" value="$(arg pki_dir)"/>
+    <param if="$(eval arg('security') != '')" name="security/enabled" value="$(arg security)" type="bool"/>
   </node>
 
   <!-- Fault: a node killed mid-run (the run must end with ok: false and a reason, nothing left hanging). -->

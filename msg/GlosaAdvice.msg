@@ -16,3 +16,4 @@ float64 confidence             # [0..1] of likely_end_time (1: fixed-time progra
 float64 stop_line_x            # [m] map frame
 float64 stop_line_y            # [m]
 coopdrive/GlosaZone[] zones
+string signer                  # the certificate that signed it: "<name> <HashedId8 hex>" ("": unsigned, security off)

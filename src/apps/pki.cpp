@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "coopdrive/v2x/oer.hpp"
+#include "coopdrive/v2x/sec/pki.hpp"
 #include "coopdrive/v2x/sec/secured.hpp"
 
 namespace {
@@ -41,13 +42,6 @@ std::string hex(const std::vector<std::uint8_t>& b) {
   return s;
 }
 
-void writeCert(const std::string& path, const sec::Certificate& c) {
-  const std::vector<std::uint8_t> b = oer::encode(c);
-  std::ofstream f(path, std::ios::binary);
-  if (!f.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size())))
-    throw std::runtime_error("cannot write " + path);
-}
-
 sec::Certificate readCert(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error("cannot read " + path);
@@ -60,31 +54,11 @@ sec::Certificate readCert(const std::string& path) {
 }
 
 int init(const std::string& dir, const std::vector<std::string>& stations, int hours, double utc0) {
-  if (mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST) throw std::runtime_error("cannot create " + dir);
-  if (std::ifstream(dir + "/root.cert")) throw std::runtime_error(dir + " already holds a PKI (root.cert)");
-  const std::int64_t start = sec::time32(0.0, utc0) - 3600;
-  const sec::EcKey root_key = sec::EcKey::generate(), aa_key = sec::EcKey::generate();
-  const sec::Certificate root = sec::issue({"root.coopdrive", start, hours, {}, {}, true}, root_key.publicKey(), nullptr, root_key);
-  const std::vector<std::int64_t> all = {sec::psid::kCam, sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven};
-  const sec::Certificate aa = sec::issue({"aa.coopdrive", start, hours, {}, all, false}, aa_key.publicKey(), &root, root_key);
-  writeCert(dir + "/root.cert", root);
-  root_key.writePem(dir + "/root.key.pem");
-  writeCert(dir + "/aa.cert", aa);
-  aa_key.writePem(dir + "/aa.key.pem");
-  for (const std::string& s : stations) {
-    if (s.empty() || s == "root" || s == "aa" || s.find('/') != std::string::npos)
-      throw std::invalid_argument("a station may not be named '" + s + "'");
-    const bool rsu = s.rfind("rsu", 0) == 0;
-    const std::vector<std::int64_t> app = rsu ? std::vector<std::int64_t>{sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven}
-                                              : std::vector<std::int64_t>{sec::psid::kCam, sec::psid::kMaven};
-    const sec::EcKey k = sec::EcKey::generate();
-    writeCert(dir + "/" + s + ".cert", sec::issue({s, start, hours, app, {}, false}, k.publicKey(), &aa, aa_key));
-    k.writePem(dir + "/" + s + ".key.pem");
-  }
-  std::ofstream t(dir + "/trust.txt");
-  t << "# the run's trust store (coopdrive_pki): roots, then authorities\nroot root.cert\nauthority aa.cert\n";
+  sec::PkiSpec spec{{}, hours, utc0};
+  for (const std::string& s : stations) spec.stations.push_back({s, s.rfind("rsu", 0) == 0});  // rsu*: an RSU
+  sec::makePki(dir, spec);
   std::cout << "coopdrive_pki: " << dir << ": root, aa and " << stations.size() << " tickets, valid " << hours
-            << " h from " << start << " (Time32)\n";
+            << " h from an hour before simulation time 0\n";
   return 0;
 }
 

@@ -1,5 +1,9 @@
 #include "coopdrive/common/run_config.hpp"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 namespace coopdrive {
 namespace common {
 
@@ -44,6 +48,21 @@ V2xConfig readV2xConfig(const ParamSource& p) {
   c.its.match.max_rotation = p.number("its/match/max_rotation");
   c.its.match.max_shift = p.number("its/match/max_shift");
   c.its.match.fit_iterations = p.integer("its/match/fit_iterations");
+  c.security.enabled = p.boolean("security/enabled");
+  c.security.certificate_interval = p.number("security/certificate_interval");
+  c.security.max_age = p.number("security/max_age");
+  c.security.replay_window = p.number("security/replay_window");
+  c.security.validity_hours = p.integer("security/validity_hours");
+  const auto positive = [](double x, const char* name) {
+    if (!(x > 0.0) || !std::isfinite(x))
+      throw std::invalid_argument(std::string("v2x.yaml: security/") + name + " must be > 0, got " + std::to_string(x));
+  };
+  positive(c.security.certificate_interval, "certificate_interval [s]");
+  positive(c.security.max_age, "max_age [s]");
+  positive(c.security.replay_window, "replay_window [s]");
+  if (c.security.validity_hours < 1 || c.security.validity_hours > 65535)
+    throw std::invalid_argument("v2x.yaml: security/validity_hours must be 1..65535 [h], got " +
+                                std::to_string(c.security.validity_hours));
   return c;
 }
 

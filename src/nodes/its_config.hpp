@@ -13,6 +13,8 @@
 #include "coopdrive/map/geo.hpp"
 #include "coopdrive/map/net_projection.hpp"
 #include "coopdrive/map/scenario.hpp"
+#include "coopdrive/v2x/sec/pki.hpp"
+#include "coopdrive/v2x/sec/secured_frames.hpp"
 #include "coopdrive/world/v2x_receiver.hpp"
 
 namespace coopdrive {
@@ -78,6 +80,45 @@ inline world::V2xReceiverParams receiverParams(const common::V2xConfig& c, const
   if (!(m.ambiguity_margin >= 0.0 && std::isfinite(m.ambiguity_margin)))
     throw std::invalid_argument("v2x.yaml its.match.ambiguity_margin must be >= 0 [m]");
   return p;
+}
+
+/// The RSU's ticket in the run's PKI.
+constexpr const char* kRsuTicket = "rsu";
+
+/// The run's PKI in `dir` (v2x::sec::ensurePki): the RSU's ticket and one per AV of the scenario,
+/// made by the first node of the run that needs it. @throws std::invalid_argument for an empty
+/// `dir` with security on, an AV named like the PKI's own files, a PKI without a station's ticket
+inline void ensureRunPki(const common::V2xConfig& c, const map::Scenario& scenario, const std::string& dir) {
+  if (dir.empty())
+    throw std::invalid_argument("v2x.yaml security/enabled is true but ~pki_dir is empty (launch arg pki_dir: the run's "
+                                "PKI folder, made if missing)");
+  v2x::sec::PkiSpec spec;
+  spec.hours = c.security.validity_hours;
+  spec.utc_second_of_hour_at_zero = c.its.utc_second_of_hour_at_zero;
+  spec.stations.push_back({kRsuTicket, true});
+  for (const map::AvSpec& a : scenario.avs) {
+    if (a.id == kRsuTicket || a.id == "root" || a.id == "aa" || a.id.find('/') != std::string::npos)
+      throw std::invalid_argument("security: an AV may not be named '" + a.id + "' (a file of the run's PKI)");
+    spec.stations.push_back({a.id, false});
+  }
+  v2x::sec::ensurePki(dir, spec);
+}
+
+/// Station `name`'s signer of the run's PKI (made if missing).
+inline v2x::sec::Signer runSigner(const common::V2xConfig& c, const map::Scenario& scenario, const std::string& dir,
+                                  const std::string& name) {
+  ensureRunPki(c, scenario, dir);
+  return v2x::sec::signerOf(dir, name, {c.security.certificate_interval, c.its.utc_second_of_hour_at_zero});
+}
+
+/// A receiver's verifier: the run's trust store with security on; with it off one that lets
+/// everything through (secured frames read unverified, counted).
+inline v2x::sec::FrameVerifier runVerifier(const common::V2xConfig& c, const map::Scenario& scenario, const std::string& dir) {
+  const v2x::sec::Verifier::Params p{c.security.max_age, c.security.replay_window, c.its.utc_second_of_hour_at_zero};
+  if (!c.security.enabled) return v2x::sec::FrameVerifier(v2x::sec::Verifier({}, {}, p), false);
+  ensureRunPki(c, scenario, dir);
+  const v2x::sec::TrustStore t = v2x::sec::readTrustStore(dir);
+  return v2x::sec::FrameVerifier(v2x::sec::Verifier(t.roots, t.authorities, p), true);
 }
 
 }  // namespace nodes

@@ -14,7 +14,9 @@
 // step frames followed by the step's end frame (v2x/step_frame.hpp), also when
 // it has nothing to send; the step again (the bridge waiting) sends the same
 // frames again. Nothing but end frames when the scenario has no
-// infrastructure or ~enabled is false (the "advice off" runs).
+// infrastructure or ~enabled is false (the "advice off" runs). With v2x.yaml security/enabled
+// every frame is a secured packet signed with the RSU's ticket of the run's PKI (~pki_dir, made
+// there if missing; docs/security.md).
 #include <cmath>
 #include <map>
 #include <optional>
@@ -49,6 +51,11 @@ class RsuEmulatorRos {
         channel_port_(ports_.channel()) {
     const map::Scenario sc = map::loadScenario(requireParam<std::string>(pnh, "scenario"));
     enabled_ = requireParam<bool>(pnh, "enabled");
+    if (cfg_.security.enabled) {  // every frame signed with the RSU's ticket of the run's PKI (docs/security.md)
+      const std::string pki = requireParam<std::string>(pnh, "pki_dir");
+      signer_.emplace(runSigner(cfg_, sc, pki, kRsuTicket));
+      ROS_INFO("rsu_emulator: signing with the ticket '%s' of %s", kRsuTicket, pki.c_str());
+    }
     sub_ = nh.subscribe("/sumo/step", 10, &RsuEmulatorRos::onStep, this, stepHints());
     if (!sc.infrastructure || sc.infrastructure.IsNull() || !enabled_) {
       ROS_INFO("rsu_emulator: %s: end frames only", !enabled_ ? "disabled (advice off)" : "the scenario has no infrastructure");
@@ -85,6 +92,7 @@ class RsuEmulatorRos {
     last_step_ = t;
     std::vector<std::vector<std::uint8_t>> datagrams;
     for (const coopdrive::SignalState& sig : step.signals) onSignal(sig, t, datagrams);
+    if (signer_) sign(datagrams, t);
     frames_ = v2x::encodeStep(t, datagrams);
     for (const auto& f : frames_) send(f);
   }
@@ -95,6 +103,19 @@ class RsuEmulatorRos {
       rsu_->observe(msg.id, t, msg.phase, msg.next_switch, out);
     } catch (const std::exception& e) {
       ROS_ERROR_THROTTLE(1.0, "rsu_emulator: %s: %s", msg.id.c_str(), e.what());
+    }
+  }
+
+  // Each frame as a secured packet, generated at t (one that cannot be signed is not sent).
+  void sign(std::vector<std::vector<std::uint8_t>>& datagrams, double t) {
+    for (auto it = datagrams.begin(); it != datagrams.end();) {
+      try {
+        *it = v2x::sec::signFrame(*signer_, *it, t);
+        ++it;
+      } catch (const std::exception& e) {
+        ROS_ERROR_THROTTLE(1.0, "rsu_emulator: a frame not signed (not sent): %s", e.what());
+        it = datagrams.erase(it);
+      }
     }
   }
 
@@ -109,6 +130,7 @@ class RsuEmulatorRos {
   int channel_port_;
   bool enabled_ = true;
   std::optional<infra::RsuBroadcaster> rsu_;  // none: end frames only
+  std::optional<v2x::sec::Signer> signer_;     // security on: the RSU's ticket
   double last_step_ = -1e300;                     // [s] the last step sent
   std::vector<std::vector<std::uint8_t>> frames_;  // its frames, to send again
   ros::Subscriber sub_;

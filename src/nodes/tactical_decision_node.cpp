@@ -20,6 +20,7 @@
 #include <ros/ros.h>
 
 #include "coopdrive/Cam.h"
+#include "coopdrive/Misbehaviour.h"
 #include "coopdrive/PlatoonMessage.h"
 #include "coopdrive/PlatoonStatus.h"
 #include "coopdrive/Trajectory.h"
@@ -95,6 +96,9 @@ class TacticalDecisionRos {
     status_pub_ = nh.advertise<coopdrive::PlatoonStatus>("platoon_status", kKpiQueue, true);  // the bridge counts each
     out_pub_ = nh.advertise<coopdrive::V2xOut>("v2x/out", 10, true);
     pub_ = nh.advertise<coopdrive::OcpRequest>("ocp_request", 10);
+    // Advice the world model found contradicting the light, with its signer: v2x_interface
+    // reports it (v2x_<av>.json misbehaviour).
+    misbehaviour_pub_ = nh.advertise<coopdrive::Misbehaviour>("v2x/misbehaviour", 1000);
     sync_.onRepeat([this] {
       if (last_) pub_.publish(last_);
       if (last_out_) out_pub_.publish(last_out_);  // v2x_interface sends the step's frames again
@@ -155,6 +159,7 @@ class TacticalDecisionRos {
     in.stop_distance = m.stop_distance;
     const std::string before = core_->originLane();
     const tactical::Request q = core_->cycle(*world_, in, pc);
+    publishMisbehaviour();
     if (q.lane_change.state == tactical::LaneChangeState::kDone)
       ROS_INFO("tactical_decision: lane change %s -> %s done at t=%.1f", before.c_str(), q.route_lane.c_str(),
                s.header.stamp.toSec());
@@ -190,6 +195,25 @@ class TacticalDecisionRos {
     last_ = boost::make_shared<const coopdrive::OcpRequest>(std::move(r));
     pub_.publish(last_);  // shared: in the AV's process, no serialisation
     publishPlatoon(s, q, m, po);
+  }
+
+  void publishMisbehaviour() {
+    for (const world::Misbehaviour& b : world_->takeMisbehaviour()) {
+      ROS_WARN("tactical_decision: misbehaviour: t=%.1f a GLOSA advice of %.1f s for %s lane %s says %s, the light "
+               "shows %s (%s), signed by %s", b.t, b.advice_stamp, b.intersection_id.c_str(), b.ingress_lane.c_str(),
+               v2x::toString(b.advised), v2x::toString(b.seen), b.reason.c_str(),
+               b.signer.empty() ? "nobody (unsigned)" : b.signer.c_str());
+      coopdrive::Misbehaviour m;
+      m.header.stamp = ros::Time(b.t);
+      m.reason = b.reason;
+      m.signer = b.signer;
+      m.message_stamp = b.advice_stamp;
+      m.intersection_id = b.intersection_id;
+      m.ingress_lane = b.ingress_lane;
+      m.advised_phase = static_cast<std::uint8_t>(b.advised);
+      m.seen_phase = static_cast<std::uint8_t>(b.seen);
+      misbehaviour_pub_.publish(m);
+    }
   }
 
   /// A cycle that decides nothing still ends the step for those joined on it: the last
@@ -304,7 +328,7 @@ class TacticalDecisionRos {
   coopdrive::OcpRequest::ConstPtr last_;  ///< published (and offered again) as is: never changed
   coopdrive::V2xOut::ConstPtr last_out_;   ///< the same
   coopdrive::PlatoonStatus last_status_;
-  ros::Publisher pub_, status_pub_, out_pub_;
+  ros::Publisher pub_, status_pub_, out_pub_, misbehaviour_pub_;
   ros::Subscriber state_sub_, obj_sub_, man_sub_, step_sub_, inbox_sub_, traj_sub_;
 };
 

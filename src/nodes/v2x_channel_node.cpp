@@ -89,7 +89,7 @@ class V2xChannelRos {
         scenario_(map::loadScenario(requireParam<std::string>(pnh, "scenario"))),
         ports_(cfg_.port_base, requireParam<int>(pnh, "v2x_port_offset")),
         socket_(ports_.channel()),
-        spoofer_(makeSpoofer(cfg_.channel.spoof, cfg_)),
+        spoofer_(makeSpoofer(cfg_.channel.spoof, cfg_, scenario_, pnh)),
         stepped_(v2x::Channel(params(cfg_.channel, requireParam<int>(pnh, "seed"), scenario_),
                               activeAvs(scenario_, requireParam<std::string>(pnh, "av_ids")),
                               cfg_.channel.rsu_range > 0.0 ? rsuSites(scenario_) : std::vector<v2x::ChannelPoint>{}),
@@ -200,8 +200,19 @@ class V2xChannelRos {
 
   /// The spoofing sender of ~channel/spoof (lam_blocked forges into the lane next to each
   /// ingress lane of the RSU's MAPEMs, v2x::Spoofer).
-  static v2x::Spoofer makeSpoofer(const std::string& kind_name, const common::V2xConfig& cfg) {
-    return v2x::Spoofer(v2x::parseSpoofKind(kind_name), runClock(cfg));
+  /// The signed kinds: av_ticket_spatem signs with the first AV's ticket of the run's PKI,
+  /// rsu_key_green_while_red with the RSU's (~pki_dir), unknown_certificate with a PKI of its own.
+  static v2x::Spoofer makeSpoofer(const std::string& kind_name, const common::V2xConfig& cfg, const map::Scenario& sc,
+                                  const ros::NodeHandle& pnh) {
+    v2x::Spoofer s(v2x::parseSpoofKind(kind_name), runClock(cfg));
+    if (v2x::needsRunKey(s.kind())) {
+      if (s.kind() == v2x::SpoofKind::kAvTicketSpatem && sc.avs.empty())
+        throw std::invalid_argument("channel/spoof av_ticket_spatem needs an AV in the scenario (its ticket)");
+      const std::string who = s.kind() == v2x::SpoofKind::kAvTicketSpatem ? sc.avs.front().id : std::string(kRsuTicket);
+      s.setSigner(runSigner(cfg, sc, requireParam<std::string>(pnh, "pki_dir"), who));
+      ROS_WARN("v2x_channel: the spoofer signs with the genuine ticket '%s' of the run's PKI", who.c_str());
+    }
+    return s;
   }
 
   /// The spoofing fault: forged datagrams for each RSU datagram, heard like the RSU.

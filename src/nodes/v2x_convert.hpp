@@ -111,6 +111,7 @@ inline coopdrive::GlosaAdvice toMsg(const v2x::GlosaAdvice& g) {
   o.confidence = g.confidence;
   o.stop_line_x = g.stop_line_x;
   o.stop_line_y = g.stop_line_y;
+  o.signer = g.signer;
   for (const auto& z : g.zones) {
     coopdrive::GlosaZone q;
     q.from = z.from;

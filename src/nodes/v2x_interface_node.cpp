@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -44,16 +45,19 @@
 #include "coopdrive/Cam.h"
 #include "coopdrive/GlosaAdvice.h"
 #include "coopdrive/LaneAdvice.h"
+#include "coopdrive/Misbehaviour.h"
 #include "coopdrive/PlatoonMessage.h"
 #include "coopdrive/V2xDatagram.h"
 #include "coopdrive/V2xInbox.h"
 #include "coopdrive/V2xOut.h"
 #include "coopdrive/common/atomic_file.hpp"
+#include "coopdrive/common/json.hpp"
 #include "coopdrive/map/scenario.hpp"
 #include "coopdrive/v2x/cam_trigger.hpp"
 #include "coopdrive/v2x/geonet.hpp"
 #include "coopdrive/v2x/outbox.hpp"
 #include "coopdrive/v2x/pcap.hpp"
+#include "coopdrive/v2x/sec/secured_frames.hpp"
 #include "coopdrive/v2x/step_frame.hpp"
 #include "coopdrive/world/av_messages.hpp"
 #include "coopdrive/world/v2x_receiver.hpp"
@@ -90,6 +94,11 @@ v2x::CamTriggerParams camTriggerParams(const common::V2xConfig::Cam& c) {
   return p;
 }
 
+/// ~pki_dir, the run's PKI folder: required with security on.
+std::string pkiDir(const ros::NodeHandle& pnh, const common::V2xConfig& c) {
+  return c.security.enabled ? requireParam<std::string>(pnh, "pki_dir") : std::string();
+}
+
 }  // namespace
 
 class V2xInterfaceRos {
@@ -111,7 +120,17 @@ class V2xInterfaceRos {
         net_file_(scenario_.net_file),
         projection_(runProjection(cfg_, net_file_)),
         receiver_(loadHdMap(net_file_, pnh.getNamespace()), projection_, receiverParams(cfg_, scenario_)),
-        sender_(projection_, runClock(cfg_), stationNames(cfg_, scenario_), stationNames(cfg_, scenario_).stationOf(av_id_)) {
+        sender_(projection_, runClock(cfg_), stationNames(cfg_, scenario_), stationNames(cfg_, scenario_).stationOf(av_id_)),
+        pki_dir_(pkiDir(pnh, cfg_)),
+        verifier_(runVerifier(cfg_, scenario_, pki_dir_)) {
+    if (cfg_.security.enabled) {
+      signer_.emplace(runSigner(cfg_, scenario_, pki_dir_, av_id_));
+      ROS_INFO("v2x_interface: %s: signs with its ticket of %s and verifies against its trust store", av_id_.c_str(),
+               pki_dir_.c_str());
+    } else {
+      ROS_WARN("v2x_interface: %s: security off (v2x.yaml security/enabled false): nothing signed or verified",
+               av_id_.c_str());
+    }
     if (requireParam<bool>(pnh, "pcap")) {  // the ETSI frames it receives, for Wireshark (v2x/pcap.hpp)
       pcap_path_ = requireParam<std::string>(pnh, "output_dir") + "/v2x_" + av_id_ + ".pcap";
       pcap_ = std::make_unique<v2x::PcapWriter>(pcap_path_, runClock(cfg_));
@@ -129,6 +148,7 @@ class V2xInterfaceRos {
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
     inbox_pub_ = nh.advertise<coopdrive::V2xInbox>("v2x/inbox", 10, true);  // latched: a late subscriber gets it
     replay_sub_ = nh.subscribe("v2x/replay", 100, &V2xInterfaceRos::onReplay, this, stepHints());
+    misbehaviour_sub_ = nh.subscribe("v2x/misbehaviour", 1000, &V2xInterfaceRos::onMisbehaviour, this);
     out_sub_ = subscribeStep<coopdrive::V2xOut>(nh, "v2x/out", 10, [this](const coopdrive::V2xOut::ConstPtr& m) { onOut(*m); });
     stepped_ = requireParam<bool>(pnh, "stepped");
     if (!stepped_)  // no channel: the inbox follows the clock (not joined with anyone's sending)
@@ -225,18 +245,34 @@ class V2xInterfaceRos {
     std::vector<std::vector<std::uint8_t>> datagrams;
     for (const coopdrive::Cam& c : m.cam)
       if (auto b = compose(cam_, c, "CAM"))
-        for (auto& f : *b) {
-          cam_bytes_ += f.size();
-          datagrams.push_back(std::move(f));
-        }
+        for (auto& f : *b)
+          if (secure(f, t)) {
+            cam_bytes_ += f.size();
+            datagrams.push_back(std::move(f));
+          }
     for (const coopdrive::PlatoonMessage& p : m.platoon)
       if (auto b = compose(platoon_, p, "platoon message"))
-        for (auto& f : *b) {
-          platoon_bytes_ += f.size();
-          datagrams.push_back(std::move(f));
-        }
+        for (auto& f : *b)
+          if (secure(f, t)) {
+            platoon_bytes_ += f.size();
+            datagrams.push_back(std::move(f));
+          }
     frames_ = v2x::encodeStep(t, datagrams);
     sendFrames();
+  }
+  /// With security on, the frame as a secured packet signed with the AV's ticket at t (false: it
+  /// could not be signed, not sent).
+  bool secure(std::vector<std::uint8_t>& frame, double t) {
+    if (!signer_) return true;
+    try {
+      frame = v2x::sec::signFrame(*signer_, frame, t);
+      signed_++;
+      return true;
+    } catch (const std::exception& e) {
+      sign_failed_++;
+      ROS_ERROR_THROTTLE(1.0, "v2x_interface: %s: a frame not signed (not sent): %s", av_id_.c_str(), e.what());
+      return false;
+    }
   }
   void sendFrames() {
     for (const std::vector<std::uint8_t>& f : frames_)
@@ -332,15 +368,24 @@ class V2xInterfaceRos {
     }
     if (pcap_) record(data, now);
     try {
-      read(data, now, inbox);
+      // Verified first (security on): what fails is dropped, counted by its verdict.
+      const v2x::sec::OpenedFrame o = verifier_.open(data.data(), data.size(), now);
+      if (o.verdict != v2x::sec::Verdict::kOk) {
+        ROS_WARN_THROTTLE(5.0, "v2x_interface: %s: a frame dropped: %s (psid %lld, signer %s)", av_id_.c_str(),
+                          v2x::sec::toString(o.verdict), static_cast<long long>(o.psid),
+                          o.signer.empty() ? "-" : o.signer.c_str());
+        return;
+      }
+      read(o.frame, now, inbox, o.signer);
     } catch (const std::exception& e) {  // the receiver never throws on input; a last guard for the rest
       internal_errors_++;
       ROS_ERROR_THROTTLE(5.0, "v2x_interface: %s: a received frame could not be handled: %s", av_id_.c_str(), e.what());
     }
   }
-  void read(const std::vector<std::uint8_t>& data, double now, coopdrive::V2xInbox* inbox) {
+  void read(const std::vector<std::uint8_t>& data, double now, coopdrive::V2xInbox* inbox, const std::string& signer) {
     world::RxAdvice advice;
     const world::RxVerdict v = receiver_.receive(data.data(), data.size(), now, max_future_skew_, &advice);
+    for (v2x::GlosaAdvice& g : advice.glosa) g.signer = signer;  // a misbehaviour report names it
     if (v == world::RxVerdict::kFutureStamp)
       ROS_WARN_THROTTLE(5.0, "v2x_interface: %s: a message stamped beyond %.1f s after the clock (%.2f s): dropped",
                         av_id_.c_str(), max_future_skew_, now);
@@ -369,6 +414,14 @@ class V2xInterfaceRos {
     }
   }
 
+  /// The world model's report of an advice contradicting the light (tactical_decision).
+  void onMisbehaviour(const coopdrive::Misbehaviour& m) {
+    std::lock_guard<std::mutex> lock(decoder_mutex_);
+    misbehaviour_count_++;
+    misbehaviour_by_signer_[m.signer.empty() ? "unsigned" : m.signer]++;
+    if (misbehaviour_.size() < kMisbehaviourKept) misbehaviour_.push_back(m);
+  }
+
   /// Into the pcap: the frame as it came, from its sender's GN_ADDR MID (0 if it does not decode).
   void record(const std::vector<std::uint8_t>& data, double t) {
     std::uint64_t mid = 0;
@@ -394,11 +447,16 @@ class V2xInterfaceRos {
     const auto its = [&](RxVerdict v) { return receiver_.count(v); };
     std::uint64_t dropped_total = old_format_ + bad_fcs_ + internal_errors_;
     for (int v = 1; v < static_cast<int>(RxVerdict::kCount); ++v) dropped_total += its(static_cast<RxVerdict>(v));
+    using v2x::sec::Verdict;
+    const auto sec = [&](int v) { return verifier_.count(static_cast<Verdict>(v)); };
+    for (int v = 1; v < static_cast<int>(Verdict::kCount); ++v) dropped_total += sec(v);
     j << "{\"av\": \"" << av_id_ << "\", \"station\": " << sender_.station() << ", \"accepted\": "
       << its(RxVerdict::kAccepted) << ", \"dropped\": {";
     for (int v = 1; v < static_cast<int>(RxVerdict::kCount); ++v)
       j << (v > 1 ? ", " : "") << "\"" << world::toString(static_cast<RxVerdict>(v)) << "\": " << its(static_cast<RxVerdict>(v));
     j << ", \"old_format\": " << old_format_ << ", \"bad_fcs\": " << bad_fcs_ << ", \"internal_error\": " << internal_errors_;
+    for (int v = 1; v < static_cast<int>(Verdict::kCount); ++v)
+      j << ", \"sec_" << v2x::sec::toString(static_cast<Verdict>(v)) << "\": " << sec(v);
     j << "}, \"dropped_total\": " << dropped_total << ", \"sent_cam\": " << cam_.sentCount()
       << ", \"sent_platoon\": " << platoon_.sentCount() << ", \"send_failed\": " << send_failed_
       << ", \"cam_not_due\": " << not_due_ << ", \"bare\": " << bare_ << ", \"step_lost\": " << steps_.lost()
@@ -416,7 +474,32 @@ class V2xInterfaceRos {
     j << "], \"cam_reasons\": {";
     for (int r = 1; r < static_cast<int>(v2x::CamReason::kCount); ++r)
       j << (r > 1 ? ", " : "") << "\"" << v2x::toString(static_cast<v2x::CamReason>(r)) << "\": " << cam_reasons_[r];
-    j << "}}\n";
+    // Security (docs/security.md): the verdicts of what came, what was signed, the misbehaviour found.
+    j << "}, \"security\": {\"enabled\": " << (cfg_.security.enabled ? "true" : "false") << ", \"pki_dir\": "
+      << common::jsonQuoted(pki_dir_) << ", \"verdicts\": {";
+    for (int v = 0; v < static_cast<int>(Verdict::kCount); ++v)
+      j << (v ? ", " : "") << "\"" << v2x::sec::toString(static_cast<Verdict>(v)) << "\": " << sec(v);
+    j << "}, \"unverified\": " << verifier_.unverified() << ", \"ecdsa_verifications\": "
+      << verifier_.verifier().ecdsaVerifications() << ", \"tickets_known\": " << verifier_.verifier().ticketsKnown()
+      << ", \"signed\": " << signed_ << ", \"sign_failed\": " << sign_failed_ << ", \"ticket\": "
+      << common::jsonQuoted(signer_ ? v2x::sec::signerLabel(av_id_, signer_->digest()) : std::string())
+      << "}, \"misbehaviour\": {\"count\": " << misbehaviour_count_ << ", \"by_signer\": {";
+    bool first = true;
+    for (const auto& [who, n] : misbehaviour_by_signer_) {
+      j << (first ? "" : ", ") << common::jsonQuoted(who) << ": " << n;
+      first = false;
+    }
+    j << "}, \"reports\": [";
+    for (std::size_t i = 0; i < misbehaviour_.size(); ++i) {
+      const coopdrive::Misbehaviour& m = misbehaviour_[i];
+      j << (i ? ", " : "") << "{\"t\": " << common::jsonNumber(m.header.stamp.toSec()) << ", \"message_stamp\": "
+        << common::jsonNumber(m.message_stamp) << ", \"reason\": " << common::jsonQuoted(m.reason)
+        << ", \"signer\": " << common::jsonQuoted(m.signer) << ", \"intersection\": "
+        << common::jsonQuoted(m.intersection_id) << ", \"ingress_lane\": " << common::jsonQuoted(m.ingress_lane)
+        << ", \"advised\": \"" << v2x::toString(static_cast<v2x::SignalPhase>(m.advised_phase)) << "\", \"seen\": \""
+        << v2x::toString(static_cast<v2x::SignalPhase>(m.seen_phase)) << "\"}";
+    }
+    j << "]}}\n";
     if (!common::writeFileAtomically(report_path_, j.str()))
       ROS_ERROR_THROTTLE(10.0, "v2x_interface: cannot write %s", report_path_.c_str());
   }
@@ -435,7 +518,9 @@ class V2xInterfaceRos {
     std::uint64_t its_dropped = 0;
     for (int v = 1; v < static_cast<int>(world::RxVerdict::kCount); ++v)
       its_dropped += receiver_.count(static_cast<world::RxVerdict>(v));
-    const bool trouble = its_dropped + old_format_ + bad_fcs_ + internal_errors_ > 0 || send_failed_ > 0 ||
+    for (int v = 1; v < static_cast<int>(v2x::sec::Verdict::kCount); ++v)
+      its_dropped += verifier_.count(static_cast<v2x::sec::Verdict>(v));
+    const bool trouble = its_dropped + old_format_ + bad_fcs_ + internal_errors_ + misbehaviour_count_ > 0 || send_failed_ > 0 ||
                          cam_.refusedCount() + platoon_.refusedCount() > 0;
     st.level = trouble ? st.WARN : st.OK;
     st.message = std::to_string(receiver_.count(world::RxVerdict::kAccepted)) + " accepted, " +
@@ -464,6 +549,10 @@ class V2xInterfaceRos {
     for (int v = 0; v < static_cast<int>(world::RxVerdict::kCount); ++v)
       add(std::string("its_") + world::toString(static_cast<world::RxVerdict>(v)), receiver_.count(static_cast<world::RxVerdict>(v)));
     add("mapem_lanes_matched", receiver_.lanesMatched());
+    for (int v = 0; v < static_cast<int>(v2x::sec::Verdict::kCount); ++v)
+      add(std::string("sec_") + v2x::sec::toString(static_cast<v2x::sec::Verdict>(v)),
+          verifier_.count(static_cast<v2x::sec::Verdict>(v)));
+    add("misbehaviour", misbehaviour_count_);
     d.status.push_back(st);
     diag_pub_.publish(d);
   }
@@ -484,6 +573,14 @@ class V2xInterfaceRos {
   std::shared_ptr<const map::Projection> projection_;  // the run's (after net_file_)
   world::V2xReceiver receiver_;  // every ETSI frame received (after projection_)
   world::AvSender sender_;       // this AV's CAM and platoon frames
+  std::string pki_dir_;          // the run's PKI ("" with security off)
+  v2x::sec::FrameVerifier verifier_;  // every frame received, before the receiver (under decoder_mutex_)
+  std::optional<v2x::sec::Signer> signer_;  // security on: the AV's ticket
+  std::uint64_t signed_ = 0, sign_failed_ = 0;
+  std::vector<coopdrive::Misbehaviour> misbehaviour_;  // the first kMisbehaviourKept reports
+  std::map<std::string, std::uint64_t> misbehaviour_by_signer_;
+  std::uint64_t misbehaviour_count_ = 0;
+  static constexpr std::size_t kMisbehaviourKept = 200;
   std::size_t problems_logged_ = 0;
   std::uint64_t old_format_ = 0;  // GLOSA / LAM datagrams of the old format: dropped
   std::uint64_t bad_fcs_ = 0;     // frames whose FCS failed (the channel's corruption)
@@ -506,7 +603,7 @@ class V2xInterfaceRos {
   std::uint64_t send_failed_ = 0;
   std::uint64_t cam_bytes_ = 0, platoon_bytes_ = 0;  // [bytes] GN frames generated (a CAM: with its awareness message)
   ros::Publisher raw_pub_, glosa_pub_, lam_pub_, platoon_pub_, cam_pub_, inbox_pub_, diag_pub_;
-  ros::Subscriber replay_sub_, out_sub_, clock_sub_;
+  ros::Subscriber replay_sub_, out_sub_, clock_sub_, misbehaviour_sub_;
   ros::WallTimer diag_;
   std::mutex decoder_mutex_;
   std::atomic<bool> stop_{false};
@@ -518,6 +615,7 @@ class V2xInterfaceRos {
     // receive thread (the mutex they lock is destroyed after them).
     diag_.stop();
     replay_sub_.shutdown();
+    misbehaviour_sub_.shutdown();
     out_sub_.shutdown();
     clock_sub_.shutdown();
     stop_ = true;

@@ -36,6 +36,7 @@ inline world::GlosaAdvice toWorld(const coopdrive::GlosaAdvice& m) {
   a.confidence = m.confidence;
   for (const auto& z : m.zones) a.zones.push_back({{z.from, z.to}, z.speed});
   a.stamp = m.header.stamp.toSec();
+  a.signer = m.signer;
   return a;
 }
 

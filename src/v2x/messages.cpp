@@ -7,7 +7,7 @@ bool GlosaAdvice::operator==(const GlosaAdvice& o) const {
   return timestamp == o.timestamp && intersection_id == o.intersection_id && ingress_lane == o.ingress_lane &&
          egress_lanes == o.egress_lanes && phase == o.phase && min_end_time == o.min_end_time &&
          likely_end_time == o.likely_end_time && max_end_time == o.max_end_time && confidence == o.confidence &&
-         stop_line_x == o.stop_line_x && stop_line_y == o.stop_line_y && zones == o.zones;
+         stop_line_x == o.stop_line_x && stop_line_y == o.stop_line_y && zones == o.zones && signer == o.signer;
 }
 bool LaneAdvice::operator==(const LaneAdvice& o) const {
   return timestamp == o.timestamp && intersection_id == o.intersection_id && ingress_lane == o.ingress_lane &&

@@ -9,6 +9,8 @@
 #include "coopdrive/v2x/its/lam.hpp"
 #include "coopdrive/v2x/its/mapem.hpp"
 #include "coopdrive/v2x/its/spatem.hpp"
+#include "coopdrive/v2x/oer.hpp"
+#include "coopdrive/v2x/sec/secured_frames.hpp"
 #include "coopdrive/v2x/uper.hpp"
 
 namespace coopdrive {
@@ -17,15 +19,22 @@ namespace v2x {
 namespace {
 constexpr double kForgedSpeed = 13.89;  // [m/s] 50 km/h: "go on, it is green"
 constexpr double kFuture = 1e6;         // [s] the future_stamp forgery's offset
+constexpr double kReplayAfter[2] = {1.0, 5.0};  // [s] a genuine SPATEM sent again: within max_age (replay), beyond (stale)
+constexpr SpoofKind kAll[] = {SpoofKind::kNone, SpoofKind::kGreenWhileRed, SpoofKind::kRedOver, SpoofKind::kLamBlocked,
+                              SpoofKind::kFutureStamp, SpoofKind::kUnknownCertificate, SpoofKind::kAvTicketSpatem,
+                              SpoofKind::kReplay, SpoofKind::kRsuKeyGreenWhileRed};
 }  // namespace
 
 SpoofKind parseSpoofKind(const std::string& name) {
-  for (SpoofKind k : {SpoofKind::kNone, SpoofKind::kGreenWhileRed, SpoofKind::kRedOver, SpoofKind::kLamBlocked,
-                      SpoofKind::kFutureStamp})
+  std::string all;
+  for (SpoofKind k : kAll) {
     if (name == toString(k)) return k;
-  throw std::invalid_argument("[parseSpoofKind] unknown spoof kind '" + name +
-                              "' (none, green_while_red, red_over, lam_blocked, future_stamp)");
+    all += (all.empty() ? "" : ", ") + std::string(toString(k));
+  }
+  throw std::invalid_argument("[parseSpoofKind] unknown spoof kind '" + name + "' (" + all + ")");
 }
+
+bool needsRunKey(SpoofKind kind) { return kind == SpoofKind::kAvTicketSpatem || kind == SpoofKind::kRsuKeyGreenWhileRed; }
 
 const char* toString(SpoofKind kind) {
   switch (kind) {
@@ -34,17 +43,36 @@ const char* toString(SpoofKind kind) {
     case SpoofKind::kRedOver: return "red_over";
     case SpoofKind::kLamBlocked: return "lam_blocked";
     case SpoofKind::kFutureStamp: return "future_stamp";
+    case SpoofKind::kUnknownCertificate: return "unknown_certificate";
+    case SpoofKind::kAvTicketSpatem: return "av_ticket_spatem";
+    case SpoofKind::kReplay: return "replay";
+    case SpoofKind::kRsuKeyGreenWhileRed: return "rsu_key_green_while_red";
   }
   return "?";
 }
 
-Spoofer::Spoofer(SpoofKind kind, its::SpatClock clock) : kind_(kind), clock_(clock) {}
+Spoofer::Spoofer(SpoofKind kind, its::SpatClock clock) : kind_(kind), clock_(clock) {
+  if (kind_ == SpoofKind::kUnknownCertificate) {  // a PKI of its own: valid, well-formed, trusted by no one
+    const std::int64_t start = sec::time32(0.0, clock_.utc_second_of_hour_at_zero) - 3600;
+    const std::vector<std::int64_t> its = {sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven};
+    const sec::EcKey root_key = sec::EcKey::generate(), aa_key = sec::EcKey::generate();
+    sec::EcKey key = sec::EcKey::generate();
+    const sec::Certificate root = sec::issue({"root.rogue", start, 48, {}, {}, true}, root_key.publicKey(), nullptr, root_key);
+    const sec::Certificate aa = sec::issue({"aa.rogue", start, 48, {}, its, false}, aa_key.publicKey(), &root, root_key);
+    sec::Certificate ticket = sec::issue({"rsu", start, 48, its, {}, false}, key.publicKey(), &aa, aa_key);
+    signer_ = std::make_unique<sec::Signer>(std::move(ticket), std::move(key),
+                                            sec::Signer::Params{1.0, clock_.utc_second_of_hour_at_zero});
+  }
+}
+Spoofer::Spoofer(Spoofer&&) noexcept = default;
+Spoofer& Spoofer::operator=(Spoofer&&) noexcept = default;
+Spoofer::~Spoofer() = default;
 
-std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uint8_t>& genuine, double now) {
-  std::vector<std::vector<std::uint8_t>> out;
-  if (kind_ == SpoofKind::kNone) return out;
+void Spoofer::setSigner(sec::Signer signer) { signer_ = std::make_unique<sec::Signer>(std::move(signer)); }
+
+void Spoofer::forgePlain(const std::vector<std::uint8_t>& genuine, double now, std::vector<std::vector<std::uint8_t>>& out) {
   gn::Frame f;
-  try {
+  {
     f = gn::decode(genuine);
     if (f.destination_port == gn::port::kMapem) {  // learn the junctions' ingress lanes
       const auto m = uper::decode<its::Mapem>(f.payload);
@@ -54,9 +82,9 @@ std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uin
           for (const its::GenericLane& l : g.laneSet.items)
             if (l.ingressApproach) lanes[static_cast<int>(l.laneID)] = static_cast<int>(l.ingressApproach->value);
         }
-      return out;
+      return;
     }
-    if (f.destination_port != gn::port::kSpatem) return out;
+    if (f.destination_port != gn::port::kSpatem) return;
     its::Spatem m = uper::decode<its::Spatem>(f.payload);
     auto emit = [&](std::uint16_t port, std::vector<std::uint8_t> payload) {
       gn::Frame x = f;  // the RSU's GN header: heard as if from it
@@ -93,7 +121,7 @@ std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uin
         }
       }
       if (!lam.advice.items.empty()) emit(gn::port::kMavenLam, uper::encode(lam));
-      return out;
+      return;
     }
     bool any = false;
     for (its::IntersectionState& is : m.spat.intersections.items) {
@@ -103,7 +131,7 @@ std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uin
         if (its::signalPhase(e.eventState) != SignalPhase::kRed) continue;
         its::GroupTiming g = its::groupTiming(e, now, clock_);
         for (GlosaZone& z : g.zones) z.speed = kForgedSpeed;
-        if (kind_ == SpoofKind::kGreenWhileRed) {
+        if (kind_ != SpoofKind::kRedOver && kind_ != SpoofKind::kFutureStamp) {  // green while red (signed too)
           g.phase = SignalPhase::kGreen;
           g.min_end = g.likely_end = g.max_end = now + 30.0;
           g.confidence = 1.0;
@@ -129,7 +157,43 @@ std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uin
       }
     }
     if (any) emit(gn::port::kSpatem, uper::encode(m));
+  }
+}
+
+void Spoofer::replay(const std::vector<std::uint8_t>& genuine, std::uint16_t port, double now,
+                     std::vector<std::vector<std::uint8_t>>& out) {
+  for (Heard& h : heard_)
+    if ((h.sent == 0 && now - h.t >= kReplayAfter[0]) || (h.sent == 1 && now - h.t >= kReplayAfter[1])) {
+      out.push_back(h.frame);
+      h.sent++;
+      forged_++;
+    }
+  while (!heard_.empty() && (heard_.front().sent >= 2 || now < heard_.front().t)) heard_.pop_front();
+  if (port == gn::port::kSpatem) heard_.push_back({now, genuine, 0});
+}
+
+std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uint8_t>& genuine, double now) {
+  std::vector<std::vector<std::uint8_t>> out;
+  if (kind_ == SpoofKind::kNone) return out;
+  try {
+    // A secured frame: the forger reads its inner frame (it cannot verify it, and need not).
+    std::vector<std::uint8_t> plain = genuine;
+    if (const auto part = gn::securedPart(genuine.data(), genuine.size())) {
+      const auto d = oer::decode<sec::Ieee1609Dot2Data>(*part);
+      if (d.content.value.index() != 1) return out;
+      const auto& payload = std::get<1>(d.content.value).tbsData.payload.data;
+      if (!payload || payload->content.value.index() != 0) return out;
+      plain = gn::unsecured(genuine.data(), genuine.size(), std::get<0>(payload->content.value).bytes);
+    }
+    if (kind_ == SpoofKind::kReplay) {
+      replay(genuine, gn::decode(plain).destination_port, now, out);
+      return out;
+    }
+    forgePlain(plain, now, out);
+    if (signer_)
+      for (std::vector<std::uint8_t>& f : out) f = sec::signFrame(*signer_, f, now);
   } catch (const std::exception&) {  // garbage, or a forgery that would not encode: nothing sent
+    out.clear();
   }
   return out;
 }

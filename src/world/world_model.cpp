@@ -215,6 +215,19 @@ LaneTraffic WorldModel::laneTraffic(const std::string& lane, double range) {
   return t;
 }
 
+void WorldModel::observeSignal(const std::string& tl, const SignalObservation& s) {
+  std::vector<double>& since = phase_since_[tl];
+  const auto old = signals_.find(tl);
+  for (std::size_t i = 0; i < s.state.size(); ++i) {
+    const bool same = old != signals_.end() && i < old->second.state.size() && i < since.size() &&
+                      infra::signalPhase(old->second.state[i]) == infra::signalPhase(s.state[i]);
+    if (i >= since.size()) since.resize(i + 1, s.stamp);
+    if (!same) since[i] = s.stamp;
+  }
+  since.resize(s.state.size());
+  signals_[tl] = s;
+}
+
 StopLineView WorldModel::nextSignal(const std::string& lane) {
   StopLineView v;
   const map::Route& r = route(lane);
@@ -248,11 +261,30 @@ StopLineView WorldModel::nextSignal(const std::string& lane) {
   const auto ours = [&](const GlosaAdvice& a) { return a.egress_lane.empty() || egress.empty() || a.egress_lane == egress; };
   // The newest by stamp (datagrams can come reordered) that is fresh, for this
   // line's signal and agrees with its light.
-  const auto& kept = adv->second;
+  auto& kept = adv->second;
   const GlosaAdvice* last = nullptr;
   for (const GlosaAdvice& a : kept)
     if (ours(a)) last = &a;
   if (last != nullptr && contradicts(*last)) inconsistent_advice_++;
+  // Misbehaviour: a fresh advice for this light that contradicts it although the light has shown
+  // its phase since advice_timeout before the advice was generated (so not a phase change that
+  // crossed the advice on its way), reported once with its signer.
+  if (v.seen) {
+    const std::vector<double>& since = phase_since_[v.line->tl];
+    const double shown = static_cast<std::size_t>(v.line->link_index) < since.size() ? since[v.line->link_index] : ego_.t;
+    for (GlosaAdvice& a : kept) {
+      if (a.reported || a.intersection_id != v.line->tl || !ours(a) || ego_.t - a.stamp > p_.advice_timeout) continue;
+      if (a.stamp < shown + p_.advice_timeout || a.stamp > ego_.t + p_.advice_timeout) continue;
+      const bool phase = a.phase != v.phase;
+      const bool red_over = !phase && v.phase == v2x::SignalPhase::kRed && a.max_end_time < ego_.t - p_.advice_timeout;
+      if (!phase && !red_over) continue;
+      a.reported = true;
+      misbehaviour_count_++;
+      if (misbehaviour_.size() < kMisbehaviourKept)
+        misbehaviour_.push_back({ego_.t, a.stamp, a.intersection_id, a.ingress_lane, a.signer, phase ? "phase" : "red_over",
+                                 a.phase, v.phase});
+    }
+  }
   for (const GlosaAdvice& a : kept) {
     if (a.intersection_id != v.line->tl || ego_.t - a.stamp > p_.advice_timeout || contradicts(a)) continue;
     if (!ours(a)) continue;

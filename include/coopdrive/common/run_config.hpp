@@ -45,6 +45,13 @@ struct V2xConfig {
       int fit_iterations = 0;
     } match;
   } its;
+  struct Security {                  ///< signed messages (ETSI TS 103 097, docs/security.md)
+    bool enabled = false;            ///< sign what is sent, verify what is received (drop what fails)
+    double certificate_interval = 0.0;  ///< [s] a station's ticket in full this often, else its digest
+    double max_age = 0.0;            ///< [s] generation time within ± this of the receiver's clock
+    double replay_window = 0.0;      ///< [s] genuine messages remembered (the same one again: replay)
+    int validity_hours = 0;          ///< [h] the run's certificates, from an hour before simulation time 0
+  } security;
 };
 V2xConfig readV2xConfig(const ParamSource& p);
 

@@ -10,6 +10,15 @@ namespace v2x {
 
 /// Signal phase as advised (SPaT).
 enum class SignalPhase : std::uint8_t { kUnknown = 0, kRed = 1, kAmber = 2, kGreen = 3 };
+/// "unknown", "red", "amber", "green".
+inline const char* toString(SignalPhase p) {
+  switch (p) {
+    case SignalPhase::kRed: return "red";
+    case SignalPhase::kAmber: return "amber";
+    case SignalPhase::kGreen: return "green";
+    default: return "unknown";
+  }
+}
 
 /// One AGLOSA zone: [from, to) metres upstream of the stop line, with the
 /// advised speed (0 = no advice), D3.3 3.1.3.2 / 3.2.2.1.
@@ -37,6 +46,7 @@ struct GlosaAdvice {
   double stop_line_x = 0.0;              ///< [m] map frame
   double stop_line_y = 0.0;              ///< [m]
   std::vector<GlosaZone> zones;          ///< (<= 16 on the wire)
+  std::string signer;                    ///< not on the wire: who signed the frame, "<name> <HashedId8>" ("" unsigned)
   bool operator==(const GlosaAdvice& o) const;
 };
 

@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coopdrive/map/hd_map.hpp"
@@ -103,6 +104,20 @@ struct GlosaAdvice {
   double confidence = 0.0;
   std::vector<std::pair<std::pair<double, double>, double>> zones;  ///< [from, to) upstream of the line [m] -> speed
   double stamp = 0.0;  ///< [s]
+  std::string signer;  ///< the certificate that signed it, "<name> <HashedId8>" ("": unsigned, security off)
+  bool reported = false;  ///< already reported as misbehaviour (WorldModel)
+};
+
+/// An advice that contradicts the light the ego sees, not explained by the advice's timing
+/// (issue 22): the light has shown its phase for advice_timeout before the advice's generation.
+/// Reported with the certificate that signed it: a signature proves who sent it, not that it
+/// is true.
+struct Misbehaviour {
+  double t = 0.0;             ///< [s] when found (the ego's clock)
+  double advice_stamp = 0.0;  ///< [s] the advice's generation
+  std::string intersection_id, ingress_lane, signer;
+  std::string reason;         ///< "phase": another phase than the light's; "red_over": a red's latest end past while red
+  v2x::SignalPhase advised = v2x::SignalPhase::kUnknown, seen = v2x::SignalPhase::kUnknown;
 };
 
 /// A LAM (3.2.2.1) as received.
@@ -197,7 +212,7 @@ class WorldModel {
   WorldModel(std::shared_ptr<RouteVariants> variants, const WorldParams& params,
              std::shared_ptr<ProjectionCache> shared = nullptr);
 
-  void observeSignal(const std::string& tl, const SignalObservation& s) { signals_[tl] = s; }
+  void observeSignal(const std::string& tl, const SignalObservation& s);
   /// Keeps the last kGlosaKept advices per ingress lane: a forged one
   /// arriving after the genuine one must not push it out (nextSignal picks
   /// the newest that agrees with the light).
@@ -246,6 +261,9 @@ class WorldModel {
   StopLineView nextSignal(const std::string& lane);
   /// How many nextSignal() calls set aside the newest advice as contradicting the light.
   std::uint64_t inconsistentAdvice() const { return inconsistent_advice_; }
+  /// Misbehaviour found by nextSignal() since the last call, each advice once (then cleared).
+  std::vector<Misbehaviour> takeMisbehaviour() { return std::exchange(misbehaviour_, {}); }
+  std::uint64_t misbehaviourCount() const { return misbehaviour_count_; }
   /// The tactical's view of that line (StopLineInput): a light not
   /// seen counts as red; the advice's green start is planned robustly
   /// (infra::plannedGreenStart). front_crossed_on_green is left false (the
@@ -278,6 +296,10 @@ class WorldModel {
   std::map<std::string, std::deque<GlosaAdvice>> glosa_;  ///< oldest first
   std::map<std::string, LaneAdvice> lam_;
   std::uint64_t inconsistent_advice_ = 0;
+  std::map<std::string, std::vector<double>> phase_since_;  ///< per light, per link: [s] since when it shows its phase
+  std::vector<Misbehaviour> misbehaviour_;                  ///< not yet taken (at most kMisbehaviourKept)
+  std::uint64_t misbehaviour_count_ = 0;
+  static constexpr std::size_t kMisbehaviourKept = 1000;
 };
 
 }  // namespace world

@@ -65,6 +65,7 @@ const char* toString(Verdict v) {
     case Verdict::kStale: return "stale";
     case Verdict::kReplay: return "replay";
     case Verdict::kBadSignature: return "bad_signature";
+    case Verdict::kPsidMismatch: return "psid_mismatch";
     case Verdict::kCount: break;
   }
   return "?";
@@ -283,20 +284,27 @@ Verified Verifier::verify(const std::uint8_t* data, std::size_t size, double now
     v.verdict = Verdict::kNotPermitted;
     return counted(v);
   }
-  const auto seen_key = std::make_pair(v.signer.bytes, h.generationTime->value);
+  const std::vector<std::uint8_t> tbs = oer::encode(sd.tbsData);
+  const Digest tbs_hash = sha256(tbs);
+  SeenKey seen_key;
+  std::copy(v.signer.bytes.begin(), v.signer.bytes.end(), seen_key.begin());
+  std::copy(tbs_hash.begin(), tbs_hash.end(), seen_key.begin() + 8);
   if (seen_.count(seen_key)) {
     v.verdict = Verdict::kReplay;
     return counted(v);
   }
   ecdsa_++;
-  if (!sec::verify(ticket->key, signatureInput(oer::encode(sd.tbsData), ticket->coer), std::get<0>(sd.signature.value))) {
+  if (!sec::verify(ticket->key, signatureInput(tbs, ticket->coer), std::get<0>(sd.signature.value))) {
     v.verdict = Verdict::kBadSignature;
     return counted(v);
   }
   // Remembered only once genuine (a forgery cannot fill the window); the old ones go.
-  seen_[seen_key] = now;
-  for (auto it = seen_.begin(); it != seen_.end();)
-    it = now - it->second > params_.replay_window ? seen_.erase(it) : std::next(it);
+  seen_.insert(seen_key);
+  seen_order_.emplace_back(now, seen_key);
+  while (!seen_order_.empty() && (now - seen_order_.front().first > params_.replay_window || now < seen_order_.front().first - params_.replay_window)) {
+    seen_.erase(seen_order_.front().second);
+    seen_order_.pop_front();
+  }
   v.verdict = Verdict::kOk;
   v.payload = std::get<0>(sd.tbsData.payload.data->content.value).bytes;
   return counted(v);

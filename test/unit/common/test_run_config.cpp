@@ -35,7 +35,9 @@ class RunConfigFiles : public ::testing::Test {
           "its:\n  rsu_station_id: 1000\n  av_station_id_base: 2000\n  mapem_interval: 1.0\n  utc_second_of_hour_at_zero: 0.0\n"
           "  origin_latitude: 44.4949\n  origin_longitude: 11.3426\n  match:\n    max_mean_distance: 1.0\n"
           "    max_end_distance: 3.0\n    max_heading: 20.0\n    ambiguity_margin: 0.3\n    search_radius: 250.0\n"
-          "    max_rotation: 10.0\n    max_shift: 6.0\n    fit_iterations: 8\n");
+          "    max_rotation: 10.0\n    max_shift: 6.0\n    fit_iterations: 8\n"
+          "security:\n  enabled: true\n  certificate_interval: 1.0\n  max_age: 2.0\n  replay_window: 10.0\n"
+          "  validity_hours: 48\n");
     write("route.yaml", "route_resolution: 1.0\nroute_smoothing: 8\nrepublish_period: 0.5\n");
     write("sumo_bridge.yaml",
           "sensor_range: 150.0\nlockstep_timeout: 20.0\ninsertion_timeout: 120.0\nlane_half_width: 1.6\n"

@@ -17,13 +17,14 @@
 // certificate's signature by its issuer, its validity period at the receiver's clock, the
 // issuer's permission to issue it), the psid against the ticket's appPermissions, the
 // generation time within ±max_age of the receiver's clock, a replay window (the same signer
-// and generation time again), and the message's signature. A ticket whose chain verified is
+// and to-be-signed data again: an RSU signs several messages with one generation time), and the message's signature. A ticket whose chain verified is
 // cached by its HashedId8, so a message signed by digest costs one ECDSA verification.
 // Whatever fails is dropped with its reason.
 
 // STL
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <set>
@@ -91,8 +92,9 @@ enum class Verdict : std::uint8_t {
   kExpired,         ///< a certificate of the chain is not valid at the receiver's clock
   kNotPermitted,    ///< the psid is not in the ticket's appPermissions (or its issuer's)
   kStale,           ///< generation time beyond ±max_age of the receiver's clock, or none
-  kReplay,          ///< the same signer and generation time again
+  kReplay,          ///< the same signed message (signer and to-be-signed data) again
   kBadSignature,    ///< the message's signature does not verify
+  kPsidMismatch,    ///< verified, but its psid is not the one of the message inside (sec/secured_frames.hpp)
   kCount
 };
 const char* toString(Verdict v);
@@ -115,6 +117,11 @@ class Verifier {
   /// @param roots self-signed root CAs; @param authorities certificates issued by them (AAs)
   /// @throws std::invalid_argument for a root that is not self-signed and valid, an authority not issued by a root
   Verifier(const std::vector<Certificate>& roots, const std::vector<Certificate>& authorities, Params params);
+  // Movable (std::map's nodes stay where they are), not copyable: the chain points into the maps.
+  Verifier(Verifier&&) = default;
+  Verifier& operator=(Verifier&&) = default;
+  Verifier(const Verifier&) = delete;
+  Verifier& operator=(const Verifier&) = delete;
   /// A frame received at `now` [s]. Never throws on input.
   Verified verify(const std::uint8_t* data, std::size_t size, double now);
   std::uint64_t count(Verdict v) const { return counts_[static_cast<std::size_t>(v)]; }
@@ -137,7 +144,9 @@ class Verifier {
   Params params_;
   std::map<std::vector<std::uint8_t>, Known> authorities_;  ///< by HashedId8: roots and AAs
   std::map<std::vector<std::uint8_t>, Known> tickets_;      ///< by HashedId8: verified tickets (cache)
-  std::map<std::pair<std::vector<std::uint8_t>, std::int64_t>, double> seen_;  ///< replay window
+  using SeenKey = std::array<std::uint8_t, 40>;  ///< the signer's HashedId8 and SHA-256 of the tbsData
+  std::set<SeenKey> seen_;                        ///< the replay window's genuine messages ...
+  std::deque<std::pair<double, SeenKey>> seen_order_;  ///< ... in the order received (the oldest go first)
   std::array<std::uint64_t, static_cast<std::size_t>(Verdict::kCount)> counts_{};
   std::uint64_t ecdsa_ = 0;
 };

@@ -1,0 +1,121 @@
+#include "coopdrive/v2x/sec/pki.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "coopdrive/v2x/oer.hpp"
+#include "coopdrive/v2x/sec/secured.hpp"
+
+namespace coopdrive {
+namespace v2x {
+namespace sec {
+
+namespace {
+
+void writeCert(const std::string& path, const Certificate& c) {
+  const std::vector<std::uint8_t> b = oer::encode(c);
+  std::ofstream f(path, std::ios::binary);
+  if (!f.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size())) || !(f.flush()))
+    throw std::runtime_error("[sec] cannot write " + path);
+}
+
+bool exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+void removeTree(const std::string& dir) {
+  // Only what makePki writes: the folder's files, then the folder.
+  if (DIR* d = ::opendir(dir.c_str())) {
+    while (const dirent* e = ::readdir(d)) {
+      const std::string n = e->d_name;
+      if (n != "." && n != "..") std::remove((dir + "/" + n).c_str());
+    }
+    ::closedir(d);
+  }
+  ::rmdir(dir.c_str());
+}
+
+}  // namespace
+
+void makePki(const std::string& dir, const PkiSpec& spec) {
+  if (spec.stations.empty()) throw std::invalid_argument("[sec::makePki] no stations");
+  if (spec.hours < 1 || spec.hours > 65535) throw std::invalid_argument("[sec::makePki] hours must be 1..65535");
+  for (const PkiStation& st : spec.stations)
+    if (const std::string& s = st.name; s.empty() || s == "root" || s == "aa" || s.find('/') != std::string::npos || s.size() > 200)
+      throw std::invalid_argument("[sec::makePki] a station may not be named '" + s + "'");
+  if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST)
+    throw std::runtime_error("[sec::makePki] cannot create " + dir + ": " + std::strerror(errno));
+  if (exists(dir + "/root.cert") || exists(dir + "/trust.txt"))
+    throw std::invalid_argument("[sec::makePki] " + dir + " already holds a PKI");
+  const std::int64_t start = time32(0.0, spec.utc_second_of_hour_at_zero) - 3600;
+  const EcKey root_key = EcKey::generate(), aa_key = EcKey::generate();
+  const Certificate root = issue({"root.coopdrive", start, spec.hours, {}, {}, true}, root_key.publicKey(), nullptr, root_key);
+  const std::vector<std::int64_t> all = {psid::kCam, psid::kSpatem, psid::kMapem, psid::kMaven};
+  const Certificate aa = issue({"aa.coopdrive", start, spec.hours, {}, all, false}, aa_key.publicKey(), &root, root_key);
+  writeCert(dir + "/root.cert", root);
+  root_key.writePem(dir + "/root.key.pem");
+  writeCert(dir + "/aa.cert", aa);
+  aa_key.writePem(dir + "/aa.key.pem");
+  for (const PkiStation& st : spec.stations) {
+    const std::string& s = st.name;
+    const bool rsu = st.rsu;
+    const std::vector<std::int64_t> app = rsu ? std::vector<std::int64_t>{psid::kSpatem, psid::kMapem, psid::kMaven}
+                                              : std::vector<std::int64_t>{psid::kCam, psid::kMaven};
+    const EcKey k = EcKey::generate();
+    writeCert(dir + "/" + s + ".cert", issue({s, start, spec.hours, app, {}, false}, k.publicKey(), &aa, aa_key));
+    k.writePem(dir + "/" + s + ".key.pem");
+  }
+  // Last: trust.txt marks a complete PKI (ensurePki uses a folder that has it).
+  const std::string tmp = dir + "/trust.txt.tmp";
+  {
+    std::ofstream t(tmp);
+    t << "# the run's trust store (coopdrive_pki): roots, then authorities\nroot root.cert\nauthority aa.cert\n";
+    if (!t.flush()) throw std::runtime_error("[sec::makePki] cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), (dir + "/trust.txt").c_str()) != 0)
+    throw std::runtime_error("[sec::makePki] cannot write " + dir + "/trust.txt");
+}
+
+bool ensurePki(const std::string& dir, const PkiSpec& spec) {
+  bool made = false;
+  if (!exists(dir + "/trust.txt")) {
+    char tmpl[4096];
+    const std::string t = dir + ".tmp.XXXXXX";
+    if (t.size() >= sizeof tmpl) throw std::invalid_argument("[sec::ensurePki] path too long: " + dir);
+    std::strcpy(tmpl, t.c_str());
+    if (::mkdtemp(tmpl) == nullptr)
+      throw std::runtime_error("[sec::ensurePki] cannot create a folder beside " + dir + ": " + std::strerror(errno));
+    const std::string tmp = tmpl;
+    try {
+      makePki(tmp, spec);
+    } catch (...) {
+      removeTree(tmp);
+      throw;
+    }
+    // rename() over an empty folder succeeds, over a PKI another process made fails: then theirs.
+    if (std::rename(tmp.c_str(), dir.c_str()) == 0) {
+      made = true;
+    } else {
+      removeTree(tmp);
+      if (!exists(dir + "/trust.txt"))
+        throw std::runtime_error("[sec::ensurePki] cannot put the PKI at " + dir + ": " + std::strerror(errno));
+    }
+  }
+  for (const PkiStation& st : spec.stations)
+    if (!exists(dir + "/" + st.name + ".cert") || !exists(dir + "/" + st.name + ".key.pem"))
+      throw std::invalid_argument("[sec::ensurePki] the PKI in " + dir + " has no ticket for '" + st.name +
+                                  "' (made for another scenario? remove the folder)");
+  return made;
+}
+
+}  // namespace sec
+}  // namespace v2x
+}  // namespace coopdrive

@@ -1,0 +1,98 @@
+#include "coopdrive/v2x/sec/secured_frames.hpp"
+
+#include "coopdrive/v2x/geonet.hpp"
+#include "coopdrive/v2x/oer.hpp"
+
+namespace coopdrive {
+namespace v2x {
+namespace sec {
+
+std::int64_t psidOfPort(std::uint16_t port) {
+  switch (port) {
+    case gn::port::kCam: return psid::kCam;
+    case gn::port::kSpatem: return psid::kSpatem;
+    case gn::port::kMapem: return psid::kMapem;
+    default: return psid::kMaven;  // MAVEN's LAM, awareness and platoon messages (docs/v2x_wire_format.md)
+  }
+}
+
+std::vector<std::uint8_t> signFrame(Signer& signer, const std::vector<std::uint8_t>& plain, double t) {
+  const gn::Frame f = gn::decode(plain);
+  const std::int64_t p = psidOfPort(f.destination_port);
+  std::optional<ThreeDLocation> where;
+  if (p == psid::kCam) {  // TS 103 097 5.2: a CAM's header carries its generation location
+    ThreeDLocation l;
+    l.latitude.value = f.source.latitude;
+    l.longitude.value = f.source.longitude;
+    l.elevation.value = 0xF000;  // ElevationInt unavailable (-409.6 m, 1609.2 6.4.23)
+    where = l;
+  }
+  return gn::secure(plain, [&](const std::vector<std::uint8_t>& inner) { return signer.sign(inner, p, t, where); });
+}
+
+std::string signerLabel(const std::string& name, const HashedId8& digest) {
+  static const char* h = "0123456789abcdef";
+  std::string s = (name.empty() ? std::string("?") : name) + ' ';
+  for (std::uint8_t x : digest.bytes) {
+    s += h[x >> 4];
+    s += h[x & 15];
+  }
+  return s;
+}
+
+FrameVerifier::FrameVerifier(Verifier verifier, bool require_signed)
+    : verifier_(std::move(verifier)), require_signed_(require_signed) {}
+
+OpenedFrame FrameVerifier::open(const std::uint8_t* data, std::size_t size, double now) {
+  OpenedFrame out;
+  std::optional<std::vector<std::uint8_t>> secured;
+  try {
+    secured = gn::securedPart(data, size);
+  } catch (const gn::DecodeError&) {
+    return counted(out);  // kMalformed: not even a basic header
+  }
+  out.was_secured = secured.has_value();
+  if (!secured) {
+    out.verdict = require_signed_ ? Verdict::kUnsigned : Verdict::kOk;
+    if (!require_signed_) out.frame.assign(data, data + size);
+    return counted(out);
+  }
+  if (!require_signed_) {  // security off: the inner frame as it came, unverified (counted)
+    try {
+      const Ieee1609Dot2Data d = oer::decode<Ieee1609Dot2Data>(*secured);
+      const std::vector<std::uint8_t>* inner = nullptr;
+      if (d.content.value.index() == 0) inner = &std::get<0>(d.content.value).bytes;
+      if (d.content.value.index() == 1) {
+        const auto& payload = std::get<1>(d.content.value).tbsData.payload.data;
+        if (payload && payload->content.value.index() == 0) inner = &std::get<0>(payload->content.value).bytes;
+        out.psid = std::get<1>(d.content.value).tbsData.headerInfo.psid.value;
+      }
+      if (inner == nullptr) return counted(out);  // kMalformed
+      out.frame = gn::unsecured(data, size, *inner);
+    } catch (const uper::DecodeError&) {
+      return counted(out);
+    } catch (const gn::DecodeError&) {
+      return counted(out);
+    }
+    unverified_++;
+    out.verdict = Verdict::kOk;
+    return counted(out);
+  }
+  Verified v = verifier_.verify(secured->data(), secured->size(), now);
+  out.psid = v.psid;
+  if (!v.signer.bytes.empty()) out.signer = signerLabel(v.signer_name, v.signer);
+  out.verdict = v.verdict;
+  if (v.verdict != Verdict::kOk) return counted(out);
+  out.frame = gn::unsecured(data, size, v.payload);
+  try {  // what it was signed for must be what it carries
+    if (psidOfPort(gn::decode(out.frame).destination_port) != v.psid) out.verdict = Verdict::kPsidMismatch;
+  } catch (const gn::DecodeError&) {
+    out.verdict = Verdict::kMalformed;  // a signed packet whose inside is not a GN frame
+  }
+  if (out.verdict != Verdict::kOk) out.frame.clear();
+  return counted(out);
+}
+
+}  // namespace sec
+}  // namespace v2x
+}  // namespace coopdrive
