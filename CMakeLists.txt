@@ -241,6 +241,11 @@ add_executable(map_load bench/map_load.cpp)
 target_link_libraries(map_load coopdrive_map)
 target_compile_options(map_load PRIVATE ${COOPDRIVE_WARNINGS})
 
+# Signing and verifying a V2X message beside OpenSSL's bare ECDSA (bench/sec_bench.cpp; coopdrive bench sec).
+add_executable(sec_bench bench/sec_bench.cpp)
+target_link_libraries(sec_bench coopdrive_v2x OpenSSL::Crypto)
+target_compile_options(sec_bench PRIVATE ${COOPDRIVE_WARNINGS})
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   # The ETSI ITS codec's encode / decode per message (coopdrive bench its: beside pycrate's).
@@ -252,7 +257,7 @@ if(benchmark_FOUND)
   target_compile_options(planner_bench PRIVATE ${COOPDRIVE_WARNINGS})
 endif()
 
-install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs scenario_info its_codec its_pcap coopdrive_pki ${COOPDRIVE_NODES}
+install(TARGETS coopdrive_common coopdrive_model coopdrive_map coopdrive_sim coopdrive_control coopdrive_sumo coopdrive_tactical coopdrive_v2x coopdrive_infra coopdrive_planning coopdrive_world coopdrive_dmm coopdrive_tactical_core coopdrive_platoon coopdrive_eval coopdrive_nodelets planner_demo sumo_outputs scenario_info its_codec its_pcap coopdrive_pki sec_bench ${COOPDRIVE_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -280,7 +285,7 @@ if(CATKIN_ENABLE_TESTING)
   # the world model's test net (lam_net.hpp).
   set(COOPDRIVE_UNIT_TESTS
     infra/test_aglosa:infra infra/test_spat:infra infra/test_rsu_layout:infra,world
-    v2x/test_uper:v2x v2x/test_oer:v2x v2x/test_sec_crypto:v2x v2x/test_sec_secured:v2x v2x/test_geonet:v2x v2x/test_pcap:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
+    v2x/test_uper:v2x v2x/test_oer:v2x v2x/test_sec_crypto:v2x v2x/test_sec_secured:v2x v2x/test_sec_frames:v2x v2x/test_geonet:v2x v2x/test_pcap:v2x v2x/test_spat_timing:v2x v2x/test_channel:v2x v2x/test_spoof:infra,world v2x/test_cam_trigger:v2x v2x/test_step_frame:v2x
     tactical/test_speed_decision:tactical tactical/test_lane_change:tactical
     tactical_core/test_tactical_core:tactical_core tactical_core/test_v2x_compose:tactical_core
     sumo/test_sumo_session:sumo,map sumo/test_sumo_outputs:sumo

@@ -248,6 +248,30 @@ std::vector<std::uint8_t> toDer(const EcdsaP256Signature& signature) {
   return out;
 }
 
+struct PublicKey::Impl {
+  Pkey key;
+};
+PublicKey::PublicKey(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+PublicKey::~PublicKey() = default;
+
+std::shared_ptr<const PublicKey> PublicKey::load(const CompressedPoint& key) {
+  Pkey k = publicFrom(key);
+  if (!k) return nullptr;
+  auto impl = std::make_unique<Impl>();
+  impl->key = std::move(k);
+  return std::shared_ptr<const PublicKey>(new PublicKey(std::move(impl)));
+}
+
+bool PublicKey::verify(const Digest& digest, const EcdsaP256Signature& signature) const {
+  const std::vector<std::uint8_t> der = toDer(signature);
+  if (der.empty()) return false;
+  Ctx ctx(EVP_PKEY_CTX_new_from_pkey(nullptr, impl_->key.get(), nullptr));
+  const bool ok = ctx && EVP_PKEY_verify_init(ctx.get()) == 1 &&
+                  EVP_PKEY_verify(ctx.get(), der.data(), der.size(), digest.data(), digest.size()) == 1;
+  ERR_clear_error();
+  return ok;
+}
+
 bool verify(const CompressedPoint& key, const Digest& digest, const EcdsaP256Signature& signature) {
   const std::vector<std::uint8_t> der = toDer(signature);
   if (der.empty()) return false;

@@ -162,7 +162,7 @@ Verifier::Verifier(const std::vector<Certificate>& roots, const std::vector<Cert
   for (const Certificate& r : roots) {
     if (r.issuer.value.index() != 1 || !r.signature || r.signature->value.index() != 0)
       throw std::invalid_argument("[sec::Verifier] a root that is not self-signed with P-256");
-    Known k{r, verificationKey(r), oer::encode(r), nullptr};
+    Known k{r, verificationKey(r), nullptr, oer::encode(r), nullptr};
     if (!sec::verify(k.key, signatureInput(oer::encode(r.toBeSigned), {}), std::get<0>(r.signature->value)))
       throw std::invalid_argument("[sec::Verifier] a root whose self-signature does not verify");
     authorities_[key(hashedId8(r))] = std::move(k);
@@ -177,7 +177,7 @@ Verifier::Verifier(const std::vector<Certificate>& roots, const std::vector<Cert
     if (!a.signature || a.signature->value.index() != 0 ||
         !sec::verify(issuer->key, signatureInput(oer::encode(a.toBeSigned), issuer->coer), std::get<0>(a.signature->value)))
       throw std::invalid_argument("[sec::Verifier] an authority whose signature by its root does not verify");
-    authorities_[key(hashedId8(a))] = Known{a, verificationKey(a), oer::encode(a), issuer};
+    authorities_[key(hashedId8(a))] = Known{a, verificationKey(a), nullptr, oer::encode(a), issuer};
   }
 }
 
@@ -208,9 +208,11 @@ Verdict Verifier::checkTicket(const Certificate& c, double now, const Known** ou
     for (const PsidSsp& p : c.toBeSigned.appPermissions->items)
       if (!perms || !permits(*perms, p.psid.value)) return Verdict::kNotPermitted;
   }
+  std::shared_ptr<const PublicKey> loaded = PublicKey::load(k);  // once per ticket: each message is then one ECDSA
+  if (!loaded) return Verdict::kUntrusted;
   if (tickets_.size() >= kMaxTickets) tickets_.erase(tickets_.begin());
   Known& known = tickets_[key(hashedId8(c))];
-  known = Known{c, k, oer::encode(c), &aa->second};
+  known = Known{c, k, std::move(loaded), oer::encode(c), &aa->second};
   *out = &known;
   (void)now;
   return Verdict::kOk;
@@ -294,7 +296,7 @@ Verified Verifier::verify(const std::uint8_t* data, std::size_t size, double now
     return counted(v);
   }
   ecdsa_++;
-  if (!sec::verify(ticket->key, signatureInput(tbs, ticket->coer), std::get<0>(sd.signature.value))) {
+  if (!ticket->loaded->verify(signatureInput(tbs, ticket->coer), std::get<0>(sd.signature.value))) {
     v.verdict = Verdict::kBadSignature;
     return counted(v);
   }

@@ -394,3 +394,72 @@ TEST(RouteVariantsBologna, ALaneWithNoConnectionOnHasNoVariant) {
   }
   EXPECT_FALSE(v.carries("85_2"));  // refused again, from the cache of refusals
 }
+
+// Misbehaviour (issue 22): an advice that contradicts the light although the light has shown
+// its phase since advice_timeout before the advice was generated is reported once, with the
+// certificate that signed it; one that a phase change crossed on its way is not.
+TEST_F(LamNet, AdviceContradictingALongShownLightIsReportedWithItsSigner) {
+  for (double t : {28.0, 28.5, 29.0, 29.5, 30.0}) w->observeSignal("J1", {state('r'), t});
+  at(30.0, 400.0, 10.0);
+  GlosaAdvice a = fixedTimeRed();
+  a.phase = v2x::SignalPhase::kGreen;  // green while red for 2 s: a signed forgery of the RSU's key
+  a.signer = "rsu 0011223344556677";
+  w->receiveGlosa(a);
+  EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);  // not used, as before
+  EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);
+  std::vector<Misbehaviour> m = w->takeMisbehaviour();
+  ASSERT_EQ(m.size(), 1u) << "once, however often it is looked at";
+  EXPECT_EQ(m[0].signer, "rsu 0011223344556677");
+  EXPECT_EQ(m[0].reason, "phase");
+  EXPECT_EQ(m[0].advised, v2x::SignalPhase::kGreen);
+  EXPECT_EQ(m[0].seen, v2x::SignalPhase::kRed);
+  EXPECT_DOUBLE_EQ(m[0].advice_stamp, 29.9);
+  EXPECT_EQ(m[0].intersection_id, "J1");
+  EXPECT_EQ(m[0].ingress_lane, "in_W_0");
+  EXPECT_TRUE(w->takeMisbehaviour().empty());
+  // a red whose latest end is past while the light is still red
+  a = fixedTimeRed();
+  a.min_end_time = a.likely_end_time = a.max_end_time = 27.0;
+  a.stamp = 29.95;
+  a.signer = "rsu 0011223344556677";
+  w->receiveGlosa(a);
+  EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);
+  m = w->takeMisbehaviour();
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].reason, "red_over");
+  EXPECT_EQ(w->misbehaviourCount(), 2u);
+}
+
+TEST_F(LamNet, AnAdviceCrossedByAPhaseChangeIsNotMisbehaviour) {
+  for (double t : {28.0, 29.0, 29.9}) w->observeSignal("J1", {state('r'), t});
+  w->observeSignal("J1", {state('G'), 30.0});  // green from 30.0
+  at(30.0, 400.0, 10.0);
+  GlosaAdvice a = fixedTimeRed();  // generated at 29.9, still red then: it arrives after the change
+  a.min_end_time = a.likely_end_time = a.max_end_time = 30.0;
+  a.signer = "rsu 0011223344556677";
+  w->receiveGlosa(a);
+  w->stopLineInput("in_W_0");
+  a.stamp = 30.8;  // red 0.8 s into the green: within advice_timeout of the change, not reported
+  a.min_end_time = a.likely_end_time = a.max_end_time = 40.0;
+  at(30.8, 400.0, 10.0);
+  w->observeSignal("J1", {state('G'), 30.8});
+  w->receiveGlosa(a);
+  w->stopLineInput("in_W_0");
+  EXPECT_TRUE(w->takeMisbehaviour().empty());
+  // still red 1.2 s into a green the light shows: reported
+  a.stamp = 31.2;
+  at(31.3, 400.0, 10.0);
+  w->observeSignal("J1", {state('G'), 31.3});
+  w->receiveGlosa(a);
+  w->stopLineInput("in_W_0");
+  const std::vector<Misbehaviour> m = w->takeMisbehaviour();
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].seen, v2x::SignalPhase::kGreen);
+  EXPECT_DOUBLE_EQ(m[0].advice_stamp, 31.2);
+  // the genuine advice that agrees with the light is no misbehaviour
+  a.phase = v2x::SignalPhase::kGreen;
+  a.stamp = 31.3;
+  w->receiveGlosa(a);
+  EXPECT_TRUE(w->stopLineInput("in_W_0")->advice);
+  EXPECT_TRUE(w->takeMisbehaviour().empty());
+}

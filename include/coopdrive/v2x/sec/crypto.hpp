@@ -81,6 +81,22 @@ class EcKey {
 /// r that is not x-only or compressed.
 std::vector<std::uint8_t> toDer(const EcdsaP256Signature& signature);
 
+/// A public key loaded once (the point decompressed, OpenSSL's key object built), for a receiver
+/// that verifies many messages of one signer: the Verifier keeps one per known ticket.
+class PublicKey {
+ public:
+  /// Null if `key` is not a point on P-256.
+  static std::shared_ptr<const PublicKey> load(const CompressedPoint& key);
+  /// Whether `signature` signs `digest`. Never throws.
+  bool verify(const Digest& digest, const EcdsaP256Signature& signature) const;
+  ~PublicKey();
+
+ private:
+  struct Impl;
+  explicit PublicKey(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
 /// Whether `signature` signs `digest` under `key`. Never throws: a point not on the curve, a
 /// signature of the wrong form or r / s out of range is simply not valid.
 bool verify(const CompressedPoint& key, const Digest& digest, const EcdsaP256Signature& signature);

@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -132,6 +133,7 @@ class Verifier {
   struct Known {
     Certificate cert;
     CompressedPoint key;
+    std::shared_ptr<const PublicKey> loaded;  ///< `key`, loaded once (null: not on the curve)
     std::vector<std::uint8_t> coer;
     const Known* issuer = nullptr;  ///< null for a root
   };

@@ -1,0 +1,237 @@
+// Signed GeoNetworking frames (include/coopdrive/v2x/sec/secured_frames.hpp) and a run's PKI
+// folder (sec/pki.hpp): a frame signed for its message's ITS-AID verifies back to the very
+// frame; one signed for another ITS-AID than it carries, an unsigned one with security on,
+// garbage: dropped under their reasons; with security off everything passes as it came. The
+// PKI is made once however many processes of a run ask for it at once, and reused after.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <thread>
+#include <unistd.h>
+
+#include "coopdrive/v2x/geonet.hpp"
+#include "coopdrive/v2x/oer.hpp"
+#include "coopdrive/v2x/sec/pki.hpp"
+#include "coopdrive/v2x/sec/secured_frames.hpp"
+
+using namespace coopdrive::v2x;
+using namespace coopdrive::v2x::sec;
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double kUtc0 = 0.0;
+const std::int64_t kStart = time32(0.0, kUtc0) - 3600;
+
+struct Pki {
+  EcKey root_key = EcKey::generate(), aa_key = EcKey::generate();
+  Certificate root, aa;
+  Pki() {
+    root = issue({"root.test", kStart, 48, {}, {}, true}, root_key.publicKey(), nullptr, root_key);
+    aa = issue({"aa.test", kStart, 48, {}, {psid::kCam, psid::kSpatem, psid::kMapem, psid::kMaven}, false},
+               aa_key.publicKey(), &root, root_key);
+  }
+  Signer signer(const std::string& name, std::vector<std::int64_t> app) const {
+    EcKey k = EcKey::generate();
+    Certificate c = issue({name, kStart, 48, std::move(app), {}, false}, k.publicKey(), &aa, aa_key);
+    return Signer(std::move(c), std::move(k), {1.0, kUtc0});
+  }
+  FrameVerifier verifier(bool require = true) const { return FrameVerifier(Verifier({root}, {aa}, {2.0, 10.0, kUtc0}), require); }
+};
+
+std::vector<std::uint8_t> frame(std::uint16_t port, std::uint8_t n = 1) {
+  gn::Frame f;
+  f.destination_port = port;
+  f.source.address.mid = 1000;
+  f.source.latitude = 444949000;
+  f.source.longitude = 113426000;
+  f.payload = {2, 4, 0, 0, 3, 0xe8, n, 7, 7, 7};
+  return gn::encode(f);
+}
+
+fs::path tempDir(const std::string& what) {
+  const fs::path d = fs::temp_directory_path() /
+                     ("coopdrive_sec_frames_" + std::to_string(::getpid()) + "_" + what);
+  fs::remove_all(d);
+  return d;
+}
+}  // namespace
+
+TEST(SecFrames, PsidByBtpPort) {
+  EXPECT_EQ(psidOfPort(gn::port::kCam), psid::kCam);
+  EXPECT_EQ(psidOfPort(gn::port::kSpatem), psid::kSpatem);
+  EXPECT_EQ(psidOfPort(gn::port::kMapem), psid::kMapem);
+  EXPECT_EQ(psidOfPort(gn::port::kMavenLam), psid::kMaven);
+}
+
+TEST(SecFrames, ASignedFrameOpensToTheVeryFrameWithItsSigner) {
+  Pki p;
+  Signer rsu = p.signer("rsu", {psid::kSpatem, psid::kMapem});
+  Signer av = p.signer("av1", {psid::kCam});
+  FrameVerifier v = p.verifier();
+  for (const auto& [port, signer] : {std::pair<std::uint16_t, Signer*>{gn::port::kSpatem, &rsu},
+                                     {gn::port::kMapem, &rsu}, {gn::port::kCam, &av}}) {
+    const std::vector<std::uint8_t> plain = frame(port);
+    const std::vector<std::uint8_t> s = signFrame(*signer, plain, 10.0);
+    EXPECT_EQ(s[0] & 15, 2) << "basic header: next header secured";
+    EXPECT_GT(s.size(), plain.size() + 64);
+    const OpenedFrame o = v.open(s.data(), s.size(), 10.5);
+    ASSERT_EQ(o.verdict, Verdict::kOk) << toString(o.verdict);
+    EXPECT_TRUE(o.was_secured);
+    EXPECT_EQ(o.frame, plain);
+    EXPECT_EQ(o.psid, psidOfPort(port));
+    EXPECT_EQ(o.signer, signerLabel(signer == &rsu ? "rsu" : "av1", signer->digest()));
+  }
+  EXPECT_EQ(v.count(Verdict::kOk), 3u);
+}
+
+TEST(SecFrames, ACamCarriesItsGenerationLocationOthersDoNot) {
+  Pki p;
+  Signer av = p.signer("av1", {psid::kCam, psid::kMaven});
+  for (const std::uint16_t port : {gn::port::kCam, gn::port::kMavenLam}) {
+    const std::vector<std::uint8_t> s = signFrame(av, frame(port), 3.0);
+    const auto d = oer::decode<Ieee1609Dot2Data>(*gn::securedPart(s.data(), s.size()));
+    const HeaderInfo& h = std::get<1>(d.content.value).tbsData.headerInfo;
+    ASSERT_TRUE(h.generationTime);
+    EXPECT_EQ(h.generationTime->value, time64(3.0, kUtc0));
+    if (port == gn::port::kCam) {
+      ASSERT_TRUE(h.generationLocation);
+      EXPECT_EQ(h.generationLocation->latitude.value, 444949000);
+      EXPECT_EQ(h.generationLocation->longitude.value, 113426000);
+    } else {
+      EXPECT_FALSE(h.generationLocation);
+    }
+  }
+}
+
+TEST(SecFrames, AFrameSignedForAnotherPsidThanItCarriesIsDropped) {
+  // An AV's ticket may sign CAMs: a SPATEM inside a packet it signed as a CAM passes the
+  // ticket's permission check, and must still not pass.
+  Pki p;
+  Signer av = p.signer("av1", {psid::kCam});
+  FrameVerifier v = p.verifier();
+  const std::vector<std::uint8_t> spatem = frame(gn::port::kSpatem);
+  const std::vector<std::uint8_t> s =
+      gn::secure(spatem, [&](const std::vector<std::uint8_t>& inner) { return av.sign(inner, psid::kCam, 5.0); });
+  const OpenedFrame o = v.open(s.data(), s.size(), 5.0);
+  EXPECT_EQ(o.verdict, Verdict::kPsidMismatch);
+  EXPECT_TRUE(o.frame.empty());
+  EXPECT_NE(o.signer.find("av1 "), std::string::npos) << "the signer is named: " << o.signer;
+  // and signed for SPATEM it is the ticket's permission that fails
+  const std::vector<std::uint8_t> s2 = signFrame(av, spatem, 5.1);
+  EXPECT_EQ(v.open(s2.data(), s2.size(), 5.1).verdict, Verdict::kNotPermitted);
+  EXPECT_EQ(v.count(Verdict::kPsidMismatch), 1u);
+  EXPECT_EQ(v.count(Verdict::kNotPermitted), 1u);
+  EXPECT_EQ(v.count(Verdict::kOk), 0u);
+}
+
+TEST(SecFrames, UnsignedGarbageAndTamperedFramesAreDroppedUnderTheirReasons) {
+  Pki p;
+  Signer rsu = p.signer("rsu", {psid::kSpatem});
+  FrameVerifier v = p.verifier();
+  const std::vector<std::uint8_t> plain = frame(gn::port::kSpatem);
+  EXPECT_EQ(v.open(plain.data(), plain.size(), 1.0).verdict, Verdict::kUnsigned);
+  const std::vector<std::uint8_t> junk = {1, 2};
+  EXPECT_EQ(v.open(junk.data(), junk.size(), 1.0).verdict, Verdict::kMalformed);
+  const std::vector<std::uint8_t> with_ticket = signFrame(rsu, plain, 1.0);
+  EXPECT_EQ(v.open(with_ticket.data(), with_ticket.size(), 1.0).verdict, Verdict::kOk);
+  std::vector<std::uint8_t> s = signFrame(rsu, frame(gn::port::kSpatem, 2), 1.05);  // by digest
+  const std::vector<std::uint8_t> msg = {2, 4, 0, 0, 3, 0xe8, 2, 7, 7, 7};  // frame()'s payload, inside
+  const auto at = std::search(s.begin(), s.end(), msg.begin(), msg.end());
+  ASSERT_NE(at, s.end());
+  at[6] ^= 0x01;
+  EXPECT_EQ(v.open(s.data(), s.size(), 1.05).verdict, Verdict::kBadSignature);
+  // 2000 random mutations of a signed frame: never a throw, never kOk for a changed frame
+  std::mt19937 rng(7);
+  const std::vector<std::uint8_t> good = signFrame(rsu, frame(gn::port::kSpatem, 9), 2.0);
+  int ok = 0;
+  for (int i = 0; i < 2000; ++i) {
+    std::vector<std::uint8_t> m = good;
+    const std::size_t at = 1 + rng() % (m.size() - 1);  // not the basic header's first octet
+    m[at] ^= static_cast<std::uint8_t>(1 + rng() % 255);
+    if (at < 4) continue;  // lifetime / hop limit of the basic header are not signed (as in ETSI)
+    const OpenedFrame o = v.open(m.data(), m.size(), 2.0);
+    ok += o.verdict == Verdict::kOk;
+  }
+  EXPECT_EQ(ok, 0);
+}
+
+TEST(SecFrames, WithSecurityOffEverythingPassesAsItCame) {
+  Pki p;
+  Signer rsu = p.signer("rsu", {psid::kSpatem});
+  FrameVerifier v = p.verifier(false);
+  const std::vector<std::uint8_t> plain = frame(gn::port::kSpatem);
+  OpenedFrame o = v.open(plain.data(), plain.size(), 1.0);
+  EXPECT_EQ(o.verdict, Verdict::kOk);
+  EXPECT_EQ(o.frame, plain);
+  EXPECT_FALSE(o.was_secured);
+  const std::vector<std::uint8_t> s = signFrame(rsu, plain, 1.0);
+  o = v.open(s.data(), s.size(), 500.0);  // not verified: not even its age
+  EXPECT_EQ(o.verdict, Verdict::kOk);
+  EXPECT_EQ(o.frame, plain);
+  EXPECT_TRUE(o.was_secured);
+  EXPECT_EQ(v.unverified(), 1u);
+  EXPECT_EQ(v.verifier().ecdsaVerifications(), 0u);
+}
+
+TEST(SecFrames, ThePkiIsMadeOnceAndReusedAndNamesAMissingStation) {
+  const fs::path d = tempDir("once");
+  const PkiSpec spec{{{"rsu", true}, {"av1", false}, {"av2", false}}, 48, kUtc0};
+  EXPECT_TRUE(ensurePki(d.string(), spec));
+  for (const char* f : {"trust.txt", "root.cert", "aa.cert", "rsu.cert", "rsu.key.pem", "av1.cert", "av2.key.pem"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  EXPECT_EQ(fs::status(d / "av1.key.pem").permissions() & fs::perms::others_read, fs::perms::none);
+  const Certificate root = readCertificate((d / "root.cert").string());
+  EXPECT_FALSE(ensurePki(d.string(), spec)) << "reused";
+  EXPECT_EQ(oer::encode(readCertificate((d / "root.cert").string())), oer::encode(root));
+  // the tickets verify against the folder's trust store with the permissions of their kind
+  const TrustStore t = readTrustStore(d.string());
+  FrameVerifier v(Verifier(t.roots, t.authorities, {2.0, 10.0, kUtc0}), true);
+  Signer rsu = signerOf(d.string(), "rsu", {1.0, kUtc0});
+  Signer av = signerOf(d.string(), "av2", {1.0, kUtc0});
+  const auto a = signFrame(rsu, frame(gn::port::kSpatem), 1.0), b = signFrame(av, frame(gn::port::kCam), 1.0),
+             c = signFrame(av, frame(gn::port::kSpatem), 1.1);
+  EXPECT_EQ(v.open(a.data(), a.size(), 1.0).verdict, Verdict::kOk);
+  EXPECT_EQ(v.open(b.data(), b.size(), 1.0).verdict, Verdict::kOk);
+  EXPECT_EQ(v.open(c.data(), c.size(), 1.1).verdict, Verdict::kNotPermitted) << "an AV may not sign SPATEM";
+  // a station the PKI has no ticket for: named
+  try {
+    ensurePki(d.string(), {{{"rsu", true}, {"av9", false}}, 48, kUtc0});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("av9"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(makePki(d.string(), spec), std::invalid_argument) << "a folder with a PKI is not overwritten";
+  EXPECT_THROW(makePki((d / "x").string(), {{{"aa", false}}, 48, kUtc0}), std::invalid_argument);
+  fs::remove_all(d);
+}
+
+TEST(SecFrames, ProcessesOfARunAskingAtOnceGetOnePki) {
+  const fs::path d = tempDir("race");
+  const PkiSpec spec{{{"rsu", true}, {"av1", false}}, 48, kUtc0};
+  std::atomic<int> made{0}, failed{0};
+  std::vector<std::thread> ts;
+  for (int i = 0; i < 6; ++i)
+    ts.emplace_back([&] {
+      try {
+        made += ensurePki(d.string(), spec);
+      } catch (const std::exception&) {
+        failed++;
+      }
+    });
+  for (auto& t : ts) t.join();
+  EXPECT_EQ(made.load(), 1);
+  EXPECT_EQ(failed.load(), 0);
+  // nothing left beside it, and the one in place is whole
+  int beside = 0;
+  for (const auto& e : fs::directory_iterator(d.parent_path()))
+    beside += e.path().filename().string().rfind(d.filename().string() + ".tmp", 0) == 0;
+  EXPECT_EQ(beside, 0);
+  EXPECT_NO_THROW(readTrustStore(d.string()));
+  EXPECT_NO_THROW(signerOf(d.string(), "av1", {1.0, kUtc0}));
+  fs::remove_all(d);
+}
