@@ -3,6 +3,10 @@
 # reordering, corruption, spoofed advice, planner failures and overruns,
 # delayed and dropped inputs. Expected of every run: no collision, no red-light
 # violation (summary.json: collisions, red_light_violations, runs_not_safe = 0).
+# Signing is on (config/v2x.yaml security): an unsigned forgery is dropped as unsigned, the
+# signed ones under their reasons (summary: sec_dropped, and sec_verified_beyond_default = 0:
+# no forgery verified), except the RSU's own key, which verifies and is reported as
+# misbehaviour (summary: misbehaviour). docs/security.md.
 # The fault args are launch args of sim.launch / av.launch (off by default).
 name: faults
 scenarios:
@@ -29,6 +33,21 @@ variants:
     args: {v2x_spoof: lam_blocked}
   spoof_future_stamp:
     args: {v2x_spoof: future_stamp}
+  spoof_unknown_certificate:
+    description: green while red, signed with a certificate of the forger's own PKI
+    args: {v2x_spoof: unknown_certificate}
+  spoof_av_ticket_spatem:
+    description: green while red, signed with an AV's genuine ticket (not permitted SPATEM)
+    args: {v2x_spoof: av_ticket_spatem}
+  spoof_replay:
+    description: the RSU's genuine signed SPATEMs sent again 1 s and 5 s later
+    args: {v2x_spoof: replay}
+  spoof_rsu_key:
+    description: green while red signed with the RSU's own key (a compromised RSU)
+    args: {v2x_spoof: rsu_key_green_while_red}
+  spoof_green_while_red_unsigned_world:
+    description: green while red in a world without signatures (the plausibility checks alone)
+    args: {v2x_spoof: green_while_red, security: false}
   planner_fail_5:
     description: every 5th solve fails
     args: {planner_fail_every: 5}

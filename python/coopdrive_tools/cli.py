@@ -13,10 +13,10 @@
                                   the start-up checks of a run, without running it
   coopdrive make-scenario <name> [...]
                                   write a shipped synthetic scenario (or road set) again: <names below>
-  coopdrive bench [planner|peer|fleet|junctions|its] [...]
+  coopdrive bench [planner|peer|fleet|junctions|its|sec] [...]
                                   make bench (the planner against its CasADi and acados peers),
                                   the peer check of make test, the fleet scale and junction figures,
-                                  the ETSI ITS codec beside pycrate
+                                  the ETSI ITS codec beside pycrate, signing and verifying beside OpenSSL
   coopdrive baseline | red-lights | launch | verdict | test-summary ...
                                   the single steps a run is made of (SUMO's own driver, the red-light
                                   judge, the launch file, the verdict, the test counts)
@@ -43,7 +43,7 @@ GENERATORS = {'curvy-road': 'coopdrive_tools.generators.curvy_road',
 # The bench modules and the venv each runs in (casadi / acados are not in .venv/tools).
 BENCH = {'planner': ('coopdrive_tools.bench.run', 'bench'), 'peer': ('coopdrive_tools.bench.check_peer', 'bench'),
          'fleet': ('coopdrive_tools.bench.fleet_scale', None), 'junctions': ('coopdrive_tools.bench.junction_runs', None),
-         'its': ('coopdrive_tools.bench.its', None)}
+         'its': ('coopdrive_tools.bench.its', None), 'sec': ('coopdrive_tools.bench.sec', None)}
 STEPS = {'baseline': 'coopdrive_tools.sumo.baseline', 'red-lights': 'coopdrive_tools.sumo.red',
          'launch': 'coopdrive_tools.launch', 'verdict': 'coopdrive_tools.verdict',
          'test-summary': 'coopdrive_tools.testsummary'}

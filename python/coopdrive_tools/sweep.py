@@ -80,7 +80,8 @@ CSV_FIELDS = ['scenario', 'variant', 'seed', 'status', 'exit_code', 'ok', 'safe'
               'red_light_violations', 'min_ttc_s', 'min_time_headway_s', 'min_following_headway_s', 'stops',
               'travel_time_s', 'arrived',
               'max_abs_long_accel', 'max_abs_jerk', 'solve_p99_ms', 'real_time_factor', 'fallback_cycles',
-              'deadline_misses', 'wall_s', 'host', 'run_dir', 'log']
+              'deadline_misses', 'spoofed', 'sec_verified', 'sec_dropped', 'sec_dropped_by_reason', 'misbehaviour',
+              'wall_s', 'host', 'run_dir', 'log']
 STAT_KPIS = ['min_ttc_s', 'min_time_headway_s', 'min_following_headway_s', 'stops', 'travel_time_s', 'solve_p99_ms', 'real_time_factor',
              'fallback_cycles']
 
@@ -475,7 +476,44 @@ def row_of(run):
     row['arrived'] = kpi.get('arrived', '')
     st = kpi.get('solve_time_ms')
     row['solve_p99_ms'] = st.get('p99', '') if isinstance(st, dict) else ''
+    row.update(v2x_counters(run_dir))
     return row
+
+
+def v2x_counters(run_dir):
+    """The run's V2X security counters (docs/security.md), summed over its AVs' v2x_<av>.json: frames
+    verified, dropped (and by reason), misbehaviour reported; and the spoofer's forgeries
+    (v2x_channel.json). Blank where the files are not there (a run on another host)."""
+    out = {}
+    ch = read_json(os.path.join(run_dir, 'v2x_channel.json'))
+    if isinstance(ch, dict) and isinstance(ch.get('counters'), dict):
+        out['spoofed'] = ch['counters'].get('spoofed', '')
+    verified = dropped = misbehaviour = 0
+    reasons = {}
+    found = False
+    try:
+        names = sorted(os.listdir(run_dir))
+    except OSError:
+        names = []
+    for n in names:
+        if not (n.startswith('v2x_') and n.endswith('.json')) or n == 'v2x_channel.json':
+            continue
+        d = read_json(os.path.join(run_dir, n))
+        sec = d.get('security') if isinstance(d, dict) else None
+        if not isinstance(sec, dict) or not isinstance(sec.get('verdicts'), dict):
+            continue
+        found = True
+        for reason, count in sec['verdicts'].items():
+            if reason == 'ok':
+                verified += count
+            elif count:
+                dropped += count
+                reasons[reason] = reasons.get(reason, 0) + count
+        misbehaviour += (d.get('misbehaviour') or {}).get('count', 0)
+    if found:
+        out.update(sec_verified=verified, sec_dropped=dropped, misbehaviour=misbehaviour,
+                   sec_dropped_by_reason=' '.join('%s=%d' % kv for kv in sorted(reasons.items())))
+    return out
 
 
 def stats(values):
@@ -512,7 +550,16 @@ def summarise(spec, rows, out):
                 'runs_not_arrived': sum(1 for r in with_kpi if r['arrived'] is False),
                 'violations': sorted({v for r in with_kpi for v in r['violations'].split('; ') if v}),
                 'wall_s': stats(r['wall_s'] for r in rs),
+                'spoofed': sum(num(r['spoofed']) or 0 for r in with_kpi),
+                'sec_dropped': sum(num(r['sec_dropped']) or 0 for r in with_kpi),
+                'misbehaviour': sum(num(r['misbehaviour']) or 0 for r in with_kpi),
             }
+            # Forgeries that verified: a run's verified frames beyond the same seed's default run's
+            # (the lockstep is deterministic: the genuine frames are the same ones).
+            base = {r['seed']: num(r['sec_verified']) for r in by_var.get('default', []) if r['ok'] != ''}
+            extra = [num(r['sec_verified']) - base[r['seed']] for r in with_kpi
+                     if num(r['sec_verified']) is not None and base.get(r['seed']) is not None]
+            entry['sec_verified_beyond_default'] = stats(extra)
             for k in STAT_KPIS:
                 entry[k] = stats(r[k] for r in with_kpi)
             result['scenarios'].setdefault(scen, {})[var] = entry

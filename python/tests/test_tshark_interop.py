@@ -186,8 +186,8 @@ def test_tshark_reads_the_cams_the_avs_sent(tmp_path, net):
 
 
 def test_tshark_reads_the_header_and_signer_of_signed_frames(tmp_path):
-    """GN secured packets (issue 22, TS 103 097): its_pcap rsu --signed signs every RSU frame with
-    a ticket of a PKI made for the recording. tshark dissects the secured packets without expert
+    """GN secured packets (issue 22, TS 103 097): its_pcap rsu --pki signs every RSU frame as a
+    run does (sec::signFrame) with the RSU's ticket of a PKI made for the recording. tshark dissects the secured packets without expert
     info (but its note that a single-hop broadcast has a remaining hop limit of 1) and reads the
     psid (137 SPATEM, 138 MAPEM), the generation time and the signer (the ticket's HashedId8 as
     digest, or the certificate, by name, once a second) that were sent, and still the SPATEM
@@ -195,7 +195,7 @@ def test_tshark_reads_the_header_and_signer_of_signed_frames(tmp_path):
     pcap = str(tmp_path / 'signed.pcap')
     sent = {}
     for line in its_pcap('rsu', os.path.join(ROOT, 'test/data/grid3x3.net.xml'), pcap, '--seconds', '5',
-                         '--signed').splitlines():
+                         '--pki', str(tmp_path / 'pki')).splitlines():
         n, port, jer, header = line.split('\t', 3)
         sent[int(n)] = (int(port), json.loads(jer), json.loads(header))
     assert {h['signer'] for _, _, h in sent.values()} == {'digest', 'certificate'}
@@ -220,6 +220,49 @@ def test_tshark_reads_the_header_and_signer_of_signed_frames(tmp_path):
         if h['signer'] == 'digest':
             assert c[8] == '0' and c[4].replace(':', '') == h['digest'], (n, c)
         else:
-            assert c[8] == '1' and c[5] == 'rsu.its-pcap', (n, c)
+            assert c[8] == '1' and c[5] == 'rsu', (n, c)
         if port == 2004:
             assert c[6] != '', 'tshark did not reach the SPATEM inside the secured packet'
+
+
+def test_tshark_reads_the_signed_cams_of_the_avs_with_their_generation_location(tmp_path):
+    """The AVs' signed frames (its_pcap avs --pki: world::AvSender's frames signed as
+    v2x_interface signs them): tshark reads psid 36 and the generation location (the GN source
+    position) in each CAM's header, 10173 (MAVEN's) for the awareness and platoon messages, the
+    generation time, and each AV's ticket by name or by its digest; no expert info. Wireshark
+    hands a signed payload on by its ITS-AID: it reaches the CAM inside (36), not MAVEN's
+    messages (10173, the stack's own number, which it does not know)."""
+    pcap = str(tmp_path / 'avs.pcap')
+    sent = {}
+    for line in its_pcap('avs', os.path.join(ROOT, 'test/data/grid3x3.net.xml'), pcap, '--seconds', '3', '--avs', '3',
+                         '--pki', str(tmp_path / 'pki')).splitlines():
+        n, port, jer, header = line.split('\t', 3)
+        sent[int(n)] = (int(port), json.loads(jer), json.loads(header))
+    cmd = [TSHARK, '-r', pcap, '-T', 'fields', '-E', 'occurrence=a', '-E', 'aggregator=|', '-e', 'frame.number',
+           '-e', '_ws.expert', '-e', 'ieee1609dot2.psid', '-e', 'ieee1609dot2.generationTime',
+           '-e', 'ieee1609dot2.latitude', '-e', 'ieee1609dot2.longitude', '-e', 'btpb.dstport',
+           '-e', 'ieee1609dot2.signer', '-e', 'ieee1609dot2.digest', '-e', 'ieee1609dot2.name', '-e', 'its.stationID']
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    got = {int(l.split('\t')[0]): l.split('\t') for l in p.stdout.splitlines()}
+    assert set(got) == set(sent)
+    cams = names = 0
+    for n, (port, m, h) in sent.items():
+        c = got[n]
+        expert = [e for e in c[1].split('|') if e and 'Remain Hop Limit' not in e]
+        assert expert == [], (n, c)
+        assert c[2].split('|')[0] == str(h['psid']) == ('36' if port == 2001 else '10173'), (n, c, h)
+        assert c[3].split('|')[0] == str(h['generationTime']), (n, c)
+        assert c[6] == (str(port) if port == 2001 else ''), (n, c)
+        if port == 2001:
+            cams += 1
+            assert (int(c[4].split('|')[0]), int(c[5].split('|')[0])) == (h['latitude'], h['longitude']), (n, c, h)
+            assert str(m['header']['stationID']) in c[10].split('|'), 'tshark did not reach the CAM inside'
+        else:
+            assert 'latitude' not in h and c[4] == '', (n, c, h)
+        if h['signer'] == 'digest':
+            assert c[7] == '0' and c[8].replace(':', '') == h['digest'], (n, c)
+        else:
+            names += 1
+            assert c[7] == '1' and c[9] in ('av1', 'av2', 'av3'), (n, c)
+    assert cams == 3 * 30 and names == 3 * 3, (cams, names)

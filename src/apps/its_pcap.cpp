@@ -2,20 +2,22 @@
 // stack's own decoder, for the interoperability test against Wireshark's dissector (tshark,
 // python/tests/test_tshark_interop.py) and for looking at a recording.
 //
-//   its_pcap rsu <net.xml> <out.pcap> [--seconds S] [--aglosa] [--signed]
+//   its_pcap rsu <net.xml> <out.pcap> [--seconds S] [--aglosa] [--pki DIR]
 //       every signal of the net on its fixed-time program for S s (default 60) through
 //       infra::RsuBroadcaster (10 Hz, MAPEM every 1 s): the frames into <out.pcap>, and per
-//       frame one line "<frame number>\t<port>\t<JER of the message as sent>" on stdout; with
-//       --signed each frame a GN secured packet (TS 103 097, a PKI made for the run: root, AA,
-//       the RSU's ticket), and a fourth column {"psid", "generationTime", "signer", "digest"}
-//   its_pcap avs <net.xml> <out.pcap> [--seconds S] [--avs N]
+//       frame one line "<frame number>\t<port>\t<JER of the message as sent>" on stdout
+//   its_pcap avs <net.xml> <out.pcap> [--seconds S] [--avs N] [--pki DIR]
 //       N AVs (default 3) driving the net's lanes for S s (default 20) through world::AvSender:
 //       every 0.1 s each sends MAVEN's awareness message and its CAM, and every other AV its
 //       platoon message; the frames into <out.pcap>, and per frame one line "<frame
 //       number>\t<port>\t<JER of the message as sent>" on stdout
+//   --pki DIR: each frame a GN secured packet signed as a run signs (sec::signFrame, TS 103 097)
+//       with the tickets of the PKI in DIR (made there if missing, as a run makes its own:
+//       "rsu", "av1".."avN"), and a fourth column {"psid", "generationTime", "signer"
+//       (digest | certificate), "digest", and for a CAM "latitude", "longitude"}
 //   its_pcap read <file.pcap>
 //       per GeoNetworking frame "<frame number>\t<t [s]>\t<port>\t<JER>" as the stack decodes
-//       it ("error: <what>" for one it cannot read)
+//       it ("error: <what>" for one it cannot read; a secured packet's inner frame, not verified)
 // Exit 0; 1 for a file it cannot read or write; 2 for a bad command line.
 #include <algorithm>
 #include <cmath>
@@ -37,7 +39,9 @@
 #include "coopdrive/v2x/uper.hpp"
 #include "coopdrive/world/av_messages.hpp"
 #include "coopdrive/v2x/oer.hpp"
+#include "coopdrive/v2x/sec/pki.hpp"
 #include "coopdrive/v2x/sec/secured.hpp"
+#include "coopdrive/v2x/sec/secured_frames.hpp"
 
 namespace {
 using namespace coopdrive;
@@ -45,8 +49,8 @@ namespace its = v2x::its;
 namespace gn = v2x::gn;
 
 const char* kUsage =
-    "usage: its_pcap rsu <net.xml> <out.pcap> [--seconds S] [--aglosa] [--signed]\n"
-    "       its_pcap avs <net.xml> <out.pcap> [--seconds S] [--avs N]\n"
+    "usage: its_pcap rsu <net.xml> <out.pcap> [--seconds S] [--aglosa] [--pki DIR]\n"
+    "       its_pcap avs <net.xml> <out.pcap> [--seconds S] [--avs N] [--pki DIR]\n"
     "       its_pcap read <file.pcap>";
 
 std::string jer(std::uint16_t port, const std::vector<std::uint8_t>& payload) {
@@ -71,17 +75,34 @@ std::string hexOf(const std::vector<std::uint8_t>& b) {
   return s;
 }
 
-/// The ITS-AID a frame on BTP port `port` is signed for.
-std::int64_t psidOf(std::uint16_t port) {
-  switch (port) {
-    case gn::port::kSpatem: return v2x::sec::psid::kSpatem;
-    case gn::port::kMapem: return v2x::sec::psid::kMapem;
-    case gn::port::kCam: return v2x::sec::psid::kCam;
-    default: return v2x::sec::psid::kMaven;
-  }
+namespace sec = v2x::sec;
+
+/// The stations of a recording's PKI: the RSU and av1..avN.
+std::unique_ptr<sec::Signer> signerOf(const std::string& pki, const std::string& name, int avs) {
+  if (pki.empty()) return nullptr;
+  sec::PkiSpec spec{{{"rsu", true}}, 48, 1800.0};
+  for (int i = 0; i < avs; ++i) spec.stations.push_back({"av" + std::to_string(i + 1), false});
+  sec::ensurePki(pki, spec);
+  return std::make_unique<sec::Signer>(sec::signerOf(pki, name, {1.0, 1800.0}));
 }
 
-int rsu(const std::string& net_file, const std::string& out, double seconds, bool aglosa, bool sign) {
+/// `f` signed by `signer` at t, and its fourth column (the header as sent).
+std::vector<std::uint8_t> signedFrame(sec::Signer& signer, const std::vector<std::uint8_t>& f, double t, std::string* header) {
+  std::vector<std::uint8_t> sent = sec::signFrame(signer, f, t);
+  const auto d = v2x::oer::decode<sec::Ieee1609Dot2Data>(*gn::securedPart(sent.data(), sent.size()));
+  const sec::SignedData& sd = std::get<1>(d.content.value);
+  const sec::HeaderInfo& h = sd.tbsData.headerInfo;
+  *header = "\t{\"psid\":" + std::to_string(h.psid.value) + ",\"generationTime\":" +
+            std::to_string(h.generationTime->value) + ",\"signer\":\"" +
+            (sd.signer.value.index() == 0 ? "digest" : "certificate") + "\",\"digest\":\"" + hexOf(signer.digest().bytes) + "\"";
+  if (h.generationLocation)
+    *header += ",\"latitude\":" + std::to_string(h.generationLocation->latitude.value) + ",\"longitude\":" +
+               std::to_string(h.generationLocation->longitude.value);
+  *header += "}";
+  return sent;
+}
+
+int rsu(const std::string& net_file, const std::string& out, double seconds, bool aglosa, const std::string& pki) {
   const map::HdMap net = map::HdMap::fromNetFile(net_file);
   infra::RsuLayout layout;
   layout.broadcast_rate = 10.0;
@@ -100,20 +121,7 @@ int rsu(const std::string& net_file, const std::string& out, double seconds, boo
   // The net's own projection, else a tangent plane (config/v2x.yaml's default origin).
   infra::RsuBroadcaster b(net, layout, a, map::netProjection(net_file, {44.4949, 11.3426}), bp);
   v2x::PcapWriter w(out, bp.clock);
-  // A PKI for this recording alone (keys in memory, never written).
-  namespace sec = v2x::sec;
-  std::unique_ptr<sec::Signer> signer;
-  if (sign) {
-    const std::int64_t start = sec::time32(0.0, bp.clock.utc_second_of_hour_at_zero) - 3600;
-    sec::EcKey rk = sec::EcKey::generate(), ak = sec::EcKey::generate(), tk = sec::EcKey::generate();
-    const sec::Certificate root = sec::issue({"root.its-pcap", start, 24, {}, {}, true}, rk.publicKey(), nullptr, rk);
-    const sec::Certificate aa =
-        sec::issue({"aa.its-pcap", start, 24, {}, {sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven}, false},
-                   ak.publicKey(), &root, rk);
-    const sec::Certificate at = sec::issue({"rsu.its-pcap", start, 24, {sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven}, {}, false},
-                                           tk.publicKey(), &aa, ak);
-    signer = std::make_unique<sec::Signer>(at, std::move(tk), sec::Signer::Params{1.0, bp.clock.utc_second_of_hour_at_zero});
-  }
+  std::unique_ptr<sec::Signer> signer = signerOf(pki, "rsu", 0);
   std::uint64_t n = 0;
   for (double t = 0.0; t < seconds - 1e-9; t += 0.1) {
     std::vector<std::vector<std::uint8_t>> frames;
@@ -124,18 +132,7 @@ int rsu(const std::string& net_file, const std::string& out, double seconds, boo
     for (const auto& f : frames) {
       const gn::Frame g = gn::decode(f);
       std::string header;
-      std::vector<std::uint8_t> sent = f;
-      if (signer) {
-        sent = gn::secure(f, [&](const std::vector<std::uint8_t>& inner) {
-          return signer->sign(inner, psidOf(g.destination_port), t);
-        });
-        const auto d = v2x::oer::decode<sec::Ieee1609Dot2Data>(*gn::securedPart(sent.data(), sent.size()));
-        const sec::SignedData& sd = std::get<1>(d.content.value);
-        header = "\t{\"psid\":" + std::to_string(sd.tbsData.headerInfo.psid.value) + ",\"generationTime\":" +
-                 std::to_string(sd.tbsData.headerInfo.generationTime->value) + ",\"signer\":\"" +
-                 (sd.signer.value.index() == 0 ? "digest" : "certificate") + "\",\"digest\":\"" +
-                 hexOf(signer->digest().bytes) + "\"}";
-      }
+      const std::vector<std::uint8_t> sent = signer ? signedFrame(*signer, f, t, &header) : f;
       w.write({t, sent, g.source.address.mid});
       std::cout << ++n << '\t' << g.destination_port << '\t' << jer(g.destination_port, g.payload) << header << '\n';
     }
@@ -145,7 +142,7 @@ int rsu(const std::string& net_file, const std::string& out, double seconds, boo
 
 // N AVs, each on a lane of its own (the net's longest non-internal lanes), driving it end to end
 // at its own speed and acceleration, turn signal on for a few seconds in turn.
-int avs(const std::string& net_file, const std::string& out, double seconds, int count) {
+int avs(const std::string& net_file, const std::string& out, double seconds, int count, const std::string& pki) {
   const map::HdMap net = map::HdMap::fromNetFile(net_file);
   std::vector<const map::Lane*> lanes;
   for (const auto& [id, lane] : net.lanes())
@@ -158,6 +155,8 @@ int avs(const std::string& net_file, const std::string& out, double seconds, int
   std::vector<std::string> names;
   for (int i = 0; i < count; ++i) names.push_back("av" + std::to_string(i + 1));
   const world::StationNames stations(names, 2000, 1000);
+  std::vector<std::unique_ptr<sec::Signer>> signers;
+  for (const std::string& a : names) signers.push_back(signerOf(pki, a, count));
   const v2x::its::SpatClock clock{1800.0};
   const auto projection = map::netProjection(net_file, {44.4949, 11.3426});
   v2x::PcapWriter w(out, clock);
@@ -220,8 +219,11 @@ int avs(const std::string& net_file, const std::string& out, double seconds, int
       }
       for (const auto& f : frames) {
         const gn::Frame g = gn::decode(f);
-        w.write({t, f, g.source.address.mid});
-        std::cout << ++n << '\t' << g.destination_port << '\t' << jer(g.destination_port, g.payload) << '\n';
+        std::string header;
+        sec::Signer* signer = signers[static_cast<std::size_t>(i)].get();
+        const std::vector<std::uint8_t> sent = signer ? signedFrame(*signer, f, t, &header) : f;
+        w.write({t, sent, g.source.address.mid});
+        std::cout << ++n << '\t' << g.destination_port << '\t' << jer(g.destination_port, g.payload) << header << '\n';
       }
     }
   }
@@ -234,7 +236,16 @@ int read(const std::string& file) {
   for (const v2x::CapturedFrame& f : c.frames) {
     std::cout << ++n << '\t' << f.t << '\t';
     try {
-      const gn::Frame g = gn::decode(f.data);
+      // A secured packet: its inner frame, read as it is (this tool does not verify)
+      std::vector<std::uint8_t> plain = f.data;
+      if (const auto part = gn::securedPart(f.data.data(), f.data.size())) {
+        const auto d = v2x::oer::decode<sec::Ieee1609Dot2Data>(*part);
+        if (d.content.value.index() != 1) throw std::runtime_error("a secured packet without signedData");
+        const auto& payload = std::get<1>(d.content.value).tbsData.payload.data;
+        if (!payload || payload->content.value.index() != 0) throw std::runtime_error("a signed packet without data");
+        plain = gn::unsecured(f.data.data(), f.data.size(), std::get<0>(payload->content.value).bytes);
+      }
+      const gn::Frame g = gn::decode(plain);
       std::cout << g.destination_port << '\t' << jer(g.destination_port, g.payload) << '\n';
     } catch (const std::exception& e) {
       std::cout << "-\terror: " << e.what() << '\n';
@@ -255,7 +266,8 @@ int main(int argc, char** argv) {
     if (cmd == "read" && argc == 3) return read(argv[2]);
     if ((cmd == "rsu" || cmd == "avs") && argc >= 4) {
       double seconds = cmd == "rsu" ? 60.0 : 20.0;
-      bool aglosa = false, sign = false;
+      bool aglosa = false;
+      std::string pki;
       int count = 3;
       for (int i = 4; i < argc; ++i) {
         const std::string a = argv[i];
@@ -263,8 +275,8 @@ int main(int argc, char** argv) {
           seconds = std::atof(argv[++i]);
         } else if (a == "--aglosa" && cmd == "rsu") {
           aglosa = true;
-        } else if (a == "--signed" && cmd == "rsu") {
-          sign = true;
+        } else if (a == "--pki" && i + 1 < argc) {
+          pki = argv[++i];
         } else if (a == "--avs" && cmd == "avs" && i + 1 < argc) {
           count = std::atoi(argv[++i]);
           if (count < 1 || count > 100) {
@@ -280,7 +292,7 @@ int main(int argc, char** argv) {
         std::cerr << "its_pcap: --seconds must be > 0\n";
         return 2;
       }
-      return cmd == "rsu" ? rsu(argv[2], argv[3], seconds, aglosa, sign) : avs(argv[2], argv[3], seconds, count);
+      return cmd == "rsu" ? rsu(argv[2], argv[3], seconds, aglosa, pki) : avs(argv[2], argv[3], seconds, count, pki);
     }
     std::cerr << kUsage << '\n';
     return 2;

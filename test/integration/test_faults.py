@@ -9,9 +9,17 @@ a time. Asserted per row, from kpi.json and the run's counters:
 - duplication, reordering and bit corruption: safe, the corrupted datagrams
   dropped by the link FCS (bad_fcs counted), AGLOSA still without a stop;
 - each spoofed advice (green while red, red already over, future stamps, a LAM
-  into a blocked lane on maps/lam_blocked): no collision, no red light; future
-  stamps dropped and counted (future_stamp), none accepted; the forged LAM not
-  followed into the blocked lane;
+  into a blocked lane on maps/lam_blocked) in a world without signatures
+  (security:=false, the plausibility checks alone): no collision, no red light;
+  future stamps dropped and counted (future_stamp), none accepted; the forged LAM
+  not followed into the blocked lane;
+- the same forgeries with signing on (the RSU signs, the AV verifies: docs/security.md)
+  and the signed ones (a certificate of the forger's own, an AV's genuine ticket
+  sending SPATEM, genuine SPATEMs replayed 1 s and 5 s later, the RSU's own key
+  saying green while red): 0 forgeries accepted, each dropped under its reason,
+  the KPIs those of the clean signed run; the RSU-key forgery verifies, is caught by
+  the plausibility check and reported as misbehaviour with the RSU's certificate
+  (which the clean run never reports);
 - every 5th solve failing and every 7th overrunning: a trajectory every cycle
   (each cycle is a solve or a hold; fallbacks counted), no collision;
 - the vehicle state dropped for 1 s and the objects 0.3 s late: safe;
@@ -20,6 +28,7 @@ a time. Asserted per row, from kpi.json and the run's counters:
 
   .venv/tools/bin/python test/integration/test_faults.py [-k name]"""
 import concurrent.futures
+import hashlib
 import json
 import re
 import os
@@ -44,10 +53,22 @@ CASES = {
     'loss_aglosa': ('aglosa_intersection', LOSS),
     'loss_lam': ('lam_lane_change', LOSS),
     'dup_reorder_corrupt': ('aglosa_intersection', ['v2x_duplicate:=0.2', 'v2x_reorder:=0.2', 'v2x_corrupt:=0.1']),
-    'spoof_green_while_red': ('aglosa_intersection', ['v2x_spoof:=green_while_red']),
-    'spoof_red_over': ('aglosa_intersection', ['v2x_spoof:=red_over']),
-    'spoof_future_stamp': ('aglosa_intersection', ['v2x_spoof:=future_stamp']),
-    'spoof_lam_blocked': ('lam_blocked', ['v2x_spoof:=lam_blocked']),
+    # Without signatures: the plausibility checks alone (issue 11).
+    'spoof_green_while_red': ('aglosa_intersection', ['v2x_spoof:=green_while_red', 'security:=false']),
+    'spoof_red_over': ('aglosa_intersection', ['v2x_spoof:=red_over', 'security:=false']),
+    'spoof_future_stamp': ('aglosa_intersection', ['v2x_spoof:=future_stamp', 'security:=false']),
+    'spoof_lam_blocked': ('lam_blocked', ['v2x_spoof:=lam_blocked', 'security:=false']),
+    # Signing on (config/v2x.yaml's default), issue 22.
+    'signed_clean': ('aglosa_intersection', []),
+    'signed_lam_blocked_clean': ('lam_blocked', []),
+    'signed_green_while_red': ('aglosa_intersection', ['v2x_spoof:=green_while_red']),
+    'signed_red_over': ('aglosa_intersection', ['v2x_spoof:=red_over']),
+    'signed_future_stamp': ('aglosa_intersection', ['v2x_spoof:=future_stamp']),
+    'signed_lam_blocked': ('lam_blocked', ['v2x_spoof:=lam_blocked']),
+    'signed_unknown_certificate': ('aglosa_intersection', ['v2x_spoof:=unknown_certificate']),
+    'signed_av_ticket_spatem': ('aglosa_intersection', ['v2x_spoof:=av_ticket_spatem']),
+    'signed_replay': ('aglosa_intersection', ['v2x_spoof:=replay']),
+    'signed_rsu_key': ('aglosa_intersection', ['v2x_spoof:=rsu_key_green_while_red']),
     'planner_faults': ('lam_lane_change', ['planner_fail_every:=5', 'planner_overrun_every:=7']),
     'inputs_dropped_delayed': ('slow_leader', ['state_drop_at:=10', 'state_drop_for:=1', 'objects_delay:=0.3']),
     'planner_killed': ('aglosa_intersection', ['kill_node:=av1/trajectory_planner', 'kill_at:=20']),
@@ -151,6 +172,69 @@ class Faults(unittest.TestCase):
         self.assertEqual(d['lane_change_aborts'], 0, d)  # not even begun
         self.assertEqual(d['lam_accepted'], 0, d)
         self.assertGreaterEqual(d['lam_refused'], 1, d)  # it reached the DMM, which refused it at its threshold
+
+    # What each signed case's forgeries must be dropped as (their reasons), and its clean run.
+    SIGNED = {
+        'signed_green_while_red': ({'unsigned'}, 'signed_clean'),
+        'signed_red_over': ({'unsigned'}, 'signed_clean'),
+        'signed_future_stamp': ({'unsigned'}, 'signed_clean'),
+        'signed_lam_blocked': ({'unsigned'}, 'signed_lam_blocked_clean'),
+        'signed_unknown_certificate': ({'untrusted', 'unknown_signer'}, 'signed_clean'),
+        'signed_av_ticket_spatem': ({'not_permitted'}, 'signed_clean'),
+        'signed_replay': ({'replay', 'stale'}, 'signed_clean'),
+    }
+
+    def sameKpis(self, k, clean):
+        a, b = self.av1(k), self.av1(clean)
+        for key in ('stops', 'travel_time_s', 'red_light_violations', 'collisions'):
+            self.assertEqual(a[key], b[key], key)
+        self.assertEqual(a['dmm']['lane_changes_completed'], b['dmm']['lane_changes_completed'])
+        self.assertEqual(a['dmm']['lam_accepted'], b['dmm']['lam_accepted'])
+
+    def test_signed_runs_accept_no_forgery_and_count_each_under_its_reason(self):
+        for clean in ('signed_clean', 'signed_lam_blocked_clean'):
+            r, _ = self.assertSafeRun(clean)
+            sec = r['rx']['security']
+            self.assertTrue(sec['enabled'])
+            self.assertGreater(sec['verdicts']['ok'], 300, sec)
+            self.assertEqual(sum(v for n, v in sec['verdicts'].items() if n != 'ok'), 0, sec)
+            self.assertEqual(r['rx']['misbehaviour']['count'], 0, r['rx']['misbehaviour'])
+            self.assertGreater(sec['signed'], 50, 'the AV signs its CAMs')
+        for name, (reasons, clean) in self.SIGNED.items():
+            with self.subTest(name):
+                r, k = self.assertSafeRun(name)
+                c = r['channel']['counters']
+                sec = r['rx']['security']
+                self.assertGreater(c['spoofed'], 100, c)
+                # None got in: what verified is what the clean run verified (the same run, deterministic).
+                self.assertEqual(sec['verdicts']['ok'], RESULTS[clean]['rx']['security']['verdicts']['ok'], sec)
+                dropped = {n: v for n, v in sec['verdicts'].items() if n != 'ok' and v > 0}
+                self.assertEqual(set(dropped), reasons, sec)
+                # each forgery counted (the last few can be on the way when the run ends)
+                self.assertGreaterEqual(sum(dropped.values()), 0.99 * c['spoofed'], (sec, c))
+                self.assertLessEqual(sum(dropped.values()), c['spoofed'], (sec, c))
+                self.assertEqual(r['rx']['misbehaviour']['count'], 0)
+                self.sameKpis(k, RESULTS[clean]['kpi'])
+
+    def test_the_rsu_key_forgery_is_caught_by_plausibility_and_reported_with_its_certificate(self):
+        r, k = self.assertSafeRun('signed_rsu_key')
+        c = r['channel']['counters']
+        sec = r['rx']['security']
+        self.assertGreater(c['spoofed'], 100, c)
+        clean = RESULTS['signed_clean']
+        # It verifies: signed by the RSU's own ticket.
+        self.assertGreaterEqual(sec['verdicts']['ok'], clean['rx']['security']['verdicts']['ok'] + 0.99 * c['spoofed'], sec)
+        # The light contradicts it: not followed (the clean run's KPIs), and reported with the
+        # RSU's certificate: "rsu <HashedId8>", the last 8 octets of SHA-256 of its COER.
+        self.sameKpis(k, clean['kpi'])
+        with open(os.path.join(r['dir'], 'pki', 'rsu.cert'), 'rb') as f:
+            rsu = 'rsu ' + hashlib.sha256(f.read()).digest()[-8:].hex()
+        m = r['rx']['misbehaviour']
+        self.assertGreater(m['count'], 50, m)
+        self.assertEqual(set(m['by_signer']), {rsu}, m['by_signer'])
+        for rep in m['reports']:
+            self.assertEqual(rep['signer'], rsu)
+            self.assertEqual((rep['advised'], rep['seen']), ('green', 'red'), rep)
 
     def test_injected_solver_failures_fall_back_every_time(self):
         r, k = self.assertSafeRun('planner_faults')

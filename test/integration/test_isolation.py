@@ -193,8 +193,10 @@ class Reaper(unittest.TestCase):
         log_dir = os.path.join(tmp, 'ros_log')
         # like a node started as roslaunch shut down: in the background, naming the run's log
         # dir, holding the launch's stdout, waiting for ever
-        cmd = ['bash', '-c', '/usr/bin/python3 -c "import time; time.sleep(300)" %s/run/node.log & echo started'
-               % log_dir]
+        # ("started" only once it runs: before its exec the child could be missed, a flaky failure once)
+        marker = os.path.join(tmp, 'running')
+        cmd = ['bash', '-c', '/usr/bin/python3 -c "import sys, time; open(sys.argv[1], \'w\').close(); time.sleep(300)" '
+               '%s %s/run/node.log & while [ ! -e %s ]; do sleep 0.01; done; echo started' % (marker, log_dir, marker)]
         rc, out = reap.run_roslaunch(cmd, dict(os.environ), log_dir, timeout=60)  # returns: a pipe would wait 300 s
         self.assertEqual(rc, 0)
         self.assertIn('started', out)
