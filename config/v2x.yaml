@@ -30,7 +30,9 @@ channel:                 # the radio between AVs and from the RSU (v2x_channel n
   reorder_delay: 0.2     # [s] (> 0)
   corrupt: 0.0           # [0, 1] probability one random bit of a delivery is flipped (the CRC drops it)
   spoof: none            # [-] a spoofing sender in range forging from each RSU GLOSA datagram:
-                         #     none | green_while_red | red_over | lam_blocked | future_stamp
+                         #     none | green_while_red | red_over | lam_blocked | future_stamp (unsigned) |
+                         #     unknown_certificate | av_ticket_spatem | av_ticket_lam | replay |
+                         #     rsu_key_green_while_red (signed: docs/security.md)
 max_future_skew: 2.0     # [s] v2x_interface drops a message stamped later than its clock + this (counted as
                          #     future_stamp). Not less: in a loaded lockstep run at 12x real time a receiver's
                          #     /clock lags the sender's by up to ~0.6 s (0.5 s dropped 12-48 genuine GLOSA per run)
@@ -39,7 +41,7 @@ security:                # signed messages (ETSI TS 103 097 on IEEE 1609.2, docs
                          #     drops what fails (counted by reason in v2x_<av>.json); false: nothing signed or verified
   certificate_interval: 1.0  # [s] a station's ticket in full this often (and on its first message), else its HashedId8
   max_age: 2.0           # [s] a message's generation time within this of the receiver's clock (TS 103 097: 2 s)
-  replay_window: 10.0    # [s] genuine messages remembered: the same signed message again is a replay
+  replay_window: 10.0    # [s] genuine messages remembered: the same signed message again is a replay (>= 2 max_age)
   validity_hours: 48     # [h] the run's certificates (coopdrive_pki), from an hour before simulation time 0
 its:                     # the ETSI messages on the wire (docs/v2x_wire_format.md "ETSI ITS messages")
   rsu_station_id: 1000   # [-] the RSU's ItsPduHeader.stationID and GN_ADDR MID (0..2147483647)

@@ -23,7 +23,7 @@
   <arg name="v2x_duplicate" default="" doc="fault: override config/v2x.yaml's channel/duplicate (probability)"/>
   <arg name="v2x_reorder" default="" doc="fault: override channel/reorder (probability)"/>
   <arg name="v2x_corrupt" default="" doc="fault: override channel/corrupt (probability of one flipped bit)"/>
-  <arg name="v2x_spoof" default="" doc="fault: override channel/spoof (none, green_while_red, red_over, lam_blocked, future_stamp; signed: unknown_certificate, av_ticket_spatem, replay, rsu_key_green_while_red)"/>
+  <arg name="v2x_spoof" default="" doc="fault: override channel/spoof (none, green_while_red, red_over, lam_blocked, future_stamp; signed: unknown_certificate, av_ticket_spatem, av_ticket_lam, replay, rsu_key_green_while_red)"/>
   <arg name="security" default="" doc="override config/v2x.yaml's security/enabled (true: signed frames, verified; false: nothing signed)"/>
   <arg name="pki_dir" default="$(arg output_dir)/pki" doc="the run's PKI (root CA, AA, a ticket per RSU and AV; docs/security.md): made there by the first node that needs it"/>
   <arg name="kill_node" default="" doc="fault: the node (e.g. av1/trajectory_planner) scripts/fault_killer.py kills at kill_at"/>

@@ -39,6 +39,9 @@ variants:
   spoof_av_ticket_spatem:
     description: green while red, signed with an AV's genuine ticket (not permitted SPATEM)
     args: {v2x_spoof: av_ticket_spatem}
+  spoof_av_ticket_lam:
+    description: the forged LAM into the blocked lane, signed with an AV's genuine ticket (only the RSU may)
+    args: {v2x_spoof: av_ticket_lam}
   spoof_replay:
     description: the RSU's genuine signed SPATEMs sent again 1 s and 5 s later
     args: {v2x_spoof: replay}

@@ -46,7 +46,7 @@ def test_init_makes_a_pki_whose_chain_verifies_with_openssl(tmp_path):
     cert = M.Ieee1609Dot2.Certificate
     tbs_t = M.Ieee1609Dot2.ToBeSignedCertificate
     issuer_of = {'root': None, 'aa': 'root', 'rsu': 'aa', 'av1': 'aa', 'av2': 'aa'}
-    perms = {'rsu': [137, 138, 10173], 'av1': [36, 10173], 'av2': [36, 10173]}
+    perms = {'rsu': [137, 138, 10174], 'av1': [36, 10173], 'av2': [36, 10173]}
     for name, issuer in issuer_of.items():
         raw = open(os.path.join(d, name + '.cert'), 'rb').read()
         cert.from_coer(raw)

@@ -20,7 +20,7 @@ from pycrate_asn1dir import ITS_IEEE1609_2 as M
 from coopdrive_tools import ROOT, cpp
 
 OPENSSL = shutil.which('openssl')
-PSID = {2001: 36, 2004: 137, 2003: 138, 2191: 10173, 2192: 10173}
+PSID = {2001: 36, 2004: 137, 2003: 138, 2190: 10174, 2191: 10173, 2192: 10173}
 
 
 def its_pcap(*args):
@@ -106,7 +106,7 @@ def test_pycrate_reads_and_openssl_verifies_the_signed_frames(tmp_path, who):
         else:
             assert signer_kind == 'digest'
             name = by_digest[signer]  # a ticket of the PKI
-        assert name == ('rsu' if who == 'rsu' else name) and name not in ('root', 'aa')
+        assert name == 'rsu' if who == 'rsu' else name in ('av1', 'av2'), (k, name)
         if k % 7 and signer_kind == 'digest':
             continue  # every 7th and each with its ticket through OpenSSL (a process each)
         tbs_t.set_val(sd['tbsData'])

@@ -4,7 +4,7 @@
 //       a root CA, an authorization authority and one authorization ticket per station into
 //       <dir> (created; it must not hold a PKI yet): <name>.cert (COER) and <name>.key.pem (the
 //       private key, 0600) for root, aa and every station, and trust.txt (the trust store: the
-//       root and the AA). A station named rsu* gets SPATEM, MAPEM and MAVEN's ITS-AID; any other
+//       root and the AA). A station named rsu* gets SPATEM, MAPEM and MAVEN's LAM (10174); any other
 //       (an AV) CA and MAVEN's. Valid from an hour before simulation time 0 for H hours (48).
 //   coopdrive_pki show <file.cert>
 //       its JER and HashedId8

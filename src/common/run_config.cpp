@@ -60,6 +60,10 @@ V2xConfig readV2xConfig(const ParamSource& p) {
   positive(c.security.certificate_interval, "certificate_interval [s]");
   positive(c.security.max_age, "max_age [s]");
   positive(c.security.replay_window, "replay_window [s]");
+  // A replay within ±max_age of its generation must still find the original in the window.
+  if (c.security.replay_window < 2.0 * c.security.max_age)
+    throw std::invalid_argument("v2x.yaml: security/replay_window must be >= 2 * security/max_age [s], got " +
+                                std::to_string(c.security.replay_window) + " < 2 * " + std::to_string(c.security.max_age));
   if (c.security.validity_hours < 1 || c.security.validity_hours > 65535)
     throw std::invalid_argument("v2x.yaml: security/validity_hours must be 1..65535 [h], got " +
                                 std::to_string(c.security.validity_hours));

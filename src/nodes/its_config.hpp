@@ -4,6 +4,7 @@
 // simulation's UTC clock, the RSU's parameters and the AV's MAPEM matching. Shared by
 // rsu_emulator, v2x_interface and v2x_channel (its spoofer), so they agree on all of it.
 #include <cmath>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -118,7 +119,13 @@ inline v2x::sec::FrameVerifier runVerifier(const common::V2xConfig& c, const map
   if (!c.security.enabled) return v2x::sec::FrameVerifier(v2x::sec::Verifier({}, {}, p), false);
   ensureRunPki(c, scenario, dir);
   const v2x::sec::TrustStore t = v2x::sec::readTrustStore(dir);
-  return v2x::sec::FrameVerifier(v2x::sec::Verifier(t.roots, t.authorities, p), true);
+  v2x::sec::FrameVerifier v(v2x::sec::Verifier(t.roots, t.authorities, p), true);
+  // Each ticket speaks for its own station only: the RSU's, an AV's (its.av_station_id_base + index).
+  std::map<std::string, std::uint32_t> stations{{kRsuTicket, static_cast<std::uint32_t>(c.its.rsu_station_id)}};
+  const world::StationNames names = stationNames(c, scenario);
+  for (const map::AvSpec& a : scenario.avs) stations[a.id] = names.stationOf(a.id);
+  v.bindStations(std::move(stations));
+  return v;
 }
 
 }  // namespace nodes

@@ -200,15 +200,17 @@ class V2xChannelRos {
 
   /// The spoofing sender of ~channel/spoof (lam_blocked forges into the lane next to each
   /// ingress lane of the RSU's MAPEMs, v2x::Spoofer).
-  /// The signed kinds: av_ticket_spatem signs with the first AV's ticket of the run's PKI,
+  /// The signed kinds: av_ticket_spatem / av_ticket_lam sign with the first AV's ticket of the run's PKI,
   /// rsu_key_green_while_red with the RSU's (~pki_dir), unknown_certificate with a PKI of its own.
   static v2x::Spoofer makeSpoofer(const std::string& kind_name, const common::V2xConfig& cfg, const map::Scenario& sc,
                                   const ros::NodeHandle& pnh) {
     v2x::Spoofer s(v2x::parseSpoofKind(kind_name), runClock(cfg));
     if (v2x::needsRunKey(s.kind())) {
-      if (s.kind() == v2x::SpoofKind::kAvTicketSpatem && sc.avs.empty())
-        throw std::invalid_argument("channel/spoof av_ticket_spatem needs an AV in the scenario (its ticket)");
-      const std::string who = s.kind() == v2x::SpoofKind::kAvTicketSpatem ? sc.avs.front().id : std::string(kRsuTicket);
+      const bool av = s.kind() != v2x::SpoofKind::kRsuKeyGreenWhileRed;
+      if (av && sc.avs.empty())
+        throw std::invalid_argument(std::string("channel/spoof ") + v2x::toString(s.kind()) +
+                                    " needs an AV in the scenario (its ticket)");
+      const std::string who = av ? sc.avs.front().id : std::string(kRsuTicket);
       s.setSigner(runSigner(cfg, sc, requireParam<std::string>(pnh, "pki_dir"), who));
       ROS_WARN("v2x_channel: the spoofer signs with the genuine ticket '%s' of the run's PKI", who.c_str());
     }

@@ -481,7 +481,7 @@ class V2xInterfaceRos {
       j << (v ? ", " : "") << "\"" << v2x::sec::toString(static_cast<Verdict>(v)) << "\": " << sec(v);
     j << "}, \"unverified\": " << verifier_.unverified() << ", \"ecdsa_verifications\": "
       << verifier_.verifier().ecdsaVerifications() << ", \"tickets_known\": " << verifier_.verifier().ticketsKnown()
-      << ", \"signed\": " << signed_ << ", \"sign_failed\": " << sign_failed_ << ", \"ticket\": "
+      << ", \"signed\": " << signed_.load() << ", \"sign_failed\": " << sign_failed_.load() << ", \"ticket\": "
       << common::jsonQuoted(signer_ ? v2x::sec::signerLabel(av_id_, signer_->digest()) : std::string())
       << "}, \"misbehaviour\": {\"count\": " << misbehaviour_count_ << ", \"by_signer\": {";
     bool first = true;
@@ -576,7 +576,7 @@ class V2xInterfaceRos {
   std::string pki_dir_;          // the run's PKI ("" with security off)
   v2x::sec::FrameVerifier verifier_;  // every frame received, before the receiver (under decoder_mutex_)
   std::optional<v2x::sec::Signer> signer_;  // security on: the AV's ticket
-  std::uint64_t signed_ = 0, sign_failed_ = 0;
+  std::atomic<std::uint64_t> signed_{0}, sign_failed_{0};  // onOut's thread; read by the report's
   std::vector<coopdrive::Misbehaviour> misbehaviour_;  // the first kMisbehaviourKept reports
   std::map<std::string, std::uint64_t> misbehaviour_by_signer_;
   std::uint64_t misbehaviour_count_ = 0;

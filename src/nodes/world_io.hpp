@@ -29,6 +29,7 @@ inline world::GlosaAdvice toWorld(const coopdrive::GlosaAdvice& m) {
   a.intersection_id = m.intersection_id;
   a.ingress_lane = m.ingress_lane;
   if (m.egress_lanes.size() == 1) a.egress_lane = m.egress_lanes[0];
+  a.egress_lanes = m.egress_lanes;
   a.phase = m.phase <= 3 ? static_cast<v2x::SignalPhase>(m.phase) : v2x::SignalPhase::kUnknown;
   a.min_end_time = m.min_end_time;
   a.likely_end_time = m.likely_end_time;

@@ -22,7 +22,7 @@ constexpr double kFuture = 1e6;         // [s] the future_stamp forgery's offset
 constexpr double kReplayAfter[2] = {1.0, 5.0};  // [s] a genuine SPATEM sent again: within max_age (replay), beyond (stale)
 constexpr SpoofKind kAll[] = {SpoofKind::kNone, SpoofKind::kGreenWhileRed, SpoofKind::kRedOver, SpoofKind::kLamBlocked,
                               SpoofKind::kFutureStamp, SpoofKind::kUnknownCertificate, SpoofKind::kAvTicketSpatem,
-                              SpoofKind::kReplay, SpoofKind::kRsuKeyGreenWhileRed};
+                              SpoofKind::kAvTicketLam, SpoofKind::kReplay, SpoofKind::kRsuKeyGreenWhileRed};
 }  // namespace
 
 SpoofKind parseSpoofKind(const std::string& name) {
@@ -34,7 +34,9 @@ SpoofKind parseSpoofKind(const std::string& name) {
   throw std::invalid_argument("[parseSpoofKind] unknown spoof kind '" + name + "' (" + all + ")");
 }
 
-bool needsRunKey(SpoofKind kind) { return kind == SpoofKind::kAvTicketSpatem || kind == SpoofKind::kRsuKeyGreenWhileRed; }
+bool needsRunKey(SpoofKind kind) {
+  return kind == SpoofKind::kAvTicketSpatem || kind == SpoofKind::kAvTicketLam || kind == SpoofKind::kRsuKeyGreenWhileRed;
+}
 
 const char* toString(SpoofKind kind) {
   switch (kind) {
@@ -45,6 +47,7 @@ const char* toString(SpoofKind kind) {
     case SpoofKind::kFutureStamp: return "future_stamp";
     case SpoofKind::kUnknownCertificate: return "unknown_certificate";
     case SpoofKind::kAvTicketSpatem: return "av_ticket_spatem";
+    case SpoofKind::kAvTicketLam: return "av_ticket_lam";
     case SpoofKind::kReplay: return "replay";
     case SpoofKind::kRsuKeyGreenWhileRed: return "rsu_key_green_while_red";
   }
@@ -54,7 +57,7 @@ const char* toString(SpoofKind kind) {
 Spoofer::Spoofer(SpoofKind kind, its::SpatClock clock) : kind_(kind), clock_(clock) {
   if (kind_ == SpoofKind::kUnknownCertificate) {  // a PKI of its own: valid, well-formed, trusted by no one
     const std::int64_t start = sec::time32(0.0, clock_.utc_second_of_hour_at_zero) - 3600;
-    const std::vector<std::int64_t> its = {sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven};
+    const std::vector<std::int64_t> its = {sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMavenLam};
     const sec::EcKey root_key = sec::EcKey::generate(), aa_key = sec::EcKey::generate();
     sec::EcKey key = sec::EcKey::generate();
     const sec::Certificate root = sec::issue({"root.rogue", start, 48, {}, {}, true}, root_key.publicKey(), nullptr, root_key);
@@ -93,7 +96,7 @@ void Spoofer::forgePlain(const std::vector<std::uint8_t>& genuine, double now, s
       out.push_back(gn::encode(x));
       forged_++;
     };
-    if (kind_ == SpoofKind::kLamBlocked) {
+    if (kind_ == SpoofKind::kLamBlocked || kind_ == SpoofKind::kAvTicketLam) {
       its::Lam lam;
       lam.header = m.header;
       lam.header.messageID = its::Lam::kMessageId;

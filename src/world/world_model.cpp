@@ -1,6 +1,7 @@
 #include "coopdrive/world/world_model.hpp"
 
 // STL
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -217,7 +218,9 @@ LaneTraffic WorldModel::laneTraffic(const std::string& lane, double range) {
 
 void WorldModel::observeSignal(const std::string& tl, const SignalObservation& s) {
   std::vector<double>& since = phase_since_[tl];
-  const auto old = signals_.find(tl);
+  auto old = signals_.find(tl);
+  // Not seen for longer than advice_timeout: whatever it showed since is not known.
+  if (old != signals_.end() && s.stamp - old->second.stamp > p_.advice_timeout) old = signals_.end();
   for (std::size_t i = 0; i < s.state.size(); ++i) {
     const bool same = old != signals_.end() && i < old->second.state.size() && i < since.size() &&
                       infra::signalPhase(old->second.state[i]) == infra::signalPhase(s.state[i]);
@@ -268,12 +271,19 @@ StopLineView WorldModel::nextSignal(const std::string& lane) {
   if (last != nullptr && contradicts(*last)) inconsistent_advice_++;
   // Misbehaviour: a fresh advice for this light that contradicts it although the light has shown
   // its phase since advice_timeout before the advice was generated (so not a phase change that
-  // crossed the advice on its way), reported once with its signer.
-  if (v.seen) {
+  // crossed the advice on its way), reported once with its signer. Only an advice that names the
+  // route's very connection over the line: one for the lane's other signal groups (a protected
+  // left while the AV goes straight) may well say another phase.
+  const auto names_ours = [&](const GlosaAdvice& a) {
+    return !egress.empty() && std::find(a.egress_lanes.begin(), a.egress_lanes.end(), egress) != a.egress_lanes.end();
+  };
+  if (v.seen && v.phase != v2x::SignalPhase::kUnknown) {
     const std::vector<double>& since = phase_since_[v.line->tl];
     const double shown = static_cast<std::size_t>(v.line->link_index) < since.size() ? since[v.line->link_index] : ego_.t;
     for (GlosaAdvice& a : kept) {
-      if (a.reported || a.intersection_id != v.line->tl || !ours(a) || ego_.t - a.stamp > p_.advice_timeout) continue;
+      if (a.reported || a.intersection_id != v.line->tl || !names_ours(a) || a.phase == v2x::SignalPhase::kUnknown ||
+          ego_.t - a.stamp > p_.advice_timeout)
+        continue;
       if (a.stamp < shown + p_.advice_timeout || a.stamp > ego_.t + p_.advice_timeout) continue;
       const bool phase = a.phase != v.phase;
       const bool red_over = !phase && v.phase == v2x::SignalPhase::kRed && a.max_end_time < ego_.t - p_.advice_timeout;

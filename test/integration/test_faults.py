@@ -15,7 +15,7 @@ a time. Asserted per row, from kpi.json and the run's counters:
   not followed into the blocked lane;
 - the same forgeries with signing on (the RSU signs, the AV verifies: docs/security.md)
   and the signed ones (a certificate of the forger's own, an AV's genuine ticket
-  sending SPATEM, genuine SPATEMs replayed 1 s and 5 s later, the RSU's own key
+  sending SPATEM or a LAM, genuine SPATEMs replayed 1 s and 5 s later, the RSU's own key
   saying green while red): 0 forgeries accepted, each dropped under its reason,
   the KPIs those of the clean signed run; the RSU-key forgery verifies, is caught by
   the plausibility check and reported as misbehaviour with the RSU's certificate
@@ -67,6 +67,7 @@ CASES = {
     'signed_lam_blocked': ('lam_blocked', ['v2x_spoof:=lam_blocked']),
     'signed_unknown_certificate': ('aglosa_intersection', ['v2x_spoof:=unknown_certificate']),
     'signed_av_ticket_spatem': ('aglosa_intersection', ['v2x_spoof:=av_ticket_spatem']),
+    'signed_av_ticket_lam': ('lam_blocked', ['v2x_spoof:=av_ticket_lam']),
     'signed_replay': ('aglosa_intersection', ['v2x_spoof:=replay']),
     'signed_rsu_key': ('aglosa_intersection', ['v2x_spoof:=rsu_key_green_while_red']),
     'planner_faults': ('lam_lane_change', ['planner_fail_every:=5', 'planner_overrun_every:=7']),
@@ -181,6 +182,7 @@ class Faults(unittest.TestCase):
         'signed_lam_blocked': ({'unsigned'}, 'signed_lam_blocked_clean'),
         'signed_unknown_certificate': ({'untrusted', 'unknown_signer'}, 'signed_clean'),
         'signed_av_ticket_spatem': ({'not_permitted'}, 'signed_clean'),
+        'signed_av_ticket_lam': ({'not_permitted'}, 'signed_lam_blocked_clean'),
         'signed_replay': ({'replay', 'stale'}, 'signed_clean'),
     }
 

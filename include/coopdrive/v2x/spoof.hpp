@@ -36,6 +36,7 @@ enum class SpoofKind : std::uint8_t {
   // Signed (the RSU signs; a forgery is kGreenWhileRed's SPATEM):
   kUnknownCertificate,  ///< signed with a ticket of the forger's own PKI (a root no one trusts)
   kAvTicketSpatem,      ///< signed with an AV's genuine ticket (it may send CAMs, not SPATEMs)
+  kAvTicketLam,         ///< kLamBlocked's LAM signed with an AV's genuine ticket (only the RSU may advise a lane)
   kReplay,              ///< each genuine (signed) SPATEM sent again 1 s later and 5 s later, unchanged
   kRsuKeyGreenWhileRed, ///< signed with the RSU's own ticket: verifies; the light contradicts it
 };
@@ -44,7 +45,7 @@ enum class SpoofKind : std::uint8_t {
 bool needsRunKey(SpoofKind kind);
 
 /// "none", "green_while_red", "red_over", "lam_blocked", "future_stamp", "unknown_certificate",
-/// "av_ticket_spatem", "replay", "rsu_key_green_while_red".
+/// "av_ticket_spatem", "av_ticket_lam", "replay", "rsu_key_green_while_red".
 /// @throws std::invalid_argument listing the valid names.
 SpoofKind parseSpoofKind(const std::string& name);
 const char* toString(SpoofKind kind);

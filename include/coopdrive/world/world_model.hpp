@@ -99,6 +99,7 @@ struct SignalObservation {
 struct GlosaAdvice {
   std::string intersection_id, ingress_lane;
   std::string egress_lane;  ///< the connection's (the SPaT of its signal group); "" = the lane's as a whole
+  std::vector<std::string> egress_lanes;  ///< every connection its signal group controls (as received)
   v2x::SignalPhase phase = v2x::SignalPhase::kUnknown;
   double min_end_time = 0.0, likely_end_time = 0.0, max_end_time = 0.0;  ///< [s] simulation time
   double confidence = 0.0;

@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <openssl/bio.h>
 #include <openssl/bn.h>
@@ -163,13 +165,18 @@ EcKey EcKey::readPem(const std::string& path) {
 }
 
 void EcKey::writePem(const std::string& path) const {
-  const mode_t old = umask(077);  // the private key: the owner's alone
-  Bio bio(BIO_new_file(path.c_str(), "w"));
-  umask(old);
-  if (!bio) fail("cannot write the key file " + path);
-  if (PEM_write_bio_PrivateKey(bio.get(), impl_->key.get(), nullptr, nullptr, 0, nullptr, nullptr) != 1)
+  // The private key, the owner's alone from its first byte: created 0600 (not through the
+  // process-wide umask, which other threads of an AV's process would see changed).
+  Bio mem(BIO_new(BIO_s_mem()));
+  if (!mem || PEM_write_bio_PrivateKey(mem.get(), impl_->key.get(), nullptr, nullptr, 0, nullptr, nullptr) != 1)
     fail("cannot write the key to " + path);
-  chmod(path.c_str(), 0600);
+  char* data = nullptr;
+  const long n = BIO_get_mem_data(mem.get(), &data);
+  ::unlink(path.c_str());  // a file of the same name: replaced, never written through
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) fail("cannot write the key file " + path);
+  const bool ok = n > 0 && ::write(fd, data, static_cast<std::size_t>(n)) == n;
+  if (::close(fd) != 0 || !ok) fail("cannot write the key to " + path);
 }
 
 std::string EcKey::publicPem() const {

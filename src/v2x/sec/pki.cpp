@@ -7,6 +7,9 @@
 #include <fstream>
 #include <stdexcept>
 #include <dirent.h>
+#include <fcntl.h>
+#include <filesystem>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -58,7 +61,7 @@ void makePki(const std::string& dir, const PkiSpec& spec) {
   const std::int64_t start = time32(0.0, spec.utc_second_of_hour_at_zero) - 3600;
   const EcKey root_key = EcKey::generate(), aa_key = EcKey::generate();
   const Certificate root = issue({"root.coopdrive", start, spec.hours, {}, {}, true}, root_key.publicKey(), nullptr, root_key);
-  const std::vector<std::int64_t> all = {psid::kCam, psid::kSpatem, psid::kMapem, psid::kMaven};
+  const std::vector<std::int64_t> all = {psid::kCam, psid::kSpatem, psid::kMapem, psid::kMaven, psid::kMavenLam};
   const Certificate aa = issue({"aa.coopdrive", start, spec.hours, {}, all, false}, aa_key.publicKey(), &root, root_key);
   writeCert(dir + "/root.cert", root);
   root_key.writePem(dir + "/root.key.pem");
@@ -67,7 +70,7 @@ void makePki(const std::string& dir, const PkiSpec& spec) {
   for (const PkiStation& st : spec.stations) {
     const std::string& s = st.name;
     const bool rsu = st.rsu;
-    const std::vector<std::int64_t> app = rsu ? std::vector<std::int64_t>{psid::kSpatem, psid::kMapem, psid::kMaven}
+    const std::vector<std::int64_t> app = rsu ? std::vector<std::int64_t>{psid::kSpatem, psid::kMapem, psid::kMavenLam}
                                               : std::vector<std::int64_t>{psid::kCam, psid::kMaven};
     const EcKey k = EcKey::generate();
     writeCert(dir + "/" + s + ".cert", issue({s, start, spec.hours, app, {}, false}, k.publicKey(), &aa, aa_key));
@@ -84,7 +87,36 @@ void makePki(const std::string& dir, const PkiSpec& spec) {
     throw std::runtime_error("[sec::makePki] cannot write " + dir + "/trust.txt");
 }
 
-bool ensurePki(const std::string& dir, const PkiSpec& spec) {
+namespace {
+/// A station's ticket added to an existing PKI by its AA (under the folder's lock): the key, then
+/// the certificate, each written beside and renamed into place.
+void addTicket(const std::string& dir, const PkiStation& st, const PkiSpec& spec) {
+  const Certificate aa = readCertificate(dir + "/aa.cert");
+  const EcKey aa_key = EcKey::readPem(dir + "/aa.key.pem");
+  const std::int64_t start = time32(0.0, spec.utc_second_of_hour_at_zero) - 3600;
+  const std::vector<std::int64_t> app = st.rsu ? std::vector<std::int64_t>{psid::kSpatem, psid::kMapem, psid::kMavenLam}
+                                               : std::vector<std::int64_t>{psid::kCam, psid::kMaven};
+  const EcKey k = EcKey::generate();
+  const std::string key = dir + "/" + st.name + ".key.pem", cert = dir + "/" + st.name + ".cert";
+  k.writePem(key + ".tmp");
+  writeCert(cert + ".tmp", issue({st.name, start, spec.hours, app, {}, false}, k.publicKey(), &aa, aa_key));
+  if (std::rename((key + ".tmp").c_str(), key.c_str()) != 0 || std::rename((cert + ".tmp").c_str(), cert.c_str()) != 0)
+    throw std::runtime_error("[sec::ensurePki] cannot write the ticket of '" + st.name + "' in " + dir);
+}
+
+/// `dir` without trailing slashes ("/" stays "/").
+std::string trimmed(std::string dir) {
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  return dir;
+}
+}  // namespace
+
+bool ensurePki(const std::string& dir_in, const PkiSpec& spec) {
+  const std::string dir = trimmed(dir_in);
+  if (dir.empty()) throw std::invalid_argument("[sec::ensurePki] an empty folder name");
+  // Its parent may not exist yet (a node that starts before the one that makes the run's folder).
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(dir).parent_path(), ec);
   bool made = false;
   if (!exists(dir + "/trust.txt")) {
     char tmpl[4096];
@@ -109,10 +141,31 @@ bool ensurePki(const std::string& dir, const PkiSpec& spec) {
         throw std::runtime_error("[sec::ensurePki] cannot put the PKI at " + dir + ": " + std::strerror(errno));
     }
   }
+  // A PKI made for another scenario (the default folder of runs started by hand): the missing
+  // tickets issued by its AA, one process at a time (flock on the folder's .lock).
+  std::vector<PkiStation> missing;
   for (const PkiStation& st : spec.stations)
-    if (!exists(dir + "/" + st.name + ".cert") || !exists(dir + "/" + st.name + ".key.pem"))
-      throw std::invalid_argument("[sec::ensurePki] the PKI in " + dir + " has no ticket for '" + st.name +
-                                  "' (made for another scenario? remove the folder)");
+    if (!exists(dir + "/" + st.name + ".cert") || !exists(dir + "/" + st.name + ".key.pem")) missing.push_back(st);
+  if (missing.empty()) return made;
+  const std::string lock = dir + "/.lock";
+  const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0600);
+  if (fd < 0 || ::flock(fd, LOCK_EX) != 0) {
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error("[sec::ensurePki] cannot lock " + lock + ": " + std::strerror(errno));
+  }
+  try {
+    for (const PkiStation& st : missing)
+      if (!exists(dir + "/" + st.name + ".cert") || !exists(dir + "/" + st.name + ".key.pem")) {
+        if (!exists(dir + "/aa.key.pem"))
+          throw std::invalid_argument("[sec::ensurePki] the PKI in " + dir + " has no ticket for '" + st.name +
+                                      "' and no AA key to issue one (remove the folder)");
+        addTicket(dir, st, spec);
+      }
+  } catch (...) {
+    ::close(fd);  // releases the lock
+    throw;
+  }
+  ::close(fd);
   return made;
 }
 

@@ -16,6 +16,9 @@ namespace sec {
 
 namespace {
 constexpr std::int64_t kYearStartMs = 694310400000LL;  // 2026-01-01T00:00:00Z since 2004-01-01 (as the CAM's)
+// 1609.2's Time32 / Time64 count TAI since 2004-01-01T00:00:00Z: the 5 leap seconds since then
+// (2005-12-31, 2008-12-31, 2012-06-30, 2015-06-30, 2016-12-31; none announced after) are counted.
+constexpr std::int64_t kLeapSeconds = 5;
 constexpr std::size_t kMaxTickets = 4096;             // verified tickets cached (a city's stations: hundreds)
 
 std::vector<std::uint8_t> key(const HashedId8& h) { return h.bytes; }
@@ -50,8 +53,12 @@ bool inApp(const Certificate& c, std::int64_t psid) {
 }
 }  // namespace
 
-std::int64_t time64(double t, double utc0) { return (kYearStartMs * 1000) + std::llround((utc0 + t) * 1e6); }
-std::int64_t time32(double t, double utc0) { return kYearStartMs / 1000 + static_cast<std::int64_t>(std::floor(utc0 + t)); }
+std::int64_t time64(double t, double utc0) {
+  return (kYearStartMs + kLeapSeconds * 1000) * 1000 + std::llround((utc0 + t) * 1e6);
+}
+std::int64_t time32(double t, double utc0) {
+  return kYearStartMs / 1000 + kLeapSeconds + static_cast<std::int64_t>(std::floor(utc0 + t));
+}
 
 const char* toString(Verdict v) {
   switch (v) {
@@ -66,6 +73,7 @@ const char* toString(Verdict v) {
     case Verdict::kReplay: return "replay";
     case Verdict::kBadSignature: return "bad_signature";
     case Verdict::kPsidMismatch: return "psid_mismatch";
+    case Verdict::kStationMismatch: return "station_mismatch";
     case Verdict::kCount: break;
   }
   return "?";
@@ -233,7 +241,8 @@ Verified Verifier::verify(const std::uint8_t* data, std::size_t size, double now
   const SignedData& sd = std::get<1>(d.content.value);
   const HeaderInfo& h = sd.tbsData.headerInfo;
   v.psid = h.psid.value;
-  if (!sd.tbsData.payload.data || sd.signature.value.index() != 0) return counted(v);  // kMalformed
+  if (!sd.tbsData.payload.data || sd.tbsData.payload.data->content.value.index() != 0 || sd.signature.value.index() != 0)
+    return counted(v);  // kMalformed: no unsecured data inside, or not an ECDSA P-256 signature
   // Its generation time, against the receiver's clock.
   const std::int64_t now64 = time64(now, params_.utc_second_of_hour_at_zero);
   if (!h.generationTime || std::abs(static_cast<double>(h.generationTime->value - now64)) > params_.max_age * 1e6) {

@@ -1,6 +1,11 @@
 #include "coopdrive/v2x/sec/secured_frames.hpp"
 
 #include "coopdrive/v2x/geonet.hpp"
+#include "coopdrive/v2x/its/cam.hpp"
+#include "coopdrive/v2x/its/lam.hpp"
+#include "coopdrive/v2x/its/mapem.hpp"
+#include "coopdrive/v2x/its/maven.hpp"
+#include "coopdrive/v2x/its/spatem.hpp"
 #include "coopdrive/v2x/oer.hpp"
 
 namespace coopdrive {
@@ -12,9 +17,51 @@ std::int64_t psidOfPort(std::uint16_t port) {
     case gn::port::kCam: return psid::kCam;
     case gn::port::kSpatem: return psid::kSpatem;
     case gn::port::kMapem: return psid::kMapem;
-    default: return psid::kMaven;  // MAVEN's LAM, awareness and platoon messages (docs/v2x_wire_format.md)
+    case gn::port::kMavenLam: return psid::kMavenLam;  // the RSU's only
+    case gn::port::kMavenAwareness:
+    case gn::port::kMavenPlatoon: return psid::kMaven;  // the AVs' (docs/v2x_wire_format.md)
+    default: return -1;  // a port the stack does not send on: signed for nothing it reads
   }
 }
+
+namespace {
+/// Counts a SEQUENCE's OPTIONAL / DEFAULT components: its UPER preamble's bits.
+struct PreambleBits {
+  std::size_t n = 0;
+  template <class X> void operator()(const char*, X&) { n += uper::IsOptional<X>::value || uper::IsDefaulted<X>::value; }
+};
+/// The first bit of the ItsPduHeader, the first component of every message the stack sends (its
+/// description, its/*.hpp): after the extension bit (if extensible) and the preamble.
+template <class T> std::size_t headerBit() {
+  T t;
+  PreambleBits c;
+  t.fields(c);
+  return (T::kExtensible ? 1 : 0) + c.n;
+}
+
+/// The ItsPduHeader stationID of the message on BTP port `port` (protocolVersion and messageID
+/// of 8 bits each, then 32 bits), or none for a port the stack does not send on or a payload too short.
+std::optional<std::uint32_t> stationIdOf(std::uint16_t port, const std::vector<std::uint8_t>& p) {
+  static const std::size_t cam = headerBit<its::Cam>(), spatem = headerBit<its::Spatem>(),
+                           mapem = headerBit<its::Mapem>(), lam = headerBit<its::Lam>(),
+                           awareness = headerBit<its::MavenAwareness>(), platoon = headerBit<its::MavenPlatoon>();
+  std::size_t header = 0;
+  switch (port) {
+    case gn::port::kCam: header = cam; break;
+    case gn::port::kSpatem: header = spatem; break;
+    case gn::port::kMapem: header = mapem; break;
+    case gn::port::kMavenLam: header = lam; break;
+    case gn::port::kMavenAwareness: header = awareness; break;
+    case gn::port::kMavenPlatoon: header = platoon; break;
+    default: return std::nullopt;
+  }
+  const std::size_t first = header + 16;  // the stationID's first bit
+  if (p.size() * 8 < first + 32) return std::nullopt;
+  std::uint32_t id = 0;
+  for (std::size_t b = first; b < first + 32; ++b) id = id << 1 | ((p[b / 8] >> (7 - b % 8)) & 1u);
+  return id;
+}
+}  // namespace
 
 std::vector<std::uint8_t> signFrame(Signer& signer, const std::vector<std::uint8_t>& plain, double t) {
   const gn::Frame f = gn::decode(plain);
@@ -49,7 +96,11 @@ OpenedFrame FrameVerifier::open(const std::uint8_t* data, std::size_t size, doub
   try {
     secured = gn::securedPart(data, size);
   } catch (const gn::DecodeError&) {
-    return counted(out);  // kMalformed: not even a basic header
+    if (!require_signed_) {  // security off: the receiver judges it, as without this layer
+      out.verdict = Verdict::kOk;
+      out.frame.assign(data, data + size);
+    }
+    return counted(out);  // security on: kMalformed, not even a basic header
   }
   out.was_secured = secured.has_value();
   if (!secured) {
@@ -81,11 +132,19 @@ OpenedFrame FrameVerifier::open(const std::uint8_t* data, std::size_t size, doub
   Verified v = verifier_.verify(secured->data(), secured->size(), now);
   out.psid = v.psid;
   if (!v.signer.bytes.empty()) out.signer = signerLabel(v.signer_name, v.signer);
+  out.signer_name = v.signer_name;
   out.verdict = v.verdict;
   if (v.verdict != Verdict::kOk) return counted(out);
   out.frame = gn::unsecured(data, size, v.payload);
-  try {  // what it was signed for must be what it carries
-    if (psidOfPort(gn::decode(out.frame).destination_port) != v.psid) out.verdict = Verdict::kPsidMismatch;
+  try {  // what it was signed for must be what it carries, from whom it says
+    const gn::Frame g = gn::decode(out.frame);
+    if (psidOfPort(g.destination_port) != v.psid) {
+      out.verdict = Verdict::kPsidMismatch;
+    } else if (!stations_.empty()) {
+      const auto st = stations_.find(v.signer_name);
+      const std::optional<std::uint32_t> id = stationIdOf(g.destination_port, g.payload);
+      if (st == stations_.end() || !id || st->second != *id) out.verdict = Verdict::kStationMismatch;
+    }
   } catch (const gn::DecodeError&) {
     out.verdict = Verdict::kMalformed;  // a signed packet whose inside is not a GN frame
   }

@@ -12,9 +12,16 @@
 #include <fstream>
 #include <random>
 #include <thread>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "coopdrive/v2x/geonet.hpp"
+#include "coopdrive/v2x/its/cam.hpp"
+#include "coopdrive/v2x/its/lam.hpp"
+#include "coopdrive/v2x/its/mapem.hpp"
+#include "coopdrive/v2x/its/maven.hpp"
+#include "coopdrive/v2x/its/spatem.hpp"
+#include "coopdrive/v2x/uper.hpp"
 #include "coopdrive/v2x/oer.hpp"
 #include "coopdrive/v2x/sec/pki.hpp"
 #include "coopdrive/v2x/sec/secured_frames.hpp"
@@ -32,7 +39,7 @@ struct Pki {
   Certificate root, aa;
   Pki() {
     root = issue({"root.test", kStart, 48, {}, {}, true}, root_key.publicKey(), nullptr, root_key);
-    aa = issue({"aa.test", kStart, 48, {}, {psid::kCam, psid::kSpatem, psid::kMapem, psid::kMaven}, false},
+    aa = issue({"aa.test", kStart, 48, {}, {psid::kCam, psid::kSpatem, psid::kMapem, psid::kMaven, psid::kMavenLam}, false},
                aa_key.publicKey(), &root, root_key);
   }
   Signer signer(const std::string& name, std::vector<std::int64_t> app) const {
@@ -65,7 +72,10 @@ TEST(SecFrames, PsidByBtpPort) {
   EXPECT_EQ(psidOfPort(gn::port::kCam), psid::kCam);
   EXPECT_EQ(psidOfPort(gn::port::kSpatem), psid::kSpatem);
   EXPECT_EQ(psidOfPort(gn::port::kMapem), psid::kMapem);
-  EXPECT_EQ(psidOfPort(gn::port::kMavenLam), psid::kMaven);
+  EXPECT_EQ(psidOfPort(gn::port::kMavenLam), psid::kMavenLam) << "the RSU's alone: an AV may not sign a LAM";
+  EXPECT_EQ(psidOfPort(gn::port::kMavenAwareness), psid::kMaven);
+  EXPECT_EQ(psidOfPort(gn::port::kMavenPlatoon), psid::kMaven);
+  EXPECT_EQ(psidOfPort(2999), -1) << "a port the stack does not send on";
 }
 
 TEST(SecFrames, ASignedFrameOpensToTheVeryFrameWithItsSigner) {
@@ -198,34 +208,73 @@ TEST(SecFrames, ThePkiIsMadeOnceAndReusedAndNamesAMissingStation) {
   EXPECT_EQ(v.open(a.data(), a.size(), 1.0).verdict, Verdict::kOk);
   EXPECT_EQ(v.open(b.data(), b.size(), 1.0).verdict, Verdict::kOk);
   EXPECT_EQ(v.open(c.data(), c.size(), 1.1).verdict, Verdict::kNotPermitted) << "an AV may not sign SPATEM";
-  // a station the PKI has no ticket for: named
+  // a station the PKI has no ticket for (a PKI made for another scenario): issued by its AA
+  EXPECT_FALSE(ensurePki(d.string(), {{{"rsu", true}, {"av9", false}}, 48, kUtc0}));
+  Signer av9 = signerOf(d.string(), "av9", {1.0, kUtc0});
+  const auto e = signFrame(av9, frame(gn::port::kCam), 1.2);
+  EXPECT_EQ(v.open(e.data(), e.size(), 1.2).verdict, Verdict::kOk);
+  EXPECT_EQ(oer::encode(readCertificate((d / "root.cert").string())), oer::encode(root)) << "the same root";
+  // without its AA's key it cannot: named
+  fs::remove(d / "aa.key.pem");
   try {
-    ensurePki(d.string(), {{{"rsu", true}, {"av9", false}}, 48, kUtc0});
+    ensurePki(d.string(), {{{"rsu", true}, {"av10", false}}, 48, kUtc0});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("av9"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("av10"), std::string::npos) << e.what();
   }
+  // a folder whose parent does not exist yet, named with a trailing slash
+  const fs::path deep = d / "a" / "b" / "pki";
+  EXPECT_TRUE(ensurePki(deep.string() + "/", spec));
+  EXPECT_TRUE(fs::exists(deep / "trust.txt"));
   EXPECT_THROW(makePki(d.string(), spec), std::invalid_argument) << "a folder with a PKI is not overwritten";
   EXPECT_THROW(makePki((d / "x").string(), {{{"aa", false}}, 48, kUtc0}), std::invalid_argument);
   fs::remove_all(d);
 }
 
 TEST(SecFrames, ProcessesOfARunAskingAtOnceGetOnePki) {
+  // Six processes (fork), as a run's nodes start: one makes it, the others use it; then six
+  // more at once, each asking for a ticket the PKI does not have: each issued once.
   const fs::path d = tempDir("race");
-  const PkiSpec spec{{{"rsu", true}, {"av1", false}}, 48, kUtc0};
-  std::atomic<int> made{0}, failed{0};
-  std::vector<std::thread> ts;
-  for (int i = 0; i < 6; ++i)
-    ts.emplace_back([&] {
-      try {
-        made += ensurePki(d.string(), spec);
-      } catch (const std::exception&) {
-        failed++;
+  auto race = [&](auto&& ask) {
+    std::vector<pid_t> kids;
+    for (int i = 0; i < 6; ++i) {
+      const pid_t pid = ::fork();
+      if (pid == 0) {
+        int rc = 1;
+        try {
+          rc = ask(i) ? 10 : 0;
+        } catch (...) {
+        }
+        ::_exit(rc);
       }
-    });
-  for (auto& t : ts) t.join();
-  EXPECT_EQ(made.load(), 1);
-  EXPECT_EQ(failed.load(), 0);
+      kids.push_back(pid);
+    }
+    int made = 0, failed = 0;
+    for (pid_t k : kids) {
+      int status = 0;
+      ::waitpid(k, &status, 0);
+      const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      made += rc == 10;
+      failed += rc != 10 && rc != 0;
+    }
+    return std::make_pair(made, failed);
+  };
+  const PkiSpec spec{{{"rsu", true}, {"av1", false}}, 48, kUtc0};
+  const auto [made, failed] = race([&](int) { return ensurePki(d.string(), spec); });
+  EXPECT_EQ(made, 1);
+  EXPECT_EQ(failed, 0);
+  const std::string av1_key = [&] {
+    std::ifstream f(d / "av1.key.pem");
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  }();
+  const auto [made2, failed2] = race([&](int i) {
+    ensurePki(d.string(), {{{"rsu", true}, {"av1", false}, {"av7", false}, {"av" + std::to_string(20 + i), false}}, 48, kUtc0});
+    return false;
+  });
+  EXPECT_EQ(failed2, 0);
+  for (const char* n : {"av7", "av20", "av25"}) EXPECT_NO_THROW(signerOf(d.string(), n, {1.0, kUtc0})) << n;
+  std::ifstream f(d / "av1.key.pem");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(f), {}), av1_key) << "an existing ticket is never issued again";
   // nothing left beside it, and the one in place is whole
   int beside = 0;
   for (const auto& e : fs::directory_iterator(d.parent_path()))
@@ -234,4 +283,81 @@ TEST(SecFrames, ProcessesOfARunAskingAtOnceGetOnePki) {
   EXPECT_NO_THROW(readTrustStore(d.string()));
   EXPECT_NO_THROW(signerOf(d.string(), "av1", {1.0, kUtc0}));
   fs::remove_all(d);
+}
+
+TEST(SecFrames, GenerationTimeIsTaiSince2004) {
+  // 2026-01-01T00:00:00Z is 694310400 s of UTC after 2004-01-01T00:00:00Z, and 5 leap seconds
+  // more of TAI (IEEE 1609.2 Time64 / Time32)
+  EXPECT_EQ(time64(0.0, 0.0), 694310405000000LL);
+  EXPECT_EQ(time32(0.0, 0.0), 694310405LL);
+  EXPECT_EQ(time64(2.5, 1800.0), (694310405LL + 1802) * 1000000LL + 500000LL);
+}
+
+TEST(SecFrames, ATicketSpeaksForItsOwnStationOnly) {
+  Pki p;
+  Signer av1 = p.signer("av1", {psid::kCam});
+  Signer rsu = p.signer("rsu", {psid::kSpatem});
+  FrameVerifier v = p.verifier();
+  v.bindStations({{"rsu", 1000}, {"av1", 2000}, {"av2", 2001}});
+  auto withStation = [](std::uint16_t port, std::uint32_t station) {
+    gn::Frame f = gn::decode(frame(port));
+    f.payload = {2, 2, static_cast<std::uint8_t>(station >> 24), static_cast<std::uint8_t>(station >> 16),
+                 static_cast<std::uint8_t>(station >> 8), static_cast<std::uint8_t>(station), 9, 9};
+    return gn::encode(f);
+  };
+  const auto own = signFrame(av1, withStation(gn::port::kCam, 2000), 1.0);
+  EXPECT_EQ(v.open(own.data(), own.size(), 1.0).verdict, Verdict::kOk);
+  const auto other = signFrame(av1, withStation(gn::port::kCam, 2001), 1.1);  // av1 speaking as av2
+  EXPECT_EQ(v.open(other.data(), other.size(), 1.1).verdict, Verdict::kStationMismatch);
+  const auto as_rsu = signFrame(rsu, withStation(gn::port::kSpatem, 2000), 1.2);  // the RSU as av1
+  EXPECT_EQ(v.open(as_rsu.data(), as_rsu.size(), 1.2).verdict, Verdict::kStationMismatch);
+  const auto rsu_own = signFrame(rsu, withStation(gn::port::kSpatem, 1000), 1.3);
+  EXPECT_EQ(v.open(rsu_own.data(), rsu_own.size(), 1.3).verdict, Verdict::kOk);
+  Signer stranger = p.signer("av9", {psid::kCam});  // a ticket of the trust store for no station of the run
+  const auto s = signFrame(stranger, withStation(gn::port::kCam, 2000), 1.4);
+  EXPECT_EQ(v.open(s.data(), s.size(), 1.4).verdict, Verdict::kStationMismatch);
+  EXPECT_EQ(v.count(Verdict::kStationMismatch), 3u);
+}
+
+TEST(SecFrames, TheStationIsReadFromEachMessageTypesOwnHeader) {
+  // Random messages of each type the stack sends (an extensible one has its extension bit before
+  // the ItsPduHeader): each verifies when it carries its ticket's station, not with another.
+  Pki p;
+  Signer rsu = p.signer("rsu", {psid::kSpatem, psid::kMapem, psid::kMavenLam});
+  Signer av = p.signer("av1", {psid::kCam, psid::kMaven});
+  FrameVerifier v = p.verifier();
+  v.bindStations({{"rsu", 1000}, {"av1", 2000}});
+  double t = 1.0;
+  auto check = [&](Signer& s, std::uint16_t port, auto message, std::uint32_t own) {
+    for (const std::uint32_t station : {own, own + 7}) {
+      message.header.stationID = station;
+      gn::Frame f = gn::decode(frame(port));
+      f.payload = uper::encode(message);
+      t += 0.01;
+      const auto x = signFrame(s, gn::encode(f), t);
+      EXPECT_EQ(v.open(x.data(), x.size(), t).verdict, station == own ? Verdict::kOk : Verdict::kStationMismatch)
+          << port << " station " << station;
+    }
+  };
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    check(av, gn::port::kCam, uper::random<its::Cam>(seed), 2000);
+    check(av, gn::port::kMavenAwareness, uper::random<its::MavenAwareness>(seed), 2000);
+    check(av, gn::port::kMavenPlatoon, uper::random<its::MavenPlatoon>(seed), 2000);
+    check(rsu, gn::port::kSpatem, uper::random<its::Spatem>(seed), 1000);
+    check(rsu, gn::port::kMapem, uper::random<its::Mapem>(seed), 1000);
+    check(rsu, gn::port::kMavenLam, uper::random<its::Lam>(seed), 1000);
+  }
+}
+
+TEST(SecFrames, AnAvTicketMayNotSignALam) {
+  Pki p;
+  Signer av = p.signer("av1", {psid::kCam, psid::kMaven});  // as a run's AV ticket
+  FrameVerifier v = p.verifier();
+  const auto lam = signFrame(av, frame(gn::port::kMavenLam), 1.0);
+  EXPECT_EQ(v.open(lam.data(), lam.size(), 1.0).verdict, Verdict::kNotPermitted);
+  // nor pass a LAM off as one of MAVEN's AV messages
+  const auto as_maven = gn::secure(frame(gn::port::kMavenLam), [&](const std::vector<std::uint8_t>& inner) {
+    return av.sign(inner, psid::kMaven, 1.1);
+  });
+  EXPECT_EQ(v.open(as_maven.data(), as_maven.size(), 1.1).verdict, Verdict::kPsidMismatch);
 }

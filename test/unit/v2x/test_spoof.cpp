@@ -155,7 +155,7 @@ struct SignedRun {
   sec::Certificate root, aa;
   SignedRun() {
     root = sec::issue({"root.test", kStart, 48, {}, {}, true}, root_key.publicKey(), nullptr, root_key);
-    aa = sec::issue({"aa.test", kStart, 48, {}, {sec::psid::kCam, sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven},
+    aa = sec::issue({"aa.test", kStart, 48, {}, {sec::psid::kCam, sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMaven, sec::psid::kMavenLam},
                      false}, aa_key.publicKey(), &root, root_key);
   }
   sec::Signer ticket(const std::string& name, std::vector<std::int64_t> app) const {
@@ -192,10 +192,11 @@ SignedRead forgeSigned(Spoofer& s, sec::Signer& rsu, const SignedRun& run) {
 }  // namespace
 
 TEST(SpoofSigned, SignedKindsParse) {
-  for (const char* k : {"unknown_certificate", "av_ticket_spatem", "replay", "rsu_key_green_while_red"})
+  for (const char* k : {"unknown_certificate", "av_ticket_spatem", "av_ticket_lam", "replay", "rsu_key_green_while_red"})
     EXPECT_STREQ(toString(parseSpoofKind(k)), k);
   EXPECT_TRUE(needsRunKey(SpoofKind::kAvTicketSpatem));
   EXPECT_TRUE(needsRunKey(SpoofKind::kRsuKeyGreenWhileRed));
+  EXPECT_TRUE(needsRunKey(SpoofKind::kAvTicketLam));
   EXPECT_FALSE(needsRunKey(SpoofKind::kUnknownCertificate));
   EXPECT_FALSE(needsRunKey(SpoofKind::kReplay));
 }
@@ -278,4 +279,14 @@ TEST(SpoofSigned, ReplayedGenuineSpatemsAreCaughtAsReplayThenStale) {
   EXPECT_EQ(replay, 51u);  // each genuine of [kNow, kNow + 5] once 1 s later
   EXPECT_EQ(stale, 11u);   // those of [kNow, kNow + 1] also 5 s later
   EXPECT_EQ(s.forged(), replay + stale);
+}
+
+TEST(SpoofSigned, AnAvTicketAdvisingALaneIsNotPermitted) {
+  SignedRun run;
+  sec::Signer rsu = run.ticket("rsu", {sec::psid::kSpatem, sec::psid::kMapem, sec::psid::kMavenLam});
+  Spoofer s(SpoofKind::kAvTicketLam);
+  s.setSigner(run.ticket("av1", {sec::psid::kCam, sec::psid::kMaven}));
+  const SignedRead r = forgeSigned(s, rsu, run);
+  EXPECT_EQ(r.verdicts, std::vector<sec::Verdict>{sec::Verdict::kNotPermitted});
+  EXPECT_TRUE(r.forged.lam.empty());
 }

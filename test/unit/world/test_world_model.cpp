@@ -401,7 +401,10 @@ TEST(RouteVariantsBologna, ALaneWithNoConnectionOnHasNoVariant) {
 TEST_F(LamNet, AdviceContradictingALongShownLightIsReportedWithItsSigner) {
   for (double t : {28.0, 28.5, 29.0, 29.5, 30.0}) w->observeSignal("J1", {state('r'), t});
   at(30.0, 400.0, 10.0);
+  const std::string egress = w->nextSignal("in_W_0").line->egress;
+  ASSERT_FALSE(egress.empty());
   GlosaAdvice a = fixedTimeRed();
+  a.egress_lanes = {"other_lane", egress};  // its signal group controls the route's connection
   a.phase = v2x::SignalPhase::kGreen;  // green while red for 2 s: a signed forgery of the RSU's key
   a.signer = "rsu 0011223344556677";
   w->receiveGlosa(a);
@@ -417,8 +420,16 @@ TEST_F(LamNet, AdviceContradictingALongShownLightIsReportedWithItsSigner) {
   EXPECT_EQ(m[0].intersection_id, "J1");
   EXPECT_EQ(m[0].ingress_lane, "in_W_0");
   EXPECT_TRUE(w->takeMisbehaviour().empty());
+  // an advice of another signal group of the lane (a protected turn): not about this connection
+  GlosaAdvice other = a;
+  other.egress_lanes = {"other_lane"};
+  other.stamp = 29.92;
+  w->receiveGlosa(other);
+  w->stopLineInput("in_W_0");
+  EXPECT_TRUE(w->takeMisbehaviour().empty());
   // a red whose latest end is past while the light is still red
   a = fixedTimeRed();
+  a.egress_lanes = {egress};
   a.min_end_time = a.likely_end_time = a.max_end_time = 27.0;
   a.stamp = 29.95;
   a.signer = "rsu 0011223344556677";
@@ -435,6 +446,7 @@ TEST_F(LamNet, AnAdviceCrossedByAPhaseChangeIsNotMisbehaviour) {
   w->observeSignal("J1", {state('G'), 30.0});  // green from 30.0
   at(30.0, 400.0, 10.0);
   GlosaAdvice a = fixedTimeRed();  // generated at 29.9, still red then: it arrives after the change
+  a.egress_lanes = {w->nextSignal("in_W_0").line->egress};
   a.min_end_time = a.likely_end_time = a.max_end_time = 30.0;
   a.signer = "rsu 0011223344556677";
   w->receiveGlosa(a);
@@ -462,4 +474,20 @@ TEST_F(LamNet, AnAdviceCrossedByAPhaseChangeIsNotMisbehaviour) {
   w->receiveGlosa(a);
   EXPECT_TRUE(w->stopLineInput("in_W_0")->advice);
   EXPECT_TRUE(w->takeMisbehaviour().empty());
+}
+
+TEST_F(LamNet, ALightNotSeenForAWhileStartsItsPhaseAgain) {
+  // red seen from 20 s, then not seen (out of sight) until 29.5 s: since when it is red is not
+  // known, so a green advice of 29.9 is not yet misbehaviour (the light was red for 0.4 s seen)
+  w->observeSignal("J1", {state('r'), 20.0});
+  w->observeSignal("J1", {state('r'), 29.5});
+  w->observeSignal("J1", {state('r'), 30.0});
+  at(30.0, 400.0, 10.0);
+  GlosaAdvice a = fixedTimeRed();
+  a.egress_lanes = {w->nextSignal("in_W_0").line->egress};
+  a.phase = v2x::SignalPhase::kGreen;
+  w->receiveGlosa(a);
+  EXPECT_FALSE(w->stopLineInput("in_W_0")->advice);
+  EXPECT_TRUE(w->takeMisbehaviour().empty());
+  EXPECT_EQ(w->inconsistentAdvice(), 1u) << "still not used";
 }

@@ -345,9 +345,10 @@ struct Ieee1609Dot2Data {
 /// ITS-AIDs (ETSI TS 102 965): what a ticket permits and a header names.
 namespace psid {
 constexpr std::int64_t kCam = 36, kDenm = 37, kSpatem = 137, kMapem = 138;
-/// MAVEN's own messages (LAM, awareness, platoon): no ITS-AID is assigned to them. 10173
-/// (0x27BD) is a number of the stack's own, not registered; to be replaced by an assigned one.
-constexpr std::int64_t kMaven = 0x27BD;
+/// MAVEN's own messages: no ITS-AID is assigned to them. 10173 (0x27BD, the AVs' awareness and
+/// platoon messages) and 10174 (0x27BE, the RSU's LAM: an AV may not sign a lane advice) are
+/// numbers of the stack's own, not registered; to be replaced by assigned ones.
+constexpr std::int64_t kMaven = 0x27BD, kMavenLam = 0x27BE;
 }  // namespace psid
 
 }  // namespace sec

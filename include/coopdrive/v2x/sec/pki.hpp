@@ -3,7 +3,9 @@
 // one authorization ticket per station, as coopdrive_pki init writes it:
 //   root.cert / root.key.pem, aa.cert / aa.key.pem, <station>.cert / <station>.key.pem (keys
 //   0600), trust.txt (the trust store: the root and the AA).
-// An RSU's ticket may sign SPATEM, MAPEM and MAVEN's messages; an AV's CA and MAVEN's. Keys never go into the repository: a run makes its PKI in its own folder. ROS-free.
+// An RSU's ticket may sign SPATEM, MAPEM and MAVEN's LAM; an AV's CA and MAVEN's awareness and
+// platoon messages. Keys never go into the repository: a run makes its PKI in its own folder.
+// ROS-free.
 
 // STL
 #include <string>

@@ -40,8 +40,9 @@ namespace coopdrive {
 namespace v2x {
 namespace sec {
 
-/// Time64 (µs since 2004-01-01) and Time32 (s) of simulation time `t` on the emulation's UTC
-/// (`utc_second_of_hour_at_zero` of 2026-01-01T00; leap seconds not counted, as the GN TST).
+/// Time64 (TAI µs since 2004-01-01T00:00:00Z) and Time32 (TAI s) of simulation time `t` on the
+/// emulation's UTC (`utc_second_of_hour_at_zero` of 2026-01-01T00): the 5 leap seconds since
+/// 2004 counted, as IEEE 1609.2 6.4.13 / 6.4.14 define them (tshark then shows the UTC that was meant).
 std::int64_t time64(double t, double utc_second_of_hour_at_zero);
 std::int64_t time32(double t, double utc_second_of_hour_at_zero);
 
@@ -96,6 +97,7 @@ enum class Verdict : std::uint8_t {
   kReplay,          ///< the same signed message (signer and to-be-signed data) again
   kBadSignature,    ///< the message's signature does not verify
   kPsidMismatch,    ///< verified, but its psid is not the one of the message inside (sec/secured_frames.hpp)
+  kStationMismatch, ///< verified, but the message names another ITS station than the ticket's (sec/secured_frames.hpp)
   kCount
 };
 const char* toString(Verdict v);

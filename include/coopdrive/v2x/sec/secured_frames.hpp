@@ -11,7 +11,10 @@
 // carries: a frame signed for one psid must carry that psid's message (else psid_mismatch: an
 // AV ticket may sign a CAM, so a SPATEM inside its CAM-signed packet would pass the
 // permission check). The plain frame (basic header with next header 1, the rest as verified)
-// goes on to the receiver. With `require_signed` false (security off) a secured frame's inner
+// goes on to the receiver. With the run's stations bound (bindStations()), the message's
+// ItsPduHeader stationID must also be the station of the ticket that signed it (else
+// station_mismatch: one AV's ticket speaking for another AV or for the RSU). With
+// `require_signed` false (security off) a secured frame's inner
 // frame is taken unverified and an unsecured one as it came, as a receiver without security does.
 //
 // A station's PKI comes from a run's folder (sec/pki.hpp).
@@ -19,6 +22,7 @@
 // STL
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,6 +45,7 @@ struct OpenedFrame {
   bool was_secured = false;         ///< it came as a secured packet
   std::int64_t psid = -1;
   std::string signer;               ///< "<name> <HashedId8 hex>" of the ticket that signed it (when known)
+  std::string signer_name;          ///< the ticket's name (when known)
 };
 
 class FrameVerifier {
@@ -49,6 +54,8 @@ class FrameVerifier {
   FrameVerifier(Verifier verifier, bool require_signed);
   /// A received frame at `now` [s]. Never throws on input; counted by verdict.
   OpenedFrame open(const std::uint8_t* data, std::size_t size, double now);
+  /// Each ticket's (by name) ITS station: a verified message must carry its ticket's station.
+  void bindStations(std::map<std::string, std::uint32_t> station_of_ticket) { stations_ = std::move(station_of_ticket); }
   std::uint64_t count(Verdict v) const { return counts_[static_cast<std::size_t>(v)]; }
   std::uint64_t unverified() const { return unverified_; }  ///< secured frames taken without verifying (security off)
   const Verifier& verifier() const { return verifier_; }
@@ -63,6 +70,7 @@ class FrameVerifier {
   bool require_signed_;
   std::array<std::uint64_t, static_cast<std::size_t>(Verdict::kCount)> counts_{};
   std::uint64_t unverified_ = 0;
+  std::map<std::string, std::uint32_t> stations_;  ///< empty: not bound
 };
 
 /// "<name> <HashedId8 hex>", as OpenedFrame::signer names a ticket.
