@@ -33,6 +33,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <set>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -264,6 +265,7 @@ class V2xInterfaceRos {
   /// could not be signed, not sent).
   bool secure(std::vector<std::uint8_t>& frame, double t) {
     if (!signer_) return true;
+    if (certificate_next_.exchange(false)) signer_->sendCertificateNext();
     try {
       frame = v2x::sec::signFrame(*signer_, frame, t);
       signed_++;
@@ -370,6 +372,7 @@ class V2xInterfaceRos {
     try {
       // Verified first (security on): what fails is dropped, counted by its verdict.
       const v2x::sec::OpenedFrame o = verifier_.open(data.data(), data.size(), now);
+      newNeighbour(o);
       if (o.verdict != v2x::sec::Verdict::kOk) {
         ROS_WARN_THROTTLE(5.0, "v2x_interface: %s: a frame dropped: %s (psid %lld, signer %s)", av_id_.c_str(),
                           v2x::sec::toString(o.verdict), static_cast<long long>(o.psid),
@@ -412,6 +415,19 @@ class V2xInterfaceRos {
       inbox->cam.push_back(toMsg(c));
       if (cam_pub_.getNumSubscribers() > 0) cam_pub_.publish(inbox->cam.back());
     }
+  }
+
+  /// A new neighbour (a ticket first verified, or a signer this AV does not know yet): the AV's
+  /// next message carries its ticket, so the neighbour can verify it at once (TS 103 097 7.1.1)
+  /// rather than dropping its messages until the next second's ticket.
+  void newNeighbour(const v2x::sec::OpenedFrame& o) {
+    if (!signer_) return;
+    const bool unknown = o.verdict == v2x::sec::Verdict::kUnknownSigner;
+    if (!unknown && !(o.verdict == v2x::sec::Verdict::kOk && !o.signer.empty())) return;
+    if (!unknown && !neighbours_.insert(o.signer).second) return;
+    if (neighbours_.size() > 4096) neighbours_.clear();  // a flood of forged tickets: forget, at worst send tickets
+    certificate_next_ = true;  // the signer is onOut's: it takes the flag there
+    new_neighbours_++;
   }
 
   /// The world model's report of an advice contradicting the light (tactical_decision).
@@ -481,7 +497,8 @@ class V2xInterfaceRos {
       j << (v ? ", " : "") << "\"" << v2x::sec::toString(static_cast<Verdict>(v)) << "\": " << sec(v);
     j << "}, \"unverified\": " << verifier_.unverified() << ", \"ecdsa_verifications\": "
       << verifier_.verifier().ecdsaVerifications() << ", \"tickets_known\": " << verifier_.verifier().ticketsKnown()
-      << ", \"signed\": " << signed_.load() << ", \"sign_failed\": " << sign_failed_.load() << ", \"ticket\": "
+      << ", \"signed\": " << signed_.load() << ", \"sign_failed\": " << sign_failed_.load()
+      << ", \"new_neighbours\": " << new_neighbours_ << ", \"ticket\": "
       << common::jsonQuoted(signer_ ? v2x::sec::signerLabel(av_id_, signer_->digest()) : std::string())
       << "}, \"misbehaviour\": {\"count\": " << misbehaviour_count_ << ", \"by_signer\": {";
     bool first = true;
@@ -577,6 +594,9 @@ class V2xInterfaceRos {
   v2x::sec::FrameVerifier verifier_;  // every frame received, before the receiver (under decoder_mutex_)
   std::optional<v2x::sec::Signer> signer_;  // security on: the AV's ticket
   std::atomic<std::uint64_t> signed_{0}, sign_failed_{0};  // onOut's thread; read by the report's
+  std::set<std::string> neighbours_;  // tickets verified so far (under decoder_mutex_)
+  std::uint64_t new_neighbours_ = 0;  // times the next message was to carry the ticket
+  std::atomic<bool> certificate_next_{false};  // set by the receive side, taken by secure()
   std::vector<coopdrive::Misbehaviour> misbehaviour_;  // the first kMisbehaviourKept reports
   std::map<std::string, std::uint64_t> misbehaviour_by_signer_;
   std::uint64_t misbehaviour_count_ = 0;

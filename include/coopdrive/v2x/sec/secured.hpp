@@ -74,6 +74,9 @@ class Signer {
   /// The COER of an Ieee1609Dot2Data signedData around `payload`, generated at `t` [s].
   std::vector<std::uint8_t> sign(const std::vector<std::uint8_t>& payload, std::int64_t psid, double t,
                                  const std::optional<ThreeDLocation>& location = std::nullopt);
+  /// The next message carries the ticket itself (TS 103 097: on a new neighbour, so that it
+  /// can verify this station's messages without waiting for the next second's ticket).
+  void sendCertificateNext() { last_certificate_ = -1e300; }
   const HashedId8& digest() const { return digest_; }
   const Certificate& ticket() const { return ticket_; }
 
