@@ -17,6 +17,9 @@
                                   make bench (the planner against its CasADi and acados peers),
                                   the peer check of make test, the fleet scale and junction figures,
                                   the ETSI ITS codec beside pycrate, signing and verifying beside OpenSSL
+  coopdrive pki init <dir> --stations rsu,av1,... [--hours H] [--utc0 S] | show <file.cert>
+                                  a PKI of the stack's own (root CA, AA, a ticket per station;
+                                  docs/security.md): a run makes its own, this is the same by hand
   coopdrive baseline | red-lights | launch | verdict | test-summary ...
                                   the single steps a run is made of (SUMO's own driver, the red-light
                                   judge, the launch file, the verdict, the test counts)
@@ -129,12 +132,21 @@ def main(argv=None):
             return call(GENERATORS[name], 'coopdrive make-scenario ' + name, rest)
         if cmd == 'bench':
             return bench(rest)
+        if cmd == 'pki':  # the C++ tool (src/apps/pki.cpp), its arguments and exit codes as they are
+            from coopdrive_tools import cpp
+            try:
+                tool = cpp.find('coopdrive_pki')
+            except cpp.ToolError as e:
+                print('coopdrive pki: %s' % e, file=sys.stderr)
+                return 1
+            sys.stdout.flush()
+            os.execv(tool, [tool] + rest)
         if cmd in STEPS:
             return call(STEPS[cmd], 'coopdrive ' + cmd, rest)
     except UsageError as e:
         print('%s\n(coopdrive --help lists the commands)' % e, file=sys.stderr)
         return 2
-    print('coopdrive: unknown command %r: one of run, record, replay, sweep, plot, check, make-scenario, bench, %s '
+    print('coopdrive: unknown command %r: one of run, record, replay, sweep, plot, check, make-scenario, bench, pki, %s '
           '(coopdrive --help)' % (cmd, ', '.join(STEPS)), file=sys.stderr)
     return 2
 

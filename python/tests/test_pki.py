@@ -92,3 +92,17 @@ def test_a_file_that_is_not_a_certificate_is_an_error_naming_it(tmp_path):
     f.write_bytes(b'\x03\x81\x00')
     p = pki('show', str(f))
     assert p.returncode == 1 and 'junk.cert' in p.stderr
+
+
+def test_coopdrive_pki_is_the_same_tool(tmp_path):
+    """`coopdrive pki` (the tools' command) runs coopdrive_pki with its arguments and exit codes."""
+    import sys
+    cmd = [sys.executable, '-m', 'coopdrive_tools', 'pki']
+    h = subprocess.run(cmd + ['--help'], capture_output=True, text=True, timeout=60)
+    assert h.returncode == 0 and 'coopdrive_pki init <dir> --stations' in h.stdout, (h.stdout, h.stderr)
+    d = str(tmp_path / 'pki')
+    p = subprocess.run(cmd + ['init', d, '--stations', 'rsu,av1'], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert sorted(f for f in os.listdir(d) if f.endswith('.cert')) == ['aa.cert', 'av1.cert', 'root.cert', 'rsu.cert']
+    bad = subprocess.run(cmd + ['frobnicate'], capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and 'usage' in bad.stderr
