@@ -65,16 +65,6 @@ std::string jer(std::uint16_t port, const std::vector<std::uint8_t>& payload) {
   }
 }
 
-std::string hexOf(const std::vector<std::uint8_t>& b) {
-  static const char* h = "0123456789abcdef";
-  std::string s;
-  for (std::uint8_t x : b) {
-    s += h[x >> 4];
-    s += h[x & 15];
-  }
-  return s;
-}
-
 namespace sec = v2x::sec;
 
 /// The stations of a recording's PKI: the RSU and av1..avN.
@@ -94,7 +84,7 @@ std::vector<std::uint8_t> signedFrame(sec::Signer& signer, const std::vector<std
   const sec::HeaderInfo& h = sd.tbsData.headerInfo;
   *header = "\t{\"psid\":" + std::to_string(h.psid.value) + ",\"generationTime\":" +
             std::to_string(h.generationTime->value) + ",\"signer\":\"" +
-            (sd.signer.value.index() == 0 ? "digest" : "certificate") + "\",\"digest\":\"" + hexOf(signer.digest().bytes) + "\"";
+            (sd.signer.value.index() == 0 ? "digest" : "certificate") + "\",\"digest\":\"" + sec::toHex(signer.digest().bytes) + "\"";
   if (h.generationLocation)
     *header += ",\"latitude\":" + std::to_string(h.generationLocation->latitude.value) + ",\"longitude\":" +
                std::to_string(h.generationLocation->longitude.value);
@@ -237,15 +227,8 @@ int read(const std::string& file) {
     std::cout << ++n << '\t' << f.t << '\t';
     try {
       // A secured packet: its inner frame, read as it is (this tool does not verify)
-      std::vector<std::uint8_t> plain = f.data;
-      if (const auto part = gn::securedPart(f.data.data(), f.data.size())) {
-        const auto d = v2x::oer::decode<sec::Ieee1609Dot2Data>(*part);
-        if (d.content.value.index() != 1) throw std::runtime_error("a secured packet without signedData");
-        const auto& payload = std::get<1>(d.content.value).tbsData.payload.data;
-        if (!payload || payload->content.value.index() != 0) throw std::runtime_error("a signed packet without data");
-        plain = gn::unsecured(f.data.data(), f.data.size(), std::get<0>(payload->content.value).bytes);
-      }
-      const gn::Frame g = gn::decode(plain);
+      const std::optional<std::vector<std::uint8_t>> inner = sec::unverifiedInner(f.data.data(), f.data.size());
+      const gn::Frame g = gn::decode(inner ? *inner : f.data);
       std::cout << g.destination_port << '\t' << jer(g.destination_port, g.payload) << '\n';
     } catch (const std::exception& e) {
       std::cout << "-\terror: " << e.what() << '\n';

@@ -32,16 +32,6 @@ const char* kUsage =
     "usage: coopdrive_pki init <dir> --stations NAME[,NAME...] [--hours H] [--utc0 S]\n"
     "       coopdrive_pki show <file.cert>";
 
-std::string hex(const std::vector<std::uint8_t>& b) {
-  static const char* h = "0123456789abcdef";
-  std::string s;
-  for (std::uint8_t x : b) {
-    s += h[x >> 4];
-    s += h[x & 15];
-  }
-  return s;
-}
-
 sec::Certificate readCert(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error("cannot read " + path);
@@ -64,7 +54,7 @@ int init(const std::string& dir, const std::vector<std::string>& stations, int h
 
 int show(const std::string& path) {
   const sec::Certificate c = readCert(path);
-  std::cout << uper::toJer(c) << "\nHashedId8 " << hex(sec::hashedId8(c).bytes) << '\n';
+  std::cout << uper::toJer(c) << "\nHashedId8 " << sec::toHex(sec::hashedId8(c).bytes) << '\n';
   return 0;
 }
 }  // namespace

@@ -9,7 +9,6 @@
 #include "coopdrive/v2x/its/lam.hpp"
 #include "coopdrive/v2x/its/mapem.hpp"
 #include "coopdrive/v2x/its/spatem.hpp"
-#include "coopdrive/v2x/oer.hpp"
 #include "coopdrive/v2x/sec/secured_frames.hpp"
 #include "coopdrive/v2x/uper.hpp"
 
@@ -180,14 +179,8 @@ std::vector<std::vector<std::uint8_t>> Spoofer::forge(const std::vector<std::uin
   if (kind_ == SpoofKind::kNone) return out;
   try {
     // A secured frame: the forger reads its inner frame (it cannot verify it, and need not).
-    std::vector<std::uint8_t> plain = genuine;
-    if (const auto part = gn::securedPart(genuine.data(), genuine.size())) {
-      const auto d = oer::decode<sec::Ieee1609Dot2Data>(*part);
-      if (d.content.value.index() != 1) return out;
-      const auto& payload = std::get<1>(d.content.value).tbsData.payload.data;
-      if (!payload || payload->content.value.index() != 0) return out;
-      plain = gn::unsecured(genuine.data(), genuine.size(), std::get<0>(payload->content.value).bytes);
-    }
+    std::optional<std::vector<std::uint8_t>> inner = sec::unverifiedInner(genuine.data(), genuine.size());
+    const std::vector<std::uint8_t>& plain = inner ? *inner : genuine;
     if (kind_ == SpoofKind::kReplay) {
       replay(genuine, gn::decode(plain).destination_port, now, out);
       return out;

@@ -88,11 +88,22 @@ Digest sha256(const std::uint8_t* data, std::size_t size) {
   return d;
 }
 
-HashedId8 hashedId8(const Certificate& cert) {
-  const Digest d = sha256(oer::encode(cert));
+HashedId8 hashedId8(const Digest& d) {
   HashedId8 h;
   h.bytes.assign(d.end() - 8, d.end());
   return h;
+}
+HashedId8 hashedId8(const Certificate& cert) { return hashedId8(sha256(oer::encode(cert))); }
+
+std::string toHex(const std::vector<std::uint8_t>& octets) {
+  static const char* h = "0123456789abcdef";
+  std::string s;
+  s.reserve(2 * octets.size());
+  for (std::uint8_t x : octets) {
+    s += h[x >> 4];
+    s += h[x & 15];
+  }
+  return s;
 }
 HashedId3 hashedId3(const Certificate& cert) {
   const Digest d = sha256(oer::encode(cert));
@@ -102,7 +113,10 @@ HashedId3 hashedId3(const Certificate& cert) {
 }
 
 Digest signatureInput(const std::vector<std::uint8_t>& tbs, const std::vector<std::uint8_t>& signer) {
-  const Digest a = sha256(tbs), b = sha256(signer);
+  return signatureInput(sha256(tbs), sha256(signer));
+}
+
+Digest signatureInput(const Digest& a, const Digest& b) {
   std::uint8_t both[64];
   std::memcpy(both, a.data(), 32);
   std::memcpy(both + 32, b.data(), 32);

@@ -46,6 +46,22 @@ void removeTree(const std::string& dir) {
   ::rmdir(dir.c_str());
 }
 
+/// Station `st`'s ticket issued by the AA (an RSU's permissions or an AV's), valid `hours` from
+/// an hour before simulation time 0: its key, then its certificate, each written beside and
+/// renamed into place (a reader sees a ticket whole or not at all).
+void writeTicket(const std::string& dir, const PkiStation& st, const PkiSpec& spec, const Certificate& aa,
+                 const EcKey& aa_key) {
+  const std::int64_t start = time32(0.0, spec.utc_second_of_hour_at_zero) - 3600;
+  const std::vector<std::int64_t> app = st.rsu ? std::vector<std::int64_t>{psid::kSpatem, psid::kMapem, psid::kMavenLam}
+                                               : std::vector<std::int64_t>{psid::kCam, psid::kMaven};
+  const EcKey k = EcKey::generate();
+  const std::string key = dir + "/" + st.name + ".key.pem", cert = dir + "/" + st.name + ".cert";
+  k.writePem(key + ".tmp");
+  writeCert(cert + ".tmp", issue({st.name, start, spec.hours, app, {}, false}, k.publicKey(), &aa, aa_key));
+  if (std::rename((key + ".tmp").c_str(), key.c_str()) != 0 || std::rename((cert + ".tmp").c_str(), cert.c_str()) != 0)
+    throw std::runtime_error("[sec] cannot write the ticket of '" + st.name + "' in " + dir);
+}
+
 }  // namespace
 
 void makePki(const std::string& dir, const PkiSpec& spec) {
@@ -67,15 +83,7 @@ void makePki(const std::string& dir, const PkiSpec& spec) {
   root_key.writePem(dir + "/root.key.pem");
   writeCert(dir + "/aa.cert", aa);
   aa_key.writePem(dir + "/aa.key.pem");
-  for (const PkiStation& st : spec.stations) {
-    const std::string& s = st.name;
-    const bool rsu = st.rsu;
-    const std::vector<std::int64_t> app = rsu ? std::vector<std::int64_t>{psid::kSpatem, psid::kMapem, psid::kMavenLam}
-                                              : std::vector<std::int64_t>{psid::kCam, psid::kMaven};
-    const EcKey k = EcKey::generate();
-    writeCert(dir + "/" + s + ".cert", issue({s, start, spec.hours, app, {}, false}, k.publicKey(), &aa, aa_key));
-    k.writePem(dir + "/" + s + ".key.pem");
-  }
+  for (const PkiStation& st : spec.stations) writeTicket(dir, st, spec, aa, aa_key);
   // Last: trust.txt marks a complete PKI (ensurePki uses a folder that has it).
   const std::string tmp = dir + "/trust.txt.tmp";
   {
@@ -88,22 +96,6 @@ void makePki(const std::string& dir, const PkiSpec& spec) {
 }
 
 namespace {
-/// A station's ticket added to an existing PKI by its AA (under the folder's lock): the key, then
-/// the certificate, each written beside and renamed into place.
-void addTicket(const std::string& dir, const PkiStation& st, const PkiSpec& spec) {
-  const Certificate aa = readCertificate(dir + "/aa.cert");
-  const EcKey aa_key = EcKey::readPem(dir + "/aa.key.pem");
-  const std::int64_t start = time32(0.0, spec.utc_second_of_hour_at_zero) - 3600;
-  const std::vector<std::int64_t> app = st.rsu ? std::vector<std::int64_t>{psid::kSpatem, psid::kMapem, psid::kMavenLam}
-                                               : std::vector<std::int64_t>{psid::kCam, psid::kMaven};
-  const EcKey k = EcKey::generate();
-  const std::string key = dir + "/" + st.name + ".key.pem", cert = dir + "/" + st.name + ".cert";
-  k.writePem(key + ".tmp");
-  writeCert(cert + ".tmp", issue({st.name, start, spec.hours, app, {}, false}, k.publicKey(), &aa, aa_key));
-  if (std::rename((key + ".tmp").c_str(), key.c_str()) != 0 || std::rename((cert + ".tmp").c_str(), cert.c_str()) != 0)
-    throw std::runtime_error("[sec::ensurePki] cannot write the ticket of '" + st.name + "' in " + dir);
-}
-
 /// `dir` without trailing slashes ("/" stays "/").
 std::string trimmed(std::string dir) {
   while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
@@ -159,7 +151,7 @@ bool ensurePki(const std::string& dir_in, const PkiSpec& spec) {
         if (!exists(dir + "/aa.key.pem"))
           throw std::invalid_argument("[sec::ensurePki] the PKI in " + dir + " has no ticket for '" + st.name +
                                       "' and no AA key to issue one (remove the folder)");
-        addTicket(dir, st, spec);
+        writeTicket(dir, st, spec, readCertificate(dir + "/aa.cert"), EcKey::readPem(dir + "/aa.key.pem"));
       }
   } catch (...) {
     ::close(fd);  // releases the lock

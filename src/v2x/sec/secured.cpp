@@ -133,7 +133,11 @@ CompressedPoint verificationKey(const Certificate& c) {
 // ---------------------------------------------------------------- Signer
 
 Signer::Signer(Certificate ticket, EcKey key, Params params)
-    : ticket_(std::move(ticket)), key_(std::move(key)), params_(params), digest_(hashedId8(ticket_)) {
+    : ticket_(std::move(ticket)),
+      key_(std::move(key)),
+      params_(params),
+      ticket_hash_(sha256(oer::encode(ticket_))),
+      digest_(hashedId8(ticket_hash_)) {
   if (!(verificationKey(ticket_) == key_.publicKey()))
     throw std::invalid_argument("[sec::Signer] the key is not the ticket's");
   if (!(params_.certificate_interval >= 0.0)) throw std::invalid_argument("[sec::Signer] certificate_interval must be >= 0 [s]");
@@ -157,7 +161,7 @@ std::vector<std::uint8_t> Signer::sign(const std::vector<std::uint8_t>& payload,
   } else {
     sd.signer.value.emplace<0>(digest_);
   }
-  sd.signature.value.emplace<0>(key_.sign(signatureInput(oer::encode(sd.tbsData), oer::encode(ticket_))));
+  sd.signature.value.emplace<0>(key_.sign(signatureInput(sha256(oer::encode(sd.tbsData)), ticket_hash_)));
   Ieee1609Dot2Data d;
   d.content.value.emplace<1>(std::move(sd));
   return oer::encode(d);
@@ -165,15 +169,21 @@ std::vector<std::uint8_t> Signer::sign(const std::vector<std::uint8_t>& payload,
 
 // ---------------------------------------------------------------- Verifier
 
+Verifier::Known Verifier::known(const Certificate& c, const CompressedPoint& key, std::shared_ptr<const PublicKey> loaded,
+                                const Known* issuer) {
+  return Known{c, key, std::move(loaded), sha256(oer::encode(c)), issuer};
+}
+
 Verifier::Verifier(const std::vector<Certificate>& roots, const std::vector<Certificate>& authorities, Params params)
     : params_(params) {
   for (const Certificate& r : roots) {
     if (r.issuer.value.index() != 1 || !r.signature || r.signature->value.index() != 0)
       throw std::invalid_argument("[sec::Verifier] a root that is not self-signed with P-256");
-    Known k{r, verificationKey(r), nullptr, oer::encode(r), nullptr};
+    Known k = known(r, verificationKey(r), nullptr, nullptr);
     if (!sec::verify(k.key, signatureInput(oer::encode(r.toBeSigned), {}), std::get<0>(r.signature->value)))
       throw std::invalid_argument("[sec::Verifier] a root whose self-signature does not verify");
-    authorities_[key(hashedId8(r))] = std::move(k);
+    const std::vector<std::uint8_t> id = key(hashedId8(k.hash));
+    authorities_[id] = std::move(k);
   }
   for (const Certificate& a : authorities) {
     const Known* issuer = nullptr;
@@ -183,9 +193,11 @@ Verifier::Verifier(const std::vector<Certificate>& roots, const std::vector<Cert
     }
     if (issuer == nullptr) throw std::invalid_argument("[sec::Verifier] an authority not issued by a root of the store");
     if (!a.signature || a.signature->value.index() != 0 ||
-        !sec::verify(issuer->key, signatureInput(oer::encode(a.toBeSigned), issuer->coer), std::get<0>(a.signature->value)))
+        !sec::verify(issuer->key, signatureInput(sha256(oer::encode(a.toBeSigned)), issuer->hash), std::get<0>(a.signature->value)))
       throw std::invalid_argument("[sec::Verifier] an authority whose signature by its root does not verify");
-    authorities_[key(hashedId8(a))] = Known{a, verificationKey(a), nullptr, oer::encode(a), issuer};
+    Known k = known(a, verificationKey(a), nullptr, issuer);
+    const std::vector<std::uint8_t> id = key(hashedId8(k.hash));
+    authorities_[id] = std::move(k);
   }
 }
 
@@ -208,7 +220,7 @@ Verdict Verifier::checkTicket(const Certificate& c, double now, const Known** ou
     return Verdict::kUntrusted;
   }
   ecdsa_++;
-  if (!sec::verify(aa->second.key, signatureInput(oer::encode(c.toBeSigned), aa->second.coer),
+  if (!sec::verify(aa->second.key, signatureInput(sha256(oer::encode(c.toBeSigned)), aa->second.hash),
               std::get<0>(c.signature->value)))
     return Verdict::kUntrusted;
   if (c.toBeSigned.appPermissions) {
@@ -219,9 +231,10 @@ Verdict Verifier::checkTicket(const Certificate& c, double now, const Known** ou
   std::shared_ptr<const PublicKey> loaded = PublicKey::load(k);  // once per ticket: each message is then one ECDSA
   if (!loaded) return Verdict::kUntrusted;
   if (tickets_.size() >= kMaxTickets) tickets_.erase(tickets_.begin());
-  Known& known = tickets_[key(hashedId8(c))];
-  known = Known{c, k, std::move(loaded), oer::encode(c), &aa->second};
-  *out = &known;
+  Known t = known(c, k, std::move(loaded), &aa->second);
+  Known& stored = tickets_[key(hashedId8(t.hash))];
+  stored = std::move(t);
+  *out = &stored;
   (void)now;
   return Verdict::kOk;
 }
@@ -284,7 +297,7 @@ Verified Verifier::verify(const std::uint8_t* data, std::size_t size, double now
       v.verdict = Verdict::kUntrusted;  // self-signed messages: nothing vouches for them
       return counted(v);
   }
-  v.signer = hashedId8(ticket->cert);
+  v.signer = hashedId8(ticket->hash);
   if (ticket->cert.toBeSigned.id.value.index() == 1) v.signer_name = std::get<1>(ticket->cert.toBeSigned.id.value).text;
   for (const Known* c = ticket; c != nullptr; c = c->issuer)
     if (!validAt(c->cert, now)) {
@@ -305,7 +318,7 @@ Verified Verifier::verify(const std::uint8_t* data, std::size_t size, double now
     return counted(v);
   }
   ecdsa_++;
-  if (!ticket->loaded->verify(signatureInput(tbs, ticket->coer), std::get<0>(sd.signature.value))) {
+  if (!ticket->loaded->verify(signatureInput(tbs_hash, ticket->hash), std::get<0>(sd.signature.value))) {
     v.verdict = Verdict::kBadSignature;
     return counted(v);
   }

@@ -77,14 +77,28 @@ std::vector<std::uint8_t> signFrame(Signer& signer, const std::vector<std::uint8
   return gn::secure(plain, [&](const std::vector<std::uint8_t>& inner) { return signer.sign(inner, p, t, where); });
 }
 
-std::string signerLabel(const std::string& name, const HashedId8& digest) {
-  static const char* h = "0123456789abcdef";
-  std::string s = (name.empty() ? std::string("?") : name) + ' ';
-  for (std::uint8_t x : digest.bytes) {
-    s += h[x >> 4];
-    s += h[x & 15];
+std::vector<std::uint8_t> innerOf(const std::uint8_t* data, std::size_t size, const std::vector<std::uint8_t>& secured,
+                                  std::int64_t* psid) {
+  const Ieee1609Dot2Data d = oer::decode<Ieee1609Dot2Data>(secured);
+  const std::vector<std::uint8_t>* inner = nullptr;
+  if (d.content.value.index() == 0) inner = &std::get<0>(d.content.value).bytes;
+  if (d.content.value.index() == 1) {
+    const auto& payload = std::get<1>(d.content.value).tbsData.payload.data;
+    if (payload && payload->content.value.index() == 0) inner = &std::get<0>(payload->content.value).bytes;
+    if (psid != nullptr) *psid = std::get<1>(d.content.value).tbsData.headerInfo.psid.value;
   }
-  return s;
+  if (inner == nullptr) throw uper::DecodeError("a secured packet with neither unsecured nor signed data inside");
+  return gn::unsecured(data, size, *inner);
+}
+
+std::optional<std::vector<std::uint8_t>> unverifiedInner(const std::uint8_t* data, std::size_t size, std::int64_t* psid) {
+  const std::optional<std::vector<std::uint8_t>> secured = gn::securedPart(data, size);
+  if (!secured) return std::nullopt;
+  return innerOf(data, size, *secured, psid);
+}
+
+std::string signerLabel(const std::string& name, const HashedId8& digest) {
+  return (name.empty() ? std::string("?") : name) + ' ' + toHex(digest.bytes);
 }
 
 FrameVerifier::FrameVerifier(Verifier verifier, bool require_signed)
@@ -110,18 +124,9 @@ OpenedFrame FrameVerifier::open(const std::uint8_t* data, std::size_t size, doub
   }
   if (!require_signed_) {  // security off: the inner frame as it came, unverified (counted)
     try {
-      const Ieee1609Dot2Data d = oer::decode<Ieee1609Dot2Data>(*secured);
-      const std::vector<std::uint8_t>* inner = nullptr;
-      if (d.content.value.index() == 0) inner = &std::get<0>(d.content.value).bytes;
-      if (d.content.value.index() == 1) {
-        const auto& payload = std::get<1>(d.content.value).tbsData.payload.data;
-        if (payload && payload->content.value.index() == 0) inner = &std::get<0>(payload->content.value).bytes;
-        out.psid = std::get<1>(d.content.value).tbsData.headerInfo.psid.value;
-      }
-      if (inner == nullptr) return counted(out);  // kMalformed
-      out.frame = gn::unsecured(data, size, *inner);
+      out.frame = innerOf(data, size, *secured, &out.psid);
     } catch (const uper::DecodeError&) {
-      return counted(out);
+      return counted(out);  // kMalformed
     } catch (const gn::DecodeError&) {
       return counted(out);
     }

@@ -37,6 +37,13 @@ HashedId3 hashedId3(const Certificate& cert);
 /// The digest a 1609.2 signature signs: SHA-256(SHA-256(tbs) || SHA-256(signer)), `signer`
 /// the COER of the signing certificate, or empty for a self-signed certificate.
 Digest signatureInput(const std::vector<std::uint8_t>& tbs, const std::vector<std::uint8_t>& signer);
+/// The same from the two hashes (SHA-256 of the tbsData, of the signer's COER), for a signer or a
+/// receiver that hashed its certificate once and the tbsData already.
+Digest signatureInput(const Digest& tbs_hash, const Digest& signer_hash);
+/// HashedId8 of a certificate from SHA-256 of its COER (its last 8 octets).
+HashedId8 hashedId8(const Digest& certificate_hash);
+/// Octets as lower-case hex ("0a1b...").
+std::string toHex(const std::vector<std::uint8_t>& octets);
 
 /// A point on P-256 as 1609.2 carries a public key: compressed-y-0 / compressed-y-1 and x.
 struct CompressedPoint {

@@ -84,6 +84,7 @@ class Signer {
   Certificate ticket_;
   EcKey key_;
   Params params_;
+  Digest ticket_hash_;  ///< SHA-256 of the ticket's COER (the signature input's signer part)
   HashedId8 digest_;
   double last_certificate_ = -1e300;
 };
@@ -139,9 +140,11 @@ class Verifier {
     Certificate cert;
     CompressedPoint key;
     std::shared_ptr<const PublicKey> loaded;  ///< `key`, loaded once (null: not on the curve)
-    std::vector<std::uint8_t> coer;
+    Digest hash;                    ///< SHA-256 of its COER: its HashedId8, and the signer part of what it signs
     const Known* issuer = nullptr;  ///< null for a root
   };
+  static Known known(const Certificate& c, const CompressedPoint& key, std::shared_ptr<const PublicKey> loaded,
+                     const Known* issuer);
   Verdict checkTicket(const Certificate& c, double now, const Known** out);
   bool validAt(const Certificate& c, double now) const;
   Verified counted(Verified v) {

@@ -23,6 +23,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,15 @@ class FrameVerifier {
   std::uint64_t unverified_ = 0;
   std::map<std::string, std::uint32_t> stations_;  ///< empty: not bound
 };
+
+/// The plain frame inside a secured one, read without verifying it (a receiver with security off,
+/// the spoofer, its_pcap read), and the psid it was signed for; nothing if the frame is not
+/// secured. @throws gn::DecodeError / uper::DecodeError for a frame that does not decode
+std::optional<std::vector<std::uint8_t>> unverifiedInner(const std::uint8_t* data, std::size_t size,
+                                                         std::int64_t* psid = nullptr);
+/// The same for a frame whose secured part (gn::securedPart) is at hand.
+std::vector<std::uint8_t> innerOf(const std::uint8_t* data, std::size_t size, const std::vector<std::uint8_t>& secured,
+                                  std::int64_t* psid = nullptr);
 
 /// "<name> <HashedId8 hex>", as OpenedFrame::signer names a ticket.
 std::string signerLabel(const std::string& name, const HashedId8& digest);
